@@ -1,0 +1,1 @@
+//! `dsm-codegen`: the build-time generator of the dynamic stiffness kernels.

@@ -1,0 +1,21 @@
+//! The rotor model: what a rotor engineer draws, in SI units.
+
+mod beam;
+mod bearing;
+mod disk;
+mod error;
+mod material;
+mod rotor;
+mod shaft_element;
+mod support;
+mod unbalance;
+
+pub use beam::{BeamTheory, UnknownBeamTheory};
+pub use bearing::{Bearing, BearingCoefficients, BearingLaw};
+pub use disk::Disk;
+pub use error::InvalidValue;
+pub use material::Material;
+pub use rotor::{Rotor, RotorError};
+pub use shaft_element::{cowper_kappa, ShaftElement};
+pub use support::{Support, SupportKind};
+pub use unbalance::Unbalance;

@@ -1,0 +1,135 @@
+//! A rotor: shaft elements in a line, with disks, bearings, supports and unbalances at nodes.
+
+use super::{Bearing, BeamTheory, Disk, ShaftElement, Support, Unbalance};
+
+/// A rotor-bearing system. Node 0 is the left end; element `i` joins nodes `i` and `i + 1`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rotor {
+    /// A short name.
+    pub name: String,
+    /// Free text.
+    pub description: Option<String>,
+    /// The shaft elements from the left end.
+    pub elements: Vec<ShaftElement>,
+    /// Rigid disks.
+    pub disks: Vec<Disk>,
+    /// Linear bearings.
+    pub bearings: Vec<Bearing>,
+    /// Rigid supports.
+    pub supports: Vec<Support>,
+    /// Unbalances.
+    pub unbalances: Vec<Unbalance>,
+}
+
+/// What makes a rotor inconsistent as a whole.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RotorError {
+    /// The rotor has no shaft element.
+    #[error("the rotor has no shaft elements")]
+    NoElements,
+    /// A node index beyond the last node.
+    #[error("{what} node {node} is out of range (the rotor has nodes 0 to {last})")]
+    NodeOutOfRange {
+        /// `disk`, `bearing`, `support` or `unbalance`.
+        what: &'static str,
+        /// The node given.
+        node: usize,
+        /// The last node.
+        last: usize,
+    },
+    /// A rigid support and a bearing on one node.
+    #[error("node {node} has both a rigid support and a bearing; a bearing on a rigid support has no effect, remove one")]
+    SupportAndBearing {
+        /// The node.
+        node: usize,
+    },
+    /// Two rigid supports on one node.
+    #[error("node {node} has more than one rigid support")]
+    DuplicateSupport {
+        /// The node.
+        node: usize,
+    },
+}
+
+impl Rotor {
+    /// A rotor from its parts, checked for consistency.
+    pub fn new(
+        name: impl Into<String>,
+        elements: Vec<ShaftElement>,
+        disks: Vec<Disk>,
+        bearings: Vec<Bearing>,
+        supports: Vec<Support>,
+        unbalances: Vec<Unbalance>,
+    ) -> Result<Self, RotorError> {
+        let rotor = Rotor {
+            name: name.into(),
+            description: None,
+            elements,
+            disks,
+            bearings,
+            supports,
+            unbalances,
+        };
+        rotor.validate()?;
+        Ok(rotor)
+    }
+
+    /// Number of nodes (`elements + 1`).
+    pub fn node_count(&self) -> usize {
+        self.elements.len() + 1
+    }
+
+    /// Checks node indices and the combinations of parts at nodes.
+    pub fn validate(&self) -> Result<(), RotorError> {
+        if self.elements.is_empty() {
+            return Err(RotorError::NoElements);
+        }
+        let last = self.elements.len();
+        let check = |what, node| {
+            if node > last {
+                Err(RotorError::NodeOutOfRange { what, node, last })
+            } else {
+                Ok(())
+            }
+        };
+        self.disks.iter().try_for_each(|d| check("disk", d.node))?;
+        self.bearings.iter().try_for_each(|b| check("bearing", b.node))?;
+        self.supports.iter().try_for_each(|s| check("support", s.node))?;
+        self.unbalances.iter().try_for_each(|u| check("unbalance", u.node))?;
+        for (i, s) in self.supports.iter().enumerate() {
+            if self.supports[..i].iter().any(|t| t.node == s.node) {
+                return Err(RotorError::DuplicateSupport { node: s.node });
+            }
+            if self.bearings.iter().any(|b| b.node == s.node) {
+                return Err(RotorError::SupportAndBearing { node: s.node });
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether every bearing keeps the 4x4 complex form at every speed.
+    pub fn is_isotropic(&self) -> bool {
+        self.bearings.iter().all(|b| b.is_isotropic())
+    }
+
+    /// The same rotor with every element switched to `theory`.
+    pub fn with_theory(&self, theory: BeamTheory) -> Rotor {
+        let mut r = self.clone();
+        for e in &mut r.elements {
+            e.theory = theory;
+        }
+        r
+    }
+
+    /// Axial position of every node [m], from the left end.
+    pub fn node_positions(&self) -> Vec<f64> {
+        let mut s = Vec::with_capacity(self.node_count());
+        let mut x = 0.0;
+        s.push(x);
+        for e in &self.elements {
+            x += e.length;
+            s.push(x);
+        }
+        s
+    }
+}

@@ -1,0 +1,103 @@
+//! Uniform shaft elements: the exact rotating beam between two nodes.
+
+use super::beam::BeamTheory;
+use super::error::{non_negative, positive, InvalidValue};
+use super::material::Material;
+use crate::kernels::{self, ElementMatrix4, ElementMatrix8, SectionConstants};
+use std::f64::consts::PI;
+
+/// A uniform (hollow) circular shaft segment, described exactly by the rotating beam of its
+/// [`BeamTheory`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShaftElement {
+    /// Length `l` [m].
+    pub length: f64,
+    /// Outer diameter [m].
+    pub od: f64,
+    /// Inner diameter [m] (0 for a solid shaft).
+    pub id: f64,
+    /// The material.
+    pub material: Material,
+    /// Transverse shear coefficient `kappa` [-] (the paper's `1/chi`).
+    pub kappa: f64,
+    /// The beam theory.
+    pub theory: BeamTheory,
+}
+
+/// Cowper's shear coefficient of a hollow circle (THEORY.md section 1), for Poisson's ratio
+/// `nu` [-] and diameter ratio `m = id/od` [-].
+pub fn cowper_kappa(nu: f64, m: f64) -> f64 {
+    let m2 = m * m;
+    let p = (1.0 + m2) * (1.0 + m2);
+    6.0 * (1.0 + nu) * p / ((7.0 + 6.0 * nu) * p + (20.0 + 12.0 * nu) * m2)
+}
+
+impl ShaftElement {
+    /// A shaft element of length `length` [m], outer and inner diameters `od`, `id` [m],
+    /// with the shear coefficient `kappa` [-] (Cowper's when `None`).
+    pub fn new(
+        length: f64,
+        od: f64,
+        id: f64,
+        material: Material,
+        kappa: Option<f64>,
+        theory: BeamTheory,
+    ) -> Result<Self, InvalidValue> {
+        let length = positive("length", length)?;
+        let od = positive("od", od)?;
+        let id = non_negative("id", id)?;
+        if id >= od {
+            return Err(InvalidValue::new("id", id, "must be smaller than od"));
+        }
+        let kappa = match kappa {
+            Some(k) => positive("kappa", k)?,
+            None => cowper_kappa(material.nu, id / od),
+        };
+        Ok(ShaftElement { length, od, id, material, kappa, theory })
+    }
+
+    /// Cross-section area `A` [m^2].
+    pub fn area(&self) -> f64 {
+        PI * (self.od * self.od - self.id * self.id) / 4.0
+    }
+
+    /// Diametral second moment of area `J` [m^4].
+    pub fn second_moment(&self) -> f64 {
+        PI * (self.od.powi(4) - self.id.powi(4)) / 64.0
+    }
+
+    /// Mass `rho A l` [kg].
+    pub fn mass(&self) -> f64 {
+        self.material.rho * self.area() * self.length
+    }
+
+    /// The constants the kernels read: `EJ` [N m^2], `rho A` [kg/m], `rho J` [kg m],
+    /// `1/(kappa G A)` [1/N] and `l` [m].
+    pub fn section_constants(&self) -> SectionConstants {
+        let a = self.area();
+        let j = self.second_moment();
+        SectionConstants {
+            l: self.length,
+            ej: self.material.e * j,
+            rho_a: self.material.rho * a,
+            rho_j: self.material.rho * j,
+            shear_c: 1.0 / (self.kappa * self.material.g * a),
+        }
+    }
+
+    /// The 4x4 forward dynamic stiffness `Kf(lambda, omega)` [N/m, N, N m] of the element for
+    /// whirl frequency `lambda` [rad/s] and spin `omega` [rad/s], DOFs `(Z0, Psi0, Z1, Psi1)`.
+    pub fn forward(&self, lambda: f64, omega: f64) -> ElementMatrix4 {
+        kernels::k4(self.theory, &self.section_constants(), lambda, omega)
+    }
+
+    /// The 4x4 backward dynamic stiffness `Kb(lambda, omega) = Kf(-lambda, omega)`.
+    pub fn backward(&self, lambda: f64, omega: f64) -> ElementMatrix4 {
+        kernels::k4(self.theory, &self.section_constants(), -lambda, omega)
+    }
+
+    /// The 8x8 real-plane dynamic stiffness (Eq. 31), DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`.
+    pub fn anisotropic(&self, lambda: f64, omega: f64) -> ElementMatrix8 {
+        kernels::k8(self.theory, &self.section_constants(), lambda, omega)
+    }
+}
