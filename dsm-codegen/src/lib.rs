@@ -1,1 +1,15 @@
-//! `dsm-codegen`: the build-time generator of the dynamic stiffness kernels.
+//! `dsm-codegen`: the build-time symbolic-numeric generator of the dynamic stiffness kernels.
+//!
+//! formulas (`formulas/raffa_vatta.rs`, parsed by [`formulas`]) -> IR ([`ir`]) -> passes
+//! ([`passes`]: specialisation, entire-function form, scaling, series, CSE) -> emitter
+//! ([`emit`]). [`plan`] lists the kernels and drives the pipeline; [`generate`] is what
+//! `dsm-runtime`'s build script calls.
+#![forbid(unsafe_code)]
+
+pub mod formulas;
+pub mod ir;
+pub mod passes;
+pub mod emit;
+pub mod plan;
+
+pub use plan::{generate, GenerateError, GeneratedFile};

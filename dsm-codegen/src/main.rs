@@ -1,1 +1,95 @@
-fn main() {}
+//! `dsm-codegen`: print or write the generated kernels for inspection.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+const HELP: &str = "\
+dsm-codegen: generate the dynamic stiffness kernels of dsm (the same code `cargo build` includes)
+
+USAGE:
+    dsm-codegen [--list | --print [NAME] | --out DIR]
+
+OPTIONS:
+    --list         list the generated kernels
+    --print        print the whole generated file to stdout (the default)
+    --print NAME   print only the kernel NAME (for example k4_timoshenko_hyperbolic)
+    --out DIR      write the generated files into DIR
+    -h, --help     this help
+";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let files = match dsm_codegen::generate() {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!("dsm-codegen: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    match args.iter().map(String::as_str).collect::<Vec<_>>().as_slice() {
+        [] | ["--print"] => {
+            for f in &files {
+                print!("{}", f.contents);
+            }
+        }
+        ["-h"] | ["--help"] => print!("{HELP}"),
+        ["--list"] => {
+            for f in &files {
+                for k in &f.kernels {
+                    println!("{k}");
+                }
+            }
+        }
+        ["--print", name] => {
+            let mut found = false;
+            for f in &files {
+                if let Some(text) = extract(&f.contents, name) {
+                    print!("{text}");
+                    found = true;
+                }
+            }
+            if !found {
+                eprintln!("dsm-codegen: no kernel `{name}` (see --list)");
+                return ExitCode::from(2);
+            }
+        }
+        ["--out", dir] => {
+            let dir = PathBuf::from(dir);
+            if let Err(e) = std::fs::create_dir_all(&dir) {
+                eprintln!("dsm-codegen: cannot create {}: {e}", dir.display());
+                return ExitCode::FAILURE;
+            }
+            for f in &files {
+                let path = dir.join(&f.name);
+                if let Err(e) = std::fs::write(&path, &f.contents) {
+                    eprintln!("dsm-codegen: cannot write {}: {e}", path.display());
+                    return ExitCode::FAILURE;
+                }
+                println!("{}", path.display());
+            }
+        }
+        _ => {
+            eprintln!("dsm-codegen: unknown arguments {args:?}\n\n{HELP}");
+            return ExitCode::from(2);
+        }
+    }
+    ExitCode::SUCCESS
+}
+
+/// The text of `pub fn NAME` with its doc comments, from the generated file.
+fn extract(contents: &str, name: &str) -> Option<String> {
+    let sig = format!("pub fn {name}(");
+    let start = contents.find(&sig)?;
+    let doc_start = contents[..start]
+        .lines()
+        .rev()
+        .take_while(|l| l.trim_start().starts_with("///") || l.trim_start().starts_with("#["))
+        .map(|l| l.len() + 1)
+        .sum::<usize>();
+    let from = start - doc_start.min(start);
+    let line_start = contents[..start].rfind('\n').map(|i| i + 1).unwrap_or(0);
+    let from = from.min(line_start);
+    let rest = &contents[start..];
+    let end = rest.find("\n}\n").map(|i| start + i + 3)?;
+    Some(contents[from..end].to_string())
+}

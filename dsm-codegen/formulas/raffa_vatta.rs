@@ -1,0 +1,114 @@
+// The closed forms of Raffa & Vatta (1996), "The Dynamic Stiffness Method for Linear
+// Rotor-Bearing Systems", as corrected in THEORY.md. This file is the ONLY place the formulas
+// are written; dsm-codegen parses it with `syn` and derives every kernel from it.
+//
+// Syntax: each `fn` is a formula set; its parameters are its inputs, its `let` statements the
+// formulas, in the paper's notation and order; the names of the last statements are its
+// outputs. Operators `+ - * /`, calls `sqrt cosh sinh cos sin`, nested arrays are matrices
+// (`*` is the matrix product), `m[i][j]` indexes. Valid Rust syntax, never compiled.
+
+/// Eq. 6 and 10: the invariants of harmonic whirl `exp(i lambda t)` at spin `omega`.
+/// `shear_c = 1/(kappa G A)`; theories switch terms off by `shear_c = 0` (no shear) and
+/// `rho_j = 0` (no rotary inertia).
+fn invariants(rho_a: f64, rho_j: f64, shear_c: f64, ej: f64, l: f64, lambda: f64, omega: f64) {
+    let m = rho_a * lambda * lambda;
+    let r = rho_j * (lambda * lambda - 2.0 * omega * lambda);
+    let c = shear_c;
+    let v = l * l / 2.0 * (m * c + r / ej);
+    let w = l * l * l * l * m / ej * (1.0 - r * c);
+    let sigma = m * c * l * l;
+}
+
+/// Eq. 10: the roots of the characteristic equation (k l)^4 + 2 V (k l)^2 - W = 0.
+fn roots(v: f64, w: f64) {
+    let mu1 = sqrt(-v + sqrt(v * v + w));
+    let mu2 = sqrt(v + sqrt(v * v + w));
+}
+
+/// Eq. 14 and 17 (W > 0), in the paper's sign convention (THEORY.md section 3): the sign of
+/// `g` and the leading minus of `K24` are corrected.
+fn forward_element(mu1: f64, mu2: f64, sigma: f64, l: f64, ej: f64) {
+    let f = (mu1 + sigma / mu1) / l;
+    let g = (sigma / mu2 - mu2) / l;
+    let d = l * (2.0 * f * g * (cosh(mu1) * cos(mu2) - 1.0) + (f * f - g * g) * sin(mu2) * sinh(mu1));
+    let p = f * mu1 - g * mu2;
+    let k11 = -(ej / d) * f * g * p * (f * cos(mu2) * sinh(mu1) - g * sin(mu2) * cosh(mu1));
+    let k22 = (ej / d) * p * (f * sin(mu2) * cosh(mu1) + g * cos(mu2) * sinh(mu1));
+    let k13 = (ej / d) * f * g * p * (f * sinh(mu1) - g * sin(mu2));
+    let k24 = -(ej / d) * p * (g * sinh(mu1) + f * sin(mu2));
+    let k12 = (ej / d) * f * g * ((f * mu1 + g * mu2) * (cos(mu2) * cosh(mu1) - 1.0) + (f * mu2 - g * mu1) * sin(mu2) * sinh(mu1));
+    let k23 = (ej / d) * f * g * p * (cos(mu2) - cosh(mu1));
+}
+
+/// The same entries above the shear cut-off (W < 0): mu1 = i m1, f = i f1, D = i D1.
+fn forward_element_w_negative(m1: f64, mu2: f64, sigma: f64, l: f64, ej: f64) {
+    let f1 = (m1 - sigma / m1) / l;
+    let g = (sigma / mu2 - mu2) / l;
+    let d1 = l * (2.0 * f1 * g * (cos(m1) * cos(mu2) - 1.0) - (f1 * f1 + g * g) * sin(m1) * sin(mu2));
+    let p1 = f1 * m1 + g * mu2;
+    let k11 = -(ej / d1) * f1 * g * p1 * (f1 * cos(mu2) * sin(m1) + g * sin(mu2) * cos(m1));
+    let k22 = -(ej / d1) * p1 * (f1 * sin(mu2) * cos(m1) + g * cos(mu2) * sin(m1));
+    let k13 = (ej / d1) * f1 * g * p1 * (f1 * sin(m1) + g * sin(mu2));
+    let k24 = (ej / d1) * p1 * (g * sin(m1) + f1 * sin(mu2));
+    let k12 = (ej / d1) * f1 * g * ((g * mu2 - f1 * m1) * (cos(m1) * cos(mu2) - 1.0) - (f1 * mu2 - g * m1) * sin(m1) * sin(mu2));
+    let k23 = -(ej / d1) * f1 * g * p1 * (cos(mu2) - cos(m1));
+}
+
+/// Eq. 17's layout in the paper's convention, then THEORY.md's: `K = S K_paper S`,
+/// `S = diag(1, -1, 1, -1)`.
+fn layout(k11: f64, k22: f64, k13: f64, k24: f64, k12: f64, k23: f64) {
+    let k_paper = [
+        [k11, k12, k13, -k23],
+        [k12, k22, k23, k24],
+        [k13, k23, k11, -k12],
+        [-k23, k24, -k12, k22],
+    ];
+    let s = [[1.0, 0.0, 0.0, 0.0], [0.0, -1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, -1.0]];
+    let k = s * k_paper * s;
+}
+
+/// Section 2 as a first-order system in the state (Z, Psi, Q, M): y' = H y, with
+/// Z' = Psi + c Q, Psi' = M / EJ, Q' = -m Z, M' = -Q - r Psi.
+/// The transfer matrix exp(H l) is entire in (m, r, c): `exp(X) = C(X^2) + X S(X^2)` with
+/// C(t) = cosh(sqrt t), S(t) = sinh(sqrt t)/sqrt t, and for X^2 (eigenvalues tau1, tau2, the
+/// roots of t^2 + 2 V t - W = 0) phi(X^2) = phi0 I + phi1 X^2 by divided differences
+/// (`ch0, ch1` for C, `sh0, sh1` for S; entire in V and W).
+fn transfer(m: f64, r: f64, c: f64, ej: f64, l: f64, ch0: f64, ch1: f64, sh0: f64, sh1: f64) {
+    let x = [
+        [0.0, l, c * l, 0.0],
+        [0.0, 0.0, 0.0, l / ej],
+        [-m * l, 0.0, 0.0, 0.0],
+        [0.0, -r * l, -l, 0.0],
+    ];
+    let eye = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+    let x2 = x * x;
+    let t = ch0 * eye + ch1 * x2 + x * (sh0 * eye + sh1 * x2);
+}
+
+/// End loads (-Q(0), -M(0), Q(l), M(l)) = K (Z0, Psi0, Z1, Psi1) from the transfer matrix
+/// blocks [[A, B], [C, D]]: K = [[B^-1 A, -B^-1], [C - D B^-1 A, D B^-1]]. det B is the
+/// clamped-clamped determinant (zero at the element's clamped-clamped roots).
+fn stiffness_from_transfer(t: [[f64; 4]; 4]) {
+    let det_b = t[0][2] * t[1][3] - t[0][3] * t[1][2];
+    let bi = [[t[1][3] / det_b, -t[0][3] / det_b], [-t[1][2] / det_b, t[0][2] / det_b]];
+    let a = [[t[0][0], t[0][1]], [t[1][0], t[1][1]]];
+    let cc = [[t[2][0], t[2][1]], [t[3][0], t[3][1]]];
+    let dd = [[t[2][2], t[2][3]], [t[3][2], t[3][3]]];
+    let ba = bi * a;
+    let db = dd * bi;
+    let lower = cc - dd * ba;
+    let k = [
+        [ba[0][0], ba[0][1], -bi[0][0], -bi[0][1]],
+        [ba[1][0], ba[1][1], -bi[1][0], -bi[1][1]],
+        [lower[0][0], lower[0][1], db[0][0], db[0][1]],
+        [lower[1][0], lower[1][1], db[1][0], db[1][1]],
+    ];
+}
+
+/// Eq. 31: the 8x8 real-plane element, DOFs (X0, a0, X1, a1, Y0, b0, Y1, b1), from the forward
+/// matrix kf = K(lambda) and the backward matrix kb = K(-lambda):
+/// K11 = K22 = (Kf + Kb)/2, K12 = -K21 = (i/2)(Kf - Kb).
+fn anisotropic(kf: [[f64; 4]; 4], kb: [[f64; 4]; 4]) {
+    let k_xx = 0.5 * (kf + kb);
+    let k_xy_over_i = 0.5 * (kf - kb);
+}

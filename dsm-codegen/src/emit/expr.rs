@@ -1,0 +1,216 @@
+//! Printing IR nodes as Rust expressions with `quote`.
+
+use crate::ir::{Graph, Id, Node};
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::quote;
+use std::collections::HashMap;
+
+/// Operator precedence of a printed expression, lowest first.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Prec {
+    Sum,
+    Product,
+    Unary,
+    Atom,
+}
+
+/// Prints nodes; nodes in `names` print as their `let` name.
+pub struct ExprPrinter<'a> {
+    pub g: &'a Graph,
+    pub names: &'a HashMap<Id, String>,
+}
+
+pub fn ident(name: &str) -> Ident {
+    Ident::new(name, Span::call_site())
+}
+
+pub fn float(v: f64) -> TokenStream {
+    if v.abs() == f64::MIN_POSITIVE {
+        return if v < 0.0 { quote!(-f64::MIN_POSITIVE) } else { quote!(f64::MIN_POSITIVE) };
+    }
+    // `{:?}` is the shortest representation that round-trips (`1e-19`, `0.5`, `2.0`).
+    let lit: Literal = format!("{:?}", v.abs()).parse().unwrap_or_else(|_| Literal::f64_unsuffixed(v.abs()));
+    if v < 0.0 || (v == 0.0 && v.is_sign_negative()) {
+        quote!(-#lit)
+    } else {
+        quote!(#lit)
+    }
+}
+
+impl ExprPrinter<'_> {
+    /// The expression of `id`, its own definition (not its name, even if named).
+    pub fn definition(&self, id: Id) -> TokenStream {
+        self.print(id, true).0
+    }
+
+    /// The expression of `id` as used inside another expression.
+    pub fn expr(&self, id: Id) -> TokenStream {
+        self.print(id, false).0
+    }
+
+    fn wrap(&self, id: Id, min: Prec) -> TokenStream {
+        let (t, p) = self.print(id, false);
+        if p < min {
+            quote!((#t))
+        } else {
+            t
+        }
+    }
+
+    fn print(&self, id: Id, defining: bool) -> (TokenStream, Prec) {
+        if !defining {
+            if let Some(n) = self.names.get(&id) {
+                let i = ident(n);
+                return (quote!(#i), Prec::Atom);
+            }
+        }
+        match self.g.node(id) {
+            Node::Const(b) => {
+                let v = f64::from_bits(*b);
+                (float(v), if v < 0.0 { Prec::Unary } else { Prec::Atom })
+            }
+            Node::Sym(s) => {
+                let i = ident(s);
+                (quote!(#i), Prec::Atom)
+            }
+            Node::Add(ts) => {
+                // Positive terms first, then subtractions.
+                let mut pos = Vec::new();
+                let mut neg = Vec::new();
+                for &t in ts {
+                    match self.negated(t) {
+                        Some(n) => neg.push(n),
+                        None => pos.push(self.wrap(t, Prec::Sum)),
+                    }
+                }
+                let mut out = TokenStream::new();
+                let mut first = true;
+                for p in pos {
+                    if first {
+                        out = p;
+                        first = false;
+                    } else {
+                        out = quote!(#out + #p);
+                    }
+                }
+                for n in neg {
+                    if first {
+                        out = quote!(-#n);
+                        first = false;
+                    } else {
+                        out = quote!(#out - #n);
+                    }
+                }
+                (out, Prec::Sum)
+            }
+            Node::Mul(fs) => self.product(fs),
+            Node::Pow(b, e) => {
+                let base = self.wrap(*b, Prec::Atom);
+                match *e {
+                    2 => (quote!(#base * #base), Prec::Product),
+                    -1 => (quote!(1.0 / #base), Prec::Product),
+                    -2 => (quote!(1.0 / (#base * #base)), Prec::Product),
+                    n if n > 0 => {
+                        let n = Literal::i32_unsuffixed(n);
+                        (quote!(#base.powi(#n)), Prec::Atom)
+                    }
+                    n => {
+                        let n = Literal::i32_unsuffixed(-n);
+                        (quote!(1.0 / #base.powi(#n)), Prec::Product)
+                    }
+                }
+            }
+            Node::Call(f, x) => {
+                let x = self.wrap(*x, Prec::Atom);
+                let m = ident(f.name());
+                (quote!(#x.#m()), Prec::Atom)
+            }
+            Node::SelectGe(a, b, t, o) => {
+                let (a, b, t, o) = (self.expr(*a), self.expr(*b), self.expr(*t), self.expr(*o));
+                (quote!(if #a >= #b { #t } else { #o }), Prec::Atom)
+            }
+            Node::CopySign(x, s) => {
+                let x = self.wrap(*x, Prec::Atom);
+                let s = self.expr(*s);
+                (quote!(#x.copysign(#s)), Prec::Atom)
+            }
+        }
+    }
+
+    /// If `t` is a product with a negative constant coefficient, the printed product of its
+    /// magnitude (for `a - b` instead of `a + -b`).
+    fn negated(&self, t: Id) -> Option<TokenStream> {
+        if self.names.contains_key(&t) {
+            return None;
+        }
+        match self.g.node(t) {
+            Node::Mul(fs) => {
+                let c = self.g.const_value(fs[0])?;
+                if c >= 0.0 {
+                    return None;
+                }
+                let (p, _) = self.product_with(-c, &fs[1..]);
+                Some(p)
+            }
+            Node::Const(b) if f64::from_bits(*b) < 0.0 => Some(float(-f64::from_bits(*b))),
+            _ => None,
+        }
+    }
+
+    fn product(&self, fs: &[Id]) -> (TokenStream, Prec) {
+        match self.g.const_value(fs[0]) {
+            Some(c) => self.product_with(c, &fs[1..]),
+            None => self.product_with(1.0, fs),
+        }
+    }
+
+    /// `c * (factors with positive powers) / (factors with negative powers)`.
+    fn product_with(&self, c: f64, fs: &[Id]) -> (TokenStream, Prec) {
+        let mut num: Vec<TokenStream> = Vec::new();
+        let mut den: Vec<TokenStream> = Vec::new();
+        for &f in fs {
+            let (base, e) = match self.g.node(f) {
+                Node::Pow(b, e) if !self.names.contains_key(&f) => (*b, *e),
+                _ => (f, 1),
+            };
+            let target = if e > 0 { &mut num } else { &mut den };
+            let b = self.wrap(base, Prec::Atom);
+            match e.abs() {
+                1 => target.push(b),
+                2 => {
+                    target.push(b.clone());
+                    target.push(b);
+                }
+                n => {
+                    let n = Literal::i32_unsuffixed(n);
+                    target.push(quote!(#b.powi(#n)));
+                }
+            }
+        }
+        let negative = c < 0.0;
+        let mag = c.abs();
+        if mag != 1.0 || num.is_empty() {
+            num.insert(0, float(mag));
+        }
+        let mut out = num[0].clone();
+        for n in &num[1..] {
+            out = quote!(#out * #n);
+        }
+        if !den.is_empty() {
+            let mut d = den[0].clone();
+            for x in &den[1..] {
+                d = quote!(#d * #x);
+            }
+            if den.len() > 1 {
+                d = quote!((#d));
+            }
+            out = quote!(#out / #d);
+        }
+        if negative {
+            (quote!(-(#out)), Prec::Unary)
+        } else {
+            (out, Prec::Product)
+        }
+    }
+}
+

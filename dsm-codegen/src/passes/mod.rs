@@ -1,0 +1,9 @@
+//! The passes, in pipeline order: [`theory`] and [`whirl`] specialisation, [`entire`]
+//! function form, [`scaling`] (large arguments), [`series`] (small arguments), [`cse`].
+
+pub mod cse;
+pub mod entire;
+pub mod scaling;
+pub mod series;
+pub mod theory;
+pub mod whirl;

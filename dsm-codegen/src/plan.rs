@@ -1,0 +1,595 @@
+//! The kernel plan: which kernels exist and how each is derived from the formula source.
+//!
+//! For every beam theory:
+//! - `invariants_<theory>_<whirl>`: Eq. 6 and 10, specialised to the theory and the whirl;
+//! - three regimes of the 4x4 forward matrix and of the normalised clamped-clamped
+//!   determinant, each straight-line code:
+//!   `transfer` (small arguments: the entire transfer matrix with generated series),
+//!   `hyperbolic` (`W >= 0`: Eq. 17 in entire-function form, exponentially scaled) and, for
+//!   Timoshenko, `trigonometric` (`W < 0`: the same form with `tau1 < 0`);
+//! - one dispatch on the regime outside the kernels (`k4_<theory>`), the synchronous and
+//!   general forward matrices `k4_<theory>_<whirl>` and the Eq. 31 8x8 matrices
+//!   `k8_<theory>_<whirl>`.
+
+use crate::emit::kernel::{emit, Kernel, KernelStats, Output};
+use crate::emit::{expr::ident, render};
+use crate::formulas::{FormulaError, FormulaSource, Value, SOURCE_PATH};
+use crate::ir::{Func, Graph, Id};
+use crate::passes::entire::{self, Roots};
+use crate::passes::series::{self, Entire};
+use crate::passes::theory::{self, Theory};
+use crate::passes::whirl::{self, Whirl};
+use crate::passes::scaling;
+use proc_macro2::TokenStream;
+use quote::quote;
+use std::collections::HashMap;
+
+/// The small-argument regime is used where `|V| + sqrt(|V^2 + W|) <= SERIES_RADIUS`
+/// (a bound of `|tau1|, |tau2|`). Both neighbouring forms are exact to 1e-13 at the switch.
+pub const SERIES_RADIUS: f64 = 4.0;
+
+/// What can go wrong generating.
+#[derive(Debug, thiserror::Error)]
+pub enum GenerateError {
+    #[error(transparent)]
+    Formula(#[from] FormulaError),
+    #[error("entire-function form of `{entry}`: {source}")]
+    Entire { entry: String, source: entire::EntireError },
+    #[error("scaling of `{entry}` left exp(mu1)^{degree}")]
+    Scaling { entry: String, degree: i32 },
+    #[error("emitted code does not parse: {0}")]
+    Syntax(#[from] syn::Error),
+}
+
+/// One generated source file.
+#[derive(Debug, Clone)]
+pub struct GeneratedFile {
+    pub name: String,
+    pub contents: String,
+    /// Names of the kernels in it.
+    pub kernels: Vec<String>,
+}
+
+fn syms(g: &mut Graph, names: &[&str]) -> HashMap<String, Value> {
+    names.iter().map(|n| (n.to_string(), Value::Scalar(g.sym(n)))).collect()
+}
+
+fn scalar(env: &HashMap<String, Value>, name: &str) -> Result<Id, GenerateError> {
+    Ok(env.get(name).ok_or_else(|| FormulaError::UnknownName(name.into()))?.scalar()?)
+}
+
+fn matrix(env: &HashMap<String, Value>, name: &str) -> Result<Vec<Vec<Id>>, GenerateError> {
+    Ok(env.get(name).ok_or_else(|| FormulaError::UnknownName(name.into()))?.matrix()?.clone())
+}
+
+fn map_matrix(m: &[Vec<Id>], mut f: impl FnMut(Id) -> Result<Id, GenerateError>) -> Result<Vec<Vec<Id>>, GenerateError> {
+    m.iter().map(|row| row.iter().map(|&x| f(x)).collect()).collect()
+}
+
+/// The paper's element in entire-function form: the 4x4 matrix and the determinant `d`
+/// as `mu1^a mu2^b x`.
+struct EntireElement {
+    k: Vec<Vec<Id>>,
+    d_powers: (i32, i32),
+    d: Id,
+}
+
+fn entire_element(g: &mut Graph, src: &FormulaSource) -> Result<EntireElement, GenerateError> {
+    let fe = src.set("forward_element")?;
+    let inputs = syms(g, &fe.inputs.iter().map(String::as_str).collect::<Vec<_>>());
+    let out = fe.evaluate(g, &inputs)?;
+    let layout = src.set("layout")?;
+    let mut lin = HashMap::new();
+    for n in &layout.inputs {
+        lin.insert(n.clone(), out[n].clone());
+    }
+    let lo = layout.evaluate(g, &lin)?;
+    let k = matrix(&lo, "k")?;
+    let k = map_matrix(&k, |x| {
+        entire::rewrite(g, x, Roots::FORWARD).map_err(|source| GenerateError::Entire { entry: "k".into(), source })
+    })?;
+    let d = scalar(&out, "d")?;
+    let (a, b, d) = entire::rewrite_with_powers(g, d, Roots::FORWARD)
+        .map_err(|source| GenerateError::Entire { entry: "d".into(), source })?;
+    Ok(EntireElement { k, d_powers: (a, b), d })
+}
+
+/// The regimes of the element kernels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Regime {
+    Transfer,
+    Hyperbolic,
+    Trigonometric,
+}
+
+impl Regime {
+    fn ident(self) -> &'static str {
+        match self {
+            Regime::Transfer => "transfer",
+            Regime::Hyperbolic => "hyperbolic",
+            Regime::Trigonometric => "trigonometric",
+        }
+    }
+    fn variant(self) -> TokenStream {
+        match self {
+            Regime::Transfer => quote!(Regime::Transfer),
+            Regime::Hyperbolic => quote!(Regime::Hyperbolic),
+            Regime::Trigonometric => quote!(Regime::Trigonometric),
+        }
+    }
+}
+
+fn invariant_inputs() -> Vec<(String, TokenStream)> {
+    ["l", "ej", "m", "r", "c", "v", "w", "sigma"]
+        .iter()
+        .map(|n| {
+            let i = ident(n);
+            (n.to_string(), quote!(p.#i))
+        })
+        .collect()
+}
+
+/// `sin(x)/x` (or `sinh`-like `num/x`) with the removable singularity at 0 selected away.
+fn sinc_select(g: &mut Graph, num: Id, x: Id) -> Id {
+    let q = g.div(num, x);
+    let tiny = g.constant(f64::MIN_POSITIVE);
+    let one = g.constant(1.0);
+    g.select_ge(x, tiny, q, one)
+}
+
+/// The roots `tau1, tau2` of `t^2 + 2 V t - W = 0` without cancellation: the root of larger
+/// magnitude from `V + sign(V) sqrt(V^2 + W)`, the other from the product `-W`.
+fn stable_roots(g: &mut Graph, t: Theory) -> (Id, Id) {
+    let (v, w) = (g.sym("v"), g.sym("w"));
+    if t.v_vanishes() {
+        let t1 = g.call(Func::Sqrt, w);
+        return (t1, g.neg(t1));
+    }
+    let vv = g.mul(&[v, v]);
+    let disc = g.add(&[vv, w]);
+    let root = g.call(Func::Sqrt, disc);
+    let sr = g.copysign(root, v);
+    let s = g.add(&[v, sr]);
+    let ws = g.div(w, s);
+    let ms = g.neg(s);
+    let zero = g.constant(0.0);
+    let tau1 = g.select_ge(v, zero, ws, ms);
+    let tau2 = g.select_ge(v, zero, ms, ws);
+    (tau1, tau2)
+}
+
+struct Built {
+    kernels: Vec<Kernel>,
+    dispatch: Vec<TokenStream>,
+}
+
+fn build_theory(g: &mut Graph, src: &FormulaSource, el: &EntireElement, t: Theory) -> Result<Built, GenerateError> {
+    let th = t.ident();
+    let mut kernels = Vec::new();
+    let mut dispatch = Vec::new();
+
+    // Invariants, per whirl.
+    let inv = src.set("invariants")?;
+    let inv_in = syms(g, &inv.inputs.iter().map(String::as_str).collect::<Vec<_>>());
+    let inv_out = inv.evaluate(g, &inv_in)?;
+    let tsub = theory::invariant_substitutions(g, t);
+    for w in Whirl::ALL {
+        let wsub = whirl::substitutions(g, w);
+        let mut fields = Vec::new();
+        for name in ["l", "ej", "m", "r", "c", "v", "w", "sigma"] {
+            let e = scalar(&inv_out, name)?;
+            let e = g.substitute(e, &tsub);
+            let e = g.substitute(e, &wsub);
+            fields.push((name.to_string(), e));
+        }
+        let (params, inputs) = match w {
+            Whirl::General => (quote!(s: &SectionConstants, lambda: f64, omega: f64), vec!["lambda", "omega"]),
+            _ => (quote!(s: &SectionConstants, omega: f64), vec!["omega"]),
+        };
+        let mut input_reads: Vec<(String, TokenStream)> = ["rho_a", "rho_j", "shear_c", "ej", "l"]
+            .iter()
+            .map(|n| {
+                let i = ident(n);
+                (n.to_string(), quote!(s.#i))
+            })
+            .collect();
+        for i in inputs {
+            let id = ident(i);
+            input_reads.push((i.to_string(), quote!(#id)));
+        }
+        let whirl_doc = match w {
+            Whirl::SynchronousForward => "synchronous forward whirl `lambda = omega` [rad/s]",
+            Whirl::SynchronousBackward => "synchronous backward whirl `lambda = -omega` [rad/s]",
+            Whirl::General => "whirl `lambda` [rad/s] at spin `omega` [rad/s]",
+        };
+        kernels.push(Kernel {
+            name: format!("invariants_{th}_{}", w.ident()),
+            doc: vec![format!(" Eq. 6 and 10 (formula set `invariants`), {} theory, {whirl_doc}.", th)],
+            params,
+            ret: quote!(Invariants),
+            inputs: input_reads,
+            named: vec![],
+            output: Output::Struct("Invariants".into(), fields),
+        });
+    }
+
+    // Element kernels, per regime.
+    let esub = theory::element_substitutions(g, t);
+    let k_t = map_matrix(&el.k, |x| Ok(g.substitute(x, &esub)))?;
+    let d_t = g.substitute(el.d, &esub);
+    let mut regimes = vec![Regime::Transfer, Regime::Hyperbolic];
+    if t.admits_negative_w() {
+        regimes.push(Regime::Trigonometric);
+    }
+    for &rg in &regimes {
+        let (k, delta, named) = match rg {
+            Regime::Transfer => transfer_regime(g, src, t)?,
+            Regime::Hyperbolic | Regime::Trigonometric => closed_regime(g, t, rg, &k_t, d_t, el.d_powers)?,
+        };
+        let what = match rg {
+            Regime::Transfer => "small arguments, `|V| + sqrt|V^2 + W| <= SERIES_RADIUS`: transfer matrix with generated series (formula sets `transfer`, `stiffness_from_transfer`)",
+            Regime::Hyperbolic => "`W >= 0`: Eq. 14 and 17 (formula sets `forward_element`, `layout`) in entire-function form, scaled by `exp(-mu1)`",
+            Regime::Trigonometric => "`W < 0` (above the shear cut-off): Eq. 17 in entire-function form with `tau1 < 0` (equal to the formula set `forward_element_w_negative`)",
+        };
+        kernels.push(Kernel {
+            name: format!("k4_{th}_{}", rg.ident()),
+            doc: vec![
+                format!(" Forward 4x4 dynamic stiffness, {th} theory, {what}."),
+                " DOFs `(Z0, Psi0, Z1, Psi1)`, THEORY.md section 1 convention.".into(),
+            ],
+            params: quote!(p: &Invariants),
+            ret: quote!([[f64; 4]; 4]),
+            inputs: invariant_inputs(),
+            named: named.clone(),
+            output: Output::Matrix(k),
+        });
+        let scaled = if rg == Regime::Hyperbolic { ", times `exp(-mu1)`" } else { "" };
+        kernels.push(Kernel {
+            name: format!("clamped_determinant_{th}_{}", rg.ident()),
+            doc: vec![
+                format!(" Normalised clamped-clamped determinant `det(B) EJ^2 / l^4`{scaled}, {th} theory, {what}."),
+                " Zero exactly at the element's clamped-clamped natural frequencies; `(1 + Phi)/12` at rest.".into(),
+            ],
+            params: quote!(p: &Invariants),
+            ret: quote!(f64),
+            inputs: invariant_inputs(),
+            named,
+            output: Output::Scalar(delta),
+        });
+    }
+
+    // Dispatch on the regime, outside the kernels.
+    let arms = |prefix: &str| {
+        let arms = [Regime::Transfer, Regime::Hyperbolic, Regime::Trigonometric].map(|rg| {
+            let target = if regimes.contains(&rg) { rg } else { Regime::Hyperbolic };
+            let f = ident(&format!("{prefix}_{th}_{}", target.ident()));
+            let v = rg.variant();
+            quote!(#v => #f(p))
+        });
+        quote!(#(#arms),*)
+    };
+    let k4_arms = arms("k4");
+    let det_arms = arms("clamped_determinant");
+    let k4 = ident(&format!("k4_{th}"));
+    let det = ident(&format!("clamped_determinant_{th}"));
+    let doc_k4 = format!(" Forward 4x4 matrix of the {th} theory at the invariants `p`: dispatches on [`regime`].");
+    let doc_det = format!(" Normalised clamped-clamped determinant of the {th} theory: dispatches on [`regime`] (positive factor `exp(-mu1)` in the hyperbolic regime).");
+    dispatch.push(quote! {
+        #[doc = #doc_k4]
+        #[inline]
+        pub fn #k4(p: &Invariants) -> [[f64; 4]; 4] {
+            match regime(p) { #k4_arms }
+        }
+        #[doc = #doc_det]
+        #[inline]
+        pub fn #det(p: &Invariants) -> f64 {
+            match regime(p) { #det_arms }
+        }
+    });
+    for w in Whirl::ALL {
+        let inv = ident(&format!("invariants_{th}_{}", w.ident()));
+        let name4 = ident(&format!("k4_{th}_{}", w.ident()));
+        let name8 = ident(&format!("k8_{th}_{}", w.ident()));
+        let (params, fwd, bwd) = match w {
+            Whirl::SynchronousForward => {
+                let b = ident(&format!("invariants_{th}_sync_backward"));
+                (quote!(s: &SectionConstants, omega: f64), quote!(#inv(s, omega)), quote!(#b(s, omega)))
+            }
+            Whirl::SynchronousBackward => {
+                let f = ident(&format!("invariants_{th}_sync_forward"));
+                (quote!(s: &SectionConstants, omega: f64), quote!(#inv(s, omega)), quote!(#f(s, omega)))
+            }
+            Whirl::General => (
+                quote!(s: &SectionConstants, lambda: f64, omega: f64),
+                quote!(#inv(s, lambda, omega)),
+                quote!(#inv(s, -lambda, omega)),
+            ),
+        };
+        let d4 = format!(" Forward 4x4 matrix `Kf`, {th} theory, {}.", w.ident().replace('_', " "));
+        let d8 = format!(" Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, {th} theory, {}: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.", w.ident().replace('_', " "));
+        dispatch.push(quote! {
+            #[doc = #d4]
+            #[inline]
+            pub fn #name4(#params) -> [[f64; 4]; 4] {
+                #k4(&#fwd)
+            }
+            #[doc = #d8]
+            #[inline]
+            pub fn #name8(#params) -> [[Complex64; 8]; 8] {
+                anisotropic(&#k4(&#fwd), &#k4(&#bwd))
+            }
+        });
+    }
+    Ok(Built { kernels, dispatch })
+}
+
+type RegimeForms = (Vec<Vec<Id>>, Id, Vec<(String, Id)>);
+
+/// The closed regimes: entire-function form, scaled (W >= 0) or trigonometric (W < 0).
+fn closed_regime(
+    g: &mut Graph,
+    t: Theory,
+    rg: Regime,
+    k: &[Vec<Id>],
+    d: Id,
+    d_powers: (i32, i32),
+) -> Result<RegimeForms, GenerateError> {
+    let (tau1, tau2) = stable_roots(g, t);
+    let mut named = vec![("tau1".to_string(), tau1), ("tau2".to_string(), tau2)];
+    let mut subst: HashMap<String, Id> = HashMap::new();
+    subst.insert(entire::TAU1.into(), tau1);
+    subst.insert(entire::TAU2.into(), tau2);
+    // Second root: mu2 = sqrt(-tau2) (mu2 = mu1 for Euler-Bernoulli).
+    let mt2 = g.neg(tau2);
+    let mu2 = g.call(Func::Sqrt, mt2);
+    named.push(("mu2".into(), mu2));
+    let c2 = g.call(Func::Cos, mu2);
+    let sin2 = g.call(Func::Sin, mu2);
+    let s2 = sinc_select(g, sin2, mu2);
+    named.push(("c2".into(), c2));
+    named.push(("s2".into(), s2));
+    subst.insert(entire::C2.into(), c2);
+    subst.insert(entire::S2.into(), s2);
+    let (k, delta_core) = match rg {
+        Regime::Hyperbolic => {
+            let mu1 = g.call(Func::Sqrt, tau1);
+            named.push(("mu1".into(), mu1));
+            let mmu = g.neg(mu1);
+            let em = g.call(Func::Expm1, mmu);
+            let one = g.constant(1.0);
+            let q = g.add(&[one, em]);
+            let qq = g.mul(&[q, q]);
+            let half = g.constant(0.5);
+            let c1h_sum = g.add(&[one, qq]);
+            let c1h = g.mul(&[half, c1h_sum]);
+            // 1 - exp(-2 mu1) = -em (2 + em), without cancellation at small mu1.
+            let two = g.constant(2.0);
+            let em2 = g.add(&[two, em]);
+            let mhalf = g.constant(-0.5);
+            let num = g.mul(&[mhalf, em, em2]);
+            let s1h = sinc_select(g, num, mu1);
+            named.push(("q".into(), q));
+            named.push(("c1h".into(), c1h));
+            named.push(("s1h".into(), s1h));
+            subst.insert(scaling::C1_SCALED.into(), c1h);
+            subst.insert(scaling::S1_SCALED.into(), s1h);
+            subst.insert(scaling::Q.into(), q);
+            let k = map_matrix(k, |x| {
+                let (deg, y) = scaling::scale(g, x, entire::C1, entire::S1);
+                if deg != 0 {
+                    return Err(GenerateError::Scaling { entry: "k".into(), degree: deg });
+                }
+                Ok(g.substitute(y, &subst))
+            })?;
+            let (_deg, dd) = scaling::scale(g, d, entire::C1, entire::S1);
+            (k, g.substitute(dd, &subst))
+        }
+        _ => {
+            let mt1 = g.neg(tau1);
+            let m1 = g.call(Func::Sqrt, mt1);
+            named.push(("m1".into(), m1));
+            let c1 = g.call(Func::Cos, m1);
+            let sin1 = g.call(Func::Sin, m1);
+            let s1 = sinc_select(g, sin1, m1);
+            named.push(("c1".into(), c1));
+            named.push(("s1".into(), s1));
+            subst.insert(entire::C1.into(), c1);
+            subst.insert(entire::S1.into(), s1);
+            let k = map_matrix(k, |x| Ok(g.substitute(x, &subst)))?;
+            (k, g.substitute(d, &subst))
+        }
+    };
+    // Delta = det(B) EJ^2 / l^4 = (mu1 mu2 D) EJ / (l^3 m (tau1 - tau2)^2), from
+    // det B = l mu1 mu2 D / (EJ m (tau1 - tau2)^2); `d` was `mu1^a mu2^b x` with a = b = -1.
+    assert_eq!(d_powers, (-1, -1), "D carries 1/(mu1 mu2)");
+    let (ej, l, m) = (g.sym("ej"), g.sym("l"), g.sym("m"));
+    let diff = g.sub(tau1, tau2);
+    let diff2 = g.pow(diff, 2);
+    let l3 = g.pow(l, 3);
+    let den = g.mul(&[l3, m, diff2]);
+    let num = g.mul(&[delta_core, ej]);
+    let delta = g.div(num, den);
+    Ok((k, delta, named))
+}
+
+/// The small-argument regime: the entire transfer matrix with generated series.
+fn transfer_regime(g: &mut Graph, src: &FormulaSource, t: Theory) -> Result<RegimeForms, GenerateError> {
+    let (v, w) = (g.sym("v"), g.sym("w"));
+    let m2 = g.constant(-2.0);
+    let e1 = g.mul(&[m2, v]);
+    let e1 = if t.v_vanishes() { g.constant(0.0) } else { e1 };
+    let e2 = g.neg(w);
+    let (ch0, ch1) = series::divided_difference_coefficients(g, Entire::Cosh, e1, e2, SERIES_RADIUS);
+    let (sh0, sh1) = series::divided_difference_coefficients(g, Entire::Sinhc, e1, e2, SERIES_RADIUS);
+    let named = vec![
+        ("ch0".to_string(), ch0),
+        ("ch1".to_string(), ch1),
+        ("sh0".to_string(), sh0),
+        ("sh1".to_string(), sh1),
+    ];
+    let tr = src.set("transfer")?;
+    let mut inputs = syms(g, &["m", "r", "c", "ej", "l"]);
+    for (n, id) in &named {
+        inputs.insert(n.clone(), Value::Scalar(*id));
+    }
+    let out = tr.evaluate(g, &inputs)?;
+    let tm = matrix(&out, "t")?;
+    let esub = theory::element_substitutions(g, t);
+    let tm = map_matrix(&tm, |x| Ok(g.substitute(x, &esub)))?;
+    let st = src.set("stiffness_from_transfer")?;
+    let so = st.evaluate(g, &[("t".to_string(), Value::Matrix(tm))].into_iter().collect())?;
+    let k = matrix(&so, "k")?;
+    let det_b = scalar(&so, "det_b")?;
+    let (ej, l) = (g.sym("ej"), g.sym("l"));
+    let ej2 = g.pow(ej, 2);
+    let l4 = g.pow(l, -4);
+    let delta = g.mul(&[det_b, ej2, l4]);
+    Ok((k, delta, named))
+}
+
+fn anisotropic_combination(g: &mut Graph, src: &FormulaSource) -> Result<TokenStream, GenerateError> {
+    let set = src.set("anisotropic")?;
+    let mut kf = Vec::new();
+    let mut kb = Vec::new();
+    for i in 0..4 {
+        kf.push((0..4).map(|j| g.sym(&format!("kf{i}{j}"))).collect::<Vec<_>>());
+        kb.push((0..4).map(|j| g.sym(&format!("kb{i}{j}"))).collect::<Vec<_>>());
+    }
+    let inputs = [("kf".to_string(), Value::Matrix(kf)), ("kb".to_string(), Value::Matrix(kb))].into_iter().collect();
+    let out = set.evaluate(g, &inputs)?;
+    let sum = matrix(&out, "k_xx")?;
+    let diff = matrix(&out, "k_xy_over_i")?;
+    let mut stmts = TokenStream::new();
+    for i in 0..4 {
+        for j in 0..4 {
+            let (si, sj) = (lit(i + 4), lit(j + 4));
+            let (i, j) = (lit(i), lit(j));
+            let sum_e = index_expr(g, sum[i][j]);
+            let diff_e = index_expr(g, diff[i][j]);
+            stmts.extend(quote! {
+                let kxx = #sum_e;
+                let kxy = #diff_e;
+                k[#i][#j] = Complex64::new(kxx, 0.0);
+                k[#si][#sj] = Complex64::new(kxx, 0.0);
+                k[#i][#sj] = Complex64::new(0.0, kxy);
+                k[#si][#j] = Complex64::new(0.0, -kxy);
+            });
+        }
+    }
+    Ok(quote! {
+        /// Eq. 31 (formula set `anisotropic`): `K11 = K22 = (Kf + Kb)/2`, `K12 = -K21 = (i/2)(Kf - Kb)`,
+        /// DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`; `U* diag(Kf, Kb) U` with a unitary `U`,
+        /// Hermitian for real `lambda`.
+        #[inline]
+        #[allow(clippy::all, unused_parens)]
+        pub fn anisotropic(kf: &[[f64; 4]; 4], kb: &[[f64; 4]; 4]) -> [[Complex64; 8]; 8] {
+            let mut k = [[Complex64::new(0.0, 0.0); 8]; 8];
+            #stmts
+            k
+        }
+    })
+}
+
+fn lit(i: usize) -> proc_macro2::Literal {
+    proc_macro2::Literal::usize_unsuffixed(i)
+}
+
+/// Prints a combination of the symbols `kfIJ`, `kbIJ` as indexing expressions.
+fn index_expr(g: &Graph, id: Id) -> TokenStream {
+    use crate::ir::Node;
+    match g.node(id) {
+        Node::Sym(s) => {
+            let arr = ident(&s[..2]);
+            let i = lit(s[2..3].parse().unwrap_or(0));
+            let j = lit(s[3..4].parse().unwrap_or(0));
+            quote!(#arr[#i][#j])
+        }
+        Node::Const(b) => crate::emit::expr::float(f64::from_bits(*b)),
+        Node::Add(ts) => {
+            let ts: Vec<TokenStream> = ts.iter().map(|&t| index_expr(g, t)).collect();
+            let first = &ts[0];
+            let rest = &ts[1..];
+            quote!((#first #(+ #rest)*))
+        }
+        Node::Mul(fs) => {
+            let fs: Vec<TokenStream> = fs.iter().map(|&t| index_expr(g, t)).collect();
+            let first = &fs[0];
+            let rest = &fs[1..];
+            quote!((#first #(* #rest)*))
+        }
+        _ => quote!(compile_error!("unsupported node in the Eq. 31 combination")),
+    }
+}
+
+/// Generates every kernel: the files dsm-runtime includes.
+pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
+    let src = FormulaSource::load()?;
+    let mut g = Graph::new();
+    let el = entire_element(&mut g, &src)?;
+    let mut items = TokenStream::new();
+    let mut names = Vec::new();
+    let mut stats: Vec<(String, KernelStats)> = Vec::new();
+    let rho = SERIES_RADIUS;
+    let n_cosh = series::terms_needed(Entire::Cosh, rho);
+    let n_sinhc = series::terms_needed(Entire::Sinhc, rho);
+    items.extend(quote! {
+        /// Radius of the small-argument regime: `|V| + sqrt|V^2 + W|` bounds `|tau1|, |tau2|`.
+        pub const SERIES_RADIUS: f64 = #rho;
+
+        /// The regime of the element formulas at the invariants `p`: the single dispatch
+        /// outside the straight-line kernels.
+        #[inline]
+        pub fn regime(p: &Invariants) -> Regime {
+            let rho = p.v.abs() + (p.v * p.v + p.w).abs().sqrt();
+            if rho <= SERIES_RADIUS {
+                Regime::Transfer
+            } else if p.w >= 0.0 {
+                Regime::Hyperbolic
+            } else {
+                Regime::Trigonometric
+            }
+        }
+    });
+    items.extend(anisotropic_combination(&mut g, &src)?);
+    for t in Theory::ALL {
+        let built = build_theory(&mut g, &src, &el, t)?;
+        for k in &built.kernels {
+            let (ts, st) = emit(&g, k);
+            items.extend(ts);
+            names.push(k.name.clone());
+            stats.push((k.name.clone(), st));
+        }
+        for d in built.dispatch {
+            items.extend(d);
+        }
+    }
+    let mut header = String::new();
+    header.push_str("@generated by dsm-codegen from ");
+    header.push_str(SOURCE_PATH);
+    header.push_str(". Do not edit: change the formulas or the generator.\n\n");
+    header.push_str("Source formulas: Raffa & Vatta (1996) Eq. 6 and 10 (invariants V, W, sigma), Eq. 14 and 17\n");
+    header.push_str("(forward element, THEORY.md section 3 with its corrections), the W < 0 real form, the\n");
+    header.push_str("first-order field equations (transfer matrix) and Eq. 31 (8x8 anisotropic element).\n\n");
+    header.push_str("Passes: theory specialisation (euler-bernoulli, shear, rayleigh, timoshenko) and whirl\n");
+    header.push_str("specialisation (sync forward lambda = omega, sync backward lambda = -omega, general) with\n");
+    header.push_str("constant folding; entire-function form in tau1 = mu1^2, tau2 = -mu2^2 (no 1/mu1: exact at\n");
+    header.push_str("W = 0); exponential scaling by exp(-mu1) (no overflow, no cancellation of large terms, up to\n");
+    header.push_str("mu1 = 1000 and beyond); small-argument regime by the transfer matrix with series of ");
+    header.push_str(&format!("{n_cosh} (cosh) and\n{n_sinhc} (sinhc) terms, truncation < {:e}; ", series::TRUNCATION));
+    header.push_str("common-subexpression elimination by hash-consing;\nemission with quote and prettyplease.\n\n");
+    header.push_str(&format!(
+        "Regimes: transfer where |V| + sqrt|V^2 + W| <= {rho}, else hyperbolic (W >= 0) or trigonometric\n"
+    ));
+    header.push_str("(W < 0, Timoshenko only). The choice is one dispatch outside the kernels (`regime`); inside,\n");
+    header.push_str("the code is straight-line: the only conditionals are value selects (stable quadratic roots,\n");
+    header.push_str("sin(x)/x at x = 0).\n\n");
+    header.push_str("Accuracy: every entry within 1e-12 of max|K| (norm-wise relative) against an independent\n");
+    header.push_str("high-precision transfer-matrix evaluation, over mu from 1e-6 to 1e3, all theories, both signs\n");
+    header.push_str("of W, and lambda -> 0 (dsm-runtime/tests/kernel_accuracy.rs); no NaN or infinity except at\n");
+    header.push_str("a true pole (clamped-clamped determinant zero).\n\nKernels (lets, calls):\n");
+    for (n, s) in &stats {
+        header.push_str(&format!("  {n}: {} lets, calls [{}]\n", s.lets, s.calls.join(", ")));
+    }
+    let contents = render(&header, items)?;
+    Ok(vec![GeneratedFile { name: "kernels.rs".into(), contents, kernels: names }])
+}
