@@ -350,6 +350,56 @@ fn closed_regime(
     named.push(("s2".into(), s2));
     subst.insert(entire::C2.into(), c2);
     subst.insert(entire::S2.into(), s2);
+    // F = tau1 + sigma and G = tau2 + sigma (f = F/(l mu1), g = G/(l mu2)) cancel badly in
+    // short, shear-dominated elements; with U = sigma/2 - l^2 r/(2 EJ) and R = sqrt(V^2 + W)
+    // they are U + R and U - R, and F G = -l^4 m/EJ exactly: take the one without
+    // cancellation and the other from the product.
+    let k: Vec<Vec<Id>> = if t.has_shear() {
+        let (sigma, tau1s, tau2s) = (g.sym("sigma"), g.sym(entire::TAU1), g.sym(entire::TAU2));
+        let f_node = g.add(&[tau1s, sigma]);
+        let g_node = g.add(&[tau2s, sigma]);
+        let (f_sym, g_sym) = (g.sym("big_f"), g.sym("big_g"));
+        let map: HashMap<Id, Id> = [(f_node, f_sym), (g_node, g_sym)].into_iter().collect();
+        map_matrix(k, |x| Ok(g.replace_nodes(x, &map)))?
+    } else {
+        k.to_vec()
+    };
+    let d = if t.has_shear() {
+        let (sigma, tau1s, tau2s) = (g.sym("sigma"), g.sym(entire::TAU1), g.sym(entire::TAU2));
+        let f_node = g.add(&[tau1s, sigma]);
+        let g_node = g.add(&[tau2s, sigma]);
+        let map: HashMap<Id, Id> = [(f_node, g.sym("big_f")), (g_node, g.sym("big_g"))].into_iter().collect();
+        g.replace_nodes(d, &map)
+    } else {
+        d
+    };
+    if t.has_shear() {
+        let (v, w, sigma, l, r, ej, m) = (g.sym("v"), g.sym("w"), g.sym("sigma"), g.sym("l"), g.sym("r"), g.sym("ej"), g.sym("m"));
+        let half = g.constant(0.5);
+        let mhalf = g.constant(-0.5);
+        let l2 = g.pow(l, 2);
+        let iej = g.pow(ej, -1);
+        let a = g.mul(&[half, sigma]);
+        let b = g.mul(&[mhalf, l2, r, iej]);
+        let u = g.add(&[a, b]);
+        let vv = g.mul(&[v, v]);
+        let disc = g.add(&[vv, w]);
+        let root = g.call(Func::Sqrt, disc);
+        let l4 = g.pow(l, 4);
+        let prod = g.mul(&[l4, m, iej]);
+        let mprod = g.neg(prod);
+        let upr = g.add(&[u, root]);
+        let umr = g.sub(u, root);
+        let zero = g.constant(0.0);
+        let f_other = g.div(mprod, umr);
+        let g_other = g.div(mprod, upr);
+        let big_f = g.select_ge(u, zero, upr, f_other);
+        let big_g = g.select_ge(u, zero, g_other, umr);
+        named.push(("big_f".into(), big_f));
+        named.push(("big_g".into(), big_g));
+        subst.insert("big_f".into(), big_f);
+        subst.insert("big_g".into(), big_g);
+    }
     let (k, delta_core) = match rg {
         Regime::Hyperbolic => {
             let mu1 = g.call(Func::Sqrt, tau1);
@@ -374,7 +424,7 @@ fn closed_regime(
             subst.insert(scaling::C1_SCALED.into(), c1h);
             subst.insert(scaling::S1_SCALED.into(), s1h);
             subst.insert(scaling::Q.into(), q);
-            let k = map_matrix(k, |x| {
+            let k = map_matrix(&k, |x| {
                 let (deg, y) = scaling::scale(g, x, entire::C1, entire::S1);
                 if deg != 0 {
                     return Err(GenerateError::Scaling { entry: "k".into(), degree: deg });
@@ -395,7 +445,7 @@ fn closed_regime(
             named.push(("s1".into(), s1));
             subst.insert(entire::C1.into(), c1);
             subst.insert(entire::S1.into(), s1);
-            let k = map_matrix(k, |x| Ok(g.substitute(x, &subst)))?;
+            let k = map_matrix(&k, |x| Ok(g.substitute(x, &subst)))?;
             (k, g.substitute(d, &subst))
         }
     };
@@ -462,10 +512,10 @@ fn anisotropic_combination(g: &mut Graph, src: &FormulaSource) -> Result<TokenSt
     let mut stmts = TokenStream::new();
     for i in 0..4 {
         for j in 0..4 {
-            let (si, sj) = (lit(i + 4), lit(j + 4));
-            let (i, j) = (lit(i), lit(j));
             let sum_e = index_expr(g, sum[i][j]);
             let diff_e = index_expr(g, diff[i][j]);
+            let (si, sj) = (lit(i + 4), lit(j + 4));
+            let (i, j) = (lit(i), lit(j));
             stmts.extend(quote! {
                 let kxx = #sum_e;
                 let kxy = #diff_e;
@@ -532,9 +582,10 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     let rho = SERIES_RADIUS;
     let n_cosh = series::terms_needed(Entire::Cosh, rho);
     let n_sinhc = series::terms_needed(Entire::Sinhc, rho);
+    let rho_lit = crate::emit::expr::float(rho);
     items.extend(quote! {
         /// Radius of the small-argument regime: `|V| + sqrt|V^2 + W|` bounds `|tau1|, |tau2|`.
-        pub const SERIES_RADIUS: f64 = #rho;
+        pub const SERIES_RADIUS: f64 = #rho_lit;
 
         /// The regime of the element formulas at the invariants `p`: the single dispatch
         /// outside the straight-line kernels.

@@ -363,6 +363,12 @@ impl Graph {
         r
     }
 
+    /// Rebuilds `root` with whole nodes replaced (`map` from node to replacement).
+    pub fn replace_nodes(&mut self, root: Id, map: &HashMap<Id, Id>) -> Id {
+        let mut memo: HashMap<Id, Id> = map.clone();
+        self.subst_rec(root, &HashMap::new(), &mut memo)
+    }
+
     /// Evaluates `root` numerically in f64 with the given symbol values.
     pub fn eval(&self, root: Id, env: &HashMap<String, f64>) -> Result<f64, String> {
         let mut memo = HashMap::new();

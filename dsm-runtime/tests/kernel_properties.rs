@@ -1,0 +1,208 @@
+//! Invariants of the generated kernels (proptest): symmetry, the Hermitian 8x8 matrix, the
+//! unitary equivalence of Eq. 31, and continuity across every regime switch.
+
+use approx::assert_relative_eq;
+use dsm_runtime::kernels::{self, generated, Complex64, Invariants, Regime, SectionConstants};
+use dsm_runtime::BeamTheory;
+use proptest::prelude::*;
+
+fn theory() -> impl Strategy<Value = BeamTheory> {
+    prop_oneof![
+        Just(BeamTheory::EulerBernoulli),
+        Just(BeamTheory::Shear),
+        Just(BeamTheory::Rayleigh),
+        Just(BeamTheory::Timoshenko)
+    ]
+}
+
+/// A steel-like hollow section of random proportions.
+fn section() -> impl Strategy<Value = SectionConstants> {
+    (1e-3f64..2.0, 0.005f64..0.3, 0.0f64..0.9, 0.3f64..1.0).prop_map(|(l, od, ratio, kappa)| {
+        let id = od * ratio;
+        let (e, rho, g) = (2.1e11, 7800.0, 8.1e10);
+        let a = std::f64::consts::PI * (od * od - id * id) / 4.0;
+        let j = std::f64::consts::PI * (od.powi(4) - id.powi(4)) / 64.0;
+        SectionConstants { l, ej: e * j, rho_a: rho * a, rho_j: rho * j, shear_c: 1.0 / (kappa * g * a) }
+    })
+}
+
+fn norm4(k: &[[f64; 4]; 4]) -> f64 {
+    k.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()))
+}
+
+fn max_diff4(a: &[[f64; 4]; 4], b: &[[f64; 4]; 4]) -> f64 {
+    let mut d: f64 = 0.0;
+    for i in 0..4 {
+        for j in 0..4 {
+            d = d.max((a[i][j] - b[i][j]).abs());
+        }
+    }
+    d
+}
+
+/// All regime kernels of a theory at the same invariants.
+fn regime_kernel(t: BeamTheory, rg: Regime, p: &Invariants) -> [[f64; 4]; 4] {
+    use generated::*;
+    match (t, rg) {
+        (BeamTheory::EulerBernoulli, Regime::Transfer) => k4_euler_bernoulli_transfer(p),
+        (BeamTheory::EulerBernoulli, _) => k4_euler_bernoulli_hyperbolic(p),
+        (BeamTheory::Shear, Regime::Transfer) => k4_shear_transfer(p),
+        (BeamTheory::Shear, _) => k4_shear_hyperbolic(p),
+        (BeamTheory::Rayleigh, Regime::Transfer) => k4_rayleigh_transfer(p),
+        (BeamTheory::Rayleigh, _) => k4_rayleigh_hyperbolic(p),
+        (BeamTheory::Timoshenko, Regime::Transfer) => k4_timoshenko_transfer(p),
+        (BeamTheory::Timoshenko, Regime::Hyperbolic) => k4_timoshenko_hyperbolic(p),
+        (BeamTheory::Timoshenko, Regime::Trigonometric) => k4_timoshenko_trigonometric(p),
+    }
+}
+
+/// The whirl `lambda` at which `|V| + sqrt|V^2 + W|` equals `rho` for the given spin ratio.
+fn lambda_at_radius(t: BeamTheory, s: &SectionConstants, ratio: f64, rho: f64) -> f64 {
+    let f = |lam: f64| {
+        let (p, _) = kernels::invariants(t, s, lam, lam * ratio);
+        p.v.abs() + (p.v * p.v + p.w).abs().sqrt() - rho
+    };
+    let (mut lo, mut hi) = (0.0, 1.0);
+    while f(hi) < 0.0 {
+        hi *= 2.0;
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if f(mid) < 0.0 {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    hi
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+
+    #[test]
+    fn forward_matrix_is_symmetric(t in theory(), s in section(), lam in -1e5f64..1e5, om in -1e4f64..1e4) {
+        let k = kernels::k4(t, &s, lam, om);
+        let n = norm4(&k);
+        for i in 0..4 {
+            for j in 0..4 {
+                prop_assert!(k[i][j].is_finite());
+                prop_assert!((k[i][j] - k[j][i]).abs() <= 1e-13 * n);
+            }
+        }
+    }
+
+    #[test]
+    fn anisotropic_matrix_is_hermitian_and_unitarily_equivalent(t in theory(), s in section(), lam in -1e5f64..1e5, om in -1e4f64..1e4) {
+        let k8 = kernels::k8(t, &s, lam, om);
+        let kf = kernels::k4(t, &s, lam, om);
+        let kb = kernels::k4(t, &s, -lam, om);
+        let n = norm4(&kf).max(norm4(&kb));
+        for i in 0..8 {
+            for j in 0..8 {
+                prop_assert!((k8[i][j] - k8[j][i].conj()).norm() <= 1e-13 * n);
+            }
+        }
+        // U K8 U* = diag(Kf, Kb) with U = (1/sqrt 2)[[I, iI], [I, -iI]].
+        let i_ = Complex64::new(0.0, 1.0);
+        let u = |r: usize, c: usize| -> Complex64 {
+            let (br, bc) = (r / 4, c / 4);
+            if r % 4 != c % 4 { return Complex64::new(0.0, 0.0); }
+            let v = match (br, bc) { (0, 0) | (1, 0) => Complex64::new(1.0, 0.0), (0, 1) => i_, _ => -i_ };
+            v / 2f64.sqrt()
+        };
+        for r in 0..8 {
+            for c in 0..8 {
+                let mut acc = Complex64::new(0.0, 0.0);
+                for a in 0..8 {
+                    for b in 0..8 {
+                        acc += u(r, a) * k8[a][b] * u(c, b).conj();
+                    }
+                }
+                let expected = match (r / 4, c / 4) {
+                    (0, 0) => Complex64::new(kf[r % 4][c % 4], 0.0),
+                    (1, 1) => Complex64::new(kb[r % 4][c % 4], 0.0),
+                    _ => Complex64::new(0.0, 0.0),
+                };
+                prop_assert!((acc - expected).norm() <= 1e-12 * n, "({r},{c}) {acc} vs {expected}");
+            }
+        }
+    }
+
+    /// At the series radius both neighbouring regimes are exact: their difference is
+    /// rounding only.
+    #[test]
+    fn transfer_and_closed_forms_agree_at_the_switch(t in theory(), s in section(), ratio in -3.0f64..3.0, rho in 3.0f64..5.0) {
+        let lam = lambda_at_radius(t, &s, ratio, rho);
+        let (p, _) = kernels::invariants(t, &s, lam, lam * ratio);
+        let closed = if p.w >= 0.0 { Regime::Hyperbolic } else { Regime::Trigonometric };
+        let a = regime_kernel(t, Regime::Transfer, &p);
+        let b = regime_kernel(t, closed, &p);
+        let n = norm4(&a);
+        prop_assert!(max_diff4(&a, &b) <= 1e-12 * n, "{t} lam={lam} p={p:?}: {:e}", max_diff4(&a, &b) / n);
+    }
+}
+
+/// Across W = 0 (the shear cut-off of the Timoshenko beam) the two closed forms meet.
+#[test]
+fn hyperbolic_and_trigonometric_forms_meet_at_w_zero() {
+    let od: f64 = 0.2;
+    let id: f64 = 0.05;
+    let (e, rho, g, kappa) = (2.06e11, 7800.0, 7.923e10, 0.77);
+    let a = std::f64::consts::PI * (od * od - id * id) / 4.0;
+    let j = std::f64::consts::PI * (od.powi(4) - id.powi(4)) / 64.0;
+    let s = SectionConstants { l: 0.3, ej: e * j, rho_a: rho * a, rho_j: rho * j, shear_c: 1.0 / (kappa * g * a) };
+    for om in [0.0, 5000.0, -20000.0] {
+        // 1 - r c = 0 with r = rho J (lam^2 - 2 om lam): the positive root in lam.
+        let cc = s.rho_j * s.shear_c;
+        let lam0 = (2.0 * om * cc + ((2.0 * om * cc).powi(2) + 4.0 * cc).sqrt()) / (2.0 * cc);
+        for eps in [1e-3, 1e-6, 1e-9, 1e-12] {
+            let lo = kernels::invariants(BeamTheory::Timoshenko, &s, lam0 * (1.0 - eps), om).0;
+            let hi = kernels::invariants(BeamTheory::Timoshenko, &s, lam0 * (1.0 + eps), om).0;
+            assert!(lo.w > 0.0 && hi.w < 0.0, "{lo:?} {hi:?}");
+            for p in [lo, hi] {
+                let h = generated::k4_timoshenko_hyperbolic(&p);
+                let tr = generated::k4_timoshenko_trigonometric(&p);
+                // Each form is exact on its own side; on the other side by analytic continuation
+                // they must agree while |tau1| is tiny.
+                let n = norm4(&h);
+                assert!(max_diff4(&h, &tr) <= 1e-12 * n || p.w.abs() > 1e-2, "om={om} eps={eps}: {:e}", max_diff4(&h, &tr) / n);
+            }
+            let kl = kernels::k4(BeamTheory::Timoshenko, &s, lam0 * (1.0 - eps), om);
+            let kh = kernels::k4(BeamTheory::Timoshenko, &s, lam0 * (1.0 + eps), om);
+            let jump = max_diff4(&kl, &kh) / norm4(&kl);
+            assert!(jump <= 1e-12 + 10.0 * eps, "om={om} eps={eps}: jump {jump:e}");
+        }
+    }
+}
+
+/// lambda -> 0: the static Timoshenko matrix, with Phi = 12 EJ c / l^2.
+#[test]
+fn static_limit_is_the_timoshenko_static_matrix() {
+    let s = SectionConstants { l: 0.05, ej: 1.6e3, rho_a: 2.4, rho_j: 6e-5, shear_c: 1.0 / 4e7 };
+    let (l, ej) = (s.l, s.ej);
+    let phi = 12.0 * ej * s.shear_c / (l * l);
+    let f = ej / (l.powi(3) * (1.0 + phi));
+    let st = [
+        [12.0, 6.0 * l, -12.0, 6.0 * l],
+        [6.0 * l, (4.0 + phi) * l * l, -6.0 * l, (2.0 - phi) * l * l],
+        [-12.0, -6.0 * l, 12.0, -6.0 * l],
+        [6.0 * l, (2.0 - phi) * l * l, -6.0 * l, (4.0 + phi) * l * l],
+    ];
+    for lam in [0.0, 1e-300, 1e-12, 1e-6] {
+        for om in [0.0, 1e3, -1e4] {
+            let k = kernels::k4(BeamTheory::Timoshenko, &s, lam, om);
+            for i in 0..4 {
+                for j in 0..4 {
+                    assert_relative_eq!(k[i][j], f * st[i][j], max_relative = 1e-9, epsilon = 1e-9 * f * 12.0);
+                }
+            }
+        }
+    }
+    let k = kernels::k4(BeamTheory::Timoshenko, &s, 0.0, 0.0);
+    for i in 0..4 {
+        for j in 0..4 {
+            assert_relative_eq!(k[i][j], f * st[i][j], max_relative = 1e-14, epsilon = 1e-14 * f * 12.0);
+        }
+    }
+}
