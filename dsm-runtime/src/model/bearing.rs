@@ -101,13 +101,14 @@ impl Bearing {
                 "the speed table and the coefficient tables differ in length",
             ));
         }
+        // Finiteness first: a NaN would otherwise be reported as out of order.
+        for &s in &speeds {
+            finite("speeds", s)?;
+        }
         for w in speeds.windows(2) {
             if !(w[1] > w[0]) {
                 return Err(InvalidValue::new("speeds", w[1], "speeds must be strictly ascending"));
             }
-        }
-        for &s in &speeds {
-            finite("speeds", s)?;
         }
         for c in &coefficients {
             for (name, v) in BearingCoefficients::NAMES.iter().zip(c.to_array()) {

@@ -1,0 +1,143 @@
+//! Writing a rotor file that reads back to the same rotor.
+
+use crate::model::{cowper_kappa, BeamTheory, BearingLaw, Material, Rotor, SupportKind};
+use std::fmt::Write;
+
+/// A float in TOML syntax; Rust's shortest round-trip form is valid TOML for finite values.
+fn num(x: f64) -> String {
+    if x.is_nan() {
+        "nan".to_string()
+    } else if x.is_infinite() {
+        if x > 0.0 { "inf" } else { "-inf" }.to_string()
+    } else {
+        format!("{x:?}")
+    }
+}
+
+fn string(s: &str) -> String {
+    toml::Value::String(s.to_string()).to_string()
+}
+
+fn array(xs: impl Iterator<Item = f64>) -> String {
+    format!("[{}]", xs.map(num).collect::<Vec<_>>().join(", "))
+}
+
+/// The theory most elements use, so that per-element overrides are rare.
+fn common_theory(rotor: &Rotor) -> BeamTheory {
+    let count = |t: BeamTheory| rotor.elements.iter().filter(|e| e.theory == t).count();
+    let mut best = rotor
+        .elements
+        .first()
+        .map_or(BeamTheory::default(), |e| e.theory);
+    for t in BeamTheory::ALL {
+        if count(t) > count(best) {
+            best = t;
+        }
+    }
+    best
+}
+
+pub(super) fn write(rotor: &Rotor) -> String {
+    // `write!` into a String cannot fail; the results are ignored for that reason.
+    let mut out = String::new();
+    let _ = writeln!(out, "name = {}", string(&rotor.name));
+    if let Some(d) = &rotor.description {
+        let _ = writeln!(out, "description = {}", string(d));
+    }
+    let theory = common_theory(rotor);
+    let _ = writeln!(out, "beam = {}", string(theory.name()));
+
+    let mut materials: Vec<Material> = Vec::new();
+    for e in &rotor.elements {
+        if !materials.contains(&e.material) {
+            materials.push(e.material);
+        }
+    }
+    for (i, m) in materials.iter().enumerate() {
+        let _ = writeln!(out, "\n[materials.material{}]", i + 1);
+        let _ = writeln!(out, "E = {}", num(m.e));
+        let _ = writeln!(out, "rho = {}", num(m.rho));
+        // Whichever of nu and G reproduces the stored pair exactly.
+        if Material::with_poisson(m.e, m.rho, m.nu).as_ref() == Ok(m) {
+            let _ = writeln!(out, "nu = {}", num(m.nu));
+        } else {
+            let _ = writeln!(out, "G = {}", num(m.g));
+        }
+    }
+
+    for e in &rotor.elements {
+        let _ = writeln!(out, "\n[[shaft]]");
+        let _ = writeln!(out, "length = {}", num(e.length));
+        let _ = writeln!(out, "od = {}", num(e.od));
+        if e.id != 0.0 {
+            let _ = writeln!(out, "id = {}", num(e.id));
+        }
+        let m = materials
+            .iter()
+            .position(|m| *m == e.material)
+            .map_or(0, |i| i + 1);
+        let _ = writeln!(out, "material = \"material{m}\"");
+        if e.kappa.to_bits() != cowper_kappa(e.material.nu, e.id / e.od).to_bits() {
+            let _ = writeln!(out, "kappa = {}", num(e.kappa));
+        }
+        if e.theory != theory {
+            let _ = writeln!(out, "beam = {}", string(e.theory.name()));
+        }
+    }
+
+    for d in &rotor.disks {
+        let _ = writeln!(out, "\n[[disk]]");
+        let _ = writeln!(out, "node = {}", d.node);
+        let _ = writeln!(out, "mass = {}", num(d.mass));
+        let _ = writeln!(out, "Jd = {}", num(d.jd));
+        let _ = writeln!(out, "Ip = {}", num(d.ip));
+    }
+
+    for b in &rotor.bearings {
+        let _ = writeln!(out, "\n[[bearing]]");
+        let _ = writeln!(out, "node = {}", b.node);
+        let names = crate::model::BearingCoefficients::NAMES;
+        match &b.law {
+            BearingLaw::Constant(c) => {
+                for (name, v) in names.iter().zip(c.to_array()) {
+                    if v != 0.0 {
+                        let _ = writeln!(out, "{name} = {}", num(v));
+                    }
+                }
+            }
+            BearingLaw::Table {
+                speeds,
+                coefficients,
+            } => {
+                let _ = writeln!(out, "speeds = {}", array(speeds.iter().copied()));
+                for (k, name) in names.iter().enumerate() {
+                    let col = coefficients.iter().map(|c| c.to_array()[k]);
+                    if col.clone().any(|v| v != 0.0) {
+                        let _ = writeln!(out, "{name} = {}", array(col));
+                    }
+                }
+            }
+        }
+    }
+
+    for s in &rotor.supports {
+        let kind = match s.kind {
+            SupportKind::Pinned => "pinned",
+            SupportKind::Clamped => "clamped",
+        };
+        let _ = writeln!(out, "\n[[support]]\nnode = {}\nkind = \"{kind}\"", s.node);
+    }
+
+    for u in &rotor.unbalances {
+        let _ = writeln!(
+            out,
+            "\n[[unbalance]]\nnode = {}\nme = {}",
+            u.node,
+            num(u.me)
+        );
+        if u.phase != 0.0 {
+            let _ = writeln!(out, "phase = {}", num(u.phase));
+        }
+    }
+    out
+}
