@@ -14,8 +14,12 @@ fn example(name: &str) -> Rotor {
     Rotor::from_file(&path).unwrap_or_else(|e| panic!("{e}"))
 }
 
-const EXAMPLES: [&str; 4] =
-    ["raffa-vatta-fig4", "nelson-mcvaugh-rayleigh", "nelson-mcvaugh", "kikuchi-three-disk"];
+const EXAMPLES: [&str; 4] = [
+    "raffa-vatta-fig4",
+    "nelson-mcvaugh-rayleigh",
+    "nelson-mcvaugh",
+    "kikuchi-three-disk",
+];
 
 // ---------------------------------------------------------------- the examples
 
@@ -35,22 +39,36 @@ fn raffa_vatta_fig4_loads() {
     // Cowper's solid-circle value 6 (1 + nu) / (7 + 6 nu).
     assert_relative_eq!(e.kappa, 7.8 / 8.8, max_relative = 1e-15);
     assert_eq!(r.supports.len(), 2);
-    assert_eq!((r.supports[0].node, r.supports[0].kind), (0, SupportKind::Pinned));
-    assert_eq!((r.supports[1].node, r.supports[1].kind), (1, SupportKind::Pinned));
+    assert_eq!(
+        (r.supports[0].node, r.supports[0].kind),
+        (0, SupportKind::Pinned)
+    );
+    assert_eq!(
+        (r.supports[1].node, r.supports[1].kind),
+        (1, SupportKind::Pinned)
+    );
     assert!(r.bearings.is_empty());
     assert_eq!(r.disks.len(), 1);
     let d = r.disks[0];
     assert_eq!((d.node, d.mass, d.jd, d.ip), (2, 15.4017, 0.24065, 0.48130));
     assert_eq!(r.unbalances.len(), 1);
-    assert_eq!((r.unbalances[0].node, r.unbalances[0].me, r.unbalances[0].phase), (2, 1.0e-4, 0.0));
+    assert_eq!(
+        (
+            r.unbalances[0].node,
+            r.unbalances[0].me,
+            r.unbalances[0].phase
+        ),
+        (2, 1.0e-4, 0.0)
+    );
     assert_relative_eq!(r.node_positions()[2], 0.9, max_relative = 1e-15);
 }
 
 #[test]
 fn nelson_mcvaugh_loads() {
-    for (name, theory) in
-        [("nelson-mcvaugh", BeamTheory::Timoshenko), ("nelson-mcvaugh-rayleigh", BeamTheory::Rayleigh)]
-    {
+    for (name, theory) in [
+        ("nelson-mcvaugh", BeamTheory::Timoshenko),
+        ("nelson-mcvaugh-rayleigh", BeamTheory::Rayleigh),
+    ] {
         let r = example(name);
         assert_eq!(r.elements.len(), 18, "{name}");
         assert!(r.elements.iter().all(|e| e.theory == theory), "{name}");
@@ -64,8 +82,13 @@ fn nelson_mcvaugh_loads() {
         assert_eq!(r.bearings.len(), 2);
         assert_eq!(r.bearings[0].node, 10);
         assert_eq!(r.bearings[1].node, 14);
-        let BearingLaw::Constant(c) = r.bearings[1].law else { panic!("constant bearing") };
-        assert_eq!((c.kxx, c.kxy, c.kyx, c.kyy), (3.503e7, -0.876e7, -0.876e7, 3.503e7));
+        let BearingLaw::Constant(c) = r.bearings[1].law else {
+            panic!("constant bearing")
+        };
+        assert_eq!(
+            (c.kxx, c.kxy, c.kyx, c.kyy),
+            (3.503e7, -0.876e7, -0.876e7, 3.503e7)
+        );
         assert_eq!((c.cxx, c.cxy, c.cyx, c.cyy), (1.752e3, 0.0, 0.0, 1.752e3));
         assert!(!r.is_isotropic());
         assert!(r.supports.is_empty());
@@ -79,11 +102,23 @@ fn kikuchi_three_disk_loads() {
     assert_eq!(r.elements.len(), 6);
     assert!(r.elements.iter().all(|e| e.kappa == 0.680272108843537));
     assert_relative_eq!(r.node_positions()[6], 1.062, max_relative = 1e-12);
-    assert_eq!(r.disks.iter().map(|d| d.node).collect::<Vec<_>>(), [2, 3, 4]);
-    assert!(r.disks.iter().all(|d| (d.mass, d.jd, d.ip) == (13.47, 0.0511, 0.102)));
-    assert_eq!(r.bearings.iter().map(|b| b.node).collect::<Vec<_>>(), [1, 5]);
+    assert_eq!(
+        r.disks.iter().map(|d| d.node).collect::<Vec<_>>(),
+        [2, 3, 4]
+    );
+    assert!(r
+        .disks
+        .iter()
+        .all(|d| (d.mass, d.jd, d.ip) == (13.47, 0.0511, 0.102)));
+    assert_eq!(
+        r.bearings.iter().map(|b| b.node).collect::<Vec<_>>(),
+        [1, 5]
+    );
     let c = r.bearings[0].at(100.0);
-    assert_eq!((c.kxx, c.kyy, c.kxy, c.cxx, c.cyy), (1.0e7, 5.0e6, 0.0, 2.0e3, 2.0e3));
+    assert_eq!(
+        (c.kxx, c.kyy, c.kxy, c.cxx, c.cyy),
+        (1.0e7, 5.0e6, 0.0, 2.0e3, 2.0e3)
+    );
     assert_eq!((r.unbalances.len(), r.unbalances[0].me), (1, 1.347e-4));
 }
 
@@ -92,7 +127,8 @@ fn examples_round_trip_through_the_writer() {
     for name in EXAMPLES {
         let r = example(name);
         let text = r.to_toml_string();
-        let back = Rotor::from_toml_str(&text, "written.toml").unwrap_or_else(|e| panic!("{e}\n{text}"));
+        let back =
+            Rotor::from_toml_str(&text, "written.toml").unwrap_or_else(|e| panic!("{e}\n{text}"));
         assert_eq!(back, r, "{name}:\n{text}");
         // Writing is deterministic, so a second round trip gives the same text.
         assert_eq!(back.to_toml_string(), text);
@@ -134,15 +170,23 @@ me = 2e-5
 phase = 1.5707963267948966
 "#;
     let r = Rotor::from_toml_str(text, "odd.toml").unwrap_or_else(|e| panic!("{e}"));
-    assert_relative_eq!(r.elements[0].material.nu, 2.0e11 / (2.0 * 7.7e10) - 1.0, max_relative = 1e-15);
+    assert_relative_eq!(
+        r.elements[0].material.nu,
+        2.0e11 / (2.0 * 7.7e10) - 1.0,
+        max_relative = 1e-15
+    );
     assert_eq!(r.elements[0].theory, BeamTheory::Shear);
     assert_eq!(r.elements[1].theory, BeamTheory::EulerBernoulli);
-    assert_eq!(r.description.as_deref(), Some("G instead of nu; a \"quoted\" word"));
+    assert_eq!(
+        r.description.as_deref(),
+        Some("G instead of nu; a \"quoted\" word")
+    );
     let c = r.bearings[0].at(150.0);
     assert_relative_eq!(c.kxx, 2.5e7, max_relative = 1e-15);
     assert_relative_eq!(c.cyx, 0.5, max_relative = 1e-15);
     assert_eq!(r.supports[0].kind, SupportKind::Clamped);
-    let back = Rotor::from_toml_str(&r.to_toml_string(), "w.toml").unwrap_or_else(|e| panic!("{e}"));
+    let back =
+        Rotor::from_toml_str(&r.to_toml_string(), "w.toml").unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(back, r);
 }
 
@@ -177,7 +221,11 @@ kind = "pinned"
 
 /// `BASE` with `from` replaced by `to` (which must occur once).
 fn edit(from: &str, to: &str) -> String {
-    assert_eq!(BASE.matches(from).count(), 1, "{from:?} must occur once in BASE");
+    assert_eq!(
+        BASE.matches(from).count(),
+        1,
+        "{from:?} must occur once in BASE"
+    );
     BASE.replacen(from, to, 1)
 }
 
@@ -203,13 +251,21 @@ fn base_is_valid() {
 
 #[test]
 fn malformed_toml_names_its_line() {
-    let e = error(&edit("od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]", "od = 0.05\nmaterial = \"steel\n\n[[bearing]]"));
+    let e = error(&edit(
+        "od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]",
+        "od = 0.05\nmaterial = \"steel\n\n[[bearing]]",
+    ));
     assert!(matches!(e, RotorFileError::Syntax { line: 16, .. }), "{e}");
-    assert!(e.to_string().starts_with("t.toml:16: malformed TOML: "), "{e}");
-    let e = error(&edit("rho = 7800.0", "rho = = 7800.0"));
-    assert!(e.to_string().starts_with("t.toml:5: malformed TOML: "), "{e}");
-    let e = error(&edit("nu = 0.3", "nu = 0.3\nnu = 0.3"));
-    assert!(e.to_string().starts_with("t.toml:7: malformed TOML: duplicate key"), "{e}");
+    // The wording after "malformed TOML:" is the toml crate's; these pin what docs/rotor-file.md shows.
+    assert_eq!(e.to_string(), "t.toml:16: malformed TOML: invalid basic string");
+    assert_eq!(
+        message(&edit("rho = 7800.0", "rho = = 7800.0")),
+        "t.toml:5: malformed TOML: invalid string; expected `\"`, `'`"
+    );
+    assert_eq!(
+        message(&edit("nu = 0.3", "nu = 0.3\nnu = 0.3")),
+        "t.toml:7: malformed TOML: duplicate key `nu` in table `materials.steel`"
+    );
 }
 
 #[test]
@@ -231,7 +287,10 @@ fn unknown_keys_anywhere() {
         "t.toml:22: bearing[0].kzz = 1e7: unknown key (expected one of: node, speeds, kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy)"
     );
     assert_eq!(
-        message(&edit("kind = \"pinned\"", "kind = \"pinned\"\nstiffness = 1e9")),
+        message(&edit(
+            "kind = \"pinned\"",
+            "kind = \"pinned\"\nstiffness = 1e9"
+        )),
         "t.toml:26: support[0].stiffness = 1e9: unknown key (expected one of: node, kind)"
     );
 }
@@ -243,7 +302,10 @@ fn missing_required_keys() {
         "t.toml:1: top level: missing key `name` (a short name for the rotor)"
     );
     assert_eq!(
-        message(&edit("length = 0.5\nod = 0.05\nmaterial = \"steel\"\n\n[[bearing]]", "length = 0.5\nmaterial = \"steel\"\n\n[[bearing]]")),
+        message(&edit(
+            "length = 0.5\nod = 0.05\nmaterial = \"steel\"\n\n[[bearing]]",
+            "length = 0.5\nmaterial = \"steel\"\n\n[[bearing]]"
+        )),
         "t.toml:13: shaft[1]: missing key `od` (outer diameter [m])"
     );
     assert_eq!(
@@ -255,7 +317,9 @@ fn missing_required_keys() {
         "t.toml:23: support[0]: missing key `node` (node index, 0 = left end)"
     );
     assert_eq!(
-        message(&format!("{BASE}\n[[disk]]\nnode = 1\nmass = 3.0\nJd = 0.1\n")),
+        message(&format!(
+            "{BASE}\n[[disk]]\nnode = 1\nmass = 3.0\nJd = 0.1\n"
+        )),
         "t.toml:27: disk[0]: missing key `Ip` (polar mass moment of inertia [kg m^2])"
     );
     assert_eq!(
@@ -267,11 +331,17 @@ fn missing_required_keys() {
 #[test]
 fn mistyped_values() {
     assert_eq!(
-        message(&edit("od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]", "od = \"0.05\"\nmaterial = \"steel\"\n\n[[bearing]]")),
+        message(&edit(
+            "od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]",
+            "od = \"0.05\"\nmaterial = \"steel\"\n\n[[bearing]]"
+        )),
         "t.toml:15: shaft[1].od = \"0.05\": expected a number, found a string"
     );
     assert_eq!(
-        message(&edit("material = \"steel\"\n\n[[bearing]]", "material = 1\n\n[[bearing]]")),
+        message(&edit(
+            "material = \"steel\"\n\n[[bearing]]",
+            "material = 1\n\n[[bearing]]"
+        )),
         "t.toml:16: shaft[1].material = 1: expected a string, found an integer"
     );
     assert_eq!(
@@ -307,18 +377,46 @@ fn mistyped_values() {
 #[test]
 fn non_positive_or_non_finite_sizes_and_moduli() {
     let cases = [
-        ("length = 0.5\nod = 0.05\nmaterial = \"steel\"\n\n[[bearing]]", "length = 0.0\nod = 0.05\nmaterial = \"steel\"\n\n[[bearing]]",
-         "t.toml:14: shaft[1].length = 0.0: must be positive"),
-        ("od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]", "od = -0.02\nmaterial = \"steel\"\n\n[[bearing]]",
-         "t.toml:15: shaft[1].od = -0.02: must be positive"),
-        ("od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]", "od = nan\nmaterial = \"steel\"\n\n[[bearing]]",
-         "t.toml:15: shaft[1].od = nan: must be a finite number"),
-        ("length = 0.5\nod = 0.05\nmaterial = \"steel\"\n\n[[bearing]]", "length = inf\nod = 0.05\nmaterial = \"steel\"\n\n[[bearing]]",
-         "t.toml:14: shaft[1].length = inf: must be a finite number"),
-        ("E = 2.1e11", "E = -2.1e11", "t.toml:4: materials.steel.E = -2.1e11: must be positive"),
-        ("rho = 7800.0", "rho = 0", "t.toml:5: materials.steel.rho = 0: must be positive"),
-        ("rho = 7800.0", "rho = +inf", "t.toml:5: materials.steel.rho = +inf: must be a finite number"),
-        ("nu = 0.3", "G = -8e10", "t.toml:6: materials.steel.G = -8e10: must be positive"),
+        (
+            "length = 0.5\nod = 0.05\nmaterial = \"steel\"\n\n[[bearing]]",
+            "length = 0.0\nod = 0.05\nmaterial = \"steel\"\n\n[[bearing]]",
+            "t.toml:14: shaft[1].length = 0.0: must be positive",
+        ),
+        (
+            "od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]",
+            "od = -0.02\nmaterial = \"steel\"\n\n[[bearing]]",
+            "t.toml:15: shaft[1].od = -0.02: must be positive",
+        ),
+        (
+            "od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]",
+            "od = nan\nmaterial = \"steel\"\n\n[[bearing]]",
+            "t.toml:15: shaft[1].od = nan: must be a finite number",
+        ),
+        (
+            "length = 0.5\nod = 0.05\nmaterial = \"steel\"\n\n[[bearing]]",
+            "length = inf\nod = 0.05\nmaterial = \"steel\"\n\n[[bearing]]",
+            "t.toml:14: shaft[1].length = inf: must be a finite number",
+        ),
+        (
+            "E = 2.1e11",
+            "E = -2.1e11",
+            "t.toml:4: materials.steel.E = -2.1e11: must be positive",
+        ),
+        (
+            "rho = 7800.0",
+            "rho = 0",
+            "t.toml:5: materials.steel.rho = 0: must be positive",
+        ),
+        (
+            "rho = 7800.0",
+            "rho = +inf",
+            "t.toml:5: materials.steel.rho = +inf: must be a finite number",
+        ),
+        (
+            "nu = 0.3",
+            "G = -8e10",
+            "t.toml:6: materials.steel.G = -8e10: must be positive",
+        ),
     ];
     for (from, to, want) in cases {
         assert_eq!(message(&edit(from, to)), want);
@@ -328,30 +426,61 @@ fn non_positive_or_non_finite_sizes_and_moduli() {
 #[test]
 fn bore_not_smaller_than_outer_diameter() {
     assert_eq!(
-        message(&edit("od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]", "od = 0.05\nid = 0.05\nmaterial = \"steel\"\n\n[[bearing]]")),
+        message(&edit(
+            "od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]",
+            "od = 0.05\nid = 0.05\nmaterial = \"steel\"\n\n[[bearing]]"
+        )),
         "t.toml:16: shaft[1].id = 0.05: must be smaller than od"
     );
     assert_eq!(
-        message(&edit("od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]", "od = 0.05\nid = -0.01\nmaterial = \"steel\"\n\n[[bearing]]")),
+        message(&edit(
+            "od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]",
+            "od = 0.05\nid = -0.01\nmaterial = \"steel\"\n\n[[bearing]]"
+        )),
         "t.toml:16: shaft[1].id = -0.01: must not be negative"
     );
 }
 
 #[test]
 fn negative_or_non_finite_mass_and_inertia() {
-    let disk = |m: &str, jd: &str, ip: &str| format!("{BASE}\n[[disk]]\nnode = 1\nmass = {m}\nJd = {jd}\nIp = {ip}\n");
-    assert_eq!(message(&disk("-1.0", "0.1", "0.2")), "t.toml:29: disk[0].mass = -1.0: must not be negative");
-    assert_eq!(message(&disk("1.0", "nan", "0.2")), "t.toml:30: disk[0].Jd = nan: must be a finite number");
-    assert_eq!(message(&disk("1.0", "0.1", "-inf")), "t.toml:31: disk[0].Ip = -inf: must be a finite number");
-    let unb = |me: &str, phase: &str| format!("{BASE}\n[[unbalance]]\nnode = 1\nme = {me}\nphase = {phase}\n");
-    assert_eq!(message(&unb("-1e-4", "0")), "t.toml:29: unbalance[0].me = -1e-4: must not be negative");
-    assert_eq!(message(&unb("1e-4", "nan")), "t.toml:30: unbalance[0].phase = nan: must be a finite number");
+    let disk = |m: &str, jd: &str, ip: &str| {
+        format!("{BASE}\n[[disk]]\nnode = 1\nmass = {m}\nJd = {jd}\nIp = {ip}\n")
+    };
+    assert_eq!(
+        message(&disk("-1.0", "0.1", "0.2")),
+        "t.toml:29: disk[0].mass = -1.0: must not be negative"
+    );
+    assert_eq!(
+        message(&disk("1.0", "nan", "0.2")),
+        "t.toml:30: disk[0].Jd = nan: must be a finite number"
+    );
+    assert_eq!(
+        message(&disk("1.0", "0.1", "-inf")),
+        "t.toml:31: disk[0].Ip = -inf: must be a finite number"
+    );
+    let unb = |me: &str, phase: &str| {
+        format!("{BASE}\n[[unbalance]]\nnode = 1\nme = {me}\nphase = {phase}\n")
+    };
+    assert_eq!(
+        message(&unb("-1e-4", "0")),
+        "t.toml:29: unbalance[0].me = -1e-4: must not be negative"
+    );
+    assert_eq!(
+        message(&unb("1e-4", "nan")),
+        "t.toml:30: unbalance[0].phase = nan: must be a finite number"
+    );
 }
 
 #[test]
 fn poisson_ratio_out_of_range() {
-    assert_eq!(message(&edit("nu = 0.3", "nu = 0.5")), "t.toml:6: materials.steel.nu = 0.5: must lie in (-1, 0.5)");
-    assert_eq!(message(&edit("nu = 0.3", "nu = -1")), "t.toml:6: materials.steel.nu = -1: must lie in (-1, 0.5)");
+    assert_eq!(
+        message(&edit("nu = 0.3", "nu = 0.5")),
+        "t.toml:6: materials.steel.nu = 0.5: must lie in (-1, 0.5)"
+    );
+    assert_eq!(
+        message(&edit("nu = 0.3", "nu = -1")),
+        "t.toml:6: materials.steel.nu = -1: must lie in (-1, 0.5)"
+    );
     assert_eq!(
         message(&edit("nu = 0.3", "G = 2e10")),
         "t.toml:6: materials.steel.G = 2e10: implies a Poisson's ratio E/(2G) - 1 outside (-1, 0.5)"
@@ -361,7 +490,10 @@ fn poisson_ratio_out_of_range() {
 #[test]
 fn shear_coefficient_not_positive() {
     assert_eq!(
-        message(&edit("od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]", "od = 0.05\nkappa = 0\nmaterial = \"steel\"\n\n[[bearing]]")),
+        message(&edit(
+            "od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]",
+            "od = 0.05\nkappa = 0\nmaterial = \"steel\"\n\n[[bearing]]"
+        )),
         "t.toml:16: shaft[1].kappa = 0: must be positive"
     );
 }
@@ -381,7 +513,10 @@ fn both_or_neither_of_nu_and_g() {
 #[test]
 fn unknown_material_beam_theory_and_support_kind() {
     assert_eq!(
-        message(&edit("material = \"steel\"\n\n[[bearing]]", "material = \"stee1\"\n\n[[bearing]]")),
+        message(&edit(
+            "material = \"steel\"\n\n[[bearing]]",
+            "material = \"stee1\"\n\n[[bearing]]"
+        )),
         "t.toml:16: shaft[1].material = \"stee1\": unknown material (expected one of: steel)"
     );
     assert_eq!(
@@ -401,7 +536,20 @@ fn unknown_material_beam_theory_and_support_kind() {
 #[test]
 fn node_indices_out_of_range() {
     let e = error(&edit("node = 2\nkind", "node = 3\nkind"));
-    assert!(matches!(&e, RotorFileError::Rotor { source: RotorError::NodeOutOfRange { node: 3, last: 2, .. }, .. }), "{e}");
+    assert!(
+        matches!(
+            &e,
+            RotorFileError::Rotor {
+                source: RotorError::NodeOutOfRange {
+                    node: 3,
+                    last: 2,
+                    ..
+                },
+                ..
+            }
+        ),
+        "{e}"
+    );
     assert_eq!(e.to_string(), "t.toml:24: support[0].node = 3: support node 3 is out of range (the rotor has nodes 0 to 2)");
     assert_eq!(
         message(&format!("{BASE}\n[[unbalance]]\nnode = 1\nme = 1e-4\n[[unbalance]]\nnode = 7\nme = 1e-4\n")),
@@ -416,7 +564,9 @@ fn support_and_bearing_on_one_node_and_duplicate_supports() {
         "t.toml:24: support[0].node = 0: node 0 has both a rigid support and a bearing; a bearing on a rigid support has no effect, remove one"
     );
     assert_eq!(
-        message(&format!("{BASE}\n[[support]]\nnode = 2\nkind = \"clamped\"\n")),
+        message(&format!(
+            "{BASE}\n[[support]]\nnode = 2\nkind = \"clamped\"\n"
+        )),
         "t.toml:28: support[1].node = 2: node 2 has more than one rigid support"
     );
 }
@@ -427,14 +577,23 @@ fn a_rotor_without_elements() {
         message("name = \"empty\"\n[materials.steel]\nE = 2e11\nrho = 7800\nnu = 0.3\n"),
         "t.toml:1: shaft: the rotor has no shaft elements"
     );
-    assert_eq!(message("name = \"empty\"\nshaft = []\n"), "t.toml:2: shaft = []: the rotor has no shaft elements");
+    assert_eq!(
+        message("name = \"empty\"\nshaft = []\n"),
+        "t.toml:2: shaft = []: the rotor has no shaft elements"
+    );
 }
 
 #[test]
 fn non_finite_bearing_coefficients() {
-    assert_eq!(message(&edit("kxx = 1e7", "kxx = nan")), "t.toml:20: bearing[0].kxx = nan: must be a finite number");
     assert_eq!(
-        message(&edit("kxx = 1e7\nkyy = 1e7", "speeds = [0, 100]\nkxx = [1e7, inf]")),
+        message(&edit("kxx = 1e7", "kxx = nan")),
+        "t.toml:20: bearing[0].kxx = nan: must be a finite number"
+    );
+    assert_eq!(
+        message(&edit(
+            "kxx = 1e7\nkyy = 1e7",
+            "speeds = [0, 100]\nkxx = [1e7, inf]"
+        )),
         "t.toml:21: bearing[0].kxx[1] = inf: must be a finite number"
     );
 }
@@ -482,12 +641,18 @@ fn a_missing_file_names_its_path() {
     let e = Rotor::from_file(&path).unwrap_err();
     assert!(matches!(e, RotorFileError::Io { .. }));
     let m = e.to_string();
-    assert!(m.starts_with(&format!("{path}: cannot read the rotor file: ")), "{m}");
+    assert!(
+        m.starts_with(&format!("{path}: cannot read the rotor file: ")),
+        "{m}"
+    );
 }
 
 #[test]
 fn errors_expose_line_and_key() {
-    let e = error(&edit("od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]", "od = -0.02\nmaterial = \"steel\"\n\n[[bearing]]"));
+    let e = error(&edit(
+        "od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]",
+        "od = -0.02\nmaterial = \"steel\"\n\n[[bearing]]",
+    ));
     assert_eq!(e.line(), Some(15));
     assert_eq!(e.key(), Some("shaft[1].od"));
 }
@@ -513,14 +678,29 @@ fn mutate(text: &str, ops: &[(u8, usize, String)]) -> String {
             }
             3 => {
                 // Duplicate a line.
-                let start = chars[..i].iter().rposition(|&c| c == '\n').map_or(0, |p| p + 1);
+                let start = chars[..i]
+                    .iter()
+                    .rposition(|&c| c == '\n')
+                    .map_or(0, |p| p + 1);
                 let end = (i..n).find(|&j| chars[j] == '\n').map_or(n, |j| j + 1);
                 let line: Vec<char> = chars[start..end].to_vec();
                 chars.splice(start..start, line);
             }
             _ => {
                 let end = (i..n).find(|&j| chars[j].is_whitespace()).unwrap_or(n);
-                let num = ["-1", "0", "nan", "inf", "1e308", "-0.0", "99", "9223372036854775807", "[]", "[1,2]", "\"x\""];
+                let num = [
+                    "-1",
+                    "0",
+                    "nan",
+                    "inf",
+                    "1e308",
+                    "-0.0",
+                    "99",
+                    "9223372036854775807",
+                    "[]",
+                    "[1,2]",
+                    "\"x\"",
+                ];
                 chars.splice(i..end, num[at % num.len()].chars());
             }
         }
@@ -529,7 +709,7 @@ fn mutate(text: &str, ops: &[(u8, usize, String)]) -> String {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
 
     #[test]
     fn arbitrary_text_never_panics(text in "\\PC{0,300}") {

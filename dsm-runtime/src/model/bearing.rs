@@ -106,7 +106,7 @@ impl Bearing {
             finite("speeds", s)?;
         }
         for w in speeds.windows(2) {
-            if !(w[1] > w[0]) {
+            if w[1] <= w[0] {
                 return Err(InvalidValue::new("speeds", w[1], "speeds must be strictly ascending"));
             }
         }

@@ -36,7 +36,13 @@ pub(super) fn read(text: &str, file: &str) -> Result<Rotor> {
     let root = tree::parse(text).map_err(|e| RotorFileError::Syntax {
         file: file.to_string(),
         line: e.span().map_or(1, |s| cx.line_at(s.start)),
-        message: one_line(e.message()),
+        message: e
+            .message()
+            .lines()
+            .map(str::trim)
+            .filter(|l| !l.is_empty())
+            .collect::<Vec<_>>()
+            .join("; "),
     })?;
     Reader { cx: &cx }.rotor(&root)
 }
@@ -686,6 +692,6 @@ fn offending(column: &[(f64, &Node)], value: f64) -> Option<usize> {
     candidates
         .iter()
         .copied()
-        .find(|&j| !column[j].0.is_finite() || (j > 0 && !(column[j].0 > column[j - 1].0)))
+        .find(|&j| !column[j].0.is_finite() || (j > 0 && column[j].0 <= column[j - 1].0))
         .or_else(|| candidates.first().copied())
 }
