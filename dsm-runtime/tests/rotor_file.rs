@@ -2,7 +2,10 @@
 //! reported on one line with file, line, key and value, and no input makes the loader panic.
 
 use approx::assert_relative_eq;
-use dsm_runtime::{BeamTheory, BearingLaw, Rotor, RotorError, RotorFileError, SupportKind};
+use dsm_runtime::{
+    BeamTheory, Bearing, BearingCoefficients, BearingLaw, Disk, Material, Rotor, RotorError,
+    RotorFileError, ShaftElement, Support, SupportKind, Unbalance,
+};
 use proptest::prelude::*;
 
 fn rotors_dir() -> String {
@@ -139,7 +142,7 @@ fn examples_round_trip_through_the_writer() {
 fn writer_round_trips_shear_modulus_tables_overrides_and_phase() {
     let text = r#"
 name = "odd one"
-description = "G instead of nu; a \"quoted\" word"
+description = "G instead of nu; a \"quoted\" word\nsecond line, Lagerung über Öl"
 beam = "euler-bernoulli"
 [materials."my steel"]
 E = 2.0e11
@@ -179,7 +182,7 @@ phase = 1.5707963267948966
     assert_eq!(r.elements[1].theory, BeamTheory::EulerBernoulli);
     assert_eq!(
         r.description.as_deref(),
-        Some("G instead of nu; a \"quoted\" word")
+        Some("G instead of nu; a \"quoted\" word\nsecond line, Lagerung über Öl")
     );
     let c = r.bearings[0].at(150.0);
     assert_relative_eq!(c.kxx, 2.5e7, max_relative = 1e-15);
@@ -257,7 +260,10 @@ fn malformed_toml_names_its_line() {
     ));
     assert!(matches!(e, RotorFileError::Syntax { line: 16, .. }), "{e}");
     // The wording after "malformed TOML:" is the toml crate's; these pin what docs/rotor-file.md shows.
-    assert_eq!(e.to_string(), "t.toml:16: malformed TOML: invalid basic string");
+    assert_eq!(
+        e.to_string(),
+        "t.toml:16: malformed TOML: invalid basic string"
+    );
     assert_eq!(
         message(&edit("rho = 7800.0", "rho = = 7800.0")),
         "t.toml:5: malformed TOML: invalid string; expected `\"`, `'`"
@@ -738,5 +744,80 @@ proptest! {
             let back = Rotor::from_toml_str(&r.to_toml_string(), "w.toml");
             prop_assert_eq!(back.ok(), Some(r));
         }
+    }
+}
+
+fn finite_positive() -> impl Strategy<Value = f64> {
+    prop::num::f64::POSITIVE.prop_filter("finite", |x| x.is_finite())
+}
+
+fn finite_any() -> impl Strategy<Value = f64> {
+    prop::num::f64::ANY.prop_filter("finite", |x| x.is_finite())
+}
+
+prop_compose! {
+    fn material()(e in finite_positive(), rho in finite_positive(), nu in -0.999f64..0.499,
+                  by_g in any::<bool>()) -> Material {
+        let m = Material::with_poisson(e, rho, nu).unwrap();
+        if by_g { Material::with_shear_modulus(e, rho, m.g).unwrap_or(m) } else { m }
+    }
+}
+
+prop_compose! {
+    fn element(materials: Vec<Material>)(
+        length in finite_positive(), od in finite_positive(), ratio in 0.0f64..0.999,
+        which in 0usize..materials.len(), kappa in prop::option::of(finite_positive()),
+        theory in 0usize..4,
+    ) -> ShaftElement {
+        ShaftElement::new(length, od, od * ratio, materials[which], kappa, BeamTheory::ALL[theory]).unwrap()
+    }
+}
+
+prop_compose! {
+    fn coefficients()(c in prop::array::uniform8(finite_any())) -> BearingCoefficients {
+        BearingCoefficients::from_array(c)
+    }
+}
+
+prop_compose! {
+    fn rotor()(materials in prop::collection::vec(material(), 1..3))(
+        elements in prop::collection::vec(element(materials), 1..5),
+        masses in prop::collection::vec((finite_positive(), finite_positive(), finite_positive()), 0..3),
+        constant in coefficients(),
+        table in prop::collection::vec((finite_any(), coefficients()), 1..4),
+        unbalances in prop::collection::vec((finite_positive(), finite_any()), 0..3),
+        clamped in any::<bool>(),
+    ) -> Rotor {
+        let n = elements.len();
+        let disks = masses.iter().enumerate()
+            .map(|(i, &(m, jd, ip))| Disk::new(i.min(n), m, jd, ip).unwrap()).collect();
+        let mut speeds: Vec<f64> = table.iter().map(|t| t.0).collect();
+        speeds.sort_by(f64::total_cmp);
+        speeds.dedup();
+        let coefficients = table.iter().take(speeds.len()).map(|t| t.1).collect();
+        let bearings = vec![
+            Bearing::constant(0, constant).unwrap(),
+            Bearing::table(n, speeds, coefficients).unwrap(),
+        ];
+        let kind = if clamped { SupportKind::Clamped } else { SupportKind::Pinned };
+        let supports = if n > 1 { vec![Support { node: 1, kind }] } else { Vec::new() };
+        let unbalances = unbalances.iter().enumerate()
+            .map(|(i, &(me, phase))| Unbalance::new(i.min(n), me, phase).unwrap()).collect();
+        let mut r = Rotor::new("random", elements, disks, bearings, supports, unbalances).unwrap();
+        r.description = Some("generated\n\"rotor\"".to_string());
+        r
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    /// Any valid rotor, with awkward floats anywhere, is written and read back exactly.
+    #[test]
+    fn writer_round_trips_any_valid_rotor(r in rotor()) {
+        let text = r.to_toml_string();
+        let back = Rotor::from_toml_str(&text, "w.toml");
+        prop_assert!(back.is_ok(), "{}\n{}", back.unwrap_err(), text);
+        prop_assert_eq!(back.unwrap(), r, "{}", text);
     }
 }

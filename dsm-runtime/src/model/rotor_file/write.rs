@@ -3,12 +3,16 @@
 use crate::model::{cowper_kappa, BeamTheory, BearingLaw, Material, Rotor, SupportKind};
 use std::fmt::Write;
 
-/// A float in TOML syntax; Rust's shortest round-trip form is valid TOML for finite values.
+/// A float in TOML syntax; Rust's shortest round-trip forms (`{:?}`, `{:e}`) are valid TOML
+/// for finite values.
 fn num(x: f64) -> String {
     if x.is_nan() {
         "nan".to_string()
     } else if x.is_infinite() {
         if x > 0.0 { "inf" } else { "-inf" }.to_string()
+    } else if x != 0.0 && !(1e-3..1e5).contains(&x.abs()) {
+        // Moduli and small inertias read better as 2.07e11 than 207000000000.0.
+        format!("{x:e}")
     } else {
         format!("{x:?}")
     }
