@@ -1,0 +1,219 @@
+//! Assembly of the global dynamic stiffness matrix of a rotor (THEORY.md sections 4 and 5).
+
+use super::block_tridiagonal::{Block, BlockTridiagonal};
+use super::error::AssemblyError;
+use crate::kernels;
+use crate::model::{Rotor, SupportKind};
+use num_complex::Complex64;
+
+/// DOFs a node in the complex (isotropic) form: `(Z, Psi)`, `Z = X + iY`, `Psi = a + ib`.
+pub const COMPLEX_DOFS: usize = 2;
+/// DOFs a node in the real-plane (anisotropic) form: `(X, a, Y, b)`.
+pub const PLANE_DOFS: usize = 4;
+
+/// Which formulation a global matrix uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Form {
+    /// The 4x4 complex element form, 2 complex DOFs `(Z, Psi)` a node, for isotropic bearings.
+    /// At whirl `lambda` it holds forward whirl only (`lambda < 0`: backward whirl).
+    Complex,
+    /// The 8x8 real-plane element form (Eq. 31), 4 DOFs `(X, a, Y, b)` a node, any bearings.
+    RealPlane,
+}
+
+impl Form {
+    /// The form a rotor needs: complex when every bearing is isotropic, real-plane otherwise.
+    pub fn for_rotor(rotor: &Rotor) -> Form {
+        if rotor.is_isotropic() {
+            Form::Complex
+        } else {
+            Form::RealPlane
+        }
+    }
+
+    /// Degrees of freedom a node.
+    pub fn dofs_per_node(self) -> usize {
+        match self {
+            Form::Complex => COMPLEX_DOFS,
+            Form::RealPlane => PLANE_DOFS,
+        }
+    }
+}
+
+/// How one element's local DOF maps onto (end node 0 or 1, node-local DOF) in block form.
+/// The 8x8 kernel orders its DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`; nodes use `(X, a, Y, b)`.
+const PLANE_MAP: [(usize, usize); 8] = [(0, 0), (0, 1), (1, 0), (1, 1), (0, 2), (0, 3), (1, 2), (1, 3)];
+/// The 4x4 kernel orders its DOFs `(Z0, Psi0, Z1, Psi1)`; nodes use `(Z, Psi)`.
+const COMPLEX_MAP: [(usize, usize); 4] = [(0, 0), (0, 1), (1, 0), (1, 1)];
+
+/// A formulation with `N` DOFs a node: how elements, disks, bearings and supports enter it.
+///
+/// Implemented for `N = 2` (complex form) and `N = 4` (real-plane form), so assembly and the
+/// solvers are monomorphised for each block size.
+pub trait Formulation<const N: usize> {
+    /// The form.
+    const FORM: Form;
+    /// Node-local DOFs fixed by a pinned support (the displacements).
+    const PINNED: &'static [usize];
+    /// Node-local DOFs of the displacements `X`, `Y` (or `Z`), where forces act.
+    const DISPLACEMENTS: &'static [usize];
+}
+
+/// Marker type of the complex form.
+#[derive(Debug, Clone, Copy)]
+pub struct ComplexForm;
+/// Marker type of the real-plane form.
+#[derive(Debug, Clone, Copy)]
+pub struct PlaneForm;
+
+impl Formulation<2> for ComplexForm {
+    const FORM: Form = Form::Complex;
+    const PINNED: &'static [usize] = &[0];
+    const DISPLACEMENTS: &'static [usize] = &[0];
+}
+
+impl Formulation<4> for PlaneForm {
+    const FORM: Form = Form::RealPlane;
+    const PINNED: &'static [usize] = &[0, 2];
+    const DISPLACEMENTS: &'static [usize] = &[0, 2];
+}
+
+/// Adds an element matrix `k` (local DOFs through `map`) between nodes `e` and `e + 1`.
+fn scatter<const N: usize, const M: usize>(
+    a: &mut BlockTridiagonal<N>,
+    e: usize,
+    map: &[(usize, usize); M],
+    entry: impl Fn(usize, usize) -> Complex64,
+) {
+    for (p, &(np, ip)) in map.iter().enumerate() {
+        for (q, &(nq, iq)) in map.iter().enumerate() {
+            let v = entry(p, q);
+            let block: &mut Block<N> = match (np, nq) {
+                (0, 0) => a.diag_mut(e),
+                (1, 1) => a.diag_mut(e + 1),
+                (0, _) => a.upper_mut(e),
+                _ => a.lower_mut(e),
+            };
+            block[ip][iq] += v;
+        }
+    }
+}
+
+/// Assembles the complex-form (2 DOFs a node) matrix at whirl `lambda` [rad/s] and spin
+/// `omega` [rad/s] into `a`, which must have `rotor.node_count()` nodes. Does not allocate.
+///
+/// The caller decides whether the complex form is valid (isotropic bearings): anisotropic
+/// bearing terms are reduced to their isotropic part `k = kxx - i kxy`, `c = cxx - i cxy`, so
+/// use [`Form::for_rotor`].
+pub fn assemble_complex(
+    rotor: &Rotor,
+    lambda: f64,
+    omega: f64,
+    a: &mut BlockTridiagonal<2>,
+) -> Result<(), AssemblyError> {
+    check_args(rotor, lambda, omega, a.nodes())?;
+    a.set_zero();
+    for (e, el) in rotor.elements.iter().enumerate() {
+        let k = kernels::k4(el.theory, &el.section_constants(), lambda, omega);
+        if k.iter().flatten().any(|v| !v.is_finite()) {
+            return Err(AssemblyError::NonFiniteElement { element: e, lambda, omega });
+        }
+        scatter(a, e, &COMPLEX_MAP, |p, q| Complex64::new(k[p][q], 0.0));
+    }
+    let i = Complex64::i();
+    for d in &rotor.disks {
+        let b = a.diag_mut(d.node);
+        b[0][0] += -d.mass * lambda * lambda;
+        b[1][1] += -d.jd * lambda * lambda + d.ip * omega * lambda;
+    }
+    for br in &rotor.bearings {
+        let c = br.at(omega);
+        let k = Complex64::new(c.kxx, -c.kxy);
+        let damp = Complex64::new(c.cxx, -c.cxy);
+        a.diag_mut(br.node)[0][0] += k + i * lambda * damp;
+    }
+    apply_supports::<2, ComplexForm>(rotor, a);
+    Ok(())
+}
+
+/// Assembles the real-plane (4 DOFs `(X, a, Y, b)` a node) matrix at whirl `lambda` [rad/s]
+/// and spin `omega` [rad/s] into `a`, which must have `rotor.node_count()` nodes. Valid for
+/// any bearings. Does not allocate.
+pub fn assemble_plane(
+    rotor: &Rotor,
+    lambda: f64,
+    omega: f64,
+    a: &mut BlockTridiagonal<4>,
+) -> Result<(), AssemblyError> {
+    check_args(rotor, lambda, omega, a.nodes())?;
+    a.set_zero();
+    for (e, el) in rotor.elements.iter().enumerate() {
+        let k = kernels::k8(el.theory, &el.section_constants(), lambda, omega);
+        if k.iter().flatten().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
+            return Err(AssemblyError::NonFiniteElement { element: e, lambda, omega });
+        }
+        scatter(a, e, &PLANE_MAP, |p, q| k[p][q]);
+    }
+    let i = Complex64::i();
+    for d in &rotor.disks {
+        let b = a.diag_mut(d.node);
+        let m = Complex64::new(-d.mass * lambda * lambda, 0.0);
+        let j = Complex64::new(-d.jd * lambda * lambda, 0.0);
+        let g = i * (d.ip * omega * lambda);
+        b[0][0] += m;
+        b[2][2] += m;
+        b[1][1] += j;
+        b[3][3] += j;
+        b[1][3] += g;
+        b[3][1] -= g;
+    }
+    for br in &rotor.bearings {
+        let c = br.at(omega);
+        let b = a.diag_mut(br.node);
+        b[0][0] += c.kxx + i * lambda * c.cxx;
+        b[0][2] += c.kxy + i * lambda * c.cxy;
+        b[2][0] += c.kyx + i * lambda * c.cyx;
+        b[2][2] += c.kyy + i * lambda * c.cyy;
+    }
+    apply_supports::<4, PlaneForm>(rotor, a);
+    Ok(())
+}
+
+fn check_args(rotor: &Rotor, lambda: f64, omega: f64, nodes: usize) -> Result<(), AssemblyError> {
+    if !lambda.is_finite() || !omega.is_finite() {
+        return Err(AssemblyError::NonFiniteSpeed { lambda, omega });
+    }
+    if nodes != rotor.node_count() {
+        return Err(AssemblyError::SizeMismatch { expected: rotor.node_count(), got: nodes });
+    }
+    rotor.validate().map_err(AssemblyError::Rotor)
+}
+
+/// Replaces the rows and columns of every rigidly supported DOF by the identity.
+fn apply_supports<const N: usize, F: Formulation<N>>(rotor: &Rotor, a: &mut BlockTridiagonal<N>) {
+    for s in &rotor.supports {
+        match s.kind {
+            SupportKind::Pinned => {
+                for &d in F::PINNED {
+                    a.eliminate_dof(s.node, d);
+                }
+            }
+            SupportKind::Clamped => {
+                for d in 0..N {
+                    a.eliminate_dof(s.node, d);
+                }
+            }
+        }
+    }
+}
+
+/// Whether node-local DOF `local` of `node` is fixed by a rigid support in formulation `F`.
+pub fn is_fixed<const N: usize, F: Formulation<N>>(rotor: &Rotor, node: usize, local: usize) -> bool {
+    rotor.supports.iter().any(|s| {
+        s.node == node
+            && match s.kind {
+                SupportKind::Pinned => F::PINNED.contains(&local),
+                SupportKind::Clamped => true,
+            }
+    })
+}

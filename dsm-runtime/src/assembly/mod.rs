@@ -1,0 +1,24 @@
+//! Global dynamic stiffness assembly (THEORY.md sections 4 and 5).
+//!
+//! Two formulations: the complex form (4x4 element matrices, DOFs `(Z, Psi)` a node) when
+//! every bearing is isotropic, and the real-plane form (8x8 element matrices of Eq. 31, DOFs
+//! `(X, a, Y, b)` a node) otherwise. The matrix is stored block-tridiagonal; rigid supports
+//! are eliminated by identity rows and columns.
+
+mod assemble;
+mod block_tridiagonal;
+mod error;
+mod global;
+mod inertia;
+
+pub use assemble::{
+    assemble_complex, assemble_plane, is_fixed, ComplexForm, Form, Formulation, PlaneForm, COMPLEX_DOFS,
+    PLANE_DOFS,
+};
+pub use block_tridiagonal::{Block, BlockTridiagonal};
+pub use error::{AssemblyError, InertiaError};
+pub use global::GlobalMatrix;
+pub use inertia::Inertia;
+
+#[cfg(test)]
+mod tests;
