@@ -1,11 +1,13 @@
 //! `dsm-runtime`: exact rotordynamics by the dynamic stiffness method (Raffa & Vatta, 1996).
 //!
 //! Layers, in the order data flows: [`model`] (what the engineer draws) -> [`kernels`]
-//! (generated exact element matrices) -> [`assembly`] -> solvers -> results.
+//! (generated exact element matrices) -> [`assembly`] -> [`solvers`] -> [`results`].
 #![forbid(unsafe_code)]
 
 pub mod assembly;
 pub mod kernels;
 pub mod model;
+pub mod results;
+pub mod solvers;
 
 pub use model::*;

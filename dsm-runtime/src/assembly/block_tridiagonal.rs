@@ -159,6 +159,23 @@ impl<const N: usize> BlockTridiagonal<N> {
             .fold(0.0, |m, z| m.max(z.norm()))
     }
 
+    /// The Frobenius norm `sqrt(sum |a_ij|^2)`, scaled against overflow.
+    pub fn frobenius_norm(&self) -> f64 {
+        let m = self.max_abs();
+        if m == 0.0 || !m.is_finite() {
+            return m;
+        }
+        let s: f64 = self
+            .diag
+            .iter()
+            .chain(self.upper.iter())
+            .chain(self.lower.iter())
+            .flat_map(|b| b.iter().flatten())
+            .map(|z| (z / m).norm_sqr())
+            .sum();
+        m * s.sqrt()
+    }
+
     /// Whether every entry is finite.
     pub fn is_finite(&self) -> bool {
         self.diag

@@ -8,6 +8,7 @@
 mod assemble;
 mod block_tridiagonal;
 mod error;
+mod extended_residual;
 mod global;
 mod inertia;
 
@@ -21,4 +22,4 @@ pub use global::GlobalMatrix;
 pub use inertia::Inertia;
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

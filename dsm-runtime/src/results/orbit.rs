@@ -1,0 +1,133 @@
+//! Elliptic orbits of synchronous whirl (THEORY.md section 6, Eq. 35 and 36).
+
+use num_complex::Complex64;
+use std::fmt;
+
+/// The sense in which a point of the shaft travels around its orbit, relative to the spin.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Whirl {
+    /// With the spin (`|Zf| >= |Zb|`).
+    Forward,
+    /// Against the spin (`|Zf| < |Zb|`).
+    Backward,
+}
+
+impl Whirl {
+    /// `"forward"` or `"backward"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Whirl::Forward => "forward",
+            Whirl::Backward => "backward",
+        }
+    }
+}
+
+impl fmt::Display for Whirl {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// The orbit `z(t) = Zf exp(i omega t) + Zb exp(-i omega t)` of a point with real-plane
+/// amplitudes `x = Re[X exp(i omega t)]`, `y = Re[Y exp(i omega t)]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Orbit {
+    /// Forward circular component `Zf = (X + iY)/2` [m].
+    pub forward: Complex64,
+    /// Backward circular component `Zb = conj(X - iY)/2` [m].
+    pub backward: Complex64,
+    /// Major semi-axis `|Zf| + |Zb|` [m].
+    pub major: f64,
+    /// Minor semi-axis `| |Zf| - |Zb| |` [m].
+    pub minor: f64,
+    /// Angle of the major axis from the x axis towards y, `(arg Zf + arg Zb)/2`, reduced to
+    /// `(-pi/2, pi/2]` [rad]. Undefined for a circle (then it is the phase of `Zf` halved).
+    pub angle: f64,
+    /// Forward or backward whirl.
+    pub whirl: Whirl,
+}
+
+impl Orbit {
+    /// The orbit of a point with complex amplitudes `x`, `y` [m].
+    pub fn from_xy(x: Complex64, y: Complex64) -> Orbit {
+        let i = Complex64::i();
+        let forward = (x + i * y) * 0.5;
+        let backward = (x - i * y).conj() * 0.5;
+        let (f, b) = (forward.norm(), backward.norm());
+        let mut angle = 0.5 * (forward.arg() + backward.arg());
+        let half_pi = std::f64::consts::FRAC_PI_2;
+        if angle > half_pi {
+            angle -= std::f64::consts::PI;
+        } else if angle <= -half_pi {
+            angle += std::f64::consts::PI;
+        }
+        Orbit {
+            forward,
+            backward,
+            major: f + b,
+            minor: (f - b).abs(),
+            angle,
+            whirl: if f < b { Whirl::Backward } else { Whirl::Forward },
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    /// Samples the orbit in time and measures its axes directly.
+    fn sampled(x: Complex64, y: Complex64) -> (f64, f64, f64, f64) {
+        let (mut rmax, mut rmin, mut amax) = (0.0f64, f64::INFINITY, 0.0);
+        let mut area_sign = 0.0;
+        let n = 20000;
+        let mut prev = (x.re, y.re);
+        for k in 1..=n {
+            let t = 2.0 * std::f64::consts::PI * k as f64 / n as f64;
+            let e = Complex64::from_polar(1.0, t);
+            let p = ((x * e).re, (y * e).re);
+            let r = (p.0 * p.0 + p.1 * p.1).sqrt();
+            if r > rmax {
+                rmax = r;
+                amax = p.1.atan2(p.0);
+            }
+            rmin = rmin.min(r);
+            area_sign += prev.0 * p.1 - prev.1 * p.0;
+            prev = p;
+        }
+        (rmax, rmin, amax, area_sign)
+    }
+
+    #[test]
+    fn axes_angle_and_sense_match_the_time_signal() {
+        let cases = [
+            (Complex64::new(1.0, 0.2), Complex64::new(0.1, -0.7)),
+            (Complex64::new(0.3, -0.5), Complex64::new(-0.9, 0.4)),
+            (Complex64::new(-0.2, 0.1), Complex64::new(0.6, 0.8)),
+        ];
+        for (x, y) in cases {
+            let o = Orbit::from_xy(x, y);
+            let (rmax, rmin, amax, area) = sampled(x, y);
+            assert_relative_eq!(o.major, rmax, max_relative = 1e-6);
+            assert_relative_eq!(o.minor, rmin, max_relative = 1e-5);
+            // The major axis is a line: compare modulo pi.
+            let d = (o.angle - amax).rem_euclid(std::f64::consts::PI);
+            assert!(d < 1e-3 || d > std::f64::consts::PI - 1e-3, "angle {} vs {}", o.angle, amax);
+            let expected = if area > 0.0 { Whirl::Forward } else { Whirl::Backward };
+            assert_eq!(o.whirl, expected);
+        }
+    }
+
+    #[test]
+    fn pure_forward_motion_is_a_forward_circle() {
+        let z = Complex64::new(0.3, 0.4);
+        let o = Orbit::from_xy(z, -Complex64::i() * z);
+        assert_relative_eq!(o.forward.re, z.re);
+        assert_relative_eq!(o.forward.im, z.im);
+        assert_eq!(o.backward.norm(), 0.0);
+        assert_relative_eq!(o.major, 0.5);
+        assert_relative_eq!(o.minor, 0.5);
+        assert_eq!(o.whirl, Whirl::Forward);
+    }
+}

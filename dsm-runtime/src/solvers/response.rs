@@ -1,0 +1,376 @@
+//! Steady-state synchronous unbalance response (THEORY.md section 5): solve
+//! `K(omega, omega) q = F(omega)` at whirl = spin.
+
+use super::band_lu::{BandLu, LuError};
+use super::unbalance::{unbalance_loads_complex, unbalance_loads_plane};
+use crate::assembly::{assemble_complex, assemble_plane, AssemblyError, BlockTridiagonal, Form};
+use crate::model::{Rotor, RotorError};
+use crate::results::{response_in_element, InteriorError, NodeResponse};
+use num_complex::Complex64;
+use rayon::prelude::*;
+
+/// Why an unbalance response could not be computed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ResponseError {
+    /// The rotor is inconsistent.
+    #[error(transparent)]
+    Rotor(#[from] RotorError),
+    /// The rotor has no unbalance, so there is nothing to respond to.
+    #[error("the rotor has no unbalance")]
+    NoUnbalance,
+    /// The complex form was requested for a rotor with anisotropic bearings.
+    #[error("the complex (isotropic) form cannot represent this rotor's anisotropic bearings")]
+    FormNotApplicable,
+    /// The speed is not a finite number.
+    #[error("speed {0} rad/s is not a finite number")]
+    NonFiniteSpeed(f64),
+    /// The global matrix could not be assembled.
+    #[error("at {speed} rad/s: {source}")]
+    Assembly {
+        /// Spin speed [rad/s].
+        speed: f64,
+        /// The cause.
+        source: AssemblyError,
+    },
+    /// The dynamic stiffness matrix is singular: an undamped rotor at a critical speed.
+    #[error("at {speed} rad/s the dynamic stiffness is singular (a critical speed of an undamped rotor?): {source}")]
+    Singular {
+        /// Spin speed [rad/s].
+        speed: f64,
+        /// The factorisation failure.
+        source: LuError,
+    },
+    /// The solution overflowed.
+    #[error("at {speed} rad/s the response is not finite")]
+    NonFiniteSolution {
+        /// Spin speed [rad/s].
+        speed: f64,
+    },
+}
+
+/// The unbalance response at one spin speed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Response {
+    /// Spin speed `omega` [rad/s] (= whirl speed).
+    pub speed: f64,
+    /// Relative residual `||K q - F||_2 / ||F||_2` of the solve (0 when `F = 0`). It cannot be
+    /// smaller than about `eps ||K|| ||q|| / ||F||`, the effect of rounding `q` to `f64`, which
+    /// is large for rotors with short stiff elements (1e-10 for Nelson-McVaugh at 20000 rpm).
+    pub residual: f64,
+    /// Normwise backward error `||K q - F||_2 / (||K||_F ||q||_2 + ||F||_2)`: how far, relative
+    /// to the data, the solved system is from the assembled one (about `1e-17` when healthy).
+    pub backward_error: f64,
+    /// The formulation that was solved.
+    pub form: Form,
+    /// The response of every node, by node index.
+    pub nodes: Vec<NodeResponse>,
+}
+
+impl Response {
+    /// The exact response at distance `s` [m] from the left end of `element` (see
+    /// [`response_in_element`]).
+    pub fn in_element(&self, rotor: &Rotor, element: usize, s: f64) -> Result<NodeResponse, InteriorError> {
+        let count = rotor.elements.len();
+        if element >= count || element + 1 >= self.nodes.len() {
+            return Err(InteriorError::NoElement { element, count });
+        }
+        response_in_element(rotor, element, s, self.speed, &self.nodes[element], &self.nodes[element + 1])
+    }
+}
+
+/// The unbalance response of `rotor` at spin `speed` [rad/s], in the form the rotor needs
+/// (complex for isotropic bearings, real-plane otherwise). Allocates; for many speeds use a
+/// [`Sweeper`] or [`sweep`].
+pub fn unbalance_response(rotor: &Rotor, speed: f64) -> Result<Response, ResponseError> {
+    Ok(Sweeper::new(rotor)?.solve(speed)?.clone())
+}
+
+/// As [`unbalance_response`], in a chosen form (the real-plane form is valid for every rotor;
+/// the complex form only for isotropic bearings).
+pub fn unbalance_response_in(rotor: &Rotor, speed: f64, form: Form) -> Result<Response, ResponseError> {
+    Ok(Sweeper::with_form(rotor, form)?.solve(speed)?.clone())
+}
+
+/// Preallocated storage for one formulation.
+#[derive(Debug, Clone)]
+struct Workspace<const N: usize> {
+    k: BlockTridiagonal<N>,
+    lu: BandLu,
+    f: Vec<Complex64>,
+    q: Vec<Complex64>,
+    r: Vec<Complex64>,
+}
+
+impl<const N: usize> Workspace<N> {
+    fn new(nodes: usize) -> Self {
+        let z = vec![Complex64::new(0.0, 0.0); N * nodes];
+        Workspace { k: BlockTridiagonal::zeros(nodes), lu: BandLu::new::<N>(nodes), f: z.clone(), q: z.clone(), r: z }
+    }
+
+    /// Solves `K q = f` (with `k` and `f` filled) by band LU and iterative refinement with
+    /// residuals in double-double arithmetic (see `BlockTridiagonal::residual_extended`), and
+    /// returns the relative residual `||f - K q|| / ||f||` and the backward error.
+    fn solve(&mut self, speed: f64) -> Result<(f64, f64), ResponseError> {
+        let fnorm = norm(&self.f);
+        if fnorm == 0.0 {
+            self.q.iter_mut().for_each(|z| *z = Complex64::new(0.0, 0.0));
+            return Ok((0.0, 0.0));
+        }
+        self.lu.factor(&self.k).map_err(|source| ResponseError::Singular { speed, source })?;
+        self.q.copy_from_slice(&self.f);
+        self.lu.solve_in_place(&mut self.q);
+        for _ in 0..MAX_REFINEMENTS {
+            self.k.residual_extended(&self.q, &self.f, &mut self.r);
+            self.lu.solve_in_place(&mut self.r);
+            for (q, d) in self.q.iter_mut().zip(&self.r) {
+                *q += *d;
+            }
+            if !(norm(&self.r) > f64::EPSILON * norm(&self.q)) {
+                break;
+            }
+        }
+        if !self.q.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+            return Err(ResponseError::NonFiniteSolution { speed });
+        }
+        self.k.residual_extended(&self.q, &self.f, &mut self.r);
+        let rnorm = norm(&self.r);
+        Ok((rnorm / fnorm, rnorm / (self.k.frobenius_norm() * norm(&self.q) + fnorm)))
+    }
+}
+
+/// Refinement steps at most; each gains about `-log10(eps * cond)` digits, so three suffice
+/// whenever `cond < 1e10` and the loop stops as soon as the correction is below rounding.
+const MAX_REFINEMENTS: usize = 3;
+
+fn norm(v: &[Complex64]) -> f64 {
+    // Scaled to avoid overflow of the squares for huge amplitudes.
+    let m = v.iter().fold(0.0f64, |m, z| m.max(z.norm()));
+    if m == 0.0 || !m.is_finite() {
+        return m;
+    }
+    m * v.iter().map(|z| (z / m).norm_sqr()).sum::<f64>().sqrt()
+}
+
+#[derive(Debug, Clone)]
+enum Engine {
+    Complex(Box<Workspace<2>>),
+    Plane(Box<Workspace<4>>),
+}
+
+/// A reusable unbalance-response solver for one rotor: all storage is allocated in
+/// [`Sweeper::new`], and [`Sweeper::solve`] does no heap allocation, so sweeping many speeds
+/// costs only arithmetic.
+#[derive(Debug, Clone)]
+pub struct Sweeper<'r> {
+    rotor: &'r Rotor,
+    engine: Engine,
+    response: Response,
+}
+
+impl<'r> Sweeper<'r> {
+    /// A solver for `rotor` in the form it needs ([`Form::for_rotor`]).
+    pub fn new(rotor: &'r Rotor) -> Result<Self, ResponseError> {
+        Self::with_form(rotor, Form::for_rotor(rotor))
+    }
+
+    /// A solver for `rotor` in `form`.
+    pub fn with_form(rotor: &'r Rotor, form: Form) -> Result<Self, ResponseError> {
+        rotor.validate()?;
+        if rotor.unbalances.is_empty() {
+            return Err(ResponseError::NoUnbalance);
+        }
+        if form == Form::Complex && !rotor.is_isotropic() {
+            return Err(ResponseError::FormNotApplicable);
+        }
+        Ok(Self::build(rotor, form))
+    }
+
+    /// Construction after validation; infallible.
+    fn build(rotor: &'r Rotor, form: Form) -> Self {
+        let nodes = rotor.node_count();
+        let engine = match form {
+            Form::Complex => Engine::Complex(Box::new(Workspace::new(nodes))),
+            Form::RealPlane => Engine::Plane(Box::new(Workspace::new(nodes))),
+        };
+        let response = Response {
+            speed: 0.0,
+            residual: 0.0,
+            backward_error: 0.0,
+            form,
+            nodes: (0..nodes).map(NodeResponse::zero).collect(),
+        };
+        Sweeper { rotor, engine, response }
+    }
+
+    /// The rotor.
+    pub fn rotor(&self) -> &'r Rotor {
+        self.rotor
+    }
+
+    /// The formulation in use.
+    pub fn form(&self) -> Form {
+        self.response.form
+    }
+
+    /// The response at spin `speed` [rad/s], computed into internal storage (no allocation).
+    /// At `speed = 0` the unbalance force vanishes and the response is exactly zero.
+    pub fn solve(&mut self, speed: f64) -> Result<&Response, ResponseError> {
+        if !speed.is_finite() {
+            return Err(ResponseError::NonFiniteSpeed(speed));
+        }
+        let rotor = self.rotor;
+        let assembly = |source| ResponseError::Assembly { speed, source };
+        let (residual, backward_error) = match &mut self.engine {
+            Engine::Complex(w) => {
+                unbalance_loads_complex(rotor, speed, &mut w.f);
+                if norm(&w.f) > 0.0 {
+                    assemble_complex(rotor, speed, speed, &mut w.k).map_err(assembly)?;
+                }
+                let res = w.solve(speed)?;
+                for (n, out) in self.response.nodes.iter_mut().enumerate() {
+                    *out = NodeResponse::from_complex(n, w.q[2 * n], w.q[2 * n + 1]);
+                }
+                res
+            }
+            Engine::Plane(w) => {
+                unbalance_loads_plane(rotor, speed, &mut w.f);
+                if norm(&w.f) > 0.0 {
+                    assemble_plane(rotor, speed, speed, &mut w.k).map_err(assembly)?;
+                }
+                let res = w.solve(speed)?;
+                for (n, out) in self.response.nodes.iter_mut().enumerate() {
+                    let q = &w.q[4 * n..4 * n + 4];
+                    *out = NodeResponse::from_plane(n, q[0], q[1], q[2], q[3]);
+                }
+                res
+            }
+        };
+        self.response.speed = speed;
+        self.response.residual = residual;
+        self.response.backward_error = backward_error;
+        Ok(&self.response)
+    }
+
+    /// Computes every speed of `out` into `out` (no allocation).
+    fn fill(&mut self, speeds: &[f64], residuals: &mut [f64], nodes: &mut [NodeResponse], errors: &mut [Option<ResponseError>]) {
+        let nn = self.response.nodes.len();
+        for (i, &w) in speeds.iter().enumerate() {
+            let slot = &mut nodes[i * nn..(i + 1) * nn];
+            match self.solve(w) {
+                Ok(r) => {
+                    residuals[i] = r.residual;
+                    slot.copy_from_slice(&r.nodes);
+                    errors[i] = None;
+                }
+                Err(e) => {
+                    residuals[i] = f64::NAN;
+                    for (n, s) in slot.iter_mut().enumerate() {
+                        *s = NodeResponse::zero(n);
+                    }
+                    errors[i] = Some(e);
+                }
+            }
+        }
+    }
+}
+
+/// Responses at many speeds, stored flat (point-major) so a sweep allocates once.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResponseSweep {
+    /// Spin speeds [rad/s].
+    pub speeds: Vec<f64>,
+    /// Relative residual of every point (NaN where the point failed).
+    pub residuals: Vec<f64>,
+    /// The formulation.
+    pub form: Form,
+    nodes_per_point: usize,
+    nodes: Vec<NodeResponse>,
+    errors: Vec<Option<ResponseError>>,
+}
+
+/// One point of a [`ResponseSweep`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SweepPoint<'a> {
+    /// Spin speed [rad/s].
+    pub speed: f64,
+    /// Relative residual.
+    pub residual: f64,
+    /// The response of every node.
+    pub nodes: &'a [NodeResponse],
+}
+
+impl ResponseSweep {
+    fn allocate(rotor: &Rotor, form: Form, speeds: &[f64]) -> Self {
+        let nn = rotor.node_count();
+        let n = speeds.len();
+        ResponseSweep {
+            speeds: speeds.to_vec(),
+            residuals: vec![0.0; n],
+            form,
+            nodes_per_point: nn,
+            nodes: (0..n * nn).map(|k| NodeResponse::zero(k % nn)).collect(),
+            errors: vec![None; n],
+        }
+    }
+
+    /// Number of speeds.
+    pub fn len(&self) -> usize {
+        self.speeds.len()
+    }
+
+    /// Whether there are no speeds.
+    pub fn is_empty(&self) -> bool {
+        self.speeds.is_empty()
+    }
+
+    /// Point `i`, or the error that point met.
+    pub fn point(&self, i: usize) -> Result<SweepPoint<'_>, &ResponseError> {
+        if let Some(e) = &self.errors[i] {
+            return Err(e);
+        }
+        let nn = self.nodes_per_point;
+        Ok(SweepPoint { speed: self.speeds[i], residual: self.residuals[i], nodes: &self.nodes[i * nn..(i + 1) * nn] })
+    }
+
+    /// All points in order.
+    pub fn points(&self) -> impl Iterator<Item = Result<SweepPoint<'_>, &ResponseError>> + '_ {
+        (0..self.len()).map(move |i| self.point(i))
+    }
+
+    /// The largest residual over the successful points (0 if none).
+    pub fn max_residual(&self) -> f64 {
+        self.residuals.iter().filter(|r| !r.is_nan()).fold(0.0, |m, &r| m.max(r))
+    }
+}
+
+/// Unbalance responses at every speed in `speeds` [rad/s], serially. Errors of single points
+/// (e.g. an undamped rotor exactly at a critical speed) are kept per point.
+pub fn sweep(rotor: &Rotor, speeds: &[f64]) -> Result<ResponseSweep, ResponseError> {
+    let mut sw = Sweeper::new(rotor)?;
+    let mut out = ResponseSweep::allocate(rotor, sw.form(), speeds);
+    sw.fill(&out.speeds.clone(), &mut out.residuals, &mut out.nodes, &mut out.errors);
+    Ok(out)
+}
+
+/// Points a parallel task takes at once: enough to amortise one [`Sweeper`] a task.
+const CHUNK: usize = 16;
+
+/// As [`sweep`], on rayon's thread pool. Every point runs exactly the arithmetic of the serial
+/// sweep (each point is assembled and factorised from scratch in its own workspace), so the
+/// results are bit-identical to [`sweep`].
+pub fn sweep_parallel(rotor: &Rotor, speeds: &[f64]) -> Result<ResponseSweep, ResponseError> {
+    let form = Sweeper::new(rotor)?.form();
+    let mut out = ResponseSweep::allocate(rotor, form, speeds);
+    let nn = out.nodes_per_point;
+    let ResponseSweep { speeds, residuals, nodes, errors, .. } = &mut out;
+    speeds
+        .par_chunks(CHUNK)
+        .zip(residuals.par_chunks_mut(CHUNK))
+        .zip(nodes.par_chunks_mut(CHUNK * nn))
+        .zip(errors.par_chunks_mut(CHUNK))
+        .for_each_init(
+            || Sweeper::build(rotor, form),
+            |sw, (((s, r), n), e)| sw.fill(s, r, n, e),
+        );
+    Ok(out)
+}

@@ -1,0 +1,67 @@
+//! The synchronous unbalance load vector (THEORY.md section 5).
+
+use crate::assembly::{is_fixed, ComplexForm, PlaneForm};
+use crate::model::Rotor;
+use num_complex::Complex64;
+
+/// Complex-form loads at spin `omega` [rad/s]: `F_Z = me omega^2 exp(i phi)` [N] on each
+/// unbalanced node. Since `f_x + i f_y = me omega^2 exp(i (omega t + phi))`, this is the
+/// forward-whirl load `F_Z exp(i omega t)`. It is the real-plane pair of
+/// [`unbalance_loads_plane`] seen through `Zf = (X + iY)/2`: `(F_X + i F_Y)/2 = F_X = F_Z`, and
+/// the backward part `conj(F_X - i F_Y)/2` vanishes, so an isotropic rotor answers with pure
+/// forward whirl `X = Z`, `Y = -i Z`.
+/// Rigidly supported DOFs get zero (their displacement is prescribed). Does not allocate.
+pub fn unbalance_loads_complex(rotor: &Rotor, omega: f64, f: &mut [Complex64]) {
+    f.iter_mut().for_each(|z| *z = Complex64::new(0.0, 0.0));
+    for u in &rotor.unbalances {
+        if !is_fixed::<2, ComplexForm>(rotor, u.node, 0) {
+            f[2 * u.node] += Complex64::from_polar(u.me * omega * omega, u.phase);
+        }
+    }
+}
+
+/// Real-plane loads at spin `omega` [rad/s]: `F_X = me omega^2 exp(i phi)`,
+/// `F_Y = -i me omega^2 exp(i phi)` [N], i.e. `f_x = me omega^2 cos(omega t + phi)`,
+/// `f_y = me omega^2 sin(omega t + phi)`. Does not allocate.
+pub fn unbalance_loads_plane(rotor: &Rotor, omega: f64, f: &mut [Complex64]) {
+    f.iter_mut().for_each(|z| *z = Complex64::new(0.0, 0.0));
+    for u in &rotor.unbalances {
+        let fx = Complex64::from_polar(u.me * omega * omega, u.phase);
+        if !is_fixed::<4, PlaneForm>(rotor, u.node, 0) {
+            f[4 * u.node] += fx;
+        }
+        if !is_fixed::<4, PlaneForm>(rotor, u.node, 2) {
+            f[4 * u.node + 2] += -Complex64::i() * fx;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::*;
+
+    #[test]
+    fn plane_loads_are_the_rotating_force() {
+        let m = Material::with_poisson(2e11, 7800.0, 0.3).unwrap();
+        let el = ShaftElement::new(0.5, 0.05, 0.0, m, None, BeamTheory::Timoshenko).unwrap();
+        let unb = vec![Unbalance::new(1, 2e-3, 0.7).unwrap()];
+        let r = Rotor::new("u", vec![el], vec![], vec![], vec![], unb).unwrap();
+        let w = 100.0;
+        let mut f = vec![Complex64::new(0.0, 0.0); 8];
+        unbalance_loads_plane(&r, w, &mut f);
+        for k in 0..16 {
+            let t = k as f64 * 0.01;
+            let e = Complex64::from_polar(1.0, w * t);
+            let fx = (f[4] * e).re;
+            let fy = (f[6] * e).re;
+            let expect = 2e-3 * w * w;
+            assert!((fx - expect * (w * t + 0.7).cos()).abs() < 1e-9 * expect);
+            assert!((fy - expect * (w * t + 0.7).sin()).abs() < 1e-9 * expect);
+        }
+        let mut fc = vec![Complex64::new(0.0, 0.0); 4];
+        unbalance_loads_complex(&r, w, &mut fc);
+        // f_x + i f_y = F_Z exp(i omega t).
+        assert!((fc[2] - (f[4] + Complex64::i() * f[6]) * 0.5).norm() < 1e-12 * fc[2].norm());
+    }
+}
