@@ -1,0 +1,321 @@
+//! Paper reproduction: unbalance responses of Raffa & Vatta (1996) against the independent
+//! 40-digit references in `../shared/reference/`.
+//!
+//! The rotors are built in code from `../shared/rotors/*.toml` (TODO: switch to
+//! `Rotor::from_file` once the rotor-file loader is merged).
+//!
+//! Tolerances: 1e-9 relative wherever the reference is exact. The minor semi-axis `b` is a
+//! difference `| |Zf| - |Zb| |` that cancels where the whirl changes direction, so it is
+//! compared to 1e-9 of the major semi-axis (the orbit's size), not of itself. Tests marked
+//! `#[ignore]` hold the same 1e-9 but fail with the current direct kernel (`kernels::direct`),
+//! which loses digits on short elements and at low speed; the measured errors are in the
+//! ignore reasons. Run them with `cargo test --release -- --ignored` once the generated
+//! kernels are in.
+
+use dsm_runtime::results::{NodeResponse, Whirl};
+use dsm_runtime::solvers::{sweep_parallel, unbalance_response};
+use num_complex::Complex64;
+use dsm_runtime::*;
+use serde_json::Value;
+
+fn reference(name: &str) -> Value {
+    // `../shared` from the main checkout; `../../shared` from a worktree under `/work/wt/`.
+    let root = env!("CARGO_MANIFEST_DIR");
+    let path = [format!("{root}/../shared/reference/{name}"), format!("{root}/../../shared/reference/{name}")]
+        .into_iter()
+        .find(|p| std::path::Path::new(p).exists())
+        .unwrap_or_else(|| panic!("reference file {name} not found next to {root}"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    serde_json::from_str(&text).unwrap()
+}
+
+fn num(v: &Value) -> f64 {
+    v.as_f64().unwrap()
+}
+
+/// `nelson-mcvaugh(-rayleigh).toml`: 18 elements, disk at node 4, bearings at nodes 10 and 14.
+/// `last` is the length of the last element (0.0127 m for 358.1 mm, 0.0102 m for 355.6 mm,
+/// 0.0096 m for 355.0 mm), `ip` the disk's polar inertia.
+fn nelson_mcvaugh(theory: BeamTheory, last: f64, ip: f64) -> Rotor {
+    let steel = Material::with_poisson(2.078e11, 7806.0, 0.3).unwrap();
+    let geometry: [(f64, f64, f64); 18] = [
+        (0.0127, 0.0102, 0.0),
+        (0.0381, 0.0204, 0.0),
+        (0.0254, 0.0152, 0.0),
+        (0.0127, 0.0406, 0.0),
+        (0.0127, 0.0406, 0.0),
+        (0.0051, 0.066, 0.0),
+        (0.0076, 0.066, 0.0304),
+        (0.0127, 0.0508, 0.0356),
+        (0.0076, 0.0508, 0.0),
+        (0.0305, 0.0254, 0.0),
+        (0.0254, 0.0254, 0.0),
+        (0.0381, 0.0304, 0.0),
+        (0.0381, 0.0304, 0.0),
+        (0.0203, 0.0254, 0.0),
+        (0.0178, 0.0254, 0.0),
+        (0.0102, 0.0762, 0.0),
+        (0.0304, 0.0406, 0.0),
+        (last, 0.0406, 0.0304),
+    ];
+    let elements = geometry
+        .iter()
+        .map(|&(l, od, id)| ShaftElement::new(l, od, id, steel, None, theory).unwrap())
+        .collect();
+    let b = BearingCoefficients {
+        kxx: 3.503e7,
+        kxy: -0.876e7,
+        kyx: -0.876e7,
+        kyy: 3.503e7,
+        cxx: 1.752e3,
+        cyy: 1.752e3,
+        ..Default::default()
+    };
+    Rotor::new(
+        "nelson-mcvaugh",
+        elements,
+        vec![Disk::new(4, 1.401, 0.00136, ip).unwrap()],
+        vec![Bearing::constant(10, b).unwrap(), Bearing::constant(14, b).unwrap()],
+        vec![],
+        vec![Unbalance::new(4, 1.401e-4, 0.0).unwrap()],
+    )
+    .unwrap()
+}
+
+/// `kikuchi-three-disk.toml`.
+fn kikuchi() -> Rotor {
+    let steel = Material::with_poisson(2.07e11, 7750.0, 0.3).unwrap();
+    let kappa = Some(0.680272108843537);
+    let elements = [0.131, 0.2, 0.2, 0.2, 0.2, 0.131]
+        .iter()
+        .map(|&l| ShaftElement::new(l, 0.04, 0.0, steel, kappa, BeamTheory::Timoshenko).unwrap())
+        .collect();
+    let b = BearingCoefficients { kxx: 1.0e7, kyy: 5.0e6, cxx: 2.0e3, cyy: 2.0e3, ..Default::default() };
+    let disks = (2..=4).map(|n| Disk::new(n, 13.47, 0.0511, 0.102).unwrap()).collect();
+    Rotor::new(
+        "kikuchi-three-disk",
+        elements,
+        disks,
+        vec![Bearing::constant(1, b).unwrap(), Bearing::constant(5, b).unwrap()],
+        vec![],
+        vec![Unbalance::new(2, 1.347e-4, 0.0).unwrap()],
+    )
+    .unwrap()
+}
+
+const E: f64 = 1e-4;
+
+fn rpm(n: f64) -> f64 {
+    n * std::f64::consts::PI / 30.0
+}
+
+/// Relative error, and the error of `b` relative to the orbit size `a`.
+fn check_orbit(what: &str, n: &NodeResponse, a: f64, b: f64, tol: f64) {
+    let o = n.orbit;
+    let ea = (o.major - a).abs() / a;
+    let eb = (o.minor - b).abs() / a;
+    assert!(ea <= tol && eb <= tol, "{what}: a {} vs {a} ({ea:.1e}), b {} vs {b} ({eb:.1e} of a)", o.major, o.minor);
+}
+
+fn whirl(v: &Value) -> Whirl {
+    match v.as_str().unwrap() {
+        "forward" => Whirl::Forward,
+        "backward" => Whirl::Backward,
+        other => panic!("whirl {other}"),
+    }
+}
+
+fn last_element(total_mm: f64) -> f64 {
+    if (total_mm - 358.1).abs() < 1e-9 {
+        0.0127
+    } else if (total_mm - 355.6).abs() < 1e-9 {
+        0.0102
+    } else {
+        assert!((total_mm - 355.0).abs() < 1e-9);
+        0.0096
+    }
+}
+
+/// Table 2 rows of one theory: a/e and b/e at the disk (node 4) at 20000 and 40000 rpm.
+fn table2(theory: BeamTheory, tol: f64) {
+    let refs = reference("nelson_mcvaugh_table2_fig8.json");
+    let rows: Vec<&Value> = refs["table2"].as_array().unwrap().iter().filter(|r| r["theory"] == theory.name()).collect();
+    assert!(!rows.is_empty());
+    for row in rows {
+        let total = num(&row["total_length_mm"]);
+        let rotor = nelson_mcvaugh(theory, last_element(total), num(&row["Ip"]));
+        for tag in ["20000", "40000"] {
+            let r = unbalance_response(&rotor, rpm(tag.parse().unwrap())).unwrap();
+            assert!(r.backward_error < 1e-15, "backward error {}", r.backward_error);
+            let (a, b) = (num(&row[format!("a_e_{tag}")]) * E, num(&row[format!("b_e_{tag}")]) * E);
+            check_orbit(&format!("{theory} {total} mm Ip {} {tag} rpm", row["Ip"]), &r.nodes[4], a, b, tol);
+        }
+    }
+}
+
+#[test]
+fn table2_timoshenko_to_reference() {
+    // Measured: 4e-12.
+    table2(BeamTheory::Timoshenko, 1e-9);
+}
+
+#[test]
+#[ignore = "direct Rayleigh kernel: measured 4.6e-9 at 20000 rpm (3e-10 at 40000); needs the generated kernels"]
+fn table2_rayleigh_to_reference() {
+    table2(BeamTheory::Rayleigh, 1e-9);
+}
+
+/// The paper's printed Table 2 (Rayleigh, Ip = 2.03e-3, the reading that reproduces it), to
+/// half a unit of its last printed digit.
+#[test]
+fn table2_rayleigh_reproduces_the_paper() {
+    let refs = reference("nelson_mcvaugh_table2_fig8.json");
+    for row in refs["table2"].as_array().unwrap() {
+        if row["theory"] != "rayleigh" || num(&row["Ip"]) != 0.00203 {
+            continue;
+        }
+        let total = num(&row["total_length_mm"]);
+        let rotor = nelson_mcvaugh(BeamTheory::Rayleigh, last_element(total), 0.00203);
+        let paper: Vec<f64> = row["paper"].as_array().unwrap().iter().map(num).collect();
+        let mut ours = Vec::new();
+        for n in [20000.0, 40000.0] {
+            let o = unbalance_response(&rotor, rpm(n)).unwrap().nodes[4].orbit;
+            ours.extend([o.major / E, o.minor / E]);
+        }
+        for (p, o) in paper.iter().zip(&ours) {
+            assert!((p - o).abs() <= 5e-6, "{total} mm: paper {p}, ours {o}");
+        }
+    }
+}
+
+/// The Fig. 8 curve (Timoshenko, 358.1 mm) from 10 to 3000 rad/s, as one parallel sweep.
+#[test]
+fn fig8_timoshenko_curve() {
+    let refs = reference("nelson_mcvaugh_table2_fig8.json");
+    let rotor = nelson_mcvaugh(BeamTheory::Timoshenko, 0.0127, 0.00203);
+    let pts: Vec<&Value> = refs["fig8_timoshenko_358p1"].as_array().unwrap().iter().filter(|p| num(&p["omega"]) >= 10.0).collect();
+    assert!(pts.len() > 290);
+    let speeds: Vec<f64> = pts.iter().map(|p| num(&p["omega"])).collect();
+    let sw = sweep_parallel(&rotor, &speeds).unwrap();
+    for (i, p) in pts.iter().enumerate() {
+        let point = sw.point(i).unwrap();
+        let n = &point.nodes[4];
+        // Measured: 1.7e-9 relative on b where b/a = 0.003; 6e-11 on b relative to a.
+        check_orbit(&format!("{} rad/s", speeds[i]), n, num(&p["a_e"]) * E, num(&p["b_e"]) * E, 1e-9);
+        assert_eq!(n.orbit.whirl, whirl(&p["whirl"]), "{} rad/s", speeds[i]);
+    }
+}
+
+#[test]
+#[ignore = "direct kernel at low speed: measured 4.7e-7 at 0.5 rad/s; needs the generated kernels"]
+fn fig8_timoshenko_curve_at_low_speed() {
+    let refs = reference("nelson_mcvaugh_table2_fig8.json");
+    let rotor = nelson_mcvaugh(BeamTheory::Timoshenko, 0.0127, 0.00203);
+    for p in refs["fig8_timoshenko_358p1"].as_array().unwrap().iter().filter(|p| num(&p["omega"]) < 10.0) {
+        let r = unbalance_response(&rotor, num(&p["omega"])).unwrap();
+        check_orbit(&format!("{} rad/s", p["omega"]), &r.nodes[4], num(&p["a_e"]) * E, num(&p["b_e"]) * E, 1e-9);
+    }
+}
+
+#[test]
+#[ignore = "direct Rayleigh kernel: measured up to 4.2e-7 above 10 rad/s; needs the generated kernels"]
+fn fig8_rayleigh_curve() {
+    let refs = reference("nelson_mcvaugh_table2_fig8.json");
+    let rotor = nelson_mcvaugh(BeamTheory::Rayleigh, 0.0127, 0.00203);
+    for p in refs["fig8_rayleigh_358p1"].as_array().unwrap() {
+        let r = unbalance_response(&rotor, num(&p["omega"])).unwrap();
+        check_orbit(&format!("{} rad/s", p["omega"]), &r.nodes[4], num(&p["a_e"]) * E, num(&p["b_e"]) * E, 1e-9);
+        assert_eq!(r.nodes[4].orbit.whirl, whirl(&p["whirl"]));
+    }
+}
+
+/// Amplitude `a` at a reference peak, and that it is a local maximum there.
+fn check_peak(rotor: &Rotor, node: usize, w: f64, a: f64, b: Option<f64>, class: Option<Whirl>) {
+    let at = |w: f64| unbalance_response(rotor, w).unwrap().nodes[node];
+    let n = at(w);
+    let rel = (n.orbit.major - a).abs() / a;
+    assert!(rel <= 1e-9, "peak {w} rad/s: a {} vs {a} ({rel:.1e})", n.orbit.major);
+    if let Some(b) = b {
+        assert!((n.orbit.minor - b).abs() <= 1e-9 * a, "peak {w} rad/s: b {} vs {b}", n.orbit.minor);
+    }
+    if let Some(c) = class {
+        assert_eq!(n.orbit.whirl, c, "peak {w} rad/s");
+    }
+    let dw = 1e-3 * w;
+    assert!(at(w - dw).orbit.major < n.orbit.major && at(w + dw).orbit.major < n.orbit.major, "not a maximum at {w}");
+}
+
+#[test]
+fn fig8_timoshenko_peaks() {
+    let refs = reference("nelson_mcvaugh_table2_fig8.json");
+    let rotor = nelson_mcvaugh(BeamTheory::Timoshenko, 0.0127, 0.00203);
+    let peaks = refs["fig8_timoshenko_358p1_peaks"].as_array().unwrap();
+    assert_eq!(peaks.len(), 2);
+    for p in peaks {
+        check_peak(&rotor, 4, num(&p["omega_peak"]), num(&p["a_e"]) * E, Some(num(&p["b_e"]) * E), Some(whirl(&p["whirl"])));
+    }
+}
+
+/// Kikuchi's three-disk rotor (Fig. 6): X, Y, a, b at disk 1 (node 2) and a, b at disks 2 and
+/// 3, 5 to 3000 rad/s. Measured: 2.5e-11 at worst (5 rad/s), 6e-12 above 10 rad/s.
+#[test]
+fn kikuchi_fig6_response() {
+    let refs = reference("kikuchi_fig6.json");
+    let rotor = kikuchi();
+    let pts = refs["response_disk1"].as_array().unwrap();
+    assert_eq!(pts.len(), 600);
+    let speeds: Vec<f64> = pts.iter().map(|p| num(&p["omega"])).collect();
+    let sw = sweep_parallel(&rotor, &speeds).unwrap();
+    let c = |v: &Value| Complex64::new(num(&v[0]), num(&v[1]));
+    for (i, p) in pts.iter().enumerate() {
+        let point = sw.point(i).unwrap();
+        let what = format!("{} rad/s", speeds[i]);
+        let d1 = &point.nodes[2];
+        let (x, y) = (c(&p["X"]), c(&p["Y"]));
+        let size = x.norm().max(y.norm());
+        assert!((d1.x - x).norm() <= 1e-9 * size, "{what}: X {} vs {x}", d1.x);
+        assert!((d1.y - y).norm() <= 1e-9 * size, "{what}: Y {} vs {y}", d1.y);
+        check_orbit(&format!("disk 1 {what}"), d1, num(&p["a"]), num(&p["b"]), 1e-9);
+        assert_eq!(d1.orbit.whirl, whirl(&p["whirl"]), "{what}");
+        check_orbit(&format!("disk 2 {what}"), &point.nodes[3], num(&p["a_disk2"]), num(&p["b_disk2"]), 1e-9);
+        check_orbit(&format!("disk 3 {what}"), &point.nodes[4], num(&p["a_disk3"]), num(&p["b_disk3"]), 1e-9);
+    }
+}
+
+#[test]
+fn kikuchi_fig6_peaks() {
+    let refs = reference("kikuchi_fig6.json");
+    let rotor = kikuchi();
+    let peaks = refs["peaks_a_disk1"].as_array().unwrap();
+    assert_eq!(peaks.len(), 7);
+    for p in peaks {
+        check_peak(&rotor, 2, num(&p["omega_peak"]), num(&p["a"]), Some(num(&p["b"])), Some(whirl(&p["whirl"])));
+    }
+}
+
+/// The exact method needs no mesh: splitting every element in two changes nothing but
+/// rounding. Measured 9e-12 (Timoshenko); the direct Rayleigh kernel drifts by 1e-7.
+#[test]
+fn splitting_elements_changes_nothing() {
+    let rotor = nelson_mcvaugh(BeamTheory::Timoshenko, 0.0127, 0.00203);
+    let mut split = rotor.clone();
+    split.elements = rotor.elements.iter().flat_map(|e| [ShaftElement { length: e.length / 2.0, ..*e }; 2]).collect();
+    split.disks.iter_mut().for_each(|d| d.node *= 2);
+    split.bearings.iter_mut().for_each(|b| b.node *= 2);
+    split.unbalances.iter_mut().for_each(|u| u.node *= 2);
+    for w in [500.0, 1449.883156079261, 2094.0] {
+        let a = unbalance_response(&rotor, w).unwrap();
+        let b = unbalance_response(&split, w).unwrap();
+        for n in 0..rotor.node_count() {
+            let (p, q) = (a.nodes[n], b.nodes[2 * n]);
+            let size = p.orbit.major;
+            assert!((p.x - q.x).norm() <= 1e-9 * size && (p.y - q.y).norm() <= 1e-9 * size, "node {n} at {w}");
+            // The inserted mid-nodes equal the exact interior field of the coarse rotor.
+            if n + 1 < rotor.node_count() {
+                let mid = a.in_element(&rotor, n, rotor.elements[n].length / 2.0).unwrap();
+                let m = b.nodes[2 * n + 1];
+                assert!((mid.x - m.x).norm() <= 1e-9 * m.orbit.major.max(size), "mid {n} at {w}");
+            }
+        }
+    }
+}
