@@ -1,1 +1,43 @@
-fn main() {}
+//! `dsm`: exact rotordynamics by the dynamic stiffness method, command line.
+#![forbid(unsafe_code)]
+
+mod cli;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Exact rotordynamics by the dynamic stiffness method (Raffa & Vatta, 1996). SI units,
+/// speeds in rad/s.
+#[derive(Debug, Parser)]
+#[command(name = "dsm", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Steady-state unbalance response at one or many spin speeds.
+    Response(cli::response::ResponseArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            if !e.use_stderr() {
+                // --help and --version: print as clap formats them.
+                let _ = e.print();
+                return ExitCode::SUCCESS;
+            }
+            return cli::error::fail(&cli::error::CliError::BadInput(cli::error::first_line(&e.to_string())));
+        }
+    };
+    let result = match &cli.command {
+        Command::Response(args) => cli::response::run(args, &mut std::io::stdout().lock()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => cli::error::fail(&e),
+    }
+}

@@ -218,7 +218,7 @@ fn fig8_timoshenko_curve_at_low_speed() {
 }
 
 #[test]
-#[ignore = "direct Rayleigh kernel: measured up to 4.2e-7 above 10 rad/s; needs the generated kernels"]
+#[ignore = "direct Rayleigh kernel: measured 4.3e-6 at 0.5 rad/s, up to 4.2e-7 above 10 rad/s; needs the generated kernels"]
 fn fig8_rayleigh_curve() {
     let refs = reference("nelson_mcvaugh_table2_fig8.json");
     let rotor = nelson_mcvaugh(BeamTheory::Rayleigh, 0.0127, 0.00203);

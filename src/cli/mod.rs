@@ -1,0 +1,4 @@
+//! Subcommands of the `dsm` command line, one file each.
+
+pub mod error;
+pub mod response;

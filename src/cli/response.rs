@@ -1,0 +1,323 @@
+//! `dsm response`: the steady-state unbalance response at one or many spin speeds.
+
+use super::error::CliError;
+use clap::{ArgGroup, Args};
+use dsm_runtime::results::NodeResponse;
+use dsm_runtime::solvers::{sweep_parallel, ResponseSweep};
+use dsm_runtime::{BeamTheory, Rotor};
+use serde::Serialize;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// Arguments of `dsm response`.
+#[derive(Debug, Clone, Args)]
+#[command(group(ArgGroup::new("speed_choice").required(true).args(["speed", "speeds"])))]
+#[command(group(ArgGroup::new("format").args(["json", "csv"])))]
+pub struct ResponseArgs {
+    /// The rotor file (TOML).
+    pub rotor: PathBuf,
+    /// One spin speed [rad/s].
+    #[arg(long, value_name = "W", allow_negative_numbers = true)]
+    pub speed: Option<f64>,
+    /// Evenly spaced spin speeds [rad/s], both ends included.
+    #[arg(long, value_name = "START:STOP:COUNT", value_parser = parse_speeds)]
+    pub speeds: Option<SpeedRange>,
+    /// Report only these nodes (repeatable; default: every node).
+    #[arg(long = "node", value_name = "K")]
+    pub nodes: Vec<usize>,
+    /// Override the beam theory of every element (euler-bernoulli, shear, rayleigh, timoshenko).
+    #[arg(long, value_name = "THEORY")]
+    pub beam: Option<BeamTheory>,
+    /// JSON output.
+    #[arg(long)]
+    pub json: bool,
+    /// CSV output, one row a speed and node.
+    #[arg(long)]
+    pub csv: bool,
+}
+
+/// `START:STOP:COUNT`: `COUNT` speeds [rad/s] from `START` to `STOP` inclusive.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpeedRange {
+    /// First speed [rad/s].
+    pub start: f64,
+    /// Last speed [rad/s].
+    pub stop: f64,
+    /// Number of speeds (at least 1).
+    pub count: usize,
+}
+
+impl SpeedRange {
+    /// The speeds [rad/s].
+    pub fn speeds(&self) -> Vec<f64> {
+        if self.count == 1 {
+            return vec![self.start];
+        }
+        let step = (self.stop - self.start) / (self.count - 1) as f64;
+        (0..self.count)
+            .map(|k| if k + 1 == self.count { self.stop } else { self.start + step * k as f64 })
+            .collect()
+    }
+}
+
+fn parse_speeds(s: &str) -> Result<SpeedRange, String> {
+    let parts: Vec<&str> = s.split(':').collect();
+    let [a, b, c] = parts.as_slice() else {
+        return Err(format!("`{s}` is not START:STOP:COUNT"));
+    };
+    let num = |t: &str, what: &str| -> Result<f64, String> {
+        let v: f64 = t.trim().parse().map_err(|_| format!("{what} `{t}` is not a number"))?;
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(format!("{what} `{t}` is not finite"))
+        }
+    };
+    let count: usize = c.trim().parse().map_err(|_| format!("COUNT `{c}` is not a whole number"))?;
+    if count == 0 {
+        return Err("COUNT must be at least 1".into());
+    }
+    Ok(SpeedRange { start: num(a, "START")?, stop: num(b, "STOP")?, count })
+}
+
+/// Loads a rotor file.
+fn load_rotor(path: &Path) -> Result<Rotor, CliError> {
+    // TODO(loader): replace with `Rotor::from_file(path)` once the rotor-file loader (branch
+    // h3-file) is merged into main; until then no file can be read.
+    Err(CliError::BadInput(format!(
+        "{}: reading rotor files is not available in this build yet (the loader is not merged)",
+        path.display()
+    )))
+}
+
+/// Runs `dsm response`, writing to `out`.
+pub fn run(args: &ResponseArgs, out: &mut impl Write) -> Result<(), CliError> {
+    let rotor = load_rotor(&args.rotor)?;
+    execute(args, &rotor, out)
+}
+
+/// `dsm response` on an already loaded rotor.
+pub fn execute(args: &ResponseArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
+    let rotor = match args.beam {
+        Some(t) => rotor.with_theory(t),
+        None => rotor.clone(),
+    };
+    let speeds = match (args.speed, args.speeds) {
+        (Some(w), _) if !w.is_finite() => return Err(CliError::BadInput(format!("--speed {w} is not finite"))),
+        (Some(w), _) => vec![w],
+        (None, Some(r)) => r.speeds(),
+        (None, None) => return Err(CliError::BadInput("give --speed or --speeds".into())),
+    };
+    let last = rotor.node_count() - 1;
+    if let Some(&k) = args.nodes.iter().find(|&&k| k > last) {
+        return Err(CliError::BadInput(format!("--node {k} is out of range (the rotor has nodes 0 to {last})")));
+    }
+    let nodes: Vec<usize> = if args.nodes.is_empty() { (0..=last).collect() } else { args.nodes.clone() };
+    let sweep = sweep_parallel(&rotor, &speeds).map_err(|e| CliError::BadInput(e.to_string()))?;
+    if args.json {
+        write_json(&sweep, &nodes, out)?;
+    } else if args.csv {
+        write_csv(&sweep, &nodes, out)?;
+    } else {
+        write_text(&rotor, &sweep, &nodes, out)?;
+    }
+    let failed: Vec<String> =
+        sweep.points().filter_map(|p| p.err().map(|e| e.to_string())).collect();
+    match failed.first() {
+        None => Ok(()),
+        Some(first) => Err(CliError::Failed(format!("{} of {} speeds failed; first: {first}", failed.len(), sweep.len()))),
+    }
+}
+
+#[derive(Serialize)]
+struct JsonNode {
+    node: usize,
+    x: [f64; 2],
+    y: [f64; 2],
+    a: f64,
+    b: f64,
+    angle: f64,
+    whirl: &'static str,
+}
+
+#[derive(Serialize)]
+struct JsonPoint {
+    speed: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    residual: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    error: Option<String>,
+    nodes: Vec<JsonNode>,
+}
+
+#[derive(Serialize)]
+struct JsonOut {
+    points: Vec<JsonPoint>,
+}
+
+fn json_node(n: &NodeResponse) -> JsonNode {
+    JsonNode {
+        node: n.node,
+        x: [n.x.re, n.x.im],
+        y: [n.y.re, n.y.im],
+        a: n.orbit.major,
+        b: n.orbit.minor,
+        angle: n.orbit.angle,
+        whirl: n.orbit.whirl.name(),
+    }
+}
+
+fn write_json(sweep: &ResponseSweep, nodes: &[usize], out: &mut impl Write) -> Result<(), CliError> {
+    let points = (0..sweep.len())
+        .map(|i| match sweep.point(i) {
+            Ok(p) => JsonPoint {
+                speed: p.speed,
+                residual: Some(p.residual),
+                error: None,
+                nodes: nodes.iter().map(|&k| json_node(&p.nodes[k])).collect(),
+            },
+            Err(e) => JsonPoint { speed: sweep.speeds[i], residual: None, error: Some(e.to_string()), nodes: vec![] },
+        })
+        .collect();
+    serde_json::to_writer(&mut *out, &JsonOut { points }).map_err(|e| CliError::Failed(e.to_string()))?;
+    writeln!(out)?;
+    Ok(())
+}
+
+fn write_csv(sweep: &ResponseSweep, nodes: &[usize], out: &mut impl Write) -> Result<(), CliError> {
+    writeln!(out, "speed,residual,node,x_re,x_im,y_re,y_im,a,b,angle,whirl")?;
+    for i in 0..sweep.len() {
+        if let Ok(p) = sweep.point(i) {
+            for &k in nodes {
+                let n = &p.nodes[k];
+                writeln!(
+                    out,
+                    "{:e},{:e},{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{}",
+                    p.speed, p.residual, k, n.x.re, n.x.im, n.y.re, n.y.im, n.orbit.major, n.orbit.minor,
+                    n.orbit.angle, n.orbit.whirl
+                )?;
+            }
+        }
+    }
+    Ok(())
+}
+
+fn write_text(rotor: &Rotor, sweep: &ResponseSweep, nodes: &[usize], out: &mut impl Write) -> Result<(), CliError> {
+    writeln!(out, "unbalance response of {} ({} form); a, b semi-axes [m], angle [deg]", rotor.name, form_name(sweep))?;
+    for i in 0..sweep.len() {
+        match sweep.point(i) {
+            Ok(p) => {
+                writeln!(out, "speed {} rad/s (residual {:.1e})", p.speed, p.residual)?;
+                writeln!(out, "  node            a            b    angle  whirl")?;
+                for &k in nodes {
+                    let o = p.nodes[k].orbit;
+                    writeln!(out, "  {k:>4} {:>12.5e} {:>12.5e} {:>8.2}  {}", o.major, o.minor, o.angle.to_degrees(), o.whirl)?;
+                }
+            }
+            Err(e) => writeln!(out, "speed {} rad/s: {e}", sweep.speeds[i])?,
+        }
+    }
+    Ok(())
+}
+
+fn form_name(sweep: &ResponseSweep) -> &'static str {
+    match sweep.form {
+        dsm_runtime::assembly::Form::Complex => "complex 4x4",
+        dsm_runtime::assembly::Form::RealPlane => "real-plane 8x8",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+    use dsm_runtime::*;
+
+    #[derive(Parser)]
+    struct Wrap {
+        #[command(flatten)]
+        args: ResponseArgs,
+    }
+
+    fn parse(argv: &[&str]) -> Result<ResponseArgs, clap::Error> {
+        Wrap::try_parse_from(std::iter::once("dsm-response").chain(argv.iter().copied())).map(|w| w.args)
+    }
+
+    fn rotor() -> Rotor {
+        let m = Material::with_poisson(2.06e11, 7800.0, 0.3).unwrap();
+        let els = vec![
+            ShaftElement::new(0.6, 0.02, 0.0, m, None, BeamTheory::Timoshenko).unwrap(),
+            ShaftElement::new(0.3, 0.02, 0.0, m, None, BeamTheory::Timoshenko).unwrap(),
+        ];
+        let b = BearingCoefficients { kxx: 1e6, kyy: 5e5, cxx: 50.0, cyy: 50.0, ..Default::default() };
+        Rotor::new(
+            "test",
+            els,
+            vec![Disk::new(2, 15.4017, 0.24065, 0.48130).unwrap()],
+            vec![Bearing::constant(0, b).unwrap(), Bearing::constant(1, b).unwrap()],
+            vec![],
+            vec![Unbalance::new(2, 1e-4, 0.0).unwrap()],
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn json_has_the_documented_shape() {
+        let args = parse(&["r.toml", "--speeds", "100:300:3", "--node", "2", "--json"]).unwrap();
+        let mut out = Vec::new();
+        execute(&args, &rotor(), &mut out).unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+        let points = v["points"].as_array().unwrap();
+        assert_eq!(points.len(), 3);
+        assert_eq!(points[1]["speed"], 200.0);
+        assert!(points[1]["residual"].as_f64().unwrap() < 1e-10);
+        let n = &points[2]["nodes"][0];
+        assert_eq!(n["node"], 2);
+        assert_eq!(n["x"].as_array().unwrap().len(), 2);
+        assert!(n["a"].as_f64().unwrap() >= n["b"].as_f64().unwrap());
+        assert!(n["whirl"] == "forward" || n["whirl"] == "backward");
+        // Same numbers as the library.
+        let lib = dsm_runtime::solvers::unbalance_response(&rotor(), 300.0).unwrap();
+        assert_eq!(n["a"].as_f64().unwrap(), lib.nodes[2].orbit.major);
+    }
+
+    #[test]
+    fn csv_and_text_outputs() {
+        let args = parse(&["r.toml", "--speed", "250", "--csv", "--beam", "rayleigh"]).unwrap();
+        assert_eq!(args.beam, Some(BeamTheory::Rayleigh));
+        let mut out = Vec::new();
+        execute(&args, &rotor(), &mut out).unwrap();
+        let text = String::from_utf8(out).unwrap();
+        assert_eq!(text.lines().count(), 1 + 3);
+        assert!(text.starts_with("speed,residual,node,"));
+        let args = parse(&["r.toml", "--speed", "250"]).unwrap();
+        let mut out = Vec::new();
+        execute(&args, &rotor(), &mut out).unwrap();
+        assert!(String::from_utf8(out).unwrap().contains("whirl"));
+    }
+
+    #[test]
+    fn bad_input_is_exit_code_2() {
+        assert!(parse(&["r.toml"]).is_err());
+        assert!(parse(&["r.toml", "--speed", "1", "--speeds", "1:2:3"]).is_err());
+        assert!(parse(&["r.toml", "--speeds", "1:2"]).is_err());
+        assert!(parse(&["r.toml", "--speeds", "1:2:0"]).is_err());
+        assert!(parse(&["r.toml", "--speed", "1", "--beam", "bernoulli"]).is_err());
+        assert!(parse(&["r.toml", "--speed", "1", "--json", "--csv"]).is_err());
+        let args = parse(&["r.toml", "--speed", "1", "--node", "9"]).unwrap();
+        let e = execute(&args, &rotor(), &mut Vec::new()).unwrap_err();
+        assert_eq!(e.exit_code(), 2);
+        assert!(!e.to_string().contains('\n'));
+        let args = parse(&["missing.toml", "--speed", "1"]).unwrap();
+        assert_eq!(run(&args, &mut Vec::new()).unwrap_err().exit_code(), 2);
+    }
+
+    #[test]
+    fn speed_ranges_include_both_ends() {
+        let r = parse_speeds("10:20:3").unwrap();
+        assert_eq!(r.speeds(), vec![10.0, 15.0, 20.0]);
+        assert_eq!(parse_speeds("5:5:1").unwrap().speeds(), vec![5.0]);
+        assert!(parse_speeds("a:2:3").is_err());
+        assert!(parse_speeds("1:inf:3").is_err());
+    }
+}
