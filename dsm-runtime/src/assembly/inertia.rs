@@ -8,6 +8,8 @@
 //! inverse through the eigenvectors. There is no pivoting between nodes, so a singular
 //! intermediate pivot block is reported as a breakdown instead of being worked around; this is
 //! the Wittrick-Williams count `s(K)` of THEORY.md section 8.
+// Index loops mirror the matrix formulas; iterator chains would obscure them.
+#![allow(clippy::needless_range_loop)]
 
 use super::block_tridiagonal::{zero_block, Block, BlockTridiagonal};
 use super::error::InertiaError;

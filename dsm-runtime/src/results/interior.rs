@@ -102,7 +102,7 @@ pub fn response_in_element(
                     b[i] -= k1[2 + i][j] * q0[j] + k2[i][2 + j] * q1[j];
                 }
             }
-            let q = solve_block(a, b).filter(|q| finite(q)).ok_or(resonant)?;
+            let q = solve_block(a, b).filter(finite).ok_or(resonant)?;
             Ok(NodeResponse::from_complex(element, q[0], q[1]))
         }
         Form::RealPlane => {
@@ -121,7 +121,7 @@ pub fn response_in_element(
                     b[i] -= k1[N1[i]][N0[j]] * q0[j] + k2[N0[i]][N1[j]] * q1[j];
                 }
             }
-            let q = solve_block(a, b).filter(|q| finite(q)).ok_or(resonant)?;
+            let q = solve_block(a, b).filter(finite).ok_or(resonant)?;
             Ok(NodeResponse::from_plane(element, q[0], q[1], q[2], q[3]))
         }
     }

@@ -113,7 +113,7 @@ mod tests {
             assert_relative_eq!(o.minor, rmin, max_relative = 1e-5);
             // The major axis is a line: compare modulo pi.
             let d = (o.angle - amax).rem_euclid(std::f64::consts::PI);
-            assert!(d < 1e-3 || d > std::f64::consts::PI - 1e-3, "angle {} vs {}", o.angle, amax);
+            assert!(!(1e-3..=std::f64::consts::PI - 1e-3).contains(&d), "angle {} vs {}", o.angle, amax);
             let expected = if area > 0.0 { Whirl::Forward } else { Whirl::Backward };
             assert_eq!(o.whirl, expected);
         }

@@ -10,6 +10,8 @@
 //! (growth bounded by `2^(2 kl)`, in practice small) while the cost stays linear:
 //! `O(dofs * kl * (2 kl + ku))` operations and `O(dofs * (2 kl + ku + 1))` storage. The upper
 //! bandwidth grows from `ku` to `kl + ku` through row interchanges, which the storage allows.
+// Index loops mirror the matrix formulas; iterator chains would obscure them.
+#![allow(clippy::needless_range_loop)]
 
 use crate::assembly::BlockTridiagonal;
 use num_complex::Complex64;
@@ -104,7 +106,7 @@ impl BandLu {
                 }
             }
             self.piv[k] = p;
-            if !(best > tiny) {
+            if best.is_nan() || best <= tiny {
                 return Err(LuError::Singular { dof: k, pivot: best, scale });
             }
             let last_col = (k + kl + ku).min(n - 1);
@@ -131,6 +133,28 @@ impl BandLu {
         }
         self.factored = true;
         Ok(())
+    }
+
+    /// The determinant of the last successfully factorised matrix as `(phase, log10 |det|)`:
+    /// `det = phase * 10^log10_abs` with `|phase| = 1`, so it neither overflows nor underflows
+    /// for large rotors. Useful for pole-free root functions (THEORY.md section 7.4). Returns
+    /// `None` before a successful factorisation.
+    pub fn determinant(&self) -> Option<(Complex64, f64)> {
+        if !self.factored {
+            return None;
+        }
+        let mut phase = Complex64::new(1.0, 0.0);
+        let mut log10_abs = 0.0;
+        for k in 0..self.n {
+            let u = self.ab[self.idx(k, k)];
+            let r = u.norm();
+            phase *= u / r;
+            log10_abs += r.log10();
+            if self.piv[k] != k {
+                phase = -phase;
+            }
+        }
+        Some((phase / phase.norm(), log10_abs))
     }
 
     /// Solves `A x = b` in place (`b` becomes `x`) with the last successful factorisation.
@@ -227,6 +251,19 @@ mod tests {
                 check::<4>(nodes, &mut rng);
             }
         }
+    }
+
+    #[test]
+    fn determinant_matches_dense() {
+        let mut rng = Lcg(99);
+        let a = random::<2>(6, &mut rng);
+        let mut lu = BandLu::new::<2>(6);
+        assert!(lu.determinant().is_none());
+        lu.factor(&a).unwrap();
+        let (phase, lg) = lu.determinant().unwrap();
+        let det = phase * 10f64.powf(lg);
+        let dense = a.to_dense().determinant();
+        assert!((det - dense).norm() <= 1e-10 * dense.norm(), "{det} vs {dense}");
     }
 
     #[test]

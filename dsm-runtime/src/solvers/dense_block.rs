@@ -1,4 +1,6 @@
 //! Gaussian elimination with partial pivoting for one small dense block.
+// Index loops mirror the matrix formulas; iterator chains would obscure them.
+#![allow(clippy::needless_range_loop)]
 
 use crate::assembly::Block;
 use num_complex::Complex64;
@@ -13,7 +15,7 @@ pub fn solve_block<const N: usize>(mut a: Block<N>, mut b: [Complex64; N]) -> Op
     let tiny = (N as f64) * f64::EPSILON * scale;
     for k in 0..N {
         let p = (k..N).max_by(|&i, &j| a[i][k].norm().total_cmp(&a[j][k].norm()))?;
-        if !(a[p][k].norm() > tiny) {
+        if a[p][k].norm().is_nan() || a[p][k].norm() <= tiny {
             return None;
         }
         a.swap(k, p);

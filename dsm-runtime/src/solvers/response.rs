@@ -125,7 +125,8 @@ impl<const N: usize> Workspace<N> {
             for (q, d) in self.q.iter_mut().zip(&self.r) {
                 *q += *d;
             }
-            if !(norm(&self.r) > f64::EPSILON * norm(&self.q)) {
+            let (dn, qn) = (norm(&self.r), norm(&self.q));
+            if dn.is_nan() || dn <= f64::EPSILON * qn {
                 break;
             }
         }

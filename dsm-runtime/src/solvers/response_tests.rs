@@ -134,7 +134,7 @@ fn sweeps_match_single_solves_and_parallel_is_bit_identical() {
     let serial = sweep(&r, &speeds).unwrap();
     let parallel = sweep_parallel(&r, &speeds).unwrap();
     assert_eq!(serial.len(), speeds.len());
-    for i in 0..speeds.len() {
+    for (i, &w) in speeds.iter().enumerate() {
         let (a, b) = (serial.point(i).unwrap(), parallel.point(i).unwrap());
         assert_eq!(a.residual.to_bits(), b.residual.to_bits());
         for (x, y) in a.nodes.iter().zip(b.nodes) {
@@ -142,7 +142,7 @@ fn sweeps_match_single_solves_and_parallel_is_bit_identical() {
                 assert_eq!((u.re.to_bits(), u.im.to_bits()), (v.re.to_bits(), v.im.to_bits()));
             }
         }
-        let single = unbalance_response(&r, speeds[i]).unwrap();
+        let single = unbalance_response(&r, w).unwrap();
         assert_eq!(single.nodes.as_slice(), a.nodes);
     }
     // A reused Sweeper gives the same answer whatever it solved before.
