@@ -30,7 +30,9 @@ fn main() -> ExitCode {
                 let _ = e.print();
                 return ExitCode::SUCCESS;
             }
-            return cli::error::fail(&cli::error::CliError::BadInput(cli::error::first_line(&e.to_string())));
+            return cli::error::fail(&cli::error::CliError::BadInput(cli::error::first_line(
+                &e.to_string(),
+            )));
         }
     };
     let result = match &cli.command {

@@ -14,17 +14,20 @@
 
 use dsm_runtime::results::{NodeResponse, Whirl};
 use dsm_runtime::solvers::{sweep_parallel, unbalance_response};
-use num_complex::Complex64;
 use dsm_runtime::*;
+use num_complex::Complex64;
 use serde_json::Value;
 
 fn reference(name: &str) -> Value {
     // `../shared` from the main checkout; `../../shared` from a worktree under `/work/wt/`.
     let root = env!("CARGO_MANIFEST_DIR");
-    let path = [format!("{root}/../shared/reference/{name}"), format!("{root}/../../shared/reference/{name}")]
-        .into_iter()
-        .find(|p| std::path::Path::new(p).exists())
-        .unwrap_or_else(|| panic!("reference file {name} not found next to {root}"));
+    let path = [
+        format!("{root}/../shared/reference/{name}"),
+        format!("{root}/../../shared/reference/{name}"),
+    ]
+    .into_iter()
+    .find(|p| std::path::Path::new(p).exists())
+    .unwrap_or_else(|| panic!("reference file {name} not found next to {root}"));
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     serde_json::from_str(&text).unwrap()
 }
@@ -75,7 +78,10 @@ fn nelson_mcvaugh(theory: BeamTheory, last: f64, ip: f64) -> Rotor {
         "nelson-mcvaugh",
         elements,
         vec![Disk::new(4, 1.401, 0.00136, ip).unwrap()],
-        vec![Bearing::constant(10, b).unwrap(), Bearing::constant(14, b).unwrap()],
+        vec![
+            Bearing::constant(10, b).unwrap(),
+            Bearing::constant(14, b).unwrap(),
+        ],
         vec![],
         vec![Unbalance::new(4, 1.401e-4, 0.0).unwrap()],
     )
@@ -90,13 +96,24 @@ fn kikuchi() -> Rotor {
         .iter()
         .map(|&l| ShaftElement::new(l, 0.04, 0.0, steel, kappa, BeamTheory::Timoshenko).unwrap())
         .collect();
-    let b = BearingCoefficients { kxx: 1.0e7, kyy: 5.0e6, cxx: 2.0e3, cyy: 2.0e3, ..Default::default() };
-    let disks = (2..=4).map(|n| Disk::new(n, 13.47, 0.0511, 0.102).unwrap()).collect();
+    let b = BearingCoefficients {
+        kxx: 1.0e7,
+        kyy: 5.0e6,
+        cxx: 2.0e3,
+        cyy: 2.0e3,
+        ..Default::default()
+    };
+    let disks = (2..=4)
+        .map(|n| Disk::new(n, 13.47, 0.0511, 0.102).unwrap())
+        .collect();
     Rotor::new(
         "kikuchi-three-disk",
         elements,
         disks,
-        vec![Bearing::constant(1, b).unwrap(), Bearing::constant(5, b).unwrap()],
+        vec![
+            Bearing::constant(1, b).unwrap(),
+            Bearing::constant(5, b).unwrap(),
+        ],
         vec![],
         vec![Unbalance::new(2, 1.347e-4, 0.0).unwrap()],
     )
@@ -114,7 +131,12 @@ fn check_orbit(what: &str, n: &NodeResponse, a: f64, b: f64, tol: f64) {
     let o = n.orbit;
     let ea = (o.major - a).abs() / a;
     let eb = (o.minor - b).abs() / a;
-    assert!(ea <= tol && eb <= tol, "{what}: a {} vs {a} ({ea:.1e}), b {} vs {b} ({eb:.1e} of a)", o.major, o.minor);
+    assert!(
+        ea <= tol && eb <= tol,
+        "{what}: a {} vs {a} ({ea:.1e}), b {} vs {b} ({eb:.1e} of a)",
+        o.major,
+        o.minor
+    );
 }
 
 fn whirl(v: &Value) -> Whirl {
@@ -139,16 +161,34 @@ fn last_element(total_mm: f64) -> f64 {
 /// Table 2 rows of one theory: a/e and b/e at the disk (node 4) at 20000 and 40000 rpm.
 fn table2(theory: BeamTheory, tol: f64) {
     let refs = reference("nelson_mcvaugh_table2_fig8.json");
-    let rows: Vec<&Value> = refs["table2"].as_array().unwrap().iter().filter(|r| r["theory"] == theory.name()).collect();
+    let rows: Vec<&Value> = refs["table2"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["theory"] == theory.name())
+        .collect();
     assert!(!rows.is_empty());
     for row in rows {
         let total = num(&row["total_length_mm"]);
         let rotor = nelson_mcvaugh(theory, last_element(total), num(&row["Ip"]));
         for tag in ["20000", "40000"] {
             let r = unbalance_response(&rotor, rpm(tag.parse().unwrap())).unwrap();
-            assert!(r.backward_error < 1e-15, "backward error {}", r.backward_error);
-            let (a, b) = (num(&row[format!("a_e_{tag}")]) * E, num(&row[format!("b_e_{tag}")]) * E);
-            check_orbit(&format!("{theory} {total} mm Ip {} {tag} rpm", row["Ip"]), &r.nodes[4], a, b, tol);
+            assert!(
+                r.backward_error < 1e-15,
+                "backward error {}",
+                r.backward_error
+            );
+            let (a, b) = (
+                num(&row[format!("a_e_{tag}")]) * E,
+                num(&row[format!("b_e_{tag}")]) * E,
+            );
+            check_orbit(
+                &format!("{theory} {total} mm Ip {} {tag} rpm", row["Ip"]),
+                &r.nodes[4],
+                a,
+                b,
+                tol,
+            );
         }
     }
 }
@@ -193,7 +233,12 @@ fn table2_rayleigh_reproduces_the_paper() {
 fn fig8_timoshenko_curve() {
     let refs = reference("nelson_mcvaugh_table2_fig8.json");
     let rotor = nelson_mcvaugh(BeamTheory::Timoshenko, 0.0127, 0.00203);
-    let pts: Vec<&Value> = refs["fig8_timoshenko_358p1"].as_array().unwrap().iter().filter(|p| num(&p["omega"]) >= 10.0).collect();
+    let pts: Vec<&Value> = refs["fig8_timoshenko_358p1"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|p| num(&p["omega"]) >= 10.0)
+        .collect();
     assert!(pts.len() > 290);
     let speeds: Vec<f64> = pts.iter().map(|p| num(&p["omega"])).collect();
     let sw = sweep_parallel(&rotor, &speeds).unwrap();
@@ -201,7 +246,13 @@ fn fig8_timoshenko_curve() {
         let point = sw.point(i).unwrap();
         let n = &point.nodes[4];
         // Measured: 1.7e-9 relative on b where b/a = 0.003; 6e-11 on b relative to a.
-        check_orbit(&format!("{} rad/s", speeds[i]), n, num(&p["a_e"]) * E, num(&p["b_e"]) * E, 1e-9);
+        check_orbit(
+            &format!("{} rad/s", speeds[i]),
+            n,
+            num(&p["a_e"]) * E,
+            num(&p["b_e"]) * E,
+            1e-9,
+        );
         assert_eq!(n.orbit.whirl, whirl(&p["whirl"]), "{} rad/s", speeds[i]);
     }
 }
@@ -211,9 +262,20 @@ fn fig8_timoshenko_curve() {
 fn fig8_timoshenko_curve_at_low_speed() {
     let refs = reference("nelson_mcvaugh_table2_fig8.json");
     let rotor = nelson_mcvaugh(BeamTheory::Timoshenko, 0.0127, 0.00203);
-    for p in refs["fig8_timoshenko_358p1"].as_array().unwrap().iter().filter(|p| num(&p["omega"]) < 10.0) {
+    for p in refs["fig8_timoshenko_358p1"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|p| num(&p["omega"]) < 10.0)
+    {
         let r = unbalance_response(&rotor, num(&p["omega"])).unwrap();
-        check_orbit(&format!("{} rad/s", p["omega"]), &r.nodes[4], num(&p["a_e"]) * E, num(&p["b_e"]) * E, 1e-9);
+        check_orbit(
+            &format!("{} rad/s", p["omega"]),
+            &r.nodes[4],
+            num(&p["a_e"]) * E,
+            num(&p["b_e"]) * E,
+            1e-9,
+        );
     }
 }
 
@@ -224,7 +286,13 @@ fn fig8_rayleigh_curve() {
     let rotor = nelson_mcvaugh(BeamTheory::Rayleigh, 0.0127, 0.00203);
     for p in refs["fig8_rayleigh_358p1"].as_array().unwrap() {
         let r = unbalance_response(&rotor, num(&p["omega"])).unwrap();
-        check_orbit(&format!("{} rad/s", p["omega"]), &r.nodes[4], num(&p["a_e"]) * E, num(&p["b_e"]) * E, 1e-9);
+        check_orbit(
+            &format!("{} rad/s", p["omega"]),
+            &r.nodes[4],
+            num(&p["a_e"]) * E,
+            num(&p["b_e"]) * E,
+            1e-9,
+        );
         assert_eq!(r.nodes[4].orbit.whirl, whirl(&p["whirl"]));
     }
 }
@@ -234,15 +302,26 @@ fn check_peak(rotor: &Rotor, node: usize, w: f64, a: f64, b: Option<f64>, class:
     let at = |w: f64| unbalance_response(rotor, w).unwrap().nodes[node];
     let n = at(w);
     let rel = (n.orbit.major - a).abs() / a;
-    assert!(rel <= 1e-9, "peak {w} rad/s: a {} vs {a} ({rel:.1e})", n.orbit.major);
+    assert!(
+        rel <= 1e-9,
+        "peak {w} rad/s: a {} vs {a} ({rel:.1e})",
+        n.orbit.major
+    );
     if let Some(b) = b {
-        assert!((n.orbit.minor - b).abs() <= 1e-9 * a, "peak {w} rad/s: b {} vs {b}", n.orbit.minor);
+        assert!(
+            (n.orbit.minor - b).abs() <= 1e-9 * a,
+            "peak {w} rad/s: b {} vs {b}",
+            n.orbit.minor
+        );
     }
     if let Some(c) = class {
         assert_eq!(n.orbit.whirl, c, "peak {w} rad/s");
     }
     let dw = 1e-3 * w;
-    assert!(at(w - dw).orbit.major < n.orbit.major && at(w + dw).orbit.major < n.orbit.major, "not a maximum at {w}");
+    assert!(
+        at(w - dw).orbit.major < n.orbit.major && at(w + dw).orbit.major < n.orbit.major,
+        "not a maximum at {w}"
+    );
 }
 
 #[test]
@@ -252,7 +331,14 @@ fn fig8_timoshenko_peaks() {
     let peaks = refs["fig8_timoshenko_358p1_peaks"].as_array().unwrap();
     assert_eq!(peaks.len(), 2);
     for p in peaks {
-        check_peak(&rotor, 4, num(&p["omega_peak"]), num(&p["a_e"]) * E, Some(num(&p["b_e"]) * E), Some(whirl(&p["whirl"])));
+        check_peak(
+            &rotor,
+            4,
+            num(&p["omega_peak"]),
+            num(&p["a_e"]) * E,
+            Some(num(&p["b_e"]) * E),
+            Some(whirl(&p["whirl"])),
+        );
     }
 }
 
@@ -273,12 +359,38 @@ fn kikuchi_fig6_response() {
         let d1 = &point.nodes[2];
         let (x, y) = (c(&p["X"]), c(&p["Y"]));
         let size = x.norm().max(y.norm());
-        assert!((d1.x - x).norm() <= 1e-9 * size, "{what}: X {} vs {x}", d1.x);
-        assert!((d1.y - y).norm() <= 1e-9 * size, "{what}: Y {} vs {y}", d1.y);
-        check_orbit(&format!("disk 1 {what}"), d1, num(&p["a"]), num(&p["b"]), 1e-9);
+        assert!(
+            (d1.x - x).norm() <= 1e-9 * size,
+            "{what}: X {} vs {x}",
+            d1.x
+        );
+        assert!(
+            (d1.y - y).norm() <= 1e-9 * size,
+            "{what}: Y {} vs {y}",
+            d1.y
+        );
+        check_orbit(
+            &format!("disk 1 {what}"),
+            d1,
+            num(&p["a"]),
+            num(&p["b"]),
+            1e-9,
+        );
         assert_eq!(d1.orbit.whirl, whirl(&p["whirl"]), "{what}");
-        check_orbit(&format!("disk 2 {what}"), &point.nodes[3], num(&p["a_disk2"]), num(&p["b_disk2"]), 1e-9);
-        check_orbit(&format!("disk 3 {what}"), &point.nodes[4], num(&p["a_disk3"]), num(&p["b_disk3"]), 1e-9);
+        check_orbit(
+            &format!("disk 2 {what}"),
+            &point.nodes[3],
+            num(&p["a_disk2"]),
+            num(&p["b_disk2"]),
+            1e-9,
+        );
+        check_orbit(
+            &format!("disk 3 {what}"),
+            &point.nodes[4],
+            num(&p["a_disk3"]),
+            num(&p["b_disk3"]),
+            1e-9,
+        );
     }
 }
 
@@ -289,7 +401,14 @@ fn kikuchi_fig6_peaks() {
     let peaks = refs["peaks_a_disk1"].as_array().unwrap();
     assert_eq!(peaks.len(), 7);
     for p in peaks {
-        check_peak(&rotor, 2, num(&p["omega_peak"]), num(&p["a"]), Some(num(&p["b"])), Some(whirl(&p["whirl"])));
+        check_peak(
+            &rotor,
+            2,
+            num(&p["omega_peak"]),
+            num(&p["a"]),
+            Some(num(&p["b"])),
+            Some(whirl(&p["whirl"])),
+        );
     }
 }
 
@@ -299,7 +418,16 @@ fn kikuchi_fig6_peaks() {
 fn splitting_elements_changes_nothing() {
     let rotor = nelson_mcvaugh(BeamTheory::Timoshenko, 0.0127, 0.00203);
     let mut split = rotor.clone();
-    split.elements = rotor.elements.iter().flat_map(|e| [ShaftElement { length: e.length / 2.0, ..*e }; 2]).collect();
+    split.elements = rotor
+        .elements
+        .iter()
+        .flat_map(|e| {
+            [ShaftElement {
+                length: e.length / 2.0,
+                ..*e
+            }; 2]
+        })
+        .collect();
     split.disks.iter_mut().for_each(|d| d.node *= 2);
     split.bearings.iter_mut().for_each(|b| b.node *= 2);
     split.unbalances.iter_mut().for_each(|u| u.node *= 2);
@@ -309,13 +437,42 @@ fn splitting_elements_changes_nothing() {
         for n in 0..rotor.node_count() {
             let (p, q) = (a.nodes[n], b.nodes[2 * n]);
             let size = p.orbit.major;
-            assert!((p.x - q.x).norm() <= 1e-9 * size && (p.y - q.y).norm() <= 1e-9 * size, "node {n} at {w}");
+            assert!(
+                (p.x - q.x).norm() <= 1e-9 * size && (p.y - q.y).norm() <= 1e-9 * size,
+                "node {n} at {w}"
+            );
             // The inserted mid-nodes equal the exact interior field of the coarse rotor.
             if n + 1 < rotor.node_count() {
-                let mid = a.in_element(&rotor, n, rotor.elements[n].length / 2.0).unwrap();
+                let mid = a
+                    .in_element(&rotor, n, rotor.elements[n].length / 2.0)
+                    .unwrap();
                 let m = b.nodes[2 * n + 1];
-                assert!((mid.x - m.x).norm() <= 1e-9 * m.orbit.major.max(size), "mid {n} at {w}");
+                assert!(
+                    (mid.x - m.x).norm() <= 1e-9 * m.orbit.major.max(size),
+                    "mid {n} at {w}"
+                );
             }
         }
+    }
+}
+
+/// The Sylvester inertia of the undamped real-plane matrix counts the synchronous critical
+/// speeds below a speed (Wittrick-Williams with `J0 = 0`: the first clamped-clamped root of
+/// Kikuchi's elements is near 2.9e4 rad/s). Checked on both sides of every reference root.
+#[test]
+fn kikuchi_inertia_counts_critical_speeds() {
+    use dsm_runtime::assembly::GlobalMatrix;
+    let refs = reference("kikuchi_fig6.json");
+    let mut rotor = kikuchi();
+    for b in &mut rotor.bearings {
+        let c = BearingCoefficients { cxx: 0.0, cyy: 0.0, ..b.at(0.0) };
+        *b = Bearing::constant(b.node, c).unwrap();
+    }
+    let count = |w: f64| GlobalMatrix::assembled(&rotor, w, w).unwrap().inertia().unwrap().negative;
+    let roots: Vec<f64> = refs["undamped_critical_speeds"].as_array().unwrap().iter().map(|c| num(&c["omega"])).collect();
+    assert_eq!(count(1.0), 0);
+    for (i, &w) in roots.iter().enumerate() {
+        assert_eq!(count(w * (1.0 - 1e-7)), i, "below root {i} at {w} rad/s");
+        assert_eq!(count(w * (1.0 + 1e-7)), i + 1, "above root {i} at {w} rad/s");
     }
 }

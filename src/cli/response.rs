@@ -55,7 +55,13 @@ impl SpeedRange {
         }
         let step = (self.stop - self.start) / (self.count - 1) as f64;
         (0..self.count)
-            .map(|k| if k + 1 == self.count { self.stop } else { self.start + step * k as f64 })
+            .map(|k| {
+                if k + 1 == self.count {
+                    self.stop
+                } else {
+                    self.start + step * k as f64
+                }
+            })
             .collect()
     }
 }
@@ -66,18 +72,28 @@ fn parse_speeds(s: &str) -> Result<SpeedRange, String> {
         return Err(format!("`{s}` is not START:STOP:COUNT"));
     };
     let num = |t: &str, what: &str| -> Result<f64, String> {
-        let v: f64 = t.trim().parse().map_err(|_| format!("{what} `{t}` is not a number"))?;
+        let v: f64 = t
+            .trim()
+            .parse()
+            .map_err(|_| format!("{what} `{t}` is not a number"))?;
         if v.is_finite() {
             Ok(v)
         } else {
             Err(format!("{what} `{t}` is not finite"))
         }
     };
-    let count: usize = c.trim().parse().map_err(|_| format!("COUNT `{c}` is not a whole number"))?;
+    let count: usize = c
+        .trim()
+        .parse()
+        .map_err(|_| format!("COUNT `{c}` is not a whole number"))?;
     if count == 0 {
         return Err("COUNT must be at least 1".into());
     }
-    Ok(SpeedRange { start: num(a, "START")?, stop: num(b, "STOP")?, count })
+    Ok(SpeedRange {
+        start: num(a, "START")?,
+        stop: num(b, "STOP")?,
+        count,
+    })
 }
 
 /// Loads a rotor file.
@@ -103,16 +119,24 @@ pub fn execute(args: &ResponseArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
         None => rotor.clone(),
     };
     let speeds = match (args.speed, args.speeds) {
-        (Some(w), _) if !w.is_finite() => return Err(CliError::BadInput(format!("--speed {w} is not finite"))),
+        (Some(w), _) if !w.is_finite() => {
+            return Err(CliError::BadInput(format!("--speed {w} is not finite")))
+        }
         (Some(w), _) => vec![w],
         (None, Some(r)) => r.speeds(),
         (None, None) => return Err(CliError::BadInput("give --speed or --speeds".into())),
     };
     let last = rotor.node_count() - 1;
     if let Some(&k) = args.nodes.iter().find(|&&k| k > last) {
-        return Err(CliError::BadInput(format!("--node {k} is out of range (the rotor has nodes 0 to {last})")));
+        return Err(CliError::BadInput(format!(
+            "--node {k} is out of range (the rotor has nodes 0 to {last})"
+        )));
     }
-    let nodes: Vec<usize> = if args.nodes.is_empty() { (0..=last).collect() } else { args.nodes.clone() };
+    let nodes: Vec<usize> = if args.nodes.is_empty() {
+        (0..=last).collect()
+    } else {
+        args.nodes.clone()
+    };
     let sweep = sweep_parallel(&rotor, &speeds).map_err(|e| CliError::BadInput(e.to_string()))?;
     if args.json {
         write_json(&sweep, &nodes, out)?;
@@ -121,11 +145,17 @@ pub fn execute(args: &ResponseArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     } else {
         write_text(&rotor, &sweep, &nodes, out)?;
     }
-    let failed: Vec<String> =
-        sweep.points().filter_map(|p| p.err().map(|e| e.to_string())).collect();
+    let failed: Vec<String> = sweep
+        .points()
+        .filter_map(|p| p.err().map(|e| e.to_string()))
+        .collect();
     match failed.first() {
         None => Ok(()),
-        Some(first) => Err(CliError::Failed(format!("{} of {} speeds failed; first: {first}", failed.len(), sweep.len()))),
+        Some(first) => Err(CliError::Failed(format!(
+            "{} of {} speeds failed; first: {first}",
+            failed.len(),
+            sweep.len()
+        ))),
     }
 }
 
@@ -167,7 +197,11 @@ fn json_node(n: &NodeResponse) -> JsonNode {
     }
 }
 
-fn write_json(sweep: &ResponseSweep, nodes: &[usize], out: &mut impl Write) -> Result<(), CliError> {
+fn write_json(
+    sweep: &ResponseSweep,
+    nodes: &[usize],
+    out: &mut impl Write,
+) -> Result<(), CliError> {
     let points = (0..sweep.len())
         .map(|i| match sweep.point(i) {
             Ok(p) => JsonPoint {
@@ -176,16 +210,25 @@ fn write_json(sweep: &ResponseSweep, nodes: &[usize], out: &mut impl Write) -> R
                 error: None,
                 nodes: nodes.iter().map(|&k| json_node(&p.nodes[k])).collect(),
             },
-            Err(e) => JsonPoint { speed: sweep.speeds[i], residual: None, error: Some(e.to_string()), nodes: vec![] },
+            Err(e) => JsonPoint {
+                speed: sweep.speeds[i],
+                residual: None,
+                error: Some(e.to_string()),
+                nodes: vec![],
+            },
         })
         .collect();
-    serde_json::to_writer(&mut *out, &JsonOut { points }).map_err(|e| CliError::Failed(e.to_string()))?;
+    serde_json::to_writer(&mut *out, &JsonOut { points })
+        .map_err(|e| CliError::Failed(e.to_string()))?;
     writeln!(out)?;
     Ok(())
 }
 
 fn write_csv(sweep: &ResponseSweep, nodes: &[usize], out: &mut impl Write) -> Result<(), CliError> {
-    writeln!(out, "speed,residual,node,x_re,x_im,y_re,y_im,a,b,angle,whirl")?;
+    writeln!(
+        out,
+        "speed,residual,node,x_re,x_im,y_re,y_im,a,b,angle,whirl"
+    )?;
     for i in 0..sweep.len() {
         if let Ok(p) = sweep.point(i) {
             for &k in nodes {
@@ -193,8 +236,17 @@ fn write_csv(sweep: &ResponseSweep, nodes: &[usize], out: &mut impl Write) -> Re
                 writeln!(
                     out,
                     "{:e},{:e},{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{}",
-                    p.speed, p.residual, k, n.x.re, n.x.im, n.y.re, n.y.im, n.orbit.major, n.orbit.minor,
-                    n.orbit.angle, n.orbit.whirl
+                    p.speed,
+                    p.residual,
+                    k,
+                    n.x.re,
+                    n.x.im,
+                    n.y.re,
+                    n.y.im,
+                    n.orbit.major,
+                    n.orbit.minor,
+                    n.orbit.angle,
+                    n.orbit.whirl
                 )?;
             }
         }
@@ -202,8 +254,18 @@ fn write_csv(sweep: &ResponseSweep, nodes: &[usize], out: &mut impl Write) -> Re
     Ok(())
 }
 
-fn write_text(rotor: &Rotor, sweep: &ResponseSweep, nodes: &[usize], out: &mut impl Write) -> Result<(), CliError> {
-    writeln!(out, "unbalance response of {} ({} form); a, b semi-axes [m], angle [deg]", rotor.name, form_name(sweep))?;
+fn write_text(
+    rotor: &Rotor,
+    sweep: &ResponseSweep,
+    nodes: &[usize],
+    out: &mut impl Write,
+) -> Result<(), CliError> {
+    writeln!(
+        out,
+        "unbalance response of {} ({} form); a, b semi-axes [m], angle [deg]",
+        rotor.name,
+        form_name(sweep)
+    )?;
     for i in 0..sweep.len() {
         match sweep.point(i) {
             Ok(p) => {
@@ -211,7 +273,14 @@ fn write_text(rotor: &Rotor, sweep: &ResponseSweep, nodes: &[usize], out: &mut i
                 writeln!(out, "  node            a            b    angle  whirl")?;
                 for &k in nodes {
                     let o = p.nodes[k].orbit;
-                    writeln!(out, "  {k:>4} {:>12.5e} {:>12.5e} {:>8.2}  {}", o.major, o.minor, o.angle.to_degrees(), o.whirl)?;
+                    writeln!(
+                        out,
+                        "  {k:>4} {:>12.5e} {:>12.5e} {:>8.2}  {}",
+                        o.major,
+                        o.minor,
+                        o.angle.to_degrees(),
+                        o.whirl
+                    )?;
                 }
             }
             Err(e) => writeln!(out, "speed {} rad/s: {e}", sweep.speeds[i])?,
@@ -240,7 +309,8 @@ mod tests {
     }
 
     fn parse(argv: &[&str]) -> Result<ResponseArgs, clap::Error> {
-        Wrap::try_parse_from(std::iter::once("dsm-response").chain(argv.iter().copied())).map(|w| w.args)
+        Wrap::try_parse_from(std::iter::once("dsm-response").chain(argv.iter().copied()))
+            .map(|w| w.args)
     }
 
     fn rotor() -> Rotor {
@@ -249,12 +319,21 @@ mod tests {
             ShaftElement::new(0.6, 0.02, 0.0, m, None, BeamTheory::Timoshenko).unwrap(),
             ShaftElement::new(0.3, 0.02, 0.0, m, None, BeamTheory::Timoshenko).unwrap(),
         ];
-        let b = BearingCoefficients { kxx: 1e6, kyy: 5e5, cxx: 50.0, cyy: 50.0, ..Default::default() };
+        let b = BearingCoefficients {
+            kxx: 1e6,
+            kyy: 5e5,
+            cxx: 50.0,
+            cyy: 50.0,
+            ..Default::default()
+        };
         Rotor::new(
             "test",
             els,
             vec![Disk::new(2, 15.4017, 0.24065, 0.48130).unwrap()],
-            vec![Bearing::constant(0, b).unwrap(), Bearing::constant(1, b).unwrap()],
+            vec![
+                Bearing::constant(0, b).unwrap(),
+                Bearing::constant(1, b).unwrap(),
+            ],
             vec![],
             vec![Unbalance::new(2, 1e-4, 0.0).unwrap()],
         )

@@ -42,7 +42,16 @@ impl Form {
 
 /// How one element's local DOF maps onto (end node 0 or 1, node-local DOF) in block form.
 /// The 8x8 kernel orders its DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`; nodes use `(X, a, Y, b)`.
-const PLANE_MAP: [(usize, usize); 8] = [(0, 0), (0, 1), (1, 0), (1, 1), (0, 2), (0, 3), (1, 2), (1, 3)];
+const PLANE_MAP: [(usize, usize); 8] = [
+    (0, 0),
+    (0, 1),
+    (1, 0),
+    (1, 1),
+    (0, 2),
+    (0, 3),
+    (1, 2),
+    (1, 3),
+];
 /// The 4x4 kernel orders its DOFs `(Z0, Psi0, Z1, Psi1)`; nodes use `(Z, Psi)`.
 const COMPLEX_MAP: [(usize, usize); 4] = [(0, 0), (0, 1), (1, 0), (1, 1)];
 
@@ -116,7 +125,11 @@ pub fn assemble_complex(
     for (e, el) in rotor.elements.iter().enumerate() {
         let k = kernels::k4(el.theory, &el.section_constants(), lambda, omega);
         if k.iter().flatten().any(|v| !v.is_finite()) {
-            return Err(AssemblyError::NonFiniteElement { element: e, lambda, omega });
+            return Err(AssemblyError::NonFiniteElement {
+                element: e,
+                lambda,
+                omega,
+            });
         }
         scatter(a, e, &COMPLEX_MAP, |p, q| Complex64::new(k[p][q], 0.0));
     }
@@ -149,8 +162,15 @@ pub fn assemble_plane(
     a.set_zero();
     for (e, el) in rotor.elements.iter().enumerate() {
         let k = kernels::k8(el.theory, &el.section_constants(), lambda, omega);
-        if k.iter().flatten().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
-            return Err(AssemblyError::NonFiniteElement { element: e, lambda, omega });
+        if k.iter()
+            .flatten()
+            .any(|v| !(v.re.is_finite() && v.im.is_finite()))
+        {
+            return Err(AssemblyError::NonFiniteElement {
+                element: e,
+                lambda,
+                omega,
+            });
         }
         scatter(a, e, &PLANE_MAP, |p, q| k[p][q]);
     }
@@ -184,7 +204,10 @@ fn check_args(rotor: &Rotor, lambda: f64, omega: f64, nodes: usize) -> Result<()
         return Err(AssemblyError::NonFiniteSpeed { lambda, omega });
     }
     if nodes != rotor.node_count() {
-        return Err(AssemblyError::SizeMismatch { expected: rotor.node_count(), got: nodes });
+        return Err(AssemblyError::SizeMismatch {
+            expected: rotor.node_count(),
+            got: nodes,
+        });
     }
     rotor.validate().map_err(AssemblyError::Rotor)
 }
@@ -208,7 +231,11 @@ fn apply_supports<const N: usize, F: Formulation<N>>(rotor: &Rotor, a: &mut Bloc
 }
 
 /// Whether node-local DOF `local` of `node` is fixed by a rigid support in formulation `F`.
-pub fn is_fixed<const N: usize, F: Formulation<N>>(rotor: &Rotor, node: usize, local: usize) -> bool {
+pub fn is_fixed<const N: usize, F: Formulation<N>>(
+    rotor: &Rotor,
+    node: usize,
+    local: usize,
+) -> bool {
     rotor.supports.iter().any(|s| {
         s.node == node
             && match s.kind {

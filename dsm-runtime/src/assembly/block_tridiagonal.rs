@@ -50,7 +50,12 @@ impl<const N: usize> BlockTridiagonal<N> {
 
     /// Sets every entry to zero, keeping the storage.
     pub fn set_zero(&mut self) {
-        for b in self.diag.iter_mut().chain(self.upper.iter_mut()).chain(self.lower.iter_mut()) {
+        for b in self
+            .diag
+            .iter_mut()
+            .chain(self.upper.iter_mut())
+            .chain(self.lower.iter_mut())
+        {
             *b = zero_block();
         }
     }
@@ -189,20 +194,24 @@ impl<const N: usize> BlockTridiagonal<N> {
     /// Whether `A = A^H` to within `rel_tol` times the largest entry.
     pub fn is_hermitian(&self, rel_tol: f64) -> bool {
         let tol = rel_tol * self.max_abs();
-        let diag_ok = self.diag.iter().all(|b| {
-            (0..N).all(|i| (0..N).all(|j| (b[i][j] - b[j][i].conj()).norm() <= tol))
-        });
-        let off_ok = self.upper.iter().zip(&self.lower).all(|(u, l)| {
-            (0..N).all(|i| (0..N).all(|j| (u[i][j] - l[j][i].conj()).norm() <= tol))
-        });
+        let diag_ok = self
+            .diag
+            .iter()
+            .all(|b| (0..N).all(|i| (0..N).all(|j| (b[i][j] - b[j][i].conj()).norm() <= tol)));
+        let off_ok =
+            self.upper.iter().zip(&self.lower).all(|(u, l)| {
+                (0..N).all(|i| (0..N).all(|j| (u[i][j] - l[j][i].conj()).norm() <= tol))
+            });
         diag_ok && off_ok
     }
 
     /// Whether `A = A^T` (complex symmetric) to within `rel_tol` times the largest entry.
     pub fn is_symmetric(&self, rel_tol: f64) -> bool {
         let tol = rel_tol * self.max_abs();
-        let diag_ok =
-            self.diag.iter().all(|b| (0..N).all(|i| (0..N).all(|j| (b[i][j] - b[j][i]).norm() <= tol)));
+        let diag_ok = self
+            .diag
+            .iter()
+            .all(|b| (0..N).all(|i| (0..N).all(|j| (b[i][j] - b[j][i]).norm() <= tol)));
         let off_ok = self
             .upper
             .iter()

@@ -43,7 +43,9 @@ pub enum AssemblyError {
 pub enum InertiaError {
     /// The matrix is not Hermitian (damping, cross-coupled stiffness in the complex form,
     /// non-symmetric bearings), so it has no real inertia.
-    #[error("the matrix is not Hermitian (damped or non-symmetric bearings?); its inertia is undefined")]
+    #[error(
+        "the matrix is not Hermitian (damped or non-symmetric bearings?); its inertia is undefined"
+    )]
     NotHermitian,
     /// A pivot block is (numerically) singular: the matrix is singular or the factorisation
     /// without pivoting between nodes broke down. Perturb the speed slightly and retry.

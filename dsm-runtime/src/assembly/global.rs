@@ -40,7 +40,12 @@ impl GlobalMatrix {
     }
 
     /// Re-assembles in place at whirl `lambda` [rad/s] and spin `omega` [rad/s].
-    pub fn assemble(&mut self, rotor: &Rotor, lambda: f64, omega: f64) -> Result<(), AssemblyError> {
+    pub fn assemble(
+        &mut self,
+        rotor: &Rotor,
+        lambda: f64,
+        omega: f64,
+    ) -> Result<(), AssemblyError> {
         match self {
             GlobalMatrix::Complex(a) => assemble_complex(rotor, lambda, omega, a),
             GlobalMatrix::RealPlane(a) => assemble_plane(rotor, lambda, omega, a),

@@ -57,8 +57,12 @@ pub(crate) fn hermitian_eigen<const N: usize>(mut a: Block<N>) -> ([f64; N], Blo
                 let c = 1.0 / (1.0 + t * t).sqrt();
                 let s = t * c;
                 let ec = e.conj();
-                let (jpp, jpq, jqp, jqq) =
-                    (Complex64::new(c, 0.0), Complex64::new(s, 0.0), -ec * s, ec * c);
+                let (jpp, jpq, jqp, jqq) = (
+                    Complex64::new(c, 0.0),
+                    Complex64::new(s, 0.0),
+                    -ec * s,
+                    ec * c,
+                );
                 // A <- A J
                 for row in a.iter_mut() {
                     let (xp, xq) = (row[p], row[q]);
@@ -186,7 +190,10 @@ mod tests {
     pub(crate) struct Lcg(pub u64);
     impl Lcg {
         pub fn next(&mut self) -> f64 {
-            self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((self.0 >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
         }
         pub fn c(&mut self) -> Complex64 {
@@ -194,12 +201,20 @@ mod tests {
         }
     }
 
-    fn random_hermitian<const N: usize>(nodes: usize, shift: f64, rng: &mut Lcg) -> BlockTridiagonal<N> {
+    fn random_hermitian<const N: usize>(
+        nodes: usize,
+        shift: f64,
+        rng: &mut Lcg,
+    ) -> BlockTridiagonal<N> {
         let mut a = BlockTridiagonal::<N>::zeros(nodes);
         for k in 0..nodes {
             for i in 0..N {
                 for j in i..N {
-                    let z = if i == j { Complex64::new(rng.next() * 3.0 + shift, 0.0) } else { rng.c() };
+                    let z = if i == j {
+                        Complex64::new(rng.next() * 3.0 + shift, 0.0)
+                    } else {
+                        rng.c()
+                    };
                     a.diag_mut(k)[i][j] = z;
                     a.diag_mut(k)[j][i] = z.conj();
                 }
@@ -247,10 +262,16 @@ mod tests {
             let shift = (trial % 5) as f64 - 2.0;
             let a4 = random_hermitian::<4>(6, shift, &mut rng);
             let i4 = a4.inertia().expect("no breakdown for random matrices");
-            assert_eq!((i4.negative, i4.positive + i4.zero), dense_inertia(&a4.to_dense()));
+            assert_eq!(
+                (i4.negative, i4.positive + i4.zero),
+                dense_inertia(&a4.to_dense())
+            );
             let a2 = random_hermitian::<2>(9, shift, &mut rng);
             let i2 = a2.inertia().expect("no breakdown for random matrices");
-            assert_eq!((i2.negative, i2.positive + i2.zero), dense_inertia(&a2.to_dense()));
+            assert_eq!(
+                (i2.negative, i2.positive + i2.zero),
+                dense_inertia(&a2.to_dense())
+            );
         }
     }
 
@@ -268,6 +289,9 @@ mod tests {
         a.diag_mut(0)[0][0] = Complex64::new(1.0, 0.0);
         a.diag_mut(1)[0][0] = Complex64::new(1.0, 0.0);
         a.diag_mut(1)[1][1] = Complex64::new(1.0, 0.0);
-        assert!(matches!(a.inertia(), Err(InertiaError::Breakdown { node: 0, .. })));
+        assert!(matches!(
+            a.inertia(),
+            Err(InertiaError::Breakdown { node: 0, .. })
+        ));
     }
 }

@@ -13,8 +13,8 @@ mod global;
 mod inertia;
 
 pub use assemble::{
-    assemble_complex, assemble_plane, is_fixed, ComplexForm, Form, Formulation, PlaneForm, COMPLEX_DOFS,
-    PLANE_DOFS,
+    assemble_complex, assemble_plane, is_fixed, ComplexForm, Form, Formulation, PlaneForm,
+    COMPLEX_DOFS, PLANE_DOFS,
 };
 pub use block_tridiagonal::{Block, BlockTridiagonal};
 pub use error::{AssemblyError, InertiaError};

@@ -17,7 +17,10 @@ pub(crate) fn test_rotor(bearing: BearingCoefficients, theory: BeamTheory) -> Ro
         ShaftElement::new(0.25, 0.05, 0.0, m, None, theory).unwrap(),
     ];
     let disks = vec![Disk::new(2, 8.0, 0.03, 0.055).unwrap()];
-    let bearings = vec![Bearing::constant(0, bearing).unwrap(), Bearing::constant(3, bearing).unwrap()];
+    let bearings = vec![
+        Bearing::constant(0, bearing).unwrap(),
+        Bearing::constant(3, bearing).unwrap(),
+    ];
     let unb = vec![Unbalance::new(2, 2e-4, 0.3).unwrap()];
     Rotor::new("test", els, disks, bearings, vec![], unb).unwrap()
 }
@@ -36,7 +39,13 @@ pub(crate) fn isotropic_damped() -> BearingCoefficients {
 }
 
 pub(crate) fn anisotropic_symmetric_undamped() -> BearingCoefficients {
-    BearingCoefficients { kxx: 2e7, kyy: 1e7, kxy: -4e6, kyx: -4e6, ..Default::default() }
+    BearingCoefficients {
+        kxx: 2e7,
+        kyy: 1e7,
+        kxy: -4e6,
+        kyx: -4e6,
+        ..Default::default()
+    }
 }
 
 #[test]
@@ -64,12 +73,18 @@ fn damped_plane_matrix_is_not_hermitian() {
     let mut b = anisotropic_symmetric_undamped();
     b.cxx = 1e3;
     let r = test_rotor(b, BeamTheory::Timoshenko);
-    assert!(!GlobalMatrix::assembled(&r, 800.0, 800.0).unwrap().is_hermitian(1e-10));
+    assert!(!GlobalMatrix::assembled(&r, 800.0, 800.0)
+        .unwrap()
+        .is_hermitian(1e-10));
 }
 
 #[test]
 fn complex_form_without_cross_coupling_is_real_symmetric() {
-    let b = BearingCoefficients { kxx: 2e7, kyy: 2e7, ..Default::default() };
+    let b = BearingCoefficients {
+        kxx: 2e7,
+        kyy: 2e7,
+        ..Default::default()
+    };
     let r = test_rotor(b, BeamTheory::Rayleigh);
     let k = GlobalMatrix::assembled(&r, 900.0, 900.0).unwrap();
     assert_eq!(k.form(), Form::Complex);
@@ -91,7 +106,10 @@ fn plane_form_reduces_to_complex_form_for_isotropic_bearings() {
         kp.assemble(&r, lam, om).unwrap();
         let nodes = r.node_count();
         let z: Vec<Complex64> = (0..2 * nodes)
-            .map(|k| Complex64::new(1.0 + 0.1 * k as f64, 0.5 - 0.07 * k as f64) * if k % 2 == 0 { 1e-4 } else { 1e-3 })
+            .map(|k| {
+                Complex64::new(1.0 + 0.1 * k as f64, 0.5 - 0.07 * k as f64)
+                    * if k % 2 == 0 { 1e-4 } else { 1e-3 }
+            })
             .collect();
         let mut fc = vec![Complex64::new(0.0, 0.0); 2 * nodes];
         kc.mul_vec(&z, &mut fc);
@@ -108,8 +126,14 @@ fn plane_form_reduces_to_complex_form_for_isotropic_bearings() {
         for n in 0..nodes {
             for d in 0..2 {
                 let f = fc[2 * n + d];
-                assert!((fp[4 * n + d] - f).norm() <= 1e-12 * scale, "{theory} node {n} dof {d}");
-                assert!((fp[4 * n + 2 + d] + Complex64::i() * f).norm() <= 1e-12 * scale, "{theory} node {n} dof {d}");
+                assert!(
+                    (fp[4 * n + d] - f).norm() <= 1e-12 * scale,
+                    "{theory} node {n} dof {d}"
+                );
+                assert!(
+                    (fp[4 * n + 2 + d] + Complex64::i() * f).norm() <= 1e-12 * scale,
+                    "{theory} node {n} dof {d}"
+                );
             }
         }
     }
@@ -123,8 +147,14 @@ fn supports_become_identity_rows() {
         ShaftElement::new(0.3, 0.02, 0.0, m, None, BeamTheory::Timoshenko).unwrap(),
     ];
     let sup = vec![
-        Support { node: 0, kind: SupportKind::Pinned },
-        Support { node: 2, kind: SupportKind::Clamped },
+        Support {
+            node: 0,
+            kind: SupportKind::Pinned,
+        },
+        Support {
+            node: 2,
+            kind: SupportKind::Clamped,
+        },
     ];
     let r = Rotor::new("s", els, vec![], vec![], sup, vec![]).unwrap();
     let kc = GlobalMatrix::assembled(&r, 300.0, 300.0).unwrap();
@@ -135,7 +165,11 @@ fn supports_become_identity_rows() {
         let d = k.to_dense();
         for &f in &fixed {
             for j in 0..k.dim() {
-                let e = if j == f { one } else { Complex64::new(0.0, 0.0) };
+                let e = if j == f {
+                    one
+                } else {
+                    Complex64::new(0.0, 0.0)
+                };
                 assert_eq!(d[(f, j)], e);
                 assert_eq!(d[(j, f)], e);
             }
@@ -149,7 +183,13 @@ fn supports_become_identity_rows() {
 fn bad_speed_and_wrong_storage_are_errors() {
     let r = test_rotor(isotropic_damped(), BeamTheory::Timoshenko);
     let mut k = GlobalMatrix::new(&r, Form::Complex);
-    assert!(matches!(k.assemble(&r, f64::NAN, 1.0), Err(AssemblyError::NonFiniteSpeed { .. })));
+    assert!(matches!(
+        k.assemble(&r, f64::NAN, 1.0),
+        Err(AssemblyError::NonFiniteSpeed { .. })
+    ));
     let mut small = GlobalMatrix::Complex(BlockTridiagonal::zeros(2));
-    assert!(matches!(small.assemble(&r, 1.0, 1.0), Err(AssemblyError::SizeMismatch { .. })));
+    assert!(matches!(
+        small.assemble(&r, 1.0, 1.0),
+        Err(AssemblyError::SizeMismatch { .. })
+    ));
 }

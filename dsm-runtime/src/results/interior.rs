@@ -70,14 +70,28 @@ pub fn response_in_element(
     right: &NodeResponse,
 ) -> Result<NodeResponse, InteriorError> {
     let count = rotor.elements.len();
-    let el = rotor.elements.get(element).ok_or(InteriorError::NoElement { element, count })?;
+    let el = rotor
+        .elements
+        .get(element)
+        .ok_or(InteriorError::NoElement { element, count })?;
     if left.node != element || right.node != element + 1 {
-        return Err(InteriorError::WrongNodes { element, left: left.node, right: right.node });
+        return Err(InteriorError::WrongNodes {
+            element,
+            left: left.node,
+            right: right.node,
+        });
     }
     if !(s >= 0.0 && s <= el.length) {
-        return Err(InteriorError::OutsideElement { element, s, length: el.length });
+        return Err(InteriorError::OutsideElement {
+            element,
+            s,
+            length: el.length,
+        });
     }
-    let at = |n: &NodeResponse| NodeResponse { node: element, ..*n };
+    let at = |n: &NodeResponse| NodeResponse {
+        node: element,
+        ..*n
+    };
     if s == 0.0 {
         return Ok(at(left));
     }
@@ -86,7 +100,10 @@ pub fn response_in_element(
     }
     let sc = el.section_constants();
     let first = SectionConstants { l: s, ..sc };
-    let second = SectionConstants { l: el.length - s, ..sc };
+    let second = SectionConstants {
+        l: el.length - s,
+        ..sc
+    };
     let resonant = InteriorError::Resonant { element, s, speed };
     match Form::for_rotor(rotor) {
         Form::Complex => {

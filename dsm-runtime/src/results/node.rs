@@ -22,8 +22,21 @@ pub struct NodeResponse {
 
 impl NodeResponse {
     /// From the real-plane amplitudes `(X, a, Y, b)` [m, rad, m, rad].
-    pub fn from_plane(node: usize, x: Complex64, slope_x: Complex64, y: Complex64, slope_y: Complex64) -> Self {
-        NodeResponse { node, x, y, slope_x, slope_y, orbit: Orbit::from_xy(x, y) }
+    pub fn from_plane(
+        node: usize,
+        x: Complex64,
+        slope_x: Complex64,
+        y: Complex64,
+        slope_y: Complex64,
+    ) -> Self {
+        NodeResponse {
+            node,
+            x,
+            y,
+            slope_x,
+            slope_y,
+            orbit: Orbit::from_xy(x, y),
+        }
     }
 
     /// From the complex-form amplitudes `(Z, Psi)` of pure forward synchronous whirl

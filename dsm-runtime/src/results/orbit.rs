@@ -67,7 +67,11 @@ impl Orbit {
             major: f + b,
             minor: (f - b).abs(),
             angle,
-            whirl: if f < b { Whirl::Backward } else { Whirl::Forward },
+            whirl: if f < b {
+                Whirl::Backward
+            } else {
+                Whirl::Forward
+            },
         }
     }
 }
@@ -113,8 +117,17 @@ mod tests {
             assert_relative_eq!(o.minor, rmin, max_relative = 1e-5);
             // The major axis is a line: compare modulo pi.
             let d = (o.angle - amax).rem_euclid(std::f64::consts::PI);
-            assert!(!(1e-3..=std::f64::consts::PI - 1e-3).contains(&d), "angle {} vs {}", o.angle, amax);
-            let expected = if area > 0.0 { Whirl::Forward } else { Whirl::Backward };
+            assert!(
+                !(1e-3..=std::f64::consts::PI - 1e-3).contains(&d),
+                "angle {} vs {}",
+                o.angle,
+                amax
+            );
+            let expected = if area > 0.0 {
+                Whirl::Forward
+            } else {
+                Whirl::Backward
+            };
             assert_eq!(o.whirl, expected);
         }
     }

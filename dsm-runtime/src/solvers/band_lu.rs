@@ -56,7 +56,15 @@ impl BandLu {
         let kl = 2 * N - 1;
         let ku = 2 * N - 1;
         let width = 2 * kl + ku + 1;
-        BandLu { n, kl, ku, width, ab: vec![Complex64::new(0.0, 0.0); n * width], piv: vec![0; n], factored: false }
+        BandLu {
+            n,
+            kl,
+            ku,
+            width,
+            ab: vec![Complex64::new(0.0, 0.0); n * width],
+            piv: vec![0; n],
+            factored: false,
+        }
     }
 
     /// Number of unknowns.
@@ -74,7 +82,11 @@ impl BandLu {
     /// A pivot is declared zero when `|u_kk| <= dofs * eps * max|a_ij|`: below that, the
     /// computed solution would carry no correct digits, so a typed error beats inf/NaN.
     pub fn factor<const N: usize>(&mut self, a: &BlockTridiagonal<N>) -> Result<(), LuError> {
-        assert_eq!(N * a.nodes(), self.n, "BandLu storage made for another size");
+        assert_eq!(
+            N * a.nodes(),
+            self.n,
+            "BandLu storage made for another size"
+        );
         self.factored = false;
         let zero = Complex64::new(0.0, 0.0);
         self.ab.iter_mut().for_each(|z| *z = zero);
@@ -107,7 +119,11 @@ impl BandLu {
             }
             self.piv[k] = p;
             if best.is_nan() || best <= tiny {
-                return Err(LuError::Singular { dof: k, pivot: best, scale });
+                return Err(LuError::Singular {
+                    dof: k,
+                    pivot: best,
+                    scale,
+                });
             }
             let last_col = (k + kl + ku).min(n - 1);
             if p != k {
@@ -161,7 +177,10 @@ impl BandLu {
     /// Does not allocate. Panics if called before a successful [`Self::factor`] or with a
     /// wrong length (programming errors, not input errors).
     pub fn solve_in_place(&self, b: &mut [Complex64]) {
-        assert!(self.factored, "BandLu::solve_in_place before a successful factor");
+        assert!(
+            self.factored,
+            "BandLu::solve_in_place before a successful factor"
+        );
         assert_eq!(b.len(), self.n);
         let (n, kl, ku) = (self.n, self.kl, self.ku);
         for k in 0..n {
@@ -192,7 +211,10 @@ mod tests {
     struct Lcg(u64);
     impl Lcg {
         fn next(&mut self) -> f64 {
-            self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((self.0 >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
         }
         fn c(&mut self) -> Complex64 {
@@ -227,14 +249,28 @@ mod tests {
         let mut x = b.clone();
         lu.solve_in_place(&mut x);
         let dense: DMatrix<Complex64> = a.to_dense();
-        let xd = dense.clone().lu().solve(&DVector::from_vec(b.clone())).unwrap();
+        let xd = dense
+            .clone()
+            .lu()
+            .solve(&DVector::from_vec(b.clone()))
+            .unwrap();
         let xn = xd.norm();
         for k in 0..n {
-            assert!((x[k] - xd[k]).norm() <= 1e-9 * xn, "N={N} nodes={nodes} k={k}: {} vs {}", x[k], xd[k]);
+            assert!(
+                (x[k] - xd[k]).norm() <= 1e-9 * xn,
+                "N={N} nodes={nodes} k={k}: {} vs {}",
+                x[k],
+                xd[k]
+            );
         }
         let mut r = vec![Complex64::new(0.0, 0.0); n];
         a.mul_vec(&x, &mut r);
-        let res: f64 = r.iter().zip(&b).map(|(y, f)| (y - f).norm_sqr()).sum::<f64>().sqrt();
+        let res: f64 = r
+            .iter()
+            .zip(&b)
+            .map(|(y, f)| (y - f).norm_sqr())
+            .sum::<f64>()
+            .sqrt();
         // Normwise backward error: what backward stability promises, whatever the conditioning.
         let bn: f64 = b.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
         let an = dense.norm();
@@ -263,7 +299,10 @@ mod tests {
         let (phase, lg) = lu.determinant().unwrap();
         let det = phase * 10f64.powf(lg);
         let dense = a.to_dense().determinant();
-        assert!((det - dense).norm() <= 1e-10 * dense.norm(), "{det} vs {dense}");
+        assert!(
+            (det - dense).norm() <= 1e-10 * dense.norm(),
+            "{det} vs {dense}"
+        );
     }
 
     #[test]

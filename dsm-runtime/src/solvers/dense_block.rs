@@ -7,7 +7,10 @@ use num_complex::Complex64;
 
 /// Solves `a x = b` for one `N x N` block; `None` if a pivot vanishes to working precision
 /// (`|pivot| <= N eps max|a_ij|`). Does not allocate.
-pub fn solve_block<const N: usize>(mut a: Block<N>, mut b: [Complex64; N]) -> Option<[Complex64; N]> {
+pub fn solve_block<const N: usize>(
+    mut a: Block<N>,
+    mut b: [Complex64; N],
+) -> Option<[Complex64; N]> {
     let scale = a.iter().flatten().fold(0.0f64, |m, z| m.max(z.norm()));
     if !scale.is_finite() || scale == 0.0 {
         return None;
@@ -47,7 +50,11 @@ mod tests {
     #[test]
     fn solves_a_system_needing_a_row_swap() {
         let c = |r: f64, i: f64| Complex64::new(r, i);
-        let a = [[c(0.0, 0.0), c(2.0, 1.0), c(1.0, 0.0)], [c(1.0, -1.0), c(0.0, 0.0), c(3.0, 0.0)], [c(2.0, 0.0), c(1.0, 0.0), c(0.0, 2.0)]];
+        let a = [
+            [c(0.0, 0.0), c(2.0, 1.0), c(1.0, 0.0)],
+            [c(1.0, -1.0), c(0.0, 0.0), c(3.0, 0.0)],
+            [c(2.0, 0.0), c(1.0, 0.0), c(0.0, 2.0)],
+        ];
         let x = [c(1.0, 2.0), c(-0.5, 0.0), c(0.25, -1.0)];
         let mut b = [c(0.0, 0.0); 3];
         for i in 0..3 {

@@ -7,8 +7,8 @@ pub mod unbalance;
 
 pub use band_lu::{BandLu, LuError};
 pub use response::{
-    sweep, sweep_parallel, unbalance_response, unbalance_response_in, Response, ResponseError, ResponseSweep,
-    SweepPoint, Sweeper,
+    sweep, sweep_parallel, unbalance_response, unbalance_response_in, Response, ResponseError,
+    ResponseSweep, SweepPoint, Sweeper,
 };
 #[cfg(test)]
 mod response_tests;

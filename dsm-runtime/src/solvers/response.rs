@@ -69,12 +69,24 @@ pub struct Response {
 impl Response {
     /// The exact response at distance `s` [m] from the left end of `element` (see
     /// [`response_in_element`]).
-    pub fn in_element(&self, rotor: &Rotor, element: usize, s: f64) -> Result<NodeResponse, InteriorError> {
+    pub fn in_element(
+        &self,
+        rotor: &Rotor,
+        element: usize,
+        s: f64,
+    ) -> Result<NodeResponse, InteriorError> {
         let count = rotor.elements.len();
         if element >= count || element + 1 >= self.nodes.len() {
             return Err(InteriorError::NoElement { element, count });
         }
-        response_in_element(rotor, element, s, self.speed, &self.nodes[element], &self.nodes[element + 1])
+        response_in_element(
+            rotor,
+            element,
+            s,
+            self.speed,
+            &self.nodes[element],
+            &self.nodes[element + 1],
+        )
     }
 }
 
@@ -87,7 +99,11 @@ pub fn unbalance_response(rotor: &Rotor, speed: f64) -> Result<Response, Respons
 
 /// As [`unbalance_response`], in a chosen form (the real-plane form is valid for every rotor;
 /// the complex form only for isotropic bearings).
-pub fn unbalance_response_in(rotor: &Rotor, speed: f64, form: Form) -> Result<Response, ResponseError> {
+pub fn unbalance_response_in(
+    rotor: &Rotor,
+    speed: f64,
+    form: Form,
+) -> Result<Response, ResponseError> {
     Ok(Sweeper::with_form(rotor, form)?.solve(speed)?.clone())
 }
 
@@ -104,7 +120,13 @@ struct Workspace<const N: usize> {
 impl<const N: usize> Workspace<N> {
     fn new(nodes: usize) -> Self {
         let z = vec![Complex64::new(0.0, 0.0); N * nodes];
-        Workspace { k: BlockTridiagonal::zeros(nodes), lu: BandLu::new::<N>(nodes), f: z.clone(), q: z.clone(), r: z }
+        Workspace {
+            k: BlockTridiagonal::zeros(nodes),
+            lu: BandLu::new::<N>(nodes),
+            f: z.clone(),
+            q: z.clone(),
+            r: z,
+        }
     }
 
     /// Solves `K q = f` (with `k` and `f` filled) by band LU and iterative refinement with
@@ -113,10 +135,14 @@ impl<const N: usize> Workspace<N> {
     fn solve(&mut self, speed: f64) -> Result<(f64, f64), ResponseError> {
         let fnorm = norm(&self.f);
         if fnorm == 0.0 {
-            self.q.iter_mut().for_each(|z| *z = Complex64::new(0.0, 0.0));
+            self.q
+                .iter_mut()
+                .for_each(|z| *z = Complex64::new(0.0, 0.0));
             return Ok((0.0, 0.0));
         }
-        self.lu.factor(&self.k).map_err(|source| ResponseError::Singular { speed, source })?;
+        self.lu
+            .factor(&self.k)
+            .map_err(|source| ResponseError::Singular { speed, source })?;
         self.q.copy_from_slice(&self.f);
         self.lu.solve_in_place(&mut self.q);
         for _ in 0..MAX_REFINEMENTS {
@@ -135,7 +161,10 @@ impl<const N: usize> Workspace<N> {
         }
         self.k.residual_extended(&self.q, &self.f, &mut self.r);
         let rnorm = norm(&self.r);
-        Ok((rnorm / fnorm, rnorm / (self.k.frobenius_norm() * norm(&self.q) + fnorm)))
+        Ok((
+            rnorm / fnorm,
+            rnorm / (self.k.frobenius_norm() * norm(&self.q) + fnorm),
+        ))
     }
 }
 
@@ -200,7 +229,11 @@ impl<'r> Sweeper<'r> {
             form,
             nodes: (0..nodes).map(NodeResponse::zero).collect(),
         };
-        Sweeper { rotor, engine, response }
+        Sweeper {
+            rotor,
+            engine,
+            response,
+        }
     }
 
     /// The rotor.
@@ -253,7 +286,13 @@ impl<'r> Sweeper<'r> {
     }
 
     /// Computes every speed of `out` into `out` (no allocation).
-    fn fill(&mut self, speeds: &[f64], residuals: &mut [f64], nodes: &mut [NodeResponse], errors: &mut [Option<ResponseError>]) {
+    fn fill(
+        &mut self,
+        speeds: &[f64],
+        residuals: &mut [f64],
+        nodes: &mut [NodeResponse],
+        errors: &mut [Option<ResponseError>],
+    ) {
         let nn = self.response.nodes.len();
         for (i, &w) in speeds.iter().enumerate() {
             let slot = &mut nodes[i * nn..(i + 1) * nn];
@@ -330,7 +369,11 @@ impl ResponseSweep {
             return Err(e);
         }
         let nn = self.nodes_per_point;
-        Ok(SweepPoint { speed: self.speeds[i], residual: self.residuals[i], nodes: &self.nodes[i * nn..(i + 1) * nn] })
+        Ok(SweepPoint {
+            speed: self.speeds[i],
+            residual: self.residuals[i],
+            nodes: &self.nodes[i * nn..(i + 1) * nn],
+        })
     }
 
     /// All points in order.
@@ -340,7 +383,10 @@ impl ResponseSweep {
 
     /// The largest residual over the successful points (0 if none).
     pub fn max_residual(&self) -> f64 {
-        self.residuals.iter().filter(|r| !r.is_nan()).fold(0.0, |m, &r| m.max(r))
+        self.residuals
+            .iter()
+            .filter(|r| !r.is_nan())
+            .fold(0.0, |m, &r| m.max(r))
     }
 }
 
@@ -349,7 +395,12 @@ impl ResponseSweep {
 pub fn sweep(rotor: &Rotor, speeds: &[f64]) -> Result<ResponseSweep, ResponseError> {
     let mut sw = Sweeper::new(rotor)?;
     let mut out = ResponseSweep::allocate(rotor, sw.form(), speeds);
-    sw.fill(&out.speeds.clone(), &mut out.residuals, &mut out.nodes, &mut out.errors);
+    sw.fill(
+        &out.speeds.clone(),
+        &mut out.residuals,
+        &mut out.nodes,
+        &mut out.errors,
+    );
     Ok(out)
 }
 
@@ -363,7 +414,13 @@ pub fn sweep_parallel(rotor: &Rotor, speeds: &[f64]) -> Result<ResponseSweep, Re
     let form = Sweeper::new(rotor)?.form();
     let mut out = ResponseSweep::allocate(rotor, form, speeds);
     let nn = out.nodes_per_point;
-    let ResponseSweep { speeds, residuals, nodes, errors, .. } = &mut out;
+    let ResponseSweep {
+        speeds,
+        residuals,
+        nodes,
+        errors,
+        ..
+    } = &mut out;
     speeds
         .par_chunks(CHUNK)
         .zip(residuals.par_chunks_mut(CHUNK))

@@ -9,7 +9,13 @@ use nalgebra::DVector;
 use num_complex::Complex64;
 
 fn aniso_damped() -> BearingCoefficients {
-    BearingCoefficients { cxx: 1200.0, cyy: 700.0, cxy: 50.0, cyx: 80.0, ..anisotropic_symmetric_undamped() }
+    BearingCoefficients {
+        cxx: 1200.0,
+        cyy: 700.0,
+        cxy: 50.0,
+        cyx: 80.0,
+        ..anisotropic_symmetric_undamped()
+    }
 }
 
 /// The solution agrees with a dense LU of the dense global matrix and the unbalance vector
@@ -29,11 +35,18 @@ fn agrees_with_dense_solve() {
     for n in 0..r.node_count() {
         let got = resp.nodes[n].plane_dofs();
         for d in 0..4 {
-            assert!((got[d] - q[4 * n + d]).norm() <= 1e-10 * q.norm(), "node {n} dof {d}");
+            assert!(
+                (got[d] - q[4 * n + d]).norm() <= 1e-10 * q.norm(),
+                "node {n} dof {d}"
+            );
         }
     }
     assert!(resp.residual < 1e-12, "residual {}", resp.residual);
-    assert!(resp.backward_error < 1e-15, "backward error {}", resp.backward_error);
+    assert!(
+        resp.backward_error < 1e-15,
+        "backward error {}",
+        resp.backward_error
+    );
 }
 
 /// For an isotropic rotor both formulations must give the same response, pure forward whirl.
@@ -54,7 +67,10 @@ fn complex_and_plane_forms_agree_for_isotropic_rotors() {
         }
     }
     let aniso = test_rotor(aniso_damped(), BeamTheory::Timoshenko);
-    assert_eq!(unbalance_response_in(&aniso, 100.0, Form::Complex), Err(ResponseError::FormNotApplicable));
+    assert_eq!(
+        unbalance_response_in(&aniso, 100.0, Form::Complex),
+        Err(ResponseError::FormNotApplicable)
+    );
 }
 
 /// Static check in the low-speed limit is left to the kernels; here: a rigid pinned-pinned
@@ -66,7 +82,16 @@ fn rigid_supports_hold_their_nodes() {
         ShaftElement::new(0.6, 0.02, 0.0, m, None, BeamTheory::Timoshenko).unwrap(),
         ShaftElement::new(0.3, 0.02, 0.0, m, None, BeamTheory::Timoshenko).unwrap(),
     ];
-    let sup = vec![Support { node: 0, kind: SupportKind::Pinned }, Support { node: 1, kind: SupportKind::Pinned }];
+    let sup = vec![
+        Support {
+            node: 0,
+            kind: SupportKind::Pinned,
+        },
+        Support {
+            node: 1,
+            kind: SupportKind::Pinned,
+        },
+    ];
     let disk = vec![Disk::new(2, 15.4017, 0.24065, 0.48130).unwrap()];
     let unb = vec![Unbalance::new(2, 1e-4, 0.0).unwrap()];
     let r = Rotor::new("fig4", els, disk, vec![], sup, unb).unwrap();
@@ -83,12 +108,21 @@ fn rigid_supports_hold_their_nodes() {
 fn zero_speed_is_exactly_at_rest_and_bad_input_is_typed() {
     let r = test_rotor(aniso_damped(), BeamTheory::Timoshenko);
     let z = unbalance_response(&r, 0.0).unwrap();
-    assert!(z.nodes.iter().all(|n| n.x == Complex64::new(0.0, 0.0) && n.orbit.major == 0.0));
+    assert!(z
+        .nodes
+        .iter()
+        .all(|n| n.x == Complex64::new(0.0, 0.0) && n.orbit.major == 0.0));
     assert_eq!(z.residual, 0.0);
-    assert_eq!(unbalance_response(&r, f64::INFINITY), Err(ResponseError::NonFiniteSpeed(f64::INFINITY)));
+    assert_eq!(
+        unbalance_response(&r, f64::INFINITY),
+        Err(ResponseError::NonFiniteSpeed(f64::INFINITY))
+    );
     let mut none = r.clone();
     none.unbalances.clear();
-    assert_eq!(unbalance_response(&none, 100.0), Err(ResponseError::NoUnbalance));
+    assert_eq!(
+        unbalance_response(&none, 100.0),
+        Err(ResponseError::NoUnbalance)
+    );
 }
 
 /// An undamped rotor swept finely through a critical speed: every point is either finite or
@@ -97,9 +131,18 @@ fn zero_speed_is_exactly_at_rest_and_bad_input_is_typed() {
 fn undamped_critical_speed_gives_finite_or_typed_error() {
     let r = test_rotor(anisotropic_symmetric_undamped(), BeamTheory::Timoshenko);
     // Locate a sign change of the inertia count of the Hermitian matrix by bisection.
-    let count = |w: f64| GlobalMatrix::assembled(&r, w, w).unwrap().inertia().unwrap().negative;
+    let count = |w: f64| {
+        GlobalMatrix::assembled(&r, w, w)
+            .unwrap()
+            .inertia()
+            .unwrap()
+            .negative
+    };
     let (mut lo, mut hi) = (10.0, 3000.0);
-    assert!(count(hi) > count(lo), "no critical speed in the test interval");
+    assert!(
+        count(hi) > count(lo),
+        "no critical speed in the test interval"
+    );
     let c0 = count(lo);
     while hi - lo > 1e-12 * hi {
         let mid = 0.5 * (lo + hi);
@@ -124,7 +167,10 @@ fn undamped_critical_speed_gives_finite_or_typed_error() {
     }
     let away = unbalance_response(&r, lo * 0.9).unwrap();
     let away_max = away.nodes.iter().fold(0.0f64, |m, n| m.max(n.orbit.major));
-    assert!(largest > 1e6 * away_max, "no resonance: {largest} vs {away_max}");
+    assert!(
+        largest > 1e6 * away_max,
+        "no resonance: {largest} vs {away_max}"
+    );
 }
 
 #[test]
@@ -139,7 +185,10 @@ fn sweeps_match_single_solves_and_parallel_is_bit_identical() {
         assert_eq!(a.residual.to_bits(), b.residual.to_bits());
         for (x, y) in a.nodes.iter().zip(b.nodes) {
             for (u, v) in x.plane_dofs().iter().zip(y.plane_dofs()) {
-                assert_eq!((u.re.to_bits(), u.im.to_bits()), (v.re.to_bits(), v.im.to_bits()));
+                assert_eq!(
+                    (u.re.to_bits(), u.im.to_bits()),
+                    (v.re.to_bits(), v.im.to_bits())
+                );
             }
         }
         let single = unbalance_response(&r, w).unwrap();
@@ -161,7 +210,16 @@ fn interior_point_equals_an_inserted_node() {
         let (e, s) = (1usize, 0.11);
         let mut split = r.clone();
         let el = r.elements[e];
-        split.elements.splice(e..=e, [ShaftElement { length: s, ..el }, ShaftElement { length: el.length - s, ..el }]);
+        split.elements.splice(
+            e..=e,
+            [
+                ShaftElement { length: s, ..el },
+                ShaftElement {
+                    length: el.length - s,
+                    ..el
+                },
+            ],
+        );
         for d in &mut split.disks {
             if d.node > e {
                 d.node += 1;
