@@ -17,6 +17,8 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Dynamic stiffness matrices of one uniform shaft element (JSON).
+    Element(cli::element::ElementArgs),
     /// Steady-state unbalance response at one or many spin speeds.
     Response(cli::response::ResponseArgs),
 }
@@ -36,6 +38,7 @@ fn main() -> ExitCode {
         }
     };
     let result = match &cli.command {
+        Command::Element(args) => cli::element::run(args, &mut std::io::stdout().lock()),
         Command::Response(args) => cli::response::run(args, &mut std::io::stdout().lock()),
     };
     match result {

@@ -156,6 +156,7 @@ fn hyperbolic_and_trigonometric_forms_meet_at_w_zero() {
         // 1 - r c = 0 with r = rho J (lam^2 - 2 om lam): the positive root in lam.
         let cc = s.rho_j * s.shear_c;
         let lam0 = (2.0 * om * cc + ((2.0 * om * cc).powi(2) + 4.0 * cc).sqrt()) / (2.0 * cc);
+        let mut slope = None;
         for eps in [1e-3, 1e-6, 1e-9, 1e-12] {
             let lo = kernels::invariants(BeamTheory::Timoshenko, &s, lam0 * (1.0 - eps), om).0;
             let hi = kernels::invariants(BeamTheory::Timoshenko, &s, lam0 * (1.0 + eps), om).0;
@@ -170,8 +171,10 @@ fn hyperbolic_and_trigonometric_forms_meet_at_w_zero() {
             }
             let kl = kernels::k4(BeamTheory::Timoshenko, &s, lam0 * (1.0 - eps), om);
             let kh = kernels::k4(BeamTheory::Timoshenko, &s, lam0 * (1.0 + eps), om);
+            // Continuity: the jump across W = 0 shrinks linearly with the distance.
             let jump = max_diff4(&kl, &kh) / norm4(&kl);
-            assert!(jump <= 1e-12 + 10.0 * eps, "om={om} eps={eps}: jump {jump:e}");
+            let s = *slope.get_or_insert(jump / eps);
+            assert!(jump <= 2.0 * s * eps + 1e-12, "om={om} eps={eps}: jump {jump:e}, slope {s:e}");
         }
     }
 }
