@@ -30,13 +30,32 @@ impl Dd {
     #[inline]
     fn add_prod(&mut self, a: f64, b: f64) {
         let p = a * b;
-        let e = a.mul_add(b, -p);
         self.add(p);
-        self.lo += e;
+        self.lo += product_error(a, b, p);
     }
 
     fn value(self) -> f64 {
         self.hi + self.lo
+    }
+}
+
+/// The exact rounding error `a b - fl(a b)`. With hardware FMA one fused multiply-add;
+/// without it (the x86-64 baseline) Dekker's splitting, because the software `fma` of libm is
+/// ~50 times slower. Both are exact (for `|a|, |b| < 1e290`), so the result is the same bits.
+#[inline]
+fn product_error(a: f64, b: f64, p: f64) -> f64 {
+    if cfg!(target_feature = "fma") {
+        a.mul_add(b, -p)
+    } else {
+        const SPLIT: f64 = 134_217_729.0; // 2^27 + 1
+        let split = |x: f64| {
+            let c = SPLIT * x;
+            let hi = c - (c - x);
+            (hi, x - hi)
+        };
+        let (ah, al) = split(a);
+        let (bh, bl) = split(b);
+        ((ah * bh - p) + ah * bl + al * bh) + al * bl
     }
 }
 
@@ -79,6 +98,16 @@ impl<const N: usize> BlockTridiagonal<N> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn product_error_is_exact() {
+        let (a, b) = (1.0 + 2f64.powi(-30), 1.0 - 2f64.powi(-29));
+        let p = a * b;
+        // a b = 1 - 2^-30 - 2^-59 exactly; fl(a b) = 1 - 2^-30 rounds away the 2^-59.
+        assert_eq!(p, 1.0 - 2f64.powi(-30));
+        assert_eq!(product_error(a, b, p), -(2f64.powi(-59)));
+        assert_eq!(product_error(a, b, p), a.mul_add(b, -p));
+    }
 
     #[test]
     fn recovers_a_residual_lost_to_cancellation_in_f64() {

@@ -25,14 +25,20 @@ pub enum LuError {
     Singular {
         /// Global DOF whose pivot vanished.
         dof: usize,
-        /// The absolute value of the pivot.
+        /// `|re| + |im|` of the pivot.
         pivot: f64,
-        /// The largest absolute entry of the matrix.
+        /// The largest `|re| + |im|` of an entry of the matrix.
         scale: f64,
     },
     /// The matrix holds an infinite or NaN entry.
     #[error("matrix has non-finite entries")]
     NonFinite,
+}
+
+/// `|re| + |im|`: a norm equivalent to the modulus within `sqrt 2`, without `hypot`.
+#[inline]
+fn cabs1(z: Complex64) -> f64 {
+    z.re.abs() + z.im.abs()
 }
 
 /// Storage and result of a banded LU factorisation `P A = L U`, reusable for many matrices of
@@ -79,8 +85,9 @@ impl BandLu {
 
     /// Copies `a` into the band storage and factorises it. Does not allocate.
     ///
-    /// A pivot is declared zero when `|u_kk| <= dofs * eps * max|a_ij|`: below that, the
-    /// computed solution would carry no correct digits, so a typed error beats inf/NaN.
+    /// A pivot is declared zero when `|u_kk|_1 <= dofs * eps * max|a_ij|_1` (`|z|_1 = |re| + |im|`,
+    /// as LAPACK's `izamax`, which avoids a `hypot` per entry): below that, the computed
+    /// solution would carry no correct digits, so a typed error beats inf/NaN.
     pub fn factor<const N: usize>(&mut self, a: &BlockTridiagonal<N>) -> Result<(), LuError> {
         assert_eq!(
             N * a.nodes(),
@@ -100,7 +107,7 @@ impl BandLu {
                 if !(v.re.is_finite() && v.im.is_finite()) {
                     return Err(LuError::NonFinite);
                 }
-                scale = scale.max(v.norm());
+                scale = scale.max(cabs1(v));
                 let k = self.idx(i, j);
                 self.ab[k] = v;
             }
@@ -109,9 +116,9 @@ impl BandLu {
         for k in 0..n {
             let last_row = (k + kl).min(n - 1);
             let mut p = k;
-            let mut best = self.ab[self.idx(k, k)].norm();
+            let mut best = cabs1(self.ab[self.idx(k, k)]);
             for r in k + 1..=last_row {
-                let v = self.ab[self.idx(r, k)].norm();
+                let v = cabs1(self.ab[self.idx(r, k)]);
                 if v > best {
                     best = v;
                     p = r;
@@ -133,6 +140,8 @@ impl BandLu {
                 }
             }
             let inv = Complex64::new(1.0, 0.0) / self.ab[self.idx(k, k)];
+            let len = last_col - k;
+            let pivot_start = self.idx(k, k + 1);
             for r in k + 1..=last_row {
                 let irk = self.idx(r, k);
                 let l = self.ab[irk] * inv;
@@ -140,10 +149,12 @@ impl BandLu {
                 if l == zero {
                     continue;
                 }
-                for j in k + 1..=last_col {
-                    let u = self.ab[self.idx(k, j)];
-                    let t = self.idx(r, j);
-                    self.ab[t] -= l * u;
+                // Columns k+1..=last_col are contiguous in both rows; row r lies after row k.
+                let target_start = self.idx(r, k + 1);
+                let (head, tail) = self.ab.split_at_mut(target_start);
+                let pivot_row = &head[pivot_start..pivot_start + len];
+                for (t, u) in tail[..len].iter_mut().zip(pivot_row) {
+                    *t -= l * u;
                 }
             }
         }
