@@ -319,8 +319,9 @@ impl<'r> Sweeper<'r> {
 pub struct ResponseSweep {
     /// Spin speeds [rad/s].
     pub speeds: Vec<f64>,
-    /// Relative residual of every point (NaN where the point failed).
-    pub residuals: Vec<f64>,
+    /// Relative residual of every point; meaningless where the point failed, so it is only
+    /// handed out through [`ResponseSweep::point`].
+    residuals: Vec<f64>,
     /// The formulation.
     pub form: Form,
     nodes_per_point: usize,
