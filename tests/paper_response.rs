@@ -1,16 +1,14 @@
 //! Paper reproduction: unbalance responses of Raffa & Vatta (1996) against the independent
 //! 40-digit references in `../shared/reference/`.
 //!
-//! The rotors are built in code from `../shared/rotors/*.toml` (TODO: switch to
-//! `Rotor::from_file` once the rotor-file loader is merged).
+//! The rotors are read with `Rotor::from_file` from the shipped copies in `rotors/`.
 //!
 //! Tolerances: 1e-9 relative wherever the reference is exact. The minor semi-axis `b` is a
 //! difference `| |Zf| - |Zb| |` that cancels where the whirl changes direction, so it is
-//! compared to 1e-9 of the major semi-axis (the orbit's size), not of itself. Tests marked
-//! `#[ignore]` hold the same 1e-9 but fail with the current direct kernel (`kernels::direct`),
-//! which loses digits on short elements and at low speed; the measured errors are in the
-//! ignore reasons. Run them with `cargo test --release -- --ignored` once the generated
-//! kernels are in.
+//! compared to 1e-9 of the major semi-axis (the orbit's size), not of itself. The test marked
+//! `#[ignore]` holds the same 1e-9 but fails with the current Rayleigh kernel, which still
+//! loses digits on short elements; the measured errors are in the ignore reason. Run it with
+//! `cargo test --release -- --ignored`.
 
 use dsm_runtime::results::{NodeResponse, Whirl};
 use dsm_runtime::solvers::{sweep_parallel, unbalance_response};
@@ -36,88 +34,31 @@ fn num(v: &Value) -> f64 {
     v.as_f64().unwrap()
 }
 
-/// `nelson-mcvaugh(-rayleigh).toml`: 18 elements, disk at node 4, bearings at nodes 10 and 14.
-/// `last` is the length of the last element (0.0127 m for 358.1 mm, 0.0102 m for 355.6 mm,
-/// 0.0096 m for 355.0 mm), `ip` the disk's polar inertia.
-fn nelson_mcvaugh(theory: BeamTheory, last: f64, ip: f64) -> Rotor {
-    let steel = Material::with_poisson(2.078e11, 7806.0, 0.3).unwrap();
-    let geometry: [(f64, f64, f64); 18] = [
-        (0.0127, 0.0102, 0.0),
-        (0.0381, 0.0204, 0.0),
-        (0.0254, 0.0152, 0.0),
-        (0.0127, 0.0406, 0.0),
-        (0.0127, 0.0406, 0.0),
-        (0.0051, 0.066, 0.0),
-        (0.0076, 0.066, 0.0304),
-        (0.0127, 0.0508, 0.0356),
-        (0.0076, 0.0508, 0.0),
-        (0.0305, 0.0254, 0.0),
-        (0.0254, 0.0254, 0.0),
-        (0.0381, 0.0304, 0.0),
-        (0.0381, 0.0304, 0.0),
-        (0.0203, 0.0254, 0.0),
-        (0.0178, 0.0254, 0.0),
-        (0.0102, 0.0762, 0.0),
-        (0.0304, 0.0406, 0.0),
-        (last, 0.0406, 0.0304),
-    ];
-    let elements = geometry
-        .iter()
-        .map(|&(l, od, id)| ShaftElement::new(l, od, id, steel, None, theory).unwrap())
-        .collect();
-    let b = BearingCoefficients {
-        kxx: 3.503e7,
-        kxy: -0.876e7,
-        kyx: -0.876e7,
-        kyy: 3.503e7,
-        cxx: 1.752e3,
-        cyy: 1.752e3,
-        ..Default::default()
-    };
-    Rotor::new(
-        "nelson-mcvaugh",
-        elements,
-        vec![Disk::new(4, 1.401, 0.00136, ip).unwrap()],
-        vec![
-            Bearing::constant(10, b).unwrap(),
-            Bearing::constant(14, b).unwrap(),
-        ],
-        vec![],
-        vec![Unbalance::new(4, 1.401e-4, 0.0).unwrap()],
-    )
-    .unwrap()
+fn rotor_file(name: &str) -> Rotor {
+    let path = format!("{}/rotors/{name}", env!("CARGO_MANIFEST_DIR"));
+    Rotor::from_file(&path).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// `kikuchi-three-disk.toml`.
-fn kikuchi() -> Rotor {
-    let steel = Material::with_poisson(2.07e11, 7750.0, 0.3).unwrap();
-    let kappa = Some(0.680272108843537);
-    let elements = [0.131, 0.2, 0.2, 0.2, 0.2, 0.131]
-        .iter()
-        .map(|&l| ShaftElement::new(l, 0.04, 0.0, steel, kappa, BeamTheory::Timoshenko).unwrap())
-        .collect();
-    let b = BearingCoefficients {
-        kxx: 1.0e7,
-        kyy: 5.0e6,
-        cxx: 2.0e3,
-        cyy: 2.0e3,
-        ..Default::default()
+/// `nelson-mcvaugh(-rayleigh).toml` (disk at node 4, bearings at nodes 10 and 14), with the
+/// last element `last` long (0.0127 m for 358.1 mm, 0.0102 m for 355.6 mm, 0.0096 m for
+/// 355.0 mm) and the disk's polar inertia `ip`.
+fn nelson_mcvaugh(theory: BeamTheory, last: f64, ip: f64) -> Rotor {
+    let mut r = match theory {
+        BeamTheory::Rayleigh => rotor_file("nelson-mcvaugh-rayleigh.toml"),
+        _ => rotor_file("nelson-mcvaugh.toml").with_theory(theory),
     };
-    let disks = (2..=4)
-        .map(|n| Disk::new(n, 13.47, 0.0511, 0.102).unwrap())
-        .collect();
-    Rotor::new(
-        "kikuchi-three-disk",
-        elements,
-        disks,
-        vec![
-            Bearing::constant(1, b).unwrap(),
-            Bearing::constant(5, b).unwrap(),
-        ],
-        vec![],
-        vec![Unbalance::new(2, 1.347e-4, 0.0).unwrap()],
-    )
-    .unwrap()
+    assert_eq!(
+        (r.elements.len(), r.disks[0].node, r.elements[17].length),
+        (18, 4, 0.0127)
+    );
+    r.elements[17].length = last;
+    r.disks[0].ip = ip;
+    r
+}
+
+/// `kikuchi-three-disk.toml`: disks at nodes 2, 3, 4; unbalance at disk 1 (node 2).
+fn kikuchi() -> Rotor {
+    rotor_file("kikuchi-three-disk.toml")
 }
 
 const E: f64 = 1e-4;
@@ -195,13 +136,13 @@ fn table2(theory: BeamTheory, tol: f64) {
 
 #[test]
 fn table2_timoshenko_to_reference() {
-    // Measured: 4e-12.
+    // Measured: 4.3e-12.
     table2(BeamTheory::Timoshenko, 1e-9);
 }
 
 #[test]
-#[ignore = "direct Rayleigh kernel: measured 4.6e-9 at 20000 rpm (3e-10 at 40000); needs the generated kernels"]
 fn table2_rayleigh_to_reference() {
+    // Measured: 1.7e-10 at 20000 rpm, 7.3e-11 at 40000 rpm (all six rows).
     table2(BeamTheory::Rayleigh, 1e-9);
 }
 
@@ -245,7 +186,7 @@ fn fig8_timoshenko_curve() {
     for (i, p) in pts.iter().enumerate() {
         let point = sw.point(i).unwrap();
         let n = &point.nodes[4];
-        // Measured: 1.7e-9 relative on b where b/a = 0.003; 6e-11 on b relative to a.
+        // Measured: 2.8e-11 on a, 1.0e-11 on b relative to a (b itself cancels near whirl reversal).
         check_orbit(
             &format!("{} rad/s", speeds[i]),
             n,
@@ -258,7 +199,6 @@ fn fig8_timoshenko_curve() {
 }
 
 #[test]
-#[ignore = "direct kernel at low speed: measured 4.7e-7 at 0.5 rad/s; needs the generated kernels"]
 fn fig8_timoshenko_curve_at_low_speed() {
     let refs = reference("nelson_mcvaugh_table2_fig8.json");
     let rotor = nelson_mcvaugh(BeamTheory::Timoshenko, 0.0127, 0.00203);
@@ -280,7 +220,7 @@ fn fig8_timoshenko_curve_at_low_speed() {
 }
 
 #[test]
-#[ignore = "direct Rayleigh kernel: measured 4.3e-6 at 0.5 rad/s, up to 4.2e-7 above 10 rad/s; needs the generated kernels"]
+#[ignore = "Rayleigh kernel on short elements: measured up to 7.4e-9 (a, 1380 rad/s), 3.6e-9 of a (b, 1460 rad/s); splitting elements drifts the Rayleigh result by 1e-7, the Timoshenko one by 1e-10"]
 fn fig8_rayleigh_curve() {
     let refs = reference("nelson_mcvaugh_table2_fig8.json");
     let rotor = nelson_mcvaugh(BeamTheory::Rayleigh, 0.0127, 0.00203);
@@ -343,7 +283,7 @@ fn fig8_timoshenko_peaks() {
 }
 
 /// Kikuchi's three-disk rotor (Fig. 6): X, Y, a, b at disk 1 (node 2) and a, b at disks 2 and
-/// 3, 5 to 3000 rad/s. Measured: 2.5e-11 at worst (5 rad/s), 6e-12 above 10 rad/s.
+/// 3, 5 to 3000 rad/s. Measured: 3.5e-13 at worst.
 #[test]
 fn kikuchi_fig6_response() {
     let refs = reference("kikuchi_fig6.json");
@@ -413,7 +353,7 @@ fn kikuchi_fig6_peaks() {
 }
 
 /// The exact method needs no mesh: splitting every element in two changes nothing but
-/// rounding. Measured 9e-12 (Timoshenko); the direct Rayleigh kernel drifts by 1e-7.
+/// rounding. Measured 1e-11 (Timoshenko); the Rayleigh kernel drifts by 7e-9 (see above).
 #[test]
 fn splitting_elements_changes_nothing() {
     let rotor = nelson_mcvaugh(BeamTheory::Timoshenko, 0.0127, 0.00203);
@@ -465,14 +405,33 @@ fn kikuchi_inertia_counts_critical_speeds() {
     let refs = reference("kikuchi_fig6.json");
     let mut rotor = kikuchi();
     for b in &mut rotor.bearings {
-        let c = BearingCoefficients { cxx: 0.0, cyy: 0.0, ..b.at(0.0) };
+        let c = BearingCoefficients {
+            cxx: 0.0,
+            cyy: 0.0,
+            ..b.at(0.0)
+        };
         *b = Bearing::constant(b.node, c).unwrap();
     }
-    let count = |w: f64| GlobalMatrix::assembled(&rotor, w, w).unwrap().inertia().unwrap().negative;
-    let roots: Vec<f64> = refs["undamped_critical_speeds"].as_array().unwrap().iter().map(|c| num(&c["omega"])).collect();
+    let count = |w: f64| {
+        GlobalMatrix::assembled(&rotor, w, w)
+            .unwrap()
+            .inertia()
+            .unwrap()
+            .negative
+    };
+    let roots: Vec<f64> = refs["undamped_critical_speeds"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| num(&c["omega"]))
+        .collect();
     assert_eq!(count(1.0), 0);
     for (i, &w) in roots.iter().enumerate() {
         assert_eq!(count(w * (1.0 - 1e-7)), i, "below root {i} at {w} rad/s");
-        assert_eq!(count(w * (1.0 + 1e-7)), i + 1, "above root {i} at {w} rad/s");
+        assert_eq!(
+            count(w * (1.0 + 1e-7)),
+            i + 1,
+            "above root {i} at {w} rad/s"
+        );
     }
 }

@@ -96,14 +96,9 @@ fn parse_speeds(s: &str) -> Result<SpeedRange, String> {
     })
 }
 
-/// Loads a rotor file.
+/// Loads a rotor file; every loader error is bad input (exit code 2).
 fn load_rotor(path: &Path) -> Result<Rotor, CliError> {
-    // TODO(loader): replace with `Rotor::from_file(path)` once the rotor-file loader (branch
-    // h3-file) is merged into main; until then no file can be read.
-    Err(CliError::BadInput(format!(
-        "{}: reading rotor files is not available in this build yet (the loader is not merged)",
-        path.display()
-    )))
+    Rotor::from_file(path).map_err(|e| CliError::BadInput(e.to_string()))
 }
 
 /// Runs `dsm response`, writing to `out`.
@@ -389,6 +384,23 @@ mod tests {
         assert!(!e.to_string().contains('\n'));
         let args = parse(&["missing.toml", "--speed", "1"]).unwrap();
         assert_eq!(run(&args, &mut Vec::new()).unwrap_err().exit_code(), 2);
+    }
+
+    /// End to end from the shipped rotor file: Table 2's Rayleigh value at 20000 rpm.
+    #[test]
+    fn reads_the_shipped_rotor_file() {
+        let path = format!(
+            "{}/rotors/nelson-mcvaugh-rayleigh.toml",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let w = (20000.0 * std::f64::consts::PI / 30.0).to_string();
+        let args = parse(&[&path, "--speed", &w, "--node", "4", "--json"]).unwrap();
+        let mut out = Vec::new();
+        run(&args, &mut out).unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+        let a = v["points"][0]["nodes"][0]["a"].as_f64().unwrap();
+        // Paper: a/e = 2.03855 (e = 1e-4 m).
+        assert!((a / 1e-4 - 2.03855).abs() < 5e-6, "a/e = {}", a / 1e-4);
     }
 
     #[test]
