@@ -5,6 +5,7 @@
 #![forbid(unsafe_code)]
 
 pub mod kernels;
+pub mod reference;
 pub mod model;
 
 pub use model::*;
