@@ -454,9 +454,11 @@ pub fn invariants(
 }
 
 /// The relative condition number of `K` at this point: the largest of
-/// `|x| max|dK/dx| / max|K|` over `x = lambda, omega, l`, by central differences of relative
-/// step `2^-24` in high precision. Near an element pole it grows like the inverse relative
-/// distance to the pole; it bounds how accurate any f64 kernel can be (about `1e-16` times it).
+/// `|K(x (1 +- h)) - K(x)|_max / (h |K(x)|_max)` over `x = lambda, omega, l` and both signs, with
+/// `h = 2^-24`, in high precision. It approximates `|x| max|dK/dx| / max|K|`, grows like the
+/// inverse relative distance to an element pole, and saturates near `1/h = 1.7e7` within `h` of a
+/// pole (one-sided differences, so that a step across the pole cannot hide it). Any f64 kernel
+/// can only be about `1e-16` times this accurate.
 pub fn condition_number(
     theory: BeamTheory,
     s: &SectionConstants,
@@ -466,39 +468,36 @@ pub fn condition_number(
     let bits = working_precision(theory, s, lambda, omega)?.max(working_precision(theory, s, -lambda, omega)?) + 64;
     let lam = to_big("lambda", lambda, bits)?;
     let om = to_big("omega", omega, bits)?;
-    let k0 = round_matrix(&k4_big(theory, s, &lam, &om, bits)?, lambda)?;
-    let kmax = k0.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
+    let k0 = k4_big(theory, s, &lam, &om, bits)?;
+    let kmax = k0.iter().flatten().fold(0.0f64, |a, x| a.max(to_f64(x).abs()));
     let h = 2f64.powi(-24);
-    let up = to_big("step", 1.0 + h, bits)?;
-    let down = to_big("step", 1.0 - h, bits)?;
-    let rel_slope = |kp: &BigMatrix4, km: &BigMatrix4| -> f64 {
+    let steps = [to_big("step", 1.0 + h, bits)?, to_big("step", 1.0 - h, bits)?];
+    let rel_change = |k: &BigMatrix4, step: f64| -> f64 {
         let mut worst = 0.0f64;
         for i in 0..4 {
             for j in 0..4 {
-                worst = worst.max(to_f64(&(&kp[i][j] - &km[i][j])).abs());
+                worst = worst.max(to_f64(&(&k[i][j] - &k0[i][j])).abs());
             }
         }
-        worst / (2.0 * h * kmax)
+        worst / (step * kmax)
     };
     let mut cond = 0.0f64;
-    if lambda != 0.0 {
-        let kp = k4_big(theory, s, &(&lam * &up), &om, bits)?;
-        let km = k4_big(theory, s, &(&lam * &down), &om, bits)?;
-        cond = cond.max(rel_slope(&kp, &km));
+    for step in &steps {
+        if lambda != 0.0 {
+            cond = cond.max(rel_change(&k4_big(theory, s, &(&lam * step), &om, bits)?, h));
+        }
+        if omega != 0.0 {
+            cond = cond.max(rel_change(&k4_big(theory, s, &lam, &(&om * step), bits)?, h));
+        }
     }
-    if omega != 0.0 {
-        let kp = k4_big(theory, s, &lam, &(&om * &up), bits)?;
-        let km = k4_big(theory, s, &lam, &(&om * &down), bits)?;
-        cond = cond.max(rel_slope(&kp, &km));
+    for sign in [1.0, -1.0] {
+        let shifted = SectionConstants { l: s.l * (1.0 + sign * h), ..*s };
+        // The f64 step actually taken in `l`.
+        let dl = ((shifted.l - s.l) / s.l).abs();
+        if dl > 0.0 {
+            cond = cond.max(rel_change(&k4_big(theory, &shifted, &lam, &om, bits)?, dl));
+        }
     }
-    let sp = SectionConstants { l: s.l * (1.0 + h), ..*s };
-    let sm = SectionConstants { l: s.l * (1.0 - h), ..*s };
-    // `l (1 +- h)` is exact in f64 for `h = 2^-24` unless `l` has its last bits set; use the
-    // actual step taken.
-    let dl = (sp.l - sm.l) / (2.0 * s.l);
-    let kp = k4_big(theory, &sp, &lam, &om, bits)?;
-    let km = k4_big(theory, &sm, &lam, &om, bits)?;
-    cond = cond.max(rel_slope(&kp, &km) * h / dl);
     Ok(cond)
 }
 
@@ -531,7 +530,7 @@ mod tests {
 
     #[test]
     fn static_timoshenko_matrix() {
-        for l in [0.0005, 0.01, 0.3, 5.0] {
+        for l in [2e-5, 0.0005, 0.01, 0.3, 5.0] {
             let s = solid(l);
             let k = k4_reference(BeamTheory::Timoshenko, &s, 0.0, 1234.0).unwrap();
             let phi = 12.0 * s.ej * s.shear_c / (l * l);
