@@ -193,7 +193,8 @@ fn judge(p: Point, err: f64, finite: bool) -> Option<Outcome> {
     let inv = invariants(p.theory, &p.s, p.lambda, p.omega).expect("invariants");
     let mut kappa = None;
     let mut tol = STRICT;
-    if !(err <= STRICT) && finite {
+    // `err` is +inf, never NaN, when the kernel fails outright.
+    if err > STRICT && finite {
         let k = match condition_number(p.theory, &p.s, p.lambda, p.omega) {
             Ok(k) => k,
             Err(ReferenceError::Pole { .. }) => f64::INFINITY,

@@ -149,13 +149,8 @@ fn balancing_exponents(h: &[[f64; 4]; 4]) -> [i64; 4] {
     for _ in 0..200 {
         let mut converged = true;
         for i in 0..4 {
-            let (mut c, mut r) = (0.0, 0.0);
-            for j in 0..4 {
-                if j != i {
-                    c += a[j][i].abs();
-                    r += a[i][j].abs();
-                }
-            }
+            let mut c: f64 = (0..4).filter(|&j| j != i).map(|j| a[j][i].abs()).sum();
+            let r: f64 = (0..4).filter(|&j| j != i).map(|j| a[i][j].abs()).sum();
             if c == 0.0 || r == 0.0 {
                 continue;
             }
@@ -573,9 +568,9 @@ mod tests {
             for (l, lam, om) in [(0.3, 500.0, 500.0), (0.3, -7e4, 2e4), (2.0, 2e5, 1e5), (0.01, 3e6, 0.0)] {
                 let k = k4_reference(theory, &solid(l), lam, om).unwrap();
                 let scale = k.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
-                for i in 0..4 {
-                    for j in 0..4 {
-                        assert!((k[i][j] - k[j][i]).abs() <= 4e-16 * scale, "{theory} {l} {lam}");
+                for (i, row) in k.iter().enumerate() {
+                    for (j, x) in row.iter().enumerate() {
+                        assert!((x - k[j][i]).abs() <= 4e-16 * scale, "{theory} {l} {lam}");
                     }
                 }
                 assert_relative_eq!(k[2][2], k[0][0], max_relative = 1e-14);
@@ -636,8 +631,11 @@ mod tests {
     fn invariants_match_definitions() {
         let s = solid(0.3);
         let inv = invariants(BeamTheory::Timoshenko, &s, 500.0, 500.0).unwrap();
-        assert_relative_eq!(inv.v, 0.000823543689320388279101632, max_relative = 1e-15);
-        assert_relative_eq!(inv.w, 3.066992420289376362408845, max_relative = 1e-15);
+        // The oracle's 25-digit strings (element_reference.json, first case).
+        let v: f64 = "0.000823543689320388279101632".parse().unwrap();
+        let w: f64 = "3.066992420289376362408845".parse().unwrap();
+        assert_relative_eq!(inv.v, v, max_relative = 1e-15);
+        assert_relative_eq!(inv.w, w, max_relative = 1e-15);
         assert_relative_eq!(inv.mu1 * inv.mu1 - inv.mu2 * inv.mu2, -2.0 * inv.v, max_relative = 1e-12);
         assert!(!inv.mu1_imaginary);
         let hollow_cut = invariants(BeamTheory::EulerBernoulli, &s, 0.0, 0.0).unwrap();
