@@ -6,6 +6,7 @@
 
 pub mod assembly;
 pub mod kernels;
+pub mod reference;
 pub mod model;
 pub mod results;
 pub mod solvers;
