@@ -17,6 +17,10 @@ fn invariants(rho_a: f64, rho_j: f64, shear_c: f64, ej: f64, l: f64, lambda: f64
     let v = l * l / 2.0 * (m * c + r / ej);
     let w = l * l * l * l * m / ej * (1.0 - r * c);
     let sigma = m * c * l * l;
+    // V^2 + W, the discriminant of Eq. 10, as the sum of squares it is (no cancellation when
+    // the two roots nearly coincide): (l^2/2)^2 (m c - r/EJ)^2 + l^4 m/EJ.
+    let half_gap = l * l / 2.0 * (m * c - r / ej);
+    let disc = half_gap * half_gap + l * l * l * l * m / ej;
 }
 
 /// Eq. 10: the roots of the characteristic equation (k l)^4 + 2 V (k l)^2 - W = 0.

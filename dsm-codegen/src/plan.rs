@@ -120,7 +120,7 @@ impl Regime {
 }
 
 fn invariant_inputs() -> Vec<(String, TokenStream)> {
-    ["l", "ej", "m", "r", "c", "v", "w", "sigma"]
+    ["l", "ej", "m", "r", "c", "v", "w", "sigma", "disc"]
         .iter()
         .map(|n| {
             let i = ident(n);
@@ -145,8 +145,7 @@ fn stable_roots(g: &mut Graph, t: Theory) -> (Id, Id) {
         let t1 = g.call(Func::Sqrt, w);
         return (t1, g.neg(t1));
     }
-    let vv = g.mul(&[v, v]);
-    let disc = g.add(&[vv, w]);
+    let disc = g.sym("disc");
     let root = g.call(Func::Sqrt, disc);
     let sr = g.copysign(root, v);
     let s = g.add(&[v, sr]);
@@ -176,7 +175,7 @@ fn build_theory(g: &mut Graph, src: &FormulaSource, el: &EntireElement, t: Theor
     for w in Whirl::ALL {
         let wsub = whirl::substitutions(g, w);
         let mut fields = Vec::new();
-        for name in ["l", "ej", "m", "r", "c", "v", "w", "sigma"] {
+        for name in ["l", "ej", "m", "r", "c", "v", "w", "sigma", "disc"] {
             let e = scalar(&inv_out, name)?;
             let e = g.substitute(e, &tsub);
             let e = g.substitute(e, &wsub);
@@ -374,7 +373,7 @@ fn closed_regime(
         d
     };
     if t.has_shear() {
-        let (v, w, sigma, l, r, ej, m) = (g.sym("v"), g.sym("w"), g.sym("sigma"), g.sym("l"), g.sym("r"), g.sym("ej"), g.sym("m"));
+        let (sigma, l, r, ej, m) = (g.sym("sigma"), g.sym("l"), g.sym("r"), g.sym("ej"), g.sym("m"));
         let half = g.constant(0.5);
         let mhalf = g.constant(-0.5);
         let l2 = g.pow(l, 2);
@@ -382,8 +381,7 @@ fn closed_regime(
         let a = g.mul(&[half, sigma]);
         let b = g.mul(&[mhalf, l2, r, iej]);
         let u = g.add(&[a, b]);
-        let vv = g.mul(&[v, v]);
-        let disc = g.add(&[vv, w]);
+        let disc = g.sym("disc");
         let root = g.call(Func::Sqrt, disc);
         let l4 = g.pow(l, 4);
         let prod = g.mul(&[l4, m, iej]);
@@ -591,7 +589,7 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
         /// outside the straight-line kernels.
         #[inline]
         pub fn regime(p: &Invariants) -> Regime {
-            let rho = p.v.abs() + (p.v * p.v + p.w).abs().sqrt();
+            let rho = p.v.abs() + p.disc.sqrt();
             if rho <= SERIES_RADIUS {
                 Regime::Transfer
             } else if p.w >= 0.0 {

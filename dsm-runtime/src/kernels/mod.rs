@@ -51,6 +51,8 @@ pub struct Invariants {
     pub w: f64,
     /// `sigma = m c l^2` [-].
     pub sigma: f64,
+    /// `V^2 + W` [-], computed as a sum of squares.
+    pub disc: f64,
 }
 
 /// Which form of the element formulas a kernel uses.
