@@ -6,5 +6,6 @@
 
 pub mod kernels;
 pub mod model;
+pub mod reference;
 
 pub use model::*;

@@ -1,0 +1,242 @@
+//! Assembly of the global finite-element matrices, in the complex (isotropic) form and in the
+//! real-plane form, with rigid supports eliminated.
+
+use super::element::NelsonElement;
+use super::{FeError, Mesh};
+use crate::model::{Bearing, Disk, Rotor, SupportKind, Unbalance};
+use nalgebra::DMatrix;
+use num_complex::Complex64;
+
+/// A rotor cut into Nelson finite elements.
+#[derive(Debug, Clone)]
+pub struct FeModel {
+    /// The finite elements from the left end; finite element `i` joins FE nodes `i` and `i + 1`.
+    pub elements: Vec<NelsonElement>,
+    /// The FE node of every rotor node.
+    pub rotor_nodes: Vec<usize>,
+    /// Axial position of every FE node [m].
+    pub positions: Vec<f64>,
+    disks: Vec<(usize, Disk)>,
+    bearings: Vec<(usize, Bearing)>,
+    supports: Vec<(usize, SupportKind)>,
+    unbalances: Vec<(usize, Unbalance)>,
+}
+
+/// The undamped-shaft matrices of the complex form, DOFs `(Z, Psi)` per FE node with supports
+/// removed: the whirl matrix is
+/// `K(lambda, omega) = K + K_b - lambda^2 M + lambda omega G + i lambda C_b`.
+#[derive(Debug, Clone)]
+pub struct ComplexForm {
+    /// Full DOF index (`2 node + {0: Z, 1: Psi}`) of each kept DOF.
+    pub dofs: Vec<usize>,
+    /// Shaft static stiffness [N/m, N, N m].
+    pub stiffness: DMatrix<f64>,
+    /// Mass with rotary inertia (shaft and disks).
+    pub mass: DMatrix<f64>,
+    /// Gyroscopic matrix (shaft `2 rho J`, disks `Ip`), positive semi-definite.
+    pub gyroscopic: DMatrix<f64>,
+    /// Bearing stiffness `kxx - i kxy` on the Z DOFs [N/m].
+    pub bearing_stiffness: DMatrix<Complex64>,
+    /// Bearing damping `cxx - i cxy` on the Z DOFs [N s/m].
+    pub bearing_damping: DMatrix<Complex64>,
+}
+
+/// The matrices of the real-plane form, DOFs `(X, a, Y, b)` per FE node with supports removed:
+/// `K(lambda, omega) = K - lambda^2 M + i lambda (C + omega G)`, i.e. the time-domain
+/// equations `M q'' + (C + omega G) q' + K q = F`.
+#[derive(Debug, Clone)]
+pub struct RealPlaneForm {
+    /// Full DOF index (`4 node + {0: X, 1: a, 2: Y, 3: b}`) of each kept DOF.
+    pub dofs: Vec<usize>,
+    /// Shaft plus bearing stiffness [N/m, N, N m] (non-symmetric with cross-coupled bearings).
+    pub stiffness: DMatrix<f64>,
+    /// Mass with rotary inertia.
+    pub mass: DMatrix<f64>,
+    /// Skew-symmetric gyroscopic matrix: `+G_c` in the (x-plane, y-plane) block.
+    pub gyroscopic: DMatrix<f64>,
+    /// Bearing damping [N s/m].
+    pub damping: DMatrix<f64>,
+}
+
+impl RealPlaneForm {
+    /// `K(lambda, omega)` for whirl `lambda` [rad/s] at spin `omega` [rad/s].
+    pub fn dynamic_stiffness(&self, lambda: f64, omega: f64) -> DMatrix<Complex64> {
+        let n = self.dofs.len();
+        DMatrix::from_fn(n, n, |i, j| {
+            Complex64::new(
+                self.stiffness[(i, j)] - lambda * lambda * self.mass[(i, j)],
+                lambda * (self.damping[(i, j)] + omega * self.gyroscopic[(i, j)]),
+            )
+        })
+    }
+}
+
+impl ComplexForm {
+    /// `K(lambda, omega)` for whirl `lambda` [rad/s] at spin `omega` [rad/s].
+    pub fn dynamic_stiffness(&self, lambda: f64, omega: f64) -> DMatrix<Complex64> {
+        let n = self.dofs.len();
+        let i = Complex64::i();
+        DMatrix::from_fn(n, n, |r, c| {
+            Complex64::from(
+                self.stiffness[(r, c)] - lambda * lambda * self.mass[(r, c)]
+                    + lambda * omega * self.gyroscopic[(r, c)],
+            ) + self.bearing_stiffness[(r, c)]
+                + i * lambda * self.bearing_damping[(r, c)]
+        })
+    }
+}
+
+fn add4(target: &mut DMatrix<f64>, dofs: [usize; 4], m: &[[f64; 4]; 4], f: f64) {
+    for (i, &p) in dofs.iter().enumerate() {
+        for (j, &q) in dofs.iter().enumerate() {
+            target[(p, q)] += f * m[i][j];
+        }
+    }
+}
+
+impl FeModel {
+    /// Cuts `rotor` into finite elements as `mesh` says.
+    pub fn new(rotor: &Rotor, mesh: &Mesh) -> Result<Self, FeError> {
+        rotor.validate()?;
+        let counts = mesh.counts(rotor.elements.len())?;
+        let mut elements = Vec::new();
+        let mut rotor_nodes = vec![0];
+        let mut positions = vec![0.0];
+        let mut s0 = 0.0;
+        for (e, &n) in rotor.elements.iter().zip(&counts) {
+            let mut sc = e.section_constants();
+            sc.l = e.length / n as f64;
+            let el = NelsonElement::new(e.theory, &sc);
+            for k in 1..=n {
+                elements.push(el);
+                positions.push(s0 + e.length * k as f64 / n as f64);
+            }
+            s0 += e.length;
+            rotor_nodes.push(elements.len());
+        }
+        let at = |node: usize| rotor_nodes[node];
+        Ok(FeModel {
+            disks: rotor.disks.iter().map(|d| (at(d.node), *d)).collect(),
+            bearings: rotor.bearings.iter().map(|b| (at(b.node), b.clone())).collect(),
+            supports: rotor.supports.iter().map(|s| (at(s.node), s.kind)).collect(),
+            unbalances: rotor.unbalances.iter().map(|u| (at(u.node), *u)).collect(),
+            elements,
+            rotor_nodes,
+            positions,
+        })
+    }
+
+    /// Number of FE nodes.
+    pub fn node_count(&self) -> usize {
+        self.elements.len() + 1
+    }
+
+    /// The bearings, each with its FE node.
+    pub fn bearings(&self) -> &[(usize, Bearing)] {
+        &self.bearings
+    }
+
+    /// The unbalances, each with its FE node.
+    pub fn unbalances(&self) -> &[(usize, Unbalance)] {
+        &self.unbalances
+    }
+
+    /// Whether the displacement (or, with `slope`, the slope) of `node` is held by a rigid support.
+    fn is_fixed(&self, node: usize, slope: bool) -> bool {
+        self.supports.iter().any(|&(n, kind)| n == node && (!slope || kind == SupportKind::Clamped))
+    }
+
+    /// The rotor node of an FE node, for error messages.
+    fn rotor_node(&self, fe_node: usize) -> usize {
+        self.rotor_nodes.iter().position(|&n| n == fe_node).unwrap_or(fe_node)
+    }
+
+    /// The complex form with bearings evaluated at spin `omega` [rad/s]; every bearing must be
+    /// isotropic (`kxx = kyy`, `kxy = -kyx`, likewise damping).
+    pub fn complex_form(&self, omega: f64) -> Result<ComplexForm, FeError> {
+        let n = 2 * self.node_count();
+        let (mut k, mut m, mut g) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+        for (e, el) in self.elements.iter().enumerate() {
+            let dofs = [2 * e, 2 * e + 1, 2 * e + 2, 2 * e + 3];
+            add4(&mut k, dofs, &el.stiffness, 1.0);
+            add4(&mut m, dofs, &el.mass(), 1.0);
+            add4(&mut g, dofs, &el.gyroscopic, 1.0);
+        }
+        for &(node, d) in &self.disks {
+            m[(2 * node, 2 * node)] += d.mass;
+            m[(2 * node + 1, 2 * node + 1)] += d.jd;
+            g[(2 * node + 1, 2 * node + 1)] += d.ip;
+        }
+        let mut kb = DMatrix::zeros(n, n);
+        let mut cb = DMatrix::zeros(n, n);
+        for (node, b) in &self.bearings {
+            let c = b.at(omega);
+            if !c.is_isotropic() {
+                return Err(FeError::AnisotropicBearing { node: self.rotor_node(*node) });
+            }
+            kb[(2 * node, 2 * node)] += Complex64::new(c.kxx, -c.kxy);
+            cb[(2 * node, 2 * node)] += Complex64::new(c.cxx, -c.cxy);
+        }
+        let dofs: Vec<usize> = (0..n).filter(|&d| !self.is_fixed(d / 2, d % 2 == 1)).collect();
+        Ok(ComplexForm {
+            stiffness: k.select_rows(&dofs).select_columns(&dofs),
+            mass: m.select_rows(&dofs).select_columns(&dofs),
+            gyroscopic: g.select_rows(&dofs).select_columns(&dofs),
+            bearing_stiffness: kb.select_rows(&dofs).select_columns(&dofs),
+            bearing_damping: cb.select_rows(&dofs).select_columns(&dofs),
+            dofs,
+        })
+    }
+
+    /// The real-plane form with bearings evaluated at spin `omega` [rad/s].
+    pub fn real_plane_form(&self, omega: f64) -> RealPlaneForm {
+        let n = 4 * self.node_count();
+        let (mut k, mut m, mut g) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+        for (e, el) in self.elements.iter().enumerate() {
+            let x = [4 * e, 4 * e + 1, 4 * e + 4, 4 * e + 5];
+            let y = x.map(|d| d + 2);
+            let mass = el.mass();
+            for plane in [x, y] {
+                add4(&mut k, plane, &el.stiffness, 1.0);
+                add4(&mut m, plane, &mass, 1.0);
+            }
+            for i in 0..4 {
+                for j in 0..4 {
+                    g[(x[i], y[j])] += el.gyroscopic[i][j];
+                    g[(y[i], x[j])] -= el.gyroscopic[i][j];
+                }
+            }
+        }
+        for &(node, d) in &self.disks {
+            let b = 4 * node;
+            m[(b, b)] += d.mass;
+            m[(b + 2, b + 2)] += d.mass;
+            m[(b + 1, b + 1)] += d.jd;
+            m[(b + 3, b + 3)] += d.jd;
+            g[(b + 1, b + 3)] += d.ip;
+            g[(b + 3, b + 1)] -= d.ip;
+        }
+        let mut c = DMatrix::zeros(n, n);
+        for (node, b) in &self.bearings {
+            let co = b.at(omega);
+            let (x, y) = (4 * node, 4 * node + 2);
+            for (p, q, kv, cv) in [
+                (x, x, co.kxx, co.cxx),
+                (x, y, co.kxy, co.cxy),
+                (y, x, co.kyx, co.cyx),
+                (y, y, co.kyy, co.cyy),
+            ] {
+                k[(p, q)] += kv;
+                c[(p, q)] += cv;
+            }
+        }
+        let dofs: Vec<usize> = (0..n).filter(|&d| !self.is_fixed(d / 4, d % 2 == 1)).collect();
+        RealPlaneForm {
+            stiffness: k.select_rows(&dofs).select_columns(&dofs),
+            mass: m.select_rows(&dofs).select_columns(&dofs),
+            gyroscopic: g.select_rows(&dofs).select_columns(&dofs),
+            damping: c.select_rows(&dofs).select_columns(&dofs),
+            dofs,
+        }
+    }
+}
