@@ -56,6 +56,8 @@ pub struct RealPlaneForm {
     pub gyroscopic: DMatrix<f64>,
     /// Bearing damping [N s/m].
     pub damping: DMatrix<f64>,
+    /// The bearings' share of `stiffness` [N/m].
+    pub bearing_stiffness: DMatrix<f64>,
 }
 
 impl RealPlaneForm {
@@ -217,6 +219,7 @@ impl FeModel {
             g[(b + 3, b + 1)] -= d.ip;
         }
         let mut c = DMatrix::zeros(n, n);
+        let mut kb = DMatrix::zeros(n, n);
         for (node, b) in &self.bearings {
             let co = b.at(omega);
             let (x, y) = (4 * node, 4 * node + 2);
@@ -227,6 +230,7 @@ impl FeModel {
                 (y, y, co.kyy, co.cyy),
             ] {
                 k[(p, q)] += kv;
+                kb[(p, q)] += kv;
                 c[(p, q)] += cv;
             }
         }
@@ -236,7 +240,42 @@ impl FeModel {
             mass: m.select_rows(&dofs).select_columns(&dofs),
             gyroscopic: g.select_rows(&dofs).select_columns(&dofs),
             damping: c.select_rows(&dofs).select_columns(&dofs),
+            bearing_stiffness: kb.select_rows(&dofs).select_columns(&dofs),
             dofs,
         }
+    }
+}
+
+impl FeModel {
+    /// The shaft's elastic forces `K_shaft q` on the kept DOFs `dofs` (full indices
+    /// `per_node * node + k`, displacement at `k = plane`, slope at `plane + 1`), computed from
+    /// each element's deformation (`Z1 - Z0 - l Psi0`, `Psi1 - Psi0`) rather than from the
+    /// assembled matrix. Short, thick elements have stiffness many orders above the rotor's,
+    /// and the assembled matrix's rounding would not annihilate their rigid-body motion; this
+    /// residual does, which lets iterative refinement reach the FE model's true solution.
+    pub(crate) fn shaft_forces(
+        &self,
+        dofs: &[usize],
+        per_node: usize,
+        planes: &[usize],
+        q: &nalgebra::DVector<Complex64>,
+    ) -> nalgebra::DVector<Complex64> {
+        let total = per_node * self.node_count();
+        let mut full = vec![Complex64::new(0.0, 0.0); total];
+        for (&d, &v) in dofs.iter().zip(q.iter()) {
+            full[d] = v;
+        }
+        let mut f = vec![Complex64::new(0.0, 0.0); total];
+        for (e, el) in self.elements.iter().enumerate() {
+            for &p in planes {
+                let idx = [per_node * e + p, per_node * e + p + 1, per_node * (e + 1) + p, per_node * (e + 1) + p + 1];
+                let d1 = full[idx[2]] - full[idx[0]] - full[idx[1]] * el.length;
+                let d2 = full[idx[3]] - full[idx[1]];
+                for (i, &r) in idx.iter().enumerate() {
+                    f[r] += d1 * el.stiffness[i][2] + d2 * el.stiffness[i][3];
+                }
+            }
+        }
+        nalgebra::DVector::from_iterator(dofs.len(), dofs.iter().map(|&d| f[d]))
     }
 }

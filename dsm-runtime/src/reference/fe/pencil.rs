@@ -36,7 +36,16 @@ pub(crate) fn hermitian_pencil<T: ComplexField<RealField = f64>>(
     let eig = SymmetricEigen::try_new(c, 1e-15, 100_000).ok_or(FeError::NoConvergence)?;
     let y = l.adjoint().solve_upper_triangular(&eig.eigenvectors).ok_or(FeError::Unsupported)?;
     let vectors = DMatrix::from_fn(n, n, |i, j| y[(i, j)].clone() * d[i].clone());
-    let values: Vec<f64> = eig.eigenvalues.iter().copied().collect();
+    // Rayleigh quotients in the unscaled matrices: the eigenvector's error enters squared,
+    // which recovers the digits the Cholesky transformation loses on ill-conditioned stiffness.
+    let values: Vec<f64> = (0..n)
+        .map(|c| {
+            let z = vectors.column(c);
+            let num = (z.adjoint() * b * &z)[(0, 0)].clone().real();
+            let den = (z.adjoint() * a * &z)[(0, 0)].clone().real();
+            num / den
+        })
+        .collect();
     if values.iter().any(|v| !v.is_finite()) {
         return Err(FeError::NoConvergence);
     }
