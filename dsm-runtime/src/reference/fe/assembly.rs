@@ -119,8 +119,16 @@ impl FeModel {
         let at = |node: usize| rotor_nodes[node];
         Ok(FeModel {
             disks: rotor.disks.iter().map(|d| (at(d.node), *d)).collect(),
-            bearings: rotor.bearings.iter().map(|b| (at(b.node), b.clone())).collect(),
-            supports: rotor.supports.iter().map(|s| (at(s.node), s.kind)).collect(),
+            bearings: rotor
+                .bearings
+                .iter()
+                .map(|b| (at(b.node), b.clone()))
+                .collect(),
+            supports: rotor
+                .supports
+                .iter()
+                .map(|s| (at(s.node), s.kind))
+                .collect(),
             unbalances: rotor.unbalances.iter().map(|u| (at(u.node), *u)).collect(),
             elements,
             rotor_nodes,
@@ -145,19 +153,28 @@ impl FeModel {
 
     /// Whether the displacement (or, with `slope`, the slope) of `node` is held by a rigid support.
     fn is_fixed(&self, node: usize, slope: bool) -> bool {
-        self.supports.iter().any(|&(n, kind)| n == node && (!slope || kind == SupportKind::Clamped))
+        self.supports
+            .iter()
+            .any(|&(n, kind)| n == node && (!slope || kind == SupportKind::Clamped))
     }
 
     /// The rotor node of an FE node, for error messages.
     fn rotor_node(&self, fe_node: usize) -> usize {
-        self.rotor_nodes.iter().position(|&n| n == fe_node).unwrap_or(fe_node)
+        self.rotor_nodes
+            .iter()
+            .position(|&n| n == fe_node)
+            .unwrap_or(fe_node)
     }
 
     /// The complex form with bearings evaluated at spin `omega` [rad/s]; every bearing must be
     /// isotropic (`kxx = kyy`, `kxy = -kyx`, likewise damping).
     pub fn complex_form(&self, omega: f64) -> Result<ComplexForm, FeError> {
         let n = 2 * self.node_count();
-        let (mut k, mut m, mut g) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+        let (mut k, mut m, mut g) = (
+            DMatrix::zeros(n, n),
+            DMatrix::zeros(n, n),
+            DMatrix::zeros(n, n),
+        );
         for (e, el) in self.elements.iter().enumerate() {
             let dofs = [2 * e, 2 * e + 1, 2 * e + 2, 2 * e + 3];
             add4(&mut k, dofs, &el.stiffness, 1.0);
@@ -174,12 +191,16 @@ impl FeModel {
         for (node, b) in &self.bearings {
             let c = b.at(omega);
             if !c.is_isotropic() {
-                return Err(FeError::AnisotropicBearing { node: self.rotor_node(*node) });
+                return Err(FeError::AnisotropicBearing {
+                    node: self.rotor_node(*node),
+                });
             }
             kb[(2 * node, 2 * node)] += Complex64::new(c.kxx, -c.kxy);
             cb[(2 * node, 2 * node)] += Complex64::new(c.cxx, -c.cxy);
         }
-        let dofs: Vec<usize> = (0..n).filter(|&d| !self.is_fixed(d / 2, d % 2 == 1)).collect();
+        let dofs: Vec<usize> = (0..n)
+            .filter(|&d| !self.is_fixed(d / 2, d % 2 == 1))
+            .collect();
         Ok(ComplexForm {
             stiffness: k.select_rows(&dofs).select_columns(&dofs),
             mass: m.select_rows(&dofs).select_columns(&dofs),
@@ -193,7 +214,11 @@ impl FeModel {
     /// The real-plane form with bearings evaluated at spin `omega` [rad/s].
     pub fn real_plane_form(&self, omega: f64) -> RealPlaneForm {
         let n = 4 * self.node_count();
-        let (mut k, mut m, mut g) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+        let (mut k, mut m, mut g) = (
+            DMatrix::zeros(n, n),
+            DMatrix::zeros(n, n),
+            DMatrix::zeros(n, n),
+        );
         for (e, el) in self.elements.iter().enumerate() {
             let x = [4 * e, 4 * e + 1, 4 * e + 4, 4 * e + 5];
             let y = x.map(|d| d + 2);
@@ -234,7 +259,9 @@ impl FeModel {
                 c[(p, q)] += cv;
             }
         }
-        let dofs: Vec<usize> = (0..n).filter(|&d| !self.is_fixed(d / 4, d % 2 == 1)).collect();
+        let dofs: Vec<usize> = (0..n)
+            .filter(|&d| !self.is_fixed(d / 4, d % 2 == 1))
+            .collect();
         RealPlaneForm {
             stiffness: k.select_rows(&dofs).select_columns(&dofs),
             mass: m.select_rows(&dofs).select_columns(&dofs),
@@ -268,7 +295,12 @@ impl FeModel {
         let mut f = vec![Complex64::new(0.0, 0.0); total];
         for (e, el) in self.elements.iter().enumerate() {
             for &p in planes {
-                let idx = [per_node * e + p, per_node * e + p + 1, per_node * (e + 1) + p, per_node * (e + 1) + p + 1];
+                let idx = [
+                    per_node * e + p,
+                    per_node * e + p + 1,
+                    per_node * (e + 1) + p,
+                    per_node * (e + 1) + p + 1,
+                ];
                 let d1 = full[idx[2]] - full[idx[0]] - full[idx[1]] * el.length;
                 let d2 = full[idx[3]] - full[idx[1]];
                 for (i, &r) in idx.iter().enumerate() {

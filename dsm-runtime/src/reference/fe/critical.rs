@@ -20,8 +20,9 @@ pub enum Whirl {
 pub struct ClassifiedCriticalSpeed {
     /// The critical speed [rad/s].
     pub speed: f64,
-    /// `sum |Zf|^2 / sum (|Zf|^2 + |Zb|^2)` over the displacement DOFs of the mode (THEORY.md
-    /// section 6): above 1/2 the mode whirls mostly forward.
+    /// `sum |Zf|^2 / sum (|Zf|^2 + |Zb|^2)` over the displacements of the mode at the rotor
+    /// nodes (THEORY.md section 6), so that it does not depend on the mesh: above 1/2 the mode
+    /// whirls mostly forward.
     pub forward_fraction: f64,
 }
 
@@ -29,7 +30,11 @@ pub struct ClassifiedCriticalSpeed {
 /// problem) and, for a conservative symmetric problem, have `kxy = kyx`.
 pub(crate) fn check_conservative(model: &FeModel, need_constant: bool) -> Result<(), FeError> {
     for (node, b) in model.bearings() {
-        let node = model.rotor_nodes.iter().position(|n| n == node).unwrap_or(*node);
+        let node = model
+            .rotor_nodes
+            .iter()
+            .position(|n| n == node)
+            .unwrap_or(*node);
         if need_constant && b.is_speed_dependent() {
             return Err(FeError::SpeedDependentBearing { node });
         }
@@ -55,7 +60,12 @@ pub fn critical_speeds(model: &FeModel, whirl: Whirl) -> Result<Vec<f64>, FeErro
     let m_eff = &form.mass + &form.gyroscopic * sign;
     let eig = hermitian_pencil(&k, &m_eff)?;
     let floor = noise_floor(&eig.values);
-    let mut w: Vec<f64> = eig.values.iter().filter(|&&b| b > floor).map(|&b| 1.0 / b.sqrt()).collect();
+    let mut w: Vec<f64> = eig
+        .values
+        .iter()
+        .filter(|&&b| b > floor)
+        .map(|&b| 1.0 / b.sqrt())
+        .collect();
     w.sort_by(f64::total_cmp);
     Ok(w)
 }
@@ -64,12 +74,16 @@ pub fn critical_speeds(model: &FeModel, whirl: Whirl) -> Result<Vec<f64>, FeErro
 /// stiffness (`kxy = kyx`, anisotropy allowed), from the Hermitian real-plane problem
 /// `K v = w^2 (M - i G) v`; forward and backward whirl come out together, classified by
 /// [`ClassifiedCriticalSpeed::forward_fraction`].
-pub fn critical_speeds_real_plane(model: &FeModel) -> Result<Vec<ClassifiedCriticalSpeed>, FeError> {
+pub fn critical_speeds_real_plane(
+    model: &FeModel,
+) -> Result<Vec<ClassifiedCriticalSpeed>, FeError> {
     check_conservative(model, true)?;
     let form = model.real_plane_form(0.0);
     let n = form.dofs.len();
     let k = form.stiffness.map(Complex64::from);
-    let m_eff = DMatrix::from_fn(n, n, |i, j| Complex64::new(form.mass[(i, j)], -form.gyroscopic[(i, j)]));
+    let m_eff = DMatrix::from_fn(n, n, |i, j| {
+        Complex64::new(form.mass[(i, j)], -form.gyroscopic[(i, j)])
+    });
     let eig = hermitian_pencil(&k, &m_eff)?;
     let floor = noise_floor(&eig.values);
     let mut out = Vec::new();
@@ -78,7 +92,7 @@ pub fn critical_speeds_real_plane(model: &FeModel) -> Result<Vec<ClassifiedCriti
             let v = eig.vectors.column(col);
             out.push(ClassifiedCriticalSpeed {
                 speed: 1.0 / beta.sqrt(),
-                forward_fraction: forward_fraction(&form.dofs, v.iter().copied()),
+                forward_fraction: forward_fraction(model, &form.dofs, v.iter().copied()),
             });
         }
     }
@@ -86,8 +100,13 @@ pub fn critical_speeds_real_plane(model: &FeModel) -> Result<Vec<ClassifiedCriti
     Ok(out)
 }
 
-/// The forward share of a real-plane mode (DOFs `4 node + {X, a, Y, b}`), over displacements.
-pub(crate) fn forward_fraction(dofs: &[usize], v: impl Iterator<Item = Complex64>) -> f64 {
+/// The forward share of a real-plane mode (DOFs `4 node + {X, a, Y, b}`), over the
+/// displacements at the rotor nodes.
+pub(crate) fn forward_fraction(
+    model: &FeModel,
+    dofs: &[usize],
+    v: impl Iterator<Item = Complex64>,
+) -> f64 {
     let nodes = dofs.iter().map(|d| d / 4 + 1).max().unwrap_or(0);
     let mut x = vec![Complex64::new(0.0, 0.0); nodes];
     let mut y = x.clone();
@@ -100,7 +119,8 @@ pub(crate) fn forward_fraction(dofs: &[usize], v: impl Iterator<Item = Complex64
     }
     let i = Complex64::i();
     let (mut f, mut b) = (0.0, 0.0);
-    for (x, y) in x.iter().zip(&y) {
+    for &node in &model.rotor_nodes {
+        let (x, y) = (x[node], y[node]);
         f += ((x + i * y) / 2.0).norm_sqr();
         b += ((x - i * y) / 2.0).norm_sqr();
     }

@@ -33,7 +33,11 @@ impl NelsonElement {
     /// The element of the uniform section `s` (its length `s.l` [m]) in beam theory `theory`.
     pub fn new(theory: BeamTheory, s: &SectionConstants) -> Self {
         let l = s.l;
-        let phi = if theory.has_shear() { 12.0 * s.ej * s.shear_c / (l * l) } else { 0.0 };
+        let phi = if theory.has_shear() {
+            12.0 * s.ej * s.shear_c / (l * l)
+        } else {
+            0.0
+        };
         let stiffness = static_stiffness(s.ej, l, phi);
         let translational_mass = translational_mass(s.rho_a, l, phi);
         let (rotary_inertia, gyroscopic) = if theory.has_rotary_inertia() {
@@ -42,7 +46,14 @@ impl NelsonElement {
         } else {
             ([[0.0; 4]; 4], [[0.0; 4]; 4])
         };
-        NelsonElement { length: l, phi, stiffness, translational_mass, rotary_inertia, gyroscopic }
+        NelsonElement {
+            length: l,
+            phi,
+            stiffness,
+            translational_mass,
+            rotary_inertia,
+            gyroscopic,
+        }
     }
 
     /// The whole mass matrix, translational plus rotary [kg, kg m, kg m^2].
@@ -68,6 +79,7 @@ fn scaled(a: &Matrix4, f: f64) -> Matrix4 {
 }
 
 /// Fills the lower triangle from the upper one.
+#[allow(clippy::needless_range_loop)] // (i, j) and (j, i) at once: indices read best
 fn symmetric(mut a: Matrix4) -> Matrix4 {
     for i in 0..4 {
         for j in 0..i {
@@ -84,7 +96,12 @@ fn static_stiffness(ej: f64, l: f64, phi: f64) -> Matrix4 {
     let l2 = l * l;
     symmetric([
         [12.0 * f, 6.0 * l * f, -12.0 * f, 6.0 * l * f],
-        [0.0, (4.0 + phi) * l2 * f, -6.0 * l * f, (2.0 - phi) * l2 * f],
+        [
+            0.0,
+            (4.0 + phi) * l2 * f,
+            -6.0 * l * f,
+            (2.0 - phi) * l2 * f,
+        ],
         [0.0, 0.0, 12.0 * f, -6.0 * l * f],
         [0.0, 0.0, 0.0, (4.0 + phi) * l2 * f],
     ])
@@ -119,7 +136,12 @@ fn rotary_inertia(rho_j: f64, l: f64, phi: f64) -> Matrix4 {
     let c = l * l * (2.0 / 15.0 + phi / 6.0 + phi * phi / 3.0);
     let d = l * l * (-1.0 / 30.0 - phi / 6.0 + phi * phi / 6.0);
     symmetric(scaled(
-        &[[a, b, -a, b], [0.0, c, -b, d], [0.0, 0.0, a, -b], [0.0, 0.0, 0.0, c]],
+        &[
+            [a, b, -a, b],
+            [0.0, c, -b, d],
+            [0.0, 0.0, a, -b],
+            [0.0, 0.0, 0.0, c],
+        ],
         f,
     ))
 }
@@ -146,6 +168,7 @@ pub fn shape_functions(l: f64, phi: f64, xi: f64) -> ([f64; 4], [f64; 4]) {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)] // entry-by-entry matrix comparisons
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
@@ -156,7 +179,12 @@ mod tests {
         let b = (3.0 / 7.0 + 2.0 / 7.0 * (6.0_f64 / 5.0).sqrt()).sqrt();
         let wa = (18.0 + 30.0_f64.sqrt()) / 36.0;
         let wb = (18.0 - 30.0_f64.sqrt()) / 36.0;
-        [(0.5 - a / 2.0, wa / 2.0), (0.5 + a / 2.0, wa / 2.0), (0.5 - b / 2.0, wb / 2.0), (0.5 + b / 2.0, wb / 2.0)]
+        [
+            (0.5 - a / 2.0, wa / 2.0),
+            (0.5 + a / 2.0, wa / 2.0),
+            (0.5 - b / 2.0, wb / 2.0),
+            (0.5 + b / 2.0, wb / 2.0),
+        ]
     }
 
     fn section() -> SectionConstants {
@@ -166,7 +194,13 @@ mod tests {
         let j = std::f64::consts::PI * d.powi(4) / 64.0;
         let g = e / (2.0 * (1.0 + nu));
         let kappa = 6.0 * (1.0 + nu) / (7.0 + 6.0 * nu);
-        SectionConstants { l, ej: e * j, rho_a: rho * a, rho_j: rho * j, shear_c: 1.0 / (kappa * g * a) }
+        SectionConstants {
+            l,
+            ej: e * j,
+            rho_a: rho * a,
+            rho_j: rho * j,
+            shear_c: 1.0 / (kappa * g * a),
+        }
     }
 
     #[test]
@@ -198,11 +232,20 @@ mod tests {
         for i in 0..4 {
             for j in 0..4 {
                 let scale = el.stiffness[i][i].abs().sqrt() * el.stiffness[j][j].abs().sqrt();
-                assert!((k[i][j] - el.stiffness[i][j]).abs() < 1e-6 * scale, "K[{i}][{j}]");
+                assert!(
+                    (k[i][j] - el.stiffness[i][j]).abs() < 1e-6 * scale,
+                    "K[{i}][{j}]"
+                );
                 let scale = el.translational_mass[i][i].sqrt() * el.translational_mass[j][j].sqrt();
-                assert!((mt[i][j] - el.translational_mass[i][j]).abs() < 1e-13 * scale, "Mt[{i}][{j}]");
+                assert!(
+                    (mt[i][j] - el.translational_mass[i][j]).abs() < 1e-13 * scale,
+                    "Mt[{i}][{j}]"
+                );
                 let scale = el.rotary_inertia[i][i].sqrt() * el.rotary_inertia[j][j].sqrt();
-                assert!((mr[i][j] - el.rotary_inertia[i][j]).abs() < 1e-13 * scale, "Mr[{i}][{j}]");
+                assert!(
+                    (mr[i][j] - el.rotary_inertia[i][j]).abs() < 1e-13 * scale,
+                    "Mr[{i}][{j}]"
+                );
                 assert_relative_eq!(el.gyroscopic[i][j], 2.0 * el.rotary_inertia[i][j]);
             }
         }
@@ -227,8 +270,16 @@ mod tests {
         ];
         for i in 0..4 {
             for j in 0..4 {
-                assert_relative_eq!(el.translational_mass[i][j], s.rho_a * l / 420.0 * m420[i][j], max_relative = 1e-14);
-                assert_relative_eq!(el.stiffness[i][j], s.ej / l.powi(3) * kb[i][j], max_relative = 1e-14);
+                assert_relative_eq!(
+                    el.translational_mass[i][j],
+                    s.rho_a * l / 420.0 * m420[i][j],
+                    max_relative = 1e-14
+                );
+                assert_relative_eq!(
+                    el.stiffness[i][j],
+                    s.ej / l.powi(3) * kb[i][j],
+                    max_relative = 1e-14
+                );
                 assert_eq!(el.rotary_inertia[i][j], 0.0);
                 assert_eq!(el.gyroscopic[i][j], 0.0);
             }
@@ -243,7 +294,11 @@ mod tests {
         ];
         for i in 0..4 {
             for j in 0..4 {
-                assert_relative_eq!(r.rotary_inertia[i][j], s.rho_j / (30.0 * l) * m30[i][j], max_relative = 1e-14);
+                assert_relative_eq!(
+                    r.rotary_inertia[i][j],
+                    s.rho_j / (30.0 * l) * m30[i][j],
+                    max_relative = 1e-14
+                );
             }
         }
     }

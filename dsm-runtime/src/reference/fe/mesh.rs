@@ -19,7 +19,10 @@ impl Mesh {
             Mesh::PerElement(c) => c.clone(),
         };
         if counts.len() != elements || counts.contains(&0) {
-            return Err(FeError::Mesh { given: counts.len(), elements });
+            return Err(FeError::Mesh {
+                given: counts.len(),
+                elements,
+            });
         }
         Ok(counts)
     }

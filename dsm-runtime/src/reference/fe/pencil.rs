@@ -3,7 +3,7 @@
 //! full relative accuracy.
 
 use super::FeError;
-use nalgebra::{ComplexField, Cholesky, DMatrix, SymmetricEigen};
+use nalgebra::{Cholesky, ComplexField, DMatrix, SymmetricEigen};
 
 /// Eigenvalues `mu` and `A`-orthonormal eigenvectors (columns) of `B z = mu A z`.
 pub(crate) struct PencilEigen<T: ComplexField<RealField = f64>> {
@@ -27,14 +27,21 @@ pub(crate) fn hermitian_pencil<T: ComplexField<RealField = f64>>(
         }
         d.push(T::from_real(1.0 / aii.sqrt()));
     }
-    let scale = |m: &DMatrix<T>| DMatrix::from_fn(n, n, |i, j| m[(i, j)].clone() * d[i].clone() * d[j].clone());
+    let scale = |m: &DMatrix<T>| {
+        DMatrix::from_fn(n, n, |i, j| m[(i, j)].clone() * d[i].clone() * d[j].clone())
+    };
     let (a_s, b_s) = (scale(a), scale(b));
     let l = Cholesky::new(a_s).ok_or(FeError::Unsupported)?.unpack();
     let x = l.solve_lower_triangular(&b_s).ok_or(FeError::Unsupported)?;
-    let c = l.solve_lower_triangular(&x.adjoint()).ok_or(FeError::Unsupported)?;
+    let c = l
+        .solve_lower_triangular(&x.adjoint())
+        .ok_or(FeError::Unsupported)?;
     let c = (&c + c.adjoint()) * T::from_real(0.5);
     let eig = SymmetricEigen::try_new(c, 1e-15, 100_000).ok_or(FeError::NoConvergence)?;
-    let y = l.adjoint().solve_upper_triangular(&eig.eigenvectors).ok_or(FeError::Unsupported)?;
+    let y = l
+        .adjoint()
+        .solve_upper_triangular(&eig.eigenvectors)
+        .ok_or(FeError::Unsupported)?;
     let vectors = DMatrix::from_fn(n, n, |i, j| y[(i, j)].clone() * d[i].clone());
     // Rayleigh quotients in the unscaled matrices: the eigenvector's error enters squared,
     // which recovers the digits the Cholesky transformation loses on ill-conditioned stiffness.

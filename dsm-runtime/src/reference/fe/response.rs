@@ -61,12 +61,15 @@ fn solve(
     let singular = FeError::Singular { speed: spin };
     let n = k.nrows();
     // Jacobi scaling before pivoting: translations and slopes differ in stiffness by l^2.
-    let d: Vec<f64> = (0..n).map(|i| 1.0 / k[(i, i)].norm().max(f64::MIN_POSITIVE).sqrt()).collect();
+    let d: Vec<f64> = (0..n)
+        .map(|i| 1.0 / k[(i, i)].norm().max(f64::MIN_POSITIVE).sqrt())
+        .collect();
     let ks = DMatrix::from_fn(n, n, |i, j| k[(i, j)] * (d[i] * d[j]));
     let lu = ks.lu();
     let step = |r: &DVector<Complex64>| -> Option<DVector<Complex64>> {
         let rs = DVector::from_fn(n, |i, _| r[i] * d[i]);
-        lu.solve(&rs).map(|y| DVector::from_fn(n, |i, _| y[i] * d[i]))
+        lu.solve(&rs)
+            .map(|y| DVector::from_fn(n, |i, _| y[i] * d[i]))
     };
     let mut q = step(&f).ok_or(singular.clone())?;
     for _ in 0..8 {
@@ -109,16 +112,27 @@ pub fn unbalance_response(model: &FeModel, spin: f64) -> Result<Vec<NodeResponse
             )
         })
     };
-    let residual = |q: &DVector<Complex64>| &rest * q + model.shaft_forces(&form.dofs, 4, &[0, 2], q);
+    let residual =
+        |q: &DVector<Complex64>| &rest * q + model.shaft_forces(&form.dofs, 4, &[0, 2], q);
     let q = solve(form.dynamic_stiffness(spin, spin), f, spin, residual)?;
     let at = |full: usize| pos(full).map_or(Complex64::new(0.0, 0.0), |p| q[p]);
-    Ok(model.rotor_nodes.iter().map(|&n| NodeResponse { x: at(4 * n), y: at(4 * n + 2) }).collect())
+    Ok(model
+        .rotor_nodes
+        .iter()
+        .map(|&n| NodeResponse {
+            x: at(4 * n),
+            y: at(4 * n + 2),
+        })
+        .collect())
 }
 
 /// The unbalance response at spin `spin` [rad/s] of every rotor node, from the complex form
 /// (isotropic bearings only): `Kf(omega, omega) Zf = me omega^2 e^{i phi}`, `Zb = 0`, so
 /// `X = Zf`, `Y = -i Zf`.
-pub fn unbalance_response_complex(model: &FeModel, spin: f64) -> Result<Vec<NodeResponse>, FeError> {
+pub fn unbalance_response_complex(
+    model: &FeModel,
+    spin: f64,
+) -> Result<Vec<NodeResponse>, FeError> {
     check_speed(spin)?;
     let form = model.complex_form(spin)?;
     let pos = |full: usize| form.dofs.iter().position(|&d| d == full);
@@ -140,7 +154,10 @@ pub fn unbalance_response_complex(model: &FeModel, spin: f64) -> Result<Vec<Node
         .iter()
         .map(|&n| {
             let zf = pos(2 * n).map_or(Complex64::new(0.0, 0.0), |p| q[p]);
-            NodeResponse { x: zf, y: -Complex64::i() * zf }
+            NodeResponse {
+                x: zf,
+                y: -Complex64::i() * zf,
+            }
         })
         .collect())
 }

@@ -70,13 +70,20 @@ pub fn whirl_speeds(model: &FeModel, spin: f64) -> Result<WhirlSpeeds, FeError> 
     let mut backward: Vec<f64> = roots.iter().copied().filter(|&l| l < 0.0).collect();
     forward.sort_by(f64::total_cmp);
     backward.sort_by(|a, b| b.total_cmp(a));
-    Ok(WhirlSpeeds { spin, forward, backward })
+    Ok(WhirlSpeeds {
+        spin,
+        forward,
+        backward,
+    })
 }
 
 /// Undamped whirl speeds at spin `spin` [rad/s] of a rotor with bearings of symmetric
 /// stiffness (anisotropy allowed), from the real-plane form; every root appears once (the
 /// real-plane roots come in pairs `+-l`), ascending, with its forward share.
-pub fn whirl_speeds_real_plane(model: &FeModel, spin: f64) -> Result<Vec<ClassifiedWhirlSpeed>, FeError> {
+pub fn whirl_speeds_real_plane(
+    model: &FeModel,
+    spin: f64,
+) -> Result<Vec<ClassifiedWhirlSpeed>, FeError> {
     if !spin.is_finite() {
         return Err(FeError::NonFiniteSpeed(spin));
     }
@@ -92,7 +99,11 @@ pub fn whirl_speeds_real_plane(model: &FeModel, spin: f64) -> Result<Vec<Classif
         .filter(|(_, &l)| l > 0.0)
         .map(|(c, &l)| ClassifiedWhirlSpeed {
             speed: l,
-            forward_fraction: forward_fraction(&form.dofs, vectors.column(c).iter().copied()),
+            forward_fraction: forward_fraction(
+                model,
+                &form.dofs,
+                vectors.column(c).iter().copied(),
+            ),
         })
         .collect();
     out.sort_by(|a, b| a.speed.total_cmp(&b.speed));
