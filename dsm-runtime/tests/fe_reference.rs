@@ -488,3 +488,39 @@ fn fig4_complex_and_real_plane_forms_agree() {
         }
     }
 }
+
+/// The Rayleigh element converges like h^4; on this rotor's sub-millimetre, 76 mm thick
+/// elements the assembled stiffness alone is too rounded for that to show beyond nsub = 4
+/// (the first critical speed would rise again from nsub = 4 to 8).
+#[test]
+fn nelson_mcvaugh_critical_speeds_converge_like_h4() {
+    let rotor = nelson_mcvaugh(BeamTheory::Rayleigh);
+    let w: Vec<Vec<f64>> = [1, 2, 4, 8]
+        .iter()
+        .map(|&n| {
+            let model = FeModel::new(&rotor, &Mesh::Uniform(n)).unwrap();
+            critical_speeds_real_plane(&model)
+                .unwrap()
+                .iter()
+                .take(4)
+                .map(|c| c.speed)
+                .collect()
+        })
+        .collect();
+    for mode in 0..4 {
+        let d: Vec<f64> = (0..3).map(|i| w[i][mode] - w[i + 1][mode]).collect();
+        println!(
+            "mode {}: {:?}, differences {d:?}",
+            mode + 1,
+            w.iter().map(|x| x[mode]).collect::<Vec<_>>()
+        );
+        for k in 0..2 {
+            let ratio = d[k] / d[k + 1];
+            assert!(
+                (10.0..22.0).contains(&ratio),
+                "mode {}: ratio {ratio}",
+                mode + 1
+            );
+        }
+    }
+}

@@ -3,7 +3,7 @@
 use super::assembly::FeModel;
 use super::pencil::{hermitian_pencil, noise_floor};
 use super::FeError;
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
 /// Forward (`lambda = omega`) or backward (`lambda = -omega`) synchronous whirl.
@@ -60,12 +60,16 @@ pub fn critical_speeds(model: &FeModel, whirl: Whirl) -> Result<Vec<f64>, FeErro
     let m_eff = &form.mass + &form.gyroscopic * sign;
     let eig = hermitian_pencil(&k, &m_eff)?;
     let floor = noise_floor(&eig.values);
-    let mut w: Vec<f64> = eig
-        .values
-        .iter()
-        .filter(|&&b| b > floor)
-        .map(|&b| 1.0 / b.sqrt())
-        .collect();
+    let kb = form.bearing_stiffness.map(|c| Complex64::new(c.re, 0.0));
+    let m_eff = m_eff.map(Complex64::from);
+    let mut w = Vec::new();
+    for (col, &beta) in eig.values.iter().enumerate() {
+        if beta > floor {
+            let z = eig.vectors.column(col).map(Complex64::from);
+            let kz = &kb * &z + model.shaft_forces(&form.dofs, 2, &[0], &z);
+            w.push(1.0 / refined(beta, &z, &kz, &m_eff).sqrt());
+        }
+    }
     w.sort_by(f64::total_cmp);
     Ok(w)
 }
@@ -87,17 +91,40 @@ pub fn critical_speeds_real_plane(
     let eig = hermitian_pencil(&k, &m_eff)?;
     let floor = noise_floor(&eig.values);
     let mut out = Vec::new();
+    let kb = form.bearing_stiffness.map(Complex64::from);
     for (col, &beta) in eig.values.iter().enumerate() {
         if beta > floor {
             let v = eig.vectors.column(col);
+            let z = v.into_owned();
+            let kz = &kb * &z + model.shaft_forces(&form.dofs, 4, &[0, 2], &z);
             out.push(ClassifiedCriticalSpeed {
-                speed: 1.0 / beta.sqrt(),
+                speed: 1.0 / refined(beta, &z, &kz, &m_eff).sqrt(),
                 forward_fraction: forward_fraction(model, &form.dofs, v.iter().copied()),
             });
         }
     }
     out.sort_by(|a, b| a.speed.total_cmp(&b.speed));
     Ok(out)
+}
+
+/// The Rayleigh quotient `z* M_eff z / z* K z` with `K z` from the element deformations (see
+/// `FeModel::shaft_forces`): the assembled stiffness of very short, thick elements carries
+/// rounding far above the rotor's own stiffness, and the quotient, second order in the error
+/// of `z`, removes it. Falls back to the pencil's `beta` if the quotient is not usable.
+fn refined(
+    beta: f64,
+    z: &DVector<Complex64>,
+    kz: &DVector<Complex64>,
+    m_eff: &DMatrix<Complex64>,
+) -> f64 {
+    let num = z.dotc(&(m_eff * z)).re;
+    let den = z.dotc(kz).re;
+    let q = num / den;
+    if q.is_finite() && q > 0.0 {
+        q
+    } else {
+        beta
+    }
 }
 
 /// The forward share of a real-plane mode (DOFs `4 node + {X, a, Y, b}`), over the

@@ -4,7 +4,7 @@ use super::assembly::FeModel;
 use super::critical::{check_conservative, forward_fraction};
 use super::pencil::{hermitian_pencil, noise_floor};
 use super::FeError;
-use nalgebra::{ComplexField, DMatrix};
+use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
 /// The whirl speeds of an isotropic rotor at one spin.
@@ -28,12 +28,14 @@ pub struct ClassifiedWhirlSpeed {
 }
 
 /// The linearization `diag(K, M) z = l [[-Omega G', M], [M, 0]] z`, `z = (v, l v)`, solved as
-/// a definite pencil for `mu = 1/l`.
-fn quadratic_roots<T: ComplexField<RealField = f64>>(
-    k: &DMatrix<T>,
-    m: &DMatrix<T>,
-    g_omega: &DMatrix<T>,
-) -> Result<(Vec<f64>, DMatrix<T>), FeError> {
+/// a definite pencil for `mu = 1/l`, each root then re-evaluated as a Rayleigh quotient with
+/// `K v = k_times(v)` from the element deformations (see `critical::refined`).
+fn quadratic_roots(
+    k: &DMatrix<Complex64>,
+    m: &DMatrix<Complex64>,
+    g_omega: &DMatrix<Complex64>,
+    k_times: impl Fn(&DVector<Complex64>) -> DVector<Complex64>,
+) -> Result<(Vec<f64>, DMatrix<Complex64>), FeError> {
     let n = k.nrows();
     let mut a = DMatrix::zeros(2 * n, 2 * n);
     let mut b = DMatrix::zeros(2 * n, 2 * n);
@@ -48,6 +50,17 @@ fn quadratic_roots<T: ComplexField<RealField = f64>>(
     let mut cols = Vec::new();
     for (c, &mu) in eig.values.iter().enumerate() {
         if mu.abs() > floor {
+            let z = eig.vectors.column(c).into_owned();
+            let (v, u) = (z.rows(0, n).into_owned(), z.rows(n, n).into_owned());
+            let az = v.dotc(&k_times(&v)).re + u.dotc(&(m * &u)).re;
+            let bz = z.dotc(&(&b * &z)).re;
+            let refined = bz / az;
+            // Keep the pencil's value if the quotient is unusable or changes the sign.
+            let mu = if refined.is_finite() && refined * mu > 0.0 {
+                refined
+            } else {
+                mu
+            };
             roots.push(1.0 / mu);
             cols.push(c);
         }
@@ -64,8 +77,11 @@ pub fn whirl_speeds(model: &FeModel, spin: f64) -> Result<WhirlSpeeds, FeError> 
     }
     check_conservative(model, false)?;
     let form = model.complex_form(spin)?;
-    let k = &form.stiffness + form.bearing_stiffness.map(|c| c.re);
-    let (roots, _) = quadratic_roots(&k, &form.mass, &(&form.gyroscopic * spin))?;
+    let kb = form.bearing_stiffness.map(|c| Complex64::new(c.re, 0.0));
+    let k = form.stiffness.map(Complex64::from) + &kb;
+    let k_times = |v: &DVector<Complex64>| &kb * v + model.shaft_forces(&form.dofs, 2, &[0], v);
+    let g = form.gyroscopic.map(|g| Complex64::from(g * spin));
+    let (roots, _) = quadratic_roots(&k, &form.mass.map(Complex64::from), &g, k_times)?;
     let mut forward: Vec<f64> = roots.iter().copied().filter(|&l| l > 0.0).collect();
     let mut backward: Vec<f64> = roots.iter().copied().filter(|&l| l < 0.0).collect();
     forward.sort_by(f64::total_cmp);
@@ -92,7 +108,9 @@ pub fn whirl_speeds_real_plane(
     let k = form.stiffness.map(Complex64::from);
     let m = form.mass.map(Complex64::from);
     let g = form.gyroscopic.map(|g| Complex64::new(0.0, g * spin));
-    let (roots, vectors) = quadratic_roots(&k, &m, &g)?;
+    let kb = form.bearing_stiffness.map(Complex64::from);
+    let k_times = |v: &DVector<Complex64>| &kb * v + model.shaft_forces(&form.dofs, 4, &[0, 2], v);
+    let (roots, vectors) = quadratic_roots(&k, &m, &g, k_times)?;
     let mut out: Vec<ClassifiedWhirlSpeed> = roots
         .iter()
         .enumerate()
