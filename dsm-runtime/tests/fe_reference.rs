@@ -524,3 +524,109 @@ fn nelson_mcvaugh_critical_speeds_converge_like_h4() {
         }
     }
 }
+
+/// Table 2's Timoshenko row (358.1 mm): the shear-deformable response converges like
+/// h^2 + h^4, so two Richardson steps over nsub = 2, 4, 8 must land on the exact values.
+#[test]
+fn nelson_mcvaugh_timoshenko_response_converges_to_the_exact_one() {
+    let r = reference("nelson_mcvaugh_table2_fig8.json");
+    let row = r["table2"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|t| t["theory"] == "timoshenko")
+        .unwrap();
+    assert_eq!(row["total_length_mm"].as_f64(), Some(358.1));
+    let exact: Vec<f64> = ["a_e_20000", "b_e_20000", "a_e_40000", "b_e_40000"]
+        .iter()
+        .map(|k| row[*k].as_f64().unwrap())
+        .collect();
+    let rotor = nelson_mcvaugh(BeamTheory::Timoshenko);
+    let levels: Vec<Vec<f64>> = [2, 4, 8]
+        .iter()
+        .map(|&n| nelson_mcvaugh_disk_orbits(&FeModel::new(&rotor, &Mesh::Uniform(n)).unwrap()))
+        .collect();
+    let x = extrapolated([&levels[0], &levels[1], &levels[2]], 2);
+    for i in 0..4 {
+        println!(
+            "{i}: nsub 8 {:.10} extrapolated {:.10} exact {:.10}: rel {:.2e} / {:.2e}",
+            levels[2][i],
+            x[i],
+            exact[i],
+            rel(levels[2][i], exact[i]),
+            rel(x[i], exact[i])
+        );
+        assert!(rel(x[i], exact[i]) < 1e-10, "{i}");
+    }
+    // Fig. 8's Timoshenko curve, near the two resonances and beyond.
+    let models = [2, 4, 8].map(|n| FeModel::new(&rotor, &Mesh::Uniform(n)).unwrap());
+    for point in r["fig8_timoshenko_358p1"].as_array().unwrap() {
+        let speed = point["omega"].as_f64().unwrap();
+        if ![500.0, 1450.0, 1720.0, 3000.0].contains(&speed) {
+            continue;
+        }
+        let [a, b] = ["a_e", "b_e"].map(|k| point[k].as_f64().unwrap());
+        let orbits = models.each_ref().map(|m| {
+            let disk = unbalance_response(m, speed).unwrap()[4];
+            assert_eq!(disk.is_backward(), point["whirl"] == "backward", "{speed}");
+            vec![disk.semi_major() / 1e-4, disk.semi_minor() / 1e-4]
+        });
+        let x = extrapolated([&orbits[0], &orbits[1], &orbits[2]], 2);
+        println!(
+            "fig8 {speed}: a {:.10} vs {a:.10}, b {:.10} vs {b:.10}",
+            x[0], x[1]
+        );
+        assert!(rel(x[0], a) < 1e-8 && rel(x[1], b) < 1e-8, "{speed}");
+    }
+}
+
+#[test]
+fn analyses_refuse_what_they_cannot_model() {
+    use dsm_runtime::reference::fe::FeError;
+    let fig4 = fig4(BeamTheory::Timoshenko);
+    assert!(matches!(
+        FeModel::new(&fig4, &Mesh::PerElement(vec![2])),
+        Err(FeError::Mesh {
+            given: 1,
+            elements: 2
+        })
+    ));
+    assert!(matches!(
+        FeModel::new(&fig4, &Mesh::Uniform(0)),
+        Err(FeError::Mesh { .. })
+    ));
+    let mut free = fig4.clone();
+    free.supports.clear();
+    let model = FeModel::new(&free, &Mesh::Uniform(2)).unwrap();
+    assert_eq!(
+        critical_speeds(&model, Whirl::Forward),
+        Err(FeError::Unsupported)
+    );
+    let model = FeModel::new(&nelson_mcvaugh(BeamTheory::Rayleigh), &Mesh::Uniform(1)).unwrap();
+    assert_eq!(
+        critical_speeds(&model, Whirl::Forward),
+        Err(FeError::AnisotropicBearing { node: 10 })
+    );
+    assert!(matches!(
+        whirl_speeds(&model, 100.0),
+        Err(FeError::AnisotropicBearing { .. })
+    ));
+    assert!(matches!(
+        unbalance_response(&model, f64::NAN),
+        Err(FeError::NonFiniteSpeed(_))
+    ));
+    let mut circulatory = nelson_mcvaugh(BeamTheory::Rayleigh);
+    for b in &mut circulatory.bearings {
+        let mut c = b.at(0.0);
+        c.kyx = -c.kxy;
+        *b = Bearing::constant(b.node, c).unwrap();
+    }
+    let model = FeModel::new(&circulatory, &Mesh::Uniform(1)).unwrap();
+    assert_eq!(
+        critical_speeds_real_plane(&model),
+        Err(FeError::NonSymmetricBearing { node: 10 })
+    );
+    // The response and the damped eigenvalues need no symmetry.
+    assert!(unbalance_response(&model, 2000.0).is_ok());
+    assert!(damped_eigenvalues(&model, 2000.0).is_ok());
+}
