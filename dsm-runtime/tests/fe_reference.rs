@@ -444,14 +444,14 @@ fn fig4_whirl_speeds_converge_to_the_exact_ones() {
             }
         }
         // The real-plane form of the same isotropic rotor has the same roots, |l| once each.
-        let mut both: Vec<f64> = w[1]
+        let mut both: Vec<f64> = w[0]
             .forward
             .iter()
-            .chain(&w[1].backward)
+            .chain(&w[0].backward)
             .map(|l| l.abs())
             .collect();
         both.sort_by(f64::total_cmp);
-        let plane = whirl_speeds_real_plane(&models[1], spin).unwrap();
+        let plane = whirl_speeds_real_plane(&models[0], spin).unwrap();
         for (a, b) in both.iter().zip(&plane).take(12) {
             assert!(rel(b.speed, *a) < 1e-11, "spin {spin}: {a} vs {}", b.speed);
         }
