@@ -1,8 +1,11 @@
-//! Independent reference models: slow, arbitrary-precision evaluations that certify the fast
-//! production code. Nothing here reads `kernels/` code; only the shared input types
-//! ([`crate::kernels::SectionConstants`], [`crate::BeamTheory`]) are common.
+//! Independent reference models that certify the fast production code and share none of its
+//! formulas: an arbitrary-precision transfer-matrix evaluation of the element matrices
+//! ([`transfer`]) and a consistent Timoshenko finite-element model of whole rotors ([`fe`]).
+//! Only the shared input types ([`crate::kernels::SectionConstants`], [`crate::Rotor`]) are
+//! common.
 
 mod error;
+pub mod fe;
 pub mod transfer;
 
 pub use error::ReferenceError;
