@@ -6,8 +6,13 @@
 //! Tolerances: 1e-9 relative wherever the reference is exact. The minor semi-axis `b` is a
 //! difference `| |Zf| - |Zb| |` that cancels where the whirl changes direction, so it is
 //! compared to 1e-9 of the major semi-axis (the orbit's size), not of itself. The test marked
-//! `#[ignore]` holds the same 1e-9 but fails with the current Rayleigh kernel, which still
-//! loses digits on short elements; the measured errors are in the ignore reason. Run it with
+//! `#[ignore]` holds the same 1e-9 for the Rayleigh curve of Fig. 8 (not a claim of the paper's
+//! figure, which is Timoshenko) and misses it by a few 1e-9: the element kernels are exact to
+//! 1e-15 (dsm-runtime/tests/kernel_accuracy.rs), but shear-rigid short elements make the
+//! global matrix so ill-conditioned (entries 12 EJ/l^3 ~ 1e14 against bearings of 3.5e7 N/m)
+//! that rounding its entries to f64 moves the answer by ~1e-8; splitting every element in two
+//! changes the Rayleigh answer by 1e-8 and the Timoshenko one by 1e-11
+//! (`cargo run --release -p dsm-runtime --example split_check`). Run it with
 //! `cargo test --release -- --ignored`.
 
 use dsm_runtime::results::{NodeResponse, Whirl};
@@ -220,7 +225,7 @@ fn fig8_timoshenko_curve_at_low_speed() {
 }
 
 #[test]
-#[ignore = "Rayleigh kernel on short elements: measured up to 7.4e-9 (a, 1380 rad/s), 3.6e-9 of a (b, 1460 rad/s); splitting elements drifts the Rayleigh result by 1e-7, the Timoshenko one by 1e-10"]
+#[ignore = "f64 conditioning of shear-rigid short elements: measured up to 7.4e-9 (a, 1380 rad/s); element splitting moves the Rayleigh answer by 1e-8 (see the module doc)"]
 fn fig8_rayleigh_curve() {
     let refs = reference("nelson_mcvaugh_table2_fig8.json");
     let rotor = nelson_mcvaugh(BeamTheory::Rayleigh, 0.0127, 0.00203);
