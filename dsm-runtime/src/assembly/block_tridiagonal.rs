@@ -164,6 +164,42 @@ impl<const N: usize> BlockTridiagonal<N> {
             .fold(0.0, |m, z| m.max(z.norm()))
     }
 
+    /// The largest `|re| + |im|` of an entry: a cheap norm (no `hypot`) within `sqrt 2` of
+    /// the largest modulus.
+    pub fn max_abs_cabs1(&self) -> f64 {
+        self.diag
+            .iter()
+            .chain(self.upper.iter())
+            .chain(self.lower.iter())
+            .flat_map(|b| b.iter().flatten())
+            .fold(0.0, |m, z| m.max(z.re.abs() + z.im.abs()))
+    }
+
+    /// The row-sum norm with `|re| + |im|` entries (`||A||_inf` within a factor `sqrt 2`).
+    pub fn inf_norm_cabs1(&self) -> f64 {
+        let nodes = self.diag.len();
+        let mut best = 0.0f64;
+        for n in 0..nodes {
+            for i in 0..N {
+                let mut s = 0.0;
+                for j in 0..N {
+                    let z = self.diag[n][i][j];
+                    s += z.re.abs() + z.im.abs();
+                    if n + 1 < nodes {
+                        let z = self.upper[n][i][j];
+                        s += z.re.abs() + z.im.abs();
+                    }
+                    if n > 0 {
+                        let z = self.lower[n - 1][i][j];
+                        s += z.re.abs() + z.im.abs();
+                    }
+                }
+                best = best.max(s);
+            }
+        }
+        best
+    }
+
     /// The Frobenius norm `sqrt(sum |a_ij|^2)`, scaled against overflow.
     pub fn frobenius_norm(&self) -> f64 {
         let m = self.max_abs();

@@ -1,6 +1,7 @@
 //! Steady-state synchronous unbalance response (THEORY.md section 5): solve
 //! `K(omega, omega) q = F(omega)` at whirl = spin.
 
+use super::block_lu::BlockLu;
 use super::band_lu::{BandLu, LuError};
 use super::unbalance::{unbalance_loads_complex, unbalance_loads_plane};
 use crate::assembly::{assemble_complex, assemble_plane, AssemblyError, BlockTridiagonal, Form};
@@ -111,6 +112,7 @@ pub fn unbalance_response_in(
 #[derive(Debug, Clone)]
 struct Workspace<const N: usize> {
     k: BlockTridiagonal<N>,
+    fast: BlockLu<N>,
     lu: BandLu,
     f: Vec<Complex64>,
     q: Vec<Complex64>,
@@ -122,6 +124,7 @@ impl<const N: usize> Workspace<N> {
         let z = vec![Complex64::new(0.0, 0.0); N * nodes];
         Workspace {
             k: BlockTridiagonal::zeros(nodes),
+            fast: BlockLu::new(nodes),
             lu: BandLu::new::<N>(nodes),
             f: z.clone(),
             q: z.clone(),
@@ -129,9 +132,14 @@ impl<const N: usize> Workspace<N> {
         }
     }
 
-    /// Solves `K q = f` (with `k` and `f` filled) by band LU and iterative refinement with
-    /// residuals in double-double arithmetic (see `BlockTridiagonal::residual_extended`), and
-    /// returns the relative residual `||f - K q|| / ||f||` and the backward error.
+    /// Solves `K q = f` (with `k` and `f` filled) and returns the relative residual
+    /// `||f - K q|| / ||f||` and the normwise backward error.
+    ///
+    /// Fast path: block LU, accepted when its backward error (computed in f64, in the
+    /// `|re| + |im|` infinity norm) is at rounding level, which makes the answer as good as
+    /// any backward-stable solve of the assembled f64 matrix. Otherwise: banded LU with
+    /// partial pivoting and iterative refinement with residuals in double-double arithmetic
+    /// (see `BlockTridiagonal::residual_extended`).
     fn solve(&mut self, speed: f64) -> Result<(f64, f64), ResponseError> {
         let fnorm = norm(&self.f);
         if fnorm == 0.0 {
@@ -139,6 +147,19 @@ impl<const N: usize> Workspace<N> {
                 .iter_mut()
                 .for_each(|z| *z = Complex64::new(0.0, 0.0));
             return Ok((0.0, 0.0));
+        }
+        self.q.copy_from_slice(&self.f);
+        if self.fast.solve(&self.k, &mut self.q).is_ok() {
+            self.k.mul_vec(&self.q, &mut self.r);
+            for (r, f) in self.r.iter_mut().zip(&self.f) {
+                *r = *f - *r;
+            }
+            let rn = inf_norm_cabs1(&self.r);
+            let scale = self.k.inf_norm_cabs1() * inf_norm_cabs1(&self.q) + inf_norm_cabs1(&self.f);
+            if rn.is_finite() && rn <= FAST_PATH_BACKWARD_ERROR * scale {
+                let rnorm = norm(&self.r);
+                return Ok((rnorm / fnorm, rn / scale));
+            }
         }
         self.lu
             .factor(&self.k)
@@ -171,6 +192,14 @@ impl<const N: usize> Workspace<N> {
 /// Refinement steps at most; each gains about `-log10(eps * cond)` digits, so three suffice
 /// whenever `cond < 1e10` and the loop stops as soon as the correction is below rounding.
 const MAX_REFINEMENTS: usize = 3;
+
+/// Largest normwise backward error (in units of the data) the block LU may leave; above it
+/// the banded LU with refinement takes over. A backward-stable solve gives a few `eps`.
+const FAST_PATH_BACKWARD_ERROR: f64 = 64.0 * f64::EPSILON;
+
+fn inf_norm_cabs1(v: &[Complex64]) -> f64 {
+    v.iter().fold(0.0f64, |m, z| m.max(z.re.abs() + z.im.abs()))
+}
 
 fn norm(v: &[Complex64]) -> f64 {
     // Scaled to avoid overflow of the squares for huge amplitudes.

@@ -1,0 +1,17 @@
+//! Rough timing of the unbalance response per speed point (the benchmarks are the reference).
+use dsm_runtime::solvers::Sweeper;
+use dsm_runtime::Rotor;
+fn main() {
+    let path = std::env::args().nth(1).unwrap();
+    let r = Rotor::from_file(&path).unwrap();
+    let mut s = Sweeper::new(&r).unwrap();
+    let n = 20000;
+    let t = std::time::Instant::now();
+    let mut acc = 0.0;
+    for i in 0..n {
+        let w = 10.0 + 3000.0 * i as f64 / n as f64;
+        acc += s.solve(w).unwrap().nodes[4].orbit.major;
+    }
+    let dt = t.elapsed().as_secs_f64() / n as f64;
+    println!("{:.2} us per point ({acc:e})", dt * 1e6);
+}

@@ -1,0 +1,213 @@
+//! Block LU (the block Thomas algorithm) of a block-tridiagonal complex matrix, with partial
+//! pivoting inside each diagonal block: the fast path of the response solver.
+//!
+//! It costs about `2.5 N^3` complex multiply-adds a node against `~2 N (2N-1)(4N-2)` for the
+//! banded LU with pivoting across the band, and touches each block once. Its stability needs
+//! the Schur complements to stay well conditioned, which is not guaranteed near resonances,
+//! so the caller checks the normwise backward error of every solve and falls back to the
+//! banded LU ([`super::band_lu::BandLu`]) when it is not at rounding level.
+
+use crate::assembly::BlockTridiagonal;
+use num_complex::Complex64;
+
+type Block<const N: usize> = [[Complex64; N]; N];
+
+const ZERO: Complex64 = Complex64::new(0.0, 0.0);
+
+#[inline]
+fn cabs1(z: Complex64) -> f64 {
+    z.re.abs() + z.im.abs()
+}
+
+/// A block pivot that vanished to working precision.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("block pivot vanished at node {node}")]
+pub struct BlockPivotError {
+    /// The node whose Schur complement is singular.
+    pub node: usize,
+}
+
+/// The factors of one node: the pivoted LU of its Schur complement, `X = S^-1 U` and the
+/// forward-substituted right-hand side.
+#[derive(Debug, Clone, Copy)]
+struct NodeFactor<const N: usize> {
+    lu: Block<N>,
+    perm: [usize; N],
+    x: Block<N>,
+    y: [Complex64; N],
+}
+
+/// Reusable storage for the block LU of matrices with a fixed number of nodes.
+#[derive(Debug, Clone)]
+pub struct BlockLu<const N: usize> {
+    f: Vec<NodeFactor<N>>,
+}
+
+impl<const N: usize> BlockLu<N> {
+    /// Storage for `nodes` nodes.
+    pub fn new(nodes: usize) -> Self {
+        let z = NodeFactor { lu: [[ZERO; N]; N], perm: [0; N], x: [[ZERO; N]; N], y: [ZERO; N] };
+        BlockLu { f: vec![z; nodes] }
+    }
+
+    /// Solves `A q = b` in place (`b` becomes `q`). Does not allocate.
+    pub fn solve(&mut self, a: &BlockTridiagonal<N>, b: &mut [Complex64]) -> Result<(), BlockPivotError> {
+        let n = self.f.len();
+        debug_assert_eq!(a.nodes(), n);
+        let scale = a.max_abs_cabs1();
+        let tiny = (N as f64) * f64::EPSILON * f64::EPSILON * scale;
+        let mut s = *a.diag(0);
+        for i in 0..n {
+            let (lu, perm) = lu_factor(s).ok_or(BlockPivotError { node: i })?;
+            if lu.iter().enumerate().any(|(k, row)| cabs1(row[k]) <= tiny) {
+                return Err(BlockPivotError { node: i });
+            }
+            // y_i = S_i^-1 (b_i - L_{i-1} y_{i-1})
+            let mut rhs = [ZERO; N];
+            rhs.copy_from_slice(&b[N * i..N * i + N]);
+            if i > 0 {
+                let l = a.lower(i - 1);
+                let yp = self.f[i - 1].y;
+                for r in 0..N {
+                    let mut acc = rhs[r];
+                    for c in 0..N {
+                        acc -= l[r][c] * yp[c];
+                    }
+                    rhs[r] = acc;
+                }
+            }
+            let y = lu_solve(&lu, &perm, rhs);
+            let mut x = [[ZERO; N]; N];
+            if i + 1 < n {
+                // X_i = S_i^-1 U_i, column by column; S_{i+1} = D_{i+1} - L_i X_i.
+                let u = a.upper(i);
+                for c in 0..N {
+                    let mut col = [ZERO; N];
+                    for r in 0..N {
+                        col[r] = u[r][c];
+                    }
+                    let sol = lu_solve(&lu, &perm, col);
+                    for r in 0..N {
+                        x[r][c] = sol[r];
+                    }
+                }
+                let l = a.lower(i);
+                let d = a.diag(i + 1);
+                for r in 0..N {
+                    for c in 0..N {
+                        let mut acc = d[r][c];
+                        for k in 0..N {
+                            acc -= l[r][k] * x[k][c];
+                        }
+                        s[r][c] = acc;
+                    }
+                }
+            }
+            self.f[i] = NodeFactor { lu, perm, x, y };
+        }
+        // Back substitution: q_i = y_i - X_i q_{i+1}.
+        b[N * (n - 1)..].copy_from_slice(&self.f[n - 1].y);
+        for i in (0..n - 1).rev() {
+            let f = &self.f[i];
+            for r in 0..N {
+                let mut acc = f.y[r];
+                for c in 0..N {
+                    acc -= f.x[r][c] * b[N * (i + 1) + c];
+                }
+                b[N * i + r] = acc;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// LU with partial pivoting of one block; `None` on a zero pivot.
+#[inline]
+fn lu_factor<const N: usize>(mut a: Block<N>) -> Option<(Block<N>, [usize; N])> {
+    let mut perm = [0usize; N];
+    for (k, p) in perm.iter_mut().enumerate() {
+        *p = k;
+    }
+    for k in 0..N {
+        let mut p = k;
+        let mut best = cabs1(a[k][k]);
+        for r in k + 1..N {
+            let v = cabs1(a[r][k]);
+            if v > best {
+                best = v;
+                p = r;
+            }
+        }
+        if best == 0.0 || !best.is_finite() {
+            return None;
+        }
+        a.swap(k, p);
+        perm.swap(k, p);
+        let inv = Complex64::new(1.0, 0.0) / a[k][k];
+        for r in k + 1..N {
+            let l = a[r][k] * inv;
+            a[r][k] = l;
+            for c in k + 1..N {
+                let u = a[k][c];
+                a[r][c] -= l * u;
+            }
+        }
+    }
+    Some((a, perm))
+}
+
+#[inline]
+fn lu_solve<const N: usize>(lu: &Block<N>, perm: &[usize; N], b: [Complex64; N]) -> [Complex64; N] {
+    let mut x = [ZERO; N];
+    for r in 0..N {
+        let mut acc = b[perm[r]];
+        for c in 0..r {
+            acc -= lu[r][c] * x[c];
+        }
+        x[r] = acc;
+    }
+    for r in (0..N).rev() {
+        let mut acc = x[r];
+        for c in r + 1..N {
+            acc -= lu[r][c] * x[c];
+        }
+        x[r] = acc / lu[r][r];
+    }
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Against a dense solve of a random block-tridiagonal system.
+    #[test]
+    fn solves_a_random_block_tridiagonal_system() {
+        let nodes = 7;
+        let mut a = BlockTridiagonal::<4>::zeros(nodes);
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+        };
+        for n in 0..nodes {
+            for i in 0..4 {
+                for j in 0..4 {
+                    a.diag_mut(n)[i][j] = Complex64::new(rnd() + if i == j { 3.0 } else { 0.0 }, rnd());
+                    if n + 1 < nodes {
+                        a.upper_mut(n)[i][j] = Complex64::new(rnd(), rnd());
+                        a.lower_mut(n)[i][j] = Complex64::new(rnd(), rnd());
+                    }
+                }
+            }
+        }
+        let xs: Vec<Complex64> = (0..4 * nodes).map(|k| Complex64::new(k as f64, 1.0 - k as f64)).collect();
+        let mut b = vec![ZERO; 4 * nodes];
+        a.mul_vec(&xs, &mut b);
+        let mut lu = BlockLu::<4>::new(nodes);
+        lu.solve(&a, &mut b).unwrap();
+        for (x, y) in xs.iter().zip(&b) {
+            assert!((x - y).norm() < 1e-11 * (1.0 + x.norm()), "{x} {y}");
+        }
+    }
+}
