@@ -1,0 +1,355 @@
+//! Speed of the generated element kernels against the naive Eq. 17 transcription
+//! (`kernels::direct`) and against the bare cost of the transcendental calls they need.
+//!
+//! Run: `cargo bench -p dsm-runtime --bench kernels`; the figures and the targets they are
+//! checked against are in `BENCHMARKS.md` at the workspace root.
+//!
+//! Every input goes through `black_box` inside the timed closure, so the optimiser can neither
+//! fold the kernel to a constant nor hoist it out of the loop; every output goes through
+//! `black_box` so no entry is dead code.
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use dsm_runtime::kernels::{self, generated, Invariants, Regime, SectionConstants};
+use dsm_runtime::{BeamTheory, Material, ShaftElement};
+use std::hint::black_box;
+use std::time::Duration;
+
+/// One benchmark point: an element and the whirl and spin speeds [rad/s] it is evaluated at.
+#[derive(Clone, Copy)]
+struct Point {
+    name: &'static str,
+    s: SectionConstants,
+    lambda: f64,
+    omega: f64,
+}
+
+/// Solid steel E = 2.06e11 Pa, rho = 7800 kg/m^3, nu = 0.3 (the paper's Fig. 4 rotor).
+fn steel() -> Material {
+    Material::with_poisson(2.06e11, 7800.0, 0.3).expect("valid steel")
+}
+
+/// The Fig. 4 rotor section: l = 0.3 m, d = 0.02 m.
+fn fig4_section() -> SectionConstants {
+    ShaftElement::new(0.3, 0.02, 0.0, steel(), None, BeamTheory::Timoshenko)
+        .expect("valid element")
+        .section_constants()
+}
+
+/// A short Nelson-McVaugh element: l = 0.0127 m, d = 0.0406 m.
+fn nelson_section() -> SectionConstants {
+    ShaftElement::new(0.0127, 0.0406, 0.0, steel(), None, BeamTheory::Timoshenko)
+        .expect("valid element")
+        .section_constants()
+}
+
+/// Synchronous forward points (`lambda = omega`) and one `W < 0` point.
+fn points() -> [Point; 4] {
+    [
+        Point {
+            name: "fig4_w500",
+            s: fig4_section(),
+            lambda: 500.0,
+            omega: 500.0,
+        },
+        Point {
+            name: "fig4_w3000",
+            s: fig4_section(),
+            lambda: 3000.0,
+            omega: 3000.0,
+        },
+        Point {
+            name: "nelson_w2000",
+            s: nelson_section(),
+            lambda: 2000.0,
+            omega: 2000.0,
+        },
+        // Above the shear cut-off (r c > 1): whirl 1e6 rad/s of the Fig. 4 section at rest.
+        Point {
+            name: "fig4_trig_l1e6",
+            s: fig4_section(),
+            lambda: 1.0e6,
+            omega: 0.0,
+        },
+    ]
+}
+
+fn timoshenko_invariants(p: &Point) -> (Invariants, Regime) {
+    kernels::invariants(BeamTheory::Timoshenko, &p.s, p.lambda, p.omega)
+}
+
+fn criterion_config() -> Criterion {
+    Criterion::default()
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_millis(1200))
+        .sample_size(40)
+        .noise_threshold(0.03)
+}
+
+const THEORIES: [(BeamTheory, &str); 4] = [
+    (BeamTheory::EulerBernoulli, "euler_bernoulli"),
+    (BeamTheory::Shear, "shear"),
+    (BeamTheory::Rayleigh, "rayleigh"),
+    (BeamTheory::Timoshenko, "timoshenko"),
+];
+
+/// The public front doors at the synchronous points, all theories.
+fn bench_front_doors(c: &mut Criterion) {
+    let mut g = c.benchmark_group("k4_sync_forward");
+    for p in &points()[..3] {
+        for (theory, tname) in THEORIES {
+            g.bench_with_input(BenchmarkId::new(tname, p.name), p, |b, p| {
+                b.iter(|| {
+                    kernels::k4_sync_forward(black_box(theory), black_box(&p.s), black_box(p.omega))
+                })
+            });
+        }
+    }
+    g.finish();
+
+    let mut g = c.benchmark_group("k4_general");
+    for p in &points() {
+        g.bench_with_input(BenchmarkId::new("timoshenko", p.name), p, |b, p| {
+            b.iter(|| {
+                kernels::k4(
+                    BeamTheory::Timoshenko,
+                    black_box(&p.s),
+                    black_box(p.lambda),
+                    black_box(p.omega),
+                )
+            })
+        });
+    }
+    g.finish();
+
+    let mut g = c.benchmark_group("k4_direct");
+    for p in &points() {
+        g.bench_with_input(BenchmarkId::new("timoshenko", p.name), p, |b, p| {
+            b.iter(|| {
+                kernels::direct::k4_direct(
+                    BeamTheory::Timoshenko,
+                    black_box(&p.s),
+                    black_box(p.lambda),
+                    black_box(p.omega),
+                )
+            })
+        });
+    }
+    g.finish();
+
+    let mut g = c.benchmark_group("k8_sync");
+    for p in &points()[..3] {
+        for (theory, tname) in [THEORIES[0], THEORIES[3]] {
+            g.bench_with_input(BenchmarkId::new(tname, p.name), p, |b, p| {
+                b.iter(|| kernels::k8_sync(black_box(theory), black_box(&p.s), black_box(p.omega)))
+            });
+        }
+    }
+    g.finish();
+
+    let mut g = c.benchmark_group("k8_general");
+    for p in &points() {
+        g.bench_with_input(BenchmarkId::new("timoshenko", p.name), p, |b, p| {
+            b.iter(|| {
+                kernels::k8(
+                    BeamTheory::Timoshenko,
+                    black_box(&p.s),
+                    black_box(p.lambda),
+                    black_box(p.omega),
+                )
+            })
+        });
+    }
+    g.finish();
+}
+
+/// The pieces: invariants, the regime dispatch, and each regime kernel on its own point.
+fn bench_pieces(c: &mut Criterion) {
+    let [w500, w3000, nelson, trig] = points();
+    let mut g = c.benchmark_group("invariants");
+    g.bench_function("timoshenko_sync_forward", |b| {
+        b.iter(|| {
+            generated::invariants_timoshenko_sync_forward(
+                black_box(&w3000.s),
+                black_box(w3000.omega),
+            )
+        })
+    });
+    g.bench_function("timoshenko_general", |b| {
+        b.iter(|| {
+            generated::invariants_timoshenko_general(
+                black_box(&w3000.s),
+                black_box(w3000.lambda),
+                black_box(w3000.omega),
+            )
+        })
+    });
+    let (p3000, _) = timoshenko_invariants(&w3000);
+    g.bench_function("regime", |b| {
+        b.iter(|| generated::regime(black_box(&p3000)))
+    });
+    g.finish();
+
+    // The three regimes, each on points where it is the one the dispatch picks.
+    let mut g = c.benchmark_group("regimes_timoshenko");
+    for (p, regime) in [
+        (w500, Regime::Transfer),
+        (nelson, Regime::Transfer),
+        (w3000, Regime::Hyperbolic),
+        (trig, Regime::Trigonometric),
+    ] {
+        let (inv, picked) = timoshenko_invariants(&p);
+        assert_eq!(
+            picked, regime,
+            "{}: the point is not in the regime it benchmarks",
+            p.name
+        );
+        let f: fn(&Invariants) -> kernels::ElementMatrix4 = match regime {
+            Regime::Transfer => generated::k4_timoshenko_transfer,
+            Regime::Hyperbolic => generated::k4_timoshenko_hyperbolic,
+            Regime::Trigonometric => generated::k4_timoshenko_trigonometric,
+        };
+        let name = match regime {
+            Regime::Transfer => "transfer",
+            Regime::Hyperbolic => "hyperbolic",
+            Regime::Trigonometric => "trigonometric",
+        };
+        // The fn pointer is called directly inside the closure so it still inlines.
+        g.bench_with_input(BenchmarkId::new(name, p.name), &inv, |b, inv| {
+            b.iter(|| f(black_box(inv)))
+        });
+    }
+    g.finish();
+}
+
+/// The transcendental calls of the hyperbolic kernel at the Fig. 4, 3000 rad/s point:
+/// `sqrt(W + V^2)`, `sqrt(-tau2)`, `sqrt(tau1)`, `exp_m1(-mu1)`, `sin(mu2)`, `cos(mu2)`.
+#[inline(always)]
+fn hyperbolic_calls(a: f64, t2: f64, t1: f64, mu1: f64, mu2: f64) -> [f64; 6] {
+    [
+        a.sqrt(),
+        t2.sqrt(),
+        t1.sqrt(),
+        (-mu1).exp_m1(),
+        mu2.sin(),
+        mu2.cos(),
+    ]
+}
+
+/// The same calls chained the way the kernel chains them (each argument from the previous
+/// result): the latency-bound floor of the hyperbolic kernel.
+#[inline(always)]
+fn hyperbolic_calls_chained(v: f64, w: f64) -> [f64; 6] {
+    let t6 = (w + v * v).sqrt();
+    let t14 = v + t6.copysign(v);
+    let tau2 = -t14;
+    let tau1 = w / t14;
+    let mu2 = (-tau2).sqrt();
+    let mu1 = tau1.sqrt();
+    [t6, mu2, mu1, (-mu1).exp_m1(), mu2.sin(), mu2.cos()]
+}
+
+fn bench_transcendentals(c: &mut Criterion) {
+    let [_, w3000, _, trig] = points();
+    let (p, _) = timoshenko_invariants(&w3000);
+    let a = p.w + p.v * p.v;
+    let root = a.sqrt();
+    let t14 = p.v + root.copysign(p.v);
+    let (tau1, tau2) = if p.v >= 0.0 {
+        (p.w / t14, -t14)
+    } else {
+        (-t14, p.w / t14)
+    };
+    let (mu1, mu2) = (tau1.sqrt(), (-tau2).sqrt());
+
+    let mut g = c.benchmark_group("transcendentals");
+    g.bench_function("hyperbolic_3sqrt_expm1_sin_cos", |b| {
+        b.iter(|| {
+            hyperbolic_calls(
+                black_box(a),
+                black_box(-tau2),
+                black_box(tau1),
+                black_box(mu1),
+                black_box(mu2),
+            )
+        })
+    });
+    g.bench_function("hyperbolic_4sqrt_expm1_sin_cos", |b| {
+        // With the regime dispatch's own sqrt of |V^2 + W|.
+        b.iter(|| {
+            let r = black_box(a).abs().sqrt();
+            (
+                r,
+                hyperbolic_calls(
+                    black_box(a),
+                    black_box(-tau2),
+                    black_box(tau1),
+                    black_box(mu1),
+                    black_box(mu2),
+                ),
+            )
+        })
+    });
+    g.bench_function("hyperbolic_sin_cos_unmerged", |b| {
+        // The kernel as compiled: sin and cos of mu2 as two libm calls (no sincos), with
+        // exp_m1 between them.
+        b.iter(|| {
+            let x = black_box(mu2);
+            let s = x.sin();
+            let e = (-black_box(mu1)).exp_m1();
+            let c = black_box(x).cos();
+            [
+                black_box(a).sqrt(),
+                black_box(-tau2).sqrt(),
+                black_box(tau1).sqrt(),
+                e,
+                s,
+                c,
+            ]
+        })
+    });
+    g.bench_function("hyperbolic_chained", |b| {
+        b.iter(|| hyperbolic_calls_chained(black_box(p.v), black_box(p.w)))
+    });
+    let (pt, _) = timoshenko_invariants(&trig);
+    let at = pt.w + pt.v * pt.v;
+    let rt = at.sqrt();
+    let t14t = pt.v + rt.copysign(pt.v);
+    let (tau1t, tau2t) = if pt.v >= 0.0 {
+        (pt.w / t14t, -t14t)
+    } else {
+        (-t14t, pt.w / t14t)
+    };
+    let (m1, mu2t) = ((-tau1t).sqrt(), (-tau2t).sqrt());
+    g.bench_function("trigonometric_3sqrt_2sin_2cos", |b| {
+        b.iter(|| {
+            let (x1, x2) = (black_box(m1), black_box(mu2t));
+            [
+                black_box(at).sqrt(),
+                black_box(-tau2t).sqrt(),
+                black_box(-tau1t).sqrt(),
+                x1.sin(),
+                x1.cos(),
+                x2.sin(),
+                x2.cos(),
+            ]
+        })
+    });
+    // Single calls, to price each kind.
+    g.bench_function("sqrt", |b| b.iter(|| black_box(a).sqrt()));
+    g.bench_function("exp_m1", |b| b.iter(|| (-black_box(mu1)).exp_m1()));
+    g.bench_function("sin_cos", |b| {
+        b.iter(|| {
+            let x = black_box(mu2);
+            (x.sin(), x.cos())
+        })
+    });
+    g.bench_function("div", |b| b.iter(|| black_box(a) / black_box(mu2)));
+    g.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = criterion_config();
+    targets = bench_front_doors, bench_pieces, bench_transcendentals
+}
+criterion_main!(benches);

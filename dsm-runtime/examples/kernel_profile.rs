@@ -1,0 +1,278 @@
+//! A fixed workload for instruction-level profiling of the generated kernels
+//! (`valgrind --tool=callgrind`, see BENCHMARKS.md): each kernel is called through a
+//! non-inlined wrapper so its cost is attributed to one symbol and to the lines of the
+//! generated source.
+//!
+//! Usage: `kernel_profile [calls]` (default 100000 calls per kernel) for the profiler, or
+//! `kernel_profile --time` for interleaved timings: the kernels are timed in alternating short
+//! batches and the minimum batch time is kept, so the ratios stay meaningful on a loaded machine
+//! where criterion's medians of kernel and baseline, taken minutes apart, are not comparable.
+
+use dsm_runtime::kernels::{
+    self, direct, generated, ElementMatrix4, ElementMatrix8, SectionConstants,
+};
+use dsm_runtime::{BeamTheory, Material, ShaftElement};
+use std::hint::black_box;
+use std::time::Instant;
+
+fn section(l: f64, d: f64) -> SectionConstants {
+    let steel = Material::with_poisson(2.06e11, 7800.0, 0.3).expect("valid steel");
+    ShaftElement::new(l, d, 0.0, steel, None, BeamTheory::Timoshenko)
+        .expect("valid element")
+        .section_constants()
+}
+
+#[inline(never)]
+fn sync_forward_timoshenko(s: &SectionConstants, omega: f64) -> ElementMatrix4 {
+    kernels::k4_sync_forward(BeamTheory::Timoshenko, s, omega)
+}
+
+#[inline(never)]
+fn direct_timoshenko(s: &SectionConstants, omega: f64) -> ElementMatrix4 {
+    direct::k4_direct(BeamTheory::Timoshenko, s, omega, omega)
+}
+
+#[inline(never)]
+fn k8_sync_timoshenko(s: &SectionConstants, omega: f64) -> ElementMatrix8 {
+    kernels::k8_sync(BeamTheory::Timoshenko, s, omega)
+}
+
+#[inline(never)]
+fn hyperbolic_only(p: &kernels::Invariants) -> ElementMatrix4 {
+    generated::k4_timoshenko_hyperbolic(p)
+}
+
+#[inline(never)]
+fn transfer_only(p: &kernels::Invariants) -> ElementMatrix4 {
+    generated::k4_timoshenko_transfer(p)
+}
+
+#[inline(never)]
+fn sin_cos_fused(x: f64) -> f64 {
+    let (s, c) = x.sin_cos();
+    s + c
+}
+
+#[inline(never)]
+fn sin_cos_apart(x: f64) -> f64 {
+    // black_box between the two keeps LLVM from fusing them into one sincos call, as happens
+    // in the generated hyperbolic kernel.
+    let s = x.sin();
+    black_box(s) + black_box(x).cos()
+}
+
+#[inline(never)]
+fn invariants_sync_forward(s: &SectionConstants, omega: f64) -> kernels::Invariants {
+    generated::invariants_timoshenko_sync_forward(s, omega)
+}
+
+#[inline(never)]
+fn trigonometric_only(p: &kernels::Invariants) -> ElementMatrix4 {
+    generated::k4_timoshenko_trigonometric(p)
+}
+
+#[inline(never)]
+fn transcendentals(a: f64, b: f64, c: f64, mu1: f64, mu2: f64) -> [f64; 6] {
+    [
+        a.sqrt(),
+        b.sqrt(),
+        c.sqrt(),
+        (-mu1).exp_m1(),
+        mu2.sin(),
+        mu2.cos(),
+    ]
+}
+
+#[inline(never)]
+fn transcendentals_trig(a: f64, b: f64, c: f64, m1: f64, mu2: f64) -> [f64; 7] {
+    [
+        a.sqrt(),
+        b.sqrt(),
+        c.sqrt(),
+        m1.sin(),
+        m1.cos(),
+        mu2.sin(),
+        mu2.cos(),
+    ]
+}
+
+/// A named case of the interleaved timer: call `i` of a batch returns a value to sink.
+type Case<'a> = (&'static str, Box<dyn FnMut(usize) -> f64 + 'a>);
+
+/// Interleaved minimum-of-batches timing [ns per call] of each named closure.
+fn interleaved(cases: &mut [Case<'_>]) -> Vec<f64> {
+    const BATCH: usize = 2000;
+    const ROUNDS: usize = 300;
+    let mut best = vec![f64::INFINITY; cases.len()];
+    let mut sink = 0.0;
+    for _ in 0..ROUNDS {
+        for (k, (_, f)) in cases.iter_mut().enumerate() {
+            let t = Instant::now();
+            for i in 0..BATCH {
+                sink += f(i);
+            }
+            let ns = t.elapsed().as_nanos() as f64 / BATCH as f64;
+            best[k] = best[k].min(ns);
+        }
+    }
+    black_box(sink);
+    best
+}
+
+fn time_all() {
+    let fig4 = section(0.3, 0.02);
+    let nelson = section(0.0127, 0.0406);
+    let (p_hyp, _) = kernels::invariants(BeamTheory::Timoshenko, &fig4, 3000.0, 3000.0);
+    let (p_tr, _) = kernels::invariants(BeamTheory::Timoshenko, &nelson, 2000.0, 2000.0);
+    let (p_trig, _) = kernels::invariants(BeamTheory::Timoshenko, &fig4, 1.0e6, 0.0);
+    let roots = |p: &kernels::Invariants| {
+        let a = p.w + p.v * p.v;
+        let t14 = p.v + a.sqrt().copysign(p.v);
+        let (tau1, tau2) = if p.v >= 0.0 {
+            (p.w / t14, -t14)
+        } else {
+            (-t14, p.w / t14)
+        };
+        (a, tau1, tau2)
+    };
+    let (a, tau1, tau2) = roots(&p_hyp);
+    let (mu1, mu2) = (tau1.sqrt(), (-tau2).sqrt());
+    let (at, tau1t, tau2t) = roots(&p_trig);
+    let (m1t, mu2t) = ((-tau1t).sqrt(), (-tau2t).sqrt());
+    let drift = |i: usize| (i % 7) as f64 * 1e-3;
+    let mut cases: Vec<Case<'_>> = vec![
+        (
+            "k4_sync_forward timoshenko fig4 3000 rad/s (hyperbolic)",
+            Box::new(|i| {
+                sync_forward_timoshenko(black_box(&fig4), black_box(3000.0 + drift(i)))[0][0]
+            }),
+        ),
+        (
+            "k4_direct timoshenko fig4 3000 rad/s",
+            Box::new(|i| direct_timoshenko(black_box(&fig4), black_box(3000.0 + drift(i)))[0][0]),
+        ),
+        (
+            "k4_timoshenko_hyperbolic alone",
+            Box::new(|_| hyperbolic_only(black_box(&p_hyp))[0][0]),
+        ),
+        (
+            "transcendentals 3 sqrt + exp_m1 + sin + cos",
+            Box::new(|_| {
+                transcendentals(
+                    black_box(a),
+                    black_box(-tau2),
+                    black_box(tau1),
+                    black_box(mu1),
+                    black_box(mu2),
+                )[5]
+            }),
+        ),
+        (
+            "k4_sync_forward timoshenko fig4 500 rad/s (transfer)",
+            Box::new(|i| {
+                sync_forward_timoshenko(black_box(&fig4), black_box(500.0 + drift(i)))[0][0]
+            }),
+        ),
+        (
+            "k4_direct timoshenko fig4 500 rad/s",
+            Box::new(|i| direct_timoshenko(black_box(&fig4), black_box(500.0 + drift(i)))[0][0]),
+        ),
+        (
+            "k4_sync_forward timoshenko nelson 2000 rad/s (transfer)",
+            Box::new(|i| {
+                sync_forward_timoshenko(black_box(&nelson), black_box(2000.0 + drift(i)))[0][0]
+            }),
+        ),
+        (
+            "k4_direct timoshenko nelson 2000 rad/s",
+            Box::new(|i| direct_timoshenko(black_box(&nelson), black_box(2000.0 + drift(i)))[0][0]),
+        ),
+        (
+            "k4_timoshenko_transfer alone (nelson)",
+            Box::new(|_| transfer_only(black_box(&p_tr))[0][0]),
+        ),
+        (
+            "k4_timoshenko_trigonometric alone (fig4, lambda 1e6)",
+            Box::new(|_| trigonometric_only(black_box(&p_trig))[0][0]),
+        ),
+        (
+            "transcendentals 3 sqrt + 2 sin + 2 cos",
+            Box::new(|_| {
+                transcendentals_trig(
+                    black_box(at),
+                    black_box(-tau2t),
+                    black_box(-tau1t),
+                    black_box(m1t),
+                    black_box(mu2t),
+                )[6]
+            }),
+        ),
+        (
+            "sin + cos fused (sincos)",
+            Box::new(|_| sin_cos_fused(black_box(mu2))),
+        ),
+        (
+            "sin + cos apart (two calls)",
+            Box::new(|_| sin_cos_apart(black_box(mu2))),
+        ),
+        (
+            "invariants_timoshenko_sync_forward",
+            Box::new(|i| invariants_sync_forward(black_box(&fig4), black_box(3000.0 + drift(i))).w),
+        ),
+        (
+            "k8_sync timoshenko fig4 3000 rad/s",
+            Box::new(|i| {
+                k8_sync_timoshenko(black_box(&fig4), black_box(3000.0 + drift(i)))[0][0].re
+            }),
+        ),
+        (
+            "k8_sync timoshenko fig4 500 rad/s",
+            Box::new(|i| {
+                k8_sync_timoshenko(black_box(&fig4), black_box(500.0 + drift(i)))[0][0].re
+            }),
+        ),
+        (
+            "k8_sync timoshenko nelson 2000 rad/s",
+            Box::new(|i| {
+                k8_sync_timoshenko(black_box(&nelson), black_box(2000.0 + drift(i)))[0][0].re
+            }),
+        ),
+    ];
+    let best = interleaved(&mut cases);
+    for ((name, _), ns) in cases.iter().zip(best) {
+        println!("{ns:8.1} ns  {name}");
+    }
+}
+
+fn main() {
+    if std::env::args().nth(1).as_deref() == Some("--time") {
+        time_all();
+        return;
+    }
+    let n: usize = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(100_000);
+    let fig4 = section(0.3, 0.02);
+    let nelson = section(0.0127, 0.0406);
+    let (p_hyp, _) = kernels::invariants(BeamTheory::Timoshenko, &fig4, 3000.0, 3000.0);
+    let (p_tr, _) = kernels::invariants(BeamTheory::Timoshenko, &nelson, 2000.0, 2000.0);
+    let mut acc = 0.0;
+    for i in 0..n {
+        // A small drift of the speed so nothing is loop-invariant.
+        let w = 3000.0 + (i % 7) as f64 * 1e-3;
+        acc += sync_forward_timoshenko(black_box(&fig4), black_box(w))[0][0];
+        acc += direct_timoshenko(black_box(&fig4), black_box(w))[0][0];
+        acc += k8_sync_timoshenko(black_box(&fig4), black_box(w))[0][0].re;
+        acc += hyperbolic_only(black_box(&p_hyp))[0][0];
+        acc += transfer_only(black_box(&p_tr))[0][0];
+        acc += transcendentals(
+            black_box(110.0),
+            black_box(10.0),
+            black_box(10.5),
+            black_box(3.2),
+            black_box(3.1),
+        )[5];
+    }
+    println!("{acc}");
+}
