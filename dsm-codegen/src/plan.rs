@@ -129,12 +129,18 @@ fn invariant_inputs() -> Vec<(String, TokenStream)> {
         .collect()
 }
 
-/// `sin(x)/x` (or `sinh`-like `num/x`) with the removable singularity at 0 selected away.
+/// `num/x` for a `num` that vanishes with `x` (`sin x / x`, the scaled `sinh x / x`), with the
+/// removable singularity at `x = 0` taken branch-free: `(num + z)/(x + z)` with `z = 1` where
+/// `x` is 0 (or subnormal) and `z = 0` elsewhere. Both calls stay unconditional, so the
+/// compiler can fuse `sin` and `cos` of one argument into one `sincos`.
 fn sinc_select(g: &mut Graph, num: Id, x: Id) -> Id {
-    let q = g.div(num, x);
     let tiny = g.constant(f64::MIN_POSITIVE);
     let one = g.constant(1.0);
-    g.select_ge(x, tiny, q, one)
+    let zero = g.constant(0.0);
+    let z = g.select_ge(tiny, x, one, zero);
+    let n = g.add(&[num, z]);
+    let d = g.add(&[x, z]);
+    g.div(n, d)
 }
 
 /// The roots `tau1, tau2` of `t^2 + 2 V t - W = 0` without cancellation: the root of larger
@@ -389,10 +395,11 @@ fn closed_regime(
         let upr = g.add(&[u, root]);
         let umr = g.sub(u, root);
         let zero = g.constant(0.0);
-        let f_other = g.div(mprod, umr);
-        let g_other = g.div(mprod, upr);
-        let big_f = g.select_ge(u, zero, upr, f_other);
-        let big_g = g.select_ge(u, zero, g_other, umr);
+        // The sum without cancellation, then the other from the product: one division.
+        let good = g.select_ge(u, zero, upr, umr);
+        let other = g.div(mprod, good);
+        let big_f = g.select_ge(u, zero, good, other);
+        let big_g = g.select_ge(u, zero, other, good);
         named.push(("big_f".into(), big_f));
         named.push(("big_g".into(), big_g));
         subst.insert("big_f".into(), big_f);

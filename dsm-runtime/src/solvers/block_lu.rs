@@ -27,12 +27,10 @@ pub struct BlockPivotError {
     pub node: usize,
 }
 
-/// The factors of one node: the pivoted LU of its Schur complement, `X = S^-1 U` and the
+/// What back substitution needs of one node: `X = S^-1 U` (S the Schur complement) and the
 /// forward-substituted right-hand side.
 #[derive(Debug, Clone, Copy)]
 struct NodeFactor<const N: usize> {
-    lu: Block<N>,
-    perm: [usize; N],
     x: Block<N>,
     y: [Complex64; N],
 }
@@ -46,7 +44,7 @@ pub struct BlockLu<const N: usize> {
 impl<const N: usize> BlockLu<N> {
     /// Storage for `nodes` nodes.
     pub fn new(nodes: usize) -> Self {
-        let z = NodeFactor { lu: [[ZERO; N]; N], perm: [0; N], x: [[ZERO; N]; N], y: [ZERO; N] };
+        let z = NodeFactor { x: [[ZERO; N]; N], y: [ZERO; N] };
         BlockLu { f: vec![z; nodes] }
     }
 
@@ -103,7 +101,7 @@ impl<const N: usize> BlockLu<N> {
                     }
                 }
             }
-            self.f[i] = NodeFactor { lu, perm, x, y };
+            self.f[i] = NodeFactor { x, y };
         }
         // Back substitution: q_i = y_i - X_i q_{i+1}.
         b[N * (n - 1)..].copy_from_slice(&self.f[n - 1].y);
