@@ -639,10 +639,12 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     header.push_str("(W < 0, Timoshenko only). The choice is one dispatch outside the kernels (`regime`); inside,\n");
     header.push_str("the code is straight-line: the only conditionals are value selects (stable quadratic roots,\n");
     header.push_str("sin(x)/x at x = 0).\n\n");
-    header.push_str("Accuracy: every entry within 1e-12 of max|K| (norm-wise relative) against an independent\n");
-    header.push_str("high-precision transfer-matrix evaluation, over mu from 1e-6 to 1e3, all theories, both signs\n");
-    header.push_str("of W, and lambda -> 0 (dsm-runtime/tests/kernel_accuracy.rs); no NaN or infinity except at\n");
-    header.push_str("a true pole (clamped-clamped determinant zero).\n\nKernels (lets, calls):\n");
+    header.push_str("Accuracy: norm-wise relative error max|dK|/max|K| <= 1e-12 against an independent\n");
+    header.push_str("arbitrary-precision transfer-matrix evaluation (dsm-runtime/src/reference/transfer.rs) on\n");
+    header.push_str("~3100 points: all theories, mu from 1e-6 to 1e3, l from 0.001 to 30 diameters, both signs of\n");
+    header.push_str("W and across W = 0, lambda = 0 and lambda -> 0 (dsm-runtime/tests/kernel_accuracy.rs). Near a\n");
+    header.push_str("pole, where the condition number kappa of K in (lambda, omega, l) exceeds 1e3, the bar is\n");
+    header.push_str("1e-12 kappa/1e3: no f64 evaluation can do better. No NaN; infinity only exactly at a pole.\n\nKernels (lets, calls):\n");
     for (n, s) in &stats {
         header.push_str(&format!("  {n}: {} lets, calls [{}]\n", s.lets, s.calls.join(", ")));
     }

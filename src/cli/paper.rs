@@ -1,0 +1,177 @@
+//! `dsm paper`: reproduces the examples of Raffa & Vatta (1996) from the rotor files shipped
+//! in `rotors/`, side by side with the published values.
+
+use super::error::CliError;
+use clap::Args;
+use dsm_runtime::reference::fe::{self, FeModel, Mesh};
+use dsm_runtime::solvers::Sweeper;
+use dsm_runtime::{BeamTheory, Rotor};
+use std::io::Write;
+
+/// Arguments of `dsm paper` (none yet).
+#[derive(Debug, Clone, Args)]
+pub struct PaperArgs {}
+
+const FIG4: (&str, &str) = ("rotors/raffa-vatta-fig4.toml", include_str!("../../rotors/raffa-vatta-fig4.toml"));
+const NM_RAYLEIGH: (&str, &str) =
+    ("rotors/nelson-mcvaugh-rayleigh.toml", include_str!("../../rotors/nelson-mcvaugh-rayleigh.toml"));
+const NM: (&str, &str) = ("rotors/nelson-mcvaugh.toml", include_str!("../../rotors/nelson-mcvaugh.toml"));
+const KIKUCHI: (&str, &str) = ("rotors/kikuchi-three-disk.toml", include_str!("../../rotors/kikuchi-three-disk.toml"));
+
+/// Table 1 of the paper: forward critical speeds [rad/s], DSM with two elements, and finite
+/// elements with 2, 3, 6 and 12 elements (`None`: not printed).
+const TABLE1_DSM: [f64; 10] = [69.8, 934.7, 3062.0, 5182.0, 7099.0, 11646.7, 15301.0, 18509.0, 25433.0, 30407.0];
+const TABLE1_FE: [(usize, [Option<f64>; 10]); 4] = [
+    (2, [Some(69.8), Some(1140.3), Some(4163.0), None, None, None, None, None, None, None]),
+    (3, [Some(69.8), Some(941.3), Some(3482.0), Some(7129.0), Some(12277.0), None, None, None, None, None]),
+    (6, [Some(69.8), Some(935.2), Some(3079.0), Some(5258.0), Some(7274.0), Some(13223.0), Some(18454.0), Some(23392.0), Some(34449.0), Some(47550.0)]),
+    (12, [Some(69.8), Some(934.7), Some(3063.0), Some(5190.0), Some(7120.0), Some(11734.0), Some(15495.0), Some(18844.0), Some(26256.0), Some(31627.0)]),
+];
+/// The FE meshes of Table 1: elements per rotor element (span 2L, overhang L).
+const TABLE1_MESHES: [(usize, [usize; 2]); 4] = [(2, [1, 1]), (3, [2, 1]), (6, [4, 2]), (12, [8, 4])];
+
+/// Table 2: a/e and b/e at the disk at 20000 and 40000 rpm, Rayleigh beam, by total length
+/// [mm] and the length of the last element [m].
+const TABLE2: [(f64, f64, [f64; 4]); 3] = [
+    (358.1, 0.0127, [2.03855, 1.48404, 0.74765, 0.70063]),
+    (355.6, 0.0102, [2.04087, 1.48664, 0.74521, 0.69958]),
+    (355.0, 0.0096, [2.04141, 1.48724, 0.74465, 0.69940]),
+];
+
+fn load((name, text): (&str, &str)) -> Result<Rotor, CliError> {
+    Rotor::from_toml_str(text, name).map_err(|e| CliError::Failed(e.to_string()))
+}
+
+fn failed(e: impl std::fmt::Display) -> CliError {
+    CliError::Failed(e.to_string())
+}
+
+fn rel(ours: f64, published: f64) -> f64 {
+    (ours - published) / published
+}
+
+/// Writes the report.
+pub fn run(_a: &PaperArgs, out: &mut impl Write) -> Result<(), CliError> {
+    table1(out)?;
+    table2(out)?;
+    let nm = load(NM)?;
+    peaks(out, "Fig. 8: Nelson-McVaugh rotor, Timoshenko beam, response at the disk (node 4)", &nm, 4, 1.0e-4, (10.0, 3000.0))?;
+    let kik = load(KIKUCHI)?;
+    peaks(out, "Fig. 6: Kikuchi's three-disk rotor, response at disk 1 (node 2), major semi-axis a [mm]", &kik, 2, 1.0e-3, (5.0, 3000.0))?;
+    Ok(())
+}
+
+fn table1(out: &mut impl Write) -> Result<(), CliError> {
+    let rotor = load(FIG4)?;
+    writeln!(out, "Table 1: forward critical speeds [rad/s] of the Fig. 4 rotor ({})", FIG4.0)?;
+    let mut fe_cols = Vec::new();
+    for (n, per) in TABLE1_MESHES {
+        let model = FeModel::new(&rotor, &Mesh::PerElement(per.to_vec())).map_err(failed)?;
+        let w = fe::critical_speeds(&model, fe::Whirl::Forward).map_err(failed)?;
+        fe_cols.push((n, w));
+    }
+    let dsm = dsm_table1(&rotor)?;
+    write!(out, "{:>4} {:>13} {:>9} {:>10}", "mode", "DSM (2 el.)", "paper", "dev")?;
+    for (n, _) in &fe_cols {
+        write!(out, " {:>10} {:>9}", format!("FE {n}"), "paper")?;
+    }
+    writeln!(out)?;
+    for i in 0..10 {
+        let ours = dsm.get(i).copied();
+        match ours {
+            Some(w) => write!(out, "{:>4} {:>13.6} {:>9} {:>+10.1e}", i + 1, w, TABLE1_DSM[i], rel(w, TABLE1_DSM[i]))?,
+            None => write!(out, "{:>4} {:>13} {:>9} {:>10}", i + 1, "-", TABLE1_DSM[i], "")?,
+        }
+        for ((_, w), (_, published)) in fe_cols.iter().zip(TABLE1_FE.iter()) {
+            let p = published[i].map(|v| format!("{v}")).unwrap_or_else(|| "-".into());
+            match (w.get(i), published[i]) {
+                (Some(v), Some(_)) => write!(out, " {:>10.1} {:>9}", v, p)?,
+                _ => write!(out, " {:>10} {:>9}", "-", p)?,
+            }
+        }
+        writeln!(out)?;
+    }
+    writeln!(
+        out,
+        "Two exact DSM elements give every mode; twelve finite elements are still {:.1} % high on mode 10.\n",
+        100.0 * (fe_cols[3].1.get(9).copied().unwrap_or(f64::NAN) / dsm.get(9).copied().unwrap_or(f64::NAN) - 1.0)
+    )?;
+    Ok(())
+}
+
+/// The first ten forward critical speeds by the dynamic stiffness method.
+fn dsm_table1(rotor: &Rotor) -> Result<Vec<f64>, CliError> {
+    crate::cli::critical::first_forward(rotor, 10)
+}
+
+fn table2(out: &mut impl Write) -> Result<(), CliError> {
+    let base = load(NM_RAYLEIGH)?;
+    let e = 1.0e-4;
+    writeln!(out, "Table 2: Nelson-McVaugh rotor, Rayleigh beam, a/e and b/e at the disk (node 4) ({})", NM_RAYLEIGH.0)?;
+    writeln!(out, "{:>7} {:>6} {:>10} {:>9} {:>10} {:>10} {:>9} {:>10}", "length", "rpm", "a/e", "paper", "dev", "b/e", "paper", "dev")?;
+    for (mm, last, published) in TABLE2 {
+        let mut rotor = base.clone();
+        if let Some(el) = rotor.elements.last_mut() {
+            el.length = last;
+        }
+        let mut sw = Sweeper::new(&rotor).map_err(failed)?;
+        for (k, rpm) in [20000.0f64, 40000.0].into_iter().enumerate() {
+            let w = rpm * std::f64::consts::PI / 30.0;
+            let r = sw.solve(w).map_err(failed)?;
+            let o = r.nodes[4].orbit;
+            let (a, b) = (o.major / e, o.minor / e);
+            let (pa, pb) = (published[2 * k], published[2 * k + 1]);
+            writeln!(
+                out,
+                "{mm:>7.1} {rpm:>6} {a:>10.5} {pa:>9} {:>+10.1e} {b:>10.5} {pb:>9} {:>+10.1e}",
+                rel(a, pa),
+                rel(b, pb)
+            )?;
+        }
+    }
+    writeln!(out)?;
+    Ok(())
+}
+
+/// Local maxima of the major semi-axis at `node` over `range` [rad/s], located to 1e-9.
+fn peaks(out: &mut impl Write, title: &str, rotor: &Rotor, node: usize, unit: f64, range: (f64, f64)) -> Result<(), CliError> {
+    let rotor = if title.contains("Timoshenko") { rotor.with_theory(BeamTheory::Timoshenko) } else { rotor.clone() };
+    let mut sw = Sweeper::new(&rotor).map_err(failed)?;
+    let mut major = |w: f64| -> Result<f64, CliError> { Ok(sw.solve(w).map_err(failed)?.nodes[node].orbit.major) };
+    writeln!(out, "{title}")?;
+    let n = 3000;
+    let grid: Vec<f64> = (0..=n).map(|i| range.0 + (range.1 - range.0) * i as f64 / n as f64).collect();
+    let mut vals = Vec::with_capacity(grid.len());
+    for &w in &grid {
+        vals.push(major(w)?);
+    }
+    writeln!(out, "{:>14} {:>14}", "speed [rad/s]", if unit == 1.0e-4 { "a/e" } else { "a [mm]" })?;
+    for i in 1..n {
+        if vals[i] > vals[i - 1] && vals[i] >= vals[i + 1] {
+            // Golden-section refinement of the bracketed maximum.
+            let (mut lo, mut hi) = (grid[i - 1], grid[i + 1]);
+            let g = (5f64.sqrt() - 1.0) / 2.0;
+            let (mut x1, mut x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
+            let (mut f1, mut f2) = (major(x1)?, major(x2)?);
+            while hi - lo > 1e-9 * hi {
+                if f1 < f2 {
+                    lo = x1;
+                    x1 = x2;
+                    f1 = f2;
+                    x2 = lo + g * (hi - lo);
+                    f2 = major(x2)?;
+                } else {
+                    hi = x2;
+                    x2 = x1;
+                    f2 = f1;
+                    x1 = hi - g * (hi - lo);
+                    f1 = major(x1)?;
+                }
+            }
+            let w = 0.5 * (lo + hi);
+            writeln!(out, "{w:>14.6} {:>14.6}", major(w)? / unit)?;
+        }
+    }
+    writeln!(out)?;
+    Ok(())
+}
