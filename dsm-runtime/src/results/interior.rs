@@ -52,7 +52,7 @@ pub enum InteriorError {
         element: usize,
         /// The position [m].
         s: f64,
-        /// The spin speed [rad/s].
+        /// The whirl speed [rad/s] (the spin speed for a synchronous response).
         speed: f64,
     },
 }
@@ -66,6 +66,25 @@ pub fn response_in_element(
     element: usize,
     s: f64,
     speed: f64,
+    left: &NodeResponse,
+    right: &NodeResponse,
+) -> Result<NodeResponse, InteriorError> {
+    field_in_element(rotor, element, s, speed, speed, Form::for_rotor(rotor), left, right)
+}
+
+/// The exact harmonic field at distance `s` [m] from the left end of `element` for whirl
+/// speed `lambda` [rad/s] at spin `omega` [rad/s], from the amplitudes of the element's end
+/// nodes, in `form`. The complex form needs pure forward motion at `lambda` (`Y = -i X`);
+/// the real-plane form (`x = Re[X exp(i lambda t)]`, ...) holds any motion, so use it for
+/// mode shapes of backward or mixed whirl.
+#[allow(clippy::too_many_arguments)]
+pub fn field_in_element(
+    rotor: &Rotor,
+    element: usize,
+    s: f64,
+    lambda: f64,
+    omega: f64,
+    form: Form,
     left: &NodeResponse,
     right: &NodeResponse,
 ) -> Result<NodeResponse, InteriorError> {
@@ -104,11 +123,15 @@ pub fn response_in_element(
         l: el.length - s,
         ..sc
     };
-    let resonant = InteriorError::Resonant { element, s, speed };
-    match Form::for_rotor(rotor) {
+    let resonant = InteriorError::Resonant {
+        element,
+        s,
+        speed: lambda,
+    };
+    match form {
         Form::Complex => {
-            let k1 = kernels::k4(el.theory, &first, speed, speed);
-            let k2 = kernels::k4(el.theory, &second, speed, speed);
+            let k1 = kernels::k4(el.theory, &first, lambda, omega);
+            let k2 = kernels::k4(el.theory, &second, lambda, omega);
             let q0 = [left.x, left.slope_x];
             let q1 = [right.x, right.slope_x];
             let mut a = [[Complex64::new(0.0, 0.0); 2]; 2];
@@ -126,8 +149,8 @@ pub fn response_in_element(
             // 8x8 order (X0, a0, X1, a1, Y0, b0, Y1, b1): node 0 -> 0,1,4,5; node 1 -> 2,3,6,7.
             const N0: [usize; 4] = [0, 1, 4, 5];
             const N1: [usize; 4] = [2, 3, 6, 7];
-            let k1 = kernels::k8(el.theory, &first, speed, speed);
-            let k2 = kernels::k8(el.theory, &second, speed, speed);
+            let k1 = kernels::k8(el.theory, &first, lambda, omega);
+            let k2 = kernels::k8(el.theory, &second, lambda, omega);
             let q0 = left.plane_dofs();
             let q1 = right.plane_dofs();
             let mut a = [[Complex64::new(0.0, 0.0); 4]; 4];

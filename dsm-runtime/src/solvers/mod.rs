@@ -1,14 +1,28 @@
-//! Solvers on the assembled dynamic stiffness: the banded LU and the unbalance response.
+//! Solvers on the assembled dynamic stiffness: the banded LU, the unbalance response, and
+//! certified critical speeds, whirl speeds and Campbell diagrams.
 
 pub mod band_lu;
+pub mod bracket;
+pub mod campbell;
+pub mod clamped_count;
+pub mod count;
+pub mod critical;
 pub(crate) mod dense_block;
+pub(crate) mod null_vector;
 pub mod response;
 pub mod unbalance;
 
 pub use band_lu::{BandLu, LuError};
+pub use campbell::{campbell, CampbellDiagram};
+pub use critical::{
+    critical_speeds, critical_speeds_in, whirl_speeds, whirl_speeds_in, CriticalError,
+    CriticalQuery, CriticalSpeed, Direction, WhirlSpeed, MAX_SPEED,
+};
 pub use response::{
     sweep, sweep_parallel, unbalance_response, unbalance_response_in, Response, ResponseError,
     ResponseSweep, SweepPoint, Sweeper,
 };
+#[cfg(test)]
+mod critical_tests;
 #[cfg(test)]
 mod response_tests;

@@ -1,0 +1,197 @@
+//! The Wittrick-Williams count `J(p) = J0(p) + s(K(p))` and the pole-free root function of one
+//! branch of an eigenproblem (THEORY.md section 8).
+//!
+//! A branch is a one-parameter family of global matrices in one formulation, parametrised by
+//! `p > 0` [rad/s]: the whirl speed is `lambda = sign p` and the spin `omega` is either `p`
+//! (synchronous critical speeds) or fixed (whirl speeds at one spin). `J(p)` is the number of
+//! roots of the branch in `(0, p)`.
+
+use super::band_lu::BandLu;
+use super::clamped_count::{clamped_count, CountError};
+use crate::assembly::{assemble_complex, assemble_plane, BlockTridiagonal};
+use crate::kernels;
+use crate::model::Rotor;
+
+/// How the spin speed follows the branch parameter `p`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Spin {
+    /// Synchronous: spin `omega = p` [rad/s].
+    Synchronous,
+    /// Fixed spin `omega` [rad/s].
+    Fixed(f64),
+}
+
+/// Which formulation, and which sense of whirl in the complex form.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BranchForm {
+    /// Complex 4x4 form, `lambda = +p`: forward whirl (isotropic rotors).
+    ComplexForward,
+    /// Complex 4x4 form, `lambda = -p`: backward whirl (isotropic rotors).
+    ComplexBackward,
+    /// Real-plane 8x8 form, `lambda = +p`: forward and backward whirl together.
+    Plane,
+}
+
+/// A branch: the form and the spin law.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Branch {
+    /// Formulation and whirl sense.
+    pub form: BranchForm,
+    /// Spin law.
+    pub spin: Spin,
+}
+
+impl Branch {
+    /// `(lambda, omega)` [rad/s] at parameter `p` [rad/s].
+    pub fn speeds(&self, p: f64) -> (f64, f64) {
+        let omega = match self.spin {
+            Spin::Synchronous => p,
+            Spin::Fixed(w) => w,
+        };
+        match self.form {
+            BranchForm::ComplexBackward => (-p, omega),
+            _ => (p, omega),
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+enum Storage {
+    Complex(BlockTridiagonal<2>),
+    Plane(BlockTridiagonal<4>),
+}
+
+/// Count and root function of one branch of one (undamped, Hermitian) rotor; reuses its
+/// storage for every evaluation.
+#[derive(Debug, Clone)]
+pub struct Counter<'r> {
+    rotor: &'r Rotor,
+    branch: Branch,
+    k: Storage,
+    lu: BandLu,
+}
+
+impl<'r> Counter<'r> {
+    /// Storage for `rotor` (undamped, symmetric bearing stiffness) on `branch`.
+    pub fn new(rotor: &'r Rotor, branch: Branch) -> Self {
+        let n = rotor.node_count();
+        let (k, lu) = match branch.form {
+            BranchForm::Plane => (Storage::Plane(BlockTridiagonal::zeros(n)), BandLu::new::<4>(n)),
+            _ => (Storage::Complex(BlockTridiagonal::zeros(n)), BandLu::new::<2>(n)),
+        };
+        Counter { rotor, branch, k, lu }
+    }
+
+    /// The branch.
+    pub fn branch(&self) -> Branch {
+        self.branch
+    }
+
+    /// The rotor.
+    pub fn rotor(&self) -> &'r Rotor {
+        self.rotor
+    }
+
+    fn assemble(&mut self, p: f64) -> Result<(), CountError> {
+        let (lambda, omega) = self.branch.speeds(p);
+        let r = match &mut self.k {
+            Storage::Complex(a) => assemble_complex(self.rotor, lambda, omega, a),
+            Storage::Plane(a) => assemble_plane(self.rotor, lambda, omega, a),
+        };
+        r.map_err(|e| CountError::Degenerate { lambda, omega, what: e.to_string() })
+    }
+
+    /// `J0(p)`: clamped-clamped element roots below `p`, summed over the elements (in the
+    /// real-plane form each element has forward and backward clamped roots).
+    pub fn clamped(&self, p: f64) -> Result<usize, CountError> {
+        let (lambda, omega) = self.branch.speeds(p);
+        let mut j0 = 0;
+        for el in &self.rotor.elements {
+            let s = el.section_constants();
+            j0 += clamped_count(el.theory, &s, lambda, omega)?;
+            if self.branch.form == BranchForm::Plane {
+                j0 += clamped_count(el.theory, &s, -lambda, omega)?;
+            }
+        }
+        Ok(j0)
+    }
+
+    /// `s(K(p))`: negative eigenvalues of the global matrix (supports eliminated).
+    pub fn negative_eigenvalues(&mut self, p: f64) -> Result<usize, CountError> {
+        self.assemble(p)?;
+        let (lambda, omega) = self.branch.speeds(p);
+        let inertia = match &self.k {
+            Storage::Complex(a) => a.inertia(),
+            Storage::Plane(a) => a.inertia(),
+        }
+        .map_err(|e| CountError::Degenerate { lambda, omega, what: e.to_string() })?;
+        if inertia.zero > 0 {
+            return Err(CountError::Degenerate { lambda, omega, what: "the global matrix is singular".into() });
+        }
+        Ok(inertia.negative)
+    }
+
+    /// The Wittrick-Williams count `J(p) = J0(p) + s(K(p))`: the number of roots of the branch
+    /// in `(0, p)` [rad/s].
+    pub fn count(&mut self, p: f64) -> Result<usize, CountError> {
+        Ok(self.clamped(p)? + self.negative_eigenvalues(p)?)
+    }
+
+    /// The pole-free root function `det K(p) * prod_e D_e(p)` as `(sign, log10 |value|)`, where
+    /// `D_e` are the normalised clamped determinants ([`kernels::clamped_determinant`]): the
+    /// poles of `det K` at element clamped-clamped roots cancel, so its real zeros are exactly
+    /// the roots of the branch. A factorisation that finds the matrix singular gives
+    /// `(0, -inf)`.
+    pub fn pole_free(&mut self, p: f64) -> Result<(f64, f64), CountError> {
+        self.assemble(p)?;
+        let (lambda, omega) = self.branch.speeds(p);
+        let factored = match &self.k {
+            Storage::Complex(a) => self.lu.factor(a),
+            Storage::Plane(a) => self.lu.factor(a),
+        };
+        let (mut sign, mut log) = match factored {
+            Ok(()) => match self.lu.determinant() {
+                Some((phase, log)) => (phase.re.signum(), log),
+                None => return Err(CountError::Degenerate { lambda, omega, what: "no determinant".into() }),
+            },
+            Err(crate::solvers::LuError::Singular { .. }) => return Ok((0.0, f64::NEG_INFINITY)),
+            Err(e) => return Err(CountError::Degenerate { lambda, omega, what: e.to_string() }),
+        };
+        for el in &self.rotor.elements {
+            let s = el.section_constants();
+            let mut d = kernels::clamped_determinant(el.theory, &s, lambda, omega);
+            if self.branch.form == BranchForm::Plane {
+                d *= kernels::clamped_determinant(el.theory, &s, -lambda, omega);
+            }
+            if !d.is_finite() {
+                return Err(CountError::Degenerate { lambda, omega, what: "clamped determinant not finite".into() });
+            }
+            if d == 0.0 {
+                // An element root: det K is infinite there, the product is finite but not
+                // available from these factors; a neighbouring point is.
+                return Err(CountError::Degenerate { lambda, omega, what: "exactly on an element pole".into() });
+            }
+            sign *= d.signum();
+            log += d.abs().log10();
+        }
+        Ok((sign, log))
+    }
+
+    /// The assembled matrix at `p` (for mode shapes).
+    pub(crate) fn matrix_complex(&mut self, p: f64) -> Result<Option<&BlockTridiagonal<2>>, CountError> {
+        self.assemble(p)?;
+        Ok(match &self.k {
+            Storage::Complex(a) => Some(a),
+            Storage::Plane(_) => None,
+        })
+    }
+
+    /// The assembled real-plane matrix at `p` (for mode shapes).
+    pub(crate) fn matrix_plane(&mut self, p: f64) -> Result<Option<&BlockTridiagonal<4>>, CountError> {
+        self.assemble(p)?;
+        Ok(match &self.k {
+            Storage::Plane(a) => Some(a),
+            Storage::Complex(_) => None,
+        })
+    }
+}

@@ -1,0 +1,664 @@
+//! Undamped critical speeds and whirl speeds that never miss a root (THEORY.md sections 7, 8).
+//!
+//! # Method
+//! Each eigenproblem splits into branches ([`BranchForm`]): for isotropic bearings the complex
+//! 4x4 form, forward (`lambda = +p`) and backward (`lambda = -p`) separately; otherwise the
+//! Hermitian real-plane 8x8 form, which holds both senses of whirl. On each branch the
+//! Wittrick-Williams count `J(p) = J0(p) + s(K(p))` ([`Counter::count`]) is the number of
+//! roots in `(0, p)`: `s` is the Sylvester inertia of the banded global matrix and `J0` the
+//! proven clamped-clamped count of the elements ([`clamped_count`](super::clamped_count)).
+//! Bisection on `J` isolates every root in an interval holding exactly one; Brent's method on
+//! the pole-free function `det K * prod_e D_e` ([`Counter::pole_free`]) polishes it to
+//! full precision, and the count is checked again 1e-9 relative below and above the result
+//! (a jump by exactly the multiplicity). Should the polishing fail, bisection on the count
+//! alone is continued to machine precision, which is slower but equally certain.
+//!
+//! # What the count guarantees
+//! - Constant bearing coefficients (and every whirl-speed problem, where the bearings are
+//!   taken at the fixed spin): `J` is non-decreasing and exact, so every root in the range is
+//!   found, each as often as its multiplicity, and none is invented by a pole.
+//! - Speed-dependent bearings (synchronous problems): `J(p)` is exact for the rotor with
+//!   its bearings frozen at speed `p`. Every speed where `J` jumps is reported, with
+//!   multiplicity `|jump|`, but `J` need not be monotone any more: two critical speeds whose
+//!   jumps cancel inside one bisection interval (`+1` then `-1`) can be missed. With bearing
+//!   coefficients that vary slowly against the critical-speed spacing this does not happen.
+//!
+//! # Rigid-body modes
+//! A rotor whose static stiffness is singular (free-free, a single pinned support, ...) has
+//! rigid-body roots at zero speed. Rather than silently shifting the count, such rotors are
+//! refused with [`CriticalError::RigidBodyModes`]; likewise a static stiffness that is not
+//! positive definite (negative bearing stiffness), for which `J(0+) > 0`.
+//!
+//! Damping is ignored. Bearings with `kxy != kyx` are refused
+//! ([`CriticalError::NonSymmetricBearing`]): their matrix is not Hermitian, so their critical
+//! speeds are damped (complex) eigenvalues, which this module does not compute.
+
+use super::bracket::{brent, BracketError};
+use super::clamped_count::CountError;
+use super::count::{Branch, BranchForm, Counter, Spin};
+use super::null_vector::null_vectors;
+use super::band_lu::BandLu;
+use crate::assembly::{is_fixed, ComplexForm, PlaneForm};
+use crate::model::{BearingCoefficients, BearingLaw, Rotor, RotorError, SupportKind};
+use crate::results::{ModeShape, NodeResponse, WhirlClass};
+use num_complex::Complex64;
+
+/// Which roots to find.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CriticalQuery {
+    /// The lowest `n` (fewer if the problem has fewer below [`MAX_SPEED`]).
+    First(usize),
+    /// Every root in `(0, w]`, `w` [rad/s].
+    Below(f64),
+    /// Every root in `(a, b]` [rad/s], `0 <= a < b`.
+    Between(f64, f64),
+}
+
+/// Which senses of whirl to find.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Direction {
+    /// Forward and backward (and, for anisotropic bearings, mixed) whirl.
+    #[default]
+    Both,
+    /// Forward whirl only (isotropic rotors: `lambda = +omega`).
+    Forward,
+    /// Backward whirl only (isotropic rotors: `lambda = -omega`).
+    Backward,
+}
+
+/// The speed [rad/s] above which [`CriticalQuery::First`] stops looking: far above any
+/// rotor's operating range, and where the kernels are still exact.
+pub const MAX_SPEED: f64 = 1e8;
+
+/// Why critical or whirl speeds could not be found.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CriticalError {
+    /// The rotor is inconsistent.
+    #[error(transparent)]
+    Rotor(#[from] RotorError),
+    /// A bearing with cross-coupled stiffness `kxy != kyx`.
+    #[error("bearing at node {node} has kxy = {kxy} != kyx = {kyx} N/m: with non-symmetric stiffness the undamped matrix is not Hermitian, so the critical speeds are damped (complex) eigenvalues, which are not computed here")]
+    NonSymmetricBearing {
+        /// The bearing's node.
+        node: usize,
+        /// `kxy` [N/m].
+        kxy: f64,
+        /// `kyx` [N/m].
+        kyx: f64,
+    },
+    /// The rotor can move as a rigid body without elastic resistance.
+    #[error("the rotor has {count} rigid-body mode(s) at zero speed (free-free or under-supported: it needs supports or bearings at two nodes, or one clamped support, in both planes); critical speeds are counted from a positive definite static stiffness")]
+    RigidBodyModes {
+        /// Number of independent rigid-body motions.
+        count: usize,
+    },
+    /// The static stiffness has negative eigenvalues (negative bearing stiffness).
+    #[error("the static stiffness of the rotor has {negative} negative eigenvalue(s) (negative bearing stiffness?): statically unstable, the count J(0+) is not zero")]
+    StaticallyUnstable {
+        /// Negative eigenvalues of `K(0)`.
+        negative: usize,
+    },
+    /// A query that makes no sense.
+    #[error("invalid query: {0}")]
+    InvalidQuery(String),
+    /// A single sense of whirl was asked for a rotor whose bearings couple the two.
+    #[error("the bearings are anisotropic, so forward and backward whirl are coupled: ask for both directions and read each root's whirl class")]
+    CoupledDirections,
+    /// The count could not be evaluated near a speed even after perturbation.
+    #[error("the count failed near {speed} rad/s: {source}")]
+    Count {
+        /// The speed [rad/s].
+        speed: f64,
+        /// The cause.
+        source: CountError,
+    },
+    /// The mode shape could not be computed.
+    #[error("no mode shape at {speed} rad/s: {what}")]
+    Mode {
+        /// The root [rad/s].
+        speed: f64,
+        /// What failed.
+        what: String,
+    },
+}
+
+/// An undamped synchronous critical speed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CriticalSpeed {
+    /// The count `J` just above this speed: the mode number within its branch (isotropic
+    /// rotors: the k-th forward or the k-th backward critical speed; anisotropic bearings:
+    /// the k-th critical speed of either sense). A root of multiplicity `m` appears `m` times
+    /// with consecutive indices.
+    pub index: usize,
+    /// The critical speed `omega` [rad/s].
+    pub speed: f64,
+    /// Forward, backward or mixed whirl, by [`Self::forward_fraction`].
+    pub whirl: WhirlClass,
+    /// Forward-whirl energy fraction of the mode [-] (1: pure forward, 0: pure backward).
+    pub forward_fraction: f64,
+    /// The mode shape (whirl frequency = spin = the critical speed).
+    pub mode: ModeShape,
+}
+
+/// An undamped natural whirl speed at a fixed spin.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WhirlSpeed {
+    /// The count `J` just above this whirl speed, within its branch (as for
+    /// [`CriticalSpeed::index`]).
+    pub index: usize,
+    /// The whirl speed `|lambda|` [rad/s].
+    pub speed: f64,
+    /// The spin speed `omega` [rad/s].
+    pub spin: f64,
+    /// Forward, backward or mixed whirl.
+    pub whirl: WhirlClass,
+    /// Forward-whirl energy fraction of the mode [-].
+    pub forward_fraction: f64,
+    /// The mode shape.
+    pub mode: ModeShape,
+}
+
+/// The undamped synchronous critical speeds of `rotor` (forward and backward whirl), ascending.
+pub fn critical_speeds(
+    rotor: &Rotor,
+    query: CriticalQuery,
+) -> Result<Vec<CriticalSpeed>, CriticalError> {
+    critical_speeds_in(rotor, query, Direction::Both)
+}
+
+/// As [`critical_speeds`], for one sense of whirl (isotropic bearings only).
+pub fn critical_speeds_in(
+    rotor: &Rotor,
+    query: CriticalQuery,
+    direction: Direction,
+) -> Result<Vec<CriticalSpeed>, CriticalError> {
+    let roots = solve(rotor, Spin::Synchronous, query, direction)?;
+    Ok(roots
+        .into_iter()
+        .map(|r| CriticalSpeed {
+            index: r.index,
+            speed: r.speed,
+            whirl: WhirlClass::of_fraction(r.fraction),
+            forward_fraction: r.fraction,
+            mode: r.mode,
+        })
+        .collect())
+}
+
+/// The undamped whirl speeds (natural frequencies) of `rotor` at spin `spin` [rad/s],
+/// forward (`lambda > 0`) and backward (`lambda < 0`), ascending in `|lambda|`.
+pub fn whirl_speeds(
+    rotor: &Rotor,
+    spin: f64,
+    query: CriticalQuery,
+) -> Result<Vec<WhirlSpeed>, CriticalError> {
+    whirl_speeds_in(rotor, spin, query, Direction::Both)
+}
+
+/// As [`whirl_speeds`], for one sense of whirl (isotropic bearings only).
+pub fn whirl_speeds_in(
+    rotor: &Rotor,
+    spin: f64,
+    query: CriticalQuery,
+    direction: Direction,
+) -> Result<Vec<WhirlSpeed>, CriticalError> {
+    if !spin.is_finite() {
+        return Err(CriticalError::InvalidQuery(format!("spin {spin} rad/s is not finite")));
+    }
+    let roots = solve(rotor, Spin::Fixed(spin), query, direction)?;
+    Ok(roots
+        .into_iter()
+        .map(|r| WhirlSpeed {
+            index: r.index,
+            speed: r.speed,
+            spin,
+            whirl: WhirlClass::of_fraction(r.fraction),
+            forward_fraction: r.fraction,
+            mode: r.mode,
+        })
+        .collect())
+}
+
+/// A root of one branch, with its mode.
+#[derive(Debug, Clone)]
+struct Root {
+    index: usize,
+    speed: f64,
+    fraction: f64,
+    mode: ModeShape,
+}
+
+/// The rotor with damping removed, after checking the bearings are Hermitian.
+pub(crate) fn undamped(rotor: &Rotor) -> Result<Rotor, CriticalError> {
+    rotor.validate()?;
+    let strip = |c: &BearingCoefficients, node: usize| {
+        if c.kxy != c.kyx {
+            return Err(CriticalError::NonSymmetricBearing { node, kxy: c.kxy, kyx: c.kyx });
+        }
+        Ok(BearingCoefficients { cxx: 0.0, cxy: 0.0, cyx: 0.0, cyy: 0.0, ..*c })
+    };
+    let mut r = rotor.clone();
+    for b in &mut r.bearings {
+        let node = b.node;
+        b.law = match &b.law {
+            BearingLaw::Constant(c) => BearingLaw::Constant(strip(c, node)?),
+            BearingLaw::Table { speeds, coefficients } => BearingLaw::Table {
+                speeds: speeds.clone(),
+                coefficients: coefficients.iter().map(|c| strip(c, node)).collect::<Result<_, _>>()?,
+            },
+        };
+    }
+    Ok(r)
+}
+
+/// Number of rigid-body motions `x = A + B s` (both planes) that no support or bearing resists
+/// at spin `omega`.
+fn rigid_body_modes(rotor: &Rotor, omega: f64) -> usize {
+    let length: f64 = rotor.elements.iter().map(|e| e.length).sum();
+    let pos = rotor.node_positions();
+    // Unknowns (Ax, Ay, Bx L, By L): dimensionless columns.
+    let mut rows: Vec<[f64; 4]> = Vec::new();
+    for s in &rotor.supports {
+        let t = pos[s.node] / length;
+        rows.push([1.0, 0.0, t, 0.0]);
+        rows.push([0.0, 1.0, 0.0, t]);
+        if s.kind == SupportKind::Clamped {
+            rows.push([0.0, 0.0, 1.0, 0.0]);
+            rows.push([0.0, 0.0, 0.0, 1.0]);
+        }
+    }
+    for b in &rotor.bearings {
+        let c = b.at(omega);
+        let t = pos[b.node] / length;
+        let m = nalgebra::Matrix2::new(c.kxx, c.kxy, c.kxy, c.kyy);
+        let e = m.symmetric_eigen();
+        let top = e.eigenvalues.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        for i in 0..2 {
+            if e.eigenvalues[i].abs() > 1e-12 * top {
+                let v = e.eigenvectors.column(i);
+                rows.push([v[0], v[1], v[0] * t, v[1] * t]);
+            }
+        }
+    }
+    if rows.is_empty() {
+        return 4;
+    }
+    let a = nalgebra::DMatrix::from_fn(rows.len(), 4, |i, j| rows[i][j]);
+    let sv = a.svd(false, false).singular_values;
+    let top = sv.iter().fold(0.0f64, |m, x| m.max(*x));
+    4 - sv.iter().filter(|&&x| x > 1e-10 * top).count()
+}
+
+/// The branches of a problem for this rotor and direction.
+fn branches(rotor: &Rotor, spin: Spin, direction: Direction) -> Result<Vec<Branch>, CriticalError> {
+    let forms = if rotor.is_isotropic() {
+        match direction {
+            Direction::Both => vec![BranchForm::ComplexForward, BranchForm::ComplexBackward],
+            Direction::Forward => vec![BranchForm::ComplexForward],
+            Direction::Backward => vec![BranchForm::ComplexBackward],
+        }
+    } else {
+        match direction {
+            Direction::Both => vec![BranchForm::Plane],
+            _ => return Err(CriticalError::CoupledDirections),
+        }
+    };
+    Ok(forms.into_iter().map(|form| Branch { form, spin }).collect())
+}
+
+fn check_query(q: CriticalQuery) -> Result<(), CriticalError> {
+    let bad = |m: String| Err(CriticalError::InvalidQuery(m));
+    match q {
+        CriticalQuery::First(_) => Ok(()),
+        CriticalQuery::Below(w) if !(w.is_finite() && w > 0.0) => {
+            bad(format!("the upper speed {w} rad/s must be a positive finite number"))
+        }
+        CriticalQuery::Between(a, b) if !(a.is_finite() && b.is_finite() && a >= 0.0 && b > a) => {
+            bad(format!("the speed range ({a}, {b}] rad/s must satisfy 0 <= a < b, both finite"))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// All roots of the problem, merged over branches and sorted by speed.
+fn solve(
+    rotor: &Rotor,
+    spin: Spin,
+    query: CriticalQuery,
+    direction: Direction,
+) -> Result<Vec<Root>, CriticalError> {
+    check_query(query)?;
+    let rotor = undamped(rotor)?;
+    let static_spin = match spin {
+        Spin::Synchronous => 0.0,
+        Spin::Fixed(w) => w,
+    };
+    let rigid = rigid_body_modes(&rotor, static_spin);
+    if rigid > 0 {
+        return Err(CriticalError::RigidBodyModes { count: rigid });
+    }
+    let mut all = Vec::new();
+    for branch in branches(&rotor, spin, direction)? {
+        let mut counter = Counter::new(&rotor, branch);
+        let negative = counter
+            .negative_eigenvalues(0.0)
+            .map_err(|_| CriticalError::RigidBodyModes { count: 1 })?;
+        if negative > 0 {
+            return Err(CriticalError::StaticallyUnstable { negative });
+        }
+        all.extend(branch_roots(&mut counter, query)?);
+    }
+    all.sort_by(|a, b| a.speed.total_cmp(&b.speed).then(a.index.cmp(&b.index)));
+    if let CriticalQuery::First(n) = query {
+        all.truncate(n);
+    }
+    Ok(all)
+}
+
+/// The count at `p`, moving `p` slightly inside `(lo, hi)` when the count is degenerate there.
+fn count_near(c: &mut Counter, p: f64, lo: f64, hi: f64) -> Result<(f64, usize), CriticalError> {
+    let mut last = None;
+    for k in 0..12 {
+        let q = if k == 0 {
+            p
+        } else {
+            let step = (hi - lo) * 1e-7 * (k as f64) * if k % 2 == 0 { 1.0 } else { -1.0 };
+            let q = p + step;
+            if q <= lo || q >= hi {
+                p + step * 1e-3
+            } else {
+                q
+            }
+        };
+        match c.count(q) {
+            Ok(n) => return Ok((q, n)),
+            Err(e) => last = Some(e),
+        }
+    }
+    Err(CriticalError::Count {
+        speed: p,
+        source: last.expect("at least one attempt"),
+    })
+}
+
+/// An interval `(a, b]` with the counts at both ends.
+#[derive(Debug, Clone, Copy)]
+struct Interval {
+    a: f64,
+    ca: usize,
+    b: f64,
+    cb: usize,
+}
+
+/// The roots of one branch for `query`, ascending.
+fn branch_roots(c: &mut Counter, query: CriticalQuery) -> Result<Vec<Root>, CriticalError> {
+    let (start, wanted) = match query {
+        CriticalQuery::First(n) => {
+            if n == 0 {
+                return Ok(vec![]);
+            }
+            let mut hi = 1.0;
+            let mut ch = count_near(c, hi, 0.5, 2.0)?;
+            while ch.1 < n && hi < MAX_SPEED {
+                hi = (hi * 2.0).min(MAX_SPEED);
+                ch = count_near(c, hi, hi * 0.75, hi * 1.5)?;
+            }
+            (Interval { a: 0.0, ca: 0, b: ch.0, cb: ch.1 }, Some(n))
+        }
+        CriticalQuery::Below(w) => {
+            let cb = count_at_end(c, w)?;
+            (Interval { a: 0.0, ca: 0, b: w, cb }, None)
+        }
+        CriticalQuery::Between(a, b) => {
+            let ca = if a == 0.0 { 0 } else { count_at_end(c, a)? };
+            let cb = count_at_end(c, b)?;
+            (Interval { a, ca, b, cb }, None)
+        }
+    };
+    let mut singles = Vec::new();
+    let mut stack = vec![start];
+    while let Some(iv) = stack.pop() {
+        if iv.ca == iv.cb {
+            continue;
+        }
+        if let Some(n) = wanted {
+            if iv.ca.min(iv.cb) >= n {
+                continue;
+            }
+        }
+        let jump = iv.ca.abs_diff(iv.cb);
+        let width_limit = 4.0 * f64::EPSILON * iv.b.abs().max(f64::MIN_POSITIVE);
+        if jump == 1 || iv.b - iv.a <= width_limit {
+            singles.push(iv);
+            continue;
+        }
+        // Geometric splitting while the interval spans decades, so low roots are not starved.
+        let m = if iv.a > 0.0 && iv.b > 4.0 * iv.a {
+            (iv.a * iv.b).sqrt()
+        } else if iv.a == 0.0 && iv.b > 1.0 {
+            iv.b / 8.0
+        } else {
+            0.5 * (iv.a + iv.b)
+        };
+        let (m, cm) = count_near(c, m, iv.a, iv.b)?;
+        stack.push(Interval { a: m, ca: cm, b: iv.b, cb: iv.cb });
+        stack.push(Interval { a: iv.a, ca: iv.ca, b: m, cb: cm });
+    }
+    singles.sort_by(|x, y| x.a.total_cmp(&y.a));
+    let mut out = Vec::new();
+    for iv in singles {
+        let speed = polish(c, iv)?;
+        let multiplicity = iv.ca.abs_diff(iv.cb);
+        let first = iv.ca.min(iv.cb) + 1;
+        let modes = mode_shapes(c, speed, multiplicity)?;
+        for (k, mode) in modes.into_iter().enumerate() {
+            let index = first + k;
+            if wanted.is_some_and(|n| index > n) {
+                break;
+            }
+            let fraction = match c.branch().form {
+                BranchForm::ComplexForward => 1.0,
+                BranchForm::ComplexBackward => 0.0,
+                BranchForm::Plane => mode.forward_fraction(),
+            };
+            out.push(Root { index, speed, fraction, mode });
+        }
+    }
+    Ok(out)
+}
+
+/// The count at a query end point: exactly there, or just below when degenerate (a root
+/// exactly at the end point then still counts as inside `(a, b]`, not as outside).
+fn count_at_end(c: &mut Counter, w: f64) -> Result<usize, CriticalError> {
+    match c.count(w) {
+        Ok(n) => Ok(n),
+        Err(_) => {
+            // The end point sits on a root: the root belongs to (., w], so count just above.
+            let (_, n) = count_near(c, w * (1.0 + 1e-13), w, w * (1.0 + 1e-9))?;
+            Ok(n)
+        }
+    }
+}
+
+/// Polishes the root in `iv` (exactly one root, or a cluster narrower than rounding).
+fn polish(c: &mut Counter, iv: Interval) -> Result<f64, CriticalError> {
+    let jump = iv.ca.abs_diff(iv.cb);
+    let mut iv = iv;
+    // Narrow by the count first, so the root function varies over few decades.
+    while jump == 1 && iv.b - iv.a > 1e-3 * iv.b {
+        let m = if iv.a > 0.0 && iv.b > 4.0 * iv.a { (iv.a * iv.b).sqrt() } else { 0.5 * (iv.a + iv.b) };
+        let (m, cm) = count_near(c, m, iv.a, iv.b)?;
+        if cm == iv.ca {
+            iv.a = m;
+        } else {
+            iv.b = m;
+        }
+    }
+    if jump % 2 == 1 {
+        if let Some(x) = brent_polish(c, iv) {
+            if verify(c, iv, x) {
+                return Ok(x);
+            }
+        }
+    }
+    // Even multiplicity (no sign change) or a failed polish: bisection on the count alone.
+    while iv.b - iv.a > 2.0 * f64::EPSILON * iv.b {
+        let m = 0.5 * (iv.a + iv.b);
+        if m <= iv.a || m >= iv.b {
+            break;
+        }
+        let (m, cm) = count_near(c, m, iv.a, iv.b)?;
+        if cm == iv.ca {
+            iv.a = m;
+        } else {
+            iv.b = m;
+        }
+    }
+    Ok(0.5 * (iv.a + iv.b))
+}
+
+/// Brent on the scaled pole-free function; `None` if it cannot be evaluated or has no sign
+/// change on the bracket.
+fn brent_polish(c: &mut Counter, iv: Interval) -> Option<f64> {
+    let lo = iv.a.max(f64::MIN_POSITIVE);
+    let reference = pole_free_near(c, lo).ok()?.1;
+    let mut f = |p: f64| -> Result<f64, CountError> {
+        let (sign, log) = pole_free_near(c, p)?;
+        if sign == 0.0 {
+            return Ok(0.0);
+        }
+        Ok(sign * 10f64.powf((log - reference).clamp(-300.0, 300.0)))
+    };
+    match brent(&mut f, lo, iv.b, 1e-15, 0.0, 200) {
+        Ok(z) => Some(z.x),
+        Err(BracketError::NoSignChange { .. }) | Err(BracketError::Function(_)) => None,
+    }
+}
+
+/// The pole-free function at `p`, nudged by a few ulps when `p` is exactly degenerate.
+fn pole_free_near(c: &mut Counter, p: f64) -> Result<(f64, f64), CountError> {
+    let mut last = None;
+    for k in 0..6 {
+        let q = p * (1.0 + 4.0 * f64::EPSILON * k as f64);
+        match c.pole_free(q) {
+            Ok(v) => return Ok(v),
+            Err(e) => last = Some(e),
+        }
+    }
+    Err(last.expect("attempted"))
+}
+
+/// The count jumps by the expected amount across `x`, 1e-9 relative each side (clipped to the
+/// isolating interval, which holds no other root).
+fn verify(c: &mut Counter, iv: Interval, x: f64) -> bool {
+    if !(x >= iv.a && x <= iv.b) {
+        return false;
+    }
+    let below = (x * (1.0 - 1e-9)).max(iv.a);
+    let above = (x * (1.0 + 1e-9)).min(iv.b);
+    let cb = if below == iv.a { Some(iv.ca) } else { c.count(below).ok() };
+    let ca = if above == iv.b { Some(iv.cb) } else { c.count(above).ok() };
+    cb == Some(iv.ca) && ca == Some(iv.cb)
+}
+
+/// `m` orthonormal mode shapes of the branch at the root `p`.
+fn mode_shapes(c: &mut Counter, p: f64, m: usize) -> Result<Vec<ModeShape>, CriticalError> {
+    let branch = c.branch();
+    let rotor = c.rotor();
+    let nodes = rotor.node_count();
+    let (_, spin) = branch.speeds(p);
+    let mut last = String::new();
+    for k in 0..10 {
+        // A polished root is singular to working precision and the LU refuses pivots below
+        // `dofs * eps * max|K|`: step off by 1e-14, 4e-14, ... relative until it factorises.
+        // The null vector moves by about the step times the condition of the eigenvector.
+        let q = if k == 0 { p } else { p * (1.0 + 1e-14 * 4f64.powi(k - 1)) };
+        let vectors: Result<Vec<Vec<Complex64>>, String> = match branch.form {
+            BranchForm::Plane => {
+                let mut lu = BandLu::new::<4>(nodes);
+                let k = c.matrix_plane(q).map_err(|e| CriticalError::Mode { speed: p, what: e.to_string() })?;
+                match k {
+                    Some(k) => null_vectors(k, &mut lu, m, |i| is_fixed::<4, PlaneForm>(rotor, i / 4, i % 4))
+                        .map_err(|e| e.to_string()),
+                    None => Err("internal: no real-plane matrix".into()),
+                }
+            }
+            _ => {
+                let mut lu = BandLu::new::<2>(nodes);
+                let k = c.matrix_complex(q).map_err(|e| CriticalError::Mode { speed: p, what: e.to_string() })?;
+                match k {
+                    Some(k) => null_vectors(k, &mut lu, m, |i| is_fixed::<2, ComplexForm>(rotor, i / 2, i % 2))
+                        .map_err(|e| e.to_string()),
+                    None => Err("internal: no complex matrix".into()),
+                }
+            }
+        };
+        match vectors {
+            Ok(vs) => {
+                return Ok(vs.into_iter().map(|v| to_mode(branch.form, p, spin, &v)).collect());
+            }
+            Err(e) => last = e,
+        }
+    }
+    Err(CriticalError::Mode { speed: p, what: last })
+}
+
+/// Real-plane node amplitudes at whirl frequency `p` from a branch's null vector, normalised.
+fn to_mode(form: BranchForm, p: f64, spin: f64, v: &[Complex64]) -> ModeShape {
+    let i = Complex64::i();
+    let mut nodes: Vec<NodeResponse> = match form {
+        BranchForm::Plane => v
+            .chunks(4)
+            .enumerate()
+            .map(|(n, q)| NodeResponse::from_plane(n, q[0], q[1], q[2], q[3]))
+            .collect(),
+        // z = Z exp(i p t): X = Z, Y = -i Z.
+        BranchForm::ComplexForward => {
+            v.chunks(2).enumerate().map(|(n, q)| NodeResponse::from_complex(n, q[0], q[1])).collect()
+        }
+        // z = Z exp(-i p t) = conj(conj Z exp(i p t)): X = conj Z, Y = i conj Z.
+        BranchForm::ComplexBackward => v
+            .chunks(2)
+            .enumerate()
+            .map(|(n, q)| {
+                let (z, psi) = (q[0].conj(), q[1].conj());
+                NodeResponse::from_plane(n, z, psi, i * z, i * psi)
+            })
+            .collect(),
+    };
+    normalise(&mut nodes);
+    ModeShape { frequency: p, spin, nodes }
+}
+
+/// Scales so the largest major semi-axis is 1 and the largest displacement amplitude is real
+/// and positive.
+fn normalise(nodes: &mut [NodeResponse]) {
+    let mut big = Complex64::new(0.0, 0.0);
+    let mut major = 0.0f64;
+    for n in nodes.iter() {
+        for z in [n.x, n.y] {
+            if z.norm() > big.norm() {
+                big = z;
+            }
+        }
+        major = major.max(n.orbit.major);
+    }
+    if major == 0.0 || big.norm() == 0.0 {
+        // A mode without nodal displacement (slopes only): scale by the slopes.
+        for n in nodes.iter() {
+            for z in [n.slope_x, n.slope_y] {
+                if z.norm() > big.norm() {
+                    big = z;
+                }
+            }
+        }
+        if big.norm() == 0.0 {
+            return;
+        }
+        major = big.norm();
+    }
+    let factor = (big.conj() / big.norm()) / major;
+    for n in nodes.iter_mut() {
+        *n = NodeResponse::from_plane(n.node, n.x * factor, n.slope_x * factor, n.y * factor, n.slope_y * factor);
+    }
+}

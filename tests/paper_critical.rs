@@ -1,0 +1,190 @@
+//! Paper reproduction: critical speeds and whirl speeds of Raffa & Vatta (1996) and of
+//! Kikuchi's three-disk rotor against the independent 40-digit references in
+//! `../shared/reference/`, with the rotors read from the shipped files in `rotors/`.
+
+use dsm_runtime::results::WhirlClass;
+use dsm_runtime::solvers::{
+    critical_speeds, critical_speeds_in, whirl_speeds, whirl_speeds_in, CriticalQuery, Direction,
+};
+use dsm_runtime::*;
+use serde_json::Value;
+
+fn reference(name: &str) -> Value {
+    // `../shared` from the main checkout; `../../shared` from a worktree under `/work/wt/`.
+    let root = env!("CARGO_MANIFEST_DIR");
+    let path = [
+        format!("{root}/../shared/reference/{name}"),
+        format!("{root}/../../shared/reference/{name}"),
+    ]
+    .into_iter()
+    .find(|p| std::path::Path::new(p).exists())
+    .unwrap_or_else(|| panic!("reference file {name} not found next to {root}"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    serde_json::from_str(&text).unwrap()
+}
+
+fn rotor(name: &str) -> Rotor {
+    Rotor::from_file(format!("{}/rotors/{name}", env!("CARGO_MANIFEST_DIR"))).unwrap()
+}
+
+fn numbers(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| match x {
+            Value::String(s) => s.parse().unwrap(),
+            x => x.as_f64().unwrap(),
+        })
+        .collect()
+}
+
+/// Largest relative error; panics with the table when above `tol`.
+fn compare(what: &str, got: &[f64], expect: &[f64], tol: f64) -> f64 {
+    assert_eq!(got.len(), expect.len(), "{what}: {got:?} vs {expect:?}");
+    let mut worst = 0.0f64;
+    for (k, (g, e)) in got.iter().zip(expect).enumerate() {
+        let rel = ((g - e) / e).abs();
+        worst = worst.max(rel);
+        if rel > tol { eprintln!("{what} #{}: {g} vs {e} (rel {rel:e})", k + 1); }
+    }
+    eprintln!("{what}: max rel error {worst:e}");
+    assert!(worst <= tol, "{what}: max rel error {worst:e} above {tol:e}");
+    worst
+}
+
+#[test]
+fn table1_forward_critical_speeds() {
+    let r = rotor("raffa-vatta-fig4.toml");
+    let refs = reference("fig4_table1.json");
+    let expect = numbers(&refs["forward_critical_speeds_str"]);
+    let got = critical_speeds_in(&r, CriticalQuery::First(10), Direction::Forward).unwrap();
+    let speeds: Vec<f64> = got.iter().map(|c| c.speed).collect();
+    compare("Table 1 forward", &speeds, &expect, 1e-12);
+    for (k, c) in got.iter().enumerate() {
+        assert_eq!(c.index, k + 1);
+        assert_eq!(c.whirl, WhirlClass::Forward);
+        assert_eq!(c.forward_fraction, 1.0);
+    }
+    // The paper's DSM column, as printed (rounded to 3-5 digits, some last digits off by
+    // one): agreement to the printed precision, 5e-4 relative.
+    for row in refs["table1"].as_array().unwrap() {
+        let k = row["mode"].as_u64().unwrap() as usize - 1;
+        let p = row["paper_dsm"].as_f64().unwrap();
+        assert!(((speeds[k] - p) / p).abs() < 5e-4, "mode {}: {} vs paper {p}", k + 1, speeds[k]);
+    }
+}
+
+#[test]
+fn table1_backward_critical_speeds() {
+    let r = rotor("raffa-vatta-fig4.toml");
+    let refs = reference("fig4_table1.json");
+    let expect = numbers(&refs["backward_critical_speeds_str"]);
+    let got = critical_speeds_in(&r, CriticalQuery::First(expect.len()), Direction::Backward).unwrap();
+    let speeds: Vec<f64> = got.iter().map(|c| c.speed).collect();
+    compare("Table 1 backward", &speeds, &expect, 1e-12);
+    assert!(got.iter().all(|c| c.whirl == WhirlClass::Backward));
+    // Both directions together: the union, ascending, each with its branch index.
+    let w = expect.last().unwrap() * 1.0001;
+    let both = critical_speeds(&r, CriticalQuery::Below(w)).unwrap();
+    let forward = numbers(&refs["forward_critical_speeds_str"]);
+    let nf = forward.iter().filter(|&&x| x <= w).count();
+    assert_eq!(both.len(), expect.len() + nf);
+    assert!(both.windows(2).all(|p| p[0].speed <= p[1].speed));
+}
+
+#[test]
+fn table1_other_beam_theories() {
+    let r = rotor("raffa-vatta-fig4.toml");
+    let refs = reference("fig4_table1.json");
+    let other = &refs["other_theories_same_geometry"];
+    for (name, theory) in [
+        ("rayleigh", BeamTheory::Rayleigh),
+        ("shear", BeamTheory::Shear),
+        ("euler", BeamTheory::EulerBernoulli),
+    ] {
+        let rt = r.with_theory(theory);
+        for (dir, direction) in [("forward", Direction::Forward), ("backward", Direction::Backward)] {
+            let expect = numbers(&other[name][dir]);
+            let got = critical_speeds_in(&rt, CriticalQuery::Below(expect.last().unwrap() * 1.0001), direction).unwrap();
+            let speeds: Vec<f64> = got.iter().map(|c| c.speed).collect();
+            if name == "euler" {
+                // The reference's first Euler-Bernoulli roots differ from ours by 4.5e-10
+                // (forward, 69.88939799013) and 6.7e-12 (backward) while the other 18
+                // Euler-Bernoulli roots agree to 1e-15: the certified count is already 1 at
+                // 69.8893979622 (0 at 69.8893979552), and the element matrices there agree
+                // with the direct transcription of Eq. 17 to 4e-16, so we take those two
+                // reference entries to be loosely converged and hold them to 1e-9 only.
+                compare(&format!("euler {dir} #1"), &speeds[..1], &expect[..1], 1e-9);
+                compare(&format!("euler {dir} #2.."), &speeds[1..], &expect[1..], 1e-12);
+                continue;
+            }
+            compare(&format!("{name} {dir}"), &speeds, &expect, 1e-12);
+        }
+    }
+}
+
+#[test]
+fn table1_rayleigh_forward_critical_speeds_are_finitely_many() {
+    // With rotary inertia and no shear, gyroscopic stiffening leaves only finitely many
+    // forward critical speeds: the count saturates, First(n) returns what exists.
+    let r = rotor("raffa-vatta-fig4.toml").with_theory(BeamTheory::Rayleigh);
+    let refs = reference("fig4_table1.json");
+    let expect = numbers(&refs["other_theories_same_geometry"]["rayleigh"]["forward"]);
+    let got = critical_speeds_in(&r, CriticalQuery::First(50), Direction::Forward).unwrap();
+    eprintln!("Rayleigh forward: {} roots, last {}", got.len(), got.last().unwrap().speed);
+    assert!(got.len() >= expect.len());
+}
+
+#[test]
+fn table1_whirl_speeds() {
+    let r = rotor("raffa-vatta-fig4.toml");
+    let refs = reference("fig4_table1.json");
+    for case in refs["whirl_speeds"].as_array().unwrap() {
+        let spin = case["spin"].as_f64().unwrap();
+        let fwd = numbers(&case["forward"]);
+        let bwd: Vec<f64> = numbers(&case["backward"]).iter().map(|x| -x).collect();
+        let got = whirl_speeds_in(&r, spin, CriticalQuery::First(fwd.len()), Direction::Forward).unwrap();
+        let speeds: Vec<f64> = got.iter().map(|w| w.speed).collect();
+        compare(&format!("whirl forward at spin {spin}"), &speeds, &fwd, 1e-12);
+        let got = whirl_speeds_in(&r, spin, CriticalQuery::First(bwd.len()), Direction::Backward).unwrap();
+        let speeds: Vec<f64> = got.iter().map(|w| w.speed).collect();
+        compare(&format!("whirl backward at spin {spin}"), &speeds, &bwd, 1e-12);
+        assert!(got.iter().all(|w| w.whirl == WhirlClass::Backward && w.spin == spin));
+        // Together: forward and backward interleaved by speed; at zero spin they coincide.
+        let both = whirl_speeds(&r, spin, CriticalQuery::First(2 * fwd.len())).unwrap();
+        assert!(both.windows(2).all(|p| p[0].speed <= p[1].speed));
+    }
+}
+
+/// The synchronous line of the Campbell diagram crosses the forward whirl curves exactly at
+/// the forward critical speeds: at spin = a critical speed, that speed is a whirl speed.
+#[test]
+fn synchronous_line_crosses_whirl_curves_at_critical_speeds() {
+    let r = rotor("raffa-vatta-fig4.toml");
+    let crit = critical_speeds_in(&r, CriticalQuery::First(4), Direction::Forward).unwrap();
+    for c in &crit {
+        let ws = whirl_speeds_in(&r, c.speed, CriticalQuery::Below(c.speed * 1.01), Direction::Forward).unwrap();
+        let w = ws.iter().find(|w| w.index == c.index).unwrap();
+        assert!(((w.speed - c.speed) / c.speed).abs() < 1e-12, "{} vs {}", w.speed, c.speed);
+    }
+}
+
+#[test]
+fn kikuchi_undamped_critical_speeds_and_whirl_class() {
+    let r = rotor("kikuchi-three-disk.toml");
+    let refs = reference("kikuchi_fig6.json");
+    let list = refs["undamped_critical_speeds"].as_array().unwrap();
+    let expect: Vec<f64> = list.iter().map(|c| c["omega_str"].as_str().unwrap().parse().unwrap()).collect();
+    let got = critical_speeds(&r, CriticalQuery::First(expect.len())).unwrap();
+    let speeds: Vec<f64> = got.iter().map(|c| c.speed).collect();
+    compare("Kikuchi undamped critical speeds", &speeds, &expect, 1e-12);
+    let mut worst = 0.0f64;
+    for (k, (c, e)) in got.iter().zip(list).enumerate() {
+        assert_eq!(c.index, k + 1);
+        assert_eq!(c.whirl.name(), e["whirl"].as_str().unwrap(), "mode {}", k + 1);
+        let f = e["forward_energy_fraction"].as_f64().unwrap();
+        worst = worst.max((c.forward_fraction - f).abs());
+        assert!((c.forward_fraction - f).abs() < 1e-8, "mode {}: fraction {} vs {f}", k + 1, c.forward_fraction);
+    }
+    eprintln!("Kikuchi forward fractions: max abs error {worst:e}");
+}
