@@ -7,6 +7,7 @@
 pub mod assembly;
 pub mod kernels;
 pub mod model;
+pub mod reference;
 pub mod results;
 pub mod solvers;
 
