@@ -82,6 +82,25 @@ impl BandLu {
     /// A pivot is declared zero when `|u_kk| <= dofs * eps * max|a_ij|`: below that, the
     /// computed solution would carry no correct digits, so a typed error beats inf/NaN.
     pub fn factor<const N: usize>(&mut self, a: &BlockTridiagonal<N>) -> Result<(), LuError> {
+        self.factor_with(a, false)
+    }
+
+    /// As [`Self::factor`], but a pivot below the threshold is kept (an exactly zero one is
+    /// replaced by the threshold) instead of being an error: for inverse iteration, where the
+    /// matrix is singular on purpose and a huge solution is the point. Fails only on
+    /// non-finite entries.
+    pub fn factor_nearly_singular<const N: usize>(
+        &mut self,
+        a: &BlockTridiagonal<N>,
+    ) -> Result<(), LuError> {
+        self.factor_with(a, true)
+    }
+
+    fn factor_with<const N: usize>(
+        &mut self,
+        a: &BlockTridiagonal<N>,
+        keep_tiny: bool,
+    ) -> Result<(), LuError> {
         assert_eq!(
             N * a.nodes(),
             self.n,
@@ -118,7 +137,12 @@ impl BandLu {
                 }
             }
             self.piv[k] = p;
-            if best.is_nan() || best <= tiny {
+            if keep_tiny && best == 0.0 && tiny > 0.0 {
+                let kk = self.idx(k, k);
+                self.ab[kk] = Complex64::new(tiny, 0.0);
+            } else if keep_tiny && best.is_finite() && best > 0.0 {
+                // Keep it: inverse iteration wants the near-singular factor.
+            } else if best.is_nan() || best <= tiny {
                 return Err(LuError::Singular {
                     dof: k,
                     pivot: best,

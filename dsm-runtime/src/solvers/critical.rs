@@ -355,19 +355,22 @@ fn solve(
     Ok(all)
 }
 
-/// The count at `p`, moving `p` slightly inside `(lo, hi)` when the count is degenerate there.
+/// The count at `p`, moving `p` slightly inside `(lo, hi)` when the count is degenerate there
+/// (a sub-problem is singular exactly at `p`): first by a fraction of the interval, then by a
+/// few ulps, so that the steps never round away in a narrow interval.
 fn count_near(c: &mut Counter, p: f64, lo: f64, hi: f64) -> Result<(f64, usize), CriticalError> {
     let mut last = None;
-    for k in 0..12 {
+    let ulp = 4.0 * f64::EPSILON * p.abs().max(f64::MIN_POSITIVE);
+    for k in 0..16 {
+        let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+        let j = (k + 1) / 2;
+        let candidates = [p + sign * (hi - lo) * 1e-7 * j as f64, p + sign * ulp * j as f64];
         let q = if k == 0 {
             p
         } else {
-            let step = (hi - lo) * 1e-7 * (k as f64) * if k % 2 == 0 { 1.0 } else { -1.0 };
-            let q = p + step;
-            if q <= lo || q >= hi {
-                p + step * 1e-3
-            } else {
-                q
+            match candidates.into_iter().find(|&q| q > lo && q < hi && q != p) {
+                Some(q) => q,
+                None => continue,
             }
         };
         match c.count(q) {
@@ -377,7 +380,11 @@ fn count_near(c: &mut Counter, p: f64, lo: f64, hi: f64) -> Result<(f64, usize),
     }
     Err(CriticalError::Count {
         speed: p,
-        source: last.expect("at least one attempt"),
+        source: last.unwrap_or(CountError::Degenerate {
+            lambda: p,
+            omega: p,
+            what: "no representable speed left inside the interval".into(),
+        }),
     })
 }
 
@@ -507,7 +514,11 @@ fn polish(c: &mut Counter, iv: Interval) -> Result<f64, CriticalError> {
         if m <= iv.a || m >= iv.b {
             break;
         }
-        let (m, cm) = count_near(c, m, iv.a, iv.b)?;
+        // Within a few ulps of the root the count may be undecidable: then the interval is
+        // as narrow as the arithmetic allows.
+        let Ok((m, cm)) = count_near(c, m, iv.a, iv.b) else {
+            break;
+        };
         if cm == iv.ca {
             iv.a = m;
         } else {

@@ -20,7 +20,7 @@ pub(crate) fn null_vectors<const N: usize>(
     m: usize,
     fixed: impl Fn(usize) -> bool,
 ) -> Result<Vec<Vec<Complex64>>, super::LuError> {
-    lu.factor(k)?;
+    lu.factor_nearly_singular(k)?;
     let n = k.dim();
     // Deterministic start vectors with all free DOFs excited.
     let mut seed = 0x9E37_79B9_7F4A_7C15u64;
