@@ -19,6 +19,14 @@ struct Cli {
 enum Command {
     /// Steady-state unbalance response at one or many spin speeds.
     Response(cli::response::ResponseArgs),
+    /// Undamped synchronous critical speeds (certified: none missed), ascending.
+    Critical(cli::critical::CriticalArgs),
+    /// Undamped whirl speeds (natural frequencies) at one spin speed.
+    Whirl(cli::whirl::WhirlArgs),
+    /// Campbell diagram: whirl speeds over a grid of spin speeds.
+    Campbell(cli::campbell::CampbellArgs),
+    /// Mode shape of a critical speed or a whirl speed along the shaft.
+    Modes(cli::modes::ModesArgs),
 }
 
 fn main() -> ExitCode {
@@ -37,6 +45,10 @@ fn main() -> ExitCode {
     };
     let result = match &cli.command {
         Command::Response(args) => cli::response::run(args, &mut std::io::stdout().lock()),
+        Command::Critical(args) => cli::critical::run(args, &mut std::io::stdout().lock()),
+        Command::Whirl(args) => cli::whirl::run(args, &mut std::io::stdout().lock()),
+        Command::Campbell(args) => cli::campbell::run(args, &mut std::io::stdout().lock()),
+        Command::Modes(args) => cli::modes::run(args, &mut std::io::stdout().lock()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,4 +1,10 @@
 //! Subcommands of the `dsm` command line, one file each.
 
+pub mod campbell;
+pub mod critical;
 pub mod error;
+pub mod load;
+pub mod modes;
 pub mod response;
+pub mod roots;
+pub mod whirl;

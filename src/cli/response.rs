@@ -7,7 +7,7 @@ use dsm_runtime::solvers::{sweep_parallel, ResponseSweep};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// Arguments of `dsm response`.
 #[derive(Debug, Clone, Args)]
@@ -66,7 +66,7 @@ impl SpeedRange {
     }
 }
 
-fn parse_speeds(s: &str) -> Result<SpeedRange, String> {
+pub(crate) fn parse_speeds(s: &str) -> Result<SpeedRange, String> {
     let parts: Vec<&str> = s.split(':').collect();
     let [a, b, c] = parts.as_slice() else {
         return Err(format!("`{s}` is not START:STOP:COUNT"));
@@ -96,19 +96,9 @@ fn parse_speeds(s: &str) -> Result<SpeedRange, String> {
     })
 }
 
-/// Loads a rotor file.
-fn load_rotor(path: &Path) -> Result<Rotor, CliError> {
-    // TODO(loader): replace with `Rotor::from_file(path)` once the rotor-file loader (branch
-    // h3-file) is merged into main; until then no file can be read.
-    Err(CliError::BadInput(format!(
-        "{}: reading rotor files is not available in this build yet (the loader is not merged)",
-        path.display()
-    )))
-}
-
 /// Runs `dsm response`, writing to `out`.
 pub fn run(args: &ResponseArgs, out: &mut impl Write) -> Result<(), CliError> {
-    let rotor = load_rotor(&args.rotor)?;
+    let rotor = super::load::load_rotor(&args.rotor)?;
     execute(args, &rotor, out)
 }
 
