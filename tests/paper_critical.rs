@@ -124,15 +124,21 @@ fn table1_other_beam_theories() {
 }
 
 #[test]
-fn table1_rayleigh_forward_critical_speeds_are_finitely_many() {
-    // With rotary inertia and no shear, gyroscopic stiffening leaves only finitely many
-    // forward critical speeds: the count saturates, First(n) returns what exists.
+fn first_n_and_below_w_agree_beyond_the_reference_lists() {
+    // The reference lists stop at some speed; the count goes on. `First(n)` and `Below(w)` must
+    // return the same roots, and the first ones must be the reference's.
     let r = rotor("raffa-vatta-fig4.toml").with_theory(BeamTheory::Rayleigh);
     let refs = reference("fig4_table1.json");
     let expect = numbers(&refs["other_theories_same_geometry"]["rayleigh"]["forward"]);
-    let got = critical_speeds_in(&r, CriticalQuery::First(50), Direction::Forward).unwrap();
-    eprintln!("Rayleigh forward: {} roots, last {}", got.len(), got.last().unwrap().speed);
-    assert!(got.len() >= expect.len());
+    let first = critical_speeds_in(&r, CriticalQuery::First(30), Direction::Forward).unwrap();
+    assert_eq!(first.len(), 30);
+    let speeds: Vec<f64> = first.iter().map(|c| c.speed).collect();
+    compare("Rayleigh forward, first 9 of 30", &speeds[..expect.len()], &expect, 1e-12);
+    let below = critical_speeds_in(&r, CriticalQuery::Below(speeds[29]), Direction::Forward).unwrap();
+    assert_eq!(below.len(), 30);
+    for (a, b) in below.iter().zip(&first) {
+        assert_eq!((a.index, a.speed), (b.index, b.speed));
+    }
 }
 
 #[test]

@@ -37,6 +37,7 @@ use super::bracket::{brent, BracketError};
 use super::clamped_count::CountError;
 use super::count::{Branch, BranchForm, Counter, Spin};
 use super::null_vector::null_vectors;
+use super::refine::split_near_poles;
 use super::band_lu::BandLu;
 use crate::assembly::{is_fixed, ComplexForm, PlaneForm};
 use crate::model::{BearingCoefficients, BearingLaw, Rotor, RotorError, SupportKind};
@@ -454,10 +455,26 @@ fn branch_roots(c: &mut Counter, query: CriticalQuery) -> Result<Vec<Root>, Crit
     singles.sort_by(|x, y| x.a.total_cmp(&y.a));
     let mut out = Vec::new();
     for iv in singles {
-        let speed = polish(c, iv)?;
         let multiplicity = iv.ca.abs_diff(iv.cb);
         let first = iv.ca.min(iv.cb) + 1;
-        let modes = mode_shapes(c, speed, multiplicity)?;
+        let iv = narrow(c, iv)?;
+        // Polish on a rotor without element poles next to the root (see `refine`).
+        let widened = (iv.a * (1.0 - POLE_MARGIN), iv.b * (1.0 + POLE_MARGIN));
+        let (speed, modes) = match split_near_poles(c.rotor(), c.branch(), widened.0, widened.1) {
+            Some(refined) => {
+                let mut rc = Counter::new(&refined.rotor, c.branch());
+                let speed = polish(&mut rc, iv)?;
+                let modes = mode_shapes(&mut rc, speed, multiplicity)?
+                    .into_iter()
+                    .map(|m| original_nodes(m, &refined.node_of))
+                    .collect::<Vec<_>>();
+                (speed, modes)
+            }
+            None => {
+                let speed = polish(c, iv)?;
+                (speed, mode_shapes(c, speed, multiplicity)?)
+            }
+        };
         for (k, mode) in modes.into_iter().enumerate() {
             let index = first + k;
             if wanted.is_some_and(|n| index > n) {
@@ -485,6 +502,36 @@ fn count_at_end(c: &mut Counter, w: f64) -> Result<usize, CriticalError> {
             Ok(n)
         }
     }
+}
+
+/// Elements with a clamped-clamped root within this relative distance of a root are split
+/// before polishing it (see `refine`): the root is then found to about `eps / POLE_MARGIN`.
+const POLE_MARGIN: f64 = 1e-2;
+
+/// The mode shape of a refined rotor restricted to the original nodes.
+fn original_nodes(mut m: ModeShape, node_of: &[usize]) -> ModeShape {
+    m.nodes = node_of
+        .iter()
+        .enumerate()
+        .map(|(k, &r)| NodeResponse { node: k, ..m.nodes[r] })
+        .collect();
+    m
+}
+
+/// Narrows a single-root interval by the count to 1e-3 relative, so the root function varies
+/// over few decades inside it and element poles nearby are easy to spot.
+fn narrow(c: &mut Counter, iv: Interval) -> Result<Interval, CriticalError> {
+    let mut iv = iv;
+    while iv.ca.abs_diff(iv.cb) == 1 && iv.b - iv.a > 1e-3 * iv.b {
+        let m = if iv.a > 0.0 && iv.b > 4.0 * iv.a { (iv.a * iv.b).sqrt() } else { 0.5 * (iv.a + iv.b) };
+        let (m, cm) = count_near(c, m, iv.a, iv.b)?;
+        if cm == iv.ca {
+            iv.a = m;
+        } else {
+            iv.b = m;
+        }
+    }
+    Ok(iv)
 }
 
 /// Polishes the root in `iv` (exactly one root, or a cluster narrower than rounding).

@@ -9,6 +9,7 @@ pub mod count;
 pub mod critical;
 pub(crate) mod dense_block;
 pub(crate) mod null_vector;
+pub(crate) mod refine;
 pub mod response;
 pub mod unbalance;
 
