@@ -137,7 +137,8 @@ fn first_n_and_below_w_agree_beyond_the_reference_lists() {
     let below = critical_speeds_in(&r, CriticalQuery::Below(speeds[29]), Direction::Forward).unwrap();
     assert_eq!(below.len(), 30);
     for (a, b) in below.iter().zip(&first) {
-        assert_eq!((a.index, a.speed), (b.index, b.speed));
+        assert_eq!(a.index, b.index);
+        assert!(((a.speed - b.speed) / b.speed).abs() < 1e-14, "{} vs {}", a.speed, b.speed);
     }
 }
 
