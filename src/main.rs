@@ -17,10 +17,20 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Reproduce the examples of Raffa & Vatta (1996): Table 1, Table 2, Figs. 6 and 8.
+    Paper(cli::paper::PaperArgs),
     /// Dynamic stiffness matrices of one uniform shaft element (JSON).
     Element(cli::element::ElementArgs),
     /// Steady-state unbalance response at one or many spin speeds.
     Response(cli::response::ResponseArgs),
+    /// Undamped synchronous critical speeds (certified: none missed), ascending.
+    Critical(cli::critical::CriticalArgs),
+    /// Undamped whirl speeds (natural frequencies) at one spin speed.
+    Whirl(cli::whirl::WhirlArgs),
+    /// Campbell diagram: whirl speeds over a grid of spin speeds.
+    Campbell(cli::campbell::CampbellArgs),
+    /// Mode shape of a critical speed or a whirl speed along the shaft.
+    Modes(cli::modes::ModesArgs),
 }
 
 fn main() -> ExitCode {
@@ -38,8 +48,13 @@ fn main() -> ExitCode {
         }
     };
     let result = match &cli.command {
+        Command::Paper(args) => cli::paper::run(args, &mut std::io::stdout().lock()),
         Command::Element(args) => cli::element::run(args, &mut std::io::stdout().lock()),
         Command::Response(args) => cli::response::run(args, &mut std::io::stdout().lock()),
+        Command::Critical(args) => cli::critical::run(args, &mut std::io::stdout().lock()),
+        Command::Whirl(args) => cli::whirl::run(args, &mut std::io::stdout().lock()),
+        Command::Campbell(args) => cli::campbell::run(args, &mut std::io::stdout().lock()),
+        Command::Modes(args) => cli::modes::run(args, &mut std::io::stdout().lock()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,5 +1,12 @@
 //! Subcommands of the `dsm` command line, one file each.
 
+pub mod campbell;
+pub mod critical;
 pub mod element;
 pub mod error;
+pub mod load;
+pub mod modes;
+pub mod paper;
 pub mod response;
+pub mod roots;
+pub mod whirl;

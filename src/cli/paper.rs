@@ -4,7 +4,7 @@
 use super::error::CliError;
 use clap::Args;
 use dsm_runtime::reference::fe::{self, FeModel, Mesh};
-use dsm_runtime::solvers::Sweeper;
+use dsm_runtime::solvers::{critical_speeds_in, CriticalQuery, Direction, Sweeper};
 use dsm_runtime::{BeamTheory, Rotor};
 use std::io::Write;
 
@@ -101,7 +101,8 @@ fn table1(out: &mut impl Write) -> Result<(), CliError> {
 
 /// The first ten forward critical speeds by the dynamic stiffness method.
 fn dsm_table1(rotor: &Rotor) -> Result<Vec<f64>, CliError> {
-    crate::cli::critical::first_forward(rotor, 10)
+    let roots = critical_speeds_in(rotor, CriticalQuery::First(10), Direction::Forward).map_err(failed)?;
+    Ok(roots.into_iter().map(|r| r.speed).collect())
 }
 
 fn table2(out: &mut impl Write) -> Result<(), CliError> {
