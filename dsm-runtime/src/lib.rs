@@ -12,3 +12,8 @@ pub mod results;
 pub mod solvers;
 
 pub use model::*;
+
+/// The workspace README, compiled so that its Rust example is a doctest.
+#[doc = include_str!("../../README.md")]
+#[allow(dead_code)]
+mod readme {}
