@@ -7,6 +7,9 @@
 //! so the caller checks the normwise backward error of every solve and falls back to the
 //! banded LU ([`super::band_lu::BandLu`]) when it is not at rounding level.
 
+// Index loops mirror the block formulas; iterator chains would obscure them.
+#![allow(clippy::needless_range_loop)]
+
 use crate::assembly::BlockTridiagonal;
 use num_complex::Complex64;
 
