@@ -45,10 +45,15 @@ fn compare(what: &str, got: &[f64], expect: &[f64], tol: f64) -> f64 {
     for (k, (g, e)) in got.iter().zip(expect).enumerate() {
         let rel = ((g - e) / e).abs();
         worst = worst.max(rel);
-        if rel > tol { eprintln!("{what} #{}: {g} vs {e} (rel {rel:e})", k + 1); }
+        if rel > tol {
+            eprintln!("{what} #{}: {g} vs {e} (rel {rel:e})", k + 1);
+        }
     }
     eprintln!("{what}: max rel error {worst:e}");
-    assert!(worst <= tol, "{what}: max rel error {worst:e} above {tol:e}");
+    assert!(
+        worst <= tol,
+        "{what}: max rel error {worst:e} above {tol:e}"
+    );
     worst
 }
 
@@ -70,7 +75,12 @@ fn table1_forward_critical_speeds() {
     for row in refs["table1"].as_array().unwrap() {
         let k = row["mode"].as_u64().unwrap() as usize - 1;
         let p = row["paper_dsm"].as_f64().unwrap();
-        assert!(((speeds[k] - p) / p).abs() < 5e-4, "mode {}: {} vs paper {p}", k + 1, speeds[k]);
+        assert!(
+            ((speeds[k] - p) / p).abs() < 5e-4,
+            "mode {}: {} vs paper {p}",
+            k + 1,
+            speeds[k]
+        );
     }
 }
 
@@ -79,7 +89,8 @@ fn table1_backward_critical_speeds() {
     let r = rotor("raffa-vatta-fig4.toml");
     let refs = reference("fig4_table1.json");
     let expect = numbers(&refs["backward_critical_speeds_str"]);
-    let got = critical_speeds_in(&r, CriticalQuery::First(expect.len()), Direction::Backward).unwrap();
+    let got =
+        critical_speeds_in(&r, CriticalQuery::First(expect.len()), Direction::Backward).unwrap();
     let speeds: Vec<f64> = got.iter().map(|c| c.speed).collect();
     compare("Table 1 backward", &speeds, &expect, 1e-12);
     assert!(got.iter().all(|c| c.whirl == WhirlClass::Backward));
@@ -103,9 +114,17 @@ fn table1_other_beam_theories() {
         ("euler", BeamTheory::EulerBernoulli),
     ] {
         let rt = r.with_theory(theory);
-        for (dir, direction) in [("forward", Direction::Forward), ("backward", Direction::Backward)] {
+        for (dir, direction) in [
+            ("forward", Direction::Forward),
+            ("backward", Direction::Backward),
+        ] {
             let expect = numbers(&other[name][dir]);
-            let got = critical_speeds_in(&rt, CriticalQuery::Below(expect.last().unwrap() * 1.0001), direction).unwrap();
+            let got = critical_speeds_in(
+                &rt,
+                CriticalQuery::Below(expect.last().unwrap() * 1.0001),
+                direction,
+            )
+            .unwrap();
             let speeds: Vec<f64> = got.iter().map(|c| c.speed).collect();
             if name == "euler" {
                 // The reference's first Euler-Bernoulli roots differ from ours by 4.5e-10
@@ -115,7 +134,12 @@ fn table1_other_beam_theories() {
                 // with the direct transcription of Eq. 17 to 4e-16, so we take those two
                 // reference entries to be loosely converged and hold them to 1e-9 only.
                 compare(&format!("euler {dir} #1"), &speeds[..1], &expect[..1], 1e-9);
-                compare(&format!("euler {dir} #2.."), &speeds[1..], &expect[1..], 1e-12);
+                compare(
+                    &format!("euler {dir} #2.."),
+                    &speeds[1..],
+                    &expect[1..],
+                    1e-12,
+                );
                 continue;
             }
             compare(&format!("{name} {dir}"), &speeds, &expect, 1e-12);
@@ -133,12 +157,23 @@ fn first_n_and_below_w_agree_beyond_the_reference_lists() {
     let first = critical_speeds_in(&r, CriticalQuery::First(30), Direction::Forward).unwrap();
     assert_eq!(first.len(), 30);
     let speeds: Vec<f64> = first.iter().map(|c| c.speed).collect();
-    compare("Rayleigh forward, first 9 of 30", &speeds[..expect.len()], &expect, 1e-12);
-    let below = critical_speeds_in(&r, CriticalQuery::Below(speeds[29]), Direction::Forward).unwrap();
+    compare(
+        "Rayleigh forward, first 9 of 30",
+        &speeds[..expect.len()],
+        &expect,
+        1e-12,
+    );
+    let below =
+        critical_speeds_in(&r, CriticalQuery::Below(speeds[29]), Direction::Forward).unwrap();
     assert_eq!(below.len(), 30);
     for (a, b) in below.iter().zip(&first) {
         assert_eq!(a.index, b.index);
-        assert!(((a.speed - b.speed) / b.speed).abs() < 1e-14, "{} vs {}", a.speed, b.speed);
+        assert!(
+            ((a.speed - b.speed) / b.speed).abs() < 1e-14,
+            "{} vs {}",
+            a.speed,
+            b.speed
+        );
     }
 }
 
@@ -150,13 +185,37 @@ fn table1_whirl_speeds() {
         let spin = case["spin"].as_f64().unwrap();
         let fwd = numbers(&case["forward"]);
         let bwd: Vec<f64> = numbers(&case["backward"]).iter().map(|x| -x).collect();
-        let got = whirl_speeds_in(&r, spin, CriticalQuery::First(fwd.len()), Direction::Forward).unwrap();
+        let got = whirl_speeds_in(
+            &r,
+            spin,
+            CriticalQuery::First(fwd.len()),
+            Direction::Forward,
+        )
+        .unwrap();
         let speeds: Vec<f64> = got.iter().map(|w| w.speed).collect();
-        compare(&format!("whirl forward at spin {spin}"), &speeds, &fwd, 1e-12);
-        let got = whirl_speeds_in(&r, spin, CriticalQuery::First(bwd.len()), Direction::Backward).unwrap();
+        compare(
+            &format!("whirl forward at spin {spin}"),
+            &speeds,
+            &fwd,
+            1e-12,
+        );
+        let got = whirl_speeds_in(
+            &r,
+            spin,
+            CriticalQuery::First(bwd.len()),
+            Direction::Backward,
+        )
+        .unwrap();
         let speeds: Vec<f64> = got.iter().map(|w| w.speed).collect();
-        compare(&format!("whirl backward at spin {spin}"), &speeds, &bwd, 1e-12);
-        assert!(got.iter().all(|w| w.whirl == WhirlClass::Backward && w.spin == spin));
+        compare(
+            &format!("whirl backward at spin {spin}"),
+            &speeds,
+            &bwd,
+            1e-12,
+        );
+        assert!(got
+            .iter()
+            .all(|w| w.whirl == WhirlClass::Backward && w.spin == spin));
         // Together: forward and backward interleaved by speed; at zero spin they coincide.
         let both = whirl_speeds(&r, spin, CriticalQuery::First(2 * fwd.len())).unwrap();
         assert!(both.windows(2).all(|p| p[0].speed <= p[1].speed));
@@ -170,9 +229,20 @@ fn synchronous_line_crosses_whirl_curves_at_critical_speeds() {
     let r = rotor("raffa-vatta-fig4.toml");
     let crit = critical_speeds_in(&r, CriticalQuery::First(4), Direction::Forward).unwrap();
     for c in &crit {
-        let ws = whirl_speeds_in(&r, c.speed, CriticalQuery::Below(c.speed * 1.01), Direction::Forward).unwrap();
+        let ws = whirl_speeds_in(
+            &r,
+            c.speed,
+            CriticalQuery::Below(c.speed * 1.01),
+            Direction::Forward,
+        )
+        .unwrap();
         let w = ws.iter().find(|w| w.index == c.index).unwrap();
-        assert!(((w.speed - c.speed) / c.speed).abs() < 1e-12, "{} vs {}", w.speed, c.speed);
+        assert!(
+            ((w.speed - c.speed) / c.speed).abs() < 1e-12,
+            "{} vs {}",
+            w.speed,
+            c.speed
+        );
     }
 }
 
@@ -181,17 +251,30 @@ fn kikuchi_undamped_critical_speeds_and_whirl_class() {
     let r = rotor("kikuchi-three-disk.toml");
     let refs = reference("kikuchi_fig6.json");
     let list = refs["undamped_critical_speeds"].as_array().unwrap();
-    let expect: Vec<f64> = list.iter().map(|c| c["omega_str"].as_str().unwrap().parse().unwrap()).collect();
+    let expect: Vec<f64> = list
+        .iter()
+        .map(|c| c["omega_str"].as_str().unwrap().parse().unwrap())
+        .collect();
     let got = critical_speeds(&r, CriticalQuery::First(expect.len())).unwrap();
     let speeds: Vec<f64> = got.iter().map(|c| c.speed).collect();
     compare("Kikuchi undamped critical speeds", &speeds, &expect, 1e-12);
     let mut worst = 0.0f64;
     for (k, (c, e)) in got.iter().zip(list).enumerate() {
         assert_eq!(c.index, k + 1);
-        assert_eq!(c.whirl.name(), e["whirl"].as_str().unwrap(), "mode {}", k + 1);
+        assert_eq!(
+            c.whirl.name(),
+            e["whirl"].as_str().unwrap(),
+            "mode {}",
+            k + 1
+        );
         let f = e["forward_energy_fraction"].as_f64().unwrap();
         worst = worst.max((c.forward_fraction - f).abs());
-        assert!((c.forward_fraction - f).abs() < 1e-8, "mode {}: fraction {} vs {f}", k + 1, c.forward_fraction);
+        assert!(
+            (c.forward_fraction - f).abs() < 1e-8,
+            "mode {}: fraction {} vs {f}",
+            k + 1,
+            c.forward_fraction
+        );
     }
     eprintln!("Kikuchi forward fractions: max abs error {worst:e}");
 }

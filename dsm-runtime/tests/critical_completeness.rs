@@ -18,7 +18,10 @@ use proptest::prelude::*;
 struct Rng(u64);
 impl Rng {
     fn unit(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((self.0 >> 11) as f64) / ((1u64 << 53) as f64)
     }
     fn range(&mut self, a: f64, b: f64) -> f64 {
@@ -40,12 +43,21 @@ fn random_rotor(seed: u64) -> Rotor {
         g.unit();
     }
     let theory = BeamTheory::ALL[g.below(4)];
-    let mat = Material::with_poisson(g.range(1.6e11, 2.2e11), g.range(2700.0, 8000.0), g.range(0.25, 0.33)).unwrap();
+    let mat = Material::with_poisson(
+        g.range(1.6e11, 2.2e11),
+        g.range(2700.0, 8000.0),
+        g.range(0.25, 0.33),
+    )
+    .unwrap();
     let n_el = 1 + g.below(4);
     let elements: Vec<ShaftElement> = (0..n_el)
         .map(|_| {
             let od = g.range(0.015, 0.08);
-            let id = if g.unit() < 0.5 { 0.0 } else { od * g.range(0.2, 0.8) };
+            let id = if g.unit() < 0.5 {
+                0.0
+            } else {
+                od * g.range(0.2, 0.8)
+            };
             ShaftElement::new(g.range(0.05, 0.6), od, id, mat, None, theory).unwrap()
         })
         .collect();
@@ -65,9 +77,23 @@ fn random_rotor(seed: u64) -> Rotor {
         let c = if anisotropic {
             let kyy = kxx * g.range(0.2, 1.0);
             let kxy = g.range(-0.4, 0.4) * (kxx * kyy).sqrt();
-            BearingCoefficients { kxx, kyy, kxy, kyx: kxy, cxx: 100.0, cyy: 50.0, ..Default::default() }
+            BearingCoefficients {
+                kxx,
+                kyy,
+                kxy,
+                kyx: kxy,
+                cxx: 100.0,
+                cyy: 50.0,
+                ..Default::default()
+            }
         } else {
-            BearingCoefficients { kxx, kyy: kxx, cxx: 300.0, cyy: 300.0, ..Default::default() }
+            BearingCoefficients {
+                kxx,
+                kyy: kxx,
+                cxx: 300.0,
+                cyy: 300.0,
+                ..Default::default()
+            }
         };
         Bearing::constant(node, c).unwrap()
     };
@@ -88,22 +114,42 @@ fn random_rotor(seed: u64) -> Rotor {
         }
         1 => {
             let (a, b) = two(&mut g);
-            supports.push(Support { node: a, kind: SupportKind::Pinned });
-            supports.push(Support { node: b, kind: SupportKind::Pinned });
+            supports.push(Support {
+                node: a,
+                kind: SupportKind::Pinned,
+            });
+            supports.push(Support {
+                node: b,
+                kind: SupportKind::Pinned,
+            });
         }
         2 => {
             // (A clamped last node trips an index bug in the FE reference's real-plane
             // forward-fraction helper, so anisotropic rotors are clamped at node 0.)
-            let end = if g.unit() < 0.5 || anisotropic { 0 } else { nodes - 1 };
-            supports.push(Support { node: end, kind: SupportKind::Clamped });
+            let end = if g.unit() < 0.5 || anisotropic {
+                0
+            } else {
+                nodes - 1
+            };
+            supports.push(Support {
+                node: end,
+                kind: SupportKind::Clamped,
+            });
             if g.unit() < 0.5 {
-                let other = if end == 0 { 1 + g.below(nodes - 1) } else { g.below(nodes - 1) };
+                let other = if end == 0 {
+                    1 + g.below(nodes - 1)
+                } else {
+                    g.below(nodes - 1)
+                };
                 bearings.push(bearing(&mut g, other));
             }
         }
         _ => {
             let (a, b) = two(&mut g);
-            supports.push(Support { node: a, kind: SupportKind::Pinned });
+            supports.push(Support {
+                node: a,
+                kind: SupportKind::Pinned,
+            });
             bearings.push(bearing(&mut g, b));
         }
     }
@@ -123,24 +169,45 @@ fn fe_roots(rotor: &Rotor, per_element: usize, spin: Option<f64>) -> Vec<f64> {
             v.extend(fe::critical_speeds(&model, fe::Whirl::Backward).unwrap());
             v
         }
-        (false, None) => fe::critical_speeds_real_plane(&model).unwrap().iter().map(|c| c.speed).collect(),
+        (false, None) => fe::critical_speeds_real_plane(&model)
+            .unwrap()
+            .iter()
+            .map(|c| c.speed)
+            .collect(),
         (true, Some(s)) => {
             let w = fe::whirl_speeds(&model, s).unwrap();
-            w.forward.iter().chain(&w.backward).map(|x| x.abs()).collect()
+            w.forward
+                .iter()
+                .chain(&w.backward)
+                .map(|x| x.abs())
+                .collect()
         }
-        (false, Some(s)) => fe::whirl_speeds_real_plane(&model, s).unwrap().iter().map(|c| c.speed).collect(),
+        (false, Some(s)) => fe::whirl_speeds_real_plane(&model, s)
+            .unwrap()
+            .iter()
+            .map(|c| c.speed)
+            .collect(),
     };
     v.sort_by(f64::total_cmp);
     v
 }
 
 /// Checks the DSM roots `dsm` (the lowest ones, ascending) against the FE model.
-fn matches_fe(rotor: &Rotor, dsm: &[f64], spin: Option<f64>, what: &str) -> Result<usize, TestCaseError> {
+fn matches_fe(
+    rotor: &Rotor,
+    dsm: &[f64],
+    spin: Option<f64>,
+    what: &str,
+) -> Result<usize, TestCaseError> {
     let fine = fe_roots(rotor, FINE, spin);
     let coarse = fe_roots(rotor, FINE / 2, spin);
     // Converged: the two meshes agree to 1e-4 on every root up to n.
     let mut n = 0;
-    while n < dsm.len() && n < fine.len() && n < coarse.len() && ((fine[n] - coarse[n]) / fine[n]).abs() < 1e-4 {
+    while n < dsm.len()
+        && n < fine.len()
+        && n < coarse.len()
+        && ((fine[n] - coarse[n]) / fine[n]).abs() < 1e-4
+    {
         n += 1;
     }
     // Largest m <= n with a clear gap after root m - 1 (DSM and FE): the bound goes there.
@@ -158,11 +225,29 @@ fn matches_fe(rotor: &Rotor, dsm: &[f64], spin: Option<f64>, what: &str) -> Resu
     let fe_below = fine.iter().filter(|&&x| x < bound).count();
     let dsm_below = dsm.iter().filter(|&&x| x < bound).count();
     prop_assert_eq!(dsm_below, m);
-    prop_assert_eq!(fe_below, m, "{}: FE has {} roots below {}, DSM {}: dsm {:?} fe {:?}", what, fe_below, bound, m, dsm, &fine[..fine.len().min(12)]);
+    prop_assert_eq!(
+        fe_below,
+        m,
+        "{}: FE has {} roots below {}, DSM {}: dsm {:?} fe {:?}",
+        what,
+        fe_below,
+        bound,
+        m,
+        dsm,
+        &fine[..fine.len().min(12)]
+    );
     for k in 0..m {
         let tol = 2e-4_f64.max(4.0 * ((fine[k] - coarse[k]) / fine[k]).abs());
         let rel = ((dsm[k] - fine[k]) / fine[k]).abs();
-        prop_assert!(rel < tol, "{}: root {} dsm {} fe {} (rel {:e})", what, k + 1, dsm[k], fine[k], rel);
+        prop_assert!(
+            rel < tol,
+            "{}: root {} dsm {} fe {} (rel {:e})",
+            what,
+            k + 1,
+            dsm[k],
+            fine[k],
+            rel
+        );
     }
     Ok(m)
 }

@@ -85,37 +85,71 @@ pub fn execute(args: &CampbellArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
             .spins
             .iter()
             .zip(&d.whirl)
-            .map(|(&spin, ws)| JsonPoint { spin, whirl_speeds: ws.iter().map(JsonWhirl::from).collect() })
+            .map(|(&spin, ws)| JsonPoint {
+                spin,
+                whirl_speeds: ws.iter().map(JsonWhirl::from).collect(),
+            })
             .collect();
         // Anisotropic rotors have one branch: a curve is its index, whatever the class.
         let isotropic = rotor.is_isotropic();
         let curves = if isotropic {
             curve_keys(&d)
                 .into_iter()
-                .map(|(c, i)| JsonCurve { whirl: c.name(), index: i, speeds: d.curve(Some(c), i) })
+                .map(|(c, i)| JsonCurve {
+                    whirl: c.name(),
+                    index: i,
+                    speeds: d.curve(Some(c), i),
+                })
                 .collect()
         } else {
             let mut idx: Vec<usize> = d.whirl.iter().flatten().map(|w| w.index).collect();
             idx.sort_unstable();
             idx.dedup();
-            idx.into_iter().map(|i| JsonCurve { whirl: "any", index: i, speeds: d.curve(None, i) }).collect()
+            idx.into_iter()
+                .map(|i| JsonCurve {
+                    whirl: "any",
+                    index: i,
+                    speeds: d.curve(None, i),
+                })
+                .collect()
         };
-        serde_json::to_writer(&mut *out, &JsonOut { spins: d.spins.clone(), points, curves })
-            .map_err(|e| CliError::Failed(e.to_string()))?;
+        serde_json::to_writer(
+            &mut *out,
+            &JsonOut {
+                spins: d.spins.clone(),
+                points,
+                curves,
+            },
+        )
+        .map_err(|e| CliError::Failed(e.to_string()))?;
         writeln!(out)?;
     } else if args.csv {
         writeln!(out, "spin,index,whirl,speed,forward_fraction")?;
         for (spin, ws) in d.spins.iter().zip(&d.whirl) {
             for w in ws {
-                writeln!(out, "{:e},{},{},{:e},{:e}", spin, w.index, w.whirl, w.speed, w.forward_fraction)?;
+                writeln!(
+                    out,
+                    "{:e},{},{},{:e},{:e}",
+                    spin, w.index, w.whirl, w.speed, w.forward_fraction
+                )?;
             }
         }
     } else {
-        writeln!(out, "Campbell diagram of {}: whirl speeds [rad/s] (index/whirl)", rotor.name)?;
+        writeln!(
+            out,
+            "Campbell diagram of {}: whirl speeds [rad/s] (index/whirl)",
+            rotor.name
+        )?;
         for (spin, ws) in d.spins.iter().zip(&d.whirl) {
             write!(out, "spin {spin:>12.4}:")?;
             for w in ws {
-                write!(out, "  {:.6e} ({}{})", w.speed, w.index, &w.whirl.name()[..1])?;
+                write!(
+                    out,
+                    "  {:.6e} ({}{})",
+                    w.speed,
+                    w.index,
+                    &w.whirl.name()[..1]
+                )?;
             }
             writeln!(out)?;
         }
@@ -135,11 +169,15 @@ mod tests {
     }
 
     fn parse(argv: &[&str]) -> Result<CampbellArgs, clap::Error> {
-        Wrap::try_parse_from(std::iter::once("dsm-campbell").chain(argv.iter().copied())).map(|w| w.args)
+        Wrap::try_parse_from(std::iter::once("dsm-campbell").chain(argv.iter().copied()))
+            .map(|w| w.args)
     }
 
     fn fig4() -> String {
-        format!("{}/rotors/raffa-vatta-fig4.toml", env!("CARGO_MANIFEST_DIR"))
+        format!(
+            "{}/rotors/raffa-vatta-fig4.toml",
+            env!("CARGO_MANIFEST_DIR")
+        )
     }
 
     #[test]
@@ -150,7 +188,10 @@ mod tests {
         let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
         assert_eq!(v["spins"].as_array().unwrap().len(), 7);
         let curves = v["curves"].as_array().unwrap();
-        let f1 = curves.iter().find(|c| c["whirl"] == "forward" && c["index"] == 1).unwrap();
+        let f1 = curves
+            .iter()
+            .find(|c| c["whirl"] == "forward" && c["index"] == 1)
+            .unwrap();
         let s = f1["speeds"].as_array().unwrap();
         // fig4_table1.json: first forward whirl speed 55.46 at spin 0, 116.82 at 500, 138.42 at 3000.
         assert!((s[0].as_f64().unwrap() / 55.46349506893993 - 1.0).abs() < 1e-12);

@@ -47,14 +47,23 @@ pub fn run(args: &CriticalArgs, out: &mut impl Write) -> Result<(), CliError> {
 
 /// `dsm critical` on an already loaded rotor.
 pub fn execute(args: &CriticalArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
-    let speeds = critical_speeds_in(rotor, args.select.query()?, args.select.direction()).map_err(cli_error)?;
+    let speeds = critical_speeds_in(rotor, args.select.query()?, args.select.direction())
+        .map_err(cli_error)?;
     if args.json {
         write_json(&speeds, out)
     } else {
         writeln!(out, "undamped critical speeds of {} [rad/s]", rotor.name)?;
-        writeln!(out, "index  {:>24}  {:>8}  {:>16}", "speed", "whirl", "forward fraction")?;
+        writeln!(
+            out,
+            "index  {:>24}  {:>8}  {:>16}",
+            "speed", "whirl", "forward fraction"
+        )?;
         for c in &speeds {
-            writeln!(out, "{:>5}  {:>24.17e}  {:>8}  {:>16.6}", c.index, c.speed, c.whirl, c.forward_fraction)?;
+            writeln!(
+                out,
+                "{:>5}  {:>24.17e}  {:>8}  {:>16.6}",
+                c.index, c.speed, c.whirl, c.forward_fraction
+            )?;
         }
         Ok(())
     }
@@ -63,9 +72,15 @@ pub fn execute(args: &CriticalArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
 fn write_json(speeds: &[CriticalSpeed], out: &mut impl Write) -> Result<(), CliError> {
     let critical_speeds = speeds
         .iter()
-        .map(|c| JsonCritical { index: c.index, speed: c.speed, whirl: c.whirl.name(), forward_fraction: c.forward_fraction })
+        .map(|c| JsonCritical {
+            index: c.index,
+            speed: c.speed,
+            whirl: c.whirl.name(),
+            forward_fraction: c.forward_fraction,
+        })
         .collect();
-    serde_json::to_writer(&mut *out, &JsonOut { critical_speeds }).map_err(|e| CliError::Failed(e.to_string()))?;
+    serde_json::to_writer(&mut *out, &JsonOut { critical_speeds })
+        .map_err(|e| CliError::Failed(e.to_string()))?;
     writeln!(out)?;
     Ok(())
 }
@@ -82,11 +97,15 @@ mod tests {
     }
 
     fn parse(argv: &[&str]) -> Result<CriticalArgs, clap::Error> {
-        Wrap::try_parse_from(std::iter::once("dsm-critical").chain(argv.iter().copied())).map(|w| w.args)
+        Wrap::try_parse_from(std::iter::once("dsm-critical").chain(argv.iter().copied()))
+            .map(|w| w.args)
     }
 
     fn fig4() -> String {
-        format!("{}/rotors/raffa-vatta-fig4.toml", env!("CARGO_MANIFEST_DIR"))
+        format!(
+            "{}/rotors/raffa-vatta-fig4.toml",
+            env!("CARGO_MANIFEST_DIR")
+        )
     }
 
     #[test]
@@ -97,8 +116,8 @@ mod tests {
         let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
         let list = v["critical_speeds"].as_array().unwrap();
         assert_eq!(list.len(), 5);
-        // Table 1, first forward critical speed (40-digit reference 69.829723137777295817).
-        assert!((list[0]["speed"].as_f64().unwrap() / 69.829723137777295817 - 1.0).abs() < 1e-12);
+        // Table 1, first forward critical speed (40-digit reference 69.829_723_137_777_3).
+        assert!((list[0]["speed"].as_f64().unwrap() / 69.829_723_137_777_3 - 1.0).abs() < 1e-12);
         assert_eq!(list[0]["index"], 1);
         assert_eq!(list[0]["whirl"], "forward");
         assert_eq!(list[0]["forward_fraction"], 1.0);
@@ -112,9 +131,17 @@ mod tests {
         let mut out = Vec::new();
         run(&args, &mut out).unwrap();
         let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
-        let whirl: Vec<&str> = v["critical_speeds"].as_array().unwrap().iter().map(|c| c["whirl"].as_str().unwrap()).collect();
+        let whirl: Vec<&str> = v["critical_speeds"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c["whirl"].as_str().unwrap())
+            .collect();
         // 46.6 (b), 69.8 (f), 205.5 (b), 934.6 (f), 936.9 (b).
-        assert_eq!(whirl, ["backward", "forward", "backward", "forward", "backward"]);
+        assert_eq!(
+            whirl,
+            ["backward", "forward", "backward", "forward", "backward"]
+        );
         let args = parse(&[&fig4(), "--count", "3"]).unwrap();
         let mut out = Vec::new();
         run(&args, &mut out).unwrap();

@@ -21,7 +21,12 @@ pub struct ModesArgs {
     #[arg(long, value_name = "I")]
     pub critical: Option<usize>,
     /// Spin speed [rad/s] for `--whirl`.
-    #[arg(long, value_name = "OMEGA", requires = "whirl", allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "OMEGA",
+        requires = "whirl",
+        allow_negative_numbers = true
+    )]
     pub spin: Option<f64>,
     /// The I-th whirl speed at `--spin`, counting from 1 in the ascending list of `dsm whirl`.
     #[arg(long, value_name = "I", requires = "spin")]
@@ -89,29 +94,38 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
             Ok(i)
         }
     };
-    let (index, class, fraction, mode): (usize, WhirlClass, f64, ModeShape) = match (args.critical, args.spin, args.whirl) {
-        (Some(i), _, _) => {
-            let i = pick(i, "--critical")?;
-            let list = critical_speeds(rotor, CriticalQuery::First(i)).map_err(cli_error)?;
-            let c = list.into_iter().nth(i - 1).ok_or_else(|| {
-                CliError::BadInput(format!("the rotor has fewer than {i} critical speeds"))
-            })?;
-            (c.index, c.whirl, c.forward_fraction, c.mode)
-        }
-        (None, Some(spin), Some(i)) => {
-            let i = pick(i, "--whirl")?;
-            if !spin.is_finite() {
-                return Err(CliError::BadInput(format!("--spin {spin} is not finite")));
+    let (index, class, fraction, mode): (usize, WhirlClass, f64, ModeShape) =
+        match (args.critical, args.spin, args.whirl) {
+            (Some(i), _, _) => {
+                let i = pick(i, "--critical")?;
+                let list = critical_speeds(rotor, CriticalQuery::First(i)).map_err(cli_error)?;
+                let c = list.into_iter().nth(i - 1).ok_or_else(|| {
+                    CliError::BadInput(format!("the rotor has fewer than {i} critical speeds"))
+                })?;
+                (c.index, c.whirl, c.forward_fraction, c.mode)
             }
-            let list = whirl_speeds(rotor, spin, CriticalQuery::First(i)).map_err(cli_error)?;
-            let w = list.into_iter().nth(i - 1).ok_or_else(|| {
-                CliError::BadInput(format!("the rotor has fewer than {i} whirl speeds at spin {spin} rad/s"))
-            })?;
-            (w.index, w.whirl, w.forward_fraction, w.mode)
-        }
-        _ => return Err(CliError::BadInput("give --critical I, or --spin OMEGA with --whirl I".into())),
-    };
-    let shape = mode.along(rotor, args.points.max(1)).map_err(|e| CliError::Failed(e.to_string()))?;
+            (None, Some(spin), Some(i)) => {
+                let i = pick(i, "--whirl")?;
+                if !spin.is_finite() {
+                    return Err(CliError::BadInput(format!("--spin {spin} is not finite")));
+                }
+                let list = whirl_speeds(rotor, spin, CriticalQuery::First(i)).map_err(cli_error)?;
+                let w = list.into_iter().nth(i - 1).ok_or_else(|| {
+                    CliError::BadInput(format!(
+                        "the rotor has fewer than {i} whirl speeds at spin {spin} rad/s"
+                    ))
+                })?;
+                (w.index, w.whirl, w.forward_fraction, w.mode)
+            }
+            _ => {
+                return Err(CliError::BadInput(
+                    "give --critical I, or --spin OMEGA with --whirl I".into(),
+                ))
+            }
+        };
+    let shape = mode
+        .along(rotor, args.points.max(1))
+        .map_err(|e| CliError::Failed(e.to_string()))?;
     if args.json {
         let o = JsonOut {
             speed: mode.frequency,
@@ -119,7 +133,10 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
             index,
             whirl: class.name(),
             forward_fraction: fraction,
-            points: shape.iter().map(|p| json_point(p.position, p.element, &p.value)).collect(),
+            points: shape
+                .iter()
+                .map(|p| json_point(p.position, p.element, &p.value))
+                .collect(),
         };
         serde_json::to_writer(&mut *out, &o).map_err(|e| CliError::Failed(e.to_string()))?;
         writeln!(out)?;
@@ -129,10 +146,18 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
             "mode of {} at {} rad/s (spin {} rad/s): index {index}, {class} whirl, forward fraction {fraction:.6}",
             rotor.name, mode.frequency, mode.spin
         )?;
-        writeln!(out, "{:>12}  {:>12}  {:>12}  whirl", "position [m]", "a", "b")?;
+        writeln!(
+            out,
+            "{:>12}  {:>12}  {:>12}  whirl",
+            "position [m]", "a", "b"
+        )?;
         for p in &shape {
             let o = p.value.orbit;
-            writeln!(out, "{:>12.6}  {:>12.5e}  {:>12.5e}  {}", p.position, o.major, o.minor, o.whirl)?;
+            writeln!(
+                out,
+                "{:>12.6}  {:>12.5e}  {:>12.5e}  {}",
+                p.position, o.major, o.minor, o.whirl
+            )?;
         }
     }
     Ok(())
@@ -150,11 +175,15 @@ mod tests {
     }
 
     fn parse(argv: &[&str]) -> Result<ModesArgs, clap::Error> {
-        Wrap::try_parse_from(std::iter::once("dsm-modes").chain(argv.iter().copied())).map(|w| w.args)
+        Wrap::try_parse_from(std::iter::once("dsm-modes").chain(argv.iter().copied()))
+            .map(|w| w.args)
     }
 
     fn fig4() -> String {
-        format!("{}/rotors/raffa-vatta-fig4.toml", env!("CARGO_MANIFEST_DIR"))
+        format!(
+            "{}/rotors/raffa-vatta-fig4.toml",
+            env!("CARGO_MANIFEST_DIR")
+        )
     }
 
     #[test]
@@ -164,15 +193,21 @@ mod tests {
         run(&args, &mut out).unwrap();
         let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
         // Second in the merged list: the first forward critical speed, 69.83 rad/s.
-        assert!((v["speed"].as_f64().unwrap() / 69.829723137777295817 - 1.0).abs() < 1e-12);
+        assert!((v["speed"].as_f64().unwrap() / 69.829_723_137_777_3 - 1.0).abs() < 1e-12);
         assert_eq!(v["whirl"], "forward");
         let pts = v["points"].as_array().unwrap();
         assert_eq!(pts.len(), 2 * 4 + 1);
         // Pinned at nodes 0 and 1 (positions 0 and 0.6 m): no displacement there.
         assert!(pts[0]["a"].as_f64().unwrap() < 1e-12);
         assert!(pts[4]["a"].as_f64().unwrap() < 1e-12);
-        let top = pts.iter().map(|p| p["a"].as_f64().unwrap()).fold(0.0, f64::max);
-        assert!((top - 1.0).abs() < 1e-12, "normalised to the free end: {top}");
+        let top = pts
+            .iter()
+            .map(|p| p["a"].as_f64().unwrap())
+            .fold(0.0, f64::max);
+        assert!(
+            (top - 1.0).abs() < 1e-12,
+            "normalised to the free end: {top}"
+        );
     }
 
     #[test]
@@ -184,7 +219,11 @@ mod tests {
         assert!(parse(&[&fig4()]).is_err());
         assert!(parse(&[&fig4(), "--whirl", "1"]).is_err());
         assert!(parse(&[&fig4(), "--critical", "1", "--whirl", "1", "--spin", "0"]).is_err());
-        let e = run(&parse(&[&fig4(), "--critical", "0"]).unwrap(), &mut Vec::new()).unwrap_err();
+        let e = run(
+            &parse(&[&fig4(), "--critical", "0"]).unwrap(),
+            &mut Vec::new(),
+        )
+        .unwrap_err();
         assert_eq!(e.exit_code(), 2);
     }
 }

@@ -34,9 +34,9 @@ impl RootSelection {
     /// The library query.
     pub fn query(&self) -> Result<CriticalQuery, CliError> {
         match (self.count, self.max) {
-            (_, Some(w)) if !(w.is_finite() && w > 0.0) => {
-                Err(CliError::BadInput(format!("--max {w} must be a positive speed in rad/s")))
-            }
+            (_, Some(w)) if !(w.is_finite() && w > 0.0) => Err(CliError::BadInput(format!(
+                "--max {w} must be a positive speed in rad/s"
+            ))),
             (_, Some(w)) => Ok(CriticalQuery::Below(w)),
             (Some(n), None) => Ok(CriticalQuery::First(n)),
             (None, None) => Ok(CriticalQuery::First(10)),

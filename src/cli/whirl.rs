@@ -39,7 +39,11 @@ pub(crate) struct JsonWhirl {
 
 impl From<&WhirlSpeed> for JsonWhirl {
     fn from(w: &WhirlSpeed) -> Self {
-        JsonWhirl { index: w.index, speed: w.speed, whirl: w.whirl.name() }
+        JsonWhirl {
+            index: w.index,
+            speed: w.speed,
+            whirl: w.whirl.name(),
+        }
     }
 }
 
@@ -58,18 +62,42 @@ pub fn run(args: &WhirlArgs, out: &mut impl Write) -> Result<(), CliError> {
 /// `dsm whirl` on an already loaded rotor.
 pub fn execute(args: &WhirlArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
     if !args.spin.is_finite() {
-        return Err(CliError::BadInput(format!("--spin {} is not finite", args.spin)));
+        return Err(CliError::BadInput(format!(
+            "--spin {} is not finite",
+            args.spin
+        )));
     }
-    let ws = whirl_speeds_in(rotor, args.spin, args.select.query()?, args.select.direction()).map_err(cli_error)?;
+    let ws = whirl_speeds_in(
+        rotor,
+        args.spin,
+        args.select.query()?,
+        args.select.direction(),
+    )
+    .map_err(cli_error)?;
     if args.json {
-        let o = JsonOut { spin: args.spin, whirl_speeds: ws.iter().map(JsonWhirl::from).collect() };
+        let o = JsonOut {
+            spin: args.spin,
+            whirl_speeds: ws.iter().map(JsonWhirl::from).collect(),
+        };
         serde_json::to_writer(&mut *out, &o).map_err(|e| CliError::Failed(e.to_string()))?;
         writeln!(out)?;
     } else {
-        writeln!(out, "undamped whirl speeds of {} at spin {} rad/s [rad/s]", rotor.name, args.spin)?;
-        writeln!(out, "index  {:>24}  {:>8}  {:>16}", "speed", "whirl", "forward fraction")?;
+        writeln!(
+            out,
+            "undamped whirl speeds of {} at spin {} rad/s [rad/s]",
+            rotor.name, args.spin
+        )?;
+        writeln!(
+            out,
+            "index  {:>24}  {:>8}  {:>16}",
+            "speed", "whirl", "forward fraction"
+        )?;
         for w in &ws {
-            writeln!(out, "{:>5}  {:>24.17e}  {:>8}  {:>16.6}", w.index, w.speed, w.whirl, w.forward_fraction)?;
+            writeln!(
+                out,
+                "{:>5}  {:>24.17e}  {:>8}  {:>16.6}",
+                w.index, w.speed, w.whirl, w.forward_fraction
+            )?;
         }
     }
     Ok(())
@@ -87,11 +115,15 @@ mod tests {
     }
 
     fn parse(argv: &[&str]) -> Result<WhirlArgs, clap::Error> {
-        Wrap::try_parse_from(std::iter::once("dsm-whirl").chain(argv.iter().copied())).map(|w| w.args)
+        Wrap::try_parse_from(std::iter::once("dsm-whirl").chain(argv.iter().copied()))
+            .map(|w| w.args)
     }
 
     fn fig4() -> String {
-        format!("{}/rotors/raffa-vatta-fig4.toml", env!("CARGO_MANIFEST_DIR"))
+        format!(
+            "{}/rotors/raffa-vatta-fig4.toml",
+            env!("CARGO_MANIFEST_DIR")
+        )
     }
 
     #[test]
@@ -106,7 +138,13 @@ mod tests {
         // fig4_table1.json at spin 500: backward 12.80, 172.35; forward 116.82, 919.89.
         let got: Vec<(f64, &str, u64)> = list
             .iter()
-            .map(|w| (w["speed"].as_f64().unwrap(), w["whirl"].as_str().unwrap(), w["index"].as_u64().unwrap()))
+            .map(|w| {
+                (
+                    w["speed"].as_f64().unwrap(),
+                    w["whirl"].as_str().unwrap(),
+                    w["index"].as_u64().unwrap(),
+                )
+            })
             .collect();
         let expect = [
             (12.804755391786056, "backward", 1),
@@ -124,7 +162,11 @@ mod tests {
     fn bad_input_is_exit_code_2() {
         assert!(parse(&[&fig4()]).is_err());
         assert!(parse(&[&fig4(), "--spin", "abc"]).is_err());
-        let e = run(&parse(&[&fig4(), "--spin", "inf"]).unwrap(), &mut Vec::new()).unwrap_err();
+        let e = run(
+            &parse(&[&fig4(), "--spin", "inf"]).unwrap(),
+            &mut Vec::new(),
+        )
+        .unwrap_err();
         assert_eq!(e.exit_code(), 2);
     }
 }

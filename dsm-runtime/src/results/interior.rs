@@ -69,7 +69,16 @@ pub fn response_in_element(
     left: &NodeResponse,
     right: &NodeResponse,
 ) -> Result<NodeResponse, InteriorError> {
-    field_in_element(rotor, element, s, speed, speed, Form::for_rotor(rotor), left, right)
+    field_in_element(
+        rotor,
+        element,
+        s,
+        speed,
+        speed,
+        Form::for_rotor(rotor),
+        left,
+        right,
+    )
 }
 
 /// The exact harmonic field at distance `s` [m] from the left end of `element` for whirl

@@ -77,7 +77,10 @@ impl ModeShape {
     /// nodes [-]; 1 for pure forward, 0 for pure backward whirl.
     pub fn forward_fraction(&self) -> f64 {
         let (f, b) = self.nodes.iter().fold((0.0, 0.0), |(f, b), n| {
-            (f + n.orbit.forward.norm_sqr(), b + n.orbit.backward.norm_sqr())
+            (
+                f + n.orbit.forward.norm_sqr(),
+                b + n.orbit.backward.norm_sqr(),
+            )
         });
         if f + b == 0.0 {
             // Only slopes move (nodal displacements all zero): judge by the slopes.
@@ -131,9 +134,17 @@ impl ModeShape {
         for (e, el) in rotor.elements.iter().enumerate() {
             let first = if e == 0 { 0 } else { 1 };
             for k in first..=n {
-                let s = if k == n { el.length } else { el.length * k as f64 / n as f64 };
+                let s = if k == n {
+                    el.length
+                } else {
+                    el.length * k as f64 / n as f64
+                };
                 let value = self.in_element(rotor, e, s)?;
-                out.push(ShapePoint { position: x0 + s, element: e, value });
+                out.push(ShapePoint {
+                    position: x0 + s,
+                    element: e,
+                    value,
+                });
             }
             x0 += el.length;
         }

@@ -55,10 +55,20 @@ pub fn brent<E>(
     let mut fb = f(b).map_err(BracketError::Function)?;
     let mut evaluations = 2;
     if fa == 0.0 {
-        return Ok(Zero { x: a, lo: a, hi: a, evaluations });
+        return Ok(Zero {
+            x: a,
+            lo: a,
+            hi: a,
+            evaluations,
+        });
     }
     if fb == 0.0 {
-        return Ok(Zero { x: b, lo: b, hi: b, evaluations });
+        return Ok(Zero {
+            x: b,
+            lo: b,
+            hi: b,
+            evaluations,
+        });
     }
     if fa.is_nan() || fb.is_nan() || (fa > 0.0) == (fb > 0.0) {
         return Err(BracketError::NoSignChange { a, b, fa, fb });
@@ -87,7 +97,12 @@ pub fn brent<E>(
         if m.abs() <= tol || fb == 0.0 || evaluations >= max_eval {
             let (lo, hi) = if b < c { (b, c) } else { (c, b) };
             let (lo, hi) = if fb == 0.0 { (b, b) } else { (lo, hi) };
-            return Ok(Zero { x: b, lo, hi, evaluations });
+            return Ok(Zero {
+                x: b,
+                lo,
+                hi,
+                evaluations,
+            });
         }
         if e.abs() >= tol && fa.abs() > fb.abs() {
             // Interpolation: secant if a == c, inverse quadratic otherwise.
@@ -152,7 +167,15 @@ mod tests {
     #[test]
     fn keeps_a_bracket_around_a_jump() {
         // Not continuous: Brent must still end on the sign change.
-        let z = brent(ok(|x| if x < 0.3 { -1.0 } else { 2.0 }), 0.0, 1.0, 1e-15, 0.0, 200).unwrap();
+        let z = brent(
+            ok(|x| if x < 0.3 { -1.0 } else { 2.0 }),
+            0.0,
+            1.0,
+            1e-15,
+            0.0,
+            200,
+        )
+        .unwrap();
         assert!(z.lo <= 0.3 && 0.3 <= z.hi && z.hi - z.lo < 1e-15);
     }
 

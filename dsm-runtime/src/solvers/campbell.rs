@@ -35,10 +35,17 @@ impl CampbellDiagram {
 
 /// The lowest `count` whirl speeds (forward and backward together) at each spin in `spins`
 /// [rad/s], computed in parallel.
-pub fn campbell(rotor: &Rotor, spins: &[f64], count: usize) -> Result<CampbellDiagram, CriticalError> {
+pub fn campbell(
+    rotor: &Rotor,
+    spins: &[f64],
+    count: usize,
+) -> Result<CampbellDiagram, CriticalError> {
     let whirl = spins
         .par_iter()
         .map(|&s| whirl_speeds_in(rotor, s, CriticalQuery::First(count), Direction::Both))
         .collect::<Result<Vec<_>, _>>()?;
-    Ok(CampbellDiagram { spins: spins.to_vec(), whirl })
+    Ok(CampbellDiagram {
+        spins: spins.to_vec(),
+        whirl,
+    })
 }

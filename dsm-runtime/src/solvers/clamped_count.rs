@@ -46,7 +46,12 @@ const MAX_DEPTH: usize = 200;
 /// (0 without rotary inertia), which is `>= (1 - theta) U` with
 /// `theta = lambda^2 rhoA Fz + max(r, 0) Fpsi`. If `theta < 1` the form is positive definite
 /// for every refinement of the piece, so no root lies below `|lambda|`.
-pub fn first_root_is_above(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: f64) -> bool {
+pub fn first_root_is_above(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: f64,
+    omega: f64,
+) -> bool {
     let l2 = s.l * s.l;
     let c = if theory.has_shear() { s.shear_c } else { 0.0 };
     let fz = 4.0 * l2 * l2 / (PI.powi(4) * s.ej) + 4.0 * l2 * c / (PI * PI);
@@ -76,7 +81,11 @@ pub fn clamped_count(
     let mut depth = 0;
     while !first_root_is_above(theory, &piece, lambda, omega) {
         if depth == MAX_DEPTH {
-            return Err(degenerate(lambda, omega, "element bisection did not terminate"));
+            return Err(degenerate(
+                lambda,
+                omega,
+                "element bisection did not terminate",
+            ));
         }
         piece.l *= 0.5;
         mids[depth] = middle_node_negatives(theory, &piece, lambda, omega)?;
@@ -105,7 +114,11 @@ fn middle_node_negatives(
     let det = a * d - b * b;
     let scale = (a * a + 2.0 * b * b + d * d).sqrt();
     if !(det.is_finite() && scale.is_finite()) || det.abs() <= 8.0 * f64::EPSILON * scale * scale {
-        return Err(degenerate(lambda, omega, "a half element sits on a clamped-clamped root"));
+        return Err(degenerate(
+            lambda,
+            omega,
+            "a half element sits on a clamped-clamped root",
+        ));
     }
     Ok(if det < 0.0 {
         1
@@ -117,7 +130,11 @@ fn middle_node_negatives(
 }
 
 fn degenerate(lambda: f64, omega: f64, what: &str) -> CountError {
-    CountError::Degenerate { lambda, omega, what: what.to_string() }
+    CountError::Degenerate {
+        lambda,
+        omega,
+        what: what.to_string(),
+    }
 }
 
 #[cfg(test)]
@@ -132,7 +149,13 @@ mod tests {
         let j = PI * od.powi(4) / 64.0;
         let g = e / (2.0 * (1.0 + nu));
         let kappa = 6.0 * (1.0 + nu) / (7.0 + 6.0 * nu);
-        SectionConstants { l, ej: e * j, rho_a: rho * a, rho_j: rho * j, shear_c: 1.0 / (kappa * g * a) }
+        SectionConstants {
+            l,
+            ej: e * j,
+            rho_a: rho * a,
+            rho_j: rho * j,
+            shear_c: 1.0 / (kappa * g * a),
+        }
     }
 
     /// Euler-Bernoulli clamped-clamped roots are known in closed form: `beta_n l` solves
@@ -140,7 +163,13 @@ mod tests {
     #[test]
     fn euler_bernoulli_count_matches_the_closed_form_roots() {
         let s = section(0.6);
-        let betal = [4.730_040_744_862_704, 7.853_204_624_095_838, 10.995_607_838_001_67, 14.137_165_491_257_46, 17.278_759_657_399_48];
+        let betal = [
+            4.730_040_744_862_704,
+            7.853_204_624_095_838,
+            10.995_607_838_001_67,
+            14.137_165_491_257_46,
+            17.278_759_657_399_48,
+        ];
         let scale = (s.ej / (s.rho_a * s.l.powi(4))).sqrt();
         for (n, x) in betal.iter().enumerate() {
             let w = x * x * scale;
@@ -152,7 +181,10 @@ mod tests {
         // Higher roots: beta_n l ~ (n + 1/2) pi.
         let x = 40.5 * PI;
         let w = x * x * scale;
-        assert_eq!(clamped_count(BeamTheory::EulerBernoulli, &s, w * 1.001, 0.0).unwrap(), 40);
+        assert_eq!(
+            clamped_count(BeamTheory::EulerBernoulli, &s, w * 1.001, 0.0).unwrap(),
+            40
+        );
     }
 
     /// Counting the sign changes of the pole-free clamped determinant on a grid fine enough
@@ -164,7 +196,8 @@ mod tests {
         for theory in BeamTheory::ALL {
             for &(sign, omega_of) in &[(1.0, 1.0), (-1.0, 1.0), (1.0, 0.0), (-1.0, 0.0)] {
                 let mut changes = 0;
-                let mut prev = kernels::clamped_determinant(theory, &s, sign * 1e-3, omega_of * 1e-3);
+                let mut prev =
+                    kernels::clamped_determinant(theory, &s, sign * 1e-3, omega_of * 1e-3);
                 let n = 40000;
                 let wmax = 4e5;
                 for i in 1..=n {

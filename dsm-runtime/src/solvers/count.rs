@@ -76,10 +76,21 @@ impl<'r> Counter<'r> {
     pub fn new(rotor: &'r Rotor, branch: Branch) -> Self {
         let n = rotor.node_count();
         let (k, lu) = match branch.form {
-            BranchForm::Plane => (Storage::Plane(BlockTridiagonal::zeros(n)), BandLu::new::<4>(n)),
-            _ => (Storage::Complex(BlockTridiagonal::zeros(n)), BandLu::new::<2>(n)),
+            BranchForm::Plane => (
+                Storage::Plane(BlockTridiagonal::zeros(n)),
+                BandLu::new::<4>(n),
+            ),
+            _ => (
+                Storage::Complex(BlockTridiagonal::zeros(n)),
+                BandLu::new::<2>(n),
+            ),
         };
-        Counter { rotor, branch, k, lu }
+        Counter {
+            rotor,
+            branch,
+            k,
+            lu,
+        }
     }
 
     /// The branch.
@@ -98,7 +109,11 @@ impl<'r> Counter<'r> {
             Storage::Complex(a) => assemble_complex(self.rotor, lambda, omega, a),
             Storage::Plane(a) => assemble_plane(self.rotor, lambda, omega, a),
         };
-        r.map_err(|e| CountError::Degenerate { lambda, omega, what: e.to_string() })
+        r.map_err(|e| CountError::Degenerate {
+            lambda,
+            omega,
+            what: e.to_string(),
+        })
     }
 
     /// `J0(p)`: clamped-clamped element roots below `p`, summed over the elements (in the
@@ -124,9 +139,17 @@ impl<'r> Counter<'r> {
             Storage::Complex(a) => a.inertia(),
             Storage::Plane(a) => a.inertia(),
         }
-        .map_err(|e| CountError::Degenerate { lambda, omega, what: e.to_string() })?;
+        .map_err(|e| CountError::Degenerate {
+            lambda,
+            omega,
+            what: e.to_string(),
+        })?;
         if inertia.zero > 0 {
-            return Err(CountError::Degenerate { lambda, omega, what: "the global matrix is singular".into() });
+            return Err(CountError::Degenerate {
+                lambda,
+                omega,
+                what: "the global matrix is singular".into(),
+            });
         }
         Ok(inertia.negative)
     }
@@ -152,10 +175,22 @@ impl<'r> Counter<'r> {
         let (mut sign, mut log) = match factored {
             Ok(()) => match self.lu.determinant() {
                 Some((phase, log)) => (phase.re.signum(), log),
-                None => return Err(CountError::Degenerate { lambda, omega, what: "no determinant".into() }),
+                None => {
+                    return Err(CountError::Degenerate {
+                        lambda,
+                        omega,
+                        what: "no determinant".into(),
+                    })
+                }
             },
             Err(crate::solvers::LuError::Singular { .. }) => return Ok((0.0, f64::NEG_INFINITY)),
-            Err(e) => return Err(CountError::Degenerate { lambda, omega, what: e.to_string() }),
+            Err(e) => {
+                return Err(CountError::Degenerate {
+                    lambda,
+                    omega,
+                    what: e.to_string(),
+                })
+            }
         };
         for el in &self.rotor.elements {
             let s = el.section_constants();
@@ -164,12 +199,20 @@ impl<'r> Counter<'r> {
                 d *= kernels::clamped_determinant(el.theory, &s, -lambda, omega);
             }
             if !d.is_finite() {
-                return Err(CountError::Degenerate { lambda, omega, what: "clamped determinant not finite".into() });
+                return Err(CountError::Degenerate {
+                    lambda,
+                    omega,
+                    what: "clamped determinant not finite".into(),
+                });
             }
             if d == 0.0 {
                 // An element root: det K is infinite there, the product is finite but not
                 // available from these factors; a neighbouring point is.
-                return Err(CountError::Degenerate { lambda, omega, what: "exactly on an element pole".into() });
+                return Err(CountError::Degenerate {
+                    lambda,
+                    omega,
+                    what: "exactly on an element pole".into(),
+                });
             }
             sign *= d.signum();
             log += d.abs().log10();
@@ -178,7 +221,10 @@ impl<'r> Counter<'r> {
     }
 
     /// The assembled matrix at `p` (for mode shapes).
-    pub(crate) fn matrix_complex(&mut self, p: f64) -> Result<Option<&BlockTridiagonal<2>>, CountError> {
+    pub(crate) fn matrix_complex(
+        &mut self,
+        p: f64,
+    ) -> Result<Option<&BlockTridiagonal<2>>, CountError> {
         self.assemble(p)?;
         Ok(match &self.k {
             Storage::Complex(a) => Some(a),
@@ -187,7 +233,10 @@ impl<'r> Counter<'r> {
     }
 
     /// The assembled real-plane matrix at `p` (for mode shapes).
-    pub(crate) fn matrix_plane(&mut self, p: f64) -> Result<Option<&BlockTridiagonal<4>>, CountError> {
+    pub(crate) fn matrix_plane(
+        &mut self,
+        p: f64,
+    ) -> Result<Option<&BlockTridiagonal<4>>, CountError> {
         self.assemble(p)?;
         Ok(match &self.k {
             Storage::Plane(a) => Some(a),

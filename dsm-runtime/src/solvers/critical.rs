@@ -33,12 +33,12 @@
 //! ([`CriticalError::NonSymmetricBearing`]): their matrix is not Hermitian, so their critical
 //! speeds are damped (complex) eigenvalues, which this module does not compute.
 
+use super::band_lu::BandLu;
 use super::bracket::{brent, BracketError};
 use super::clamped_count::CountError;
 use super::count::{Branch, BranchForm, Counter, Spin};
 use super::null_vector::null_vectors;
 use super::refine::split_near_poles;
-use super::band_lu::BandLu;
 use crate::assembly::{is_fixed, ComplexForm, PlaneForm};
 use crate::model::{BearingCoefficients, BearingLaw, Rotor, RotorError, SupportKind};
 use crate::results::{ModeShape, NodeResponse, WhirlClass};
@@ -204,7 +204,9 @@ pub fn whirl_speeds_in(
     direction: Direction,
 ) -> Result<Vec<WhirlSpeed>, CriticalError> {
     if !spin.is_finite() {
-        return Err(CriticalError::InvalidQuery(format!("spin {spin} rad/s is not finite")));
+        return Err(CriticalError::InvalidQuery(format!(
+            "spin {spin} rad/s is not finite"
+        )));
     }
     let roots = solve(rotor, Spin::Fixed(spin), query, direction)?;
     Ok(roots
@@ -234,18 +236,34 @@ pub(crate) fn undamped(rotor: &Rotor) -> Result<Rotor, CriticalError> {
     rotor.validate()?;
     let strip = |c: &BearingCoefficients, node: usize| {
         if c.kxy != c.kyx {
-            return Err(CriticalError::NonSymmetricBearing { node, kxy: c.kxy, kyx: c.kyx });
+            return Err(CriticalError::NonSymmetricBearing {
+                node,
+                kxy: c.kxy,
+                kyx: c.kyx,
+            });
         }
-        Ok(BearingCoefficients { cxx: 0.0, cxy: 0.0, cyx: 0.0, cyy: 0.0, ..*c })
+        Ok(BearingCoefficients {
+            cxx: 0.0,
+            cxy: 0.0,
+            cyx: 0.0,
+            cyy: 0.0,
+            ..*c
+        })
     };
     let mut r = rotor.clone();
     for b in &mut r.bearings {
         let node = b.node;
         b.law = match &b.law {
             BearingLaw::Constant(c) => BearingLaw::Constant(strip(c, node)?),
-            BearingLaw::Table { speeds, coefficients } => BearingLaw::Table {
+            BearingLaw::Table {
+                speeds,
+                coefficients,
+            } => BearingLaw::Table {
                 speeds: speeds.clone(),
-                coefficients: coefficients.iter().map(|c| strip(c, node)).collect::<Result<_, _>>()?,
+                coefficients: coefficients
+                    .iter()
+                    .map(|c| strip(c, node))
+                    .collect::<Result<_, _>>()?,
             },
         };
     }
@@ -304,18 +322,23 @@ fn branches(rotor: &Rotor, spin: Spin, direction: Direction) -> Result<Vec<Branc
             _ => return Err(CriticalError::CoupledDirections),
         }
     };
-    Ok(forms.into_iter().map(|form| Branch { form, spin }).collect())
+    Ok(forms
+        .into_iter()
+        .map(|form| Branch { form, spin })
+        .collect())
 }
 
 fn check_query(q: CriticalQuery) -> Result<(), CriticalError> {
     let bad = |m: String| Err(CriticalError::InvalidQuery(m));
     match q {
         CriticalQuery::First(_) => Ok(()),
-        CriticalQuery::Below(w) if !(w.is_finite() && w > 0.0) => {
-            bad(format!("the upper speed {w} rad/s must be a positive finite number"))
-        }
+        CriticalQuery::Below(w) if !(w.is_finite() && w > 0.0) => bad(format!(
+            "the upper speed {w} rad/s must be a positive finite number"
+        )),
         CriticalQuery::Between(a, b) if !(a.is_finite() && b.is_finite() && a >= 0.0 && b > a) => {
-            bad(format!("the speed range ({a}, {b}] rad/s must satisfy 0 <= a < b, both finite"))
+            bad(format!(
+                "the speed range ({a}, {b}] rad/s must satisfy 0 <= a < b, both finite"
+            ))
         }
         _ => Ok(()),
     }
@@ -365,7 +388,10 @@ fn count_near(c: &mut Counter, p: f64, lo: f64, hi: f64) -> Result<(f64, usize),
     for k in 0..16 {
         let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
         let j = (k + 1) / 2;
-        let candidates = [p + sign * (hi - lo) * 1e-7 * j as f64, p + sign * ulp * j as f64];
+        let candidates = [
+            p + sign * (hi - lo) * 1e-7 * j as f64,
+            p + sign * ulp * j as f64,
+        ];
         let q = if k == 0 {
             p
         } else {
@@ -411,11 +437,27 @@ fn branch_roots(c: &mut Counter, query: CriticalQuery) -> Result<Vec<Root>, Crit
                 hi = (hi * 2.0).min(MAX_SPEED);
                 ch = count_near(c, hi, hi * 0.75, hi * 1.5)?;
             }
-            (Interval { a: 0.0, ca: 0, b: ch.0, cb: ch.1 }, Some(n))
+            (
+                Interval {
+                    a: 0.0,
+                    ca: 0,
+                    b: ch.0,
+                    cb: ch.1,
+                },
+                Some(n),
+            )
         }
         CriticalQuery::Below(w) => {
             let cb = count_at_end(c, w)?;
-            (Interval { a: 0.0, ca: 0, b: w, cb }, None)
+            (
+                Interval {
+                    a: 0.0,
+                    ca: 0,
+                    b: w,
+                    cb,
+                },
+                None,
+            )
         }
         CriticalQuery::Between(a, b) => {
             let ca = if a == 0.0 { 0 } else { count_at_end(c, a)? };
@@ -449,8 +491,18 @@ fn branch_roots(c: &mut Counter, query: CriticalQuery) -> Result<Vec<Root>, Crit
             0.5 * (iv.a + iv.b)
         };
         let (m, cm) = count_near(c, m, iv.a, iv.b)?;
-        stack.push(Interval { a: m, ca: cm, b: iv.b, cb: iv.cb });
-        stack.push(Interval { a: iv.a, ca: iv.ca, b: m, cb: cm });
+        stack.push(Interval {
+            a: m,
+            ca: cm,
+            b: iv.b,
+            cb: iv.cb,
+        });
+        stack.push(Interval {
+            a: iv.a,
+            ca: iv.ca,
+            b: m,
+            cb: cm,
+        });
     }
     singles.sort_by(|x, y| x.a.total_cmp(&y.a));
     let mut out = Vec::new();
@@ -485,7 +537,12 @@ fn branch_roots(c: &mut Counter, query: CriticalQuery) -> Result<Vec<Root>, Crit
                 BranchForm::ComplexBackward => 0.0,
                 BranchForm::Plane => mode.forward_fraction(),
             };
-            out.push(Root { index, speed, fraction, mode });
+            out.push(Root {
+                index,
+                speed,
+                fraction,
+                mode,
+            });
         }
     }
     Ok(out)
@@ -513,7 +570,10 @@ fn original_nodes(mut m: ModeShape, node_of: &[usize]) -> ModeShape {
     m.nodes = node_of
         .iter()
         .enumerate()
-        .map(|(k, &r)| NodeResponse { node: k, ..m.nodes[r] })
+        .map(|(k, &r)| NodeResponse {
+            node: k,
+            ..m.nodes[r]
+        })
         .collect();
     m
 }
@@ -523,7 +583,11 @@ fn original_nodes(mut m: ModeShape, node_of: &[usize]) -> ModeShape {
 fn narrow(c: &mut Counter, iv: Interval) -> Result<Interval, CriticalError> {
     let mut iv = iv;
     while iv.ca.abs_diff(iv.cb) == 1 && iv.b - iv.a > 1e-3 * iv.b {
-        let m = if iv.a > 0.0 && iv.b > 4.0 * iv.a { (iv.a * iv.b).sqrt() } else { 0.5 * (iv.a + iv.b) };
+        let m = if iv.a > 0.0 && iv.b > 4.0 * iv.a {
+            (iv.a * iv.b).sqrt()
+        } else {
+            0.5 * (iv.a + iv.b)
+        };
         let (m, cm) = count_near(c, m, iv.a, iv.b)?;
         if cm == iv.ca {
             iv.a = m;
@@ -540,7 +604,11 @@ fn polish(c: &mut Counter, iv: Interval) -> Result<f64, CriticalError> {
     let mut iv = iv;
     // Narrow by the count first, so the root function varies over few decades.
     while jump == 1 && iv.b - iv.a > 1e-3 * iv.b {
-        let m = if iv.a > 0.0 && iv.b > 4.0 * iv.a { (iv.a * iv.b).sqrt() } else { 0.5 * (iv.a + iv.b) };
+        let m = if iv.a > 0.0 && iv.b > 4.0 * iv.a {
+            (iv.a * iv.b).sqrt()
+        } else {
+            0.5 * (iv.a + iv.b)
+        };
         let (m, cm) = count_near(c, m, iv.a, iv.b)?;
         if cm == iv.ca {
             iv.a = m;
@@ -614,8 +682,16 @@ fn verify(c: &mut Counter, iv: Interval, x: f64) -> bool {
     }
     let below = (x * (1.0 - 1e-9)).max(iv.a);
     let above = (x * (1.0 + 1e-9)).min(iv.b);
-    let cb = if below == iv.a { Some(iv.ca) } else { c.count(below).ok() };
-    let ca = if above == iv.b { Some(iv.cb) } else { c.count(above).ok() };
+    let cb = if below == iv.a {
+        Some(iv.ca)
+    } else {
+        c.count(below).ok()
+    };
+    let ca = if above == iv.b {
+        Some(iv.cb)
+    } else {
+        c.count(above).ok()
+    };
     cb == Some(iv.ca) && ca == Some(iv.cb)
 }
 
@@ -630,35 +706,55 @@ fn mode_shapes(c: &mut Counter, p: f64, m: usize) -> Result<Vec<ModeShape>, Crit
         // A polished root is singular to working precision and the LU refuses pivots below
         // `dofs * eps * max|K|`: step off by 1e-14, 4e-14, ... relative until it factorises.
         // The null vector moves by about the step times the condition of the eigenvector.
-        let q = if k == 0 { p } else { p * (1.0 + 1e-14 * 4f64.powi(k - 1)) };
+        let q = if k == 0 {
+            p
+        } else {
+            p * (1.0 + 1e-14 * 4f64.powi(k - 1))
+        };
         let vectors: Result<Vec<Vec<Complex64>>, String> = match branch.form {
             BranchForm::Plane => {
                 let mut lu = BandLu::new::<4>(nodes);
-                let k = c.matrix_plane(q).map_err(|e| CriticalError::Mode { speed: p, what: e.to_string() })?;
+                let k = c.matrix_plane(q).map_err(|e| CriticalError::Mode {
+                    speed: p,
+                    what: e.to_string(),
+                })?;
                 match k {
-                    Some(k) => null_vectors(k, &mut lu, m, |i| is_fixed::<4, PlaneForm>(rotor, i / 4, i % 4))
-                        .map_err(|e| e.to_string()),
+                    Some(k) => null_vectors(k, &mut lu, m, |i| {
+                        is_fixed::<4, PlaneForm>(rotor, i / 4, i % 4)
+                    })
+                    .map_err(|e| e.to_string()),
                     None => Err("internal: no real-plane matrix".into()),
                 }
             }
             _ => {
                 let mut lu = BandLu::new::<2>(nodes);
-                let k = c.matrix_complex(q).map_err(|e| CriticalError::Mode { speed: p, what: e.to_string() })?;
+                let k = c.matrix_complex(q).map_err(|e| CriticalError::Mode {
+                    speed: p,
+                    what: e.to_string(),
+                })?;
                 match k {
-                    Some(k) => null_vectors(k, &mut lu, m, |i| is_fixed::<2, ComplexForm>(rotor, i / 2, i % 2))
-                        .map_err(|e| e.to_string()),
+                    Some(k) => null_vectors(k, &mut lu, m, |i| {
+                        is_fixed::<2, ComplexForm>(rotor, i / 2, i % 2)
+                    })
+                    .map_err(|e| e.to_string()),
                     None => Err("internal: no complex matrix".into()),
                 }
             }
         };
         match vectors {
             Ok(vs) => {
-                return Ok(vs.into_iter().map(|v| to_mode(branch.form, p, spin, &v)).collect());
+                return Ok(vs
+                    .into_iter()
+                    .map(|v| to_mode(branch.form, p, spin, &v))
+                    .collect());
             }
             Err(e) => last = e,
         }
     }
-    Err(CriticalError::Mode { speed: p, what: last })
+    Err(CriticalError::Mode {
+        speed: p,
+        what: last,
+    })
 }
 
 /// Real-plane node amplitudes at whirl frequency `p` from a branch's null vector, normalised.
@@ -671,9 +767,11 @@ fn to_mode(form: BranchForm, p: f64, spin: f64, v: &[Complex64]) -> ModeShape {
             .map(|(n, q)| NodeResponse::from_plane(n, q[0], q[1], q[2], q[3]))
             .collect(),
         // z = Z exp(i p t): X = Z, Y = -i Z.
-        BranchForm::ComplexForward => {
-            v.chunks(2).enumerate().map(|(n, q)| NodeResponse::from_complex(n, q[0], q[1])).collect()
-        }
+        BranchForm::ComplexForward => v
+            .chunks(2)
+            .enumerate()
+            .map(|(n, q)| NodeResponse::from_complex(n, q[0], q[1]))
+            .collect(),
         // z = Z exp(-i p t) = conj(conj Z exp(i p t)): X = conj Z, Y = i conj Z.
         BranchForm::ComplexBackward => v
             .chunks(2)
@@ -685,7 +783,11 @@ fn to_mode(form: BranchForm, p: f64, spin: f64, v: &[Complex64]) -> ModeShape {
             .collect(),
     };
     normalise(&mut nodes);
-    ModeShape { frequency: p, spin, nodes }
+    ModeShape {
+        frequency: p,
+        spin,
+        nodes,
+    }
 }
 
 /// Scales so the largest major semi-axis is 1 and the largest displacement amplitude is real
@@ -717,6 +819,12 @@ fn normalise(nodes: &mut [NodeResponse]) {
     }
     let factor = (big.conj() / big.norm()) / major;
     for n in nodes.iter_mut() {
-        *n = NodeResponse::from_plane(n.node, n.x * factor, n.slope_x * factor, n.y * factor, n.slope_y * factor);
+        *n = NodeResponse::from_plane(
+            n.node,
+            n.x * factor,
+            n.slope_x * factor,
+            n.y * factor,
+            n.slope_y * factor,
+        );
     }
 }

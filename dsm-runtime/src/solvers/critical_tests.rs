@@ -18,11 +18,17 @@ fn shaft(lengths: &[f64], theory: BeamTheory) -> Vec<ShaftElement> {
 }
 
 fn pinned(node: usize) -> Support {
-    Support { node, kind: SupportKind::Pinned }
+    Support {
+        node,
+        kind: SupportKind::Pinned,
+    }
 }
 
 fn clamped(node: usize) -> Support {
-    Support { node, kind: SupportKind::Clamped }
+    Support {
+        node,
+        kind: SupportKind::Clamped,
+    }
 }
 
 /// `omega_n = (n pi / L)^2 sqrt(EJ / rhoA)` for a pinned-pinned Euler-Bernoulli beam.
@@ -35,12 +41,24 @@ fn pinned_pinned(n: usize, length: f64, el: &ShaftElement) -> f64 {
 fn pinned_pinned_euler_bernoulli_shaft_in_unequal_elements() {
     let lengths = [0.17, 0.5, 0.33];
     let els = shaft(&lengths, BeamTheory::EulerBernoulli);
-    let r = Rotor::new("pp", els.clone(), vec![], vec![], vec![pinned(0), pinned(3)], vec![]).unwrap();
+    let r = Rotor::new(
+        "pp",
+        els.clone(),
+        vec![],
+        vec![],
+        vec![pinned(0), pinned(3)],
+        vec![],
+    )
+    .unwrap();
     let fwd = critical_speeds_in(&r, CriticalQuery::First(12), Direction::Forward).unwrap();
     assert_eq!(fwd.len(), 12);
     for (k, c) in fwd.iter().enumerate() {
         assert_eq!(c.index, k + 1);
-        assert_relative_eq!(c.speed, pinned_pinned(k + 1, 1.0, &els[0]), max_relative = 1e-12);
+        assert_relative_eq!(
+            c.speed,
+            pinned_pinned(k + 1, 1.0, &els[0]),
+            max_relative = 1e-12
+        );
     }
     // No gyroscopic terms: backward equals forward; both together, each twice.
     let both = critical_speeds(&r, CriticalQuery::Below(fwd[3].speed * 1.001)).unwrap();
@@ -57,7 +75,15 @@ fn pinned_pinned_euler_bernoulli_shaft_in_unequal_elements() {
 #[test]
 fn mode_shape_is_the_exact_sine_inside_the_elements() {
     let els = shaft(&[0.3, 0.45, 0.25], BeamTheory::EulerBernoulli);
-    let r = Rotor::new("pp", els, vec![], vec![], vec![pinned(0), pinned(3)], vec![]).unwrap();
+    let r = Rotor::new(
+        "pp",
+        els,
+        vec![],
+        vec![],
+        vec![pinned(0), pinned(3)],
+        vec![],
+    )
+    .unwrap();
     let c = critical_speeds_in(&r, CriticalQuery::First(3), Direction::Forward).unwrap();
     let mode = &c[2].mode;
     let pts = mode.along(&r, 7).unwrap();
@@ -65,10 +91,18 @@ fn mode_shape_is_the_exact_sine_inside_the_elements() {
     // Forward circular whirl: X real up to a common phase, |Y| = |X|, major = |X|.
     let amp = |x: f64| (3.0 * PI * x).sin();
     // Normalised at the nodes (0, 0.3, 0.75, 1 m), not at the interior maximum.
-    let top = [0.3, 0.75].iter().map(|&x| amp(x).abs()).fold(0.0, f64::max);
+    let top = [0.3, 0.75]
+        .iter()
+        .map(|&x| amp(x).abs())
+        .fold(0.0, f64::max);
     for p in &pts {
         let expect = amp(p.position).abs() / top;
-        assert!((p.value.orbit.major - expect).abs() < 1e-9, "at {}: {} vs {expect}", p.position, p.value.orbit.major);
+        assert!(
+            (p.value.orbit.major - expect).abs() < 1e-9,
+            "at {}: {} vs {expect}",
+            p.position,
+            p.value.orbit.major
+        );
         assert!(p.value.orbit.backward.norm() < 1e-12);
     }
     assert_eq!(mode.whirl(), WhirlClass::Forward);
@@ -79,7 +113,11 @@ fn a_double_root_of_the_plane_form_appears_twice() {
     // Pinned-pinned shaft of two equal elements with an anisotropic bearing at the middle:
     // the antisymmetric modes do not move the middle node, so x and y share their frequency.
     let els = shaft(&[0.4, 0.4], BeamTheory::EulerBernoulli);
-    let b = BearingCoefficients { kxx: 3e6, kyy: 1e6, ..Default::default() };
+    let b = BearingCoefficients {
+        kxx: 3e6,
+        kyy: 1e6,
+        ..Default::default()
+    };
     let r = Rotor::new(
         "double",
         els.clone(),
@@ -91,8 +129,16 @@ fn a_double_root_of_the_plane_form_appears_twice() {
     .unwrap();
     let w2 = pinned_pinned(2, 0.8, &els[0]);
     let roots = critical_speeds(&r, CriticalQuery::Below(w2 * 1.01)).unwrap();
-    let at: Vec<_> = roots.iter().filter(|c| (c.speed / w2 - 1.0).abs() < 1e-12).collect();
-    assert_eq!(at.len(), 2, "{:?}", roots.iter().map(|c| c.speed).collect::<Vec<_>>());
+    let at: Vec<_> = roots
+        .iter()
+        .filter(|c| (c.speed / w2 - 1.0).abs() < 1e-12)
+        .collect();
+    assert_eq!(
+        at.len(),
+        2,
+        "{:?}",
+        roots.iter().map(|c| c.speed).collect::<Vec<_>>()
+    );
     assert_eq!(at[1].index, at[0].index + 1);
     // Below it: the first mode in x and in y (stiffened differently by the bearing).
     assert_eq!(roots.len(), 4);
@@ -104,10 +150,22 @@ fn clamped_element_roots_are_counted_by_j0_alone() {
     // One element clamped at both ends: every global DOF is fixed, K is the identity, and the
     // critical speeds are the element's clamped-clamped roots, cos(x) cosh(x) = 1.
     let els = shaft(&[0.7], BeamTheory::EulerBernoulli);
-    let r = Rotor::new("cc", els.clone(), vec![], vec![], vec![clamped(0), clamped(1)], vec![]).unwrap();
+    let r = Rotor::new(
+        "cc",
+        els.clone(),
+        vec![],
+        vec![],
+        vec![clamped(0), clamped(1)],
+        vec![],
+    )
+    .unwrap();
     let s = els[0].section_constants();
     let scale = (s.ej / (s.rho_a * s.l.powi(4))).sqrt();
-    let betal = [4.730_040_744_862_704, 7.853_204_624_095_838, 10.995_607_838_001_67];
+    let betal = [
+        4.730_040_744_862_704,
+        7.853_204_624_095_838,
+        10.995_607_838_001_67,
+    ];
     let c = critical_speeds_in(&r, CriticalQuery::First(3), Direction::Forward).unwrap();
     for (c, x) in c.iter().zip(betal) {
         assert_relative_eq!(c.speed, x * x * scale, max_relative = 1e-12);
@@ -121,12 +179,20 @@ fn anisotropic_plane_roots_are_the_union_of_the_two_isotropic_planes() {
     // k = kyy, and every mode is a straight line (forward fraction 1/2).
     let els = shaft(&[0.2, 0.6, 0.2], BeamTheory::EulerBernoulli);
     let make = |kxx: f64, kyy: f64| {
-        let b = BearingCoefficients { kxx, kyy, cxx: 50.0, ..Default::default() };
+        let b = BearingCoefficients {
+            kxx,
+            kyy,
+            cxx: 50.0,
+            ..Default::default()
+        };
         Rotor::new(
             "b",
             els.clone(),
             vec![],
-            vec![Bearing::constant(0, b).unwrap(), Bearing::constant(3, b).unwrap()],
+            vec![
+                Bearing::constant(0, b).unwrap(),
+                Bearing::constant(3, b).unwrap(),
+            ],
             vec![],
             vec![],
         )
@@ -135,7 +201,9 @@ fn anisotropic_plane_roots_are_the_union_of_the_two_isotropic_planes() {
     let aniso = critical_speeds(&make(4e6, 1e6), CriticalQuery::First(8)).unwrap();
     let mut union: Vec<f64> = [4e6, 1e6]
         .iter()
-        .flat_map(|&k| critical_speeds_in(&make(k, k), CriticalQuery::First(4), Direction::Forward).unwrap())
+        .flat_map(|&k| {
+            critical_speeds_in(&make(k, k), CriticalQuery::First(4), Direction::Forward).unwrap()
+        })
         .map(|c| c.speed)
         .collect();
     union.sort_by(f64::total_cmp);
@@ -154,7 +222,15 @@ fn anisotropic_plane_roots_are_the_union_of_the_two_isotropic_planes() {
 fn ranges_agree_with_first_n() {
     let els = shaft(&[0.25, 0.5], BeamTheory::Timoshenko);
     let disk = Disk::new(2, 5.0, 0.02, 0.035).unwrap();
-    let r = Rotor::new("o", els, vec![disk], vec![], vec![pinned(0), pinned(1)], vec![]).unwrap();
+    let r = Rotor::new(
+        "o",
+        els,
+        vec![disk],
+        vec![],
+        vec![pinned(0), pinned(1)],
+        vec![],
+    )
+    .unwrap();
     let first = critical_speeds(&r, CriticalQuery::First(9)).unwrap();
     let (a, b) = (0.5 * (first[2].speed + first[3].speed), first[7].speed);
     let between = critical_speeds(&r, CriticalQuery::Between(a, b)).unwrap();
@@ -165,21 +241,39 @@ fn ranges_agree_with_first_n() {
         assert_relative_eq!(*g, *e, max_relative = 1e-13);
     }
     let below = critical_speeds(&r, CriticalQuery::Below(first[4].speed)).unwrap();
-    assert_eq!(below.len(), 5, "a root exactly at the bound is inside (0, w]");
+    assert_eq!(
+        below.len(),
+        5,
+        "a root exactly at the bound is inside (0, w]"
+    );
 }
 
 #[test]
 fn whirl_speeds_at_zero_spin_pair_up_and_grow_apart_with_spin() {
     let els = shaft(&[0.3, 0.3], BeamTheory::Timoshenko);
     let disk = Disk::new(1, 8.0, 0.04, 0.08).unwrap();
-    let r = Rotor::new("s", els, vec![disk], vec![], vec![pinned(0), pinned(2)], vec![]).unwrap();
+    let r = Rotor::new(
+        "s",
+        els,
+        vec![disk],
+        vec![],
+        vec![pinned(0), pinned(2)],
+        vec![],
+    )
+    .unwrap();
     let w0 = whirl_speeds(&r, 0.0, CriticalQuery::First(6)).unwrap();
     for pair in w0.chunks(2) {
         assert_relative_eq!(pair[0].speed, pair[1].speed, max_relative = 1e-12);
     }
     let w = whirl_speeds(&r, 2000.0, CriticalQuery::First(6)).unwrap();
-    let f1 = w.iter().find(|x| x.whirl == WhirlClass::Forward && x.index == 1).unwrap();
-    let b1 = w.iter().find(|x| x.whirl == WhirlClass::Backward && x.index == 1).unwrap();
+    let f1 = w
+        .iter()
+        .find(|x| x.whirl == WhirlClass::Forward && x.index == 1)
+        .unwrap();
+    let b1 = w
+        .iter()
+        .find(|x| x.whirl == WhirlClass::Backward && x.index == 1)
+        .unwrap();
     assert!(f1.speed > w0[0].speed && b1.speed < w0[0].speed);
 }
 
@@ -191,25 +285,49 @@ fn rotors_without_a_certified_count_are_refused() {
         critical_speeds(&free, CriticalQuery::First(1)),
         Err(CriticalError::RigidBodyModes { count: 4 })
     ));
-    let hinge = Rotor::new("hinge", els.clone(), vec![], vec![], vec![pinned(0)], vec![]).unwrap();
+    let hinge = Rotor::new(
+        "hinge",
+        els.clone(),
+        vec![],
+        vec![],
+        vec![pinned(0)],
+        vec![],
+    )
+    .unwrap();
     assert!(matches!(
         whirl_speeds(&hinge, 100.0, CriticalQuery::First(1)),
         Err(CriticalError::RigidBodyModes { count: 2 })
     ));
-    let cross = BearingCoefficients { kxx: 1e6, kyy: 1e6, kxy: 2e5, kyx: -2e5, ..Default::default() };
+    let cross = BearingCoefficients {
+        kxx: 1e6,
+        kyy: 1e6,
+        kxy: 2e5,
+        kyx: -2e5,
+        ..Default::default()
+    };
     let r = Rotor::new(
         "cc",
         els.clone(),
         vec![],
-        vec![Bearing::constant(0, cross).unwrap(), Bearing::constant(1, cross).unwrap()],
+        vec![
+            Bearing::constant(0, cross).unwrap(),
+            Bearing::constant(1, cross).unwrap(),
+        ],
         vec![],
         vec![],
     )
     .unwrap();
     let e = critical_speeds(&r, CriticalQuery::First(1)).unwrap_err();
-    assert!(matches!(e, CriticalError::NonSymmetricBearing { node: 0, .. }));
+    assert!(matches!(
+        e,
+        CriticalError::NonSymmetricBearing { node: 0, .. }
+    ));
     assert!(e.to_string().contains("damped"));
-    let soft = BearingCoefficients { kxx: -1e5, kyy: -1e5, ..Default::default() };
+    let soft = BearingCoefficients {
+        kxx: -1e5,
+        kyy: -1e5,
+        ..Default::default()
+    };
     let r = Rotor::new(
         "neg",
         els.clone(),
@@ -223,10 +341,27 @@ fn rotors_without_a_certified_count_are_refused() {
         critical_speeds(&r, CriticalQuery::First(1)),
         Err(CriticalError::StaticallyUnstable { .. })
     ));
-    let ok = Rotor::new("ok", els, vec![], vec![], vec![pinned(0), pinned(1)], vec![]).unwrap();
-    for q in [CriticalQuery::Below(-1.0), CriticalQuery::Between(5.0, 2.0), CriticalQuery::Below(f64::NAN)] {
-        assert!(matches!(critical_speeds(&ok, q), Err(CriticalError::InvalidQuery(_))));
+    let ok = Rotor::new(
+        "ok",
+        els,
+        vec![],
+        vec![],
+        vec![pinned(0), pinned(1)],
+        vec![],
+    )
+    .unwrap();
+    for q in [
+        CriticalQuery::Below(-1.0),
+        CriticalQuery::Between(5.0, 2.0),
+        CriticalQuery::Below(f64::NAN),
+    ] {
+        assert!(matches!(
+            critical_speeds(&ok, q),
+            Err(CriticalError::InvalidQuery(_))
+        ));
     }
-    assert!(critical_speeds(&ok, CriticalQuery::First(0)).unwrap().is_empty());
+    assert!(critical_speeds(&ok, CriticalQuery::First(0))
+        .unwrap()
+        .is_empty());
     assert!(whirl_speeds(&ok, f64::INFINITY, CriticalQuery::First(1)).is_err());
 }

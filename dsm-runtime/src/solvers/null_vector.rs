@@ -25,13 +25,21 @@ pub(crate) fn null_vectors<const N: usize>(
     // Deterministic start vectors with all free DOFs excited.
     let mut seed = 0x9E37_79B9_7F4A_7C15u64;
     let mut next = move || {
-        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((seed >> 11) as f64) / ((1u64 << 53) as f64) + 0.5
     };
     let mut basis: Vec<Vec<Complex64>> = (0..m.max(1))
         .map(|_| {
             (0..n)
-                .map(|i| if fixed(i) { Complex64::new(0.0, 0.0) } else { Complex64::new(next(), next() - 1.0) })
+                .map(|i| {
+                    if fixed(i) {
+                        Complex64::new(0.0, 0.0)
+                    } else {
+                        Complex64::new(next(), next() - 1.0)
+                    }
+                })
                 .collect()
         })
         .collect();
@@ -93,7 +101,7 @@ mod tests {
             let (ni, li) = (i / 2, i % 2);
             a.diag_mut(ni)[li][li] = c(2.0 - lam);
             if i + 1 < n {
-                let (nj, lj) = ((i + 1) / 2, (i + 1) % 2);
+                let (nj, lj) = (i.div_ceil(2), (i + 1) % 2);
                 if ni == nj {
                     a.diag_mut(ni)[li][lj] = c(-1.0);
                     a.diag_mut(ni)[lj][li] = c(-1.0);
@@ -110,12 +118,20 @@ mod tests {
         let v = &v[0];
         let phase = v[0] / v[0].norm();
         let norm: f64 = (1..=n)
-            .map(|k| (k as f64 * std::f64::consts::PI / (n as f64 + 1.0)).sin().powi(2))
+            .map(|k| {
+                (k as f64 * std::f64::consts::PI / (n as f64 + 1.0))
+                    .sin()
+                    .powi(2)
+            })
             .sum::<f64>()
             .sqrt();
-        for k in 0..n {
+        for (k, z) in v.iter().enumerate() {
             let expect = ((k + 1) as f64 * std::f64::consts::PI / (n as f64 + 1.0)).sin() / norm;
-            assert!((v[k] / phase - expect).norm() < 1e-10, "{k}: {} vs {expect}", v[k] / phase);
+            assert!(
+                (z / phase - expect).norm() < 1e-10,
+                "{k}: {} vs {expect}",
+                z / phase
+            );
         }
     }
 }

@@ -26,7 +26,13 @@ pub(crate) struct Refined {
 const MAX_LEVELS: usize = 4;
 
 /// Whether the piece has a pole in `[lo, hi]` of the branch parameter (or cannot tell).
-fn pole_inside(theory: crate::model::BeamTheory, s: &crate::kernels::SectionConstants, branch: Branch, lo: f64, hi: f64) -> bool {
+fn pole_inside(
+    theory: crate::model::BeamTheory,
+    s: &crate::kernels::SectionConstants,
+    branch: Branch,
+    lo: f64,
+    hi: f64,
+) -> bool {
     let count = |p: f64| -> Option<usize> {
         let (lambda, omega) = branch.speeds(p);
         let mut n = clamped_count(theory, s, lambda, omega).ok()?;
@@ -62,7 +68,10 @@ pub(crate) fn split_near_poles(rotor: &Rotor, branch: Branch, lo: f64, hi: f64) 
     let mut elements = Vec::new();
     let mut node_of = vec![0usize];
     for (el, &n) in rotor.elements.iter().zip(&pieces_of) {
-        let piece = crate::model::ShaftElement { length: el.length / n as f64, ..*el };
+        let piece = crate::model::ShaftElement {
+            length: el.length / n as f64,
+            ..*el
+        };
         elements.extend(std::iter::repeat_n(piece, n));
         node_of.push(elements.len());
     }
