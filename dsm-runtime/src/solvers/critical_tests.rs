@@ -365,3 +365,70 @@ fn rotors_without_a_certified_count_are_refused() {
         .is_empty());
     assert!(whirl_speeds(&ok, f64::INFINITY, CriticalQuery::First(1)).is_err());
 }
+
+#[test]
+fn speed_dependent_bearings_give_fixed_points_of_the_frozen_problem() {
+    // Bearings stiffening with speed: each critical speed w* must be a critical speed of the
+    // rotor with its bearings frozen at their w* values.
+    let els = shaft(&[0.3, 0.4, 0.3], BeamTheory::Timoshenko);
+    let disk = Disk::new(2, 6.0, 0.03, 0.05).unwrap();
+    let at = |k: f64| BearingCoefficients {
+        kxx: k,
+        kyy: k,
+        cxx: 200.0,
+        cyy: 200.0,
+        ..Default::default()
+    };
+    let table = |node| {
+        Bearing::table(
+            node,
+            vec![0.0, 500.0, 5000.0],
+            vec![at(2e5), at(1e6), at(4e6)],
+        )
+        .unwrap()
+    };
+    let r = Rotor::new(
+        "table",
+        els.clone(),
+        vec![disk],
+        vec![table(0), table(3)],
+        vec![],
+        vec![],
+    )
+    .unwrap();
+    let roots = critical_speeds(&r, CriticalQuery::First(6)).unwrap();
+    assert_eq!(roots.len(), 6);
+    for c in &roots {
+        let frozen = r.bearings[0].at(c.speed);
+        let rf = Rotor::new(
+            "frozen",
+            els.clone(),
+            vec![disk],
+            vec![
+                Bearing::constant(0, frozen).unwrap(),
+                Bearing::constant(3, frozen).unwrap(),
+            ],
+            vec![],
+            vec![],
+        )
+        .unwrap();
+        let dir = if c.whirl == WhirlClass::Forward {
+            Direction::Forward
+        } else {
+            Direction::Backward
+        };
+        let near = critical_speeds_in(
+            &rf,
+            CriticalQuery::Between(c.speed * (1.0 - 1e-9), c.speed * (1.0 + 1e-9)),
+            dir,
+        )
+        .unwrap();
+        assert_eq!(
+            near.len(),
+            1,
+            "{} rad/s is not a root of the frozen rotor",
+            c.speed
+        );
+        assert_relative_eq!(near[0].speed, c.speed, max_relative = 1e-12);
+    }
+}
