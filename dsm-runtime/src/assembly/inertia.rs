@@ -33,15 +33,21 @@ pub(crate) fn hermitian_eigen<const N: usize>(mut a: Block<N>) -> ([f64; N], Blo
         row[i] = Complex64::new(1.0, 0.0);
     }
     let norm: f64 = a.iter().flatten().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+    let mut previous = f64::INFINITY;
     for _sweep in 0..60 {
         let off: f64 = (0..N)
             .flat_map(|i| (0..N).filter(move |&j| j != i).map(move |j| (i, j)))
             .map(|(i, j)| a[i][j].norm_sqr())
             .sum::<f64>()
             .sqrt();
-        if off <= f64::EPSILON * norm * 1e-2 || off == 0.0 {
+        // Rotations cannot push the off-diagonal part much below eps * norm (rounding), so
+        // stop there, or when a sweep no longer reduces it: by Weyl's inequality the
+        // eigenvalues then move by at most `off <= eps * norm <= 2 eps max|w|`, below the
+        // `N eps max|w|` the inertia treats as zero, so every sign it reports is right.
+        if off <= f64::EPSILON * norm || off == 0.0 || off >= previous {
             break;
         }
+        previous = off;
         for p in 0..N {
             for q in p + 1..N {
                 let apq = a[p][q];

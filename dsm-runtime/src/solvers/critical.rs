@@ -231,8 +231,9 @@ struct Root {
     mode: ModeShape,
 }
 
-/// The rotor with damping removed, after checking the bearings are Hermitian.
-pub(crate) fn undamped(rotor: &Rotor) -> Result<Rotor, CriticalError> {
+/// The rotor with all bearing damping removed, the problem the critical speeds belong to;
+/// refuses bearings with `kxy != kyx` (their undamped matrix is not Hermitian).
+pub fn undamped(rotor: &Rotor) -> Result<Rotor, CriticalError> {
     rotor.validate()?;
     let strip = |c: &BearingCoefficients, node: usize| {
         if c.kxy != c.kyx {

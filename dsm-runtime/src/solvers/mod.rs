@@ -16,7 +16,7 @@ pub mod unbalance;
 pub use band_lu::{BandLu, LuError};
 pub use campbell::{campbell, CampbellDiagram};
 pub use critical::{
-    critical_speeds, critical_speeds_in, whirl_speeds, whirl_speeds_in, CriticalError,
+    critical_speeds, critical_speeds_in, undamped, whirl_speeds, whirl_speeds_in, CriticalError,
     CriticalQuery, CriticalSpeed, Direction, WhirlSpeed, MAX_SPEED,
 };
 pub use response::{
