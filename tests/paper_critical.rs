@@ -278,3 +278,34 @@ fn kikuchi_undamped_critical_speeds_and_whirl_class() {
     }
     eprintln!("Kikuchi forward fractions: max abs error {worst:e}");
 }
+
+/// Anisotropic bearings (one real-plane branch): the Campbell diagram's synchronous line meets
+/// the whirl curves at the critical speeds, and the Campbell curves are the whirl speeds of the
+/// same count index.
+#[test]
+fn kikuchi_campbell_crossings_are_the_critical_speeds() {
+    let r = rotor("kikuchi-three-disk.toml");
+    let crit = critical_speeds(&r, CriticalQuery::First(4)).unwrap();
+    let spins: Vec<f64> = crit.iter().map(|c| c.speed).collect();
+    let d = dsm_runtime::solvers::campbell(&r, &spins, 10).unwrap();
+    for (c, ws) in crit.iter().zip(&d.whirl) {
+        let hit = ws
+            .iter()
+            .map(|w| ((w.speed - c.speed) / c.speed).abs())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            hit < 1e-12,
+            "no whirl speed at the critical speed {} (closest rel {hit:e})",
+            c.speed
+        );
+    }
+    let curve = d.curve(None, 1);
+    assert!(curve.iter().all(|s| s.is_some()));
+    let direct = whirl_speeds(&r, spins[2], CriticalQuery::First(1)).unwrap();
+    let c2 = curve[2].unwrap();
+    assert!(
+        ((c2 - direct[0].speed) / c2).abs() < 1e-13,
+        "{c2} vs {}",
+        direct[0].speed
+    );
+}
