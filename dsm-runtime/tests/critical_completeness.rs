@@ -270,3 +270,13 @@ proptest! {
         }
     }
 }
+
+/// Regression: a cantilever whose root the bisection met within the inertia's zero band
+/// (the count was undecidable at 32 nearby points with fixed steps; geometric steps escape).
+#[test]
+fn a_root_on_a_bisection_point_is_found() {
+    let rotor = random_rotor(10589408537405984848);
+    let crit = critical_speeds(&rotor, CriticalQuery::First(10)).unwrap();
+    assert!(!crit.is_empty());
+    assert!(crit.windows(2).all(|p| p[0].speed <= p[1].speed));
+}
