@@ -111,11 +111,6 @@ impl<const N: usize> BlockTridiagonal<N> {
     /// DOFs nor the count of negative eigenvalues (Sylvester inertia) of the reduced matrix.
     pub fn eliminate_dof(&mut self, node: usize, local: usize) {
         let zero = Complex64::new(0.0, 0.0);
-        // The replacing diagonal keeps the magnitude of the entry it replaces: a fixed 1 next
-        // to entries of 1e20 (high speeds, stiff elements) would read as a numerically zero
-        // eigenvalue in an inertia count, and would spoil pivot scaling.
-        let old = self.diag[node][local][local].norm();
-        let keep = if old.is_finite() && old > 0.0 { old } else { 1.0 };
         for j in 0..N {
             self.diag[node][local][j] = zero;
             self.diag[node][j][local] = zero;
@@ -132,7 +127,7 @@ impl<const N: usize> BlockTridiagonal<N> {
                 self.upper[node - 1][j][local] = zero;
             }
         }
-        self.diag[node][local][local] = Complex64::new(keep, 0.0);
+        self.diag[node][local][local] = Complex64::new(1.0, 0.0);
     }
 
     /// `y = A x`. Both slices must have length [`Self::dim`].
