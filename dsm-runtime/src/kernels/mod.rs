@@ -19,7 +19,7 @@ pub type ElementMatrix8 = [[Complex64; 8]; 8];
 /// The section constants of a uniform element, all a kernel reads.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SectionConstants {
-    /// Length `l` [m].
+    /// Length `l` \[m\].
     pub l: f64,
     /// Bending stiffness `E J` [N m^2].
     pub ej: f64,
@@ -35,7 +35,7 @@ pub struct SectionConstants {
 /// regime kernels.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Invariants {
-    /// Length `l` [m].
+    /// Length `l` \[m\].
     pub l: f64,
     /// Bending stiffness `E J` [N m^2].
     pub ej: f64,

@@ -7,7 +7,7 @@ use super::error::{non_negative, InvalidValue};
 pub struct Disk {
     /// The node it sits at.
     pub node: usize,
-    /// Mass `M` [kg].
+    /// Mass `M` \[kg\].
     pub mass: f64,
     /// Diametral mass moment of inertia `Jd` [kg m^2].
     pub jd: f64,
@@ -16,7 +16,7 @@ pub struct Disk {
 }
 
 impl Disk {
-    /// A disk of mass `mass` [kg] and inertias `jd`, `ip` [kg m^2] at node `node`.
+    /// A disk of mass `mass` \[kg\] and inertias `jd`, `ip` [kg m^2] at node `node`.
     pub fn new(node: usize, mass: f64, jd: f64, ip: f64) -> Result<Self, InvalidValue> {
         Ok(Disk {
             node,

@@ -5,18 +5,18 @@ use super::error::{positive, InvalidValue};
 /// An isotropic, linear elastic material.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Material {
-    /// Young's modulus `E` [Pa].
+    /// Young's modulus `E` \[Pa\].
     pub e: f64,
     /// Density `rho` [kg/m^3].
     pub rho: f64,
-    /// Shear modulus `G` [Pa].
+    /// Shear modulus `G` \[Pa\].
     pub g: f64,
     /// Poisson's ratio `nu` [-], `E/(2G) - 1` when `G` was given.
     pub nu: f64,
 }
 
 impl Material {
-    /// A material from Young's modulus `e` [Pa], density `rho` [kg/m^3] and Poisson's ratio
+    /// A material from Young's modulus `e` \[Pa\], density `rho` [kg/m^3] and Poisson's ratio
     /// `nu` [-], with `G = E / (2 (1 + nu))`.
     pub fn with_poisson(e: f64, rho: f64, nu: f64) -> Result<Self, InvalidValue> {
         let e = positive("E", e)?;
@@ -27,8 +27,8 @@ impl Material {
         Ok(Material { e, rho, g: e / (2.0 * (1.0 + nu)), nu })
     }
 
-    /// A material from Young's modulus `e` [Pa], density `rho` [kg/m^3] and shear modulus
-    /// `g` [Pa]; the implied Poisson's ratio `E/(2G) - 1` must lie in (-1, 0.5).
+    /// A material from Young's modulus `e` \[Pa\], density `rho` [kg/m^3] and shear modulus
+    /// `g` \[Pa\]; the implied Poisson's ratio `E/(2G) - 1` must lie in (-1, 0.5).
     pub fn with_shear_modulus(e: f64, rho: f64, g: f64) -> Result<Self, InvalidValue> {
         let e = positive("E", e)?;
         let rho = positive("rho", rho)?;

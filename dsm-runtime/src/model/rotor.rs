@@ -121,7 +121,7 @@ impl Rotor {
         r
     }
 
-    /// Axial position of every node [m], from the left end.
+    /// Axial position of every node \[m\], from the left end.
     pub fn node_positions(&self) -> Vec<f64> {
         let mut s = Vec::with_capacity(self.node_count());
         let mut x = 0.0;

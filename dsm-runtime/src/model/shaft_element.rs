@@ -10,11 +10,11 @@ use std::f64::consts::PI;
 /// [`BeamTheory`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ShaftElement {
-    /// Length `l` [m].
+    /// Length `l` \[m\].
     pub length: f64,
-    /// Outer diameter [m].
+    /// Outer diameter \[m\].
     pub od: f64,
-    /// Inner diameter [m] (0 for a solid shaft).
+    /// Inner diameter \[m\] (0 for a solid shaft).
     pub id: f64,
     /// The material.
     pub material: Material,
@@ -33,7 +33,7 @@ pub fn cowper_kappa(nu: f64, m: f64) -> f64 {
 }
 
 impl ShaftElement {
-    /// A shaft element of length `length` [m], outer and inner diameters `od`, `id` [m],
+    /// A shaft element of length `length` \[m\], outer and inner diameters `od`, `id` \[m\],
     /// with the shear coefficient `kappa` [-] (Cowper's when `None`).
     pub fn new(
         length: f64,
@@ -66,13 +66,13 @@ impl ShaftElement {
         PI * (self.od.powi(4) - self.id.powi(4)) / 64.0
     }
 
-    /// Mass `rho A l` [kg].
+    /// Mass `rho A l` \[kg\].
     pub fn mass(&self) -> f64 {
         self.material.rho * self.area() * self.length
     }
 
     /// The constants the kernels read: `EJ` [N m^2], `rho A` [kg/m], `rho J` [kg m],
-    /// `1/(kappa G A)` [1/N] and `l` [m].
+    /// `1/(kappa G A)` [1/N] and `l` \[m\].
     pub fn section_constants(&self) -> SectionConstants {
         let a = self.area();
         let j = self.second_moment();

@@ -261,7 +261,7 @@ fn balanced_norm(h: &[[f64; 4]; 4], e: &[i64; 4]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// The working precision [bits] that [`k4_reference`] uses at this point.
+/// The working precision \[bits\] that [`k4_reference`] uses at this point.
 ///
 /// `96 + 4.35 mu1 + 4 log2(2 + |H|)`: the `exp(mu1)` growth of the blocks costs about
 /// `2 mu1 log2(e) = 2.9 mu1` bits in the extraction of `K` (50 % margin on top), and the norm
@@ -501,7 +501,7 @@ mod tests {
     use super::*;
     use approx::assert_relative_eq;
 
-    /// Solid 20 mm steel shaft of THEORY.md's reference cases, length `l` [m].
+    /// Solid 20 mm steel shaft of THEORY.md's reference cases, length `l` \[m\].
     fn solid(l: f64) -> SectionConstants {
         let (e, rho, nu, kappa) = (206e9, 7800.0, 0.3, 0.8863636363636364);
         let g = e / (2.0 * (1.0 + nu));

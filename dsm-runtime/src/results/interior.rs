@@ -29,9 +29,9 @@ pub enum InteriorError {
     OutsideElement {
         /// The element.
         element: usize,
-        /// The position from its left end [m].
+        /// The position from its left end \[m\].
         s: f64,
-        /// Its length [m].
+        /// Its length \[m\].
         length: f64,
     },
     /// The end responses given do not belong to this element's nodes.
@@ -50,14 +50,14 @@ pub enum InteriorError {
     Resonant {
         /// The element.
         element: usize,
-        /// The position [m].
+        /// The position \[m\].
         s: f64,
         /// The whirl speed [rad/s] (the spin speed for a synchronous response).
         speed: f64,
     },
 }
 
-/// The synchronous response at distance `s` [m] from the left end of `element`, at spin
+/// The synchronous response at distance `s` \[m\] from the left end of `element`, at spin
 /// `speed` [rad/s], from the responses of the element's end nodes (`left`, `right`, e.g. from
 /// [`crate::solvers::Response::nodes`]). Uses the complex form for isotropic rotors and the
 /// real-plane form otherwise, like the unbalance response.
@@ -81,7 +81,7 @@ pub fn response_in_element(
     )
 }
 
-/// The exact harmonic field at distance `s` [m] from the left end of `element` for whirl
+/// The exact harmonic field at distance `s` \[m\] from the left end of `element` for whirl
 /// speed `lambda` [rad/s] at spin `omega` [rad/s], from the amplitudes of the element's end
 /// nodes, in `form`. The complex form needs pure forward motion at `lambda` (`Y = -i X`);
 /// the real-plane form (`x = Re[X exp(i lambda t)]`, ...) holds any motion, so use it for

@@ -64,7 +64,7 @@ pub struct ModeShape {
 /// A point of a mode shape along the shaft.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ShapePoint {
-    /// Axial position from the left end [m].
+    /// Axial position from the left end \[m\].
     pub position: f64,
     /// The element it lies in.
     pub element: usize,
@@ -98,7 +98,7 @@ impl ModeShape {
         WhirlClass::of_fraction(self.forward_fraction())
     }
 
-    /// The exact shape at distance `s` [m] from the left end of `element` (both planes).
+    /// The exact shape at distance `s` \[m\] from the left end of `element` (both planes).
     pub fn in_element(
         &self,
         rotor: &Rotor,

@@ -8,13 +8,13 @@ use num_complex::Complex64;
 pub struct NodeResponse {
     /// The node index (for an interior point: the element's left node).
     pub node: usize,
-    /// Complex amplitude `X` of the displacement `x` [m].
+    /// Complex amplitude `X` of the displacement `x` \[m\].
     pub x: Complex64,
-    /// Complex amplitude `Y` of the displacement `y` [m].
+    /// Complex amplitude `Y` of the displacement `y` \[m\].
     pub y: Complex64,
-    /// Complex amplitude of the slope `a = dx/ds` [rad].
+    /// Complex amplitude of the slope `a = dx/ds` \[rad\].
     pub slope_x: Complex64,
-    /// Complex amplitude of the slope `b = dy/ds` [rad].
+    /// Complex amplitude of the slope `b = dy/ds` \[rad\].
     pub slope_y: Complex64,
     /// The orbit of the displacement.
     pub orbit: Orbit,

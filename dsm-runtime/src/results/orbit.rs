@@ -32,23 +32,23 @@ impl fmt::Display for Whirl {
 /// amplitudes `x = Re[X exp(i omega t)]`, `y = Re[Y exp(i omega t)]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Orbit {
-    /// Forward circular component `Zf = (X + iY)/2` [m].
+    /// Forward circular component `Zf = (X + iY)/2` \[m\].
     pub forward: Complex64,
-    /// Backward circular component `Zb = conj(X - iY)/2` [m].
+    /// Backward circular component `Zb = conj(X - iY)/2` \[m\].
     pub backward: Complex64,
-    /// Major semi-axis `|Zf| + |Zb|` [m].
+    /// Major semi-axis `|Zf| + |Zb|` \[m\].
     pub major: f64,
-    /// Minor semi-axis `| |Zf| - |Zb| |` [m].
+    /// Minor semi-axis `| |Zf| - |Zb| |` \[m\].
     pub minor: f64,
     /// Angle of the major axis from the x axis towards y, `(arg Zf + arg Zb)/2`, reduced to
-    /// `(-pi/2, pi/2]` [rad]. Undefined for a circle (then it is the phase of `Zf` halved).
+    /// `(-pi/2, pi/2]` \[rad\]. Undefined for a circle (then it is the phase of `Zf` halved).
     pub angle: f64,
     /// Forward or backward whirl.
     pub whirl: Whirl,
 }
 
 impl Orbit {
-    /// The orbit of a point with complex amplitudes `x`, `y` [m].
+    /// The orbit of a point with complex amplitudes `x`, `y` \[m\].
     pub fn from_xy(x: Complex64, y: Complex64) -> Orbit {
         let i = Complex64::i();
         let forward = (x + i * y) * 0.5;

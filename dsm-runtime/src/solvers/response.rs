@@ -68,7 +68,7 @@ pub struct Response {
 }
 
 impl Response {
-    /// The exact response at distance `s` [m] from the left end of `element` (see
+    /// The exact response at distance `s` \[m\] from the left end of `element` (see
     /// [`response_in_element`]).
     pub fn in_element(
         &self,

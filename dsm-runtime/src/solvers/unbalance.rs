@@ -4,7 +4,7 @@ use crate::assembly::{is_fixed, ComplexForm, PlaneForm};
 use crate::model::Rotor;
 use num_complex::Complex64;
 
-/// Complex-form loads at spin `omega` [rad/s]: `F_Z = me omega^2 exp(i phi)` [N] on each
+/// Complex-form loads at spin `omega` [rad/s]: `F_Z = me omega^2 exp(i phi)` \[N\] on each
 /// unbalanced node. Since `f_x + i f_y = me omega^2 exp(i (omega t + phi))`, this is the
 /// forward-whirl load `F_Z exp(i omega t)`. It is the real-plane pair of
 /// [`unbalance_loads_plane`] seen through `Zf = (X + iY)/2`: `(F_X + i F_Y)/2 = F_X = F_Z`, and
@@ -21,7 +21,7 @@ pub fn unbalance_loads_complex(rotor: &Rotor, omega: f64, f: &mut [Complex64]) {
 }
 
 /// Real-plane loads at spin `omega` [rad/s]: `F_X = me omega^2 exp(i phi)`,
-/// `F_Y = -i me omega^2 exp(i phi)` [N], i.e. `f_x = me omega^2 cos(omega t + phi)`,
+/// `F_Y = -i me omega^2 exp(i phi)` \[N\], i.e. `f_x = me omega^2 cos(omega t + phi)`,
 /// `f_y = me omega^2 sin(omega t + phi)`. Does not allocate.
 pub fn unbalance_loads_plane(rotor: &Rotor, omega: f64, f: &mut [Complex64]) {
     f.iter_mut().for_each(|z| *z = Complex64::new(0.0, 0.0));

@@ -14,7 +14,7 @@ pub struct FeModel {
     pub elements: Vec<NelsonElement>,
     /// The FE node of every rotor node.
     pub rotor_nodes: Vec<usize>,
-    /// Axial position of every FE node [m].
+    /// Axial position of every FE node \[m\].
     pub positions: Vec<f64>,
     disks: Vec<(usize, Disk)>,
     bearings: Vec<(usize, Bearing)>,

@@ -13,7 +13,7 @@ pub type Matrix4 = [[f64; 4]; 4];
 /// The matrices of one finite element, all symmetric.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NelsonElement {
-    /// Length `l` [m].
+    /// Length `l` \[m\].
     pub length: f64,
     /// Shear parameter `Phi = 12 E J / (kappa G A l^2)` [-] (0 without shear deformation).
     pub phi: f64,
@@ -30,7 +30,7 @@ pub struct NelsonElement {
 }
 
 impl NelsonElement {
-    /// The element of the uniform section `s` (its length `s.l` [m]) in beam theory `theory`.
+    /// The element of the uniform section `s` (its length `s.l` \[m\]) in beam theory `theory`.
     pub fn new(theory: BeamTheory, s: &SectionConstants) -> Self {
         let l = s.l;
         let phi = if theory.has_shear() {

@@ -8,29 +8,29 @@ use num_complex::Complex64;
 /// The steady harmonic motion of one node: `x = Re[X e^{i omega t}]`, `y = Re[Y e^{i omega t}]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NodeResponse {
-    /// `X` [m].
+    /// `X` \[m\].
     pub x: Complex64,
-    /// `Y` [m].
+    /// `Y` \[m\].
     pub y: Complex64,
 }
 
 impl NodeResponse {
-    /// Forward component `Zf = (X + i Y)/2` [m].
+    /// Forward component `Zf = (X + i Y)/2` \[m\].
     pub fn forward(&self) -> Complex64 {
         (self.x + Complex64::i() * self.y) / 2.0
     }
 
-    /// Backward component `Zb = conj(X - i Y)/2` [m].
+    /// Backward component `Zb = conj(X - i Y)/2` \[m\].
     pub fn backward(&self) -> Complex64 {
         ((self.x - Complex64::i() * self.y) / 2.0).conj()
     }
 
-    /// Major semi-axis of the orbit `|Zf| + |Zb|` [m].
+    /// Major semi-axis of the orbit `|Zf| + |Zb|` \[m\].
     pub fn semi_major(&self) -> f64 {
         self.forward().norm() + self.backward().norm()
     }
 
-    /// Minor semi-axis of the orbit `| |Zf| - |Zb| |` [m].
+    /// Minor semi-axis of the orbit `| |Zf| - |Zb| |` \[m\].
     pub fn semi_minor(&self) -> f64 {
         (self.forward().norm() - self.backward().norm()).abs()
     }
