@@ -1,5 +1,6 @@
 //! Invariants of the generated kernels (proptest): symmetry, the Hermitian 8x8 matrix, the
 //! unitary equivalence of Eq. 31, and continuity across every regime switch.
+#![allow(clippy::needless_range_loop)]
 
 use approx::assert_relative_eq;
 use dsm_runtime::kernels::{self, generated, Complex64, Invariants, Regime, SectionConstants};

@@ -392,7 +392,7 @@ fn count_near(c: &mut Counter, p: f64, lo: f64, hi: f64) -> Result<(f64, usize),
         // Geometric steps: next to a root the smallest eigenvalue is below the inertia's
         // zero threshold over a band whose width depends on the matrix scale, so fixed small
         // steps can all stay inside it.
-        let step = 2f64.powi(j as i32 - 1);
+        let step = 2f64.powi(j - 1);
         let candidates = [
             p + sign * (hi - lo) * 1e-7 * step,
             p + sign * ulp * step,
