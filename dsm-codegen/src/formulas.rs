@@ -24,14 +24,18 @@ impl Value {
     pub fn scalar(&self) -> Result<Id, FormulaError> {
         match self {
             Value::Scalar(id) => Ok(*id),
-            Value::Matrix(_) => Err(FormulaError::Type("expected a scalar, found a matrix".into())),
+            Value::Matrix(_) => Err(FormulaError::Type(
+                "expected a scalar, found a matrix".into(),
+            )),
         }
     }
 
     pub fn matrix(&self) -> Result<&Vec<Vec<Id>>, FormulaError> {
         match self {
             Value::Matrix(m) => Ok(m),
-            Value::Scalar(_) => Err(FormulaError::Type("expected a matrix, found a scalar".into())),
+            Value::Scalar(_) => Err(FormulaError::Type(
+                "expected a matrix, found a scalar".into(),
+            )),
         }
     }
 }
@@ -89,7 +93,10 @@ impl FormulaSource {
             for attr in &f.attrs {
                 if let syn::Meta::NameValue(nv) = &attr.meta {
                     if nv.path.is_ident("doc") {
-                        if let Expr::Lit(syn::ExprLit { lit: Lit::Str(s), .. }) = &nv.value {
+                        if let Expr::Lit(syn::ExprLit {
+                            lit: Lit::Str(s), ..
+                        }) = &nv.value
+                        {
                             doc.push_str(s.value().trim());
                             doc.push('\n');
                         }
@@ -109,19 +116,26 @@ impl FormulaSource {
                     return Err(FormulaError::Unsupported("only `let` statements".into()));
                 };
                 let name = pat_name(&local.pat)?;
-                let init = local
-                    .init
-                    .as_ref()
-                    .ok_or_else(|| FormulaError::Unsupported(format!("`let {name}` without a value")))?;
+                let init = local.init.as_ref().ok_or_else(|| {
+                    FormulaError::Unsupported(format!("`let {name}` without a value"))
+                })?;
                 formulas.push((name, (*init.expr).clone()));
             }
-            sets.push(FormulaSet { name: f.sig.ident.to_string(), doc, inputs, formulas });
+            sets.push(FormulaSet {
+                name: f.sig.ident.to_string(),
+                doc,
+                inputs,
+                formulas,
+            });
         }
         Ok(FormulaSource { sets })
     }
 
     pub fn set(&self, name: &str) -> Result<&FormulaSet, FormulaError> {
-        self.sets.iter().find(|s| s.name == name).ok_or_else(|| FormulaError::MissingSet(name.into()))
+        self.sets
+            .iter()
+            .find(|s| s.name == name)
+            .ok_or_else(|| FormulaError::MissingSet(name.into()))
     }
 }
 
@@ -129,20 +143,29 @@ fn pat_name(p: &Pat) -> Result<String, FormulaError> {
     match p {
         Pat::Ident(i) => Ok(i.ident.to_string()),
         Pat::Type(t) => pat_name(&t.pat),
-        _ => Err(FormulaError::Unsupported("patterns other than a name".into())),
+        _ => Err(FormulaError::Unsupported(
+            "patterns other than a name".into(),
+        )),
     }
 }
 
 impl FormulaSet {
     /// Builds every formula of the set into `g`, with the inputs bound to `inputs`; returns
     /// all bindings (inputs and formulas) by name.
-    pub fn evaluate(&self, g: &mut Graph, inputs: &HashMap<String, Value>) -> Result<HashMap<String, Value>, FormulaError> {
+    pub fn evaluate(
+        &self,
+        g: &mut Graph,
+        inputs: &HashMap<String, Value>,
+    ) -> Result<HashMap<String, Value>, FormulaError> {
         let mut env = HashMap::new();
         for name in &self.inputs {
-            let v = inputs.get(name).cloned().ok_or_else(|| FormulaError::MissingInput {
-                set: self.name.clone(),
-                input: name.clone(),
-            })?;
+            let v = inputs
+                .get(name)
+                .cloned()
+                .ok_or_else(|| FormulaError::MissingInput {
+                    set: self.name.clone(),
+                    input: name.clone(),
+                })?;
             env.insert(name.clone(), v);
         }
         for (name, expr) in &self.formulas {
@@ -166,8 +189,14 @@ fn eval(g: &mut Graph, env: &HashMap<String, Value>, e: &Expr) -> Result<Value, 
             _ => Err(FormulaError::Unsupported("non-numeric literal".into())),
         },
         Expr::Path(p) => {
-            let name = p.path.get_ident().map(|i| i.to_string()).unwrap_or_default();
-            env.get(&name).cloned().ok_or(FormulaError::UnknownName(name))
+            let name = p
+                .path
+                .get_ident()
+                .map(|i| i.to_string())
+                .unwrap_or_default();
+            env.get(&name)
+                .cloned()
+                .ok_or(FormulaError::UnknownName(name))
         }
         Expr::Paren(p) => eval(g, env, &p.expr),
         Expr::Group(p) => eval(g, env, &p.expr),
@@ -198,25 +227,41 @@ fn eval(g: &mut Graph, env: &HashMap<String, Value>, e: &Expr) -> Result<Value, 
             let Expr::Path(p) = &*c.func else {
                 return Err(FormulaError::Unsupported("call of a non-name".into()));
             };
-            let name = p.path.get_ident().map(|i| i.to_string()).unwrap_or_default();
-            let f = Func::from_name(&name).ok_or_else(|| FormulaError::UnknownName(name.clone()))?;
+            let name = p
+                .path
+                .get_ident()
+                .map(|i| i.to_string())
+                .unwrap_or_default();
+            let f =
+                Func::from_name(&name).ok_or_else(|| FormulaError::UnknownName(name.clone()))?;
             if c.args.len() != 1 {
-                return Err(FormulaError::Unsupported(format!("`{name}` takes one argument")));
+                return Err(FormulaError::Unsupported(format!(
+                    "`{name}` takes one argument"
+                )));
             }
             let x = eval(g, env, &c.args[0])?.scalar()?;
             Ok(Value::Scalar(g.call(f, x)))
         }
         Expr::Array(a) => {
-            let rows: Vec<Value> = a.elems.iter().map(|e| eval(g, env, e)).collect::<Result<_, _>>()?;
+            let rows: Vec<Value> = a
+                .elems
+                .iter()
+                .map(|e| eval(g, env, e))
+                .collect::<Result<_, _>>()?;
             if rows.iter().all(|r| matches!(r, Value::Scalar(_))) {
                 // A row vector is a 1 x n matrix only as part of a matrix literal.
-                return Ok(Value::Matrix(vec![rows.iter().map(|r| r.scalar()).collect::<Result<_, _>>()?]));
+                return Ok(Value::Matrix(vec![rows
+                    .iter()
+                    .map(|r| r.scalar())
+                    .collect::<Result<_, _>>()?]));
             }
             let mut m = Vec::new();
             for r in rows {
                 let rm = r.matrix()?;
                 if rm.len() != 1 {
-                    return Err(FormulaError::Unsupported("arrays nested deeper than two".into()));
+                    return Err(FormulaError::Unsupported(
+                        "arrays nested deeper than two".into(),
+                    ));
                 }
                 m.push(rm[0].clone());
             }
@@ -227,14 +272,18 @@ fn eval(g: &mut Graph, env: &HashMap<String, Value>, e: &Expr) -> Result<Value, 
         }
         Expr::Index(ix) => {
             let idx = match &*ix.index {
-                Expr::Lit(syn::ExprLit { lit: Lit::Int(i), .. }) => i.base10_parse::<usize>()?,
+                Expr::Lit(syn::ExprLit {
+                    lit: Lit::Int(i), ..
+                }) => i.base10_parse::<usize>()?,
                 _ => return Err(FormulaError::Unsupported("non-literal index".into())),
             };
             // m[i][j]: the inner index expression is m[i], a row.
             match &*ix.expr {
                 Expr::Index(inner) => {
                     let i = match &*inner.index {
-                        Expr::Lit(syn::ExprLit { lit: Lit::Int(i), .. }) => i.base10_parse::<usize>()?,
+                        Expr::Lit(syn::ExprLit {
+                            lit: Lit::Int(i), ..
+                        }) => i.base10_parse::<usize>()?,
                         _ => return Err(FormulaError::Unsupported("non-literal index".into())),
                     };
                     let m = eval(g, env, &inner.expr)?;
@@ -242,12 +291,19 @@ fn eval(g: &mut Graph, env: &HashMap<String, Value>, e: &Expr) -> Result<Value, 
                     m.get(i)
                         .and_then(|row| row.get(idx))
                         .map(|&id| Value::Scalar(id))
-                        .ok_or_else(|| FormulaError::Type(format!("index [{i}][{idx}] out of range")))
+                        .ok_or_else(|| {
+                            FormulaError::Type(format!("index [{i}][{idx}] out of range"))
+                        })
                 }
-                _ => Err(FormulaError::Unsupported("single index; write m[i][j]".into())),
+                _ => Err(FormulaError::Unsupported(
+                    "single index; write m[i][j]".into(),
+                )),
             }
         }
-        _ => Err(FormulaError::Unsupported(format!("expression {}", quote::quote!(#e)))),
+        _ => Err(FormulaError::Unsupported(format!(
+            "expression {}",
+            quote::quote!(#e)
+        ))),
     }
 }
 
@@ -284,18 +340,28 @@ fn add(g: &mut Graph, l: &Value, r: &Value, sign: f64) -> Result<Value, FormulaE
 fn mul(g: &mut Graph, l: &Value, r: &Value) -> Result<Value, FormulaError> {
     match (l, r) {
         (Value::Scalar(a), Value::Scalar(b)) => Ok(Value::Scalar(g.mul(&[*a, *b]))),
-        (Value::Scalar(a), Value::Matrix(m)) | (Value::Matrix(m), Value::Scalar(a)) => Ok(Value::Matrix(
-            m.iter().map(|row| row.iter().map(|&x| g.mul(&[*a, x])).collect()).collect(),
-        )),
+        (Value::Scalar(a), Value::Matrix(m)) | (Value::Matrix(m), Value::Scalar(a)) => {
+            Ok(Value::Matrix(
+                m.iter()
+                    .map(|row| row.iter().map(|&x| g.mul(&[*a, x])).collect())
+                    .collect(),
+            ))
+        }
         (Value::Matrix(a), Value::Matrix(b)) => {
             if a[0].len() != b.len() {
-                return Err(FormulaError::Type("matrix product of mismatched shapes".into()));
+                return Err(FormulaError::Type(
+                    "matrix product of mismatched shapes".into(),
+                ));
             }
             let mut out = Vec::with_capacity(a.len());
             for row in a {
                 let mut orow = Vec::with_capacity(b[0].len());
                 for j in 0..b[0].len() {
-                    let terms: Vec<Id> = row.iter().zip(b).map(|(&x, brow)| g.mul(&[x, brow[j]])).collect();
+                    let terms: Vec<Id> = row
+                        .iter()
+                        .zip(b)
+                        .map(|(&x, brow)| g.mul(&[x, brow[j]]))
+                        .collect();
                     orow.push(g.add(&terms));
                 }
                 out.push(orow);
@@ -312,7 +378,16 @@ mod tests {
     #[test]
     fn the_formula_source_parses_into_its_sets() {
         let src = FormulaSource::load().unwrap();
-        for name in ["invariants", "roots", "forward_element", "forward_element_w_negative", "layout", "transfer", "stiffness_from_transfer", "anisotropic"] {
+        for name in [
+            "invariants",
+            "roots",
+            "forward_element",
+            "forward_element_w_negative",
+            "layout",
+            "transfer",
+            "stiffness_from_transfer",
+            "anisotropic",
+        ] {
             assert!(src.set(name).is_ok(), "{name}");
         }
         let fe = src.set("forward_element").unwrap();
@@ -322,12 +397,22 @@ mod tests {
 
     #[test]
     fn matrix_formulas_multiply() {
-        let src = FormulaSource::parse("fn f(a: f64) { let m = [[a, 1.0], [0.0, a]]; let p = m * m; let q = p[0][1]; }").unwrap();
+        let src = FormulaSource::parse(
+            "fn f(a: f64) { let m = [[a, 1.0], [0.0, a]]; let p = m * m; let q = p[0][1]; }",
+        )
+        .unwrap();
         let mut g = Graph::new();
         let a = g.sym("a");
-        let env = src.sets[0].evaluate(&mut g, &[("a".to_string(), Value::Scalar(a))].into_iter().collect()).unwrap();
+        let env = src.sets[0]
+            .evaluate(
+                &mut g,
+                &[("a".to_string(), Value::Scalar(a))].into_iter().collect(),
+            )
+            .unwrap();
         let q = env["q"].scalar().unwrap();
-        let v = g.eval(q, &[("a".to_string(), 3.0)].into_iter().collect()).unwrap();
+        let v = g
+            .eval(q, &[("a".to_string(), 3.0)].into_iter().collect())
+            .unwrap();
         assert_eq!(v, 6.0);
     }
 }

@@ -6,10 +6,10 @@
 //! `dsm-runtime`'s build script calls.
 #![forbid(unsafe_code)]
 
+pub mod emit;
 pub mod formulas;
 pub mod ir;
 pub mod passes;
-pub mod emit;
 pub mod plan;
 
 pub use plan::{generate, GenerateError, GeneratedFile};

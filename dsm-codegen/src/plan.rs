@@ -16,10 +16,10 @@ use crate::emit::{expr::ident, render};
 use crate::formulas::{FormulaError, FormulaSource, Value, SOURCE_PATH};
 use crate::ir::{Func, Graph, Id};
 use crate::passes::entire::{self, Roots};
+use crate::passes::scaling;
 use crate::passes::series::{self, Entire};
 use crate::passes::theory::{self, Theory};
 use crate::passes::whirl::{self, Whirl};
-use crate::passes::scaling;
 use proc_macro2::TokenStream;
 use quote::quote;
 use std::collections::HashMap;
@@ -34,7 +34,10 @@ pub enum GenerateError {
     #[error(transparent)]
     Formula(#[from] FormulaError),
     #[error("entire-function form of `{entry}`: {source}")]
-    Entire { entry: String, source: entire::EntireError },
+    Entire {
+        entry: String,
+        source: entire::EntireError,
+    },
     #[error("scaling of `{entry}` left exp(mu1)^{degree}")]
     Scaling { entry: String, degree: i32 },
     #[error("emitted code does not parse: {0}")]
@@ -51,19 +54,34 @@ pub struct GeneratedFile {
 }
 
 fn syms(g: &mut Graph, names: &[&str]) -> HashMap<String, Value> {
-    names.iter().map(|n| (n.to_string(), Value::Scalar(g.sym(n)))).collect()
+    names
+        .iter()
+        .map(|n| (n.to_string(), Value::Scalar(g.sym(n))))
+        .collect()
 }
 
 fn scalar(env: &HashMap<String, Value>, name: &str) -> Result<Id, GenerateError> {
-    Ok(env.get(name).ok_or_else(|| FormulaError::UnknownName(name.into()))?.scalar()?)
+    Ok(env
+        .get(name)
+        .ok_or_else(|| FormulaError::UnknownName(name.into()))?
+        .scalar()?)
 }
 
 fn matrix(env: &HashMap<String, Value>, name: &str) -> Result<Vec<Vec<Id>>, GenerateError> {
-    Ok(env.get(name).ok_or_else(|| FormulaError::UnknownName(name.into()))?.matrix()?.clone())
+    Ok(env
+        .get(name)
+        .ok_or_else(|| FormulaError::UnknownName(name.into()))?
+        .matrix()?
+        .clone())
 }
 
-fn map_matrix(m: &[Vec<Id>], mut f: impl FnMut(Id) -> Result<Id, GenerateError>) -> Result<Vec<Vec<Id>>, GenerateError> {
-    m.iter().map(|row| row.iter().map(|&x| f(x)).collect()).collect()
+fn map_matrix(
+    m: &[Vec<Id>],
+    mut f: impl FnMut(Id) -> Result<Id, GenerateError>,
+) -> Result<Vec<Vec<Id>>, GenerateError> {
+    m.iter()
+        .map(|row| row.iter().map(|&x| f(x)).collect())
+        .collect()
 }
 
 /// The paper's element in entire-function form: the 4x4 matrix and the determinant `d`
@@ -86,12 +104,23 @@ fn entire_element(g: &mut Graph, src: &FormulaSource) -> Result<EntireElement, G
     let lo = layout.evaluate(g, &lin)?;
     let k = matrix(&lo, "k")?;
     let k = map_matrix(&k, |x| {
-        entire::rewrite(g, x, Roots::FORWARD).map_err(|source| GenerateError::Entire { entry: "k".into(), source })
+        entire::rewrite(g, x, Roots::FORWARD).map_err(|source| GenerateError::Entire {
+            entry: "k".into(),
+            source,
+        })
     })?;
     let d = scalar(&out, "d")?;
-    let (a, b, d) = entire::rewrite_with_powers(g, d, Roots::FORWARD)
-        .map_err(|source| GenerateError::Entire { entry: "d".into(), source })?;
-    Ok(EntireElement { k, d_powers: (a, b), d })
+    let (a, b, d) = entire::rewrite_with_powers(g, d, Roots::FORWARD).map_err(|source| {
+        GenerateError::Entire {
+            entry: "d".into(),
+            source,
+        }
+    })?;
+    Ok(EntireElement {
+        k,
+        d_powers: (a, b),
+        d,
+    })
 }
 
 /// The regimes of the element kernels.
@@ -168,14 +197,22 @@ struct Built {
     dispatch: Vec<TokenStream>,
 }
 
-fn build_theory(g: &mut Graph, src: &FormulaSource, el: &EntireElement, t: Theory) -> Result<Built, GenerateError> {
+fn build_theory(
+    g: &mut Graph,
+    src: &FormulaSource,
+    el: &EntireElement,
+    t: Theory,
+) -> Result<Built, GenerateError> {
     let th = t.ident();
     let mut kernels = Vec::new();
     let mut dispatch = Vec::new();
 
     // Invariants, per whirl.
     let inv = src.set("invariants")?;
-    let inv_in = syms(g, &inv.inputs.iter().map(String::as_str).collect::<Vec<_>>());
+    let inv_in = syms(
+        g,
+        &inv.inputs.iter().map(String::as_str).collect::<Vec<_>>(),
+    );
     let inv_out = inv.evaluate(g, &inv_in)?;
     let tsub = theory::invariant_substitutions(g, t);
     for w in Whirl::ALL {
@@ -188,7 +225,10 @@ fn build_theory(g: &mut Graph, src: &FormulaSource, el: &EntireElement, t: Theor
             fields.push((name.to_string(), e));
         }
         let (params, inputs) = match w {
-            Whirl::General => (quote!(s: &SectionConstants, lambda: f64, omega: f64), vec!["lambda", "omega"]),
+            Whirl::General => (
+                quote!(s: &SectionConstants, lambda: f64, omega: f64),
+                vec!["lambda", "omega"],
+            ),
             _ => (quote!(s: &SectionConstants, omega: f64), vec!["omega"]),
         };
         let mut input_reads: Vec<(String, TokenStream)> = ["rho_a", "rho_j", "shear_c", "ej", "l"]
@@ -209,7 +249,10 @@ fn build_theory(g: &mut Graph, src: &FormulaSource, el: &EntireElement, t: Theor
         };
         kernels.push(Kernel {
             name: format!("invariants_{th}_{}", w.ident()),
-            doc: vec![format!(" Eq. 6 and 10 (formula set `invariants`), {} theory, {whirl_doc}.", th)],
+            doc: vec![format!(
+                " Eq. 6 and 10 (formula set `invariants`), {} theory, {whirl_doc}.",
+                th
+            )],
             params,
             ret: quote!(Invariants),
             inputs: input_reads,
@@ -229,7 +272,9 @@ fn build_theory(g: &mut Graph, src: &FormulaSource, el: &EntireElement, t: Theor
     for &rg in &regimes {
         let (k, delta, named) = match rg {
             Regime::Transfer => transfer_regime(g, src, t)?,
-            Regime::Hyperbolic | Regime::Trigonometric => closed_regime(g, t, rg, &k_t, d_t, el.d_powers)?,
+            Regime::Hyperbolic | Regime::Trigonometric => {
+                closed_regime(g, t, rg, &k_t, d_t, el.d_powers)?
+            }
         };
         let what = match rg {
             Regime::Transfer => "small arguments, `|V| + sqrt|V^2 + W| <= SERIES_RADIUS`: transfer matrix with generated series (formula sets `transfer`, `stiffness_from_transfer`)",
@@ -248,7 +293,11 @@ fn build_theory(g: &mut Graph, src: &FormulaSource, el: &EntireElement, t: Theor
             named: named.clone(),
             output: Output::Matrix(k),
         });
-        let scaled = if rg == Regime::Hyperbolic { ", times `exp(-mu1)`" } else { "" };
+        let scaled = if rg == Regime::Hyperbolic {
+            ", times `exp(-mu1)`"
+        } else {
+            ""
+        };
         kernels.push(Kernel {
             name: format!("clamped_determinant_{th}_{}", rg.ident()),
             doc: vec![
@@ -266,7 +315,11 @@ fn build_theory(g: &mut Graph, src: &FormulaSource, el: &EntireElement, t: Theor
     // Dispatch on the regime, outside the kernels.
     let arms = |prefix: &str| {
         let arms = [Regime::Transfer, Regime::Hyperbolic, Regime::Trigonometric].map(|rg| {
-            let target = if regimes.contains(&rg) { rg } else { Regime::Hyperbolic };
+            let target = if regimes.contains(&rg) {
+                rg
+            } else {
+                Regime::Hyperbolic
+            };
             let f = ident(&format!("{prefix}_{th}_{}", target.ident()));
             let v = rg.variant();
             quote!(#v => #f(p))
@@ -277,7 +330,9 @@ fn build_theory(g: &mut Graph, src: &FormulaSource, el: &EntireElement, t: Theor
     let det_arms = arms("clamped_determinant");
     let k4 = ident(&format!("k4_{th}"));
     let det = ident(&format!("clamped_determinant_{th}"));
-    let doc_k4 = format!(" Forward 4x4 matrix of the {th} theory at the invariants `p`: dispatches on [`regime`].");
+    let doc_k4 = format!(
+        " Forward 4x4 matrix of the {th} theory at the invariants `p`: dispatches on [`regime`]."
+    );
     let doc_det = format!(" Normalised clamped-clamped determinant of the {th} theory: dispatches on [`regime`] (positive factor `exp(-mu1)` in the hyperbolic regime).");
     dispatch.push(quote! {
         #[doc = #doc_k4]
@@ -298,11 +353,19 @@ fn build_theory(g: &mut Graph, src: &FormulaSource, el: &EntireElement, t: Theor
         let (params, fwd, bwd) = match w {
             Whirl::SynchronousForward => {
                 let b = ident(&format!("invariants_{th}_sync_backward"));
-                (quote!(s: &SectionConstants, omega: f64), quote!(#inv(s, omega)), quote!(#b(s, omega)))
+                (
+                    quote!(s: &SectionConstants, omega: f64),
+                    quote!(#inv(s, omega)),
+                    quote!(#b(s, omega)),
+                )
             }
             Whirl::SynchronousBackward => {
                 let f = ident(&format!("invariants_{th}_sync_forward"));
-                (quote!(s: &SectionConstants, omega: f64), quote!(#inv(s, omega)), quote!(#f(s, omega)))
+                (
+                    quote!(s: &SectionConstants, omega: f64),
+                    quote!(#inv(s, omega)),
+                    quote!(#f(s, omega)),
+                )
             }
             Whirl::General => (
                 quote!(s: &SectionConstants, lambda: f64, omega: f64),
@@ -310,7 +373,10 @@ fn build_theory(g: &mut Graph, src: &FormulaSource, el: &EntireElement, t: Theor
                 quote!(#inv(s, -lambda, omega)),
             ),
         };
-        let d4 = format!(" Forward 4x4 matrix `Kf`, {th} theory, {}.", w.ident().replace('_', " "));
+        let d4 = format!(
+            " Forward 4x4 matrix `Kf`, {th} theory, {}.",
+            w.ident().replace('_', " ")
+        );
         let d8 = format!(" Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, {th} theory, {}: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.", w.ident().replace('_', " "));
         dispatch.push(quote! {
             #[doc = #d4]
@@ -373,13 +439,21 @@ fn closed_regime(
         let (sigma, tau1s, tau2s) = (g.sym("sigma"), g.sym(entire::TAU1), g.sym(entire::TAU2));
         let f_node = g.add(&[tau1s, sigma]);
         let g_node = g.add(&[tau2s, sigma]);
-        let map: HashMap<Id, Id> = [(f_node, g.sym("big_f")), (g_node, g.sym("big_g"))].into_iter().collect();
+        let map: HashMap<Id, Id> = [(f_node, g.sym("big_f")), (g_node, g.sym("big_g"))]
+            .into_iter()
+            .collect();
         g.replace_nodes(d, &map)
     } else {
         d
     };
     if t.has_shear() {
-        let (sigma, l, r, ej, m) = (g.sym("sigma"), g.sym("l"), g.sym("r"), g.sym("ej"), g.sym("m"));
+        let (sigma, l, r, ej, m) = (
+            g.sym("sigma"),
+            g.sym("l"),
+            g.sym("r"),
+            g.sym("ej"),
+            g.sym("m"),
+        );
         let half = g.constant(0.5);
         let mhalf = g.constant(-0.5);
         let l2 = g.pow(l, 2);
@@ -432,7 +506,10 @@ fn closed_regime(
             let k = map_matrix(&k, |x| {
                 let (deg, y) = scaling::scale(g, x, entire::C1, entire::S1);
                 if deg != 0 {
-                    return Err(GenerateError::Scaling { entry: "k".into(), degree: deg });
+                    return Err(GenerateError::Scaling {
+                        entry: "k".into(),
+                        degree: deg,
+                    });
                 }
                 Ok(g.substitute(y, &subst))
             })?;
@@ -468,14 +545,20 @@ fn closed_regime(
 }
 
 /// The small-argument regime: the entire transfer matrix with generated series.
-fn transfer_regime(g: &mut Graph, src: &FormulaSource, t: Theory) -> Result<RegimeForms, GenerateError> {
+fn transfer_regime(
+    g: &mut Graph,
+    src: &FormulaSource,
+    t: Theory,
+) -> Result<RegimeForms, GenerateError> {
     let (v, w) = (g.sym("v"), g.sym("w"));
     let m2 = g.constant(-2.0);
     let e1 = g.mul(&[m2, v]);
     let e1 = if t.v_vanishes() { g.constant(0.0) } else { e1 };
     let e2 = g.neg(w);
-    let (ch0, ch1) = series::divided_difference_coefficients(g, Entire::Cosh, e1, e2, SERIES_RADIUS);
-    let (sh0, sh1) = series::divided_difference_coefficients(g, Entire::Sinhc, e1, e2, SERIES_RADIUS);
+    let (ch0, ch1) =
+        series::divided_difference_coefficients(g, Entire::Cosh, e1, e2, SERIES_RADIUS);
+    let (sh0, sh1) =
+        series::divided_difference_coefficients(g, Entire::Sinhc, e1, e2, SERIES_RADIUS);
     let named = vec![
         ("ch0".to_string(), ch0),
         ("ch1".to_string(), ch1),
@@ -492,7 +575,10 @@ fn transfer_regime(g: &mut Graph, src: &FormulaSource, t: Theory) -> Result<Regi
     let esub = theory::element_substitutions(g, t);
     let tm = map_matrix(&tm, |x| Ok(g.substitute(x, &esub)))?;
     let st = src.set("stiffness_from_transfer")?;
-    let so = st.evaluate(g, &[("t".to_string(), Value::Matrix(tm))].into_iter().collect())?;
+    let so = st.evaluate(
+        g,
+        &[("t".to_string(), Value::Matrix(tm))].into_iter().collect(),
+    )?;
     let k = matrix(&so, "k")?;
     let det_b = scalar(&so, "det_b")?;
     let (ej, l) = (g.sym("ej"), g.sym("l"));
@@ -502,15 +588,31 @@ fn transfer_regime(g: &mut Graph, src: &FormulaSource, t: Theory) -> Result<Regi
     Ok((k, delta, named))
 }
 
-fn anisotropic_combination(g: &mut Graph, src: &FormulaSource) -> Result<TokenStream, GenerateError> {
+fn anisotropic_combination(
+    g: &mut Graph,
+    src: &FormulaSource,
+) -> Result<TokenStream, GenerateError> {
     let set = src.set("anisotropic")?;
     let mut kf = Vec::new();
     let mut kb = Vec::new();
     for i in 0..4 {
-        kf.push((0..4).map(|j| g.sym(&format!("kf{i}{j}"))).collect::<Vec<_>>());
-        kb.push((0..4).map(|j| g.sym(&format!("kb{i}{j}"))).collect::<Vec<_>>());
+        kf.push(
+            (0..4)
+                .map(|j| g.sym(&format!("kf{i}{j}")))
+                .collect::<Vec<_>>(),
+        );
+        kb.push(
+            (0..4)
+                .map(|j| g.sym(&format!("kb{i}{j}")))
+                .collect::<Vec<_>>(),
+        );
     }
-    let inputs = [("kf".to_string(), Value::Matrix(kf)), ("kb".to_string(), Value::Matrix(kb))].into_iter().collect();
+    let inputs = [
+        ("kf".to_string(), Value::Matrix(kf)),
+        ("kb".to_string(), Value::Matrix(kb)),
+    ]
+    .into_iter()
+    .collect();
     let out = set.evaluate(g, &inputs)?;
     let sum = matrix(&out, "k_xx")?;
     let diff = matrix(&out, "k_xy_over_i")?;
@@ -624,14 +726,25 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     header.push_str(SOURCE_PATH);
     header.push_str(". Do not edit: change the formulas or the generator.\n\n");
     header.push_str("Source formulas: Raffa & Vatta (1996) Eq. 6 and 10 (invariants V, W, sigma), Eq. 14 and 17\n");
-    header.push_str("(forward element, THEORY.md section 3 with its corrections), the W < 0 real form, the\n");
-    header.push_str("first-order field equations (transfer matrix) and Eq. 31 (8x8 anisotropic element).\n\n");
-    header.push_str("Passes: theory specialisation (euler-bernoulli, shear, rayleigh, timoshenko) and whirl\n");
+    header.push_str(
+        "(forward element, THEORY.md section 3 with its corrections), the W < 0 real form, the\n",
+    );
+    header.push_str(
+        "first-order field equations (transfer matrix) and Eq. 31 (8x8 anisotropic element).\n\n",
+    );
+    header.push_str(
+        "Passes: theory specialisation (euler-bernoulli, shear, rayleigh, timoshenko) and whirl\n",
+    );
     header.push_str("specialisation (sync forward lambda = omega, sync backward lambda = -omega, general) with\n");
     header.push_str("constant folding; entire-function form in tau1 = mu1^2, tau2 = -mu2^2 (no 1/mu1: exact at\n");
     header.push_str("W = 0); exponential scaling by exp(-mu1) (no overflow, no cancellation of large terms, up to\n");
-    header.push_str("mu1 = 1000 and beyond); small-argument regime by the transfer matrix with series of ");
-    header.push_str(&format!("{n_cosh} (cosh) and\n{n_sinhc} (sinhc) terms, truncation < {:e}; ", series::TRUNCATION));
+    header.push_str(
+        "mu1 = 1000 and beyond); small-argument regime by the transfer matrix with series of ",
+    );
+    header.push_str(&format!(
+        "{n_cosh} (cosh) and\n{n_sinhc} (sinhc) terms, truncation < {:e}; ",
+        series::TRUNCATION
+    ));
     header.push_str("common-subexpression elimination by hash-consing;\nemission with quote and prettyplease.\n\n");
     header.push_str(&format!(
         "Regimes: transfer where |V| + sqrt|V^2 + W| <= {rho}, else hyperbolic (W >= 0) or trigonometric\n"
@@ -639,15 +752,25 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     header.push_str("(W < 0, Timoshenko only). The choice is one dispatch outside the kernels (`regime`); inside,\n");
     header.push_str("the code is straight-line: the only conditionals are value selects (stable quadratic roots,\n");
     header.push_str("sin(x)/x at x = 0).\n\n");
-    header.push_str("Accuracy: norm-wise relative error max|dK|/max|K| <= 1e-12 against an independent\n");
+    header.push_str(
+        "Accuracy: norm-wise relative error max|dK|/max|K| <= 1e-12 against an independent\n",
+    );
     header.push_str("arbitrary-precision transfer-matrix evaluation (dsm-runtime/src/reference/transfer.rs) on\n");
     header.push_str("~3100 points: all theories, mu from 1e-6 to 1e3, l from 0.001 to 30 diameters, both signs of\n");
     header.push_str("W and across W = 0, lambda = 0 and lambda -> 0 (dsm-runtime/tests/kernel_accuracy.rs). Near a\n");
     header.push_str("pole, where the condition number kappa of K in (lambda, omega, l) exceeds 1e3, the bar is\n");
     header.push_str("1e-12 kappa/1e3: no f64 evaluation can do better. No NaN; infinity only exactly at a pole.\n\nKernels (lets, calls):\n");
     for (n, s) in &stats {
-        header.push_str(&format!("  {n}: {} lets, calls [{}]\n", s.lets, s.calls.join(", ")));
+        header.push_str(&format!(
+            "  {n}: {} lets, calls [{}]\n",
+            s.lets,
+            s.calls.join(", ")
+        ));
     }
     let contents = render(&header, items)?;
-    Ok(vec![GeneratedFile { name: "kernels.rs".into(), contents, kernels: names }])
+    Ok(vec![GeneratedFile {
+        name: "kernels.rs".into(),
+        contents,
+        kernels: names,
+    }])
 }

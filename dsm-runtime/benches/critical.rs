@@ -5,7 +5,9 @@
 //! Run: `cargo bench -p dsm-runtime --bench critical`; figures in `BENCHMARKS.md`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use dsm_runtime::solvers::{campbell, critical_speeds, critical_speeds_in, CriticalQuery, Direction};
+use dsm_runtime::solvers::{
+    campbell, critical_speeds, critical_speeds_in, CriticalQuery, Direction,
+};
 use dsm_runtime::Rotor;
 use std::hint::black_box;
 use std::time::Duration;
@@ -21,7 +23,12 @@ fn roots(c: &mut Criterion) {
     let mut g = c.benchmark_group("critical");
     g.measurement_time(Duration::from_secs(3));
     g.bench_function("fig4_first_10_forward", |b| {
-        b.iter(|| black_box(critical_speeds_in(&fig4, CriticalQuery::First(10), Direction::Forward).expect("roots")))
+        b.iter(|| {
+            black_box(
+                critical_speeds_in(&fig4, CriticalQuery::First(10), Direction::Forward)
+                    .expect("roots"),
+            )
+        })
     });
     g.sample_size(10);
     g.bench_function("nelson_mcvaugh_first_8", |b| {

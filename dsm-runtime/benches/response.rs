@@ -19,9 +19,26 @@ fn rotor_file(name: &str) -> Rotor {
 /// bearings at the ends (8x8 form), with an unbalance at mid-span.
 fn uniform_shaft(n: usize) -> Rotor {
     let steel = Material::with_poisson(2.1e11, 7800.0, 0.3).expect("steel");
-    let el = ShaftElement::new(1.0 / n as f64, 0.05, 0.0, steel, None, BeamTheory::Timoshenko).expect("element");
-    let c = BearingCoefficients { kxx: 1e7, kyy: 5e6, cxx: 1e3, cyy: 1e3, ..Default::default() };
-    let bearings = vec![Bearing::constant(0, c).expect("bearing"), Bearing::constant(n, c).expect("bearing")];
+    let el = ShaftElement::new(
+        1.0 / n as f64,
+        0.05,
+        0.0,
+        steel,
+        None,
+        BeamTheory::Timoshenko,
+    )
+    .expect("element");
+    let c = BearingCoefficients {
+        kxx: 1e7,
+        kyy: 5e6,
+        cxx: 1e3,
+        cyy: 1e3,
+        ..Default::default()
+    };
+    let bearings = vec![
+        Bearing::constant(0, c).expect("bearing"),
+        Bearing::constant(n, c).expect("bearing"),
+    ];
     let unb = vec![Unbalance::new(n / 2, 1e-4, 0.0).expect("unbalance")];
     Rotor::new("uniform", vec![el; n], vec![], bearings, vec![], unb).expect("rotor")
 }
@@ -41,8 +58,12 @@ fn nelson_mcvaugh(c: &mut Criterion) {
     let speeds: Vec<f64> = (0..10_000).map(|i| 10.0 + 0.3 * i as f64).collect();
     g.sample_size(10);
     g.throughput(Throughput::Elements(speeds.len() as u64));
-    g.bench_function("sweep_10000_serial", |b| b.iter(|| black_box(sweep(&rotor, &speeds).expect("sweep"))));
-    g.bench_function("sweep_10000_parallel", |b| b.iter(|| black_box(sweep_parallel(&rotor, &speeds).expect("sweep"))));
+    g.bench_function("sweep_10000_serial", |b| {
+        b.iter(|| black_box(sweep(&rotor, &speeds).expect("sweep")))
+    });
+    g.bench_function("sweep_10000_parallel", |b| {
+        b.iter(|| black_box(sweep_parallel(&rotor, &speeds).expect("sweep")))
+    });
     g.finish();
 }
 

@@ -5,11 +5,20 @@ use dsm_runtime::solvers::{critical_speeds, CriticalQuery};
 use dsm_runtime::Rotor;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let rotor = Rotor::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../rotors/raffa-vatta-fig4.toml"))?;
+    let rotor = Rotor::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../rotors/raffa-vatta-fig4.toml"
+    ))?;
     for c in critical_speeds(&rotor, CriticalQuery::First(6))? {
         // The disk sits at the free end, node 2: its share of the mode's largest orbit.
         let disk = c.mode.nodes[2].orbit.major;
-        println!("{:>2} {:>9} {:>14.6} rad/s  disk orbit {:.3}", c.index, c.whirl.name(), c.speed, disk);
+        println!(
+            "{:>2} {:>9} {:>14.6} rad/s  disk orbit {:.3}",
+            c.index,
+            c.whirl.name(),
+            c.speed,
+            disk
+        );
     }
     Ok(())
 }

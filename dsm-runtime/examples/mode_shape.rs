@@ -5,11 +5,17 @@ use dsm_runtime::solvers::{critical_speeds_in, CriticalQuery, Direction};
 use dsm_runtime::Rotor;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let rotor = Rotor::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../rotors/raffa-vatta-fig4.toml"))?;
+    let rotor = Rotor::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../rotors/raffa-vatta-fig4.toml"
+    ))?;
     let c = &critical_speeds_in(&rotor, CriticalQuery::First(1), Direction::Forward)?[0];
     println!("first forward critical speed {:.9} rad/s", c.speed);
     for p in c.mode.along(&rotor, 6)? {
-        println!("{:>8.4} m  major semi-axis {:>9.5}", p.position, p.value.orbit.major);
+        println!(
+            "{:>8.4} m  major semi-axis {:>9.5}",
+            p.position, p.value.orbit.major
+        );
     }
     Ok(())
 }

@@ -5,15 +5,27 @@ use dsm_runtime::Rotor;
 
 fn split(r: &Rotor) -> Rotor {
     let mut s = r.clone();
-    s.elements = r.elements.iter().flat_map(|e| {
-        let mut h = *e;
-        h.length = e.length / 2.0;
-        [h, h]
-    }).collect();
-    for d in &mut s.disks { d.node *= 2; }
-    for b in &mut s.bearings { b.node *= 2; }
-    for p in &mut s.supports { p.node *= 2; }
-    for u in &mut s.unbalances { u.node *= 2; }
+    s.elements = r
+        .elements
+        .iter()
+        .flat_map(|e| {
+            let mut h = *e;
+            h.length = e.length / 2.0;
+            [h, h]
+        })
+        .collect();
+    for d in &mut s.disks {
+        d.node *= 2;
+    }
+    for b in &mut s.bearings {
+        b.node *= 2;
+    }
+    for p in &mut s.supports {
+        p.node *= 2;
+    }
+    for u in &mut s.unbalances {
+        u.node *= 2;
+    }
     s
 }
 
@@ -26,6 +38,13 @@ fn main() {
         let a = unbalance_response(&r, w).unwrap();
         let b = unbalance_response(&s, w).unwrap();
         let (oa, ob) = (a.nodes[node].orbit, b.nodes[2 * node].orbit);
-        println!("{w:9.3}: a {:.15e} vs {:.15e} rel {:.1e}; residual {:.1e} {:.1e}", oa.major, ob.major, (oa.major - ob.major).abs() / oa.major, a.residual, b.residual);
+        println!(
+            "{w:9.3}: a {:.15e} vs {:.15e} rel {:.1e}; residual {:.1e} {:.1e}",
+            oa.major,
+            ob.major,
+            (oa.major - ob.major).abs() / oa.major,
+            a.residual,
+            b.residual
+        );
     }
 }

@@ -6,8 +6,8 @@
 
 pub mod assembly;
 pub mod kernels;
-pub mod reference;
 pub mod model;
+pub mod reference;
 pub mod results;
 pub mod solvers;
 

@@ -14,7 +14,10 @@ fn num(v: &Value) -> f64 {
 }
 
 fn cases() -> Vec<Value> {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/reference/element_reference.json");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../shared/reference/element_reference.json"
+    );
     let text = std::fs::read_to_string(path).expect("shared/reference is beside the repository");
     let v: Value = serde_json::from_str(&text).unwrap();
     v["cases"].as_array().unwrap().clone()
@@ -27,7 +30,15 @@ fn element(c: &Value) -> (ShaftElement, SectionConstants) {
         t => t.parse().unwrap(),
     };
     let mat = Material::with_shear_modulus(num(&s["E"]), num(&s["rho"]), num(&s["G"])).unwrap();
-    let e = ShaftElement::new(num(&c["L"]), num(&s["do"]), num(&s["di"]), mat, Some(num(&s["kappa"])), theory).unwrap();
+    let e = ShaftElement::new(
+        num(&c["L"]),
+        num(&s["do"]),
+        num(&s["di"]),
+        mat,
+        Some(num(&s["kappa"])),
+        theory,
+    )
+    .unwrap();
     (e, e.section_constants())
 }
 
@@ -48,7 +59,10 @@ fn forward_4x4_matches_the_40_digit_reference() {
             }
         }
         let rel = max_err / max_ref;
-        println!("{} L={} lam={} om={}: {rel:.2e}", e.theory, e.length, lam, om);
+        println!(
+            "{} L={} lam={} om={}: {rel:.2e}",
+            e.theory, e.length, lam, om
+        );
         assert!(rel <= 1e-12, "{} lam={lam} om={om}: {rel:e}", e.theory);
     }
 }
@@ -69,7 +83,9 @@ fn anisotropic_8x8_matches_the_40_digit_reference() {
                     v => (num(v), 0.0),
                 };
                 max_ref = max_ref.max(re.abs()).max(im.abs());
-                max_err = max_err.max((k[i][j].re - re).abs()).max((k[i][j].im - im).abs());
+                max_err = max_err
+                    .max((k[i][j].re - re).abs())
+                    .max((k[i][j].im - im).abs());
             }
         }
         let rel = max_err / max_ref;

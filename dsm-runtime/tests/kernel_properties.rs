@@ -23,7 +23,13 @@ fn section() -> impl Strategy<Value = SectionConstants> {
         let (e, rho, g) = (2.1e11, 7800.0, 8.1e10);
         let a = std::f64::consts::PI * (od * od - id * id) / 4.0;
         let j = std::f64::consts::PI * (od.powi(4) - id.powi(4)) / 64.0;
-        SectionConstants { l, ej: e * j, rho_a: rho * a, rho_j: rho * j, shear_c: 1.0 / (kappa * g * a) }
+        SectionConstants {
+            l,
+            ej: e * j,
+            rho_a: rho * a,
+            rho_j: rho * j,
+            shear_c: 1.0 / (kappa * g * a),
+        }
     })
 }
 
@@ -152,7 +158,13 @@ fn hyperbolic_and_trigonometric_forms_meet_at_w_zero() {
     let (e, rho, g, kappa) = (2.06e11, 7800.0, 7.923e10, 0.77);
     let a = std::f64::consts::PI * (od * od - id * id) / 4.0;
     let j = std::f64::consts::PI * (od.powi(4) - id.powi(4)) / 64.0;
-    let s = SectionConstants { l: 0.3, ej: e * j, rho_a: rho * a, rho_j: rho * j, shear_c: 1.0 / (kappa * g * a) };
+    let s = SectionConstants {
+        l: 0.3,
+        ej: e * j,
+        rho_a: rho * a,
+        rho_j: rho * j,
+        shear_c: 1.0 / (kappa * g * a),
+    };
     for om in [0.0, 5000.0, -20000.0] {
         // 1 - r c = 0 with r = rho J (lam^2 - 2 om lam): the positive root in lam.
         let cc = s.rho_j * s.shear_c;
@@ -168,14 +180,21 @@ fn hyperbolic_and_trigonometric_forms_meet_at_w_zero() {
                 // Each form is exact on its own side; on the other side by analytic continuation
                 // they must agree while |tau1| is tiny.
                 let n = norm4(&h);
-                assert!(max_diff4(&h, &tr) <= 1e-12 * n || p.w.abs() > 1e-2, "om={om} eps={eps}: {:e}", max_diff4(&h, &tr) / n);
+                assert!(
+                    max_diff4(&h, &tr) <= 1e-12 * n || p.w.abs() > 1e-2,
+                    "om={om} eps={eps}: {:e}",
+                    max_diff4(&h, &tr) / n
+                );
             }
             let kl = kernels::k4(BeamTheory::Timoshenko, &s, lam0 * (1.0 - eps), om);
             let kh = kernels::k4(BeamTheory::Timoshenko, &s, lam0 * (1.0 + eps), om);
             // Continuity: the jump across W = 0 shrinks linearly with the distance.
             let jump = max_diff4(&kl, &kh) / norm4(&kl);
             let s = *slope.get_or_insert(jump / eps);
-            assert!(jump <= 2.0 * s * eps + 1e-12, "om={om} eps={eps}: jump {jump:e}, slope {s:e}");
+            assert!(
+                jump <= 2.0 * s * eps + 1e-12,
+                "om={om} eps={eps}: jump {jump:e}, slope {s:e}"
+            );
         }
     }
 }
@@ -183,7 +202,13 @@ fn hyperbolic_and_trigonometric_forms_meet_at_w_zero() {
 /// lambda -> 0: the static Timoshenko matrix, with Phi = 12 EJ c / l^2.
 #[test]
 fn static_limit_is_the_timoshenko_static_matrix() {
-    let s = SectionConstants { l: 0.05, ej: 1.6e3, rho_a: 2.4, rho_j: 6e-5, shear_c: 1.0 / 4e7 };
+    let s = SectionConstants {
+        l: 0.05,
+        ej: 1.6e3,
+        rho_a: 2.4,
+        rho_j: 6e-5,
+        shear_c: 1.0 / 4e7,
+    };
     let (l, ej) = (s.l, s.ej);
     let phi = 12.0 * ej * s.shear_c / (l * l);
     let f = ej / (l.powi(3) * (1.0 + phi));
@@ -198,7 +223,12 @@ fn static_limit_is_the_timoshenko_static_matrix() {
             let k = kernels::k4(BeamTheory::Timoshenko, &s, lam, om);
             for i in 0..4 {
                 for j in 0..4 {
-                    assert_relative_eq!(k[i][j], f * st[i][j], max_relative = 1e-9, epsilon = 1e-9 * f * 12.0);
+                    assert_relative_eq!(
+                        k[i][j],
+                        f * st[i][j],
+                        max_relative = 1e-9,
+                        epsilon = 1e-9 * f * 12.0
+                    );
                 }
             }
         }
@@ -206,7 +236,12 @@ fn static_limit_is_the_timoshenko_static_matrix() {
     let k = kernels::k4(BeamTheory::Timoshenko, &s, 0.0, 0.0);
     for i in 0..4 {
         for j in 0..4 {
-            assert_relative_eq!(k[i][j], f * st[i][j], max_relative = 1e-14, epsilon = 1e-14 * f * 12.0);
+            assert_relative_eq!(
+                k[i][j],
+                f * st[i][j],
+                max_relative = 1e-14,
+                epsilon = 1e-14 * f * 12.0
+            );
         }
     }
 }

@@ -11,7 +11,10 @@ use std::f64::consts::PI;
 /// one level further down it is one more level up.
 fn oracle_text() -> String {
     let base = env!("CARGO_MANIFEST_DIR");
-    let candidates = ["/../../shared/reference/element_reference.json", "/../../../shared/reference/element_reference.json"];
+    let candidates = [
+        "/../../shared/reference/element_reference.json",
+        "/../../../shared/reference/element_reference.json",
+    ];
     candidates
         .iter()
         .find_map(|c| std::fs::read_to_string(format!("{base}{c}")).ok())
@@ -37,10 +40,21 @@ fn complex(v: &Value) -> (f64, f64) {
 fn section(case: &Value) -> SectionConstants {
     let s = &case["section"];
     let (od, id) = (number(&s["do"]), number(&s["di"]));
-    let (e, rho, g, kappa) = (number(&s["E"]), number(&s["rho"]), number(&s["G"]), number(&s["kappa"]));
+    let (e, rho, g, kappa) = (
+        number(&s["E"]),
+        number(&s["rho"]),
+        number(&s["G"]),
+        number(&s["kappa"]),
+    );
     let a = PI * (od * od - id * id) / 4.0;
     let j = PI * (od.powi(4) - id.powi(4)) / 64.0;
-    SectionConstants { l: number(&case["L"]), ej: e * j, rho_a: rho * a, rho_j: rho * j, shear_c: 1.0 / (kappa * g * a) }
+    SectionConstants {
+        l: number(&case["L"]),
+        ej: e * j,
+        rho_a: rho * a,
+        rho_j: rho * j,
+        shear_c: 1.0 / (kappa * g * a),
+    }
 }
 
 #[test]
@@ -50,15 +64,26 @@ fn reference_reproduces_the_oracle() {
     let cases = json["cases"].as_array().expect("cases");
     assert_eq!(cases.len(), 10);
     let mut worst = 0.0f64;
-    println!("{:>10} {:>5} {:>9} {:>9} {:>11} {:>11} {:>10} {:>10}", "theory", "L", "lam", "om", "V", "W", "err K4", "err K8");
+    println!(
+        "{:>10} {:>5} {:>9} {:>9} {:>11} {:>11} {:>10} {:>10}",
+        "theory", "L", "lam", "om", "V", "W", "err K4", "err K8"
+    );
     for case in cases {
-        let theory: BeamTheory = case["theory"].as_str().expect("theory").parse().expect("theory name");
+        let theory: BeamTheory = case["theory"]
+            .as_str()
+            .expect("theory")
+            .parse()
+            .expect("theory name");
         let s = section(case);
         let (lam, om) = (number(&case["lam"]), number(&case["om"]));
 
         let inv = invariants(theory, &s, lam, om).expect("invariants");
         let (v, w) = (number(&case["V"]), number(&case["W"]));
-        assert!((inv.v - v).abs() <= 1e-13 * v.abs().max(1e-300), "V {} vs {v}", inv.v);
+        assert!(
+            (inv.v - v).abs() <= 1e-13 * v.abs().max(1e-300),
+            "V {} vs {v}",
+            inv.v
+        );
         assert!((inv.w - w).abs() <= 1e-13 * w.abs(), "W {} vs {w}", inv.w);
 
         let k4 = k4_reference(theory, &s, lam, om).expect("k4 reference");
@@ -80,9 +105,27 @@ fn reference_reproduces_the_oracle() {
             }
         }
         let (e4, e8) = (d4 / n4, d8 / n8);
-        println!("{:>10} {:>5} {:>9} {:>9} {:>11.4e} {:>11.4e} {:>10.2e} {:>10.2e}", theory.name(), s.l, lam, om, v, w, e4, e8);
-        assert!(e4 <= 1e-14, "{theory} L={} lam={lam} om={om}: K_forward error {e4:.3e}", s.l);
-        assert!(e8 <= 1e-14, "{theory} L={} lam={lam} om={om}: K8 error {e8:.3e}", s.l);
+        println!(
+            "{:>10} {:>5} {:>9} {:>9} {:>11.4e} {:>11.4e} {:>10.2e} {:>10.2e}",
+            theory.name(),
+            s.l,
+            lam,
+            om,
+            v,
+            w,
+            e4,
+            e8
+        );
+        assert!(
+            e4 <= 1e-14,
+            "{theory} L={} lam={lam} om={om}: K_forward error {e4:.3e}",
+            s.l
+        );
+        assert!(
+            e8 <= 1e-14,
+            "{theory} L={} lam={lam} om={om}: K8 error {e8:.3e}",
+            s.l
+        );
         worst = worst.max(e4).max(e8);
     }
     println!("worst norm-wise relative error over all cases: {worst:.3e}");

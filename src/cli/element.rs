@@ -20,7 +20,12 @@ pub struct ElementArgs {
     #[arg(long, value_name = "D", allow_negative_numbers = true)]
     pub od: f64,
     /// Inner diameter [m].
-    #[arg(long, value_name = "D", default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "D",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
     pub id: f64,
     /// Young's modulus [Pa].
     #[arg(long = "E", value_name = "E", allow_negative_numbers = true)]
@@ -60,16 +65,24 @@ struct ElementJson {
 
 /// Builds the element and prints its matrices as JSON.
 pub fn run(a: &ElementArgs, out: &mut impl Write) -> Result<(), CliError> {
-    let bad = |e: dsm_runtime::InvalidValue| CliError::BadInput(format!("--{} = {}: {}", e.field, e.value, e.reason));
+    let bad = |e: dsm_runtime::InvalidValue| {
+        CliError::BadInput(format!("--{} = {}: {}", e.field, e.value, e.reason))
+    };
     for (name, v) in [("lambda", a.lambda), ("spin", a.spin)] {
         if !v.is_finite() {
-            return Err(CliError::BadInput(format!("--{name} = {v}: must be a finite number")));
+            return Err(CliError::BadInput(format!(
+                "--{name} = {v}: must be a finite number"
+            )));
         }
     }
     let material = match (a.nu, a.g) {
         (Some(nu), None) => Material::with_poisson(a.e, a.rho, nu),
         (None, Some(g)) => Material::with_shear_modulus(a.e, a.rho, g),
-        _ => return Err(CliError::BadInput("give exactly one of --nu and --G".into())),
+        _ => {
+            return Err(CliError::BadInput(
+                "give exactly one of --nu and --G".into(),
+            ))
+        }
     }
     .map_err(bad)?;
     let el = ShaftElement::new(a.length, a.od, a.id, material, a.kappa, a.theory).map_err(bad)?;
@@ -86,7 +99,10 @@ pub fn run(a: &ElementArgs, out: &mut impl Write) -> Result<(), CliError> {
     let json = ElementJson {
         k4_forward: kf,
         k4_backward: kb,
-        k8: k8.iter().map(|row| row.iter().map(|z| [z.re, z.im]).collect()).collect(),
+        k8: k8
+            .iter()
+            .map(|row| row.iter().map(|z| [z.re, z.im]).collect())
+            .collect(),
     };
     serde_json::to_writer_pretty(&mut *out, &json).map_err(|e| CliError::Io(e.into()))?;
     writeln!(out)?;

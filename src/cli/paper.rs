@@ -12,23 +12,93 @@ use std::io::Write;
 #[derive(Debug, Clone, Args)]
 pub struct PaperArgs {}
 
-const FIG4: (&str, &str) = ("rotors/raffa-vatta-fig4.toml", include_str!("../../rotors/raffa-vatta-fig4.toml"));
-const NM_RAYLEIGH: (&str, &str) =
-    ("rotors/nelson-mcvaugh-rayleigh.toml", include_str!("../../rotors/nelson-mcvaugh-rayleigh.toml"));
-const NM: (&str, &str) = ("rotors/nelson-mcvaugh.toml", include_str!("../../rotors/nelson-mcvaugh.toml"));
-const KIKUCHI: (&str, &str) = ("rotors/kikuchi-three-disk.toml", include_str!("../../rotors/kikuchi-three-disk.toml"));
+const FIG4: (&str, &str) = (
+    "rotors/raffa-vatta-fig4.toml",
+    include_str!("../../rotors/raffa-vatta-fig4.toml"),
+);
+const NM_RAYLEIGH: (&str, &str) = (
+    "rotors/nelson-mcvaugh-rayleigh.toml",
+    include_str!("../../rotors/nelson-mcvaugh-rayleigh.toml"),
+);
+const NM: (&str, &str) = (
+    "rotors/nelson-mcvaugh.toml",
+    include_str!("../../rotors/nelson-mcvaugh.toml"),
+);
+const KIKUCHI: (&str, &str) = (
+    "rotors/kikuchi-three-disk.toml",
+    include_str!("../../rotors/kikuchi-three-disk.toml"),
+);
 
 /// Table 1 of the paper: forward critical speeds [rad/s], DSM with two elements, and finite
 /// elements with 2, 3, 6 and 12 elements (`None`: not printed).
-const TABLE1_DSM: [f64; 10] = [69.8, 934.7, 3062.0, 5182.0, 7099.0, 11646.7, 15301.0, 18509.0, 25433.0, 30407.0];
+const TABLE1_DSM: [f64; 10] = [
+    69.8, 934.7, 3062.0, 5182.0, 7099.0, 11646.7, 15301.0, 18509.0, 25433.0, 30407.0,
+];
 const TABLE1_FE: [(usize, [Option<f64>; 10]); 4] = [
-    (2, [Some(69.8), Some(1140.3), Some(4163.0), None, None, None, None, None, None, None]),
-    (3, [Some(69.8), Some(941.3), Some(3482.0), Some(7129.0), Some(12277.0), None, None, None, None, None]),
-    (6, [Some(69.8), Some(935.2), Some(3079.0), Some(5258.0), Some(7274.0), Some(13223.0), Some(18454.0), Some(23392.0), Some(34449.0), Some(47550.0)]),
-    (12, [Some(69.8), Some(934.7), Some(3063.0), Some(5190.0), Some(7120.0), Some(11734.0), Some(15495.0), Some(18844.0), Some(26256.0), Some(31627.0)]),
+    (
+        2,
+        [
+            Some(69.8),
+            Some(1140.3),
+            Some(4163.0),
+            None,
+            None,
+            None,
+            None,
+            None,
+            None,
+            None,
+        ],
+    ),
+    (
+        3,
+        [
+            Some(69.8),
+            Some(941.3),
+            Some(3482.0),
+            Some(7129.0),
+            Some(12277.0),
+            None,
+            None,
+            None,
+            None,
+            None,
+        ],
+    ),
+    (
+        6,
+        [
+            Some(69.8),
+            Some(935.2),
+            Some(3079.0),
+            Some(5258.0),
+            Some(7274.0),
+            Some(13223.0),
+            Some(18454.0),
+            Some(23392.0),
+            Some(34449.0),
+            Some(47550.0),
+        ],
+    ),
+    (
+        12,
+        [
+            Some(69.8),
+            Some(934.7),
+            Some(3063.0),
+            Some(5190.0),
+            Some(7120.0),
+            Some(11734.0),
+            Some(15495.0),
+            Some(18844.0),
+            Some(26256.0),
+            Some(31627.0),
+        ],
+    ),
 ];
 /// The FE meshes of Table 1: elements per rotor element (span 2L, overhang L).
-const TABLE1_MESHES: [(usize, [usize; 2]); 4] = [(2, [1, 1]), (3, [2, 1]), (6, [4, 2]), (12, [8, 4])];
+const TABLE1_MESHES: [(usize, [usize; 2]); 4] =
+    [(2, [1, 1]), (3, [2, 1]), (6, [4, 2]), (12, [8, 4])];
 
 /// Table 2: a/e and b/e at the disk at 20000 and 40000 rpm, Rayleigh beam, by total length
 /// [mm] and the length of the last element [m].
@@ -55,15 +125,33 @@ pub fn run(_a: &PaperArgs, out: &mut impl Write) -> Result<(), CliError> {
     table1(out)?;
     table2(out)?;
     let nm = load(NM)?;
-    peaks(out, "Fig. 8: Nelson-McVaugh rotor, Timoshenko beam, response at the disk (node 4)", &nm, 4, 1.0e-4, (10.0, 3000.0))?;
+    peaks(
+        out,
+        "Fig. 8: Nelson-McVaugh rotor, Timoshenko beam, response at the disk (node 4)",
+        &nm,
+        4,
+        1.0e-4,
+        (10.0, 3000.0),
+    )?;
     let kik = load(KIKUCHI)?;
-    peaks(out, "Fig. 6: Kikuchi's three-disk rotor, response at disk 1 (node 2), major semi-axis a [mm]", &kik, 2, 1.0e-3, (5.0, 3000.0))?;
+    peaks(
+        out,
+        "Fig. 6: Kikuchi's three-disk rotor, response at disk 1 (node 2), major semi-axis a [mm]",
+        &kik,
+        2,
+        1.0e-3,
+        (5.0, 3000.0),
+    )?;
     Ok(())
 }
 
 fn table1(out: &mut impl Write) -> Result<(), CliError> {
     let rotor = load(FIG4)?;
-    writeln!(out, "Table 1: forward critical speeds [rad/s] of the Fig. 4 rotor ({})", FIG4.0)?;
+    writeln!(
+        out,
+        "Table 1: forward critical speeds [rad/s] of the Fig. 4 rotor ({})",
+        FIG4.0
+    )?;
     let mut fe_cols = Vec::new();
     for (n, per) in TABLE1_MESHES {
         let model = FeModel::new(&rotor, &Mesh::PerElement(per.to_vec())).map_err(failed)?;
@@ -71,7 +159,11 @@ fn table1(out: &mut impl Write) -> Result<(), CliError> {
         fe_cols.push((n, w));
     }
     let dsm = dsm_table1(&rotor)?;
-    write!(out, "{:>4} {:>13} {:>9} {:>10}", "mode", "DSM (2 el.)", "paper", "dev")?;
+    write!(
+        out,
+        "{:>4} {:>13} {:>9} {:>10}",
+        "mode", "DSM (2 el.)", "paper", "dev"
+    )?;
     for (n, _) in &fe_cols {
         write!(out, " {:>10} {:>9}", format!("FE {n}"), "paper")?;
     }
@@ -79,11 +171,27 @@ fn table1(out: &mut impl Write) -> Result<(), CliError> {
     for i in 0..10 {
         let ours = dsm.get(i).copied();
         match ours {
-            Some(w) => write!(out, "{:>4} {:>13.6} {:>9} {:>+10.1e}", i + 1, w, TABLE1_DSM[i], rel(w, TABLE1_DSM[i]))?,
-            None => write!(out, "{:>4} {:>13} {:>9} {:>10}", i + 1, "-", TABLE1_DSM[i], "")?,
+            Some(w) => write!(
+                out,
+                "{:>4} {:>13.6} {:>9} {:>+10.1e}",
+                i + 1,
+                w,
+                TABLE1_DSM[i],
+                rel(w, TABLE1_DSM[i])
+            )?,
+            None => write!(
+                out,
+                "{:>4} {:>13} {:>9} {:>10}",
+                i + 1,
+                "-",
+                TABLE1_DSM[i],
+                ""
+            )?,
         }
         for ((_, w), (_, published)) in fe_cols.iter().zip(TABLE1_FE.iter()) {
-            let p = published[i].map(|v| format!("{v}")).unwrap_or_else(|| "-".into());
+            let p = published[i]
+                .map(|v| format!("{v}"))
+                .unwrap_or_else(|| "-".into());
             match (w.get(i), published[i]) {
                 (Some(v), Some(_)) => write!(out, " {:>10.1} {:>9}", v, p)?,
                 _ => write!(out, " {:>10} {:>9}", "-", p)?,
@@ -101,15 +209,24 @@ fn table1(out: &mut impl Write) -> Result<(), CliError> {
 
 /// The first ten forward critical speeds by the dynamic stiffness method.
 fn dsm_table1(rotor: &Rotor) -> Result<Vec<f64>, CliError> {
-    let roots = critical_speeds_in(rotor, CriticalQuery::First(10), Direction::Forward).map_err(failed)?;
+    let roots =
+        critical_speeds_in(rotor, CriticalQuery::First(10), Direction::Forward).map_err(failed)?;
     Ok(roots.into_iter().map(|r| r.speed).collect())
 }
 
 fn table2(out: &mut impl Write) -> Result<(), CliError> {
     let base = load(NM_RAYLEIGH)?;
     let e = 1.0e-4;
-    writeln!(out, "Table 2: Nelson-McVaugh rotor, Rayleigh beam, a/e and b/e at the disk (node 4) ({})", NM_RAYLEIGH.0)?;
-    writeln!(out, "{:>7} {:>6} {:>10} {:>9} {:>10} {:>10} {:>9} {:>10}", "length", "rpm", "a/e", "paper", "dev", "b/e", "paper", "dev")?;
+    writeln!(
+        out,
+        "Table 2: Nelson-McVaugh rotor, Rayleigh beam, a/e and b/e at the disk (node 4) ({})",
+        NM_RAYLEIGH.0
+    )?;
+    writeln!(
+        out,
+        "{:>7} {:>6} {:>10} {:>9} {:>10} {:>10} {:>9} {:>10}",
+        "length", "rpm", "a/e", "paper", "dev", "b/e", "paper", "dev"
+    )?;
     for (mm, last, published) in TABLE2 {
         let mut rotor = base.clone();
         if let Some(el) = rotor.elements.last_mut() {
@@ -135,18 +252,38 @@ fn table2(out: &mut impl Write) -> Result<(), CliError> {
 }
 
 /// Local maxima of the major semi-axis at `node` over `range` [rad/s], located to 1e-9.
-fn peaks(out: &mut impl Write, title: &str, rotor: &Rotor, node: usize, unit: f64, range: (f64, f64)) -> Result<(), CliError> {
-    let rotor = if title.contains("Timoshenko") { rotor.with_theory(BeamTheory::Timoshenko) } else { rotor.clone() };
+fn peaks(
+    out: &mut impl Write,
+    title: &str,
+    rotor: &Rotor,
+    node: usize,
+    unit: f64,
+    range: (f64, f64),
+) -> Result<(), CliError> {
+    let rotor = if title.contains("Timoshenko") {
+        rotor.with_theory(BeamTheory::Timoshenko)
+    } else {
+        rotor.clone()
+    };
     let mut sw = Sweeper::new(&rotor).map_err(failed)?;
-    let mut major = |w: f64| -> Result<f64, CliError> { Ok(sw.solve(w).map_err(failed)?.nodes[node].orbit.major) };
+    let mut major = |w: f64| -> Result<f64, CliError> {
+        Ok(sw.solve(w).map_err(failed)?.nodes[node].orbit.major)
+    };
     writeln!(out, "{title}")?;
     let n = 3000;
-    let grid: Vec<f64> = (0..=n).map(|i| range.0 + (range.1 - range.0) * i as f64 / n as f64).collect();
+    let grid: Vec<f64> = (0..=n)
+        .map(|i| range.0 + (range.1 - range.0) * i as f64 / n as f64)
+        .collect();
     let mut vals = Vec::with_capacity(grid.len());
     for &w in &grid {
         vals.push(major(w)?);
     }
-    writeln!(out, "{:>14} {:>14}", "speed [rad/s]", if unit == 1.0e-4 { "a/e" } else { "a [mm]" })?;
+    writeln!(
+        out,
+        "{:>14} {:>14}",
+        "speed [rad/s]",
+        if unit == 1.0e-4 { "a/e" } else { "a [mm]" }
+    )?;
     for i in 1..n {
         if vals[i] > vals[i - 1] && vals[i] >= vals[i + 1] {
             // Golden-section refinement of the bracketed maximum.

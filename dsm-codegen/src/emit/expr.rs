@@ -26,10 +26,16 @@ pub fn ident(name: &str) -> Ident {
 
 pub fn float(v: f64) -> TokenStream {
     if v.abs() == f64::MIN_POSITIVE {
-        return if v < 0.0 { quote!(-f64::MIN_POSITIVE) } else { quote!(f64::MIN_POSITIVE) };
+        return if v < 0.0 {
+            quote!(-f64::MIN_POSITIVE)
+        } else {
+            quote!(f64::MIN_POSITIVE)
+        };
     }
     // `{:?}` is the shortest representation that round-trips (`1e-19`, `0.5`, `2.0`).
-    let lit: Literal = format!("{:?}", v.abs()).parse().unwrap_or_else(|_| Literal::f64_unsuffixed(v.abs()));
+    let lit: Literal = format!("{:?}", v.abs())
+        .parse()
+        .unwrap_or_else(|_| Literal::f64_unsuffixed(v.abs()));
     if v < 0.0 || (v == 0.0 && v.is_sign_negative()) {
         quote!(-#lit)
     } else {
@@ -213,4 +219,3 @@ impl ExprPrinter<'_> {
         }
     }
 }
-

@@ -242,7 +242,11 @@ impl Graph {
         }
         if constant != 1.0 {
             // Intern the non-constant tail so that `split_coefficient` can find it.
-            let tail = if out.len() == 1 { out[0] } else { self.intern(Node::Mul(out.clone())) };
+            let tail = if out.len() == 1 {
+                out[0]
+            } else {
+                self.intern(Node::Mul(out.clone()))
+            };
             let _ = tail;
             let k = self.constant(constant);
             out.insert(0, k);
@@ -375,13 +379,20 @@ impl Graph {
         self.eval_rec(root, env, &mut memo)
     }
 
-    fn eval_rec(&self, id: Id, env: &HashMap<String, f64>, memo: &mut HashMap<Id, f64>) -> Result<f64, String> {
+    fn eval_rec(
+        &self,
+        id: Id,
+        env: &HashMap<String, f64>,
+        memo: &mut HashMap<Id, f64>,
+    ) -> Result<f64, String> {
         if let Some(&v) = memo.get(&id) {
             return Ok(v);
         }
         let v = match self.node(id) {
             Node::Const(b) => f64::from_bits(*b),
-            Node::Sym(s) => *env.get(s).ok_or_else(|| format!("no value for symbol `{s}`"))?,
+            Node::Sym(s) => *env
+                .get(s)
+                .ok_or_else(|| format!("no value for symbol `{s}`"))?,
             Node::Add(ts) => {
                 let mut acc = 0.0;
                 for &t in ts {
@@ -405,7 +416,9 @@ impl Graph {
                     self.eval_rec(*o, env, memo)?
                 }
             }
-            Node::CopySign(x, s) => self.eval_rec(*x, env, memo)?.copysign(self.eval_rec(*s, env, memo)?),
+            Node::CopySign(x, s) => self
+                .eval_rec(*x, env, memo)?
+                .copysign(self.eval_rec(*s, env, memo)?),
         };
         memo.insert(id, v);
         Ok(v)
@@ -491,7 +504,9 @@ mod tests {
         let (x, y) = (g.sym("x"), g.sym("y"));
         let c = g.call(Func::Cosh, x);
         let q = g.div(c, y);
-        let env = [("x".to_string(), 0.5), ("y".to_string(), 3.0)].into_iter().collect();
+        let env = [("x".to_string(), 0.5), ("y".to_string(), 3.0)]
+            .into_iter()
+            .collect();
         assert!((g.eval(q, &env).unwrap() - 0.5f64.cosh() / 3.0).abs() < 1e-15);
     }
 }

@@ -34,7 +34,10 @@ pub fn schedule(g: &Graph, roots: &[Id], named: &HashSet<Id>) -> Schedule {
     }
     let trivial = |id: Id| matches!(g.node(id), Node::Const(_) | Node::Sym(_));
     let is_bound = |id: Id| {
-        !trivial(id) && (named.contains(&id) || uses.get(&id).copied().unwrap_or(0) > 1 || matches!(g.node(id), Node::Call(..)))
+        !trivial(id)
+            && (named.contains(&id)
+                || uses.get(&id).copied().unwrap_or(0) > 1
+                || matches!(g.node(id), Node::Call(..)))
     };
     // Post-order DFS gives a topological order.
     let mut order = Vec::new();

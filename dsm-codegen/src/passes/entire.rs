@@ -47,9 +47,17 @@ pub struct Roots<'a> {
 
 impl Roots<'static> {
     /// `mu1`, `mu2` of Eq. 14.
-    pub const FORWARD: Roots<'static> = Roots { first: "mu1", first_square_is_tau: true, second: "mu2" };
+    pub const FORWARD: Roots<'static> = Roots {
+        first: "mu1",
+        first_square_is_tau: true,
+        second: "mu2",
+    };
     /// `m1 = -i mu1`, `mu2` of the W < 0 form.
-    pub const W_NEGATIVE: Roots<'static> = Roots { first: "m1", first_square_is_tau: false, second: "mu2" };
+    pub const W_NEGATIVE: Roots<'static> = Roots {
+        first: "m1",
+        first_square_is_tau: false,
+        second: "mu2",
+    };
 }
 
 /// Rewrites `root` (in the two roots and calls of them) into the entire-function form.
@@ -63,14 +71,23 @@ pub fn rewrite(g: &mut Graph, root: Id, roots: Roots) -> Result<Id, EntireError>
 }
 
 /// Like [`rewrite`], but returns the leftover power `mu1^a mu2^b` with the rest.
-pub fn rewrite_with_powers(g: &mut Graph, root: Id, roots: Roots) -> Result<(i32, i32, Id), EntireError> {
+pub fn rewrite_with_powers(
+    g: &mut Graph,
+    root: Id,
+    roots: Roots,
+) -> Result<(i32, i32, Id), EntireError> {
     let mut memo = HashMap::new();
     walk(g, root, roots, &mut memo)
 }
 
 type Form = (i32, i32, Id);
 
-fn walk(g: &mut Graph, id: Id, roots: Roots, memo: &mut HashMap<Id, Form>) -> Result<Form, EntireError> {
+fn walk(
+    g: &mut Graph,
+    id: Id,
+    roots: Roots,
+    memo: &mut HashMap<Id, Form>,
+) -> Result<Form, EntireError> {
     let (mu1, mu2) = (roots.first, roots.second);
     if let Some(&f) = memo.get(&id) {
         return Ok(f);
@@ -112,7 +129,10 @@ fn walk(g: &mut Graph, id: Id, roots: Roots, memo: &mut HashMap<Id, Form>) -> Re
             (a * e, b * e, g.pow(x, e))
         }
         Node::Add(ts) => {
-            let forms: Vec<Form> = ts.iter().map(|&t| walk(g, t, roots, memo)).collect::<Result<_, _>>()?;
+            let forms: Vec<Form> = ts
+                .iter()
+                .map(|&t| walk(g, t, roots, memo))
+                .collect::<Result<_, _>>()?;
             let amin = forms.iter().map(|f| f.0).min().unwrap_or(0);
             let bmin = forms.iter().map(|f| f.1).min().unwrap_or(0);
             let mut terms = Vec::new();
@@ -126,7 +146,11 @@ fn walk(g: &mut Graph, id: Id, roots: Roots, memo: &mut HashMap<Id, Form>) -> Re
                 }
                 // mu1^2 = tau1 (m1^2 = -tau1), mu2^2 = -tau2.
                 let t1 = g.sym(TAU1);
-                let t1 = if roots.first_square_is_tau { t1 } else { g.neg(t1) };
+                let t1 = if roots.first_square_is_tau {
+                    t1
+                } else {
+                    g.neg(t1)
+                };
                 let t2 = g.sym(TAU2);
                 let mt2 = g.neg(t2);
                 let p1 = g.pow(t1, da / 2);
@@ -135,7 +159,9 @@ fn walk(g: &mut Graph, id: Id, roots: Roots, memo: &mut HashMap<Id, Form>) -> Re
             }
             (amin, bmin, g.add(&terms))
         }
-        Node::SelectGe(..) | Node::CopySign(..) => return Err(EntireError::UnsupportedCall("select")),
+        Node::SelectGe(..) | Node::CopySign(..) => {
+            return Err(EntireError::UnsupportedCall("select"))
+        }
     };
     memo.insert(id, form);
     Ok(form)
@@ -156,15 +182,32 @@ mod tests {
         let src = FormulaSource::load().unwrap();
         for negative in [false, true] {
             let mut g = Graph::new();
-            let set = if negative { src.set("forward_element_w_negative") } else { src.set("forward_element") }.unwrap();
+            let set = if negative {
+                src.set("forward_element_w_negative")
+            } else {
+                src.set("forward_element")
+            }
+            .unwrap();
             let first = if negative { "m1" } else { "mu1" };
-            let inputs: HashMap<String, Value> =
-                [first, "mu2", "sigma", "l", "ej"].iter().map(|n| (n.to_string(), Value::Scalar(g.sym(n)))).collect();
+            let inputs: HashMap<String, Value> = [first, "mu2", "sigma", "l", "ej"]
+                .iter()
+                .map(|n| (n.to_string(), Value::Scalar(g.sym(n))))
+                .collect();
             let out = set.evaluate(&mut g, &inputs).unwrap();
             let (m1v, mu2v, sigma, l, ej) = (0.7f64, 1.9f64, 0.3, 0.4, 2.0);
             let tau1 = if negative { -m1v * m1v } else { m1v * m1v };
-            let (c1, s1) = if negative { (m1v.cos(), m1v.sin() / m1v) } else { (m1v.cosh(), m1v.sinh() / m1v) };
-            let point = env(&[(first, m1v), ("mu2", mu2v), ("sigma", sigma), ("l", l), ("ej", ej)]);
+            let (c1, s1) = if negative {
+                (m1v.cos(), m1v.sin() / m1v)
+            } else {
+                (m1v.cosh(), m1v.sinh() / m1v)
+            };
+            let point = env(&[
+                (first, m1v),
+                ("mu2", mu2v),
+                ("sigma", sigma),
+                ("l", l),
+                ("ej", ej),
+            ]);
             let tau_point = env(&[
                 (TAU1, tau1),
                 (TAU2, -mu2v * mu2v),
@@ -179,10 +222,17 @@ mod tests {
             for k in ["k11", "k22", "k13", "k24", "k12", "k23"] {
                 let id = out[k].scalar().unwrap();
                 let paper = g.eval(id, &point).unwrap();
-                let roots = if negative { Roots::W_NEGATIVE } else { Roots::FORWARD };
+                let roots = if negative {
+                    Roots::W_NEGATIVE
+                } else {
+                    Roots::FORWARD
+                };
                 let e = rewrite(&mut g, id, roots).unwrap();
                 let entire = g.eval(e, &tau_point).unwrap();
-                assert!((paper - entire).abs() <= 1e-12 * paper.abs(), "{k} {negative}: {paper} vs {entire}");
+                assert!(
+                    (paper - entire).abs() <= 1e-12 * paper.abs(),
+                    "{k} {negative}: {paper} vs {entire}"
+                );
                 assert!(!g.depends_on(e, first) && !g.depends_on(e, "mu2"));
             }
         }

@@ -88,7 +88,10 @@ mod tests {
         assert_eq!(d, 0);
         for mu in [0.3f64, 5.0, 40.0] {
             let plain: HashMap<String, f64> =
-                [("c1", mu.cosh()), ("s1", mu.sinh() / mu), ("x", 0.7)].iter().map(|(k, v)| (k.to_string(), *v)).collect();
+                [("c1", mu.cosh()), ("s1", mu.sinh() / mu), ("x", 0.7)]
+                    .iter()
+                    .map(|(k, v)| (k.to_string(), *v))
+                    .collect();
             let e2 = (-2.0 * mu).exp();
             let sc: HashMap<String, f64> = [
                 (C1_SCALED, (1.0 + e2) / 2.0),
@@ -105,8 +108,15 @@ mod tests {
         }
         // Far beyond the overflow of cosh: still finite.
         let mu = 1000.0f64;
-        let sc: HashMap<String, f64> =
-            [(C1_SCALED, 0.5), (S1_SCALED, 0.5 / mu), (Q, (-mu).exp()), ("x", 0.7)].iter().map(|(k, v)| (k.to_string(), *v)).collect();
+        let sc: HashMap<String, f64> = [
+            (C1_SCALED, 0.5),
+            (S1_SCALED, 0.5 / mu),
+            (Q, (-mu).exp()),
+            ("x", 0.7),
+        ]
+        .iter()
+        .map(|(k, v)| (k.to_string(), *v))
+        .collect();
         assert!(g.eval(scaled, &sc).unwrap().is_finite());
     }
 }

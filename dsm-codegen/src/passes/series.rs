@@ -69,7 +69,13 @@ pub fn homogeneous(g: &mut Graph, e1: Id, e2: Id, n: u32) -> Vec<Id> {
 }
 
 /// `(phi0, phi1)` of `f` on `max(|tau1|, |tau2|) <= rho`.
-pub fn divided_difference_coefficients(g: &mut Graph, f: Entire, e1: Id, e2: Id, rho: f64) -> (Id, Id) {
+pub fn divided_difference_coefficients(
+    g: &mut Graph,
+    f: Entire,
+    e1: Id,
+    e2: Id,
+    rho: f64,
+) -> (Id, Id) {
     let n = terms_needed(f, rho);
     let h = homogeneous(g, e1, e2, n);
     let mut t1 = Vec::new();
@@ -96,7 +102,11 @@ mod tests {
     use std::collections::HashMap;
 
     fn cosh_sqrt(t: f64) -> f64 {
-        if t >= 0.0 { t.sqrt().cosh() } else { (-t).sqrt().cos() }
+        if t >= 0.0 {
+            t.sqrt().cosh()
+        } else {
+            (-t).sqrt().cos()
+        }
     }
     fn sinhc_sqrt(t: f64) -> f64 {
         if t == 0.0 {
@@ -111,16 +121,32 @@ mod tests {
     /// The series reproduce `phi(Y) = phi0 + phi1 Y` on both roots, apart and close together.
     #[test]
     fn series_interpolate_the_entire_functions_at_both_roots() {
-        for (f, exact) in [(Entire::Cosh, cosh_sqrt as fn(f64) -> f64), (Entire::Sinhc, sinhc_sqrt)] {
-            for &(t1, t2) in &[(3.9, -3.9), (0.5, -2.0), (1e-3, 1.1e-3), (-3.0, -2.9999), (2.0, 2.0)] {
+        for (f, exact) in [
+            (Entire::Cosh, cosh_sqrt as fn(f64) -> f64),
+            (Entire::Sinhc, sinhc_sqrt),
+        ] {
+            for &(t1, t2) in &[
+                (3.9, -3.9),
+                (0.5, -2.0),
+                (1e-3, 1.1e-3),
+                (-3.0, -2.9999),
+                (2.0, 2.0),
+            ] {
                 let mut g = Graph::new();
                 let (e1, e2) = (g.sym("e1"), g.sym("e2"));
                 let (p0, p1) = divided_difference_coefficients(&mut g, f, e1, e2, 4.0);
-                let env: HashMap<String, f64> = [("e1".to_string(), t1 + t2), ("e2".to_string(), t1 * t2)].into_iter().collect();
+                let env: HashMap<String, f64> =
+                    [("e1".to_string(), t1 + t2), ("e2".to_string(), t1 * t2)]
+                        .into_iter()
+                        .collect();
                 let (c0, c1) = (g.eval(p0, &env).unwrap(), g.eval(p1, &env).unwrap());
                 for t in [t1, t2] {
                     let v = c0 + c1 * t;
-                    assert!((v - exact(t)).abs() < 2e-15 * exact(t).abs().max(1.0), "{f:?} {t1} {t2}: {v} vs {}", exact(t));
+                    assert!(
+                        (v - exact(t)).abs() < 2e-15 * exact(t).abs().max(1.0),
+                        "{f:?} {t1} {t2}: {v} vs {}",
+                        exact(t)
+                    );
                 }
             }
         }

@@ -17,7 +17,12 @@ pub enum Theory {
 }
 
 impl Theory {
-    pub const ALL: [Theory; 4] = [Theory::EulerBernoulli, Theory::Shear, Theory::Rayleigh, Theory::Timoshenko];
+    pub const ALL: [Theory; 4] = [
+        Theory::EulerBernoulli,
+        Theory::Shear,
+        Theory::Rayleigh,
+        Theory::Timoshenko,
+    ];
 
     /// The identifier used in kernel names.
     pub fn ident(self) -> &'static str {
@@ -96,7 +101,11 @@ mod tests {
         let src = FormulaSource::load().unwrap();
         let set = src.set("invariants").unwrap();
         let mut g = Graph::new();
-        let inputs = set.inputs.iter().map(|n| (n.clone(), Value::Scalar(g.sym(n)))).collect();
+        let inputs = set
+            .inputs
+            .iter()
+            .map(|n| (n.clone(), Value::Scalar(g.sym(n))))
+            .collect();
         let out = set.evaluate(&mut g, &inputs).unwrap();
         let subst = invariant_substitutions(&mut g, Theory::EulerBernoulli);
         let v = g.substitute(out["v"].scalar().unwrap(), &subst);
@@ -104,6 +113,8 @@ mod tests {
         assert_eq!(g.const_value(v), Some(0.0));
         assert_eq!(g.const_value(sigma), Some(0.0));
         let w = g.substitute(out["w"].scalar().unwrap(), &subst);
-        assert!(!g.depends_on(w, "rho_j") && !g.depends_on(w, "shear_c") && !g.depends_on(w, "omega"));
+        assert!(
+            !g.depends_on(w, "rho_j") && !g.depends_on(w, "shear_c") && !g.depends_on(w, "omega")
+        );
     }
 }

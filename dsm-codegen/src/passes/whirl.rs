@@ -18,7 +18,11 @@ pub enum Whirl {
 }
 
 impl Whirl {
-    pub const ALL: [Whirl; 3] = [Whirl::SynchronousForward, Whirl::SynchronousBackward, Whirl::General];
+    pub const ALL: [Whirl; 3] = [
+        Whirl::SynchronousForward,
+        Whirl::SynchronousBackward,
+        Whirl::General,
+    ];
 
     pub fn ident(self) -> &'static str {
         match self {
@@ -55,7 +59,11 @@ mod tests {
         let src = FormulaSource::load().unwrap();
         let set = src.set("invariants").unwrap();
         let mut g = Graph::new();
-        let inputs = set.inputs.iter().map(|n| (n.clone(), Value::Scalar(g.sym(n)))).collect();
+        let inputs = set
+            .inputs
+            .iter()
+            .map(|n| (n.clone(), Value::Scalar(g.sym(n))))
+            .collect();
         let out = set.evaluate(&mut g, &inputs).unwrap();
         let s = substitutions(&mut g, Whirl::SynchronousBackward);
         let r = g.substitute(out["r"].scalar().unwrap(), &s);

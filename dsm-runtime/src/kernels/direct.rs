@@ -6,9 +6,18 @@ use super::{ElementMatrix4, SectionConstants};
 use crate::model::BeamTheory;
 
 /// Eq. 6 and 10: `(V, W, sigma)` for whirl `lambda` [rad/s] at spin `omega` [rad/s].
-pub fn invariants(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: f64) -> (f64, f64, f64) {
+pub fn invariants(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: f64,
+    omega: f64,
+) -> (f64, f64, f64) {
     let m = s.rho_a * lambda * lambda;
-    let r = if theory.has_rotary_inertia() { s.rho_j * (lambda * lambda - 2.0 * omega * lambda) } else { 0.0 };
+    let r = if theory.has_rotary_inertia() {
+        s.rho_j * (lambda * lambda - 2.0 * omega * lambda)
+    } else {
+        0.0
+    };
     let c = if theory.has_shear() { s.shear_c } else { 0.0 };
     let l = s.l;
     let v = l * l / 2.0 * (m * c + r / s.ej);
@@ -17,7 +26,12 @@ pub fn invariants(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: 
 }
 
 /// Eq. 17 as printed (with THEORY.md's corrections), then `S K S`.
-pub fn k4_direct(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: f64) -> ElementMatrix4 {
+pub fn k4_direct(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: f64,
+    omega: f64,
+) -> ElementMatrix4 {
     let (v, w, sigma) = invariants(theory, s, lambda, omega);
     let (l, ej) = (s.l, s.ej);
     let root = (v * v + w).sqrt();

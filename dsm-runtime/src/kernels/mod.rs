@@ -137,18 +137,34 @@ pub fn k8_sync(theory: BeamTheory, s: &SectionConstants, omega: f64) -> ElementM
 /// `(lambda, omega)` [rad/s] (times the positive factor `exp(-mu1)` in the hyperbolic
 /// regime): zero exactly at the element's clamped-clamped roots, never infinite.
 #[inline]
-pub fn clamped_determinant(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: f64) -> f64 {
+pub fn clamped_determinant(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: f64,
+    omega: f64,
+) -> f64 {
     use generated::*;
     match theory {
-        BeamTheory::EulerBernoulli => clamped_determinant_euler_bernoulli(&invariants_euler_bernoulli_general(s, lambda, omega)),
+        BeamTheory::EulerBernoulli => clamped_determinant_euler_bernoulli(
+            &invariants_euler_bernoulli_general(s, lambda, omega),
+        ),
         BeamTheory::Shear => clamped_determinant_shear(&invariants_shear_general(s, lambda, omega)),
-        BeamTheory::Rayleigh => clamped_determinant_rayleigh(&invariants_rayleigh_general(s, lambda, omega)),
-        BeamTheory::Timoshenko => clamped_determinant_timoshenko(&invariants_timoshenko_general(s, lambda, omega)),
+        BeamTheory::Rayleigh => {
+            clamped_determinant_rayleigh(&invariants_rayleigh_general(s, lambda, omega))
+        }
+        BeamTheory::Timoshenko => {
+            clamped_determinant_timoshenko(&invariants_timoshenko_general(s, lambda, omega))
+        }
     }
 }
 
 /// The invariants of an element at `(lambda, omega)` [rad/s] and the regime they select.
-pub fn invariants(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: f64) -> (Invariants, Regime) {
+pub fn invariants(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: f64,
+    omega: f64,
+) -> (Invariants, Regime) {
     use generated::*;
     let p = match theory {
         BeamTheory::EulerBernoulli => invariants_euler_bernoulli_general(s, lambda, omega),

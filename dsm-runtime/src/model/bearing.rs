@@ -30,19 +30,33 @@ impl BearingCoefficients {
 
     /// The coefficients in the order of [`Self::NAMES`].
     pub fn to_array(&self) -> [f64; 8] {
-        [self.kxx, self.kxy, self.kyx, self.kyy, self.cxx, self.cxy, self.cyx, self.cyy]
+        [
+            self.kxx, self.kxy, self.kyx, self.kyy, self.cxx, self.cxy, self.cyx, self.cyy,
+        ]
     }
 
     /// Coefficients from an array in the order of [`Self::NAMES`].
     pub fn from_array(a: [f64; 8]) -> Self {
         let [kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy] = a;
-        BearingCoefficients { kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy }
+        BearingCoefficients {
+            kxx,
+            kxy,
+            kyx,
+            kyy,
+            cxx,
+            cxy,
+            cyx,
+            cyy,
+        }
     }
 
     /// Isotropic in the sense that keeps the 4x4 complex form (THEORY.md section 5):
     /// `kxx = kyy`, `kxy = -kyx`, and likewise for damping.
     pub fn is_isotropic(&self) -> bool {
-        self.kxx == self.kyy && self.kxy == -self.kyx && self.cxx == self.cyy && self.cxy == -self.cyx
+        self.kxx == self.kyy
+            && self.kxy == -self.kyx
+            && self.cxx == self.cyy
+            && self.cxy == -self.cyx
     }
 
     /// Whether the stiffness matrix is symmetric (`kxy = kyx`).
@@ -81,7 +95,10 @@ impl Bearing {
         for (name, v) in BearingCoefficients::NAMES.iter().zip(c.to_array()) {
             finite(name, v)?;
         }
-        Ok(Bearing { node, law: BearingLaw::Constant(c) })
+        Ok(Bearing {
+            node,
+            law: BearingLaw::Constant(c),
+        })
     }
 
     /// A bearing with a speed table: `speeds` [rad/s] strictly ascending, one set of
@@ -92,7 +109,11 @@ impl Bearing {
         coefficients: Vec<BearingCoefficients>,
     ) -> Result<Self, InvalidValue> {
         if speeds.is_empty() {
-            return Err(InvalidValue::new("speeds", f64::NAN, "the speed table is empty"));
+            return Err(InvalidValue::new(
+                "speeds",
+                f64::NAN,
+                "the speed table is empty",
+            ));
         }
         if speeds.len() != coefficients.len() {
             return Err(InvalidValue::new(
@@ -107,7 +128,11 @@ impl Bearing {
         }
         for w in speeds.windows(2) {
             if w[1] <= w[0] {
-                return Err(InvalidValue::new("speeds", w[1], "speeds must be strictly ascending"));
+                return Err(InvalidValue::new(
+                    "speeds",
+                    w[1],
+                    "speeds must be strictly ascending",
+                ));
             }
         }
         for c in &coefficients {
@@ -115,14 +140,23 @@ impl Bearing {
                 finite(name, v)?;
             }
         }
-        Ok(Bearing { node, law: BearingLaw::Table { speeds, coefficients } })
+        Ok(Bearing {
+            node,
+            law: BearingLaw::Table {
+                speeds,
+                coefficients,
+            },
+        })
     }
 
     /// The coefficients at spin speed `omega` [rad/s].
     pub fn at(&self, omega: f64) -> BearingCoefficients {
         match &self.law {
             BearingLaw::Constant(c) => *c,
-            BearingLaw::Table { speeds, coefficients } => {
+            BearingLaw::Table {
+                speeds,
+                coefficients,
+            } => {
                 let n = speeds.len();
                 if omega <= speeds[0] {
                     return coefficients[0];

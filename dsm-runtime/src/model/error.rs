@@ -17,7 +17,11 @@ pub struct InvalidValue {
 
 impl InvalidValue {
     pub(crate) fn new(field: &'static str, value: f64, reason: &'static str) -> Self {
-        InvalidValue { field, value, reason }
+        InvalidValue {
+            field,
+            value,
+            reason,
+        }
     }
 }
 

@@ -24,7 +24,12 @@ impl Material {
         if !(nu.is_finite() && nu > -1.0 && nu < 0.5) {
             return Err(InvalidValue::new("nu", nu, "must lie in (-1, 0.5)"));
         }
-        Ok(Material { e, rho, g: e / (2.0 * (1.0 + nu)), nu })
+        Ok(Material {
+            e,
+            rho,
+            g: e / (2.0 * (1.0 + nu)),
+            nu,
+        })
     }
 
     /// A material from Young's modulus `e` \[Pa\], density `rho` [kg/m^3] and shear modulus
@@ -35,7 +40,11 @@ impl Material {
         let g = positive("G", g)?;
         let nu = e / (2.0 * g) - 1.0;
         if !(nu > -1.0 && nu < 0.5) {
-            return Err(InvalidValue::new("G", g, "implies a Poisson's ratio E/(2G) - 1 outside (-1, 0.5)"));
+            return Err(InvalidValue::new(
+                "G",
+                g,
+                "implies a Poisson's ratio E/(2G) - 1 outside (-1, 0.5)",
+            ));
         }
         Ok(Material { e, rho, g, nu })
     }

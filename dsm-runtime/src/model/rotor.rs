@@ -1,6 +1,6 @@
 //! A rotor: shaft elements in a line, with disks, bearings, supports and unbalances at nodes.
 
-use super::{Bearing, BeamTheory, Disk, ShaftElement, Support, Unbalance};
+use super::{BeamTheory, Bearing, Disk, ShaftElement, Support, Unbalance};
 
 /// A rotor-bearing system. Node 0 is the left end; element `i` joins nodes `i` and `i + 1`.
 #[derive(Debug, Clone, PartialEq)]
@@ -93,9 +93,15 @@ impl Rotor {
             }
         };
         self.disks.iter().try_for_each(|d| check("disk", d.node))?;
-        self.bearings.iter().try_for_each(|b| check("bearing", b.node))?;
-        self.supports.iter().try_for_each(|s| check("support", s.node))?;
-        self.unbalances.iter().try_for_each(|u| check("unbalance", u.node))?;
+        self.bearings
+            .iter()
+            .try_for_each(|b| check("bearing", b.node))?;
+        self.supports
+            .iter()
+            .try_for_each(|s| check("support", s.node))?;
+        self.unbalances
+            .iter()
+            .try_for_each(|u| check("unbalance", u.node))?;
         for (i, s) in self.supports.iter().enumerate() {
             if self.supports[..i].iter().any(|t| t.node == s.node) {
                 return Err(RotorError::DuplicateSupport { node: s.node });

@@ -53,7 +53,14 @@ impl ShaftElement {
             Some(k) => positive("kappa", k)?,
             None => cowper_kappa(material.nu, id / od),
         };
-        Ok(ShaftElement { length, od, id, material, kappa, theory })
+        Ok(ShaftElement {
+            length,
+            od,
+            id,
+            material,
+            kappa,
+            theory,
+        })
     }
 
     /// Cross-section area `A` [m^2].

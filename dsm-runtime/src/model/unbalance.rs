@@ -16,6 +16,10 @@ pub struct Unbalance {
 impl Unbalance {
     /// An unbalance `me` [kg m] at angle `phase` \[rad\] on node `node`.
     pub fn new(node: usize, me: f64, phase: f64) -> Result<Self, InvalidValue> {
-        Ok(Unbalance { node, me: non_negative("me", me)?, phase: finite("phase", phase)? })
+        Ok(Unbalance {
+            node,
+            me: non_negative("me", me)?,
+            phase: finite("phase", phase)?,
+        })
     }
 }

@@ -89,7 +89,11 @@ fn check_inputs(s: &SectionConstants, lambda: f64, omega: f64) -> Result<(), Ref
             return Err(ReferenceError::OutOfRange { field, value });
         }
     }
-    for (field, value) in [("rho_a", s.rho_a), ("rho_j", s.rho_j), ("shear_c", s.shear_c)] {
+    for (field, value) in [
+        ("rho_a", s.rho_a),
+        ("rho_j", s.rho_j),
+        ("shear_c", s.shear_c),
+    ] {
         if value < 0.0 {
             return Err(ReferenceError::OutOfRange { field, value });
         }
@@ -104,8 +108,16 @@ impl BigElement {
             l: to_big("l", s.l, bits)?,
             ej: to_big("ej", s.ej, bits)?,
             rho_a: to_big("rho_a", s.rho_a, bits)?,
-            rho_j: if theory.has_rotary_inertia() { to_big("rho_j", s.rho_j, bits)? } else { zero.clone() },
-            shear_c: if theory.has_shear() { to_big("shear_c", s.shear_c, bits)? } else { zero },
+            rho_j: if theory.has_rotary_inertia() {
+                to_big("rho_j", s.rho_j, bits)?
+            } else {
+                zero.clone()
+            },
+            shear_c: if theory.has_shear() {
+                to_big("shear_c", s.shear_c, bits)?
+            } else {
+                zero
+            },
         })
     }
 
@@ -203,7 +215,15 @@ fn mat_mul(a: &BigMatrix4, b: &BigMatrix4) -> BigMatrix4 {
 }
 
 fn identity(zero: &Big) -> BigMatrix4 {
-    std::array::from_fn(|i| std::array::from_fn(|j| if i == j { zero.clone() + Big::ONE } else { zero.clone() }))
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            if i == j {
+                zero.clone() + Big::ONE
+            } else {
+                zero.clone()
+            }
+        })
+    })
 }
 
 /// `exp(x)` for `||x||_1 <= norm` (f64 estimate) by Taylor series and `s` squarings, with the
@@ -214,7 +234,8 @@ fn expm(x: &BigMatrix4, norm: f64, bits: usize, zero: &Big) -> BigMatrix4 {
     }
     let j = (bits as f64).sqrt().ceil();
     let squarings = (norm.log2().ceil() + j).max(0.0) as i64;
-    let scaled: BigMatrix4 = std::array::from_fn(|r| std::array::from_fn(|c| shift(&x[r][c], -squarings)));
+    let scaled: BigMatrix4 =
+        std::array::from_fn(|r| std::array::from_fn(|c| shift(&x[r][c], -squarings)));
     // log2 of the scaled norm, an upper bound.
     let log2_norm = norm.log2() - squarings as f64;
     let mut sum = identity(zero);
@@ -243,21 +264,39 @@ fn expm(x: &BigMatrix4, norm: f64, bits: usize, zero: &Big) -> BigMatrix4 {
 }
 
 /// f64 estimates of the dimensionless coefficients, for the choice of precision and scaling.
-fn dimensionless_f64(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: f64) -> (f64, f64, f64) {
+fn dimensionless_f64(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: f64,
+    omega: f64,
+) -> (f64, f64, f64) {
     let m = s.rho_a * lambda * lambda;
-    let r = if theory.has_rotary_inertia() { s.rho_j * lambda * (lambda - 2.0 * omega) } else { 0.0 };
+    let r = if theory.has_rotary_inertia() {
+        s.rho_j * lambda * (lambda - 2.0 * omega)
+    } else {
+        0.0
+    };
     let c = if theory.has_shear() { s.shear_c } else { 0.0 };
     let l2 = s.l * s.l;
     (m * l2 * l2 / s.ej, c * s.ej / l2, r * l2 / s.ej)
 }
 
 fn f64_system_matrix(beta: f64, gamma: f64, rho: f64) -> [[f64; 4]; 4] {
-    [[0.0, 1.0, gamma, 0.0], [0.0, 0.0, 0.0, 1.0], [-beta, 0.0, 0.0, 0.0], [0.0, -rho, -1.0, 0.0]]
+    [
+        [0.0, 1.0, gamma, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+        [-beta, 0.0, 0.0, 0.0],
+        [0.0, -rho, -1.0, 0.0],
+    ]
 }
 
 fn balanced_norm(h: &[[f64; 4]; 4], e: &[i64; 4]) -> f64 {
     (0..4)
-        .map(|j| (0..4).map(|i| (h[i][j] * 2f64.powi((e[j] - e[i]) as i32)).abs()).sum::<f64>())
+        .map(|j| {
+            (0..4)
+                .map(|i| (h[i][j] * 2f64.powi((e[j] - e[i]) as i32)).abs())
+                .sum::<f64>()
+        })
         .fold(0.0, f64::max)
 }
 
@@ -297,9 +336,11 @@ fn k4_big(
     let h = system_matrix(&beta, &gamma, &rho, &zero);
     let hf: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| to_f64(&h[i][j])));
     let e = balancing_exponents(&hf);
-    let hb: BigMatrix4 = std::array::from_fn(|i| std::array::from_fn(|j| shift(&h[i][j], e[j] - e[i])));
+    let hb: BigMatrix4 =
+        std::array::from_fn(|i| std::array::from_fn(|j| shift(&h[i][j], e[j] - e[i])));
     let tb = expm(&hb, balanced_norm(&hf, &e), bits, &zero);
-    let t: BigMatrix4 = std::array::from_fn(|i| std::array::from_fn(|j| shift(&tb[i][j], e[i] - e[j])));
+    let t: BigMatrix4 =
+        std::array::from_fn(|i| std::array::from_fn(|j| shift(&tb[i][j], e[i] - e[j])));
 
     let blk = |r0: usize, c0: usize| -> [[Big; 2]; 2] {
         std::array::from_fn(|i| std::array::from_fn(|j| t[r0 + i][c0 + j].clone()))
@@ -307,9 +348,14 @@ fn k4_big(
     let (a, b, c, d) = (blk(0, 0), blk(0, 2), blk(2, 0), blk(2, 2));
     let det = &b[0][0] * &b[1][1] - &b[0][1] * &b[1][0];
     if det.repr().significand().is_zero() {
-        return Err(ReferenceError::Pole { lambda: to_f64(lambda) });
+        return Err(ReferenceError::Pole {
+            lambda: to_f64(lambda),
+        });
     }
-    let binv = [[&b[1][1] / &det, -(&b[0][1] / &det)], [-(&b[1][0] / &det), &b[0][0] / &det]];
+    let binv = [
+        [&b[1][1] / &det, -(&b[0][1] / &det)],
+        [-(&b[1][0] / &det), &b[0][0] / &det],
+    ];
     let mul2 = |x: &[[Big; 2]; 2], y: &[[Big; 2]; 2]| -> [[Big; 2]; 2] {
         std::array::from_fn(|i| std::array::from_fn(|j| &x[i][0] * &y[0][j] + &x[i][1] * &y[1][j]))
     };
@@ -383,14 +429,17 @@ pub fn k8_reference(
     lambda: f64,
     omega: f64,
 ) -> Result<[[Complex64; 8]; 8], ReferenceError> {
-    let bits = working_precision(theory, s, lambda, omega)?.max(working_precision(theory, s, -lambda, omega)?);
+    let bits = working_precision(theory, s, lambda, omega)?
+        .max(working_precision(theory, s, -lambda, omega)?);
     let lam = to_big("lambda", lambda, bits)?;
     let om = to_big("omega", omega, bits)?;
     let kf = k4_big(theory, s, &lam, &om, bits)?;
     let kb = k4_big(theory, s, &-lam.clone(), &om, bits)?;
     let half = to_big("half", 0.5, bits)?;
-    let sum: BigMatrix4 = std::array::from_fn(|i| std::array::from_fn(|j| (&kf[i][j] + &kb[i][j]) * &half));
-    let diff: BigMatrix4 = std::array::from_fn(|i| std::array::from_fn(|j| (&kf[i][j] - &kb[i][j]) * &half));
+    let sum: BigMatrix4 =
+        std::array::from_fn(|i| std::array::from_fn(|j| (&kf[i][j] + &kb[i][j]) * &half));
+    let diff: BigMatrix4 =
+        std::array::from_fn(|i| std::array::from_fn(|j| (&kf[i][j] - &kb[i][j]) * &half));
     let (sum, diff) = (round_matrix(&sum, lambda)?, round_matrix(&diff, lambda)?);
     let mut k = [[Complex64::new(0.0, 0.0); 8]; 8];
     for i in 0..4 {
@@ -437,7 +486,11 @@ pub fn invariants(
         &disc - &v
     };
     let imaginary = mu1_sq < Big::ZERO;
-    let mu1 = if imaginary { (-mu1_sq).sqrt() } else { mu1_sq.sqrt() };
+    let mu1 = if imaginary {
+        (-mu1_sq).sqrt()
+    } else {
+        mu1_sq.sqrt()
+    };
     Ok(Invariants {
         v: to_f64(&v),
         w: to_f64(&w),
@@ -460,13 +513,21 @@ pub fn condition_number(
     lambda: f64,
     omega: f64,
 ) -> Result<f64, ReferenceError> {
-    let bits = working_precision(theory, s, lambda, omega)?.max(working_precision(theory, s, -lambda, omega)?) + 64;
+    let bits = working_precision(theory, s, lambda, omega)?
+        .max(working_precision(theory, s, -lambda, omega)?)
+        + 64;
     let lam = to_big("lambda", lambda, bits)?;
     let om = to_big("omega", omega, bits)?;
     let k0 = k4_big(theory, s, &lam, &om, bits)?;
-    let kmax = k0.iter().flatten().fold(0.0f64, |a, x| a.max(to_f64(x).abs()));
+    let kmax = k0
+        .iter()
+        .flatten()
+        .fold(0.0f64, |a, x| a.max(to_f64(x).abs()));
     let h = 2f64.powi(-24);
-    let steps = [to_big("step", 1.0 + h, bits)?, to_big("step", 1.0 - h, bits)?];
+    let steps = [
+        to_big("step", 1.0 + h, bits)?,
+        to_big("step", 1.0 - h, bits)?,
+    ];
     let rel_change = |k: &BigMatrix4, step: f64| -> f64 {
         let mut worst = 0.0f64;
         for i in 0..4 {
@@ -479,14 +540,23 @@ pub fn condition_number(
     let mut cond = 0.0f64;
     for step in &steps {
         if lambda != 0.0 {
-            cond = cond.max(rel_change(&k4_big(theory, s, &(&lam * step), &om, bits)?, h));
+            cond = cond.max(rel_change(
+                &k4_big(theory, s, &(&lam * step), &om, bits)?,
+                h,
+            ));
         }
         if omega != 0.0 {
-            cond = cond.max(rel_change(&k4_big(theory, s, &lam, &(&om * step), bits)?, h));
+            cond = cond.max(rel_change(
+                &k4_big(theory, s, &lam, &(&om * step), bits)?,
+                h,
+            ));
         }
     }
     for sign in [1.0, -1.0] {
-        let shifted = SectionConstants { l: s.l * (1.0 + sign * h), ..*s };
+        let shifted = SectionConstants {
+            l: s.l * (1.0 + sign * h),
+            ..*s
+        };
         // The f64 step actually taken in `l`.
         let dl = ((shifted.l - s.l) / s.l).abs();
         if dl > 0.0 {
@@ -508,7 +578,13 @@ mod tests {
         let d: f64 = 0.02;
         let a = std::f64::consts::PI * d * d / 4.0;
         let j = std::f64::consts::PI * d.powi(4) / 64.0;
-        SectionConstants { l, ej: e * j, rho_a: rho * a, rho_j: rho * j, shear_c: 1.0 / (kappa * g * a) }
+        SectionConstants {
+            l,
+            ej: e * j,
+            rho_a: rho * a,
+            rho_j: rho * j,
+            shear_c: 1.0 / (kappa * g * a),
+        }
     }
 
     fn normwise(a: &[[f64; 4]; 4], b: &[[f64; 4]; 4]) -> f64 {
@@ -532,11 +608,25 @@ mod tests {
             let e = s.ej / (l.powi(3) * (1.0 + phi));
             let expect = [
                 [12.0 * e, 6.0 * l * e, -12.0 * e, 6.0 * l * e],
-                [6.0 * l * e, (4.0 + phi) * l * l * e, -6.0 * l * e, (2.0 - phi) * l * l * e],
+                [
+                    6.0 * l * e,
+                    (4.0 + phi) * l * l * e,
+                    -6.0 * l * e,
+                    (2.0 - phi) * l * l * e,
+                ],
                 [-12.0 * e, -6.0 * l * e, 12.0 * e, -6.0 * l * e],
-                [6.0 * l * e, (2.0 - phi) * l * l * e, -6.0 * l * e, (4.0 + phi) * l * l * e],
+                [
+                    6.0 * l * e,
+                    (2.0 - phi) * l * l * e,
+                    -6.0 * l * e,
+                    (4.0 + phi) * l * l * e,
+                ],
             ];
-            assert!(normwise(&k, &expect) < 1e-14, "l = {l}: {}", normwise(&k, &expect));
+            assert!(
+                normwise(&k, &expect) < 1e-14,
+                "l = {l}: {}",
+                normwise(&k, &expect)
+            );
             // The shear-only theory has the same static matrix.
             let ks = k4_reference(BeamTheory::Shear, &s, 0.0, 0.0).unwrap();
             assert!(normwise(&ks, &expect) < 1e-14);
@@ -556,7 +646,11 @@ mod tests {
         ];
         for theory in [BeamTheory::EulerBernoulli, BeamTheory::Rayleigh] {
             let k = k4_reference(theory, &s, 0.0, 500.0).unwrap();
-            assert!(normwise(&k, &expect) < 1e-15, "{theory}: {}", normwise(&k, &expect));
+            assert!(
+                normwise(&k, &expect) < 1e-15,
+                "{theory}: {}",
+                normwise(&k, &expect)
+            );
         }
     }
 
@@ -565,7 +659,12 @@ mod tests {
         // K is symmetric, and the element is the same seen from either end:
         // K33 = K11, K44 = K22, K34 = -K12.
         for theory in BeamTheory::ALL {
-            for (l, lam, om) in [(0.3, 500.0, 500.0), (0.3, -7e4, 2e4), (2.0, 2e5, 1e5), (0.01, 3e6, 0.0)] {
+            for (l, lam, om) in [
+                (0.3, 500.0, 500.0),
+                (0.3, -7e4, 2e4),
+                (2.0, 2e5, 1e5),
+                (0.01, 3e6, 0.0),
+            ] {
                 let k = k4_reference(theory, &solid(l), lam, om).unwrap();
                 let scale = k.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
                 for (i, row) in k.iter().enumerate() {
@@ -609,7 +708,11 @@ mod tests {
             let bits = working_precision(theory, &s, lam, om).unwrap();
             let k = k4_reference(theory, &s, lam, om).unwrap();
             let k_more = k4_reference_with_precision(theory, &s, lam, om, bits + 256).unwrap();
-            assert!(normwise(&k, &k_more) <= 2.3e-16, "{theory} l={l} lam={lam}: {}", normwise(&k, &k_more));
+            assert!(
+                normwise(&k, &k_more) <= 2.3e-16,
+                "{theory} l={l} lam={lam}: {}",
+                normwise(&k, &k_more)
+            );
         }
     }
 
@@ -636,10 +739,17 @@ mod tests {
         let w: f64 = "3.066992420289376362408845".parse().unwrap();
         assert_relative_eq!(inv.v, v, max_relative = 1e-15);
         assert_relative_eq!(inv.w, w, max_relative = 1e-15);
-        assert_relative_eq!(inv.mu1 * inv.mu1 - inv.mu2 * inv.mu2, -2.0 * inv.v, max_relative = 1e-12);
+        assert_relative_eq!(
+            inv.mu1 * inv.mu1 - inv.mu2 * inv.mu2,
+            -2.0 * inv.v,
+            max_relative = 1e-12
+        );
         assert!(!inv.mu1_imaginary);
         let hollow_cut = invariants(BeamTheory::EulerBernoulli, &s, 0.0, 0.0).unwrap();
-        assert_eq!((hollow_cut.v, hollow_cut.w, hollow_cut.mu1, hollow_cut.mu2), (0.0, 0.0, 0.0, 0.0));
+        assert_eq!(
+            (hollow_cut.v, hollow_cut.w, hollow_cut.mu1, hollow_cut.mu2),
+            (0.0, 0.0, 0.0, 0.0)
+        );
     }
 
     #[test]
@@ -647,9 +757,15 @@ mod tests {
         let s = solid(0.3);
         assert!(matches!(
             k4_reference(BeamTheory::Timoshenko, &s, f64::NAN, 0.0),
-            Err(ReferenceError::NonFinite { field: "lambda", .. })
+            Err(ReferenceError::NonFinite {
+                field: "lambda",
+                ..
+            })
         ));
         let bad = SectionConstants { l: -1.0, ..s };
-        assert!(matches!(k4_reference(BeamTheory::Timoshenko, &bad, 1.0, 0.0), Err(ReferenceError::OutOfRange { .. })));
+        assert!(matches!(
+            k4_reference(BeamTheory::Timoshenko, &bad, 1.0, 0.0),
+            Err(ReferenceError::OutOfRange { .. })
+        ));
     }
 }

@@ -47,12 +47,19 @@ pub struct BlockLu<const N: usize> {
 impl<const N: usize> BlockLu<N> {
     /// Storage for `nodes` nodes.
     pub fn new(nodes: usize) -> Self {
-        let z = NodeFactor { x: [[ZERO; N]; N], y: [ZERO; N] };
+        let z = NodeFactor {
+            x: [[ZERO; N]; N],
+            y: [ZERO; N],
+        };
         BlockLu { f: vec![z; nodes] }
     }
 
     /// Solves `A q = b` in place (`b` becomes `q`). Does not allocate.
-    pub fn solve(&mut self, a: &BlockTridiagonal<N>, b: &mut [Complex64]) -> Result<(), BlockPivotError> {
+    pub fn solve(
+        &mut self,
+        a: &BlockTridiagonal<N>,
+        b: &mut [Complex64],
+    ) -> Result<(), BlockPivotError> {
         let n = self.f.len();
         debug_assert_eq!(a.nodes(), n);
         let scale = a.max_abs_cabs1();
@@ -188,13 +195,16 @@ mod tests {
         let mut a = BlockTridiagonal::<4>::zeros(nodes);
         let mut seed = 12345u64;
         let mut rnd = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5
         };
         for n in 0..nodes {
             for i in 0..4 {
                 for j in 0..4 {
-                    a.diag_mut(n)[i][j] = Complex64::new(rnd() + if i == j { 3.0 } else { 0.0 }, rnd());
+                    a.diag_mut(n)[i][j] =
+                        Complex64::new(rnd() + if i == j { 3.0 } else { 0.0 }, rnd());
                     if n + 1 < nodes {
                         a.upper_mut(n)[i][j] = Complex64::new(rnd(), rnd());
                         a.lower_mut(n)[i][j] = Complex64::new(rnd(), rnd());
@@ -202,7 +212,9 @@ mod tests {
                 }
             }
         }
-        let xs: Vec<Complex64> = (0..4 * nodes).map(|k| Complex64::new(k as f64, 1.0 - k as f64)).collect();
+        let xs: Vec<Complex64> = (0..4 * nodes)
+            .map(|k| Complex64::new(k as f64, 1.0 - k as f64))
+            .collect();
         let mut b = vec![ZERO; 4 * nodes];
         a.mul_vec(&xs, &mut b);
         let mut lu = BlockLu::<4>::new(nodes);

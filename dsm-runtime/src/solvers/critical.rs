@@ -393,10 +393,7 @@ fn count_near(c: &mut Counter, p: f64, lo: f64, hi: f64) -> Result<(f64, usize),
         // zero threshold over a band whose width depends on the matrix scale, so fixed small
         // steps can all stay inside it.
         let step = 2f64.powi(j - 1);
-        let candidates = [
-            p + sign * (hi - lo) * 1e-7 * step,
-            p + sign * ulp * step,
-        ];
+        let candidates = [p + sign * (hi - lo) * 1e-7 * step, p + sign * ulp * step];
         let q = if k == 0 {
             p
         } else {

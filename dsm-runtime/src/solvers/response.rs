@@ -1,8 +1,8 @@
 //! Steady-state synchronous unbalance response (THEORY.md section 5): solve
 //! `K(omega, omega) q = F(omega)` at whirl = spin.
 
-use super::block_lu::BlockLu;
 use super::band_lu::{BandLu, LuError};
+use super::block_lu::BlockLu;
 use super::unbalance::{unbalance_loads_complex, unbalance_loads_plane};
 use crate::assembly::{assemble_complex, assemble_plane, AssemblyError, BlockTridiagonal, Form};
 use crate::model::{Rotor, RotorError};
