@@ -2,6 +2,7 @@
 #![forbid(unsafe_code)]
 
 mod cli;
+mod plot;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -31,6 +32,8 @@ enum Command {
     Campbell(cli::campbell::CampbellArgs),
     /// Mode shape of a critical speed or a whirl speed along the shaft.
     Modes(cli::modes::ModesArgs),
+    /// A drawing of the rotor to scale (SVG): shaft, disks, bearings, supports.
+    Draw(cli::draw::DrawArgs),
 }
 
 fn main() -> ExitCode {
@@ -55,6 +58,7 @@ fn main() -> ExitCode {
         Command::Whirl(args) => cli::whirl::run(args, &mut std::io::stdout().lock()),
         Command::Campbell(args) => cli::campbell::run(args, &mut std::io::stdout().lock()),
         Command::Modes(args) => cli::modes::run(args, &mut std::io::stdout().lock()),
+        Command::Draw(args) => cli::draw::run(args, &mut std::io::stdout().lock()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

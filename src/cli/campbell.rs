@@ -34,6 +34,9 @@ pub struct CampbellArgs {
     /// CSV output, one row a spin and whirl speed.
     #[arg(long)]
     pub csv: bool,
+    /// Also write the diagram as SVG, with the 1X line and the critical speeds.
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
 }
 
 #[derive(Serialize)]
@@ -79,7 +82,19 @@ fn curve_keys(d: &CampbellDiagram) -> Vec<(WhirlClass, usize)> {
 /// `dsm campbell` on an already loaded rotor.
 pub fn execute(args: &CampbellArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
     let spins = args.spins.speeds();
+    if let Some(path) = &args.svg {
+        super::svg::check_writable(path)?;
+    }
     let d = campbell(rotor, &spins, args.count).map_err(cli_error)?;
+    if let Some(path) = &args.svg {
+        let top = spins.iter().copied().fold(0.0, f64::max);
+        let crit = super::svg::criticals_below(rotor, top)?;
+        let title = format!("Campbell diagram: {}", rotor.name);
+        super::svg::save(
+            path,
+            crate::plot::campbell::campbell_svg(&title, &d, rotor.is_isotropic(), &crit),
+        )?;
+    }
     if args.json {
         let points = d
             .spins

@@ -2,6 +2,7 @@
 
 pub mod campbell;
 pub mod critical;
+pub mod draw;
 pub mod element;
 pub mod error;
 pub mod load;
@@ -9,4 +10,5 @@ pub mod modes;
 pub mod paper;
 pub mod response;
 pub mod roots;
+pub mod svg;
 pub mod whirl;

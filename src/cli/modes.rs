@@ -40,6 +40,9 @@ pub struct ModesArgs {
     /// JSON output.
     #[arg(long)]
     pub json: bool,
+    /// Also write the shape along the shaft as SVG.
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
 }
 
 #[derive(Serialize)]
@@ -126,6 +129,13 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
     let shape = mode
         .along(rotor, args.points.max(1))
         .map_err(|e| CliError::Failed(e.to_string()))?;
+    if let Some(path) = &args.svg {
+        let title = format!("{} mode {index} ({class} whirl)", rotor.name);
+        super::svg::save(
+            path,
+            crate::plot::mode_shape::mode_shape_svg(&title, rotor, &mode, &shape),
+        )?;
+    }
     if args.json {
         let o = JsonOut {
             speed: mode.frequency,

@@ -4,13 +4,19 @@
 use super::error::CliError;
 use clap::Args;
 use dsm_runtime::reference::fe::{self, FeModel, Mesh};
-use dsm_runtime::solvers::{critical_speeds_in, CriticalQuery, Direction, Sweeper};
+use dsm_runtime::results::NodeResponse;
+use dsm_runtime::solvers::{campbell, critical_speeds_in, CriticalQuery, Direction, Sweeper};
 use dsm_runtime::{BeamTheory, Rotor};
 use std::io::Write;
+use std::path::{Path, PathBuf};
 
-/// Arguments of `dsm paper` (none yet).
+/// Arguments of `dsm paper`.
 #[derive(Debug, Clone, Args)]
-pub struct PaperArgs {}
+pub struct PaperArgs {
+    /// Folder for the figures (SVG), created if missing.
+    #[arg(long, value_name = "DIR", default_value = "paper-out")]
+    pub out: PathBuf,
+}
 
 const FIG4: (&str, &str) = ("rotors/raffa-vatta-fig4.toml", include_str!("../../rotors/raffa-vatta-fig4.toml"));
 const NM_RAYLEIGH: (&str, &str) =
@@ -51,17 +57,58 @@ fn rel(ours: f64, published: f64) -> f64 {
 }
 
 /// Writes the report.
-pub fn run(_a: &PaperArgs, out: &mut impl Write) -> Result<(), CliError> {
-    table1(out)?;
+pub fn run(a: &PaperArgs, out: &mut impl Write) -> Result<(), CliError> {
+    std::fs::create_dir_all(&a.out)
+        .map_err(|e| CliError::BadInput(format!("cannot create {}: {e}", a.out.display())))?;
+    let fig4 = table1(out)?;
     table2(out)?;
     let nm = load(NM)?;
-    peaks(out, "Fig. 8: Nelson-McVaugh rotor, Timoshenko beam, response at the disk (node 4)", &nm, 4, 1.0e-4, (10.0, 3000.0))?;
+    let fig8 = peaks(out, "Fig. 8: Nelson-McVaugh rotor, Timoshenko beam, response at the disk (node 4)", &nm, 4, 1.0e-4, (10.0, 3000.0))?;
     let kik = load(KIKUCHI)?;
-    peaks(out, "Fig. 6: Kikuchi's three-disk rotor, response at disk 1 (node 2), major semi-axis a [mm]", &kik, 2, 1.0e-3, (5.0, 3000.0))?;
+    let fig6 = peaks(out, "Fig. 6: Kikuchi's three-disk rotor, response at disk 1 (node 2), major semi-axis a [mm]", &kik, 2, 1.0e-3, (5.0, 3000.0))?;
+    let files = [
+        ("Fig. 4 Campbell diagram", a.out.join("fig4-campbell.svg"), fig4),
+        (
+            "Fig. 8 response",
+            a.out.join("fig8-response.svg"),
+            response_figure("Fig. 8: Nelson-McVaugh rotor (Timoshenko), disk (node 4)", &nm.with_theory(BeamTheory::Timoshenko), &fig8, 1.0e-4, "a/e, b/e [-]")?,
+        ),
+        (
+            "Fig. 6 response",
+            a.out.join("fig6-response.svg"),
+            response_figure("Fig. 6: Kikuchi's three-disk rotor, disk 1 (node 2)", &kik, &fig6, 1.0e-3, "semi-axis [mm]")?,
+        ),
+    ];
+    writeln!(out, "Figures (SVG):")?;
+    for (what, path, svg) in &files {
+        write_figure(path, svg)?;
+        writeln!(out, "  {what}: {}", path.display())?;
+    }
     Ok(())
 }
 
-fn table1(out: &mut impl Write) -> Result<(), CliError> {
+fn write_figure(path: &Path, svg: &str) -> Result<(), CliError> {
+    crate::plot::write_svg(path, svg).map_err(super::svg::plot_error)
+}
+
+/// The response figure (log scale, as the paper draws it) with the critical speeds in range.
+fn response_figure(title: &str, rotor: &Rotor, points: &[(f64, NodeResponse)], unit: f64, label: &str) -> Result<String, CliError> {
+    let top = points.iter().map(|p| p.0).fold(0.0, f64::max);
+    let crit: Vec<f64> = super::svg::criticals_below(rotor, top)?.into_iter().map(|c| c.speed).collect();
+    let style = crate::plot::response::ResponseStyle { log: true, unit, label: label.into() };
+    crate::plot::response::response_svg(title, points, &crit, &style).map_err(super::svg::plot_error)
+}
+
+/// The Fig. 4 Campbell diagram, 0 to 3000 rad/s, with the critical speeds on the 1X line.
+fn fig4_campbell(rotor: &Rotor) -> Result<String, CliError> {
+    let spins: Vec<f64> = (0..=60).map(|i| 50.0 * f64::from(i)).collect();
+    let d = campbell(rotor, &spins, 6).map_err(failed)?;
+    let crit = super::svg::criticals_below(rotor, 3000.0)?;
+    crate::plot::campbell::campbell_svg("Fig. 4 rotor: Campbell diagram", &d, rotor.is_isotropic(), &crit)
+        .map_err(super::svg::plot_error)
+}
+
+fn table1(out: &mut impl Write) -> Result<String, CliError> {
     let rotor = load(FIG4)?;
     writeln!(out, "Table 1: forward critical speeds [rad/s] of the Fig. 4 rotor ({})", FIG4.0)?;
     let mut fe_cols = Vec::new();
@@ -96,7 +143,7 @@ fn table1(out: &mut impl Write) -> Result<(), CliError> {
         "Two exact DSM elements give every mode; twelve finite elements are still {:.1} % high on mode 10.\n",
         100.0 * (fe_cols[3].1.get(9).copied().unwrap_or(f64::NAN) / dsm.get(9).copied().unwrap_or(f64::NAN) - 1.0)
     )?;
-    Ok(())
+    fig4_campbell(&rotor)
 }
 
 /// The first ten forward critical speeds by the dynamic stiffness method.
@@ -135,17 +182,21 @@ fn table2(out: &mut impl Write) -> Result<(), CliError> {
 }
 
 /// Local maxima of the major semi-axis at `node` over `range` [rad/s], located to 1e-9.
-fn peaks(out: &mut impl Write, title: &str, rotor: &Rotor, node: usize, unit: f64, range: (f64, f64)) -> Result<(), CliError> {
+/// Returns the response at `node` on the grid, for the figure.
+fn peaks(out: &mut impl Write, title: &str, rotor: &Rotor, node: usize, unit: f64, range: (f64, f64)) -> Result<Vec<(f64, NodeResponse)>, CliError> {
     let rotor = if title.contains("Timoshenko") { rotor.with_theory(BeamTheory::Timoshenko) } else { rotor.clone() };
     let mut sw = Sweeper::new(&rotor).map_err(failed)?;
-    let mut major = |w: f64| -> Result<f64, CliError> { Ok(sw.solve(w).map_err(failed)?.nodes[node].orbit.major) };
     writeln!(out, "{title}")?;
     let n = 3000;
     let grid: Vec<f64> = (0..=n).map(|i| range.0 + (range.1 - range.0) * i as f64 / n as f64).collect();
     let mut vals = Vec::with_capacity(grid.len());
+    let mut curve = Vec::with_capacity(grid.len());
     for &w in &grid {
-        vals.push(major(w)?);
+        let r = sw.solve(w).map_err(failed)?.nodes[node];
+        vals.push(r.orbit.major);
+        curve.push((w, r));
     }
+    let mut major = |w: f64| -> Result<f64, CliError> { Ok(sw.solve(w).map_err(failed)?.nodes[node].orbit.major) };
     writeln!(out, "{:>14} {:>14}", "speed [rad/s]", if unit == 1.0e-4 { "a/e" } else { "a [mm]" })?;
     for i in 1..n {
         if vals[i] > vals[i - 1] && vals[i] >= vals[i + 1] {
@@ -174,5 +225,5 @@ fn peaks(out: &mut impl Write, title: &str, rotor: &Rotor, node: usize, unit: f6
         }
     }
     writeln!(out)?;
-    Ok(())
+    Ok(curve)
 }

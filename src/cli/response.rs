@@ -34,6 +34,16 @@ pub struct ResponseArgs {
     /// CSV output, one row a speed and node.
     #[arg(long)]
     pub csv: bool,
+    /// Also write the response curve of one node (the first `--node`, else the node with the
+    /// largest response) as SVG: semi-axes, critical speeds, phase of X.
+    #[arg(long, value_name = "FILE", requires = "speeds")]
+    pub svg: Option<PathBuf>,
+    /// Logarithmic semi-axis scale in `--svg`.
+    #[arg(long, requires = "svg")]
+    pub log: bool,
+    /// Also write the orbit of one node (as for `--svg`) at `--speed` as SVG.
+    #[arg(long, value_name = "FILE", requires = "speed")]
+    pub orbit_svg: Option<PathBuf>,
 }
 
 /// `START:STOP:COUNT`: `COUNT` speeds [rad/s] from `START` to `STOP` inclusive.
@@ -127,7 +137,11 @@ pub fn execute(args: &ResponseArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     } else {
         args.nodes.clone()
     };
+    for path in args.svg.iter().chain(&args.orbit_svg) {
+        super::svg::check_writable(path)?;
+    }
     let sweep = sweep_parallel(&rotor, &speeds).map_err(|e| CliError::BadInput(e.to_string()))?;
+    write_plots(args, &rotor, &sweep)?;
     if args.json {
         write_json(&sweep, &nodes, out)?;
     } else if args.csv {
@@ -147,6 +161,55 @@ pub fn execute(args: &ResponseArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
             sweep.len()
         ))),
     }
+}
+
+/// The node plotted: the first `--node`, else the one with the largest major semi-axis.
+fn plotted_node(args: &ResponseArgs, sweep: &ResponseSweep) -> usize {
+    if let Some(&k) = args.nodes.first() {
+        return k;
+    }
+    let mut best = (0, f64::NEG_INFINITY);
+    for p in sweep.points().flatten() {
+        for n in p.nodes {
+            if n.orbit.major > best.1 {
+                best = (n.node, n.orbit.major);
+            }
+        }
+    }
+    best.0
+}
+
+fn write_plots(args: &ResponseArgs, rotor: &Rotor, sweep: &ResponseSweep) -> Result<(), CliError> {
+    if args.svg.is_none() && args.orbit_svg.is_none() {
+        return Ok(());
+    }
+    let node = plotted_node(args, sweep);
+    let points: Vec<(f64, NodeResponse)> = sweep
+        .points()
+        .flatten()
+        .map(|p| (p.speed, p.nodes[node]))
+        .collect();
+    if let Some(path) = &args.svg {
+        let top = points.iter().map(|p| p.0).fold(0.0, f64::max);
+        let crit: Vec<f64> = super::svg::criticals_below(rotor, top)?
+            .into_iter()
+            .map(|c| c.speed)
+            .collect();
+        let style = crate::plot::response::ResponseStyle {
+            log: args.log,
+            ..Default::default()
+        };
+        let title = format!("Unbalance response of {}, node {node}", rotor.name);
+        super::svg::save(
+            path,
+            crate::plot::response::response_svg(&title, &points, &crit, &style),
+        )?;
+    }
+    if let (Some(path), Some((w, n))) = (&args.orbit_svg, points.first()) {
+        let title = format!("Orbit of {}, node {node}, at {w} rad/s", rotor.name);
+        super::svg::save(path, crate::plot::orbit::orbit_svg(&title, n, 1.0, "m"))?;
+    }
+    Ok(())
 }
 
 #[derive(Serialize)]

@@ -1,0 +1,242 @@
+//! Campbell diagram: whirl speeds against spin speed, forward and backward branches in
+//! different colours, the 1X line (whirl = spin) and the critical speeds on it.
+
+use super::{draw_err, padded_range, tick, PlotError};
+use dsm_runtime::results::WhirlClass;
+use dsm_runtime::solvers::CampbellDiagram;
+use plotters::prelude::*;
+
+/// Colour of forward-whirl curves.
+pub const FORWARD: RGBColor = RGBColor(0x1f, 0x5f, 0xbf);
+/// Colour of backward-whirl curves.
+pub const BACKWARD: RGBColor = RGBColor(0xc0, 0x30, 0x20);
+/// Colour of mixed-whirl curves and of the branches of anisotropic rotors.
+pub const MIXED: RGBColor = RGBColor(0x20, 0x90, 0x40);
+
+/// One critical speed to mark on the 1X line.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CriticalMark {
+    /// The critical speed [rad/s].
+    pub speed: f64,
+    /// Its whirl sense.
+    pub whirl: WhirlClass,
+}
+
+fn colour(c: Option<WhirlClass>) -> RGBColor {
+    match c {
+        Some(WhirlClass::Forward) => FORWARD,
+        Some(WhirlClass::Backward) => BACKWARD,
+        _ => MIXED,
+    }
+}
+
+/// One curve: its whirl class (`None`: any), count index, and runs of `(spin, whirl speed)`
+/// [rad/s].
+pub type Curve = (Option<WhirlClass>, usize, Vec<Vec<(f64, f64)>>);
+
+/// The curves of the diagram: `(class, index, runs of (spin, whirl speed))`, a run broken
+/// wherever the curve was not computed. `None` class: anisotropic, one branch by index.
+pub fn curves(d: &CampbellDiagram, isotropic: bool) -> Vec<Curve> {
+    let mut keys: Vec<(Option<WhirlClass>, usize)> = Vec::new();
+    for w in d.whirl.iter().flatten() {
+        let k = (if isotropic { Some(w.whirl) } else { None }, w.index);
+        if !keys.contains(&k) {
+            keys.push(k);
+        }
+    }
+    keys.sort_by_key(|&(c, i)| (c.map(WhirlClass::name), i));
+    keys.into_iter()
+        .map(|(c, i)| {
+            let mut runs = vec![Vec::new()];
+            for (&spin, v) in d.spins.iter().zip(d.curve(c, i)) {
+                match v {
+                    Some(v) if v.is_finite() => {
+                        runs.last_mut().map(|r| r.push((spin, v))).unwrap_or(())
+                    }
+                    _ => runs.push(Vec::new()),
+                }
+            }
+            runs.retain(|r| !r.is_empty());
+            (c, i, runs)
+        })
+        .collect()
+}
+
+/// The Campbell diagram as SVG: every curve of `d` (one polyline a curve and run), the 1X
+/// line, and `criticals` [rad/s] marked and labelled where they fall inside the plot.
+pub fn campbell_svg(
+    title: &str,
+    d: &CampbellDiagram,
+    isotropic: bool,
+    criticals: &[CriticalMark],
+) -> Result<String, PlotError> {
+    let cs = curves(d, isotropic);
+    let (s0, s1) = padded_range(d.spins.iter().copied(), 0.0)
+        .ok_or_else(|| PlotError::NoData("no spin speeds".into()))?;
+    let top = cs
+        .iter()
+        .flat_map(|c| c.2.iter().flatten().map(|p| p.1))
+        .fold(f64::NEG_INFINITY, f64::max);
+    if !top.is_finite() {
+        return Err(PlotError::NoData("no whirl speeds".into()));
+    }
+    let top = top * 1.05;
+    let mut buf = String::new();
+    {
+        let root = SVGBackend::with_string(&mut buf, (900, 650)).into_drawing_area();
+        root.fill(&WHITE).map_err(draw_err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 20))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(75)
+            .build_cartesian_2d(s0..s1, 0.0..top)
+            .map_err(draw_err)?;
+        chart
+            .configure_mesh()
+            .x_desc("spin speed Ω [rad/s]")
+            .y_desc("whirl speed ω [rad/s]")
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(draw_err)?;
+        let mut legend_done: Vec<Option<WhirlClass>> = Vec::new();
+        for (c, _i, runs) in &cs {
+            let col = colour(*c);
+            for run in runs {
+                let s = chart
+                    .draw_series(LineSeries::new(run.iter().copied(), col.stroke_width(2)))
+                    .map_err(draw_err)?;
+                if !legend_done.contains(c) {
+                    legend_done.push(*c);
+                    let name = match c {
+                        Some(k) => format!("{} whirl", k.name()),
+                        None => "whirl speed".into(),
+                    };
+                    s.label(name).legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2))
+                    });
+                }
+            }
+        }
+        let x_end = s1.min(top);
+        chart
+            .draw_series(DashedLineSeries::new(
+                vec![(s0.max(0.0), s0.max(0.0)), (x_end, x_end)],
+                8,
+                5,
+                BLACK.stroke_width(1),
+            ))
+            .map_err(draw_err)?
+            .label("1X (ω = Ω)")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
+        for (k, m) in criticals
+            .iter()
+            .filter(|m| m.speed >= s0 && m.speed <= s1 && m.speed <= top)
+            .enumerate()
+        {
+            let col = colour(Some(m.whirl));
+            chart
+                .draw_series(std::iter::once(Circle::new(
+                    (m.speed, m.speed),
+                    5,
+                    col.filled(),
+                )))
+                .map_err(draw_err)?;
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    format!("{:.1} rad/s ({})", m.speed, &m.whirl.name()[..1]),
+                    (m.speed, m.speed),
+                    ("sans-serif", 13).into_font().color(&col),
+                )))
+                .map_err(draw_err)?;
+            let _ = k;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()
+            .map_err(draw_err)?;
+        root.present().map_err(draw_err)?;
+    }
+    Ok(buf)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::svg_check::*;
+    use super::*;
+    use dsm_runtime::solvers::{campbell, critical_speeds, CriticalQuery};
+    use dsm_runtime::Rotor;
+
+    fn fig4() -> Rotor {
+        Rotor::from_file(format!(
+            "{}/rotors/raffa-vatta-fig4.toml",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap()
+    }
+
+    #[test]
+    fn campbell_has_one_polyline_a_curve_and_the_criticals() {
+        let rotor = fig4();
+        let d = campbell(&rotor, &[0.0, 500.0, 1000.0, 1500.0, 2000.0], 4).unwrap();
+        let crit: Vec<CriticalMark> = critical_speeds(&rotor, CriticalQuery::Below(2000.0))
+            .unwrap()
+            .into_iter()
+            .map(|c| CriticalMark {
+                speed: c.speed,
+                whirl: c.whirl,
+            })
+            .collect();
+        assert!(!crit.is_empty());
+        let svg = campbell_svg("Fig. 4", &d, true, &crit).unwrap();
+        assert_well_formed(&svg);
+        let cs = curves(&d, true);
+        let hex = |c: RGBColor| format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2);
+        let n_fw = cs
+            .iter()
+            .filter(|c| c.0 == Some(WhirlClass::Forward))
+            .map(|c| c.2.len())
+            .sum::<usize>();
+        let n_bw = cs
+            .iter()
+            .filter(|c| c.0 == Some(WhirlClass::Backward))
+            .map(|c| c.2.len())
+            .sum::<usize>();
+        assert!(n_fw >= 1 && n_bw >= 1);
+        // One polyline a curve run, plus one legend sample a class.
+        assert_eq!(polylines_with(&svg, &hex(FORWARD)), n_fw + 1);
+        assert_eq!(polylines_with(&svg, &hex(BACKWARD)), n_bw + 1);
+        assert!(svg.contains("spin speed Ω [rad/s]"));
+        assert!(svg.contains("whirl speed ω [rad/s]"));
+        for c in &crit {
+            assert!(
+                svg.contains(&format!("{:.1} rad/s", c.speed)),
+                "critical {} not labelled",
+                c.speed
+            );
+        }
+        // Every curve point lies inside the 900x650 canvas.
+        for line in polyline_points(&svg, &hex(FORWARD)) {
+            for (x, y) in line {
+                assert!((0.0..=900.0).contains(&x) && (0.0..=650.0).contains(&y));
+            }
+        }
+    }
+
+    #[test]
+    fn empty_diagram_is_an_error() {
+        let d = CampbellDiagram {
+            spins: vec![],
+            whirl: vec![],
+        };
+        assert!(matches!(
+            campbell_svg("x", &d, true, &[]),
+            Err(PlotError::NoData(_))
+        ));
+    }
+}
