@@ -227,3 +227,33 @@ fn peaks(out: &mut impl Write, title: &str, rotor: &Rotor, node: usize, unit: f6
     writeln!(out)?;
     Ok(curve)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn writes_the_three_figures_and_says_where() {
+        let dir = std::env::temp_dir().join(format!("dsm-paper-{}", std::process::id()));
+        let mut text = Vec::new();
+        run(&PaperArgs { out: dir.clone() }, &mut text).unwrap();
+        let text = String::from_utf8(text).unwrap();
+        for name in ["fig4-campbell.svg", "fig8-response.svg", "fig6-response.svg"] {
+            let path = dir.join(name);
+            assert!(text.contains(&path.display().to_string()), "{name} not reported");
+            let svg = std::fs::read_to_string(&path).unwrap();
+            assert!(svg.trim_start().starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+        }
+        // The Fig. 8 figure holds the whole 3001-point grid of the peak search.
+        let fig8 = std::fs::read_to_string(dir.join("fig8-response.svg")).unwrap();
+        assert!(fig8.contains("a/e, b/e [-]"));
+        let major = fig8
+            .split("<polyline")
+            .skip(1)
+            .find(|p| p.contains("stroke=\"#1F5FBF\""))
+            .unwrap();
+        let end = major.find("/>").unwrap();
+        assert_eq!(major[..end].matches(',').count(), 3001);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}

@@ -469,4 +469,40 @@ mod tests {
         assert!(parse_speeds("a:2:3").is_err());
         assert!(parse_speeds("1:inf:3").is_err());
     }
+
+    #[test]
+    fn svg_of_the_response_and_the_orbit() {
+        let dir = std::env::temp_dir().join(format!("dsm-response-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let rotor = format!("{}/rotors/kikuchi-three-disk.toml", env!("CARGO_MANIFEST_DIR"));
+        let curve = dir.join("r.svg");
+        let orbit = dir.join("o.svg");
+        let c = curve.display().to_string();
+        let o = orbit.display().to_string();
+        let args = try_parse_from_for_test(&[&rotor, "--speeds", "10:1000:50", "--node", "2", "--svg", &c, "--log", "--json"]);
+        execute(&args, &super::super::load::load_rotor(&args.rotor).unwrap(), &mut Vec::new()).unwrap();
+        let svg = std::fs::read_to_string(&curve).unwrap();
+        assert!(svg.contains("phase of X [deg]"));
+        assert!(svg.trim_end().ends_with("</svg>"));
+        let args = try_parse_from_for_test(&[&rotor, "--speed", "300", "--node", "2", "--orbit-svg", &o]);
+        execute(&args, &super::super::load::load_rotor(&args.rotor).unwrap(), &mut Vec::new()).unwrap();
+        assert!(std::fs::read_to_string(&orbit).unwrap().contains("X [m]"));
+        let bad = dir.join("missing/r.svg").display().to_string();
+        let args = try_parse_from_for_test(&[&rotor, "--speeds", "10:1000:5", "--svg", &bad]);
+        let e = execute(&args, &super::super::load::load_rotor(&args.rotor).unwrap(), &mut Vec::new()).unwrap_err();
+        assert_eq!(e.exit_code(), 2);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    fn try_parse_from_for_test(argv: &[&str]) -> ResponseArgs {
+        use clap::Parser;
+        #[derive(Parser)]
+        struct Wrap {
+            #[command(flatten)]
+            args: ResponseArgs,
+        }
+        Wrap::try_parse_from(std::iter::once("dsm-response").chain(argv.iter().copied()))
+            .unwrap()
+            .args
+    }
 }

@@ -137,21 +137,19 @@ pub fn campbell_svg(
             .enumerate()
         {
             let col = colour(Some(m.whirl));
+            // Labels of neighbouring critical speeds are staggered so that they do not overlap.
+            let dy = -6 - 15 * (k % 3) as i32;
             chart
-                .draw_series(std::iter::once(Circle::new(
-                    (m.speed, m.speed),
-                    5,
-                    col.filled(),
-                )))
+                .draw_series(std::iter::once(
+                    EmptyElement::at((m.speed, m.speed))
+                        + Circle::new((0, 0), 5, col.filled())
+                        + Text::new(
+                            format!("{:.1} rad/s ({})", m.speed, &m.whirl.name()[..1]),
+                            (10, dy),
+                            ("sans-serif", 13).into_font().color(&col),
+                        ),
+                ))
                 .map_err(draw_err)?;
-            chart
-                .draw_series(std::iter::once(Text::new(
-                    format!("{:.1} rad/s ({})", m.speed, &m.whirl.name()[..1]),
-                    (m.speed, m.speed),
-                    ("sans-serif", 13).into_font().color(&col),
-                )))
-                .map_err(draw_err)?;
-            let _ = k;
         }
         chart
             .configure_series_labels()

@@ -130,7 +130,7 @@ pub fn response_svg(
                 v.iter().map(|&(w, a)| (w, a.max(lo))).collect()
             };
             semi_axes(&mut chart, clip(&major), clip(&minor))?;
-            for &c in &crit {
+            for (k, &c) in crit.iter().enumerate() {
                 chart
                     .draw_series(std::iter::once(PathElement::new(
                         vec![(c, lo), (c, hi)],
@@ -140,7 +140,7 @@ pub fn response_svg(
                 chart
                     .draw_series(std::iter::once(Text::new(
                         format!("{c:.1} rad/s"),
-                        (c, hi / 1.3),
+                        (c, hi / 1.3 / (hi / lo).powf(0.04 * (k % 2) as f64)),
                         ("sans-serif", 13),
                     )))
                     .map_err(draw_err)?;
@@ -163,8 +163,8 @@ pub fn response_svg(
                 .draw()
                 .map_err(draw_err)?;
             semi_axes(&mut chart, major.clone(), minor.clone())?;
-            for &c in &crit {
-                chart_vline(&mut chart, c, 0.0, hi, true)?;
+            for (k, &c) in crit.iter().enumerate() {
+                chart_vline(&mut chart, c, 0.0, hi, Some(0.97 - 0.05 * (k % 2) as f64))?;
             }
             legend(&mut chart)?;
         }
@@ -188,7 +188,7 @@ pub fn response_svg(
                 .map_err(draw_err)?;
         }
         for &c in &crit {
-            chart_vline(&mut chart, c, -180.0, 180.0, false)?;
+            chart_vline(&mut chart, c, -180.0, 180.0, None)?;
         }
         root.present().map_err(draw_err)?;
     }
@@ -204,7 +204,7 @@ fn chart_vline<'a, DB: DrawingBackend + 'a>(
     c: f64,
     lo: f64,
     hi: f64,
-    label: bool,
+    label_at: Option<f64>,
 ) -> Result<(), PlotError> {
     chart
         .draw_series(std::iter::once(PathElement::new(
@@ -212,11 +212,11 @@ fn chart_vline<'a, DB: DrawingBackend + 'a>(
             CRITICAL.stroke_width(1),
         )))
         .map_err(draw_err)?;
-    if label {
+    if let Some(f) = label_at {
         chart
             .draw_series(std::iter::once(Text::new(
                 format!("{c:.1} rad/s"),
-                (c, lo + 0.97 * (hi - lo)),
+                (c, lo + f * (hi - lo)),
                 ("sans-serif", 13),
             )))
             .map_err(draw_err)?;

@@ -134,7 +134,7 @@ pub fn rotor_svg(rotor: &Rotor) -> Result<String, PlotError> {
             chart
                 .draw_series([Rectangle::new(
                     [(x - t / 2.0, -r), (x + t / 2.0, r)],
-                    DISK.filled(),
+                    DISK.mix(0.65).filled(),
                 )])
                 .map_err(draw_err)?;
             chart
