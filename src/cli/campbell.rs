@@ -223,4 +223,21 @@ mod tests {
         assert!(parse(&[&fig4(), "--spins", "0:100"]).is_err());
         assert!(parse(&[&fig4(), "--spins", "0:100:2", "--json", "--csv"]).is_err());
     }
+
+    #[test]
+    fn svg_next_to_the_text_output() {
+        let path = std::env::temp_dir().join(format!("dsm-campbell-{}.svg", std::process::id()));
+        let p = path.display().to_string();
+        let args = parse(&[&fig4(), "--spins", "0:1000:5", "--count", "4", "--svg", &p]).unwrap();
+        let mut out = Vec::new();
+        run(&args, &mut out).unwrap();
+        assert!(String::from_utf8(out).unwrap().starts_with("Campbell diagram of"));
+        let svg = std::fs::read_to_string(&path).unwrap();
+        assert!(svg.contains("whirl speed ω [rad/s]") && svg.contains("1X (ω = Ω)"));
+        // The first forward critical speed of the Fig. 4 rotor (Table 1: 69.8 rad/s) is marked.
+        assert!(svg.contains("69.8 rad/s (f)"));
+        let _ = std::fs::remove_file(&path);
+        let bad = parse(&[&fig4(), "--spins", "0:1000:5", "--svg", "/nonexistent-dir/c.svg"]).unwrap();
+        assert_eq!(run(&bad, &mut Vec::new()).unwrap_err().exit_code(), 2);
+    }
 }

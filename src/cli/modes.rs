@@ -236,4 +236,16 @@ mod tests {
         .unwrap_err();
         assert_eq!(e.exit_code(), 2);
     }
+
+    #[test]
+    fn svg_of_the_shape() {
+        let path = std::env::temp_dir().join(format!("dsm-modes-{}.svg", std::process::id()));
+        let p = path.display().to_string();
+        let args = parse(&[&fig4(), "--critical", "2", "--svg", &p]).unwrap();
+        run(&args, &mut Vec::new()).unwrap();
+        let svg = std::fs::read_to_string(&path).unwrap();
+        assert!(svg.contains("X plane") && svg.contains("axial position [m]"));
+        assert!(svg.contains("69.8297"), "the whirl speed is in the caption");
+        let _ = std::fs::remove_file(&path);
+    }
 }

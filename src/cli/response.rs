@@ -137,6 +137,12 @@ pub fn execute(args: &ResponseArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     } else {
         args.nodes.clone()
     };
+    if args.svg.is_some() && args.speeds.is_none() {
+        return Err(CliError::BadInput("--svg needs --speeds START:STOP:COUNT".into()));
+    }
+    if args.orbit_svg.is_some() && args.speed.is_none() {
+        return Err(CliError::BadInput("--orbit-svg needs --speed W".into()));
+    }
     for path in args.svg.iter().chain(&args.orbit_svg) {
         super::svg::check_writable(path)?;
     }
@@ -487,6 +493,9 @@ mod tests {
         let args = try_parse_from_for_test(&[&rotor, "--speed", "300", "--node", "2", "--orbit-svg", &o]);
         execute(&args, &super::super::load::load_rotor(&args.rotor).unwrap(), &mut Vec::new()).unwrap();
         assert!(std::fs::read_to_string(&orbit).unwrap().contains("X [m]"));
+        let args = try_parse_from_for_test(&[&rotor, "--speed", "5", "--svg", &c]);
+        let e = execute(&args, &super::super::load::load_rotor(&args.rotor).unwrap(), &mut Vec::new()).unwrap_err();
+        assert_eq!(e.exit_code(), 2);
         let bad = dir.join("missing/r.svg").display().to_string();
         let args = try_parse_from_for_test(&[&rotor, "--speeds", "10:1000:5", "--svg", &bad]);
         let e = execute(&args, &super::super::load::load_rotor(&args.rotor).unwrap(), &mut Vec::new()).unwrap_err();
