@@ -56,10 +56,12 @@ pub(crate) fn padded_range(values: impl IntoIterator<Item = f64>, pad: f64) -> O
     Some((lo - pad * span, hi + pad * span))
 }
 
-/// Axis tick labels with three significant digits, whatever the magnitude.
+/// Axis tick labels with a few significant digits, whatever the magnitude.
 pub(crate) fn tick(v: &f64) -> String {
     let a = v.abs();
-    if a == 0.0 {
+    // Rounding leaves ticks such as -1.1e-16 where 0 is meant; no plotted quantity here is
+    // that small.
+    if a < 1e-13 {
         "0".into()
     } else if (1e-3..1e5).contains(&a) {
         let s = format!("{v:.4}");
