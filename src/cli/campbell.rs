@@ -34,6 +34,9 @@ pub struct CampbellArgs {
     /// CSV output, one row a spin and whirl speed.
     #[arg(long)]
     pub csv: bool,
+    /// Also write the diagram as SVG, with the 1X line and the critical speeds.
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
 }
 
 #[derive(Serialize)]
@@ -79,7 +82,19 @@ fn curve_keys(d: &CampbellDiagram) -> Vec<(WhirlClass, usize)> {
 /// `dsm campbell` on an already loaded rotor.
 pub fn execute(args: &CampbellArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
     let spins = args.spins.speeds();
+    if let Some(path) = &args.svg {
+        super::svg::check_writable(path)?;
+    }
     let d = campbell(rotor, &spins, args.count).map_err(cli_error)?;
+    if let Some(path) = &args.svg {
+        let top = spins.iter().copied().fold(0.0, f64::max);
+        let crit = super::svg::criticals_below(rotor, top)?;
+        let title = format!("Campbell diagram: {}", rotor.name);
+        super::svg::save(
+            path,
+            crate::plot::campbell::campbell_svg(&title, &d, rotor.is_isotropic(), &crit),
+        )?;
+    }
     if args.json {
         let points = d
             .spins
@@ -207,5 +222,31 @@ mod tests {
         assert_eq!(String::from_utf8(out).unwrap().lines().count(), 1 + 2 * 3);
         assert!(parse(&[&fig4(), "--spins", "0:100"]).is_err());
         assert!(parse(&[&fig4(), "--spins", "0:100:2", "--json", "--csv"]).is_err());
+    }
+
+    #[test]
+    fn svg_next_to_the_text_output() {
+        let path = std::env::temp_dir().join(format!("dsm-campbell-{}.svg", std::process::id()));
+        let p = path.display().to_string();
+        let args = parse(&[&fig4(), "--spins", "0:1000:5", "--count", "4", "--svg", &p]).unwrap();
+        let mut out = Vec::new();
+        run(&args, &mut out).unwrap();
+        assert!(String::from_utf8(out)
+            .unwrap()
+            .starts_with("Campbell diagram of"));
+        let svg = std::fs::read_to_string(&path).unwrap();
+        assert!(svg.contains("whirl speed ω [rad/s]") && svg.contains("1X (ω = Ω)"));
+        // The first forward critical speed of the Fig. 4 rotor (Table 1: 69.8 rad/s) is marked.
+        assert!(svg.contains("69.8 rad/s (f)"));
+        let _ = std::fs::remove_file(&path);
+        let bad = parse(&[
+            &fig4(),
+            "--spins",
+            "0:1000:5",
+            "--svg",
+            "/nonexistent-dir/c.svg",
+        ])
+        .unwrap();
+        assert_eq!(run(&bad, &mut Vec::new()).unwrap_err().exit_code(), 2);
     }
 }

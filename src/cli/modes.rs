@@ -40,6 +40,9 @@ pub struct ModesArgs {
     /// JSON output.
     #[arg(long)]
     pub json: bool,
+    /// Also write the shape along the shaft as SVG.
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
 }
 
 #[derive(Serialize)]
@@ -126,6 +129,13 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
     let shape = mode
         .along(rotor, args.points.max(1))
         .map_err(|e| CliError::Failed(e.to_string()))?;
+    if let Some(path) = &args.svg {
+        let title = format!("{} mode {index} ({class} whirl)", rotor.name);
+        super::svg::save(
+            path,
+            crate::plot::mode_shape::mode_shape_svg(&title, rotor, &mode, &shape),
+        )?;
+    }
     if args.json {
         let o = JsonOut {
             speed: mode.frequency,
@@ -225,5 +235,17 @@ mod tests {
         )
         .unwrap_err();
         assert_eq!(e.exit_code(), 2);
+    }
+
+    #[test]
+    fn svg_of_the_shape() {
+        let path = std::env::temp_dir().join(format!("dsm-modes-{}.svg", std::process::id()));
+        let p = path.display().to_string();
+        let args = parse(&[&fig4(), "--critical", "2", "--svg", &p]).unwrap();
+        run(&args, &mut Vec::new()).unwrap();
+        let svg = std::fs::read_to_string(&path).unwrap();
+        assert!(svg.contains("X plane") && svg.contains("axial position [m]"));
+        assert!(svg.contains("69.8297"), "the whirl speed is in the caption");
+        let _ = std::fs::remove_file(&path);
     }
 }

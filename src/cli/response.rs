@@ -34,6 +34,16 @@ pub struct ResponseArgs {
     /// CSV output, one row a speed and node.
     #[arg(long)]
     pub csv: bool,
+    /// Also write the response curve of one node (the first `--node`, else the node with the
+    /// largest response) as SVG: semi-axes, critical speeds, phase of X.
+    #[arg(long, value_name = "FILE", requires = "speeds")]
+    pub svg: Option<PathBuf>,
+    /// Logarithmic semi-axis scale in `--svg`.
+    #[arg(long, requires = "svg")]
+    pub log: bool,
+    /// Also write the orbit of one node (as for `--svg`) at `--speed` as SVG.
+    #[arg(long, value_name = "FILE", requires = "speed")]
+    pub orbit_svg: Option<PathBuf>,
 }
 
 /// `START:STOP:COUNT`: `COUNT` speeds [rad/s] from `START` to `STOP` inclusive.
@@ -127,7 +137,19 @@ pub fn execute(args: &ResponseArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     } else {
         args.nodes.clone()
     };
+    if args.svg.is_some() && args.speeds.is_none() {
+        return Err(CliError::BadInput(
+            "--svg needs --speeds START:STOP:COUNT".into(),
+        ));
+    }
+    if args.orbit_svg.is_some() && args.speed.is_none() {
+        return Err(CliError::BadInput("--orbit-svg needs --speed W".into()));
+    }
+    for path in args.svg.iter().chain(&args.orbit_svg) {
+        super::svg::check_writable(path)?;
+    }
     let sweep = sweep_parallel(&rotor, &speeds).map_err(|e| CliError::BadInput(e.to_string()))?;
+    write_plots(args, &rotor, &sweep)?;
     if args.json {
         write_json(&sweep, &nodes, out)?;
     } else if args.csv {
@@ -147,6 +169,55 @@ pub fn execute(args: &ResponseArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
             sweep.len()
         ))),
     }
+}
+
+/// The node plotted: the first `--node`, else the one with the largest major semi-axis.
+fn plotted_node(args: &ResponseArgs, sweep: &ResponseSweep) -> usize {
+    if let Some(&k) = args.nodes.first() {
+        return k;
+    }
+    let mut best = (0, f64::NEG_INFINITY);
+    for p in sweep.points().flatten() {
+        for n in p.nodes {
+            if n.orbit.major > best.1 {
+                best = (n.node, n.orbit.major);
+            }
+        }
+    }
+    best.0
+}
+
+fn write_plots(args: &ResponseArgs, rotor: &Rotor, sweep: &ResponseSweep) -> Result<(), CliError> {
+    if args.svg.is_none() && args.orbit_svg.is_none() {
+        return Ok(());
+    }
+    let node = plotted_node(args, sweep);
+    let points: Vec<(f64, NodeResponse)> = sweep
+        .points()
+        .flatten()
+        .map(|p| (p.speed, p.nodes[node]))
+        .collect();
+    if let Some(path) = &args.svg {
+        let top = points.iter().map(|p| p.0).fold(0.0, f64::max);
+        let crit: Vec<f64> = super::svg::criticals_below(rotor, top)?
+            .into_iter()
+            .map(|c| c.speed)
+            .collect();
+        let style = crate::plot::response::ResponseStyle {
+            log: args.log,
+            ..Default::default()
+        };
+        let title = format!("Unbalance response of {}, node {node}", rotor.name);
+        super::svg::save(
+            path,
+            crate::plot::response::response_svg(&title, &points, &crit, &style),
+        )?;
+    }
+    if let (Some(path), Some((w, n))) = (&args.orbit_svg, points.first()) {
+        let title = format!("Orbit of {}, node {node}, at {w} rad/s", rotor.name);
+        super::svg::save(path, crate::plot::orbit::orbit_svg(&title, n, 1.0, "m"))?;
+    }
+    Ok(())
 }
 
 #[derive(Serialize)]
@@ -405,5 +476,78 @@ mod tests {
         assert_eq!(parse_speeds("5:5:1").unwrap().speeds(), vec![5.0]);
         assert!(parse_speeds("a:2:3").is_err());
         assert!(parse_speeds("1:inf:3").is_err());
+    }
+
+    #[test]
+    fn svg_of_the_response_and_the_orbit() {
+        let dir = std::env::temp_dir().join(format!("dsm-response-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let rotor = format!(
+            "{}/rotors/kikuchi-three-disk.toml",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let curve = dir.join("r.svg");
+        let orbit = dir.join("o.svg");
+        let c = curve.display().to_string();
+        let o = orbit.display().to_string();
+        let args = try_parse_from_for_test(&[
+            &rotor,
+            "--speeds",
+            "10:1000:50",
+            "--node",
+            "2",
+            "--svg",
+            &c,
+            "--log",
+            "--json",
+        ]);
+        execute(
+            &args,
+            &super::super::load::load_rotor(&args.rotor).unwrap(),
+            &mut Vec::new(),
+        )
+        .unwrap();
+        let svg = std::fs::read_to_string(&curve).unwrap();
+        assert!(svg.contains("phase of X [deg]"));
+        assert!(svg.trim_end().ends_with("</svg>"));
+        let args =
+            try_parse_from_for_test(&[&rotor, "--speed", "300", "--node", "2", "--orbit-svg", &o]);
+        execute(
+            &args,
+            &super::super::load::load_rotor(&args.rotor).unwrap(),
+            &mut Vec::new(),
+        )
+        .unwrap();
+        assert!(std::fs::read_to_string(&orbit).unwrap().contains("X [m]"));
+        let args = try_parse_from_for_test(&[&rotor, "--speed", "5", "--svg", &c]);
+        let e = execute(
+            &args,
+            &super::super::load::load_rotor(&args.rotor).unwrap(),
+            &mut Vec::new(),
+        )
+        .unwrap_err();
+        assert_eq!(e.exit_code(), 2);
+        let bad = dir.join("missing/r.svg").display().to_string();
+        let args = try_parse_from_for_test(&[&rotor, "--speeds", "10:1000:5", "--svg", &bad]);
+        let e = execute(
+            &args,
+            &super::super::load::load_rotor(&args.rotor).unwrap(),
+            &mut Vec::new(),
+        )
+        .unwrap_err();
+        assert_eq!(e.exit_code(), 2);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    fn try_parse_from_for_test(argv: &[&str]) -> ResponseArgs {
+        use clap::Parser;
+        #[derive(Parser)]
+        struct Wrap {
+            #[command(flatten)]
+            args: ResponseArgs,
+        }
+        Wrap::try_parse_from(std::iter::once("dsm-response").chain(argv.iter().copied()))
+            .unwrap()
+            .args
     }
 }
