@@ -175,6 +175,16 @@ impl FormulaSet {
         Ok(env)
     }
 
+    /// Builds every formula with each input bound to the symbol of its own name.
+    pub fn evaluate_symbolic(&self, g: &mut Graph) -> Result<HashMap<String, Value>, FormulaError> {
+        let inputs = self
+            .inputs
+            .iter()
+            .map(|n| (n.clone(), Value::Scalar(g.sym(n))))
+            .collect();
+        self.evaluate(g, &inputs)
+    }
+
     /// The names of the set's formulas, in order.
     pub fn names(&self) -> impl Iterator<Item = &str> {
         self.formulas.iter().map(|(n, _)| n.as_str())

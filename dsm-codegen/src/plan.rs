@@ -94,8 +94,7 @@ struct EntireElement {
 
 fn entire_element(g: &mut Graph, src: &FormulaSource) -> Result<EntireElement, GenerateError> {
     let fe = src.set("forward_element")?;
-    let inputs = syms(g, &fe.inputs.iter().map(String::as_str).collect::<Vec<_>>());
-    let out = fe.evaluate(g, &inputs)?;
+    let out = fe.evaluate_symbolic(g)?;
     let layout = src.set("layout")?;
     let mut lin = HashMap::new();
     for n in &layout.inputs {
@@ -209,11 +208,7 @@ fn build_theory(
 
     // Invariants, per whirl.
     let inv = src.set("invariants")?;
-    let inv_in = syms(
-        g,
-        &inv.inputs.iter().map(String::as_str).collect::<Vec<_>>(),
-    );
-    let inv_out = inv.evaluate(g, &inv_in)?;
+    let inv_out = inv.evaluate_symbolic(g)?;
     let tsub = theory::invariant_substitutions(g, t);
     for w in Whirl::ALL {
         let wsub = whirl::substitutions(g, w);

@@ -175,25 +175,12 @@ pub fn execute(args: &CampbellArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
 #[cfg(test)]
 mod tests {
     use super::*;
-    use clap::Parser;
-
-    #[derive(Parser)]
-    struct Wrap {
-        #[command(flatten)]
-        args: CampbellArgs,
-    }
 
     fn parse(argv: &[&str]) -> Result<CampbellArgs, clap::Error> {
-        Wrap::try_parse_from(std::iter::once("dsm-campbell").chain(argv.iter().copied()))
-            .map(|w| w.args)
+        crate::cli::test_support::parse(argv)
     }
 
-    fn fig4() -> String {
-        format!(
-            "{}/rotors/raffa-vatta-fig4.toml",
-            env!("CARGO_MANIFEST_DIR")
-        )
-    }
+    use crate::cli::test_support::fig4;
 
     #[test]
     fn json_curves_follow_the_count_index() {

@@ -88,25 +88,12 @@ fn write_json(speeds: &[CriticalSpeed], out: &mut impl Write) -> Result<(), CliE
 #[cfg(test)]
 mod tests {
     use super::*;
-    use clap::Parser;
-
-    #[derive(Parser)]
-    struct Wrap {
-        #[command(flatten)]
-        args: CriticalArgs,
-    }
 
     fn parse(argv: &[&str]) -> Result<CriticalArgs, clap::Error> {
-        Wrap::try_parse_from(std::iter::once("dsm-critical").chain(argv.iter().copied()))
-            .map(|w| w.args)
+        crate::cli::test_support::parse(argv)
     }
 
-    fn fig4() -> String {
-        format!(
-            "{}/rotors/raffa-vatta-fig4.toml",
-            env!("CARGO_MANIFEST_DIR")
-        )
-    }
+    use crate::cli::test_support::fig4;
 
     #[test]
     fn json_lists_the_critical_speeds_ascending() {

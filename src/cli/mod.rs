@@ -11,4 +11,6 @@ pub mod paper;
 pub mod response;
 pub mod roots;
 pub mod svg;
+#[cfg(test)]
+mod test_support;
 pub mod whirl;

@@ -176,25 +176,12 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
 #[cfg(test)]
 mod tests {
     use super::*;
-    use clap::Parser;
-
-    #[derive(Parser)]
-    struct Wrap {
-        #[command(flatten)]
-        args: ModesArgs,
-    }
 
     fn parse(argv: &[&str]) -> Result<ModesArgs, clap::Error> {
-        Wrap::try_parse_from(std::iter::once("dsm-modes").chain(argv.iter().copied()))
-            .map(|w| w.args)
+        crate::cli::test_support::parse(argv)
     }
 
-    fn fig4() -> String {
-        format!(
-            "{}/rotors/raffa-vatta-fig4.toml",
-            env!("CARGO_MANIFEST_DIR")
-        )
-    }
+    use crate::cli::test_support::fig4;
 
     #[test]
     fn json_shape_along_the_shaft() {

@@ -360,18 +360,10 @@ fn form_name(sweep: &ResponseSweep) -> &'static str {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use clap::Parser;
     use dsm_runtime::*;
 
-    #[derive(Parser)]
-    struct Wrap {
-        #[command(flatten)]
-        args: ResponseArgs,
-    }
-
     fn parse(argv: &[&str]) -> Result<ResponseArgs, clap::Error> {
-        Wrap::try_parse_from(std::iter::once("dsm-response").chain(argv.iter().copied()))
-            .map(|w| w.args)
+        crate::cli::test_support::parse(argv)
     }
 
     fn rotor() -> Rotor {

@@ -106,25 +106,12 @@ pub fn execute(args: &WhirlArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
 #[cfg(test)]
 mod tests {
     use super::*;
-    use clap::Parser;
-
-    #[derive(Parser)]
-    struct Wrap {
-        #[command(flatten)]
-        args: WhirlArgs,
-    }
 
     fn parse(argv: &[&str]) -> Result<WhirlArgs, clap::Error> {
-        Wrap::try_parse_from(std::iter::once("dsm-whirl").chain(argv.iter().copied()))
-            .map(|w| w.args)
+        crate::cli::test_support::parse(argv)
     }
 
-    fn fig4() -> String {
-        format!(
-            "{}/rotors/raffa-vatta-fig4.toml",
-            env!("CARGO_MANIFEST_DIR")
-        )
-    }
+    use crate::cli::test_support::fig4;
 
     #[test]
     fn json_has_the_documented_shape() {

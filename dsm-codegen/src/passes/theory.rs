@@ -86,27 +86,17 @@ pub fn element_substitutions(g: &mut Graph, t: Theory) -> HashMap<String, Id> {
     s
 }
 
-/// Applies `subst` to every root.
-pub fn specialise(g: &mut Graph, roots: &[Id], subst: &HashMap<String, Id>) -> Vec<Id> {
-    roots.iter().map(|&r| g.substitute(r, subst)).collect()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::formulas::{FormulaSource, Value};
+    use crate::formulas::FormulaSource;
 
     #[test]
     fn euler_bernoulli_invariants_fold_to_v_zero_and_no_sigma() {
         let src = FormulaSource::load().unwrap();
         let set = src.set("invariants").unwrap();
         let mut g = Graph::new();
-        let inputs = set
-            .inputs
-            .iter()
-            .map(|n| (n.clone(), Value::Scalar(g.sym(n))))
-            .collect();
-        let out = set.evaluate(&mut g, &inputs).unwrap();
+        let out = set.evaluate_symbolic(&mut g).unwrap();
         let subst = invariant_substitutions(&mut g, Theory::EulerBernoulli);
         let v = g.substitute(out["v"].scalar().unwrap(), &subst);
         let sigma = g.substitute(out["sigma"].scalar().unwrap(), &subst);

@@ -52,19 +52,14 @@ pub fn substitutions(g: &mut Graph, w: Whirl) -> HashMap<String, Id> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::formulas::{FormulaSource, Value};
+    use crate::formulas::FormulaSource;
 
     #[test]
     fn synchronous_backward_folds_r_to_three_rho_j_omega_squared() {
         let src = FormulaSource::load().unwrap();
         let set = src.set("invariants").unwrap();
         let mut g = Graph::new();
-        let inputs = set
-            .inputs
-            .iter()
-            .map(|n| (n.clone(), Value::Scalar(g.sym(n))))
-            .collect();
-        let out = set.evaluate(&mut g, &inputs).unwrap();
+        let out = set.evaluate_symbolic(&mut g).unwrap();
         let s = substitutions(&mut g, Whirl::SynchronousBackward);
         let r = g.substitute(out["r"].scalar().unwrap(), &s);
         let (rho_j, omega) = (g.sym("rho_j"), g.sym("omega"));
