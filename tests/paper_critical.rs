@@ -9,23 +9,8 @@ use dsm_runtime::solvers::{
 use dsm_runtime::*;
 use serde_json::Value;
 
-fn reference(name: &str) -> Value {
-    // `../shared` from the main checkout; `../../shared` from a worktree under `/work/wt/`.
-    let root = env!("CARGO_MANIFEST_DIR");
-    let path = [
-        format!("{root}/../shared/reference/{name}"),
-        format!("{root}/../../shared/reference/{name}"),
-    ]
-    .into_iter()
-    .find(|p| std::path::Path::new(p).exists())
-    .unwrap_or_else(|| panic!("reference file {name} not found next to {root}"));
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    serde_json::from_str(&text).unwrap()
-}
-
-fn rotor(name: &str) -> Rotor {
-    Rotor::from_file(format!("{}/rotors/{name}", env!("CARGO_MANIFEST_DIR"))).unwrap()
-}
+mod support;
+use support::{reference, rotor_file};
 
 fn numbers(v: &Value) -> Vec<f64> {
     v.as_array()
@@ -59,7 +44,7 @@ fn compare(what: &str, got: &[f64], expect: &[f64], tol: f64) -> f64 {
 
 #[test]
 fn table1_forward_critical_speeds() {
-    let r = rotor("raffa-vatta-fig4.toml");
+    let r = rotor_file("raffa-vatta-fig4.toml");
     let refs = reference("fig4_table1.json");
     let expect = numbers(&refs["forward_critical_speeds_str"]);
     let got = critical_speeds_in(&r, CriticalQuery::First(10), Direction::Forward).unwrap();
@@ -86,7 +71,7 @@ fn table1_forward_critical_speeds() {
 
 #[test]
 fn table1_backward_critical_speeds() {
-    let r = rotor("raffa-vatta-fig4.toml");
+    let r = rotor_file("raffa-vatta-fig4.toml");
     let refs = reference("fig4_table1.json");
     let expect = numbers(&refs["backward_critical_speeds_str"]);
     let got =
@@ -105,7 +90,7 @@ fn table1_backward_critical_speeds() {
 
 #[test]
 fn table1_other_beam_theories() {
-    let r = rotor("raffa-vatta-fig4.toml");
+    let r = rotor_file("raffa-vatta-fig4.toml");
     let refs = reference("fig4_table1.json");
     let other = &refs["other_theories_same_geometry"];
     for (name, theory) in [
@@ -151,7 +136,7 @@ fn table1_other_beam_theories() {
 fn first_n_and_below_w_agree_beyond_the_reference_lists() {
     // The reference lists stop at some speed; the count goes on. `First(n)` and `Below(w)` must
     // return the same roots, and the first ones must be the reference's.
-    let r = rotor("raffa-vatta-fig4.toml").with_theory(BeamTheory::Rayleigh);
+    let r = rotor_file("raffa-vatta-fig4.toml").with_theory(BeamTheory::Rayleigh);
     let refs = reference("fig4_table1.json");
     let expect = numbers(&refs["other_theories_same_geometry"]["rayleigh"]["forward"]);
     let first = critical_speeds_in(&r, CriticalQuery::First(30), Direction::Forward).unwrap();
@@ -179,7 +164,7 @@ fn first_n_and_below_w_agree_beyond_the_reference_lists() {
 
 #[test]
 fn table1_whirl_speeds() {
-    let r = rotor("raffa-vatta-fig4.toml");
+    let r = rotor_file("raffa-vatta-fig4.toml");
     let refs = reference("fig4_table1.json");
     for case in refs["whirl_speeds"].as_array().unwrap() {
         let spin = case["spin"].as_f64().unwrap();
@@ -226,7 +211,7 @@ fn table1_whirl_speeds() {
 /// the forward critical speeds: at spin = a critical speed, that speed is a whirl speed.
 #[test]
 fn synchronous_line_crosses_whirl_curves_at_critical_speeds() {
-    let r = rotor("raffa-vatta-fig4.toml");
+    let r = rotor_file("raffa-vatta-fig4.toml");
     let crit = critical_speeds_in(&r, CriticalQuery::First(4), Direction::Forward).unwrap();
     for c in &crit {
         let ws = whirl_speeds_in(
@@ -248,7 +233,7 @@ fn synchronous_line_crosses_whirl_curves_at_critical_speeds() {
 
 #[test]
 fn kikuchi_undamped_critical_speeds_and_whirl_class() {
-    let r = rotor("kikuchi-three-disk.toml");
+    let r = rotor_file("kikuchi-three-disk.toml");
     let refs = reference("kikuchi_fig6.json");
     let list = refs["undamped_critical_speeds"].as_array().unwrap();
     let expect: Vec<f64> = list
@@ -284,7 +269,7 @@ fn kikuchi_undamped_critical_speeds_and_whirl_class() {
 /// same count index.
 #[test]
 fn kikuchi_campbell_crossings_are_the_critical_speeds() {
-    let r = rotor("kikuchi-three-disk.toml");
+    let r = rotor_file("kikuchi-three-disk.toml");
     let crit = critical_speeds(&r, CriticalQuery::First(4)).unwrap();
     let spins: Vec<f64> = crit.iter().map(|c| c.speed).collect();
     let d = dsm_runtime::solvers::campbell(&r, &spins, 10).unwrap();

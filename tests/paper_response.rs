@@ -21,27 +21,11 @@ use dsm_runtime::*;
 use num_complex::Complex64;
 use serde_json::Value;
 
-fn reference(name: &str) -> Value {
-    // `../shared` from the main checkout; `../../shared` from a worktree under `/work/wt/`.
-    let root = env!("CARGO_MANIFEST_DIR");
-    let path = [
-        format!("{root}/../shared/reference/{name}"),
-        format!("{root}/../../shared/reference/{name}"),
-    ]
-    .into_iter()
-    .find(|p| std::path::Path::new(p).exists())
-    .unwrap_or_else(|| panic!("reference file {name} not found next to {root}"));
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    serde_json::from_str(&text).unwrap()
-}
+mod support;
+use support::{reference, rotor_file};
 
 fn num(v: &Value) -> f64 {
     v.as_f64().unwrap()
-}
-
-fn rotor_file(name: &str) -> Rotor {
-    let path = format!("{}/rotors/{name}", env!("CARGO_MANIFEST_DIR"));
-    Rotor::from_file(&path).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// `nelson-mcvaugh(-rayleigh).toml` (disk at node 4, bearings at nodes 10 and 14), with the
