@@ -630,3 +630,41 @@ fn analyses_refuse_what_they_cannot_model() {
     assert!(unbalance_response(&model, 2000.0).is_ok());
     assert!(damped_eigenvalues(&model, 2000.0).is_ok());
 }
+
+/// A rotor clamped at its last node: the real-plane FE model has no DOFs there, which once made
+/// its whirl classification index past the end. Its whirl speeds must match the exact DSM ones.
+#[test]
+fn fe_real_plane_whirl_speeds_with_the_last_node_clamped() {
+    let steel = Material::with_poisson(2.06e11, 7800.0, 0.3).unwrap();
+    let el = |l| ShaftElement::new(l, 0.02, 0.0, steel, None, BeamTheory::Timoshenko).unwrap();
+    let rotor = Rotor::new(
+        "overhung-clamped-last",
+        vec![el(0.3), el(0.6)],
+        vec![Disk::new(0, 15.4017, 0.24065, 0.48130).unwrap()],
+        vec![],
+        vec![Support {
+            node: 2,
+            kind: SupportKind::Clamped,
+        }],
+        vec![],
+    )
+    .unwrap();
+    let spin = 500.0;
+    let model = FeModel::new(&rotor, &Mesh::Uniform(32)).unwrap();
+    let fe = whirl_speeds_real_plane(&model, spin).unwrap();
+    let exact = dsm_runtime::solvers::whirl_speeds(
+        &rotor,
+        spin,
+        dsm_runtime::solvers::CriticalQuery::First(6),
+    )
+    .unwrap();
+    for (f, e) in fe.iter().zip(&exact) {
+        println!(
+            "fe {:.9} ({:.3}) exact {:.9} ({:.3})",
+            f.speed, f.forward_fraction, e.speed, e.forward_fraction
+        );
+        assert!(rel(f.speed, e.speed) < 2e-6, "{} vs {}", f.speed, e.speed);
+        // Both models must agree on the sense of whirl (these modes are purely one or the other).
+        assert!((f.forward_fraction - e.forward_fraction).abs() < 1e-3);
+    }
+}

@@ -134,7 +134,13 @@ pub(crate) fn forward_fraction(
     dofs: &[usize],
     v: impl Iterator<Item = Complex64>,
 ) -> f64 {
-    let nodes = dofs.iter().map(|d| d / 4 + 1).max().unwrap_or(0);
+    // Clamped nodes have no DOFs left, so size by the rotor's nodes too (their motion is zero).
+    let nodes = dofs
+        .iter()
+        .map(|d| d / 4 + 1)
+        .chain(model.rotor_nodes.iter().map(|n| n + 1))
+        .max()
+        .unwrap_or(0);
     let mut x = vec![Complex64::new(0.0, 0.0); nodes];
     let mut y = x.clone();
     for (&d, c) in dofs.iter().zip(v) {
