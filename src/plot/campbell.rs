@@ -1,7 +1,7 @@
 //! Campbell diagram: whirl speeds against spin speed, forward and backward branches in
 //! different colours, the 1X line (whirl = spin) and the critical speeds on it.
 
-use super::{draw_err, padded_range, tick, PlotError};
+use super::{draw_err, labels, padded_range, tick, PlotError};
 use dsm_runtime::results::WhirlClass;
 use dsm_runtime::solvers::CampbellDiagram;
 use plotters::prelude::*;
@@ -131,23 +131,26 @@ pub fn campbell_svg(
             .map_err(draw_err)?
             .label("1X (ω = Ω)")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
-        for (k, m) in criticals
+        let shown: Vec<&CriticalMark> = criticals
             .iter()
             .filter(|m| m.speed >= s0 && m.speed <= s1 && m.speed <= top)
-            .enumerate()
-        {
+            .collect();
+        let texts: Vec<String> = shown
+            .iter()
+            .map(|m| format!("{:.1} rad/s ({})", m.speed, &m.whirl.name()[..1]))
+            .collect();
+        let anchors: Vec<(i32, i32)> = shown
+            .iter()
+            .map(|m| chart.backend_coord(&(m.speed, m.speed)))
+            .collect();
+        let offsets = labels::place(&anchors, &texts, 13, 10, -6, true, 12);
+        for ((m, text), off) in shown.iter().zip(texts).zip(offsets) {
             let col = colour(Some(m.whirl));
-            // Labels of neighbouring critical speeds are staggered so that they do not overlap.
-            let dy = -6 - 15 * (k % 3) as i32;
             chart
                 .draw_series(std::iter::once(
                     EmptyElement::at((m.speed, m.speed))
                         + Circle::new((0, 0), 5, col.filled())
-                        + Text::new(
-                            format!("{:.1} rad/s ({})", m.speed, &m.whirl.name()[..1]),
-                            (10, dy),
-                            ("sans-serif", 13).into_font().color(&col),
-                        ),
+                        + Text::new(text, off, ("sans-serif", 13).into_font().color(&col)),
                 ))
                 .map_err(draw_err)?;
         }
@@ -224,6 +227,29 @@ mod tests {
                 assert!((0.0..=900.0).contains(&x) && (0.0..=650.0).contains(&y));
             }
         }
+    }
+
+    #[test]
+    fn crowded_critical_labels_do_not_overlap() {
+        let rotor = Rotor::from_file(format!(
+            "{}/rotors/kikuchi-three-disk.toml",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap();
+        let spins: Vec<f64> = (0..=12).map(|i| 275.0 * i as f64).collect();
+        let d = campbell(&rotor, &spins, 14).unwrap();
+        let crit: Vec<CriticalMark> = critical_speeds(&rotor, CriticalQuery::Below(3300.0))
+            .unwrap()
+            .into_iter()
+            .map(|c| CriticalMark {
+                speed: c.speed,
+                whirl: c.whirl,
+            })
+            .collect();
+        let svg = campbell_svg("crowded", &d, false, &crit).unwrap();
+        let boxes = super::super::labels::tests::text_boxes(&svg, "rad/s (");
+        assert!(boxes.len() >= 10, "{boxes:?}");
+        super::super::labels::tests::assert_no_overlap(&boxes);
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! Unbalance response against spin speed: major and minor semi-axes of the orbit at one node
 //! (linear or logarithmic), the critical speeds marked, and the phase of `X` below.
 
-use super::{draw_err, padded_range, tick, PlotError};
+use super::{draw_err, labels, padded_range, tick, PlotError};
 use dsm_runtime::results::NodeResponse;
 use plotters::prelude::*;
 
@@ -130,21 +130,15 @@ pub fn response_svg(
                 v.iter().map(|&(w, a)| (w, a.max(lo))).collect()
             };
             semi_axes(&mut chart, clip(&major), clip(&minor))?;
-            for (k, &c) in crit.iter().enumerate() {
+            for &c in &crit {
                 chart
                     .draw_series(std::iter::once(PathElement::new(
                         vec![(c, lo), (c, hi)],
                         CRITICAL.stroke_width(1),
                     )))
                     .map_err(draw_err)?;
-                chart
-                    .draw_series(std::iter::once(Text::new(
-                        format!("{c:.1} rad/s"),
-                        (c, hi / 1.3 / (hi / lo).powf(0.04 * (k % 2) as f64)),
-                        ("sans-serif", 13),
-                    )))
-                    .map_err(draw_err)?;
             }
+            critical_labels(&mut chart, &crit, hi)?;
             legend(&mut chart)?;
         } else {
             let hi = ymax * 1.08;
@@ -163,9 +157,10 @@ pub fn response_svg(
                 .draw()
                 .map_err(draw_err)?;
             semi_axes(&mut chart, major.clone(), minor.clone())?;
-            for (k, &c) in crit.iter().enumerate() {
-                chart_vline(&mut chart, c, 0.0, hi, Some(0.97 - 0.05 * (k % 2) as f64))?;
+            for &c in &crit {
+                chart_vline(&mut chart, c, 0.0, hi)?;
             }
+            critical_labels(&mut chart, &crit, hi)?;
             legend(&mut chart)?;
         }
         let mut chart = ChartBuilder::on(&lower)
@@ -188,7 +183,7 @@ pub fn response_svg(
                 .map_err(draw_err)?;
         }
         for &c in &crit {
-            chart_vline(&mut chart, c, -180.0, 180.0, None)?;
+            chart_vline(&mut chart, c, -180.0, 180.0)?;
         }
         root.present().map_err(draw_err)?;
     }
@@ -204,7 +199,6 @@ fn chart_vline<'a, DB: DrawingBackend + 'a>(
     c: f64,
     lo: f64,
     hi: f64,
-    label_at: Option<f64>,
 ) -> Result<(), PlotError> {
     chart
         .draw_series(std::iter::once(PathElement::new(
@@ -212,13 +206,27 @@ fn chart_vline<'a, DB: DrawingBackend + 'a>(
             CRITICAL.stroke_width(1),
         )))
         .map_err(draw_err)?;
-    if let Some(f) = label_at {
+    Ok(())
+}
+
+/// The value of each critical speed `crit` [rad/s] at the top `hi` of its line, crowded ones on
+/// further rows.
+fn critical_labels<'a, DB: DrawingBackend + 'a, CT: CoordTranslate<From = (f64, f64)>>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    crit: &[f64],
+    hi: f64,
+) -> Result<(), PlotError> {
+    let texts: Vec<String> = crit.iter().map(|c| format!("{c:.1} rad/s")).collect();
+    let anchors: Vec<(i32, i32)> = crit
+        .iter()
+        .map(|&c| chart.as_coord_spec().translate(&(c, hi)))
+        .collect();
+    let offsets = labels::place(&anchors, &texts, 13, 4, 4, false, 8);
+    for ((&c, text), off) in crit.iter().zip(texts).zip(offsets) {
         chart
-            .draw_series(std::iter::once(Text::new(
-                format!("{c:.1} rad/s"),
-                (c, lo + f * (hi - lo)),
-                ("sans-serif", 13),
-            )))
+            .draw_series(std::iter::once(
+                EmptyElement::at((c, hi)) + Text::new(text, off, ("sans-serif", 13)),
+            ))
             .map_err(draw_err)?;
     }
     Ok(())
@@ -305,6 +313,28 @@ mod tests {
             assert!(major
                 .iter()
                 .all(|p| (0.0..=900.0).contains(&p.0) && (0.0..=800.0).contains(&p.1)));
+        }
+    }
+
+    /// Kikuchi's thirteen critical speeds below 3200 rad/s, three of them within 170 rad/s.
+    const KIKUCHI_CRITICALS: [f64; 13] = [
+        238.790, 257.797, 697.302, 876.801, 1122.014, 1488.818, 1676.065, 2054.671, 2373.973,
+        2478.228, 2542.675, 3123.778, 3191.840,
+    ];
+
+    #[test]
+    fn crowded_critical_labels_do_not_overlap() {
+        let pts = kikuchi_points();
+        for log in [false, true] {
+            let style = ResponseStyle {
+                log,
+                ..ResponseStyle::default()
+            };
+            let svg = response_svg("crowded", &pts, &KIKUCHI_CRITICALS, &style).unwrap();
+            let boxes = super::super::labels::tests::text_boxes(&svg, " rad/s");
+            // Every critical inside the sweep (25..3000 rad/s) is labelled, none overprinted.
+            assert_eq!(boxes.len(), 11, "{boxes:?}");
+            super::super::labels::tests::assert_no_overlap(&boxes);
         }
     }
 

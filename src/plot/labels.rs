@@ -1,0 +1,134 @@
+//! Placement of the value labels of critical speeds, so that crowded ones do not overlap.
+//!
+//! Critical speeds cluster (forward and backward pairs, several disks): labels at fixed offsets
+//! overprint each other. Each label is tried on successive rows away from its anchor and takes the
+//! first row where its box meets no label placed before it; the boxes are estimated generously
+//! (0.62 em a character) because the SVG is rendered later by a viewer with its own fonts.
+
+/// Height [px] of one label row at `font_px`.
+fn row_height(font_px: i32) -> i32 {
+    font_px + 3
+}
+
+/// Estimated width [px] of `text` in a sans-serif font of `font_px` pixels.
+pub(crate) fn text_width(text: &str, font_px: i32) -> i32 {
+    (text.chars().count() as f64 * 0.62 * f64::from(font_px)).ceil() as i32
+}
+
+/// A label's box in pixels: left, top, right, bottom.
+type Box = (i32, i32, i32, i32);
+
+fn overlaps(a: Box, b: Box) -> bool {
+    a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
+}
+
+/// Pixel offsets `(dx, dy)` of the top-left corner of each label from its anchor [px].
+///
+/// `first_dy` is the offset of row 0 and `rows_go_up` the direction of the further rows. After
+/// `max_rows` rows without a free place the label goes on the row where it overlaps fewest
+/// labels, so a label is never dropped.
+pub(crate) fn place(
+    anchors: &[(i32, i32)],
+    texts: &[String],
+    font_px: i32,
+    dx: i32,
+    first_dy: i32,
+    rows_go_up: bool,
+    max_rows: usize,
+) -> Vec<(i32, i32)> {
+    let step = if rows_go_up {
+        -row_height(font_px)
+    } else {
+        row_height(font_px)
+    };
+    let mut placed: Vec<Box> = Vec::with_capacity(anchors.len());
+    let mut out = Vec::with_capacity(anchors.len());
+    for (&(x, y), t) in anchors.iter().zip(texts) {
+        let w = text_width(t, font_px);
+        let boxed = |row: usize| {
+            let dy = first_dy + step * row as i32;
+            let (l, top) = (x + dx, y + dy);
+            ((dx, dy), (l, top, l + w, top + font_px))
+        };
+        let clashes = |b: Box| placed.iter().filter(|p| overlaps(**p, b)).count();
+        let best = (0..max_rows)
+            .find(|&row| clashes(boxed(row).1) == 0)
+            .unwrap_or_else(|| {
+                (0..max_rows)
+                    .min_by_key(|&row| clashes(boxed(row).1))
+                    .unwrap_or(0)
+            });
+        let (off, b) = boxed(best);
+        placed.push(b);
+        out.push(off);
+    }
+    out
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+
+    /// The `<text>` boxes of an SVG whose content starts with a digit and contains `needle`, sized as [`place`] sizes
+    /// them but from the font size actually written into the SVG.
+    pub(crate) fn text_boxes(svg: &str, needle: &str) -> Vec<(String, Box)> {
+        let attr = |el: &str, name: &str| -> Option<f64> {
+            let s = el.find(&format!(" {name}=\""))? + name.len() + 3;
+            let e = s + el[s..].find('"')?;
+            el[s..e].parse().ok()
+        };
+        svg.split("<text")
+            .skip(1)
+            .filter_map(|p| {
+                let close = p.find('>')?;
+                let el = &p[..close];
+                let body = p[close + 1..p.find("</text>")?].trim().to_string();
+                if !body.contains(needle) || !body.starts_with(|c: char| c.is_ascii_digit()) {
+                    return None;
+                }
+                let (x, y, size) = (attr(el, "x")?, attr(el, "y")?, attr(el, "font-size")?);
+                let w = body.chars().count() as f64 * 0.55 * size;
+                Some((
+                    body,
+                    (x as i32, y as i32, (x + w) as i32, (y + size) as i32),
+                ))
+            })
+            .collect()
+    }
+
+    /// No two of the boxes overlap.
+    pub(crate) fn assert_no_overlap(boxes: &[(String, Box)]) {
+        for (i, a) in boxes.iter().enumerate() {
+            for b in &boxes[i + 1..] {
+                assert!(
+                    !overlaps(a.1, b.1),
+                    "labels '{}' and '{}' overlap",
+                    a.0,
+                    b.0
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn crowded_labels_take_separate_rows() {
+        let anchors = [(100, 300), (105, 298), (110, 296), (400, 100)];
+        let texts: Vec<String> = ["2373.9 rad/s", "2478.2 rad/s", "2542.6 rad/s", "x"]
+            .map(String::from)
+            .to_vec();
+        let off = place(&anchors, &texts, 13, 10, -6, true, 8);
+        let rows: Vec<i32> = off.iter().map(|o| o.1).collect();
+        assert_eq!(rows[0], -6);
+        assert!(rows[1] < rows[0] && rows[2] < rows[1], "{rows:?}");
+        // A lone label stays on the first row.
+        assert_eq!(rows[3], -6);
+    }
+
+    #[test]
+    fn labels_far_apart_stay_on_the_first_row() {
+        let anchors = [(100, 50), (300, 50), (500, 50)];
+        let texts = vec!["1.0 rad/s".to_string(); 3];
+        let off = place(&anchors, &texts, 13, 4, 4, false, 6);
+        assert!(off.iter().all(|o| *o == (4, 4)));
+    }
+}
