@@ -3,6 +3,7 @@
 //! Layers, in the order data flows: [`model`] (what the engineer draws) -> [`kernels`]
 //! (generated exact element matrices) -> [`assembly`] -> [`solvers`] -> [`results`].
 #![forbid(unsafe_code)]
+#![warn(missing_docs)]
 
 pub mod assembly;
 pub mod kernels;

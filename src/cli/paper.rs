@@ -107,7 +107,7 @@ const TABLE1_MESHES: [(usize, [usize; 2]); 4] =
     [(2, [1, 1]), (3, [2, 1]), (6, [4, 2]), (12, [8, 4])];
 
 /// Table 2: a/e and b/e at the disk at 20000 and 40000 rpm, Rayleigh beam, by total length
-/// [mm] and the length of the last element [m].
+/// \[mm\] and the length of the last element \[m\].
 const TABLE2: [(f64, f64, [f64; 4]); 3] = [
     (358.1, 0.0127, [2.03855, 1.48404, 0.74765, 0.70063]),
     (355.6, 0.0102, [2.04087, 1.48664, 0.74521, 0.69958]),

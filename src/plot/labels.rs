@@ -5,12 +5,12 @@
 //! first row where its box meets no label placed before it; the boxes are estimated generously
 //! (0.62 em a character) because the SVG is rendered later by a viewer with its own fonts.
 
-/// Height [px] of one label row at `font_px`.
+/// Height \[px\] of one label row at `font_px`.
 fn row_height(font_px: i32) -> i32 {
     font_px + 3
 }
 
-/// Estimated width [px] of `text` in a sans-serif font of `font_px` pixels.
+/// Estimated width \[px\] of `text` in a sans-serif font of `font_px` pixels.
 pub(crate) fn text_width(text: &str, font_px: i32) -> i32 {
     (text.chars().count() as f64 * 0.62 * f64::from(font_px)).ceil() as i32
 }
@@ -22,7 +22,7 @@ fn overlaps(a: Box, b: Box) -> bool {
     a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
 }
 
-/// Pixel offsets `(dx, dy)` of the top-left corner of each label from its anchor [px].
+/// Pixel offsets `(dx, dy)` of the top-left corner of each label from its anchor \[px\].
 ///
 /// `first_dy` is the offset of row 0 and `rows_go_up` the direction of the further rows. After
 /// `max_rows` rows without a free place the label goes on the row where it overlaps fewest

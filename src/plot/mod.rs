@@ -22,7 +22,7 @@ pub enum PlotError {
     /// The SVG file could not be written.
     #[error("cannot write {path}: {source}")]
     Write {
-        /// The file [path].
+        /// The file \[path\].
         path: String,
         /// The operating-system error.
         source: std::io::Error,

@@ -10,7 +10,7 @@ pub const ELLIPSE: RGBColor = RGBColor(0x1f, 0x5f, 0xbf);
 /// Colour of the principal axes.
 pub const AXES: RGBColor = RGBColor(0x80, 0x80, 0x80);
 
-/// `n` points of the orbit [m] over one revolution, starting at `Ωt = 0`.
+/// `n` points of the orbit \[m\] over one revolution, starting at `Ωt = 0`.
 pub fn ellipse_points(n: &NodeResponse, count: usize) -> Vec<(f64, f64)> {
     (0..=count)
         .map(|k| {
@@ -21,7 +21,7 @@ pub fn ellipse_points(n: &NodeResponse, count: usize) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// The orbit plot; lengths are divided by `unit` [m] and labelled `unit_name`.
+/// The orbit plot; lengths are divided by `unit` \[m\] and labelled `unit_name`.
 pub fn orbit_svg(
     title: &str,
     n: &NodeResponse,

@@ -19,10 +19,10 @@ pub const CRITICAL: RGBColor = RGBColor(0x90, 0x90, 0x90);
 pub struct ResponseStyle {
     /// Logarithmic semi-axis scale.
     pub log: bool,
-    /// The semi-axes are divided by this [m] before plotting (1 for metres, 1e-3 for mm, the
+    /// The semi-axes are divided by this \[m\] before plotting (1 for metres, 1e-3 for mm, the
     /// eccentricity for a/e).
     pub unit: f64,
-    /// The label of the semi-axis axis, with its unit, e.g. `"semi-axis [mm]"`.
+    /// The label of the semi-axis axis, with its unit, e.g. `"semi-axis \[mm\]"`.
     pub label: String,
 }
 
@@ -36,7 +36,7 @@ impl Default for ResponseStyle {
     }
 }
 
-/// Phase of `X` [deg], in (-180, 180].
+/// Phase of `X` \[deg\], in (-180, 180].
 fn phase_deg(n: &NodeResponse) -> f64 {
     n.x.arg().to_degrees()
 }

@@ -15,7 +15,7 @@ pub const BEARING: RGBColor = RGBColor(0xe0, 0x80, 0x10);
 /// Fill of the rigid support symbols.
 pub const SUPPORT: RGBColor = RGBColor(0x20, 0x20, 0x20);
 
-/// Axial positions [m] of the nodes, from the left end.
+/// Axial positions \[m\] of the nodes, from the left end.
 pub fn node_positions(rotor: &Rotor) -> Vec<f64> {
     let mut x = vec![0.0];
     for e in &rotor.elements {
@@ -24,7 +24,7 @@ pub fn node_positions(rotor: &Rotor) -> Vec<f64> {
     x
 }
 
-/// Outer radius and thickness [m] of the thin uniform disk with mass `m` [kg], polar
+/// Outer radius and thickness \[m\] of the thin uniform disk with mass `m` \[kg\], polar
 /// inertia `ip` and diametral inertia `jd` [kg m^2] (`Ip = m r^2/2`, `Jd = m (3 r^2 + h^2)/12`);
 /// `None` when the inertias do not give a disk.
 pub fn disk_size(m: f64, ip: f64, jd: f64) -> Option<(f64, f64)> {
