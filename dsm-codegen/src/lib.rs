@@ -6,6 +6,7 @@
 //! `dsm-runtime`'s build script calls.
 #![forbid(unsafe_code)]
 
+mod complex_plan;
 pub mod emit;
 pub mod formulas;
 pub mod ir;

@@ -53,21 +53,21 @@ pub struct GeneratedFile {
     pub kernels: Vec<String>,
 }
 
-fn syms(g: &mut Graph, names: &[&str]) -> HashMap<String, Value> {
+pub(crate) fn syms(g: &mut Graph, names: &[&str]) -> HashMap<String, Value> {
     names
         .iter()
         .map(|n| (n.to_string(), Value::Scalar(g.sym(n))))
         .collect()
 }
 
-fn scalar(env: &HashMap<String, Value>, name: &str) -> Result<Id, GenerateError> {
+pub(crate) fn scalar(env: &HashMap<String, Value>, name: &str) -> Result<Id, GenerateError> {
     Ok(env
         .get(name)
         .ok_or_else(|| FormulaError::UnknownName(name.into()))?
         .scalar()?)
 }
 
-fn matrix(env: &HashMap<String, Value>, name: &str) -> Result<Vec<Vec<Id>>, GenerateError> {
+pub(crate) fn matrix(env: &HashMap<String, Value>, name: &str) -> Result<Vec<Vec<Id>>, GenerateError> {
     Ok(env
         .get(name)
         .ok_or_else(|| FormulaError::UnknownName(name.into()))?
@@ -75,7 +75,7 @@ fn matrix(env: &HashMap<String, Value>, name: &str) -> Result<Vec<Vec<Id>>, Gene
         .clone())
 }
 
-fn map_matrix(
+pub(crate) fn map_matrix(
     m: &[Vec<Id>],
     mut f: impl FnMut(Id) -> Result<Id, GenerateError>,
 ) -> Result<Vec<Vec<Id>>, GenerateError> {
@@ -86,10 +86,10 @@ fn map_matrix(
 
 /// The paper's element in entire-function form: the 4x4 matrix and the determinant `d`
 /// as `mu1^a mu2^b x`.
-struct EntireElement {
-    k: Vec<Vec<Id>>,
-    d_powers: (i32, i32),
-    d: Id,
+pub(crate) struct EntireElement {
+    pub(crate) k: Vec<Vec<Id>>,
+    pub(crate) d_powers: (i32, i32),
+    pub(crate) d: Id,
 }
 
 fn entire_element(g: &mut Graph, src: &FormulaSource) -> Result<EntireElement, GenerateError> {
@@ -147,7 +147,7 @@ impl Regime {
     }
 }
 
-fn invariant_inputs() -> Vec<(String, TokenStream)> {
+pub(crate) fn invariant_inputs() -> Vec<(String, TokenStream)> {
     ["l", "ej", "m", "r", "c", "v", "w", "sigma", "disc"]
         .iter()
         .map(|n| {
@@ -161,7 +161,7 @@ fn invariant_inputs() -> Vec<(String, TokenStream)> {
 /// removable singularity at `x = 0` taken branch-free: `(num + z)/(x + z)` with `z = 1` where
 /// `x` is 0 (or subnormal) and `z = 0` elsewhere. Both calls stay unconditional, so the
 /// compiler can fuse `sin` and `cos` of one argument into one `sincos`.
-fn sinc_select(g: &mut Graph, num: Id, x: Id) -> Id {
+pub(crate) fn sinc_select(g: &mut Graph, num: Id, x: Id) -> Id {
     let tiny = g.constant(f64::MIN_POSITIVE);
     let one = g.constant(1.0);
     let zero = g.constant(0.0);
@@ -191,9 +191,9 @@ fn stable_roots(g: &mut Graph, t: Theory) -> (Id, Id) {
     (tau1, tau2)
 }
 
-struct Built {
-    kernels: Vec<Kernel>,
-    dispatch: Vec<TokenStream>,
+pub(crate) struct Built {
+    pub(crate) kernels: Vec<Kernel>,
+    pub(crate) dispatch: Vec<TokenStream>,
 }
 
 fn build_theory(
@@ -253,6 +253,7 @@ fn build_theory(
             inputs: input_reads,
             named: vec![],
             output: Output::Struct("Invariants".into(), fields),
+            complex: None,
         });
     }
 
@@ -287,6 +288,7 @@ fn build_theory(
             inputs: invariant_inputs(),
             named: named.clone(),
             output: Output::Matrix(k),
+            complex: None,
         });
         let scaled = if rg == Regime::Hyperbolic {
             ", times `exp(-mu1)`"
@@ -304,6 +306,7 @@ fn build_theory(
             inputs: invariant_inputs(),
             named,
             output: Output::Scalar(delta),
+            complex: None,
         });
     }
 
@@ -389,7 +392,7 @@ fn build_theory(
     Ok(Built { kernels, dispatch })
 }
 
-type RegimeForms = (Vec<Vec<Id>>, Id, Vec<(String, Id)>);
+pub(crate) type RegimeForms = (Vec<Vec<Id>>, Id, Vec<(String, Id)>);
 
 /// The closed regimes: entire-function form, scaled (W >= 0) or trigonometric (W < 0).
 fn closed_regime(
@@ -540,7 +543,7 @@ fn closed_regime(
 }
 
 /// The small-argument regime: the entire transfer matrix with generated series.
-fn transfer_regime(
+pub(crate) fn transfer_regime(
     g: &mut Graph,
     src: &FormulaSource,
     t: Theory,
@@ -642,12 +645,12 @@ fn anisotropic_combination(
     })
 }
 
-fn lit(i: usize) -> proc_macro2::Literal {
+pub(crate) fn lit(i: usize) -> proc_macro2::Literal {
     proc_macro2::Literal::usize_unsuffixed(i)
 }
 
 /// Prints a combination of the symbols `kfIJ`, `kbIJ` as indexing expressions.
-fn index_expr(g: &Graph, id: Id) -> TokenStream {
+pub(crate) fn index_expr(g: &Graph, id: Id) -> TokenStream {
     use crate::ir::Node;
     match g.node(id) {
         Node::Sym(s) => {
@@ -716,6 +719,19 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
             items.extend(d);
         }
     }
+    items.extend(crate::complex_plan::complex_items(&mut g, &src)?);
+    for t in Theory::ALL {
+        let built = crate::complex_plan::build_theory_complex(&mut g, &src, &el, t)?;
+        for k in &built.kernels {
+            let (ts, st) = emit(&g, k);
+            items.extend(ts);
+            names.push(k.name.clone());
+            stats.push((k.name.clone(), st));
+        }
+        for d in built.dispatch {
+            items.extend(d);
+        }
+    }
     let mut header = String::new();
     header.push_str("@generated by dsm-codegen from ");
     header.push_str(SOURCE_PATH);
@@ -754,7 +770,17 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     header.push_str("~3100 points: all theories, mu from 1e-6 to 1e3, l from 0.001 to 30 diameters, both signs of\n");
     header.push_str("W and across W = 0, lambda = 0 and lambda -> 0 (dsm-runtime/tests/kernel_accuracy.rs). Near a\n");
     header.push_str("pole, where the condition number kappa of K in (lambda, omega, l) exceeds 1e3, the bar is\n");
-    header.push_str("1e-12 kappa/1e3: no f64 evaluation can do better. No NaN; infinity only exactly at a pole.\n\nKernels (lets, calls):\n");
+    header.push_str("1e-12 kappa/1e3: no f64 evaluation can do better. No NaN; infinity only exactly at a pole.\n\n");
+    header.push_str("Complex kernels (`*_complex`, issue 8): the same formulas, IR and passes emitted once more\n");
+    header.push_str("with Complex64 arithmetic for complex lambda, real omega (analytic continuation, THEORY.md\n");
+    header.push_str("section 4; Kb = K(-lambda), never a conjugate). Regimes: `transfer` (same series, same radius,\n");
+    header.push_str("|V| and |V^2 + W| as moduli) and `closed`: the entire-function form with BOTH roots scaled,\n");
+    header.push_str("by exp(-mu1) and exp(-nu2), nu2 = sqrt(tau2) = i mu2, principal roots (Re >= 0), which\n");
+    header.push_str("subsumes the real trigonometric regime. Branch choices are selects on real predicates\n");
+    header.push_str("(Re(conj(V) R) >= 0). One dispatch outside (`regime_complex`). Accuracy: norm-wise\n");
+    header.push_str("1e-12 against a complex arbitrary-precision transfer matrix\n");
+    header.push_str("(dsm-runtime/src/reference/transfer_complex.rs, dsm-runtime/tests/kernel_accuracy_complex.rs),\n");
+    header.push_str("relaxed by the condition number near poles as above; equal to the real kernels on the real axis.\n\nKernels (lets, calls):\n");
     for (n, s) in &stats {
         header.push_str(&format!(
             "  {n}: {} lets, calls [{}]\n",

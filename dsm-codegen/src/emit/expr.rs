@@ -3,7 +3,7 @@
 use crate::ir::{Graph, Id, Node};
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 /// Operator precedence of a printed expression, lowest first.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -18,6 +18,54 @@ enum Prec {
 pub struct ExprPrinter<'a> {
     pub g: &'a Graph,
     pub names: &'a HashMap<Id, String>,
+    /// The nodes whose value is a `Complex64` (empty for a real kernel): their calls print as
+    /// complex functions and a real branch of a complex select is converted.
+    pub complex: &'a HashSet<Id>,
+}
+
+/// The nodes of `g` below `roots` that are complex: those depending on a symbol in
+/// `symbols` other than through `re` or `abs`.
+pub fn complex_nodes(g: &Graph, roots: &[Id], symbols: &HashSet<String>) -> HashSet<Id> {
+    use crate::ir::Func;
+    fn visit(
+        g: &Graph,
+        id: Id,
+        symbols: &HashSet<String>,
+        memo: &mut HashMap<Id, bool>,
+    ) -> bool {
+        if let Some(&c) = memo.get(&id) {
+            return c;
+        }
+        let c = match g.node(id) {
+            Node::Const(_) => false,
+            Node::Sym(s) => symbols.contains(s),
+            Node::Call(Func::Re | Func::Abs, x) => {
+                visit(g, *x, symbols, memo);
+                false
+            }
+            Node::SelectGe(a, b, t, o) => {
+                visit(g, *a, symbols, memo);
+                visit(g, *b, symbols, memo);
+                let t = visit(g, *t, symbols, memo);
+                let o = visit(g, *o, symbols, memo);
+                t || o
+            }
+            _ => {
+                let mut any = false;
+                for ch in g.children(id) {
+                    any |= visit(g, ch, symbols, memo);
+                }
+                any
+            }
+        };
+        memo.insert(id, c);
+        c
+    }
+    let mut memo = HashMap::new();
+    for &r in roots {
+        visit(g, r, symbols, &mut memo);
+    }
+    memo.into_iter().filter(|&(_, c)| c).map(|(id, _)| id).collect()
 }
 
 pub fn ident(name: &str) -> Ident {
@@ -126,13 +174,38 @@ impl ExprPrinter<'_> {
                     }
                 }
             }
+            Node::Call(f, x) if self.complex.contains(x) => {
+                use crate::ir::Func;
+                let arg = self.wrap(*x, Prec::Atom);
+                let call = match f {
+                    Func::Sqrt => quote!(complex_sqrt(#arg)),
+                    Func::Expm1 => quote!(complex_exp_m1(#arg)),
+                    Func::Abs => quote!(#arg.norm()),
+                    Func::Re => quote!(#arg.re),
+                    _ => {
+                        let m = ident(f.name());
+                        quote!(#arg.#m())
+                    }
+                };
+                (call, Prec::Atom)
+            }
+            Node::Call(crate::ir::Func::Re | crate::ir::Func::Conj, x) => self.print(*x, false),
             Node::Call(f, x) => {
                 let x = self.wrap(*x, Prec::Atom);
                 let m = ident(f.name());
                 (quote!(#x.#m()), Prec::Atom)
             }
             Node::SelectGe(a, b, t, o) => {
-                let (a, b, t, o) = (self.expr(*a), self.expr(*b), self.expr(*t), self.expr(*o));
+                let convert = self.complex.contains(&id);
+                let branch = |x: Id| {
+                    let e = self.expr(x);
+                    if convert && !self.complex.contains(&x) {
+                        quote!(Complex64::from(#e))
+                    } else {
+                        e
+                    }
+                };
+                let (a, b, t, o) = (self.expr(*a), self.expr(*b), branch(*t), branch(*o));
                 (quote!(if #a >= #b { #t } else { #o }), Prec::Atom)
             }
             Node::CopySign(x, s) => {

@@ -43,6 +43,18 @@ pub struct Kernel {
     /// Intermediate values bound under a given name, in order.
     pub named: Vec<(String, Id)>,
     pub output: Output,
+    /// `None` for a real kernel; for a complex one, which inputs are complex.
+    pub complex: Option<ComplexSpec>,
+}
+
+/// The complex scalar type of a kernel: `Complex64` wherever a value depends on a complex
+/// input; outputs are `Complex64` except the named real struct fields.
+#[derive(Debug, Clone, Default)]
+pub struct ComplexSpec {
+    /// Input symbols of type `Complex64`.
+    pub inputs: HashSet<String>,
+    /// Struct fields of type `f64`.
+    pub real_fields: HashSet<String>,
 }
 
 /// Statistics of an emitted kernel, for the file header.
@@ -80,7 +92,25 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
             body.extend(quote!(let #i = #read;));
         }
     }
-    let printer = ExprPrinter { g, names: &names };
+    let complex = match &k.complex {
+        Some(spec) => super::expr::complex_nodes(g, &all_roots, &spec.inputs),
+        None => HashSet::new(),
+    };
+    let printer = ExprPrinter {
+        g,
+        names: &names,
+        complex: &complex,
+    };
+    // A real value where the kernel returns `Complex64`.
+    let out_expr = |id: Id, want_complex: bool| {
+        let e = printer.expr(id);
+        if want_complex && !complex.contains(&id) {
+            quote!(Complex64::from(#e))
+        } else {
+            e
+        }
+    };
+    let is_complex = k.complex.is_some();
     for &id in &sched.order {
         let name = ident(&names[&id]);
         let def = printer.definition(id);
@@ -91,10 +121,10 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
         body.extend(quote!(let #name = #def;));
     }
     let out = match &k.output {
-        Output::Scalar(id) => printer.expr(*id),
+        Output::Scalar(id) => out_expr(*id, is_complex),
         Output::Matrix(m) => {
             let rows = m.iter().map(|row| {
-                let es = row.iter().map(|&e| printer.expr(e));
+                let es = row.iter().map(|&e| out_expr(e, is_complex));
                 quote!([#(#es),*])
             });
             quote!([#(#rows),*])
@@ -103,7 +133,11 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
             let n = ident(name);
             let fs = fields.iter().map(|(f, id)| {
                 let fi = ident(f);
-                let e = printer.expr(*id);
+                let want = k
+                    .complex
+                    .as_ref()
+                    .is_some_and(|c| !c.real_fields.contains(f));
+                let e = out_expr(*id, want);
                 quote!(#fi: #e)
             });
             quote!(#n { #(#fs),* })

@@ -20,6 +20,10 @@ pub enum Func {
     Sinh,
     Cosh,
     Abs,
+    /// Real part (the identity on real values); for branch choices in complex kernels.
+    Re,
+    /// Complex conjugate (the identity on real values).
+    Conj,
 }
 
 impl Func {
@@ -34,6 +38,8 @@ impl Func {
             Func::Sinh => "sinh",
             Func::Cosh => "cosh",
             Func::Abs => "abs",
+            Func::Re => "re",
+            Func::Conj => "conj",
         }
     }
 
@@ -48,13 +54,15 @@ impl Func {
             "sinh" => Func::Sinh,
             "cosh" => Func::Cosh,
             "abs" => Func::Abs,
+            "re" => Func::Re,
+            "conj" => Func::Conj,
             _ => return None,
         })
     }
 
     /// Whether a call costs a libm transcendental (for the cost report in headers).
     pub fn is_transcendental(self) -> bool {
-        !matches!(self, Func::Abs | Func::Sqrt)
+        !matches!(self, Func::Abs | Func::Sqrt | Func::Re | Func::Conj)
     }
 
     pub fn eval(self, x: f64) -> f64 {
@@ -67,6 +75,7 @@ impl Func {
             Func::Sinh => x.sinh(),
             Func::Cosh => x.cosh(),
             Func::Abs => x.abs(),
+            Func::Re | Func::Conj => x,
         }
     }
 }

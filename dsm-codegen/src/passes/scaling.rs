@@ -19,36 +19,65 @@ pub const Q: &str = "q";
 /// Rewrites `root`, in the symbols `c1`, `s1` (the hyperbolic functions of `mu1`), into the
 /// scaled symbols; returns the power `d` of `exp(mu1)` that was factored out and the rest.
 pub fn scale(g: &mut Graph, root: Id, c1: &str, s1: &str) -> (i32, Id) {
-    let mut memo = HashMap::new();
-    walk(g, root, c1, s1, &mut memo)
+    scale_as(g, root, c1, s1, C1_SCALED, S1_SCALED, Q)
 }
 
-fn walk(g: &mut Graph, id: Id, c1: &str, s1: &str, memo: &mut HashMap<Id, (i32, Id)>) -> (i32, Id) {
+/// [`scale`] with the names of the scaled symbols given: the complex kernels scale the
+/// functions of the second root too, by `exp(-nu2)`, into their own symbols.
+pub fn scale_as(
+    g: &mut Graph,
+    root: Id,
+    c1: &str,
+    s1: &str,
+    c_scaled: &str,
+    s_scaled: &str,
+    q: &str,
+) -> (i32, Id) {
+    let mut memo = HashMap::new();
+    let names = Names {
+        c1,
+        s1,
+        c_scaled,
+        s_scaled,
+        q,
+    };
+    walk(g, root, &names, &mut memo)
+}
+
+struct Names<'a> {
+    c1: &'a str,
+    s1: &'a str,
+    c_scaled: &'a str,
+    s_scaled: &'a str,
+    q: &'a str,
+}
+
+fn walk(g: &mut Graph, id: Id, n: &Names, memo: &mut HashMap<Id, (i32, Id)>) -> (i32, Id) {
     if let Some(&r) = memo.get(&id) {
         return r;
     }
     let r = match g.node(id).clone() {
-        Node::Sym(s) if s == c1 => (1, g.sym(C1_SCALED)),
-        Node::Sym(s) if s == s1 => (1, g.sym(S1_SCALED)),
+        Node::Sym(s) if s == n.c1 => (1, g.sym(n.c_scaled)),
+        Node::Sym(s) if s == n.s1 => (1, g.sym(n.s_scaled)),
         Node::Sym(_) | Node::Const(_) => (0, id),
         Node::Mul(fs) => {
             let mut d = 0;
             let mut xs = Vec::new();
             for f in fs {
-                let (fd, fx) = walk(g, f, c1, s1, memo);
+                let (fd, fx) = walk(g, f, n, memo);
                 d += fd;
                 xs.push(fx);
             }
             (d, g.mul(&xs))
         }
         Node::Pow(b, e) => {
-            let (d, x) = walk(g, b, c1, s1, memo);
+            let (d, x) = walk(g, b, n, memo);
             (d * e, g.pow(x, e))
         }
         Node::Add(ts) => {
-            let parts: Vec<(i32, Id)> = ts.iter().map(|&t| walk(g, t, c1, s1, memo)).collect();
+            let parts: Vec<(i32, Id)> = ts.iter().map(|&t| walk(g, t, n, memo)).collect();
             let dmax = parts.iter().map(|p| p.0).max().unwrap_or(0);
-            let q = g.sym(Q);
+            let q = g.sym(n.q);
             let terms: Vec<Id> = parts
                 .into_iter()
                 .map(|(d, x)| {
@@ -59,7 +88,7 @@ fn walk(g: &mut Graph, id: Id, c1: &str, s1: &str, memo: &mut HashMap<Id, (i32, 
             (dmax, g.add(&terms))
         }
         Node::Call(f, x) => {
-            let (d, x) = walk(g, x, c1, s1, memo);
+            let (d, x) = walk(g, x, n, memo);
             assert_eq!(d, 0, "hyperbolic functions inside a call cannot be scaled");
             (0, g.call(f, x))
         }

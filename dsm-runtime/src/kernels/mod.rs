@@ -3,8 +3,9 @@
 //! The kernels are generated at build time by `dsm-codegen` from the closed forms of the paper
 //! (`dsm-codegen/formulas/raffa_vatta.rs`) into `OUT_DIR` and included in [`generated`]; print
 //! them with `cargo run -p dsm-codegen -- --print`. This module is the typed front door:
-//! [`k4`] and [`k8`] pick the kernel of a beam theory, [`direct`] is the naive transcription
-//! the benchmarks compare against.
+//! [`k4`] and [`k8`] pick the kernel of a beam theory, [`k4_complex`] and [`k8_complex`] the
+//! same for a complex whirl `lambda` (damped eigenvalues), [`direct`] is the naive
+//! transcription the benchmarks compare against.
 
 pub mod direct;
 
@@ -66,10 +67,61 @@ pub enum Regime {
     Trigonometric,
 }
 
+/// The invariants of one element at a complex whirl `lambda` and a real spin `omega`
+/// (Eq. 6 and 10 continued analytically), the input of the complex regime kernels.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ComplexInvariants {
+    /// Length `l` \[m\].
+    pub l: f64,
+    /// Bending stiffness `E J` [N m^2].
+    pub ej: f64,
+    /// `m = rho A lambda^2` [kg/(m s^2)].
+    pub m: Complex64,
+    /// `r = rho J (lambda^2 - 2 omega lambda)` [kg m/s^2].
+    pub r: Complex64,
+    /// `c = 1/(kappa G A)` [1/N] (0 without shear).
+    pub c: f64,
+    /// `V = (l^2/2)(m c + r/EJ)` [-].
+    pub v: Complex64,
+    /// `W = (l^4 m/EJ)(1 - r c)` [-].
+    pub w: Complex64,
+    /// `sigma = m c l^2` [-].
+    pub sigma: Complex64,
+    /// `V^2 + W` [-], computed as `(l^2/2)^2 (m c - r/EJ)^2 + l^4 m/EJ`.
+    pub disc: Complex64,
+}
+
+/// Which form of the element formulas a complex-`lambda` kernel uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ComplexRegime {
+    /// Small arguments (`|V| + sqrt|V^2 + W| <= SERIES_RADIUS`): transfer matrix with series.
+    Transfer,
+    /// Elsewhere: Eq. 17 in entire-function form, scaled by `exp(-mu1)` and `exp(-nu2)`.
+    Closed,
+}
+
+/// A clamped-clamped determinant with its exponential scale factor removed: the normalised
+/// determinant `det(B) EJ^2/l^4` [-] is `value * exp(exponent)`.
+///
+/// `exponent` is `mu1 + nu2` (principal square roots of the two roots `tau1, tau2`) in the
+/// closed regime and 0 in the transfer regime. The product is entire in `lambda`; `value`
+/// alone is zero-free-scaled but jumps across the branch cuts of the roots, so an argument
+/// principle must track `arg(value) + Im(exponent)`, not `arg(value)` alone.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ScaledDeterminant {
+    /// The scaled normalised determinant [-].
+    pub value: Complex64,
+    /// The natural logarithm of the removed factor [-].
+    pub exponent: Complex64,
+}
+
 /// The generated kernels (see the header of the included file).
 #[allow(missing_docs)]
 pub mod generated {
-    use super::{Complex64, Invariants, Regime, SectionConstants};
+    use super::{
+        Complex64, ComplexInvariants, ComplexRegime, Invariants, Regime, ScaledDeterminant,
+        SectionConstants,
+    };
     include!(concat!(env!("OUT_DIR"), "/kernels.rs"));
 }
 
@@ -173,4 +225,94 @@ pub fn invariants(
         BeamTheory::Timoshenko => invariants_timoshenko_general(s, lambda, omega),
     };
     (p, regime(&p))
+}
+
+/// The forward 4x4 matrix `Kf(lambda, omega)` [N/m, N, N m by entry], DOFs
+/// `(Z0, Psi0, Z1, Psi1)` (`Z = X + i Y`), continued analytically to a complex whirl `lambda`
+/// [rad/s] (convention `exp(i lambda t)`: `Im lambda > 0` decays) at a real spin `omega` [rad/s].
+///
+/// The backward matrix is `Kb(lambda, omega) = k4_complex(theory, s, -lambda, omega)`
+/// (equivalently `k4_complex(theory, s, lambda, -omega)`): THEORY.md section 4, the analytic
+/// continuation, never a complex conjugate. The matrix is complex symmetric (not Hermitian)
+/// and `k4_complex(.., conj(lambda), ..) = conj(k4_complex(.., lambda, ..))`; on the real axis
+/// it equals [`k4`] to rounding.
+#[inline]
+pub fn k4_complex(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: Complex64,
+    omega: f64,
+) -> [[Complex64; 4]; 4] {
+    use generated::*;
+    match theory {
+        BeamTheory::EulerBernoulli => k4_euler_bernoulli_general_complex(s, lambda, omega),
+        BeamTheory::Shear => k4_shear_general_complex(s, lambda, omega),
+        BeamTheory::Rayleigh => k4_rayleigh_general_complex(s, lambda, omega),
+        BeamTheory::Timoshenko => k4_timoshenko_general_complex(s, lambda, omega),
+    }
+}
+
+/// The 8x8 real-plane matrix of Eq. 31 [N/m, N, N m by entry], DOFs
+/// `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, at a complex whirl `lambda` [rad/s] and a real spin
+/// `omega` [rad/s]: `K11 = K22 = (Kf + Kb)/2`, `K12 = -K21 = (i/2)(Kf - Kb)` with
+/// `Kf = k4_complex(lambda)` and `Kb = k4_complex(-lambda)`.
+///
+/// On the real axis it equals [`k8`] (Hermitian); for complex `lambda`
+/// `k8_complex(-lambda) = k8_complex(lambda)^T` and `k8_complex(conj lambda) = k8_complex(lambda)^H`.
+#[inline]
+pub fn k8_complex(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: Complex64,
+    omega: f64,
+) -> ElementMatrix8 {
+    use generated::*;
+    match theory {
+        BeamTheory::EulerBernoulli => k8_euler_bernoulli_general_complex(s, lambda, omega),
+        BeamTheory::Shear => k8_shear_general_complex(s, lambda, omega),
+        BeamTheory::Rayleigh => k8_rayleigh_general_complex(s, lambda, omega),
+        BeamTheory::Timoshenko => k8_timoshenko_general_complex(s, lambda, omega),
+    }
+}
+
+/// The normalised clamped-clamped determinant `det(B) EJ^2/l^4` [-] of the element at a
+/// complex whirl `lambda` [rad/s] and real spin `omega` [rad/s], as `value * exp(exponent)`
+/// (see [`ScaledDeterminant`]): zero exactly at the element's (complex) clamped-clamped
+/// roots, never infinite, never overflowing.
+#[inline]
+pub fn clamped_determinant_complex(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: Complex64,
+    omega: f64,
+) -> ScaledDeterminant {
+    use generated::*;
+    match theory {
+        BeamTheory::EulerBernoulli => {
+            clamped_determinant_euler_bernoulli_general_complex(s, lambda, omega)
+        }
+        BeamTheory::Shear => clamped_determinant_shear_general_complex(s, lambda, omega),
+        BeamTheory::Rayleigh => clamped_determinant_rayleigh_general_complex(s, lambda, omega),
+        BeamTheory::Timoshenko => {
+            clamped_determinant_timoshenko_general_complex(s, lambda, omega)
+        }
+    }
+}
+
+/// The invariants of an element at a complex whirl `lambda` [rad/s] and real spin `omega`
+/// [rad/s], and the regime they select.
+pub fn invariants_complex(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: Complex64,
+    omega: f64,
+) -> (ComplexInvariants, ComplexRegime) {
+    use generated::*;
+    let p = match theory {
+        BeamTheory::EulerBernoulli => invariants_euler_bernoulli_complex(s, lambda, omega),
+        BeamTheory::Shear => invariants_shear_complex(s, lambda, omega),
+        BeamTheory::Rayleigh => invariants_rayleigh_complex(s, lambda, omega),
+        BeamTheory::Timoshenko => invariants_timoshenko_complex(s, lambda, omega),
+    };
+    (p, regime_complex(&p))
 }
