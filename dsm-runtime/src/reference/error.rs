@@ -27,4 +27,13 @@ pub enum ReferenceError {
         /// The whirl frequency [rad/s].
         lambda: f64,
     },
+    /// The complex whirl frequency is a (complex) clamped-clamped root of the element, or so
+    /// close to one that an entry exceeds the f64 range.
+    #[error("lambda = {re} + {im} i rad/s is at a pole of the element dynamic stiffness")]
+    ComplexPole {
+        /// Real part of the whirl frequency [rad/s].
+        re: f64,
+        /// Imaginary part of the whirl frequency [rad/s].
+        im: f64,
+    },
 }
