@@ -9,7 +9,9 @@
 //! `black_box` so no entry is dead code.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use dsm_runtime::kernels::{self, generated, Invariants, Regime, SectionConstants};
+use dsm_runtime::kernels::{
+    self, generated, Complex64, ComplexRegime, Invariants, Regime, SectionConstants,
+};
 use dsm_runtime::{BeamTheory, Material, ShaftElement};
 use std::hint::black_box;
 use std::time::Duration;
@@ -347,9 +349,133 @@ fn bench_transcendentals(c: &mut Criterion) {
     g.finish();
 }
 
+/// The benchmark points with a damping ratio of 0.05: `lambda = |lambda| (sqrt(1 - 0.05^2) + 0.05 i)`.
+fn damped_points() -> [Point; 4] {
+    points()
+}
+
+fn damped(lambda: f64) -> Complex64 {
+    let zeta: f64 = 0.05;
+    lambda * Complex64::new((1.0 - zeta * zeta).sqrt(), zeta)
+}
+
+/// The complex-`lambda` front doors and their regime kernels, Timoshenko theory.
+fn bench_complex(c: &mut Criterion) {
+    let mut g = c.benchmark_group("k4_complex");
+    for p in &damped_points() {
+        let lam = damped(p.lambda);
+        g.bench_with_input(BenchmarkId::new("timoshenko", p.name), p, |b, p| {
+            b.iter(|| {
+                kernels::k4_complex(
+                    BeamTheory::Timoshenko,
+                    black_box(&p.s),
+                    black_box(lam),
+                    black_box(p.omega),
+                )
+            })
+        });
+    }
+    for (theory, tname) in [THEORIES[0], THEORIES[1], THEORIES[2]] {
+        let p = damped_points()[1];
+        let lam = damped(p.lambda);
+        g.bench_with_input(BenchmarkId::new(tname, p.name), &p, |b, p| {
+            b.iter(|| {
+                kernels::k4_complex(
+                    black_box(theory),
+                    black_box(&p.s),
+                    black_box(lam),
+                    black_box(p.omega),
+                )
+            })
+        });
+    }
+    g.finish();
+
+    let mut g = c.benchmark_group("k8_complex");
+    for p in &damped_points() {
+        let lam = damped(p.lambda);
+        g.bench_with_input(BenchmarkId::new("timoshenko", p.name), p, |b, p| {
+            b.iter(|| {
+                kernels::k8_complex(
+                    BeamTheory::Timoshenko,
+                    black_box(&p.s),
+                    black_box(lam),
+                    black_box(p.omega),
+                )
+            })
+        });
+    }
+    g.finish();
+
+    let mut g = c.benchmark_group("regimes_timoshenko_complex");
+    for (p, regime) in [
+        (damped_points()[0], ComplexRegime::Transfer),
+        (damped_points()[1], ComplexRegime::Closed),
+        (damped_points()[3], ComplexRegime::Closed),
+    ] {
+        let (inv, picked) =
+            kernels::invariants_complex(BeamTheory::Timoshenko, &p.s, damped(p.lambda), p.omega);
+        assert_eq!(picked, regime, "{}: not in the regime it benchmarks", p.name);
+        let (f, name): (fn(&kernels::ComplexInvariants) -> [[Complex64; 4]; 4], &str) =
+            match regime {
+                ComplexRegime::Transfer => (generated::k4_timoshenko_complex_transfer, "transfer"),
+                ComplexRegime::Closed => (generated::k4_timoshenko_complex_closed, "closed"),
+            };
+        g.bench_with_input(BenchmarkId::new(name, p.name), &inv, |b, inv| {
+            b.iter(|| f(black_box(inv)))
+        });
+    }
+    g.bench_function("invariants_general_complex", |b| {
+        let p = damped_points()[1];
+        b.iter(|| {
+            generated::invariants_timoshenko_complex(
+                black_box(&p.s),
+                black_box(damped(p.lambda)),
+                black_box(p.omega),
+            )
+        })
+    });
+    g.finish();
+
+    // The calls of the closed kernel at the Fig. 4, 3000 rad/s damped point, chained as the
+    // kernel chains them: 3 complex square roots (hypot, sqrt, div each), 2 complex exp_m1
+    // (exp_m1 and sin_cos each), 2 moduli (hypot), plus the dispatch (2 hypot, 1 sqrt).
+    let p = damped_points()[1];
+    let (inv, _) =
+        kernels::invariants_complex(BeamTheory::Timoshenko, &p.s, damped(p.lambda), p.omega);
+    let mut g = c.benchmark_group("transcendentals_complex");
+    g.bench_function("closed_3csqrt_2cexpm1_2norm", |b| {
+        b.iter(|| {
+            let (v, w, disc) = (black_box(inv.v), black_box(inv.w), black_box(inv.disc));
+            let root = generated::complex_sqrt(disc);
+            let s = v + root;
+            let (tau1, tau2) = (w / s, -s);
+            let nu2 = generated::complex_sqrt(tau2);
+            let mu1 = generated::complex_sqrt(tau1);
+            let e2 = generated::complex_exp_m1(-nu2);
+            let e1 = generated::complex_exp_m1(-mu1);
+            (root, e1, e2, nu2.norm(), mu1.norm())
+        })
+    });
+    g.bench_function("dispatch_2norm_sqrt", |b| {
+        b.iter(|| generated::regime_complex(black_box(&inv)))
+    });
+    g.bench_function("complex_sqrt", |b| {
+        b.iter(|| generated::complex_sqrt(black_box(inv.disc)))
+    });
+    g.bench_function("num_complex_sqrt", |b| b.iter(|| black_box(inv.disc).sqrt()));
+    g.bench_function("complex_exp_m1", |b| {
+        b.iter(|| generated::complex_exp_m1(black_box(inv.v)))
+    });
+    g.bench_function("complex_div", |b| {
+        b.iter(|| black_box(inv.v) / black_box(inv.w))
+    });
+    g.finish();
+}
+
 criterion_group! {
     name = benches;
     config = criterion_config();
-    targets = bench_front_doors, bench_pieces, bench_transcendentals
+    targets = bench_front_doors, bench_pieces, bench_transcendentals, bench_complex
 }
 criterion_main!(benches);
