@@ -43,7 +43,10 @@ const Q2: &str = "q2";
 fn spec(inputs: &[&str], real_fields: &[&str]) -> Option<ComplexSpec> {
     Some(ComplexSpec {
         inputs: inputs.iter().map(|s| s.to_string()).collect(),
-        real_fields: real_fields.iter().map(|s| s.to_string()).collect::<HashSet<_>>(),
+        real_fields: real_fields
+            .iter()
+            .map(|s| s.to_string())
+            .collect::<HashSet<_>>(),
     })
 }
 
@@ -98,6 +101,9 @@ fn scaled_functions(
     (q, ch, sh)
 }
 
+/// Matrix, scaled determinant, its exponent, named values.
+type ClosedForms = (Vec<Vec<Id>>, Id, Id, Vec<(String, Id)>);
+
 /// The closed regime for complex arguments: entire-function form, both roots scaled.
 /// Returns the matrix, the scaled normalised clamped-clamped determinant, the exponent of the
 /// factor removed from it (`det = value exp(exponent)`), and the named values.
@@ -107,7 +113,7 @@ fn closed_regime_complex(
     k: &[Vec<Id>],
     d: Id,
     d_powers: (i32, i32),
-) -> Result<(Vec<Vec<Id>>, Id, Id, Vec<(String, Id)>), GenerateError> {
+) -> Result<ClosedForms, GenerateError> {
     let (v, w, disc) = (g.sym("v"), g.sym("w"), g.sym("disc"));
     let root = g.call(Func::Sqrt, disc);
     let zero = g.constant(0.0);
@@ -303,7 +309,9 @@ pub(crate) fn build_theory_complex(
         kernels.push(Kernel {
             name: format!("k4_{th}_complex_{}", rg.ident()),
             doc: vec![
-                format!(" Forward 4x4 dynamic stiffness for complex `lambda`, {th} theory, {what}."),
+                format!(
+                    " Forward 4x4 dynamic stiffness for complex `lambda`, {th} theory, {what}."
+                ),
                 " DOFs `(Z0, Psi0, Z1, Psi1)`, THEORY.md section 1 convention.".into(),
             ],
             params: quote!(p: &ComplexInvariants),
@@ -383,7 +391,10 @@ pub(crate) fn build_theory_complex(
 
 /// The shared items of the complex kernels: the regime dispatch, the complex elementary
 /// functions the emitter calls, and the Eq. 31 combination for complex `Kf`, `Kb`.
-pub(crate) fn complex_items(g: &mut Graph, src: &FormulaSource) -> Result<TokenStream, GenerateError> {
+pub(crate) fn complex_items(
+    g: &mut Graph,
+    src: &FormulaSource,
+) -> Result<TokenStream, GenerateError> {
     let set = src.set("anisotropic")?;
     let sym_matrix = |g: &mut Graph, p: &str| -> Vec<Vec<Id>> {
         (0..4)
@@ -466,4 +477,59 @@ pub(crate) fn complex_items(g: &mut Graph, src: &FormulaSource) -> Result<TokenS
             k
         }
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::emit::expr::complex_nodes;
+    use crate::ir::{Func, Graph};
+    use std::collections::HashSet;
+
+    /// The emitter's type inference: a value is complex when it depends on a complex input
+    /// other than through `re` or `abs`; a select is complex when a branch is.
+    #[test]
+    fn complex_values_are_inferred_through_the_graph() {
+        let mut g = Graph::new();
+        let (z, x) = (g.sym("z"), g.sym("x"));
+        let zx = g.mul(&[z, x]);
+        let re = g.call(Func::Re, zx);
+        let abs = g.call(Func::Abs, z);
+        let xx = g.mul(&[x, x]);
+        let zero = g.constant(0.0);
+        let sel = g.select_ge(re, zero, zx, xx);
+        let symbols: HashSet<String> = ["z".to_string()].into_iter().collect();
+        let c = complex_nodes(&g, &[re, abs, sel, xx], &symbols);
+        assert!(c.contains(&z) && c.contains(&zx) && c.contains(&sel));
+        assert!(!c.contains(&re) && !c.contains(&abs) && !c.contains(&xx) && !c.contains(&x));
+    }
+
+    /// The generated file has the complex kernels of every theory, and the closed kernels make
+    /// exactly the calls the header and BENCHMARKS.md price: three complex square roots, two
+    /// complex `exp_m1`, two moduli, nothing else.
+    #[test]
+    fn closed_complex_kernels_make_the_priced_calls() {
+        let files = crate::generate().unwrap();
+        let text = &files[0].contents;
+        for th in ["euler_bernoulli", "shear", "rayleigh", "timoshenko"] {
+            for name in [
+                format!("invariants_{th}_complex"),
+                format!("k4_{th}_complex_transfer"),
+                format!("k4_{th}_complex_closed"),
+                format!("k8_{th}_general_complex"),
+                format!("clamped_determinant_{th}_general_complex"),
+            ] {
+                assert!(text.contains(&format!("pub fn {name}(")), "{name}");
+            }
+            let start = text
+                .find(&format!("pub fn k4_{th}_complex_closed("))
+                .unwrap();
+            let body = &text[start..start + text[start..].find("\n}\n").unwrap()];
+            assert_eq!(body.matches("complex_sqrt(").count(), 3, "{th}");
+            assert_eq!(body.matches("complex_exp_m1(").count(), 2, "{th}");
+            assert_eq!(body.matches(".norm()").count(), 2, "{th}");
+            for real_only in [".copysign(", ".exp_m1()", ".sin()", ".cos()", ".sqrt()"] {
+                assert!(!body.contains(real_only), "{th}: {real_only}");
+            }
+        }
+    }
 }

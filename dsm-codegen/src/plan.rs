@@ -67,7 +67,10 @@ pub(crate) fn scalar(env: &HashMap<String, Value>, name: &str) -> Result<Id, Gen
         .scalar()?)
 }
 
-pub(crate) fn matrix(env: &HashMap<String, Value>, name: &str) -> Result<Vec<Vec<Id>>, GenerateError> {
+pub(crate) fn matrix(
+    env: &HashMap<String, Value>,
+    name: &str,
+) -> Result<Vec<Vec<Id>>, GenerateError> {
     Ok(env
         .get(name)
         .ok_or_else(|| FormulaError::UnknownName(name.into()))?
@@ -775,9 +778,15 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     header.push_str("with Complex64 arithmetic for complex lambda, real omega (analytic continuation, THEORY.md\n");
     header.push_str("section 4; Kb = K(-lambda), never a conjugate). Regimes: `transfer` (same series, same radius,\n");
     header.push_str("|V| and |V^2 + W| as moduli) and `closed`: the entire-function form with BOTH roots scaled,\n");
-    header.push_str("by exp(-mu1) and exp(-nu2), nu2 = sqrt(tau2) = i mu2, principal roots (Re >= 0), which\n");
-    header.push_str("subsumes the real trigonometric regime. Branch choices are selects on real predicates\n");
-    header.push_str("(Re(conj(V) R) >= 0). One dispatch outside (`regime_complex`). Accuracy: norm-wise\n");
+    header.push_str(
+        "by exp(-mu1) and exp(-nu2), nu2 = sqrt(tau2) = i mu2, principal roots (Re >= 0), which\n",
+    );
+    header.push_str(
+        "subsumes the real trigonometric regime. Branch choices are selects on real predicates\n",
+    );
+    header.push_str(
+        "(Re(conj(V) R) >= 0). One dispatch outside (`regime_complex`). Accuracy: norm-wise\n",
+    );
     header.push_str("1e-12 against a complex arbitrary-precision transfer matrix\n");
     header.push_str("(dsm-runtime/src/reference/transfer_complex.rs, dsm-runtime/tests/kernel_accuracy_complex.rs),\n");
     header.push_str("relaxed by the condition number near poles as above; equal to the real kernels on the real axis.\n\nKernels (lets, calls):\n");

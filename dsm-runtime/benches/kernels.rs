@@ -415,12 +415,16 @@ fn bench_complex(c: &mut Criterion) {
     ] {
         let (inv, picked) =
             kernels::invariants_complex(BeamTheory::Timoshenko, &p.s, damped(p.lambda), p.omega);
-        assert_eq!(picked, regime, "{}: not in the regime it benchmarks", p.name);
-        let (f, name): (fn(&kernels::ComplexInvariants) -> [[Complex64; 4]; 4], &str) =
-            match regime {
-                ComplexRegime::Transfer => (generated::k4_timoshenko_complex_transfer, "transfer"),
-                ComplexRegime::Closed => (generated::k4_timoshenko_complex_closed, "closed"),
-            };
+        assert_eq!(
+            picked, regime,
+            "{}: not in the regime it benchmarks",
+            p.name
+        );
+        type Kernel = fn(&kernels::ComplexInvariants) -> [[Complex64; 4]; 4];
+        let (f, name): (Kernel, &str) = match regime {
+            ComplexRegime::Transfer => (generated::k4_timoshenko_complex_transfer, "transfer"),
+            ComplexRegime::Closed => (generated::k4_timoshenko_complex_closed, "closed"),
+        };
         g.bench_with_input(BenchmarkId::new(name, p.name), &inv, |b, inv| {
             b.iter(|| f(black_box(inv)))
         });
@@ -463,7 +467,9 @@ fn bench_complex(c: &mut Criterion) {
     g.bench_function("complex_sqrt", |b| {
         b.iter(|| generated::complex_sqrt(black_box(inv.disc)))
     });
-    g.bench_function("num_complex_sqrt", |b| b.iter(|| black_box(inv.disc).sqrt()));
+    g.bench_function("num_complex_sqrt", |b| {
+        b.iter(|| black_box(inv.disc).sqrt())
+    });
     g.bench_function("complex_exp_m1", |b| {
         b.iter(|| generated::complex_exp_m1(black_box(inv.v)))
     });

@@ -126,7 +126,14 @@ fn sweep() -> Vec<Point> {
                         (1000.0, 1),
                     ]
                 } else {
-                    &[(1e-6, 5), (1e-3, 5), (0.3, 5), (3.0, 6), (10.0, 6), (40.0, 6)]
+                    &[
+                        (1e-6, 5),
+                        (1e-3, 5),
+                        (0.3, 5),
+                        (3.0, 6),
+                        (10.0, 6),
+                        (40.0, 6),
+                    ]
                 };
                 for (itg, &(target, count)) in targets.iter().enumerate() {
                     if target > 500.0 && is == 1 {
@@ -320,7 +327,11 @@ fn report(title: &str, outcomes: &[Outcome]) {
         );
     }
     let mut sorted: Vec<&Outcome> = outcomes.iter().collect();
-    sorted.sort_by(|a, b| b.err.partial_cmp(&a.err).unwrap_or(std::cmp::Ordering::Equal));
+    sorted.sort_by(|a, b| {
+        b.err
+            .partial_cmp(&a.err)
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
     println!("worst 10:");
     for o in sorted.iter().take(10) {
         println!(
@@ -363,7 +374,10 @@ fn k4_complex_matches_reference_everywhere() {
         .par_iter()
         .filter_map(|&p| check_k4(p, &production_k4))
         .collect();
-    report("kernels::k4_complex vs complex transfer-matrix reference", &outcomes);
+    report(
+        "kernels::k4_complex vs complex transfer-matrix reference",
+        &outcomes,
+    );
     println!(
         "{} points at a pole of the reference skipped; {:.1} s",
         pts.len() - outcomes.len(),
@@ -379,7 +393,10 @@ fn k8_complex_matches_reference() {
     let start = std::time::Instant::now();
     let pts: Vec<Point> = sweep().into_iter().step_by(5).collect();
     let outcomes: Vec<Outcome> = pts.par_iter().filter_map(|&p| check_k8(p)).collect();
-    report("kernels::k8_complex vs complex transfer-matrix reference", &outcomes);
+    report(
+        "kernels::k8_complex vs complex transfer-matrix reference",
+        &outcomes,
+    );
     println!("{:.1} s", start.elapsed().as_secs_f64());
     assert_all_pass(&outcomes, 200);
 }
@@ -434,14 +451,9 @@ fn complex_reference_is_converged_over_the_sweep() {
         .filter_map(|p| {
             let bits = working_precision_complex(p.theory, &p.s, p.lambda, p.omega).ok()?;
             let k = k4_reference_complex(p.theory, &p.s, p.lambda, p.omega).ok()?;
-            let more = k4_reference_complex_with_precision(
-                p.theory,
-                &p.s,
-                p.lambda,
-                p.omega,
-                bits + 128,
-            )
-            .ok()?;
+            let more =
+                k4_reference_complex_with_precision(p.theory, &p.s, p.lambda, p.omega, bits + 128)
+                    .ok()?;
             let e = normwise(&k, &more);
             assert!(e <= 2.3e-16, "not converged at {p:?}: {e:.3e}");
             Some(e)
@@ -469,5 +481,8 @@ fn harness_flags_an_inexact_kernel() {
         label: "harness",
     };
     let o = check_k4(p, &coarse).expect("not a pole");
-    assert!(!o.pass && o.err > 1e-11, "a 100-bit reference must fail: {o:?}");
+    assert!(
+        !o.pass && o.err > 1e-11,
+        "a 100-bit reference must fail: {o:?}"
+    );
 }

@@ -200,7 +200,10 @@ fn both_regimes(t: BeamTheory, p: &ComplexInvariants) -> (M4, M4) {
             k4_euler_bernoulli_complex_closed(p),
         ),
         BeamTheory::Shear => (k4_shear_complex_transfer(p), k4_shear_complex_closed(p)),
-        BeamTheory::Rayleigh => (k4_rayleigh_complex_transfer(p), k4_rayleigh_complex_closed(p)),
+        BeamTheory::Rayleigh => (
+            k4_rayleigh_complex_transfer(p),
+            k4_rayleigh_complex_closed(p),
+        ),
         BeamTheory::Timoshenko => (
             k4_timoshenko_complex_transfer(p),
             k4_timoshenko_complex_closed(p),
@@ -230,7 +233,11 @@ fn clamped_determinant_complex_continues_the_real_one() {
             let real_full = if regime == kernels::Regime::Hyperbolic {
                 let tau1 = {
                     let root = p.disc.sqrt();
-                    if p.v >= 0.0 { p.w / (p.v + root) } else { root - p.v }
+                    if p.v >= 0.0 {
+                        p.w / (p.v + root)
+                    } else {
+                        root - p.v
+                    }
                 };
                 real * tau1.sqrt().exp()
             } else {

@@ -27,12 +27,7 @@ pub struct ExprPrinter<'a> {
 /// `symbols` other than through `re` or `abs`.
 pub fn complex_nodes(g: &Graph, roots: &[Id], symbols: &HashSet<String>) -> HashSet<Id> {
     use crate::ir::Func;
-    fn visit(
-        g: &Graph,
-        id: Id,
-        symbols: &HashSet<String>,
-        memo: &mut HashMap<Id, bool>,
-    ) -> bool {
+    fn visit(g: &Graph, id: Id, symbols: &HashSet<String>, memo: &mut HashMap<Id, bool>) -> bool {
         if let Some(&c) = memo.get(&id) {
             return c;
         }
@@ -65,7 +60,10 @@ pub fn complex_nodes(g: &Graph, roots: &[Id], symbols: &HashSet<String>) -> Hash
     for &r in roots {
         visit(g, r, symbols, &mut memo);
     }
-    memo.into_iter().filter(|&(_, c)| c).map(|(id, _)| id).collect()
+    memo.into_iter()
+        .filter(|&(_, c)| c)
+        .map(|(id, _)| id)
+        .collect()
 }
 
 pub fn ident(name: &str) -> Ident {

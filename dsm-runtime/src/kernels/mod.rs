@@ -104,9 +104,10 @@ pub enum ComplexRegime {
 /// determinant `det(B) EJ^2/l^4` [-] is `value * exp(exponent)`.
 ///
 /// `exponent` is `mu1 + nu2` (principal square roots of the two roots `tau1, tau2`) in the
-/// closed regime and 0 in the transfer regime. The product is entire in `lambda`; `value`
-/// alone is zero-free-scaled but jumps across the branch cuts of the roots, so an argument
-/// principle must track `arg(value) + Im(exponent)`, not `arg(value)` alone.
+/// closed regime and 0 in the transfer regime. The product is entire in `lambda` (its zeros
+/// are the clamped-clamped roots); `value` alone has the same zeros but jumps where the
+/// principal roots do and where the regime switches, so an argument principle must track
+/// `arg(value) + Im(exponent)` (or the product, where it does not overflow), not `arg(value)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ScaledDeterminant {
     /// The scaled normalised determinant [-].
@@ -293,9 +294,7 @@ pub fn clamped_determinant_complex(
         }
         BeamTheory::Shear => clamped_determinant_shear_general_complex(s, lambda, omega),
         BeamTheory::Rayleigh => clamped_determinant_rayleigh_general_complex(s, lambda, omega),
-        BeamTheory::Timoshenko => {
-            clamped_determinant_timoshenko_general_complex(s, lambda, omega)
-        }
+        BeamTheory::Timoshenko => clamped_determinant_timoshenko_general_complex(s, lambda, omega),
     }
 }
 

@@ -69,7 +69,11 @@ pub(super) fn to_f64(x: &Big) -> f64 {
     x.to_f64().value()
 }
 
-pub(super) fn check_inputs(s: &SectionConstants, lambda: f64, omega: f64) -> Result<(), ReferenceError> {
+pub(super) fn check_inputs(
+    s: &SectionConstants,
+    lambda: f64,
+    omega: f64,
+) -> Result<(), ReferenceError> {
     let fields = [
         ("l", s.l),
         ("ej", s.ej),

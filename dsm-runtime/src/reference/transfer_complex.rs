@@ -12,9 +12,7 @@
 //! scaling and squaring, and the working precision grows with the exponential growth of the
 //! blocks ([`working_precision_complex`]). Only the final `K` is rounded to f64.
 
-use super::transfer::{
-    balanced_norm, balancing_exponents, check_inputs, to_big, to_f64, Big,
-};
+use super::transfer::{balanced_norm, balancing_exponents, check_inputs, to_big, to_f64, Big};
 use super::ReferenceError;
 use crate::kernels::SectionConstants;
 use crate::model::BeamTheory;
@@ -264,11 +262,9 @@ fn k4_big(
         })
     });
     let e = balancing_exponents(&hf);
-    let hb: Cmatrix4 =
-        std::array::from_fn(|i| std::array::from_fn(|j| h[i][j].shift(e[j] - e[i])));
+    let hb: Cmatrix4 = std::array::from_fn(|i| std::array::from_fn(|j| h[i][j].shift(e[j] - e[i])));
     let tb = expm(&hb, balanced_norm(&hf, &e), bits, &zero);
-    let t: Cmatrix4 =
-        std::array::from_fn(|i| std::array::from_fn(|j| tb[i][j].shift(e[i] - e[j])));
+    let t: Cmatrix4 = std::array::from_fn(|i| std::array::from_fn(|j| tb[i][j].shift(e[i] - e[j])));
     let blk = |r0: usize, c0: usize| -> [[Cbig; 2]; 2] {
         std::array::from_fn(|i| std::array::from_fn(|j| t[r0 + i][c0 + j].clone()))
     };
@@ -322,7 +318,11 @@ fn round_matrix<const N: usize>(
 ) -> Result<[[Complex64; N]; N], ReferenceError> {
     let out: [[Complex64; N]; N] =
         std::array::from_fn(|i| std::array::from_fn(|j| k[i][j].to_c64()));
-    if out.iter().flatten().all(|x| x.re.is_finite() && x.im.is_finite()) {
+    if out
+        .iter()
+        .flatten()
+        .all(|x| x.re.is_finite() && x.im.is_finite())
+    {
         Ok(out)
     } else {
         Err(ReferenceError::ComplexPole {
@@ -416,7 +416,10 @@ pub fn condition_number_complex(
     let lam = to_cbig(lambda, bits)?;
     let om = to_big("omega", omega, bits)?;
     let k0 = k4_big(theory, s, &lam, &om, bits)?;
-    let kmax = k0.iter().flatten().fold(0.0f64, |a, x| a.max(x.to_c64().norm()));
+    let kmax = k0
+        .iter()
+        .flatten()
+        .fold(0.0f64, |a, x| a.max(x.to_c64().norm()));
     let h = 2f64.powi(-24);
     let rel_change = |k: &Cmatrix4, step: f64| -> f64 {
         let mut worst = 0.0f64;
@@ -516,7 +519,8 @@ mod tests {
         let lam = Complex64::new(3e3, 900.0);
         let k = k4_reference_complex(BeamTheory::Timoshenko, &s, lam, 1e3).unwrap();
         let kc = k4_reference_complex(BeamTheory::Timoshenko, &s, lam.conj(), 1e3).unwrap();
-        let conj: [[Complex64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| k[i][j].conj()));
+        let conj: [[Complex64; 4]; 4] =
+            std::array::from_fn(|i| std::array::from_fn(|j| k[i][j].conj()));
         assert!(normwise(&kc, &conj) <= 2.3e-16);
         let t: [[Complex64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| k[j][i]));
         assert!(normwise(&k, &t) <= 4e-16);
@@ -528,7 +532,12 @@ mod tests {
     fn precision_is_sufficient() {
         let cases = [
             (BeamTheory::Timoshenko, 2.0, Complex64::new(2e5, 1e5), 1e5),
-            (BeamTheory::EulerBernoulli, 0.6, Complex64::new(2e4, -1e4), 0.0),
+            (
+                BeamTheory::EulerBernoulli,
+                0.6,
+                Complex64::new(2e4, -1e4),
+                0.0,
+            ),
             (BeamTheory::Rayleigh, 0.3, Complex64::new(-1e4, 5e3), 3000.0),
             (BeamTheory::Shear, 1.0, Complex64::new(1e3, 1e3), 0.0),
         ];
