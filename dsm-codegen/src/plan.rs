@@ -789,7 +789,9 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     );
     header.push_str("1e-12 against a complex arbitrary-precision transfer matrix\n");
     header.push_str("(dsm-runtime/src/reference/transfer_complex.rs, dsm-runtime/tests/kernel_accuracy_complex.rs),\n");
-    header.push_str("relaxed by the condition number near poles as above; equal to the real kernels on the real axis.\n\nKernels (lets, calls):\n");
+    header.push_str("relaxed by the condition number near poles as above; equal to the real kernels on the real axis.\n");
+    header.push_str("Not covered: double roots tau1 = tau2 (V^2 + W = 0, off the real axis only, damping ratio 1\n");
+    header.push_str("at zero spin), where the closed form is 0/0 and loses log10(1/distance) digits.\n\nKernels (lets, calls):\n");
     for (n, s) in &stats {
         header.push_str(&format!(
             "  {n}: {} lets, calls [{}]\n",

@@ -237,6 +237,15 @@ pub fn invariants(
 /// continuation, never a complex conjugate. The matrix is complex symmetric (not Hermitian)
 /// and `k4_complex(.., conj(lambda), ..) = conj(k4_complex(.., lambda, ..))`; on the real axis
 /// it equals [`k4`] to rounding.
+///
+/// Accuracy (`tests/kernel_accuracy_complex.rs`): norm-wise `max|dK|/max|K| <= 1e-12` against
+/// the arbitrary-precision complex transfer matrix for `|mu|` 1e-6..1e3, damping ratios
+/// -0.5..0.5, spin 0..30 `|lambda|`, relaxed by the condition number near clamped-clamped
+/// roots. Known limit: at a double root `tau1 = tau2` of the characteristic quadratic
+/// (`V^2 + W = 0`, which happens only off the real axis, for a non-spinning shaft at
+/// `lambda = +-i sqrt(4 rhoA / (EJ (rhoA c - rhoJ/EJ)^2))`, damping ratio 1, around the
+/// shear cut-off) the closed form is 0/0: within relative distance `d` of such a point about
+/// `log10(1/d)` digits are lost (measured 1e-13 at `d = 1e-4`, 1e-9 at `d = 1e-8`).
 #[inline]
 pub fn k4_complex(
     theory: BeamTheory,
