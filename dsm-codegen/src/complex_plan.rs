@@ -435,21 +435,33 @@ pub(crate) fn complex_items(
         /// `|tau1|, |tau2|`).
         #[inline]
         pub fn regime_complex(p: &ComplexInvariants) -> ComplexRegime {
-            if p.v.norm() + p.disc.norm().sqrt() <= SERIES_RADIUS {
+            if complex_abs(p.v) + complex_abs(p.disc).sqrt() <= SERIES_RADIUS {
                 ComplexRegime::Transfer
             } else {
                 ComplexRegime::Closed
             }
         }
 
-        /// The principal square root (`Re >= 0`), by the half-angle formulas: one `hypot`,
+        /// `|z|` as `sqrt(re^2 + im^2)` (within an ulp of `hypot`, a third of its cost), with
+        /// `hypot` only where the sum of squares overflows or loses precision to underflow.
+        #[inline]
+        pub fn complex_abs(z: Complex64) -> f64 {
+            let n2 = z.re * z.re + z.im * z.im;
+            if n2 < f64::INFINITY && n2 >= 1e-280 {
+                n2.sqrt()
+            } else {
+                z.re.hypot(z.im)
+            }
+        }
+
+        /// The principal square root (`Re >= 0`), by the half-angle formulas: one modulus,
         /// one `sqrt`, one division, no cancellation.
         #[inline]
         pub fn complex_sqrt(z: Complex64) -> Complex64 {
             if z.re == 0.0 && z.im == 0.0 {
                 return Complex64::new(0.0, z.im);
             }
-            let t = (0.5 * (z.re.abs() + z.re.hypot(z.im))).sqrt();
+            let t = (0.5 * (z.re.abs() + complex_abs(z))).sqrt();
             if z.re >= 0.0 {
                 Complex64::new(t, z.im / (2.0 * t))
             } else {
@@ -505,7 +517,7 @@ mod tests {
 
     /// The generated file has the complex kernels of every theory, and the closed kernels make
     /// exactly the calls the header and BENCHMARKS.md price: three complex square roots, two
-    /// complex `exp_m1`, two moduli, nothing else.
+    /// complex `exp_m1`, two (l1) moduli, nothing else.
     #[test]
     fn closed_complex_kernels_make_the_priced_calls() {
         let files = crate::generate().unwrap();
@@ -526,7 +538,7 @@ mod tests {
             let body = &text[start..start + text[start..].find("\n}\n").unwrap()];
             assert_eq!(body.matches("complex_sqrt(").count(), 3, "{th}");
             assert_eq!(body.matches("complex_exp_m1(").count(), 2, "{th}");
-            assert_eq!(body.matches(".norm()").count(), 2, "{th}");
+            assert_eq!(body.matches(".l1_norm()").count(), 2, "{th}");
             for real_only in [".copysign(", ".exp_m1()", ".sin()", ".cos()", ".sqrt()"] {
                 assert!(!body.contains(real_only), "{th}: {real_only}");
             }

@@ -443,7 +443,7 @@ fn bench_complex(c: &mut Criterion) {
 
     // The calls of the closed kernel at the Fig. 4, 3000 rad/s damped point, chained as the
     // kernel chains them: 3 complex square roots (hypot, sqrt, div each), 2 complex exp_m1
-    // (exp_m1 and sin_cos each), 2 moduli (hypot), plus the dispatch (2 hypot, 1 sqrt).
+    // (exp_m1 and sin_cos each), 2 l1 moduli, plus the dispatch (2 moduli, 1 sqrt).
     let p = damped_points()[1];
     let (inv, _) =
         kernels::invariants_complex(BeamTheory::Timoshenko, &p.s, damped(p.lambda), p.omega);
@@ -458,7 +458,7 @@ fn bench_complex(c: &mut Criterion) {
             let mu1 = generated::complex_sqrt(tau1);
             let e2 = generated::complex_exp_m1(-nu2);
             let e1 = generated::complex_exp_m1(-mu1);
-            (root, e1, e2, nu2.norm(), mu1.norm())
+            (root, e1, e2, nu2.l1_norm(), mu1.l1_norm())
         })
     });
     g.bench_function("dispatch_2norm_sqrt", |b| {

@@ -178,7 +178,9 @@ impl ExprPrinter<'_> {
                 let call = match f {
                     Func::Sqrt => quote!(complex_sqrt(#arg)),
                     Func::Expm1 => quote!(complex_exp_m1(#arg)),
-                    Func::Abs => quote!(#arg.norm()),
+                    // The only complex modulus the plans take is compared with
+                    // MIN_POSITIVE (sinc at 0), for which any norm does: the cheap one.
+                    Func::Abs => quote!(#arg.l1_norm()),
                     Func::Re => quote!(#arg.re),
                     _ => {
                         let m = ident(f.name());
