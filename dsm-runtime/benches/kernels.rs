@@ -470,6 +470,10 @@ fn bench_complex(c: &mut Criterion) {
     g.bench_function("num_complex_sqrt", |b| {
         b.iter(|| black_box(inv.disc).sqrt())
     });
+    g.bench_function("complex_abs", |b| {
+        b.iter(|| generated::complex_abs(black_box(inv.disc)))
+    });
+    g.bench_function("hypot", |b| b.iter(|| black_box(inv.disc).norm()));
     g.bench_function("complex_exp_m1", |b| {
         b.iter(|| generated::complex_exp_m1(black_box(inv.v)))
     });
