@@ -447,7 +447,7 @@ pub(crate) fn complex_items(
         #[inline]
         pub fn complex_abs(z: Complex64) -> f64 {
             let n2 = z.re * z.re + z.im * z.im;
-            if n2 < f64::INFINITY && n2 >= 1e-280 {
+            if (1e-280..f64::INFINITY).contains(&n2) {
                 n2.sqrt()
             } else {
                 z.re.hypot(z.im)
