@@ -4,6 +4,7 @@
 //! Only the shared input types ([`crate::kernels::SectionConstants`], [`crate::Rotor`]) are
 //! common.
 
+pub mod complex_element;
 mod error;
 pub mod fe;
 pub mod transfer;

@@ -8,6 +8,7 @@ pub mod campbell;
 pub mod clamped_count;
 pub mod count;
 pub mod critical;
+pub mod damped;
 pub(crate) mod dense_block;
 pub(crate) mod null_vector;
 pub(crate) mod refine;

@@ -1,0 +1,353 @@
+//! All damped eigenvalues in a region: argument-principle count, Beyn estimates, polishing,
+//! multiplicities, subdivision until they agree.
+
+use super::beyn::{estimates, moments, random_block};
+use super::contour::{multiplicity, winding_number, Rectangle};
+use super::error::DampedError;
+use super::mode::DampedMode;
+use super::polish::{border, polish};
+use super::stiffness::DampedStiffness;
+use crate::model::Rotor;
+use num_complex::Complex64;
+
+/// The region of the whirl plane searched: `min_frequency < Re lambda <= max_frequency`
+/// [rad/s], `-max_growth <= Im lambda <= max_decay` [1/s], with `lambda` in the convention
+/// `exp(i lambda t)` (`Im lambda > 0` decays). Modes with `Re lambda < 0` are the mirror
+/// images `-conj lambda` of these and are not listed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DampedRegion {
+    /// Smallest damped natural frequency [rad/s] (exclusive), positive.
+    pub min_frequency: f64,
+    /// Largest damped natural frequency [rad/s].
+    pub max_frequency: f64,
+    /// Largest decay rate `Im lambda` [1/s].
+    pub max_decay: f64,
+    /// Largest growth rate `-Im lambda` [1/s].
+    pub max_growth: f64,
+}
+
+impl DampedRegion {
+    /// Frequencies in `(max_frequency / 1000, max_frequency]` [rad/s], decay rates up to
+    /// `max_frequency` (damping ratios up to 0.7 at the top frequency, more below) and growth
+    /// rates up to `max_frequency / sqrt 3` (every damping ratio above -0.5).
+    pub fn up_to(max_frequency: f64) -> Self {
+        DampedRegion {
+            min_frequency: 1e-3 * max_frequency,
+            max_frequency,
+            max_decay: max_frequency,
+            max_growth: max_frequency / 3f64.sqrt(),
+        }
+    }
+
+    fn check(&self) -> Result<(), DampedError> {
+        let bad = |what, value: f64| Err(DampedError::BadInput { what, value });
+        if !(self.max_frequency.is_finite() && self.max_frequency > 0.0) {
+            return bad("maximum frequency", self.max_frequency);
+        }
+        if !(self.min_frequency.is_finite()
+            && self.min_frequency > 0.0
+            && self.min_frequency < self.max_frequency)
+        {
+            return bad("minimum frequency", self.min_frequency);
+        }
+        if !(self.max_decay.is_finite() && self.max_decay > 0.0) {
+            return bad("maximum decay rate", self.max_decay);
+        }
+        if !(self.max_growth.is_finite() && self.max_growth > 0.0) {
+            return bad("maximum growth rate", self.max_growth);
+        }
+        Ok(())
+    }
+
+    /// Whether `lambda` [rad/s] lies in the region.
+    pub fn contains(&self, lambda: Complex64) -> bool {
+        lambda.re > self.min_frequency
+            && lambda.re <= self.max_frequency
+            && lambda.im <= self.max_decay
+            && lambda.im >= -self.max_growth
+    }
+}
+
+/// One damped eigenvalue (complex whirl speed) with its mode.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DampedEigenvalue {
+    /// Position in ascending damped frequency, from 1.
+    pub index: usize,
+    /// `lambda` [rad/s], motion `exp(i lambda t)`: `Re` the damped frequency, `Im > 0` decay.
+    pub lambda: Complex64,
+    /// Algebraic multiplicity (argument principle around it); 2 for the double modes of an
+    /// isotropic rotor at rest.
+    pub multiplicity: usize,
+    /// The mode shape (for a multiple eigenvalue: one vector of its eigenspace).
+    pub mode: DampedMode,
+}
+
+impl DampedEigenvalue {
+    /// Damped natural frequency `Re lambda` [rad/s].
+    pub fn frequency(&self) -> f64 {
+        self.lambda.re
+    }
+
+    /// Growth rate `-Im lambda` [1/s]: positive is unstable.
+    pub fn growth_rate(&self) -> f64 {
+        -self.lambda.im
+    }
+
+    /// Damping ratio `Im lambda / |lambda|` [-]: negative is unstable.
+    pub fn damping_ratio(&self) -> f64 {
+        self.lambda.im / self.lambda.norm()
+    }
+
+    /// Logarithmic decrement `2 pi Im lambda / Re lambda` [-]: the log of the ratio of two
+    /// successive amplitude peaks; negative is unstable (API 684).
+    pub fn log_decrement(&self) -> f64 {
+        2.0 * std::f64::consts::PI * self.lambda.im / self.lambda.re
+    }
+
+    /// Whether the mode decays (`Im lambda > 0`).
+    pub fn is_stable(&self) -> bool {
+        self.lambda.im > 0.0
+    }
+}
+
+/// The damped eigenvalues of a rotor at one spin in one region.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DampedSolution {
+    /// Spin speed [rad/s].
+    pub spin: f64,
+    /// The region searched.
+    pub region: DampedRegion,
+    /// Every eigenvalue in the region, ascending in damped frequency.
+    pub eigenvalues: Vec<DampedEigenvalue>,
+    /// The argument-principle count over the (slightly enlarged) searched rectangles, equal to
+    /// the sum of the multiplicities found there.
+    pub counted: usize,
+    /// Global matrix evaluations used.
+    pub evaluations: usize,
+}
+
+/// Block size of random vectors (more eigenvalues in a rectangle: it is split).
+const BLOCK: usize = 12;
+/// Relative quadrature tolerance of the moments.
+const QUAD_TOL: f64 = 1e-11;
+/// Deepest subdivision.
+const MAX_DEPTH: usize = 12;
+
+struct Search<'a, 'r> {
+    k: &'a mut DampedStiffness<'r>,
+    seed: u64,
+    /// Distinct eigenvalues with multiplicity, from every rectangle.
+    found: Vec<(Complex64, usize)>,
+    counted: usize,
+}
+
+impl Search<'_, '_> {
+    fn next_seed(&mut self) -> u64 {
+        self.seed += 1;
+        self.seed
+    }
+
+    fn rectangle(&mut self, rect: Rectangle, depth: usize) -> Result<(), DampedError> {
+        let free = self.k.free_dofs();
+        let l = BLOCK.min(free).max(1);
+        let seed = self.next_seed();
+        let v = random_block(self.k, l, seed);
+        let mom = moments(self.k, &rect, &v, QUAD_TOL, 256)?;
+        let m = winding_number(self.k, &rect.corners(), mom.phases.clone())?;
+        if m == 0 {
+            return Ok(());
+        }
+        if m + 2 > l && depth < MAX_DEPTH {
+            return self.split(rect, depth, &[]);
+        }
+        let seeds = estimates(&mom, &rect, m);
+        let mut roots: Vec<Complex64> = Vec::new();
+        for attempt in 0..2 {
+            let bseed = self.next_seed();
+            let (b, c) = border(self.k, bseed);
+            for &s in &seeds {
+                let mut deflate: Vec<Complex64> = roots.clone();
+                // Roots already known from neighbouring rectangles steer starts away too.
+                for &(r, _) in &self.found {
+                    if !deflate.iter().any(|d| same(*d, r)) {
+                        deflate.push(r);
+                    }
+                }
+                if attempt > 0 && roots.iter().any(|r| same(*r, s)) {
+                    continue;
+                }
+                let Ok(r) = polish(self.k, s, &deflate, &b, &c) else {
+                    continue;
+                };
+                if !roots.iter().any(|x| same(*x, r)) && !self.found.iter().any(|x| same(x.0, r)) {
+                    roots.push(r);
+                }
+            }
+            let total = self.multiplicities(&rect, &roots)?;
+            if total.iter().map(|x| x.1).sum::<usize>() == m {
+                self.found.extend(total);
+                self.counted += m;
+                return Ok(());
+            }
+        }
+        if depth >= MAX_DEPTH {
+            let found = self.multiplicities(&rect, &roots)?.iter().map(|x| x.1).sum();
+            return Err(DampedError::Incomplete {
+                counted: m,
+                found,
+                re_lo: rect.re_lo,
+                re_hi: rect.re_hi,
+            });
+        }
+        self.split(rect, depth, &roots)
+    }
+
+    /// The roots inside `rect` with their multiplicities (spurious ones, of multiplicity
+    /// zero, dropped).
+    fn multiplicities(
+        &mut self,
+        rect: &Rectangle,
+        roots: &[Complex64],
+    ) -> Result<Vec<(Complex64, usize)>, DampedError> {
+        let mut out = Vec::new();
+        for (i, &r) in roots.iter().enumerate() {
+            if !rect.contains(r) {
+                continue;
+            }
+            let mut radius = 1e-5 * r.norm();
+            for (j, &o) in roots.iter().enumerate() {
+                if j != i {
+                    radius = radius.min(0.3 * (o - r).norm());
+                }
+            }
+            for &(o, _) in &self.found {
+                radius = radius.min(0.3 * (o - r).norm());
+            }
+            let mult = multiplicity(self.k, r, radius)?;
+            if mult > 0 {
+                out.push((r, mult));
+            }
+        }
+        Ok(out)
+    }
+
+    /// Splits `rect` in two at a real part far from the known `roots` and searches both.
+    fn split(&mut self, rect: Rectangle, depth: usize, roots: &[Complex64]) -> Result<(), DampedError> {
+        let width = rect.re_hi - rect.re_lo;
+        let mid = 0.5 * (rect.re_lo + rect.re_hi);
+        let mut best = (mid, -1.0);
+        for j in -6..=6 {
+            let x = mid + 0.04 * width * j as f64;
+            let gap = roots
+                .iter()
+                .chain(self.found.iter().map(|f| &f.0))
+                .map(|r| (r.re - x).abs())
+                .fold(f64::INFINITY, f64::min)
+                .min(width);
+            // Prefer the middle among equally clear cuts.
+            let score = gap - 1e-3 * width * (j as f64).abs();
+            if score > best.1 {
+                best = (x, score);
+            }
+        }
+        let (a, b) = rect.split_at(best.0);
+        self.rectangle(a, depth + 1)?;
+        self.rectangle(b, depth + 1)
+    }
+}
+
+fn same(a: Complex64, b: Complex64) -> bool {
+    (a - b).norm() <= 1e-9 * a.norm().max(b.norm())
+}
+
+/// Every damped eigenvalue (complex whirl speed) of `rotor` at spin `spin` [rad/s] in
+/// `region`, each polished to about 1e-12 relative, with multiplicity and mode shape.
+///
+/// What is guaranteed (see `docs/damped.md`): the argument-principle count of the pole-free
+/// characteristic function over a rectangle slightly larger than `region` equals the sum of
+/// the multiplicities of the polished eigenvalues found in it, or an error is returned
+/// ([`DampedError::Incomplete`], [`DampedError::OnContour`]).
+pub fn damped_eigenvalues(
+    rotor: &Rotor,
+    spin: f64,
+    region: &DampedRegion,
+) -> Result<DampedSolution, DampedError> {
+    region.check()?;
+    let mut k = DampedStiffness::new(rotor, spin)?;
+    let mut last = None;
+    // The searched rectangle is padded so that eigenvalues on the region's own boundary are
+    // inside it; if one sits on the padded contour, a different padding is tried.
+    for pad in [0.0213, 0.0377, 0.0611] {
+        let w = region.max_frequency;
+        let rect = Rectangle {
+            re_lo: region.min_frequency * (1.0 - 2.0 * pad),
+            re_hi: region.max_frequency + pad * w,
+            im_lo: -region.max_growth - pad * w,
+            im_hi: region.max_decay + pad * w,
+        };
+        let mut search = Search {
+            k: &mut k,
+            seed: 0x5EED,
+            found: Vec::new(),
+            counted: 0,
+        };
+        match search.rectangle(rect, 0) {
+            Ok(()) => {
+                let counted = search.counted;
+                let mut found = std::mem::take(&mut search.found);
+                found.retain(|(r, _)| region.contains(*r));
+                found.sort_by(|a, b| a.0.re.total_cmp(&b.0.re));
+                let mut eigenvalues = Vec::with_capacity(found.len());
+                for (i, (lambda, mult)) in found.into_iter().enumerate() {
+                    let mode = DampedMode::compute(&mut k, lambda)?;
+                    eigenvalues.push(DampedEigenvalue {
+                        index: i + 1,
+                        lambda,
+                        multiplicity: mult,
+                        mode,
+                    });
+                }
+                return Ok(DampedSolution {
+                    spin,
+                    region: *region,
+                    eigenvalues,
+                    counted,
+                    evaluations: k.evaluations(),
+                });
+            }
+            Err(e @ DampedError::OnContour { .. }) => last = Some(e),
+            Err(e) => return Err(e),
+        }
+    }
+    Err(last.unwrap_or(DampedError::OnContour {
+        near: Complex64::new(region.max_frequency, 0.0),
+    }))
+}
+
+/// The first `count` damped eigenvalues by ascending damped frequency at spin `spin`
+/// [rad/s] (damping ratio above -0.5 and decay rate below the frequency scale searched):
+/// the region is doubled from `first_guess` [rad/s] until it holds `count`, at most up to
+/// `limit` [rad/s].
+pub fn first_damped_eigenvalues(
+    rotor: &Rotor,
+    spin: f64,
+    count: usize,
+    first_guess: f64,
+    limit: f64,
+) -> Result<DampedSolution, DampedError> {
+    let mut w = first_guess;
+    loop {
+        let mut sol = damped_eigenvalues(rotor, spin, &DampedRegion::up_to(w))?;
+        let total: usize = sol.eigenvalues.iter().map(|e| e.multiplicity).sum();
+        if total >= count || w >= limit {
+            let mut kept = 0;
+            sol.eigenvalues.retain(|e| {
+                let keep = kept < count;
+                kept += e.multiplicity;
+                keep
+            });
+            return Ok(sol);
+        }
+        w = (2.0 * w).min(limit);
+    }
+}

@@ -1,0 +1,19 @@
+//! The one element evaluation of the damped solver: the 8x8 real-plane element matrix for
+//! complex whirl `lambda`.
+//!
+//! Everything in [`super`] evaluates elements through [`k8`] only, so the kernel behind it
+//! can be exchanged without touching the solver.
+
+use crate::kernels::{ElementMatrix8, SectionConstants};
+use crate::model::BeamTheory;
+use num_complex::Complex64;
+
+/// The 8x8 real-plane element matrix (Eq. 31, THEORY.md section 4), DOFs
+/// `(X0, a0, X1, a1, Y0, b0, Y1, b1)` [N/m, N, N m by entry], for complex whirl `lambda`
+/// [rad/s] (motion `exp(i lambda t)`) at spin `omega` [rad/s], with `Kb = Kf(-lambda)`
+/// continued analytically. Non-finite entries exactly at an element pole.
+#[inline]
+pub fn k8(theory: BeamTheory, s: &SectionConstants, lambda: Complex64, omega: f64) -> ElementMatrix8 {
+    // SWAP: kernels::k8_complex
+    crate::reference::complex_element::k8_complex_reference(theory, s, lambda, omega)
+}

@@ -1,0 +1,62 @@
+//! Errors of the damped eigenvalue solver.
+
+use crate::model::RotorError;
+use num_complex::Complex64;
+
+/// Why damped eigenvalues, a stability map or an onset speed could not be computed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DampedError {
+    /// The rotor is inconsistent.
+    #[error("invalid rotor: {0}")]
+    Rotor(#[from] RotorError),
+    /// A speed or region bound is NaN, infinite or out of order.
+    #[error("invalid {what}: {value}")]
+    BadInput {
+        /// Which input.
+        what: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// An element matrix is not finite at this whirl (exactly at an element pole).
+    #[error("element {element} has no finite dynamic stiffness at lambda = {lambda} rad/s")]
+    NonFinite {
+        /// The element.
+        element: usize,
+        /// The whirl [rad/s].
+        lambda: Complex64,
+    },
+    /// The argument-principle count and the eigenvalues found still disagree after every
+    /// subdivision of the region.
+    #[error("incomplete: {counted} eigenvalues counted but {found} found in Re lambda [{re_lo}, {re_hi}] rad/s")]
+    Incomplete {
+        /// Argument-principle count.
+        counted: usize,
+        /// Eigenvalues found (with multiplicity).
+        found: usize,
+        /// Lower real part of the rectangle [rad/s].
+        re_lo: f64,
+        /// Upper real part [rad/s].
+        re_hi: f64,
+    },
+    /// An eigenvalue sits on the contour to within rounding, and moving the contour did not
+    /// help.
+    #[error("an eigenvalue lies on the contour near lambda = {near} rad/s")]
+    OnContour {
+        /// Where the phase of the characteristic function could not be followed [rad/s].
+        near: Complex64,
+    },
+    /// No stable-to-unstable crossing in the given spin range.
+    #[error("no onset of instability between {from} and {to} rad/s")]
+    NoOnset {
+        /// Start of the range [rad/s].
+        from: f64,
+        /// End of the range [rad/s].
+        to: f64,
+    },
+    /// Polishing an eigenvalue did not converge.
+    #[error("eigenvalue polishing did not converge near lambda = {near} rad/s")]
+    NoConvergence {
+        /// The last iterate [rad/s].
+        near: Complex64,
+    },
+}

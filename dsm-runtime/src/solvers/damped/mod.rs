@@ -1,0 +1,38 @@
+//! Damped whirl: complex eigenvalues `lambda` of `K(lambda, omega) q = 0` (motion
+//! `exp(i lambda t)`, `Im lambda > 0` decays), their logarithmic decrements and mode shapes,
+//! and stability maps over spin speed.
+//!
+//! # Method
+//! The damped dynamic stiffness is assembled in the real-plane form for complex `lambda`
+//! ([`stiffness`]), with every element evaluated by [`element::k8`]. In a rectangle of the
+//! `lambda` plane:
+//! 1. Beyn's contour integrals of `K^-1 V` on adaptive Gauss-Kronrod panels ([`beyn`]) give
+//!    eigenvalue estimates;
+//! 2. the argument principle on the pole-free function `F = det K / prod_e det K_e01`
+//!    (analytic, zero exactly at the eigenvalues) counts them, its phase followed adaptively
+//!    along the contour ([`contour`]);
+//! 3. each estimate is polished by secant steps on a bordered function with deflation
+//!    ([`polish`]), and the multiplicity of each polished eigenvalue is the winding number
+//!    of `F` around a small square about it;
+//! 4. if the multiplicities do not add up to the count, the rectangle is split at a real
+//!    part away from the known eigenvalues and each half searched again.
+//!
+//! See `docs/damped.md` for what is guaranteed.
+
+pub mod beyn;
+pub mod contour;
+pub mod element;
+mod eigenvalues;
+mod error;
+mod mode;
+pub mod polish;
+mod stability;
+pub mod stiffness;
+
+pub use eigenvalues::{
+    damped_eigenvalues, first_damped_eigenvalues, DampedEigenvalue, DampedRegion, DampedSolution,
+};
+pub use error::DampedError;
+pub use mode::DampedMode;
+pub use stability::{onset_speed, stability_map, Onset, StabilityMap, StabilityPoint};
+pub use stiffness::DampedStiffness;

@@ -1,0 +1,112 @@
+//! Polishing an eigenvalue estimate by the secant method on a bordered characteristic
+//! function.
+//!
+//! `f(lambda) = 1 / (c^T K(lambda)^-1 b)` for fixed generic vectors `b`, `c` is analytic near
+//! an eigenvalue and has a simple zero there, also at a semisimple multiple eigenvalue (the
+//! adjugate of `K` vanishes to one order less than `det K`), and it has no poles near the
+//! eigenvalue. Its evaluation costs one banded LU and one solve, and its rounding error is
+//! that of the eigenvalue's own conditioning, so the secant iteration converges
+//! superlinearly to the eigenvalue to working accuracy. Deflation by the zeros already found,
+//! `f / prod (lambda - lambda_i)`, steers each new start to a new eigenvalue.
+
+use super::error::DampedError;
+use super::stiffness::DampedStiffness;
+use nalgebra::DMatrix;
+use num_complex::Complex64;
+
+/// Relative step below which the iteration has converged.
+const STEP_TOL: f64 = 1e-14;
+/// Most secant steps.
+const MAX_STEPS: usize = 60;
+
+/// The bordered function `f(lambda) / prod (lambda - found)`, `NaN`-free or an error.
+fn bordered(
+    k: &mut DampedStiffness,
+    b: &[Complex64],
+    c: &[Complex64],
+    found: &[Complex64],
+    lambda: Complex64,
+    work: &mut Vec<Complex64>,
+) -> Result<Complex64, DampedError> {
+    let lambda = match k.factor(lambda) {
+        Ok(_) => lambda,
+        Err(DampedError::NonFinite { .. }) => {
+            let moved = lambda * (1.0 + 1e-12);
+            k.factor(moved)?;
+            moved
+        }
+        Err(e) => return Err(e),
+    };
+    work.clear();
+    work.extend_from_slice(b);
+    k.solve_in_place(work);
+    let g: Complex64 = c.iter().zip(work.iter()).map(|(a, x)| a * x).sum();
+    let mut f = Complex64::new(1.0, 0.0) / g;
+    for &r in found {
+        f /= lambda - r;
+    }
+    if f.re.is_finite() && f.im.is_finite() {
+        Ok(f)
+    } else {
+        // Exactly at an eigenvalue (g infinite): f = 0 there.
+        Ok(Complex64::new(0.0, 0.0))
+    }
+}
+
+/// Polishes the estimate `start` [rad/s] to an eigenvalue, deflating the eigenvalues
+/// `found`; `b`, `c` come from `border`.
+pub fn polish(
+    k: &mut DampedStiffness,
+    start: Complex64,
+    found: &[Complex64],
+    b: &[Complex64],
+    c: &[Complex64],
+) -> Result<Complex64, DampedError> {
+    let mut work = Vec::with_capacity(b.len());
+    let scale = start.norm().max(1e-300);
+    let mut x0 = start;
+    let mut x1 = start + Complex64::new(1e-7 * scale, 0.5e-7 * scale);
+    let mut f0 = bordered(k, b, c, found, x0, &mut work)?;
+    let mut f1 = bordered(k, b, c, found, x1, &mut work)?;
+    let mut small_steps = 0;
+    for _ in 0..MAX_STEPS {
+        if f1 == Complex64::new(0.0, 0.0) {
+            return Ok(x1);
+        }
+        let den = f1 - f0;
+        if den == Complex64::new(0.0, 0.0) {
+            return Ok(x1);
+        }
+        let mut step = f1 * (x1 - x0) / den;
+        // Damp wild steps: an estimate is never more than its own size wrong.
+        if step.norm() > 0.5 * x1.norm() {
+            step *= 0.5 * x1.norm() / step.norm();
+        }
+        let x2 = x1 - step;
+        if !(x2.re.is_finite() && x2.im.is_finite()) {
+            break;
+        }
+        let f2 = bordered(k, b, c, found, x2, &mut work)?;
+        x0 = x1;
+        f0 = f1;
+        x1 = x2;
+        f1 = f2;
+        if step.norm() <= STEP_TOL * x1.norm() {
+            return Ok(x1);
+        }
+        if step.norm() <= 1e-11 * x1.norm() {
+            small_steps += 1;
+            // Rounding level reached: the step no longer shrinks.
+            if small_steps >= 3 {
+                return Ok(x1);
+            }
+        }
+    }
+    Err(DampedError::NoConvergence { near: x1 })
+}
+
+/// Generic border vectors `(b, c)` for [`polish`] (zero on fixed DOFs).
+pub fn border(k: &DampedStiffness, seed: u64) -> (Vec<Complex64>, Vec<Complex64>) {
+    let v: DMatrix<Complex64> = super::beyn::random_block(k, 2, seed);
+    (v.column(0).iter().copied().collect(), v.column(1).iter().copied().collect())
+}

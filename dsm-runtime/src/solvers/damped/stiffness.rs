@@ -1,0 +1,296 @@
+//! The global dynamic stiffness `K(lambda, omega)` for complex whirl `lambda`, always in the
+//! real-plane form (DOFs `(X, a, Y, b)` a node), its banded LU, and the pole-free
+//! characteristic function.
+//!
+//! Why the real-plane form for every rotor: it holds both senses of whirl and every bearing
+//! (cross-coupled, anisotropic), and its eigenvalues come in pairs `(lambda, -conj lambda)`,
+//! so the half plane `Re lambda > 0` holds every mode exactly once.
+//!
+//! # The pole-free function
+//! `K` has poles where an element is at a clamped-clamped root (`det B_e = 0` for its transfer
+//! matrix blocks). The element's node-to-node coupling block `K_e01` is `-(EJ/l^3) S B^-1 S`
+//! in each whirl sense, so `det K_e01 = const / (det B_f det B_b)` with nonzero analytic
+//! `det B`: it is never zero, and infinite exactly at the element's poles. Hence
+//! `F(lambda) = det K(lambda) / prod_e det K_e01(lambda)` (THEORY.md section 7.4,
+//! `det K prod_e D_e` normalised) is analytic in `lambda` and vanishes exactly at the
+//! eigenvalues, with their algebraic multiplicities. It is computed from the element
+//! matrices alone, whatever the element function.
+
+use super::element;
+use super::error::DampedError;
+use crate::assembly::{Block, BlockTridiagonal};
+use crate::kernels::SectionConstants;
+use crate::model::{BearingCoefficients, Rotor, SupportKind};
+use crate::solvers::band_lu::BandLu;
+use num_complex::Complex64;
+
+/// DOFs a node in the real-plane form.
+pub const DOFS: usize = 4;
+
+/// `(node 0 or 1, node-local DOF)` of each 8x8 element DOF `(X0, a0, X1, a1, Y0, b0, Y1, b1)`.
+const MAP: [(usize, usize); 8] = [
+    (0, 0),
+    (0, 1),
+    (1, 0),
+    (1, 1),
+    (0, 2),
+    (0, 3),
+    (1, 2),
+    (1, 3),
+];
+/// 8x8 element DOFs of node 0 and node 1 in node-local order `(X, a, Y, b)`.
+const NODE0: [usize; 4] = [0, 1, 4, 5];
+const NODE1: [usize; 4] = [2, 3, 6, 7];
+
+/// `F(lambda)` as `phase * 10^log10_abs`, `|phase| = 1`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PoleFree {
+    /// `F / |F|` [-].
+    pub phase: Complex64,
+    /// `log10 |F|` [-] (in the units of `det K`; only differences carry meaning).
+    pub log10_abs: f64,
+}
+
+/// The damped dynamic stiffness of one rotor at one spin, with storage reused for every
+/// `lambda` (no allocation per point).
+#[derive(Debug, Clone)]
+pub struct DampedStiffness<'r> {
+    rotor: &'r Rotor,
+    spin: f64,
+    sections: Vec<SectionConstants>,
+    bearings: Vec<(usize, BearingCoefficients)>,
+    k: BlockTridiagonal<DOFS>,
+    lu: BandLu,
+    fixed: Vec<bool>,
+    coupling: PoleFree,
+    evaluations: usize,
+}
+
+impl<'r> DampedStiffness<'r> {
+    /// Storage for `rotor` at spin `spin` [rad/s] (bearing coefficients taken at that spin).
+    pub fn new(rotor: &'r Rotor, spin: f64) -> Result<Self, DampedError> {
+        if !spin.is_finite() {
+            return Err(DampedError::BadInput {
+                what: "spin speed",
+                value: spin,
+            });
+        }
+        rotor.validate()?;
+        let nodes = rotor.node_count();
+        let mut fixed = vec![false; DOFS * nodes];
+        for s in &rotor.supports {
+            let locals: &[usize] = match s.kind {
+                SupportKind::Pinned => &[0, 2],
+                SupportKind::Clamped => &[0, 1, 2, 3],
+            };
+            for &d in locals {
+                fixed[DOFS * s.node + d] = true;
+            }
+        }
+        Ok(DampedStiffness {
+            rotor,
+            spin,
+            sections: rotor.elements.iter().map(|e| e.section_constants()).collect(),
+            bearings: rotor.bearings.iter().map(|b| (b.node, b.at(spin))).collect(),
+            k: BlockTridiagonal::zeros(nodes),
+            lu: BandLu::new::<DOFS>(nodes),
+            fixed,
+            coupling: PoleFree {
+                phase: Complex64::new(1.0, 0.0),
+                log10_abs: 0.0,
+            },
+            evaluations: 0,
+        })
+    }
+
+    /// The rotor.
+    pub fn rotor(&self) -> &'r Rotor {
+        self.rotor
+    }
+
+    /// The spin speed [rad/s].
+    pub fn spin(&self) -> f64 {
+        self.spin
+    }
+
+    /// Number of global DOFs (4 a node, supported ones included as identity rows).
+    pub fn dim(&self) -> usize {
+        self.k.dim()
+    }
+
+    /// Whether global DOF `i` is fixed by a rigid support.
+    pub fn is_fixed(&self, i: usize) -> bool {
+        self.fixed[i]
+    }
+
+    /// Number of DOFs not fixed by supports.
+    pub fn free_dofs(&self) -> usize {
+        self.fixed.iter().filter(|f| !**f).count()
+    }
+
+    /// How many times `K` was assembled.
+    pub fn evaluations(&self) -> usize {
+        self.evaluations
+    }
+
+    /// The last assembled matrix.
+    pub fn matrix(&self) -> &BlockTridiagonal<DOFS> {
+        &self.k
+    }
+
+    /// Assembles `K(lambda, spin)` in place for complex whirl `lambda` [rad/s].
+    pub fn assemble(&mut self, lambda: Complex64) -> Result<(), DampedError> {
+        if !(lambda.re.is_finite() && lambda.im.is_finite()) {
+            return Err(DampedError::BadInput {
+                what: "whirl lambda",
+                value: lambda.norm(),
+            });
+        }
+        self.evaluations += 1;
+        let omega = self.spin;
+        let a = &mut self.k;
+        a.set_zero();
+        let mut phase = Complex64::new(1.0, 0.0);
+        let mut log10_abs = 0.0;
+        for (e, (el, s)) in self.rotor.elements.iter().zip(&self.sections).enumerate() {
+            let k = element::k8(el.theory, s, lambda, omega);
+            if k.iter().flatten().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
+                return Err(DampedError::NonFinite { element: e, lambda });
+            }
+            let mut c: Block<4> = [[Complex64::new(0.0, 0.0); 4]; 4];
+            for i in 0..4 {
+                for j in 0..4 {
+                    c[i][j] = k[NODE0[i]][NODE1[j]];
+                }
+            }
+            let (p, l) = det4(c);
+            phase *= p;
+            log10_abs += l;
+            for (p, &(np, ip)) in MAP.iter().enumerate() {
+                for (q, &(nq, iq)) in MAP.iter().enumerate() {
+                    let block: &mut Block<4> = match (np, nq) {
+                        (0, 0) => a.diag_mut(e),
+                        (1, 1) => a.diag_mut(e + 1),
+                        (0, _) => a.upper_mut(e),
+                        _ => a.lower_mut(e),
+                    };
+                    block[ip][iq] += k[p][q];
+                }
+            }
+        }
+        self.coupling = PoleFree {
+            phase,
+            log10_abs,
+        };
+        let i = Complex64::i();
+        let l2 = lambda * lambda;
+        for d in &self.rotor.disks {
+            let b = a.diag_mut(d.node);
+            let m = -d.mass * l2;
+            let j = -d.jd * l2;
+            let g = i * lambda * (d.ip * omega);
+            b[0][0] += m;
+            b[2][2] += m;
+            b[1][1] += j;
+            b[3][3] += j;
+            b[1][3] += g;
+            b[3][1] -= g;
+        }
+        for &(node, c) in &self.bearings {
+            let b = a.diag_mut(node);
+            b[0][0] += c.kxx + i * lambda * c.cxx;
+            b[0][2] += c.kxy + i * lambda * c.cxy;
+            b[2][0] += c.kyx + i * lambda * c.cyx;
+            b[2][2] += c.kyy + i * lambda * c.cyy;
+        }
+        for (g, _) in self.fixed.iter().enumerate().filter(|(_, f)| **f) {
+            a.eliminate_dof(g / DOFS, g % DOFS);
+        }
+        Ok(())
+    }
+
+    /// Assembles and factorises `K(lambda)`; returns the pole-free function `F(lambda)`.
+    /// A numerically singular `K` (at an eigenvalue) is factorised anyway, for inverse
+    /// iteration.
+    pub fn factor(&mut self, lambda: Complex64) -> Result<PoleFree, DampedError> {
+        self.assemble(lambda)?;
+        self.lu
+            .factor_nearly_singular(&self.k)
+            .map_err(|_| DampedError::NonFinite { element: 0, lambda })?;
+        let (p, l) = self
+            .lu
+            .determinant()
+            .ok_or(DampedError::NonFinite { element: 0, lambda })?;
+        Ok(PoleFree {
+            phase: p * self.coupling.phase.conj(),
+            log10_abs: l - self.coupling.log10_abs,
+        })
+    }
+
+    /// Solves `K x = b` in place with the last factorisation; fixed DOFs come out zero.
+    pub fn solve_in_place(&self, b: &mut [Complex64]) {
+        self.lu.solve_in_place(b);
+        for (z, f) in b.iter_mut().zip(&self.fixed) {
+            if *f {
+                *z = Complex64::new(0.0, 0.0);
+            }
+        }
+    }
+
+    /// The banded LU storage and matrix, for the null-vector iteration.
+    pub(crate) fn parts(&mut self) -> (&BlockTridiagonal<DOFS>, &mut BandLu, &[bool]) {
+        (&self.k, &mut self.lu, &self.fixed)
+    }
+}
+
+/// `det` of a 4x4 complex matrix as `(phase, log10 |det|)` by Gaussian elimination with
+/// partial pivoting. An exactly singular block (never the case for a coupling block) gives
+/// `log10 = -inf`.
+fn det4(mut a: Block<4>) -> (Complex64, f64) {
+    let mut phase = Complex64::new(1.0, 0.0);
+    let mut log10 = 0.0;
+    for k in 0..4 {
+        let p = (k..4)
+            .max_by(|&x, &y| a[x][k].norm().total_cmp(&a[y][k].norm()))
+            .unwrap_or(k);
+        if p != k {
+            a.swap(p, k);
+            phase = -phase;
+        }
+        let piv = a[k][k];
+        let r = piv.norm();
+        if r == 0.0 {
+            return (phase, f64::NEG_INFINITY);
+        }
+        phase *= piv / r;
+        log10 += r.log10();
+        for i in k + 1..4 {
+            let f = a[i][k] / piv;
+            for j in k..4 {
+                let v = a[k][j];
+                a[i][j] -= f * v;
+            }
+        }
+    }
+    (phase / phase.norm(), log10)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn det4_of_a_known_matrix() {
+        let c = |x: f64, y: f64| Complex64::new(x, y);
+        let a = [
+            [c(2.0, 0.0), c(1.0, 0.0), c(0.0, 0.0), c(0.0, 0.0)],
+            [c(1.0, 0.0), c(3.0, 0.0), c(0.0, 0.0), c(0.0, 0.0)],
+            [c(0.0, 0.0), c(0.0, 0.0), c(0.0, 1.0), c(0.0, 0.0)],
+            [c(0.0, 0.0), c(0.0, 0.0), c(0.0, 0.0), c(-4.0, 0.0)],
+        ];
+        // det = 5 * i * (-4) = -20 i.
+        let (p, l) = det4(a);
+        assert!((p - c(0.0, -1.0)).norm() < 1e-15);
+        assert!((l - 20f64.log10()).abs() < 1e-15);
+    }
+}
