@@ -53,3 +53,125 @@ fn kikuchi_damped_whirl_matches_the_40_digit_reference() {
         }
     }
 }
+
+/// The Kikuchi shaft and disks on isotropic bearings with speed-proportional cross-coupled
+/// stiffness (`kxy = -kyx = q spin`), which destabilises forward whirl above some speed.
+fn cross_coupled() -> Rotor {
+    let mut rotor = kikuchi();
+    let at = |q: f64| BearingCoefficients {
+        kxx: 1.0e7,
+        kyy: 1.0e7,
+        kxy: q,
+        kyx: -q,
+        cxx: 500.0,
+        cyy: 500.0,
+        ..Default::default()
+    };
+    rotor.bearings = [1, 5]
+        .iter()
+        .map(|&n| Bearing::table(n, vec![0.0, 4000.0], vec![at(0.0), at(1.0e6)]).unwrap())
+        .collect();
+    rotor
+}
+
+fn fe_first(rotor: &Rotor, spin: f64, n: usize) -> Vec<Complex64> {
+    let model = FeModel::new(rotor, &Mesh::Uniform(12)).unwrap();
+    fe_damped(&model, spin).unwrap().into_iter().take(n).collect()
+}
+
+#[test]
+fn kikuchi_damped_whirl_matches_the_converged_fe_model() {
+    let rotor = kikuchi();
+    for spin in [0.0, 1500.0] {
+        let sol = damped_eigenvalues(&rotor, spin, &DampedRegion::up_to(1600.0)).unwrap();
+        let fe = fe_first(&rotor, spin, sol.eigenvalues.len());
+        for (e, f) in sol.eigenvalues.iter().zip(&fe) {
+            let err = (e.lambda - f).norm() / f.norm();
+            assert!(err < 2e-6, "spin {spin}: {} vs FE {f}: {err:e}", e.lambda);
+        }
+    }
+}
+
+#[test]
+fn argument_principle_count_equals_the_eigenvalues_found() {
+    let rotor = cross_coupled();
+    for spin in [0.0, 3000.0] {
+        let region = DampedRegion::up_to(1500.0);
+        let sol = damped_eigenvalues(&rotor, spin, &region).unwrap();
+        // An independent count on exactly the region's rectangle.
+        let mut k = DampedStiffness::new(&rotor, spin).unwrap();
+        let rect = Rectangle {
+            re_lo: region.min_frequency,
+            re_hi: region.max_frequency,
+            im_lo: -region.max_growth,
+            im_hi: region.max_decay,
+        };
+        let m = winding_number(&mut k, &rect.corners(), Vec::new()).unwrap();
+        let found: usize = sol.eigenvalues.iter().map(|e| e.multiplicity).sum();
+        assert_eq!(m, found, "spin {spin}");
+        assert!(found >= 4);
+    }
+}
+
+#[test]
+fn isotropic_rotor_at_rest_has_double_eigenvalues() {
+    let mut rotor = cross_coupled();
+    for b in rotor.bearings.iter_mut() {
+        let c = BearingCoefficients {
+            kxx: 1.0e7,
+            kyy: 1.0e7,
+            cxx: 500.0,
+            cyy: 500.0,
+            ..Default::default()
+        };
+        *b = Bearing::constant(b.node, c).unwrap();
+    }
+    let sol = damped_eigenvalues(&rotor, 0.0, &DampedRegion::up_to(1000.0)).unwrap();
+    assert!(!sol.eigenvalues.is_empty());
+    for e in &sol.eigenvalues {
+        assert_eq!(e.multiplicity, 2, "{}", e.lambda);
+    }
+    let fe = fe_first(&rotor, 0.0, 2 * sol.eigenvalues.len());
+    for (i, e) in sol.eigenvalues.iter().enumerate() {
+        for f in &fe[2 * i..2 * i + 2] {
+            assert!((e.lambda - f).norm() / f.norm() < 2e-6, "{} vs {f}", e.lambda);
+        }
+    }
+}
+
+#[test]
+fn cross_coupled_rotor_onset_speed_matches_fe() {
+    let rotor = cross_coupled();
+    let spins: Vec<f64> = (0..=8).map(|i| 500.0 * i as f64).collect();
+    let map = stability_map(&rotor, &spins, 4).unwrap();
+    let onset = map.onset.expect("the cross-coupled rotor goes unstable");
+    assert!(onset.lambda.im.abs() < 1e-9 * onset.lambda.norm());
+    // FE onset by bisection on the sign of the least decay rate.
+    let least = |spin: f64| {
+        fe_first(&rotor, spin, 8)
+            .iter()
+            .map(|l| l.im)
+            .fold(f64::INFINITY, f64::min)
+    };
+    let (mut lo, mut hi) = (onset.spin * 0.98, onset.spin * 1.02);
+    assert!(least(lo) > 0.0 && least(hi) < 0.0);
+    for _ in 0..14 {
+        let mid = 0.5 * (lo + hi);
+        if least(mid) > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let fe = 0.5 * (lo + hi);
+    println!("onset DSM {} FE {fe} lambda {}", onset.spin, onset.lambda);
+    assert!((onset.spin - fe).abs() / fe < 1e-5, "{} vs FE {fe}", onset.spin);
+    // The crossing mode whirls forward.
+    let unstable = map.points.iter().find(|p| p.min_log_decrement() < 0.0).unwrap();
+    let worst = unstable
+        .eigenvalues
+        .iter()
+        .min_by(|a, b| a.log_decrement().total_cmp(&b.log_decrement()))
+        .unwrap();
+    assert_eq!(worst.mode.whirl().name(), "forward");
+}

@@ -161,6 +161,74 @@ fn mul2(a: [[Complex64; 2]; 2], b: [[Complex64; 2]; 2]) -> [[Complex64; 2]; 2] {
     std::array::from_fn(|i| std::array::from_fn(|j| a[i][0] * b[0][j] + a[i][1] * b[1][j]))
 }
 
+type M2 = [[Complex64; 2]; 2];
+
+/// `(cosh sqrt(M), sinh sqrt(M) / sqrt(M))` of a 2x2 matrix `M`: Taylor series after scaling
+/// `M` by `4^-j` to norm below 1/4, then `j` doublings `c <- 2 c^2 - I`, `s <- s c` (both are
+/// functions of `M`, so they commute).
+fn cosh_sinhc(m: M2) -> (M2, M2) {
+    let norm = m.iter().flatten().map(|z| z.norm()).sum::<f64>();
+    let j = if norm > 0.25 {
+        ((norm / 0.25).log2() / 2.0).ceil() as i32
+    } else {
+        0
+    };
+    let f = 4f64.powi(-j);
+    let ms: M2 = std::array::from_fn(|r| std::array::from_fn(|c| m[r][c] * f));
+    let id: M2 = [[ONE, ZERO], [ZERO, ONE]];
+    let (mut c, mut s) = (id, id);
+    let mut pw = id;
+    // Terms M^k/(2k)! and M^k/(2k+1)!; with |M| <= 1/4 twelve terms reach 1e-30.
+    let mut fc = 1.0;
+    let mut fs = 1.0;
+    for k in 1..12 {
+        pw = mul2(pw, ms);
+        let kk = k as f64;
+        fc /= (2.0 * kk - 1.0) * (2.0 * kk);
+        fs /= (2.0 * kk) * (2.0 * kk + 1.0);
+        for r in 0..2 {
+            for q in 0..2 {
+                c[r][q] += pw[r][q] * fc;
+                s[r][q] += pw[r][q] * fs;
+            }
+        }
+    }
+    for _ in 0..j {
+        let c2 = mul2(c, c);
+        s = mul2(s, c);
+        c = std::array::from_fn(|r| std::array::from_fn(|q| c2[r][q] * 2.0 - id[r][q]));
+    }
+    (c, s)
+}
+
+/// The transfer matrix `exp(H)` over one element, state order `(z, p, q, n)`.
+///
+/// Why not a 4x4 exponential: `H` couples `(z, n)` only with `(p, q)`, `H = [[0, X], [Y, 0]]`
+/// in that grouping with `X = [[1, gamma], [-rho, -1]]`, `Y = [[0, 1], [-beta, 0]]`, so
+/// `exp(H) = [[c(XY), s(XY) X], [s(YX) Y, c(YX)]]` with `c = cosh sqrt`, `s = sinh sqrt / sqrt`:
+/// two 2x2 matrix functions instead of a 4x4 exponential (cheaper, and the same rounding).
+fn transfer(beta: Complex64, gamma: Complex64, rho: Complex64) -> ComplexMatrix4 {
+    let x: M2 = [[ONE, gamma], [-rho, -ONE]];
+    let y: M2 = [[ZERO, ONE], [-beta, ZERO]];
+    let (c1, s1) = cosh_sinhc(mul2(x, y));
+    let (c2, s2) = cosh_sinhc(mul2(y, x));
+    let t12 = mul2(s1, x);
+    let t21 = mul2(s2, y);
+    // Grouped index -> state index: g1 = (z, n) = (0, 3), g2 = (p, q) = (1, 2).
+    const G1: [usize; 2] = [0, 3];
+    const G2: [usize; 2] = [1, 2];
+    let mut t = [[ZERO; 4]; 4];
+    for a in 0..2 {
+        for b in 0..2 {
+            t[G1[a]][G1[b]] = c1[a][b];
+            t[G1[a]][G2[b]] = t12[a][b];
+            t[G2[a]][G1[b]] = t21[a][b];
+            t[G2[a]][G2[b]] = c2[a][b];
+        }
+    }
+    t
+}
+
 /// The forward element matrix `Kf(lambda, omega)` [N/m, N, N m by entry], DOFs
 /// `(Z0, Psi0, Z1, Psi1)`, for complex whirl `lambda` [rad/s] (motion `exp(i lambda t)`) at
 /// spin `omega` [rad/s], in THEORY.md's sign convention. Entries are non-finite exactly at an
@@ -183,13 +251,7 @@ pub fn k4_complex_reference(
     let beta = m * (l2 * l2 / s.ej);
     let gamma = Complex64::new(c * s.ej / l2, 0.0);
     let rho = r * (l2 / s.ej);
-    let h = [
-        [ZERO, ONE, gamma, ZERO],
-        [ZERO, ZERO, ZERO, ONE],
-        [-beta, ZERO, ZERO, ZERO],
-        [ZERO, -rho, -ONE, ZERO],
-    ];
-    let t = expm4(&h);
+    let t = transfer(beta, gamma, rho);
     let blk = |r0: usize, c0: usize| -> [[Complex64; 2]; 2] {
         [[t[r0][c0], t[r0][c0 + 1]], [t[r0 + 1][c0], t[r0 + 1][c0 + 1]]]
     };
@@ -258,6 +320,31 @@ mod tests {
             rho_a: 7750.0 * a,
             rho_j: 7750.0 * j,
             shear_c: 1.0 / (0.68 * g * a),
+        }
+    }
+
+    #[test]
+    fn grouped_transfer_matrix_equals_the_4x4_exponential() {
+        let c = |a: f64, b: f64| Complex64::new(a, b);
+        for &(beta, gamma, rho) in &[
+            (c(1.5, 0.3), c(0.01, 0.0), c(-0.02, 0.01)),
+            (c(-40.0, 5.0), c(0.2, 0.0), c(0.5, -0.3)),
+            (c(300.0, -80.0), c(0.0, 0.0), c(3.0, 1.0)),
+        ] {
+            let h = [
+                [ZERO, ONE, gamma, ZERO],
+                [ZERO, ZERO, ZERO, ONE],
+                [-beta, ZERO, ZERO, ZERO],
+                [ZERO, -rho, -ONE, ZERO],
+            ];
+            let (a, b) = (expm4(&h), transfer(beta, gamma, rho));
+            let scale = a.iter().flatten().fold(0.0f64, |m, z| m.max(z.norm()));
+            for i in 0..4 {
+                for j in 0..4 {
+                    let e = (a[i][j] - b[i][j]).norm() / scale;
+                    assert!(e < 1e-13 * beta.norm().max(1.0), "{beta} ({i},{j}): {e:e}");
+                }
+            }
         }
     }
 

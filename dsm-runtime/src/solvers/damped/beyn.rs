@@ -122,14 +122,14 @@ pub fn moments(
     let mut phases = Vec::new();
     let mut work = Vec::with_capacity(v.nrows());
     let mut panels = Vec::new();
-    // Start with panels no longer than a quarter of the longest edge.
+    // Start with panels no longer than half the longest edge.
     let corners = rect.corners();
     let longest = (0..4)
         .map(|e| (corners[(e + 1) % 4] - corners[e]).norm())
         .fold(0.0, f64::max);
     for e in 0..4 {
         let len = (corners[(e + 1) % 4] - corners[e]).norm();
-        let count = ((4.0 * len / longest).ceil() as usize).max(1);
+        let count = ((2.0 * len / longest).ceil() as usize).max(1);
         for p in 0..count {
             let (t0, t1) = (p as f64 / count as f64, (p + 1) as f64 / count as f64);
             panels.push(eval_panel(k, rect, v, e, t0, t1, &mut phases, &mut work)?);

@@ -121,6 +121,9 @@ pub(crate) fn gk15() -> [(f64, f64, f64); 15] {
     out
 }
 
+/// Fewest phase samples an edge before adaptive refinement.
+const MIN_PER_EDGE: usize = 16;
+
 /// One point of the contour with the pole-free function there; `s` orders the points along
 /// the contour (edge index plus the fraction along the edge).
 #[derive(Debug, Clone, Copy)]
@@ -159,11 +162,38 @@ pub fn pole_free_at(k: &mut DampedStiffness, z: Complex64) -> Result<PoleFree, D
 pub fn winding_number(
     k: &mut DampedStiffness,
     corners: &[Complex64],
+    points: Vec<PhasePoint>,
+) -> Result<usize, DampedError> {
+    winding_number_sampled(k, corners, points, MIN_PER_EDGE)
+}
+
+/// [`winding_number`] with a floor of `min_per_edge` samples an edge (0: the `points` given
+/// are dense already, e.g. quadrature nodes).
+pub(crate) fn winding_number_sampled(
+    k: &mut DampedStiffness,
+    corners: &[Complex64],
     mut points: Vec<PhasePoint>,
+    min_per_edge: usize,
 ) -> Result<usize, DampedError> {
     let n = corners.len();
     let perimeter: f64 = (0..n).map(|e| (corners[(e + 1) % n] - corners[e]).norm()).sum();
     let scale = corners.iter().fold(0.0f64, |m, z| m.max(z.norm()));
+    // A floor of MIN_PER_EDGE points an edge, so that no edge is judged from its ends alone.
+    for e in 0..n {
+        let have = points.iter().filter(|p| p.s >= e as f64 && p.s < (e + 1) as f64).count();
+        if have >= min_per_edge {
+            continue;
+        }
+        for j in 0..min_per_edge {
+            let s = e as f64 + j as f64 / min_per_edge as f64;
+            let z = point_at(corners, s);
+            points.push(PhasePoint {
+                s,
+                z,
+                f: pole_free_at(k, z)?,
+            });
+        }
+    }
     for (e, &c) in corners.iter().enumerate() {
         if !points.iter().any(|p| p.s == e as f64) {
             points.push(PhasePoint {
@@ -226,9 +256,9 @@ pub fn multiplicity(k: &mut DampedStiffness, z: Complex64, r: f64) -> Result<usi
         z + Complex64::new(r, r),
         z + Complex64::new(-r, r),
     ];
-    let mut pts = Vec::with_capacity(16);
+    let mut pts = Vec::with_capacity(8);
     for e in 0..4 {
-        for t in [0.0, 0.25, 0.5, 0.75] {
+        for t in [0.0, 0.5] {
             let s = e as f64 + t;
             let p = point_at(&corners, s);
             pts.push(PhasePoint {
@@ -238,7 +268,9 @@ pub fn multiplicity(k: &mut DampedStiffness, z: Complex64, r: f64) -> Result<usi
             });
         }
     }
-    winding_number(k, &corners, pts)
+    // The zeros other than the one at the centre are at least 3 r away: the phase turns
+    // slowly along the square, and the refinement adds points where it does not.
+    winding_number_sampled(k, &corners, pts, 2)
 }
 
 #[cfg(test)]

@@ -2,7 +2,7 @@
 //! multiplicities, subdivision until they agree.
 
 use super::beyn::{estimates, moments, random_block};
-use super::contour::{multiplicity, winding_number, Rectangle};
+use super::contour::{multiplicity, winding_number_sampled, Rectangle};
 use super::error::DampedError;
 use super::mode::DampedMode;
 use super::polish::{border, polish};
@@ -129,7 +129,7 @@ pub struct DampedSolution {
 /// Block size of random vectors (more eigenvalues in a rectangle: it is split).
 const BLOCK: usize = 12;
 /// Relative quadrature tolerance of the moments.
-const QUAD_TOL: f64 = 1e-11;
+const QUAD_TOL: f64 = 1e-5;
 /// Deepest subdivision.
 const MAX_DEPTH: usize = 12;
 
@@ -152,8 +152,13 @@ impl Search<'_, '_> {
         let l = BLOCK.min(free).max(1);
         let seed = self.next_seed();
         let v = random_block(self.k, l, seed);
+        let e0 = self.k.evaluations();
         let mom = moments(self.k, &rect, &v, QUAD_TOL, 256)?;
-        let m = winding_number(self.k, &rect.corners(), mom.phases.clone())?;
+        let e1 = self.k.evaluations();
+        let m = winding_number_sampled(self.k, &rect.corners(), mom.phases.clone(), 0)?;
+        if std::env::var("DSM_TRACE").is_ok() {
+            eprintln!("rect {rect:?}: moments {} phase {} m {m}", e1 - e0, self.k.evaluations() - e1);
+        }
         if m == 0 {
             return Ok(());
         }
@@ -183,7 +188,11 @@ impl Search<'_, '_> {
                     roots.push(r);
                 }
             }
+            let e2 = self.k.evaluations();
             let total = self.multiplicities(&rect, &roots)?;
+            if std::env::var("DSM_TRACE").is_ok() {
+                eprintln!("  attempt {attempt}: roots {} multiplicity evals {} total {}", roots.len(), self.k.evaluations() - e2, self.k.evaluations());
+            }
             if total.iter().map(|x| x.1).sum::<usize>() == m {
                 self.found.extend(total);
                 self.counted += m;
