@@ -28,6 +28,10 @@ enum Command {
     Critical(cli::critical::CriticalArgs),
     /// Undamped whirl speeds (natural frequencies) at one spin speed.
     Whirl(cli::whirl::WhirlArgs),
+    /// Damped whirl eigenvalues: damped frequencies, log decrements, whirl direction.
+    Damped(cli::damped::DampedArgs),
+    /// Stability map: log decrements over spin speed and the onset speed of instability.
+    Stability(cli::stability::StabilityArgs),
     /// Campbell diagram: whirl speeds over a grid of spin speeds.
     Campbell(cli::campbell::CampbellArgs),
     /// Mode shape of a critical speed or a whirl speed along the shaft.
@@ -56,6 +60,8 @@ fn main() -> ExitCode {
         Command::Response(args) => cli::response::run(args, &mut std::io::stdout().lock()),
         Command::Critical(args) => cli::critical::run(args, &mut std::io::stdout().lock()),
         Command::Whirl(args) => cli::whirl::run(args, &mut std::io::stdout().lock()),
+        Command::Damped(args) => cli::damped::run(args, &mut std::io::stdout().lock()),
+        Command::Stability(args) => cli::stability::run(args, &mut std::io::stdout().lock()),
         Command::Campbell(args) => cli::campbell::run(args, &mut std::io::stdout().lock()),
         Command::Modes(args) => cli::modes::run(args, &mut std::io::stdout().lock()),
         Command::Draw(args) => cli::draw::run(args, &mut std::io::stdout().lock()),

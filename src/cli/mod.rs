@@ -2,6 +2,7 @@
 
 pub mod campbell;
 pub mod critical;
+pub mod damped;
 pub mod draw;
 pub mod element;
 pub mod error;
@@ -10,6 +11,7 @@ pub mod modes;
 pub mod paper;
 pub mod response;
 pub mod roots;
+pub mod stability;
 pub mod svg;
 #[cfg(test)]
 mod test_support;

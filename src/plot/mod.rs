@@ -6,6 +6,7 @@ pub mod mode_shape;
 pub mod orbit;
 pub mod response;
 pub mod rotor;
+pub mod stability;
 
 use std::path::Path;
 
