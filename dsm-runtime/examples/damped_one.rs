@@ -1,7 +1,11 @@
 use dsm_runtime::solvers::damped::{damped_eigenvalues, DampedRegion};
 use dsm_runtime::Rotor;
 fn main() {
-    let rotor = Rotor::from_file("/work/shared/rotors/kikuchi-three-disk.toml").unwrap();
-    let s = damped_eigenvalues(&rotor, 1000.0, &DampedRegion::up_to(1600.0)).unwrap();
-    println!("evaluations {}", s.evaluations);
+    let a: Vec<String> = std::env::args().collect();
+    let rotor = Rotor::from_file(&a[1]).unwrap();
+    let spin: f64 = a[2].parse().unwrap();
+    let w: f64 = a[3].parse().unwrap();
+    let t = std::time::Instant::now();
+    let s = damped_eigenvalues(&rotor, spin, &DampedRegion::up_to(w)).unwrap();
+    println!("evaluations {} found {} in {:?} elements {}", s.evaluations, s.eigenvalues.len(), t.elapsed(), rotor.elements.len());
 }

@@ -141,7 +141,8 @@ pub fn moments(
             total += &p.k[0];
         }
         let err: f64 = panels.iter().map(|p| p.err).sum();
-        let norm = total.norm();
+        // Relative to the panels' own sizes: the total vanishes for an empty rectangle.
+        let norm: f64 = panels.iter().map(|p| p.k[0].norm()).sum();
         if err <= tol * norm || panels.len() >= max_panels {
             let mut a1 = DMatrix::zeros(v.nrows(), v.ncols());
             for p in &panels {

@@ -129,7 +129,7 @@ pub struct DampedSolution {
 /// Block size of random vectors (more eigenvalues in a rectangle: it is split).
 const BLOCK: usize = 12;
 /// Relative quadrature tolerance of the moments.
-const QUAD_TOL: f64 = 1e-5;
+const QUAD_TOL: f64 = 1e-3;
 /// Deepest subdivision.
 const MAX_DEPTH: usize = 12;
 
@@ -189,7 +189,14 @@ impl Search<'_, '_> {
                 }
             }
             let e2 = self.k.evaluations();
-            let total = self.multiplicities(&rect, &roots)?;
+            let inside: Vec<Complex64> = roots.iter().copied().filter(|r| rect.contains(*r)).collect();
+            // Every polished root is a zero of the bordered function, hence an eigenvalue of
+            // multiplicity at least one: as many distinct ones as counted are all simple.
+            let total = if inside.len() == m {
+                inside.into_iter().map(|r| (r, 1)).collect()
+            } else {
+                self.multiplicities(&rect, &roots)?
+            };
             if std::env::var("DSM_TRACE").is_ok() {
                 eprintln!("  attempt {attempt}: roots {} multiplicity evals {} total {}", roots.len(), self.k.evaluations() - e2, self.k.evaluations());
             }
@@ -282,61 +289,14 @@ pub fn damped_eigenvalues(
     region: &DampedRegion,
 ) -> Result<DampedSolution, DampedError> {
     region.check()?;
-    let mut k = DampedStiffness::new(rotor, spin)?;
-    let mut last = None;
-    // The searched rectangle is padded so that eigenvalues on the region's own boundary are
-    // inside it; if one sits on the padded contour, a different padding is tried.
-    for pad in [0.0213, 0.0377, 0.0611] {
-        let w = region.max_frequency;
-        let rect = Rectangle {
-            re_lo: region.min_frequency * (1.0 - 2.0 * pad),
-            re_hi: region.max_frequency + pad * w,
-            im_lo: -region.max_growth - pad * w,
-            im_hi: region.max_decay + pad * w,
-        };
-        let mut search = Search {
-            k: &mut k,
-            seed: 0x5EED,
-            found: Vec::new(),
-            counted: 0,
-        };
-        match search.rectangle(rect, 0) {
-            Ok(()) => {
-                let counted = search.counted;
-                let mut found = std::mem::take(&mut search.found);
-                found.retain(|(r, _)| region.contains(*r));
-                found.sort_by(|a, b| a.0.re.total_cmp(&b.0.re));
-                let mut eigenvalues = Vec::with_capacity(found.len());
-                for (i, (lambda, mult)) in found.into_iter().enumerate() {
-                    let mode = DampedMode::compute(&mut k, lambda)?;
-                    eigenvalues.push(DampedEigenvalue {
-                        index: i + 1,
-                        lambda,
-                        multiplicity: mult,
-                        mode,
-                    });
-                }
-                return Ok(DampedSolution {
-                    spin,
-                    region: *region,
-                    eigenvalues,
-                    counted,
-                    evaluations: k.evaluations(),
-                });
-            }
-            Err(e @ DampedError::OnContour { .. }) => last = Some(e),
-            Err(e) => return Err(e),
-        }
-    }
-    Err(last.unwrap_or(DampedError::OnContour {
-        near: Complex64::new(region.max_frequency, 0.0),
-    }))
+    search(rotor, spin, region, |_| true, &[region.max_frequency])
 }
 
 /// The first `count` damped eigenvalues by ascending damped frequency at spin `spin`
-/// [rad/s] (damping ratio above -0.5 and decay rate below the frequency scale searched):
-/// the region is doubled from `first_guess` [rad/s] until it holds `count`, at most up to
-/// `limit` [rad/s].
+/// [rad/s]. The search covers frequency strips `(f_(k-1), f_k]` with `f_k = 2^k first_guess`
+/// [rad/s] (at most up to `limit`), each with the decay and growth band of
+/// [`DampedRegion::up_to`]`(f_k)`, until they hold `count` eigenvalues (with multiplicity);
+/// `region` in the result is that of the last strip's top.
 pub fn first_damped_eigenvalues(
     rotor: &Rotor,
     spin: f64,
@@ -344,19 +304,123 @@ pub fn first_damped_eigenvalues(
     first_guess: f64,
     limit: f64,
 ) -> Result<DampedSolution, DampedError> {
-    let mut w = first_guess;
-    loop {
-        let mut sol = damped_eigenvalues(rotor, spin, &DampedRegion::up_to(w))?;
-        let total: usize = sol.eigenvalues.iter().map(|e| e.multiplicity).sum();
-        if total >= count || w >= limit {
-            let mut kept = 0;
-            sol.eigenvalues.retain(|e| {
-                let keep = kept < count;
-                kept += e.multiplicity;
-                keep
-            });
-            return Ok(sol);
-        }
-        w = (2.0 * w).min(limit);
+    let region = DampedRegion::up_to(first_guess);
+    region.check()?;
+    if !(limit.is_finite() && limit >= first_guess) {
+        return Err(DampedError::BadInput {
+            what: "search limit",
+            value: limit,
+        });
     }
+    let mut tops = vec![first_guess];
+    while *tops.last().unwrap_or(&limit) < limit {
+        let next = (2.0 * tops[tops.len() - 1]).min(limit);
+        tops.push(next);
+    }
+    let mut sol = search(
+        rotor,
+        spin,
+        &region,
+        |found: &[(Complex64, usize)]| found.iter().map(|f| f.1).sum::<usize>() < count,
+        &tops,
+    )?;
+    let mut kept = 0;
+    sol.eigenvalues.retain(|e| {
+        let keep = kept < count;
+        kept += e.multiplicity;
+        keep
+    });
+    Ok(sol)
+}
+
+/// Searches the strips `(top_(k-1), top_k]` (the first from `region.min_frequency`) while
+/// `more` says so, each padded outwards at its top, with the band of `up_to(top_k)`.
+fn search(
+    rotor: &Rotor,
+    spin: f64,
+    region: &DampedRegion,
+    more: impl Fn(&[(Complex64, usize)]) -> bool,
+    tops: &[f64],
+) -> Result<DampedSolution, DampedError> {
+    let mut k = DampedStiffness::new(rotor, spin)?;
+    let mut last = None;
+    // The searched rectangles are padded so that eigenvalues on a region boundary are inside
+    // them; if one sits on a padded contour, a different padding is tried.
+    'pads: for pad in [0.0213, 0.0377, 0.0611] {
+        let mut search = Search {
+            k: &mut k,
+            seed: 0x5EED,
+            found: Vec::new(),
+            counted: 0,
+        };
+        let mut lo = region.min_frequency * (1.0 - 2.0 * pad);
+        let mut reg = *region;
+        for (i, &top) in tops.iter().enumerate() {
+            reg = if i == 0 {
+                *region
+            } else {
+                DampedRegion {
+                    max_frequency: top,
+                    max_decay: top,
+                    max_growth: top / 3f64.sqrt(),
+                    ..*region
+                }
+            };
+            let hi = top * (1.0 + pad);
+            let rect = Rectangle {
+                re_lo: lo,
+                re_hi: hi,
+                im_lo: -reg.max_growth - pad * top,
+                im_hi: reg.max_decay + pad * top,
+            };
+            match search.rectangle(rect, 0) {
+                Ok(()) => {}
+                Err(e @ DampedError::OnContour { .. }) => {
+                    last = Some(e);
+                    continue 'pads;
+                }
+                Err(e) => return Err(e),
+            }
+            lo = hi;
+            let inside: Vec<(Complex64, usize)> = search
+                .found
+                .iter()
+                .copied()
+                .filter(|(r, _)| r.re > region.min_frequency && r.re <= top)
+                .collect();
+            if !more(&inside) {
+                break;
+            }
+        }
+        let counted = search.counted;
+        let mut found = std::mem::take(&mut search.found);
+        let top = reg.max_frequency;
+        found.retain(|(r, _)| {
+            r.re > region.min_frequency && r.re <= top && r.im <= reg.max_decay + 0.1 * top
+        });
+        if tops.len() == 1 {
+            found.retain(|(r, _)| region.contains(*r));
+        }
+        found.sort_by(|a, b| a.0.re.total_cmp(&b.0.re));
+        let mut eigenvalues = Vec::with_capacity(found.len());
+        for (i, (lambda, mult)) in found.into_iter().enumerate() {
+            let mode = DampedMode::compute(&mut k, lambda)?;
+            eigenvalues.push(DampedEigenvalue {
+                index: i + 1,
+                lambda,
+                multiplicity: mult,
+                mode,
+            });
+        }
+        return Ok(DampedSolution {
+            spin,
+            region: reg,
+            eigenvalues,
+            counted,
+            evaluations: k.evaluations(),
+        });
+    }
+    Err(last.unwrap_or(DampedError::OnContour {
+        near: Complex64::new(region.max_frequency, 0.0),
+    }))
 }

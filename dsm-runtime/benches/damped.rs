@@ -1,0 +1,43 @@
+//! Speed of the damped eigenvalue search: every damped eigenvalue of the Kikuchi rotor up to
+//! 1600 rad/s at spin 1000 rad/s (six modes), and the first 8 of Nelson-McVaugh at
+//! 2000 rad/s (the target).
+//!
+//! Run: `cargo bench -p dsm-runtime --bench damped`; figures in `BENCHMARKS.md`.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use dsm_runtime::solvers::damped::{damped_eigenvalues, first_damped_eigenvalues, DampedRegion};
+use dsm_runtime::Rotor;
+use std::hint::black_box;
+use std::time::Duration;
+
+fn rotor_file(name: &str) -> Rotor {
+    let path = format!("{}/../rotors/{name}", env!("CARGO_MANIFEST_DIR"));
+    Rotor::from_file(&path).expect("shipped rotor loads")
+}
+
+fn damped(c: &mut Criterion) {
+    let kikuchi = rotor_file("kikuchi-three-disk.toml");
+    let nm = rotor_file("nelson-mcvaugh.toml");
+    let mut g = c.benchmark_group("damped");
+    g.measurement_time(Duration::from_secs(5));
+    g.sample_size(20);
+    g.bench_function("kikuchi_all_below_1600_spin_1000", |b| {
+        b.iter(|| {
+            black_box(
+                damped_eigenvalues(&kikuchi, 1000.0, &DampedRegion::up_to(1600.0))
+                    .expect("eigenvalues"),
+            )
+        })
+    });
+    g.bench_function("nelson_mcvaugh_first_8_spin_2000", |b| {
+        b.iter(|| {
+            black_box(
+                first_damped_eigenvalues(&nm, 2000.0, 8, 1000.0, 1e7).expect("eigenvalues"),
+            )
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, damped);
+criterion_main!(benches);
