@@ -31,9 +31,7 @@ fn damped(c: &mut Criterion) {
     });
     g.bench_function("nelson_mcvaugh_first_8_spin_2000", |b| {
         b.iter(|| {
-            black_box(
-                first_damped_eigenvalues(&nm, 2000.0, 8, 1000.0, 1e7).expect("eigenvalues"),
-            )
+            black_box(first_damped_eigenvalues(&nm, 2000.0, 8, 1000.0, 1e7).expect("eigenvalues"))
         })
     });
     g.finish();

@@ -3,13 +3,11 @@
 //! state-space finite-element model (`reference::fe::damped_eigenvalues`).
 
 use dsm_runtime::reference::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
+use dsm_runtime::solvers::damped::contour::{winding_number, Rectangle};
 use dsm_runtime::solvers::damped::{
     damped_eigenvalues, stability_map, DampedRegion, DampedStiffness,
 };
-use dsm_runtime::solvers::damped::contour::{winding_number, Rectangle};
-use dsm_runtime::{
-    Bearing, BearingCoefficients, Disk, Material, Rotor, ShaftElement, BeamTheory,
-};
+use dsm_runtime::{Bearing, BearingCoefficients, Rotor};
 use num_complex::Complex64;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -45,7 +43,10 @@ fn kikuchi_damped_whirl_matches_the_40_digit_reference() {
             .collect();
         let sol = damped_eigenvalues(&rotor, spin, &DampedRegion::up_to(1700.0)).unwrap();
         let got: Vec<Complex64> = sol.eigenvalues.iter().map(|e| e.lambda).collect();
-        println!("spin {spin}: {got:?} (counted {}, evaluations {})", sol.counted, sol.evaluations);
+        println!(
+            "spin {spin}: {got:?} (counted {}, evaluations {})",
+            sol.counted, sol.evaluations
+        );
         assert!(got.len() >= expect.len(), "spin {spin}: {got:?}");
         for (g, e) in got.iter().zip(&expect) {
             let err = (g - e).norm() / e.norm();
@@ -76,7 +77,11 @@ fn cross_coupled() -> Rotor {
 
 fn fe_first(rotor: &Rotor, spin: f64, n: usize) -> Vec<Complex64> {
     let model = FeModel::new(rotor, &Mesh::Uniform(12)).unwrap();
-    fe_damped(&model, spin).unwrap().into_iter().take(n).collect()
+    fe_damped(&model, spin)
+        .unwrap()
+        .into_iter()
+        .take(n)
+        .collect()
 }
 
 #[test]
@@ -134,7 +139,11 @@ fn isotropic_rotor_at_rest_has_double_eigenvalues() {
     let fe = fe_first(&rotor, 0.0, 2 * sol.eigenvalues.len());
     for (i, e) in sol.eigenvalues.iter().enumerate() {
         for f in &fe[2 * i..2 * i + 2] {
-            assert!((e.lambda - f).norm() / f.norm() < 2e-6, "{} vs {f}", e.lambda);
+            assert!(
+                (e.lambda - f).norm() / f.norm() < 2e-6,
+                "{} vs {f}",
+                e.lambda
+            );
         }
     }
 }
@@ -165,13 +174,73 @@ fn cross_coupled_rotor_onset_speed_matches_fe() {
     }
     let fe = 0.5 * (lo + hi);
     println!("onset DSM {} FE {fe} lambda {}", onset.spin, onset.lambda);
-    assert!((onset.spin - fe).abs() / fe < 1e-5, "{} vs FE {fe}", onset.spin);
+    assert!(
+        (onset.spin - fe).abs() / fe < 1e-5,
+        "{} vs FE {fe}",
+        onset.spin
+    );
     // The crossing mode whirls forward.
-    let unstable = map.points.iter().find(|p| p.min_log_decrement() < 0.0).unwrap();
+    let unstable = map
+        .points
+        .iter()
+        .find(|p| p.min_log_decrement() < 0.0)
+        .unwrap();
     let worst = unstable
         .eigenvalues
         .iter()
         .min_by(|a, b| a.log_decrement().total_cmp(&b.log_decrement()))
         .unwrap();
     assert_eq!(worst.mode.whirl().name(), "forward");
+}
+
+#[test]
+fn mode_inside_an_element_equals_the_node_of_the_split_rotor() {
+    // Splitting element 2 at its middle is the same rotor with one more node (exact in the
+    // dynamic stiffness method): the interior shape there must be that node's amplitude.
+    let rotor = kikuchi();
+    let mut split = rotor.clone();
+    let mut half = split.elements[2].clone();
+    half.length *= 0.5;
+    split.elements[2] = half.clone();
+    split.elements.insert(3, half.clone());
+    for d in split.disks.iter_mut() {
+        if d.node > 2 {
+            d.node += 1;
+        }
+    }
+    for b in split.bearings.iter_mut() {
+        if b.node > 2 {
+            b.node += 1;
+        }
+    }
+    for u in split.unbalances.iter_mut() {
+        if u.node > 2 {
+            u.node += 1;
+        }
+    }
+    let region = DampedRegion::up_to(1000.0);
+    let a = damped_eigenvalues(&rotor, 1000.0, &region).unwrap();
+    let b = damped_eigenvalues(&split, 1000.0, &region).unwrap();
+    assert_eq!(a.eigenvalues.len(), b.eigenvalues.len());
+    for (ea, eb) in a.eigenvalues.iter().zip(&b.eigenvalues) {
+        assert!((ea.lambda - eb.lambda).norm() < 1e-11 * ea.lambda.norm());
+        let inside = ea.mode.in_element(&rotor, 2, half.length).unwrap();
+        let node = &eb.mode.nodes[3];
+        // Same normalisation on both: divide by the x amplitude at disk 1 (node 2).
+        let (ra, rb) = (ea.mode.nodes[2].x, eb.mode.nodes[2].x);
+        for (p, q) in [
+            (inside.x, node.x),
+            (inside.y, node.y),
+            (inside.slope_x, node.slope_x),
+        ] {
+            assert!(
+                (p / ra - q / rb).norm() < 1e-8,
+                "{} : {} vs {}",
+                ea.lambda,
+                p / ra,
+                q / rb
+            );
+        }
+        assert!((ea.mode.forward_fraction() - eb.mode.forward_fraction()).abs() < 0.05);
+    }
 }

@@ -31,7 +31,12 @@ pub struct DampedArgs {
     #[arg(long, value_name = "N")]
     pub count: Option<usize>,
     /// Every eigenvalue with damped frequency up to F [rad/s] (damping ratio above -0.5).
-    #[arg(long, visible_alias = "max", value_name = "F", allow_negative_numbers = true)]
+    #[arg(
+        long,
+        visible_alias = "max",
+        value_name = "F",
+        allow_negative_numbers = true
+    )]
     pub max_frequency: Option<f64>,
     /// Override the beam theory of every element.
     #[arg(long, value_name = "THEORY")]
@@ -157,7 +162,10 @@ mod tests {
     }
 
     fn kikuchi() -> String {
-        format!("{}/rotors/kikuchi-three-disk.toml", env!("CARGO_MANIFEST_DIR"))
+        format!(
+            "{}/rotors/kikuchi-three-disk.toml",
+            env!("CARGO_MANIFEST_DIR")
+        )
     }
 
     #[test]
@@ -177,7 +185,10 @@ mod tests {
         ];
         for (i, (e, x)) in list.iter().zip(expect).enumerate() {
             assert_eq!(e["index"].as_u64(), Some(i as u64 + 1));
-            let (re, im) = (e["lambda"][0].as_f64().unwrap(), e["lambda"][1].as_f64().unwrap());
+            let (re, im) = (
+                e["lambda"][0].as_f64().unwrap(),
+                e["lambda"][1].as_f64().unwrap(),
+            );
             assert!((re / x.0 - 1.0).abs() < 1e-9 && (im / x.1 - 1.0).abs() < 1e-8);
             assert_eq!(e["frequency"].as_f64(), Some(re));
             assert_eq!(e["growth"].as_f64(), Some(-im));
@@ -194,8 +205,20 @@ mod tests {
         assert!(parse(&[&kikuchi(), "--spin", "1", "--count", "2", "--max", "9"]).is_err());
         for argv in [
             vec![kikuchi(), "--spin".into(), "inf".into()],
-            vec![kikuchi(), "--spin".into(), "0".into(), "--max".into(), "-5".into()],
-            vec![kikuchi(), "--spin".into(), "0".into(), "--count".into(), "0".into()],
+            vec![
+                kikuchi(),
+                "--spin".into(),
+                "0".into(),
+                "--max".into(),
+                "-5".into(),
+            ],
+            vec![
+                kikuchi(),
+                "--spin".into(),
+                "0".into(),
+                "--count".into(),
+                "0".into(),
+            ],
         ] {
             let argv: Vec<&str> = argv.iter().map(String::as_str).collect();
             let e = run(&parse(&argv).unwrap(), &mut Vec::new()).unwrap_err();

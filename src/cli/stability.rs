@@ -109,7 +109,12 @@ fn text(rotor: &Rotor, map: &StabilityMap, out: &mut impl Write) -> Result<(), C
     for p in &map.points {
         write!(out, "spin {:>12.4}:", p.spin)?;
         for e in &p.eigenvalues {
-            write!(out, "  {:>10.3} / {:>9.5}", e.frequency(), e.log_decrement())?;
+            write!(
+                out,
+                "  {:>10.3} / {:>9.5}",
+                e.frequency(),
+                e.log_decrement()
+            )?;
         }
         writeln!(out)?;
     }
@@ -133,7 +138,10 @@ mod tests {
     }
 
     fn kikuchi() -> String {
-        format!("{}/rotors/kikuchi-three-disk.toml", env!("CARGO_MANIFEST_DIR"))
+        format!(
+            "{}/rotors/kikuchi-three-disk.toml",
+            env!("CARGO_MANIFEST_DIR")
+        )
     }
 
     #[test]
@@ -179,7 +187,14 @@ mod tests {
         .unwrap_err();
         assert_eq!(e.exit_code(), 2);
         let e = run(
-            &parse(&[&kikuchi(), "--spins", "0:100:2", "--svg", "/nonexistent/dir/x.svg"]).unwrap(),
+            &parse(&[
+                &kikuchi(),
+                "--spins",
+                "0:100:2",
+                "--svg",
+                "/nonexistent/dir/x.svg",
+            ])
+            .unwrap(),
             &mut Vec::new(),
         )
         .unwrap_err();

@@ -18,7 +18,12 @@ const PALETTE: [RGBColor; 6] = [
 /// The curves: for mode index `i` (ascending damped frequency at each spin), the points
 /// `(spin, log decrement)` [rad/s, -].
 pub fn curves(map: &StabilityMap) -> Vec<Vec<(f64, f64)>> {
-    let n = map.points.iter().map(|p| p.eigenvalues.len()).max().unwrap_or(0);
+    let n = map
+        .points
+        .iter()
+        .map(|p| p.eigenvalues.len())
+        .max()
+        .unwrap_or(0);
     (0..n)
         .map(|i| {
             map.points

@@ -253,7 +253,10 @@ pub fn k4_complex_reference(
     let rho = r * (l2 / s.ej);
     let t = transfer(beta, gamma, rho);
     let blk = |r0: usize, c0: usize| -> [[Complex64; 2]; 2] {
-        [[t[r0][c0], t[r0][c0 + 1]], [t[r0 + 1][c0], t[r0 + 1][c0 + 1]]]
+        [
+            [t[r0][c0], t[r0][c0 + 1]],
+            [t[r0 + 1][c0], t[r0 + 1][c0 + 1]],
+        ]
     };
     let (a, b, cc, d) = (blk(0, 0), blk(0, 2), blk(2, 0), blk(2, 2));
     let nan = Complex64::new(f64::NAN, f64::NAN);

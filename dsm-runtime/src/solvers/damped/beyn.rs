@@ -55,6 +55,7 @@ pub fn random_block(k: &DampedStiffness, l: usize, seed: u64) -> DMatrix<Complex
     })
 }
 
+#[allow(clippy::too_many_arguments)]
 fn eval_panel(
     k: &mut DampedStiffness,
     rect: &Rectangle,
@@ -161,8 +162,26 @@ pub fn moments(
         for p in panels {
             if p.err > share && next.len() + 2 <= 2 * max_panels {
                 let m = 0.5 * (p.t0 + p.t1);
-                next.push(eval_panel(k, rect, v, p.edge, p.t0, m, &mut phases, &mut work)?);
-                next.push(eval_panel(k, rect, v, p.edge, m, p.t1, &mut phases, &mut work)?);
+                next.push(eval_panel(
+                    k,
+                    rect,
+                    v,
+                    p.edge,
+                    p.t0,
+                    m,
+                    &mut phases,
+                    &mut work,
+                )?);
+                next.push(eval_panel(
+                    k,
+                    rect,
+                    v,
+                    p.edge,
+                    m,
+                    p.t1,
+                    &mut phases,
+                    &mut work,
+                )?);
             } else {
                 next.push(p);
             }

@@ -66,14 +66,8 @@ impl Rectangle {
     /// The two halves at real part `re` [rad/s].
     pub fn split_at(&self, re: f64) -> (Rectangle, Rectangle) {
         (
-            Rectangle {
-                re_hi: re,
-                ..*self
-            },
-            Rectangle {
-                re_lo: re,
-                ..*self
-            },
+            Rectangle { re_hi: re, ..*self },
+            Rectangle { re_lo: re, ..*self },
         )
     }
 }
@@ -176,11 +170,16 @@ pub(crate) fn winding_number_sampled(
     min_per_edge: usize,
 ) -> Result<usize, DampedError> {
     let n = corners.len();
-    let perimeter: f64 = (0..n).map(|e| (corners[(e + 1) % n] - corners[e]).norm()).sum();
+    let perimeter: f64 = (0..n)
+        .map(|e| (corners[(e + 1) % n] - corners[e]).norm())
+        .sum();
     let scale = corners.iter().fold(0.0f64, |m, z| m.max(z.norm()));
     // A floor of MIN_PER_EDGE points an edge, so that no edge is judged from its ends alone.
     for e in 0..n {
-        let have = points.iter().filter(|p| p.s >= e as f64 && p.s < (e + 1) as f64).count();
+        let have = points
+            .iter()
+            .filter(|p| p.s >= e as f64 && p.s < (e + 1) as f64)
+            .count();
         if have >= min_per_edge {
             continue;
         }
@@ -281,7 +280,11 @@ mod tests {
     fn gauss_kronrod_integrates_polynomials_exactly() {
         let nodes = gk15();
         for p in 0..=22 {
-            let exact = if p % 2 == 0 { 2.0 / (p as f64 + 1.0) } else { 0.0 };
+            let exact = if p % 2 == 0 {
+                2.0 / (p as f64 + 1.0)
+            } else {
+                0.0
+            };
             let k: f64 = nodes.iter().map(|&(x, w, _)| w * x.powi(p)).sum();
             assert!((k - exact).abs() < 1e-14, "Kronrod degree {p}: {k}");
             if p <= 13 {

@@ -152,13 +152,8 @@ impl Search<'_, '_> {
         let l = BLOCK.min(free).max(1);
         let seed = self.next_seed();
         let v = random_block(self.k, l, seed);
-        let e0 = self.k.evaluations();
         let mom = moments(self.k, &rect, &v, QUAD_TOL, 256)?;
-        let e1 = self.k.evaluations();
         let m = winding_number_sampled(self.k, &rect.corners(), mom.phases.clone(), 0)?;
-        if std::env::var("DSM_TRACE").is_ok() {
-            eprintln!("rect {rect:?}: moments {} phase {} m {m}", e1 - e0, self.k.evaluations() - e1);
-        }
         if m == 0 {
             return Ok(());
         }
@@ -188,8 +183,11 @@ impl Search<'_, '_> {
                     roots.push(r);
                 }
             }
-            let e2 = self.k.evaluations();
-            let inside: Vec<Complex64> = roots.iter().copied().filter(|r| rect.contains(*r)).collect();
+            let inside: Vec<Complex64> = roots
+                .iter()
+                .copied()
+                .filter(|r| rect.contains(*r))
+                .collect();
             // Every polished root is a zero of the bordered function, hence an eigenvalue of
             // multiplicity at least one: as many distinct ones as counted are all simple.
             let total = if inside.len() == m {
@@ -197,9 +195,6 @@ impl Search<'_, '_> {
             } else {
                 self.multiplicities(&rect, &roots)?
             };
-            if std::env::var("DSM_TRACE").is_ok() {
-                eprintln!("  attempt {attempt}: roots {} multiplicity evals {} total {}", roots.len(), self.k.evaluations() - e2, self.k.evaluations());
-            }
             if total.iter().map(|x| x.1).sum::<usize>() == m {
                 self.found.extend(total);
                 self.counted += m;
@@ -207,7 +202,11 @@ impl Search<'_, '_> {
             }
         }
         if depth >= MAX_DEPTH {
-            let found = self.multiplicities(&rect, &roots)?.iter().map(|x| x.1).sum();
+            let found = self
+                .multiplicities(&rect, &roots)?
+                .iter()
+                .map(|x| x.1)
+                .sum();
             return Err(DampedError::Incomplete {
                 counted: m,
                 found,
@@ -248,7 +247,12 @@ impl Search<'_, '_> {
     }
 
     /// Splits `rect` in two at a real part far from the known `roots` and searches both.
-    fn split(&mut self, rect: Rectangle, depth: usize, roots: &[Complex64]) -> Result<(), DampedError> {
+    fn split(
+        &mut self,
+        rect: Rectangle,
+        depth: usize,
+        roots: &[Complex64],
+    ) -> Result<(), DampedError> {
         let width = rect.re_hi - rect.re_lo;
         let mid = 0.5 * (rect.re_lo + rect.re_hi);
         let mut best = (mid, -1.0);

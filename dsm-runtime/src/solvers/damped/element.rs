@@ -13,7 +13,12 @@ use num_complex::Complex64;
 /// [rad/s] (motion `exp(i lambda t)`) at spin `omega` [rad/s], with `Kb = Kf(-lambda)`
 /// continued analytically. Non-finite entries exactly at an element pole.
 #[inline]
-pub fn k8(theory: BeamTheory, s: &SectionConstants, lambda: Complex64, omega: f64) -> ElementMatrix8 {
+pub fn k8(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: Complex64,
+    omega: f64,
+) -> ElementMatrix8 {
     // SWAP: kernels::k8_complex
     crate::reference::complex_element::k8_complex_reference(theory, s, lambda, omega)
 }

@@ -21,8 +21,8 @@
 
 pub mod beyn;
 pub mod contour;
-pub mod element;
 mod eigenvalues;
+pub mod element;
 mod error;
 mod mode;
 pub mod polish;

@@ -75,7 +75,10 @@ impl DampedMode {
     /// [-] (1 pure forward, 0 pure backward).
     pub fn forward_fraction(&self) -> f64 {
         let (f, b) = self.nodes.iter().fold((0.0, 0.0), |(f, b), n| {
-            (f + n.orbit.forward.norm_sqr(), b + n.orbit.backward.norm_sqr())
+            (
+                f + n.orbit.forward.norm_sqr(),
+                b + n.orbit.backward.norm_sqr(),
+            )
         });
         if f + b == 0.0 {
             0.5
@@ -115,7 +118,10 @@ impl DampedMode {
             });
         }
         let (left, right) = (&self.nodes[element], &self.nodes[element + 1]);
-        let at = |n: &NodeResponse| NodeResponse { node: element, ..*n };
+        let at = |n: &NodeResponse| NodeResponse {
+            node: element,
+            ..*n
+        };
         if s == 0.0 {
             return Ok(at(left));
         }

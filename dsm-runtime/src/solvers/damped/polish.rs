@@ -108,5 +108,8 @@ pub fn polish(
 /// Generic border vectors `(b, c)` for [`polish`] (zero on fixed DOFs).
 pub fn border(k: &DampedStiffness, seed: u64) -> (Vec<Complex64>, Vec<Complex64>) {
     let v: DMatrix<Complex64> = super::beyn::random_block(k, 2, seed);
-    (v.column(0).iter().copied().collect(), v.column(1).iter().copied().collect())
+    (
+        v.column(0).iter().copied().collect(),
+        v.column(1).iter().copied().collect(),
+    )
 }

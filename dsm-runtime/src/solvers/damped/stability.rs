@@ -157,10 +157,7 @@ fn locate_onset(
     let (bv, cv) = border(&k, 0xB0BD);
     let guess = la + (lb - la) * ((z.x - a.spin) / (b.spin - a.spin));
     let lambda = polish(&mut k, guess, &[], &bv, &cv)?;
-    Ok(Onset {
-        spin: z.x,
-        lambda,
-    })
+    Ok(Onset { spin: z.x, lambda })
 }
 
 /// The onset speed of instability [rad/s] in `[from, to]` scanning `steps` equal intervals

@@ -90,8 +90,16 @@ impl<'r> DampedStiffness<'r> {
         Ok(DampedStiffness {
             rotor,
             spin,
-            sections: rotor.elements.iter().map(|e| e.section_constants()).collect(),
-            bearings: rotor.bearings.iter().map(|b| (b.node, b.at(spin))).collect(),
+            sections: rotor
+                .elements
+                .iter()
+                .map(|e| e.section_constants())
+                .collect(),
+            bearings: rotor
+                .bearings
+                .iter()
+                .map(|b| (b.node, b.at(spin)))
+                .collect(),
             k: BlockTridiagonal::zeros(nodes),
             lu: BandLu::new::<DOFS>(nodes),
             fixed,
@@ -154,7 +162,10 @@ impl<'r> DampedStiffness<'r> {
         let mut log10_abs = 0.0;
         for (e, (el, s)) in self.rotor.elements.iter().zip(&self.sections).enumerate() {
             let k = element::k8(el.theory, s, lambda, omega);
-            if k.iter().flatten().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
+            if k.iter()
+                .flatten()
+                .any(|v| !(v.re.is_finite() && v.im.is_finite()))
+            {
                 return Err(DampedError::NonFinite { element: e, lambda });
             }
             let mut c: Block<4> = [[Complex64::new(0.0, 0.0); 4]; 4];
@@ -178,10 +189,7 @@ impl<'r> DampedStiffness<'r> {
                 }
             }
         }
-        self.coupling = PoleFree {
-            phase,
-            log10_abs,
-        };
+        self.coupling = PoleFree { phase, log10_abs };
         let i = Complex64::i();
         let l2 = lambda * lambda;
         for d in &self.rotor.disks {
@@ -246,6 +254,8 @@ impl<'r> DampedStiffness<'r> {
 /// `det` of a 4x4 complex matrix as `(phase, log10 |det|)` by Gaussian elimination with
 /// partial pivoting. An exactly singular block (never the case for a coupling block) gives
 /// `log10 = -inf`.
+// Index loops mirror the elimination formulas.
+#[allow(clippy::needless_range_loop)]
 fn det4(mut a: Block<4>) -> (Complex64, f64) {
     let mut phase = Complex64::new(1.0, 0.0);
     let mut log10 = 0.0;
