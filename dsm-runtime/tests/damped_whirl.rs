@@ -199,10 +199,10 @@ fn mode_inside_an_element_equals_the_node_of_the_split_rotor() {
     // dynamic stiffness method): the interior shape there must be that node's amplitude.
     let rotor = kikuchi();
     let mut split = rotor.clone();
-    let mut half = split.elements[2].clone();
+    let mut half = split.elements[2];
     half.length *= 0.5;
-    split.elements[2] = half.clone();
-    split.elements.insert(3, half.clone());
+    split.elements[2] = half;
+    split.elements.insert(3, half);
     for d in split.disks.iter_mut() {
         if d.node > 2 {
             d.node += 1;
