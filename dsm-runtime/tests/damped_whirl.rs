@@ -155,6 +155,17 @@ fn cross_coupled_rotor_onset_speed_matches_fe() {
     let map = stability_map(&rotor, &spins, 4).unwrap();
     let onset = map.onset.expect("the cross-coupled rotor goes unstable");
     assert!(onset.lambda.im.abs() < 1e-9 * onset.lambda.norm());
+    // Located to 1e-9 relative: the least decay rate changes sign across onset (1 -+ 1e-9).
+    let least_dsm = |spin: f64| {
+        damped_eigenvalues(&rotor, spin, &DampedRegion::up_to(1000.0))
+            .unwrap()
+            .eigenvalues
+            .iter()
+            .map(|e| e.lambda.im)
+            .fold(f64::INFINITY, f64::min)
+    };
+    assert!(least_dsm(onset.spin * (1.0 - 1e-9)) > 0.0);
+    assert!(least_dsm(onset.spin * (1.0 + 1e-9)) < 0.0);
     // FE onset by bisection on the sign of the least decay rate.
     let least = |spin: f64| {
         fe_first(&rotor, spin, 8)
