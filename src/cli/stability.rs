@@ -178,6 +178,23 @@ mod tests {
     }
 
     #[test]
+    fn onset_of_the_cross_coupled_example() {
+        let file = format!(
+            "{}/rotors/kikuchi-cross-coupled.toml",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let args = parse(&[&file, "--spins", "0:1000:5", "--modes", "2", "--json"]).unwrap();
+        let mut out = Vec::new();
+        run(&args, &mut out).unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+        // dsm-runtime/tests/damped_whirl.rs checks this rotor's onset against FE bisection.
+        let spin = v["onset"]["spin"].as_f64().unwrap();
+        assert!((spin - 532.9).abs() < 0.1, "{spin}");
+        let lam = v["onset"]["lambda"].as_array().unwrap();
+        assert!(lam[1].as_f64().unwrap().abs() < 1e-9 * lam[0].as_f64().unwrap());
+    }
+
+    #[test]
     fn bad_input_is_exit_code_2() {
         assert!(parse(&[&kikuchi(), "--spins", "0:1"]).is_err());
         let e = run(
