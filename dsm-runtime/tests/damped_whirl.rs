@@ -1,0 +1,257 @@
+//! Damped whirl eigenvalues by the dynamic stiffness method against independent references:
+//! the 40-digit DSM values of `shared/reference/kikuchi_fig6.json` and the converged
+//! state-space finite-element model (`reference::fe::damped_eigenvalues`).
+
+use dsm_runtime::reference::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
+use dsm_runtime::solvers::damped::contour::{winding_number, Rectangle};
+use dsm_runtime::solvers::damped::{
+    damped_eigenvalues, stability_map, DampedRegion, DampedStiffness,
+};
+use dsm_runtime::{Bearing, BearingCoefficients, Rotor};
+use num_complex::Complex64;
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+
+fn shared(sub: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .ancestors()
+        .map(|a| a.join("shared").join(sub))
+        .find(|p| p.exists())
+        .expect("shared/ next to the workspace")
+}
+
+fn reference(file: &str) -> Value {
+    let text = std::fs::read_to_string(shared("reference").join(file)).expect("reference file");
+    serde_json::from_str(&text).expect("valid json")
+}
+
+fn kikuchi() -> Rotor {
+    Rotor::from_file(shared("rotors").join("kikuchi-three-disk.toml")).expect("rotor file")
+}
+
+#[test]
+fn kikuchi_damped_whirl_matches_the_40_digit_reference() {
+    let r = reference("kikuchi_fig6.json");
+    let rotor = kikuchi();
+    for case in r["damped_whirl"].as_array().unwrap() {
+        let spin = case["spin"].as_f64().unwrap();
+        let expect: Vec<Complex64> = case["lam"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| Complex64::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+            .collect();
+        let sol = damped_eigenvalues(&rotor, spin, &DampedRegion::up_to(1700.0)).unwrap();
+        let got: Vec<Complex64> = sol.eigenvalues.iter().map(|e| e.lambda).collect();
+        println!(
+            "spin {spin}: {got:?} (counted {}, evaluations {})",
+            sol.counted, sol.evaluations
+        );
+        assert!(got.len() >= expect.len(), "spin {spin}: {got:?}");
+        for (g, e) in got.iter().zip(&expect) {
+            let err = (g - e).norm() / e.norm();
+            assert!(err < 1e-9, "spin {spin}: {g} vs {e}: {err:e}");
+        }
+    }
+}
+
+/// The Kikuchi shaft and disks on isotropic bearings with speed-proportional cross-coupled
+/// stiffness (`kxy = -kyx = q spin`), which destabilises forward whirl above some speed.
+fn cross_coupled() -> Rotor {
+    let mut rotor = kikuchi();
+    let at = |q: f64| BearingCoefficients {
+        kxx: 1.0e7,
+        kyy: 1.0e7,
+        kxy: q,
+        kyx: -q,
+        cxx: 500.0,
+        cyy: 500.0,
+        ..Default::default()
+    };
+    rotor.bearings = [1, 5]
+        .iter()
+        .map(|&n| Bearing::table(n, vec![0.0, 4000.0], vec![at(0.0), at(1.0e6)]).unwrap())
+        .collect();
+    rotor
+}
+
+fn fe_first(rotor: &Rotor, spin: f64, n: usize) -> Vec<Complex64> {
+    let model = FeModel::new(rotor, &Mesh::Uniform(12)).unwrap();
+    fe_damped(&model, spin)
+        .unwrap()
+        .into_iter()
+        .take(n)
+        .collect()
+}
+
+#[test]
+fn kikuchi_damped_whirl_matches_the_converged_fe_model() {
+    let rotor = kikuchi();
+    for spin in [0.0, 1500.0] {
+        let sol = damped_eigenvalues(&rotor, spin, &DampedRegion::up_to(1600.0)).unwrap();
+        let fe = fe_first(&rotor, spin, sol.eigenvalues.len());
+        for (e, f) in sol.eigenvalues.iter().zip(&fe) {
+            let err = (e.lambda - f).norm() / f.norm();
+            assert!(err < 2e-6, "spin {spin}: {} vs FE {f}: {err:e}", e.lambda);
+        }
+    }
+}
+
+#[test]
+fn argument_principle_count_equals_the_eigenvalues_found() {
+    let rotor = cross_coupled();
+    for spin in [0.0, 3000.0] {
+        let region = DampedRegion::up_to(1500.0);
+        let sol = damped_eigenvalues(&rotor, spin, &region).unwrap();
+        // An independent count on exactly the region's rectangle.
+        let mut k = DampedStiffness::new(&rotor, spin).unwrap();
+        let rect = Rectangle {
+            re_lo: region.min_frequency,
+            re_hi: region.max_frequency,
+            im_lo: -region.max_growth,
+            im_hi: region.max_decay,
+        };
+        let m = winding_number(&mut k, &rect.corners(), Vec::new()).unwrap();
+        let found: usize = sol.eigenvalues.iter().map(|e| e.multiplicity).sum();
+        assert_eq!(m, found, "spin {spin}");
+        assert!(found >= 4);
+    }
+}
+
+#[test]
+fn isotropic_rotor_at_rest_has_double_eigenvalues() {
+    let mut rotor = cross_coupled();
+    for b in rotor.bearings.iter_mut() {
+        let c = BearingCoefficients {
+            kxx: 1.0e7,
+            kyy: 1.0e7,
+            cxx: 500.0,
+            cyy: 500.0,
+            ..Default::default()
+        };
+        *b = Bearing::constant(b.node, c).unwrap();
+    }
+    let sol = damped_eigenvalues(&rotor, 0.0, &DampedRegion::up_to(1000.0)).unwrap();
+    assert!(!sol.eigenvalues.is_empty());
+    for e in &sol.eigenvalues {
+        assert_eq!(e.multiplicity, 2, "{}", e.lambda);
+    }
+    let fe = fe_first(&rotor, 0.0, 2 * sol.eigenvalues.len());
+    for (i, e) in sol.eigenvalues.iter().enumerate() {
+        for f in &fe[2 * i..2 * i + 2] {
+            assert!(
+                (e.lambda - f).norm() / f.norm() < 2e-6,
+                "{} vs {f}",
+                e.lambda
+            );
+        }
+    }
+}
+
+#[test]
+fn cross_coupled_rotor_onset_speed_matches_fe() {
+    let rotor = cross_coupled();
+    let spins: Vec<f64> = (0..=8).map(|i| 500.0 * i as f64).collect();
+    let map = stability_map(&rotor, &spins, 4).unwrap();
+    let onset = map.onset.expect("the cross-coupled rotor goes unstable");
+    assert!(onset.lambda.im.abs() < 1e-9 * onset.lambda.norm());
+    // Located to 1e-9 relative: the least decay rate changes sign across onset (1 -+ 1e-9).
+    let least_dsm = |spin: f64| {
+        damped_eigenvalues(&rotor, spin, &DampedRegion::up_to(1000.0))
+            .unwrap()
+            .eigenvalues
+            .iter()
+            .map(|e| e.lambda.im)
+            .fold(f64::INFINITY, f64::min)
+    };
+    assert!(least_dsm(onset.spin * (1.0 - 1e-9)) > 0.0);
+    assert!(least_dsm(onset.spin * (1.0 + 1e-9)) < 0.0);
+    // FE onset by bisection on the sign of the least decay rate.
+    let least = |spin: f64| {
+        fe_first(&rotor, spin, 8)
+            .iter()
+            .map(|l| l.im)
+            .fold(f64::INFINITY, f64::min)
+    };
+    let (mut lo, mut hi) = (onset.spin * 0.98, onset.spin * 1.02);
+    assert!(least(lo) > 0.0 && least(hi) < 0.0);
+    for _ in 0..14 {
+        let mid = 0.5 * (lo + hi);
+        if least(mid) > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let fe = 0.5 * (lo + hi);
+    println!("onset DSM {} FE {fe} lambda {}", onset.spin, onset.lambda);
+    assert!(
+        (onset.spin - fe).abs() / fe < 1e-5,
+        "{} vs FE {fe}",
+        onset.spin
+    );
+    // The crossing mode whirls forward.
+    let unstable = map
+        .points
+        .iter()
+        .find(|p| p.min_log_decrement() < 0.0)
+        .unwrap();
+    let worst = unstable
+        .eigenvalues
+        .iter()
+        .min_by(|a, b| a.log_decrement().total_cmp(&b.log_decrement()))
+        .unwrap();
+    assert_eq!(worst.mode.whirl().name(), "forward");
+}
+
+#[test]
+fn mode_inside_an_element_equals_the_node_of_the_split_rotor() {
+    // Splitting element 2 at its middle is the same rotor with one more node (exact in the
+    // dynamic stiffness method): the interior shape there must be that node's amplitude.
+    let rotor = kikuchi();
+    let mut split = rotor.clone();
+    let mut half = split.elements[2];
+    half.length *= 0.5;
+    split.elements[2] = half;
+    split.elements.insert(3, half);
+    for d in split.disks.iter_mut() {
+        if d.node > 2 {
+            d.node += 1;
+        }
+    }
+    for b in split.bearings.iter_mut() {
+        if b.node > 2 {
+            b.node += 1;
+        }
+    }
+    for u in split.unbalances.iter_mut() {
+        if u.node > 2 {
+            u.node += 1;
+        }
+    }
+    let region = DampedRegion::up_to(1000.0);
+    let a = damped_eigenvalues(&rotor, 1000.0, &region).unwrap();
+    let b = damped_eigenvalues(&split, 1000.0, &region).unwrap();
+    assert_eq!(a.eigenvalues.len(), b.eigenvalues.len());
+    for (ea, eb) in a.eigenvalues.iter().zip(&b.eigenvalues) {
+        assert!((ea.lambda - eb.lambda).norm() < 1e-11 * ea.lambda.norm());
+        let inside = ea.mode.in_element(&rotor, 2, half.length).unwrap();
+        let node = &eb.mode.nodes[3];
+        // Same normalisation on both: divide by the x amplitude at disk 1 (node 2).
+        let (ra, rb) = (ea.mode.nodes[2].x, eb.mode.nodes[2].x);
+        for (p, q) in [
+            (inside.x, node.x),
+            (inside.y, node.y),
+            (inside.slope_x, node.slope_x),
+        ] {
+            assert!(
+                (p / ra - q / rb).norm() < 1e-8,
+                "{} : {} vs {}",
+                ea.lambda,
+                p / ra,
+                q / rb
+            );
+        }
+        assert!((ea.mode.forward_fraction() - eb.mode.forward_fraction()).abs() < 0.05);
+    }
+}
