@@ -5,7 +5,11 @@ fn main() {
     let path = std::env::args().nth(1).unwrap();
     let r = Rotor::from_file(&path).unwrap();
     let mut s = Sweeper::new(&r).unwrap();
-    let n = 20000;
+    // Optional point count (small under callgrind).
+    let n: usize = std::env::args()
+        .nth(2)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(20000);
     let t = std::time::Instant::now();
     let mut acc = 0.0;
     for i in 0..n {

@@ -1,6 +1,7 @@
 //! Assembly of the global dynamic stiffness matrix of a rotor (THEORY.md sections 4 and 5).
 
 use super::block_tridiagonal::{Block, BlockTridiagonal};
+use super::distinct_elements::ElementCache;
 use super::error::AssemblyError;
 use crate::kernels;
 use crate::model::{Rotor, SupportKind};
@@ -40,18 +41,6 @@ impl Form {
     }
 }
 
-/// How one element's local DOF maps onto (end node 0 or 1, node-local DOF) in block form.
-/// The 8x8 kernel orders its DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`; nodes use `(X, a, Y, b)`.
-const PLANE_MAP: [(usize, usize); 8] = [
-    (0, 0),
-    (0, 1),
-    (1, 0),
-    (1, 1),
-    (0, 2),
-    (0, 3),
-    (1, 2),
-    (1, 3),
-];
 /// The 4x4 kernel orders its DOFs `(Z0, Psi0, Z1, Psi1)`; nodes use `(Z, Psi)`.
 const COMPLEX_MAP: [(usize, usize); 4] = [(0, 0), (0, 1), (1, 0), (1, 1)];
 
@@ -131,8 +120,38 @@ pub fn assemble_complex(
                 omega,
             });
         }
-        scatter(a, e, &COMPLEX_MAP, |p, q| Complex64::new(k[p][q], 0.0));
+        scatter_complex(a, e, &k);
     }
+    point_terms_complex(rotor, lambda, omega, a);
+    Ok(())
+}
+
+/// As [`assemble_complex`], with one kernel call a distinct element (`cache` made by
+/// [`ElementCache::new`] for `rotor`). Does not allocate.
+pub fn assemble_complex_cached(
+    rotor: &Rotor,
+    lambda: f64,
+    omega: f64,
+    cache: &mut ElementCache,
+    a: &mut BlockTridiagonal<2>,
+) -> Result<(), AssemblyError> {
+    check_args(rotor, lambda, omega, a.nodes())?;
+    check_cache(rotor, cache)?;
+    cache.evaluate_complex(lambda, omega)?;
+    a.set_zero();
+    for e in 0..rotor.elements.len() {
+        scatter_complex(a, e, cache.forward(e));
+    }
+    point_terms_complex(rotor, lambda, omega, a);
+    Ok(())
+}
+
+fn scatter_complex(a: &mut BlockTridiagonal<2>, e: usize, k: &kernels::ElementMatrix4) {
+    scatter(a, e, &COMPLEX_MAP, |p, q| Complex64::new(k[p][q], 0.0));
+}
+
+/// Disks, bearings and supports of the complex form.
+fn point_terms_complex(rotor: &Rotor, lambda: f64, omega: f64, a: &mut BlockTridiagonal<2>) {
     let i = Complex64::i();
     for d in &rotor.disks {
         let b = a.diag_mut(d.node);
@@ -146,7 +165,6 @@ pub fn assemble_complex(
         a.diag_mut(br.node)[0][0] += k + i * lambda * damp;
     }
     apply_supports::<2, ComplexForm>(rotor, a);
-    Ok(())
 }
 
 /// Assembles the real-plane (4 DOFs `(X, a, Y, b)` a node) matrix at whirl `lambda` [rad/s]
@@ -172,8 +190,98 @@ pub fn assemble_plane(
                 omega,
             });
         }
-        scatter(a, e, &PLANE_MAP, |p, q| k[p][q]);
+        scatter_plane(a, e, &k);
     }
+    point_terms_plane(rotor, lambda, omega, a);
+    Ok(())
+}
+
+/// As [`assemble_plane`], with one kernel call a distinct element (`cache` made by
+/// [`ElementCache::new`] for `rotor`). Does not allocate.
+pub fn assemble_plane_cached(
+    rotor: &Rotor,
+    lambda: f64,
+    omega: f64,
+    cache: &mut ElementCache,
+    a: &mut BlockTridiagonal<4>,
+) -> Result<(), AssemblyError> {
+    check_args(rotor, lambda, omega, a.nodes())?;
+    check_cache(rotor, cache)?;
+    cache.evaluate_plane(lambda, omega)?;
+    a.set_zero();
+    for e in 0..rotor.elements.len() {
+        scatter_plane_halves(a, e, cache.forward(e), cache.backward(e));
+    }
+    point_terms_plane(rotor, lambda, omega, a);
+    Ok(())
+}
+
+/// The 8x8 kernel orders its DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`; nodes use `(X, a, Y, b)`:
+/// the kernel rows of node-local DOFs 0..4 at the element's left and right node (direct
+/// indices, so the scatter has no per-entry branch).
+const PLANE_LEFT: [usize; 4] = [0, 1, 4, 5];
+const PLANE_RIGHT: [usize; 4] = [2, 3, 6, 7];
+
+fn scatter_plane(a: &mut BlockTridiagonal<4>, e: usize, k: &kernels::ElementMatrix8) {
+    let (l, r) = (PLANE_LEFT, PLANE_RIGHT);
+    let d0 = a.diag_mut(e);
+    for i in 0..4 {
+        for j in 0..4 {
+            d0[i][j] += k[l[i]][l[j]];
+        }
+    }
+    let d1 = a.diag_mut(e + 1);
+    for i in 0..4 {
+        for j in 0..4 {
+            d1[i][j] += k[r[i]][r[j]];
+        }
+    }
+    let u = a.upper_mut(e);
+    for i in 0..4 {
+        for j in 0..4 {
+            u[i][j] += k[l[i]][r[j]];
+        }
+    }
+    let lo = a.lower_mut(e);
+    for i in 0..4 {
+        for j in 0..4 {
+            lo[i][j] += k[r[i]][l[j]];
+        }
+    }
+}
+
+/// Adds the Eq. 31 matrix of element `e` straight from its forward and backward 4x4 halves
+/// (what [`kernels::k8`] builds): between node-local DOFs `(X, a)` and `(Y, b)` of the
+/// element's ends, `K_XX = K_YY = (Kf + Kb)/2` and `K_XY = -K_YX = i (Kf - Kb)/2`, with the same
+/// roundings as the kernel so the sums are bit-identical to scattering `k8`.
+fn scatter_plane_halves(
+    a: &mut BlockTridiagonal<4>,
+    e: usize,
+    kf: &kernels::ElementMatrix4,
+    kb: &kernels::ElementMatrix4,
+) {
+    // (row end, column end) of the four node blocks, as the kernel's 4x4 index offsets.
+    let add = |block: &mut Block<4>, r0: usize, c0: usize| {
+        for i in 0..2 {
+            for j in 0..2 {
+                let (f, b) = (kf[r0 + i][c0 + j], kb[r0 + i][c0 + j]);
+                let sum = 0.5 * (f + b);
+                let dif = 0.5 * (f + (-1.0 * b));
+                block[i][j] += Complex64::new(sum, 0.0);
+                block[i + 2][j + 2] += Complex64::new(sum, 0.0);
+                block[i][j + 2] += Complex64::new(0.0, dif);
+                block[i + 2][j] += Complex64::new(0.0, -dif);
+            }
+        }
+    };
+    add(a.diag_mut(e), 0, 0);
+    add(a.diag_mut(e + 1), 2, 2);
+    add(a.upper_mut(e), 0, 2);
+    add(a.lower_mut(e), 2, 0);
+}
+
+/// Disks, bearings and supports of the real-plane form.
+fn point_terms_plane(rotor: &Rotor, lambda: f64, omega: f64, a: &mut BlockTridiagonal<4>) {
     let i = Complex64::i();
     for d in &rotor.disks {
         let b = a.diag_mut(d.node);
@@ -196,6 +304,15 @@ pub fn assemble_plane(
         b[2][2] += c.kyy + i * lambda * c.cyy;
     }
     apply_supports::<4, PlaneForm>(rotor, a);
+}
+
+fn check_cache(rotor: &Rotor, cache: &ElementCache) -> Result<(), AssemblyError> {
+    if cache.element_count() != rotor.elements.len() {
+        return Err(AssemblyError::SizeMismatch {
+            expected: rotor.node_count(),
+            got: cache.element_count() + 1,
+        });
+    }
     Ok(())
 }
 

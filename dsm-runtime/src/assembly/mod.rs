@@ -7,16 +7,18 @@
 
 mod assemble;
 mod block_tridiagonal;
+mod distinct_elements;
 mod error;
 mod extended_residual;
 mod global;
 mod inertia;
 
 pub use assemble::{
-    assemble_complex, assemble_plane, is_fixed, ComplexForm, Form, Formulation, PlaneForm,
+    assemble_complex, assemble_complex_cached, assemble_plane, assemble_plane_cached, is_fixed, ComplexForm, Form, Formulation, PlaneForm,
     COMPLEX_DOFS, PLANE_DOFS,
 };
 pub use block_tridiagonal::{Block, BlockTridiagonal};
+pub use distinct_elements::ElementCache;
 pub use error::{AssemblyError, InertiaError};
 pub use global::GlobalMatrix;
 pub use inertia::Inertia;

@@ -66,16 +66,12 @@ impl<const N: usize> BlockLu<N> {
         let tiny = (N as f64) * f64::EPSILON * f64::EPSILON * scale;
         let mut s = *a.diag(0);
         for i in 0..n {
-            let (lu, perm) = lu_factor(s).ok_or(BlockPivotError { node: i })?;
-            if lu.iter().enumerate().any(|(k, row)| cabs1(row[k]) <= tiny) {
-                return Err(BlockPivotError { node: i });
-            }
-            // y_i = S_i^-1 (b_i - L_{i-1} y_{i-1})
+            // rhs = b_i - L_{i-1} y_{i-1}
             let mut rhs = [ZERO; N];
             rhs.copy_from_slice(&b[N * i..N * i + N]);
             if i > 0 {
                 let l = a.lower(i - 1);
-                let yp = self.f[i - 1].y;
+                let yp = &self.f[i - 1].y;
                 for r in 0..N {
                     let mut acc = rhs[r];
                     for c in 0..N {
@@ -84,21 +80,68 @@ impl<const N: usize> BlockLu<N> {
                     rhs[r] = acc;
                 }
             }
-            let y = lu_solve(&lu, &perm, rhs);
-            let mut x = [[ZERO; N]; N];
-            if i + 1 < n {
-                // X_i = S_i^-1 U_i, column by column; S_{i+1} = D_{i+1} - L_i X_i.
-                let u = a.upper(i);
-                for c in 0..N {
-                    let mut col = [ZERO; N];
-                    for r in 0..N {
-                        col[r] = u[r][c];
-                    }
-                    let sol = lu_solve(&lu, &perm, col);
-                    for r in 0..N {
-                        x[r][c] = sol[r];
+            let last = i + 1 == n;
+            // X_i = S_i^-1 U_i and y_i = S_i^-1 rhs together: Gaussian elimination with
+            // partial pivoting on the augmented block [S_i | U_i | rhs], all right-hand sides
+            // in one pass, with one reciprocal a pivot instead of a division an entry.
+            let mut x = if last { [[ZERO; N]; N] } else { *a.upper(i) };
+            let mut inv = [ZERO; N];
+            for k in 0..N {
+                let mut p = k;
+                let mut best = cabs1(s[k][k]);
+                for r in k + 1..N {
+                    let v = cabs1(s[r][k]);
+                    if v > best {
+                        best = v;
+                        p = r;
                     }
                 }
+                if !best.is_finite() || best <= tiny {
+                    return Err(BlockPivotError { node: i });
+                }
+                if p != k {
+                    s.swap(k, p);
+                    x.swap(k, p);
+                    rhs.swap(k, p);
+                }
+                inv[k] = Complex64::new(1.0, 0.0) / s[k][k];
+                for r in k + 1..N {
+                    let l = s[r][k] * inv[k];
+                    for c in k + 1..N {
+                        let u = s[k][c];
+                        s[r][c] -= l * u;
+                    }
+                    if !last {
+                        for c in 0..N {
+                            let u = x[k][c];
+                            x[r][c] -= l * u;
+                        }
+                    }
+                    let u = rhs[k];
+                    rhs[r] -= l * u;
+                }
+            }
+            for r in (0..N).rev() {
+                for c in r + 1..N {
+                    let u = s[r][c];
+                    if !last {
+                        for j in 0..N {
+                            let xc = x[c][j];
+                            x[r][j] -= u * xc;
+                        }
+                    }
+                    let yc = rhs[c];
+                    rhs[r] -= u * yc;
+                }
+                if !last {
+                    for j in 0..N {
+                        x[r][j] *= inv[r];
+                    }
+                }
+                rhs[r] *= inv[r];
+            }
+            if !last {
+                // S_{i+1} = D_{i+1} - L_i X_i.
                 let l = a.lower(i);
                 let d = a.diag(i + 1);
                 for r in 0..N {
@@ -111,7 +154,7 @@ impl<const N: usize> BlockLu<N> {
                     }
                 }
             }
-            self.f[i] = NodeFactor { x, y };
+            self.f[i] = NodeFactor { x, y: rhs };
         }
         // Back substitution: q_i = y_i - X_i q_{i+1}.
         b[N * (n - 1)..].copy_from_slice(&self.f[n - 1].y);
@@ -127,61 +170,6 @@ impl<const N: usize> BlockLu<N> {
         }
         Ok(())
     }
-}
-
-/// LU with partial pivoting of one block; `None` on a zero pivot.
-#[inline]
-fn lu_factor<const N: usize>(mut a: Block<N>) -> Option<(Block<N>, [usize; N])> {
-    let mut perm = [0usize; N];
-    for (k, p) in perm.iter_mut().enumerate() {
-        *p = k;
-    }
-    for k in 0..N {
-        let mut p = k;
-        let mut best = cabs1(a[k][k]);
-        for r in k + 1..N {
-            let v = cabs1(a[r][k]);
-            if v > best {
-                best = v;
-                p = r;
-            }
-        }
-        if best == 0.0 || !best.is_finite() {
-            return None;
-        }
-        a.swap(k, p);
-        perm.swap(k, p);
-        let inv = Complex64::new(1.0, 0.0) / a[k][k];
-        for r in k + 1..N {
-            let l = a[r][k] * inv;
-            a[r][k] = l;
-            for c in k + 1..N {
-                let u = a[k][c];
-                a[r][c] -= l * u;
-            }
-        }
-    }
-    Some((a, perm))
-}
-
-#[inline]
-fn lu_solve<const N: usize>(lu: &Block<N>, perm: &[usize; N], b: [Complex64; N]) -> [Complex64; N] {
-    let mut x = [ZERO; N];
-    for r in 0..N {
-        let mut acc = b[perm[r]];
-        for c in 0..r {
-            acc -= lu[r][c] * x[c];
-        }
-        x[r] = acc;
-    }
-    for r in (0..N).rev() {
-        let mut acc = x[r];
-        for c in r + 1..N {
-            acc -= lu[r][c] * x[c];
-        }
-        x[r] = acc / lu[r][r];
-    }
-    x
 }
 
 #[cfg(test)]

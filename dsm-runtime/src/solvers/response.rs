@@ -4,7 +4,10 @@
 use super::band_lu::{BandLu, LuError};
 use super::block_lu::BlockLu;
 use super::unbalance::{unbalance_loads_complex, unbalance_loads_plane};
-use crate::assembly::{assemble_complex, assemble_plane, AssemblyError, BlockTridiagonal, Form};
+use crate::assembly::{
+    assemble_complex_cached, assemble_plane_cached, AssemblyError, BlockTridiagonal, ElementCache,
+    Form,
+};
 use crate::model::{Rotor, RotorError};
 use crate::results::{response_in_element, InteriorError, NodeResponse};
 use num_complex::Complex64;
@@ -140,8 +143,7 @@ impl<const N: usize> Workspace<N> {
     /// any backward-stable solve of the assembled f64 matrix. Otherwise: banded LU with
     /// partial pivoting and iterative refinement with residuals in double-double arithmetic
     /// (see `BlockTridiagonal::residual_extended`).
-    fn solve(&mut self, speed: f64) -> Result<(f64, f64), ResponseError> {
-        let fnorm = norm(&self.f);
+    fn solve(&mut self, speed: f64, fnorm: f64) -> Result<(f64, f64), ResponseError> {
         if fnorm == 0.0 {
             self.q
                 .iter_mut()
@@ -202,12 +204,23 @@ fn inf_norm_cabs1(v: &[Complex64]) -> f64 {
 }
 
 fn norm(v: &[Complex64]) -> f64 {
-    // Scaled to avoid overflow of the squares for huge amplitudes.
-    let m = v.iter().fold(0.0f64, |m, z| m.max(z.norm()));
+    // Scaled by the largest component against overflow of the squares for huge amplitudes
+    // (no `hypot` a entry: this runs several times a point).
+    let m = v
+        .iter()
+        .fold(0.0f64, |m, z| m.max(z.re.abs()).max(z.im.abs()));
     if m == 0.0 || !m.is_finite() {
         return m;
     }
-    m * v.iter().map(|z| (z / m).norm_sqr()).sum::<f64>().sqrt()
+    let inv = 1.0 / m;
+    m * v
+        .iter()
+        .map(|z| {
+            let (re, im) = (z.re * inv, z.im * inv);
+            re * re + im * im
+        })
+        .sum::<f64>()
+        .sqrt()
 }
 
 #[derive(Debug, Clone)]
@@ -222,6 +235,7 @@ enum Engine {
 #[derive(Debug, Clone)]
 pub struct Sweeper<'r> {
     rotor: &'r Rotor,
+    elements: ElementCache,
     engine: Engine,
     response: Response,
 }
@@ -260,6 +274,7 @@ impl<'r> Sweeper<'r> {
         };
         Sweeper {
             rotor,
+            elements: ElementCache::new(rotor),
             engine,
             response,
         }
@@ -286,10 +301,12 @@ impl<'r> Sweeper<'r> {
         let (residual, backward_error) = match &mut self.engine {
             Engine::Complex(w) => {
                 unbalance_loads_complex(rotor, speed, &mut w.f);
-                if norm(&w.f) > 0.0 {
-                    assemble_complex(rotor, speed, speed, &mut w.k).map_err(assembly)?;
+                let fnorm = norm(&w.f);
+                if fnorm > 0.0 {
+                    assemble_complex_cached(rotor, speed, speed, &mut self.elements, &mut w.k)
+                        .map_err(assembly)?;
                 }
-                let res = w.solve(speed)?;
+                let res = w.solve(speed, fnorm)?;
                 for (n, out) in self.response.nodes.iter_mut().enumerate() {
                     *out = NodeResponse::from_complex(n, w.q[2 * n], w.q[2 * n + 1]);
                 }
@@ -297,10 +314,12 @@ impl<'r> Sweeper<'r> {
             }
             Engine::Plane(w) => {
                 unbalance_loads_plane(rotor, speed, &mut w.f);
-                if norm(&w.f) > 0.0 {
-                    assemble_plane(rotor, speed, speed, &mut w.k).map_err(assembly)?;
+                let fnorm = norm(&w.f);
+                if fnorm > 0.0 {
+                    assemble_plane_cached(rotor, speed, speed, &mut self.elements, &mut w.k)
+                        .map_err(assembly)?;
                 }
-                let res = w.solve(speed)?;
+                let res = w.solve(speed, fnorm)?;
                 for (n, out) in self.response.nodes.iter_mut().enumerate() {
                     let q = &w.q[4 * n..4 * n + 4];
                     *out = NodeResponse::from_plane(n, q[0], q[1], q[2], q[3]);

@@ -1,0 +1,153 @@
+//! The distinct elements of a rotor and their matrices at one speed.
+//!
+//! Elements with the same beam theory and bit-identical section constants have the same
+//! dynamic stiffness at every speed, so a sweep needs one kernel call a distinct element and
+//! point: a uniform shaft cut into 10000 equal elements costs one call a point, not 10000.
+
+use super::error::AssemblyError;
+use crate::kernels::{self, ElementMatrix4, SectionConstants};
+use crate::model::{BeamTheory, Rotor};
+use std::collections::HashMap;
+
+/// Which distinct element every element of a rotor is, with storage for one matrix of each.
+///
+/// Built once per rotor ([`ElementCache::new`], allocates); [`ElementCache::evaluate_complex`]
+/// and [`ElementCache::evaluate_plane`] then fill the matrices at a speed without allocating.
+#[derive(Debug, Clone)]
+pub struct ElementCache {
+    /// Distinct element of every element.
+    of_element: Vec<usize>,
+    /// Theory, section constants and first element index of every distinct element.
+    distinct: Vec<(BeamTheory, SectionConstants, usize)>,
+    /// `Kf(lambda, omega)` of every distinct element.
+    forward: Vec<ElementMatrix4>,
+    /// `Kb(lambda, omega) = Kf(-lambda, omega)` (real-plane form only): with `Kf` all Eq. 31
+    /// needs, at a quarter of the storage and none of the complex zeros of the 8x8 matrix.
+    backward: Vec<ElementMatrix4>,
+}
+
+impl ElementCache {
+    /// The distinct elements of `rotor` (storage for both forms).
+    pub fn new(rotor: &Rotor) -> Self {
+        let mut index: HashMap<(BeamTheory, [u64; 5]), usize> = HashMap::new();
+        let mut distinct = Vec::new();
+        let of_element = rotor
+            .elements
+            .iter()
+            .enumerate()
+            .map(|(e, el)| {
+                let s = el.section_constants();
+                let key = (
+                    el.theory,
+                    [s.l, s.ej, s.rho_a, s.rho_j, s.shear_c].map(f64::to_bits),
+                );
+                *index.entry(key).or_insert_with(|| {
+                    distinct.push((el.theory, s, e));
+                    distinct.len() - 1
+                })
+            })
+            .collect();
+        let d = distinct.len();
+        ElementCache {
+            of_element,
+            forward: vec![[[0.0; 4]; 4]; d],
+            backward: vec![[[0.0; 4]; 4]; d],
+            distinct,
+        }
+    }
+
+    /// Number of distinct elements.
+    pub fn distinct_count(&self) -> usize {
+        self.distinct.len()
+    }
+
+    /// Number of elements of the rotor it was made for.
+    pub fn element_count(&self) -> usize {
+        self.of_element.len()
+    }
+
+    /// Evaluates the 4x4 forward matrix of every distinct element at whirl `lambda` [rad/s]
+    /// and spin `omega` [rad/s].
+    pub(crate) fn evaluate_complex(&mut self, lambda: f64, omega: f64) -> Result<(), AssemblyError> {
+        for (k, &(theory, s, first)) in self.forward.iter_mut().zip(&self.distinct) {
+            *k = kernels::k4(theory, &s, lambda, omega);
+            check_finite(k, first, lambda, omega)?;
+        }
+        Ok(())
+    }
+
+    /// Evaluates the forward and backward 4x4 matrices of every distinct element at whirl
+    /// `lambda` [rad/s] and spin `omega` [rad/s], the two halves of its Eq. 31 8x8 matrix
+    /// (the same kernel calls [`kernels::k8`] makes).
+    pub(crate) fn evaluate_plane(&mut self, lambda: f64, omega: f64) -> Result<(), AssemblyError> {
+        let pairs = self.forward.iter_mut().zip(self.backward.iter_mut());
+        for ((kf, kb), &(theory, s, first)) in pairs.zip(&self.distinct) {
+            *kf = kernels::k4(theory, &s, lambda, omega);
+            *kb = kernels::k4(theory, &s, -lambda, omega);
+            check_finite(kf, first, lambda, omega)?;
+            check_finite(kb, first, lambda, omega)?;
+        }
+        Ok(())
+    }
+
+    /// The last evaluated forward 4x4 matrix of element `e`.
+    pub(crate) fn forward(&self, e: usize) -> &ElementMatrix4 {
+        &self.forward[self.of_element[e]]
+    }
+
+    /// The last evaluated backward 4x4 matrix of element `e` (real-plane evaluation only).
+    pub(crate) fn backward(&self, e: usize) -> &ElementMatrix4 {
+        &self.backward[self.of_element[e]]
+    }
+}
+
+fn check_finite(
+    k: &ElementMatrix4,
+    element: usize,
+    lambda: f64,
+    omega: f64,
+) -> Result<(), AssemblyError> {
+    if k.iter().flatten().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(AssemblyError::NonFiniteElement {
+            element,
+            lambda,
+            omega,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Material, ShaftElement};
+
+    #[test]
+    fn equal_elements_share_one_matrix() {
+        let steel = Material::with_poisson(2.1e11, 7800.0, 0.3).unwrap();
+        let a = ShaftElement::new(0.1, 0.05, 0.0, steel, None, BeamTheory::Timoshenko).unwrap();
+        let b = ShaftElement::new(0.2, 0.05, 0.0, steel, None, BeamTheory::Timoshenko).unwrap();
+        let c = ShaftElement::new(0.1, 0.05, 0.0, steel, None, BeamTheory::Rayleigh).unwrap();
+        let rotor = Rotor::new(
+            "mixed",
+            vec![a.clone(), b.clone(), a.clone(), c.clone(), b],
+            vec![],
+            vec![],
+            vec![],
+            vec![],
+        )
+        .unwrap();
+        let mut cache = ElementCache::new(&rotor);
+        assert_eq!(cache.distinct_count(), 3);
+        assert_eq!(cache.element_count(), 5);
+        cache.evaluate_plane(700.0, 700.0).unwrap();
+        for (e, el) in rotor.elements.iter().enumerate() {
+            assert_eq!(cache.backward(e), &el.backward(700.0, 700.0));
+        }
+        cache.evaluate_complex(700.0, 700.0).unwrap();
+        for (e, el) in rotor.elements.iter().enumerate() {
+            assert_eq!(cache.forward(e), &el.forward(700.0, 700.0));
+        }
+    }
+}
