@@ -266,7 +266,7 @@ fn scatter_plane_halves(
             for j in 0..2 {
                 let (f, b) = (kf[r0 + i][c0 + j], kb[r0 + i][c0 + j]);
                 let sum = 0.5 * (f + b);
-                let dif = 0.5 * (f + (-1.0 * b));
+                let dif = 0.5 * (f + -b);
                 block[i][j] += Complex64::new(sum, 0.0);
                 block[i + 2][j + 2] += Complex64::new(sum, 0.0);
                 block[i][j + 2] += Complex64::new(0.0, dif);

@@ -229,15 +229,22 @@ impl<const N: usize> BlockTridiagonal<N> {
 
     /// Whether `A = A^H` to within `rel_tol` times the largest entry.
     pub fn is_hermitian(&self, rel_tol: f64) -> bool {
-        let tol = rel_tol * self.max_abs();
-        let diag_ok = self
+        // Squared moduli throughout: the same test without a `hypot` an entry (it runs
+        // before every inertia count).
+        let max_sq = self
             .diag
             .iter()
-            .all(|b| (0..N).all(|i| (0..N).all(|j| (b[i][j] - b[j][i].conj()).norm() <= tol)));
-        let off_ok =
-            self.upper.iter().zip(&self.lower).all(|(u, l)| {
-                (0..N).all(|i| (0..N).all(|j| (u[i][j] - l[j][i].conj()).norm() <= tol))
-            });
+            .chain(self.upper.iter())
+            .chain(self.lower.iter())
+            .flat_map(|b| b.iter().flatten())
+            .fold(0.0f64, |m, z| m.max(z.norm_sqr()));
+        let tol_sq = rel_tol * rel_tol * max_sq;
+        let diag_ok = self.diag.iter().all(|b| {
+            (0..N).all(|i| (0..N).all(|j| (b[i][j] - b[j][i].conj()).norm_sqr() <= tol_sq))
+        });
+        let off_ok = self.upper.iter().zip(&self.lower).all(|(u, l)| {
+            (0..N).all(|i| (0..N).all(|j| (u[i][j] - l[j][i].conj()).norm_sqr() <= tol_sq))
+        });
         diag_ok && off_ok
     }
 

@@ -19,6 +19,8 @@ pub struct ElementCache {
     of_element: Vec<usize>,
     /// Theory, section constants and first element index of every distinct element.
     distinct: Vec<(BeamTheory, SectionConstants, usize)>,
+    /// How many elements each distinct element stands for.
+    multiplicity: Vec<usize>,
     /// `Kf(lambda, omega)` of every distinct element.
     forward: Vec<ElementMatrix4>,
     /// `Kb(lambda, omega) = Kf(-lambda, omega)` (real-plane form only): with `Kf` all Eq. 31
@@ -48,8 +50,13 @@ impl ElementCache {
             })
             .collect();
         let d = distinct.len();
+        let mut multiplicity = vec![0; d];
+        for &k in &of_element {
+            multiplicity[k] += 1;
+        }
         ElementCache {
             of_element,
+            multiplicity,
             forward: vec![[[0.0; 4]; 4]; d],
             backward: vec![[[0.0; 4]; 4]; d],
             distinct,
@@ -61,6 +68,15 @@ impl ElementCache {
         self.distinct.len()
     }
 
+    /// Every distinct element: beam theory, section constants and how many elements of the
+    /// rotor are equal to it.
+    pub fn distinct(&self) -> impl Iterator<Item = (BeamTheory, &SectionConstants, usize)> + '_ {
+        self.distinct
+            .iter()
+            .zip(&self.multiplicity)
+            .map(|((t, s, _), &m)| (*t, s, m))
+    }
+
     /// Number of elements of the rotor it was made for.
     pub fn element_count(&self) -> usize {
         self.of_element.len()
@@ -68,7 +84,11 @@ impl ElementCache {
 
     /// Evaluates the 4x4 forward matrix of every distinct element at whirl `lambda` [rad/s]
     /// and spin `omega` [rad/s].
-    pub(crate) fn evaluate_complex(&mut self, lambda: f64, omega: f64) -> Result<(), AssemblyError> {
+    pub(crate) fn evaluate_complex(
+        &mut self,
+        lambda: f64,
+        omega: f64,
+    ) -> Result<(), AssemblyError> {
         for (k, &(theory, s, first)) in self.forward.iter_mut().zip(&self.distinct) {
             *k = kernels::k4(theory, &s, lambda, omega);
             check_finite(k, first, lambda, omega)?;
@@ -129,18 +149,13 @@ mod tests {
         let a = ShaftElement::new(0.1, 0.05, 0.0, steel, None, BeamTheory::Timoshenko).unwrap();
         let b = ShaftElement::new(0.2, 0.05, 0.0, steel, None, BeamTheory::Timoshenko).unwrap();
         let c = ShaftElement::new(0.1, 0.05, 0.0, steel, None, BeamTheory::Rayleigh).unwrap();
-        let rotor = Rotor::new(
-            "mixed",
-            vec![a.clone(), b.clone(), a.clone(), c.clone(), b],
-            vec![],
-            vec![],
-            vec![],
-            vec![],
-        )
-        .unwrap();
+        let rotor =
+            Rotor::new("mixed", vec![a, b, a, c, b], vec![], vec![], vec![], vec![]).unwrap();
         let mut cache = ElementCache::new(&rotor);
         assert_eq!(cache.distinct_count(), 3);
         assert_eq!(cache.element_count(), 5);
+        let m: Vec<usize> = cache.distinct().map(|(_, _, m)| m).collect();
+        assert_eq!(m, [2, 2, 1]);
         cache.evaluate_plane(700.0, 700.0).unwrap();
         for (e, el) in rotor.elements.iter().enumerate() {
             assert_eq!(cache.backward(e), &el.backward(700.0, 700.0));

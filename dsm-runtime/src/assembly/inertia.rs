@@ -4,8 +4,8 @@
 //! `D_{k+1} = A_{k+1,k+1} - A_{k+1,k} D_k^{-1} A_{k,k+1}`. By Sylvester's law of inertia (and
 //! Haynsworth's Schur-complement additivity) the counts of negative, zero and positive
 //! eigenvalues of `A` are the sums over the pivot blocks `D_k`. Each `D_k` (at most 4x4) is
-//! diagonalised by cyclic complex Jacobi rotations, which gives its inertia reliably and its
-//! inverse through the eigenvectors. There is no pivoting between nodes, so a singular
+//! factorised `L B L^H` with Bunch-Kaufman symmetric-indefinite pivoting inside the block,
+//! which gives its inertia (Sylvester again) and `D_k^-1 U_k` in one pass. There is no pivoting between nodes, so a singular
 //! intermediate pivot block is reported as a breakdown instead of being worked around; this is
 //! the Wittrick-Williams count `s(K)` of THEORY.md section 8.
 // Index loops mirror the matrix formulas; iterator chains would obscure them.
@@ -26,76 +26,232 @@ pub struct Inertia {
     pub positive: usize,
 }
 
-/// Eigenvalues and eigenvectors (columns of `V`) of a Hermitian block: `A = V diag(w) V^H`.
-pub(crate) fn hermitian_eigen<const N: usize>(mut a: Block<N>) -> ([f64; N], Block<N>) {
-    let mut v = zero_block::<N>();
-    for (i, row) in v.iter_mut().enumerate() {
-        row[i] = Complex64::new(1.0, 0.0);
+/// Sign counts of one pivot block and `D^-1 U`, from its pivoted `LDL^H` factorisation.
+struct PivotBlock<const N: usize> {
+    negative: usize,
+    zero: usize,
+    positive: usize,
+    /// Smallest |1x1 pivot or eigenvalue of a 2x2 pivot| over the block's Frobenius norm.
+    ratio: f64,
+    /// `D^-1 U` (meaningless when `zero > 0`).
+    solved: Block<N>,
+}
+
+#[inline]
+fn cabs1(z: Complex64) -> f64 {
+    z.re.abs() + z.im.abs()
+}
+
+/// Bunch-Kaufman's pivot threshold `(1 + sqrt 17)/8`: it bounds the element growth of the
+/// symmetric-indefinite factorisation, which makes it backward stable.
+const BUNCH_KAUFMAN_ALPHA: f64 = 0.640_388_203_202_208_4;
+
+/// Symmetric-indefinite `P D P^T = L B L^H` (Bunch-Kaufman partial pivoting, 1x1 and 2x2
+/// pivots) of the Hermitian block `d`, applied to the right-hand sides `u` on the way.
+///
+/// By Sylvester's law the inertia of `d` is that of the block-diagonal `B`: a 1x1 pivot
+/// counts by its sign, a 2x2 pivot by the signs of its two eigenvalues (closed form). The
+/// factorisation is backward stable, so the counts are those of a matrix within a few `eps`
+/// of `d`, like those of an eigensolver; a pivot below `N eps max|d_ij|` is counted as zero.
+/// About `N^3/6` multiply-adds plus `N^2` a right-hand side, against several Jacobi sweeps
+/// of `O(N^3)` each for an eigendecomposition.
+fn pivoted_ldl<const N: usize>(mut d: Block<N>, mut u: Block<N>) -> PivotBlock<N> {
+    let norm: f64 = d.iter().flatten().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+    // The largest entry is at most the spectral radius: the zero band is no wider than an
+    // eigensolver's `N eps max|w|`.
+    let biggest = d
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, z| m.max(z.norm_sqr()))
+        .sqrt();
+    let tol = (N as f64) * f64::EPSILON * biggest;
+    let mut perm = [0usize; N];
+    for (i, p) in perm.iter_mut().enumerate() {
+        *p = i;
     }
-    let norm: f64 = a.iter().flatten().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
-    let mut previous = f64::INFINITY;
-    for _sweep in 0..60 {
-        let off: f64 = (0..N)
-            .flat_map(|i| (0..N).filter(move |&j| j != i).map(move |j| (i, j)))
-            .map(|(i, j)| a[i][j].norm_sqr())
-            .sum::<f64>()
-            .sqrt();
-        // Rotations cannot push the off-diagonal part much below eps * norm (rounding), so
-        // stop there, or when a sweep no longer reduces it: by Weyl's inequality the
-        // eigenvalues then move by at most `off <= eps * norm <= 2 eps max|w|`, below the
-        // `N eps max|w|` the inertia treats as zero, so every sign it reports is right.
-        if off <= f64::EPSILON * norm || off == 0.0 || off >= previous {
-            break;
+    let mut l = zero_block::<N>();
+    // Pivot size at each leading index (1 or 2; 0 for the second row of a 2x2 pivot).
+    let mut size = [0usize; N];
+    let (mut negative, mut zero, mut positive) = (0, 0, 0);
+    let mut smallest = f64::INFINITY;
+    let swap = |d: &mut Block<N>,
+                u: &mut Block<N>,
+                l: &mut Block<N>,
+                perm: &mut [usize; N],
+                i: usize,
+                j: usize| {
+        if i == j {
+            return;
         }
-        previous = off;
-        for p in 0..N {
-            for q in p + 1..N {
-                let apq = a[p][q];
-                let r = apq.norm();
-                if r == 0.0 {
-                    continue;
+        d.swap(i, j);
+        for row in d.iter_mut() {
+            row.swap(i, j);
+        }
+        u.swap(i, j);
+        l.swap(i, j);
+        perm.swap(i, j);
+    };
+    let mut k = 0;
+    while k < N {
+        // Magnitudes `|re| + |im|` for the pivot choice, as LAPACK's zhetrf: no hypot.
+        let akk = d[k][k].re.abs();
+        let (mut colmax, mut r) = (0.0f64, k);
+        for i in k + 1..N {
+            let v = cabs1(d[i][k]);
+            if v > colmax {
+                colmax = v;
+                r = i;
+            }
+        }
+        let two = if akk >= BUNCH_KAUFMAN_ALPHA * colmax || colmax == 0.0 {
+            false
+        } else {
+            let mut rowmax = 0.0f64;
+            for j in k..N {
+                if j != r {
+                    rowmax = rowmax.max(cabs1(d[j][r]));
                 }
-                // Unitary J = diag(1, conj(e)) * real rotation: first makes a_pq real, then zeroes it.
-                let e = apq / r;
-                let tau = (a[q][q].re - a[p][p].re) / (2.0 * r);
-                let t = tau.signum() / (tau.abs() + (1.0 + tau * tau).sqrt());
-                let t = if tau == 0.0 { 1.0 } else { t };
-                let c = 1.0 / (1.0 + t * t).sqrt();
-                let s = t * c;
-                let ec = e.conj();
-                let (jpp, jpq, jqp, jqq) = (
-                    Complex64::new(c, 0.0),
-                    Complex64::new(s, 0.0),
-                    -ec * s,
-                    ec * c,
-                );
-                // A <- A J
-                for row in a.iter_mut() {
-                    let (xp, xq) = (row[p], row[q]);
-                    row[p] = xp * jpp + xq * jqp;
-                    row[q] = xp * jpq + xq * jqq;
+            }
+            if akk * rowmax >= BUNCH_KAUFMAN_ALPHA * colmax * colmax {
+                false
+            } else if d[r][r].re.abs() >= BUNCH_KAUFMAN_ALPHA * rowmax {
+                swap(&mut d, &mut u, &mut l, &mut perm, k, r);
+                false
+            } else {
+                swap(&mut d, &mut u, &mut l, &mut perm, k + 1, r);
+                true
+            }
+        };
+        if !two {
+            let p = d[k][k].re;
+            smallest = smallest.min(p.abs());
+            if p.abs() <= tol {
+                zero += 1;
+                // Singular pivot: nothing to eliminate with; the caller reports it.
+                size[k] = 1;
+                k += 1;
+                continue;
+            } else if p < 0.0 {
+                negative += 1;
+            } else {
+                positive += 1;
+            }
+            let inv = 1.0 / p;
+            for i in k + 1..N {
+                l[i][k] = d[i][k] * inv;
+            }
+            for i in k + 1..N {
+                for j in k + 1..N {
+                    let v = l[i][k] * d[k][j];
+                    d[i][j] -= v;
                 }
-                // A <- J^H A
-                for k in 0..N {
-                    let (xp, xq) = (a[p][k], a[q][k]);
-                    a[p][k] = jpp.conj() * xp + jqp.conj() * xq;
-                    a[q][k] = jpq.conj() * xp + jqq.conj() * xq;
+                for c in 0..N {
+                    let v = l[i][k] * u[k][c];
+                    u[i][c] -= v;
                 }
-                a[p][q] = Complex64::new(0.0, 0.0);
-                a[q][p] = Complex64::new(0.0, 0.0);
-                for row in v.iter_mut() {
-                    let (xp, xq) = (row[p], row[q]);
-                    row[p] = xp * jpp + xq * jqp;
-                    row[q] = xp * jpq + xq * jqq;
+            }
+            size[k] = 1;
+            k += 1;
+        } else {
+            let (a, b, c) = (d[k][k].re, d[k][k + 1], d[k + 1][k + 1].re);
+            let det = a * c - b.norm_sqr();
+            // Eigenvalues of the 2x2 pivot: mean +- radius, the smaller one from the determinant.
+            let mean = 0.5 * (a + c);
+            let radius = (0.5 * (a - c)).hypot(b.norm());
+            let big = if mean >= 0.0 {
+                mean + radius
+            } else {
+                mean - radius
+            };
+            let small = if big != 0.0 { det / big } else { 0.0 };
+            for e in [big, small] {
+                smallest = smallest.min(e.abs());
+                if e.abs() <= tol {
+                    zero += 1;
+                } else if e < 0.0 {
+                    negative += 1;
+                } else {
+                    positive += 1;
+                }
+            }
+            if small.abs() <= tol || big.abs() <= tol {
+                size[k] = 2;
+                k += 2;
+                continue;
+            }
+            // E^-1 = [[c, -b], [-conj b, a]] / det.
+            let inv_det = 1.0 / det;
+            for i in k + 2..N {
+                let (x, y) = (d[i][k], d[i][k + 1]);
+                l[i][k] = (x * c - y * b.conj()) * inv_det;
+                l[i][k + 1] = (y * a - x * b) * inv_det;
+            }
+            for i in k + 2..N {
+                for j in k + 2..N {
+                    let v = l[i][k] * d[k][j] + l[i][k + 1] * d[k + 1][j];
+                    d[i][j] -= v;
+                }
+                for col in 0..N {
+                    let v = l[i][k] * u[k][col] + l[i][k + 1] * u[k + 1][col];
+                    u[i][col] -= v;
+                }
+            }
+            size[k] = 2;
+            k += 2;
+        }
+    }
+    let ratio = if norm > 0.0 { smallest / norm } else { 0.0 };
+    if zero > 0 {
+        return PivotBlock {
+            negative,
+            zero,
+            positive,
+            ratio,
+            solved: u,
+        };
+    }
+    // u now holds L^-1 P U; apply B^-1, then L^-H, then undo P.
+    let mut k = 0;
+    while k < N {
+        if size[k] == 1 {
+            let inv = 1.0 / d[k][k].re;
+            for col in 0..N {
+                u[k][col] *= inv;
+            }
+            k += 1;
+        } else {
+            let (a, b, c) = (d[k][k].re, d[k][k + 1], d[k + 1][k + 1].re);
+            let inv_det = 1.0 / (a * c - b.norm_sqr());
+            for col in 0..N {
+                let (x, y) = (u[k][col], u[k + 1][col]);
+                u[k][col] = (x * c - y * b) * inv_det;
+                u[k + 1][col] = (y * a - x * b.conj()) * inv_det;
+            }
+            k += 2;
+        }
+    }
+    for k in (0..N).rev() {
+        for i in k + 1..N {
+            let li = l[i][k].conj();
+            if li != Complex64::new(0.0, 0.0) {
+                for col in 0..N {
+                    let v = li * u[i][col];
+                    u[k][col] -= v;
                 }
             }
         }
     }
-    let mut w = [0.0; N];
-    for (i, wi) in w.iter_mut().enumerate() {
-        *wi = a[i][i].re;
+    let mut solved = zero_block::<N>();
+    for (i, &p) in perm.iter().enumerate() {
+        solved[p] = u[i];
     }
-    (w, v)
+    PivotBlock {
+        negative,
+        zero,
+        positive,
+        ratio,
+        solved,
+    }
 }
 
 impl<const N: usize> BlockTridiagonal<N> {
@@ -114,51 +270,27 @@ impl<const N: usize> BlockTridiagonal<N> {
         let mut d = *self.diag(0);
         for k in 0..nodes {
             hermitize(&mut d);
-            let (w, v) = hermitian_eigen(d);
-            let wmax = w.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-            let tol = (N as f64) * f64::EPSILON * wmax;
             let last = k + 1 == nodes;
-            for &x in &w {
-                if x.abs() <= tol {
-                    if !last {
-                        let wmin = w.iter().fold(f64::INFINITY, |m, x| m.min(x.abs()));
-                        return Err(InertiaError::Breakdown {
-                            node: k,
-                            ratio: if wmax > 0.0 { wmin / wmax } else { 0.0 },
-                        });
-                    }
-                    out.zero += 1;
-                } else if x < 0.0 {
-                    out.negative += 1;
-                } else {
-                    out.positive += 1;
-                }
+            let u = if last {
+                zero_block::<N>()
+            } else {
+                *self.upper(k)
+            };
+            let p = pivoted_ldl(d, u);
+            if p.zero > 0 && !last {
+                return Err(InertiaError::Breakdown {
+                    node: k,
+                    ratio: p.ratio,
+                });
             }
+            out.negative += p.negative;
+            out.zero += p.zero;
+            out.positive += p.positive;
             if last {
                 break;
             }
-            // X = D^{-1} U = V diag(1/w) V^H U, then D_next = A_{k+1} - L X.
-            let u = self.upper(k);
-            let mut vh_u = zero_block::<N>();
-            for i in 0..N {
-                for j in 0..N {
-                    let mut s = Complex64::new(0.0, 0.0);
-                    for m in 0..N {
-                        s += v[m][i].conj() * u[m][j];
-                    }
-                    vh_u[i][j] = s / w[i];
-                }
-            }
-            let mut x = zero_block::<N>();
-            for i in 0..N {
-                for j in 0..N {
-                    let mut s = Complex64::new(0.0, 0.0);
-                    for m in 0..N {
-                        s += v[i][m] * vh_u[m][j];
-                    }
-                    x[i][j] = s;
-                }
-            }
+            // D_next = A_{k+1} - L X with X = D^-1 U.
+            let x = p.solved;
             let l = self.lower(k);
             d = *self.diag(k + 1);
             for i in 0..N {
@@ -244,21 +376,69 @@ mod tests {
         (neg, e.eigenvalues.len() - neg)
     }
 
+    /// The pivoted LDL^H of single blocks against nalgebra's dense eigenvalues and solve,
+    /// including blocks with a zero diagonal (which need 2x2 pivots).
     #[test]
-    fn jacobi_eigen_reconstructs_block() {
+    fn pivoted_ldl_counts_and_solves_single_blocks() {
         let mut rng = Lcg(7);
-        let a = random_hermitian::<4>(1, 0.0, &mut rng);
-        let d = *a.diag(0);
-        let (w, v) = hermitian_eigen(d);
-        for i in 0..4 {
-            for j in 0..4 {
-                let mut s = Complex64::new(0.0, 0.0);
-                for m in 0..4 {
-                    s += v[i][m] * w[m] * v[j][m].conj();
+        let mut two_by_two = 0;
+        for trial in 0..200 {
+            let mut d = *random_hermitian::<4>(1, (trial % 7) as f64 - 3.0, &mut rng).diag(0);
+            if trial % 3 == 0 {
+                for i in 0..4 {
+                    d[i][i] = Complex64::new(0.0, 0.0);
                 }
-                assert!((s - d[i][j]).norm() < 1e-13, "{i} {j}: {s} vs {}", d[i][j]);
+            }
+            let mut u = zero_block::<4>();
+            for row in u.iter_mut() {
+                for z in row.iter_mut() {
+                    *z = rng.c();
+                }
+            }
+            let dd = DMatrix::from_fn(4, 4, |i, j| d[i][j]);
+            let ud = DMatrix::from_fn(4, 4, |i, j| u[i][j]);
+            let eig = dd.clone().symmetric_eigen();
+            let neg = eig.eigenvalues.iter().filter(|&&x| x < 0.0).count();
+            let p = pivoted_ldl(d, u);
+            assert_eq!(
+                (p.negative, p.positive, p.zero),
+                (neg, 4 - neg, 0),
+                "trial {trial}"
+            );
+            let x = dd.lu().solve(&ud).unwrap();
+            for i in 0..4 {
+                for j in 0..4 {
+                    assert!(
+                        (p.solved[i][j] - x[(i, j)]).norm() < 1e-10 * (1.0 + x[(i, j)].norm()),
+                        "trial {trial} ({i},{j}): {} vs {}",
+                        p.solved[i][j],
+                        x[(i, j)]
+                    );
+                }
+            }
+            if trial % 3 == 0 {
+                two_by_two += 1;
             }
         }
+        assert!(two_by_two > 0);
+    }
+
+    #[test]
+    fn singular_block_has_a_zero_pivot() {
+        // Rank 1: v v^H with v = (1, 2i, -1).
+        let v = [
+            Complex64::new(1.0, 0.0),
+            Complex64::new(0.0, 2.0),
+            Complex64::new(-1.0, 0.0),
+        ];
+        let mut d = zero_block::<3>();
+        for i in 0..3 {
+            for j in 0..3 {
+                d[i][j] = v[i] * v[j].conj();
+            }
+        }
+        let p = pivoted_ldl(d, zero_block::<3>());
+        assert_eq!((p.negative, p.positive, p.zero), (0, 1, 2));
     }
 
     #[test]

@@ -14,8 +14,8 @@ mod global;
 mod inertia;
 
 pub use assemble::{
-    assemble_complex, assemble_complex_cached, assemble_plane, assemble_plane_cached, is_fixed, ComplexForm, Form, Formulation, PlaneForm,
-    COMPLEX_DOFS, PLANE_DOFS,
+    assemble_complex, assemble_complex_cached, assemble_plane, assemble_plane_cached, is_fixed,
+    ComplexForm, Form, Formulation, PlaneForm, COMPLEX_DOFS, PLANE_DOFS,
 };
 pub use block_tridiagonal::{Block, BlockTridiagonal};
 pub use distinct_elements::ElementCache;

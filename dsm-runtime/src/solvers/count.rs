@@ -8,7 +8,9 @@
 
 use super::band_lu::BandLu;
 use super::clamped_count::{clamped_count, CountError};
-use crate::assembly::{assemble_complex, assemble_plane, BlockTridiagonal};
+use crate::assembly::{
+    assemble_complex_cached, assemble_plane_cached, BlockTridiagonal, ElementCache,
+};
 use crate::kernels;
 use crate::model::Rotor;
 
@@ -67,6 +69,8 @@ enum Storage {
 pub struct Counter<'r> {
     rotor: &'r Rotor,
     branch: Branch,
+    /// Equal elements share one kernel call, one clamped count and one clamped determinant.
+    elements: ElementCache,
     k: Storage,
     lu: BandLu,
 }
@@ -88,6 +92,7 @@ impl<'r> Counter<'r> {
         Counter {
             rotor,
             branch,
+            elements: ElementCache::new(rotor),
             k,
             lu,
         }
@@ -106,8 +111,12 @@ impl<'r> Counter<'r> {
     fn assemble(&mut self, p: f64) -> Result<(), CountError> {
         let (lambda, omega) = self.branch.speeds(p);
         let r = match &mut self.k {
-            Storage::Complex(a) => assemble_complex(self.rotor, lambda, omega, a),
-            Storage::Plane(a) => assemble_plane(self.rotor, lambda, omega, a),
+            Storage::Complex(a) => {
+                assemble_complex_cached(self.rotor, lambda, omega, &mut self.elements, a)
+            }
+            Storage::Plane(a) => {
+                assemble_plane_cached(self.rotor, lambda, omega, &mut self.elements, a)
+            }
         };
         r.map_err(|e| CountError::Degenerate {
             lambda,
@@ -121,12 +130,12 @@ impl<'r> Counter<'r> {
     pub fn clamped(&self, p: f64) -> Result<usize, CountError> {
         let (lambda, omega) = self.branch.speeds(p);
         let mut j0 = 0;
-        for el in &self.rotor.elements {
-            let s = el.section_constants();
-            j0 += clamped_count(el.theory, &s, lambda, omega)?;
+        for (theory, s, equal) in self.elements.distinct() {
+            let mut n = clamped_count(theory, s, lambda, omega)?;
             if self.branch.form == BranchForm::Plane {
-                j0 += clamped_count(el.theory, &s, -lambda, omega)?;
+                n += clamped_count(theory, s, -lambda, omega)?;
             }
+            j0 += equal * n;
         }
         Ok(j0)
     }
@@ -192,11 +201,10 @@ impl<'r> Counter<'r> {
                 })
             }
         };
-        for el in &self.rotor.elements {
-            let s = el.section_constants();
-            let mut d = kernels::clamped_determinant(el.theory, &s, lambda, omega);
+        for (theory, s, equal) in self.elements.distinct() {
+            let mut d = kernels::clamped_determinant(theory, s, lambda, omega);
             if self.branch.form == BranchForm::Plane {
-                d *= kernels::clamped_determinant(el.theory, &s, -lambda, omega);
+                d *= kernels::clamped_determinant(theory, s, -lambda, omega);
             }
             if !d.is_finite() {
                 return Err(CountError::Degenerate {
@@ -214,8 +222,10 @@ impl<'r> Counter<'r> {
                     what: "exactly on an element pole".into(),
                 });
             }
-            sign *= d.signum();
-            log += d.abs().log10();
+            if equal % 2 == 1 {
+                sign *= d.signum();
+            }
+            log += equal as f64 * d.abs().log10();
         }
         Ok((sign, log))
     }
