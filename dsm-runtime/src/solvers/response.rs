@@ -120,6 +120,8 @@ struct Workspace<const N: usize> {
     f: Vec<Complex64>,
     q: Vec<Complex64>,
     r: Vec<Complex64>,
+    /// Points that needed the banded-LU fallback.
+    fallbacks: usize,
 }
 
 impl<const N: usize> Workspace<N> {
@@ -132,6 +134,7 @@ impl<const N: usize> Workspace<N> {
             f: z.clone(),
             q: z.clone(),
             r: z,
+            fallbacks: 0,
         }
     }
 
@@ -163,6 +166,7 @@ impl<const N: usize> Workspace<N> {
                 return Ok((rnorm / fnorm, rn / scale));
             }
         }
+        self.fallbacks += 1;
         self.lu
             .factor(&self.k)
             .map_err(|source| ResponseError::Singular { speed, source })?;
@@ -288,6 +292,15 @@ impl<'r> Sweeper<'r> {
     /// The formulation in use.
     pub fn form(&self) -> Form {
         self.response.form
+    }
+
+    /// How many points since construction the block LU could not solve to rounding level,
+    /// so that the banded LU with refinement took over (a diagnostic of the solver path).
+    pub fn fallback_points(&self) -> usize {
+        match &self.engine {
+            Engine::Complex(w) => w.fallbacks,
+            Engine::Plane(w) => w.fallbacks,
+        }
     }
 
     /// The response at spin `speed` [rad/s], computed into internal storage (no allocation).
