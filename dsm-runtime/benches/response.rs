@@ -1,6 +1,6 @@
 //! Speed of the unbalance response: per speed point for the Nelson-McVaugh rotor, per point
 //! against the element count of a uniform shaft (the cost must grow linearly), and a serial
-//! against a parallel sweep.
+//! against a parallel sweep, and a dense-LU baseline (nalgebra) on the same global matrices.
 //!
 //! Run: `cargo bench -p dsm-runtime --bench response`; figures in `BENCHMARKS.md`.
 
@@ -86,5 +86,43 @@ fn element_count(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, nelson_mcvaugh, element_count);
+/// The baseline: the same uniform-shaft global matrices (8x8 form) at the same speeds,
+/// assembled the same way, then solved by nalgebra's dense LU with partial pivoting instead of
+/// dsm's block/banded solvers. The dense solve is cubic in the element count, so it stops at
+/// 300 elements (1000 would take about a minute a point).
+fn dense_baseline(c: &mut Criterion) {
+    use dsm_runtime::assembly::{Form, GlobalMatrix};
+    use nalgebra::{DMatrix, DVector};
+    use num_complex::Complex64;
+    let mut g = c.benchmark_group("response_uniform_shaft_dense_lu");
+    g.measurement_time(Duration::from_secs(2));
+    g.sample_size(10);
+    for n in [10usize, 30, 100, 300] {
+        let rotor = uniform_shaft(n);
+        let mut k = GlobalMatrix::new(&rotor, Form::RealPlane);
+        let dim = k.dim();
+        let mut dense = DMatrix::<Complex64>::zeros(dim, dim);
+        // Unit force on X of the unbalanced node, as the unbalance load at 1 rad/s.
+        let mut f = DVector::<Complex64>::zeros(dim);
+        f[4 * (n / 2)] = Complex64::new(1.0, 0.0);
+        g.throughput(Throughput::Elements(n as u64));
+        let mut w = 100.0;
+        g.bench_with_input(BenchmarkId::new("elements", n), &n, |b, _| {
+            b.iter(|| {
+                w = if w > 3000.0 { 100.0 } else { w + 0.37 };
+                k.assemble(&rotor, black_box(w), w).expect("assembles");
+                for col in 0..dim {
+                    for row in 0..dim {
+                        dense[(row, col)] = k.get(row, col);
+                    }
+                }
+                let q = dense.clone().lu().solve(&f).expect("nonsingular");
+                black_box(q[0])
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, nelson_mcvaugh, element_count, dense_baseline);
 criterion_main!(benches);
