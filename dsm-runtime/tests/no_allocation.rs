@@ -65,7 +65,10 @@ fn rotor(kxx: f64, kyy: f64) -> Rotor {
         "overhung",
         vec![el(0.5), el(0.2), el(0.2), el(0.2)],
         vec![],
-        vec![Bearing::constant(1, c).unwrap(), Bearing::constant(4, c).unwrap()],
+        vec![
+            Bearing::constant(1, c).unwrap(),
+            Bearing::constant(4, c).unwrap(),
+        ],
         vec![],
         vec![Unbalance::new(2, 1e-4, 0.0).unwrap()],
     )
@@ -81,7 +84,10 @@ fn singular_first_block(r: &Rotor) -> f64 {
         k[0][0] * k[1][1] - k[0][1] * k[1][0]
     };
     let (mut lo, mut hi) = (100.0, 3000.0);
-    assert!(det(lo).signum() != det(hi).signum(), "a cantilever root in range");
+    assert!(
+        det(lo).signum() != det(hi).signum(),
+        "a cantilever root in range"
+    );
     while hi - lo > 2.0 * f64::EPSILON * hi {
         let mid = 0.5 * (lo + hi);
         if det(mid).signum() == det(lo).signum() {
@@ -96,7 +102,10 @@ fn singular_first_block(r: &Rotor) -> f64 {
 fn check(r: &Rotor, form_expected: Form) {
     let before = allocations();
     let mut sw = Sweeper::new(r).unwrap();
-    assert!(allocations() > before, "the counter sees the set-up's allocations");
+    assert!(
+        allocations() > before,
+        "the counter sees the set-up's allocations"
+    );
     assert_eq!(sw.form(), form_expected);
     let hard = singular_first_block(r);
     // Warm-up point: lazily initialised state outside the sweeper (none expected) is set up.
@@ -123,7 +132,10 @@ fn check(r: &Rotor, form_expected: Form) {
         sw.fallback_points() > fallbacks_before,
         "the singular first block reached the fallback ({form_expected:?})"
     );
-    assert_eq!(slow, 0, "allocations on the fallback path ({form_expected:?})");
+    assert_eq!(
+        slow, 0,
+        "allocations on the fallback path ({form_expected:?})"
+    );
 }
 
 #[test]

@@ -49,11 +49,12 @@ pub enum InertiaError {
     NotHermitian,
     /// A pivot block is (numerically) singular: the matrix is singular or the factorisation
     /// without pivoting between nodes broke down. Perturb the speed slightly and retry.
-    #[error("block LDL^H breakdown at node {node}: pivot block singular to working precision (smallest |eigenvalue| / largest = {ratio:e})")]
+    #[error("block LDL^H breakdown at node {node}: pivot block singular to working precision (smallest |pivot| / block norm = {ratio:e})")]
     Breakdown {
         /// Node whose pivot block is singular.
         node: usize,
-        /// Smallest over largest absolute eigenvalue of that pivot block.
+        /// Smallest |1x1 pivot or eigenvalue of a 2x2 pivot| of that block's `LDL^H`, over the
+        /// block's Frobenius norm.
         ratio: f64,
     },
 }
