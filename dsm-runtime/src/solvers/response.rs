@@ -4,7 +4,10 @@
 use super::band_lu::{BandLu, LuError};
 use super::block_lu::BlockLu;
 use super::unbalance::{unbalance_loads_complex, unbalance_loads_plane};
-use crate::assembly::{assemble_complex, assemble_plane, AssemblyError, BlockTridiagonal, Form};
+use crate::assembly::{
+    assemble_complex_cached, assemble_plane_cached, AssemblyError, BlockTridiagonal, ElementCache,
+    Form,
+};
 use crate::model::{Rotor, RotorError};
 use crate::results::{response_in_element, InteriorError, NodeResponse};
 use num_complex::Complex64;
@@ -117,6 +120,8 @@ struct Workspace<const N: usize> {
     f: Vec<Complex64>,
     q: Vec<Complex64>,
     r: Vec<Complex64>,
+    /// Points that needed the banded-LU fallback.
+    fallbacks: usize,
 }
 
 impl<const N: usize> Workspace<N> {
@@ -129,6 +134,7 @@ impl<const N: usize> Workspace<N> {
             f: z.clone(),
             q: z.clone(),
             r: z,
+            fallbacks: 0,
         }
     }
 
@@ -140,8 +146,7 @@ impl<const N: usize> Workspace<N> {
     /// any backward-stable solve of the assembled f64 matrix. Otherwise: banded LU with
     /// partial pivoting and iterative refinement with residuals in double-double arithmetic
     /// (see `BlockTridiagonal::residual_extended`).
-    fn solve(&mut self, speed: f64) -> Result<(f64, f64), ResponseError> {
-        let fnorm = norm(&self.f);
+    fn solve(&mut self, speed: f64, fnorm: f64) -> Result<(f64, f64), ResponseError> {
         if fnorm == 0.0 {
             self.q
                 .iter_mut()
@@ -161,6 +166,7 @@ impl<const N: usize> Workspace<N> {
                 return Ok((rnorm / fnorm, rn / scale));
             }
         }
+        self.fallbacks += 1;
         self.lu
             .factor(&self.k)
             .map_err(|source| ResponseError::Singular { speed, source })?;
@@ -202,12 +208,23 @@ fn inf_norm_cabs1(v: &[Complex64]) -> f64 {
 }
 
 fn norm(v: &[Complex64]) -> f64 {
-    // Scaled to avoid overflow of the squares for huge amplitudes.
-    let m = v.iter().fold(0.0f64, |m, z| m.max(z.norm()));
+    // Scaled by the largest component against overflow of the squares for huge amplitudes
+    // (no `hypot` a entry: this runs several times a point).
+    let m = v
+        .iter()
+        .fold(0.0f64, |m, z| m.max(z.re.abs()).max(z.im.abs()));
     if m == 0.0 || !m.is_finite() {
         return m;
     }
-    m * v.iter().map(|z| (z / m).norm_sqr()).sum::<f64>().sqrt()
+    let inv = 1.0 / m;
+    m * v
+        .iter()
+        .map(|z| {
+            let (re, im) = (z.re * inv, z.im * inv);
+            re * re + im * im
+        })
+        .sum::<f64>()
+        .sqrt()
 }
 
 #[derive(Debug, Clone)]
@@ -222,6 +239,7 @@ enum Engine {
 #[derive(Debug, Clone)]
 pub struct Sweeper<'r> {
     rotor: &'r Rotor,
+    elements: ElementCache,
     engine: Engine,
     response: Response,
 }
@@ -260,6 +278,7 @@ impl<'r> Sweeper<'r> {
         };
         Sweeper {
             rotor,
+            elements: ElementCache::new(rotor),
             engine,
             response,
         }
@@ -275,6 +294,15 @@ impl<'r> Sweeper<'r> {
         self.response.form
     }
 
+    /// How many points since construction the block LU could not solve to rounding level,
+    /// so that the banded LU with refinement took over (a diagnostic of the solver path).
+    pub fn fallback_points(&self) -> usize {
+        match &self.engine {
+            Engine::Complex(w) => w.fallbacks,
+            Engine::Plane(w) => w.fallbacks,
+        }
+    }
+
     /// The response at spin `speed` [rad/s], computed into internal storage (no allocation).
     /// At `speed = 0` the unbalance force vanishes and the response is exactly zero.
     pub fn solve(&mut self, speed: f64) -> Result<&Response, ResponseError> {
@@ -286,10 +314,12 @@ impl<'r> Sweeper<'r> {
         let (residual, backward_error) = match &mut self.engine {
             Engine::Complex(w) => {
                 unbalance_loads_complex(rotor, speed, &mut w.f);
-                if norm(&w.f) > 0.0 {
-                    assemble_complex(rotor, speed, speed, &mut w.k).map_err(assembly)?;
+                let fnorm = norm(&w.f);
+                if fnorm > 0.0 {
+                    assemble_complex_cached(rotor, speed, speed, &mut self.elements, &mut w.k)
+                        .map_err(assembly)?;
                 }
-                let res = w.solve(speed)?;
+                let res = w.solve(speed, fnorm)?;
                 for (n, out) in self.response.nodes.iter_mut().enumerate() {
                     *out = NodeResponse::from_complex(n, w.q[2 * n], w.q[2 * n + 1]);
                 }
@@ -297,10 +327,12 @@ impl<'r> Sweeper<'r> {
             }
             Engine::Plane(w) => {
                 unbalance_loads_plane(rotor, speed, &mut w.f);
-                if norm(&w.f) > 0.0 {
-                    assemble_plane(rotor, speed, speed, &mut w.k).map_err(assembly)?;
+                let fnorm = norm(&w.f);
+                if fnorm > 0.0 {
+                    assemble_plane_cached(rotor, speed, speed, &mut self.elements, &mut w.k)
+                        .map_err(assembly)?;
                 }
-                let res = w.solve(speed)?;
+                let res = w.solve(speed, fnorm)?;
                 for (n, out) in self.response.nodes.iter_mut().enumerate() {
                     let q = &w.q[4 * n..4 * n + 4];
                     *out = NodeResponse::from_plane(n, q[0], q[1], q[2], q[3]);
