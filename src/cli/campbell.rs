@@ -82,6 +82,7 @@ fn curve_keys(d: &CampbellDiagram) -> Vec<(WhirlClass, usize)> {
 /// `dsm campbell` on an already loaded rotor.
 pub fn execute(args: &CampbellArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
     let spins = args.spins.speeds();
+    super::limits::count("--count", args.count, dsm_runtime::solvers::MAX_ROOTS)?;
     if let Some(path) = &args.svg {
         super::svg::check_writable(path)?;
     }

@@ -1,10 +1,12 @@
 //! Subcommands of the `dsm` command line, one file each.
 
+pub mod app;
 pub mod campbell;
 pub mod critical;
 pub mod draw;
 pub mod element;
 pub mod error;
+pub mod limits;
 pub mod load;
 pub mod modes;
 pub mod paper;

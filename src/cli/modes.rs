@@ -94,9 +94,10 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
         if i == 0 {
             Err(CliError::BadInput(format!("{flag} counts from 1")))
         } else {
-            Ok(i)
+            super::limits::count(flag, i, dsm_runtime::solvers::MAX_ROOTS)
         }
     };
+    let points = super::limits::count("--points", args.points, super::limits::MAX_POINTS)?;
     let (index, class, fraction, mode): (usize, WhirlClass, f64, ModeShape) =
         match (args.critical, args.spin, args.whirl) {
             (Some(i), _, _) => {
@@ -109,9 +110,7 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
             }
             (None, Some(spin), Some(i)) => {
                 let i = pick(i, "--whirl")?;
-                if !spin.is_finite() {
-                    return Err(CliError::BadInput(format!("--spin {spin} is not finite")));
-                }
+                super::limits::speed("--spin", spin)?;
                 let list = whirl_speeds(rotor, spin, CriticalQuery::First(i)).map_err(cli_error)?;
                 let w = list.into_iter().nth(i - 1).ok_or_else(|| {
                     CliError::BadInput(format!(
@@ -127,7 +126,7 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
             }
         };
     let shape = mode
-        .along(rotor, args.points.max(1))
+        .along(rotor, points)
         .map_err(|e| CliError::Failed(e.to_string()))?;
     if let Some(path) = &args.svg {
         let title = format!("{} mode {index} ({class} whirl)", rotor.name);

@@ -3,7 +3,7 @@
 use super::error::CliError;
 use clap::{ArgGroup, Args};
 use dsm_runtime::results::NodeResponse;
-use dsm_runtime::solvers::{sweep_parallel, ResponseSweep};
+use dsm_runtime::solvers::{sweep_parallel, ResponseError, ResponseSweep};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
@@ -86,24 +86,32 @@ pub(crate) fn parse_speeds(s: &str) -> Result<SpeedRange, String> {
             .trim()
             .parse()
             .map_err(|_| format!("{what} `{t}` is not a number"))?;
-        if v.is_finite() {
-            Ok(v)
-        } else {
+        if !v.is_finite() {
             Err(format!("{what} `{t}` is not finite"))
+        } else if v < 0.0 {
+            Err(format!("{what} `{t}` is negative: speeds are positive rad/s"))
+        } else {
+            Ok(v)
         }
     };
     let count: usize = c
         .trim()
         .parse()
         .map_err(|_| format!("COUNT `{c}` is not a whole number"))?;
-    if count == 0 {
-        return Err("COUNT must be at least 1".into());
+    let count = super::limits::count("COUNT", count, super::limits::MAX_SPEEDS)
+        .map_err(|e| e.to_string())?;
+    let (start, stop) = (num(a, "START")?, num(b, "STOP")?);
+    if stop < start {
+        return Err(format!(
+            "`{s}` is reversed: STOP {stop} is below START {start}"
+        ));
     }
-    Ok(SpeedRange {
-        start: num(a, "START")?,
-        stop: num(b, "STOP")?,
-        count,
-    })
+    if stop == start && count > 1 {
+        return Err(format!(
+            "`{s}` is empty: START = STOP with COUNT {count} (use COUNT 1 for one speed)"
+        ));
+    }
+    Ok(SpeedRange { start, stop, count })
 }
 
 /// Runs `dsm response`, writing to `out`.
@@ -119,10 +127,7 @@ pub fn execute(args: &ResponseArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
         None => rotor.clone(),
     };
     let speeds = match (args.speed, args.speeds) {
-        (Some(w), _) if !w.is_finite() => {
-            return Err(CliError::BadInput(format!("--speed {w} is not finite")))
-        }
-        (Some(w), _) => vec![w],
+        (Some(w), _) => vec![super::limits::speed("--speed", w)?],
         (None, Some(r)) => r.speeds(),
         (None, None) => return Err(CliError::BadInput("give --speed or --speeds".into())),
     };
@@ -157,17 +162,28 @@ pub fn execute(args: &ResponseArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     } else {
         write_text(&rotor, &sweep, &nodes, out)?;
     }
-    let failed: Vec<String> = sweep
-        .points()
-        .filter_map(|p| p.err().map(|e| e.to_string()))
-        .collect();
+    let failed: Vec<&ResponseError> = sweep.points().filter_map(|p| p.err()).collect();
     match failed.first() {
         None => Ok(()),
-        Some(first) => Err(CliError::Failed(format!(
-            "{} of {} speeds failed; first: {first}",
-            failed.len(),
-            sweep.len()
-        ))),
+        Some(first) => {
+            let message = format!(
+                "{} of {} speeds failed; first: {first}",
+                failed.len(),
+                sweep.len()
+            );
+            // Asking for the steady state at a pole of an undamped rotor is a question
+            // without an answer (bad input); anything else is a numerical failure.
+            if failed.iter().all(|e| {
+                matches!(
+                    e,
+                    ResponseError::Singular { .. } | ResponseError::NearlySingular { .. }
+                )
+            }) {
+                Err(CliError::BadInput(message))
+            } else {
+                Err(CliError::Failed(message))
+            }
+        }
     }
 }
 

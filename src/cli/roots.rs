@@ -38,7 +38,11 @@ impl RootSelection {
                 "--max {w} must be a positive speed in rad/s"
             ))),
             (_, Some(w)) => Ok(CriticalQuery::Below(w)),
-            (Some(n), None) => Ok(CriticalQuery::First(n)),
+            (Some(n), None) => Ok(CriticalQuery::First(super::limits::count(
+                "--count",
+                n,
+                dsm_runtime::solvers::MAX_ROOTS,
+            )?)),
             (None, None) => Ok(CriticalQuery::First(10)),
         }
     }
@@ -56,7 +60,9 @@ impl RootSelection {
 /// Input problems are exit code 2, numerical failures exit code 1.
 pub fn cli_error(e: CriticalError) -> CliError {
     match e {
-        CriticalError::Count { .. } | CriticalError::Mode { .. } => CliError::Failed(e.to_string()),
+        CriticalError::Count { .. }
+        | CriticalError::Mode { .. }
+        | CriticalError::Unverified { .. } => CliError::Failed(e.to_string()),
         _ => CliError::BadInput(e.to_string()),
     }
 }

@@ -61,12 +61,7 @@ pub fn run(args: &WhirlArgs, out: &mut impl Write) -> Result<(), CliError> {
 
 /// `dsm whirl` on an already loaded rotor.
 pub fn execute(args: &WhirlArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
-    if !args.spin.is_finite() {
-        return Err(CliError::BadInput(format!(
-            "--spin {} is not finite",
-            args.spin
-        )));
-    }
+    super::limits::speed("--spin", args.spin)?;
     let ws = whirl_speeds_in(
         rotor,
         args.spin,

@@ -71,6 +71,12 @@ pub enum Direction {
 /// rotor's operating range, and where the kernels are still exact.
 pub const MAX_SPEED: f64 = 1e8;
 
+/// The most roots one query may return (per branch): [`CriticalQuery::First`] above it, or a
+/// range holding more roots, is an [`CriticalError::InvalidQuery`]. Far more than any rotor
+/// model resolves physically, and it bounds the run time (each root costs a few dozen
+/// factorisations).
+pub const MAX_ROOTS: usize = 1000;
+
 /// Why critical or whirl speeds could not be found.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum CriticalError {
@@ -112,6 +118,15 @@ pub enum CriticalError {
         speed: f64,
         /// The cause.
         source: CountError,
+    },
+    /// A polished root failed its self-check: the global matrix is not clearly more singular
+    /// there than next to it (see `root_check`), so the number is not reported.
+    #[error("the root found at {speed} rad/s fails its self-check: smallest eigenvalue of the dynamic stiffness there is {ratio:.1e} times that at its neighbours (at most {max:.0e} expected)", max = super::root_check::MAX_RATIO)]
+    Unverified {
+        /// The rejected root [rad/s].
+        speed: f64,
+        /// `sigma(root) / sigma(neighbours)` [-].
+        ratio: f64,
     },
     /// The mode shape could not be computed.
     #[error("no mode shape at {speed} rad/s: {what}")]
@@ -332,9 +347,16 @@ fn branches(rotor: &Rotor, spin: Spin, direction: Direction) -> Result<Vec<Branc
 fn check_query(q: CriticalQuery) -> Result<(), CriticalError> {
     let bad = |m: String| Err(CriticalError::InvalidQuery(m));
     match q {
+        CriticalQuery::First(0) => bad("a count of 0 roots: ask for at least one".into()),
+        CriticalQuery::First(n) if n > MAX_ROOTS => bad(format!(
+            "a count of {n} roots is more than the {MAX_ROOTS} one query may return"
+        )),
         CriticalQuery::First(_) => Ok(()),
         CriticalQuery::Below(w) if !(w.is_finite() && w > 0.0) => bad(format!(
             "the upper speed {w} rad/s must be a positive finite number"
+        )),
+        CriticalQuery::Below(w) | CriticalQuery::Between(_, w) if w > MAX_SPEED => bad(format!(
+            "the upper speed {w} rad/s is above the {MAX_SPEED:e} rad/s this solver covers"
         )),
         CriticalQuery::Between(a, b) if !(a.is_finite() && b.is_finite() && a >= 0.0 && b > a) => {
             bad(format!(
@@ -467,6 +489,14 @@ fn branch_roots(c: &mut Counter, query: CriticalQuery) -> Result<Vec<Root>, Crit
             (Interval { a, ca, b, cb }, None)
         }
     };
+    if wanted.is_none() && start.ca.abs_diff(start.cb) > MAX_ROOTS {
+        return Err(CriticalError::InvalidQuery(format!(
+            "the range ({}, {}] rad/s holds {} roots of one branch, more than the {MAX_ROOTS} one query may return",
+            start.a,
+            start.b,
+            start.ca.abs_diff(start.cb)
+        )));
+    }
     let mut singles = Vec::new();
     let mut stack = vec![start];
     while let Some(iv) = stack.pop() {
@@ -518,6 +548,7 @@ fn branch_roots(c: &mut Counter, query: CriticalQuery) -> Result<Vec<Root>, Crit
             Some(refined) => {
                 let mut rc = Counter::new(&refined.rotor, c.branch());
                 let speed = polish(&mut rc, iv)?;
+                self_check(&mut rc, speed, iv)?;
                 let modes = mode_shapes(&mut rc, speed, multiplicity)?
                     .into_iter()
                     .map(|m| original_nodes(m, &refined.node_of))
@@ -526,6 +557,7 @@ fn branch_roots(c: &mut Counter, query: CriticalQuery) -> Result<Vec<Root>, Crit
             }
             None => {
                 let speed = polish(c, iv)?;
+                self_check(c, speed, iv)?;
                 (speed, mode_shapes(c, speed, multiplicity)?)
             }
         };
@@ -548,6 +580,18 @@ fn branch_roots(c: &mut Counter, query: CriticalQuery) -> Result<Vec<Root>, Crit
         }
     }
     Ok(out)
+}
+
+/// The polished root `speed` passes [`root_check::singularity_ratio`](super::root_check), or
+/// is an error.
+fn self_check(c: &mut Counter, speed: f64, iv: Interval) -> Result<(), CriticalError> {
+    let ratio = super::root_check::singularity_ratio(c, speed, iv.a, iv.b)
+        .map_err(|what| CriticalError::Mode { speed, what })?;
+    if ratio <= super::root_check::MAX_RATIO {
+        Ok(())
+    } else {
+        Err(CriticalError::Unverified { speed, ratio })
+    }
 }
 
 /// The count at a query end point: exactly there, or just below when degenerate (a root

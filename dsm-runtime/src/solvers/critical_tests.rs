@@ -360,9 +360,16 @@ fn rotors_without_a_certified_count_are_refused() {
             Err(CriticalError::InvalidQuery(_))
         ));
     }
-    assert!(critical_speeds(&ok, CriticalQuery::First(0))
-        .unwrap()
-        .is_empty());
+    for q in [
+        CriticalQuery::First(0),
+        CriticalQuery::First(crate::solvers::MAX_ROOTS + 1),
+    ] {
+        assert!(matches!(
+            critical_speeds(&ok, q),
+            Err(CriticalError::InvalidQuery(_))
+        ));
+    }
+    assert_eq!(critical_speeds(&ok, CriticalQuery::First(1)).unwrap().len(), 1);
     assert!(whirl_speeds(&ok, f64::INFINITY, CriticalQuery::First(1)).is_err());
 }
 

@@ -12,6 +12,7 @@ pub(crate) mod dense_block;
 pub(crate) mod null_vector;
 pub(crate) mod refine;
 pub mod response;
+pub(crate) mod root_check;
 pub mod unbalance;
 
 pub use band_lu::{BandLu, LuError};
@@ -19,11 +20,11 @@ pub use block_lu::{BlockLu, BlockPivotError};
 pub use campbell::{campbell, CampbellDiagram};
 pub use critical::{
     critical_speeds, critical_speeds_in, undamped, whirl_speeds, whirl_speeds_in, CriticalError,
-    CriticalQuery, CriticalSpeed, Direction, WhirlSpeed, MAX_SPEED,
+    CriticalQuery, CriticalSpeed, Direction, WhirlSpeed, MAX_ROOTS, MAX_SPEED,
 };
 pub use response::{
     sweep, sweep_parallel, unbalance_response, unbalance_response_in, Response, ResponseError,
-    ResponseSweep, SweepPoint, Sweeper,
+    ResponseSweep, SweepPoint, Sweeper, MAX_BACKWARD_ERROR, MAX_CONDITION,
 };
 #[cfg(test)]
 mod critical_tests;

@@ -41,6 +41,26 @@ pub enum ResponseError {
         /// The factorisation failure.
         source: LuError,
     },
+    /// The dynamic stiffness is singular to working precision although every pivot passed:
+    /// the solve itself shows a condition number of at least `condition`, so no digit of the
+    /// response can be trusted (an undamped rotor at a critical speed).
+    #[error("at {speed} rad/s the dynamic stiffness is singular to working precision (condition number at least {condition:.1e}): a critical speed of an undamped rotor; the steady-state response is unbounded there")]
+    NearlySingular {
+        /// Spin speed [rad/s].
+        speed: f64,
+        /// The lower bound `||K|| ||q|| / ||F||` of the condition number [-].
+        condition: f64,
+    },
+    /// The solve failed its own check: the backward error exceeds [`MAX_BACKWARD_ERROR`].
+    #[error("at {speed} rad/s the solve fails its self-check: backward error {backward_error:.1e} (at most {MAX_BACKWARD_ERROR:.0e} accepted), residual {residual:.1e}")]
+    Unverified {
+        /// Spin speed [rad/s].
+        speed: f64,
+        /// Relative residual `||K q - F|| / ||F||` [-].
+        residual: f64,
+        /// Normwise backward error [-].
+        backward_error: f64,
+    },
     /// The solution overflowed.
     #[error("at {speed} rad/s the response is not finite")]
     NonFiniteSolution {
@@ -141,6 +161,25 @@ impl<const N: usize> Workspace<N> {
     /// partial pivoting and iterative refinement with residuals in double-double arithmetic
     /// (see `BlockTridiagonal::residual_extended`).
     fn solve(&mut self, speed: f64) -> Result<(f64, f64), ResponseError> {
+        let (residual, backward_error) = self.solve_unchecked(speed)?;
+        let fn_inf = inf_norm_cabs1(&self.f);
+        if fn_inf > 0.0 {
+            let condition = self.k.inf_norm_cabs1() * inf_norm_cabs1(&self.q) / fn_inf;
+            if !(condition <= MAX_CONDITION) {
+                return Err(ResponseError::NearlySingular { speed, condition });
+            }
+        }
+        if !(backward_error <= MAX_BACKWARD_ERROR) {
+            return Err(ResponseError::Unverified {
+                speed,
+                residual,
+                backward_error,
+            });
+        }
+        Ok((residual, backward_error))
+    }
+
+    fn solve_unchecked(&mut self, speed: f64) -> Result<(f64, f64), ResponseError> {
         let fnorm = norm(&self.f);
         if fnorm == 0.0 {
             self.q
@@ -188,6 +227,16 @@ impl<const N: usize> Workspace<N> {
         ))
     }
 }
+
+/// The largest condition-number lower bound `||K||_inf ||q||_inf / ||F||_inf` for which a
+/// response is returned: beyond it (`eps * 1e14 ~ 0.02`) fewer than two digits are certain
+/// and the matrix is singular to working precision ([`ResponseError::NearlySingular`]).
+pub const MAX_CONDITION: f64 = 1e14;
+
+/// The largest normwise backward error of an accepted solve. A healthy solve gives ~1e-17;
+/// anything near this bound means the factorisation broke down
+/// ([`ResponseError::Unverified`]).
+pub const MAX_BACKWARD_ERROR: f64 = 1e-12;
 
 /// Refinement steps at most; each gains about `-log10(eps * cond)` digits, so three suffice
 /// whenever `cond < 1e10` and the loop stops as soon as the correction is below rounding.

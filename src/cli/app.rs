@@ -1,0 +1,63 @@
+//! The command line as a whole: parsing an argument vector and running the subcommand it
+//! names, in-process (so tests and the fuzzer drive exactly what `main` runs).
+
+use super::error::{first_line, CliError};
+use clap::{Parser, Subcommand};
+use std::io::Write;
+
+/// Exact rotordynamics by the dynamic stiffness method (Raffa & Vatta, 1996). SI units,
+/// speeds in rad/s.
+#[derive(Debug, Parser)]
+#[command(name = "dsm", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Reproduce the examples of Raffa & Vatta (1996): Table 1, Table 2, Figs. 6 and 8.
+    Paper(super::paper::PaperArgs),
+    /// Dynamic stiffness matrices of one uniform shaft element (JSON).
+    Element(super::element::ElementArgs),
+    /// Steady-state unbalance response at one or many spin speeds.
+    Response(super::response::ResponseArgs),
+    /// Undamped synchronous critical speeds (certified: none missed), ascending.
+    Critical(super::critical::CriticalArgs),
+    /// Undamped whirl speeds (natural frequencies) at one spin speed.
+    Whirl(super::whirl::WhirlArgs),
+    /// Campbell diagram: whirl speeds over a grid of spin speeds.
+    Campbell(super::campbell::CampbellArgs),
+    /// Mode shape of a critical speed or a whirl speed along the shaft.
+    Modes(super::modes::ModesArgs),
+    /// A drawing of the rotor to scale (SVG): shaft, disks, bearings, supports.
+    Draw(super::draw::DrawArgs),
+}
+
+/// Parses `argv` (program name first) and runs the subcommand, writing its output to `out`.
+/// `--help` and `--version` write clap's text to `out` and succeed; every other parse failure
+/// is bad input (exit code 2) on one line.
+pub fn run<I, T>(argv: I, out: &mut impl Write) -> Result<(), CliError>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(argv) {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            write!(out, "{}", e.render())?;
+            return Ok(());
+        }
+        Err(e) => return Err(CliError::BadInput(first_line(&e.to_string()))),
+    };
+    match &cli.command {
+        Command::Paper(args) => super::paper::run(args, out),
+        Command::Element(args) => super::element::run(args, out),
+        Command::Response(args) => super::response::run(args, out),
+        Command::Critical(args) => super::critical::run(args, out),
+        Command::Whirl(args) => super::whirl::run(args, out),
+        Command::Campbell(args) => super::campbell::run(args, out),
+        Command::Modes(args) => super::modes::run(args, out),
+        Command::Draw(args) => super::draw::run(args, out),
+    }
+}
