@@ -2,6 +2,7 @@
 //! `src/kernels/mod.rs`. Cargo reruns this only when the generator or its formulas change:
 //! the generator is a build dependency, so any change to dsm-codegen (its formula source is
 //! `include_str!`d into it) rebuilds it and reruns this script.
+#![forbid(unsafe_code)]
 
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");

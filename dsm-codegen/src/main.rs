@@ -1,4 +1,5 @@
 //! `dsm-codegen`: print or write the generated kernels for inspection.
+#![forbid(unsafe_code)]
 
 use std::path::PathBuf;
 use std::process::ExitCode;

@@ -7,7 +7,7 @@ use super::roots::cli_error;
 use super::whirl::JsonWhirl;
 use clap::{ArgGroup, Args};
 use dsm_runtime::results::WhirlClass;
-use dsm_runtime::solvers::{campbell, CampbellDiagram};
+use dsm_runtime::solvers::{campbell_observed, CampbellDiagram};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
@@ -34,6 +34,9 @@ pub struct CampbellArgs {
     /// CSV output, one row a spin and whirl speed.
     #[arg(long)]
     pub csv: bool,
+    /// No progress bar (it is shown only on a terminal, and never with `--json`).
+    #[arg(long)]
+    pub quiet: bool,
     /// Also write the diagram as SVG, with the 1X line and the critical speeds.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
@@ -86,7 +89,11 @@ pub fn execute(args: &CampbellArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     if let Some(path) = &args.svg {
         super::svg::check_writable(path)?;
     }
-    let d = campbell(rotor, &spins, args.count).map_err(cli_error)?;
+    let progress =
+        super::progress::Progress::new(spins.len(), "campbell", !(args.json || args.quiet));
+    let d = campbell_observed(rotor, &spins, args.count, &|n| progress.inc(n));
+    progress.finish();
+    let d = d.map_err(cli_error)?;
     if let Some(path) = &args.svg {
         let top = spins.iter().copied().fold(0.0, f64::max);
         let crit = super::svg::criticals_below(rotor, top)?;

@@ -10,9 +10,12 @@ pub mod limits;
 pub mod load;
 pub mod modes;
 pub mod paper;
+pub mod progress;
 pub mod response;
 pub mod roots;
 pub mod svg;
+#[cfg(test)]
+mod fuzz_tests;
 #[cfg(test)]
 mod test_support;
 pub mod whirl;

@@ -3,7 +3,7 @@
 use super::error::CliError;
 use clap::{ArgGroup, Args};
 use dsm_runtime::results::NodeResponse;
-use dsm_runtime::solvers::{sweep_parallel, ResponseError, ResponseSweep};
+use dsm_runtime::solvers::{sweep_parallel_observed, ResponseError, ResponseSweep};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
@@ -41,6 +41,9 @@ pub struct ResponseArgs {
     /// Logarithmic semi-axis scale in `--svg`.
     #[arg(long, requires = "svg")]
     pub log: bool,
+    /// No progress bar (it is shown only on a terminal, and never with `--json`).
+    #[arg(long)]
+    pub quiet: bool,
     /// Also write the orbit of one node (as for `--svg`) at `--speed` as SVG.
     #[arg(long, value_name = "FILE", requires = "speed")]
     pub orbit_svg: Option<PathBuf>,
@@ -153,7 +156,14 @@ pub fn execute(args: &ResponseArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     for path in args.svg.iter().chain(&args.orbit_svg) {
         super::svg::check_writable(path)?;
     }
-    let sweep = sweep_parallel(&rotor, &speeds).map_err(|e| CliError::BadInput(e.to_string()))?;
+    let progress = super::progress::Progress::new(
+        speeds.len(),
+        "response",
+        !(args.json || args.quiet),
+    );
+    let sweep = sweep_parallel_observed(&rotor, &speeds, &|n| progress.inc(n));
+    progress.finish();
+    let sweep = sweep.map_err(|e| CliError::BadInput(e.to_string()))?;
     write_plots(args, &rotor, &sweep)?;
     if args.json {
         write_json(&sweep, &nodes, out)?;

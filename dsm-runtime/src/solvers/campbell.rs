@@ -40,9 +40,30 @@ pub fn campbell(
     spins: &[f64],
     count: usize,
 ) -> Result<CampbellDiagram, CriticalError> {
+    campbell_observed(rotor, spins, count, &|_| {})
+}
+
+/// As [`campbell`], calling `done(1)` from the worker threads as each spin is finished (for a
+/// progress display). The results do not depend on `done`. An empty grid is an
+/// [`CriticalError::InvalidQuery`].
+pub fn campbell_observed(
+    rotor: &Rotor,
+    spins: &[f64],
+    count: usize,
+    done: &(dyn Fn(usize) + Sync),
+) -> Result<CampbellDiagram, CriticalError> {
+    if spins.is_empty() {
+        return Err(CriticalError::InvalidQuery(
+            "a Campbell diagram needs at least one spin speed".into(),
+        ));
+    }
     let whirl = spins
         .par_iter()
-        .map(|&s| whirl_speeds_in(rotor, s, CriticalQuery::First(count), Direction::Both))
+        .map(|&s| {
+            let w = whirl_speeds_in(rotor, s, CriticalQuery::First(count), Direction::Both);
+            done(1);
+            w
+        })
         .collect::<Result<Vec<_>, _>>()?;
     Ok(CampbellDiagram {
         spins: spins.to_vec(),

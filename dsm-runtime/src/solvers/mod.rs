@@ -17,13 +17,13 @@ pub mod unbalance;
 
 pub use band_lu::{BandLu, LuError};
 pub use block_lu::{BlockLu, BlockPivotError};
-pub use campbell::{campbell, CampbellDiagram};
+pub use campbell::{campbell, campbell_observed, CampbellDiagram};
 pub use critical::{
     critical_speeds, critical_speeds_in, undamped, whirl_speeds, whirl_speeds_in, CriticalError,
     CriticalQuery, CriticalSpeed, Direction, WhirlSpeed, MAX_ROOTS, MAX_SPEED,
 };
 pub use response::{
-    sweep, sweep_parallel, unbalance_response, unbalance_response_in, Response, ResponseError,
+    sweep, sweep_parallel, sweep_parallel_observed, unbalance_response, unbalance_response_in, Response, ResponseError,
     ResponseSweep, SweepPoint, Sweeper, MAX_BACKWARD_ERROR, MAX_CONDITION,
 };
 #[cfg(test)]

@@ -490,6 +490,16 @@ const CHUNK: usize = 16;
 /// sweep (each point is assembled and factorised from scratch in its own workspace), so the
 /// results are bit-identical to [`sweep`].
 pub fn sweep_parallel(rotor: &Rotor, speeds: &[f64]) -> Result<ResponseSweep, ResponseError> {
+    sweep_parallel_observed(rotor, speeds, &|_| {})
+}
+
+/// As [`sweep_parallel`], calling `done(n)` from the worker threads each time `n` more points
+/// are finished (for a progress display). The results do not depend on `done`.
+pub fn sweep_parallel_observed(
+    rotor: &Rotor,
+    speeds: &[f64],
+    done: &(dyn Fn(usize) + Sync),
+) -> Result<ResponseSweep, ResponseError> {
     let form = Sweeper::new(rotor)?.form();
     let mut out = ResponseSweep::allocate(rotor, form, speeds);
     let nn = out.nodes_per_point;
@@ -507,7 +517,10 @@ pub fn sweep_parallel(rotor: &Rotor, speeds: &[f64]) -> Result<ResponseSweep, Re
         .zip(errors.par_chunks_mut(CHUNK))
         .for_each_init(
             || Sweeper::build(rotor, form),
-            |sw, (((s, r), n), e)| sw.fill(s, r, n, e),
+            |sw, (((s, r), n), e)| {
+                sw.fill(s, r, n, e);
+                done(s.len());
+            },
         );
     Ok(out)
 }

@@ -92,3 +92,49 @@ fn residual_of_null_vector<const N: usize>(
         Err("the matrix-vector product overflowed".into())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::*;
+    use crate::solvers::count::{Branch, Spin};
+    use std::f64::consts::PI;
+
+    /// A pinned-pinned Euler-Bernoulli shaft: critical speeds `(n pi / L)^2 sqrt(EI / (rho A))`.
+    #[test]
+    fn small_at_a_root_and_order_one_elsewhere() {
+        let m = Material::with_poisson(2.1e11, 7800.0, 0.3).unwrap();
+        let el = ShaftElement::new(1.0, 0.05, 0.0, m, None, BeamTheory::EulerBernoulli).unwrap();
+        let (area, inertia) = (el.area(), el.second_moment());
+        let support = |node| Support {
+            node,
+            kind: SupportKind::Pinned,
+        };
+        let rotor = Rotor::new(
+            "pp",
+            vec![el],
+            vec![],
+            vec![],
+            vec![support(0), support(1)],
+            vec![],
+        )
+        .unwrap();
+        let root = |n: f64| (n * PI).powi(2) * (2.1e11 * inertia / (7800.0 * area)).sqrt();
+        let mut c = Counter::new(
+            &rotor,
+            Branch {
+                form: BranchForm::ComplexForward,
+                spin: Spin::Synchronous,
+            },
+        );
+        let (w1, w2) = (root(1.0), root(2.0));
+        let at_root = singularity_ratio(&mut c, w1, 0.5 * w1, 1.5 * w1).unwrap();
+        assert!(at_root < 1e-4, "ratio at the closed-form root: {at_root:e}");
+        let between = 0.5 * (w1 + w2);
+        let off = singularity_ratio(&mut c, between, w1, w2).unwrap();
+        assert!(off > MAX_RATIO, "ratio between roots: {off:e}");
+        // A number 1e-4 relative off the root is rejected too.
+        let close = singularity_ratio(&mut c, w1 * (1.0 + 1e-4), w1, w2).unwrap();
+        assert!(close > MAX_RATIO, "ratio 1e-4 off the root: {close:e}");
+    }
+}
