@@ -72,7 +72,7 @@ fn non_physical_quantities_in_the_constructors() {
     assert_eq!(Material::with_poisson(0.0, 7800.0, 0.3).unwrap_err().field, "E");
     assert_eq!(Material::with_poisson(2e11, -1.0, 0.3).unwrap_err().field, "rho");
     // G implying nu outside (-1, 0.5).
-    assert_eq!(Material::with_shear_modulus(2e11, 7800.0, 2e11).unwrap_err().field, "G");
+    assert_eq!(Material::with_shear_modulus(2e11, 7800.0, 5e10).unwrap_err().field, "G");
     assert!(Disk::new(1, -1.0, 0.0, 0.0).is_err());
     assert!(Disk::new(1, 1.0, f64::NAN, 0.0).is_err());
     assert!(Disk::new(1, 1.0, 0.0, -0.1).is_err());

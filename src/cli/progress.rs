@@ -34,6 +34,7 @@ impl Progress {
     }
 
     /// Whether a bar is drawn.
+    #[cfg(test)]
     pub fn is_shown(&self) -> bool {
         self.0.is_some()
     }

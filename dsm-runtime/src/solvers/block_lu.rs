@@ -36,6 +36,8 @@ pub struct BlockPivotError {
 struct NodeFactor<const N: usize> {
     x: Block<N>,
     y: [Complex64; N],
+    /// The same for the second right-hand side of [`BlockLu::solve_with_probe`].
+    y2: [Complex64; N],
 }
 
 /// Reusable storage for the block LU of matrices with a fixed number of nodes.
@@ -50,6 +52,7 @@ impl<const N: usize> BlockLu<N> {
         let z = NodeFactor {
             x: [[ZERO; N]; N],
             y: [ZERO; N],
+            y2: [ZERO; N],
         };
         BlockLu { f: vec![z; nodes] }
     }
@@ -59,6 +62,27 @@ impl<const N: usize> BlockLu<N> {
         &mut self,
         a: &BlockTridiagonal<N>,
         b: &mut [Complex64],
+    ) -> Result<(), BlockPivotError> {
+        self.solve_impl(a, b, None)
+    }
+
+    /// As [`Self::solve`], also solving `A z = probe` in place with the same factorisation
+    /// (about 10 % more work than one solve: the factorisation dominates). The response solver
+    /// uses it for a condition estimate.
+    pub fn solve_with_probe(
+        &mut self,
+        a: &BlockTridiagonal<N>,
+        b: &mut [Complex64],
+        probe: &mut [Complex64],
+    ) -> Result<(), BlockPivotError> {
+        self.solve_impl(a, b, Some(probe))
+    }
+
+    fn solve_impl(
+        &mut self,
+        a: &BlockTridiagonal<N>,
+        b: &mut [Complex64],
+        mut probe: Option<&mut [Complex64]>,
     ) -> Result<(), BlockPivotError> {
         let n = self.f.len();
         debug_assert_eq!(a.nodes(), n);
@@ -85,6 +109,21 @@ impl<const N: usize> BlockLu<N> {
                 }
             }
             let y = lu_solve(&lu, &perm, rhs);
+            let mut y2 = [ZERO; N];
+            if let Some(p) = probe.as_deref() {
+                let mut rhs = [ZERO; N];
+                rhs.copy_from_slice(&p[N * i..N * i + N]);
+                if i > 0 {
+                    let l = a.lower(i - 1);
+                    let yp = self.f[i - 1].y2;
+                    for r in 0..N {
+                        for c in 0..N {
+                            rhs[r] -= l[r][c] * yp[c];
+                        }
+                    }
+                }
+                y2 = lu_solve(&lu, &perm, rhs);
+            }
             let mut x = [[ZERO; N]; N];
             if i + 1 < n {
                 // X_i = S_i^-1 U_i, column by column; S_{i+1} = D_{i+1} - L_i X_i.
@@ -111,7 +150,7 @@ impl<const N: usize> BlockLu<N> {
                     }
                 }
             }
-            self.f[i] = NodeFactor { x, y };
+            self.f[i] = NodeFactor { x, y, y2 };
         }
         // Back substitution: q_i = y_i - X_i q_{i+1}.
         b[N * (n - 1)..].copy_from_slice(&self.f[n - 1].y);
@@ -123,6 +162,19 @@ impl<const N: usize> BlockLu<N> {
                     acc -= f.x[r][c] * b[N * (i + 1) + c];
                 }
                 b[N * i + r] = acc;
+            }
+        }
+        if let Some(p) = probe.as_deref_mut() {
+            p[N * (n - 1)..].copy_from_slice(&self.f[n - 1].y2);
+            for i in (0..n - 1).rev() {
+                let f = &self.f[i];
+                for r in 0..N {
+                    let mut acc = f.y2[r];
+                    for c in 0..N {
+                        acc -= f.x[r][c] * p[N * (i + 1) + c];
+                    }
+                    p[N * i + r] = acc;
+                }
             }
         }
         Ok(())
@@ -218,9 +270,15 @@ mod tests {
         let mut b = vec![ZERO; 4 * nodes];
         a.mul_vec(&xs, &mut b);
         let mut lu = BlockLu::<4>::new(nodes);
+        let mut probe = b.clone();
+        let mut again = b.clone();
         lu.solve(&a, &mut b).unwrap();
         for (x, y) in xs.iter().zip(&b) {
             assert!((x - y).norm() < 1e-11 * (1.0 + x.norm()), "{x} {y}");
         }
+        // The probe right-hand side gets the same answer, bit for bit, as a plain solve.
+        lu.solve_with_probe(&a, &mut again, &mut probe).unwrap();
+        assert_eq!(again, b);
+        assert_eq!(probe, b);
     }
 }

@@ -4,7 +4,10 @@
 use super::band_lu::{BandLu, LuError};
 use super::block_lu::BlockLu;
 use super::unbalance::{unbalance_loads_complex, unbalance_loads_plane};
-use crate::assembly::{assemble_complex, assemble_plane, AssemblyError, BlockTridiagonal, Form};
+use crate::assembly::{
+    assemble_complex, assemble_plane, is_fixed, AssemblyError, BlockTridiagonal, ComplexForm, Form,
+    PlaneForm,
+};
 use crate::model::{Rotor, RotorError};
 use crate::results::{response_in_element, InteriorError, NodeResponse};
 use num_complex::Complex64;
@@ -42,13 +45,14 @@ pub enum ResponseError {
         source: LuError,
     },
     /// The dynamic stiffness is singular to working precision although every pivot passed:
-    /// the solve itself shows a condition number of at least `condition`, so no digit of the
-    /// response can be trusted (an undamped rotor at a critical speed).
-    #[error("at {speed} rad/s the dynamic stiffness is singular to working precision (condition number at least {condition:.1e}): a critical speed of an undamped rotor; the steady-state response is unbounded there")]
+    /// its condition estimate exceeds [`MAX_CONDITION`], so the response (unbounded, or not
+    /// unique when the load does not excite the singular mode) cannot be trusted: an undamped
+    /// rotor at a critical speed.
+    #[error("at {speed} rad/s the dynamic stiffness is singular to working precision (condition number ~{condition:.1e}): a critical speed of an undamped rotor; the steady-state response is unbounded there")]
     NearlySingular {
         /// Spin speed [rad/s].
         speed: f64,
-        /// The lower bound `||K|| ||q|| / ||F||` of the condition number [-].
+        /// The condition estimate [-].
         condition: f64,
     },
     /// The solve failed its own check: the backward error exceeds [`MAX_BACKWARD_ERROR`].
@@ -137,19 +141,53 @@ struct Workspace<const N: usize> {
     f: Vec<Complex64>,
     q: Vec<Complex64>,
     r: Vec<Complex64>,
+    /// A fixed pseudo-random right-hand side (zero on rigidly supported DOFs) and its
+    /// solution, for the condition estimate `||K|| ||K^-1 probe|| / ||probe||`.
+    probe: Vec<Complex64>,
+    z: Vec<Complex64>,
 }
 
 impl<const N: usize> Workspace<N> {
-    fn new(nodes: usize) -> Self {
+    fn new(nodes: usize, fixed: impl Fn(usize) -> bool) -> Self {
         let z = vec![Complex64::new(0.0, 0.0); N * nodes];
+        // Entries of modulus ~1 with scattered phases: a null vector of K is never orthogonal
+        // to it in practice, so `K^-1 probe` grows like `1 / sigma_min` near a singularity.
+        let mut seed = 0x2545_F491_4F6C_DD1Du64;
+        let probe = (0..N * nodes)
+            .map(|i| {
+                seed = seed
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                let phase = (seed >> 11) as f64 / (1u64 << 53) as f64 * std::f64::consts::TAU;
+                if fixed(i) {
+                    Complex64::new(0.0, 0.0)
+                } else {
+                    Complex64::from_polar(1.0, phase)
+                }
+            })
+            .collect();
         Workspace {
             k: BlockTridiagonal::zeros(nodes),
             fast: BlockLu::new(nodes),
             lu: BandLu::new::<N>(nodes),
             f: z.clone(),
             q: z.clone(),
-            r: z,
+            r: z.clone(),
+            probe,
+            z,
         }
+    }
+
+    /// `||K||_inf ||K^-1 probe||_inf / ||probe||_inf` (with `|re| + |im|` entries), from the
+    /// solved probe in `z`: a lower bound of the condition number within a factor ~2, and
+    /// within a modest factor of it (the probe's component along the smallest singular
+    /// vector is ~1 / sqrt(dofs)).
+    fn condition_estimate(&self) -> f64 {
+        let p = inf_norm_cabs1(&self.probe);
+        if p == 0.0 {
+            return 1.0;
+        }
+        self.k.inf_norm_cabs1() * inf_norm_cabs1(&self.z) / p
     }
 
     /// Solves `K q = f` (with `k` and `f` filled) and returns the relative residual
@@ -162,9 +200,14 @@ impl<const N: usize> Workspace<N> {
     /// (see `BlockTridiagonal::residual_extended`).
     fn solve(&mut self, speed: f64) -> Result<(f64, f64), ResponseError> {
         let (residual, backward_error) = self.solve_unchecked(speed)?;
-        let fn_inf = inf_norm_cabs1(&self.f);
-        if fn_inf > 0.0 {
-            let condition = self.k.inf_norm_cabs1() * inf_norm_cabs1(&self.q) / fn_inf;
+        if norm(&self.f) > 0.0 {
+            // Both the probe's and the load's amplification: the load's alone misses a
+            // singular K whose null vector the load happens not to excite (the response
+            // is then not unique, its mode component set by rounding).
+            let fn_inf = inf_norm_cabs1(&self.f);
+            let condition = self
+                .condition_estimate()
+                .max(self.k.inf_norm_cabs1() * inf_norm_cabs1(&self.q) / fn_inf);
             if !(condition <= MAX_CONDITION) {
                 return Err(ResponseError::NearlySingular { speed, condition });
             }
@@ -188,7 +231,12 @@ impl<const N: usize> Workspace<N> {
             return Ok((0.0, 0.0));
         }
         self.q.copy_from_slice(&self.f);
-        if self.fast.solve(&self.k, &mut self.q).is_ok() {
+        self.z.copy_from_slice(&self.probe);
+        if self
+            .fast
+            .solve_with_probe(&self.k, &mut self.q, &mut self.z)
+            .is_ok()
+        {
             self.k.mul_vec(&self.q, &mut self.r);
             for (r, f) in self.r.iter_mut().zip(&self.f) {
                 *r = *f - *r;
@@ -205,6 +253,8 @@ impl<const N: usize> Workspace<N> {
             .map_err(|source| ResponseError::Singular { speed, source })?;
         self.q.copy_from_slice(&self.f);
         self.lu.solve_in_place(&mut self.q);
+        self.z.copy_from_slice(&self.probe);
+        self.lu.solve_in_place(&mut self.z);
         for _ in 0..MAX_REFINEMENTS {
             self.k.residual_extended(&self.q, &self.f, &mut self.r);
             self.lu.solve_in_place(&mut self.r);
@@ -228,10 +278,12 @@ impl<const N: usize> Workspace<N> {
     }
 }
 
-/// The largest condition-number lower bound `||K||_inf ||q||_inf / ||F||_inf` for which a
-/// response is returned: beyond it (`eps * 1e14 ~ 0.02`) fewer than two digits are certain
-/// and the matrix is singular to working precision ([`ResponseError::NearlySingular`]).
-pub const MAX_CONDITION: f64 = 1e14;
+/// The largest condition estimate (`||K|| ||K^-1 v|| / ||v||` for the load and a fixed
+/// pseudo-random probe `v`, inf-norms) for which a response is returned: beyond it
+/// (`eps * 1e12 ~ 2e-4`) fewer than four digits are certain, and a polished critical speed of
+/// an undamped rotor (estimate ~1e14 to 1e16) is reported as
+/// [`ResponseError::NearlySingular`] instead of a number.
+pub const MAX_CONDITION: f64 = 1e12;
 
 /// The largest normwise backward error of an accepted solve. A healthy solve gives ~1e-17;
 /// anything near this bound means the factorisation broke down
@@ -297,8 +349,12 @@ impl<'r> Sweeper<'r> {
     fn build(rotor: &'r Rotor, form: Form) -> Self {
         let nodes = rotor.node_count();
         let engine = match form {
-            Form::Complex => Engine::Complex(Box::new(Workspace::new(nodes))),
-            Form::RealPlane => Engine::Plane(Box::new(Workspace::new(nodes))),
+            Form::Complex => Engine::Complex(Box::new(Workspace::new(nodes, |i| {
+                is_fixed::<2, ComplexForm>(rotor, i / 2, i % 2)
+            }))),
+            Form::RealPlane => Engine::Plane(Box::new(Workspace::new(nodes, |i| {
+                is_fixed::<4, PlaneForm>(rotor, i / 4, i % 4)
+            }))),
         };
         let response = Response {
             speed: 0.0,
