@@ -60,7 +60,7 @@ fn rotor_file_mistakes_name_file_line_key_and_value() {
         ("bore", "od = 0.02       # outer", "od = 0.02\nid = 0.02 #", &[":17:", "shaft[0].id", "0.02"]),
         ("poisson", "nu = 0.3", "nu = 0.5", &[":11:", "materials.steel.nu", "0.5"]),
         ("kappa", "od = 0.02       # outer", "od = 0.02\nkappa = 0.0 #", &["shaft[0].kappa", "0.0"]),
-        ("negative-mass", "mass = 15.4017", "mass = -15.4017", &[":33:", "disk[0].mass", "-15.4017"]),
+        ("negative-mass", "mass = 15.4017", "mass = -15.4017", &[":34:", "disk[0].mass", "-15.4017"]),
         ("inertia", "Ip = 0.48130", "Ip = inf", &["disk[0].Ip", "inf"]),
         ("material", "material = \"steel\"\n\n[[shaft]]\nlength = 0.3", "material = \"steal\"\n\n[[shaft]]\nlength = 0.3", &["shaft[0].material", "\"steal\"", "unknown material"]),
         ("theory", "beam = \"timoshenko\"", "beam = \"timoshenk\"", &[":6:", "beam", "unknown beam theory"]),

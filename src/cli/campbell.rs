@@ -20,7 +20,7 @@ pub struct CampbellArgs {
     /// The rotor file (TOML).
     pub rotor: PathBuf,
     /// Evenly spaced spin speeds [rad/s], both ends included.
-    #[arg(long, value_name = "START:STOP:COUNT", value_parser = parse_speeds)]
+    #[arg(long, value_name = "START:STOP:COUNT", value_parser = parse_speeds, allow_hyphen_values = true)]
     pub spins: SpeedRange,
     /// Whirl speeds a spin (forward and backward together, lowest first).
     #[arg(long, value_name = "N", default_value_t = 8)]

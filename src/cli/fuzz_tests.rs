@@ -122,6 +122,12 @@ proptest! {
         let line = mutate(seeds[seed % seeds.len()].clone(), &edits, &vocabulary());
         // `paper` writes a folder of figures and takes seconds: not fuzzed.
         prop_assume!(!line.iter().any(|t| t == "paper"));
+        // Files are written only into the scratch directory.
+        let dir = scratch();
+        prop_assume!(line.windows(2).all(|w| {
+            !(w[0] == "--svg" || w[0] == "--orbit-svg") || w[1].starts_with(&dir)
+        }));
+        prop_assume!(!line.iter().any(|t| t.starts_with("--svg=") || t.starts_with("--orbit-svg=")));
         check(&line)?;
     }
 
@@ -130,6 +136,8 @@ proptest! {
         argv in prop::collection::vec("\\PC{0,12}", 0..6),
     ) {
         prop_assume!(argv.first().map(String::as_str) != Some("paper"));
+        // Nothing written outside the scratch directory.
+        prop_assume!(!argv.iter().any(|t| t.contains("svg") || t.contains("out")));
         check(&argv)?;
     }
 }

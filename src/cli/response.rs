@@ -20,7 +20,7 @@ pub struct ResponseArgs {
     #[arg(long, value_name = "W", allow_negative_numbers = true)]
     pub speed: Option<f64>,
     /// Evenly spaced spin speeds [rad/s], both ends included.
-    #[arg(long, value_name = "START:STOP:COUNT", value_parser = parse_speeds)]
+    #[arg(long, value_name = "START:STOP:COUNT", value_parser = parse_speeds, allow_hyphen_values = true)]
     pub speeds: Option<SpeedRange>,
     /// Report only these nodes (repeatable; default: every node).
     #[arg(long = "node", value_name = "K")]

@@ -121,12 +121,14 @@ pub enum CriticalError {
     },
     /// A polished root failed its self-check: the global matrix is not clearly more singular
     /// there than next to it (see `root_check`), so the number is not reported.
-    #[error("the root found at {speed} rad/s fails its self-check: smallest eigenvalue of the dynamic stiffness there is {ratio:.1e} times that at its neighbours (at most {max:.0e} expected)", max = super::root_check::MAX_RATIO)]
+    #[error("the root found at {speed} rad/s fails its self-check: smallest eigenvalue of the dynamic stiffness there is {ratio:.3} times that at its neighbours (below {max} expected: a root is a local minimum) and {relative:.1e} of the matrix norm (at most {floor:.0e} accepted)", max = super::root_check::MAX_RATIO, floor = super::root_check::MAX_RELATIVE_SIGMA)]
     Unverified {
         /// The rejected root [rad/s].
         speed: f64,
         /// `sigma(root) / sigma(neighbours)` [-].
         ratio: f64,
+        /// `sigma(root) / ||K(root)||_F` [-].
+        relative: f64,
     },
     /// The mode shape could not be computed.
     #[error("no mode shape at {speed} rad/s: {what}")]
@@ -356,7 +358,7 @@ fn check_query(q: CriticalQuery) -> Result<(), CriticalError> {
             "the upper speed {w} rad/s must be a positive finite number"
         )),
         CriticalQuery::Below(w) | CriticalQuery::Between(_, w) if w > MAX_SPEED => bad(format!(
-            "the upper speed {w} rad/s is above the {MAX_SPEED:e} rad/s this solver covers"
+            "the upper speed {w:e} rad/s is above the {MAX_SPEED:e} rad/s this solver covers"
         )),
         CriticalQuery::Between(a, b) if !(a.is_finite() && b.is_finite() && a >= 0.0 && b > a) => {
             bad(format!(
@@ -582,15 +584,19 @@ fn branch_roots(c: &mut Counter, query: CriticalQuery) -> Result<Vec<Root>, Crit
     Ok(out)
 }
 
-/// The polished root `speed` passes [`root_check::singularity_ratio`](super::root_check), or
-/// is an error.
+/// The polished root `speed` passes the check of [`root_check`](super::root_check), or is an
+/// error.
 fn self_check(c: &mut Counter, speed: f64, iv: Interval) -> Result<(), CriticalError> {
-    let ratio = super::root_check::singularity_ratio(c, speed, iv.a, iv.b)
+    let check = super::root_check::check_root(c, speed, iv.ca, iv.cb)
         .map_err(|what| CriticalError::Mode { speed, what })?;
-    if ratio <= super::root_check::MAX_RATIO {
+    if check.passes() {
         Ok(())
     } else {
-        Err(CriticalError::Unverified { speed, ratio })
+        Err(CriticalError::Unverified {
+            speed,
+            ratio: check.ratio,
+            relative: check.relative,
+        })
     }
 }
 

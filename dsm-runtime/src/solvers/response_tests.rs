@@ -161,7 +161,9 @@ fn undamped_critical_speed_gives_finite_or_typed_error() {
                     largest = largest.max(n.orbit.major);
                 }
             }
-            Err(ResponseError::Singular { .. }) => largest = f64::INFINITY,
+            Err(ResponseError::Singular { .. }) | Err(ResponseError::NearlySingular { .. }) => {
+                largest = f64::INFINITY
+            }
             Err(e) => panic!("unexpected error {e}"),
         }
     }

@@ -1,13 +1,20 @@
-//! The self-check of a polished root: the global matrix must be (nearly) singular there and
-//! clearly less singular next to it.
+//! The self-check of a polished root: the global matrix must be more singular there than
+//! next to it.
 //!
-//! The count certifies that a root lies in the isolating interval; this check certifies the
-//! number reported for it. For a Hermitian `K(p)` the smallest eigenvalue modulus
+//! The count certifies that a root lies in the isolating interval (and, after polishing,
+//! within 1e-9 relative of the reported number); this check certifies the number by a
+//! different quantity. For a Hermitian `K(p)` the smallest eigenvalue modulus
 //! `sigma(p) = min |eig K(p)|` (over the free DOFs) is estimated by inverse iteration (the
 //! residual `||K v||` of the converged unit vector `v` is an upper bound on it and equal to it
-//! at convergence). A simple root `p*` gives `sigma(p) ~ |p - p*|`, so with the root polished
-//! to ~1e-13 relative and the neighbours `1e-6` relative away, `sigma(root) / sigma(neighbour)`
-//! is ~1e-7; a wrong number gives a ratio near 1. [`MAX_RATIO`] sits far between.
+//! at convergence). Near a simple root `p*`, `sigma(p) ~ |p - p*|`: the reported root must be a
+//! strict local minimum of `sigma` against its neighbours `x (1 -+ step)`, i.e.
+//! `sigma(x) / min(sigma(x (1 - step)), sigma(x (1 + step))) < MAX_RATIO = 1`, which places
+//! it within `step / 2` (5e-7 relative) of the minimum; or, where `sigma` is too flat near
+//! its rounding floor to show a minimum (roots above ~1e6 rad/s of stiff rotors),
+//! `sigma(x) <= MAX_RELATIVE_SIGMA ||K(x)||_F`. A well-conditioned root, polished to
+//! ~1e-13, gives ratios of 1e-6 to 1e-9; a ratio just below 1 occurs where another
+//! eigenvalue of similar size is nearly constant (stiff high-frequency modes). Roots closer
+//! together than a step (or multiple roots, isolated only to rounding) get closer neighbours.
 
 use super::band_lu::BandLu;
 use super::count::{BranchForm, Counter};
@@ -15,35 +22,67 @@ use super::null_vector::null_vectors;
 use crate::assembly::{is_fixed, BlockTridiagonal, ComplexForm, PlaneForm};
 use num_complex::Complex64;
 
-/// Relative distance of the neighbours from the root (clipped to the isolating interval).
-pub const NEIGHBOUR_STEP: f64 = 1e-6;
+/// Relative distances of the neighbours from the root, tried in turn until no other root lies
+/// between them and the root (by the count).
+pub const NEIGHBOUR_STEPS: [f64; 3] = [1e-6, 1e-8, 1e-10];
 
-/// Largest accepted `sigma(root) / min(sigma(below), sigma(above))`.
-pub const MAX_RATIO: f64 = 1e-2;
+/// `sigma(root) / min(sigma(below), sigma(above))` must be below this: the root is a strict
+/// local minimum of the smallest eigenvalue modulus.
+pub const MAX_RATIO: f64 = 1.0;
 
-/// `sigma(root) / min(sigma(below), sigma(above))` for the root `x` isolated in `(lo, hi)`,
-/// with the neighbours `x (1 -+ NEIGHBOUR_STEP)` moved inside `(lo, hi)` (halfway to the
-/// end) when the interval is narrower. `Err` says what could not be evaluated.
-pub(crate) fn singularity_ratio(c: &mut Counter, x: f64, lo: f64, hi: f64) -> Result<f64, String> {
-    let below = (x * (1.0 - NEIGHBOUR_STEP)).max(0.5 * (x + lo));
-    let above = (x * (1.0 + NEIGHBOUR_STEP)).min(0.5 * (x + hi));
-    let at = smallest_eigenvalue(c, x)?;
-    let mut side = f64::INFINITY;
-    for p in [below, above] {
-        if p > 0.0 && p != x {
-            side = side.min(smallest_eigenvalue(c, p)?);
-        }
-    }
-    if side == 0.0 {
-        // The neighbour is singular too: no evidence that `x` is the root.
-        return Ok(f64::INFINITY);
-    }
-    Ok(at / side)
+/// The largest `sigma(root) / ||K(root)||_F` that passes on its own: the matrix at the root
+/// is within this relative distance of a singular one (the root is an exact root of a
+/// problem perturbed by 1e-10 relative), even where `sigma` is too flat to show a minimum.
+pub const MAX_RELATIVE_SIGMA: f64 = 1e-10;
+
+/// What the check measured at a root.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct RootCheck {
+    /// `sigma(root) / min(sigma(below), sigma(above))` [-].
+    pub ratio: f64,
+    /// `sigma(root) / ||K(root)||_F` [-].
+    pub relative: f64,
 }
 
-/// `||K(p) v||` for the unit inverse-iteration vector `v` of `K(p)` (fixed DOFs excluded):
-/// the smallest eigenvalue modulus of the Hermitian `K(p)`.
-fn smallest_eigenvalue(c: &mut Counter, p: f64) -> Result<f64, String> {
+impl RootCheck {
+    /// Whether the root passes: a strict local minimum of `sigma`, or singular to
+    /// [`MAX_RELATIVE_SIGMA`].
+    pub fn passes(&self) -> bool {
+        self.ratio < MAX_RATIO || self.relative <= MAX_RELATIVE_SIGMA
+    }
+}
+
+/// The check of the root `x` whose count jumps from `below_count` to `above_count` across it,
+/// with the neighbours `x (1 -+ step)` at the first of [`NEIGHBOUR_STEPS`] where the count
+/// still shows exactly those values (no other root, e.g. of a close pair, in between). `Err`
+/// says what could not be evaluated.
+pub(crate) fn check_root(
+    c: &mut Counter,
+    x: f64,
+    below_count: usize,
+    above_count: usize,
+) -> Result<RootCheck, String> {
+    let (at, norm) = smallest_eigenvalue(c, x)?;
+    let mut ratio = f64::INFINITY;
+    for step in NEIGHBOUR_STEPS {
+        let (below, above) = (x * (1.0 - step), x * (1.0 + step));
+        let isolated =
+            c.count(below).ok() == Some(below_count) && c.count(above).ok() == Some(above_count);
+        let side = smallest_eigenvalue(c, below)?.0.min(smallest_eigenvalue(c, above)?.0);
+        ratio = if side == 0.0 { f64::INFINITY } else { at / side };
+        if isolated {
+            break;
+        }
+    }
+    Ok(RootCheck {
+        ratio,
+        relative: if norm > 0.0 { at / norm } else { f64::INFINITY },
+    })
+}
+
+/// `(||K(p) v||, ||K(p)||_F)` for the unit inverse-iteration vector `v` of `K(p)` (fixed DOFs
+/// excluded): the smallest eigenvalue modulus of the Hermitian `K(p)` and the matrix norm.
+fn smallest_eigenvalue(c: &mut Counter, p: f64) -> Result<(f64, f64), String> {
     let rotor = c.rotor();
     let nodes = rotor.node_count();
     match c.branch().form {
@@ -74,8 +113,9 @@ fn residual_of_null_vector<const N: usize>(
     k: &BlockTridiagonal<N>,
     lu: &mut BandLu,
     fixed: impl Fn(usize) -> bool,
-) -> Result<f64, String> {
+) -> Result<(f64, f64), String> {
     let v = null_vectors(k, lu, 1, &fixed).map_err(|e| e.to_string())?;
+
     let v = &v[0];
     let mut r = vec![Complex64::new(0.0, 0.0); v.len()];
     k.mul_vec(v, &mut r);
@@ -87,7 +127,7 @@ fn residual_of_null_vector<const N: usize>(
         .sum::<f64>()
         .sqrt();
     if norm.is_finite() {
-        Ok(norm)
+        Ok((norm, k.frobenius_norm()))
     } else {
         Err("the matrix-vector product overflowed".into())
     }
@@ -128,13 +168,22 @@ mod tests {
             },
         );
         let (w1, w2) = (root(1.0), root(2.0));
-        let at_root = singularity_ratio(&mut c, w1, 0.5 * w1, 1.5 * w1).unwrap();
-        assert!(at_root < 1e-4, "ratio at the closed-form root: {at_root:e}");
+        let at_root = check_root(&mut c, w1, 0, 1).unwrap().ratio;
+        assert!(at_root < 1e-6, "ratio at the closed-form root: {at_root:e}");
         let between = 0.5 * (w1 + w2);
-        let off = singularity_ratio(&mut c, between, w1, w2).unwrap();
+        let off_check = check_root(&mut c, between, 1, 1).unwrap();
+        assert!(!off_check.passes());
+        let off = off_check.ratio;
         assert!(off > MAX_RATIO, "ratio between roots: {off:e}");
-        // A number 1e-4 relative off the root is rejected too.
-        let close = singularity_ratio(&mut c, w1 * (1.0 + 1e-4), w1, w2).unwrap();
+        // A number 1e-4 (or 1e-5) relative off the root is rejected too: one neighbour is
+        // closer to the root.
+        let close_check = check_root(&mut c, w1 * (1.0 + 1e-4), 1, 1).unwrap();
+        assert!(!close_check.passes());
+        let close = close_check.ratio;
         assert!(close > MAX_RATIO, "ratio 1e-4 off the root: {close:e}");
+        let closer_check = check_root(&mut c, w1 * (1.0 - 1e-5), 0, 0).unwrap();
+        assert!(!closer_check.passes());
+        let closer = closer_check.ratio;
+        assert!(closer > MAX_RATIO, "ratio 1e-5 off the root: {closer:e}");
     }
 }
