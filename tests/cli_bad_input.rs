@@ -13,7 +13,10 @@ fn dsm(args: &[&str]) -> Output {
 }
 
 fn fig4() -> String {
-    format!("{}/rotors/raffa-vatta-fig4.toml", env!("CARGO_MANIFEST_DIR"))
+    format!(
+        "{}/rotors/raffa-vatta-fig4.toml",
+        env!("CARGO_MANIFEST_DIR")
+    )
 }
 
 /// A scratch directory of this test process.
@@ -50,21 +53,96 @@ fn bad(args: &[&str], needles: &[&str]) -> String {
 #[test]
 fn rotor_file_mistakes_name_file_line_key_and_value() {
     let cases: &[(&str, &str, &str, &[&str])] = &[
-        ("malformed", "od = 0.02       # outer", "od = = 0.02 #", &["malformed TOML", ":16:"]),
-        ("unknown-key", "od = 0.02       # outer", "odd = 0.02 #", &[":16:", "shaft[0].odd", "unknown key"]),
-        ("missing-key", "od = 0.02       # outer", "# no od", &["shaft[0]", "missing key `od`"]),
-        ("mistyped", "od = 0.02       # outer", "od = \"0.02\" #", &[":16:", "shaft[0].od", "\"0.02\""]),
-        ("negative-length", "length = 0.6", "length = -0.6", &[":15:", "shaft[0].length", "-0.6"]),
-        ("zero-od", "od = 0.02       # outer", "od = 0.0 #", &[":16:", "shaft[0].od"]),
-        ("nan-modulus", "E = 2.06e11", "E = nan", &[":9:", "materials.steel.E", "nan"]),
-        ("bore", "od = 0.02       # outer", "od = 0.02\nid = 0.02 #", &[":17:", "shaft[0].id", "0.02"]),
-        ("poisson", "nu = 0.3", "nu = 0.5", &[":11:", "materials.steel.nu", "0.5"]),
-        ("kappa", "od = 0.02       # outer", "od = 0.02\nkappa = 0.0 #", &["shaft[0].kappa", "0.0"]),
-        ("negative-mass", "mass = 15.4017", "mass = -15.4017", &[":34:", "disk[0].mass", "-15.4017"]),
-        ("inertia", "Ip = 0.48130", "Ip = inf", &["disk[0].Ip", "inf"]),
-        ("material", "material = \"steel\"\n\n[[shaft]]\nlength = 0.3", "material = \"steal\"\n\n[[shaft]]\nlength = 0.3", &["shaft[0].material", "\"steal\"", "unknown material"]),
-        ("theory", "beam = \"timoshenko\"", "beam = \"timoshenk\"", &[":6:", "beam", "unknown beam theory"]),
-        ("node", "[[disk]]\nnode = 2", "[[disk]]\nnode = 7", &["disk[0].node", "7", "out of range"]),
+        (
+            "malformed",
+            "od = 0.02       # outer",
+            "od = = 0.02 #",
+            &["malformed TOML", ":16:"],
+        ),
+        (
+            "unknown-key",
+            "od = 0.02       # outer",
+            "odd = 0.02 #",
+            &[":16:", "shaft[0].odd", "unknown key"],
+        ),
+        (
+            "missing-key",
+            "od = 0.02       # outer",
+            "# no od",
+            &["shaft[0]", "missing key `od`"],
+        ),
+        (
+            "mistyped",
+            "od = 0.02       # outer",
+            "od = \"0.02\" #",
+            &[":16:", "shaft[0].od", "\"0.02\""],
+        ),
+        (
+            "negative-length",
+            "length = 0.6",
+            "length = -0.6",
+            &[":15:", "shaft[0].length", "-0.6"],
+        ),
+        (
+            "zero-od",
+            "od = 0.02       # outer",
+            "od = 0.0 #",
+            &[":16:", "shaft[0].od"],
+        ),
+        (
+            "nan-modulus",
+            "E = 2.06e11",
+            "E = nan",
+            &[":9:", "materials.steel.E", "nan"],
+        ),
+        (
+            "bore",
+            "od = 0.02       # outer",
+            "od = 0.02\nid = 0.02 #",
+            &[":17:", "shaft[0].id", "0.02"],
+        ),
+        (
+            "poisson",
+            "nu = 0.3",
+            "nu = 0.5",
+            &[":11:", "materials.steel.nu", "0.5"],
+        ),
+        (
+            "kappa",
+            "od = 0.02       # outer",
+            "od = 0.02\nkappa = 0.0 #",
+            &["shaft[0].kappa", "0.0"],
+        ),
+        (
+            "negative-mass",
+            "mass = 15.4017",
+            "mass = -15.4017",
+            &[":34:", "disk[0].mass", "-15.4017"],
+        ),
+        (
+            "inertia",
+            "Ip = 0.48130",
+            "Ip = inf",
+            &["disk[0].Ip", "inf"],
+        ),
+        (
+            "material",
+            "material = \"steel\"\n\n[[shaft]]\nlength = 0.3",
+            "material = \"steal\"\n\n[[shaft]]\nlength = 0.3",
+            &["shaft[0].material", "\"steal\"", "unknown material"],
+        ),
+        (
+            "theory",
+            "beam = \"timoshenko\"",
+            "beam = \"timoshenk\"",
+            &[":6:", "beam", "unknown beam theory"],
+        ),
+        (
+            "node",
+            "[[disk]]\nnode = 2",
+            "[[disk]]\nnode = 7",
+            &["disk[0].node", "7", "out of range"],
+        ),
     ];
     for (name, from, to, needles) in cases {
         let path = edited(name, from, to);
@@ -81,7 +159,8 @@ fn rotors_that_make_no_sense_as_a_whole() {
     let start = text.find("[[shaft]]").unwrap();
     let end = text.find("[[support]]").unwrap();
     let path = scratch().join("no-elements.toml");
-    let no_shaft = format!("{}{}", &text[..start], &text[end..]).replace("node = 1\n", "node = 0\n");
+    let no_shaft =
+        format!("{}{}", &text[..start], &text[end..]).replace("node = 1\n", "node = 0\n");
     std::fs::write(&path, no_shaft).unwrap();
     let p = path.display().to_string();
     bad(&["critical", &p], &[&p, "no shaft elements"]);
@@ -91,14 +170,25 @@ fn rotors_that_make_no_sense_as_a_whole() {
         "[[disk]]",
         "[[bearing]]\nnode = 1\nkxx = 1e6\nkyy = 1e6\n\n[[disk]]",
     );
-    bad(&["critical", &p], &[&p, "node 1", "both a rigid support and a bearing"]);
+    bad(
+        &["critical", &p],
+        &[&p, "node 1", "both a rigid support and a bearing"],
+    );
     // Bearing speed tables: unsorted, of unequal length.
     let table = |speeds: &str, kxx: &str| {
         format!("[[bearing]]\nnode = 2\nspeeds = {speeds}\nkxx = {kxx}\nkyy = {kxx}\n\n[[disk]]")
     };
-    let p = edited("unsorted", "[[disk]]", &table("[0.0, 200.0, 100.0]", "[1e6, 1e6, 1e6]"));
+    let p = edited(
+        "unsorted",
+        "[[disk]]",
+        &table("[0.0, 200.0, 100.0]", "[1e6, 1e6, 1e6]"),
+    );
     bad(&["critical", &p], &[&p, "bearing[0].speeds", "ascending"]);
-    let p = edited("unequal", "[[disk]]", &table("[0.0, 100.0]", "[1e6, 1e6, 1e6]"));
+    let p = edited(
+        "unequal",
+        "[[disk]]",
+        &table("[0.0, 100.0]", "[1e6, 1e6, 1e6]"),
+    );
     bad(&["critical", &p], &[&p, "bearing[0].kxx"]);
     // A free-free rotor asked for critical speeds: rigid-body modes at zero, with the count.
     let free = text.replace("[[support]]\nnode = 0\nkind = \"pinned\"\n", "");
@@ -118,23 +208,41 @@ fn rotors_that_make_no_sense_as_a_whole() {
         bad(&args, &["4 rigid-body mode(s) at zero speed"]);
     }
     // A missing file.
-    bad(&["critical", "/nonexistent/rotor.toml"], &["/nonexistent/rotor.toml", "cannot read"]);
+    bad(
+        &["critical", "/nonexistent/rotor.toml"],
+        &["/nonexistent/rotor.toml", "cannot read"],
+    );
 }
 
 #[test]
 fn ranges_empty_reversed_negative_or_too_large() {
     let f = fig4();
-    for spec in ["300:100:5", "100:100:5", "-10:100:5", "0:nan:5", "0:100:0", "0:100:1000001", "0:100", "a:b:c"] {
+    for spec in [
+        "300:100:5",
+        "100:100:5",
+        "-10:100:5",
+        "0:nan:5",
+        "0:100:0",
+        "0:100:1000001",
+        "0:100",
+        "a:b:c",
+    ] {
         bad(&["response", &f, "--speeds", spec], &[spec]);
         bad(&["campbell", &f, "--spins", spec], &[spec]);
     }
     bad(&["response", &f, "--speeds", "300:100:5"], &["reversed"]);
     bad(&["response", &f, "--speeds", "100:100:5"], &["empty"]);
-    bad(&["response", &f, "--speed", "-5"], &["--speed -5", "negative"]);
+    bad(
+        &["response", &f, "--speed", "-5"],
+        &["--speed -5", "negative"],
+    );
     bad(&["response", &f, "--speed", "inf"], &["--speed inf"]);
     bad(&["whirl", &f, "--spin", "-5"], &["--spin -5"]);
     bad(&["whirl", &f, "--spin", "NaN"], &["--spin NaN"]);
-    bad(&["modes", &f, "--whirl", "1", "--spin", "-1"], &["--spin -1"]);
+    bad(
+        &["modes", &f, "--whirl", "1", "--spin", "-1"],
+        &["--spin -1"],
+    );
     bad(&["critical", &f, "--max", "-5"], &["-5"]);
     bad(&["critical", &f, "--max", "1e300"], &["1e300"]);
 }
@@ -143,23 +251,55 @@ fn ranges_empty_reversed_negative_or_too_large() {
 fn counts_zero_or_absurdly_large() {
     let f = fig4();
     bad(&["critical", &f, "--count", "0"], &["--count 0"]);
-    bad(&["critical", &f, "--count", "1001"], &["--count 1001", "1000"]);
-    bad(&["critical", &f, "--count", "99999999999999999999999"], &["99999999999999999999999"]);
-    bad(&["whirl", &f, "--spin", "10", "--count", "0"], &["--count 0"]);
-    bad(&["campbell", &f, "--spins", "0:10:2", "--count", "0"], &["--count 0"]);
-    bad(&["campbell", &f, "--spins", "0:10:2", "--count", "5000"], &["--count 5000"]);
+    bad(
+        &["critical", &f, "--count", "1001"],
+        &["--count 1001", "1000"],
+    );
+    bad(
+        &["critical", &f, "--count", "99999999999999999999999"],
+        &["99999999999999999999999"],
+    );
+    bad(
+        &["whirl", &f, "--spin", "10", "--count", "0"],
+        &["--count 0"],
+    );
+    bad(
+        &["campbell", &f, "--spins", "0:10:2", "--count", "0"],
+        &["--count 0"],
+    );
+    bad(
+        &["campbell", &f, "--spins", "0:10:2", "--count", "5000"],
+        &["--count 5000"],
+    );
     bad(&["modes", &f, "--critical", "0"], &["--critical"]);
     bad(&["modes", &f, "--critical", "5000"], &["--critical 5000"]);
-    bad(&["modes", &f, "--critical", "1", "--points", "0"], &["--points 0"]);
-    bad(&["modes", &f, "--critical", "1", "--points", "100000"], &["--points 100000"]);
-    bad(&["response", &f, "--speed", "10", "--node", "3"], &["--node 3", "out of range"]);
+    bad(
+        &["modes", &f, "--critical", "1", "--points", "0"],
+        &["--points 0"],
+    );
+    bad(
+        &["modes", &f, "--critical", "1", "--points", "100000"],
+        &["--points 100000"],
+    );
+    bad(
+        &["response", &f, "--speed", "10", "--node", "3"],
+        &["--node 3", "out of range"],
+    );
     bad(&["critical", &f, "--count", "-1"], &["-1"]);
 }
 
 #[test]
 fn undamped_rotor_driven_exactly_at_a_critical_speed() {
     let f = fig4();
-    let o = dsm(&["critical", &f, "--count", "2", "--direction", "forward", "--json"]);
+    let o = dsm(&[
+        "critical",
+        &f,
+        "--count",
+        "2",
+        "--direction",
+        "forward",
+        "--json",
+    ]);
     assert!(o.status.success());
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     for c in v["critical_speeds"].as_array().unwrap() {
@@ -172,7 +312,10 @@ fn undamped_rotor_driven_exactly_at_a_critical_speed() {
         assert!(err.contains(&ws) && err.contains("singular"), "{err}");
         // The JSON names the failed point instead of giving a number.
         let out: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-        assert!(out["points"][0]["error"].as_str().unwrap().contains("singular"));
+        assert!(out["points"][0]["error"]
+            .as_str()
+            .unwrap()
+            .contains("singular"));
         assert!(out["points"][0]["nodes"].as_array().unwrap().is_empty());
     }
 }
@@ -192,14 +335,52 @@ fn unknown_subcommands_and_flags() {
 fn piped_output_has_no_progress_bar_bytes() {
     let f = fig4();
     for args in [
-        vec!["response", f.as_str(), "--speeds", "10:2000:400", "--node", "2"],
-        vec!["response", f.as_str(), "--speeds", "10:2000:400", "--node", "2", "--json"],
-        vec!["campbell", f.as_str(), "--spins", "0:3000:40", "--count", "3"],
-        vec!["campbell", f.as_str(), "--spins", "0:3000:40", "--count", "3", "--quiet"],
+        vec![
+            "response",
+            f.as_str(),
+            "--speeds",
+            "10:2000:400",
+            "--node",
+            "2",
+        ],
+        vec![
+            "response",
+            f.as_str(),
+            "--speeds",
+            "10:2000:400",
+            "--node",
+            "2",
+            "--json",
+        ],
+        vec![
+            "campbell",
+            f.as_str(),
+            "--spins",
+            "0:3000:40",
+            "--count",
+            "3",
+        ],
+        vec![
+            "campbell",
+            f.as_str(),
+            "--spins",
+            "0:3000:40",
+            "--count",
+            "3",
+            "--quiet",
+        ],
     ] {
         let o = dsm(&args);
-        assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
-        assert!(o.stderr.is_empty(), "{args:?}: stderr {:?}", String::from_utf8_lossy(&o.stderr));
+        assert!(
+            o.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert!(
+            o.stderr.is_empty(),
+            "{args:?}: stderr {:?}",
+            String::from_utf8_lossy(&o.stderr)
+        );
         assert!(
             !o.stdout.iter().any(|&b| b == b'\r' || b == 0x1b),
             "{args:?}: control bytes on stdout"

@@ -67,12 +67,26 @@ fn non_physical_quantities_in_the_constructors() {
         assert_eq!(e.field, "kappa");
     }
     for nu in [-1.0, 0.5, 0.7, f64::NAN] {
-        assert_eq!(Material::with_poisson(2e11, 7800.0, nu).unwrap_err().field, "nu");
+        assert_eq!(
+            Material::with_poisson(2e11, 7800.0, nu).unwrap_err().field,
+            "nu"
+        );
     }
-    assert_eq!(Material::with_poisson(0.0, 7800.0, 0.3).unwrap_err().field, "E");
-    assert_eq!(Material::with_poisson(2e11, -1.0, 0.3).unwrap_err().field, "rho");
+    assert_eq!(
+        Material::with_poisson(0.0, 7800.0, 0.3).unwrap_err().field,
+        "E"
+    );
+    assert_eq!(
+        Material::with_poisson(2e11, -1.0, 0.3).unwrap_err().field,
+        "rho"
+    );
     // G implying nu outside (-1, 0.5).
-    assert_eq!(Material::with_shear_modulus(2e11, 7800.0, 5e10).unwrap_err().field, "G");
+    assert_eq!(
+        Material::with_shear_modulus(2e11, 7800.0, 5e10)
+            .unwrap_err()
+            .field,
+        "G"
+    );
     assert!(Disk::new(1, -1.0, 0.0, 0.0).is_err());
     assert!(Disk::new(1, 1.0, f64::NAN, 0.0).is_err());
     assert!(Disk::new(1, 1.0, 0.0, -0.1).is_err());
@@ -182,7 +196,10 @@ fn free_free_rotor_has_rigid_body_modes_at_zero() {
     let e = critical_speeds(&free, CriticalQuery::First(3)).unwrap_err();
     assert_eq!(e, CriticalError::RigidBodyModes { count: 4 });
     let message = e.to_string();
-    assert!(message.contains("4 rigid-body mode(s) at zero speed"), "{message}");
+    assert!(
+        message.contains("4 rigid-body mode(s) at zero speed"),
+        "{message}"
+    );
     assert!(matches!(
         whirl_speeds(&free, 100.0, CriticalQuery::First(1)),
         Err(CriticalError::RigidBodyModes { count: 4 })

@@ -28,14 +28,37 @@ fn seeds() -> Vec<Vec<String>> {
     let lines: Vec<Vec<&str>> = vec![
         vec!["critical", &fig4, "--count", "2"],
         vec!["critical", &kik, "--max", "300", "--json"],
-        vec!["whirl", &fig4, "--spin", "100", "--count", "2", "--direction", "forward"],
-        vec!["campbell", &fig4, "--spins", "0:500:3", "--count", "2", "--csv"],
+        vec![
+            "whirl",
+            &fig4,
+            "--spin",
+            "100",
+            "--count",
+            "2",
+            "--direction",
+            "forward",
+        ],
+        vec![
+            "campbell", &fig4, "--spins", "0:500:3", "--count", "2", "--csv",
+        ],
         vec!["modes", &fig4, "--critical", "1", "--points", "3", "--json"],
-        vec!["modes", &kik, "--whirl", "1", "--spin", "50", "--points", "2"],
+        vec![
+            "modes", &kik, "--whirl", "1", "--spin", "50", "--points", "2",
+        ],
         vec!["response", &fig4, "--speeds", "10:300:3", "--node", "2"],
-        vec!["response", &kik, "--speed", "120", "--json", "--orbit-svg", &svg],
+        vec![
+            "response",
+            &kik,
+            "--speed",
+            "120",
+            "--json",
+            "--orbit-svg",
+            &svg,
+        ],
         vec!["draw", &fig4, "--svg", &svg],
-        vec!["element", "--length", "0.5", "--od", "0.05", "--lambda", "100", "--omega", "100"],
+        vec![
+            "element", "--length", "0.5", "--od", "0.05", "--lambda", "100", "--omega", "100",
+        ],
     ];
     lines
         .into_iter()
@@ -46,14 +69,78 @@ fn seeds() -> Vec<Vec<String>> {
 /// Tokens the mutations insert: flags, edge-case numbers, ranges and paths.
 fn vocabulary() -> Vec<String> {
     let mut v: Vec<String> = [
-        "critical", "whirl", "campbell", "modes", "response", "draw", "element", "--count",
-        "--max", "--spin", "--spins", "--speed", "--speeds", "--node", "--points", "--critical",
-        "--whirl", "--direction", "--beam", "--json", "--csv", "--quiet", "--svg", "--log",
-        "--help", "--version", "--length", "--od", "--id", "--E", "--rho", "--nu", "--G",
-        "--kappa", "--lambda", "--omega", "--theory", "forward", "backward", "both", "rayleigh",
-        "bernoulli", "0", "1", "2", "3", "-1", "1e400", "-0", "nan", "inf", "-inf", "1e-300",
-        "0.5", "18446744073709551616", "30", "5:1:3", "1:1:3", "0:100:2", "0:0:1", "-1:5:2",
-        "0:100:0", "a:b:c", "::", "", " ", "=", "--", "-", "é", "/nonexistent.toml", "/",
+        "critical",
+        "whirl",
+        "campbell",
+        "modes",
+        "response",
+        "draw",
+        "element",
+        "--count",
+        "--max",
+        "--spin",
+        "--spins",
+        "--speed",
+        "--speeds",
+        "--node",
+        "--points",
+        "--critical",
+        "--whirl",
+        "--direction",
+        "--beam",
+        "--json",
+        "--csv",
+        "--quiet",
+        "--svg",
+        "--log",
+        "--help",
+        "--version",
+        "--length",
+        "--od",
+        "--id",
+        "--E",
+        "--rho",
+        "--nu",
+        "--G",
+        "--kappa",
+        "--lambda",
+        "--omega",
+        "--theory",
+        "forward",
+        "backward",
+        "both",
+        "rayleigh",
+        "bernoulli",
+        "0",
+        "1",
+        "2",
+        "3",
+        "-1",
+        "1e400",
+        "-0",
+        "nan",
+        "inf",
+        "-inf",
+        "1e-300",
+        "0.5",
+        "18446744073709551616",
+        "30",
+        "5:1:3",
+        "1:1:3",
+        "0:100:2",
+        "0:0:1",
+        "-1:5:2",
+        "0:100:0",
+        "a:b:c",
+        "::",
+        "",
+        " ",
+        "=",
+        "--",
+        "-",
+        "é",
+        "/nonexistent.toml",
+        "/",
     ]
     .into_iter()
     .map(String::from)
@@ -105,7 +192,10 @@ fn check(argv: &[String]) -> Result<(), TestCaseError> {
         let code = e.exit_code();
         prop_assert!(code == 1 || code == 2, "{argv:?}: exit code {code}");
         let line = first_line(&e.to_string());
-        prop_assert!(!line.is_empty() && !line.contains('\n'), "{argv:?}: {line:?}");
+        prop_assert!(
+            !line.is_empty() && !line.contains('\n'),
+            "{argv:?}: {line:?}"
+        );
     }
     Ok(())
 }
@@ -148,7 +238,14 @@ fn regression_command_lines() {
     let fig4 = rotor("raffa-vatta-fig4.toml");
     for argv in [
         vec!["critical", fig4.as_str(), "--count", "18446744073709551615"],
-        vec!["campbell", fig4.as_str(), "--spins", "0:1:1", "--count", "0"],
+        vec![
+            "campbell",
+            fig4.as_str(),
+            "--spins",
+            "0:1:1",
+            "--count",
+            "0",
+        ],
         vec!["modes", fig4.as_str(), "--critical", "1", "--points", "0"],
         vec!["response", fig4.as_str(), "--speeds", "5:1:3"],
         vec!["whirl", fig4.as_str(), "--spin", "1e400"],

@@ -6,6 +6,8 @@ pub mod critical;
 pub mod draw;
 pub mod element;
 pub mod error;
+#[cfg(test)]
+mod fuzz_tests;
 pub mod limits;
 pub mod load;
 pub mod modes;
@@ -14,8 +16,6 @@ pub mod progress;
 pub mod response;
 pub mod roots;
 pub mod svg;
-#[cfg(test)]
-mod fuzz_tests;
 #[cfg(test)]
 mod test_support;
 pub mod whirl;

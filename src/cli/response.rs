@@ -92,7 +92,9 @@ pub(crate) fn parse_speeds(s: &str) -> Result<SpeedRange, String> {
         if !v.is_finite() {
             Err(format!("{what} `{t}` is not finite"))
         } else if v < 0.0 {
-            Err(format!("{what} `{t}` is negative: speeds are positive rad/s"))
+            Err(format!(
+                "{what} `{t}` is negative: speeds are positive rad/s"
+            ))
         } else {
             Ok(v)
         }
@@ -156,11 +158,8 @@ pub fn execute(args: &ResponseArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     for path in args.svg.iter().chain(&args.orbit_svg) {
         super::svg::check_writable(path)?;
     }
-    let progress = super::progress::Progress::new(
-        speeds.len(),
-        "response",
-        !(args.json || args.quiet),
-    );
+    let progress =
+        super::progress::Progress::new(speeds.len(), "response", !(args.json || args.quiet));
     let sweep = sweep_parallel_observed(&rotor, &speeds, &|n| progress.inc(n));
     progress.finish();
     let sweep = sweep.map_err(|e| CliError::BadInput(e.to_string()))?;

@@ -369,7 +369,10 @@ fn rotors_without_a_certified_count_are_refused() {
             Err(CriticalError::InvalidQuery(_))
         ));
     }
-    assert_eq!(critical_speeds(&ok, CriticalQuery::First(1)).unwrap().len(), 1);
+    assert_eq!(
+        critical_speeds(&ok, CriticalQuery::First(1)).unwrap().len(),
+        1
+    );
     assert!(whirl_speeds(&ok, f64::INFINITY, CriticalQuery::First(1)).is_err());
 }
 

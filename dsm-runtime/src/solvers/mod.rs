@@ -23,8 +23,8 @@ pub use critical::{
     CriticalQuery, CriticalSpeed, Direction, WhirlSpeed, MAX_ROOTS, MAX_SPEED,
 };
 pub use response::{
-    sweep, sweep_parallel, sweep_parallel_observed, unbalance_response, unbalance_response_in, Response, ResponseError,
-    ResponseSweep, SweepPoint, Sweeper, MAX_BACKWARD_ERROR, MAX_CONDITION,
+    sweep, sweep_parallel, sweep_parallel_observed, unbalance_response, unbalance_response_in,
+    Response, ResponseError, ResponseSweep, SweepPoint, Sweeper, MAX_BACKWARD_ERROR, MAX_CONDITION,
 };
 #[cfg(test)]
 mod critical_tests;

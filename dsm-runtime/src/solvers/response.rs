@@ -208,11 +208,12 @@ impl<const N: usize> Workspace<N> {
             let condition = self
                 .condition_estimate()
                 .max(self.k.inf_norm_cabs1() * inf_norm_cabs1(&self.q) / fn_inf);
-            if !(condition <= MAX_CONDITION) {
+            // NaN fails too.
+            if condition.is_nan() || condition > MAX_CONDITION {
                 return Err(ResponseError::NearlySingular { speed, condition });
             }
         }
-        if !(backward_error <= MAX_BACKWARD_ERROR) {
+        if backward_error.is_nan() || backward_error > MAX_BACKWARD_ERROR {
             return Err(ResponseError::Unverified {
                 speed,
                 residual,

@@ -68,8 +68,14 @@ pub(crate) fn check_root(
         let (below, above) = (x * (1.0 - step), x * (1.0 + step));
         let isolated =
             c.count(below).ok() == Some(below_count) && c.count(above).ok() == Some(above_count);
-        let side = smallest_eigenvalue(c, below)?.0.min(smallest_eigenvalue(c, above)?.0);
-        ratio = if side == 0.0 { f64::INFINITY } else { at / side };
+        let side = smallest_eigenvalue(c, below)?
+            .0
+            .min(smallest_eigenvalue(c, above)?.0);
+        ratio = if side == 0.0 {
+            f64::INFINITY
+        } else {
+            at / side
+        };
         if isolated {
             break;
         }
