@@ -587,7 +587,7 @@ fn branch_roots(c: &mut Counter, query: CriticalQuery) -> Result<Vec<Root>, Crit
 /// The polished root `speed` passes the check of [`root_check`](super::root_check), or is an
 /// error.
 fn self_check(c: &mut Counter, speed: f64, iv: Interval) -> Result<(), CriticalError> {
-    let check = super::root_check::check_root(c, speed, iv.ca, iv.cb)
+    let check = super::root_check::check_root(c, speed, (iv.a, iv.ca), (iv.b, iv.cb))
         .map_err(|what| CriticalError::Mode { speed, what })?;
     if check.passes() {
         Ok(())

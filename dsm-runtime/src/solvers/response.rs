@@ -182,12 +182,12 @@ impl<const N: usize> Workspace<N> {
     /// solved probe in `z`: a lower bound of the condition number within a factor ~2, and
     /// within a modest factor of it (the probe's component along the smallest singular
     /// vector is ~1 / sqrt(dofs)).
-    fn condition_estimate(&self) -> f64 {
+    fn condition_estimate(&self, k_norm: f64) -> f64 {
         let p = inf_norm_cabs1(&self.probe);
         if p == 0.0 {
             return 1.0;
         }
-        self.k.inf_norm_cabs1() * inf_norm_cabs1(&self.z) / p
+        k_norm * inf_norm_cabs1(&self.z) / p
     }
 
     /// Solves `K q = f` (with `k` and `f` filled) and returns the relative residual
@@ -200,14 +200,15 @@ impl<const N: usize> Workspace<N> {
     /// (see `BlockTridiagonal::residual_extended`).
     fn solve(&mut self, speed: f64) -> Result<(f64, f64), ResponseError> {
         let (residual, backward_error) = self.solve_unchecked(speed)?;
-        if norm(&self.f) > 0.0 {
+        let fn_inf = inf_norm_cabs1(&self.f);
+        if fn_inf > 0.0 {
             // Both the probe's and the load's amplification: the load's alone misses a
             // singular K whose null vector the load happens not to excite (the response
             // is then not unique, its mode component set by rounding).
-            let fn_inf = inf_norm_cabs1(&self.f);
+            let k_norm = self.k.inf_norm_cabs1();
             let condition = self
-                .condition_estimate()
-                .max(self.k.inf_norm_cabs1() * inf_norm_cabs1(&self.q) / fn_inf);
+                .condition_estimate(k_norm)
+                .max(k_norm * inf_norm_cabs1(&self.q) / fn_inf);
             // NaN fails too.
             if condition.is_nan() || condition > MAX_CONDITION {
                 return Err(ResponseError::NearlySingular { speed, condition });

@@ -52,22 +52,26 @@ impl RootCheck {
     }
 }
 
-/// The check of the root `x` whose count jumps from `below_count` to `above_count` across it,
+/// The check of the root `x` isolated in `(lo, hi)`, where the count is `below_count` and
+/// `above_count`,
 /// with the neighbours `x (1 -+ step)` at the first of [`NEIGHBOUR_STEPS`] where the count
 /// still shows exactly those values (no other root, e.g. of a close pair, in between). `Err`
 /// says what could not be evaluated.
 pub(crate) fn check_root(
     c: &mut Counter,
     x: f64,
-    below_count: usize,
-    above_count: usize,
+    (lo, below_count): (f64, usize),
+    (hi, above_count): (f64, usize),
 ) -> Result<RootCheck, String> {
     let (at, norm) = smallest_eigenvalue(c, x)?;
     let mut ratio = f64::INFINITY;
     for step in NEIGHBOUR_STEPS {
         let (below, above) = (x * (1.0 - step), x * (1.0 + step));
-        let isolated =
-            c.count(below).ok() == Some(below_count) && c.count(above).ok() == Some(above_count);
+        // Inside the isolating interval `(lo, hi)` there is no other root; outside, the
+        // count says.
+        let isolated = (below > lo && above < hi)
+            || (c.count(below).ok() == Some(below_count)
+                && c.count(above).ok() == Some(above_count));
         let side = smallest_eigenvalue(c, below)?
             .0
             .min(smallest_eigenvalue(c, above)?.0);
@@ -174,20 +178,22 @@ mod tests {
             },
         );
         let (w1, w2) = (root(1.0), root(2.0));
-        let at_root = check_root(&mut c, w1, 0, 1).unwrap().ratio;
+        let at_root = check_root(&mut c, w1, (0.0, 0), (f64::INFINITY, 1))
+            .unwrap()
+            .ratio;
         assert!(at_root < 1e-6, "ratio at the closed-form root: {at_root:e}");
         let between = 0.5 * (w1 + w2);
-        let off_check = check_root(&mut c, between, 1, 1).unwrap();
+        let off_check = check_root(&mut c, between, (w1, 1), (w2, 1)).unwrap();
         assert!(!off_check.passes());
         let off = off_check.ratio;
         assert!(off > MAX_RATIO, "ratio between roots: {off:e}");
         // A number 1e-4 (or 1e-5) relative off the root is rejected too: one neighbour is
         // closer to the root.
-        let close_check = check_root(&mut c, w1 * (1.0 + 1e-4), 1, 1).unwrap();
+        let close_check = check_root(&mut c, w1 * (1.0 + 1e-4), (w1, 1), (w2, 1)).unwrap();
         assert!(!close_check.passes());
         let close = close_check.ratio;
         assert!(close > MAX_RATIO, "ratio 1e-4 off the root: {close:e}");
-        let closer_check = check_root(&mut c, w1 * (1.0 - 1e-5), 0, 0).unwrap();
+        let closer_check = check_root(&mut c, w1 * (1.0 - 1e-5), (0.0, 0), (0.99 * w1, 0)).unwrap();
         assert!(!closer_check.passes());
         let closer = closer_check.ratio;
         assert!(closer > MAX_RATIO, "ratio 1e-5 off the root: {closer:e}");
