@@ -1,14 +1,19 @@
 //! Subcommands of the `dsm` command line, one file each.
 
+pub mod app;
 pub mod campbell;
 pub mod critical;
 pub mod damped;
 pub mod draw;
 pub mod element;
 pub mod error;
+#[cfg(test)]
+mod fuzz_tests;
+pub mod limits;
 pub mod load;
 pub mod modes;
 pub mod paper;
+pub mod progress;
 pub mod response;
 pub mod roots;
 pub mod stability;

@@ -36,6 +36,8 @@ pub struct BlockPivotError {
 struct NodeFactor<const N: usize> {
     x: Block<N>,
     y: [Complex64; N],
+    /// The same for the second right-hand side of [`BlockLu::solve_with_probe`].
+    y2: [Complex64; N],
 }
 
 /// Reusable storage for the block LU of matrices with a fixed number of nodes.
@@ -50,6 +52,7 @@ impl<const N: usize> BlockLu<N> {
         let z = NodeFactor {
             x: [[ZERO; N]; N],
             y: [ZERO; N],
+            y2: [ZERO; N],
         };
         BlockLu { f: vec![z; nodes] }
     }
@@ -60,6 +63,28 @@ impl<const N: usize> BlockLu<N> {
         a: &BlockTridiagonal<N>,
         b: &mut [Complex64],
     ) -> Result<(), BlockPivotError> {
+        self.solve_impl(a, b, None)
+    }
+
+    /// As [`Self::solve`], also solving `A z = probe` in place with the same factorisation
+    /// (a few per cent more work than one solve: the factorisation dominates). The response
+    /// solver uses it for a condition estimate.
+    pub fn solve_with_probe(
+        &mut self,
+        a: &BlockTridiagonal<N>,
+        b: &mut [Complex64],
+        probe: &mut [Complex64],
+    ) -> Result<(), BlockPivotError> {
+        self.solve_impl(a, b, Some(probe))
+    }
+
+    fn solve_impl(
+        &mut self,
+        a: &BlockTridiagonal<N>,
+        b: &mut [Complex64],
+        mut probe: Option<&mut [Complex64]>,
+    ) -> Result<(), BlockPivotError> {
+        let two = probe.is_some();
         let n = self.f.len();
         debug_assert_eq!(a.nodes(), n);
         let scale = a.max_abs_cabs1();
@@ -78,6 +103,21 @@ impl<const N: usize> BlockLu<N> {
                         acc -= l[r][c] * yp[c];
                     }
                     rhs[r] = acc;
+                }
+            }
+            let mut rhs2 = [ZERO; N];
+            if let Some(p) = probe.as_deref() {
+                rhs2.copy_from_slice(&p[N * i..N * i + N]);
+                if i > 0 {
+                    let l = a.lower(i - 1);
+                    let yp = &self.f[i - 1].y2;
+                    for r in 0..N {
+                        let mut acc = rhs2[r];
+                        for c in 0..N {
+                            acc -= l[r][c] * yp[c];
+                        }
+                        rhs2[r] = acc;
+                    }
                 }
             }
             let last = i + 1 == n;
@@ -103,6 +143,7 @@ impl<const N: usize> BlockLu<N> {
                     s.swap(k, p);
                     x.swap(k, p);
                     rhs.swap(k, p);
+                    rhs2.swap(k, p);
                 }
                 inv[k] = Complex64::new(1.0, 0.0) / s[k][k];
                 for r in k + 1..N {
@@ -119,6 +160,10 @@ impl<const N: usize> BlockLu<N> {
                     }
                     let u = rhs[k];
                     rhs[r] -= l * u;
+                    if two {
+                        let u = rhs2[k];
+                        rhs2[r] -= l * u;
+                    }
                 }
             }
             for r in (0..N).rev() {
@@ -132,6 +177,10 @@ impl<const N: usize> BlockLu<N> {
                     }
                     let yc = rhs[c];
                     rhs[r] -= u * yc;
+                    if two {
+                        let yc = rhs2[c];
+                        rhs2[r] -= u * yc;
+                    }
                 }
                 if !last {
                     for j in 0..N {
@@ -139,6 +188,7 @@ impl<const N: usize> BlockLu<N> {
                     }
                 }
                 rhs[r] *= inv[r];
+                rhs2[r] *= inv[r];
             }
             if !last {
                 // S_{i+1} = D_{i+1} - L_i X_i.
@@ -154,7 +204,11 @@ impl<const N: usize> BlockLu<N> {
                     }
                 }
             }
-            self.f[i] = NodeFactor { x, y: rhs };
+            self.f[i] = NodeFactor {
+                x,
+                y: rhs,
+                y2: rhs2,
+            };
         }
         // Back substitution: q_i = y_i - X_i q_{i+1}.
         b[N * (n - 1)..].copy_from_slice(&self.f[n - 1].y);
@@ -166,6 +220,19 @@ impl<const N: usize> BlockLu<N> {
                     acc -= f.x[r][c] * b[N * (i + 1) + c];
                 }
                 b[N * i + r] = acc;
+            }
+        }
+        if let Some(p) = probe.as_deref_mut() {
+            p[N * (n - 1)..].copy_from_slice(&self.f[n - 1].y2);
+            for i in (0..n - 1).rev() {
+                let f = &self.f[i];
+                for r in 0..N {
+                    let mut acc = f.y2[r];
+                    for c in 0..N {
+                        acc -= f.x[r][c] * p[N * (i + 1) + c];
+                    }
+                    p[N * i + r] = acc;
+                }
             }
         }
         Ok(())
@@ -206,9 +273,15 @@ mod tests {
         let mut b = vec![ZERO; 4 * nodes];
         a.mul_vec(&xs, &mut b);
         let mut lu = BlockLu::<4>::new(nodes);
+        let mut probe = b.clone();
+        let mut again = b.clone();
         lu.solve(&a, &mut b).unwrap();
         for (x, y) in xs.iter().zip(&b) {
             assert!((x - y).norm() < 1e-11 * (1.0 + x.norm()), "{x} {y}");
         }
+        // The probe right-hand side gets the same answer, bit for bit, as a plain solve.
+        lu.solve_with_probe(&a, &mut again, &mut probe).unwrap();
+        assert_eq!(again, b);
+        assert_eq!(probe, b);
     }
 }

@@ -40,7 +40,12 @@ mod tests {
         };
         let mut worst = 0.0f64;
         for theory in BeamTheory::ALL {
-            for (re, im) in [(300.0, 15.0), (1500.0, -80.0), (4000.0, 400.0), (50.0, 20.0)] {
+            for (re, im) in [
+                (300.0, 15.0),
+                (1500.0, -80.0),
+                (4000.0, 400.0),
+                (50.0, 20.0),
+            ] {
                 for omega in [0.0, 1200.0] {
                     let lambda = Complex64::new(re, im);
                     let a = k8(theory, &s, lambda, omega);
