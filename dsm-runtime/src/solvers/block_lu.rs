@@ -82,7 +82,7 @@ impl<const N: usize> BlockLu<N> {
         &mut self,
         a: &BlockTridiagonal<N>,
         b: &mut [Complex64],
-        mut probe: Option<&mut [Complex64]>,
+        probe: Option<&mut [Complex64]>,
     ) -> Result<(), BlockPivotError> {
         let two = probe.is_some();
         let n = self.f.len();
@@ -222,7 +222,7 @@ impl<const N: usize> BlockLu<N> {
                 b[N * i + r] = acc;
             }
         }
-        if let Some(p) = probe.as_deref_mut() {
+        if let Some(p) = probe {
             p[N * (n - 1)..].copy_from_slice(&self.f[n - 1].y2);
             for i in (0..n - 1).rev() {
                 let f = &self.f[i];
