@@ -288,9 +288,15 @@ fn undamped_rotor_driven_exactly_at_a_critical_speed() {
             }
             other => panic!("at the critical speed {} rad/s: {other:?}", c.speed),
         }
-        // Slightly off the root the answer is a (large) number with a small residual.
-        let near = unbalance_response(&r, c.speed * (1.0 + 1e-6)).unwrap();
-        assert!(near.residual < 1e-10);
+        // Slightly off the root the answer is a (large) number, backward stable. Its residual
+        // relative to the load is ~eps times the condition number, which grows like the
+        // inverse distance to the root: 1e-6 off it is ~1e-10 (the floor of any f64 answer,
+        // the rounding of q alone), so the 1e-10 bar is checked 1e-5 off.
+        for (offset, bar) in [(1e-6, 1e-9), (1e-5, 1e-10)] {
+            let near = unbalance_response(&r, c.speed * (1.0 + offset)).unwrap();
+            assert!(near.backward_error < 1e-15, "{}", near.backward_error);
+            assert!(near.residual < bar, "{offset}: {}", near.residual);
+        }
         assert!(near.nodes.iter().all(|n| n.orbit.major.is_finite()));
     }
 }
