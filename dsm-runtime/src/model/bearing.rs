@@ -1,6 +1,7 @@
 //! Linear bearings: stiffness and damping between the shaft and ground.
 
 use super::error::{finite, InvalidValue};
+use super::interpolation::{interpolate_with, Extrapolation, Interpolation};
 
 /// Bearing coefficients at one speed: stiffness `k_pq` [N/m] and damping `c_pq` [N s/m],
 /// `p, q` in `{x, y}`. The force on the shaft is `-(K q + C q_t)`.
@@ -70,13 +71,17 @@ impl BearingCoefficients {
 pub enum BearingLaw {
     /// The same coefficients at every speed.
     Constant(BearingCoefficients),
-    /// A table over spin speed [rad/s], ascending, linearly interpolated and held constant
-    /// outside the table.
+    /// A table over spin speed [rad/s], ascending, interpolated between its speeds and held
+    /// or extrapolated outside them.
     Table {
         /// Spin speeds [rad/s], strictly ascending.
         speeds: Vec<f64>,
         /// The coefficients at each speed.
         coefficients: Vec<BearingCoefficients>,
+        /// Between the speeds.
+        interpolation: Interpolation,
+        /// Outside the speeds.
+        extrapolation: Extrapolation,
     },
 }
 
@@ -102,11 +107,29 @@ impl Bearing {
     }
 
     /// A bearing with a speed table: `speeds` [rad/s] strictly ascending, one set of
-    /// coefficients a speed.
+    /// coefficients a speed; linearly interpolated and held constant outside the table.
     pub fn table(
         node: usize,
         speeds: Vec<f64>,
         coefficients: Vec<BearingCoefficients>,
+    ) -> Result<Self, InvalidValue> {
+        Self::table_with(
+            node,
+            speeds,
+            coefficients,
+            Interpolation::Linear,
+            Extrapolation::Hold,
+        )
+    }
+
+    /// A bearing with a speed table as [`Bearing::table`], with the given interpolation
+    /// between the speeds [rad/s] and extrapolation outside them.
+    pub fn table_with(
+        node: usize,
+        speeds: Vec<f64>,
+        coefficients: Vec<BearingCoefficients>,
+        interpolation: Interpolation,
+        extrapolation: Extrapolation,
     ) -> Result<Self, InvalidValue> {
         if speeds.is_empty() {
             return Err(InvalidValue::new(
@@ -145,6 +168,8 @@ impl Bearing {
             law: BearingLaw::Table {
                 speeds,
                 coefficients,
+                interpolation,
+                extrapolation,
             },
         })
     }
@@ -156,20 +181,13 @@ impl Bearing {
             BearingLaw::Table {
                 speeds,
                 coefficients,
+                interpolation,
+                extrapolation,
             } => {
-                let n = speeds.len();
-                if omega <= speeds[0] {
-                    return coefficients[0];
-                }
-                if omega >= speeds[n - 1] {
-                    return coefficients[n - 1];
-                }
-                let i = speeds.partition_point(|&s| s <= omega) - 1;
-                let t = (omega - speeds[i]) / (speeds[i + 1] - speeds[i]);
-                let (a, b) = (coefficients[i].to_array(), coefficients[i + 1].to_array());
                 let mut out = [0.0; 8];
-                for k in 0..8 {
-                    out[k] = a[k] + t * (b[k] - a[k]);
+                for (k, o) in out.iter_mut().enumerate() {
+                    let column = |j: usize| coefficients[j].to_array()[k];
+                    *o = interpolate_with(speeds, column, omega, *interpolation, *extrapolation);
                 }
                 BearingCoefficients::from_array(out)
             }

@@ -259,12 +259,16 @@ pub fn undamped(rotor: &Rotor) -> Result<Rotor, CriticalError> {
             BearingLaw::Table {
                 speeds,
                 coefficients,
+                interpolation,
+                extrapolation,
             } => BearingLaw::Table {
                 speeds: speeds.clone(),
                 coefficients: coefficients
                     .iter()
                     .map(|c| strip(c, node))
                     .collect::<Result<_, _>>()?,
+                interpolation: *interpolation,
+                extrapolation: *extrapolation,
             },
         };
     }

@@ -3,8 +3,8 @@
 use super::tree::{self, Key, Node, Value};
 use super::RotorFileError;
 use crate::model::{
-    BeamTheory, Bearing, BearingCoefficients, Disk, InvalidValue, Material, Rotor, RotorError,
-    ShaftElement, Support, SupportKind, Unbalance,
+    BeamTheory, Bearing, BearingCoefficients, Disk, Extrapolation, Interpolation, InvalidValue,
+    Material, Rotor, RotorError, ShaftElement, Support, SupportKind, Unbalance,
 };
 
 type Result<T> = std::result::Result<T, RotorFileError>;
@@ -24,7 +24,18 @@ const MATERIAL_KEYS: &[&str] = &["E", "rho", "nu", "G"];
 const SHAFT_KEYS: &[&str] = &["length", "od", "id", "material", "kappa", "beam"];
 const DISK_KEYS: &[&str] = &["node", "mass", "Jd", "Ip"];
 const BEARING_KEYS: &[&str] = &[
-    "node", "speeds", "kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy",
+    "node",
+    "speeds",
+    "interpolation",
+    "extrapolation",
+    "kxx",
+    "kxy",
+    "kyx",
+    "kyy",
+    "cxx",
+    "cxy",
+    "cyx",
+    "cyy",
 ];
 const SUPPORT_KEYS: &[&str] = &["node", "kind"];
 const UNBALANCE_KEYS: &[&str] = &["node", "me", "phase"];
@@ -578,6 +589,15 @@ impl<'a> Reader<'a> {
         let (node, at) = self.node_index(t)?;
         let names = BearingCoefficients::NAMES;
         let Some(speeds_node) = t.get("speeds") else {
+            for name in ["interpolation", "extrapolation"] {
+                if let Some(n) = t.get(name) {
+                    return Err(self.cx.invalid(
+                        &t.key(name),
+                        n,
+                        "only a speed table is interpolated: add speeds = [...] [rad/s] or remove it",
+                    ));
+                }
+            }
             let mut c = [0.0; 8];
             let mut nums = Vec::new();
             for (i, name) in names.iter().enumerate() {
@@ -635,7 +655,30 @@ impl<'a> Reader<'a> {
             })
             .collect();
         let speed_values: Vec<f64> = speeds.iter().map(|s| s.0).collect();
-        let b = Bearing::table(node, speed_values, coefficients).map_err(|e| {
+        let interpolation = match self.string(t, "interpolation")? {
+            None => Interpolation::default(),
+            Some((s, n)) => s.parse().map_err(|_| {
+                self.cx.unknown_name(
+                    &t.key("interpolation"),
+                    n,
+                    "interpolation",
+                    "linear or pchip".to_string(),
+                )
+            })?,
+        };
+        let extrapolation = match self.string(t, "extrapolation")? {
+            None => Extrapolation::default(),
+            Some((s, n)) => s.parse().map_err(|_| {
+                self.cx.unknown_name(
+                    &t.key("extrapolation"),
+                    n,
+                    "extrapolation",
+                    "hold or linear".to_string(),
+                )
+            })?,
+        };
+        let b = Bearing::table_with(node, speed_values, coefficients, interpolation, extrapolation)
+            .map_err(|e| {
             let (key, column, whole) = if e.field == "speeds" {
                 (t.key("speeds"), &speeds, speeds_node)
             } else {

@@ -1,6 +1,9 @@
 //! Writing a rotor file that reads back to the same rotor.
 
-use crate::model::{cowper_kappa, BeamTheory, BearingLaw, Material, Rotor, SupportKind};
+use crate::model::{
+    cowper_kappa, BeamTheory, BearingLaw, Extrapolation, Interpolation, Material, Rotor,
+    SupportKind,
+};
 use std::fmt::Write;
 
 /// A float in TOML syntax; Rust's shortest round-trip forms (`{:?}`, `{:e}`) are valid TOML
@@ -112,8 +115,16 @@ pub(super) fn write(rotor: &Rotor) -> String {
             BearingLaw::Table {
                 speeds,
                 coefficients,
+                interpolation,
+                extrapolation,
             } => {
                 let _ = writeln!(out, "speeds = {}", array(speeds.iter().copied()));
+                if *interpolation != Interpolation::default() {
+                    let _ = writeln!(out, "interpolation = \"{interpolation}\"");
+                }
+                if *extrapolation != Extrapolation::default() {
+                    let _ = writeln!(out, "extrapolation = \"{extrapolation}\"");
+                }
                 for (k, name) in names.iter().enumerate() {
                     let col = coefficients.iter().map(|c| c.to_array()[k]);
                     if col.clone().any(|v| v != 0.0) {
