@@ -3,6 +3,7 @@
 
 mod cli;
 mod plot;
+mod ross;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -34,6 +35,8 @@ enum Command {
     Modes(cli::modes::ModesArgs),
     /// A drawing of the rotor to scale (SVG): shaft, disks, bearings, supports.
     Draw(cli::draw::DrawArgs),
+    /// Convert a rotor saved by ROSS (TOML) into a dsm rotor file, on stdout.
+    ImportRoss(cli::import_ross::ImportRossArgs),
 }
 
 fn main() -> ExitCode {
@@ -59,6 +62,7 @@ fn main() -> ExitCode {
         Command::Campbell(args) => cli::campbell::run(args, &mut std::io::stdout().lock()),
         Command::Modes(args) => cli::modes::run(args, &mut std::io::stdout().lock()),
         Command::Draw(args) => cli::draw::run(args, &mut std::io::stdout().lock()),
+        Command::ImportRoss(args) => cli::import_ross::run(args, &mut std::io::stdout().lock()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

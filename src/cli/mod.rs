@@ -5,6 +5,7 @@ pub mod critical;
 pub mod draw;
 pub mod element;
 pub mod error;
+pub mod import_ross;
 pub mod load;
 pub mod modes;
 pub mod paper;
