@@ -111,15 +111,23 @@ def critical(rotor, count):
     branch, fails to converge on a high one here and is slow."""
     from scipy.optimize import newton
 
-    modes = 2 * (count + 4)
+    modes = 2 * (count + 6)
     modal = rotor.run_modal(0.0, num_modes=modes)
     wn0 = np.asarray(modal.wn)
     keep = lateral(modal.evectors[:, : len(wn0)], rotor.ndof)
     out = []
-    for i in np.flatnonzero(keep)[:count]:
+    for i in np.flatnonzero(keep):
         f = lambda s, i=i: float(rotor.run_modal(s, num_modes=modes).wn[i]) - s
-        out.append(float(newton(f, x0=float(wn0[i]), rtol=1e-13, maxiter=100)))
-    return sorted(out)
+        c = float(newton(f, x0=float(wn0[i]), rtol=1e-13, maxiter=100))
+        # Branch i can meet the spin line on a torsional or axial mode after the modes
+        # reorder with speed: keep the root only if the mode found there is lateral.
+        modal = rotor.run_modal(c, num_modes=modes)
+        wn = np.asarray(modal.wn)
+        j = int(np.argmin(np.abs(wn - c)))
+        if lateral(modal.evectors[:, : len(wn)], rotor.ndof)[j]:
+            out.append(c)
+    out = sorted(set(out))
+    return out[:count]
 
 
 def response(rotor, k, unbalance, speeds):
@@ -137,7 +145,10 @@ def response(rotor, k, unbalance, speeds):
 
 def main():
     OUT.mkdir(parents=True, exist_ok=True)
+    only = sys.argv[1:]
     for name, case in CASES.items():
+        if only and name not in only:
+            continue
         base = rs.Rotor.load(SHARED / f"{name}.toml")
         meshes = []
         for k in REFINEMENTS:

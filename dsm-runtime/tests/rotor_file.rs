@@ -290,7 +290,7 @@ fn unknown_keys_anywhere() {
     );
     assert_eq!(
         message(&edit("kyy = 1e7", "kyy = 1e7\nkzz = 1e7")),
-        "t.toml:22: bearing[0].kzz = 1e7: unknown key (expected one of: node, speeds, kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy)"
+        "t.toml:22: bearing[0].kzz = 1e7: unknown key (expected one of: node, speeds, interpolation, extrapolation, kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy)"
     );
     assert_eq!(
         message(&edit(
@@ -639,6 +639,38 @@ fn bad_speed_tables() {
         message(&table("speeds = [0, \"fast\"]\nkxx = [1e7, 2e7]")),
         "t.toml:20: bearing[0].speeds[1] = \"fast\": expected a number, found a string"
     );
+}
+
+#[test]
+fn bad_interpolation_keys() {
+    let table = |rows: &str| edit("kxx = 1e7\nkyy = 1e7", rows);
+    assert_eq!(
+        message(&table("speeds = [0, 100]\ninterpolation = \"cubic\"\nkxx = [1e7, 2e7]")),
+        "t.toml:21: bearing[0].interpolation = \"cubic\": unknown interpolation (expected linear or pchip)"
+    );
+    assert_eq!(
+        message(&table("speeds = [0, 100]\nextrapolation = \"constant\"\nkxx = [1e7, 2e7]")),
+        "t.toml:21: bearing[0].extrapolation = \"constant\": unknown extrapolation (expected hold or linear)"
+    );
+    assert_eq!(
+        message(&table("kxx = 1e7\ninterpolation = \"pchip\"")),
+        "t.toml:21: bearing[0].interpolation = \"pchip\": only a speed table is interpolated: add speeds = [...] [rad/s] or remove it"
+    );
+}
+
+#[test]
+fn pchip_table_with_linear_extrapolation_reads_and_round_trips() {
+    let text = edit(
+        "kxx = 1e7\nkyy = 1e7",
+        "speeds = [0.0, 1.0, 3.0, 4.0]\ninterpolation = \"pchip\"\nextrapolation = \"linear\"\nkxx = [0.0, 2.0, 3.0, 7.0]",
+    );
+    let r = Rotor::from_toml_str(&text, "t.toml").unwrap_or_else(|e| panic!("{e}"));
+    // SciPy: PchipInterpolator([0, 1, 3, 4], [0, 2, 3, 7])(2.0) and its end slope 5.1666...
+    assert_relative_eq!(r.bearings[0].at(2.0).kxx, 2.471042471042471, max_relative = 1e-14);
+    assert_relative_eq!(r.bearings[0].at(5.0).kxx, 12.166666666666668, max_relative = 1e-14);
+    let back =
+        Rotor::from_toml_str(&r.to_toml_string(), "w.toml").unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(back, r);
 }
 
 #[test]
