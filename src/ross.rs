@@ -4,8 +4,8 @@
 //! warning or ignored by name.
 
 use dsm_runtime::{
-    BeamTheory, Bearing, BearingCoefficients, Disk, Extrapolation, Interpolation, Material,
-    Rotor, ShaftElement,
+    BeamTheory, Bearing, BearingCoefficients, Disk, Extrapolation, Interpolation, Material, Rotor,
+    ShaftElement,
 };
 use toml::{Table, Value};
 
@@ -292,7 +292,9 @@ pub fn import(text: &str, file: &str) -> Result<Imported, RossImportError> {
         .to_string();
     let mut rotor = Rotor::new(stem, elements, rotor_disks, rotor_bearings, vec![], vec![])
         .map_err(|e| top_err("(rotor)", String::new(), &e.to_string()))?;
-    rotor.description = Some(format!("imported from the ROSS file {file} by dsm import-ross"));
+    rotor.description = Some(format!(
+        "imported from the ROSS file {file} by dsm import-ross"
+    ));
     Ok(Imported { rotor, warnings })
 }
 
@@ -333,7 +335,11 @@ fn shaft_elements(
         };
         cx.check_keys(SHAFT_KEYS, "shaft element")?;
         if n != i {
-            let what = if n < i { "a second shaft element at node" } else { "a gap before node" };
+            let what = if n < i {
+                "a second shaft element at node"
+            } else {
+                "a gap before node"
+            };
             return Err(cx.err(
                 "n",
                 &t["n"],
@@ -345,7 +351,8 @@ fn shaft_elements(
         let idl = cx.number("idl")?.unwrap_or(0.0);
         let odr = cx.number("odr")?.unwrap_or(odl);
         let idr = cx.number("idr")?.unwrap_or(idl);
-        let taper = "tapered element: dsm models uniform elements only; split it into uniform elements";
+        let taper =
+            "tapered element: dsm models uniform elements only; split it into uniform elements";
         if odr != odl {
             return Err(cx.err("odr", &t["odr"], format!("{taper} (odl = {odl})")));
         }
@@ -356,7 +363,10 @@ fn shaft_elements(
             "axial_force",
             "axial force (geometric stiffness) is not modelled by dsm",
         )?;
-        cx.zero("torque", "torque (geometric stiffness) is not modelled by dsm")?;
+        cx.zero(
+            "torque",
+            "torque (geometric stiffness) is not modelled by dsm",
+        )?;
         let damping = "proportional damping is not modelled by dsm";
         cx.zero("alpha", damping)?;
         cx.zero("beta", damping)?;
@@ -513,7 +523,12 @@ fn bearing(
             Err(cx.err(key, &t[key], what))
         }
     };
-    for (key, fallback) in [("mxx", None), ("mxy", None), ("myx", None), ("myy", Some("mxx"))] {
+    for (key, fallback) in [
+        ("mxx", None),
+        ("mxy", None),
+        ("myx", None),
+        ("myy", Some("mxx")),
+    ] {
         if col(key, fallback)?.iter().any(|&v| v != 0.0) {
             let k = if t.contains_key(key) { key } else { "mxx" };
             return Err(cx.err(
@@ -578,7 +593,11 @@ fn bearing(
         ),
     };
     result.map_err(|e| {
-        let key = if e.field == "speeds" { "speed" } else { e.field };
+        let key = if e.field == "speeds" {
+            "speed"
+        } else {
+            e.field
+        };
         cx.err(key, m_value(t, key), e.reason)
     })
 }
@@ -637,12 +656,18 @@ color = "#525252"
         assert_eq!(e.material.g, 8.12e10);
         // Cowper for a solid section: 6(1+nu)/(7+6nu), nu = E/(2G) - 1.
         let nu = 2.11e11 / (2.0 * 8.12e10) - 1.0;
-        approx::assert_relative_eq!(e.kappa, 6.0 * (1.0 + nu) / (7.0 + 6.0 * nu), max_relative = 1e-15);
+        approx::assert_relative_eq!(
+            e.kappa,
+            6.0 * (1.0 + nu) / (7.0 + 6.0 * nu),
+            max_relative = 1e-15
+        );
     }
 
     #[test]
     fn hutchinson_kappa_is_ross_formula() {
-        let r = import(&with("\"cowper\"", "\"hutchinson\""), "r.toml").unwrap().rotor;
+        let r = import(&with("\"cowper\"", "\"hutchinson\""), "r.toml")
+            .unwrap()
+            .rotor;
         let nu: f64 = 2.11e11 / (2.0 * 8.12e10) - 1.0;
         let k = 6.0 * (1.0 + nu) / (7.0 + 12.0 * nu + 4.0 * nu * nu);
         approx::assert_relative_eq!(r.elements[0].kappa, k, max_relative = 1e-15);
@@ -661,10 +686,22 @@ color = "#525252"
         for (old, new, key) in [
             ("axial_force = 0", "axial_force = 100", "axial_force = 100"),
             ("torque = 0", "torque = 5.0", "torque = 5.0"),
-            ("beta = 0.0\n\n[\"Shaft", "beta = 1e-4\n\n[\"Shaft", "beta = 0.0001"),
-            ("gyroscopic = true", "gyroscopic = false", "gyroscopic = false"),
+            (
+                "beta = 0.0\n\n[\"Shaft",
+                "beta = 1e-4\n\n[\"Shaft",
+                "beta = 0.0001",
+            ),
+            (
+                "gyroscopic = true",
+                "gyroscopic = false",
+                "gyroscopic = false",
+            ),
             ("n = 0", "n = 1", "n = 1: a gap before node 1"),
-            ("tag = \"Shaft Element 0\"", "tag = \"x\"\nfoo = 1", "foo = 1"),
+            (
+                "tag = \"Shaft Element 0\"",
+                "tag = \"x\"\nfoo = 1",
+                "foo = 1",
+            ),
         ] {
             let m = message(&with(old, new));
             assert!(m.contains(key), "{m}");
@@ -673,22 +710,33 @@ color = "#525252"
             "default_damping_ratio = 0.0",
             "default_damping_ratio = 0.01",
         ));
-        assert!(m.contains("parameters: default_damping_ratio = 0.01"), "{m}");
+        assert!(
+            m.contains("parameters: default_damping_ratio = 0.01"),
+            "{m}"
+        );
         let m = message(&format!("{SHAFT}\n[\"SealElement_Seal 0\"]\nn = 0\n"));
-        assert!(m.contains("SealElement_Seal 0") && m.contains("element kind SealElement"), "{m}");
+        assert!(
+            m.contains("SealElement_Seal 0") && m.contains("element kind SealElement"),
+            "{m}"
+        );
     }
 
     #[test]
     fn beam_flags_select_the_theory() {
         let r = |t: &str| import(t, "r.toml").unwrap().rotor.elements[0].theory;
-        assert_eq!(r(&with("shear_effects = true", "shear_effects = false")), BeamTheory::Rayleigh);
+        assert_eq!(
+            r(&with("shear_effects = true", "shear_effects = false")),
+            BeamTheory::Rayleigh
+        );
         let no_inertia = with("rotary_inertia = true", "rotary_inertia = false")
             .replace("gyroscopic = true", "gyroscopic = false");
         assert_eq!(r(&no_inertia), BeamTheory::Shear);
     }
 
     fn bearing(body: &str) -> Result<Imported, RossImportError> {
-        let text = format!("{SHAFT}\n[\"BearingElement_Bearing 0\"]\nn = 1\ntag = \"Bearing 0\"\n{body}\n");
+        let text = format!(
+            "{SHAFT}\n[\"BearingElement_Bearing 0\"]\nn = 1\ntag = \"Bearing 0\"\n{body}\n"
+        );
         import(&text, "r.toml")
     }
 
@@ -702,14 +750,25 @@ color = "#525252"
         let b = bearing("kxx = [1e6, 3e6]\ncxx = [0.0, 0.0]\nspeed = [0.0, 100.0]").unwrap();
         // ROSS extrapolates linearly beyond the table.
         approx::assert_relative_eq!(b.rotor.bearings[0].at(200.0).kxx, 5e6, max_relative = 1e-15);
-        let w = bearing("kxx = [1e6,]\ncxx = [0.0,]\nkzz = [5e5,]").unwrap().warnings;
+        let w = bearing("kxx = [1e6,]\ncxx = [0.0,]\nkzz = [5e5,]")
+            .unwrap()
+            .warnings;
         assert_eq!(w.len(), 1);
         assert!(w[0].contains("kzz = [500000.0]"), "{w:?}");
-        let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nmyy = [2.0,]").unwrap_err().to_string();
+        let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nmyy = [2.0,]")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("Bearing 0: myy = [2.0]: bearing mass"), "{e}");
-        let e = bearing("kxx = [1e6, 2e6]\ncxx = [0.0,]\nspeed = [0.0, 1.0, 2.0]").unwrap_err().to_string();
-        assert!(e.contains("kxx = [1000000.0, 2000000.0]: 2 values, but speed has 3"), "{e}");
-        let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nn_link = 3").unwrap_err().to_string();
+        let e = bearing("kxx = [1e6, 2e6]\ncxx = [0.0,]\nspeed = [0.0, 1.0, 2.0]")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("kxx = [1000000.0, 2000000.0]: 2 values, but speed has 3"),
+            "{e}"
+        );
+        let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nn_link = 3")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("n_link = 3"), "{e}");
     }
 }

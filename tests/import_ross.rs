@@ -4,10 +4,9 @@
 //!
 //! ROSS is a finite-element code: its results carry a discretisation error that shrinks as the
 //! mesh is refined, while dsm's elements are exact. The fixture has ROSS's results on its own
-//! mesh and with every element split into 2, 4 and 8. dsm must agree with the finest mesh to
-//! within a few times that mesh's error estimated by Richardson (ROSS's Timoshenko elements
-//! converge as h^4: error(h) ~ |r(h) - r(2h)| / 15), and with ROSS's own mesh to within that
-//! mesh's error (|r(h) - r(h/8)| plus the finest mesh's).
+//! mesh and with every element split into 2, 4 and 8. ROSS's limit, extrapolated by Richardson
+//! from the refined meshes, must agree with dsm to within its own uncertainty (a few 1e-10
+//! relative), and ROSS's own mesh to within that mesh's discretisation error.
 
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -42,7 +41,9 @@ fn imported(name: &str, fx: &Value) -> PathBuf {
     let u = &fx["unbalance"];
     let text = format!(
         "{out}\n[[unbalance]]\nnode = {}\nme = {:e}\nphase = {:e}\n",
-        u["node"], u["me"].as_f64().unwrap(), u["phase"].as_f64().unwrap()
+        u["node"],
+        u["me"].as_f64().unwrap(),
+        u["phase"].as_f64().unwrap()
     );
     let dir = std::env::temp_dir().join(format!("dsm-import-ross-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -58,33 +59,49 @@ fn json(args: &[&str]) -> Value {
 }
 
 fn f64s(v: &Value) -> Vec<f64> {
-    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+/// ROSS's mesh limit by two-term Richardson extrapolation from three meshes `h, h/2, h/4`:
+/// ROSS's results here behave as `r(h) = L + A h^2 + B h^4` (observed ratios of successive
+/// differences 9, 5.9, tending to 4), which three meshes determine exactly.
+fn richardson(a: f64, b: f64, c: f64) -> f64 {
+    let (p, q) = ((16.0 * b - a) / 15.0, (16.0 * c - b) / 15.0);
+    (4.0 * q - p) / 3.0
 }
 
 /// Checks one scalar quantity: dsm `d` against ROSS's meshes `r` (refinements 1, 2, 4, 8).
-/// Returns (relative error of ROSS's own mesh, relative error of the finest mesh, relative
-/// distance of dsm from the finest mesh).
+/// ROSS's limit `L` (Richardson on the three finest meshes) must agree with dsm to a few times
+/// its own uncertainty (its change when the coarsest three meshes are used instead) plus 5% of
+/// the last mesh step; ROSS's own mesh must be off dsm by no more than its distance from `L`.
+/// Returns the relative (error of ROSS's own mesh, error of ROSS/8, |dsm - L|).
 fn check(what: &str, d: f64, r: &[f64]) -> (f64, f64, f64) {
     let (r1, r4, r8) = (r[0], r[2], r[3]);
     let scale = r8.abs();
-    let rich8 = (r8 - r4).abs() / 15.0;
-    let dev8 = (d - r8).abs();
+    let limit = richardson(r[1], r[2], r[3]);
+    let spread = (limit - richardson(r[0], r[1], r[2])).abs();
+    let dev = (d - limit).abs();
+    let tol = 3.0 * spread + 0.05 * (r8 - r4).abs() + 1e-13 * scale;
     assert!(
-        dev8 <= 3.0 * rich8 + 1e-11 * scale,
-        "{what}: dsm {d} vs ROSS/8 {r8}: {dev8:e} above 3x the Richardson estimate {rich8:e} (ROSS meshes {r:?})"
+        dev <= tol,
+        "{what}: dsm {d} vs ROSS's Richardson limit {limit}: {dev:e} above {tol:e} (ROSS meshes {r:?})"
     );
     let dev1 = (d - r1).abs();
     assert!(
-        dev1 <= (r1 - r8).abs() + 3.0 * rich8 + 1e-11 * scale,
+        dev1 <= 1.1 * (r1 - limit).abs() + tol,
         "{what}: dsm {d} vs ROSS's mesh {r1}: {dev1:e} beyond that mesh's error (meshes {r:?})"
     );
-    (dev1 / scale, rich8 / scale, dev8 / scale)
+    (dev1 / scale, (r8 - d).abs() / scale, dev / scale)
 }
 
 fn report(what: &str, rows: &[(f64, f64, f64)]) {
     let max = |f: fn(&(f64, f64, f64)) -> f64| rows.iter().map(f).fold(0.0, f64::max);
     eprintln!(
-        "{what}: |dsm - ROSS mesh| <= {:.1e}, Richardson error of ROSS/8 <= {:.1e}, |dsm - ROSS/8| <= {:.1e} (relative)",
+        "{what}: relative |dsm - ROSS's mesh| <= {:.1e}, |dsm - ROSS/8| <= {:.1e}, |dsm - ROSS's Richardson limit| <= {:.1e}",
         max(|r| r.0),
         max(|r| r.1),
         max(|r| r.2)
@@ -246,6 +263,9 @@ fn unrepresentable_ross_elements_are_errors_with_exit_2() {
     std::fs::write(&p, text.replacen("kzz = [ 0.0,]", "kzz = [ 1e6,]", 1)).unwrap();
     let (code, out, err) = run(&["import-ross", p.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
-    assert!(err.starts_with("warning: ") && err.contains("Bearing 0: kzz = [1000000.0]"), "{err}");
+    assert!(
+        err.starts_with("warning: ") && err.contains("Bearing 0: kzz = [1000000.0]"),
+        "{err}"
+    );
     assert!(out.contains("[[bearing]]"));
 }

@@ -666,8 +666,16 @@ fn pchip_table_with_linear_extrapolation_reads_and_round_trips() {
     );
     let r = Rotor::from_toml_str(&text, "t.toml").unwrap_or_else(|e| panic!("{e}"));
     // SciPy: PchipInterpolator([0, 1, 3, 4], [0, 2, 3, 7])(2.0) and its end slope 5.1666...
-    assert_relative_eq!(r.bearings[0].at(2.0).kxx, 2.471042471042471, max_relative = 1e-14);
-    assert_relative_eq!(r.bearings[0].at(5.0).kxx, 12.166666666666668, max_relative = 1e-14);
+    assert_relative_eq!(
+        r.bearings[0].at(2.0).kxx,
+        2.471042471042471,
+        max_relative = 1e-14
+    );
+    assert_relative_eq!(
+        r.bearings[0].at(5.0).kxx,
+        12.166666666666668,
+        max_relative = 1e-14
+    );
     let back =
         Rotor::from_toml_str(&r.to_toml_string(), "w.toml").unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(back, r);

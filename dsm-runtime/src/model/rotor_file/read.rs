@@ -677,8 +677,14 @@ impl<'a> Reader<'a> {
                 )
             })?,
         };
-        let b = Bearing::table_with(node, speed_values, coefficients, interpolation, extrapolation)
-            .map_err(|e| {
+        let b = Bearing::table_with(
+            node,
+            speed_values,
+            coefficients,
+            interpolation,
+            extrapolation,
+        )
+        .map_err(|e| {
             let (key, column, whole) = if e.field == "speeds" {
                 (t.key("speeds"), &speeds, speeds_node)
             } else {
