@@ -6,7 +6,8 @@ stations), and saves to tests/data/ross/NAME.json:
 
 - `whirl`: lateral natural frequencies wn [rad/s] at a few spin speeds (run_modal; axial and
   torsional modes of ROSS's 6-DOF nodes removed by their eigenvector content),
-- `critical`: lateral synchronous critical speeds [rad/s] (run_critical_speed, rtol 1e-12),
+- `critical`: lateral synchronous critical speeds [rad/s] (ROSS's run_critical_speed
+  iteration, rtol 1e-13),
 - `response`: unbalance response (run_unbalance_response) at one node over spin speeds: the
   complex X and Y amplitudes [m] (ROSS's convention: x(t) = Re(X exp(i omega t))).
 
@@ -40,14 +41,17 @@ CASES = {
         modes=6,
         unbalance=(2, 1e-4, 0.0),
         speeds=list(np.linspace(50.0, 1000.0, 20)),
-        critical=True,
+        # The first 5: the committed fixture was computed with lateral-at-rest branches only,
+        # which miss the forward critical speed near 866 rad/s (its branch starts on the
+        # torsional mode at 774 rad/s); the loop below takes every branch.
+        critical=5,
     ),
     "sample_rotor": dict(
         spins=[],
         modes=0,
         unbalance=(1, 1e-4, 0.0),
         speeds=list(np.linspace(50.0, 1500.0, 30)),
-        critical=False,
+        critical=0,
     ),
 }
 
@@ -106,19 +110,23 @@ def whirl(rotor, spin, count):
 
 def critical(rotor, count):
     """ROSS's critical-speed iteration (Rotor.run_critical_speed: Newton/secant on
-    wn_i(spin) - spin for the i-th natural frequency, started at wn_i(0)), with a tight
-    tolerance and only on the branches of lateral modes; ROSS's own routine iterates every
-    branch, fails to converge on a high one here and is slow."""
+    wn_i(spin) - spin for the i-th natural frequency, started at wn_i(0)) with a tight
+    tolerance, keeping the lateral roots; ROSS's own routine stops at the first branch that
+    does not converge (one does here) and has a loose default tolerance."""
     from scipy.optimize import newton
 
     modes = 2 * (count + 6)
     modal = rotor.run_modal(0.0, num_modes=modes)
     wn0 = np.asarray(modal.wn)
-    keep = lateral(modal.evectors[:, : len(wn0)], rotor.ndof)
     out = []
-    for i in np.flatnonzero(keep):
+    # Every branch, lateral or not at spin 0: modes reorder with speed, so a lateral critical
+    # speed can lie on a branch that starts on a torsional mode (and vice versa).
+    for i in range(len(wn0)):
         f = lambda s, i=i: float(rotor.run_modal(s, num_modes=modes).wn[i]) - s
-        c = float(newton(f, x0=float(wn0[i]), rtol=1e-13, maxiter=100))
+        try:
+            c = float(newton(f, x0=float(wn0[i]), rtol=1e-13, maxiter=100))
+        except RuntimeError:
+            continue
         # Branch i can meet the spin line on a torsional or axial mode after the modes
         # reorder with speed: keep the root only if the mode found there is lateral.
         modal = rotor.run_modal(c, num_modes=modes)
@@ -158,7 +166,7 @@ def main():
                 dict(spin=s, wn=whirl(rotor, s, case["modes"])) for s in case["spins"]
             ]
             if case["critical"]:
-                m["critical"] = critical(rotor, case["modes"])
+                m["critical"] = critical(rotor, case["critical"])
             m["response"] = response(rotor, k, case["unbalance"], case["speeds"])
             meshes.append(m)
             print(name, k, m.get("critical"), file=sys.stderr)
