@@ -150,18 +150,20 @@ def ross_critical(rotor, count, rtol=1e-10):
     modes = 2 * (count + 6)
     modal = rotor.run_modal(0.0, num_modes=modes)
     wn0 = np.asarray(modal.wn)
-    keep = lateral(modal.evectors[:, : len(wn0)], rotor.ndof)
     out = []
-    for i in np.flatnonzero(keep):
+    # Every branch: modes reorder with speed, so a lateral critical speed can lie on a branch
+    # that starts on a torsional or axial mode.
+    for i in range(len(wn0)):
         f = lambda s, i=i: float(rotor.run_modal(s, num_modes=modes).wn[i]) - s
-        c = float(newton(f, x0=float(wn0[i]), rtol=rtol, maxiter=100))
+        try:
+            c = float(newton(f, x0=float(wn0[i]), rtol=rtol, maxiter=100))
+        except RuntimeError:
+            continue
         m = rotor.run_modal(c, num_modes=modes)
         wn = np.asarray(m.wn)
         if lateral(m.evectors[:, : len(wn)], rotor.ndof)[int(np.argmin(np.abs(wn - c)))]:
             out.append(c)
-        if len(out) >= count:
-            break
-    return sorted(out)[:count]
+    return sorted(set(out))[:count]
 
 
 def compare(name, path, model, splits):

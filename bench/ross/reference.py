@@ -41,10 +41,7 @@ CASES = {
         modes=6,
         unbalance=(2, 1e-4, 0.0),
         speeds=list(np.linspace(50.0, 1000.0, 20)),
-        # The first 5: the committed fixture was computed with lateral-at-rest branches only,
-        # which miss the forward critical speed near 866 rad/s (its branch starts on the
-        # torsional mode at 774 rad/s); the loop below takes every branch.
-        critical=5,
+        critical=6,
     ),
     "sample_rotor": dict(
         spins=[],
