@@ -5,6 +5,7 @@
 
 mod cli;
 mod plot;
+mod ross;
 
 use std::process::ExitCode;
 

@@ -36,6 +36,8 @@ enum Command {
     Modes(super::modes::ModesArgs),
     /// A drawing of the rotor to scale (SVG): shaft, disks, bearings, supports.
     Draw(super::draw::DrawArgs),
+    /// Convert a rotor saved by ROSS (TOML) into a dsm rotor file, on stdout.
+    ImportRoss(super::import_ross::ImportRossArgs),
 }
 
 /// Parses `argv` (program name first) and runs the subcommand, writing its output to `out`.
@@ -65,5 +67,6 @@ where
         Command::Damped(args) => super::damped::run(args, out),
         Command::Stability(args) => super::stability::run(args, out),
         Command::Draw(args) => super::draw::run(args, out),
+        Command::ImportRoss(args) => super::import_ross::run(args, out),
     }
 }

@@ -9,6 +9,7 @@ pub mod element;
 pub mod error;
 #[cfg(test)]
 mod fuzz_tests;
+pub mod import_ross;
 pub mod limits;
 pub mod load;
 pub mod modes;
