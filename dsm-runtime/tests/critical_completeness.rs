@@ -11,7 +11,10 @@
 //! rotors have no converged root in a clear gap and compare none).
 
 use dsm_runtime::reference::fe::{self, FeModel, Mesh};
-use dsm_runtime::solvers::{critical_speeds, whirl_speeds, CriticalQuery};
+use dsm_runtime::solvers::clamped_count::CountError;
+use dsm_runtime::solvers::{
+    critical_speeds, whirl_speeds, CriticalError, CriticalQuery, CriticalSpeed,
+};
 use dsm_runtime::*;
 use proptest::prelude::*;
 
@@ -252,13 +255,57 @@ fn matches_fe(
     Ok(m)
 }
 
+/// The critical speeds, or `None` where dsm reports (as a typed error, never a number) that it
+/// cannot separate a root from an element's clamped-clamped pole in double precision: high
+/// modes of a clamped Euler-Bernoulli element converge exponentially to its clamped-clamped
+/// poles. The error must then name a speed where the converged FE model has a root.
+fn criticals_or_pole_clash(
+    rotor: &Rotor,
+    r: Result<Vec<CriticalSpeed>, CriticalError>,
+) -> Result<Option<Vec<f64>>, TestCaseError> {
+    match r {
+        Ok(v) => Ok(Some(v.iter().map(|c| c.speed).collect())),
+        Err(CriticalError::Count {
+            speed,
+            source: CountError::Degenerate { .. },
+        }) => {
+            let fine = fe_roots(rotor, FINE, None);
+            let coarse = fe_roots(rotor, FINE / 2, None);
+            // Within the FE model's own discretisation error (fine vs coarse mesh, as in
+            // `matches_fe`): these are high modes.
+            prop_assert!(
+                fine.iter().zip(&coarse).any(|(f, c)| {
+                    let tol = 1e-4_f64.max(4.0 * ((f - c) / f).abs());
+                    ((f - speed) / f).abs() < tol
+                }),
+                "degenerate count at {} rad/s with no FE root there: {:?}",
+                speed,
+                fine
+            );
+            Ok(None)
+        }
+        Err(e) => Err(TestCaseError::fail(format!("{e}"))),
+    }
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+    // A fixed seed keeps CI reproducible; DSM_PROPTEST_RANDOM=1 explores new rotors.
+    #![proptest_config(ProptestConfig {
+        cases: 200,
+        rng_seed: if std::env::var_os("DSM_PROPTEST_RANDOM").is_some() {
+            proptest::test_runner::RngSeed::Random
+        } else {
+            proptest::test_runner::RngSeed::Fixed(0x0D5E_1996)
+        },
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn critical_and_whirl_speeds_match_a_converged_fe_model(seed in any::<u64>()) {
         let rotor = random_rotor(seed);
-        let crit: Vec<f64> = critical_speeds(&rotor, CriticalQuery::First(10)).unwrap().iter().map(|c| c.speed).collect();
+        let Some(crit) = criticals_or_pole_clash(&rotor, critical_speeds(&rotor, CriticalQuery::First(10)))? else {
+            return Ok(());
+        };
         prop_assert!(crit.windows(2).all(|p| p[0] <= p[1]));
         matches_fe(&rotor, &crit, None, "critical")?;
         // Whirl speeds at a random spin on every fourth rotor (the FE quadratic eigenproblem
@@ -279,4 +326,25 @@ fn a_root_on_a_bisection_point_is_found() {
     let crit = critical_speeds(&rotor, CriticalQuery::First(10)).unwrap();
     assert!(!crit.is_empty());
     assert!(crit.windows(2).all(|p| p[0].speed <= p[1].speed));
+}
+
+/// A clamped Euler-Bernoulli element with a bearing at its free end: its 10th and 11th roots
+/// lie within ~1e-6 of the element's clamped-clamped pole near 2.02e6 rad/s (clamped-free and
+/// clamped-clamped frequencies converge exponentially), closer than the inertia can resolve in
+/// f64. dsm must say so (a typed count error naming the speed, where FE has the roots), not
+/// return a number; found by the proptest above.
+#[test]
+fn a_root_fused_with_an_element_pole_is_an_error_naming_it() {
+    let rotor = random_rotor(3108519673037066343);
+    let r = critical_speeds(&rotor, CriticalQuery::First(10));
+    assert!(r.is_err());
+    assert!(criticals_or_pole_clash(&rotor, r).unwrap().is_none());
+    // Below the clash every root is found and matches FE.
+    let below: Vec<f64> = critical_speeds(&rotor, CriticalQuery::Below(2.0e6))
+        .unwrap()
+        .iter()
+        .map(|c| c.speed)
+        .collect();
+    assert!(!below.is_empty());
+    matches_fe(&rotor, &below, None, "critical").unwrap();
 }

@@ -156,7 +156,16 @@ fn assert_finite_response(resp: &solvers::Response) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+    // A fixed seed keeps CI reproducible; DSM_PROPTEST_RANDOM=1 explores new rotors.
+    #![proptest_config(ProptestConfig {
+        cases: 24,
+        rng_seed: if std::env::var_os("DSM_PROPTEST_RANDOM").is_some() {
+            proptest::test_runner::RngSeed::Random
+        } else {
+            proptest::test_runner::RngSeed::Fixed(0x0D5E_1996)
+        },
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn responses_are_finite_with_small_residuals(

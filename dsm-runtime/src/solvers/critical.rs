@@ -414,12 +414,13 @@ fn solve(
 fn count_near(c: &mut Counter, p: f64, lo: f64, hi: f64) -> Result<(f64, usize), CriticalError> {
     let mut last = None;
     let ulp = 4.0 * f64::EPSILON * p.abs().max(f64::MIN_POSITIVE);
-    for k in 0..32 {
+    for k in 0..46 {
         let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
         let j = (k + 1) / 2;
         // Geometric steps: next to a root the smallest eigenvalue is below the inertia's
         // zero threshold over a band whose width depends on the matrix scale, so fixed small
-        // steps can all stay inside it.
+        // steps can all stay inside it. Next to an element pole (entries ~1/(p - pole)) that
+        // band can fill a quarter of a narrow bisection interval, hence steps up to ~0.4 of it.
         let step = 2f64.powi(j - 1);
         let candidates = [p + sign * (hi - lo) * 1e-7 * step, p + sign * ulp * step];
         let q = if k == 0 {
