@@ -45,9 +45,13 @@ fn imported(name: &str, fx: &Value) -> PathBuf {
         u["me"].as_f64().unwrap(),
         u["phase"].as_f64().unwrap()
     );
+    // One file a call: the tests run in parallel threads of one process and import the same
+    // ROSS file, so a shared name would let one test read another's half-written file.
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let dir = std::env::temp_dir().join(format!("dsm-import-ross-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let p = dir.join(format!("{name}.toml"));
+    let p = dir.join(format!("{name}-{call}.toml"));
     std::fs::write(&p, text).unwrap();
     p
 }
