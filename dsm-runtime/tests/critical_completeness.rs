@@ -10,6 +10,8 @@
 //! On average about 5 critical speeds a rotor are compared (measured over the 200 cases; a few
 //! rotors have no converged root in a clear gap and compare none).
 
+mod common;
+
 use dsm_runtime::reference::fe::{self, FeModel, Mesh};
 use dsm_runtime::solvers::clamped_count::CountError;
 use dsm_runtime::solvers::{
@@ -289,14 +291,9 @@ fn criticals_or_pole_clash(
 }
 
 proptest! {
-    // A fixed seed keeps CI reproducible; DSM_PROPTEST_RANDOM=1 explores new rotors.
     #![proptest_config(ProptestConfig {
         cases: 200,
-        rng_seed: if std::env::var_os("DSM_PROPTEST_RANDOM").is_some() {
-            proptest::test_runner::RngSeed::Random
-        } else {
-            proptest::test_runner::RngSeed::Fixed(0x0D5E_1996)
-        },
+        rng_seed: common::rotor_seed(),
         ..ProptestConfig::default()
     })]
 

@@ -12,6 +12,8 @@
 //!   response by less than 1e-4 relative;
 //! - the parallel sweep equals the serial one bit for bit.
 
+mod common;
+
 use dsm_runtime::results::WhirlClass;
 use dsm_runtime::solvers::{
     critical_speeds, sweep, sweep_parallel, unbalance_response, CriticalQuery,
@@ -156,14 +158,9 @@ fn assert_finite_response(resp: &solvers::Response) {
 }
 
 proptest! {
-    // A fixed seed keeps CI reproducible; DSM_PROPTEST_RANDOM=1 explores new rotors.
     #![proptest_config(ProptestConfig {
         cases: 24,
-        rng_seed: if std::env::var_os("DSM_PROPTEST_RANDOM").is_some() {
-            proptest::test_runner::RngSeed::Random
-        } else {
-            proptest::test_runner::RngSeed::Fixed(0x0D5E_1996)
-        },
+        rng_seed: common::rotor_seed(),
         ..ProptestConfig::default()
     })]
 
