@@ -193,25 +193,28 @@ impl<const N: usize> Workspace<N> {
         k_norm * inf_norm_cabs1(&self.z) / p
     }
 
-    /// Solves `K q = f` (with `k` and `f` filled) and returns the relative residual
-    /// `||f - K q|| / ||f||` and the normwise backward error.
-    ///
-    /// Fast path: block LU, accepted when its backward error (computed in f64, in the
-    /// `|re| + |im|` infinity norm) is at rounding level, which makes the answer as good as
-    /// any backward-stable solve of the assembled f64 matrix. Otherwise: banded LU with
-    /// partial pivoting and iterative refinement with residuals in double-double arithmetic
-    /// (see `BlockTridiagonal::residual_extended`).
+    /// Solves `K q = f` (with `k` and `f` filled; `fnorm = ||f||_2`) and returns the relative
+    /// residual `||f - K q|| / ||f||` and the normwise backward error, after the checks: a
+    /// condition estimate above [`MAX_CONDITION`] is [`ResponseError::NearlySingular`], a
+    /// backward error above [`MAX_BACKWARD_ERROR`] is [`ResponseError::Unverified`].
     fn solve(&mut self, speed: f64, fnorm: f64) -> Result<(f64, f64), ResponseError> {
-        let (residual, backward_error) = self.solve_unchecked(speed, fnorm)?;
-        let fn_inf = inf_norm_cabs1(&self.f);
-        if fn_inf > 0.0 {
+        if fnorm == 0.0 {
+            self.q
+                .iter_mut()
+                .for_each(|z| *z = Complex64::new(0.0, 0.0));
+            return Ok((0.0, 0.0));
+        }
+        // Both norms serve the fast path's acceptance and the condition estimate.
+        let k_norm = self.k.inf_norm_cabs1();
+        let f_inf = inf_norm_cabs1(&self.f);
+        let (residual, backward_error) = self.solve_unchecked(speed, fnorm, k_norm, f_inf)?;
+        if f_inf > 0.0 {
             // Both the probe's and the load's amplification: the load's alone misses a
             // singular K whose null vector the load happens not to excite (the response
             // is then not unique, its mode component set by rounding).
-            let k_norm = self.k.inf_norm_cabs1();
             let condition = self
                 .condition_estimate(k_norm)
-                .max(k_norm * inf_norm_cabs1(&self.q) / fn_inf);
+                .max(k_norm * inf_norm_cabs1(&self.q) / f_inf);
             // NaN fails too.
             if condition.is_nan() || condition > MAX_CONDITION {
                 return Err(ResponseError::NearlySingular { speed, condition });
@@ -227,13 +230,21 @@ impl<const N: usize> Workspace<N> {
         Ok((residual, backward_error))
     }
 
-    fn solve_unchecked(&mut self, speed: f64, fnorm: f64) -> Result<(f64, f64), ResponseError> {
-        if fnorm == 0.0 {
-            self.q
-                .iter_mut()
-                .for_each(|z| *z = Complex64::new(0.0, 0.0));
-            return Ok((0.0, 0.0));
-        }
+    /// The solve itself (`f != 0`; `k_norm`, `f_inf` the `|re| + |im|` infinity norms of `K`
+    /// and `f`).
+    ///
+    /// Fast path: block LU, accepted when its backward error (computed in f64, in the
+    /// `|re| + |im|` infinity norm) is at rounding level, which makes the answer as good as
+    /// any backward-stable solve of the assembled f64 matrix. Otherwise: banded LU with
+    /// partial pivoting and iterative refinement with residuals in double-double arithmetic
+    /// (see `BlockTridiagonal::residual_extended`).
+    fn solve_unchecked(
+        &mut self,
+        speed: f64,
+        fnorm: f64,
+        k_norm: f64,
+        f_inf: f64,
+    ) -> Result<(f64, f64), ResponseError> {
         self.q.copy_from_slice(&self.f);
         self.z.copy_from_slice(&self.probe);
         if self
@@ -246,7 +257,7 @@ impl<const N: usize> Workspace<N> {
                 *r = *f - *r;
             }
             let rn = inf_norm_cabs1(&self.r);
-            let scale = self.k.inf_norm_cabs1() * inf_norm_cabs1(&self.q) + inf_norm_cabs1(&self.f);
+            let scale = k_norm * inf_norm_cabs1(&self.q) + f_inf;
             if rn.is_finite() && rn <= FAST_PATH_BACKWARD_ERROR * scale {
                 let rnorm = norm(&self.r);
                 return Ok((rnorm / fnorm, rn / scale));
