@@ -219,10 +219,11 @@ pub fn assemble_plane_cached(
 /// The 8x8 kernel orders its DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`; nodes use `(X, a, Y, b)`:
 /// the kernel rows of node-local DOFs 0..4 at the element's left and right node (direct
 /// indices, so the scatter has no per-entry branch).
-const PLANE_LEFT: [usize; 4] = [0, 1, 4, 5];
-const PLANE_RIGHT: [usize; 4] = [2, 3, 6, 7];
+pub(crate) const PLANE_LEFT: [usize; 4] = [0, 1, 4, 5];
+pub(crate) const PLANE_RIGHT: [usize; 4] = [2, 3, 6, 7];
 
-fn scatter_plane(a: &mut BlockTridiagonal<4>, e: usize, k: &kernels::ElementMatrix8) {
+/// Adds the 8x8 element matrix `k` of element `e` (real or complex whirl) to the plane form.
+pub(crate) fn scatter_plane(a: &mut BlockTridiagonal<4>, e: usize, k: &kernels::ElementMatrix8) {
     let (l, r) = (PLANE_LEFT, PLANE_RIGHT);
     let d0 = a.diag_mut(e);
     for i in 0..4 {
@@ -330,7 +331,10 @@ fn check_args(rotor: &Rotor, lambda: f64, omega: f64, nodes: usize) -> Result<()
 }
 
 /// Replaces the rows and columns of every rigidly supported DOF by the identity.
-fn apply_supports<const N: usize, F: Formulation<N>>(rotor: &Rotor, a: &mut BlockTridiagonal<N>) {
+pub(crate) fn apply_supports<const N: usize, F: Formulation<N>>(
+    rotor: &Rotor,
+    a: &mut BlockTridiagonal<N>,
+) {
     for s in &rotor.supports {
         match s.kind {
             SupportKind::Pinned => {

@@ -13,6 +13,7 @@ mod extended_residual;
 mod global;
 mod inertia;
 
+pub(crate) use assemble::{apply_supports, scatter_plane, PLANE_LEFT, PLANE_RIGHT};
 pub use assemble::{
     assemble_complex, assemble_complex_cached, assemble_plane, assemble_plane_cached, is_fixed,
     ComplexForm, Form, Formulation, PlaneForm, COMPLEX_DOFS, PLANE_DOFS,

@@ -18,29 +18,17 @@
 
 use super::element;
 use super::error::DampedError;
-use crate::assembly::{Block, BlockTridiagonal};
+use crate::assembly::{
+    apply_supports, is_fixed, scatter_plane, Block, BlockTridiagonal, PlaneForm, PLANE_LEFT,
+    PLANE_RIGHT,
+};
 use crate::kernels::SectionConstants;
-use crate::model::{BearingCoefficients, Rotor, SupportKind};
+use crate::model::{BearingCoefficients, Rotor};
 use crate::solvers::band_lu::BandLu;
 use num_complex::Complex64;
 
 /// DOFs a node in the real-plane form.
 pub const DOFS: usize = 4;
-
-/// `(node 0 or 1, node-local DOF)` of each 8x8 element DOF `(X0, a0, X1, a1, Y0, b0, Y1, b1)`.
-const MAP: [(usize, usize); 8] = [
-    (0, 0),
-    (0, 1),
-    (1, 0),
-    (1, 1),
-    (0, 2),
-    (0, 3),
-    (1, 2),
-    (1, 3),
-];
-/// 8x8 element DOFs of node 0 and node 1 in node-local order `(X, a, Y, b)`.
-const NODE0: [usize; 4] = [0, 1, 4, 5];
-const NODE1: [usize; 4] = [2, 3, 6, 7];
 
 /// `F(lambda)` as `phase * 10^log10_abs`, `|phase| = 1`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -77,16 +65,9 @@ impl<'r> DampedStiffness<'r> {
         }
         rotor.validate()?;
         let nodes = rotor.node_count();
-        let mut fixed = vec![false; DOFS * nodes];
-        for s in &rotor.supports {
-            let locals: &[usize] = match s.kind {
-                SupportKind::Pinned => &[0, 2],
-                SupportKind::Clamped => &[0, 1, 2, 3],
-            };
-            for &d in locals {
-                fixed[DOFS * s.node + d] = true;
-            }
-        }
+        let fixed = (0..DOFS * nodes)
+            .map(|g| is_fixed::<DOFS, PlaneForm>(rotor, g / DOFS, g % DOFS))
+            .collect();
         Ok(DampedStiffness {
             rotor,
             spin,
@@ -171,23 +152,13 @@ impl<'r> DampedStiffness<'r> {
             let mut c: Block<4> = [[Complex64::new(0.0, 0.0); 4]; 4];
             for i in 0..4 {
                 for j in 0..4 {
-                    c[i][j] = k[NODE0[i]][NODE1[j]];
+                    c[i][j] = k[PLANE_LEFT[i]][PLANE_RIGHT[j]];
                 }
             }
             let (p, l) = det4(c);
             phase *= p;
             log10_abs += l;
-            for (p, &(np, ip)) in MAP.iter().enumerate() {
-                for (q, &(nq, iq)) in MAP.iter().enumerate() {
-                    let block: &mut Block<4> = match (np, nq) {
-                        (0, 0) => a.diag_mut(e),
-                        (1, 1) => a.diag_mut(e + 1),
-                        (0, _) => a.upper_mut(e),
-                        _ => a.lower_mut(e),
-                    };
-                    block[ip][iq] += k[p][q];
-                }
-            }
+            scatter_plane(a, e, &k);
         }
         self.coupling = PoleFree { phase, log10_abs };
         let i = Complex64::i();
@@ -211,9 +182,7 @@ impl<'r> DampedStiffness<'r> {
             b[2][0] += c.kyx + i * lambda * c.cyx;
             b[2][2] += c.kyy + i * lambda * c.cyy;
         }
-        for (g, _) in self.fixed.iter().enumerate().filter(|(_, f)| **f) {
-            a.eliminate_dof(g / DOFS, g % DOFS);
-        }
+        apply_supports::<DOFS, PlaneForm>(self.rotor, a);
         Ok(())
     }
 
