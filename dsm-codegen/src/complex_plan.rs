@@ -288,6 +288,7 @@ pub(crate) fn build_theory_complex(
         named: vec![],
         output: Output::Struct("ComplexInvariants".into(), fields),
         complex: spec(&["lambda"], &REAL_FIELDS),
+        prelude: TokenStream::new(),
     });
 
     let esub = theory::element_substitutions(g, t);
@@ -320,6 +321,7 @@ pub(crate) fn build_theory_complex(
             named: named.clone(),
             output: Output::Matrix(k),
             complex: cspec.clone(),
+            prelude: TokenStream::new(),
         });
         kernels.push(Kernel {
             name: format!("clamped_determinant_{th}_complex_{}", rg.ident()),
@@ -335,6 +337,7 @@ pub(crate) fn build_theory_complex(
                 vec![("value".into(), delta), ("exponent".into(), exponent)],
             ),
             complex: cspec,
+            prelude: TokenStream::new(),
         });
     }
 

@@ -16,6 +16,7 @@ use crate::emit::{expr::ident, render};
 use crate::formulas::{FormulaError, FormulaSource, Value, SOURCE_PATH};
 use crate::ir::{Func, Graph, Id};
 use crate::passes::entire::{self, Roots};
+use crate::passes::factor;
 use crate::passes::scaling;
 use crate::passes::series::{self, Entire};
 use crate::passes::theory::{self, Theory};
@@ -257,6 +258,7 @@ fn build_theory(
             named: vec![],
             output: Output::Struct("Invariants".into(), fields),
             complex: None,
+            prelude: TokenStream::new(),
         });
     }
 
@@ -268,13 +270,28 @@ fn build_theory(
     if t.admits_negative_w() {
         regimes.push(Regime::Trigonometric);
     }
+    let (series_k, series_dispatch, _) = series_kernels(g, t);
+    kernels.extend(series_k);
+    dispatch.push(series_dispatch);
     for &rg in &regimes {
+        let (inputs, prelude) = if rg == Regime::Transfer {
+            let f = ident(&format!("transfer_series_{th}"));
+            let mut inputs = invariant_inputs();
+            for (i, n) in ["ch0", "ch1", "sh0", "sh1"].iter().enumerate() {
+                let i = lit(i);
+                inputs.push((n.to_string(), quote!(series[#i])));
+            }
+            (inputs, quote!(let series = #f(p);))
+        } else {
+            (invariant_inputs(), TokenStream::new())
+        };
         let (k, delta, named) = match rg {
-            Regime::Transfer => transfer_regime(g, src, t)?,
+            Regime::Transfer => transfer_regime_from_symbols(g, src, t)?,
             Regime::Hyperbolic | Regime::Trigonometric => {
                 closed_regime(g, t, rg, &k_t, d_t, el.d_powers)?
             }
         };
+        let (k, delta, named) = factored(g, k, delta, named);
         let what = match rg {
             Regime::Transfer => "small arguments, `|V| + sqrt|V^2 + W| <= SERIES_RADIUS`: transfer matrix with generated series (formula sets `transfer`, `stiffness_from_transfer`)",
             Regime::Hyperbolic => "`W >= 0`: Eq. 14 and 17 (formula sets `forward_element`, `layout`) in entire-function form, scaled by `exp(-mu1)`",
@@ -288,10 +305,11 @@ fn build_theory(
             ],
             params: quote!(p: &Invariants),
             ret: quote!([[f64; 4]; 4]),
-            inputs: invariant_inputs(),
+            inputs: inputs.clone(),
             named: named.clone(),
             output: Output::Matrix(k),
             complex: None,
+            prelude: prelude.clone(),
         });
         let scaled = if rg == Regime::Hyperbolic {
             ", times `exp(-mu1)`"
@@ -306,10 +324,11 @@ fn build_theory(
             ],
             params: quote!(p: &Invariants),
             ret: quote!(f64),
-            inputs: invariant_inputs(),
+            inputs,
             named,
             output: Output::Scalar(delta),
             complex: None,
+            prelude,
         });
     }
 
@@ -337,12 +356,12 @@ fn build_theory(
     let doc_det = format!(" Normalised clamped-clamped determinant of the {th} theory: dispatches on [`regime`] (positive factor `exp(-mu1)` in the hyperbolic regime).");
     dispatch.push(quote! {
         #[doc = #doc_k4]
-        #[inline]
+        #[inline(always)]
         pub fn #k4(p: &Invariants) -> [[f64; 4]; 4] {
             match regime(p) { #k4_arms }
         }
         #[doc = #doc_det]
-        #[inline]
+        #[inline(always)]
         pub fn #det(p: &Invariants) -> f64 {
             match regime(p) { #det_arms }
         }
@@ -381,12 +400,12 @@ fn build_theory(
         let d8 = format!(" Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, {th} theory, {}: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.", w.ident().replace('_', " "));
         dispatch.push(quote! {
             #[doc = #d4]
-            #[inline]
+            #[inline(always)]
             pub fn #name4(#params) -> [[f64; 4]; 4] {
                 #k4(&#fwd)
             }
             #[doc = #d8]
-            #[inline]
+            #[inline(always)]
             pub fn #name8(#params) -> [[Complex64; 8]; 8] {
                 anisotropic(&#k4(&#fwd), &#k4(&#bwd))
             }
@@ -396,6 +415,26 @@ fn build_theory(
 }
 
 pub(crate) type RegimeForms = (Vec<Vec<Id>>, Id, Vec<(String, Id)>);
+
+/// The forms of a regime with the common factors of their sums taken out
+/// ([`crate::passes::factor`]).
+fn factored(g: &mut Graph, k: Vec<Vec<Id>>, delta: Id, named: Vec<(String, Id)>) -> RegimeForms {
+    let mut memo = HashMap::new();
+    let k = k
+        .iter()
+        .map(|row| {
+            row.iter()
+                .map(|&x| factor::factor(g, x, &mut memo))
+                .collect()
+        })
+        .collect();
+    let delta = factor::factor(g, delta, &mut memo);
+    let named = named
+        .into_iter()
+        .map(|(n, id)| (n, factor::factor(g, id, &mut memo)))
+        .collect();
+    (k, delta, named)
+}
 
 /// The closed regimes: entire-function form, scaled (W >= 0) or trigonometric (W < 0).
 fn closed_regime(
@@ -551,11 +590,7 @@ pub(crate) fn transfer_regime(
     src: &FormulaSource,
     t: Theory,
 ) -> Result<RegimeForms, GenerateError> {
-    let (v, w) = (g.sym("v"), g.sym("w"));
-    let m2 = g.constant(-2.0);
-    let e1 = g.mul(&[m2, v]);
-    let e1 = if t.v_vanishes() { g.constant(0.0) } else { e1 };
-    let e2 = g.neg(w);
+    let (e1, e2) = series_arguments(g, t);
     let (ch0, ch1) =
         series::divided_difference_coefficients(g, Entire::Cosh, e1, e2, SERIES_RADIUS);
     let (sh0, sh1) =
@@ -566,10 +601,67 @@ pub(crate) fn transfer_regime(
         ("sh0".to_string(), sh0),
         ("sh1".to_string(), sh1),
     ];
+    let (k, delta) = transfer_from_series(g, src, t, [ch0, ch1, sh0, sh1])?;
+    Ok((k, delta, named))
+}
+
+/// The arguments `e1 = tau1 + tau2 = -2V`, `e2 = tau1 tau2 = -W` of the series.
+fn series_arguments(g: &mut Graph, t: Theory) -> (Id, Id) {
+    let (v, w) = (g.sym("v"), g.sym("w"));
+    let m2 = g.constant(-2.0);
+    let e1 = g.mul(&[m2, v]);
+    let e1 = if t.v_vanishes() { g.constant(0.0) } else { e1 };
+    (e1, g.neg(w))
+}
+
+/// The series radii of the real transfer regime, smallest first: at run time the first radius
+/// `>= |V| + sqrt|V^2 + W|` picks the variant, each with as many terms as its radius needs.
+pub const SERIES_STEPS: [f64; 4] = [0.01, 0.1, 1.0, SERIES_RADIUS];
+
+/// The series coefficients `[ch0, ch1, sh0, sh1]` truncated for the radius `rho`, and the
+/// numbers of terms.
+fn series_variant(g: &mut Graph, t: Theory, rho: f64) -> ([Id; 4], (u32, u32)) {
+    let (e1, e2) = series_arguments(g, t);
+    let (nc, ns) = if rho <= 1.0 {
+        (
+            series::terms_needed_small(Entire::Cosh, rho),
+            series::terms_needed_small(Entire::Sinhc, rho),
+        )
+    } else {
+        (
+            series::terms_needed(Entire::Cosh, rho),
+            series::terms_needed(Entire::Sinhc, rho),
+        )
+    };
+    let (ch0, ch1) = series::divided_difference_coefficients_terms(g, Entire::Cosh, e1, e2, nc);
+    let (sh0, sh1) = series::divided_difference_coefficients_terms(g, Entire::Sinhc, e1, e2, ns);
+    ([ch0, ch1, sh0, sh1], (nc, ns))
+}
+
+/// The transfer regime of a real kernel with the series coefficients as the input symbols
+/// `ch0, ch1, sh0, sh1` (computed by `transfer_series_<theory>` for the run-time radius).
+fn transfer_regime_from_symbols(
+    g: &mut Graph,
+    src: &FormulaSource,
+    t: Theory,
+) -> Result<RegimeForms, GenerateError> {
+    let c = ["ch0", "ch1", "sh0", "sh1"].map(|n| g.sym(n));
+    let (k, delta) = transfer_from_series(g, src, t, c)?;
+    Ok((k, delta, vec![]))
+}
+
+/// The stiffness matrix and the normalised clamped determinant from the transfer matrix
+/// with the series coefficients `[ch0, ch1, sh0, sh1]`.
+fn transfer_from_series(
+    g: &mut Graph,
+    src: &FormulaSource,
+    t: Theory,
+    coefficients: [Id; 4],
+) -> Result<(Vec<Vec<Id>>, Id), GenerateError> {
     let tr = src.set("transfer")?;
     let mut inputs = syms(g, &["m", "r", "c", "ej", "l"]);
-    for (n, id) in &named {
-        inputs.insert(n.clone(), Value::Scalar(*id));
+    for (n, id) in ["ch0", "ch1", "sh0", "sh1"].iter().zip(coefficients) {
+        inputs.insert(n.to_string(), Value::Scalar(id));
     }
     let out = tr.evaluate(g, &inputs)?;
     let tm = matrix(&out, "t")?;
@@ -586,7 +678,56 @@ pub(crate) fn transfer_regime(
     let ej2 = g.pow(ej, 2);
     let l4 = g.pow(l, -4);
     let delta = g.mul(&[det_b, ej2, l4]);
-    Ok((k, delta, named))
+    Ok((k, delta))
+}
+
+/// The series kernels `transfer_series_<theory>_<i>` and their run-time dispatch
+/// `transfer_series_<theory>` on the radius.
+fn series_kernels(g: &mut Graph, t: Theory) -> (Vec<Kernel>, TokenStream, Vec<String>) {
+    let th = t.ident();
+    let mut kernels = Vec::new();
+    let mut notes = Vec::new();
+    let mut arms = Vec::new();
+    for (i, &rho) in SERIES_STEPS.iter().enumerate() {
+        let (c, (nc, ns)) = series_variant(g, t, rho);
+        let name = format!("transfer_series_{th}_{i}");
+        notes.push(format!("rho <= {rho}: {nc} (cosh) and {ns} (sinhc) terms"));
+        kernels.push(Kernel {
+            name: name.clone(),
+            doc: vec![format!(
+                " Series coefficients `[ch0, ch1, sh0, sh1]` of the transfer matrix, {th} theory, for `|V| + sqrt|V^2 + W| <= {rho}`: {nc} (cosh) and {ns} (sinhc) Taylor terms, truncation < {:e}.",
+                series::TRUNCATION
+            )],
+            params: quote!(v: f64, w: f64),
+            ret: quote!([f64; 4]),
+            inputs: vec![
+                ("v".to_string(), quote!(v)),
+                ("w".to_string(), quote!(w)),
+            ],
+            named: vec![],
+            output: Output::Array(c.to_vec()),
+            complex: None,
+            prelude: TokenStream::new(),
+        });
+        let f = ident(&name);
+        let r = crate::emit::expr::float(rho);
+        arms.push((r, quote!(#f(p.v, p.w))));
+    }
+    let last = arms.pop().map(|a| a.1).unwrap_or_default();
+    let conds = arms.iter().map(|a| &a.0);
+    let calls = arms.iter().map(|a| &a.1);
+    let chain = quote!(#(if rho <= #conds { #calls } else)* { #last });
+    let name = ident(&format!("transfer_series_{th}"));
+    let doc = format!(" Series coefficients `[ch0, ch1, sh0, sh1]` of the transfer matrix, {th} theory: the variant with the fewest terms for the radius `|V| + sqrt|V^2 + W|` (see `SERIES_STEPS`).");
+    let dispatch = quote! {
+        #[doc = #doc]
+        #[inline(always)]
+        pub fn #name(p: &Invariants) -> [f64; 4] {
+            let rho = p.v.abs() + p.disc.sqrt();
+            #chain
+        }
+    };
+    (kernels, dispatch, notes)
 }
 
 fn anisotropic_combination(
@@ -617,33 +758,35 @@ fn anisotropic_combination(
     let out = set.evaluate(g, &inputs)?;
     let sum = matrix(&out, "k_xx")?;
     let diff = matrix(&out, "k_xy_over_i")?;
+    // Every entry written once into an array literal: no zero-initialised 1 KiB result.
     let mut stmts = TokenStream::new();
+    let mut cell: Vec<Vec<TokenStream>> = vec![vec![TokenStream::new(); 8]; 8];
     for i in 0..4 {
         for j in 0..4 {
             let sum_e = index_expr(g, sum[i][j]);
             let diff_e = index_expr(g, diff[i][j]);
-            let (si, sj) = (lit(i + 4), lit(j + 4));
-            let (i, j) = (lit(i), lit(j));
+            let kxx = ident(&format!("kxx{i}{j}"));
+            let kxy = ident(&format!("kxy{i}{j}"));
             stmts.extend(quote! {
-                let kxx = #sum_e;
-                let kxy = #diff_e;
-                k[#i][#j] = Complex64::new(kxx, 0.0);
-                k[#si][#sj] = Complex64::new(kxx, 0.0);
-                k[#i][#sj] = Complex64::new(0.0, kxy);
-                k[#si][#j] = Complex64::new(0.0, -kxy);
+                let #kxx = #sum_e;
+                let #kxy = #diff_e;
             });
+            cell[i][j] = quote!(Complex64::new(#kxx, 0.0));
+            cell[i + 4][j + 4] = quote!(Complex64::new(#kxx, 0.0));
+            cell[i][j + 4] = quote!(Complex64::new(0.0, #kxy));
+            cell[i + 4][j] = quote!(Complex64::new(0.0, -#kxy));
         }
     }
+    let rows = cell.iter().map(|row| quote!([#(#row),*]));
     Ok(quote! {
         /// Eq. 31 (formula set `anisotropic`): `K11 = K22 = (Kf + Kb)/2`, `K12 = -K21 = (i/2)(Kf - Kb)`,
         /// DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`; `U* diag(Kf, Kb) U` with a unitary `U`,
         /// Hermitian for real `lambda`.
-        #[inline]
+        #[inline(always)]
         #[allow(clippy::all, unused_parens)]
         pub fn anisotropic(kf: &[[f64; 4]; 4], kb: &[[f64; 4]; 4]) -> [[Complex64; 8]; 8] {
-            let mut k = [[Complex64::new(0.0, 0.0); 8]; 8];
             #stmts
-            k
+            [#(#rows),*]
         }
     })
 }
@@ -697,7 +840,7 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
 
         /// The regime of the element formulas at the invariants `p`: the single dispatch
         /// outside the straight-line kernels.
-        #[inline]
+        #[inline(always)]
         pub fn regime(p: &Invariants) -> Regime {
             let rho = p.v.abs() + p.disc.sqrt();
             if rho <= SERIES_RADIUS {
@@ -756,8 +899,29 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
         "mu1 = 1000 and beyond); small-argument regime by the transfer matrix with series of ",
     );
     header.push_str(&format!(
-        "{n_cosh} (cosh) and\n{n_sinhc} (sinhc) terms, truncation < {:e}; ",
+        "{n_cosh} (cosh) and\n{n_sinhc} (sinhc) terms, truncation < {:e} absolute (phi0, phi1 >= 0.1 on the regime, so\n< 1e-18 relative); ",
         series::TRUNCATION
+    ));
+    header.push_str("the real kernels pick at run time the shortest of the variants\n");
+    let mut steps = Vec::new();
+    for &r in &SERIES_STEPS {
+        steps.push(format!(
+            "rho <= {r}: {}/{} terms",
+            if r <= 1.0 {
+                series::terms_needed_small(Entire::Cosh, r)
+            } else {
+                n_cosh
+            },
+            if r <= 1.0 {
+                series::terms_needed_small(Entire::Sinhc, r)
+            } else {
+                n_sinhc
+            }
+        ));
+    }
+    header.push_str(&format!(
+        "({}), each with the same proven bound (tail < twice its first term,\n`transfer_series_<theory>`); ",
+        steps.join(", ")
     ));
     header.push_str("common-subexpression elimination by hash-consing;\nemission with quote and prettyplease.\n\n");
     header.push_str(&format!(

@@ -38,6 +38,35 @@ fn k8_sync_timoshenko(s: &SectionConstants, omega: f64) -> ElementMatrix8 {
 }
 
 #[inline(never)]
+fn k4_general_timoshenko(s: &SectionConstants, lambda: f64, omega: f64) -> ElementMatrix4 {
+    kernels::k4(BeamTheory::Timoshenko, s, lambda, omega)
+}
+
+#[inline(never)]
+fn k8_general_timoshenko(s: &SectionConstants, lambda: f64, omega: f64) -> ElementMatrix8 {
+    kernels::k8(BeamTheory::Timoshenko, s, lambda, omega)
+}
+
+#[inline(never)]
+fn clamped_timoshenko(s: &SectionConstants, lambda: f64, omega: f64) -> f64 {
+    kernels::clamped_determinant(BeamTheory::Timoshenko, s, lambda, omega)
+}
+
+#[inline(never)]
+fn sync_backward_timoshenko(s: &SectionConstants, omega: f64) -> ElementMatrix4 {
+    kernels::k4_sync_backward(BeamTheory::Timoshenko, s, omega)
+}
+
+#[inline(never)]
+fn k4_complex_timoshenko(
+    s: &SectionConstants,
+    lambda: kernels::Complex64,
+    omega: f64,
+) -> [[kernels::Complex64; 4]; 4] {
+    kernels::k4_complex(BeamTheory::Timoshenko, s, lambda, omega)
+}
+
+#[inline(never)]
 fn hyperbolic_only(p: &kernels::Invariants) -> ElementMatrix4 {
     generated::k4_timoshenko_hyperbolic(p)
 }
@@ -266,6 +295,26 @@ fn main() {
         acc += k8_sync_timoshenko(black_box(&fig4), black_box(w))[0][0].re;
         acc += hyperbolic_only(black_box(&p_hyp))[0][0];
         acc += transfer_only(black_box(&p_tr))[0][0];
+        // The same kernels at the transfer points (Nelson-McVaugh at running speed, Fig. 4
+        // at 500 rad/s), the trigonometric point, the backward whirl and the determinant.
+        let wn = 2000.0 + (i % 7) as f64 * 1e-3;
+        let w5 = 500.0 + (i % 7) as f64 * 1e-3;
+        acc += sync_forward_timoshenko(black_box(&nelson), black_box(wn))[0][0];
+        acc += sync_forward_timoshenko(black_box(&fig4), black_box(w5))[0][0];
+        acc += sync_backward_timoshenko(black_box(&fig4), black_box(w))[0][0];
+        acc += sync_backward_timoshenko(black_box(&nelson), black_box(wn))[0][0];
+        acc += k8_sync_timoshenko(black_box(&nelson), black_box(wn))[0][0].re;
+        acc += k8_sync_timoshenko(black_box(&fig4), black_box(w5))[0][0].re;
+        acc += k4_general_timoshenko(black_box(&fig4), black_box(1.0e6 + w), black_box(0.0))[0][0];
+        acc += k8_general_timoshenko(black_box(&fig4), black_box(w), black_box(2.0 * w))[0][0].re;
+        acc += clamped_timoshenko(black_box(&fig4), black_box(w), black_box(w));
+        acc += clamped_timoshenko(black_box(&nelson), black_box(wn), black_box(wn));
+        acc += k4_complex_timoshenko(
+            black_box(&fig4),
+            black_box(kernels::Complex64::new(w, 0.05 * w)),
+            black_box(w),
+        )[0][0]
+            .re;
         acc += transcendentals(
             black_box(110.0),
             black_box(10.0),

@@ -21,6 +21,17 @@ pub struct ExprPrinter<'a> {
     /// The nodes whose value is a `Complex64` (empty for a real kernel): their calls print as
     /// complex functions and a real branch of a complex select is converted.
     pub complex: &'a HashSet<Id>,
+    /// Real input symbols `s` with a bound reciprocal `inv_s`: their negative powers print as
+    /// products of `inv_s`, so one division serves `1/l`, `1/l^2`, `1/l^3`.
+    pub recip: &'a HashSet<String>,
+    /// How many products of the kernel each node is a factor of: products print their most
+    /// shared factors first, so that LLVM (which does not reassociate) shares their prefixes.
+    pub shared: &'a HashMap<Id, usize>,
+}
+
+/// The name of the bound reciprocal of the input symbol `s`.
+pub fn recip_name(s: &str) -> String {
+    format!("inv_{s}")
 }
 
 /// The nodes of `g` below `roots` that are complex: those depending on a symbol in
@@ -156,6 +167,17 @@ impl ExprPrinter<'_> {
                 (out, Prec::Sum)
             }
             Node::Mul(fs) => self.product(fs),
+            Node::Pow(b, e) if *e < 0 && self.reciprocal(*b).is_some() => {
+                let inv = self.reciprocal(*b).unwrap_or_default();
+                match -*e {
+                    1 => (quote!(#inv), Prec::Atom),
+                    2 => (quote!(#inv * #inv), Prec::Product),
+                    n => {
+                        let n = Literal::i32_unsuffixed(n);
+                        (quote!(#inv.powi(#n)), Prec::Atom)
+                    }
+                }
+            }
             Node::Pow(b, e) => {
                 let base = self.wrap(*b, Prec::Atom);
                 match *e {
@@ -216,6 +238,17 @@ impl ExprPrinter<'_> {
         }
     }
 
+    /// The bound reciprocal `inv_s` of `b` if `b` is such an input symbol.
+    fn reciprocal(&self, b: Id) -> Option<TokenStream> {
+        match self.g.node(b) {
+            Node::Sym(s) if self.recip.contains(s) => {
+                let i = ident(&recip_name(s));
+                Some(quote!(#i))
+            }
+            _ => None,
+        }
+    }
+
     /// If `t` is a product with a negative constant coefficient, the printed product of its
     /// magnitude (for `a - b` instead of `a + -b`).
     fn negated(&self, t: Id) -> Option<TokenStream> {
@@ -247,13 +280,25 @@ impl ExprPrinter<'_> {
     fn product_with(&self, c: f64, fs: &[Id]) -> (TokenStream, Prec) {
         let mut num: Vec<TokenStream> = Vec::new();
         let mut den: Vec<TokenStream> = Vec::new();
-        for &f in fs {
+        let mut fs = fs.to_vec();
+        fs.sort_by_key(|f| {
+            (
+                std::cmp::Reverse(self.shared.get(f).copied().unwrap_or(0)),
+                *f,
+            )
+        });
+        for &f in &fs {
             let (base, e) = match self.g.node(f) {
                 Node::Pow(b, e) if !self.names.contains_key(&f) => (*b, *e),
                 _ => (f, 1),
             };
-            let target = if e > 0 { &mut num } else { &mut den };
-            let b = self.wrap(base, Prec::Atom);
+            let (target, b) = match self.reciprocal(base) {
+                Some(inv) if e < 0 => (&mut num, inv),
+                _ => (
+                    if e > 0 { &mut num } else { &mut den },
+                    self.wrap(base, Prec::Atom),
+                ),
+            };
             match e.abs() {
                 1 => target.push(b),
                 2 => {

@@ -16,6 +16,8 @@ pub enum Output {
     Matrix(Vec<Vec<Id>>),
     /// A struct literal `Name { field: value, .. }`.
     Struct(String, Vec<(String, Id)>),
+    /// A `[f64; N]` array.
+    Array(Vec<Id>),
 }
 
 impl Output {
@@ -24,6 +26,7 @@ impl Output {
             Output::Scalar(id) => vec![*id],
             Output::Matrix(m) => m.iter().flatten().copied().collect(),
             Output::Struct(_, fs) => fs.iter().map(|f| f.1).collect(),
+            Output::Array(v) => v.clone(),
         }
     }
 }
@@ -45,6 +48,8 @@ pub struct Kernel {
     pub output: Output,
     /// `None` for a real kernel; for a complex one, which inputs are complex.
     pub complex: Option<ComplexSpec>,
+    /// Statements before the input reads (e.g. the call producing inputs read from it).
+    pub prelude: TokenStream,
 }
 
 /// The complex scalar type of a kernel: `Complex64` wherever a value depends on a complex
@@ -62,6 +67,50 @@ pub struct ComplexSpec {
 pub struct KernelStats {
     pub lets: usize,
     pub calls: Vec<&'static str>,
+}
+
+/// For each node below `roots`, the number of products it is a factor of.
+fn factor_counts(g: &Graph, roots: &[Id]) -> HashMap<Id, usize> {
+    let mut out: HashMap<Id, usize> = HashMap::new();
+    let mut seen = HashSet::new();
+    let mut stack: Vec<Id> = roots.to_vec();
+    while let Some(id) = stack.pop() {
+        if !seen.insert(id) {
+            continue;
+        }
+        if let Node::Mul(fs) = g.node(id) {
+            for &f in fs {
+                *out.entry(f).or_default() += 1;
+            }
+        }
+        stack.extend(g.children(id));
+    }
+    out
+}
+
+/// The real input symbols `s` below `roots` that occur as `s^-n`.
+fn divided_symbols(
+    g: &Graph,
+    roots: &[Id],
+    complex_inputs: Option<&HashSet<String>>,
+) -> HashSet<String> {
+    let mut out = HashSet::new();
+    let mut seen = HashSet::new();
+    let mut stack: Vec<Id> = roots.to_vec();
+    while let Some(id) = stack.pop() {
+        if !seen.insert(id) {
+            continue;
+        }
+        if let Node::Pow(b, e) = g.node(id) {
+            if let Node::Sym(s) = g.node(*b) {
+                if *e < 0 && !complex_inputs.is_some_and(|c| c.contains(s)) {
+                    out.insert(s.clone());
+                }
+            }
+        }
+        stack.extend(g.children(id));
+    }
+    out
 }
 
 pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
@@ -84,7 +133,7 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
         });
     }
     let mut stats = KernelStats::default();
-    let mut body = TokenStream::new();
+    let mut body = k.prelude.clone();
     // Inputs actually used.
     for (sym, read) in &k.inputs {
         if read.to_string() != *sym && roots.iter().any(|&r| g.depends_on(r, sym)) {
@@ -96,10 +145,22 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
         Some(spec) => super::expr::complex_nodes(g, &all_roots, &spec.inputs),
         None => HashSet::new(),
     };
+    // One division per real input symbol that is divided by (`1/l`, `1/EJ`); its powers are
+    // products of the reciprocal.
+    let recip = divided_symbols(g, &roots, k.complex.as_ref().map(|c| &c.inputs));
+    let mut recip_sorted: Vec<&String> = recip.iter().collect();
+    recip_sorted.sort();
+    for s in recip_sorted {
+        let (i, inv) = (ident(s), ident(&super::expr::recip_name(s)));
+        body.extend(quote!(let #inv = 1.0 / #i;));
+    }
+    let shared = factor_counts(g, &roots);
     let printer = ExprPrinter {
         g,
         names: &names,
         complex: &complex,
+        recip: &recip,
+        shared: &shared,
     };
     // A real value where the kernel returns `Complex64`.
     let out_expr = |id: Id, want_complex: bool| {
@@ -129,6 +190,10 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
             });
             quote!([#(#rows),*])
         }
+        Output::Array(v) => {
+            let es = v.iter().map(|&e| out_expr(e, is_complex));
+            quote!([#(#es),*])
+        }
         Output::Struct(name, fields) => {
             let n = ident(name);
             let fs = fields.iter().map(|(f, id)| {
@@ -147,9 +212,17 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
     let doc = k.doc.iter().map(|d| quote!(#[doc = #d]));
     let params = &k.params;
     let ret = &k.ret;
+    // Real kernels are small enough to inline into their dispatch, where LLVM then shares the
+    // element constants (`1/EJ`, `l^4`, `sqrt(V^2 + W)`) between the invariants, the regime
+    // choice and the kernel.
+    let inline = if is_complex {
+        quote!(#[inline])
+    } else {
+        quote!(#[inline(always)])
+    };
     let ts = quote! {
         #(#doc)*
-        #[inline]
+        #inline
         #[allow(clippy::all, unused_parens, unused_variables)]
         pub fn #name(#params) -> #ret {
             #body

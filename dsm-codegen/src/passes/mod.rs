@@ -3,6 +3,7 @@
 
 pub mod cse;
 pub mod entire;
+pub mod factor;
 pub mod scaling;
 pub mod series;
 pub mod theory;

@@ -68,6 +68,16 @@ pub fn homogeneous(g: &mut Graph, e1: Id, e2: Id, n: u32) -> Vec<Id> {
     h
 }
 
+/// The number of Taylor terms needed on `max(|tau1|, |tau2|) <= rho <= 1` for
+/// [`TRUNCATION`] in both coefficients: the tail of `phi1` after term `n` is at most
+/// `sum_{k>n} a_k k rho^(k-1)`, that of `phi0` at most `sum_{k>n} a_k (k-1) rho^k` (smaller for
+/// `rho <= 1`); successive bounds shrink by `rho (k+1) / (k (2k+1)(2k+2)) <= 1/2` for `k >= 2`, so
+/// each tail is below twice its first term, which [`terms_needed`] keeps below [`TRUNCATION`].
+pub fn terms_needed_small(f: Entire, rho: f64) -> u32 {
+    debug_assert!(rho <= 1.0);
+    terms_needed(f, rho)
+}
+
 /// `(phi0, phi1)` of `f` on `max(|tau1|, |tau2|) <= rho`.
 pub fn divided_difference_coefficients(
     g: &mut Graph,
@@ -76,7 +86,17 @@ pub fn divided_difference_coefficients(
     e2: Id,
     rho: f64,
 ) -> (Id, Id) {
-    let n = terms_needed(f, rho);
+    divided_difference_coefficients_terms(g, f, e1, e2, terms_needed(f, rho))
+}
+
+/// `(phi0, phi1)` of `f` truncated after the Taylor term `n`.
+pub fn divided_difference_coefficients_terms(
+    g: &mut Graph,
+    f: Entire,
+    e1: Id,
+    e2: Id,
+    n: u32,
+) -> (Id, Id) {
     let h = homogeneous(g, e1, e2, n);
     let mut t1 = Vec::new();
     for k in 1..=n {
