@@ -302,6 +302,9 @@ pub(crate) fn build_theory_complex(
             }
             ComplexRegime::Closed => closed_regime_complex(g, t, &k_t, d_t, el.d_powers)?,
         };
+        let (k, delta, named) = crate::plan::factored(g, k, delta, named);
+        // Same rebuild as the forms above (hash-consed, so the shared nodes are the same).
+        let exponent = crate::passes::factor::factor(g, exponent, &mut HashMap::new());
         let what = match rg {
             ComplexRegime::Transfer => "small arguments, `|V| + sqrt|V^2 + W| <= SERIES_RADIUS`: transfer matrix with generated series (formula sets `transfer`, `stiffness_from_transfer`)",
             ComplexRegime::Closed => "elsewhere: Eq. 14 and 17 (formula sets `forward_element`, `layout`) in entire-function form, scaled by `exp(-mu1)` and `exp(-nu2)` (`nu2 = sqrt(tau2) = i mu2`, principal roots)",

@@ -297,20 +297,54 @@ fn build_theory(
             Regime::Hyperbolic => "`W >= 0`: Eq. 14 and 17 (formula sets `forward_element`, `layout`) in entire-function form, scaled by `exp(-mu1)`",
             Regime::Trigonometric => "`W < 0` (above the shear cut-off): Eq. 17 in entire-function form with `tau1 < 0` (equal to the formula set `forward_element_w_negative`)",
         };
-        kernels.push(Kernel {
-            name: format!("k4_{th}_{}", rg.ident()),
-            doc: vec![
-                format!(" Forward 4x4 dynamic stiffness, {th} theory, {what}."),
-                " DOFs `(Z0, Psi0, Z1, Psi1)`, THEORY.md section 1 convention.".into(),
-            ],
-            params: quote!(p: &Invariants),
-            ret: quote!([[f64; 4]; 4]),
-            inputs: inputs.clone(),
-            named: named.clone(),
-            output: Output::Matrix(k),
-            complex: None,
-            prelude: prelude.clone(),
-        });
+        if rg == Regime::Transfer {
+            // The matrix from given series coefficients, so that a forward/backward pair can
+            // compute both series first and then both matrices in one straight-line block.
+            let with = format!("k4_{th}_transfer_with");
+            kernels.push(Kernel {
+                name: with.clone(),
+                doc: vec![
+                    format!(" Forward 4x4 dynamic stiffness, {th} theory, {what}, from the series coefficients `series = transfer_series_{th}(p)`."),
+                    " DOFs `(Z0, Psi0, Z1, Psi1)`, THEORY.md section 1 convention.".into(),
+                ],
+                params: quote!(p: &Invariants, series: &[f64; 4]),
+                ret: quote!([[f64; 4]; 4]),
+                inputs: inputs.clone(),
+                named: named.clone(),
+                output: Output::Matrix(k),
+                complex: None,
+                prelude: TokenStream::new(),
+            });
+            let (name, with, series) = (
+                ident(&format!("k4_{th}_transfer")),
+                ident(&with),
+                ident(&format!("transfer_series_{th}")),
+            );
+            let doc = format!(" Forward 4x4 dynamic stiffness, {th} theory, {what}.");
+            dispatch.push(quote! {
+                #[doc = #doc]
+                /// DOFs `(Z0, Psi0, Z1, Psi1)`, THEORY.md section 1 convention.
+                #[inline(always)]
+                pub fn #name(p: &Invariants) -> [[f64; 4]; 4] {
+                    #with(p, &#series(p))
+                }
+            });
+        } else {
+            kernels.push(Kernel {
+                name: format!("k4_{th}_{}", rg.ident()),
+                doc: vec![
+                    format!(" Forward 4x4 dynamic stiffness, {th} theory, {what}."),
+                    " DOFs `(Z0, Psi0, Z1, Psi1)`, THEORY.md section 1 convention.".into(),
+                ],
+                params: quote!(p: &Invariants),
+                ret: quote!([[f64; 4]; 4]),
+                inputs: inputs.clone(),
+                named: named.clone(),
+                output: Output::Matrix(k),
+                complex: None,
+                prelude: TokenStream::new(),
+            });
+        }
         let scaled = if rg == Regime::Hyperbolic {
             ", times `exp(-mu1)`"
         } else {
@@ -350,6 +384,23 @@ fn build_theory(
     let det_arms = arms("clamped_determinant");
     let k4 = ident(&format!("k4_{th}"));
     let det = ident(&format!("clamped_determinant_{th}"));
+    let pair = ident(&format!("k4_{th}_pair"));
+    let tr_with = ident(&format!("k4_{th}_transfer_with"));
+    let tr_series = ident(&format!("transfer_series_{th}"));
+    let doc_pair = format!(" The forward 4x4 matrices of the {th} theory at two sets of invariants (a forward and a backward whirl): where both are in the transfer regime, both series first and then both matrices in one straight-line block, so the two independent dependency chains overlap.");
+    dispatch.push(quote! {
+        #[doc = #doc_pair]
+        #[inline(always)]
+        pub fn #pair(pf: &Invariants, pb: &Invariants) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+            if regime(pf) == Regime::Transfer && regime(pb) == Regime::Transfer {
+                let sf = #tr_series(pf);
+                let sb = #tr_series(pb);
+                (#tr_with(pf, &sf), #tr_with(pb, &sb))
+            } else {
+                (#k4(pf), #k4(pb))
+            }
+        }
+    });
     let doc_k4 = format!(
         " Forward 4x4 matrix of the {th} theory at the invariants `p`: dispatches on [`regime`]."
     );
@@ -407,7 +458,8 @@ fn build_theory(
             #[doc = #d8]
             #[inline(always)]
             pub fn #name8(#params) -> [[Complex64; 8]; 8] {
-                anisotropic(&#k4(&#fwd), &#k4(&#bwd))
+                let (kf, kb) = #pair(&#fwd, &#bwd);
+                anisotropic(&kf, &kb)
             }
         });
     }
@@ -418,7 +470,12 @@ pub(crate) type RegimeForms = (Vec<Vec<Id>>, Id, Vec<(String, Id)>);
 
 /// The forms of a regime with the common factors of their sums taken out
 /// ([`crate::passes::factor`]).
-fn factored(g: &mut Graph, k: Vec<Vec<Id>>, delta: Id, named: Vec<(String, Id)>) -> RegimeForms {
+pub(crate) fn factored(
+    g: &mut Graph,
+    k: Vec<Vec<Id>>,
+    delta: Id,
+    named: Vec<(String, Id)>,
+) -> RegimeForms {
     let mut memo = HashMap::new();
     let k = k
         .iter()
@@ -834,9 +891,14 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     let n_cosh = series::terms_needed(Entire::Cosh, rho);
     let n_sinhc = series::terms_needed(Entire::Sinhc, rho);
     let rho_lit = crate::emit::expr::float(rho);
+    let n_steps = lit(SERIES_STEPS.len());
+    let steps = SERIES_STEPS.iter().map(|&r| crate::emit::expr::float(r));
     items.extend(quote! {
         /// Radius of the small-argument regime: `|V| + sqrt|V^2 + W|` bounds `|tau1|, |tau2|`.
         pub const SERIES_RADIUS: f64 = #rho_lit;
+        /// Radii of the series variants of the real transfer regime, smallest first
+        /// (`transfer_series_<theory>_<i>` is exact to 1e-19 up to `SERIES_STEPS[i]`).
+        pub const SERIES_STEPS: [f64; #n_steps] = [#(#steps),*];
 
         /// The regime of the element formulas at the invariants `p`: the single dispatch
         /// outside the straight-line kernels.

@@ -38,6 +38,16 @@ fn k8_sync_timoshenko(s: &SectionConstants, omega: f64) -> ElementMatrix8 {
 }
 
 #[inline(never)]
+fn invariants_then_hyperbolic(s: &SectionConstants, omega: f64) -> ElementMatrix4 {
+    generated::k4_timoshenko_hyperbolic(&generated::invariants_timoshenko_sync_forward(s, omega))
+}
+
+#[inline(never)]
+fn sync_pair_timoshenko(s: &SectionConstants, omega: f64) -> (ElementMatrix4, ElementMatrix4) {
+    kernels::k4_sync_pair(BeamTheory::Timoshenko, s, omega)
+}
+
+#[inline(never)]
 fn k4_general_timoshenko(s: &SectionConstants, lambda: f64, omega: f64) -> ElementMatrix4 {
     kernels::k4(BeamTheory::Timoshenko, s, lambda, omega)
 }
@@ -249,6 +259,42 @@ fn time_all() {
             Box::new(|i| invariants_sync_forward(black_box(&fig4), black_box(3000.0 + drift(i))).w),
         ),
         (
+            "invariants + k4_timoshenko_hyperbolic, no dispatch (fig4 3000 rad/s)",
+            Box::new(|i| {
+                invariants_then_hyperbolic(black_box(&fig4), black_box(3000.0 + drift(i)))[0][0]
+            }),
+        ),
+        (
+            "k4_timoshenko_hyperbolic alone, drifting invariants",
+            Box::new(|i| {
+                let mut p = p_hyp;
+                p.m *= 1.0 + drift(i) * 1e-9;
+                hyperbolic_only(black_box(&p))[0][0]
+            }),
+        ),
+        (
+            "k4_sync_pair timoshenko fig4 3000 rad/s",
+            Box::new(|i| {
+                sync_pair_timoshenko(black_box(&fig4), black_box(3000.0 + drift(i))).1[0][0]
+            }),
+        ),
+        (
+            "k4_sync_pair timoshenko nelson 2000 rad/s",
+            Box::new(|i| {
+                sync_pair_timoshenko(black_box(&nelson), black_box(2000.0 + drift(i))).1[0][0]
+            }),
+        ),
+        (
+            "k4_sync_backward timoshenko nelson 2000 rad/s",
+            Box::new(|i| {
+                kernels::k4_sync_backward(
+                    BeamTheory::Timoshenko,
+                    black_box(&nelson),
+                    black_box(2000.0 + drift(i)),
+                )[0][0]
+            }),
+        ),
+        (
             "k8_sync timoshenko fig4 3000 rad/s",
             Box::new(|i| {
                 k8_sync_timoshenko(black_box(&fig4), black_box(3000.0 + drift(i)))[0][0].re
@@ -305,6 +351,8 @@ fn main() {
         acc += sync_backward_timoshenko(black_box(&nelson), black_box(wn))[0][0];
         acc += k8_sync_timoshenko(black_box(&nelson), black_box(wn))[0][0].re;
         acc += k8_sync_timoshenko(black_box(&fig4), black_box(w5))[0][0].re;
+        acc += sync_pair_timoshenko(black_box(&fig4), black_box(w)).1[0][0];
+        acc += sync_pair_timoshenko(black_box(&nelson), black_box(wn)).1[0][0];
         acc += k4_general_timoshenko(black_box(&fig4), black_box(1.0e6 + w), black_box(0.0))[0][0];
         acc += k8_general_timoshenko(black_box(&fig4), black_box(w), black_box(2.0 * w))[0][0].re;
         acc += clamped_timoshenko(black_box(&fig4), black_box(w), black_box(w));

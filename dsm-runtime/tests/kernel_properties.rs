@@ -245,3 +245,64 @@ fn static_limit_is_the_timoshenko_static_matrix() {
         }
     }
 }
+
+/// The series coefficients `[ch0, ch1, sh0, sh1]` of every run-time variant of a theory.
+fn series_variants(t: BeamTheory, v: f64, w: f64) -> [[f64; 4]; 4] {
+    use generated::*;
+    match t {
+        BeamTheory::EulerBernoulli => [
+            transfer_series_euler_bernoulli_0(v, w),
+            transfer_series_euler_bernoulli_1(v, w),
+            transfer_series_euler_bernoulli_2(v, w),
+            transfer_series_euler_bernoulli_3(v, w),
+        ],
+        BeamTheory::Shear => [
+            transfer_series_shear_0(v, w),
+            transfer_series_shear_1(v, w),
+            transfer_series_shear_2(v, w),
+            transfer_series_shear_3(v, w),
+        ],
+        BeamTheory::Rayleigh => [
+            transfer_series_rayleigh_0(v, w),
+            transfer_series_rayleigh_1(v, w),
+            transfer_series_rayleigh_2(v, w),
+            transfer_series_rayleigh_3(v, w),
+        ],
+        BeamTheory::Timoshenko => [
+            transfer_series_timoshenko_0(v, w),
+            transfer_series_timoshenko_1(v, w),
+            transfer_series_timoshenko_2(v, w),
+            transfer_series_timoshenko_3(v, w),
+        ],
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// Every shorter series variant agrees with the full series (13/12 terms, radius 4) up to
+    /// its own radius, to rounding: the run-time choice of the variant never changes a value
+    /// beyond the last bits, and the kernels stay continuous at the variant radii.
+    #[test]
+    fn shorter_series_agree_with_the_full_series_within_their_radius(t in theory(), s in section(), ratio in -3.0f64..3.0, frac in 0.05f64..1.0, step in 0usize..3) {
+        let rho = frac * generated::SERIES_STEPS[step];
+        let lam = lambda_at_radius(t, &s, ratio, rho);
+        let (p, _) = kernels::invariants(t, &s, lam, lam * ratio);
+        prop_assume!(p.v.abs() + p.disc.sqrt() <= generated::SERIES_STEPS[step]);
+        let all = series_variants(t, p.v, p.w);
+        for c in 0..4 {
+            let (short, full) = (all[step][c], all[3][c]);
+            prop_assert!((short - full).abs() <= 1e-15 * full.abs(), "{t} rho={rho} variant {step} coefficient {c}: {short:e} vs {full:e}");
+        }
+    }
+
+    /// The fused forward/backward pair is the two synchronous matrices.
+    #[test]
+    fn sync_pair_is_the_forward_and_the_backward_matrix(t in theory(), s in section(), om in -3e4f64..3e4) {
+        let (kf, kb) = kernels::k4_sync_pair(t, &s, om);
+        let f = kernels::k4_sync_forward(t, &s, om);
+        let b = kernels::k4_sync_backward(t, &s, om);
+        prop_assert!(max_diff4(&kf, &f) <= 1e-15 * norm4(&f), "{t} om={om}");
+        prop_assert!(max_diff4(&kb, &b) <= 1e-15 * norm4(&b), "{t} om={om}");
+    }
+}

@@ -281,8 +281,11 @@ impl ExprPrinter<'_> {
         let mut num: Vec<TokenStream> = Vec::new();
         let mut den: Vec<TokenStream> = Vec::new();
         let mut fs = fs.to_vec();
+        // Real factors before complex ones (a real product is one multiplication, a complex
+        // one six), then the most shared first.
         fs.sort_by_key(|f| {
             (
+                self.complex.contains(f),
                 std::cmp::Reverse(self.shared.get(f).copied().unwrap_or(0)),
                 *f,
             )

@@ -172,6 +172,43 @@ mod tests {
         }
     }
 
+    /// Each run-time variant (the radii of `plan::SERIES_STEPS` up to 1) interpolates at both
+    /// roots on its radius with the terms `terms_needed_small` gives it.
+    #[test]
+    fn short_series_are_exact_on_their_radius() {
+        for rho in [0.01, 0.1, 1.0] {
+            for (f, exact) in [
+                (Entire::Cosh, cosh_sqrt as fn(f64) -> f64),
+                (Entire::Sinhc, sinhc_sqrt),
+            ] {
+                let n = terms_needed_small(f, rho);
+                for &(t1, t2) in &[
+                    (rho, -rho),
+                    (rho, rho),
+                    (-rho, -0.3 * rho),
+                    (0.5 * rho, rho),
+                ] {
+                    let mut g = Graph::new();
+                    let (e1, e2) = (g.sym("e1"), g.sym("e2"));
+                    let (p0, p1) = divided_difference_coefficients_terms(&mut g, f, e1, e2, n);
+                    let env: HashMap<String, f64> =
+                        [("e1".to_string(), t1 + t2), ("e2".to_string(), t1 * t2)]
+                            .into_iter()
+                            .collect();
+                    let (c0, c1) = (g.eval(p0, &env).unwrap(), g.eval(p1, &env).unwrap());
+                    for t in [t1, t2] {
+                        let v = c0 + c1 * t;
+                        assert!(
+                            (v - exact(t)).abs() < 4e-16 * exact(t).abs(),
+                            "{f:?} rho {rho} ({t1}, {t2}), {n} terms: {v} vs {}",
+                            exact(t)
+                        );
+                    }
+                }
+            }
+        }
+    }
+
     #[test]
     fn more_terms_for_a_larger_regime() {
         assert!(terms_needed(Entire::Cosh, 4.0) > terms_needed(Entire::Cosh, 0.1));

@@ -162,6 +162,37 @@ pub fn k4_sync_backward(theory: BeamTheory, s: &SectionConstants, omega: f64) ->
     }
 }
 
+/// The synchronous forward and backward matrices `(Kf(omega, omega), Kf(-omega, omega))` at
+/// spin `omega` [rad/s], equal to `(k4_sync_forward(..), k4_sync_backward(..))`: computed
+/// together, the element constants are shared and, where both whirls are in the transfer
+/// regime, the two independent chains are interleaved (about 1.4x the cost of one).
+#[inline]
+pub fn k4_sync_pair(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    omega: f64,
+) -> (ElementMatrix4, ElementMatrix4) {
+    use generated::*;
+    match theory {
+        BeamTheory::EulerBernoulli => k4_euler_bernoulli_pair(
+            &invariants_euler_bernoulli_sync_forward(s, omega),
+            &invariants_euler_bernoulli_sync_backward(s, omega),
+        ),
+        BeamTheory::Shear => k4_shear_pair(
+            &invariants_shear_sync_forward(s, omega),
+            &invariants_shear_sync_backward(s, omega),
+        ),
+        BeamTheory::Rayleigh => k4_rayleigh_pair(
+            &invariants_rayleigh_sync_forward(s, omega),
+            &invariants_rayleigh_sync_backward(s, omega),
+        ),
+        BeamTheory::Timoshenko => k4_timoshenko_pair(
+            &invariants_timoshenko_sync_forward(s, omega),
+            &invariants_timoshenko_sync_backward(s, omega),
+        ),
+    }
+}
+
 /// The 8x8 real-plane matrix of Eq. 31 at whirl `lambda` [rad/s] and spin `omega` [rad/s].
 #[inline]
 pub fn k8(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: f64) -> ElementMatrix8 {
