@@ -138,6 +138,16 @@ fn bench_front_doors(c: &mut Criterion) {
     }
     g.finish();
 
+    let mut g = c.benchmark_group("k4_sync_pair");
+    for p in &points()[..3] {
+        g.bench_with_input(BenchmarkId::new("timoshenko", p.name), p, |b, p| {
+            b.iter(|| {
+                kernels::k4_sync_pair(BeamTheory::Timoshenko, black_box(&p.s), black_box(p.omega))
+            })
+        });
+    }
+    g.finish();
+
     let mut g = c.benchmark_group("k8_sync");
     for p in &points()[..3] {
         for (theory, tname) in [THEORIES[0], THEORIES[3]] {

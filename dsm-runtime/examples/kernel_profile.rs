@@ -122,6 +122,21 @@ fn transcendentals(a: f64, b: f64, c: f64, mu1: f64, mu2: f64) -> [f64; 6] {
     ]
 }
 
+/// The transcendental calls of the hyperbolic kernel in its own dependency order, from the
+/// invariants (`sqrt(V^2 + W)` -> division -> two square roots -> `exp_m1`, `sincos`): the
+/// latency floor of the kernel, where `transcendentals` is their throughput.
+#[inline(never)]
+fn transcendentals_chained(v: f64, w: f64) -> [f64; 6] {
+    let t6 = (w + v * v).sqrt();
+    let t14 = v + t6.copysign(v);
+    let tau2 = -t14;
+    let tau1 = w / t14;
+    let mu2 = (-tau2).sqrt();
+    let mu1 = tau1.sqrt();
+    let (s, c) = mu2.sin_cos();
+    [t6, mu2, mu1, (-mu1).exp_m1(), s, c]
+}
+
 #[inline(never)]
 fn transcendentals_trig(a: f64, b: f64, c: f64, m1: f64, mu2: f64) -> [f64; 7] {
     [
@@ -203,6 +218,15 @@ fn time_all() {
                     black_box(tau1),
                     black_box(mu1),
                     black_box(mu2),
+                )[5]
+            }),
+        ),
+        (
+            "transcendentals chained as in the kernel (from V, W)",
+            Box::new(|i| {
+                transcendentals_chained(
+                    black_box(p_hyp.v),
+                    black_box(p_hyp.w * (1.0 + drift(i) * 1e-9)),
                 )[5]
             }),
         ),
