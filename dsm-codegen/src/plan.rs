@@ -412,7 +412,10 @@ fn build_theory(
             match regime(p) { #k4_arms }
         }
         #[doc = #doc_det]
-        #[inline(always)]
+        // Not `always`: the front door's `match` on the theory then calls one function per
+        // theory instead of holding all of them in one (measured: the merged function was up to
+        // 1.5x slower through a run-time theory, criterion).
+        #[inline]
         pub fn #det(p: &Invariants) -> f64 {
             match regime(p) { #det_arms }
         }
@@ -450,13 +453,14 @@ fn build_theory(
         );
         let d8 = format!(" Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, {th} theory, {}: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.", w.ident().replace('_', " "));
         dispatch.push(quote! {
+            // `inline`, not `always`: see the determinant dispatch above.
             #[doc = #d4]
-            #[inline(always)]
+            #[inline]
             pub fn #name4(#params) -> [[f64; 4]; 4] {
                 #k4(&#fwd)
             }
             #[doc = #d8]
-            #[inline(always)]
+            #[inline]
             pub fn #name8(#params) -> [[Complex64; 8]; 8] {
                 let (kf, kb) = #pair(&#fwd, &#bwd);
                 anisotropic(&kf, &kb)
