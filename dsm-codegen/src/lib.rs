@@ -1,7 +1,7 @@
 //! `dsm-codegen`: the build-time symbolic-numeric generator of the dynamic stiffness kernels.
 //!
 //! formulas (`formulas/raffa_vatta.rs`, parsed by [`formulas`]) -> IR ([`ir`]) -> passes
-//! ([`passes`]: specialisation, entire-function form, scaling, series, CSE) -> emitter
+//! ([`passes`]: specialisation, entire-function form, scaling, series, common factors, CSE) -> emitter
 //! ([`emit`]). [`plan`] lists the kernels and drives the pipeline; [`generate`] is what
 //! `dsm-runtime`'s build script calls.
 #![forbid(unsafe_code)]

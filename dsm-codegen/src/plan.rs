@@ -989,12 +989,18 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
         "({}), each with the same proven bound (tail < twice its first term,\n`transfer_series_<theory>`); ",
         steps.join(", ")
     ));
-    header.push_str("common-subexpression elimination by hash-consing;\nemission with quote and prettyplease.\n\n");
+    header.push_str("common factors out of sums (passes/factor.rs, exact algebra);\n");
+    header.push_str("common-subexpression elimination by hash-consing; one reciprocal per divided input (`inv_l`,\n");
+    header.push_str(
+        "`inv_ej`); products print their most shared factors first (real before complex);\n",
+    );
+    header.push_str("regime kernels `#[inline(always)]` into one function per theory and whirl;\n");
+    header.push_str("emission with quote and prettyplease.\n\n");
     header.push_str(&format!(
         "Regimes: transfer where |V| + sqrt|V^2 + W| <= {rho}, else hyperbolic (W >= 0) or trigonometric\n"
     ));
     header.push_str("(W < 0, Timoshenko only). The choice is one dispatch outside the kernels (`regime`); inside,\n");
-    header.push_str("the code is straight-line: the only conditionals are value selects (stable quadratic roots,\n");
+    header.push_str("the code is straight-line (the transfer regime first picks its series variant on rho): the only\nconditionals are value selects (stable quadratic roots,\n");
     header.push_str("sin(x)/x at x = 0).\n\n");
     header.push_str(
         "Accuracy: norm-wise relative error max|dK|/max|K| <= 1e-12 against an independent\n",

@@ -1,5 +1,6 @@
 //! The passes, in pipeline order: [`theory`] and [`whirl`] specialisation, [`entire`]
-//! function form, [`scaling`] (large arguments), [`series`] (small arguments), [`cse`].
+//! function form, [`scaling`] (large arguments), [`series`] (small arguments), [`factor`]
+//! (common factors out of sums), [`cse`].
 
 pub mod cse;
 pub mod entire;

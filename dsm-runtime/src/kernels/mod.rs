@@ -3,7 +3,8 @@
 //! The kernels are generated at build time by `dsm-codegen` from the closed forms of the paper
 //! (`dsm-codegen/formulas/raffa_vatta.rs`) into `OUT_DIR` and included in [`generated`]; print
 //! them with `cargo run -p dsm-codegen -- --print`. This module is the typed front door:
-//! [`k4`] and [`k8`] pick the kernel of a beam theory, [`k4_complex`] and [`k8_complex`] the
+//! [`k4`] and [`k8`] pick the kernel of a beam theory ([`k4_sync_pair`]: the synchronous
+//! forward and backward matrices of one element together), [`k4_complex`] and [`k8_complex`] the
 //! same for a complex whirl `lambda` (damped eigenvalues), [`direct`] is the naive
 //! transcription the benchmarks compare against.
 
@@ -165,7 +166,8 @@ pub fn k4_sync_backward(theory: BeamTheory, s: &SectionConstants, omega: f64) ->
 /// The synchronous forward and backward matrices `(Kf(omega, omega), Kf(-omega, omega))` at
 /// spin `omega` [rad/s], equal to `(k4_sync_forward(..), k4_sync_backward(..))`: computed
 /// together, the element constants are shared and, where both whirls are in the transfer
-/// regime, the two independent chains are interleaved (about 1.4x the cost of one).
+/// regime, the two independent chains are interleaved (1.3x-1.7x the time of one call,
+/// BENCHMARKS.md section `w9-kern`).
 #[inline]
 pub fn k4_sync_pair(
     theory: BeamTheory,
