@@ -1,5 +1,6 @@
 //! A `Sweeper` does no heap allocation per speed point after set-up: in the 4x4 complex form
-//! and the 8x8 real-plane form, on the block-LU fast path and on the banded-LU fallback.
+//! and the 8x8 real-plane form, on the forward/backward path of the real-plane form, on the
+//! block-LU fast path and on the banded-LU fallback.
 //!
 //! A counting global allocator (this test binary only) counts the allocations of the current
 //! thread, so the test harness's own threads do not disturb the count.
@@ -110,6 +111,7 @@ fn check(r: &Rotor, form_expected: Form) {
     let hard = singular_first_block(r);
     // Warm-up point: lazily initialised state outside the sweeper (none expected) is set up.
     sw.solve(500.0).unwrap();
+    let misses_before = sw.split_misses();
     let before = allocations();
     let mut acc = 0.0;
     for i in 0..500 {
@@ -117,6 +119,12 @@ fn check(r: &Rotor, form_expected: Form) {
         acc += sw.solve(w).unwrap().nodes[2].orbit.major;
     }
     let fast = allocations() - before;
+    // The real-plane form's first path (forward/backward coordinates) took every point.
+    assert_eq!(
+        sw.split_misses(),
+        misses_before,
+        "points off the forward/backward path"
+    );
     let fallbacks_before = sw.fallback_points();
     let before = allocations();
     for k in 0..5 {

@@ -216,6 +216,23 @@ pub fn assemble_plane_cached(
     Ok(())
 }
 
+/// As [`assemble_plane_cached`] with `cache` already evaluated in the real-plane form at
+/// `(lambda, omega)` and the rotor already validated (the response solver's fallback after
+/// its forward/backward path, which evaluated the same cache). Does not allocate.
+pub(crate) fn assemble_plane_from_evaluated(
+    rotor: &Rotor,
+    lambda: f64,
+    omega: f64,
+    cache: &ElementCache,
+    a: &mut BlockTridiagonal<4>,
+) {
+    a.set_zero();
+    for e in 0..rotor.elements.len() {
+        scatter_plane_halves(a, e, cache.forward(e), cache.backward(e));
+    }
+    point_terms_plane(rotor, lambda, omega, a);
+}
+
 /// The 8x8 kernel orders its DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`; nodes use `(X, a, Y, b)`:
 /// the kernel rows of node-local DOFs 0..4 at the element's left and right node (direct
 /// indices, so the scatter has no per-entry branch).

@@ -12,8 +12,11 @@ mod error;
 mod extended_residual;
 mod global;
 mod inertia;
+mod whirl_split;
 
-pub(crate) use assemble::{apply_supports, scatter_plane, PLANE_LEFT, PLANE_RIGHT};
+pub(crate) use assemble::{
+    apply_supports, assemble_plane_from_evaluated, scatter_plane, PLANE_LEFT, PLANE_RIGHT,
+};
 pub use assemble::{
     assemble_complex, assemble_complex_cached, assemble_plane, assemble_plane_cached, is_fixed,
     ComplexForm, Form, Formulation, PlaneForm, COMPLEX_DOFS, PLANE_DOFS,
@@ -23,6 +26,7 @@ pub use distinct_elements::ElementCache;
 pub use error::{AssemblyError, InertiaError};
 pub use global::GlobalMatrix;
 pub use inertia::Inertia;
+pub use whirl_split::{Block2, RealBlock2, SplitStiffness, WhirlChain, WhirlCoupling};
 
 #[cfg(test)]
 pub(crate) mod tests;

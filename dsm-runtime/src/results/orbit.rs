@@ -51,14 +51,32 @@ impl Orbit {
     /// The orbit of a point with complex amplitudes `x`, `y` \[m\].
     pub fn from_xy(x: Complex64, y: Complex64) -> Orbit {
         let i = Complex64::i();
-        let forward = (x + i * y) * 0.5;
-        let backward = (x - i * y).conj() * 0.5;
-        let (f, b) = (forward.norm(), backward.norm());
-        let mut angle = 0.5 * (forward.arg() + backward.arg());
-        let half_pi = std::f64::consts::FRAC_PI_2;
-        if angle > half_pi {
-            angle -= std::f64::consts::PI;
-        } else if angle <= -half_pi {
+        Orbit::from_circular((x + i * y) * 0.5, (x - i * y).conj() * 0.5)
+    }
+
+    /// The orbit with forward and backward circular components `Zf`, `Zb` \[m\] (what the
+    /// response solver in forward/backward coordinates has directly). One `atan2` a point:
+    /// the major axis lies at `(arg Zf + arg Zb)/2 = arg(Zf Zb)/2` modulo `pi`.
+    pub fn from_circular(forward: Complex64, backward: Complex64) -> Orbit {
+        let (f2, b2) = (forward.norm_sqr(), backward.norm_sqr());
+        let (f, b) = (modulus(forward, f2), modulus(backward, b2));
+        let product = forward * backward;
+        let mut angle = if b2 == 0.0 || f2 == 0.0 || !(product.re != 0.0 || product.im != 0.0) {
+            // A circle (or a product lost to underflow): the phases one by one.
+            let sum = forward.arg() + if b2 == 0.0 { 0.0 } else { backward.arg() };
+            let half = 0.5 * sum;
+            if half > std::f64::consts::FRAC_PI_2 {
+                half - std::f64::consts::PI
+            } else if half <= -std::f64::consts::FRAC_PI_2 {
+                half + std::f64::consts::PI
+            } else {
+                half
+            }
+        } else {
+            0.5 * product.arg()
+        };
+        // `arg` is in (-pi, pi], so half of it already is in (-pi/2, pi/2]; guard rounding.
+        if angle <= -std::f64::consts::FRAC_PI_2 {
             angle += std::f64::consts::PI;
         }
         Orbit {
@@ -73,6 +91,17 @@ impl Orbit {
                 Whirl::Forward
             },
         }
+    }
+}
+
+/// `|z|` from `|z|^2` when the square neither overflowed nor lost precision to underflow;
+/// `hypot` otherwise.
+#[inline]
+fn modulus(z: Complex64, norm_sqr: f64) -> f64 {
+    if (1e-290..1e290).contains(&norm_sqr) || norm_sqr == 0.0 && z.re == 0.0 && z.im == 0.0 {
+        norm_sqr.sqrt()
+    } else {
+        z.norm()
     }
 }
 

@@ -13,7 +13,9 @@ pub(crate) mod dense_block;
 pub(crate) mod null_vector;
 pub(crate) mod refine;
 pub mod response;
+mod response_split;
 pub(crate) mod root_check;
+mod split_lu;
 pub mod unbalance;
 
 pub use band_lu::{BandLu, LuError};

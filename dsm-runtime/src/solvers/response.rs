@@ -3,10 +3,11 @@
 
 use super::band_lu::{BandLu, LuError};
 use super::block_lu::BlockLu;
+use super::response_split::SplitPath;
 use super::unbalance::{unbalance_loads_complex, unbalance_loads_plane};
 use crate::assembly::{
-    assemble_complex_cached, assemble_plane_cached, is_fixed, AssemblyError, BlockTridiagonal,
-    ComplexForm, ElementCache, Form, PlaneForm,
+    assemble_complex_cached, assemble_plane_cached, assemble_plane_from_evaluated, is_fixed,
+    AssemblyError, BlockTridiagonal, ComplexForm, ElementCache, Form, PlaneForm,
 };
 use crate::model::{Rotor, RotorError};
 use crate::results::{response_in_element, InteriorError, NodeResponse};
@@ -207,7 +208,19 @@ impl<const N: usize> Workspace<N> {
         // Both norms serve the fast path's acceptance and the condition estimate.
         let k_norm = self.k.inf_norm_cabs1();
         let f_inf = inf_norm_cabs1(&self.f);
-        let (residual, backward_error) = self.solve_unchecked(speed, fnorm, k_norm, f_inf)?;
+        let solved = self.solve_unchecked(speed, fnorm, k_norm, f_inf)?;
+        self.check(speed, k_norm, f_inf, solved)
+    }
+
+    /// The checks on a solve (`q`, `z` filled; `k_norm`, `f_inf` the `|re| + |im|` infinity
+    /// norms of `K` and `f`; `(residual, backward_error)` of the solve).
+    fn check(
+        &self,
+        speed: f64,
+        k_norm: f64,
+        f_inf: f64,
+        (residual, backward_error): (f64, f64),
+    ) -> Result<(f64, f64), ResponseError> {
         if f_inf > 0.0 {
             // Both the probe's and the load's amplification: the load's alone misses a
             // singular K whose null vector the load happens not to excite (the response
@@ -312,13 +325,13 @@ const MAX_REFINEMENTS: usize = 3;
 
 /// Largest normwise backward error (in units of the data) the block LU may leave; above it
 /// the banded LU with refinement takes over. A backward-stable solve gives a few `eps`.
-const FAST_PATH_BACKWARD_ERROR: f64 = 64.0 * f64::EPSILON;
+pub(super) const FAST_PATH_BACKWARD_ERROR: f64 = 64.0 * f64::EPSILON;
 
-fn inf_norm_cabs1(v: &[Complex64]) -> f64 {
+pub(super) fn inf_norm_cabs1(v: &[Complex64]) -> f64 {
     v.iter().fold(0.0f64, |m, z| m.max(z.re.abs() + z.im.abs()))
 }
 
-fn norm(v: &[Complex64]) -> f64 {
+pub(super) fn norm(v: &[Complex64]) -> f64 {
     // Scaled by the largest component against overflow of the squares for huge amplitudes
     // (no `hypot` a entry: this runs several times a point).
     let m = v
@@ -341,7 +354,9 @@ fn norm(v: &[Complex64]) -> f64 {
 #[derive(Debug, Clone)]
 enum Engine {
     Complex(Box<Workspace<2>>),
-    Plane(Box<Workspace<4>>),
+    /// The plane workspace (fallbacks and their storage) and the forward/backward path
+    /// tried first (`None`: too many anisotropic bearings for it).
+    Plane(Box<Workspace<4>>, Option<Box<SplitPath>>),
 }
 
 /// A reusable unbalance-response solver for one rotor: all storage is allocated in
@@ -380,9 +395,11 @@ impl<'r> Sweeper<'r> {
             Form::Complex => Engine::Complex(Box::new(Workspace::new(nodes, |i| {
                 is_fixed::<2, ComplexForm>(rotor, i / 2, i % 2)
             }))),
-            Form::RealPlane => Engine::Plane(Box::new(Workspace::new(nodes, |i| {
-                is_fixed::<4, PlaneForm>(rotor, i / 4, i % 4)
-            }))),
+            Form::RealPlane => {
+                let w = Workspace::new(nodes, |i| is_fixed::<4, PlaneForm>(rotor, i / 4, i % 4));
+                let split = SplitPath::new(rotor, &w.probe).map(Box::new);
+                Engine::Plane(Box::new(w), split)
+            }
         };
         let response = Response {
             speed: 0.0,
@@ -397,6 +414,16 @@ impl<'r> Sweeper<'r> {
             engine,
             response,
         }
+    }
+
+    /// Drops the forward/backward path, so that the real-plane form solves as before it
+    /// (block LU, banded LU): the reference of the tests.
+    #[cfg(test)]
+    pub(crate) fn without_split_path(mut self) -> Self {
+        if let Engine::Plane(_, split) = &mut self.engine {
+            *split = None;
+        }
+        self
     }
 
     /// The rotor.
@@ -414,7 +441,17 @@ impl<'r> Sweeper<'r> {
     pub fn fallback_points(&self) -> usize {
         match &self.engine {
             Engine::Complex(w) => w.fallbacks,
-            Engine::Plane(w) => w.fallbacks,
+            Engine::Plane(w, _) => w.fallbacks,
+        }
+    }
+
+    /// How many points since construction the forward/backward solve of the real-plane
+    /// form did not accept, so that the plane-form block LU (and, if needed, the banded LU)
+    /// took over (a diagnostic of the solver path; 0 in the complex form).
+    pub fn split_misses(&self) -> usize {
+        match &self.engine {
+            Engine::Plane(_, Some(s)) => s.misses,
+            _ => 0,
         }
     }
 
@@ -440,7 +477,52 @@ impl<'r> Sweeper<'r> {
                 }
                 res
             }
-            Engine::Plane(w) => {
+            Engine::Plane(w, Some(split)) => {
+                unbalance_loads_plane(rotor, speed, &mut w.f);
+                let fnorm = norm(&w.f);
+                if fnorm > 0.0 {
+                    // The rotor was validated at construction and cannot have changed.
+                    self.elements
+                        .evaluate_plane(speed, speed)
+                        .map_err(assembly)?;
+                    if let Some(a) = split.try_solve(
+                        rotor,
+                        speed,
+                        &self.elements,
+                        &w.f,
+                        fnorm,
+                        &mut w.q,
+                        &mut w.z,
+                        &mut w.r,
+                    ) {
+                        let f_inf = inf_norm_cabs1(&w.f);
+                        let res =
+                            w.check(speed, a.k_norm, f_inf, (a.residual, a.backward_error))?;
+                        for (n, out) in self.response.nodes.iter_mut().enumerate() {
+                            let q = &w.q[4 * n..4 * n + 4];
+                            let (zf, zb) = split.circular(n);
+                            *out = NodeResponse::from_plane_and_circular(
+                                n,
+                                [q[0], q[1], q[2], q[3]],
+                                zf,
+                                zb,
+                            );
+                        }
+                        self.response.speed = speed;
+                        self.response.residual = res.0;
+                        self.response.backward_error = res.1;
+                        return Ok(&self.response);
+                    }
+                    assemble_plane_from_evaluated(rotor, speed, speed, &self.elements, &mut w.k);
+                }
+                let res = w.solve(speed, fnorm)?;
+                for (n, out) in self.response.nodes.iter_mut().enumerate() {
+                    let q = &w.q[4 * n..4 * n + 4];
+                    *out = NodeResponse::from_plane(n, q[0], q[1], q[2], q[3]);
+                }
+                res
+            }
+            Engine::Plane(w, None) => {
                 unbalance_loads_plane(rotor, speed, &mut w.f);
                 let fnorm = norm(&w.f);
                 if fnorm > 0.0 {

@@ -252,3 +252,80 @@ fn interior_point_equals_an_inserted_node() {
         }
     }
 }
+
+/// The forward/backward path (chains plus capacitance system) gives the plane-form block LU's
+/// answer on a rotor with two cross-coupled damped bearings, a disk and a pinned end, across
+/// resonances, and is accepted at every one of these points.
+#[test]
+fn forward_backward_path_agrees_with_the_plane_form() {
+    let base = test_rotor(aniso_damped(), BeamTheory::Timoshenko);
+    // A pinned overhang in front of the test rotor: every node index moves up by one.
+    let mut elements =
+        vec![ShaftElement::new(0.15, 0.05, 0.0, steel(), None, BeamTheory::Timoshenko).unwrap()];
+    elements.extend(base.elements.iter().copied());
+    let shift = |n: usize| n + 1;
+    let mut disks: Vec<Disk> = base
+        .disks
+        .iter()
+        .map(|d| Disk {
+            node: shift(d.node),
+            ..*d
+        })
+        .collect();
+    disks.push(Disk::new(1, 3.0, 0.01, 0.02).unwrap());
+    let bearings = base
+        .bearings
+        .iter()
+        .map(|b| Bearing {
+            node: shift(b.node),
+            ..b.clone()
+        })
+        .collect();
+    let unbalances = base
+        .unbalances
+        .iter()
+        .map(|u| Unbalance {
+            node: shift(u.node),
+            ..*u
+        })
+        .collect();
+    let supports = vec![Support {
+        node: 0,
+        kind: SupportKind::Pinned,
+    }];
+    let r = Rotor::new(
+        "pinned overhang",
+        elements,
+        disks,
+        bearings,
+        supports,
+        unbalances,
+    )
+    .unwrap();
+    let mut split = Sweeper::new(&r).unwrap();
+    let mut plane = Sweeper::new(&r).unwrap().without_split_path();
+    let mut worst = 0.0f64;
+    for k in 0..300 {
+        let w = 20.0 + 31.7 * k as f64;
+        let a = split.solve(w).unwrap().clone();
+        let b = plane.solve(w).unwrap();
+        let scale = b.nodes.iter().fold(0.0f64, |m, n| m.max(n.orbit.major));
+        for (x, y) in a.nodes.iter().zip(&b.nodes) {
+            for (u, v) in x.plane_dofs().iter().zip(y.plane_dofs()) {
+                worst = worst.max((u - v).norm() / scale);
+            }
+            assert!((x.orbit.major - y.orbit.major).abs() <= 1e-9 * scale);
+            assert!((x.orbit.minor - y.orbit.minor).abs() <= 1e-9 * scale);
+            assert_eq!(x.orbit.whirl, y.orbit.whirl);
+            if x.orbit.major - x.orbit.minor > 1e-6 * scale {
+                let d = (x.orbit.angle - y.orbit.angle).rem_euclid(std::f64::consts::PI);
+                assert!(d.min(std::f64::consts::PI - d) < 1e-6, "angle at {w}");
+            }
+        }
+        assert!(a.backward_error < 1e-15, "{w}: {}", a.backward_error);
+        assert!((a.residual - b.residual).abs() < 1e-9, "{w}");
+    }
+    assert!(worst < 1e-9, "largest difference {worst:e}");
+    assert_eq!(split.split_misses(), 0);
+    assert_eq!(plane.split_misses(), 0);
+}
