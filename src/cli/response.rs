@@ -435,7 +435,13 @@ mod tests {
         assert!(n["whirl"] == "forward" || n["whirl"] == "backward");
         // Same numbers as the library.
         let lib = dsm_runtime::solvers::unbalance_response(&rotor(), 300.0).unwrap();
-        assert_eq!(n["a"].as_f64().unwrap(), lib.nodes[2].orbit.major);
+        // To the last bit but one: serde_json's default float parser (no `float_roundtrip`)
+        // may round the printed shortest representation back to a neighbouring double.
+        let (json_a, lib_a) = (n["a"].as_f64().unwrap(), lib.nodes[2].orbit.major);
+        assert!(
+            (json_a - lib_a).abs() <= 2.0 * f64::EPSILON * lib_a,
+            "{json_a} vs {lib_a}"
+        );
     }
 
     #[test]
