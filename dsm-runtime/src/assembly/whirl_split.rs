@@ -101,6 +101,7 @@ impl WhirlChain {
     }
 
     /// `y = A x` for this chain alone (flat vectors of length `2 nodes`).
+    #[cfg(test)]
     fn mul_vec(&self, x: &[Complex64], y: &mut [Complex64]) {
         let n = self.diag.len();
         for i in 0..n {
@@ -123,22 +124,6 @@ impl WhirlChain {
             y[2 * i] = s0;
             y[2 * i + 1] = s1;
         }
-    }
-
-    /// The largest `|re| + |im|` of an entry.
-    fn max_abs_cabs1(&self) -> f64 {
-        let mut m = 0.0f64;
-        for d in &self.diag {
-            for z in d.iter().flatten() {
-                m = m.max(z.re.abs() + z.im.abs());
-            }
-        }
-        for b in self.upper.iter().chain(&self.lower) {
-            for v in b.iter().flatten() {
-                m = m.max(v.abs());
-            }
-        }
-        m
     }
 }
 
@@ -271,6 +256,7 @@ impl SplitStiffness {
     }
 
     /// `(yf, yb) = K' (xf, xb)` (flat vectors of length `2 nodes` each).
+    #[cfg(test)]
     pub(crate) fn mul_vec(
         &self,
         xf: &[Complex64],
@@ -286,11 +272,69 @@ impl SplitStiffness {
         }
     }
 
-    /// The largest `|re| + |im|` of an entry of either chain (the pivot threshold's scale).
-    pub(crate) fn max_abs_cabs1(&self) -> f64 {
-        self.forward
-            .max_abs_cabs1()
-            .max(self.backward.max_abs_cabs1())
+    /// The residual `(rf, rb) = (load, 0) - K' (qf, qb)` of a solve with a purely forward
+    /// load, and in the same pass over the blocks [`Self::plane_inf_norm_cabs1`] (returned).
+    pub(crate) fn forward_load_residual(
+        &self,
+        load: &[Complex64],
+        qf: &[Complex64],
+        qb: &[Complex64],
+        rf: &mut [Complex64],
+        rb: &mut [Complex64],
+    ) -> f64 {
+        let cabs1 = |z: Complex64| z.re.abs() + z.im.abs();
+        let (f, b) = (&self.forward, &self.backward);
+        let n = f.diag.len();
+        let mut best = 0.0f64;
+        for i in 0..n {
+            let (df, db) = (&f.diag[i], &b.diag[i]);
+            let (x0, x1) = (qf[2 * i], qf[2 * i + 1]);
+            let (g0, g1) = (qb[2 * i], qb[2 * i + 1]);
+            let mut sf = [df[0][0] * x0 + df[0][1] * x1, df[1][0] * x0 + df[1][1] * x1];
+            let mut sb = [db[0][0] * g0 + db[0][1] * g1, db[1][0] * g0 + db[1][1] * g1];
+            let mut row = [0.0f64; 2];
+            for r in 0..2 {
+                for c in 0..2 {
+                    let (p, q) = (df[r][c], db[r][c]);
+                    row[r] += 0.5 * (cabs1(p + q) + cabs1(p - q));
+                }
+            }
+            if i + 1 < n {
+                let (uf, ub) = (&f.upper[i], &b.upper[i]);
+                let (x0, x1) = (qf[2 * i + 2], qf[2 * i + 3]);
+                let (g0, g1) = (qb[2 * i + 2], qb[2 * i + 3]);
+                for r in 0..2 {
+                    sf[r] += x0 * uf[r][0] + x1 * uf[r][1];
+                    sb[r] += g0 * ub[r][0] + g1 * ub[r][1];
+                    row[r] +=
+                        uf[r][0].abs().max(ub[r][0].abs()) + uf[r][1].abs().max(ub[r][1].abs());
+                }
+            }
+            if i > 0 {
+                let (lf, lb) = (&f.lower[i - 1], &b.lower[i - 1]);
+                let (x0, x1) = (qf[2 * i - 2], qf[2 * i - 1]);
+                let (g0, g1) = (qb[2 * i - 2], qb[2 * i - 1]);
+                for r in 0..2 {
+                    sf[r] += x0 * lf[r][0] + x1 * lf[r][1];
+                    sb[r] += g0 * lb[r][0] + g1 * lb[r][1];
+                    row[r] +=
+                        lf[r][0].abs().max(lb[r][0].abs()) + lf[r][1].abs().max(lb[r][1].abs());
+                }
+            }
+            rf[2 * i] = load[2 * i] - sf[0];
+            rf[2 * i + 1] = load[2 * i + 1] - sf[1];
+            rb[2 * i] = -sb[0];
+            rb[2 * i + 1] = -sb[1];
+            let m = row[0].max(row[1]);
+            if m > best {
+                best = m;
+            }
+        }
+        for c in &self.couplings {
+            rf[2 * c.node] -= c.fg * qb[2 * c.node];
+            rb[2 * c.node] -= c.gf * qf[2 * c.node];
+        }
+        best.max(self.coupled_rows_norm())
     }
 
     /// `||K||_inf` with `|re| + |im|` entries of the REAL-PLANE matrix `K = T K' T^-1`, from
@@ -298,6 +342,7 @@ impl SplitStiffness {
     /// `+-i (a - b)/2` in both the X and the Y row; a coupled node's translational entries
     /// carry the bearing's `fg`, `gf` as well (module doc). Equal to the norm of the assembled
     /// plane matrix up to the rounding of its entries.
+    #[cfg(test)]
     pub(crate) fn plane_inf_norm_cabs1(&self) -> f64 {
         let cabs1 = |z: Complex64| z.re.abs() + z.im.abs();
         let (f, b) = (&self.forward, &self.backward);
@@ -316,9 +361,21 @@ impl SplitStiffness {
                         s += f.lower[i - 1][r][c].abs().max(b.lower[i - 1][r][c].abs());
                     }
                 }
-                best = best.max(s);
+                if s > best {
+                    best = s;
+                }
             }
         }
+        best.max(self.coupled_rows_norm())
+    }
+
+    /// The plane rows of the coupled translations (the bearing's `fg`, `gf` enter them), for
+    /// the infinity norm; no smaller than the uncoupled sums of the same rows.
+    fn coupled_rows_norm(&self) -> f64 {
+        let cabs1 = |z: Complex64| z.re.abs() + z.im.abs();
+        let (f, b) = (&self.forward, &self.backward);
+        let n = f.diag.len();
+        let mut best = 0.0f64;
         for c in &self.couplings {
             let i = c.node;
             let (a, bb) = (f.diag[i][0][0], b.diag[i][0][0]);
@@ -472,5 +529,20 @@ mod tests {
         assert!(worst < 1e-14 * scale, "{worst:e} vs {scale:e}");
         let norm = s.plane_inf_norm_cabs1();
         assert!((norm - scale).abs() < 1e-14 * scale, "{norm} vs {scale}");
+        // The fused residual: the same norm, and `load - K' q` for an arbitrary `q`.
+        let qf: Vec<Complex64> = (0..2 * n).map(|k| Complex64::new(k as f64, 1.0)).collect();
+        let qb: Vec<Complex64> = (0..2 * n).map(|k| Complex64::new(-0.5, k as f64)).collect();
+        let load: Vec<Complex64> = (0..2 * n)
+            .map(|k| Complex64::new(1e3, -7.0 * k as f64))
+            .collect();
+        let (mut rf, mut rb) = (vec![ZERO; 2 * n], vec![ZERO; 2 * n]);
+        let fused = s.forward_load_residual(&load, &qf, &qb, &mut rf, &mut rb);
+        assert!((fused - scale).abs() < 1e-14 * scale, "{fused} vs {scale}");
+        let (mut yf, mut yb) = (vec![ZERO; 2 * n], vec![ZERO; 2 * n]);
+        s.mul_vec(&qf, &qb, &mut yf, &mut yb);
+        for k in 0..2 * n {
+            assert!((rf[k] - (load[k] - yf[k])).norm() < 1e-14 * scale * 2.0 * n as f64);
+            assert!((rb[k] + yb[k]).norm() < 1e-14 * scale * 2.0 * n as f64);
+        }
     }
 }

@@ -147,6 +147,7 @@ struct Workspace<const N: usize> {
     /// A fixed pseudo-random right-hand side (zero on rigidly supported DOFs) and its
     /// solution, for the condition estimate `||K|| ||K^-1 probe|| / ||probe||`.
     probe: Vec<Complex64>,
+    probe_inf: f64,
     z: Vec<Complex64>,
 }
 
@@ -156,7 +157,7 @@ impl<const N: usize> Workspace<N> {
         // Entries of modulus ~1 with scattered phases: a null vector of K is never orthogonal
         // to it in practice, so `K^-1 probe` grows like `1 / sigma_min` near a singularity.
         let mut seed = 0x2545_F491_4F6C_DD1Du64;
-        let probe = (0..N * nodes)
+        let probe: Vec<Complex64> = (0..N * nodes)
             .map(|i| {
                 seed = seed
                     .wrapping_mul(6364136223846793005)
@@ -177,6 +178,7 @@ impl<const N: usize> Workspace<N> {
             q: z.clone(),
             r: z.clone(),
             fallbacks: 0,
+            probe_inf: inf_norm_cabs1(&probe),
             probe,
             z,
         }
@@ -186,12 +188,11 @@ impl<const N: usize> Workspace<N> {
     /// solved probe in `z`: a lower bound of the condition number within a factor ~2, and
     /// within a modest factor of it (the probe's component along the smallest singular
     /// vector is ~1 / sqrt(dofs)).
-    fn condition_estimate(&self, k_norm: f64) -> f64 {
-        let p = inf_norm_cabs1(&self.probe);
-        if p == 0.0 {
+    fn condition_estimate(&self, k_norm: f64, z_inf: f64) -> f64 {
+        if self.probe_inf == 0.0 {
             return 1.0;
         }
-        k_norm * inf_norm_cabs1(&self.z) / p
+        k_norm * z_inf / self.probe_inf
     }
 
     /// Solves `K q = f` (with `k` and `f` filled; `fnorm = ||f||_2`) and returns the relative
@@ -209,16 +210,20 @@ impl<const N: usize> Workspace<N> {
         let k_norm = self.k.inf_norm_cabs1();
         let f_inf = inf_norm_cabs1(&self.f);
         let solved = self.solve_unchecked(speed, fnorm, k_norm, f_inf)?;
-        self.check(speed, k_norm, f_inf, solved)
+        let (q_inf, z_inf) = (inf_norm_cabs1(&self.q), inf_norm_cabs1(&self.z));
+        self.check(speed, k_norm, f_inf, q_inf, z_inf, solved)
     }
 
-    /// The checks on a solve (`q`, `z` filled; `k_norm`, `f_inf` the `|re| + |im|` infinity
-    /// norms of `K` and `f`; `(residual, backward_error)` of the solve).
+    /// The checks on a solve (`k_norm`, `f_inf`, `q_inf`, `z_inf` the `|re| + |im|` infinity
+    /// norms of `K`, `f`, the response and the probe's solution; `(residual,
+    /// backward_error)` of the solve).
     fn check(
         &self,
         speed: f64,
         k_norm: f64,
         f_inf: f64,
+        q_inf: f64,
+        z_inf: f64,
         (residual, backward_error): (f64, f64),
     ) -> Result<(f64, f64), ResponseError> {
         if f_inf > 0.0 {
@@ -226,8 +231,8 @@ impl<const N: usize> Workspace<N> {
             // singular K whose null vector the load happens not to excite (the response
             // is then not unique, its mode component set by rounding).
             let condition = self
-                .condition_estimate(k_norm)
-                .max(k_norm * inf_norm_cabs1(&self.q) / f_inf);
+                .condition_estimate(k_norm, z_inf)
+                .max(k_norm * q_inf / f_inf);
             // NaN fails too.
             if condition.is_nan() || condition > MAX_CONDITION {
                 return Err(ResponseError::NearlySingular { speed, condition });
@@ -478,8 +483,7 @@ impl<'r> Sweeper<'r> {
                 res
             }
             Engine::Plane(w, Some(split)) => {
-                unbalance_loads_plane(rotor, speed, &mut w.f);
-                let fnorm = norm(&w.f);
+                let (fnorm, f_inf) = split.load(rotor, speed);
                 if fnorm > 0.0 {
                     // The rotor was validated at construction and cannot have changed.
                     self.elements
@@ -489,15 +493,20 @@ impl<'r> Sweeper<'r> {
                         rotor,
                         speed,
                         &self.elements,
-                        &w.f,
                         fnorm,
+                        f_inf,
                         &mut w.q,
                         &mut w.z,
                         &mut w.r,
                     ) {
-                        let f_inf = inf_norm_cabs1(&w.f);
-                        let res =
-                            w.check(speed, a.k_norm, f_inf, (a.residual, a.backward_error))?;
+                        let res = w.check(
+                            speed,
+                            a.k_norm,
+                            f_inf,
+                            a.q_inf,
+                            a.z_inf,
+                            (a.residual, a.backward_error),
+                        )?;
                         for (n, out) in self.response.nodes.iter_mut().enumerate() {
                             let q = &w.q[4 * n..4 * n + 4];
                             let (zf, zb) = split.circular(n);
@@ -515,7 +524,9 @@ impl<'r> Sweeper<'r> {
                     }
                     assemble_plane_from_evaluated(rotor, speed, speed, &self.elements, &mut w.k);
                 }
-                let res = w.solve(speed, fnorm)?;
+                // The plane form as before (block LU, banded LU), with its own load vector.
+                unbalance_loads_plane(rotor, speed, &mut w.f);
+                let res = w.solve(speed, norm(&w.f))?;
                 for (n, out) in self.response.nodes.iter_mut().enumerate() {
                     let q = &w.q[4 * n..4 * n + 4];
                     *out = NodeResponse::from_plane(n, q[0], q[1], q[2], q[3]);

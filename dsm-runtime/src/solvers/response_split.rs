@@ -34,9 +34,12 @@ pub(crate) struct SplitPath {
 }
 
 /// What an accepted solve hands back: `||K||_inf` (`|re| + |im|`) of the plane matrix, the
-/// relative residual and the backward error.
+/// the norms of the solutions, the relative residual and the backward error.
 pub(crate) struct Accepted {
     pub(crate) k_norm: f64,
+    /// `|re| + |im|` infinity norms of the plane response and probe solution.
+    pub(crate) q_inf: f64,
+    pub(crate) z_inf: f64,
     pub(crate) residual: f64,
     pub(crate) backward_error: f64,
 }
@@ -74,8 +77,21 @@ impl SplitPath {
         })
     }
 
-    /// Solves at spin = whirl `speed` [rad/s] with `cache` evaluated in the plane form there,
-    /// for the plane load `f` (`f_norm = ||f||_2 > 0`). Writes the plane response `q`, the
+    /// Computes the unbalance load at spin `speed` [rad/s] and returns the 2-norm and the
+    /// `|re| + |im|` infinity norm of the PLANE load `(F_X, 0, -i F_X, 0)` a node: `sqrt(2)`
+    /// times, and equal to, those of the forward load.
+    pub(crate) fn load(&mut self, rotor: &Rotor, speed: f64) -> (f64, f64) {
+        unbalance_loads_complex(rotor, speed, &mut self.load);
+        (
+            std::f64::consts::SQRT_2 * norm(&self.load),
+            inf_norm_cabs1(&self.load),
+        )
+    }
+
+    /// Solves at spin = whirl `speed` [rad/s] (after [`Self::load`] at the same speed) with
+    /// `cache` evaluated in the plane form there,
+    /// for the plane load with `f_norm = ||f||_2 > 0` and `f_inf` its `|re| + |im|` infinity
+    /// norm. Writes the plane response `q`, the
     /// plane probe solution `z` and the plane residual `r` (`4 nodes` each). `None` when a
     /// pivot vanished or the backward error is not at rounding level (counted in `misses`).
     #[allow(clippy::too_many_arguments)]
@@ -84,13 +100,13 @@ impl SplitPath {
         rotor: &Rotor,
         speed: f64,
         cache: &ElementCache,
-        f: &[Complex64],
         f_norm: f64,
+        f_inf: f64,
         q: &mut [Complex64],
         z: &mut [Complex64],
         r: &mut [Complex64],
     ) -> Option<Accepted> {
-        let accepted = self.solve_and_check(rotor, speed, cache, f, f_norm, q, z, r);
+        let accepted = self.solve_and_check(rotor, speed, cache, f_norm, f_inf, q, z, r);
         if accepted.is_none() {
             self.misses += 1;
         }
@@ -103,54 +119,77 @@ impl SplitPath {
         rotor: &Rotor,
         speed: f64,
         cache: &ElementCache,
-        f: &[Complex64],
         f_norm: f64,
+        f_inf: f64,
         q: &mut [Complex64],
         z: &mut [Complex64],
         r: &mut [Complex64],
     ) -> Option<Accepted> {
         self.k.assemble(rotor, speed, speed, cache);
         self.lu.factor(&self.k).ok()?;
-        unbalance_loads_complex(rotor, speed, &mut self.load);
         self.qf.copy_from_slice(&self.load);
-        self.lu.solve(&self.k, &mut self.qf, &mut self.qb, true);
         self.zf.copy_from_slice(&self.pf);
         self.zb.copy_from_slice(&self.pb);
-        self.lu.solve(&self.k, &mut self.zf, &mut self.zb, false);
-        self.k
-            .mul_vec(&self.qf, &self.qb, &mut self.rf, &mut self.rb);
+        self.lu.solve_load_and_probe(
+            &self.k,
+            &mut self.qf,
+            &mut self.qb,
+            &mut self.zf,
+            &mut self.zb,
+        );
+        let k_norm = self.k.forward_load_residual(
+            &self.load,
+            &self.qf,
+            &self.qb,
+            &mut self.rf,
+            &mut self.rb,
+        );
         // Back to the plane: X = f + g, Y = -i f + i g = i (g - f). The residual mapped so is
         // `F - K q` of the assembled plane system up to the rounding of K's entries (K' is
         // assembled from the same `Kf`, `Kb` as K, so `T K' T^-1 = K + O(eps |K|)`), and
         // `T / sqrt(2)` is unitary: the acceptance below, in the plane norms of the other
         // paths, judges the ORIGINAL system.
         let i = Complex64::i();
+        let cabs1 = |z: Complex64| z.re.abs() + z.im.abs();
+        let (mut q_inf, mut z_inf, mut r_inf, mut r_sq) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
         for node in 0..self.k.nodes() {
             for d in 0..2 {
                 let (a, b) = (2 * node + d, 4 * node + d);
                 let (qf, qb) = (self.qf[a], self.qb[a]);
-                q[b] = qf + qb;
-                q[b + 2] = i * (qb - qf);
+                let (x, y) = (qf + qb, i * (qb - qf));
+                q[b] = x;
+                q[b + 2] = y;
+                q_inf = q_inf.max(cabs1(x)).max(cabs1(y));
                 let (zf, zb) = (self.zf[a], self.zb[a]);
-                z[b] = zf + zb;
-                z[b + 2] = i * (zb - zf);
-                let (rf, rb) = (self.load[a] - self.rf[a], -self.rb[a]);
-                r[b] = rf + rb;
-                r[b + 2] = i * (rb - rf);
+                let (x, y) = (zf + zb, i * (zb - zf));
+                z[b] = x;
+                z[b + 2] = y;
+                z_inf = z_inf.max(cabs1(x)).max(cabs1(y));
+                let (rf, rb) = (self.rf[a], self.rb[a]);
+                let (x, y) = (rf + rb, i * (rb - rf));
+                r[b] = x;
+                r[b + 2] = y;
+                r_inf = r_inf.max(cabs1(x)).max(cabs1(y));
+                r_sq += x.norm_sqr() + y.norm_sqr();
             }
         }
-        let k_norm = self.k.plane_inf_norm_cabs1();
-        let rn = inf_norm_cabs1(r);
-        let scale = k_norm * inf_norm_cabs1(q) + inf_norm_cabs1(f);
-        if rn.is_finite() && rn <= FAST_PATH_BACKWARD_ERROR * scale {
-            Some(Accepted {
-                k_norm,
-                residual: norm(r) / f_norm,
-                backward_error: rn / scale,
-            })
-        } else {
-            None
+        let scale = k_norm * q_inf + f_inf;
+        if !(r_inf.is_finite() && r_inf <= FAST_PATH_BACKWARD_ERROR * scale) {
+            return None;
         }
+        // The unscaled sum of squares unless it left the safe range.
+        let r_norm = if (1e-290..1e290).contains(&r_sq) {
+            r_sq.sqrt()
+        } else {
+            norm(r)
+        };
+        Some(Accepted {
+            k_norm,
+            q_inf,
+            z_inf,
+            residual: r_norm / f_norm,
+            backward_error: r_inf / scale,
+        })
     }
 
     /// The forward and backward circular components `(Zf, Zb)` of node `node`'s

@@ -35,6 +35,16 @@ fn cabs1(z: Complex64) -> f64 {
     z.re.abs() + z.im.abs()
 }
 
+/// `1 / z` for `z != 0` with `c = |re| + |im|`, scaled by `c` against overflow and underflow
+/// of the squared modulus.
+#[inline]
+fn reciprocal(z: Complex64, c: f64) -> Complex64 {
+    let s = 1.0 / c;
+    let (a, b) = (z.re * s, z.im * s);
+    let t = s / (a * a + b * b);
+    Complex64::new(a * t, -b * t)
+}
+
 /// A pivot (chain block or capacitance) that vanished to working precision.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct SplitPivotError;
@@ -83,8 +93,10 @@ impl ChainLu {
         }
     }
 
-    /// Factorises `a`; a pivot not above `tiny` (or not finite) is an error.
-    pub(crate) fn factor(&mut self, a: &WhirlChain, tiny: f64) -> Result<(), SplitPivotError> {
+    /// Factorises `a`; a pivot that is zero or not finite is an error. Tiny pivots are not
+    /// screened here: whatever they do to the solution, the caller accepts it only on the
+    /// backward error of the full system.
+    pub(crate) fn factor(&mut self, a: &WhirlChain) -> Result<(), SplitPivotError> {
         let n = self.f.len();
         debug_assert_eq!(a.nodes(), n);
         let mut s = a.diag[0];
@@ -92,14 +104,14 @@ impl ChainLu {
             let swap = cabs1(s[1][0]) > cabs1(s[0][0]);
             let (r0, r1) = if swap { (s[1], s[0]) } else { (s[0], s[1]) };
             let p0 = cabs1(r0[0]);
-            if !p0.is_finite() || p0 <= tiny {
+            if !p0.is_finite() || p0 == 0.0 {
                 return Err(SplitPivotError);
             }
-            let inv0 = Complex64::new(1.0, 0.0) / r0[0];
+            let inv0 = reciprocal(r0[0], p0);
             let l = r1[0] * inv0;
             let u11 = r1[1] - l * r0[1];
             let p1 = cabs1(u11);
-            if !p1.is_finite() || p1 <= tiny {
+            if !p1.is_finite() || p1 == 0.0 {
                 return Err(SplitPivotError);
             }
             let mut node = NodeLu {
@@ -107,7 +119,7 @@ impl ChainLu {
                 l,
                 inv0,
                 u01: r0[1],
-                inv1: Complex64::new(1.0, 0.0) / u11,
+                inv1: reciprocal(u11, p1),
                 x: [[ZERO; 2]; 2],
             };
             if i + 1 < n {
@@ -137,27 +149,95 @@ impl ChainLu {
     /// before `start` (a unit column starts at its node).
     pub(crate) fn solve(&self, a: &WhirlChain, b: &mut [Complex64], start: usize) {
         let n = self.f.len();
-        let (mut p0, mut p1) = (ZERO, ZERO);
-        for i in start..n {
-            let (mut w0, mut w1) = (b[2 * i], b[2 * i + 1]);
-            if i > start {
-                let lo = &a.lower[i - 1];
-                w0 -= p0 * lo[0][0] + p1 * lo[0][1];
-                w1 -= p0 * lo[1][0] + p1 * lo[1][1];
-            }
-            let (y0, y1) = self.f[i].apply(w0, w1);
-            b[2 * i] = y0;
-            b[2 * i + 1] = y1;
-            (p0, p1) = (y0, y1);
+        let (mut p0, mut p1) = self.f[start].apply(b[2 * start], b[2 * start + 1]);
+        b[2 * start] = p0;
+        b[2 * start + 1] = p1;
+        let rest = b[2 * start + 2..].chunks_exact_mut(2);
+        for ((bi, f), lo) in rest.zip(&self.f[start + 1..]).zip(&a.lower[start..]) {
+            let w0 = bi[0] - (p0 * lo[0][0] + p1 * lo[0][1]);
+            let w1 = bi[1] - (p0 * lo[1][0] + p1 * lo[1][1]);
+            (p0, p1) = f.apply(w0, w1);
+            bi[0] = p0;
+            bi[1] = p1;
         }
-        let (mut q0, mut q1) = (b[2 * n - 2], b[2 * n - 1]);
-        for i in (0..n - 1).rev() {
-            let x = &self.f[i].x;
-            let y0 = b[2 * i] - (x[0][0] * q0 + x[0][1] * q1);
-            let y1 = b[2 * i + 1] - (x[1][0] * q0 + x[1][1] * q1);
-            b[2 * i] = y0;
-            b[2 * i + 1] = y1;
+        let (mut q0, mut q1) = (p0, p1);
+        let head = b[..2 * n - 2].chunks_exact_mut(2).rev();
+        for (bi, f) in head.zip(self.f[..n - 1].iter().rev()) {
+            let x = &f.x;
+            let y0 = bi[0] - (x[0][0] * q0 + x[0][1] * q1);
+            let y1 = bi[1] - (x[1][0] * q0 + x[1][1] * q1);
             (q0, q1) = (y0, y1);
+            bi[0] = y0;
+            bi[1] = y1;
+        }
+    }
+
+    /// `A^-1 e` for the unit vector `e` on the translation of `node`, into `col` (whose old
+    /// contents are ignored): forward substitution starts at `node`, and back substitution
+    /// below it has no right-hand side left.
+    pub(crate) fn unit_column(&self, a: &WhirlChain, col: &mut [Complex64], node: usize) {
+        let n = self.f.len();
+        let (mut p0, mut p1) = self.f[node].apply(Complex64::new(1.0, 0.0), ZERO);
+        col[2 * node] = p0;
+        col[2 * node + 1] = p1;
+        let rest = col[2 * node + 2..].chunks_exact_mut(2);
+        for ((ci, f), lo) in rest.zip(&self.f[node + 1..]).zip(&a.lower[node..]) {
+            let w0 = -(p0 * lo[0][0] + p1 * lo[0][1]);
+            let w1 = -(p0 * lo[1][0] + p1 * lo[1][1]);
+            (p0, p1) = f.apply(w0, w1);
+            ci[0] = p0;
+            ci[1] = p1;
+        }
+        let (mut q0, mut q1) = (p0, p1);
+        let mid = col[2 * node..2 * n - 2].chunks_exact_mut(2).rev();
+        for (ci, f) in mid.zip(self.f[node..n - 1].iter().rev()) {
+            let x = &f.x;
+            let y0 = ci[0] - (x[0][0] * q0 + x[0][1] * q1);
+            let y1 = ci[1] - (x[1][0] * q0 + x[1][1] * q1);
+            (q0, q1) = (y0, y1);
+            ci[0] = y0;
+            ci[1] = y1;
+        }
+        let low = col[..2 * node].chunks_exact_mut(2).rev();
+        for (ci, f) in low.zip(self.f[..node].iter().rev()) {
+            let x = &f.x;
+            let y0 = -(x[0][0] * q0 + x[0][1] * q1);
+            let y1 = -(x[1][0] * q0 + x[1][1] * q1);
+            (q0, q1) = (y0, y1);
+            ci[0] = y0;
+            ci[1] = y1;
+        }
+    }
+
+    /// [`Self::solve`] from node 0 for two right-hand sides at once (one pass over the
+    /// factors), bit-identical to two single solves.
+    pub(crate) fn solve2(&self, a: &WhirlChain, b: &mut [Complex64], c: &mut [Complex64]) {
+        let n = self.f.len();
+        let (mut p0, mut p1) = self.f[0].apply(b[0], b[1]);
+        let (mut s0, mut s1) = self.f[0].apply(c[0], c[1]);
+        (b[0], b[1], c[0], c[1]) = (p0, p1, s0, s1);
+        let rest = b[2..].chunks_exact_mut(2).zip(c[2..].chunks_exact_mut(2));
+        for (((bi, ci), f), lo) in rest.zip(&self.f[1..]).zip(&a.lower) {
+            let w0 = bi[0] - (p0 * lo[0][0] + p1 * lo[0][1]);
+            let w1 = bi[1] - (p0 * lo[1][0] + p1 * lo[1][1]);
+            (p0, p1) = f.apply(w0, w1);
+            let v0 = ci[0] - (s0 * lo[0][0] + s1 * lo[0][1]);
+            let v1 = ci[1] - (s0 * lo[1][0] + s1 * lo[1][1]);
+            (s0, s1) = f.apply(v0, v1);
+            (bi[0], bi[1], ci[0], ci[1]) = (p0, p1, s0, s1);
+        }
+        let head = b[..2 * n - 2]
+            .chunks_exact_mut(2)
+            .rev()
+            .zip(c[..2 * n - 2].chunks_exact_mut(2).rev());
+        for ((bi, ci), f) in head.zip(self.f[..n - 1].iter().rev()) {
+            let x = &f.x;
+            let y0 = bi[0] - (x[0][0] * p0 + x[0][1] * p1);
+            let y1 = bi[1] - (x[1][0] * p0 + x[1][1] * p1);
+            let z0 = ci[0] - (x[0][0] * s0 + x[0][1] * s1);
+            let z1 = ci[1] - (x[1][0] * s0 + x[1][1] * s1);
+            (p0, p1, s0, s1) = (y0, y1, z0, z1);
+            (bi[0], bi[1], ci[0], ci[1]) = (y0, y1, z0, z1);
         }
     }
 }
@@ -196,22 +276,17 @@ impl SplitLu {
     /// Factorises both chains, solves for the coupling columns and factorises the
     /// capacitance matrix. Does not allocate.
     pub(crate) fn factor(&mut self, k: &SplitStiffness) -> Result<(), SplitPivotError> {
-        let tiny = 2.0 * f64::EPSILON * f64::EPSILON * k.max_abs_cabs1();
-        self.forward.factor(&k.forward, tiny)?;
-        self.backward.factor(&k.backward, tiny)?;
+        self.forward.factor(&k.forward)?;
+        self.backward.factor(&k.backward)?;
         let m = k.couplings.len();
         if m == 0 {
             return Ok(());
         }
         for (j, c) in k.couplings.iter().enumerate() {
-            for (col, lu, chain) in [
-                (&mut self.col_f[j], &self.forward, &k.forward),
-                (&mut self.col_b[j], &self.backward, &k.backward),
-            ] {
-                col.iter_mut().for_each(|z| *z = ZERO);
-                col[2 * c.node] = Complex64::new(1.0, 0.0);
-                lu.solve(chain, col, c.node);
-            }
+            self.forward
+                .unit_column(&k.forward, &mut self.col_f[j], c.node);
+            self.backward
+                .unit_column(&k.backward, &mut self.col_b[j], c.node);
         }
         let a = &mut self.cap;
         for r in 0..2 * m {
@@ -256,32 +331,9 @@ impl SplitLu {
         Ok(())
     }
 
-    /// Solves `K' (xf, xb) = (rf, rb)` in place with the last factorisation of `k`;
-    /// `backward_zero` says `rb = 0` (the unbalance load is purely forward), which saves the
-    /// backward chain solve. Does not allocate.
-    pub(crate) fn solve(
-        &self,
-        k: &SplitStiffness,
-        xf: &mut [Complex64],
-        xb: &mut [Complex64],
-        backward_zero: bool,
-    ) {
-        self.forward.solve(&k.forward, xf, 0);
-        if backward_zero {
-            xb.iter_mut().for_each(|z| *z = ZERO);
-        } else {
-            self.backward.solve(&k.backward, xb, 0);
-        }
-        let m = k.couplings.len();
-        if m == 0 {
-            return;
-        }
+    /// `s = M^-1 rhs` with the capacitance LU (`2m` entries used).
+    fn capacitance_solve(&self, m: usize, rhs: &[Complex64; CAP]) -> [Complex64; CAP] {
         let size = 2 * m;
-        let mut rhs = [ZERO; CAP];
-        for (j, c) in k.couplings.iter().enumerate() {
-            rhs[j] = xf[2 * c.node];
-            rhs[m + j] = xb[2 * c.node];
-        }
         let a = &self.cap;
         let mut s = [ZERO; CAP];
         for r in 0..size {
@@ -298,15 +350,55 @@ impl SplitLu {
             }
             s[r] = acc / a[r][r];
         }
+        s
+    }
+
+    /// With the last factorisation of `k`, solves in place `K' (qf, qb) = (load, 0)` (`qf`
+    /// holds the load on entry, `qb` is written: the unbalance load is purely forward, so the
+    /// backward chain has nothing to solve for it) and `K' (zf, zb) = (pf, pb)` (the probe).
+    /// Does not allocate.
+    pub(crate) fn solve_load_and_probe(
+        &self,
+        k: &SplitStiffness,
+        qf: &mut [Complex64],
+        qb: &mut [Complex64],
+        zf: &mut [Complex64],
+        zb: &mut [Complex64],
+    ) {
+        self.forward.solve2(&k.forward, qf, zf);
+        self.backward.solve(&k.backward, zb, 0);
+        let m = k.couplings.len();
+        if m == 0 {
+            qb.iter_mut().for_each(|z| *z = ZERO);
+            return;
+        }
+        let (mut rq, mut rz) = ([ZERO; CAP], [ZERO; CAP]);
         for (j, c) in k.couplings.iter().enumerate() {
-            let (v, u) = (s[j], s[m + j]);
-            let wf = c.fg * u;
-            for (x, col) in xf.iter_mut().zip(&self.col_f[j]) {
-                *x -= wf * *col;
+            rq[j] = qf[2 * c.node];
+            rz[j] = zf[2 * c.node];
+            rz[m + j] = zb[2 * c.node];
+        }
+        let (sq, sz) = (
+            self.capacitance_solve(m, &rq),
+            self.capacitance_solve(m, &rz),
+        );
+        for (j, c) in k.couplings.iter().enumerate() {
+            let (wq, wz) = (c.fg * sq[m + j], c.fg * sz[m + j]);
+            for ((x, y), col) in qf.iter_mut().zip(zf.iter_mut()).zip(&self.col_f[j]) {
+                *x -= wq * *col;
+                *y -= wz * *col;
             }
-            let wb = c.gf * v;
-            for (x, col) in xb.iter_mut().zip(&self.col_b[j]) {
-                *x -= wb * *col;
+            let (wq, wz) = (c.gf * sq[j], c.gf * sz[j]);
+            if j == 0 {
+                for ((x, y), col) in qb.iter_mut().zip(zb.iter_mut()).zip(&self.col_b[j]) {
+                    *x = -(wq * *col);
+                    *y -= wz * *col;
+                }
+            } else {
+                for ((x, y), col) in qb.iter_mut().zip(zb.iter_mut()).zip(&self.col_b[j]) {
+                    *x -= wq * *col;
+                    *y -= wz * *col;
+                }
             }
         }
     }
