@@ -144,45 +144,22 @@ impl SplitPath {
             &mut self.rf,
             &mut self.rb,
         );
-        // Back to the plane: X = f + g, Y = -i f + i g = i (g - f). The residual mapped so is
+        // Back to the plane (`to_plane`): X = f + g, Y = -i f + i g = i (g - f). The residual mapped so is
         // `F - K q` of the assembled plane system up to the rounding of K's entries (K' is
         // assembled from the same `Kf`, `Kb` as K, so `T K' T^-1 = K + O(eps |K|)`), and
         // `T / sqrt(2)` is unitary: the acceptance below, in the plane norms of the other
         // paths, judges the ORIGINAL system.
-        let i = Complex64::i();
-        let cabs1 = |z: Complex64| z.re.abs() + z.im.abs();
-        let (mut q_inf, mut z_inf, mut r_inf, mut r_sq) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-        for node in 0..self.k.nodes() {
-            for d in 0..2 {
-                let (a, b) = (2 * node + d, 4 * node + d);
-                let (qf, qb) = (self.qf[a], self.qb[a]);
-                let (x, y) = (qf + qb, i * (qb - qf));
-                q[b] = x;
-                q[b + 2] = y;
-                q_inf = q_inf.max(cabs1(x)).max(cabs1(y));
-                let (zf, zb) = (self.zf[a], self.zb[a]);
-                let (x, y) = (zf + zb, i * (zb - zf));
-                z[b] = x;
-                z[b + 2] = y;
-                z_inf = z_inf.max(cabs1(x)).max(cabs1(y));
-                let (rf, rb) = (self.rf[a], self.rb[a]);
-                let (x, y) = (rf + rb, i * (rb - rf));
-                r[b] = x;
-                r[b + 2] = y;
-                r_inf = r_inf.max(cabs1(x)).max(cabs1(y));
-                r_sq += x.norm_sqr() + y.norm_sqr();
-            }
-        }
+        let (q_inf, _) = to_plane(&self.qf, &self.qb, q);
+        let (z_inf, z_sum) = to_plane(&self.zf, &self.zb, z);
+        let (r_inf, r_sum) = to_plane(&self.rf, &self.rb, r);
+        // A NaN is not a maximum: it fails the checks through the sums.
+        let z_inf = if z_sum.is_finite() { z_inf } else { f64::NAN };
+        let r_inf = if r_sum.is_finite() { r_inf } else { f64::NAN };
         let scale = k_norm * q_inf + f_inf;
         if !(r_inf.is_finite() && r_inf <= FAST_PATH_BACKWARD_ERROR * scale) {
             return None;
         }
-        // The unscaled sum of squares unless it left the safe range.
-        let r_norm = if (1e-290..1e290).contains(&r_sq) {
-            r_sq.sqrt()
-        } else {
-            norm(r)
-        };
+        let r_norm = norm(r);
         Some(Accepted {
             k_norm,
             q_inf,
@@ -197,4 +174,27 @@ impl SplitPath {
     pub(crate) fn circular(&self, node: usize) -> (Complex64, Complex64) {
         (self.qf[2 * node], self.qb[2 * node].conj())
     }
+}
+
+/// Writes the plane vector `(X, a, Y, b)` a node of the circular pair `(f, g)` (`X = f + g`,
+/// `Y = -i f + i g = i (g - f)`, likewise for the slopes) into `out` and returns its
+/// `|re| + |im|` infinity norm and the sum of those moduli (not finite iff an entry is not).
+fn to_plane(f: &[Complex64], g: &[Complex64], out: &mut [Complex64]) -> (f64, f64) {
+    let i = Complex64::i();
+    let (mut max, mut sum) = (0.0f64, 0.0f64);
+    let pairs = f.chunks_exact(2).zip(g.chunks_exact(2));
+    for ((f, g), o) in pairs.zip(out.chunks_exact_mut(4)) {
+        for d in 0..2 {
+            let (x, y) = (f[d] + g[d], i * (g[d] - f[d]));
+            o[d] = x;
+            o[d + 2] = y;
+            let (a, b) = (x.re.abs() + x.im.abs(), y.re.abs() + y.im.abs());
+            sum += a + b;
+            let m = if a > b { a } else { b };
+            if m > max {
+                max = m;
+            }
+        }
+    }
+    (max, sum)
 }
