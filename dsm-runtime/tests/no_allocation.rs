@@ -119,7 +119,7 @@ fn check(r: &Rotor, form_expected: Form) {
         acc += sw.solve(w).unwrap().nodes[2].orbit.major;
     }
     let fast = allocations() - before;
-    // The real-plane form's first path (forward/backward coordinates) took every point.
+    // The first path of either form (forward/backward chains) took every point.
     assert_eq!(
         sw.split_misses(),
         misses_before,

@@ -167,6 +167,23 @@ fn point_terms_complex(rotor: &Rotor, lambda: f64, omega: f64, a: &mut BlockTrid
     apply_supports::<2, ComplexForm>(rotor, a);
 }
 
+/// As [`assemble_complex_cached`] with `cache` already evaluated in the complex form at
+/// `(lambda, omega)` and the rotor already validated (the response solver's fallback after
+/// its forward-chain path, which evaluated the same cache). Does not allocate.
+pub(crate) fn assemble_complex_from_evaluated(
+    rotor: &Rotor,
+    lambda: f64,
+    omega: f64,
+    cache: &ElementCache,
+    a: &mut BlockTridiagonal<2>,
+) {
+    a.set_zero();
+    for e in 0..rotor.elements.len() {
+        scatter_complex(a, e, cache.forward(e));
+    }
+    point_terms_complex(rotor, lambda, omega, a);
+}
+
 /// Assembles the real-plane (4 DOFs `(X, a, Y, b)` a node) matrix at whirl `lambda` [rad/s]
 /// and spin `omega` [rad/s] into `a`, which must have `rotor.node_count()` nodes. Valid for
 /// any bearings. Does not allocate.

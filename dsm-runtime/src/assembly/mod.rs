@@ -15,7 +15,8 @@ mod inertia;
 mod whirl_split;
 
 pub(crate) use assemble::{
-    apply_supports, assemble_plane_from_evaluated, scatter_plane, PLANE_LEFT, PLANE_RIGHT,
+    apply_supports, assemble_complex_from_evaluated, assemble_plane_from_evaluated, scatter_plane,
+    PLANE_LEFT, PLANE_RIGHT,
 };
 pub use assemble::{
     assemble_complex, assemble_complex_cached, assemble_plane, assemble_plane_cached, is_fixed,

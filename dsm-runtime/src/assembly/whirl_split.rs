@@ -255,6 +255,89 @@ impl SplitStiffness {
         }
     }
 
+    /// Assembles the forward chain alone at whirl `lambda` [rad/s] and spin `omega` [rad/s]
+    /// from `cache` evaluated in the COMPLEX form there (forward matrices only): for a rotor
+    /// with isotropic bearings this is exactly the complex-form matrix (DOFs `(Z, Psi)`), since
+    /// an isotropic bearing's forward entry is `(kxx - i kxy) + i lambda (cxx - i cxy)`.
+    /// Does not allocate.
+    pub(crate) fn assemble_forward(
+        &mut self,
+        rotor: &Rotor,
+        lambda: f64,
+        omega: f64,
+        cache: &ElementCache,
+    ) {
+        self.forward.fill(|e| cache.forward(e));
+        let i = Complex64::i();
+        for d in &rotor.disks {
+            let f = &mut self.forward.diag[d.node];
+            f[0][0] += -d.mass * lambda * lambda;
+            f[1][1] += -d.jd * lambda * lambda + d.ip * omega * lambda;
+        }
+        for br in &rotor.bearings {
+            let c = br.at(omega);
+            let bxx = Complex64::new(c.kxx, lambda * c.cxx);
+            let bxy = Complex64::new(c.kxy, lambda * c.cxy);
+            let byx = Complex64::new(c.kyx, lambda * c.cyx);
+            let byy = Complex64::new(c.kyy, lambda * c.cyy);
+            self.forward.diag[br.node][0][0] += 0.5 * ((bxx + byy) - i * (bxy - byx));
+        }
+        for s in &rotor.supports {
+            let locals: &[usize] = match s.kind {
+                SupportKind::Pinned => &[0],
+                SupportKind::Clamped => &[0, 1],
+            };
+            for &l in locals {
+                self.forward.eliminate_dof(s.node, l);
+            }
+        }
+    }
+
+    /// The forward chain's residual `r = load - A_f q` and, in the same pass, its own
+    /// `||A_f||_inf` with `|re| + |im|` entries (returned): the complex form's norm.
+    pub(crate) fn forward_residual(
+        &self,
+        load: &[Complex64],
+        q: &[Complex64],
+        r: &mut [Complex64],
+    ) -> f64 {
+        let f = &self.forward;
+        let n = f.diag.len();
+        let mut best = 0.0f64;
+        for i in 0..n {
+            let d = &f.diag[i];
+            let (x0, x1) = (q[2 * i], q[2 * i + 1]);
+            let mut s = [d[0][0] * x0 + d[0][1] * x1, d[1][0] * x0 + d[1][1] * x1];
+            let mut row = [0.0f64; 2];
+            for (rr, dr) in row.iter_mut().zip(d) {
+                *rr = dr[0].re.abs() + dr[0].im.abs() + dr[1].re.abs() + dr[1].im.abs();
+            }
+            if i + 1 < n {
+                let u = &f.upper[i];
+                let (x0, x1) = (q[2 * i + 2], q[2 * i + 3]);
+                for r in 0..2 {
+                    s[r] += x0 * u[r][0] + x1 * u[r][1];
+                    row[r] += u[r][0].abs() + u[r][1].abs();
+                }
+            }
+            if i > 0 {
+                let l = &f.lower[i - 1];
+                let (x0, x1) = (q[2 * i - 2], q[2 * i - 1]);
+                for r in 0..2 {
+                    s[r] += x0 * l[r][0] + x1 * l[r][1];
+                    row[r] += l[r][0].abs() + l[r][1].abs();
+                }
+            }
+            r[2 * i] = load[2 * i] - s[0];
+            r[2 * i + 1] = load[2 * i + 1] - s[1];
+            let m = row[0].max(row[1]);
+            if m > best {
+                best = m;
+            }
+        }
+        best
+    }
+
     /// `(yf, yb) = K' (xf, xb)` (flat vectors of length `2 nodes` each).
     #[cfg(test)]
     pub(crate) fn mul_vec(

@@ -3,11 +3,12 @@
 
 use super::band_lu::{BandLu, LuError};
 use super::block_lu::BlockLu;
-use super::response_split::SplitPath;
+use super::response_split::{ForwardPath, SplitPath};
 use super::unbalance::{unbalance_loads_complex, unbalance_loads_plane};
 use crate::assembly::{
-    assemble_complex_cached, assemble_plane_cached, assemble_plane_from_evaluated, is_fixed,
-    AssemblyError, BlockTridiagonal, ComplexForm, ElementCache, Form, PlaneForm,
+    assemble_complex_cached, assemble_complex_from_evaluated, assemble_plane_cached,
+    assemble_plane_from_evaluated, is_fixed, AssemblyError, BlockTridiagonal, ComplexForm,
+    ElementCache, Form, PlaneForm,
 };
 use crate::model::{Rotor, RotorError};
 use crate::results::{response_in_element, InteriorError, NodeResponse};
@@ -358,7 +359,9 @@ pub(super) fn norm(v: &[Complex64]) -> f64 {
 
 #[derive(Debug, Clone)]
 enum Engine {
-    Complex(Box<Workspace<2>>),
+    /// The complex workspace (fallbacks and their storage) and the forward-chain path tried
+    /// first (`None` only in the tests' reference sweepers).
+    Complex(Box<Workspace<2>>, Option<Box<ForwardPath>>),
     /// The plane workspace (fallbacks and their storage) and the forward/backward path
     /// tried first (`None`: too many anisotropic bearings for it).
     Plane(Box<Workspace<4>>, Option<Box<SplitPath>>),
@@ -397,9 +400,12 @@ impl<'r> Sweeper<'r> {
     fn build(rotor: &'r Rotor, form: Form) -> Self {
         let nodes = rotor.node_count();
         let engine = match form {
-            Form::Complex => Engine::Complex(Box::new(Workspace::new(nodes, |i| {
-                is_fixed::<2, ComplexForm>(rotor, i / 2, i % 2)
-            }))),
+            Form::Complex => Engine::Complex(
+                Box::new(Workspace::new(nodes, |i| {
+                    is_fixed::<2, ComplexForm>(rotor, i / 2, i % 2)
+                })),
+                Some(Box::new(ForwardPath::new(rotor))),
+            ),
             Form::RealPlane => {
                 let w = Workspace::new(nodes, |i| is_fixed::<4, PlaneForm>(rotor, i / 4, i % 4));
                 let split = SplitPath::new(rotor, &w.probe).map(Box::new);
@@ -425,8 +431,9 @@ impl<'r> Sweeper<'r> {
     /// (block LU, banded LU): the reference of the tests.
     #[cfg(test)]
     pub(crate) fn without_split_path(mut self) -> Self {
-        if let Engine::Plane(_, split) = &mut self.engine {
-            *split = None;
+        match &mut self.engine {
+            Engine::Plane(_, split) => *split = None,
+            Engine::Complex(_, chain) => *chain = None,
         }
         self
     }
@@ -445,17 +452,19 @@ impl<'r> Sweeper<'r> {
     /// so that the banded LU with refinement took over (a diagnostic of the solver path).
     pub fn fallback_points(&self) -> usize {
         match &self.engine {
-            Engine::Complex(w) => w.fallbacks,
+            Engine::Complex(w, _) => w.fallbacks,
             Engine::Plane(w, _) => w.fallbacks,
         }
     }
 
-    /// How many points since construction the forward/backward solve of the real-plane
-    /// form did not accept, so that the plane-form block LU (and, if needed, the banded LU)
-    /// took over (a diagnostic of the solver path; 0 in the complex form).
+    /// How many points since construction the first path did not accept (the forward/backward
+    /// chains of the real-plane form, the forward chain of the complex form), so that the
+    /// general block LU (and, if needed, the banded LU) took over (a diagnostic of the solver
+    /// path).
     pub fn split_misses(&self) -> usize {
         match &self.engine {
             Engine::Plane(_, Some(s)) => s.misses,
+            Engine::Complex(_, Some(s)) => s.misses,
             _ => 0,
         }
     }
@@ -469,7 +478,48 @@ impl<'r> Sweeper<'r> {
         let rotor = self.rotor;
         let assembly = |source| ResponseError::Assembly { speed, source };
         let (residual, backward_error) = match &mut self.engine {
-            Engine::Complex(w) => {
+            Engine::Complex(w, Some(chain)) => {
+                let (load, fnorm, f_inf) = chain.load(rotor, speed);
+                w.f.copy_from_slice(load);
+                if fnorm > 0.0 {
+                    self.elements
+                        .evaluate_complex(speed, speed)
+                        .map_err(assembly)?;
+                    if let Some(a) = chain.try_solve(
+                        rotor,
+                        speed,
+                        &self.elements,
+                        fnorm,
+                        f_inf,
+                        &w.probe,
+                        &mut w.q,
+                        &mut w.z,
+                    ) {
+                        let res = w.check(
+                            speed,
+                            a.k_norm,
+                            f_inf,
+                            a.q_inf,
+                            a.z_inf,
+                            (a.residual, a.backward_error),
+                        )?;
+                        for (n, out) in self.response.nodes.iter_mut().enumerate() {
+                            *out = NodeResponse::from_complex(n, w.q[2 * n], w.q[2 * n + 1]);
+                        }
+                        self.response.speed = speed;
+                        self.response.residual = res.0;
+                        self.response.backward_error = res.1;
+                        return Ok(&self.response);
+                    }
+                    assemble_complex_from_evaluated(rotor, speed, speed, &self.elements, &mut w.k);
+                }
+                let res = w.solve(speed, fnorm)?;
+                for (n, out) in self.response.nodes.iter_mut().enumerate() {
+                    *out = NodeResponse::from_complex(n, w.q[2 * n], w.q[2 * n + 1]);
+                }
+                res
+            }
+            Engine::Complex(w, None) => {
                 unbalance_loads_complex(rotor, speed, &mut w.f);
                 let fnorm = norm(&w.f);
                 if fnorm > 0.0 {

@@ -3,7 +3,7 @@
 //! the ORIGINAL plane system.
 
 use super::response::{inf_norm_cabs1, norm, FAST_PATH_BACKWARD_ERROR};
-use super::split_lu::SplitLu;
+use super::split_lu::{ChainLu, SplitLu};
 use super::unbalance::unbalance_loads_complex;
 use crate::assembly::{ElementCache, SplitStiffness};
 use crate::model::Rotor;
@@ -194,6 +194,114 @@ fn to_plane(f: &[Complex64], g: &[Complex64], out: &mut [Complex64]) -> (f64, f6
             if m > max {
                 max = m;
             }
+        }
+    }
+    (max, sum)
+}
+
+/// The complex form's (isotropic bearings) first path: its matrix IS the forward chain of
+/// [`SplitStiffness`] (real element blocks between nodes), solved by the chain block LU; the
+/// general complex 2x2 block LU and the banded LU stay as fallbacks.
+#[derive(Debug, Clone)]
+pub(crate) struct ForwardPath {
+    k: SplitStiffness,
+    lu: ChainLu,
+    /// The complex-form load (`(Z, Psi)` a node) and residual.
+    load: Vec<Complex64>,
+    r: Vec<Complex64>,
+    /// Points whose solve this path did not accept.
+    pub(crate) misses: usize,
+}
+
+impl ForwardPath {
+    /// For a rotor with isotropic bearings only.
+    pub(crate) fn new(rotor: &Rotor) -> Self {
+        let k = SplitStiffness::new(rotor);
+        let n = rotor.node_count();
+        ForwardPath {
+            lu: ChainLu::new(k.nodes()),
+            k,
+            load: vec![ZERO; 2 * n],
+            r: vec![ZERO; 2 * n],
+            misses: 0,
+        }
+    }
+
+    /// The complex-form load at spin `speed` [rad/s], with its 2-norm and `|re| + |im|`
+    /// infinity norm.
+    pub(crate) fn load(&mut self, rotor: &Rotor, speed: f64) -> (&[Complex64], f64, f64) {
+        unbalance_loads_complex(rotor, speed, &mut self.load);
+        let (n2, ni) = (norm(&self.load), inf_norm_cabs1(&self.load));
+        (&self.load, n2, ni)
+    }
+
+    /// Solves the complex form at spin = whirl `speed` [rad/s] (after [`Self::load`]) with
+    /// `cache` evaluated in the complex form there: `q` gets the response, `z` the probe's
+    /// solution (`probe` in, `2 nodes` entries each). `None` (counted) when a pivot vanished
+    /// or the backward error is not at rounding level.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn try_solve(
+        &mut self,
+        rotor: &Rotor,
+        speed: f64,
+        cache: &ElementCache,
+        f_norm: f64,
+        f_inf: f64,
+        probe: &[Complex64],
+        q: &mut [Complex64],
+        z: &mut [Complex64],
+    ) -> Option<Accepted> {
+        let accepted = self.solve_and_check(rotor, speed, cache, f_norm, f_inf, probe, q, z);
+        if accepted.is_none() {
+            self.misses += 1;
+        }
+        accepted
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn solve_and_check(
+        &mut self,
+        rotor: &Rotor,
+        speed: f64,
+        cache: &ElementCache,
+        f_norm: f64,
+        f_inf: f64,
+        probe: &[Complex64],
+        q: &mut [Complex64],
+        z: &mut [Complex64],
+    ) -> Option<Accepted> {
+        self.k.assemble_forward(rotor, speed, speed, cache);
+        self.lu.factor(&self.k.forward).ok()?;
+        q.copy_from_slice(&self.load);
+        z.copy_from_slice(probe);
+        self.lu.solve2(&self.k.forward, q, z);
+        let k_norm = self.k.forward_residual(&self.load, q, &mut self.r);
+        let (q_inf, _) = max_and_sum(q);
+        let (z_inf, z_sum) = max_and_sum(z);
+        let (r_inf, r_sum) = max_and_sum(&self.r);
+        let z_inf = if z_sum.is_finite() { z_inf } else { f64::NAN };
+        let scale = k_norm * q_inf + f_inf;
+        if !(r_sum.is_finite() && r_inf <= FAST_PATH_BACKWARD_ERROR * scale) {
+            return None;
+        }
+        Some(Accepted {
+            k_norm,
+            q_inf,
+            z_inf,
+            residual: norm(&self.r) / f_norm,
+            backward_error: r_inf / scale,
+        })
+    }
+}
+
+/// The `|re| + |im|` infinity norm of `v` and the sum of those moduli.
+fn max_and_sum(v: &[Complex64]) -> (f64, f64) {
+    let (mut max, mut sum) = (0.0f64, 0.0f64);
+    for z in v {
+        let a = z.re.abs() + z.im.abs();
+        sum += a;
+        if a > max {
+            max = a;
         }
     }
     (max, sum)

@@ -329,3 +329,26 @@ fn forward_backward_path_agrees_with_the_plane_form() {
     assert_eq!(split.split_misses(), 0);
     assert_eq!(plane.split_misses(), 0);
 }
+
+/// The complex form's forward-chain path gives the general complex block LU's answer and is
+/// accepted at every point.
+#[test]
+fn forward_chain_path_agrees_with_the_complex_block_lu() {
+    let r = test_rotor(isotropic_damped(), BeamTheory::Timoshenko);
+    let mut chain = Sweeper::new(&r).unwrap();
+    assert_eq!(chain.form(), Form::Complex);
+    let mut reference = Sweeper::new(&r).unwrap().without_split_path();
+    for k in 0..300 {
+        let w = 20.0 + 31.7 * k as f64;
+        let a = chain.solve(w).unwrap().clone();
+        let b = reference.solve(w).unwrap();
+        let scale = b.nodes.iter().fold(0.0f64, |m, n| m.max(n.orbit.major));
+        for (x, y) in a.nodes.iter().zip(&b.nodes) {
+            for (u, v) in x.plane_dofs().iter().zip(y.plane_dofs()) {
+                assert!((u - v).norm() <= 1e-9 * scale, "{w}");
+            }
+        }
+        assert!(a.backward_error < 1e-15, "{w}: {}", a.backward_error);
+    }
+    assert_eq!(chain.split_misses(), 0);
+}
