@@ -3,10 +3,12 @@
 
 use super::band_lu::{BandLu, LuError};
 use super::block_lu::BlockLu;
+use super::response_split::{ForwardPath, SplitPath};
 use super::unbalance::{unbalance_loads_complex, unbalance_loads_plane};
 use crate::assembly::{
-    assemble_complex_cached, assemble_plane_cached, is_fixed, AssemblyError, BlockTridiagonal,
-    ComplexForm, ElementCache, Form, PlaneForm,
+    assemble_complex_cached, assemble_complex_from_evaluated, assemble_plane_cached,
+    assemble_plane_from_evaluated, is_fixed, AssemblyError, BlockTridiagonal, ComplexForm,
+    ElementCache, Form, PlaneForm,
 };
 use crate::model::{Rotor, RotorError};
 use crate::results::{response_in_element, InteriorError, NodeResponse};
@@ -146,6 +148,7 @@ struct Workspace<const N: usize> {
     /// A fixed pseudo-random right-hand side (zero on rigidly supported DOFs) and its
     /// solution, for the condition estimate `||K|| ||K^-1 probe|| / ||probe||`.
     probe: Vec<Complex64>,
+    probe_inf: f64,
     z: Vec<Complex64>,
 }
 
@@ -155,7 +158,7 @@ impl<const N: usize> Workspace<N> {
         // Entries of modulus ~1 with scattered phases: a null vector of K is never orthogonal
         // to it in practice, so `K^-1 probe` grows like `1 / sigma_min` near a singularity.
         let mut seed = 0x2545_F491_4F6C_DD1Du64;
-        let probe = (0..N * nodes)
+        let probe: Vec<Complex64> = (0..N * nodes)
             .map(|i| {
                 seed = seed
                     .wrapping_mul(6364136223846793005)
@@ -176,6 +179,7 @@ impl<const N: usize> Workspace<N> {
             q: z.clone(),
             r: z.clone(),
             fallbacks: 0,
+            probe_inf: inf_norm_cabs1(&probe),
             probe,
             z,
         }
@@ -185,12 +189,11 @@ impl<const N: usize> Workspace<N> {
     /// solved probe in `z`: a lower bound of the condition number within a factor ~2, and
     /// within a modest factor of it (the probe's component along the smallest singular
     /// vector is ~1 / sqrt(dofs)).
-    fn condition_estimate(&self, k_norm: f64) -> f64 {
-        let p = inf_norm_cabs1(&self.probe);
-        if p == 0.0 {
+    fn condition_estimate(&self, k_norm: f64, z_inf: f64) -> f64 {
+        if self.probe_inf == 0.0 {
             return 1.0;
         }
-        k_norm * inf_norm_cabs1(&self.z) / p
+        k_norm * z_inf / self.probe_inf
     }
 
     /// Solves `K q = f` (with `k` and `f` filled; `fnorm = ||f||_2`) and returns the relative
@@ -207,14 +210,30 @@ impl<const N: usize> Workspace<N> {
         // Both norms serve the fast path's acceptance and the condition estimate.
         let k_norm = self.k.inf_norm_cabs1();
         let f_inf = inf_norm_cabs1(&self.f);
-        let (residual, backward_error) = self.solve_unchecked(speed, fnorm, k_norm, f_inf)?;
+        let solved = self.solve_unchecked(speed, fnorm, k_norm, f_inf)?;
+        let (q_inf, z_inf) = (inf_norm_cabs1(&self.q), inf_norm_cabs1(&self.z));
+        self.check(speed, k_norm, f_inf, q_inf, z_inf, solved)
+    }
+
+    /// The checks on a solve (`k_norm`, `f_inf`, `q_inf`, `z_inf` the `|re| + |im|` infinity
+    /// norms of `K`, `f`, the response and the probe's solution; `(residual,
+    /// backward_error)` of the solve).
+    fn check(
+        &self,
+        speed: f64,
+        k_norm: f64,
+        f_inf: f64,
+        q_inf: f64,
+        z_inf: f64,
+        (residual, backward_error): (f64, f64),
+    ) -> Result<(f64, f64), ResponseError> {
         if f_inf > 0.0 {
             // Both the probe's and the load's amplification: the load's alone misses a
             // singular K whose null vector the load happens not to excite (the response
             // is then not unique, its mode component set by rounding).
             let condition = self
-                .condition_estimate(k_norm)
-                .max(k_norm * inf_norm_cabs1(&self.q) / f_inf);
+                .condition_estimate(k_norm, z_inf)
+                .max(k_norm * q_inf / f_inf);
             // NaN fails too.
             if condition.is_nan() || condition > MAX_CONDITION {
                 return Err(ResponseError::NearlySingular { speed, condition });
@@ -312,13 +331,13 @@ const MAX_REFINEMENTS: usize = 3;
 
 /// Largest normwise backward error (in units of the data) the block LU may leave; above it
 /// the banded LU with refinement takes over. A backward-stable solve gives a few `eps`.
-const FAST_PATH_BACKWARD_ERROR: f64 = 64.0 * f64::EPSILON;
+pub(super) const FAST_PATH_BACKWARD_ERROR: f64 = 64.0 * f64::EPSILON;
 
-fn inf_norm_cabs1(v: &[Complex64]) -> f64 {
+pub(super) fn inf_norm_cabs1(v: &[Complex64]) -> f64 {
     v.iter().fold(0.0f64, |m, z| m.max(z.re.abs() + z.im.abs()))
 }
 
-fn norm(v: &[Complex64]) -> f64 {
+pub(super) fn norm(v: &[Complex64]) -> f64 {
     // Scaled by the largest component against overflow of the squares for huge amplitudes
     // (no `hypot` a entry: this runs several times a point).
     let m = v
@@ -340,8 +359,12 @@ fn norm(v: &[Complex64]) -> f64 {
 
 #[derive(Debug, Clone)]
 enum Engine {
-    Complex(Box<Workspace<2>>),
-    Plane(Box<Workspace<4>>),
+    /// The complex workspace (fallbacks and their storage) and the forward-chain path tried
+    /// first (`None` only in the tests' reference sweepers).
+    Complex(Box<Workspace<2>>, Option<Box<ForwardPath>>),
+    /// The plane workspace (fallbacks and their storage) and the forward/backward path
+    /// tried first (`None`: too many anisotropic bearings for it).
+    Plane(Box<Workspace<4>>, Option<Box<SplitPath>>),
 }
 
 /// A reusable unbalance-response solver for one rotor: all storage is allocated in
@@ -377,12 +400,17 @@ impl<'r> Sweeper<'r> {
     fn build(rotor: &'r Rotor, form: Form) -> Self {
         let nodes = rotor.node_count();
         let engine = match form {
-            Form::Complex => Engine::Complex(Box::new(Workspace::new(nodes, |i| {
-                is_fixed::<2, ComplexForm>(rotor, i / 2, i % 2)
-            }))),
-            Form::RealPlane => Engine::Plane(Box::new(Workspace::new(nodes, |i| {
-                is_fixed::<4, PlaneForm>(rotor, i / 4, i % 4)
-            }))),
+            Form::Complex => Engine::Complex(
+                Box::new(Workspace::new(nodes, |i| {
+                    is_fixed::<2, ComplexForm>(rotor, i / 2, i % 2)
+                })),
+                Some(Box::new(ForwardPath::new(rotor))),
+            ),
+            Form::RealPlane => {
+                let w = Workspace::new(nodes, |i| is_fixed::<4, PlaneForm>(rotor, i / 4, i % 4));
+                let split = SplitPath::new(rotor, &w.probe).map(Box::new);
+                Engine::Plane(Box::new(w), split)
+            }
         };
         let response = Response {
             speed: 0.0,
@@ -399,6 +427,17 @@ impl<'r> Sweeper<'r> {
         }
     }
 
+    /// Drops the forward/backward path, so that the real-plane form solves as before it
+    /// (block LU, banded LU): the reference of the tests.
+    #[cfg(test)]
+    pub(crate) fn without_split_path(mut self) -> Self {
+        match &mut self.engine {
+            Engine::Plane(_, split) => *split = None,
+            Engine::Complex(_, chain) => *chain = None,
+        }
+        self
+    }
+
     /// The rotor.
     pub fn rotor(&self) -> &'r Rotor {
         self.rotor
@@ -413,8 +452,20 @@ impl<'r> Sweeper<'r> {
     /// so that the banded LU with refinement took over (a diagnostic of the solver path).
     pub fn fallback_points(&self) -> usize {
         match &self.engine {
-            Engine::Complex(w) => w.fallbacks,
-            Engine::Plane(w) => w.fallbacks,
+            Engine::Complex(w, _) => w.fallbacks,
+            Engine::Plane(w, _) => w.fallbacks,
+        }
+    }
+
+    /// How many points since construction the first path did not accept (the forward/backward
+    /// chains of the real-plane form, the forward chain of the complex form), so that the
+    /// general block LU (and, if needed, the banded LU) took over (a diagnostic of the solver
+    /// path).
+    pub fn split_misses(&self) -> usize {
+        match &self.engine {
+            Engine::Plane(_, Some(s)) => s.misses,
+            Engine::Complex(_, Some(s)) => s.misses,
+            _ => 0,
         }
     }
 
@@ -427,7 +478,48 @@ impl<'r> Sweeper<'r> {
         let rotor = self.rotor;
         let assembly = |source| ResponseError::Assembly { speed, source };
         let (residual, backward_error) = match &mut self.engine {
-            Engine::Complex(w) => {
+            Engine::Complex(w, Some(chain)) => {
+                let (load, fnorm, f_inf) = chain.load(rotor, speed);
+                w.f.copy_from_slice(load);
+                if fnorm > 0.0 {
+                    self.elements
+                        .evaluate_complex(speed, speed)
+                        .map_err(assembly)?;
+                    if let Some(a) = chain.try_solve(
+                        rotor,
+                        speed,
+                        &self.elements,
+                        fnorm,
+                        f_inf,
+                        &w.probe,
+                        &mut w.q,
+                        &mut w.z,
+                    ) {
+                        let res = w.check(
+                            speed,
+                            a.k_norm,
+                            f_inf,
+                            a.q_inf,
+                            a.z_inf,
+                            (a.residual, a.backward_error),
+                        )?;
+                        for (n, out) in self.response.nodes.iter_mut().enumerate() {
+                            *out = NodeResponse::from_complex(n, w.q[2 * n], w.q[2 * n + 1]);
+                        }
+                        self.response.speed = speed;
+                        self.response.residual = res.0;
+                        self.response.backward_error = res.1;
+                        return Ok(&self.response);
+                    }
+                    assemble_complex_from_evaluated(rotor, speed, speed, &self.elements, &mut w.k);
+                }
+                let res = w.solve(speed, fnorm)?;
+                for (n, out) in self.response.nodes.iter_mut().enumerate() {
+                    *out = NodeResponse::from_complex(n, w.q[2 * n], w.q[2 * n + 1]);
+                }
+                res
+            }
+            Engine::Complex(w, None) => {
                 unbalance_loads_complex(rotor, speed, &mut w.f);
                 let fnorm = norm(&w.f);
                 if fnorm > 0.0 {
@@ -440,7 +532,58 @@ impl<'r> Sweeper<'r> {
                 }
                 res
             }
-            Engine::Plane(w) => {
+            Engine::Plane(w, Some(split)) => {
+                let (fnorm, f_inf) = split.load(rotor, speed);
+                if fnorm > 0.0 {
+                    // The rotor was validated at construction and cannot have changed.
+                    self.elements
+                        .evaluate_plane(speed, speed)
+                        .map_err(assembly)?;
+                    if let Some(a) = split.try_solve(
+                        rotor,
+                        speed,
+                        &self.elements,
+                        fnorm,
+                        f_inf,
+                        &mut w.q,
+                        &mut w.z,
+                        &mut w.r,
+                    ) {
+                        let res = w.check(
+                            speed,
+                            a.k_norm,
+                            f_inf,
+                            a.q_inf,
+                            a.z_inf,
+                            (a.residual, a.backward_error),
+                        )?;
+                        for (n, out) in self.response.nodes.iter_mut().enumerate() {
+                            let q = &w.q[4 * n..4 * n + 4];
+                            let (zf, zb) = split.circular(n);
+                            *out = NodeResponse::from_plane_and_circular(
+                                n,
+                                [q[0], q[1], q[2], q[3]],
+                                zf,
+                                zb,
+                            );
+                        }
+                        self.response.speed = speed;
+                        self.response.residual = res.0;
+                        self.response.backward_error = res.1;
+                        return Ok(&self.response);
+                    }
+                    assemble_plane_from_evaluated(rotor, speed, speed, &self.elements, &mut w.k);
+                }
+                // The plane form as before (block LU, banded LU), with its own load vector.
+                unbalance_loads_plane(rotor, speed, &mut w.f);
+                let res = w.solve(speed, norm(&w.f))?;
+                for (n, out) in self.response.nodes.iter_mut().enumerate() {
+                    let q = &w.q[4 * n..4 * n + 4];
+                    *out = NodeResponse::from_plane(n, q[0], q[1], q[2], q[3]);
+                }
+                res
+            }
+            Engine::Plane(w, None) => {
                 unbalance_loads_plane(rotor, speed, &mut w.f);
                 let fnorm = norm(&w.f);
                 if fnorm > 0.0 {
