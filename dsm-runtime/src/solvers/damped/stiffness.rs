@@ -16,6 +16,7 @@
 //! eigenvalues, with their algebraic multiplicities. It is computed from the element
 //! matrices alone, whatever the element function.
 
+use super::block_factor::BlockFactor;
 use super::element;
 use super::error::DampedError;
 use crate::assembly::{
@@ -49,6 +50,9 @@ pub struct DampedStiffness<'r> {
     bearings: Vec<(usize, BearingCoefficients)>,
     k: BlockTridiagonal<DOFS>,
     lu: BandLu,
+    block: BlockFactor,
+    /// Whether the last factorisation is the block LU (else the banded LU).
+    block_active: bool,
     fixed: Vec<bool>,
     coupling: PoleFree,
     evaluations: usize,
@@ -83,6 +87,8 @@ impl<'r> DampedStiffness<'r> {
                 .collect(),
             k: BlockTridiagonal::zeros(nodes),
             lu: BandLu::new::<DOFS>(nodes),
+            block: BlockFactor::new(nodes),
+            block_active: false,
             fixed,
             coupling: PoleFree {
                 phase: Complex64::new(1.0, 0.0),
@@ -188,16 +194,28 @@ impl<'r> DampedStiffness<'r> {
 
     /// Assembles and factorises `K(lambda)`; returns the pole-free function `F(lambda)`.
     /// A numerically singular `K` (at an eigenvalue) is factorised anyway, for inverse
-    /// iteration.
+    /// iteration. The block LU is used where its elimination is reliable, else the banded
+    /// LU with pivoting (see `block_factor`).
     pub fn factor(&mut self, lambda: Complex64) -> Result<PoleFree, DampedError> {
         self.assemble(lambda)?;
-        self.lu
-            .factor_nearly_singular(&self.k)
-            .map_err(|_| DampedError::NonFinite { element: 0, lambda })?;
-        let (p, l) = self
-            .lu
-            .determinant()
-            .ok_or(DampedError::NonFinite { element: 0, lambda })?;
+        let det = if self.block.factor(&self.k) {
+            self.block_active = true;
+            self.block.determinant()
+        } else {
+            None
+        };
+        let (p, l) = match det {
+            Some(d) => d,
+            None => {
+                self.block_active = false;
+                self.lu
+                    .factor_nearly_singular(&self.k)
+                    .map_err(|_| DampedError::NonFinite { element: 0, lambda })?;
+                self.lu
+                    .determinant()
+                    .ok_or(DampedError::NonFinite { element: 0, lambda })?
+            }
+        };
         Ok(PoleFree {
             phase: p * self.coupling.phase.conj(),
             log10_abs: l - self.coupling.log10_abs,
@@ -206,7 +224,11 @@ impl<'r> DampedStiffness<'r> {
 
     /// Solves `K x = b` in place with the last factorisation; fixed DOFs come out zero.
     pub fn solve_in_place(&self, b: &mut [Complex64]) {
-        self.lu.solve_in_place(b);
+        if self.block_active {
+            self.block.solve_in_place(&self.k, b);
+        } else {
+            self.lu.solve_in_place(b);
+        }
         for (z, f) in b.iter_mut().zip(&self.fixed) {
             if *f {
                 *z = Complex64::new(0.0, 0.0);
