@@ -166,9 +166,47 @@ pub fn winding_number(
 pub(crate) fn winding_number_sampled(
     k: &mut DampedStiffness,
     corners: &[Complex64],
-    mut points: Vec<PhasePoint>,
+    points: Vec<PhasePoint>,
     min_per_edge: usize,
 ) -> Result<usize, DampedError> {
+    let w = winding_number_deflated(k, corners, points, min_per_edge, &[])?;
+    usize::try_from(w).map_err(|_| DampedError::OnContour { near: corners[0] })
+}
+
+/// `F / prod_j (lambda - z_j)` at a sampled point.
+fn deflate_point(p: &mut PhasePoint, zeros: &[Complex64]) {
+    for &r in zeros {
+        let d = p.z - r;
+        let a = d.norm();
+        p.f.phase *= d.conj() / a;
+        p.f.log10_abs -= a.log10();
+    }
+}
+
+/// The winding number of `G = F / prod_j (lambda - z_j)` along the polygon: the zeros of `F`
+/// inside minus the `z_j` inside. With the `z_j` known eigenvalues, `G` has no zero there,
+/// so its phase turns slowly near them and the refinement (the same rules as
+/// [`winding_number`], applied to `G`) only spends points near the zeros not yet known.
+/// Negative if some `z_j` inside is not a zero of `F`. No `z_j` may lie on the polygon.
+pub(crate) fn winding_number_deflated(
+    k: &mut DampedStiffness,
+    corners: &[Complex64],
+    mut points: Vec<PhasePoint>,
+    min_per_edge: usize,
+    zeros: &[Complex64],
+) -> Result<i64, DampedError> {
+    let at = |k: &mut DampedStiffness, s: f64, z: Complex64| -> Result<PhasePoint, DampedError> {
+        let mut p = PhasePoint {
+            s,
+            z,
+            f: pole_free_at(k, z)?,
+        };
+        deflate_point(&mut p, zeros);
+        Ok(p)
+    };
+    for p in points.iter_mut() {
+        deflate_point(p, zeros);
+    }
     let n = corners.len();
     let perimeter: f64 = (0..n)
         .map(|e| (corners[(e + 1) % n] - corners[e]).norm())
@@ -185,21 +223,12 @@ pub(crate) fn winding_number_sampled(
         }
         for j in 0..min_per_edge {
             let s = e as f64 + j as f64 / min_per_edge as f64;
-            let z = point_at(corners, s);
-            points.push(PhasePoint {
-                s,
-                z,
-                f: pole_free_at(k, z)?,
-            });
+            points.push(at(k, s, point_at(corners, s))?);
         }
     }
     for (e, &c) in corners.iter().enumerate() {
         if !points.iter().any(|p| p.s == e as f64) {
-            points.push(PhasePoint {
-                s: e as f64,
-                z: c,
-                f: pole_free_at(k, c)?,
-            });
+            points.push(at(k, e as f64, c)?);
         }
     }
     points.sort_by(|a, b| a.s.total_cmp(&b.s));
@@ -222,12 +251,7 @@ pub(crate) fn winding_number_sampled(
         let needs = turn.abs() > PI / 4.0 || jump > 1.0;
         if needs && (b.z - a.z).norm() > min_step && depth < 60 && evaluations < 20_000 {
             let s = 0.5 * (a.s + b.s);
-            let z = point_at(corners, s % n as f64);
-            let m = PhasePoint {
-                s,
-                z,
-                f: pole_free_at(k, z)?,
-            };
+            let m = at(k, s, point_at(corners, s % n as f64))?;
             evaluations += 1;
             stack.push((m, b, depth + 1));
             stack.push((a, m, depth + 1));
@@ -240,10 +264,10 @@ pub(crate) fn winding_number_sampled(
     }
     let w = total / (2.0 * PI);
     let r = w.round();
-    if r < -0.5 || (w - r).abs() > 1e-6 {
+    if (w - r).abs() > 1e-6 {
         return Err(DampedError::OnContour { near: corners[0] });
     }
-    Ok(r as usize)
+    Ok(r as i64)
 }
 
 /// The winding number of `F` around a small square of half-side `r` [rad/s] centred at `z`:

@@ -6,6 +6,8 @@ use super::contour::{multiplicity, winding_number_sampled, Rectangle};
 use super::error::DampedError;
 use super::mode::DampedMode;
 use super::polish::{border, polish};
+use super::predict::predicted_eigenvalues;
+use super::predicted::{search_first, search_rectangle};
 use super::stiffness::DampedStiffness;
 use crate::model::Rotor;
 use num_complex::Complex64;
@@ -293,7 +295,81 @@ pub fn damped_eigenvalues(
     region: &DampedRegion,
 ) -> Result<DampedSolution, DampedError> {
     region.check()?;
+    if let Some(sol) = fast_region(rotor, spin, region)? {
+        return Ok(sol);
+    }
     search(rotor, spin, region, |_| true, &[region.max_frequency])
+}
+
+/// Padding of the searched rectangles outwards (relative), first try: eigenvalues on the
+/// region boundary are then inside.
+const PAD: f64 = 0.0213;
+/// Planar modes of the prediction model to start with.
+const PREDICTED_MODES: usize = 12;
+
+/// The fast path of [`damped_eigenvalues`]: predictions polished and certified over the
+/// padded region; `None` if they do not account for the count.
+fn fast_region(
+    rotor: &Rotor,
+    spin: f64,
+    region: &DampedRegion,
+) -> Result<Option<DampedSolution>, DampedError> {
+    let mut k = DampedStiffness::new(rotor, spin)?;
+    let rect = Rectangle {
+        re_lo: region.min_frequency * (1.0 - 2.0 * PAD),
+        re_hi: region.max_frequency * (1.0 + PAD),
+        im_lo: -region.max_growth - PAD * region.max_frequency,
+        im_hi: region.max_decay + PAD * region.max_frequency,
+    };
+    // Enough modes that the predictions reach past the rectangle.
+    let mut modes = PREDICTED_MODES;
+    let predictions = loop {
+        let Some(p) = predicted_eigenvalues(rotor, spin, modes) else {
+            return Ok(None);
+        };
+        let reach = p.iter().filter(|z| z.re > rect.re_hi).count();
+        if reach >= 2 || modes >= 4 * PREDICTED_MODES {
+            break p;
+        }
+        modes *= 2;
+    };
+    let Some(cert) = search_rectangle(&mut k, rect, &predictions)? else {
+        return Ok(None);
+    };
+    let found: Vec<(Complex64, usize)> = cert
+        .found
+        .into_iter()
+        .filter(|(r, _)| region.contains(*r))
+        .collect();
+    finish(&mut k, spin, *region, found, cert.counted).map(Some)
+}
+
+/// The solution from the eigenvalues found (ascending order, indices, mode shapes).
+fn finish(
+    k: &mut DampedStiffness,
+    spin: f64,
+    region: DampedRegion,
+    mut found: Vec<(Complex64, usize)>,
+    counted: usize,
+) -> Result<DampedSolution, DampedError> {
+    found.sort_by(|a, b| a.0.re.total_cmp(&b.0.re));
+    let mut eigenvalues = Vec::with_capacity(found.len());
+    for (i, (lambda, mult)) in found.into_iter().enumerate() {
+        let mode = DampedMode::compute(k, lambda)?;
+        eigenvalues.push(DampedEigenvalue {
+            index: i + 1,
+            lambda,
+            multiplicity: mult,
+            mode,
+        });
+    }
+    Ok(DampedSolution {
+        spin,
+        region,
+        eigenvalues,
+        counted,
+        evaluations: k.evaluations(),
+    })
 }
 
 /// The first `count` damped eigenvalues by ascending damped frequency at spin `spin`
@@ -316,6 +392,9 @@ pub fn first_damped_eigenvalues(
             value: limit,
         });
     }
+    if let Some(sol) = fast_first(rotor, spin, count, &region)? {
+        return Ok(sol);
+    }
     let mut tops = vec![first_guess];
     while *tops.last().unwrap_or(&limit) < limit {
         let next = (2.0 * tops[tops.len() - 1]).min(limit);
@@ -335,6 +414,44 @@ pub fn first_damped_eigenvalues(
         keep
     });
     Ok(sol)
+}
+
+/// The fast path of [`first_damped_eigenvalues`]: predictions polished up to the `count`-th,
+/// the rectangle up to halfway to the next one certified; `None` if they do not account for
+/// the count.
+fn fast_first(
+    rotor: &Rotor,
+    spin: f64,
+    count: usize,
+    region: &DampedRegion,
+) -> Result<Option<DampedSolution>, DampedError> {
+    let mut k = DampedStiffness::new(rotor, spin)?;
+    let Some(predictions) = predicted_eigenvalues(rotor, spin, count + 2) else {
+        return Ok(None);
+    };
+    let Some((top, cert)) = search_first(&mut k, count, region.min_frequency, PAD, &predictions)?
+    else {
+        return Ok(None);
+    };
+    let reg = DampedRegion {
+        max_frequency: top,
+        max_decay: top,
+        max_growth: top / 3f64.sqrt(),
+        ..*region
+    };
+    let mut found: Vec<(Complex64, usize)> = cert
+        .found
+        .into_iter()
+        .filter(|(r, _)| reg.contains(*r))
+        .collect();
+    found.sort_by(|a, b| a.0.re.total_cmp(&b.0.re));
+    let mut kept = 0;
+    found.retain(|e| {
+        let keep = kept < count;
+        kept += e.1;
+        keep
+    });
+    finish(&mut k, spin, reg, found, cert.counted).map(Some)
 }
 
 /// Searches the strips `(top_(k-1), top_k]` (the first from `region.min_frequency`) while
@@ -405,24 +522,7 @@ fn search(
         if tops.len() == 1 {
             found.retain(|(r, _)| region.contains(*r));
         }
-        found.sort_by(|a, b| a.0.re.total_cmp(&b.0.re));
-        let mut eigenvalues = Vec::with_capacity(found.len());
-        for (i, (lambda, mult)) in found.into_iter().enumerate() {
-            let mode = DampedMode::compute(&mut k, lambda)?;
-            eigenvalues.push(DampedEigenvalue {
-                index: i + 1,
-                lambda,
-                multiplicity: mult,
-                mode,
-            });
-        }
-        return Ok(DampedSolution {
-            spin,
-            region: reg,
-            eigenvalues,
-            counted,
-            evaluations: k.evaluations(),
-        });
+        return finish(&mut k, spin, reg, found, counted);
     }
     Err(last.unwrap_or(DampedError::OnContour {
         near: Complex64::new(region.max_frequency, 0.0),

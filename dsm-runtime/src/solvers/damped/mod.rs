@@ -26,6 +26,8 @@ mod eigenvalues;
 pub mod element;
 mod error;
 mod mode;
+mod predict;
+mod predicted;
 pub mod polish;
 mod stability;
 pub mod stiffness;

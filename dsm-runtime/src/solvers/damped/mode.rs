@@ -8,8 +8,10 @@ use crate::kernels::SectionConstants;
 use crate::model::Rotor;
 use crate::results::{InteriorError, NodeResponse, WhirlClass};
 use crate::solvers::dense_block::solve_block;
-use crate::solvers::null_vector::null_vectors;
 use num_complex::Complex64;
+
+/// Solves of the inverse iteration for a mode shape.
+const INVERSE_ITERATIONS: usize = 3;
 
 /// The mode shape of a damped eigenvalue `lambda` at spin `spin` [rad/s]:
 /// `x = Re[X exp(i lambda t)]`, `y = Re[Y exp(i lambda t)]`, so each node traces an
@@ -27,14 +29,37 @@ pub struct DampedMode {
 }
 
 impl DampedMode {
-    /// The null vector of `K(lambda)` (one banded LU, inverse iteration).
+    /// The null vector of `K(lambda)` by inverse iteration: one factorisation (the block LU
+    /// where reliable), a few solves from a deterministic start with every free DOF excited.
+    /// At a polished eigenvalue `K` is singular to working precision, so each solve
+    /// amplifies the null-space component by about `1 / (eps cond)`.
     pub(crate) fn compute(k: &mut DampedStiffness, lambda: Complex64) -> Result<Self, DampedError> {
-        k.assemble(lambda)?;
+        k.factor_for_solves(lambda)?;
         let spin = k.spin();
-        let (kk, lu, fixed) = k.parts();
-        let v = null_vectors(kk, lu, 1, |i| fixed[i])
-            .map_err(|_| DampedError::NonFinite { element: 0, lambda })?;
-        let mut v = v.into_iter().next().unwrap_or_default();
+        let mut seed = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64) / ((1u64 << 53) as f64) + 0.5
+        };
+        let mut v: Vec<Complex64> = (0..k.dim())
+            .map(|i| {
+                if k.is_fixed(i) {
+                    Complex64::new(0.0, 0.0)
+                } else {
+                    Complex64::new(next(), next() - 1.0)
+                }
+            })
+            .collect();
+        for _ in 0..INVERSE_ITERATIONS {
+            k.solve_in_place(&mut v);
+            let big = v.iter().fold(0.0f64, |m, z| m.max(z.norm()));
+            if !(big.is_finite() && big > 0.0) {
+                return Err(DampedError::NonFinite { element: 0, lambda });
+            }
+            v.iter_mut().for_each(|z| *z /= big);
+        }
         // Largest displacement amplitude real positive.
         let big = v
             .iter()

@@ -86,6 +86,10 @@ pub fn polish(
         if !(x2.re.is_finite() && x2.im.is_finite()) {
             break;
         }
+        // Converged: the new iterate is the answer, its function value is not needed.
+        if step.norm() <= STEP_TOL * x2.norm() {
+            return Ok(x2);
+        }
         let f2 = bordered(k, b, c, found, x2, &mut work)?;
         x0 = x1;
         f0 = f1;

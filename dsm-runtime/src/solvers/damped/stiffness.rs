@@ -222,6 +222,20 @@ impl<'r> DampedStiffness<'r> {
         })
     }
 
+    /// Assembles and factorises `K(lambda)` for solves only (no determinant): the block LU
+    /// where reliable, else the banded LU; a singular `K` is factorised anyway, for inverse
+    /// iteration.
+    pub(crate) fn factor_for_solves(&mut self, lambda: Complex64) -> Result<(), DampedError> {
+        self.assemble(lambda)?;
+        self.block_active = self.block.factor(&self.k);
+        if !self.block_active {
+            self.lu
+                .factor_nearly_singular(&self.k)
+                .map_err(|_| DampedError::NonFinite { element: 0, lambda })?;
+        }
+        Ok(())
+    }
+
     /// Solves `K x = b` in place with the last factorisation; fixed DOFs come out zero.
     pub fn solve_in_place(&self, b: &mut [Complex64]) {
         if self.block_active {
@@ -235,45 +249,55 @@ impl<'r> DampedStiffness<'r> {
             }
         }
     }
-
-    /// The banded LU storage and matrix, for the null-vector iteration.
-    pub(crate) fn parts(&mut self) -> (&BlockTridiagonal<DOFS>, &mut BandLu, &[bool]) {
-        (&self.k, &mut self.lu, &self.fixed)
-    }
 }
 
 /// `det` of a 4x4 complex matrix as `(phase, log10 |det|)` by Gaussian elimination with
-/// partial pivoting. An exactly singular block (never the case for a coupling block) gives
-/// `log10 = -inf`.
+/// partial pivoting (by `|re| + |im|`, as LAPACK, no `hypot` a candidate). An exactly
+/// singular block (never the case for a coupling block) gives `log10 = -inf`.
 // Index loops mirror the elimination formulas.
 #[allow(clippy::needless_range_loop)]
 fn det4(mut a: Block<4>) -> (Complex64, f64) {
-    let mut phase = Complex64::new(1.0, 0.0);
-    let mut log10 = 0.0;
+    let cabs1 = |z: Complex64| z.re.abs() + z.im.abs();
+    let mut det = Complex64::new(1.0, 0.0);
     for k in 0..4 {
-        let p = (k..4)
-            .max_by(|&x, &y| a[x][k].norm().total_cmp(&a[y][k].norm()))
-            .unwrap_or(k);
+        let mut p = k;
+        let mut best = cabs1(a[k][k]);
+        for r in k + 1..4 {
+            let v = cabs1(a[r][k]);
+            if v > best {
+                best = v;
+                p = r;
+            }
+        }
         if p != k {
             a.swap(p, k);
-            phase = -phase;
+            det = -det;
         }
         let piv = a[k][k];
-        let r = piv.norm();
-        if r == 0.0 {
-            return (phase, f64::NEG_INFINITY);
+        if best == 0.0 {
+            return (det, f64::NEG_INFINITY);
         }
-        phase *= piv / r;
-        log10 += r.log10();
+        // Each pivot scaled to about one before multiplying, so the product of four stays in
+        // range whatever the units.
+        det *= piv / best;
+        let inv = Complex64::new(1.0, 0.0) / piv;
         for i in k + 1..4 {
-            let f = a[i][k] / piv;
-            for j in k..4 {
+            let f = a[i][k] * inv;
+            for j in k + 1..4 {
                 let v = a[k][j];
                 a[i][j] -= f * v;
             }
         }
     }
-    (phase / phase.norm(), log10)
+    let mag: f64 = (0..4).map(|k| cabs1(a[k][k])).product();
+    let r = det.norm();
+    let log10 = if mag.is_finite() && mag > 0.0 {
+        (mag * r).log10()
+    } else {
+        // Pivots so large or small that their product leaves the range: one logarithm each.
+        (0..4).map(|k| cabs1(a[k][k]).log10()).sum::<f64>() + r.log10()
+    };
+    (det / r, log10)
 }
 
 #[cfg(test)]

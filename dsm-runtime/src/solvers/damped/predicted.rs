@@ -1,0 +1,231 @@
+//! The fast path of the damped search: polish predicted eigenvalues, then certify with the
+//! argument principle that no other eigenvalue lies in the searched rectangle.
+//!
+//! The predictions ([`super::predict`]) only choose starting points and where the contour
+//! goes. What is reported is decided by the exact function alone: every eigenvalue is a
+//! polished zero of the bordered function of the dynamic stiffness, and the winding number
+//! of `G = F / prod (lambda - lambda_j)` over the known eigenvalues `lambda_j` along the
+//! rectangle must be zero (after the multiplicities of the known ones are counted), else
+//! this path gives up and the caller runs the contour-integral search (Beyn) instead.
+//! Dividing out the known zeros makes the phase of `G` turn slowly along the whole contour,
+//! so the count costs a few dozen evaluations of `F` (no solves) where counting `F` itself
+//! near close eigenvalues would need many.
+
+use super::contour::{multiplicity, winding_number_deflated, Rectangle};
+use super::error::DampedError;
+use super::polish::{border, polish};
+use super::stiffness::DampedStiffness;
+use num_complex::Complex64;
+
+/// Phase samples an edge before refinement (as the contour-integral path's floor).
+const MIN_PER_EDGE: usize = 16;
+/// Seed of the border vectors of the polishing.
+const BORDER_SEED: u64 = 0xFA57;
+
+/// What the fast path certified in one rectangle.
+pub(super) struct Certified {
+    /// Every eigenvalue inside, with multiplicity.
+    pub found: Vec<(Complex64, usize)>,
+    /// The argument-principle count over the rectangle (the sum of the multiplicities).
+    pub counted: usize,
+}
+
+fn same(a: Complex64, b: Complex64) -> bool {
+    (a - b).norm() <= 1e-9 * a.norm().max(b.norm())
+}
+
+/// Polishes `start`, deflating the `known` eigenvalues; a new eigenvalue with
+/// `Re lambda > 0` (its mirror image `-conj lambda` if it converged to the left half), or
+/// `None` if the polishing failed or found a known one again.
+fn polish_new(
+    k: &mut DampedStiffness,
+    start: Complex64,
+    known: &[Complex64],
+    b: &[Complex64],
+    c: &[Complex64],
+) -> Result<Option<Complex64>, DampedError> {
+    let r = match polish(k, start, known, b, c) {
+        Ok(r) => r,
+        Err(DampedError::NoConvergence { .. }) => return Ok(None),
+        Err(e) => return Err(e),
+    };
+    let r = if r.re < 0.0 { -r.conj() } else { r };
+    if r.re == 0.0 || known.iter().any(|x| same(*x, r)) {
+        return Ok(None);
+    }
+    Ok(Some(r))
+}
+
+/// Counts `rect` with the `known` eigenvalues divided out, and returns the certified
+/// eigenvalues inside, or `None` if the count and the known ones disagree (or the phase
+/// could not be followed: an eigenvalue too close to the contour).
+fn certify(
+    k: &mut DampedStiffness,
+    rect: Rectangle,
+    known: &[Complex64],
+) -> Result<Option<Certified>, DampedError> {
+    // A known eigenvalue on (or within rounding of) the contour cannot be divided out.
+    let scale = rect.radius();
+    if known
+        .iter()
+        .any(|z| rect.boundary_distance(*z) <= 1e-9 * scale.max(z.norm()))
+    {
+        return Ok(None);
+    }
+    // The mirror images `-conj lambda` are zeros of F too (K(-conj lambda) = conj K(lambda)
+    // in the real-plane form), all outside (Re < 0): dividing them out as well removes their
+    // phase along the low-frequency edge.
+    let zeros: Vec<Complex64> = known
+        .iter()
+        .flat_map(|z| [*z, -z.conj()])
+        .collect();
+    let extra = match winding_number_deflated(k, &rect.corners(), Vec::new(), MIN_PER_EDGE, &zeros)
+    {
+        Ok(w) => w,
+        Err(DampedError::OnContour { .. }) => return Ok(None),
+        Err(e) => return Err(e),
+    };
+    let inside: Vec<Complex64> = known.iter().copied().filter(|z| rect.contains(*z)).collect();
+    let counted = inside.len() as i64 + extra;
+    if extra < 0 {
+        return Ok(None);
+    }
+    let found: Vec<(Complex64, usize)> = if extra == 0 {
+        inside.into_iter().map(|z| (z, 1)).collect()
+    } else {
+        // More zeros than known ones: multiple eigenvalues among the known (the double
+        // modes of an isotropic rotor at rest), or some not found.
+        let mut out = Vec::with_capacity(inside.len());
+        for &r in &inside {
+            let mut radius = 1e-5 * r.norm();
+            for &o in known.iter().filter(|o| **o != r) {
+                radius = radius.min(0.3 * (o - r).norm());
+            }
+            let m = multiplicity(k, r, radius)?;
+            if m == 0 {
+                return Ok(None);
+            }
+            out.push((r, m));
+        }
+        out
+    };
+    if found.iter().map(|f| f.1 as i64).sum::<i64>() != counted {
+        return Ok(None);
+    }
+    Ok(Some(Certified {
+        found,
+        counted: counted as usize,
+    }))
+}
+
+/// Every eigenvalue in `rect` from the `predictions` (ascending in `Re`), certified; `None`
+/// if the predictions do not account for the count.
+pub(super) fn search_rectangle(
+    k: &mut DampedStiffness,
+    rect: Rectangle,
+    predictions: &[Complex64],
+) -> Result<Option<Certified>, DampedError> {
+    let (b, c) = border(k, BORDER_SEED);
+    let mut known: Vec<Complex64> = Vec::new();
+    // The predictions inside, and the nearest one beyond each edge of frequency (its zero
+    // divided out keeps the phase of G slow near the edge).
+    let near = |z: &Complex64| {
+        z.im >= rect.im_lo - 0.1 * (rect.im_hi - rect.im_lo)
+            && z.im <= rect.im_hi + 0.1 * (rect.im_hi - rect.im_lo)
+    };
+    let first_above = predictions
+        .iter()
+        .position(|z| z.re > rect.re_hi && near(z));
+    for (i, p) in predictions.iter().enumerate() {
+        let wanted = (rect.contains(*p) || Some(i) == first_above) && near(p);
+        if !wanted {
+            continue;
+        }
+        if let Some(r) = polish_new(k, *p, &known, &b, &c)? {
+            known.push(r);
+        }
+    }
+    certify(k, rect, &known)
+}
+
+/// The first `count` eigenvalues by ascending `Re lambda` above `min_frequency` [rad/s]
+/// with `Im lambda` in `[-top / sqrt 3, top]`, from the `predictions` (ascending in `Re`):
+/// `top` [rad/s] lies halfway between the `count`-th eigenvalue and the next prediction, and
+/// the rectangle `[min_frequency (1 - 2 pad), top] x [-top / sqrt 3 - pad top, top + pad top]`
+/// is certified; `None` if the predictions do not reach that far or do not account for the
+/// count.
+pub(super) fn search_first(
+    k: &mut DampedStiffness,
+    count: usize,
+    min_frequency: f64,
+    pad: f64,
+    predictions: &[Complex64],
+) -> Result<Option<(f64, Certified)>, DampedError> {
+    let band = |top: f64| (-top / 3f64.sqrt(), top);
+    let (b, c) = border(k, BORDER_SEED);
+    let mut known: Vec<Complex64> = Vec::new();
+    // Predictions not yet polished, ascending.
+    let mut pending: Vec<Complex64> = predictions
+        .iter()
+        .copied()
+        .filter(|z| z.re > min_frequency)
+        .collect();
+    // Polish in ascending order until the `count` lowest points (polished or pending) in the
+    // band of the gap after them are all polished.
+    let top = loop {
+        let mut all: Vec<(Complex64, bool)> = known
+            .iter()
+            .map(|z| (*z, true))
+            .chain(pending.iter().map(|z| (*z, false)))
+            .filter(|(z, _)| z.re > min_frequency)
+            .collect();
+        all.sort_by(|a, b| a.0.re.total_cmp(&b.0.re));
+        let mut choice = None;
+        let mut unpolished = None;
+        let mut inside = 0;
+        for (j, &(z, polished)) in all.iter().enumerate() {
+            let Some(&(next, _)) = all.get(j + 1) else {
+                break;
+            };
+            let top = 0.5 * (z.re + next.re);
+            let (im_lo, im_hi) = band(top);
+            if z.im >= im_lo && z.im <= im_hi {
+                if !polished {
+                    unpolished = Some(j);
+                    break;
+                }
+                inside += 1;
+            }
+            if inside >= count && next.re > z.re {
+                choice = Some(top);
+                break;
+            }
+        }
+        if let Some(top) = choice {
+            break top;
+        }
+        let Some(j) = unpolished else {
+            // Not enough predictions to reach the count.
+            return Ok(None);
+        };
+        let z = all[j].0;
+        pending.retain(|p| *p != z);
+        if let Some(r) = polish_new(k, z, &known, &b, &c)? {
+            known.push(r);
+        }
+    };
+    // The next eigenvalue above the top, polished, keeps G slow near the right edge.
+    if let Some(next) = pending.iter().copied().find(|z| z.re > top) {
+        if let Some(r) = polish_new(k, next, &known, &b, &c)? {
+            known.push(r);
+        }
+    }
+    let (im_lo, im_hi) = band(top);
+    let rect = Rectangle {
+        re_lo: min_frequency * (1.0 - 2.0 * pad),
+        re_hi: top,
+        im_lo: im_lo - pad * top,
+        im_hi: im_hi + pad * top,
+    };
+    Ok(certify(k, rect, &known)?.map(|c| (top, c)))
+}
