@@ -16,6 +16,12 @@ use num_complex::Complex64;
 
 /// Relative step below which the iteration has converged.
 const STEP_TOL: f64 = 1e-14;
+/// Relative step below which the iteration has converged when the steps shrink
+/// superlinearly (see [`FAST_PRODUCT`]).
+const FAST_TOL: f64 = 1e-11;
+/// Largest product of two successive relative steps that predicts the next error below
+/// rounding (the secant error constant is of order one in relative terms).
+const FAST_PRODUCT: f64 = 1e-18;
 /// Most secant steps.
 const MAX_STEPS: usize = 60;
 
@@ -69,6 +75,7 @@ pub fn polish(
     let mut f0 = bordered(k, b, c, found, x0, &mut work)?;
     let mut f1 = bordered(k, b, c, found, x1, &mut work)?;
     let mut small_steps = 0;
+    let mut last_rel = (x1 - x0).norm() / x1.norm();
     for _ in 0..MAX_STEPS {
         if f1 == Complex64::new(0.0, 0.0) {
             return Ok(x1);
@@ -86,10 +93,16 @@ pub fn polish(
         if !(x2.re.is_finite() && x2.im.is_finite()) {
             break;
         }
-        // Converged: the new iterate is the answer, its function value is not needed.
-        if step.norm() <= STEP_TOL * x2.norm() {
+        // Converged: the new iterate is the answer, its function value is not needed. The
+        // secant error obeys e_(k+1) ~ C e_k e_(k-1) with the steps ~ the errors, so after a
+        // step below 1e-11 whose product with the step before is below 1e-18 (relative) the
+        // new iterate is at rounding level already: another evaluation would only measure
+        // the rounding noise of f.
+        let rel = step.norm() / x2.norm();
+        if rel <= STEP_TOL || (rel <= FAST_TOL && rel * last_rel <= FAST_PRODUCT) {
             return Ok(x2);
         }
+        last_rel = rel;
         let f2 = bordered(k, b, c, found, x2, &mut work)?;
         x0 = x1;
         f0 = f1;

@@ -59,10 +59,16 @@ fn polish_new(
 /// Counts `rect` with the `known` eigenvalues divided out, and returns the certified
 /// eigenvalues inside, or `None` if the count and the known ones disagree (or the phase
 /// could not be followed: an eigenvalue too close to the contour).
+///
+/// `hints` (predictions not polished) outside the rectangle are divided out as well: the
+/// winding number of `F / prod (lambda - w)` counts the zeros of `F` inside minus the `w`
+/// inside, whatever the `w` are, so an approximate zero outside costs nothing in rigour and
+/// keeps the phase slow near the eigenvalue it approximates.
 fn certify(
     k: &mut DampedStiffness,
     rect: Rectangle,
     known: &[Complex64],
+    hints: &[Complex64],
 ) -> Result<Option<Certified>, DampedError> {
     // A known eigenvalue on (or within rounding of) the contour cannot be divided out.
     let scale = rect.radius();
@@ -75,9 +81,16 @@ fn certify(
     // The mirror images `-conj lambda` are zeros of F too (K(-conj lambda) = conj K(lambda)
     // in the real-plane form), all outside (Re < 0): dividing them out as well removes their
     // phase along the low-frequency edge.
+    let outside = hints.iter().copied().filter(|w| {
+        !rect.contains(*w)
+            && rect.boundary_distance(*w) > 1e-3 * scale
+            && !known.iter().any(|z| (z - w).norm() <= 1e-2 * z.norm())
+    });
     let zeros: Vec<Complex64> = known
         .iter()
-        .flat_map(|z| [*z, -z.conj()])
+        .copied()
+        .chain(outside)
+        .flat_map(|z| [z, -z.conj()])
         .collect();
     let extra = match winding_number_deflated(k, &rect.corners(), Vec::new(), MIN_PER_EDGE, &zeros)
     {
@@ -127,25 +140,17 @@ pub(super) fn search_rectangle(
 ) -> Result<Option<Certified>, DampedError> {
     let (b, c) = border(k, BORDER_SEED);
     let mut known: Vec<Complex64> = Vec::new();
-    // The predictions inside, and the nearest one beyond each edge of frequency (its zero
-    // divided out keeps the phase of G slow near the edge).
-    let near = |z: &Complex64| {
-        z.im >= rect.im_lo - 0.1 * (rect.im_hi - rect.im_lo)
-            && z.im <= rect.im_hi + 0.1 * (rect.im_hi - rect.im_lo)
-    };
-    let first_above = predictions
-        .iter()
-        .position(|z| z.re > rect.re_hi && near(z));
-    for (i, p) in predictions.iter().enumerate() {
-        let wanted = (rect.contains(*p) || Some(i) == first_above) && near(p);
-        if !wanted {
-            continue;
-        }
-        if let Some(r) = polish_new(k, *p, &known, &b, &c)? {
-            known.push(r);
+    let mut hints = Vec::new();
+    for p in predictions {
+        if rect.contains(*p) {
+            if let Some(r) = polish_new(k, *p, &known, &b, &c)? {
+                known.push(r);
+            }
+        } else {
+            hints.push(*p);
         }
     }
-    certify(k, rect, &known)
+    certify(k, rect, &known, &hints)
 }
 
 /// The first `count` eigenvalues by ascending `Re lambda` above `min_frequency` [rad/s]
@@ -214,12 +219,6 @@ pub(super) fn search_first(
             known.push(r);
         }
     };
-    // The next eigenvalue above the top, polished, keeps G slow near the right edge.
-    if let Some(next) = pending.iter().copied().find(|z| z.re > top) {
-        if let Some(r) = polish_new(k, next, &known, &b, &c)? {
-            known.push(r);
-        }
-    }
     let (im_lo, im_hi) = band(top);
     let rect = Rectangle {
         re_lo: min_frequency * (1.0 - 2.0 * pad),
@@ -227,5 +226,5 @@ pub(super) fn search_first(
         im_lo: im_lo - pad * top,
         im_hi: im_hi + pad * top,
     };
-    Ok(certify(k, rect, &known)?.map(|c| (top, c)))
+    Ok(certify(k, rect, &known, &pending)?.map(|c| (top, c)))
 }

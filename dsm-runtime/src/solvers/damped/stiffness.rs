@@ -23,7 +23,7 @@ use crate::assembly::{
     apply_supports, is_fixed, scatter_plane, Block, BlockTridiagonal, PlaneForm, PLANE_LEFT,
     PLANE_RIGHT,
 };
-use crate::kernels::SectionConstants;
+use crate::kernels::{ElementMatrix8, SectionConstants};
 use crate::model::{BearingCoefficients, Rotor};
 use crate::solvers::band_lu::BandLu;
 use num_complex::Complex64;
@@ -47,6 +47,14 @@ pub struct DampedStiffness<'r> {
     rotor: &'r Rotor,
     spin: f64,
     sections: Vec<SectionConstants>,
+    /// One element index per distinct (theory, section) pair.
+    distinct: Vec<usize>,
+    /// For each element, its entry in `distinct`.
+    representative: Vec<usize>,
+    /// The last matrices of the distinct elements.
+    element_k: Vec<ElementMatrix8>,
+    /// Their coupling-block determinants `(phase, log10 |det|)`.
+    element_det: Vec<(Complex64, f64)>,
     bearings: Vec<(usize, BearingCoefficients)>,
     k: BlockTridiagonal<DOFS>,
     lu: BandLu,
@@ -72,14 +80,33 @@ impl<'r> DampedStiffness<'r> {
         let fixed = (0..DOFS * nodes)
             .map(|g| is_fixed::<DOFS, PlaneForm>(rotor, g / DOFS, g % DOFS))
             .collect();
+        let sections: Vec<SectionConstants> = rotor
+            .elements
+            .iter()
+            .map(|e| e.section_constants())
+            .collect();
+        let mut distinct: Vec<usize> = Vec::new();
+        let mut representative = Vec::with_capacity(sections.len());
+        for (e, s) in sections.iter().enumerate() {
+            let theory = rotor.elements[e].theory;
+            let d = distinct
+                .iter()
+                .position(|&o| rotor.elements[o].theory == theory && sections[o] == *s)
+                .unwrap_or_else(|| {
+                    distinct.push(e);
+                    distinct.len() - 1
+                });
+            representative.push(d);
+        }
+        let zero = Complex64::new(0.0, 0.0);
         Ok(DampedStiffness {
             rotor,
             spin,
-            sections: rotor
-                .elements
-                .iter()
-                .map(|e| e.section_constants())
-                .collect(),
+            element_k: vec![[[zero; 8]; 8]; distinct.len()],
+            element_det: vec![(Complex64::new(1.0, 0.0), 0.0); distinct.len()],
+            distinct,
+            representative,
+            sections,
             bearings: rotor
                 .bearings
                 .iter()
@@ -147,8 +174,10 @@ impl<'r> DampedStiffness<'r> {
         a.set_zero();
         let mut phase = Complex64::new(1.0, 0.0);
         let mut log10_abs = 0.0;
-        for (e, (el, s)) in self.rotor.elements.iter().zip(&self.sections).enumerate() {
-            let k = element::k8(el.theory, s, lambda, omega);
+        // Identical elements (same theory and section) share one evaluation.
+        for (d, &e) in self.distinct.iter().enumerate() {
+            let el = &self.rotor.elements[e];
+            let k = element::k8(el.theory, &self.sections[e], lambda, omega);
             if k.iter()
                 .flatten()
                 .any(|v| !(v.re.is_finite() && v.im.is_finite()))
@@ -161,10 +190,14 @@ impl<'r> DampedStiffness<'r> {
                     c[i][j] = k[PLANE_LEFT[i]][PLANE_RIGHT[j]];
                 }
             }
-            let (p, l) = det4(c);
+            self.element_k[d] = k;
+            self.element_det[d] = det4(c);
+        }
+        for (e, &d) in self.representative.iter().enumerate() {
+            let (p, l) = self.element_det[d];
             phase *= p;
             log10_abs += l;
-            scatter_plane(a, e, &k);
+            scatter_plane(a, e, &self.element_k[d]);
         }
         self.coupling = PoleFree { phase, log10_abs };
         let i = Complex64::i();
