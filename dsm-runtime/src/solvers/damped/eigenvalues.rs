@@ -426,7 +426,10 @@ fn fast_first(
     region: &DampedRegion,
 ) -> Result<Option<DampedSolution>, DampedError> {
     let mut k = DampedStiffness::new(rotor, spin)?;
-    let Some(predictions) = predicted_eigenvalues(rotor, spin, count + 2) else {
+    // Each planar mode gives a forward and a backward whirl mode: half the count and a few
+    // more reach past the count-th eigenvalue; no fewer than eight, or the truncation of the
+    // modal basis spoils the predictions of rotors with heavy disks.
+    let Some(predictions) = predicted_eigenvalues(rotor, spin, (count.div_ceil(2) + 3).max(8)) else {
         return Ok(None);
     };
     let Some((top, cert)) = search_first(&mut k, count, region.min_frequency, PAD, &predictions)?

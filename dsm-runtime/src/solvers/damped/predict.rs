@@ -21,7 +21,7 @@ use num_complex::Complex64;
 
 /// Finite elements over the whole shaft length at least (each rotor element gets one
 /// finite element or more, in proportion to its length).
-const SHAFT_ELEMENTS: f64 = 12.0;
+const SHAFT_ELEMENTS: f64 = 8.0;
 
 /// Predicted damped eigenvalues `lambda` [rad/s] (motion `exp(i lambda t)`) with
 /// `Re lambda > 0`, ascending in `Re lambda`, from `modes` planar modes (at least); `None`
