@@ -7,8 +7,15 @@ use dsm_runtime::Rotor;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
-    let file = args.get(1).map(String::as_str).unwrap_or("rotors/nelson-mcvaugh.toml");
-    let spin: f64 = args.get(2).map(|s| s.parse()).transpose()?.unwrap_or(2000.0);
+    let file = args
+        .get(1)
+        .map(String::as_str)
+        .unwrap_or("rotors/nelson-mcvaugh.toml");
+    let spin: f64 = args
+        .get(2)
+        .map(|s| s.parse())
+        .transpose()?
+        .unwrap_or(2000.0);
     let count: usize = args.get(3).map(|s| s.parse()).transpose()?.unwrap_or(8);
     let repeat: usize = args.get(4).map(|s| s.parse()).transpose()?.unwrap_or(1);
     let rotor = Rotor::from_file(file)?;

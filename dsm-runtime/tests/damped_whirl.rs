@@ -5,7 +5,7 @@
 use dsm_runtime::reference::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
 use dsm_runtime::solvers::damped::contour::{winding_number, Rectangle};
 use dsm_runtime::solvers::damped::{
-    damped_eigenvalues, stability_map, DampedRegion, DampedStiffness,
+    damped_eigenvalues, first_damped_eigenvalues, stability_map, DampedRegion, DampedStiffness,
 };
 use dsm_runtime::{Bearing, BearingCoefficients, Rotor};
 use num_complex::Complex64;
@@ -82,6 +82,44 @@ fn fe_first(rotor: &Rotor, spin: f64, n: usize) -> Vec<Complex64> {
         .into_iter()
         .take(n)
         .collect()
+}
+
+/// The benchmark case: the first 8 of Nelson-McVaugh at 2000 rad/s, certified (count
+/// equals found) and equal to a converged FE state-space model.
+#[test]
+fn nelson_mcvaugh_first_eight_match_the_fe_model() {
+    let rotor = Rotor::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../rotors/nelson-mcvaugh.toml"
+    ))
+    .unwrap();
+    let sol = first_damped_eigenvalues(&rotor, 2000.0, 8, 1000.0, 1e7).unwrap();
+    assert_eq!(sol.eigenvalues.len(), 8);
+    assert_eq!(sol.counted, 8);
+    // The searched region ends between the 8th and 9th eigenvalue.
+    assert!(sol.region.max_frequency > sol.eigenvalues[7].frequency());
+    // This rotor's short, thick elements make the FE eigenvalues converge like h^2 (observed
+    // over 2, 4, 6, 8 FE elements a DSM element): the Richardson extrapolation of 4 and 6
+    // is the converged FE value.
+    let fe_at =
+        |n: usize| fe_damped(&FeModel::new(&rotor, &Mesh::Uniform(n)).unwrap(), 2000.0).unwrap();
+    let (fe4, fe6) = (fe_at(4), fe_at(6));
+    let fe: Vec<Complex64> = fe4
+        .iter()
+        .zip(&fe6)
+        .map(|(a, b)| (36.0 * b - 16.0 * a) / 20.0)
+        .collect();
+    assert!(fe[8].re > sol.region.max_frequency);
+    let mut worst = 0.0f64;
+    for (e, f) in sol.eigenvalues.iter().zip(&fe) {
+        let err = (e.lambda - f).norm() / f.norm();
+        worst = worst.max(err);
+        assert!(err < 2e-6, "{} vs FE {f}: {err:e}", e.lambda);
+    }
+    println!(
+        "Nelson-McVaugh first 8 vs FE (extrapolated): worst {worst:e}, {} evaluations",
+        sol.evaluations
+    );
 }
 
 #[test]

@@ -429,7 +429,8 @@ fn fast_first(
     // Each planar mode gives a forward and a backward whirl mode: half the count and a few
     // more reach past the count-th eigenvalue; no fewer than eight, or the truncation of the
     // modal basis spoils the predictions of rotors with heavy disks.
-    let Some(predictions) = predicted_eigenvalues(rotor, spin, (count.div_ceil(2) + 3).max(8)) else {
+    let Some(predictions) = predicted_eigenvalues(rotor, spin, (count.div_ceil(2) + 3).max(8))
+    else {
         return Ok(None);
     };
     let Some((top, cert)) = search_first(&mut k, count, region.min_frequency, PAD, &predictions)?
@@ -530,4 +531,55 @@ fn search(
     Err(last.unwrap_or(DampedError::OnContour {
         near: Complex64::new(region.max_frequency, 0.0),
     }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn reference_kikuchi(spin: f64) -> Vec<Complex64> {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../shared/reference/kikuchi_fig6.json"
+        );
+        let text = std::fs::read_to_string(path).unwrap();
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let case = v["damped_whirl"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["spin"].as_f64() == Some(spin))
+            .unwrap()
+            .clone();
+        case["lam"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| Complex64::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+            .collect()
+    }
+
+    /// The contour-integral search (the fallback of the predicted path, which every public
+    /// call now takes first) still finds the 40-digit Kikuchi eigenvalues, with the count.
+    #[test]
+    fn contour_integral_fallback_matches_the_40_digit_reference() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../rotors/kikuchi-three-disk.toml"
+        );
+        let rotor = Rotor::from_file(path).unwrap();
+        let region = DampedRegion::up_to(1700.0);
+        let sol = search(&rotor, 1000.0, &region, |_| true, &[region.max_frequency]).unwrap();
+        let expect = reference_kikuchi(1000.0);
+        assert_eq!(sol.counted, sol.eigenvalues.len());
+        assert!(sol.eigenvalues.len() >= expect.len());
+        for (g, e) in sol.eigenvalues.iter().zip(&expect) {
+            let err = (g.lambda - e).norm() / e.norm();
+            assert!(err < 1e-9, "{} vs {e}: {err:e}", g.lambda);
+        }
+        // The fast path gives the same eigenvalues with far fewer evaluations of K.
+        let fast = damped_eigenvalues(&rotor, 1000.0, &region).unwrap();
+        assert_eq!(fast.eigenvalues.len(), sol.eigenvalues.len());
+        assert!(fast.evaluations < sol.evaluations / 2);
+    }
 }

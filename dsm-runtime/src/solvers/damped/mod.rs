@@ -26,9 +26,9 @@ mod eigenvalues;
 pub mod element;
 mod error;
 mod mode;
+pub mod polish;
 mod predict;
 mod predicted;
-pub mod polish;
 mod stability;
 pub mod stiffness;
 

@@ -27,7 +27,11 @@ const SHAFT_ELEMENTS: f64 = 8.0;
 /// `Re lambda > 0`, ascending in `Re lambda`, from `modes` planar modes (at least); `None`
 /// when the coarse model cannot be built (it is only a guess: the caller then searches
 /// without it).
-pub(crate) fn predicted_eigenvalues(rotor: &Rotor, spin: f64, modes: usize) -> Option<Vec<Complex64>> {
+pub(crate) fn predicted_eigenvalues(
+    rotor: &Rotor,
+    spin: f64,
+    modes: usize,
+) -> Option<Vec<Complex64>> {
     let total: f64 = rotor.elements.iter().map(|e| e.length).sum();
     if !(total.is_finite() && total > 0.0) {
         return None;

@@ -98,7 +98,11 @@ fn certify(
         Err(DampedError::OnContour { .. }) => return Ok(None),
         Err(e) => return Err(e),
     };
-    let inside: Vec<Complex64> = known.iter().copied().filter(|z| rect.contains(*z)).collect();
+    let inside: Vec<Complex64> = known
+        .iter()
+        .copied()
+        .filter(|z| rect.contains(*z))
+        .collect();
     let counted = inside.len() as i64 + extra;
     if extra < 0 {
         return Ok(None);
