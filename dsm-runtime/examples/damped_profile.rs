@@ -1,8 +1,9 @@
 //! The first N damped eigenvalues of a rotor at one spin, repeated, for profiling
 //! (`valgrind --tool=callgrind`):
-//! `cargo run --release -p dsm-runtime --example damped_profile -- ROTOR.toml SPIN N REPEAT`.
+//! `cargo run --release -p dsm-runtime --example damped_profile -- ROTOR.toml SPIN N REPEAT [MAX]`
+//! (with `MAX`: every eigenvalue below `MAX` rad/s instead of the first `N`).
 
-use dsm_runtime::solvers::damped::first_damped_eigenvalues;
+use dsm_runtime::solvers::damped::{damped_eigenvalues, first_damped_eigenvalues, DampedRegion};
 use dsm_runtime::Rotor;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -18,11 +19,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .unwrap_or(2000.0);
     let count: usize = args.get(3).map(|s| s.parse()).transpose()?.unwrap_or(8);
     let repeat: usize = args.get(4).map(|s| s.parse()).transpose()?.unwrap_or(1);
+    let max: Option<f64> = args.get(5).map(|s| s.parse()).transpose()?;
     let rotor = Rotor::from_file(file)?;
     let start = std::time::Instant::now();
     let mut last = None;
     for _ in 0..repeat {
-        last = Some(first_damped_eigenvalues(&rotor, spin, count, 1000.0, 1e7)?);
+        last = Some(match max {
+            Some(m) => damped_eigenvalues(&rotor, spin, &DampedRegion::up_to(m))?,
+            None => first_damped_eigenvalues(&rotor, spin, count, 1000.0, 1e7)?,
+        });
     }
     let elapsed = start.elapsed().as_secs_f64() / repeat.max(1) as f64;
     if let Some(sol) = last {

@@ -373,10 +373,12 @@ fn finish(
 }
 
 /// The first `count` damped eigenvalues by ascending damped frequency at spin `spin`
-/// [rad/s]. The search covers frequency strips `(f_(k-1), f_k]` with `f_k = 2^k first_guess`
-/// [rad/s] (at most up to `limit`), each with the decay and growth band of
-/// [`DampedRegion::up_to`]`(f_k)`, until they hold `count` eigenvalues (with multiplicity);
-/// `region` in the result is that of the last strip's top.
+/// [rad/s], above `first_guess / 1000` [rad/s]. Fast path: the rectangle up to `top`
+/// [rad/s], halfway between the `count`-th eigenvalue and the next predicted one, with the
+/// decay and growth band of [`DampedRegion::up_to`]`(top)`, certified by the argument
+/// principle. Fallback: frequency strips `(f_(k-1), f_k]` with `f_k = 2^k first_guess`
+/// [rad/s] (at most up to `limit`), each with the band of `up_to(f_k)`, until they hold
+/// `count` eigenvalues (with multiplicity). `region` in the result is that of the last top.
 pub fn first_damped_eigenvalues(
     rotor: &Rotor,
     spin: f64,

@@ -4,8 +4,12 @@
 //!
 //! # Method
 //! The damped dynamic stiffness is assembled in the real-plane form for complex `lambda`
-//! ([`stiffness`]), with every element evaluated by [`element::k8`]. In a rectangle of the
-//! `lambda` plane:
+//! ([`stiffness`]), with every element evaluated by [`element::k8`], and factorised by a
+//! block LU where that is reliable, else a banded LU. First the fast path: eigenvalues
+//! predicted by a coarse reduced finite-element model are polished on the exact stiffness
+//! and certified by the argument principle on `F` with the known zeros divided out (only the
+//! certified set is reported). Where that does not account for the count, in a rectangle of
+//! the `lambda` plane:
 //! 1. Beyn's contour integrals of `K^-1 V` on adaptive Gauss-Kronrod panels ([`beyn`]) give
 //!    eigenvalue estimates;
 //! 2. the argument principle on the pole-free function `F = det K / prod_e det K_e01`
