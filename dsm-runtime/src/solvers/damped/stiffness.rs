@@ -16,13 +16,14 @@
 //! eigenvalues, with their algebraic multiplicities. It is computed from the element
 //! matrices alone, whatever the element function.
 
+use super::block_factor::BlockFactor;
 use super::element;
 use super::error::DampedError;
 use crate::assembly::{
     apply_supports, is_fixed, scatter_plane, Block, BlockTridiagonal, PlaneForm, PLANE_LEFT,
     PLANE_RIGHT,
 };
-use crate::kernels::SectionConstants;
+use crate::kernels::{ElementMatrix8, SectionConstants};
 use crate::model::{BearingCoefficients, Rotor};
 use crate::solvers::band_lu::BandLu;
 use num_complex::Complex64;
@@ -46,9 +47,20 @@ pub struct DampedStiffness<'r> {
     rotor: &'r Rotor,
     spin: f64,
     sections: Vec<SectionConstants>,
+    /// One element index per distinct (theory, section) pair.
+    distinct: Vec<usize>,
+    /// For each element, its entry in `distinct`.
+    representative: Vec<usize>,
+    /// The last matrices of the distinct elements.
+    element_k: Vec<ElementMatrix8>,
+    /// Their coupling-block determinants `(phase, log10 |det|)`.
+    element_det: Vec<(Complex64, f64)>,
     bearings: Vec<(usize, BearingCoefficients)>,
     k: BlockTridiagonal<DOFS>,
     lu: BandLu,
+    block: BlockFactor,
+    /// Whether the last factorisation is the block LU (else the banded LU).
+    block_active: bool,
     fixed: Vec<bool>,
     coupling: PoleFree,
     evaluations: usize,
@@ -68,14 +80,33 @@ impl<'r> DampedStiffness<'r> {
         let fixed = (0..DOFS * nodes)
             .map(|g| is_fixed::<DOFS, PlaneForm>(rotor, g / DOFS, g % DOFS))
             .collect();
+        let sections: Vec<SectionConstants> = rotor
+            .elements
+            .iter()
+            .map(|e| e.section_constants())
+            .collect();
+        let mut distinct: Vec<usize> = Vec::new();
+        let mut representative = Vec::with_capacity(sections.len());
+        for (e, s) in sections.iter().enumerate() {
+            let theory = rotor.elements[e].theory;
+            let d = distinct
+                .iter()
+                .position(|&o| rotor.elements[o].theory == theory && sections[o] == *s)
+                .unwrap_or_else(|| {
+                    distinct.push(e);
+                    distinct.len() - 1
+                });
+            representative.push(d);
+        }
+        let zero = Complex64::new(0.0, 0.0);
         Ok(DampedStiffness {
             rotor,
             spin,
-            sections: rotor
-                .elements
-                .iter()
-                .map(|e| e.section_constants())
-                .collect(),
+            element_k: vec![[[zero; 8]; 8]; distinct.len()],
+            element_det: vec![(Complex64::new(1.0, 0.0), 0.0); distinct.len()],
+            distinct,
+            representative,
+            sections,
             bearings: rotor
                 .bearings
                 .iter()
@@ -83,6 +114,8 @@ impl<'r> DampedStiffness<'r> {
                 .collect(),
             k: BlockTridiagonal::zeros(nodes),
             lu: BandLu::new::<DOFS>(nodes),
+            block: BlockFactor::new(nodes),
+            block_active: false,
             fixed,
             coupling: PoleFree {
                 phase: Complex64::new(1.0, 0.0),
@@ -141,8 +174,10 @@ impl<'r> DampedStiffness<'r> {
         a.set_zero();
         let mut phase = Complex64::new(1.0, 0.0);
         let mut log10_abs = 0.0;
-        for (e, (el, s)) in self.rotor.elements.iter().zip(&self.sections).enumerate() {
-            let k = element::k8(el.theory, s, lambda, omega);
+        // Identical elements (same theory and section) share one evaluation.
+        for (d, &e) in self.distinct.iter().enumerate() {
+            let el = &self.rotor.elements[e];
+            let k = element::k8(el.theory, &self.sections[e], lambda, omega);
             if k.iter()
                 .flatten()
                 .any(|v| !(v.re.is_finite() && v.im.is_finite()))
@@ -155,10 +190,14 @@ impl<'r> DampedStiffness<'r> {
                     c[i][j] = k[PLANE_LEFT[i]][PLANE_RIGHT[j]];
                 }
             }
-            let (p, l) = det4(c);
+            self.element_k[d] = k;
+            self.element_det[d] = det4(c);
+        }
+        for (e, &d) in self.representative.iter().enumerate() {
+            let (p, l) = self.element_det[d];
             phase *= p;
             log10_abs += l;
-            scatter_plane(a, e, &k);
+            scatter_plane(a, e, &self.element_k[d]);
         }
         self.coupling = PoleFree { phase, log10_abs };
         let i = Complex64::i();
@@ -188,70 +227,110 @@ impl<'r> DampedStiffness<'r> {
 
     /// Assembles and factorises `K(lambda)`; returns the pole-free function `F(lambda)`.
     /// A numerically singular `K` (at an eigenvalue) is factorised anyway, for inverse
-    /// iteration.
+    /// iteration. The block LU is used where its elimination is reliable, else the banded
+    /// LU with pivoting (see `block_factor`).
     pub fn factor(&mut self, lambda: Complex64) -> Result<PoleFree, DampedError> {
         self.assemble(lambda)?;
-        self.lu
-            .factor_nearly_singular(&self.k)
-            .map_err(|_| DampedError::NonFinite { element: 0, lambda })?;
-        let (p, l) = self
-            .lu
-            .determinant()
-            .ok_or(DampedError::NonFinite { element: 0, lambda })?;
+        let det = if self.block.factor(&self.k) {
+            self.block_active = true;
+            self.block.determinant()
+        } else {
+            None
+        };
+        let (p, l) = match det {
+            Some(d) => d,
+            None => {
+                self.block_active = false;
+                self.lu
+                    .factor_nearly_singular(&self.k)
+                    .map_err(|_| DampedError::NonFinite { element: 0, lambda })?;
+                self.lu
+                    .determinant()
+                    .ok_or(DampedError::NonFinite { element: 0, lambda })?
+            }
+        };
         Ok(PoleFree {
             phase: p * self.coupling.phase.conj(),
             log10_abs: l - self.coupling.log10_abs,
         })
     }
 
+    /// Assembles and factorises `K(lambda)` for solves only (no determinant): the block LU
+    /// where reliable, else the banded LU; a singular `K` is factorised anyway, for inverse
+    /// iteration.
+    pub(crate) fn factor_for_solves(&mut self, lambda: Complex64) -> Result<(), DampedError> {
+        self.assemble(lambda)?;
+        self.block_active = self.block.factor(&self.k);
+        if !self.block_active {
+            self.lu
+                .factor_nearly_singular(&self.k)
+                .map_err(|_| DampedError::NonFinite { element: 0, lambda })?;
+        }
+        Ok(())
+    }
+
     /// Solves `K x = b` in place with the last factorisation; fixed DOFs come out zero.
     pub fn solve_in_place(&self, b: &mut [Complex64]) {
-        self.lu.solve_in_place(b);
+        if self.block_active {
+            self.block.solve_in_place(&self.k, b);
+        } else {
+            self.lu.solve_in_place(b);
+        }
         for (z, f) in b.iter_mut().zip(&self.fixed) {
             if *f {
                 *z = Complex64::new(0.0, 0.0);
             }
         }
     }
-
-    /// The banded LU storage and matrix, for the null-vector iteration.
-    pub(crate) fn parts(&mut self) -> (&BlockTridiagonal<DOFS>, &mut BandLu, &[bool]) {
-        (&self.k, &mut self.lu, &self.fixed)
-    }
 }
 
 /// `det` of a 4x4 complex matrix as `(phase, log10 |det|)` by Gaussian elimination with
-/// partial pivoting. An exactly singular block (never the case for a coupling block) gives
-/// `log10 = -inf`.
+/// partial pivoting (by `|re| + |im|`, as LAPACK, no `hypot` a candidate). An exactly
+/// singular block (never the case for a coupling block) gives `log10 = -inf`.
 // Index loops mirror the elimination formulas.
 #[allow(clippy::needless_range_loop)]
 fn det4(mut a: Block<4>) -> (Complex64, f64) {
-    let mut phase = Complex64::new(1.0, 0.0);
-    let mut log10 = 0.0;
+    let cabs1 = |z: Complex64| z.re.abs() + z.im.abs();
+    let mut det = Complex64::new(1.0, 0.0);
     for k in 0..4 {
-        let p = (k..4)
-            .max_by(|&x, &y| a[x][k].norm().total_cmp(&a[y][k].norm()))
-            .unwrap_or(k);
+        let mut p = k;
+        let mut best = cabs1(a[k][k]);
+        for r in k + 1..4 {
+            let v = cabs1(a[r][k]);
+            if v > best {
+                best = v;
+                p = r;
+            }
+        }
         if p != k {
             a.swap(p, k);
-            phase = -phase;
+            det = -det;
         }
         let piv = a[k][k];
-        let r = piv.norm();
-        if r == 0.0 {
-            return (phase, f64::NEG_INFINITY);
+        if best == 0.0 {
+            return (det, f64::NEG_INFINITY);
         }
-        phase *= piv / r;
-        log10 += r.log10();
+        // Each pivot scaled to about one before multiplying, so the product of four stays in
+        // range whatever the units.
+        det *= piv / best;
+        let inv = Complex64::new(1.0, 0.0) / piv;
         for i in k + 1..4 {
-            let f = a[i][k] / piv;
-            for j in k..4 {
+            let f = a[i][k] * inv;
+            for j in k + 1..4 {
                 let v = a[k][j];
                 a[i][j] -= f * v;
             }
         }
     }
-    (phase / phase.norm(), log10)
+    let mag: f64 = (0..4).map(|k| cabs1(a[k][k])).product();
+    let r = det.norm();
+    let log10 = if mag.is_finite() && mag > 0.0 {
+        (mag * r).log10()
+    } else {
+        // Pivots so large or small that their product leaves the range: one logarithm each.
+        (0..4).map(|k| cabs1(a[k][k]).log10()).sum::<f64>() + r.log10()
+    };
+    (det / r, log10)
 }
 
 #[cfg(test)]
