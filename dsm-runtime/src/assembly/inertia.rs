@@ -35,6 +35,9 @@ struct PivotBlock<const N: usize> {
     ratio: f64,
     /// `D^-1 U` (meaningless when `zero > 0`).
     solved: Block<N>,
+    /// `det D` as the product of the pivots (1x1 pivots and 2x2 determinants); zero with a
+    /// zero pivot.
+    det: f64,
 }
 
 #[inline]
@@ -74,6 +77,7 @@ fn pivoted_ldl<const N: usize>(mut d: Block<N>, mut u: Block<N>) -> PivotBlock<N
     let mut size = [0usize; N];
     let (mut negative, mut zero, mut positive) = (0, 0, 0);
     let mut smallest = f64::INFINITY;
+    let mut det_product = 1.0f64;
     let swap = |d: &mut Block<N>,
                 u: &mut Block<N>,
                 l: &mut Block<N>,
@@ -124,6 +128,7 @@ fn pivoted_ldl<const N: usize>(mut d: Block<N>, mut u: Block<N>) -> PivotBlock<N
         };
         if !two {
             let p = d[k][k].re;
+            det_product *= p;
             smallest = smallest.min(p.abs());
             if p.abs() <= tol {
                 zero += 1;
@@ -155,6 +160,7 @@ fn pivoted_ldl<const N: usize>(mut d: Block<N>, mut u: Block<N>) -> PivotBlock<N
         } else {
             let (a, b, c) = (d[k][k].re, d[k][k + 1], d[k + 1][k + 1].re);
             let det = a * c - b.norm_sqr();
+            det_product *= det;
             // Eigenvalues of the 2x2 pivot: mean +- radius, the smaller one from the determinant.
             let mean = 0.5 * (a + c);
             let radius = (0.5 * (a - c)).hypot(b.norm());
@@ -208,6 +214,7 @@ fn pivoted_ldl<const N: usize>(mut d: Block<N>, mut u: Block<N>) -> PivotBlock<N
             positive,
             ratio,
             solved: u,
+            det: 0.0,
         };
     }
     // u now holds L^-1 P U; apply B^-1, then L^-H, then undo P.
@@ -251,6 +258,95 @@ fn pivoted_ldl<const N: usize>(mut d: Block<N>, mut u: Block<N>) -> PivotBlock<N
         positive,
         ratio,
         solved,
+        det: det_product,
+    }
+}
+
+/// The inertia and the determinant of a Hermitian block-tridiagonal matrix from one block
+/// `LDL^H` ([`BlockTridiagonal::ldl`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LdlSummary {
+    /// The Sylvester inertia (as [`BlockTridiagonal::inertia`]).
+    pub inertia: Inertia,
+    /// Sign of the determinant (`0` only when it is exactly zero). A last pivot block that
+    /// is singular to the inertia's threshold ([`Inertia::zero`] `> 0`) still contributes
+    /// its determinant (by an LU with partial pivoting of that block).
+    pub det_sign: f64,
+    /// `log10 |det|` (`-inf` when it is exactly zero).
+    pub det_log10: f64,
+}
+
+/// The block `LDL^H` of the last [`BlockTridiagonal::ldl`] call, kept for solves: the
+/// (Hermitian part of the) pivot blocks `D_k` and `X_k = D_k^-1 U_k`.
+#[derive(Debug, Clone)]
+pub(crate) struct LdlFactors<const N: usize> {
+    pivots: Vec<Block<N>>,
+    solved: Vec<Block<N>>,
+    /// `D_k^-1`, computed on the first solve after a factorisation.
+    inverses: Vec<Block<N>>,
+    inverted: bool,
+}
+
+impl<const N: usize> LdlFactors<N> {
+    /// Storage for `nodes` nodes.
+    pub fn new(nodes: usize) -> Self {
+        let nodes = nodes.max(1);
+        LdlFactors {
+            pivots: vec![zero_block(); nodes],
+            solved: vec![zero_block(); nodes],
+            inverses: vec![zero_block(); nodes],
+            inverted: false,
+        }
+    }
+
+    /// Solves `A x = b` in place for the matrix `a` last factorised into `self` (block
+    /// `L D U` with `L_{k+1,k} = A_{k+1,k} D_k^-1`, `U_{k,k+1} = X_k`). `None` if a pivot
+    /// block is singular. No pivoting between nodes: meant for inverse iteration, whose
+    /// result is judged by its residual, not for accurate solutions.
+    pub fn solve_in_place(&mut self, a: &BlockTridiagonal<N>, b: &mut [Complex64]) -> Option<()> {
+        let nodes = a.nodes();
+        if self.pivots.len() != nodes || b.len() != N * nodes {
+            return None;
+        }
+        if !self.inverted {
+            for k in 0..nodes {
+                self.inverses[k] = inverse(&self.pivots[k])?;
+            }
+            self.inverted = true;
+        }
+        // Forward: y_{k+1} = b_{k+1} - A_{k+1,k} D_k^-1 y_k, keeping w_k = D_k^-1 y_k in b.
+        for k in 0..nodes {
+            let mut y = [Complex64::new(0.0, 0.0); N];
+            y.copy_from_slice(&b[N * k..N * k + N]);
+            if k > 0 {
+                let l = a.lower(k - 1);
+                for i in 0..N {
+                    for j in 0..N {
+                        y[i] -= l[i][j] * b[N * (k - 1) + j];
+                    }
+                }
+            }
+            let inv = &self.inverses[k];
+            for i in 0..N {
+                let mut s = Complex64::new(0.0, 0.0);
+                for j in 0..N {
+                    s += inv[i][j] * y[j];
+                }
+                b[N * k + i] = s;
+            }
+        }
+        // Backward: x_k = w_k - X_k x_{k+1}.
+        for k in (0..nodes.saturating_sub(1)).rev() {
+            let x = &self.solved[k];
+            for i in 0..N {
+                let mut s = Complex64::new(0.0, 0.0);
+                for j in 0..N {
+                    s += x[i][j] * b[N * (k + 1) + j];
+                }
+                b[N * k + i] -= s;
+            }
+        }
+        b.iter().all(|z| z.is_finite()).then_some(())
     }
 }
 
@@ -262,11 +358,33 @@ impl<const N: usize> BlockTridiagonal<N> {
     /// Errors: [`InertiaError::NotHermitian`] (relative tolerance `1e-10`), and
     /// [`InertiaError::Breakdown`] when an intermediate pivot block is singular.
     pub fn inertia(&self) -> Result<Inertia, InertiaError> {
+        self.factor(None).map(|s| s.inertia)
+    }
+
+    /// The inertia (exactly as [`Self::inertia`]) and the determinant of this Hermitian
+    /// matrix from the same factorisation: `det A = prod_k det D_k`.
+    pub fn ldl(&self) -> Result<LdlSummary, InertiaError> {
+        self.factor(None)
+    }
+
+    /// As [`Self::ldl`], keeping the factors for [`LdlFactors::solve_in_place`].
+    pub(crate) fn ldl_into(&self, factors: &mut LdlFactors<N>) -> Result<LdlSummary, InertiaError> {
+        self.factor(Some(factors))
+    }
+
+    fn factor(&self, mut keep: Option<&mut LdlFactors<N>>) -> Result<LdlSummary, InertiaError> {
         if !self.is_hermitian(1e-10) {
             return Err(InertiaError::NotHermitian);
         }
         let nodes = self.nodes();
+        if let Some(f) = keep.as_deref_mut() {
+            if f.pivots.len() != nodes {
+                *f = LdlFactors::new(nodes);
+            }
+            f.inverted = false;
+        }
         let mut out = Inertia::default();
+        let (mut sign, mut log) = (1.0f64, 0.0f64);
         let mut d = *self.diag(0);
         for k in 0..nodes {
             hermitize(&mut d);
@@ -286,6 +404,20 @@ impl<const N: usize> BlockTridiagonal<N> {
             out.negative += p.negative;
             out.zero += p.zero;
             out.positive += p.positive;
+            // A last block singular to the count's threshold still has a determinant, which
+            // a root polisher needs to rounding: from an LU with partial pivoting.
+            let det = if p.zero > 0 { hermitian_det(&d) } else { p.det };
+            if det == 0.0 {
+                sign = 0.0;
+                log = f64::NEG_INFINITY;
+            } else {
+                sign *= det.signum();
+                log += det.abs().log10();
+            }
+            if let Some(f) = keep.as_deref_mut() {
+                f.pivots[k] = d;
+                f.solved[k] = p.solved;
+            }
             if last {
                 break;
             }
@@ -303,8 +435,87 @@ impl<const N: usize> BlockTridiagonal<N> {
                 }
             }
         }
-        Ok(out)
+        Ok(LdlSummary {
+            inertia: out,
+            det_sign: sign,
+            det_log10: log,
+        })
     }
+}
+
+/// The inverse of a block by Gauss-Jordan elimination with partial pivoting; `None` only
+/// for an exactly singular block (a pivot block singular to the inertia's threshold, next
+/// to a root, is what inverse iteration wants to invert).
+fn inverse<const N: usize>(d: &Block<N>) -> Option<Block<N>> {
+    let mut m = *d;
+    let mut inv = zero_block::<N>();
+    for (i, row) in inv.iter_mut().enumerate() {
+        row[i] = Complex64::new(1.0, 0.0);
+    }
+    for k in 0..N {
+        let (mut big, mut r) = (0.0f64, k);
+        for (i, row) in m.iter().enumerate().skip(k) {
+            if cabs1(row[k]) > big {
+                big = cabs1(row[k]);
+                r = i;
+            }
+        }
+        if big == 0.0 {
+            return None;
+        }
+        m.swap(r, k);
+        inv.swap(r, k);
+        let scale = Complex64::new(1.0, 0.0) / m[k][k];
+        for j in 0..N {
+            m[k][j] *= scale;
+            inv[k][j] *= scale;
+        }
+        for i in 0..N {
+            if i != k {
+                let f = m[i][k];
+                if f != Complex64::new(0.0, 0.0) {
+                    for j in 0..N {
+                        let (a, b) = (f * m[k][j], f * inv[k][j]);
+                        m[i][j] -= a;
+                        inv[i][j] -= b;
+                    }
+                }
+            }
+        }
+    }
+    inv.iter().flatten().all(|z| z.is_finite()).then_some(inv)
+}
+
+/// The (real) determinant of a Hermitian block by Gaussian elimination with partial pivoting.
+fn hermitian_det<const N: usize>(d: &Block<N>) -> f64 {
+    let mut m = *d;
+    let mut det = Complex64::new(1.0, 0.0);
+    for k in 0..N {
+        let (mut big, mut r) = (0.0f64, k);
+        for (i, row) in m.iter().enumerate().skip(k) {
+            if cabs1(row[k]) > big {
+                big = cabs1(row[k]);
+                r = i;
+            }
+        }
+        if big == 0.0 {
+            return 0.0;
+        }
+        if r != k {
+            m.swap(r, k);
+            det = -det;
+        }
+        let pivot = m[k][k];
+        det *= pivot;
+        for i in k + 1..N {
+            let f = m[i][k] / pivot;
+            for j in k + 1..N {
+                let v = f * m[k][j];
+                m[i][j] -= v;
+            }
+        }
+    }
+    det.re
 }
 
 /// Removes the rounding-level anti-Hermitian part of a pivot block.
@@ -458,6 +669,42 @@ mod tests {
                 (i2.negative, i2.positive + i2.zero),
                 dense_inertia(&a2.to_dense())
             );
+        }
+    }
+
+    /// Determinant and solve of the kept factorisation against nalgebra's dense LU.
+    #[test]
+    fn ldl_determinant_and_solve_match_dense_lu() {
+        let mut rng = Lcg(11);
+        for trial in 0..20 {
+            let shift = (trial % 5) as f64 - 2.0;
+            let a = random_hermitian::<4>(5, shift, &mut rng);
+            let dense = a.to_dense();
+            let lu = dense.clone().lu();
+            let det = lu.determinant();
+            let mut f = LdlFactors::<4>::new(5);
+            let s = a.ldl_into(&mut f).expect("no breakdown for random matrices");
+            assert_eq!(s.inertia, a.inertia().unwrap());
+            assert!(det.im.abs() < 1e-9 * det.norm(), "trial {trial}: {det}");
+            assert_eq!(s.det_sign, det.re.signum(), "trial {trial}");
+            assert!(
+                (s.det_log10 - det.norm().log10()).abs() < 1e-10,
+                "trial {trial}: {} vs {}",
+                s.det_log10,
+                det.norm().log10()
+            );
+            let b: Vec<Complex64> = (0..a.dim()).map(|_| rng.c()).collect();
+            let x = lu.solve(&nalgebra::DVector::from_vec(b.clone())).unwrap();
+            let mut y = b.clone();
+            f.solve_in_place(&a, &mut y).unwrap();
+            for i in 0..a.dim() {
+                assert!(
+                    (y[i] - x[i]).norm() < 1e-8 * (1.0 + x[i].norm()),
+                    "trial {trial} [{i}]: {} vs {}",
+                    y[i],
+                    x[i]
+                );
+            }
         }
     }
 

@@ -22,7 +22,8 @@ pub use block_tridiagonal::{Block, BlockTridiagonal};
 pub use distinct_elements::ElementCache;
 pub use error::{AssemblyError, InertiaError};
 pub use global::GlobalMatrix;
-pub use inertia::Inertia;
+pub(crate) use inertia::LdlFactors;
+pub use inertia::{Inertia, LdlSummary};
 
 #[cfg(test)]
 pub(crate) mod tests;

@@ -50,9 +50,23 @@ pub fn brent<E>(
     abs_tol: f64,
     max_eval: usize,
 ) -> Result<Zero, BracketError<E>> {
+    let fa = f(a).map_err(BracketError::Function)?;
+    let fb = f(b).map_err(BracketError::Function)?;
+    brent_from(f, (a, fa), (b, fb), rel_tol, abs_tol, max_eval)
+}
+
+/// As [`brent`], with `f(a)` and `f(b)` already known (they count as evaluations): for a
+/// bracket found by evaluating `f`.
+pub fn brent_from<E>(
+    mut f: impl FnMut(f64) -> Result<f64, E>,
+    (a, fa): (f64, f64),
+    (b, fb): (f64, f64),
+    rel_tol: f64,
+    abs_tol: f64,
+    max_eval: usize,
+) -> Result<Zero, BracketError<E>> {
     let (mut a, mut b) = (a, b);
-    let mut fa = f(a).map_err(BracketError::Function)?;
-    let mut fb = f(b).map_err(BracketError::Function)?;
+    let (mut fa, mut fb) = (fa, fb);
     let mut evaluations = 2;
     if fa == 0.0 {
         return Ok(Zero {

@@ -2,7 +2,7 @@
 //! count index (no mode tracking by shape is needed: the Wittrick-Williams count numbers the
 //! roots of every branch at every spin the same way).
 
-use super::critical::{whirl_speeds_in, CriticalError, CriticalQuery, Direction, WhirlSpeed};
+use super::critical::{whirl_speeds_guided, CriticalError, Direction, Guess, WhirlSpeed};
 use crate::model::Rotor;
 use crate::results::WhirlClass;
 use rayon::prelude::*;
@@ -33,8 +33,72 @@ impl CampbellDiagram {
     }
 }
 
+/// Spins a chunk: continuation runs within a chunk, chunks run in parallel.
+const CHUNK: usize = 25;
+
+/// Previous spins a prediction uses (quadratic extrapolation).
+const HISTORY: usize = 3;
+
+/// Predictions of every branch's first `count` roots at spin `s` [rad/s] from the previous
+/// spins of the chunk: Lagrange extrapolation through up to [`HISTORY`] of them, with the
+/// difference to the one-lower-order extrapolation as the expected error. `None` without a
+/// history, or where a branch had fewer roots.
+fn predict(history: &[(f64, Vec<Vec<f64>>)], s: f64, count: usize) -> Option<Vec<Vec<Guess>>> {
+    let (_, last) = history.last()?;
+    // Only spins whose branches all hold `count` roots, and distinct spins.
+    let usable: Vec<&(f64, Vec<Vec<f64>>)> = history
+        .iter()
+        .filter(|(t, b)| {
+            *t != s && b.len() == last.len() && b.iter().all(|r| r.len() == count)
+        })
+        .collect();
+    if usable.is_empty() || usable.len() < history.len() {
+        return None;
+    }
+    let mut out = Vec::with_capacity(last.len());
+    for branch in 0..last.len() {
+        let mut guesses = Vec::with_capacity(count);
+        for k in 0..count {
+            let pts: Vec<(f64, f64)> = usable.iter().map(|(t, b)| (*t, b[branch][k])).collect();
+            let high = lagrange(&pts, s);
+            let low = if pts.len() > 1 {
+                lagrange(&pts[1..], s)
+            } else {
+                pts[0].1 * (1.0 + 1e-3)
+            };
+            if !(high.is_finite() && low.is_finite() && high > 0.0) {
+                return None;
+            }
+            guesses.push(Guess {
+                speed: high,
+                spread: (high - low).abs().max(1e-10 * high),
+            });
+        }
+        out.push(guesses);
+    }
+    Some(out)
+}
+
+/// The polynomial through `pts` evaluated at `x`.
+fn lagrange(pts: &[(f64, f64)], x: f64) -> f64 {
+    let mut sum = 0.0;
+    for (i, &(xi, yi)) in pts.iter().enumerate() {
+        let mut w = 1.0;
+        for (j, &(xj, _)) in pts.iter().enumerate() {
+            if i != j {
+                w *= (x - xj) / (xi - xj);
+            }
+        }
+        sum += w * yi;
+    }
+    sum
+}
+
 /// The lowest `count` whirl speeds (forward and backward together) at each spin in `spins`
-/// [rad/s], computed in parallel.
+/// [rad/s], computed in parallel. Along the grid each spin's roots are predicted from the
+/// previous ones and certified by counts around the predictions (falling back to the full
+/// search where they do not certify), which gives the same roots as
+/// [`whirl_speeds`](super::critical::whirl_speeds) at a fraction of the cost.
 pub fn campbell(
     rotor: &Rotor,
     spins: &[f64],
@@ -57,16 +121,75 @@ pub fn campbell_observed(
             "a Campbell diagram needs at least one spin speed".into(),
         ));
     }
+    // Continuation runs along chunks of consecutive spins fixed by the grid alone, so the
+    // result does not depend on the number of threads or their timing.
     let whirl = spins
-        .par_iter()
-        .map(|&s| {
-            let w = whirl_speeds_in(rotor, s, CriticalQuery::First(count), Direction::Both);
-            done(1);
-            w
+        .par_chunks(CHUNK)
+        .map(|chunk| {
+            let mut history: Vec<(f64, Vec<Vec<f64>>)> = Vec::with_capacity(HISTORY);
+            let mut out = Vec::with_capacity(chunk.len());
+            for &s in chunk {
+                let guesses = predict(&history, s, count);
+                let (w, per_branch) =
+                    whirl_speeds_guided(rotor, s, count, Direction::Both, guesses.as_deref())?;
+                done(1);
+                if history.len() == HISTORY {
+                    history.remove(0);
+                }
+                history.push((s, per_branch));
+                out.push(w);
+            }
+            Ok(out)
         })
-        .collect::<Result<Vec<_>, _>>()?;
+        .collect::<Result<Vec<Vec<_>>, CriticalError>>()?
+        .into_iter()
+        .flatten()
+        .collect();
     Ok(CampbellDiagram {
         spins: spins.to_vec(),
         whirl,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solvers::critical::{whirl_speeds, CriticalQuery};
+
+    fn nelson_mcvaugh() -> Rotor {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../rotors/nelson-mcvaugh.toml");
+        Rotor::from_file(path).expect("shipped rotor loads")
+    }
+
+    /// Continuation inside fixed chunks: one thread or several give the same diagram to the
+    /// bit, and every spin's roots are those of the full search at that spin (both are
+    /// certified by counts to 1e-9 relative of the count's jump; they differ only by where
+    /// Brent stops inside that).
+    #[test]
+    fn parallel_equals_serial_and_the_full_search() {
+        let rotor = nelson_mcvaugh();
+        let spins: Vec<f64> = (0..2 * CHUNK + 3).map(|k| 41.0 * k as f64).collect();
+        let parallel = campbell(&rotor, &spins, 6).unwrap();
+        let serial = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap()
+            .install(|| campbell(&rotor, &spins, 6).unwrap());
+        assert_eq!(parallel, serial);
+        for k in [0, 1, 2, CHUNK + 1, spins.len() - 1] {
+            let direct = whirl_speeds(&rotor, spins[k], CriticalQuery::First(6)).unwrap();
+            assert_eq!(direct.len(), parallel.whirl[k].len());
+            for (d, w) in direct.iter().zip(&parallel.whirl[k]) {
+                assert_eq!(d.index, w.index);
+                assert_eq!(d.whirl, w.whirl, "spin {}: {} vs {}", spins[k], d.speed, w.speed);
+                assert!(
+                    ((d.speed - w.speed) / d.speed).abs() < 2e-9,
+                    "spin {}: {} vs {}",
+                    spins[k],
+                    d.speed,
+                    w.speed
+                );
+            }
+        }
+    }
 }

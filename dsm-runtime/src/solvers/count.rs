@@ -9,8 +9,10 @@
 use super::band_lu::BandLu;
 use super::clamped_count::{clamped_count, CountError};
 use crate::assembly::{
-    assemble_complex_cached, assemble_plane_cached, BlockTridiagonal, ElementCache,
+    assemble_complex_cached, assemble_plane_cached, BlockTridiagonal, ElementCache, LdlFactors,
+    LdlSummary,
 };
+use num_complex::Complex64;
 use crate::kernels;
 use crate::model::Rotor;
 
@@ -59,8 +61,21 @@ impl Branch {
 
 #[derive(Debug, Clone)]
 enum Storage {
-    Complex(BlockTridiagonal<2>),
-    Plane(BlockTridiagonal<4>),
+    Complex(BlockTridiagonal<2>, LdlFactors<2>),
+    Plane(BlockTridiagonal<4>, LdlFactors<4>),
+}
+
+/// The count and the pole-free root function at one speed, from one block `LDL^H`
+/// ([`Counter::evaluate`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Evaluation {
+    /// The Wittrick-Williams count `J(p)` (as [`Counter::count`]); `None` where that finds
+    /// the matrix singular to working precision.
+    pub count: Option<usize>,
+    /// Sign of the pole-free function `det K(p) * prod_e D_e(p)`.
+    pub sign: f64,
+    /// `log10` of its modulus.
+    pub log10: f64,
 }
 
 /// Count and root function of one branch of one (undamped, Hermitian) rotor; reuses its
@@ -73,6 +88,9 @@ pub struct Counter<'r> {
     elements: ElementCache,
     k: Storage,
     lu: BandLu,
+    /// The speed [rad/s] whose matrix `k` holds, and whose `LDL^H` factors are kept.
+    assembled_at: Option<f64>,
+    factored_at: Option<f64>,
 }
 
 impl<'r> Counter<'r> {
@@ -81,11 +99,11 @@ impl<'r> Counter<'r> {
         let n = rotor.node_count();
         let (k, lu) = match branch.form {
             BranchForm::Plane => (
-                Storage::Plane(BlockTridiagonal::zeros(n)),
+                Storage::Plane(BlockTridiagonal::zeros(n), LdlFactors::new(n)),
                 BandLu::new::<4>(n),
             ),
             _ => (
-                Storage::Complex(BlockTridiagonal::zeros(n)),
+                Storage::Complex(BlockTridiagonal::zeros(n), LdlFactors::new(n)),
                 BandLu::new::<2>(n),
             ),
         };
@@ -95,6 +113,8 @@ impl<'r> Counter<'r> {
             elements: ElementCache::new(rotor),
             k,
             lu,
+            assembled_at: None,
+            factored_at: None,
         }
     }
 
@@ -109,15 +129,23 @@ impl<'r> Counter<'r> {
     }
 
     fn assemble(&mut self, p: f64) -> Result<(), CountError> {
+        if self.assembled_at == Some(p) {
+            return Ok(());
+        }
+        self.assembled_at = None;
+        self.factored_at = None;
         let (lambda, omega) = self.branch.speeds(p);
         let r = match &mut self.k {
-            Storage::Complex(a) => {
+            Storage::Complex(a, _) => {
                 assemble_complex_cached(self.rotor, lambda, omega, &mut self.elements, a)
             }
-            Storage::Plane(a) => {
+            Storage::Plane(a, _) => {
                 assemble_plane_cached(self.rotor, lambda, omega, &mut self.elements, a)
             }
         };
+        if r.is_ok() {
+            self.assembled_at = Some(p);
+        }
         r.map_err(|e| CountError::Degenerate {
             lambda,
             omega,
@@ -145,8 +173,8 @@ impl<'r> Counter<'r> {
         self.assemble(p)?;
         let (lambda, omega) = self.branch.speeds(p);
         let inertia = match &self.k {
-            Storage::Complex(a) => a.inertia(),
-            Storage::Plane(a) => a.inertia(),
+            Storage::Complex(a, _) => a.inertia(),
+            Storage::Plane(a, _) => a.inertia(),
         }
         .map_err(|e| CountError::Degenerate {
             lambda,
@@ -178,8 +206,8 @@ impl<'r> Counter<'r> {
         self.assemble(p)?;
         let (lambda, omega) = self.branch.speeds(p);
         let factored = match &self.k {
-            Storage::Complex(a) => self.lu.factor(a),
-            Storage::Plane(a) => self.lu.factor(a),
+            Storage::Complex(a, _) => self.lu.factor(a),
+            Storage::Plane(a, _) => self.lu.factor(a),
         };
         let (mut sign, mut log) = match factored {
             Ok(()) => match self.lu.determinant() {
@@ -201,6 +229,16 @@ impl<'r> Counter<'r> {
                 })
             }
         };
+        let (dsign, dlog) = self.clamped_product(lambda, omega)?;
+        sign *= dsign;
+        log += dlog;
+        Ok((sign, log))
+    }
+
+    /// `prod_e D_e` over the elements as `(sign, log10 |value|)`; an error exactly on an
+    /// element pole (`D_e = 0`).
+    fn clamped_product(&self, lambda: f64, omega: f64) -> Result<(f64, f64), CountError> {
+        let (mut sign, mut log) = (1.0, 0.0);
         for (theory, s, equal) in self.elements.distinct() {
             let mut d = kernels::clamped_determinant(theory, s, lambda, omega);
             if self.branch.form == BranchForm::Plane {
@@ -230,6 +268,90 @@ impl<'r> Counter<'r> {
         Ok((sign, log))
     }
 
+    /// The count `J(p)` and the pole-free function at `p` from one block `LDL^H` of `K(p)`
+    /// (the count exactly as [`Self::count`]: the same factorisation; `det K` is the product
+    /// of its pivots). The count is `None` where [`Self::count`] finds `K(p)` singular to
+    /// working precision (next to a root), where the function is still evaluated. The
+    /// factors are kept for [`Self::solve`]. Errors: a breakdown of the factorisation before
+    /// the last node, a failed assembly, exactly on an element pole.
+    pub fn evaluate(&mut self, p: f64) -> Result<Evaluation, CountError> {
+        self.assemble(p)?;
+        let (lambda, omega) = self.branch.speeds(p);
+        let summary: Result<LdlSummary, _> = match &mut self.k {
+            Storage::Complex(a, f) => a.ldl_into(f),
+            Storage::Plane(a, f) => a.ldl_into(f),
+        };
+        let summary = summary.map_err(|e| CountError::Degenerate {
+            lambda,
+            omega,
+            what: e.to_string(),
+        })?;
+        self.factored_at = Some(p);
+        let count = if summary.inertia.zero > 0 {
+            None
+        } else {
+            Some(self.clamped(p)? + summary.inertia.negative)
+        };
+        let (dsign, dlog) = self.clamped_product(lambda, omega)?;
+        Ok(Evaluation {
+            count,
+            sign: summary.det_sign * dsign,
+            log10: summary.det_log10 + dlog,
+        })
+    }
+
+    /// Solves `K(p) x = b` in place with the block `LDL^H` (factorising unless the last
+    /// evaluation was at `p`); fixed DOFs come out zero. `None` if `K(p)` cannot be
+    /// factorised or a solve overflows. For inverse iteration: no pivoting between nodes.
+    pub(crate) fn solve(&mut self, p: f64, b: &mut [Complex64]) -> Option<()> {
+        if self.factored_at != Some(p) {
+            self.evaluate(p).ok()?;
+        }
+        match &mut self.k {
+            Storage::Complex(a, f) => f.solve_in_place(a, b),
+            Storage::Plane(a, f) => f.solve_in_place(a, b),
+        }
+    }
+
+    /// `(||K(p) v||_2 over the free DOFs (`fixed[i]` false), ||K(p)||_F)`; the norm only
+    /// when `with_norm` (else 0).
+    pub(crate) fn residual(
+        &mut self,
+        p: f64,
+        v: &[Complex64],
+        fixed: &[bool],
+        with_norm: bool,
+    ) -> Result<(f64, f64), CountError> {
+        self.assemble(p)?;
+        let mut r = vec![Complex64::new(0.0, 0.0); v.len()];
+        let norm = match &self.k {
+            Storage::Complex(a, _) => {
+                a.mul_vec(v, &mut r);
+                if with_norm {
+                    a.frobenius_norm()
+                } else {
+                    0.0
+                }
+            }
+            Storage::Plane(a, _) => {
+                a.mul_vec(v, &mut r);
+                if with_norm {
+                    a.frobenius_norm()
+                } else {
+                    0.0
+                }
+            }
+        };
+        let res = r
+            .iter()
+            .zip(fixed)
+            .filter(|(_, &f)| !f)
+            .map(|(z, _)| z.norm_sqr())
+            .sum::<f64>()
+            .sqrt();
+        Ok((res, norm))
+    }
+
     /// The assembled matrix at `p` (for mode shapes).
     pub(crate) fn matrix_complex(
         &mut self,
@@ -237,8 +359,8 @@ impl<'r> Counter<'r> {
     ) -> Result<Option<&BlockTridiagonal<2>>, CountError> {
         self.assemble(p)?;
         Ok(match &self.k {
-            Storage::Complex(a) => Some(a),
-            Storage::Plane(_) => None,
+            Storage::Complex(a, _) => Some(a),
+            Storage::Plane(..) => None,
         })
     }
 
@@ -249,8 +371,8 @@ impl<'r> Counter<'r> {
     ) -> Result<Option<&BlockTridiagonal<4>>, CountError> {
         self.assemble(p)?;
         Ok(match &self.k {
-            Storage::Plane(a) => Some(a),
-            Storage::Complex(_) => None,
+            Storage::Plane(a, _) => Some(a),
+            Storage::Complex(..) => None,
         })
     }
 }

@@ -34,9 +34,9 @@
 //! speeds are damped (complex) eigenvalues, which this module does not compute.
 
 use super::band_lu::BandLu;
-use super::bracket::{brent, BracketError};
+use super::bracket::{brent, brent_from, BracketError};
 use super::clamped_count::CountError;
-use super::count::{Branch, BranchForm, Counter, Spin};
+use super::count::{Branch, BranchForm, Counter, Evaluation, Spin};
 use super::null_vector::null_vectors;
 use super::refine::split_near_poles;
 use crate::assembly::{is_fixed, ComplexForm, PlaneForm};
@@ -380,6 +380,66 @@ fn solve(
     query: CriticalQuery,
     direction: Direction,
 ) -> Result<Vec<Root>, CriticalError> {
+    solve_guided(rotor, spin, query, direction, None).map(|(all, _)| all)
+}
+
+/// A predicted root of one branch (for continuation over a parameter, as along a Campbell
+/// diagram): the expected speed and the expected size of its error [rad/s].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Guess {
+    /// Predicted root [rad/s].
+    pub speed: f64,
+    /// Expected error of the prediction [rad/s], positive.
+    pub spread: f64,
+}
+
+/// The whirl speeds of `rotor` at `spin` (as [`whirl_speeds_in`] with
+/// [`CriticalQuery::First`]`(n)`), using `guesses[branch][k]` (the predicted `k+1`-th root of
+/// each branch) when given: see [`continued_roots`]. Also returns the roots of each branch
+/// by index, for the next prediction. The result is the one the plain search certifies; only
+/// the work differs.
+pub(crate) fn whirl_speeds_guided(
+    rotor: &Rotor,
+    spin: f64,
+    n: usize,
+    direction: Direction,
+    guesses: Option<&[Vec<Guess>]>,
+) -> Result<(Vec<WhirlSpeed>, Vec<Vec<f64>>), CriticalError> {
+    if !spin.is_finite() {
+        return Err(CriticalError::InvalidQuery(format!(
+            "spin {spin} rad/s is not finite"
+        )));
+    }
+    let (roots, per_branch) = solve_guided(
+        rotor,
+        Spin::Fixed(spin),
+        CriticalQuery::First(n),
+        direction,
+        guesses,
+    )?;
+    let whirl = roots
+        .into_iter()
+        .map(|r| WhirlSpeed {
+            index: r.index,
+            speed: r.speed,
+            spin,
+            whirl: WhirlClass::of_fraction(r.fraction),
+            forward_fraction: r.fraction,
+            mode: r.mode,
+        })
+        .collect();
+    Ok((whirl, per_branch))
+}
+
+/// As [`solve`], with optional guesses for a [`CriticalQuery::First`] query; also returns the
+/// root speeds of each branch (in count order).
+fn solve_guided(
+    rotor: &Rotor,
+    spin: Spin,
+    query: CriticalQuery,
+    direction: Direction,
+    guesses: Option<&[Vec<Guess>]>,
+) -> Result<(Vec<Root>, Vec<Vec<f64>>), CriticalError> {
     check_query(query)?;
     let rotor = undamped(rotor)?;
     let static_spin = match spin {
@@ -391,7 +451,8 @@ fn solve(
         return Err(CriticalError::RigidBodyModes { count: rigid });
     }
     let mut all = Vec::new();
-    for branch in branches(&rotor, spin, direction)? {
+    let mut per_branch = Vec::new();
+    for (b, branch) in branches(&rotor, spin, direction)?.into_iter().enumerate() {
         let mut counter = Counter::new(&rotor, branch);
         let negative = counter
             .negative_eigenvalues(0.0)
@@ -399,13 +460,119 @@ fn solve(
         if negative > 0 {
             return Err(CriticalError::StaticallyUnstable { negative });
         }
-        all.extend(branch_roots(&mut counter, query)?);
+        let guess = guesses.and_then(|g| g.get(b));
+        let continued = match (query, guess, spin) {
+            (CriticalQuery::First(n), Some(g), Spin::Fixed(_)) if g.len() == n => {
+                continued_roots(&mut counter, g)
+            }
+            _ => None,
+        };
+        let roots = match continued {
+            Some(r) => r,
+            None => branch_roots(&mut counter, query)?,
+        };
+        per_branch.push(roots.iter().map(|r| r.speed).collect());
+        all.extend(roots);
     }
     all.sort_by(|a, b| a.speed.total_cmp(&b.speed).then(a.index.cmp(&b.index)));
     if let CriticalQuery::First(n) = query {
         all.truncate(n);
     }
-    Ok(all)
+    Ok((all, per_branch))
+}
+
+/// The first `guesses.len()` roots of a fixed-spin branch (whose count is non-decreasing)
+/// from predictions, or `None` to fall back to the full search.
+///
+/// For the `k`-th root, a bracket `(a, b]` with `J(a) = k - 1` and `J(b) = k` exactly is
+/// sought around the prediction by evaluations stepping out by its spread (times 4 each
+/// step), starting above the previous root's bracket; each evaluation is one block `LDL^H`
+/// giving the count and the pole-free function, and [`polish_by_count`] polishes inside. The
+/// brackets together certify the set as the bisection search does: `J` is non-decreasing,
+/// so `J(b_k) = k = J(a_{k+1})` leaves no other root between them and `J(a_1) = 0` none
+/// below. Any surprise (a count off by more than one, a multiple root, an element pole next
+/// to the root, a root failing its self-check) gives `None`: the full search then decides,
+/// and reports any error.
+fn continued_roots(c: &mut Counter, guesses: &[Guess]) -> Option<Vec<Root>> {
+    let n = guesses.len();
+    let mut brackets: Vec<((f64, Evaluation), (f64, Evaluation))> = Vec::with_capacity(n);
+    for (i, g) in guesses.iter().enumerate() {
+        let floor = brackets.last().map(|&(_, hi)| hi);
+        brackets.push(bracket_near(c, i + 1, *g, floor)?);
+    }
+    let mut speeds = Vec::with_capacity(n);
+    for (i, &(lo, hi)) in brackets.iter().enumerate() {
+        let widened = (lo.0 * (1.0 - POLE_MARGIN), hi.0 * (1.0 + POLE_MARGIN));
+        if split_near_poles(c.rotor(), c.branch(), widened.0, widened.1).is_some() {
+            return None;
+        }
+        let iso = Interval {
+            a: lo.0,
+            ca: i,
+            b: hi.0,
+            cb: i + 1,
+        };
+        speeds.push(polish_by_count(c, lo, hi, iso)?);
+    }
+    let mut out = Vec::with_capacity(n);
+    for (i, &x) in speeds.iter().enumerate() {
+        // The widest interval known to hold this root alone.
+        let iso = Interval {
+            a: if i == 0 { 0.0 } else { brackets[i - 1].1 .0 },
+            ca: i,
+            b: brackets.get(i + 1).map_or(brackets[i].1 .0, |b| b.0 .0),
+            cb: i + 1,
+        };
+        let vector = self_check(c, x, iso).ok()?;
+        let modes = modes_at_root(c, x, 1, vector).ok()?;
+        push_roots(&mut out, c.branch().form, i + 1, Some(n), x, modes);
+    }
+    (out.len() == n).then_some(out)
+}
+
+/// Steps from the prediction `g` of root `k` out to a bracket `(a, b]` with `J(a) = k - 1`
+/// and `J(b) = k` (evaluated: count defined), above `floor` (a point with `J = k - 1`).
+fn bracket_near(
+    c: &mut Counter,
+    k: usize,
+    g: Guess,
+    floor: Option<(f64, Evaluation)>,
+) -> Option<((f64, Evaluation), (f64, Evaluation))> {
+    const STEPS: usize = 8;
+    let floor_speed = floor.map_or(0.0, |f| f.0);
+    let mut step = g.spread.max(1e-10 * g.speed);
+    let mut q = if g.speed > floor_speed {
+        g.speed
+    } else {
+        floor_speed + step
+    };
+    let (mut lo, mut hi) = (None, None);
+    for _ in 0..STEPS {
+        let e = c.evaluate(q).ok()?;
+        // A count off by more than one root: the prediction is poor.
+        match e.count? {
+            n if n + 1 == k => lo = Some((q, e)),
+            n if n == k => hi = Some((q, e)),
+            _ => return None,
+        }
+        q = match (lo, hi) {
+            (Some(a), Some(b)) => return (a.0 < b.0).then_some((a, b)),
+            (None, Some(_)) => {
+                let down = q - step;
+                if down > floor_speed {
+                    down
+                } else if let Some(f) = floor {
+                    return hi.map(|b| (f, b));
+                } else {
+                    0.5 * q
+                }
+            }
+            (Some(_), None) => q + step,
+            (None, None) => return None,
+        };
+        step *= 4.0;
+    }
+    None
 }
 
 /// The count at `p`, moving `p` slightly inside `(lo, hi)` when the count is degenerate there
@@ -554,53 +721,147 @@ fn branch_roots(c: &mut Counter, query: CriticalQuery) -> Result<Vec<Root>, Crit
         let (speed, modes) = match split_near_poles(c.rotor(), c.branch(), widened.0, widened.1) {
             Some(refined) => {
                 let mut rc = Counter::new(&refined.rotor, c.branch());
-                let speed = polish(&mut rc, iv)?;
-                self_check(&mut rc, speed, iv)?;
-                let modes = mode_shapes(&mut rc, speed, multiplicity)?
+                let speed = polish_certified(&mut rc, iv)?;
+                let vector = self_check(&mut rc, speed, iv)?;
+                let modes = modes_at_root(&mut rc, speed, multiplicity, vector)?
                     .into_iter()
                     .map(|m| original_nodes(m, &refined.node_of))
                     .collect::<Vec<_>>();
                 (speed, modes)
             }
             None => {
-                let speed = polish(c, iv)?;
-                self_check(c, speed, iv)?;
-                (speed, mode_shapes(c, speed, multiplicity)?)
+                let speed = polish_certified(c, iv)?;
+                let vector = self_check(c, speed, iv)?;
+                (speed, modes_at_root(c, speed, multiplicity, vector)?)
             }
         };
-        for (k, mode) in modes.into_iter().enumerate() {
-            let index = first + k;
-            if wanted.is_some_and(|n| index > n) {
-                break;
-            }
-            let fraction = match c.branch().form {
-                BranchForm::ComplexForward => 1.0,
-                BranchForm::ComplexBackward => 0.0,
-                BranchForm::Plane => mode.forward_fraction(),
-            };
-            out.push(Root {
-                index,
-                speed,
-                fraction,
-                mode,
-            });
-        }
+        push_roots(&mut out, c.branch().form, first, wanted, speed, modes);
     }
     Ok(out)
 }
 
+/// Appends the roots `first, first + 1, ...` at `speed` with their modes (up to `wanted`).
+fn push_roots(
+    out: &mut Vec<Root>,
+    form: BranchForm,
+    first: usize,
+    wanted: Option<usize>,
+    speed: f64,
+    modes: Vec<ModeShape>,
+) {
+    for (k, mode) in modes.into_iter().enumerate() {
+        let index = first + k;
+        if wanted.is_some_and(|n| index > n) {
+            break;
+        }
+        let fraction = match form {
+            BranchForm::ComplexForward => 1.0,
+            BranchForm::ComplexBackward => 0.0,
+            BranchForm::Plane => mode.forward_fraction(),
+        };
+        out.push(Root {
+            index,
+            speed,
+            fraction,
+            mode,
+        });
+    }
+}
+
+/// The mode shapes at a root: the self-check's null vector for a simple root, else inverse
+/// iteration with the banded LU.
+fn modes_at_root(
+    c: &mut Counter,
+    speed: f64,
+    multiplicity: usize,
+    vector: Option<Vec<Complex64>>,
+) -> Result<Vec<ModeShape>, CriticalError> {
+    match vector {
+        Some(v) if multiplicity == 1 => {
+            let (_, spin) = c.branch().speeds(speed);
+            Ok(vec![to_mode(c.branch().form, speed, spin, &v)])
+        }
+        _ => mode_shapes(c, speed, multiplicity),
+    }
+}
+
+/// Polishes the root in `iv` by [`polish_by_count`], or, where that cannot certify its
+/// result, by [`polish`].
+fn polish_certified(c: &mut Counter, iv: Interval) -> Result<f64, CriticalError> {
+    if iv.a > 0.0 {
+        if let (Ok(ea), Ok(eb)) = (c.evaluate(iv.a), c.evaluate(iv.b)) {
+            if ea.count == Some(iv.ca) && eb.count == Some(iv.cb) {
+                if let Some(x) = polish_by_count(c, (iv.a, ea), (iv.b, eb), iv) {
+                    return Ok(x);
+                }
+            }
+        }
+    }
+    polish(c, iv)
+}
+
+/// Brent on the pole-free function from the block `LDL^H` (which gives the count at the
+/// same time) in the bracket `(a, b]` whose ends have the counts `J(a) < J(b)`.
+///
+/// Every evaluation whose count is defined must agree with the bracket: count `J(a)` with the
+/// sign at `a`, or `J(b)` with the sign at `b` (anything else fails); those give the
+/// narrowest count bracket `(A, B]` seen. The root is reported as the end of Brent's final
+/// sign bracket on the side of `b` (a few ulps from the sign change), and accepted when it
+/// lies in `[A, B]` and `B - A <= 1e-9 B` (the count jumps by `J(b) - J(a)` within 1e-9
+/// relative of it), or when the counts `1e-9` relative below and above it (clipped to the
+/// isolating interval `iso`) show that jump. `None` otherwise.
+fn polish_by_count(
+    c: &mut Counter,
+    (a, ea): (f64, Evaluation),
+    (b, eb): (f64, Evaluation),
+    iso: Interval,
+) -> Option<f64> {
+    let (ca, cb) = (ea.count?, eb.count?);
+    if ca == cb || a >= b || ea.sign * eb.sign >= 0.0 {
+        return None;
+    }
+    let (mut lo_cert, mut hi_cert) = (a, b);
+    let reference = ea.log10.max(eb.log10);
+    let value = |e: &Evaluation| e.sign * 10f64.powf((e.log10 - reference).clamp(-300.0, 300.0));
+    let (fa, fb) = (value(&ea), value(&eb));
+    let mut f = |p: f64| -> Result<f64, ()> {
+        let e = c.evaluate(p).map_err(|_| ())?;
+        match e.count {
+            Some(n) if n == ca && e.sign == ea.sign => lo_cert = lo_cert.max(p),
+            Some(n) if n == cb && e.sign == eb.sign => hi_cert = hi_cert.min(p),
+            Some(_) => return Err(()),
+            None => {}
+        }
+        Ok(value(&e))
+    };
+    let z = brent_from(&mut f, (a, fa), (b, fb), 1e-15, 0.0, 100).ok()?;
+    // Brent's final bracket [lo, hi] keeps the sign of `a` at `lo`.
+    let x = z.hi;
+    if !(x > a && x <= b) {
+        return None;
+    }
+    if x >= lo_cert && x <= hi_cert && hi_cert - lo_cert <= 1e-9 * hi_cert {
+        return Some(x);
+    }
+    verify(c, iso, x).then_some(x)
+}
+
 /// The polished root `speed` passes the check of [`root_check`](super::root_check), or is an
-/// error.
-fn self_check(c: &mut Counter, speed: f64, iv: Interval) -> Result<(), CriticalError> {
-    let check = super::root_check::check_root(c, speed, (iv.a, iv.ca), (iv.b, iv.cb))
+/// error; the check's null vector at the root, when it has one.
+fn self_check(
+    c: &mut Counter,
+    speed: f64,
+    iv: Interval,
+) -> Result<Option<Vec<Complex64>>, CriticalError> {
+    let checked = super::root_check::check_root(c, speed, (iv.a, iv.ca), (iv.b, iv.cb))
         .map_err(|what| CriticalError::Mode { speed, what })?;
-    if check.passes() {
-        Ok(())
+    if checked.check.passes() {
+        Ok(checked.vector)
     } else {
         Err(CriticalError::Unverified {
             speed,
-            ratio: check.ratio,
-            relative: check.relative,
+            ratio: checked.check.ratio,
+            relative: checked.check.relative,
         })
     }
 }

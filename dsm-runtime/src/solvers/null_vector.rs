@@ -73,15 +73,17 @@ fn orthonormalise(basis: &mut [Vec<Complex64>]) {
     }
 }
 
-fn scale_to_unit(v: &mut [Complex64]) {
+/// Scales `v` to unit 2-norm; `false` (and `v` unchanged) if it is zero or not finite.
+pub(crate) fn scale_to_unit(v: &mut [Complex64]) -> bool {
     let m = v.iter().fold(0.0f64, |m, z| m.max(z.norm()));
     if m == 0.0 || !m.is_finite() {
-        return;
+        return false;
     }
     let norm = m * v.iter().map(|z| (z / m).norm_sqr()).sum::<f64>().sqrt();
     for z in v.iter_mut() {
         *z /= norm;
     }
+    true
 }
 
 #[cfg(test)]

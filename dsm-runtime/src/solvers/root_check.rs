@@ -52,12 +52,147 @@ impl RootCheck {
     }
 }
 
+/// A root check and, when it was measured with the block `LDL^H` (the fast path), the unit
+/// null vector of `K(root)` it found (the mode shape of a simple root).
+#[derive(Debug, Clone)]
+pub(crate) struct Checked {
+    /// What was measured.
+    pub check: RootCheck,
+    /// The inverse-iteration vector at the root (free DOFs; fixed DOFs zero).
+    pub vector: Option<Vec<Complex64>>,
+}
+
 /// The check of the root `x` isolated in `(lo, hi)`, where the count is `below_count` and
 /// `above_count`,
 /// with the neighbours `x (1 -+ step)` at the first of [`NEIGHBOUR_STEPS`] where the count
 /// still shows exactly those values (no other root, e.g. of a close pair, in between). `Err`
 /// says what could not be evaluated.
+///
+/// Measured first by inverse iteration on the block `LDL^H` of the count (a few times
+/// cheaper than the banded LU, and its vector at the root is the mode shape); a root that
+/// does not pass that way, or where it cannot be factorised, is measured again with the
+/// banded LU with partial pivoting, whose verdict is final.
 pub(crate) fn check_root(
+    c: &mut Counter,
+    x: f64,
+    below: (f64, usize),
+    above: (f64, usize),
+) -> Result<Checked, String> {
+    if let Some((check, v)) = check_root_ldl(c, x, below, above) {
+        if check.passes() {
+            return Ok(Checked {
+                check,
+                vector: Some(v),
+            });
+        }
+    }
+    Ok(Checked {
+        check: check_root_band(c, x, below, above)?,
+        vector: None,
+    })
+}
+
+/// Inverse-iteration solves at the root from a generic start, and at a neighbour from the
+/// root's vector (already within `step` of the neighbour's, so one solve reduces the other
+/// eigenvectors' share by `sigma(neighbour) / gap`).
+const ROOT_SOLVES: usize = 3;
+const NEIGHBOUR_SOLVES: usize = 1;
+
+fn check_root_ldl(
+    c: &mut Counter,
+    x: f64,
+    (lo, below_count): (f64, usize),
+    (hi, above_count): (f64, usize),
+) -> Option<(RootCheck, Vec<Complex64>)> {
+    let rotor = c.rotor();
+    let fixed: Vec<bool> = match c.branch().form {
+        BranchForm::Plane => (0..4 * rotor.node_count())
+            .map(|i| is_fixed::<4, PlaneForm>(rotor, i / 4, i % 4))
+            .collect(),
+        _ => (0..2 * rotor.node_count())
+            .map(|i| is_fixed::<2, ComplexForm>(rotor, i / 2, i % 2))
+            .collect(),
+    };
+    let v = inverse_iteration(c, x, start_vector(&fixed), ROOT_SOLVES, &fixed)?;
+    let (at, norm) = c.residual(x, &v, &fixed, true).ok()?;
+    let mut ratio = f64::INFINITY;
+    for step in NEIGHBOUR_STEPS {
+        let (below, above) = (x * (1.0 - step), x * (1.0 + step));
+        let isolated = (below > lo && above < hi)
+            || (c.count(below).ok() == Some(below_count)
+                && c.count(above).ok() == Some(above_count));
+        let mut side = f64::INFINITY;
+        for p in [below, above] {
+            let w = inverse_iteration(c, p, v.clone(), NEIGHBOUR_SOLVES, &fixed)?;
+            side = side.min(c.residual(p, &w, &fixed, false).ok()?.0);
+        }
+        ratio = if side == 0.0 {
+            f64::INFINITY
+        } else {
+            at / side
+        };
+        if isolated {
+            break;
+        }
+    }
+    if !(at.is_finite() && norm.is_finite()) {
+        return None;
+    }
+    Some((
+        RootCheck {
+            ratio,
+            relative: if norm > 0.0 { at / norm } else { f64::INFINITY },
+        },
+        v,
+    ))
+}
+
+/// `solves` steps of inverse iteration on `K(p)` with the block `LDL^H`, each scaled to a
+/// unit vector with the fixed DOFs zero.
+fn inverse_iteration(
+    c: &mut Counter,
+    p: f64,
+    mut v: Vec<Complex64>,
+    solves: usize,
+    fixed: &[bool],
+) -> Option<Vec<Complex64>> {
+    for _ in 0..solves {
+        c.solve(p, &mut v)?;
+        for (z, &f) in v.iter_mut().zip(fixed) {
+            if f {
+                *z = Complex64::new(0.0, 0.0);
+            }
+        }
+        if !super::null_vector::scale_to_unit(&mut v) {
+            return None;
+        }
+    }
+    Some(v)
+}
+
+/// The start vector of [`null_vectors`] (all free DOFs excited, deterministic).
+fn start_vector(fixed: &[bool]) -> Vec<Complex64> {
+    let mut seed = 0x9E37_79B9_7F4A_7C15u64;
+    let mut next = move || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((seed >> 11) as f64) / ((1u64 << 53) as f64) + 0.5
+    };
+    fixed
+        .iter()
+        .map(|&f| {
+            if f {
+                Complex64::new(0.0, 0.0)
+            } else {
+                Complex64::new(next(), next() - 1.0)
+            }
+        })
+        .collect()
+}
+
+/// The check by the banded LU with partial pivoting (see [`check_root`]).
+fn check_root_band(
     c: &mut Counter,
     x: f64,
     (lo, below_count): (f64, usize),
@@ -180,20 +315,21 @@ mod tests {
         let (w1, w2) = (root(1.0), root(2.0));
         let at_root = check_root(&mut c, w1, (0.0, 0), (f64::INFINITY, 1))
             .unwrap()
+            .check
             .ratio;
         assert!(at_root < 1e-6, "ratio at the closed-form root: {at_root:e}");
         let between = 0.5 * (w1 + w2);
-        let off_check = check_root(&mut c, between, (w1, 1), (w2, 1)).unwrap();
+        let off_check = check_root(&mut c, between, (w1, 1), (w2, 1)).unwrap().check;
         assert!(!off_check.passes());
         let off = off_check.ratio;
         assert!(off > MAX_RATIO, "ratio between roots: {off:e}");
         // A number 1e-4 (or 1e-5) relative off the root is rejected too: one neighbour is
         // closer to the root.
-        let close_check = check_root(&mut c, w1 * (1.0 + 1e-4), (w1, 1), (w2, 1)).unwrap();
+        let close_check = check_root(&mut c, w1 * (1.0 + 1e-4), (w1, 1), (w2, 1)).unwrap().check;
         assert!(!close_check.passes());
         let close = close_check.ratio;
         assert!(close > MAX_RATIO, "ratio 1e-4 off the root: {close:e}");
-        let closer_check = check_root(&mut c, w1 * (1.0 - 1e-5), (0.0, 0), (0.99 * w1, 0)).unwrap();
+        let closer_check = check_root(&mut c, w1 * (1.0 - 1e-5), (0.0, 0), (0.99 * w1, 0)).unwrap().check;
         assert!(!closer_check.passes());
         let closer = closer_check.ratio;
         assert!(closer > MAX_RATIO, "ratio 1e-5 off the root: {closer:e}");
