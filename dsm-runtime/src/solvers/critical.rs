@@ -512,7 +512,7 @@ fn continued_roots(c: &mut Counter, guesses: &[Guess]) -> Option<Vec<Root>> {
             b: hi.0,
             cb: i + 1,
         };
-        speeds.push(polish_by_count(c, lo, hi, iso)?);
+        speeds.push(polish_by_count(c, lo, hi, iso, CONTINUATION_TOLERANCE)?);
     }
     let mut out = Vec::with_capacity(n);
     for (i, &x) in speeds.iter().enumerate() {
@@ -529,6 +529,11 @@ fn continued_roots(c: &mut Counter, guesses: &[Guess]) -> Option<Vec<Root>> {
     }
     (out.len() == n).then_some(out)
 }
+
+/// Brent's relative tolerance when polishing continued roots: the Campbell diagram's roots
+/// are not compared with references listed to 1e-15, and below ~1e-13 many roots of stiff
+/// rotors are inside the rounding noise of the determinant, where Brent only bisects.
+const CONTINUATION_TOLERANCE: f64 = 1e-13;
 
 /// Steps from the prediction `g` of root `k` out to a bracket `(a, b]` with `J(a) = k - 1`
 /// and `J(b) = k` (evaluated: count defined), above `floor` (a point with `J = k - 1`).
@@ -791,7 +796,7 @@ fn polish_certified(c: &mut Counter, iv: Interval) -> Result<f64, CriticalError>
     if iv.a > 0.0 {
         if let (Ok(ea), Ok(eb)) = (c.evaluate(iv.a), c.evaluate(iv.b)) {
             if ea.count == Some(iv.ca) && eb.count == Some(iv.cb) {
-                if let Some(x) = polish_by_count(c, (iv.a, ea), (iv.b, eb), iv) {
+                if let Some(x) = polish_by_count(c, (iv.a, ea), (iv.b, eb), iv, 1e-15) {
                     return Ok(x);
                 }
             }
@@ -815,6 +820,7 @@ fn polish_by_count(
     (a, ea): (f64, Evaluation),
     (b, eb): (f64, Evaluation),
     iso: Interval,
+    rel_tol: f64,
 ) -> Option<f64> {
     let (ca, cb) = (ea.count?, eb.count?);
     if ca == cb || a >= b || ea.sign * eb.sign >= 0.0 {
@@ -834,7 +840,7 @@ fn polish_by_count(
         }
         Ok(value(&e))
     };
-    let z = brent_from(&mut f, (a, fa), (b, fb), 1e-15, 0.0, 100).ok()?;
+    let z = brent_from(&mut f, (a, fa), (b, fb), rel_tol, 0.0, 100).ok()?;
     // Brent's final bracket [lo, hi] keeps the sign of `a` at `lo`.
     let x = z.hi;
     if !(x > a && x <= b) {
