@@ -282,8 +282,9 @@ pub struct LdlSummary {
 pub(crate) struct LdlFactors<const N: usize> {
     pivots: Vec<Block<N>>,
     solved: Vec<Block<N>>,
-    /// `D_k^-1`, computed on the first solve after a factorisation.
-    inverses: Vec<Block<N>>,
+    /// LU factors (partial pivoting) of `D_k`, computed on the first solve after a
+    /// factorisation.
+    lus: Vec<(Block<N>, [usize; N])>,
     inverted: bool,
 }
 
@@ -294,7 +295,7 @@ impl<const N: usize> LdlFactors<N> {
         LdlFactors {
             pivots: vec![zero_block(); nodes],
             solved: vec![zero_block(); nodes],
-            inverses: vec![zero_block(); nodes],
+            lus: vec![(zero_block(), [0; N]); nodes],
             inverted: false,
         }
     }
@@ -310,7 +311,7 @@ impl<const N: usize> LdlFactors<N> {
         }
         if !self.inverted {
             for k in 0..nodes {
-                self.inverses[k] = inverse(&self.pivots[k])?;
+                self.lus[k] = lu_factor(&self.pivots[k])?;
             }
             self.inverted = true;
         }
@@ -326,14 +327,8 @@ impl<const N: usize> LdlFactors<N> {
                     }
                 }
             }
-            let inv = &self.inverses[k];
-            for i in 0..N {
-                let mut s = Complex64::new(0.0, 0.0);
-                for j in 0..N {
-                    s += inv[i][j] * y[j];
-                }
-                b[N * k + i] = s;
-            }
+            lu_solve(&self.lus[k], &mut y);
+            b[N * k..N * k + N].copy_from_slice(&y);
         }
         // Backward: x_k = w_k - X_k x_{k+1}.
         for k in (0..nodes.saturating_sub(1)).rev() {
@@ -443,14 +438,14 @@ impl<const N: usize> BlockTridiagonal<N> {
     }
 }
 
-/// The inverse of a block by Gauss-Jordan elimination with partial pivoting; `None` only
-/// for an exactly singular block (a pivot block singular to the inertia's threshold, next
-/// to a root, is what inverse iteration wants to invert).
-fn inverse<const N: usize>(d: &Block<N>) -> Option<Block<N>> {
+/// LU factors of a block with partial pivoting (row `perm[i]` of the block is row `i` of
+/// `L U`); `None` only for an exactly singular block (a pivot block singular to the
+/// inertia's threshold, next to a root, is what inverse iteration wants to solve with).
+fn lu_factor<const N: usize>(d: &Block<N>) -> Option<(Block<N>, [usize; N])> {
     let mut m = *d;
-    let mut inv = zero_block::<N>();
-    for (i, row) in inv.iter_mut().enumerate() {
-        row[i] = Complex64::new(1.0, 0.0);
+    let mut perm = [0usize; N];
+    for (i, p) in perm.iter_mut().enumerate() {
+        *p = i;
     }
     for k in 0..N {
         let (mut big, mut r) = (0.0f64, k);
@@ -460,30 +455,41 @@ fn inverse<const N: usize>(d: &Block<N>) -> Option<Block<N>> {
                 r = i;
             }
         }
-        if big == 0.0 {
+        if big == 0.0 || !big.is_finite() {
             return None;
         }
         m.swap(r, k);
-        inv.swap(r, k);
-        let scale = Complex64::new(1.0, 0.0) / m[k][k];
-        for j in 0..N {
-            m[k][j] *= scale;
-            inv[k][j] *= scale;
-        }
-        for i in 0..N {
-            if i != k {
-                let f = m[i][k];
-                if f != Complex64::new(0.0, 0.0) {
-                    for j in 0..N {
-                        let (a, b) = (f * m[k][j], f * inv[k][j]);
-                        m[i][j] -= a;
-                        inv[i][j] -= b;
-                    }
-                }
+        perm.swap(r, k);
+        let inv = Complex64::new(1.0, 0.0) / m[k][k];
+        for i in k + 1..N {
+            let f = m[i][k] * inv;
+            m[i][k] = f;
+            for j in k + 1..N {
+                let v = f * m[k][j];
+                m[i][j] -= v;
             }
         }
     }
-    inv.iter().flatten().all(|z| z.is_finite()).then_some(inv)
+    Some((m, perm))
+}
+
+/// Solves `D y = b` in place with the factors of [`lu_factor`].
+fn lu_solve<const N: usize>((m, perm): &(Block<N>, [usize; N]), y: &mut [Complex64; N]) {
+    let b = *y;
+    for i in 0..N {
+        let mut s = b[perm[i]];
+        for j in 0..i {
+            s -= m[i][j] * y[j];
+        }
+        y[i] = s;
+    }
+    for i in (0..N).rev() {
+        let mut s = y[i];
+        for j in i + 1..N {
+            s -= m[i][j] * y[j];
+        }
+        y[i] = s / m[i][i];
+    }
 }
 
 /// The (real) determinant of a Hermitian block by Gaussian elimination with partial pivoting.

@@ -301,10 +301,16 @@ impl<'r> Counter<'r> {
     }
 
     /// Solves `K(p) x = b` in place with the block `LDL^H` (factorising unless the last
-    /// evaluation was at `p`); fixed DOFs come out zero. `None` if `K(p)` cannot be
+    /// evaluation was at `p`, or near it: see `rel`); fixed DOFs come out zero. `None` if `K(p)` cannot be
     /// factorised or a solve overflows. For inverse iteration: no pivoting between nodes.
-    pub(crate) fn solve(&mut self, p: f64, b: &mut [Complex64]) -> Option<()> {
-        if self.factored_at != Some(p) {
+    /// Factors of the last evaluation are used when it was within `rel` relative of `p`
+    /// (inverse iteration with a shift that close converges to the same vector; its
+    /// residual is then taken with `K(p)` itself).
+    pub(crate) fn solve_near(&mut self, p: f64, rel: f64, b: &mut [Complex64]) -> Option<()> {
+        let close = self
+            .factored_at
+            .is_some_and(|q| (q - p).abs() <= rel * p.abs());
+        if !close && self.factored_at != Some(p) {
             self.evaluate(p).ok()?;
         }
         match &mut self.k {

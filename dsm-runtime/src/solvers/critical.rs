@@ -500,27 +500,25 @@ fn continued_roots(c: &mut Counter, guesses: &[Guess]) -> Option<Vec<Root>> {
         let floor = brackets.last().map(|&(_, hi)| hi);
         brackets.push(bracket_near(c, i + 1, *g, floor)?);
     }
-    let mut speeds = Vec::with_capacity(n);
+    let mut out = Vec::with_capacity(n);
     for (i, &(lo, hi)) in brackets.iter().enumerate() {
         let widened = (lo.0 * (1.0 - POLE_MARGIN), hi.0 * (1.0 + POLE_MARGIN));
         if split_near_poles(c.rotor(), c.branch(), widened.0, widened.1).is_some() {
             return None;
         }
-        let iso = Interval {
+        let bracket = Interval {
             a: lo.0,
             ca: i,
             b: hi.0,
             cb: i + 1,
         };
-        speeds.push(polish_by_count(c, lo, hi, iso, CONTINUATION_TOLERANCE)?);
-    }
-    let mut out = Vec::with_capacity(n);
-    for (i, &x) in speeds.iter().enumerate() {
-        // The widest interval known to hold this root alone.
+        let x = polish_by_count(c, lo, hi, bracket, CONTINUATION_TOLERANCE)?;
+        // Checked right away, while the polisher's last factorisation (next to the root)
+        // is still there; against the widest interval known to hold this root alone.
         let iso = Interval {
             a: if i == 0 { 0.0 } else { brackets[i - 1].1 .0 },
             ca: i,
-            b: brackets.get(i + 1).map_or(brackets[i].1 .0, |b| b.0 .0),
+            b: brackets.get(i + 1).map_or(hi.0, |b| b.0 .0),
             cb: i + 1,
         };
         let vector = self_check(c, x, iso).ok()?;

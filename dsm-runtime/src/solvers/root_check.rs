@@ -113,7 +113,8 @@ fn check_root_ldl(
             .map(|i| is_fixed::<2, ComplexForm>(rotor, i / 2, i % 2))
             .collect(),
     };
-    let v = inverse_iteration(c, x, start_vector(&fixed), ROOT_SOLVES, &fixed)?;
+    // The last evaluation of the polisher is within a few ulps of the root: its factors do.
+    let v = inverse_iteration(c, x, 1e-12, start_vector(&fixed), ROOT_SOLVES, &fixed)?;
     let (at, norm) = c.residual(x, &v, &fixed, true).ok()?;
     let mut ratio = f64::INFINITY;
     for step in NEIGHBOUR_STEPS {
@@ -123,7 +124,7 @@ fn check_root_ldl(
                 && c.count(above).ok() == Some(above_count));
         let mut side = f64::INFINITY;
         for p in [below, above] {
-            let w = inverse_iteration(c, p, v.clone(), NEIGHBOUR_SOLVES, &fixed)?;
+            let w = inverse_iteration(c, p, 0.0, v.clone(), NEIGHBOUR_SOLVES, &fixed)?;
             side = side.min(c.residual(p, &w, &fixed, false).ok()?.0);
         }
         ratio = if side == 0.0 {
@@ -147,17 +148,19 @@ fn check_root_ldl(
     ))
 }
 
-/// `solves` steps of inverse iteration on `K(p)` with the block `LDL^H`, each scaled to a
-/// unit vector with the fixed DOFs zero.
+/// `solves` steps of inverse iteration on `K(p)` with the block `LDL^H` (of the last
+/// evaluation, if within `rel` relative of `p`), each scaled to a unit vector with the
+/// fixed DOFs zero.
 fn inverse_iteration(
     c: &mut Counter,
     p: f64,
+    rel: f64,
     mut v: Vec<Complex64>,
     solves: usize,
     fixed: &[bool],
 ) -> Option<Vec<Complex64>> {
     for _ in 0..solves {
-        c.solve(p, &mut v)?;
+        c.solve_near(p, rel, &mut v)?;
         for (z, &f) in v.iter_mut().zip(fixed) {
             if f {
                 *z = Complex64::new(0.0, 0.0);
