@@ -26,7 +26,8 @@ pub use block_tridiagonal::{Block, BlockTridiagonal};
 pub use distinct_elements::ElementCache;
 pub use error::{AssemblyError, InertiaError};
 pub use global::GlobalMatrix;
-pub use inertia::Inertia;
+pub(crate) use inertia::LdlFactors;
+pub use inertia::{Inertia, LdlSummary};
 pub use whirl_split::{Block2, RealBlock2, SplitStiffness, WhirlChain, WhirlCoupling};
 
 #[cfg(test)]
