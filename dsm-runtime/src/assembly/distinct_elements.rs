@@ -98,12 +98,11 @@ impl ElementCache {
 
     /// Evaluates the forward and backward 4x4 matrices of every distinct element at whirl
     /// `lambda` [rad/s] and spin `omega` [rad/s], the two halves of its Eq. 31 8x8 matrix
-    /// (the same kernel calls [`kernels::k8`] makes).
+    /// (the same fused kernel call [`kernels::k8`] makes).
     pub(crate) fn evaluate_plane(&mut self, lambda: f64, omega: f64) -> Result<(), AssemblyError> {
         let pairs = self.forward.iter_mut().zip(self.backward.iter_mut());
         for ((kf, kb), &(theory, s, first)) in pairs.zip(&self.distinct) {
-            *kf = kernels::k4(theory, &s, lambda, omega);
-            *kb = kernels::k4(theory, &s, -lambda, omega);
+            (*kf, *kb) = kernels::k4_pair(theory, &s, lambda, omega);
             check_finite(kf, first, lambda, omega)?;
             check_finite(kb, first, lambda, omega)?;
         }

@@ -195,6 +195,37 @@ pub fn k4_sync_pair(
     }
 }
 
+/// The forward and backward matrices `(Kf(lambda, omega), Kf(-lambda, omega))` at whirl
+/// `lambda` [rad/s] and spin `omega` [rad/s], the two halves of [`k8`] computed as `k8` computes
+/// them (one fused call: shared element constants, interleaved chains in the transfer regime).
+#[inline]
+pub fn k4_pair(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: f64,
+    omega: f64,
+) -> (ElementMatrix4, ElementMatrix4) {
+    use generated::*;
+    match theory {
+        BeamTheory::EulerBernoulli => k4_euler_bernoulli_pair(
+            &invariants_euler_bernoulli_general(s, lambda, omega),
+            &invariants_euler_bernoulli_general(s, -lambda, omega),
+        ),
+        BeamTheory::Shear => k4_shear_pair(
+            &invariants_shear_general(s, lambda, omega),
+            &invariants_shear_general(s, -lambda, omega),
+        ),
+        BeamTheory::Rayleigh => k4_rayleigh_pair(
+            &invariants_rayleigh_general(s, lambda, omega),
+            &invariants_rayleigh_general(s, -lambda, omega),
+        ),
+        BeamTheory::Timoshenko => k4_timoshenko_pair(
+            &invariants_timoshenko_general(s, lambda, omega),
+            &invariants_timoshenko_general(s, -lambda, omega),
+        ),
+    }
+}
+
 /// The 8x8 real-plane matrix of Eq. 31 at whirl `lambda` [rad/s] and spin `omega` [rad/s].
 #[inline]
 pub fn k8(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: f64) -> ElementMatrix8 {
