@@ -228,24 +228,34 @@ impl<const N: usize> BlockTridiagonal<N> {
     }
 
     /// Whether `A = A^H` to within `rel_tol` times the largest entry.
+    // Indexed loops: measured 3 % fewer instructions for the whole Campbell run than the
+    // iterator form (the constant bounds unroll).
+    #[allow(clippy::needless_range_loop)]
     pub fn is_hermitian(&self, rel_tol: f64) -> bool {
-        // Squared moduli throughout: the same test without a `hypot` an entry (it runs
-        // before every inertia count).
-        let max_sq = self
-            .diag
-            .iter()
-            .chain(self.upper.iter())
-            .chain(self.lower.iter())
-            .flat_map(|b| b.iter().flatten())
-            .fold(0.0f64, |m, z| m.max(z.norm_sqr()));
-        let tol_sq = rel_tol * rel_tol * max_sq;
-        let diag_ok = self.diag.iter().all(|b| {
-            (0..N).all(|i| (0..N).all(|j| (b[i][j] - b[j][i].conj()).norm_sqr() <= tol_sq))
-        });
-        let off_ok = self.upper.iter().zip(&self.lower).all(|(u, l)| {
-            (0..N).all(|i| (0..N).all(|j| (u[i][j] - l[j][i].conj()).norm_sqr() <= tol_sq))
-        });
-        diag_ok && off_ok
+        // Squared moduli throughout, and one pass for the largest entry and the largest
+        // asymmetry (it runs before every inertia count); a NaN anywhere fails.
+        let (mut max_sq, mut diff_sq, mut nan) = (0.0f64, 0.0f64, false);
+        let mut see = |z: Complex64, w: Complex64| {
+            let (a, b, d) = (z.norm_sqr(), w.norm_sqr(), (z - w.conj()).norm_sqr());
+            nan |= d.is_nan();
+            max_sq = max_sq.max(a).max(b);
+            diff_sq = diff_sq.max(d);
+        };
+        for b in &self.diag {
+            for i in 0..N {
+                for j in i..N {
+                    see(b[i][j], b[j][i]);
+                }
+            }
+        }
+        for (u, l) in self.upper.iter().zip(&self.lower) {
+            for i in 0..N {
+                for j in 0..N {
+                    see(u[i][j], l[j][i]);
+                }
+            }
+        }
+        !nan && diff_sq <= rel_tol * rel_tol * max_sq
     }
 
     /// Whether `A = A^T` (complex symmetric) to within `rel_tol` times the largest entry.

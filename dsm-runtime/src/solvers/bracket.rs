@@ -155,6 +155,90 @@ pub fn brent_from<E>(
     }
 }
 
+/// As [`brent_from`] by regula falsi with the Anderson-Bjorck correction: the value at an
+/// end kept twice in a row is scaled by `1 - f(new) / f(replaced)` (by 1/2 where that is not
+/// positive), which removes regula falsi's one-sided stall; every step is kept at least `tol`
+/// inside the bracket, so a step landing within `tol` of the zero is followed by one across
+/// it and the bracket closes to `2 tol`; a bisection whenever three steps have not halved the
+/// bracket. For brackets already narrow around a simple zero (a secant step there is
+/// accurate to rounding) this ends in two or three evaluations where Brent's stalls take
+/// more.
+pub fn anderson_bjorck_from<E>(
+    mut f: impl FnMut(f64) -> Result<f64, E>,
+    (a, fa): (f64, f64),
+    (b, fb): (f64, f64),
+    rel_tol: f64,
+    abs_tol: f64,
+    max_eval: usize,
+) -> Result<Zero, BracketError<E>> {
+    let (mut a, mut b, mut fa, mut fb) = if a <= b { (a, b, fa, fb) } else { (b, a, fb, fa) };
+    let mut evaluations = 2;
+    if fa == 0.0 || fb == 0.0 {
+        let x = if fa == 0.0 { a } else { b };
+        return Ok(Zero {
+            x,
+            lo: x,
+            hi: x,
+            evaluations,
+        });
+    }
+    if fa.is_nan() || fb.is_nan() || (fa > 0.0) == (fb > 0.0) {
+        return Err(BracketError::NoSignChange { a, b, fa, fb });
+    }
+    // Which end was replaced by the last step (false: `a`, true: `b`).
+    let mut last_replaced: Option<bool> = None;
+    let mut since_halving = (0usize, b - a);
+    loop {
+        let x = if fa.abs() < fb.abs() { a } else { b };
+        let tol = 2.0 * f64::EPSILON * x.abs() + 0.5 * (rel_tol * x.abs() + abs_tol);
+        if b - a <= 2.0 * tol || evaluations >= max_eval {
+            return Ok(Zero {
+                x,
+                lo: a,
+                hi: b,
+                evaluations,
+            });
+        }
+        let mut s = if since_halving.0 >= 3 {
+            since_halving = (0, b - a);
+            0.5 * (a + b)
+        } else {
+            b - fb * (b - a) / (fb - fa)
+        };
+        if !s.is_finite() {
+            s = 0.5 * (a + b);
+        }
+        s = s.clamp(a + tol, b - tol);
+        let fs = f(s).map_err(BracketError::Function)?;
+        evaluations += 1;
+        if fs == 0.0 {
+            return Ok(Zero {
+                x: s,
+                lo: s,
+                hi: s,
+                evaluations,
+            });
+        }
+        let replaces_b = (fs > 0.0) == (fb > 0.0);
+        let (replaced, kept) = if replaces_b { (&mut fb, &mut fa) } else { (&mut fa, &mut fb) };
+        if last_replaced == Some(replaces_b) {
+            let m = 1.0 - fs / *replaced;
+            *kept *= if m > 0.0 { m } else { 0.5 };
+        }
+        *replaced = fs;
+        if replaces_b {
+            b = s;
+        } else {
+            a = s;
+        }
+        last_replaced = Some(replaces_b);
+        since_halving.0 += 1;
+        if b - a <= 0.5 * since_halving.1 {
+            since_halving = (0, b - a);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -190,6 +274,30 @@ mod tests {
             200,
         )
         .unwrap();
+        assert!(z.lo <= 0.3 && 0.3 <= z.hi && z.hi - z.lo < 1e-15);
+    }
+
+    #[test]
+    fn anderson_bjorck_finds_known_zeros_and_keeps_a_jump_bracketed() {
+        let z = anderson_bjorck_from(ok(|x| x * x - 2.0), (0.0, -2.0), (2.0, 2.0), 1e-15, 0.0, 100)
+            .unwrap();
+        assert_relative_eq!(z.x, std::f64::consts::SQRT_2, max_relative = 1e-15);
+        assert!(z.lo <= std::f64::consts::SQRT_2 && std::f64::consts::SQRT_2 <= z.hi);
+        assert!(z.evaluations < 15, "{} evaluations", z.evaluations);
+        let g = |x: f64| x.cos() - x;
+        let root = 0.739_085_133_215_160_6;
+        let z = anderson_bjorck_from(ok(g), (0.0, g(0.0)), (1.0, g(1.0)), 1e-15, 0.0, 100).unwrap();
+        assert_relative_eq!(z.x, root, max_relative = 1e-15);
+        // A narrow bracket around a simple zero closes in a few evaluations.
+        let (a, b) = (root * (1.0 - 1e-6), root * (1.0 + 1e-6));
+        let z = anderson_bjorck_from(ok(g), (a, g(a)), (b, g(b)), 1e-13, 0.0, 100).unwrap();
+        assert!(z.evaluations <= 5, "{} evaluations", z.evaluations);
+        // A sign change in the final bracket (possibly a point where `g` rounds to zero,
+        // an ulp from the listed root).
+        assert!(g(z.lo) * g(z.hi) <= 0.0 && z.hi - z.lo < 1e-13, "{z:?}");
+        assert_relative_eq!(z.x, root, max_relative = 1e-13);
+        let step = |x: f64| if x < 0.3 { -1.0 } else { 2.0 };
+        let z = anderson_bjorck_from(ok(step), (0.0, -1.0), (1.0, 2.0), 1e-15, 0.0, 200).unwrap();
         assert!(z.lo <= 0.3 && 0.3 <= z.hi && z.hi - z.lo < 1e-15);
     }
 

@@ -91,6 +91,9 @@ pub struct Counter<'r> {
     /// The speed [rad/s] whose matrix `k` holds, and whose `LDL^H` factors are kept.
     assembled_at: Option<f64>,
     factored_at: Option<f64>,
+    /// Matrices and factors kept for later solves at their speeds (the self-check's
+    /// neighbours, evaluated while polishing): `(assembled_at, factored_at, storage)`.
+    stash: Vec<(Option<f64>, Option<f64>, Storage)>,
 }
 
 impl<'r> Counter<'r> {
@@ -115,6 +118,39 @@ impl<'r> Counter<'r> {
             lu,
             assembled_at: None,
             factored_at: None,
+            stash: Vec::new(),
+        }
+    }
+
+    /// Keeps the current matrix and factors (when both are at the same speed) for later
+    /// [`Self::solve_near`] and [`Self::residual`] calls at exactly that speed.
+    pub(crate) fn stash_current(&mut self) {
+        if let (Some(a), Some(f)) = (self.assembled_at, self.factored_at) {
+            if a == f {
+                self.stash.push((Some(a), Some(f), self.k.clone()));
+            }
+        }
+    }
+
+    /// Forgets the kept matrices.
+    pub(crate) fn clear_stash(&mut self) {
+        self.stash.clear();
+    }
+
+    /// Makes the kept matrix and factors at exactly `p` current, if there are any (the
+    /// current ones take their place in the stash).
+    fn restore(&mut self, p: f64) {
+        if self.assembled_at == Some(p) && self.factored_at == Some(p) {
+            return;
+        }
+        if let Some(e) = self
+            .stash
+            .iter_mut()
+            .find(|e| e.0 == Some(p) && e.1 == Some(p))
+        {
+            std::mem::swap(&mut self.k, &mut e.2);
+            std::mem::swap(&mut self.assembled_at, &mut e.0);
+            std::mem::swap(&mut self.factored_at, &mut e.1);
         }
     }
 
@@ -307,6 +343,7 @@ impl<'r> Counter<'r> {
     /// (inverse iteration with a shift that close converges to the same vector; its
     /// residual is then taken with `K(p)` itself).
     pub(crate) fn solve_near(&mut self, p: f64, rel: f64, b: &mut [Complex64]) -> Option<()> {
+        self.restore(p);
         let close = self
             .factored_at
             .is_some_and(|q| (q - p).abs() <= rel * p.abs());
@@ -328,6 +365,7 @@ impl<'r> Counter<'r> {
         fixed: &[bool],
         with_norm: bool,
     ) -> Result<(f64, f64), CountError> {
+        self.restore(p);
         self.assemble(p)?;
         let mut r = vec![Complex64::new(0.0, 0.0); v.len()];
         let norm = match &self.k {

@@ -34,7 +34,7 @@
 //! speeds are damped (complex) eigenvalues, which this module does not compute.
 
 use super::band_lu::BandLu;
-use super::bracket::{brent, brent_from, BracketError};
+use super::bracket::{anderson_bjorck_from, brent, brent_from, BracketError};
 use super::clamped_count::CountError;
 use super::count::{Branch, BranchForm, Counter, Evaluation, Spin};
 use super::null_vector::null_vectors;
@@ -512,7 +512,17 @@ fn continued_roots(c: &mut Counter, guesses: &[Guess]) -> Option<Vec<Root>> {
             b: hi.0,
             cb: i + 1,
         };
-        let x = polish_by_count(c, lo, hi, bracket, CONTINUATION_TOLERANCE)?;
+        c.clear_stash();
+        let (x, given) = match tight_pair(c, lo, hi, i) {
+            Ok((a, b, pair)) => (
+                polish_by_count(c, a, b, bracket, CONTINUATION_TOLERANCE, Polisher::AndersonBjorck)?,
+                Some(pair),
+            ),
+            Err((a, b)) => (
+                polish_by_count(c, a, b, bracket, CONTINUATION_TOLERANCE, Polisher::Brent)?,
+                None,
+            ),
+        };
         // Checked right away, while the polisher's last factorisation (next to the root)
         // is still there; against the widest interval known to hold this root alone.
         let iso = Interval {
@@ -521,11 +531,85 @@ fn continued_roots(c: &mut Counter, guesses: &[Guess]) -> Option<Vec<Root>> {
             b: brackets.get(i + 1).map_or(hi.0, |b| b.0 .0),
             cb: i + 1,
         };
-        let vector = self_check(c, x, iso).ok()?;
+        let vector = self_check(c, x, iso, given).ok()?;
+        c.clear_stash();
         let modes = modes_at_root(c, x, 1, vector).ok()?;
         push_roots(&mut out, c.branch().form, i + 1, Some(n), x, modes);
     }
     (out.len() == n).then_some(out)
+}
+
+/// A count bracket `(lo, hi]` of one root (evaluated ends) and the self-check's neighbours
+/// `(below, above)` whose matrices and factors are in the counter's stash.
+type TightPair = ((f64, Evaluation), (f64, Evaluation), (f64, f64));
+
+/// A count bracket `(lo, hi]` with its evaluated ends.
+type CountBracket = ((f64, Evaluation), (f64, Evaluation));
+
+/// Evaluates the pair `x1 (1 -+ TIGHT_STEP)` around the secant estimate `x1` of the root in
+/// the count bracket `(lo, hi]` (counts `below` and `below + 1`) and keeps their
+/// factorisations in the counter's stash: when their counts show the root between them, they
+/// narrow the bracket for the polisher and, within `2 TIGHT_STEP` of the root, are the
+/// self-check's neighbours at no further factorisation (the pair may reach outside the
+/// bracket: its counts still isolate the root). A few rounds; `Err` with the narrowest
+/// bracket found otherwise (the stash then empty). Every evaluation must agree with the
+/// bracket's counts and signs.
+fn tight_pair(
+    c: &mut Counter,
+    lo: (f64, Evaluation),
+    hi: (f64, Evaluation),
+    below: usize,
+) -> Result<TightPair, CountBracket> {
+    const TIGHT_STEP: f64 = 1e-6;
+    const ROUNDS: usize = 3;
+    let (mut lo, mut hi) = (lo, hi);
+    let (sign_lo, sign_hi) = (lo.1.sign, hi.1.sign);
+    if sign_lo * sign_hi >= 0.0 {
+        return Err((lo, hi));
+    }
+    for _ in 0..ROUNDS {
+        let reference = lo.1.log10.max(hi.1.log10);
+        let value =
+            |e: &Evaluation| e.sign * 10f64.powf((e.log10 - reference).clamp(-300.0, 300.0));
+        let (fa, fb) = (value(&lo.1), value(&hi.1));
+        let (a, b) = (lo.0, hi.0);
+        let mut x1 = b - fb * (b - a) / (fb - fa);
+        if !(x1 >= a && x1 <= b) {
+            x1 = 0.5 * (a + b);
+        }
+        let pair = [x1 * (1.0 - TIGHT_STEP), x1 * (1.0 + TIGHT_STEP)];
+        let mut sides = [None, None];
+        for (k, &p) in pair.iter().enumerate() {
+            let Ok(e) = c.evaluate(p) else {
+                c.clear_stash();
+                return Err((lo, hi));
+            };
+            match e.count {
+                Some(n) if n == below && e.sign == sign_lo => {
+                    if p > lo.0 {
+                        lo = (p, e);
+                    }
+                    sides[k] = Some(false);
+                }
+                Some(n) if n == below + 1 && e.sign == sign_hi => {
+                    if p < hi.0 {
+                        hi = (p, e);
+                    }
+                    sides[k] = Some(true);
+                }
+                _ => {
+                    c.clear_stash();
+                    return Err((lo, hi));
+                }
+            }
+            c.stash_current();
+        }
+        if sides == [Some(false), Some(true)] {
+            return Ok((lo, hi, (pair[0], pair[1])));
+        }
+        c.clear_stash();
+    }
+    Err((lo, hi))
 }
 
 /// Brent's relative tolerance when polishing continued roots: the Campbell diagram's roots
@@ -725,7 +809,7 @@ fn branch_roots(c: &mut Counter, query: CriticalQuery) -> Result<Vec<Root>, Crit
             Some(refined) => {
                 let mut rc = Counter::new(&refined.rotor, c.branch());
                 let speed = polish_certified(&mut rc, iv)?;
-                let vector = self_check(&mut rc, speed, iv)?;
+                let vector = self_check(&mut rc, speed, iv, None)?;
                 let modes = modes_at_root(&mut rc, speed, multiplicity, vector)?
                     .into_iter()
                     .map(|m| original_nodes(m, &refined.node_of))
@@ -734,7 +818,7 @@ fn branch_roots(c: &mut Counter, query: CriticalQuery) -> Result<Vec<Root>, Crit
             }
             None => {
                 let speed = polish_certified(c, iv)?;
-                let vector = self_check(c, speed, iv)?;
+                let vector = self_check(c, speed, iv, None)?;
                 (speed, modes_at_root(c, speed, multiplicity, vector)?)
             }
         };
@@ -794,7 +878,7 @@ fn polish_certified(c: &mut Counter, iv: Interval) -> Result<f64, CriticalError>
     if iv.a > 0.0 {
         if let (Ok(ea), Ok(eb)) = (c.evaluate(iv.a), c.evaluate(iv.b)) {
             if ea.count == Some(iv.ca) && eb.count == Some(iv.cb) {
-                if let Some(x) = polish_by_count(c, (iv.a, ea), (iv.b, eb), iv, 1e-15) {
+                if let Some(x) = polish_by_count(c, (iv.a, ea), (iv.b, eb), iv, 1e-15, Polisher::Brent) {
                     return Ok(x);
                 }
             }
@@ -819,6 +903,7 @@ fn polish_by_count(
     (b, eb): (f64, Evaluation),
     iso: Interval,
     rel_tol: f64,
+    polisher: Polisher,
 ) -> Option<f64> {
     let (ca, cb) = (ea.count?, eb.count?);
     if ca == cb || a >= b || ea.sign * eb.sign >= 0.0 {
@@ -838,7 +923,12 @@ fn polish_by_count(
         }
         Ok(value(&e))
     };
-    let z = brent_from(&mut f, (a, fa), (b, fb), rel_tol, 0.0, 100).ok()?;
+    let z = match polisher {
+        Polisher::Brent => brent_from(&mut f, (a, fa), (b, fb), rel_tol, 0.0, 100).ok()?,
+        Polisher::AndersonBjorck => {
+            anderson_bjorck_from(&mut f, (a, fa), (b, fb), rel_tol, 0.0, 100).ok()?
+        }
+    };
     // Brent's final bracket [lo, hi] keeps the sign of `a` at `lo`.
     let x = z.hi;
     if !(x > a && x <= b) {
@@ -850,14 +940,24 @@ fn polish_by_count(
     verify(c, iso, x).then_some(x)
 }
 
+/// The bracketing method of [`polish_by_count`]: Brent for wide brackets (the full search),
+/// Anderson-Bjorck for the continuation's narrow pairs, where Brent stalls one-sided.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Polisher {
+    Brent,
+    AndersonBjorck,
+}
+
 /// The polished root `speed` passes the check of [`root_check`](super::root_check), or is an
 /// error; the check's null vector at the root, when it has one.
 fn self_check(
     c: &mut Counter,
     speed: f64,
     iv: Interval,
+    given: Option<(f64, f64)>,
 ) -> Result<Option<Vec<Complex64>>, CriticalError> {
-    let checked = super::root_check::check_root(c, speed, (iv.a, iv.ca), (iv.b, iv.cb))
+    let checked =
+        super::root_check::check_root_with(c, speed, (iv.a, iv.ca), (iv.b, iv.cb), given)
         .map_err(|what| CriticalError::Mode { speed, what })?;
     if checked.check.passes() {
         Ok(checked.vector)

@@ -72,13 +72,40 @@ pub(crate) struct Checked {
 /// cheaper than the banded LU, and its vector at the root is the mode shape); a root that
 /// does not pass that way, or where it cannot be factorised, is measured again with the
 /// banded LU with partial pivoting, whose verdict is final.
+#[cfg(test)]
 pub(crate) fn check_root(
     c: &mut Counter,
     x: f64,
     below: (f64, usize),
     above: (f64, usize),
 ) -> Result<Checked, String> {
-    if let Some((check, v)) = check_root_ldl(c, x, below, above) {
+    check_root_with(c, x, below, above, None)
+}
+
+/// The relative distances from the root that given neighbours (see [`check_root_with`]) must
+/// keep: far enough that `sigma` there is well above its rounding floor at the root, close
+/// enough that a strict minimum places the root within `1e-6` relative of the minimum of
+/// `sigma` (half the larger distance).
+pub const GIVEN_NEIGHBOUR_DISTANCES: (f64, f64) = (1e-8, 2e-6);
+
+/// As [`check_root`], but on the fast path the neighbours are `given = (below, above)` (no
+/// other root between them: their counts are `below_count` and `above_count`) when both lie
+/// on their side of `x` at relative distances within [`GIVEN_NEIGHBOUR_DISTANCES`]; their
+/// factorisations may have been kept by the polisher ([`Counter::stash_current`]), so the
+/// check costs no factorisation there. The banded-LU re-check keeps its own neighbours.
+pub(crate) fn check_root_with(
+    c: &mut Counter,
+    x: f64,
+    below: (f64, usize),
+    above: (f64, usize),
+    given: Option<(f64, f64)>,
+) -> Result<Checked, String> {
+    let (near, far) = GIVEN_NEIGHBOUR_DISTANCES;
+    let given = given.filter(|&(b, a)| {
+        let (db, da) = ((x - b) / x, (a - x) / x);
+        (near..=far).contains(&db) && (near..=far).contains(&da)
+    });
+    if let Some((check, v)) = check_root_ldl(c, x, below, above, given) {
         if check.passes() {
             return Ok(Checked {
                 check,
@@ -94,8 +121,10 @@ pub(crate) fn check_root(
 
 /// Inverse-iteration solves at the root from a generic start, and at a neighbour from the
 /// root's vector (already within `step` of the neighbour's, so one solve reduces the other
-/// eigenvectors' share by `sigma(neighbour) / gap`).
-const ROOT_SOLVES: usize = 3;
+/// eigenvectors' share by `sigma(neighbour) / gap`). Two at the root: each reduces the other
+/// eigenvectors' share by `sigma(root) / gap` (~1e-10 at a polished root), and a vector not
+/// yet converged only raises the residual, i.e. makes the check stricter, never looser.
+const ROOT_SOLVES: usize = 2;
 const NEIGHBOUR_SOLVES: usize = 1;
 
 fn check_root_ldl(
@@ -103,6 +132,7 @@ fn check_root_ldl(
     x: f64,
     (lo, below_count): (f64, usize),
     (hi, above_count): (f64, usize),
+    given: Option<(f64, f64)>,
 ) -> Option<(RootCheck, Vec<Complex64>)> {
     let rotor = c.rotor();
     let fixed: Vec<bool> = match c.branch().form {
@@ -117,9 +147,16 @@ fn check_root_ldl(
     let v = inverse_iteration(c, x, 1e-12, start_vector(&fixed), ROOT_SOLVES, &fixed)?;
     let (at, norm) = c.residual(x, &v, &fixed, true).ok()?;
     let mut ratio = f64::INFINITY;
-    for step in NEIGHBOUR_STEPS {
-        let (below, above) = (x * (1.0 - step), x * (1.0 + step));
-        let isolated = (below > lo && above < hi)
+    let pairs: Vec<(f64, f64)> = match given {
+        Some(pair) => vec![pair],
+        None => NEIGHBOUR_STEPS
+            .iter()
+            .map(|step| (x * (1.0 - step), x * (1.0 + step)))
+            .collect(),
+    };
+    for (below, above) in pairs {
+        let isolated = given.is_some()
+            || (below > lo && above < hi)
             || (c.count(below).ok() == Some(below_count)
                 && c.count(above).ok() == Some(above_count));
         let mut side = f64::INFINITY;
