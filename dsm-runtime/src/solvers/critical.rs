@@ -496,9 +496,21 @@ fn solve_guided(
 fn continued_roots(c: &mut Counter, guesses: &[Guess]) -> Option<Vec<Root>> {
     let n = guesses.len();
     let mut brackets: Vec<((f64, Evaluation), (f64, Evaluation))> = Vec::with_capacity(n);
+    // Brackets that are already a kept pair `g (1 -+ TIGHT_STEP)` around their prediction.
+    let mut paired = Vec::with_capacity(n);
+    c.clear_stash();
     for (i, g) in guesses.iter().enumerate() {
         let floor = brackets.last().map(|&(_, hi)| hi);
-        brackets.push(bracket_near(c, i + 1, *g, floor)?);
+        match prediction_pair(c, i + 1, *g, floor) {
+            Some(pair) => {
+                brackets.push(pair);
+                paired.push(true);
+            }
+            None => {
+                brackets.push(bracket_near(c, i + 1, *g, floor)?);
+                paired.push(false);
+            }
+        }
     }
     let mut out = Vec::with_capacity(n);
     for (i, &(lo, hi)) in brackets.iter().enumerate() {
@@ -512,8 +524,12 @@ fn continued_roots(c: &mut Counter, guesses: &[Guess]) -> Option<Vec<Root>> {
             b: hi.0,
             cb: i + 1,
         };
-        c.clear_stash();
-        let (x, given) = match tight_pair(c, lo, hi, i) {
+        let pair = if paired[i] {
+            Ok((lo, hi, (lo.0, hi.0)))
+        } else {
+            tight_pair(c, lo, hi, i)
+        };
+        let (x, given) = match pair {
             Ok((a, b, pair)) => (
                 polish_by_count(c, a, b, bracket, CONTINUATION_TOLERANCE, Polisher::AndersonBjorck)?,
                 Some(pair),
@@ -532,16 +548,55 @@ fn continued_roots(c: &mut Counter, guesses: &[Guess]) -> Option<Vec<Root>> {
             cb: i + 1,
         };
         let vector = self_check(c, x, iso, given).ok()?;
-        c.clear_stash();
         let modes = modes_at_root(c, x, 1, vector).ok()?;
         push_roots(&mut out, c.branch().form, i + 1, Some(n), x, modes);
     }
+    c.clear_stash();
     (out.len() == n).then_some(out)
+}
+
+/// The largest relative spread of a prediction for which [`prediction_pair`] is tried (the
+/// spread, the quadratic-minus-linear difference, overestimates the error many times: on
+/// Nelson-McVaugh 1e-6, 4e-6, 1e-5, 1e-4 gave 1.049, 1.017, 0.978, 0.965 G instructions).
+const PAIR_SPREAD: f64 = 1e-4;
+
+/// The pair `g (1 -+ TIGHT_STEP)` around the prediction of root `k`, evaluated and kept in
+/// the counter's stash, when its counts are `k - 1` and `k` (so it brackets root `k` alone
+/// and can serve as the self-check's neighbours), above `floor`; `None` otherwise (the
+/// evaluations stay in the stash, unused).
+fn prediction_pair(
+    c: &mut Counter,
+    k: usize,
+    g: Guess,
+    floor: Option<(f64, Evaluation)>,
+) -> Option<CountBracket> {
+    if g.spread > PAIR_SPREAD * g.speed {
+        return None;
+    }
+    let (a, b) = (g.speed * (1.0 - TIGHT_STEP), g.speed * (1.0 + TIGHT_STEP));
+    if floor.is_some_and(|f| a <= f.0) {
+        return None;
+    }
+    let ea = c.evaluate(a).ok()?;
+    if ea.count? + 1 != k {
+        return None;
+    }
+    c.stash_current();
+    let eb = c.evaluate(b).ok()?;
+    if eb.count? != k {
+        return None;
+    }
+    c.stash_current();
+    Some(((a, ea), (b, eb)))
 }
 
 /// A count bracket `(lo, hi]` of one root (evaluated ends) and the self-check's neighbours
 /// `(below, above)` whose matrices and factors are in the counter's stash.
 type TightPair = ((f64, Evaluation), (f64, Evaluation), (f64, f64));
+
+/// Relative half-width of the evaluated pairs that bracket a root and are its self-check's
+/// neighbours.
+const TIGHT_STEP: f64 = 1e-6;
 
 /// A count bracket `(lo, hi]` with its evaluated ends.
 type CountBracket = ((f64, Evaluation), (f64, Evaluation));
@@ -552,7 +607,7 @@ type CountBracket = ((f64, Evaluation), (f64, Evaluation));
 /// narrow the bracket for the polisher and, within `2 TIGHT_STEP` of the root, are the
 /// self-check's neighbours at no further factorisation (the pair may reach outside the
 /// bracket: its counts still isolate the root). A few rounds; `Err` with the narrowest
-/// bracket found otherwise (the stash then empty). Every evaluation must agree with the
+/// bracket found otherwise (its evaluations stay in the stash, unused). Every evaluation must agree with the
 /// bracket's counts and signs.
 fn tight_pair(
     c: &mut Counter,
@@ -560,7 +615,6 @@ fn tight_pair(
     hi: (f64, Evaluation),
     below: usize,
 ) -> Result<TightPair, CountBracket> {
-    const TIGHT_STEP: f64 = 1e-6;
     const ROUNDS: usize = 3;
     let (mut lo, mut hi) = (lo, hi);
     let (sign_lo, sign_hi) = (lo.1.sign, hi.1.sign);
@@ -581,7 +635,6 @@ fn tight_pair(
         let mut sides = [None, None];
         for (k, &p) in pair.iter().enumerate() {
             let Ok(e) = c.evaluate(p) else {
-                c.clear_stash();
                 return Err((lo, hi));
             };
             match e.count {
@@ -598,8 +651,7 @@ fn tight_pair(
                     sides[k] = Some(true);
                 }
                 _ => {
-                    c.clear_stash();
-                    return Err((lo, hi));
+                        return Err((lo, hi));
                 }
             }
             c.stash_current();
@@ -607,7 +659,6 @@ fn tight_pair(
         if sides == [Some(false), Some(true)] {
             return Ok((lo, hi, (pair[0], pair[1])));
         }
-        c.clear_stash();
     }
     Err((lo, hi))
 }
