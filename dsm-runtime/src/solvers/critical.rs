@@ -9,8 +9,11 @@
 //! proven clamped-clamped count of the elements ([`clamped_count`](super::clamped_count)).
 //! Bisection on `J` isolates every root in an interval holding exactly one; Brent's method on
 //! the pole-free function `det K * prod_e D_e` ([`Counter::pole_free`]) polishes it to
-//! full precision, and the count is checked again 1e-9 relative below and above the result
-//! (a jump by exactly the multiplicity). Should the polishing fail, bisection on the count
+//! full precision; `det K` comes from the pivots of the same block `LDL^H` as the count, so
+//! Brent's final bracket is a count bracket, and unless it is within 1e-9 relative the count
+//! is checked again 1e-9 relative below and above the result (a jump by exactly the
+//! multiplicity). Campbell diagrams continue each root from the previous spins (see
+//! `campbell`). Should the polishing fail, bisection on the count
 //! alone is continued to machine precision, which is slower but equally certain.
 //!
 //! # What the count guarantees
