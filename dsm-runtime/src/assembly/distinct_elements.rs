@@ -11,8 +11,8 @@ use std::collections::HashMap;
 
 /// Which distinct element every element of a rotor is, with storage for one matrix of each.
 ///
-/// Built once per rotor ([`ElementCache::new`], allocates); [`ElementCache::evaluate_complex`]
-/// and [`ElementCache::evaluate_plane`] then fill the matrices at a speed without allocating.
+/// Built once per rotor ([`ElementCache::new`], allocates); `evaluate_complex` and
+/// `evaluate_plane` (crate-internal) then fill the matrices at a speed without allocating.
 #[derive(Debug, Clone)]
 pub struct ElementCache {
     /// Distinct element of every element.

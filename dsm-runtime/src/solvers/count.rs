@@ -308,8 +308,9 @@ impl<'r> Counter<'r> {
     /// (the count exactly as [`Self::count`]: the same factorisation; `det K` is the product
     /// of its pivots). The count is `None` where [`Self::count`] finds `K(p)` singular to
     /// working precision (next to a root), where the function is still evaluated. The
-    /// factors are kept for [`Self::solve`]. Errors: a breakdown of the factorisation before
-    /// the last node, a failed assembly, exactly on an element pole.
+    /// factors are kept for the solves of the self-check (`solve_near`). Errors: a breakdown
+    /// of the factorisation before the last node, a failed assembly, exactly on an element
+    /// pole.
     pub fn evaluate(&mut self, p: f64) -> Result<Evaluation, CountError> {
         self.assemble(p)?;
         let (lambda, omega) = self.branch.speeds(p);
