@@ -150,23 +150,9 @@ impl SplitPath {
         // `T / sqrt(2)` is unitary: the acceptance below, in the plane norms of the other
         // paths, judges the ORIGINAL system.
         let (q_inf, _) = to_plane(&self.qf, &self.qb, q);
-        let (z_inf, z_sum) = to_plane(&self.zf, &self.zb, z);
-        let (r_inf, r_sum) = to_plane(&self.rf, &self.rb, r);
-        // A NaN is not a maximum: it fails the checks through the sums.
-        let z_inf = if z_sum.is_finite() { z_inf } else { f64::NAN };
-        let r_inf = if r_sum.is_finite() { r_inf } else { f64::NAN };
-        let scale = k_norm * q_inf + f_inf;
-        if !(r_inf.is_finite() && r_inf <= FAST_PATH_BACKWARD_ERROR * scale) {
-            return None;
-        }
-        let r_norm = norm(r);
-        Some(Accepted {
-            k_norm,
-            q_inf,
-            z_inf,
-            residual: r_norm / f_norm,
-            backward_error: r_inf / scale,
-        })
+        let z_norms = to_plane(&self.zf, &self.zb, z);
+        let r_norms = to_plane(&self.rf, &self.rb, r);
+        accept(k_norm, q_inf, z_norms, r_norms, f_inf, f_norm, r)
     }
 
     /// The forward and backward circular components `(Zf, Zb)` of node `node`'s
@@ -277,21 +263,37 @@ impl ForwardPath {
         self.lu.solve2(&self.k.forward, q, z);
         let k_norm = self.k.forward_residual(&self.load, q, &mut self.r);
         let (q_inf, _) = max_and_sum(q);
-        let (z_inf, z_sum) = max_and_sum(z);
-        let (r_inf, r_sum) = max_and_sum(&self.r);
-        let z_inf = if z_sum.is_finite() { z_inf } else { f64::NAN };
-        let scale = k_norm * q_inf + f_inf;
-        if !(r_sum.is_finite() && r_inf <= FAST_PATH_BACKWARD_ERROR * scale) {
-            return None;
-        }
-        Some(Accepted {
-            k_norm,
-            q_inf,
-            z_inf,
-            residual: norm(&self.r) / f_norm,
-            backward_error: r_inf / scale,
-        })
+        let z_norms = max_and_sum(z);
+        let r_norms = max_and_sum(&self.r);
+        accept(k_norm, q_inf, z_norms, r_norms, f_inf, f_norm, &self.r)
     }
+}
+
+/// The fast path's acceptance, shared by both chains' solves: `(max, sum)` of the `|re| + |im|`
+/// moduli of the probe solution and of the residual `r`; accepted when the normwise backward
+/// error `||r|| / (||K|| ||q|| + ||f||)` (infinity norms) is at rounding level.
+fn accept(
+    k_norm: f64,
+    q_inf: f64,
+    (z_inf, z_sum): (f64, f64),
+    (r_inf, r_sum): (f64, f64),
+    f_inf: f64,
+    f_norm: f64,
+    r: &[Complex64],
+) -> Option<Accepted> {
+    // A NaN is not a maximum: it fails the checks through the sums.
+    let z_inf = if z_sum.is_finite() { z_inf } else { f64::NAN };
+    let scale = k_norm * q_inf + f_inf;
+    if !(r_sum.is_finite() && r_inf <= FAST_PATH_BACKWARD_ERROR * scale) {
+        return None;
+    }
+    Some(Accepted {
+        k_norm,
+        q_inf,
+        z_inf,
+        residual: norm(r) / f_norm,
+        backward_error: r_inf / scale,
+    })
 }
 
 /// The `|re| + |im|` infinity norm of `v` and the sum of those moduli.
