@@ -689,7 +689,9 @@ mod tests {
             let lu = dense.clone().lu();
             let det = lu.determinant();
             let mut f = LdlFactors::<4>::new(5);
-            let s = a.ldl_into(&mut f).expect("no breakdown for random matrices");
+            let s = a
+                .ldl_into(&mut f)
+                .expect("no breakdown for random matrices");
             assert_eq!(s.inertia, a.inertia().unwrap());
             assert!(det.im.abs() < 1e-9 * det.norm(), "trial {trial}: {det}");
             assert_eq!(s.det_sign, det.re.signum(), "trial {trial}");

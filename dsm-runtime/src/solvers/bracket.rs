@@ -171,7 +171,11 @@ pub fn anderson_bjorck_from<E>(
     abs_tol: f64,
     max_eval: usize,
 ) -> Result<Zero, BracketError<E>> {
-    let (mut a, mut b, mut fa, mut fb) = if a <= b { (a, b, fa, fb) } else { (b, a, fb, fa) };
+    let (mut a, mut b, mut fa, mut fb) = if a <= b {
+        (a, b, fa, fb)
+    } else {
+        (b, a, fb, fa)
+    };
     let mut evaluations = 2;
     if fa == 0.0 || fb == 0.0 {
         let x = if fa == 0.0 { a } else { b };
@@ -220,7 +224,11 @@ pub fn anderson_bjorck_from<E>(
             });
         }
         let replaces_b = (fs > 0.0) == (fb > 0.0);
-        let (replaced, kept) = if replaces_b { (&mut fb, &mut fa) } else { (&mut fa, &mut fb) };
+        let (replaced, kept) = if replaces_b {
+            (&mut fb, &mut fa)
+        } else {
+            (&mut fa, &mut fb)
+        };
         if last_replaced == Some(replaces_b) {
             let m = 1.0 - fs / *replaced;
             *kept *= if m > 0.0 { m } else { 0.5 };
@@ -279,8 +287,15 @@ mod tests {
 
     #[test]
     fn anderson_bjorck_finds_known_zeros_and_keeps_a_jump_bracketed() {
-        let z = anderson_bjorck_from(ok(|x| x * x - 2.0), (0.0, -2.0), (2.0, 2.0), 1e-15, 0.0, 100)
-            .unwrap();
+        let z = anderson_bjorck_from(
+            ok(|x| x * x - 2.0),
+            (0.0, -2.0),
+            (2.0, 2.0),
+            1e-15,
+            0.0,
+            100,
+        )
+        .unwrap();
         assert_relative_eq!(z.x, std::f64::consts::SQRT_2, max_relative = 1e-15);
         assert!(z.lo <= std::f64::consts::SQRT_2 && std::f64::consts::SQRT_2 <= z.hi);
         assert!(z.evaluations < 15, "{} evaluations", z.evaluations);

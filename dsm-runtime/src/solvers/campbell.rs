@@ -48,9 +48,7 @@ fn predict(history: &[(f64, Vec<Vec<f64>>)], s: f64, count: usize) -> Option<Vec
     // Only spins whose branches all hold `count` roots, and distinct spins.
     let usable: Vec<&(f64, Vec<Vec<f64>>)> = history
         .iter()
-        .filter(|(t, b)| {
-            *t != s && b.len() == last.len() && b.iter().all(|r| r.len() == count)
-        })
+        .filter(|(t, b)| *t != s && b.len() == last.len() && b.iter().all(|r| r.len() == count))
         .collect();
     if usable.is_empty() || usable.len() < history.len() {
         return None;
@@ -181,7 +179,11 @@ mod tests {
             assert_eq!(direct.len(), parallel.whirl[k].len());
             for (d, w) in direct.iter().zip(&parallel.whirl[k]) {
                 assert_eq!(d.index, w.index);
-                assert_eq!(d.whirl, w.whirl, "spin {}: {} vs {}", spins[k], d.speed, w.speed);
+                assert_eq!(
+                    d.whirl, w.whirl,
+                    "spin {}: {} vs {}",
+                    spins[k], d.speed, w.speed
+                );
                 assert!(
                     ((d.speed - w.speed) / d.speed).abs() < 2e-9,
                     "spin {}: {} vs {}",

@@ -12,9 +12,9 @@ use crate::assembly::{
     assemble_complex_cached, assemble_plane_cached, BlockTridiagonal, ElementCache, LdlFactors,
     LdlSummary,
 };
-use num_complex::Complex64;
 use crate::kernels;
 use crate::model::Rotor;
+use num_complex::Complex64;
 
 /// How the spin speed follows the branch parameter `p`.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -534,7 +534,14 @@ fn continued_roots(c: &mut Counter, guesses: &[Guess]) -> Option<Vec<Root>> {
         };
         let (x, given) = match pair {
             Ok((a, b, pair)) => (
-                polish_by_count(c, a, b, bracket, CONTINUATION_TOLERANCE, Polisher::AndersonBjorck)?,
+                polish_by_count(
+                    c,
+                    a,
+                    b,
+                    bracket,
+                    CONTINUATION_TOLERANCE,
+                    Polisher::AndersonBjorck,
+                )?,
                 Some(pair),
             ),
             Err((a, b)) => (
@@ -654,7 +661,7 @@ fn tight_pair(
                     sides[k] = Some(true);
                 }
                 _ => {
-                        return Err((lo, hi));
+                    return Err((lo, hi));
                 }
             }
             c.stash_current();
@@ -932,7 +939,9 @@ fn polish_certified(c: &mut Counter, iv: Interval) -> Result<f64, CriticalError>
     if iv.a > 0.0 {
         if let (Ok(ea), Ok(eb)) = (c.evaluate(iv.a), c.evaluate(iv.b)) {
             if ea.count == Some(iv.ca) && eb.count == Some(iv.cb) {
-                if let Some(x) = polish_by_count(c, (iv.a, ea), (iv.b, eb), iv, 1e-15, Polisher::Brent) {
+                if let Some(x) =
+                    polish_by_count(c, (iv.a, ea), (iv.b, eb), iv, 1e-15, Polisher::Brent)
+                {
                     return Ok(x);
                 }
             }
@@ -1010,8 +1019,7 @@ fn self_check(
     iv: Interval,
     given: Option<(f64, f64)>,
 ) -> Result<Option<Vec<Complex64>>, CriticalError> {
-    let checked =
-        super::root_check::check_root_with(c, speed, (iv.a, iv.ca), (iv.b, iv.cb), given)
+    let checked = super::root_check::check_root_with(c, speed, (iv.a, iv.ca), (iv.b, iv.cb), given)
         .map_err(|what| CriticalError::Mode { speed, what })?;
     if checked.check.passes() {
         Ok(checked.vector)

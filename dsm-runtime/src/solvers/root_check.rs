@@ -365,11 +365,15 @@ mod tests {
         assert!(off > MAX_RATIO, "ratio between roots: {off:e}");
         // A number 1e-4 (or 1e-5) relative off the root is rejected too: one neighbour is
         // closer to the root.
-        let close_check = check_root(&mut c, w1 * (1.0 + 1e-4), (w1, 1), (w2, 1)).unwrap().check;
+        let close_check = check_root(&mut c, w1 * (1.0 + 1e-4), (w1, 1), (w2, 1))
+            .unwrap()
+            .check;
         assert!(!close_check.passes());
         let close = close_check.ratio;
         assert!(close > MAX_RATIO, "ratio 1e-4 off the root: {close:e}");
-        let closer_check = check_root(&mut c, w1 * (1.0 - 1e-5), (0.0, 0), (0.99 * w1, 0)).unwrap().check;
+        let closer_check = check_root(&mut c, w1 * (1.0 - 1e-5), (0.0, 0), (0.99 * w1, 0))
+            .unwrap()
+            .check;
         assert!(!closer_check.passes());
         let closer = closer_check.ratio;
         assert!(closer > MAX_RATIO, "ratio 1e-5 off the root: {closer:e}");
