@@ -506,10 +506,7 @@ impl<'r> Sweeper<'r> {
                         for (n, out) in self.response.nodes.iter_mut().enumerate() {
                             *out = NodeResponse::from_complex(n, w.q[2 * n], w.q[2 * n + 1]);
                         }
-                        self.response.speed = speed;
-                        self.response.residual = res.0;
-                        self.response.backward_error = res.1;
-                        return Ok(&self.response);
+                        return Ok(self.finish(speed, res));
                     }
                     assemble_complex_from_evaluated(rotor, speed, speed, &self.elements, &mut w.k);
                 }
@@ -567,10 +564,7 @@ impl<'r> Sweeper<'r> {
                                 zb,
                             );
                         }
-                        self.response.speed = speed;
-                        self.response.residual = res.0;
-                        self.response.backward_error = res.1;
-                        return Ok(&self.response);
+                        return Ok(self.finish(speed, res));
                     }
                     assemble_plane_from_evaluated(rotor, speed, speed, &self.elements, &mut w.k);
                 }
@@ -598,10 +592,15 @@ impl<'r> Sweeper<'r> {
                 res
             }
         };
+        Ok(self.finish(speed, (residual, backward_error)))
+    }
+
+    /// Stamps the solved point (nodes already written) with its speed and check figures.
+    fn finish(&mut self, speed: f64, (residual, backward_error): (f64, f64)) -> &Response {
         self.response.speed = speed;
         self.response.residual = residual;
         self.response.backward_error = backward_error;
-        Ok(&self.response)
+        &self.response
     }
 
     /// Computes every speed of `out` into `out` (no allocation).
