@@ -3,13 +3,14 @@
 //! formulas (`formulas/raffa_vatta.rs`, parsed by [`formulas`]) -> IR ([`ir`]) -> passes
 //! ([`passes`]: specialisation, entire-function form, scaling, series, common factors, CSE) -> emitter
 //! ([`emit`]). [`plan`] lists the kernels and drives the pipeline; [`generate`] is what
-//! `dsm-runtime`'s build script calls.
+//! `dsm-runtime`'s build script calls; [`latency`] measures the critical path of the emitted code.
 #![forbid(unsafe_code)]
 
 mod complex_plan;
 pub mod emit;
 pub mod formulas;
 pub mod ir;
+pub mod latency;
 pub mod passes;
 pub mod plan;
 

@@ -8,10 +8,11 @@ const HELP: &str = "\
 dsm-codegen: generate the dynamic stiffness kernels of dsm (the same code `cargo build` includes)
 
 USAGE:
-    dsm-codegen [--list | --print [NAME] | --out DIR]
+    dsm-codegen [--list | --latency | --print [NAME] | --out DIR]
 
 OPTIONS:
     --list         list the generated kernels
+    --latency      the critical path of every generated function (cycles, see dsm_codegen::latency)
     --print        print the whole generated file to stdout (the default)
     --print NAME   print only the kernel NAME (for example k4_timoshenko_hyperbolic)
     --out DIR      write the generated files into DIR
@@ -39,6 +40,22 @@ fn main() -> ExitCode {
             }
         }
         ["-h"] | ["--help"] => print!("{HELP}"),
+        ["--latency"] => {
+            println!("kernel: critical path, of it after the last transcendental, operations (cycles, dsm_codegen::latency)");
+            for f in &files {
+                match dsm_codegen::latency::critical_paths(&f.contents) {
+                    Ok(paths) => {
+                        for (name, p) in paths {
+                            println!("{name}: {} {} {}", p.total, p.tail(), p.operations);
+                        }
+                    }
+                    Err(e) => {
+                        eprintln!("dsm-codegen: cannot parse {}: {e}", f.name);
+                        return ExitCode::FAILURE;
+                    }
+                }
+            }
+        }
         ["--list"] => {
             for f in &files {
                 for k in &f.kernels {

@@ -27,6 +27,9 @@ pub struct ExprPrinter<'a> {
     /// How many products of the kernel each node is a factor of: products print their most
     /// shared factors first, so that LLVM (which does not reassociate) shares their prefixes.
     pub shared: &'a HashMap<Id, usize>,
+    /// When each node's value is ready ([`crate::latency::ready_times`]): the latest factor
+    /// of a product prints last.
+    pub ready: &'a HashMap<Id, u32>,
 }
 
 /// The name of the bound reciprocal of the input symbol `s`.
@@ -282,7 +285,10 @@ impl ExprPrinter<'_> {
         let mut den: Vec<TokenStream> = Vec::new();
         let mut fs = fs.to_vec();
         // Real factors before complex ones (a real product is one multiplication, a complex
-        // one six), then the most shared first.
+        // one six), then the most shared first; but the factor ready last (the reciprocal of
+        // the denominator, a transcendental) is multiplied last, so the product's chain after
+        // it is one multiplication (the critical path, `dsm-codegen --latency`).
+        let time = |f: &Id| self.ready.get(f).copied().unwrap_or(0);
         fs.sort_by_key(|f| {
             (
                 self.complex.contains(f),
@@ -290,6 +296,15 @@ impl ExprPrinter<'_> {
                 *f,
             )
         });
+        // (Real products only: in a complex one the real factors stay in front.)
+        let latest = fs.iter().map(time).max().unwrap_or(0);
+        let unique = fs.iter().filter(|f| time(f) == latest).count() == 1;
+        if unique && !fs.iter().any(|f| self.complex.contains(f)) {
+            if let Some(i) = fs.iter().position(|f| time(f) == latest) {
+                let f = fs.remove(i);
+                fs.push(f);
+            }
+        }
         for &f in &fs {
             let (base, e) = match self.g.node(f) {
                 Node::Pow(b, e) if !self.names.contains_key(&f) => (*b, *e),

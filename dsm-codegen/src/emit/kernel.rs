@@ -155,12 +155,26 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
         body.extend(quote!(let #inv = 1.0 / #i;));
     }
     let shared = factor_counts(g, &roots);
+    // Latency order (the latest factor last) only where there is a transcendental chain to
+    // shorten. The transfer kernels keep their order: at a stiff stepped rotor the response
+    // is sensitive to their last-bit rounding at its test bar (Nelson-McVaugh Rayleigh,
+    // Table 2 to 1e-9 moves by 1e-9 with any reordering: condition ~1e7; BENCHMARKS.md w10-kern).
+    let transcendental = sched
+        .order
+        .iter()
+        .any(|&id| matches!(g.node(id), Node::Call(f, _) if f.is_transcendental()));
+    let ready = if transcendental {
+        crate::latency::ready_times(g, &all_roots)
+    } else {
+        HashMap::new()
+    };
     let printer = ExprPrinter {
         g,
         names: &names,
         complex: &complex,
         recip: &recip,
         shared: &shared,
+        ready: &ready,
     };
     // A real value where the kernel returns `Complex64`.
     let out_expr = |id: Id, want_complex: bool| {

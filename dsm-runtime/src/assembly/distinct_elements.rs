@@ -102,9 +102,15 @@ impl ElementCache {
     pub(crate) fn evaluate_plane(&mut self, lambda: f64, omega: f64) -> Result<(), AssemblyError> {
         let pairs = self.forward.iter_mut().zip(self.backward.iter_mut());
         for ((kf, kb), &(theory, s, first)) in pairs.zip(&self.distinct) {
-            (*kf, *kb) = kernels::k4_pair(theory, &s, lambda, omega);
-            check_finite(kf, first, lambda, omega)?;
-            check_finite(kb, first, lambda, omega)?;
+            let (f, b) = kernels::k4_pair(theory, &s, lambda, omega);
+            (*kf, *kb) = (f, b);
+            if !all_finite(&f, &b) {
+                return Err(AssemblyError::NonFiniteElement {
+                    element: first,
+                    lambda,
+                    omega,
+                });
+            }
         }
         Ok(())
     }
@@ -118,6 +124,20 @@ impl ElementCache {
     pub(crate) fn backward(&self, e: usize) -> &ElementMatrix4 {
         &self.backward[self.of_element[e]]
     }
+}
+
+/// Whether every entry of both matrices is finite, without a branch per entry: `x * 0` is
+/// (+-)0 for a finite `x` and NaN for an infinite or NaN one, and a sum of zeros stays finite
+/// while one NaN makes it NaN. Four lane sums so the compiler can keep them in vector registers
+/// (it may not reorder one floating-point sum).
+fn all_finite(kf: &ElementMatrix4, kb: &ElementMatrix4) -> bool {
+    let mut lanes = [0.0f64; 4];
+    for (f, b) in kf.iter().zip(kb) {
+        for j in 0..4 {
+            lanes[j] += f[j] * 0.0 + b[j] * 0.0;
+        }
+    }
+    (lanes[0] + lanes[1] + lanes[2] + lanes[3]).is_finite()
 }
 
 fn check_finite(
@@ -141,6 +161,27 @@ fn check_finite(
 mod tests {
     use super::*;
     use crate::model::{Material, ShaftElement};
+
+    #[test]
+    fn finiteness_check_sees_every_entry() {
+        let good = [
+            [1.0e300, -2.0, 0.0, -0.0],
+            [3.0; 4],
+            [-1.0e-300; 4],
+            [f64::MAX; 4],
+        ];
+        assert!(all_finite(&good, &good));
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            for i in 0..4 {
+                for j in 0..4 {
+                    let mut k = good;
+                    k[i][j] = bad;
+                    assert!(!all_finite(&k, &good), "forward [{i}][{j}] = {bad}");
+                    assert!(!all_finite(&good, &k), "backward [{i}][{j}] = {bad}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn equal_elements_share_one_matrix() {
