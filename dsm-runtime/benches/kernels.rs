@@ -359,6 +359,101 @@ fn bench_transcendentals(c: &mut Criterion) {
     g.finish();
 }
 
+/// A batch of 32 different hyperbolic-regime elements and speeds (Fig. 4 steel, l 0.25-0.41 m,
+/// d 0.02 m, omega 2600-3375 rad/s): what a sweep evaluates a point, many independent kernels.
+fn hyperbolic_batch() -> Vec<(SectionConstants, f64)> {
+    (0..32)
+        .map(|i| {
+            let l = 0.25 + 0.005 * i as f64;
+            let s = ShaftElement::new(l, 0.02, 0.0, steel(), None, BeamTheory::Timoshenko)
+                .expect("valid element")
+                .section_constants();
+            let omega = 2600.0 + 25.0 * i as f64;
+            let (_, regime) = kernels::invariants(BeamTheory::Timoshenko, &s, omega, omega);
+            assert_eq!(regime, Regime::Hyperbolic, "batch element {i}");
+            (s, omega)
+        })
+        .collect()
+}
+
+/// The 18 elements of `rotors/nelson-mcvaugh.toml` (transfer regime) at 2000 rad/s.
+fn nelson_batch() -> Vec<(BeamTheory, SectionConstants, f64)> {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../rotors/nelson-mcvaugh.toml");
+    let rotor = dsm_runtime::Rotor::from_file(path).expect("the Nelson-McVaugh rotor file");
+    rotor
+        .elements
+        .iter()
+        .map(|e| (e.theory, e.section_constants(), 2000.0))
+        .collect()
+}
+
+/// Throughput and latency over a batch: the kernel and its transcendental calls on the same 32
+/// elements, once independent (a sweep point: consecutive kernels overlap) and once each call's
+/// speed depending on the previous result (`+ 0 * k[0][0]`, not foldable), the latency.
+fn bench_batched(c: &mut Criterion) {
+    let batch = hyperbolic_batch();
+    let inv: Vec<Invariants> = batch
+        .iter()
+        .map(|(s, w)| kernels::invariants(BeamTheory::Timoshenko, s, *w, *w).0)
+        .collect();
+    let n = batch.len() as u64;
+    let mut g = c.benchmark_group("batched");
+    g.throughput(criterion::Throughput::Elements(n));
+    g.bench_function("k4_sync_forward_hyperbolic_x32", |b| {
+        b.iter(|| {
+            for (s, w) in black_box(&batch) {
+                black_box(kernels::k4_sync_forward(BeamTheory::Timoshenko, s, *w));
+            }
+        })
+    });
+    g.bench_function("transcendentals_chained_hyperbolic_x32", |b| {
+        b.iter(|| {
+            for p in black_box(&inv) {
+                black_box(hyperbolic_calls_chained(p.v, p.w));
+            }
+        })
+    });
+    g.bench_function("k4_sync_forward_hyperbolic_x32_dependent", |b| {
+        b.iter(|| {
+            let mut carry = 0.0;
+            for (s, w) in black_box(&batch) {
+                let k = kernels::k4_sync_forward(BeamTheory::Timoshenko, s, *w + carry);
+                carry = 0.0 * k[0][0];
+                black_box(&k);
+            }
+            carry
+        })
+    });
+    g.bench_function("transcendentals_chained_hyperbolic_x32_dependent", |b| {
+        b.iter(|| {
+            let mut carry = 0.0;
+            for p in black_box(&inv) {
+                let t = hyperbolic_calls_chained(p.v, p.w + carry);
+                carry = 0.0 * t[5];
+                black_box(&t);
+            }
+            carry
+        })
+    });
+    let nelson = nelson_batch();
+    g.throughput(criterion::Throughput::Elements(nelson.len() as u64));
+    g.bench_function("k4_pair_nelson_x18", |b| {
+        b.iter(|| {
+            for (t, s, w) in black_box(&nelson) {
+                black_box(kernels::k4_pair(*t, s, *w, *w));
+            }
+        })
+    });
+    g.bench_function("k4_two_calls_nelson_x18", |b| {
+        b.iter(|| {
+            for (t, s, w) in black_box(&nelson) {
+                black_box((kernels::k4(*t, s, *w, *w), kernels::k4(*t, s, -*w, *w)));
+            }
+        })
+    });
+    g.finish();
+}
+
 /// The benchmark points with a damping ratio of 0.05: `lambda = |lambda| (sqrt(1 - 0.05^2) + 0.05 i)`.
 fn damped_points() -> [Point; 4] {
     points()
@@ -496,6 +591,6 @@ fn bench_complex(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = criterion_config();
-    targets = bench_front_doors, bench_pieces, bench_transcendentals, bench_complex
+    targets = bench_front_doors, bench_pieces, bench_transcendentals, bench_batched, bench_complex
 }
 criterion_main!(benches);

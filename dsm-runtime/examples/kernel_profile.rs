@@ -194,6 +194,22 @@ fn time_all() {
     let (at, tau1t, tau2t) = roots(&p_trig);
     let (m1t, mu2t) = ((-tau1t).sqrt(), (-tau2t).sqrt());
     let drift = |i: usize| (i % 7) as f64 * 1e-3;
+    // A sweep point evaluates many independent kernels: 32 different hyperbolic elements and
+    // speeds in one loop (throughput, consecutive calls overlap), and the same with each
+    // call's speed depending on the previous result (latency); one figure per element.
+    let batch: Vec<(SectionConstants, f64)> = (0..32)
+        .map(|i| {
+            (
+                section(0.25 + 0.005 * i as f64, 0.02),
+                2600.0 + 25.0 * i as f64,
+            )
+        })
+        .collect();
+    let batch_inv: Vec<kernels::Invariants> = batch
+        .iter()
+        .map(|(s, w)| kernels::invariants(BeamTheory::Timoshenko, s, *w, *w).0)
+        .collect();
+    let per = batch.len() as f64;
     let mut cases: Vec<Case<'_>> = vec![
         (
             "k4_sync_forward timoshenko fig4 3000 rad/s (hyperbolic)",
@@ -337,8 +353,56 @@ fn time_all() {
             }),
         ),
     ];
+    cases.extend([
+        (
+            "batch of 32 hyperbolic k4_sync_forward, independent (per element)",
+            Box::new(|i: usize| {
+                let mut acc = 0.0;
+                for (s, w) in black_box(&batch) {
+                    acc += sync_forward_timoshenko(s, w + drift(i))[0][0];
+                }
+                acc
+            }) as Box<dyn FnMut(usize) -> f64>,
+        ),
+        (
+            "batch of 32 hyperbolic transcendental sets chained from (V, W), independent",
+            Box::new(|i: usize| {
+                let mut acc = 0.0;
+                for p in black_box(&batch_inv) {
+                    acc += transcendentals_chained(p.v, p.w * (1.0 + drift(i) * 1e-9))[5];
+                }
+                acc
+            }),
+        ),
+        (
+            "batch of 32 hyperbolic k4_sync_forward, dependent (latency)",
+            Box::new(|i: usize| {
+                let mut carry = drift(i);
+                for (s, w) in black_box(&batch) {
+                    carry = 0.0 * sync_forward_timoshenko(s, w + carry)[0][0];
+                }
+                carry
+            }),
+        ),
+        (
+            "batch of 32 hyperbolic transcendental sets chained, dependent (latency)",
+            Box::new(|i: usize| {
+                let mut carry = drift(i) * 1e-9;
+                for p in black_box(&batch_inv) {
+                    carry = 0.0 * transcendentals_chained(p.v, p.w * (1.0 + carry))[5];
+                }
+                carry
+            }),
+        ),
+    ]);
     let best = interleaved(&mut cases);
     for ((name, _), ns) in cases.iter().zip(best) {
+        // The batch cases are timed per batch; printed per element.
+        let ns = if name.starts_with("batch of 32") {
+            ns / per
+        } else {
+            ns
+        };
         println!("{ns:8.1} ns  {name}");
     }
 }
