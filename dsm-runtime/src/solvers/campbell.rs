@@ -33,11 +33,18 @@ impl CampbellDiagram {
     }
 }
 
-/// Spins a chunk: continuation runs within a chunk, chunks run in parallel.
-const CHUNK: usize = 25;
+/// Spins a chunk: continuation runs within a chunk, chunks run in parallel. Each chunk
+/// starts with a full search (about three times the cost of a continued spin, and its next
+/// few spins have short histories), so chunks are as long as two threads can share a
+/// 100-spin diagram evenly.
+const CHUNK: usize = 50;
 
-/// Previous spins a prediction uses (quadratic extrapolation).
-const HISTORY: usize = 3;
+/// Previous spins a prediction uses (degree-5 extrapolation). On Nelson-McVaugh (spin steps
+/// of 30 rad/s) each degree gains a factor 20-50 until the roots' own rounding (~1e-13,
+/// amplified ~60 times by the extrapolation weights) is reached: relative errors (median,
+/// max) 6e-8, 1.4e-7 with 3 spins; 1.1e-9, 1.2e-8 with 4; 2.6e-11, 1e-9 with 5; 3.9e-12,
+/// 1.4e-10 with 6; no better with 7 or 8.
+const HISTORY: usize = 6;
 
 /// Predictions of every branch's first `count` roots at spin `s` [rad/s] from the previous
 /// spins of the chunk: Lagrange extrapolation through up to [`HISTORY`] of them, with the
@@ -166,7 +173,7 @@ mod tests {
     #[test]
     fn parallel_equals_serial_and_the_full_search() {
         let rotor = nelson_mcvaugh();
-        let spins: Vec<f64> = (0..2 * CHUNK + 3).map(|k| 41.0 * k as f64).collect();
+        let spins: Vec<f64> = (0..CHUNK + 8).map(|k| 41.0 * k as f64).collect();
         let parallel = campbell(&rotor, &spins, 6).unwrap();
         let serial = rayon::ThreadPoolBuilder::new()
             .num_threads(1)

@@ -94,6 +94,11 @@ pub struct Counter<'r> {
     /// Matrices and factors kept for later solves at their speeds (the self-check's
     /// neighbours, evaluated while polishing): `(assembled_at, factored_at, storage)`.
     stash: Vec<(Option<f64>, Option<f64>, Storage)>,
+    /// The matrix and factors assembled before the current ones `(assembled_at, factored_at,
+    /// storage)`: a polisher's final bracket is usually its last two evaluations, so the
+    /// root (one end) is still assembled and factorised for its self-check. Swapped, never
+    /// copied.
+    previous: (Option<f64>, Option<f64>, Storage),
 }
 
 impl<'r> Counter<'r> {
@@ -110,6 +115,7 @@ impl<'r> Counter<'r> {
                 BandLu::new::<2>(n),
             ),
         };
+        let previous = (None, None, k.clone());
         Counter {
             rotor,
             branch,
@@ -119,6 +125,7 @@ impl<'r> Counter<'r> {
             assembled_at: None,
             factored_at: None,
             stash: Vec::new(),
+            previous,
         }
     }
 
@@ -143,6 +150,10 @@ impl<'r> Counter<'r> {
         if self.assembled_at == Some(p) && self.factored_at == Some(p) {
             return;
         }
+        if self.previous.0 == Some(p) && self.previous.1 == Some(p) {
+            self.swap_previous();
+            return;
+        }
         if let Some(e) = self
             .stash
             .iter_mut()
@@ -152,6 +163,13 @@ impl<'r> Counter<'r> {
             std::mem::swap(&mut self.assembled_at, &mut e.0);
             std::mem::swap(&mut self.factored_at, &mut e.1);
         }
+    }
+
+    /// Exchanges the current matrix and factors with the previous ones.
+    fn swap_previous(&mut self) {
+        std::mem::swap(&mut self.k, &mut self.previous.2);
+        std::mem::swap(&mut self.assembled_at, &mut self.previous.0);
+        std::mem::swap(&mut self.factored_at, &mut self.previous.1);
     }
 
     /// The branch.
@@ -165,6 +183,12 @@ impl<'r> Counter<'r> {
     }
 
     fn assemble(&mut self, p: f64) -> Result<(), CountError> {
+        if self.assembled_at == Some(p) {
+            return Ok(());
+        }
+        // Keep the current matrix as the previous one (or take the previous one back when
+        // it is at `p`), assembling into the older buffer.
+        self.swap_previous();
         if self.assembled_at == Some(p) {
             return Ok(());
         }
@@ -373,7 +397,7 @@ impl<'r> Counter<'r> {
             Storage::Complex(a, _) => {
                 a.mul_vec(v, &mut r);
                 if with_norm {
-                    a.frobenius_norm()
+                    frobenius_norm(a)
                 } else {
                     0.0
                 }
@@ -381,7 +405,7 @@ impl<'r> Counter<'r> {
             Storage::Plane(a, _) => {
                 a.mul_vec(v, &mut r);
                 if with_norm {
-                    a.frobenius_norm()
+                    frobenius_norm(a)
                 } else {
                     0.0
                 }
@@ -419,5 +443,28 @@ impl<'r> Counter<'r> {
             Storage::Plane(a, _) => Some(a),
             Storage::Complex(..) => None,
         })
+    }
+}
+
+/// `||a||_F` as [`BlockTridiagonal::frobenius_norm`], from unscaled squares where they can
+/// neither overflow nor underflow (the scaled form takes a `hypot` per entry for its
+/// largest entry, a third of a root's self-check).
+fn frobenius_norm<const N: usize>(a: &BlockTridiagonal<N>) -> f64 {
+    let mut sum = 0.0f64;
+    for k in 0..a.nodes() {
+        let mut blocks = [Some(a.diag(k)), None, None];
+        if k + 1 < a.nodes() {
+            blocks[1] = Some(a.upper(k));
+            blocks[2] = Some(a.lower(k));
+        }
+        for b in blocks.into_iter().flatten() {
+            sum += b.iter().flatten().map(|z| z.norm_sqr()).sum::<f64>();
+        }
+    }
+    // Squares of entries between ~1e-140 and ~1e140: no overflow, no loss to underflow.
+    if sum.is_finite() && sum > 1e-280 && sum < 1e280 {
+        sum.sqrt()
+    } else {
+        a.frobenius_norm()
     }
 }

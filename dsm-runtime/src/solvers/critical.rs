@@ -499,19 +499,24 @@ fn solve_guided(
 fn continued_roots(c: &mut Counter, guesses: &[Guess]) -> Option<Vec<Root>> {
     let n = guesses.len();
     let mut brackets: Vec<((f64, Evaluation), (f64, Evaluation))> = Vec::with_capacity(n);
-    // Brackets that are already a kept pair `g (1 -+ TIGHT_STEP)` around their prediction.
-    let mut paired = Vec::with_capacity(n);
+    // How each bracket was found (which polishing it gets).
+    let mut kinds = Vec::with_capacity(n);
     c.clear_stash();
     for (i, g) in guesses.iter().enumerate() {
         let floor = brackets.last().map(|&(_, hi)| hi);
+        if let Some(close) = close_bracket(c, i + 1, *g, floor) {
+            brackets.push(close);
+            kinds.push(BracketKind::Close);
+            continue;
+        }
         match prediction_pair(c, i + 1, *g, floor) {
             Some(pair) => {
                 brackets.push(pair);
-                paired.push(true);
+                kinds.push(BracketKind::Pair);
             }
             None => {
                 brackets.push(bracket_near(c, i + 1, *g, floor)?);
-                paired.push(false);
+                kinds.push(BracketKind::Stepped);
             }
         }
     }
@@ -527,10 +532,10 @@ fn continued_roots(c: &mut Counter, guesses: &[Guess]) -> Option<Vec<Root>> {
             b: hi.0,
             cb: i + 1,
         };
-        let pair = if paired[i] {
-            Ok((lo, hi, (lo.0, hi.0)))
-        } else {
-            tight_pair(c, lo, hi, i)
+        let pair = match kinds[i] {
+            BracketKind::Close => Ok((lo, hi, (lo.0, hi.0))),
+            BracketKind::Pair => Ok((lo, hi, (lo.0, hi.0))),
+            BracketKind::Stepped => tight_pair(c, lo, hi, i),
         };
         let (x, given) = match pair {
             Ok((a, b, pair)) => (
@@ -563,6 +568,99 @@ fn continued_roots(c: &mut Counter, guesses: &[Guess]) -> Option<Vec<Root>> {
     }
     c.clear_stash();
     (out.len() == n).then_some(out)
+}
+
+/// How [`continued_roots`] found a root's count bracket.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum BracketKind {
+    /// [`close_bracket`]: around an accurate prediction, usually `<= 1e-9` relative wide.
+    Close,
+    /// [`prediction_pair`]: the pair `g (1 -+ TIGHT_STEP)`, kept as the self-check's
+    /// neighbours.
+    Pair,
+    /// [`bracket_near`]: stepped out from a poor prediction; [`tight_pair`] narrows it.
+    Stepped,
+}
+
+/// The largest relative spread of a prediction for which [`close_bracket`] is tried: the
+/// high-order extrapolation has converged to about its rounding level (on Nelson-McVaugh,
+/// sixth-order predictions are within 1.5e-10 relative of the roots; their spreads are of
+/// the same order, no bound).
+const CLOSE_SPREAD: f64 = 1e-8;
+
+/// Relative half-width of the first pair [`close_bracket`] evaluates: twice the 1e-9 within
+/// which a count bracket certifies its root on its own (no `verify` counts).
+const CLOSE_STEP: f64 = 4e-10;
+
+/// Widening factor of [`close_bracket`]'s steps after a miss.
+const CLOSE_WIDENING: f64 = 8.0;
+
+/// A count bracket `(a, b]` with `J(a) = k - 1`, `J(b) = k` (counts defined) around a
+/// prediction `g` whose spread is below [`CLOSE_SPREAD`]: first `g (1 -+ CLOSE_STEP)`, so an
+/// accurate prediction is bracketed and certified to 1e-9 by two evaluations; where one side
+/// misses, that side steps out by [`CLOSE_WIDENING`] each time (the other end is kept), down
+/// to `floor` (a point with `J = k - 1`). `None` on any surprise (a count off by more than one,
+/// not monotone, a failed evaluation): the callers' wider searches decide.
+fn close_bracket(
+    c: &mut Counter,
+    k: usize,
+    g: Guess,
+    floor: Option<(f64, Evaluation)>,
+) -> Option<CountBracket> {
+    const STEPS: usize = 8;
+    if g.spread > CLOSE_SPREAD * g.speed {
+        return None;
+    }
+    let floor_speed = floor.map_or(0.0, |f| f.0);
+    let mut step = CLOSE_STEP * g.speed;
+    let (a, b) = (g.speed - step, g.speed + step);
+    if a <= floor_speed {
+        return None;
+    }
+    let ea = c.evaluate(a).ok()?;
+    let (mut lo, mut hi) = match ea.count? {
+        n if n + 1 == k => (Some((a, ea)), None),
+        n if n == k => (None, Some((a, ea))),
+        _ => return None,
+    };
+    if lo.is_some() {
+        let eb = c.evaluate(b).ok()?;
+        match eb.count? {
+            n if n == k => hi = Some((b, eb)),
+            n if n + 1 == k => lo = Some((b, eb)),
+            _ => return None,
+        }
+    }
+    for _ in 0..STEPS {
+        match (lo, hi) {
+            (Some(l), Some(h)) => return (l.0 < h.0).then_some((l, h)),
+            (None, Some(_)) => {
+                step *= CLOSE_WIDENING;
+                let q = g.speed - step;
+                if q <= floor_speed {
+                    return floor.and_then(|f| hi.map(|h| (f, h)));
+                }
+                let e = c.evaluate(q).ok()?;
+                match e.count? {
+                    n if n + 1 == k => lo = Some((q, e)),
+                    n if n == k => hi = Some((q, e)),
+                    _ => return None,
+                }
+            }
+            (Some(_), None) => {
+                step *= CLOSE_WIDENING;
+                let q = g.speed + step;
+                let e = c.evaluate(q).ok()?;
+                match e.count? {
+                    n if n + 1 == k => lo = Some((q, e)),
+                    n if n == k => hi = Some((q, e)),
+                    _ => return None,
+                }
+            }
+            (None, None) => return None,
+        }
+    }
+    None
 }
 
 /// The largest relative spread of a prediction for which [`prediction_pair`] is tried (the
@@ -1019,14 +1117,22 @@ fn self_check(
     iv: Interval,
     given: Option<(f64, f64)>,
 ) -> Result<Option<Vec<Complex64>>, CriticalError> {
-    let checked = super::root_check::check_root_with(c, speed, (iv.a, iv.ca), (iv.b, iv.cb), given)
-        .map_err(|what| CriticalError::Mode { speed, what })?;
+    let checked = super::root_check::check_root_with(
+        c,
+        speed,
+        (iv.a, iv.ca),
+        (iv.b, iv.cb),
+        given,
+        super::root_check::Neighbours::IfNeeded,
+    )
+    .map_err(|what| CriticalError::Mode { speed, what })?;
     if checked.check.passes() {
         Ok(checked.vector)
     } else {
         Err(CriticalError::Unverified {
             speed,
-            ratio: checked.check.ratio,
+            // A failing check always measured its neighbours.
+            ratio: checked.check.ratio.unwrap_or(f64::INFINITY),
             relative: checked.check.relative,
         })
     }

@@ -38,8 +38,10 @@ pub const MAX_RELATIVE_SIGMA: f64 = 1e-10;
 /// What the check measured at a root.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct RootCheck {
-    /// `sigma(root) / min(sigma(below), sigma(above))` [-].
-    pub ratio: f64,
+    /// `sigma(root) / min(sigma(below), sigma(above))` [-]; `None` where the neighbours were
+    /// not measured because the root passed on [`Self::relative`] alone
+    /// ([`Neighbours::IfNeeded`]).
+    pub ratio: Option<f64>,
     /// `sigma(root) / ||K(root)||_F` [-].
     pub relative: f64,
 }
@@ -48,8 +50,22 @@ impl RootCheck {
     /// Whether the root passes: a strict local minimum of `sigma`, or singular to
     /// [`MAX_RELATIVE_SIGMA`].
     pub fn passes(&self) -> bool {
-        self.ratio < MAX_RATIO || self.relative <= MAX_RELATIVE_SIGMA
+        self.ratio.is_some_and(|r| r < MAX_RATIO) || self.relative <= MAX_RELATIVE_SIGMA
     }
+}
+
+/// When the neighbours of a root are measured. The check passes when `sigma` has a strict
+/// local minimum at the root *or* the root is singular to [`MAX_RELATIVE_SIGMA`]; both
+/// settings accept exactly the same roots, [`Self::IfNeeded`] only skips measuring the first
+/// condition when the second holds (two inverse-iteration solves and two residuals a root,
+/// factorisations too where no kept neighbours are given).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Neighbours {
+    /// Always measure the ratio (tests that look at it).
+    #[cfg(test)]
+    Always,
+    /// Only when the root does not pass on its relative singularity alone.
+    IfNeeded,
 }
 
 /// A root check and, when it was measured with the block `LDL^H` (the fast path), the unit
@@ -79,7 +95,7 @@ pub(crate) fn check_root(
     below: (f64, usize),
     above: (f64, usize),
 ) -> Result<Checked, String> {
-    check_root_with(c, x, below, above, None)
+    check_root_with(c, x, below, above, None, Neighbours::Always)
 }
 
 /// The relative distances from the root that given neighbours (see [`check_root_with`]) must
@@ -99,13 +115,14 @@ pub(crate) fn check_root_with(
     below: (f64, usize),
     above: (f64, usize),
     given: Option<(f64, f64)>,
+    neighbours: Neighbours,
 ) -> Result<Checked, String> {
     let (near, far) = GIVEN_NEIGHBOUR_DISTANCES;
     let given = given.filter(|&(b, a)| {
         let (db, da) = ((x - b) / x, (a - x) / x);
         (near..=far).contains(&db) && (near..=far).contains(&da)
     });
-    if let Some((check, v)) = check_root_ldl(c, x, below, above, given) {
+    if let Some((check, v)) = check_root_ldl(c, x, below, above, given, neighbours) {
         if check.passes() {
             return Ok(Checked {
                 check,
@@ -133,6 +150,7 @@ fn check_root_ldl(
     (lo, below_count): (f64, usize),
     (hi, above_count): (f64, usize),
     given: Option<(f64, f64)>,
+    neighbours: Neighbours,
 ) -> Option<(RootCheck, Vec<Complex64>)> {
     let rotor = c.rotor();
     let fixed: Vec<bool> = match c.branch().form {
@@ -146,6 +164,19 @@ fn check_root_ldl(
     // The last evaluation of the polisher is within a few ulps of the root: its factors do.
     let v = inverse_iteration(c, x, 1e-12, start_vector(&fixed), ROOT_SOLVES, &fixed)?;
     let (at, norm) = c.residual(x, &v, &fixed, true).ok()?;
+    if !(at.is_finite() && norm.is_finite()) {
+        return None;
+    }
+    let relative = if norm > 0.0 { at / norm } else { f64::INFINITY };
+    if neighbours == Neighbours::IfNeeded && relative <= MAX_RELATIVE_SIGMA {
+        return Some((
+            RootCheck {
+                ratio: None,
+                relative,
+            },
+            v,
+        ));
+    }
     let mut ratio = f64::INFINITY;
     let pairs: Vec<(f64, f64)> = match given {
         Some(pair) => vec![pair],
@@ -173,13 +204,10 @@ fn check_root_ldl(
             break;
         }
     }
-    if !(at.is_finite() && norm.is_finite()) {
-        return None;
-    }
     Some((
         RootCheck {
-            ratio,
-            relative: if norm > 0.0 { at / norm } else { f64::INFINITY },
+            ratio: Some(ratio),
+            relative,
         },
         v,
     ))
@@ -260,7 +288,7 @@ fn check_root_band(
         }
     }
     Ok(RootCheck {
-        ratio,
+        ratio: Some(ratio),
         relative: if norm > 0.0 { at / norm } else { f64::INFINITY },
     })
 }
@@ -356,12 +384,13 @@ mod tests {
         let at_root = check_root(&mut c, w1, (0.0, 0), (f64::INFINITY, 1))
             .unwrap()
             .check
-            .ratio;
+            .ratio
+            .unwrap();
         assert!(at_root < 1e-6, "ratio at the closed-form root: {at_root:e}");
         let between = 0.5 * (w1 + w2);
         let off_check = check_root(&mut c, between, (w1, 1), (w2, 1)).unwrap().check;
         assert!(!off_check.passes());
-        let off = off_check.ratio;
+        let off = off_check.ratio.unwrap();
         assert!(off > MAX_RATIO, "ratio between roots: {off:e}");
         // A number 1e-4 (or 1e-5) relative off the root is rejected too: one neighbour is
         // closer to the root.
@@ -369,13 +398,13 @@ mod tests {
             .unwrap()
             .check;
         assert!(!close_check.passes());
-        let close = close_check.ratio;
+        let close = close_check.ratio.unwrap();
         assert!(close > MAX_RATIO, "ratio 1e-4 off the root: {close:e}");
         let closer_check = check_root(&mut c, w1 * (1.0 - 1e-5), (0.0, 0), (0.99 * w1, 0))
             .unwrap()
             .check;
         assert!(!closer_check.passes());
-        let closer = closer_check.ratio;
+        let closer = closer_check.ratio.unwrap();
         assert!(closer > MAX_RATIO, "ratio 1e-5 off the root: {closer:e}");
     }
 }
