@@ -26,15 +26,16 @@ pub struct Inertia {
     pub positive: usize,
 }
 
-/// Sign counts of one pivot block and `D^-1 U`, from its pivoted `LDL^H` factorisation.
+/// Sign counts of one pivot block and the Schur-complement term `U^H D^-1 U`, from its
+/// pivoted `LDL^H` factorisation.
 struct PivotBlock<const N: usize> {
     negative: usize,
     zero: usize,
     positive: usize,
     /// Smallest |1x1 pivot or eigenvalue of a 2x2 pivot| over the block's Frobenius norm.
     ratio: f64,
-    /// `D^-1 U` (meaningless when `zero > 0`).
-    solved: Block<N>,
+    /// `U^H D^-1 U`, exactly Hermitian (zero without `U`; meaningless when `zero > 0`).
+    schur: Block<N>,
     /// `det D` as the product of the pivots (1x1 pivots and 2x2 determinants); zero with a
     /// zero pivot.
     det: f64,
@@ -50,7 +51,9 @@ fn cabs1(z: Complex64) -> f64 {
 const BUNCH_KAUFMAN_ALPHA: f64 = 0.640_388_203_202_208_4;
 
 /// Symmetric-indefinite `P D P^T = L B L^H` (Bunch-Kaufman partial pivoting, 1x1 and 2x2
-/// pivots) of the Hermitian block `d`, applied to the right-hand sides `u` on the way.
+/// pivots) of the Hermitian block `d`, applied to the right-hand sides `u` on the way, giving
+/// `W = L^-1 P U` and the next Schur complement's term `U^H D^-1 U = W^H B^-1 W` (its upper
+/// triangle, mirrored: no back substitution, no permutation, half the products of `U^H X`).
 ///
 /// By Sylvester's law the inertia of `d` is that of the block-diagonal `B`: a 1x1 pivot
 /// counts by its sign, a 2x2 pivot by the signs of its two eigenvalues (closed form). The
@@ -58,15 +61,20 @@ const BUNCH_KAUFMAN_ALPHA: f64 = 0.640_388_203_202_208_4;
 /// of `d`, like those of an eigensolver; a pivot below `N eps max|d_ij|` is counted as zero.
 /// About `N^3/6` multiply-adds plus `N^2` a right-hand side, against several Jacobi sweeps
 /// of `O(N^3)` each for an eigendecomposition.
-fn pivoted_ldl<const N: usize>(mut d: Block<N>, mut u: Block<N>) -> PivotBlock<N> {
-    let norm: f64 = d.iter().flatten().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+fn pivoted_ldl<const N: usize>(mut d: Block<N>, upper: Option<&Block<N>>) -> PivotBlock<N> {
+    let mut u = upper.copied().unwrap_or_else(zero_block::<N>);
     // The largest entry is at most the spectral radius: the zero band is no wider than an
-    // eigensolver's `N eps max|w|`.
-    let biggest = d
-        .iter()
-        .flatten()
-        .fold(0.0f64, |m, z| m.max(z.norm_sqr()))
-        .sqrt();
+    // eigensolver's `N eps max|w|`. One pass for both.
+    let (mut sum_sq, mut biggest_sq) = (0.0f64, 0.0f64);
+    for z in d.iter().flatten() {
+        let s = z.norm_sqr();
+        sum_sq += s;
+        if s > biggest_sq {
+            biggest_sq = s;
+        }
+    }
+    let norm = sum_sq.sqrt();
+    let biggest = biggest_sq.sqrt();
     let tol = (N as f64) * f64::EPSILON * biggest;
     let mut perm = [0usize; N];
     for (i, p) in perm.iter_mut().enumerate() {
@@ -207,17 +215,18 @@ fn pivoted_ldl<const N: usize>(mut d: Block<N>, mut u: Block<N>) -> PivotBlock<N
         }
     }
     let ratio = if norm > 0.0 { smallest / norm } else { 0.0 };
-    if zero > 0 {
+    if zero > 0 || upper.is_none() {
         return PivotBlock {
             negative,
             zero,
             positive,
             ratio,
-            solved: u,
-            det: 0.0,
+            schur: zero_block::<N>(),
+            det: if zero > 0 { 0.0 } else { det_product },
         };
     }
-    // u now holds L^-1 P U; apply B^-1, then L^-H, then undo P.
+    // u now holds W = L^-1 P U; Z = B^-1 W, then W^H Z.
+    let w = u;
     let mut k = 0;
     while k < N {
         if size[k] == 1 {
@@ -237,27 +246,26 @@ fn pivoted_ldl<const N: usize>(mut d: Block<N>, mut u: Block<N>) -> PivotBlock<N
             k += 2;
         }
     }
-    for k in (0..N).rev() {
-        for i in k + 1..N {
-            let li = l[i][k].conj();
-            if li != Complex64::new(0.0, 0.0) {
-                for col in 0..N {
-                    let v = li * u[i][col];
-                    u[k][col] -= v;
-                }
+    let mut schur = zero_block::<N>();
+    for i in 0..N {
+        for j in i..N {
+            let mut acc = Complex64::new(0.0, 0.0);
+            for m in 0..N {
+                acc += w[m][i].conj() * u[m][j];
             }
+            schur[i][j] = acc;
         }
-    }
-    let mut solved = zero_block::<N>();
-    for (i, &p) in perm.iter().enumerate() {
-        solved[p] = u[i];
+        schur[i][i].im = 0.0;
+        for j in 0..i {
+            schur[i][j] = schur[j][i].conj();
+        }
     }
     PivotBlock {
         negative,
         zero,
         positive,
         ratio,
-        solved,
+        schur,
         det: det_product,
     }
 }
@@ -277,11 +285,11 @@ pub struct LdlSummary {
 }
 
 /// The block `LDL^H` of the last [`BlockTridiagonal::ldl`] call, kept for solves: the
-/// (Hermitian part of the) pivot blocks `D_k` and `X_k = D_k^-1 U_k`.
+/// (Hermitian part of the) pivot blocks `D_k`, whose LU factors are made on the first solve
+/// (most factorisations are never solved with).
 #[derive(Debug, Clone)]
 pub(crate) struct LdlFactors<const N: usize> {
     pivots: Vec<Block<N>>,
-    solved: Vec<Block<N>>,
     /// LU factors (partial pivoting) of `D_k`, computed on the first solve after a
     /// factorisation.
     lus: Vec<(Block<N>, [usize; N])>,
@@ -294,14 +302,13 @@ impl<const N: usize> LdlFactors<N> {
         let nodes = nodes.max(1);
         LdlFactors {
             pivots: vec![zero_block(); nodes],
-            solved: vec![zero_block(); nodes],
             lus: vec![(zero_block(), [0; N]); nodes],
             inverted: false,
         }
     }
 
     /// Solves `A x = b` in place for the matrix `a` last factorised into `self` (block
-    /// `L D U` with `L_{k+1,k} = A_{k+1,k} D_k^-1`, `U_{k,k+1} = X_k`). `None` if a pivot
+    /// `L D U` with `L_{k+1,k} = A_{k+1,k} D_k^-1`, `U_{k,k+1} = D_k^-1 A_{k,k+1}`). `None` if a pivot
     /// block is singular. No pivoting between nodes: meant for inverse iteration, whose
     /// result is judged by its residual, not for accurate solutions.
     pub fn solve_in_place(&mut self, a: &BlockTridiagonal<N>, b: &mut [Complex64]) -> Option<()> {
@@ -330,15 +337,19 @@ impl<const N: usize> LdlFactors<N> {
             lu_solve(&self.lus[k], &mut y);
             b[N * k..N * k + N].copy_from_slice(&y);
         }
-        // Backward: x_k = w_k - X_k x_{k+1}.
+        // Backward: x_k = w_k - D_k^-1 (A_{k,k+1} x_{k+1}) (one block solve a node instead of
+        // forming D_k^-1 A_{k,k+1}, which takes four).
         for k in (0..nodes.saturating_sub(1)).rev() {
-            let x = &self.solved[k];
+            let u = a.upper(k);
+            let mut t = [Complex64::new(0.0, 0.0); N];
             for i in 0..N {
-                let mut s = Complex64::new(0.0, 0.0);
                 for j in 0..N {
-                    s += x[i][j] * b[N * (k + 1) + j];
+                    t[i] += u[i][j] * b[N * (k + 1) + j];
                 }
-                b[N * k + i] -= s;
+            }
+            lu_solve(&self.lus[k], &mut t);
+            for i in 0..N {
+                b[N * k + i] -= t[i];
             }
         }
         b.iter().all(|z| z.is_finite()).then_some(())
@@ -368,7 +379,7 @@ impl<const N: usize> BlockTridiagonal<N> {
     }
 
     fn factor(&self, mut keep: Option<&mut LdlFactors<N>>) -> Result<LdlSummary, InertiaError> {
-        if !self.is_hermitian(1e-10) {
+        if !hermitian_within(self, 1e-10) {
             return Err(InertiaError::NotHermitian);
         }
         let nodes = self.nodes();
@@ -379,17 +390,13 @@ impl<const N: usize> BlockTridiagonal<N> {
             f.inverted = false;
         }
         let mut out = Inertia::default();
-        let (mut sign, mut log) = (1.0f64, 0.0f64);
+        // |det| as `mantissa 10^log`, one logarithm per ~1e150 of range instead of one a node.
+        let (mut sign, mut log, mut mantissa) = (1.0f64, 0.0f64, 1.0f64);
         let mut d = *self.diag(0);
         for k in 0..nodes {
             hermitize(&mut d);
             let last = k + 1 == nodes;
-            let u = if last {
-                zero_block::<N>()
-            } else {
-                *self.upper(k)
-            };
-            let p = pivoted_ldl(d, u);
+            let p = pivoted_ldl(d, (!last).then(|| self.upper(k)));
             if p.zero > 0 && !last {
                 return Err(InertiaError::Breakdown {
                     node: k,
@@ -407,33 +414,35 @@ impl<const N: usize> BlockTridiagonal<N> {
                 log = f64::NEG_INFINITY;
             } else {
                 sign *= det.signum();
-                log += det.abs().log10();
+                let m = det.abs();
+                if (1e-100..=1e100).contains(&m) {
+                    mantissa *= m;
+                    if !(1e-150..=1e150).contains(&mantissa) {
+                        log += mantissa.log10();
+                        mantissa = 1.0;
+                    }
+                } else {
+                    log += m.log10();
+                }
             }
             if let Some(f) = keep.as_deref_mut() {
                 f.pivots[k] = d;
-                f.solved[k] = p.solved;
             }
             if last {
                 break;
             }
-            // D_next = A_{k+1} - L X with X = D^-1 U.
-            let x = p.solved;
-            let l = self.lower(k);
+            // D_next = A_{k+1} - U^H D^-1 U (the Hermitian form of A_{k+1,k} D^-1 U).
             d = *self.diag(k + 1);
             for i in 0..N {
                 for j in 0..N {
-                    let mut s = Complex64::new(0.0, 0.0);
-                    for m in 0..N {
-                        s += l[i][m] * x[m][j];
-                    }
-                    d[i][j] -= s;
+                    d[i][j] -= p.schur[i][j];
                 }
             }
         }
         Ok(LdlSummary {
             inertia: out,
             det_sign: sign,
-            det_log10: log,
+            det_log10: log + mantissa.log10(),
         })
     }
 }
@@ -522,6 +531,42 @@ fn hermitian_det<const N: usize>(d: &Block<N>) -> f64 {
         }
     }
     det.re
+}
+
+/// Whether `a = a^H` to within `rel_tol` times its largest entry: exactly
+/// [`BlockTridiagonal::is_hermitian`] (squared moduli, a NaN anywhere fails), with plain
+/// comparisons for the maxima (NaNs are caught by the asymmetry, which any NaN entry makes
+/// NaN), about half its instructions; it runs before every factorisation.
+fn hermitian_within<const N: usize>(a: &BlockTridiagonal<N>, rel_tol: f64) -> bool {
+    let (mut max_sq, mut diff_sq, mut nan) = (0.0f64, 0.0f64, false);
+    let mut see = |z: Complex64, w: Complex64| {
+        let (a, b, d) = (z.norm_sqr(), w.norm_sqr(), (z - w.conj()).norm_sqr());
+        nan |= d.is_nan();
+        let m = if a > b { a } else { b };
+        if m > max_sq {
+            max_sq = m;
+        }
+        if d > diff_sq {
+            diff_sq = d;
+        }
+    };
+    for k in 0..a.nodes() {
+        let b = a.diag(k);
+        for i in 0..N {
+            for j in i..N {
+                see(b[i][j], b[j][i]);
+            }
+        }
+        if k + 1 < a.nodes() {
+            let (u, l) = (a.upper(k), a.lower(k));
+            for i in 0..N {
+                for j in 0..N {
+                    see(u[i][j], l[j][i]);
+                }
+            }
+        }
+    }
+    !nan && diff_sq <= rel_tol * rel_tol * max_sq
 }
 
 /// Removes the rounding-level anti-Hermitian part of a pivot block.
@@ -616,19 +661,19 @@ mod tests {
             let ud = DMatrix::from_fn(4, 4, |i, j| u[i][j]);
             let eig = dd.clone().symmetric_eigen();
             let neg = eig.eigenvalues.iter().filter(|&&x| x < 0.0).count();
-            let p = pivoted_ldl(d, u);
+            let p = pivoted_ldl(d, Some(&u));
             assert_eq!(
                 (p.negative, p.positive, p.zero),
                 (neg, 4 - neg, 0),
                 "trial {trial}"
             );
-            let x = dd.lu().solve(&ud).unwrap();
+            let x = ud.adjoint() * dd.lu().solve(&ud).unwrap();
             for i in 0..4 {
                 for j in 0..4 {
                     assert!(
-                        (p.solved[i][j] - x[(i, j)]).norm() < 1e-10 * (1.0 + x[(i, j)].norm()),
+                        (p.schur[i][j] - x[(i, j)]).norm() < 1e-10 * (1.0 + x[(i, j)].norm()),
                         "trial {trial} ({i},{j}): {} vs {}",
-                        p.solved[i][j],
+                        p.schur[i][j],
                         x[(i, j)]
                     );
                 }
@@ -654,7 +699,7 @@ mod tests {
                 d[i][j] = v[i] * v[j].conj();
             }
         }
-        let p = pivoted_ldl(d, zero_block::<3>());
+        let p = pivoted_ldl(d, None);
         assert_eq!((p.negative, p.positive, p.zero), (0, 1, 2));
     }
 
