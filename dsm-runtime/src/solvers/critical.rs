@@ -488,9 +488,12 @@ fn solve_guided(
 /// from predictions, or `None` to fall back to the full search.
 ///
 /// For the `k`-th root, a bracket `(a, b]` with `J(a) = k - 1` and `J(b) = k` exactly is
-/// sought around the prediction by evaluations stepping out by its spread (times 4 each
-/// step), starting above the previous root's bracket; each evaluation is one block `LDL^H`
-/// giving the count and the pole-free function, and [`polish_by_count`] polishes inside. The
+/// sought around the prediction, above the previous root's bracket: by [`close_bracket`]
+/// (`g (1 -+ 4e-10)`, a bracket that certifies its root to 1e-9 on its own) where the
+/// prediction has converged, else by [`prediction_pair`] (`g (1 -+ 1e-6)`), else by
+/// evaluations stepping out by its spread (times 4 each step); each evaluation is one block
+/// `LDL^H` giving the count and the pole-free function, and [`polish_by_count`] polishes
+/// inside (Anderson-Bjorck, to 1e-13). The
 /// brackets together certify the set as the bisection search does: `J` is non-decreasing,
 /// so `J(b_k) = k = J(a_{k+1})` leaves no other root between them and `J(a_1) = 0` none
 /// below. Any surprise (a count off by more than one, a multiple root, an element pole next

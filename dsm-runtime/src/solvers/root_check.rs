@@ -11,7 +11,10 @@
 //! `sigma(x) / min(sigma(x (1 - step)), sigma(x (1 + step))) < MAX_RATIO = 1`, which places
 //! it within `step / 2` (5e-7 relative) of the minimum; or, where `sigma` is too flat near
 //! its rounding floor to show a minimum (roots above ~1e6 rad/s of stiff rotors),
-//! `sigma(x) <= MAX_RELATIVE_SIGMA ||K(x)||_F`. A well-conditioned root, polished to
+//! `sigma(x) <= MAX_RELATIVE_SIGMA ||K(x)||_F`. The root solver measures the neighbours only
+//! where the second test fails ([`Neighbours::IfNeeded`]: the same roots pass, at two solves
+//! a root instead of four; on Nelson-McVaugh every root of a Campbell diagram passes the
+//! second test with `sigma / ||K||_F <= 5e-18`). A well-conditioned root, polished to
 //! ~1e-13, gives ratios of 1e-6 to 1e-9; a ratio just below 1 occurs where another
 //! eigenvalue of similar size is nearly constant (stiff high-frequency modes). Roots closer
 //! together than a step (or multiple roots, isolated only to rounding) get closer neighbours.
