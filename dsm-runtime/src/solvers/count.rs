@@ -72,6 +72,9 @@ pub struct Evaluation {
     /// The Wittrick-Williams count `J(p)` (as [`Counter::count`]); `None` where that finds
     /// the matrix singular to working precision.
     pub count: Option<usize>,
+    /// The clamped-clamped count `J0(p)` ([`Counter::clamped`]) where [`Self::count`] is
+    /// defined.
+    pub clamped: Option<usize>,
     /// Sign of the pole-free function `det K(p) * prod_e D_e(p)`.
     pub sign: f64,
     /// `log10` of its modulus.
@@ -99,6 +102,9 @@ pub struct Counter<'r> {
     /// root (one end) is still assembled and factorised for its self-check. Swapped, never
     /// copied.
     previous: (Option<f64>, Option<f64>, Storage),
+    /// `(lo, hi, J0)`: an interval of a fixed-spin branch on which `J0` is known
+    /// ([`Self::hold_clamped`]).
+    clamped_known: Option<(f64, f64, usize)>,
 }
 
 impl<'r> Counter<'r> {
@@ -126,6 +132,7 @@ impl<'r> Counter<'r> {
             factored_at: None,
             stash: Vec::new(),
             previous,
+            clamped_known: None,
         }
     }
 
@@ -137,6 +144,22 @@ impl<'r> Counter<'r> {
                 self.stash.push((Some(a), Some(f), self.k.clone()));
             }
         }
+    }
+
+    /// Takes `J0 = j0` on `[lo, hi]` in [`Self::evaluate`] from now on (until
+    /// [`Self::release_clamped`]), given `J0(lo) = J0(hi) = j0`: on a fixed-spin branch `J0`
+    /// counts the clamped-clamped roots below `p` at fixed bearings and spin, so it is
+    /// non-decreasing and therefore constant in between. Ignored on synchronous branches
+    /// (where the spin moves with `p`).
+    pub(crate) fn hold_clamped(&mut self, lo: f64, hi: f64, j0: usize) {
+        if matches!(self.branch.spin, Spin::Fixed(_)) && lo <= hi {
+            self.clamped_known = Some((lo, hi, j0));
+        }
+    }
+
+    /// Computes `J0` again at every evaluation.
+    pub(crate) fn release_clamped(&mut self) {
+        self.clamped_known = None;
     }
 
     /// Forgets the kept matrices.
@@ -348,14 +371,19 @@ impl<'r> Counter<'r> {
             what: e.to_string(),
         })?;
         self.factored_at = Some(p);
-        let count = if summary.inertia.zero > 0 {
+        let clamped = if summary.inertia.zero > 0 {
             None
         } else {
-            Some(self.clamped(p)? + summary.inertia.negative)
+            Some(match self.clamped_known {
+                Some((lo, hi, j0)) if lo <= p && p <= hi => j0,
+                _ => self.clamped(p)?,
+            })
         };
+        let count = clamped.map(|j0| j0 + summary.inertia.negative);
         let (dsign, dlog) = self.clamped_product(lambda, omega)?;
         Ok(Evaluation {
             count,
+            clamped,
             sign: summary.det_sign * dsign,
             log10: summary.det_log10 + dlog,
         })

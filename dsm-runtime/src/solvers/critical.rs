@@ -1077,6 +1077,12 @@ fn polish_by_count(
     let reference = ea.log10.max(eb.log10);
     let value = |e: &Evaluation| e.sign * 10f64.powf((e.log10 - reference).clamp(-300.0, 300.0));
     let (fa, fb) = (value(&ea), value(&eb));
+    // Equal clamped counts at the ends hold in between (fixed spin): computed once.
+    if let (Some(ja), Some(jb)) = (ea.clamped, eb.clamped) {
+        if ja == jb {
+            c.hold_clamped(a, b, ja);
+        }
+    }
     let mut f = |p: f64| -> Result<f64, ()> {
         let e = c.evaluate(p).map_err(|_| ())?;
         match e.count {
@@ -1088,11 +1094,13 @@ fn polish_by_count(
         Ok(value(&e))
     };
     let z = match polisher {
-        Polisher::Brent => brent_from(&mut f, (a, fa), (b, fb), rel_tol, 0.0, 100).ok()?,
+        Polisher::Brent => brent_from(&mut f, (a, fa), (b, fb), rel_tol, 0.0, 100),
         Polisher::AndersonBjorck => {
-            anderson_bjorck_from(&mut f, (a, fa), (b, fb), rel_tol, 0.0, 100).ok()?
+            anderson_bjorck_from(&mut f, (a, fa), (b, fb), rel_tol, 0.0, 100)
         }
     };
+    c.release_clamped();
+    let z = z.ok()?;
     // Brent's final bracket [lo, hi] keeps the sign of `a` at `lo`.
     let x = z.hi;
     if !(x > a && x <= b) {
