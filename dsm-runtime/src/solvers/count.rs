@@ -72,6 +72,9 @@ pub struct Evaluation {
     /// The Wittrick-Williams count `J(p)` (as [`Counter::count`]); `None` where that finds
     /// the matrix singular to working precision.
     pub count: Option<usize>,
+    /// The clamped-clamped count `J0(p)` ([`Counter::clamped`]) where [`Self::count`] is
+    /// defined.
+    pub clamped: Option<usize>,
     /// Sign of the pole-free function `det K(p) * prod_e D_e(p)`.
     pub sign: f64,
     /// `log10` of its modulus.
@@ -94,6 +97,14 @@ pub struct Counter<'r> {
     /// Matrices and factors kept for later solves at their speeds (the self-check's
     /// neighbours, evaluated while polishing): `(assembled_at, factored_at, storage)`.
     stash: Vec<(Option<f64>, Option<f64>, Storage)>,
+    /// The matrix and factors assembled before the current ones `(assembled_at, factored_at,
+    /// storage)`: a polisher's final bracket is usually its last two evaluations, so the
+    /// root (one end) is still assembled and factorised for its self-check. Swapped, never
+    /// copied.
+    previous: (Option<f64>, Option<f64>, Storage),
+    /// `(lo, hi, J0)`: an interval of a fixed-spin branch on which `J0` is known
+    /// ([`Self::hold_clamped`]).
+    clamped_known: Option<(f64, f64, usize)>,
 }
 
 impl<'r> Counter<'r> {
@@ -110,6 +121,7 @@ impl<'r> Counter<'r> {
                 BandLu::new::<2>(n),
             ),
         };
+        let previous = (None, None, k.clone());
         Counter {
             rotor,
             branch,
@@ -119,6 +131,8 @@ impl<'r> Counter<'r> {
             assembled_at: None,
             factored_at: None,
             stash: Vec::new(),
+            previous,
+            clamped_known: None,
         }
     }
 
@@ -132,6 +146,22 @@ impl<'r> Counter<'r> {
         }
     }
 
+    /// Takes `J0 = j0` on `[lo, hi]` in [`Self::evaluate`] from now on (until
+    /// [`Self::release_clamped`]), given `J0(lo) = J0(hi) = j0`: on a fixed-spin branch `J0`
+    /// counts the clamped-clamped roots below `p` at fixed bearings and spin, so it is
+    /// non-decreasing and therefore constant in between. Ignored on synchronous branches
+    /// (where the spin moves with `p`).
+    pub(crate) fn hold_clamped(&mut self, lo: f64, hi: f64, j0: usize) {
+        if matches!(self.branch.spin, Spin::Fixed(_)) && lo <= hi {
+            self.clamped_known = Some((lo, hi, j0));
+        }
+    }
+
+    /// Computes `J0` again at every evaluation.
+    pub(crate) fn release_clamped(&mut self) {
+        self.clamped_known = None;
+    }
+
     /// Forgets the kept matrices.
     pub(crate) fn clear_stash(&mut self) {
         self.stash.clear();
@@ -141,6 +171,10 @@ impl<'r> Counter<'r> {
     /// current ones take their place in the stash).
     fn restore(&mut self, p: f64) {
         if self.assembled_at == Some(p) && self.factored_at == Some(p) {
+            return;
+        }
+        if self.previous.0 == Some(p) && self.previous.1 == Some(p) {
+            self.swap_previous();
             return;
         }
         if let Some(e) = self
@@ -154,6 +188,13 @@ impl<'r> Counter<'r> {
         }
     }
 
+    /// Exchanges the current matrix and factors with the previous ones.
+    fn swap_previous(&mut self) {
+        std::mem::swap(&mut self.k, &mut self.previous.2);
+        std::mem::swap(&mut self.assembled_at, &mut self.previous.0);
+        std::mem::swap(&mut self.factored_at, &mut self.previous.1);
+    }
+
     /// The branch.
     pub fn branch(&self) -> Branch {
         self.branch
@@ -165,6 +206,12 @@ impl<'r> Counter<'r> {
     }
 
     fn assemble(&mut self, p: f64) -> Result<(), CountError> {
+        if self.assembled_at == Some(p) {
+            return Ok(());
+        }
+        // Keep the current matrix as the previous one (or take the previous one back when
+        // it is at `p`), assembling into the older buffer.
+        self.swap_previous();
         if self.assembled_at == Some(p) {
             return Ok(());
         }
@@ -324,14 +371,19 @@ impl<'r> Counter<'r> {
             what: e.to_string(),
         })?;
         self.factored_at = Some(p);
-        let count = if summary.inertia.zero > 0 {
+        let clamped = if summary.inertia.zero > 0 {
             None
         } else {
-            Some(self.clamped(p)? + summary.inertia.negative)
+            Some(match self.clamped_known {
+                Some((lo, hi, j0)) if lo <= p && p <= hi => j0,
+                _ => self.clamped(p)?,
+            })
         };
+        let count = clamped.map(|j0| j0 + summary.inertia.negative);
         let (dsign, dlog) = self.clamped_product(lambda, omega)?;
         Ok(Evaluation {
             count,
+            clamped,
             sign: summary.det_sign * dsign,
             log10: summary.det_log10 + dlog,
         })
@@ -373,7 +425,7 @@ impl<'r> Counter<'r> {
             Storage::Complex(a, _) => {
                 a.mul_vec(v, &mut r);
                 if with_norm {
-                    a.frobenius_norm()
+                    frobenius_norm(a)
                 } else {
                     0.0
                 }
@@ -381,7 +433,7 @@ impl<'r> Counter<'r> {
             Storage::Plane(a, _) => {
                 a.mul_vec(v, &mut r);
                 if with_norm {
-                    a.frobenius_norm()
+                    frobenius_norm(a)
                 } else {
                     0.0
                 }
@@ -419,5 +471,28 @@ impl<'r> Counter<'r> {
             Storage::Plane(a, _) => Some(a),
             Storage::Complex(..) => None,
         })
+    }
+}
+
+/// `||a||_F` as [`BlockTridiagonal::frobenius_norm`], from unscaled squares where they can
+/// neither overflow nor underflow (the scaled form takes a `hypot` per entry for its
+/// largest entry, a third of a root's self-check).
+fn frobenius_norm<const N: usize>(a: &BlockTridiagonal<N>) -> f64 {
+    let mut sum = 0.0f64;
+    for k in 0..a.nodes() {
+        let mut blocks = [Some(a.diag(k)), None, None];
+        if k + 1 < a.nodes() {
+            blocks[1] = Some(a.upper(k));
+            blocks[2] = Some(a.lower(k));
+        }
+        for b in blocks.into_iter().flatten() {
+            sum += b.iter().flatten().map(|z| z.norm_sqr()).sum::<f64>();
+        }
+    }
+    // Squares of entries between ~1e-140 and ~1e140: no overflow, no loss to underflow.
+    if sum.is_finite() && sum > 1e-280 && sum < 1e280 {
+        sum.sqrt()
+    } else {
+        a.frobenius_norm()
     }
 }
