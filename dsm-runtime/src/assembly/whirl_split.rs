@@ -147,35 +147,46 @@ pub struct SplitStiffness {
     pub(crate) forward: WhirlChain,
     /// `A_b`, from the backward element matrices `Kb`.
     pub(crate) backward: WhirlChain,
-    /// One entry a node with anisotropic bearings whose translation is free, by node.
+    /// One entry a node with anisotropic bearings whose translation is free, in increasing
+    /// node order.
     pub(crate) couplings: Vec<WhirlCoupling>,
     /// The coupling slot of every bearing (`None`: isotropic, or on a fixed translation).
     slot_of_bearing: Vec<Option<usize>>,
 }
 
 impl SplitStiffness {
-    /// Storage for `rotor` (allocates; the set of coupled nodes is fixed here).
+    /// Storage for `rotor` (allocates; the set of coupled nodes is fixed here, in increasing
+    /// node order: the solver's elimination runs along the shaft).
     pub fn new(rotor: &Rotor) -> Self {
         let nodes = rotor.node_count();
-        let mut couplings: Vec<WhirlCoupling> = Vec::new();
+        let coupled = |b: &crate::model::Bearing| {
+            !b.is_isotropic() && !is_fixed::<4, PlaneForm>(rotor, b.node, 0)
+        };
+        let mut at: Vec<usize> = rotor
+            .bearings
+            .iter()
+            .filter(|b| coupled(b))
+            .map(|b| b.node)
+            .collect();
+        at.sort_unstable();
+        at.dedup();
+        let couplings = at
+            .iter()
+            .map(|&node| WhirlCoupling {
+                node,
+                fg: ZERO,
+                gf: ZERO,
+            })
+            .collect();
         let slot_of_bearing = rotor
             .bearings
             .iter()
             .map(|b| {
-                if b.is_isotropic() || is_fixed::<4, PlaneForm>(rotor, b.node, 0) {
-                    return None;
+                if coupled(b) {
+                    at.binary_search(&b.node).ok()
+                } else {
+                    None
                 }
-                Some(match couplings.iter().position(|c| c.node == b.node) {
-                    Some(p) => p,
-                    None => {
-                        couplings.push(WhirlCoupling {
-                            node: b.node,
-                            fg: ZERO,
-                            gf: ZERO,
-                        });
-                        couplings.len() - 1
-                    }
-                })
             })
             .collect();
         SplitStiffness {
@@ -357,6 +368,8 @@ impl SplitStiffness {
 
     /// The residual `(rf, rb) = (load, 0) - K' (qf, qb)` of a solve with a purely forward
     /// load, and in the same pass over the blocks [`Self::plane_inf_norm_cabs1`] (returned).
+    /// (The response solver fuses the same computation into its check pass.)
+    #[cfg(test)]
     pub(crate) fn forward_load_residual(
         &self,
         load: &[Complex64],
@@ -454,7 +467,7 @@ impl SplitStiffness {
 
     /// The plane rows of the coupled translations (the bearing's `fg`, `gf` enter them), for
     /// the infinity norm; no smaller than the uncoupled sums of the same rows.
-    fn coupled_rows_norm(&self) -> f64 {
+    pub(crate) fn coupled_rows_norm(&self) -> f64 {
         let cabs1 = |z: Complex64| z.re.abs() + z.im.abs();
         let (f, b) = (&self.forward, &self.backward);
         let n = f.diag.len();

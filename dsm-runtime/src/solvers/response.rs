@@ -542,9 +542,7 @@ impl<'r> Sweeper<'r> {
                         &self.elements,
                         fnorm,
                         f_inf,
-                        &mut w.q,
-                        &mut w.z,
-                        &mut w.r,
+                        &mut self.response.nodes,
                     ) {
                         let res = w.check(
                             speed,
@@ -554,16 +552,6 @@ impl<'r> Sweeper<'r> {
                             a.z_inf,
                             (a.residual, a.backward_error),
                         )?;
-                        for (n, out) in self.response.nodes.iter_mut().enumerate() {
-                            let q = &w.q[4 * n..4 * n + 4];
-                            let (zf, zb) = split.circular(n);
-                            *out = NodeResponse::from_plane_and_circular(
-                                n,
-                                [q[0], q[1], q[2], q[3]],
-                                zf,
-                                zb,
-                            );
-                        }
                         return Ok(self.finish(speed, res));
                     }
                     assemble_plane_from_evaluated(rotor, speed, speed, &self.elements, &mut w.k);

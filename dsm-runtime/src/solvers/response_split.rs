@@ -7,6 +7,7 @@ use super::split_lu::{ChainLu, SplitLu};
 use super::unbalance::unbalance_loads_complex;
 use crate::assembly::{ElementCache, SplitStiffness};
 use crate::model::Rotor;
+use crate::results::NodeResponse;
 use num_complex::Complex64;
 
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
@@ -19,7 +20,7 @@ pub(crate) struct SplitPath {
     /// The load in forward/backward coordinates: forward only (`unbalance_loads_complex`,
     /// which is exactly the plane `F_X`), the backward part vanishes.
     load: Vec<Complex64>,
-    /// The response `(f, g)` and the probe's solution, flat `2 nodes` each.
+    /// The response `(f, g)`, the probe's solution and the residual, flat `2 nodes` each.
     qf: Vec<Complex64>,
     qb: Vec<Complex64>,
     zf: Vec<Complex64>,
@@ -89,11 +90,10 @@ impl SplitPath {
     }
 
     /// Solves at spin = whirl `speed` [rad/s] (after [`Self::load`] at the same speed) with
-    /// `cache` evaluated in the plane form there,
-    /// for the plane load with `f_norm = ||f||_2 > 0` and `f_inf` its `|re| + |im|` infinity
-    /// norm. Writes the plane response `q`, the
-    /// plane probe solution `z` and the plane residual `r` (`4 nodes` each). `None` when a
-    /// pivot vanished or the backward error is not at rounding level (counted in `misses`).
+    /// `cache` evaluated in the plane form there, for the plane load with `f_norm = ||f||_2 > 0`
+    /// and `f_inf` its `|re| + |im|` infinity norm, and writes every node's response into
+    /// `nodes`. `None` when a pivot vanished or the backward error is not at rounding level
+    /// (counted in `misses`; `nodes` is then partly written and must be overwritten).
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn try_solve(
         &mut self,
@@ -102,18 +102,15 @@ impl SplitPath {
         cache: &ElementCache,
         f_norm: f64,
         f_inf: f64,
-        q: &mut [Complex64],
-        z: &mut [Complex64],
-        r: &mut [Complex64],
+        nodes: &mut [NodeResponse],
     ) -> Option<Accepted> {
-        let accepted = self.solve_and_check(rotor, speed, cache, f_norm, f_inf, q, z, r);
+        let accepted = self.solve_and_check(rotor, speed, cache, f_norm, f_inf, nodes);
         if accepted.is_none() {
             self.misses += 1;
         }
         accepted
     }
 
-    #[allow(clippy::too_many_arguments)]
     fn solve_and_check(
         &mut self,
         rotor: &Rotor,
@@ -121,68 +118,174 @@ impl SplitPath {
         cache: &ElementCache,
         f_norm: f64,
         f_inf: f64,
-        q: &mut [Complex64],
-        z: &mut [Complex64],
-        r: &mut [Complex64],
+        nodes: &mut [NodeResponse],
     ) -> Option<Accepted> {
         self.k.assemble(rotor, speed, speed, cache);
         self.lu.factor(&self.k).ok()?;
-        self.qf.copy_from_slice(&self.load);
-        self.zf.copy_from_slice(&self.pf);
-        self.zb.copy_from_slice(&self.pb);
         self.lu.solve_load_and_probe(
             &self.k,
+            &self.load,
+            &self.pf,
+            &self.pb,
             &mut self.qf,
             &mut self.qb,
             &mut self.zf,
             &mut self.zb,
         );
-        let k_norm = self.k.forward_load_residual(
-            &self.load,
-            &self.qf,
-            &self.qb,
-            &mut self.rf,
-            &mut self.rb,
-        );
-        // Back to the plane (`to_plane`): X = f + g, Y = -i f + i g = i (g - f). The residual mapped so is
-        // `F - K q` of the assembled plane system up to the rounding of K's entries (K' is
-        // assembled from the same `Kf`, `Kb` as K, so `T K' T^-1 = K + O(eps |K|)`), and
-        // `T / sqrt(2)` is unitary: the acceptance below, in the plane norms of the other
-        // paths, judges the ORIGINAL system.
-        let (q_inf, _) = to_plane(&self.qf, &self.qb, q);
-        let z_norms = to_plane(&self.zf, &self.zb, z);
-        let r_norms = to_plane(&self.rf, &self.rb, r);
-        accept(k_norm, q_inf, z_norms, r_norms, f_inf, f_norm, r)
+        let pass = self.check_pass(nodes);
+        // A NaN is not a maximum: it fails the checks through the sums.
+        let z_inf = if pass.z_sum.is_finite() {
+            pass.z_inf
+        } else {
+            f64::NAN
+        };
+        let scale = pass.k_norm * pass.q_inf + f_inf;
+        // Every residual entry finite (a NaN makes the sum of squares NaN, an infinity the
+        // maximum infinite; finite entries may still overflow the squares, handled below).
+        if pass.r_sq.is_nan()
+            || !pass.r_inf.is_finite()
+            || pass.r_inf > FAST_PATH_BACKWARD_ERROR * scale
+        {
+            return None;
+        }
+        // `T / sqrt(2)` is unitary: `||r_plane||_2^2 = 2 (||rf||^2 + ||rb||^2)`. The squares
+        // summed unscaled are exact to rounding in the normal range; outside it, rescale.
+        let r_norm = if (1e-280..1e280).contains(&pass.r_sq) {
+            (2.0 * pass.r_sq).sqrt()
+        } else {
+            let (a, b) = (norm(&self.rf), norm(&self.rb));
+            let m = a.max(b);
+            if m == 0.0 {
+                0.0
+            } else {
+                std::f64::consts::SQRT_2 * m * ((a / m).powi(2) + (b / m).powi(2)).sqrt()
+            }
+        };
+        Some(Accepted {
+            k_norm: pass.k_norm,
+            q_inf: pass.q_inf,
+            z_inf,
+            residual: r_norm / f_norm,
+            backward_error: pass.r_inf / scale,
+        })
     }
 
-    /// The forward and backward circular components `(Zf, Zb)` of node `node`'s
-    /// displacement from the last accepted solve.
-    pub(crate) fn circular(&self, node: usize) -> (Complex64, Complex64) {
-        (self.qf[2 * node], self.qb[2 * node].conj())
+    /// One pass over the nodes after the solves: the residual `(rf, rb) = (load, 0) - K' (qf,
+    /// qb)` (kept in `rf`, `rb`), the norms the acceptance needs, all in the PLANE
+    /// coordinates of the other paths (`X = f + g`, `Y = -i f + i g = i (g - f)`, likewise
+    /// for the slopes: `|re| + |im|` infinity norms of `K`, `q`, `z`, `r`), and every node's
+    /// response. The residual so mapped is `F - K q` of the assembled plane system up to the
+    /// rounding of `K`'s entries (`K'` is assembled from the same `Kf`, `Kb` as `K`, so
+    /// `T K' T^-1 = K + O(eps |K|)`): the acceptance judges the ORIGINAL system.
+    fn check_pass(&mut self, nodes: &mut [NodeResponse]) -> CheckPass {
+        let (f, b) = (&self.k.forward, &self.k.backward);
+        let couplings = &self.k.couplings;
+        let (qf, qb, zf, zb) = (&self.qf, &self.qb, &self.zf, &self.zb);
+        let n = f.diag.len();
+        let i_unit = Complex64::i();
+        let mut next = 0;
+        let mut out = CheckPass {
+            k_norm: 0.0,
+            q_inf: 0.0,
+            z_inf: 0.0,
+            z_sum: 0.0,
+            r_inf: 0.0,
+            r_sq: 0.0,
+        };
+        for i in 0..n {
+            let (df, db) = (&f.diag[i], &b.diag[i]);
+            let (x0, x1) = (qf[2 * i], qf[2 * i + 1]);
+            let (g0, g1) = (qb[2 * i], qb[2 * i + 1]);
+            let mut sf = [df[0][0] * x0 + df[0][1] * x1, df[1][0] * x0 + df[1][1] * x1];
+            let mut sb = [db[0][0] * g0 + db[0][1] * g1, db[1][0] * g0 + db[1][1] * g1];
+            // A plane entry pair is `(p + q)/2` and `+-i (p - q)/2` (module doc of
+            // `whirl_split`); `|a + b| + |a - b| = 2 max(|a|, |b|)` for reals, so the pair's
+            // `|re| + |im|` sum is `max(|p.re|, |q.re|) + max(|p.im|, |q.im|)`, exactly.
+            let mut row = [0.0f64; 2];
+            for r in 0..2 {
+                for c in 0..2 {
+                    let (p, q) = (df[r][c], db[r][c]);
+                    row[r] += p.re.abs().max(q.re.abs()) + p.im.abs().max(q.im.abs());
+                }
+            }
+            if i + 1 < n {
+                let (uf, ub) = (&f.upper[i], &b.upper[i]);
+                let (y0, y1) = (qf[2 * i + 2], qf[2 * i + 3]);
+                let (h0, h1) = (qb[2 * i + 2], qb[2 * i + 3]);
+                for r in 0..2 {
+                    sf[r] += y0 * uf[r][0] + y1 * uf[r][1];
+                    sb[r] += h0 * ub[r][0] + h1 * ub[r][1];
+                    row[r] +=
+                        uf[r][0].abs().max(ub[r][0].abs()) + uf[r][1].abs().max(ub[r][1].abs());
+                }
+            }
+            if i > 0 {
+                let (lf, lb) = (&f.lower[i - 1], &b.lower[i - 1]);
+                let (y0, y1) = (qf[2 * i - 2], qf[2 * i - 1]);
+                let (h0, h1) = (qb[2 * i - 2], qb[2 * i - 1]);
+                for r in 0..2 {
+                    sf[r] += y0 * lf[r][0] + y1 * lf[r][1];
+                    sb[r] += h0 * lb[r][0] + h1 * lb[r][1];
+                    row[r] +=
+                        lf[r][0].abs().max(lb[r][0].abs()) + lf[r][1].abs().max(lb[r][1].abs());
+                }
+            }
+            let mut rf = [self.load[2 * i] - sf[0], self.load[2 * i + 1] - sf[1]];
+            let mut rb = [-sb[0], -sb[1]];
+            if next < couplings.len() && couplings[next].node == i {
+                rf[0] -= couplings[next].fg * g0;
+                rb[0] -= couplings[next].gf * x0;
+                next += 1;
+            }
+            let m = row[0].max(row[1]);
+            if m > out.k_norm {
+                out.k_norm = m;
+            }
+            for d in 0..2 {
+                out.r_sq += rf[d].norm_sqr() + rb[d].norm_sqr();
+                let m = cabs1(rf[d] + rb[d]).max(cabs1(rb[d] - rf[d]));
+                if m > out.r_inf {
+                    out.r_inf = m;
+                }
+                let (u, v) = (zf[2 * i + d], zb[2 * i + d]);
+                let (a, c) = (cabs1(u + v), cabs1(v - u));
+                out.z_sum += a + c;
+                let m = if a > c { a } else { c };
+                if m > out.z_inf {
+                    out.z_inf = m;
+                }
+            }
+            self.rf[2 * i..2 * i + 2].copy_from_slice(&rf);
+            self.rb[2 * i..2 * i + 2].copy_from_slice(&rb);
+            let (x, sx) = (x0 + g0, x1 + g1);
+            let (y, sy) = (i_unit * (g0 - x0), i_unit * (g1 - x1));
+            let m = cabs1(x).max(cabs1(y)).max(cabs1(sx)).max(cabs1(sy));
+            if m > out.q_inf {
+                out.q_inf = m;
+            }
+            nodes[i] = NodeResponse::from_plane_and_circular(i, [x, sx, y, sy], x0, g0.conj());
+        }
+        out.k_norm = out.k_norm.max(self.k.coupled_rows_norm());
+        out
     }
 }
 
-/// Writes the plane vector `(X, a, Y, b)` a node of the circular pair `(f, g)` (`X = f + g`,
-/// `Y = -i f + i g = i (g - f)`, likewise for the slopes) into `out` and returns its
-/// `|re| + |im|` infinity norm and the sum of those moduli (not finite iff an entry is not).
-fn to_plane(f: &[Complex64], g: &[Complex64], out: &mut [Complex64]) -> (f64, f64) {
-    let i = Complex64::i();
-    let (mut max, mut sum) = (0.0f64, 0.0f64);
-    let pairs = f.chunks_exact(2).zip(g.chunks_exact(2));
-    for ((f, g), o) in pairs.zip(out.chunks_exact_mut(4)) {
-        for d in 0..2 {
-            let (x, y) = (f[d] + g[d], i * (g[d] - f[d]));
-            o[d] = x;
-            o[d + 2] = y;
-            let (a, b) = (x.re.abs() + x.im.abs(), y.re.abs() + y.im.abs());
-            sum += a + b;
-            let m = if a > b { a } else { b };
-            if m > max {
-                max = m;
-            }
-        }
-    }
-    (max, sum)
+/// What [`SplitPath::check_pass`] measures (plane coordinates, `|re| + |im|` entries): the
+/// infinity norms of `K`, the response, the probe's solution (and the sum of its moduli, not
+/// finite iff an entry is not), the residual's infinity norm and the sum of its squared moduli
+/// in forward/backward coordinates.
+struct CheckPass {
+    k_norm: f64,
+    q_inf: f64,
+    z_inf: f64,
+    z_sum: f64,
+    r_inf: f64,
+    r_sq: f64,
+}
+
+#[inline]
+fn cabs1(z: Complex64) -> f64 {
+    z.re.abs() + z.im.abs()
 }
 
 /// The complex form's (isotropic bearings) first path: its matrix IS the forward chain of

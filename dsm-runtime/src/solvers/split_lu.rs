@@ -4,29 +4,33 @@
 //!
 //! Each chain gets a block LU (block Thomas with 2x2 blocks, partial pivoting inside each block;
 //! the element blocks between nodes are real, so half the products are real x complex).
-//! The coupling is removed by a capacitance system on the coupled DOFs: with
-//! `y = A^-1 r` for each chain, the columns `c_k = A^-1 e_k` at the coupled translations, and
-//! `v = P x_f`, `u = P x_b` the unknowns there,
-//! `[[I, G_f diag(fg)], [G_b diag(gf), I]] [v; u] = [P y_f; P y_b]` (`G = P A^-1 P^T`, read off
-//! the columns), then `x_f = y_f - sum_k fg_k u_k c_f,k`, `x_b = y_b - sum_k gf_k v_k c_b,k`.
+//! The coupling is removed by a capacitance system on the coupled DOFs: with `v = P x_f`,
+//! `u = P x_b` the unknowns at the coupled translations and `G = P A^-1 P^T` for each chain,
+//! `[[I, G_f diag(fg)], [G_b diag(gf), I]] [v; u] = [P A_f^-1 r_f; P A_b^-1 r_b]`, then
+//! `x_f = A_f^-1 (r_f - P^T diag(fg) u)`, `x_b = A_b^-1 (r_b - P^T diag(gf) v)`. Neither
+//! `G` nor the corrections need columns of `A^-1`: the chains are complex symmetric, so both
+//! come from the SPIKES `D^-1 L^-1 e_k` of the coupled translations, formed in the
+//! factorisation pass; a right-hand side then costs one forward pass (with `m` dot products)
+//! and one back pass (with `m` axpys), see [`SpikedChain`].
 //! A chain pivot or capacitance pivot that vanishes is an error; an ill-conditioned chain that
 //! passes makes a poor answer, which the caller's backward-error check of the full system
 //! rejects (then the plane-form solvers take over).
 //!
-//! Cost a node, with `m` couplings: two 2x2-block factorisations, `3 + 2m` chain solves (the
-//! load needs only the forward chain), against one general 4x4 complex block factorisation
-//! and two solves in the plane form.
+//! Cost a node, with `m` couplings: two 2x2-block factorisations carrying up to `m` spikes,
+//! three forward and four back passes (the load has no backward forward pass), against one
+//! general 4x4 complex block factorisation and two solves in the plane form.
 
 // Index loops mirror the block formulas.
 #![allow(clippy::needless_range_loop)]
 
-use crate::assembly::{SplitStiffness, WhirlChain};
+use crate::assembly::{Block2, RealBlock2, SplitStiffness, WhirlChain};
 use num_complex::Complex64;
 
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
+const ONE: Complex64 = Complex64::new(1.0, 0.0);
 
 /// The largest number of coupled nodes the capacitance system takes (a dense `2m x 2m` solve
-/// and `2m` chain solves a point); rotors with more use the plane form.
+/// and `m` spikes a chain); rotors with more use the plane form.
 pub(crate) const MAX_COUPLED: usize = 4;
 const CAP: usize = 2 * MAX_COUPLED;
 
@@ -62,6 +66,56 @@ struct NodeLu {
 }
 
 impl NodeLu {
+    /// The row-exchanged LU of the Schur complement `s` (`x` still unset).
+    #[inline(always)]
+    fn of(s: &Block2) -> Result<NodeLu, SplitPivotError> {
+        let swap = cabs1(s[1][0]) > cabs1(s[0][0]);
+        let (r0, r1) = if swap { (s[1], s[0]) } else { (s[0], s[1]) };
+        let p0 = cabs1(r0[0]);
+        if !p0.is_finite() || p0 == 0.0 {
+            return Err(SplitPivotError);
+        }
+        let inv0 = reciprocal(r0[0], p0);
+        let l = r1[0] * inv0;
+        let u11 = r1[1] - l * r0[1];
+        let p1 = cabs1(u11);
+        if !p1.is_finite() || p1 == 0.0 {
+            return Err(SplitPivotError);
+        }
+        Ok(NodeLu {
+            swap,
+            l,
+            inv0,
+            u01: r0[1],
+            inv1: reciprocal(u11, p1),
+            x: [[ZERO; 2]; 2],
+        })
+    }
+
+    /// Sets `X_i = S_i^-1 U_i` (`u` real) and returns the next Schur complement
+    /// `S_{i+1} = D_{i+1} - L_i X_i` (`lo` real).
+    #[inline(always)]
+    fn advance(&mut self, u: &RealBlock2, lo: &RealBlock2, d: &Block2) -> Block2 {
+        let (u0, u1) = if self.swap {
+            (u[1], u[0])
+        } else {
+            (u[0], u[1])
+        };
+        for c in 0..2 {
+            let x1 = (Complex64::new(u1[c], 0.0) - self.l * u0[c]) * self.inv1;
+            let x0 = (Complex64::new(u0[c], 0.0) - self.u01 * x1) * self.inv0;
+            self.x[0][c] = x0;
+            self.x[1][c] = x1;
+        }
+        let mut s = [[ZERO; 2]; 2];
+        for r in 0..2 {
+            for c in 0..2 {
+                s[r][c] = d[r][c] - (self.x[0][c] * lo[r][0] + self.x[1][c] * lo[r][1]);
+            }
+        }
+        s
+    }
+
     /// `S^-1 (w0, w1)`.
     #[inline]
     fn apply(&self, w0: Complex64, w1: Complex64) -> (Complex64, Complex64) {
@@ -101,116 +155,17 @@ impl ChainLu {
         debug_assert_eq!(a.nodes(), n);
         let mut s = a.diag[0];
         for i in 0..n {
-            let swap = cabs1(s[1][0]) > cabs1(s[0][0]);
-            let (r0, r1) = if swap { (s[1], s[0]) } else { (s[0], s[1]) };
-            let p0 = cabs1(r0[0]);
-            if !p0.is_finite() || p0 == 0.0 {
-                return Err(SplitPivotError);
-            }
-            let inv0 = reciprocal(r0[0], p0);
-            let l = r1[0] * inv0;
-            let u11 = r1[1] - l * r0[1];
-            let p1 = cabs1(u11);
-            if !p1.is_finite() || p1 == 0.0 {
-                return Err(SplitPivotError);
-            }
-            let mut node = NodeLu {
-                swap,
-                l,
-                inv0,
-                u01: r0[1],
-                inv1: reciprocal(u11, p1),
-                x: [[ZERO; 2]; 2],
-            };
+            let mut node = NodeLu::of(&s)?;
             if i + 1 < n {
-                // X_i = S_i^-1 U_i with U_i real, then S_{i+1} = D_{i+1} - L_i X_i (L_i real).
-                let u = &a.upper[i];
-                let (u0, u1) = if swap { (u[1], u[0]) } else { (u[0], u[1]) };
-                for c in 0..2 {
-                    let x1 = (Complex64::new(u1[c], 0.0) - l * u0[c]) * node.inv1;
-                    let x0 = (Complex64::new(u0[c], 0.0) - node.u01 * x1) * inv0;
-                    node.x[0][c] = x0;
-                    node.x[1][c] = x1;
-                }
-                let lo = &a.lower[i];
-                let d = &a.diag[i + 1];
-                for r in 0..2 {
-                    for c in 0..2 {
-                        s[r][c] = d[r][c] - (node.x[0][c] * lo[r][0] + node.x[1][c] * lo[r][1]);
-                    }
-                }
+                s = node.advance(&a.upper[i], &a.lower[i], &a.diag[i + 1]);
             }
             self.f[i] = node;
         }
         Ok(())
     }
 
-    /// Solves `A x = b` in place (flat, `2 nodes` entries); `b` must vanish on the nodes
-    /// before `start` (a unit column starts at its node).
-    pub(crate) fn solve(&self, a: &WhirlChain, b: &mut [Complex64], start: usize) {
-        let n = self.f.len();
-        let (mut p0, mut p1) = self.f[start].apply(b[2 * start], b[2 * start + 1]);
-        b[2 * start] = p0;
-        b[2 * start + 1] = p1;
-        let rest = b[2 * start + 2..].chunks_exact_mut(2);
-        for ((bi, f), lo) in rest.zip(&self.f[start + 1..]).zip(&a.lower[start..]) {
-            let w0 = bi[0] - (p0 * lo[0][0] + p1 * lo[0][1]);
-            let w1 = bi[1] - (p0 * lo[1][0] + p1 * lo[1][1]);
-            (p0, p1) = f.apply(w0, w1);
-            bi[0] = p0;
-            bi[1] = p1;
-        }
-        let (mut q0, mut q1) = (p0, p1);
-        let head = b[..2 * n - 2].chunks_exact_mut(2).rev();
-        for (bi, f) in head.zip(self.f[..n - 1].iter().rev()) {
-            let x = &f.x;
-            let y0 = bi[0] - (x[0][0] * q0 + x[0][1] * q1);
-            let y1 = bi[1] - (x[1][0] * q0 + x[1][1] * q1);
-            (q0, q1) = (y0, y1);
-            bi[0] = y0;
-            bi[1] = y1;
-        }
-    }
-
-    /// `A^-1 e` for the unit vector `e` on the translation of `node`, into `col` (whose old
-    /// contents are ignored): forward substitution starts at `node`, and back substitution
-    /// below it has no right-hand side left.
-    pub(crate) fn unit_column(&self, a: &WhirlChain, col: &mut [Complex64], node: usize) {
-        let n = self.f.len();
-        let (mut p0, mut p1) = self.f[node].apply(Complex64::new(1.0, 0.0), ZERO);
-        col[2 * node] = p0;
-        col[2 * node + 1] = p1;
-        let rest = col[2 * node + 2..].chunks_exact_mut(2);
-        for ((ci, f), lo) in rest.zip(&self.f[node + 1..]).zip(&a.lower[node..]) {
-            let w0 = -(p0 * lo[0][0] + p1 * lo[0][1]);
-            let w1 = -(p0 * lo[1][0] + p1 * lo[1][1]);
-            (p0, p1) = f.apply(w0, w1);
-            ci[0] = p0;
-            ci[1] = p1;
-        }
-        let (mut q0, mut q1) = (p0, p1);
-        let mid = col[2 * node..2 * n - 2].chunks_exact_mut(2).rev();
-        for (ci, f) in mid.zip(self.f[node..n - 1].iter().rev()) {
-            let x = &f.x;
-            let y0 = ci[0] - (x[0][0] * q0 + x[0][1] * q1);
-            let y1 = ci[1] - (x[1][0] * q0 + x[1][1] * q1);
-            (q0, q1) = (y0, y1);
-            ci[0] = y0;
-            ci[1] = y1;
-        }
-        let low = col[..2 * node].chunks_exact_mut(2).rev();
-        for (ci, f) in low.zip(self.f[..node].iter().rev()) {
-            let x = &f.x;
-            let y0 = -(x[0][0] * q0 + x[0][1] * q1);
-            let y1 = -(x[1][0] * q0 + x[1][1] * q1);
-            (q0, q1) = (y0, y1);
-            ci[0] = y0;
-            ci[1] = y1;
-        }
-    }
-
-    /// [`Self::solve`] from node 0 for two right-hand sides at once (one pass over the
-    /// factors), bit-identical to two single solves.
+    /// Solves `A x = b` and `A y = c` in place (flat, `2 nodes` entries each) in one pass over
+    /// the factors.
     pub(crate) fn solve2(&self, a: &WhirlChain, b: &mut [Complex64], c: &mut [Complex64]) {
         let n = self.f.len();
         let (mut p0, mut p1) = self.f[0].apply(b[0], b[1]);
@@ -242,14 +197,256 @@ impl ChainLu {
     }
 }
 
+/// One chain's block LU with the SPIKES of its coupled translations.
+///
+/// [`ChainLu`] is `A = L U` with `L` unit block-lower (`L_{i+1,i} = A_{i+1,i} S_i^-1`) and
+/// `U = D (I + X)` (`D = diag(S_i)`, `X_i = S_i^-1 A_{i,i+1}` above the diagonal). The chains
+/// are complex symmetric (real symmetric element blocks, complex bearing and disk terms on the
+/// diagonal), so `(I + X)^T = L` and `S_i^T = S_i` up to rounding. With `a_k = L^-1 e_k` (zero
+/// before the coupled node `c_k`) and `p_k = D^-1 a_k`:
+/// `G_kl = e_k^T A^-1 e_l = a_k^T p_l`, `e_k^T A^-1 r = p_k^T (L^-1 r)`, and, exactly,
+/// `A^-1 (r - sum_k w_k e_k) = (I + X)^-1 (D^-1 L^-1 r - sum_k w_k p_k)`. So the coupling
+/// costs every right-hand side `m` dot products in its forward pass and `m` axpys in its back
+/// pass, over the nodes from `c_k` on, and no column of `A^-1` is ever formed. (Rounding-level
+/// asymmetry only perturbs `G` and the dots; the caller's backward-error check of the full
+/// system judges the answer.)
+#[derive(Debug, Clone)]
+struct SpikedChain {
+    lu: ChainLu,
+    /// The coupled nodes, increasing (`m` of them).
+    at: [usize; MAX_COUPLED],
+    m: usize,
+    /// `p_k` at node `i >= c_k` in `spikes[i m + k]` (entries before `c_k` unused).
+    spikes: Vec<[Complex64; 2]>,
+    /// `G = P A^-1 P^T` on the coupled translations.
+    g: [[Complex64; MAX_COUPLED]; MAX_COUPLED],
+}
+
+impl SpikedChain {
+    fn new(nodes: usize, coupled: &[usize]) -> Self {
+        let m = coupled.len();
+        debug_assert!(m <= MAX_COUPLED && coupled.windows(2).all(|w| w[0] < w[1]));
+        let mut at = [0; MAX_COUPLED];
+        at[..m].copy_from_slice(coupled);
+        SpikedChain {
+            lu: ChainLu::new(nodes),
+            at,
+            m,
+            spikes: vec![[ZERO; 2]; nodes.max(1) * m],
+            g: [[ZERO; MAX_COUPLED]; MAX_COUPLED],
+        }
+    }
+
+    /// Nodes `[start, end)` of segment `j`: between the coupled nodes `c_{j-1}` (included)
+    /// and `c_j`, where exactly `j` spikes are non-zero.
+    #[inline]
+    fn segment(&self, j: usize, n: usize) -> (usize, usize) {
+        let start = if j == 0 { 0 } else { self.at[j - 1] };
+        let end = if j == self.m { n } else { self.at[j] };
+        (start, end)
+    }
+
+    /// Factorises `a` and, in the same pass, forms the spikes and `G`.
+    fn factor(&mut self, a: &WhirlChain) -> Result<(), SplitPivotError> {
+        let n = a.nodes();
+        debug_assert_eq!(self.lu.f.len(), n);
+        self.g = [[ZERO; MAX_COUPLED]; MAX_COUPLED];
+        let mut s = a.diag[0];
+        // `a_k` at the current node.
+        let mut carry = [[ZERO; 2]; MAX_COUPLED];
+        for j in 0..=self.m {
+            let (start, end) = self.segment(j, n);
+            if j > 0 {
+                carry[j - 1] = [ONE, ZERO];
+            }
+            match j {
+                0 => self.factor_segment::<0>(a, start, end, &mut s, &mut carry)?,
+                1 => self.factor_segment::<1>(a, start, end, &mut s, &mut carry)?,
+                2 => self.factor_segment::<2>(a, start, end, &mut s, &mut carry)?,
+                3 => self.factor_segment::<3>(a, start, end, &mut s, &mut carry)?,
+                _ => self.factor_segment::<MAX_COUPLED>(a, start, end, &mut s, &mut carry)?,
+            }
+        }
+        for k in 0..self.m {
+            for l in 0..k {
+                self.g[k][l] = self.g[l][k];
+            }
+        }
+        Ok(())
+    }
+
+    /// The factorisation of nodes `[start, end)` carrying `A` spikes (`G`'s upper triangle).
+    #[inline(always)]
+    fn factor_segment<const A: usize>(
+        &mut self,
+        a: &WhirlChain,
+        start: usize,
+        end: usize,
+        s: &mut Block2,
+        carry: &mut [[Complex64; 2]; MAX_COUPLED],
+    ) -> Result<(), SplitPivotError> {
+        let (m, n) = (self.m, a.nodes());
+        for i in start..end {
+            let mut node = NodeLu::of(s)?;
+            if A > 0 {
+                let mut p = [[ZERO; 2]; A];
+                for k in 0..A {
+                    let (p0, p1) = node.apply(carry[k][0], carry[k][1]);
+                    p[k] = [p0, p1];
+                }
+                self.spikes[i * m..i * m + A].copy_from_slice(&p);
+                for k in 0..A {
+                    for l in k..A {
+                        self.g[k][l] += carry[k][0] * p[l][0] + carry[k][1] * p[l][1];
+                    }
+                }
+                if i + 1 < n {
+                    let lo = &a.lower[i];
+                    for k in 0..A {
+                        let (p0, p1) = (p[k][0], p[k][1]);
+                        carry[k] = [
+                            -(p0 * lo[0][0] + p1 * lo[0][1]),
+                            -(p0 * lo[1][0] + p1 * lo[1][1]),
+                        ];
+                    }
+                }
+            }
+            if i + 1 < n {
+                *s = node.advance(&a.upper[i], &a.lower[i], &a.diag[i + 1]);
+            }
+            self.lu.f[i] = node;
+        }
+        Ok(())
+    }
+
+    /// `dst_r = D^-1 L^-1 src_r` for `R` right-hand sides (flat, `2 nodes` entries) and
+    /// `dots[r][k] = e_k^T A^-1 src_r`.
+    #[inline(always)]
+    fn forward<const R: usize>(
+        &self,
+        a: &WhirlChain,
+        src: [&[Complex64]; R],
+        mut dst: [&mut [Complex64]; R],
+    ) -> [[Complex64; MAX_COUPLED]; R] {
+        let n = self.lu.f.len();
+        let mut dots = [[ZERO; MAX_COUPLED]; R];
+        let mut p = [[ZERO; 2]; R];
+        for j in 0..=self.m {
+            let (start, end) = self.segment(j, n);
+            let (src, dst) = (&src, &mut dst);
+            match j {
+                0 => self.forward_segment::<R, 0>(a, start, end, src, dst, &mut p, &mut dots),
+                1 => self.forward_segment::<R, 1>(a, start, end, src, dst, &mut p, &mut dots),
+                2 => self.forward_segment::<R, 2>(a, start, end, src, dst, &mut p, &mut dots),
+                3 => self.forward_segment::<R, 3>(a, start, end, src, dst, &mut p, &mut dots),
+                _ => self
+                    .forward_segment::<R, MAX_COUPLED>(a, start, end, src, dst, &mut p, &mut dots),
+            }
+        }
+        dots
+    }
+
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn forward_segment<const R: usize, const A: usize>(
+        &self,
+        a: &WhirlChain,
+        start: usize,
+        end: usize,
+        src: &[&[Complex64]; R],
+        dst: &mut [&mut [Complex64]; R],
+        p: &mut [[Complex64; 2]; R],
+        dots: &mut [[Complex64; MAX_COUPLED]; R],
+    ) {
+        let m = self.m;
+        for i in start..end {
+            let s = &self.lu.f[i];
+            let sp: &[[Complex64; 2]] = if A > 0 {
+                &self.spikes[i * m..i * m + A]
+            } else {
+                &[]
+            };
+            for r in 0..R {
+                let (mut w0, mut w1) = (src[r][2 * i], src[r][2 * i + 1]);
+                if i > 0 {
+                    let lo = &a.lower[i - 1];
+                    w0 -= p[r][0] * lo[0][0] + p[r][1] * lo[0][1];
+                    w1 -= p[r][0] * lo[1][0] + p[r][1] * lo[1][1];
+                }
+                for k in 0..A {
+                    dots[r][k] += sp[k][0] * w0 + sp[k][1] * w1;
+                }
+                let (y0, y1) = s.apply(w0, w1);
+                p[r] = [y0, y1];
+                dst[r][2 * i] = y0;
+                dst[r][2 * i + 1] = y1;
+            }
+        }
+    }
+
+    /// The back pass in place: `x_r <- (I + X)^-1 (x_r - sum_k w[r][k] p_k)`, `x_r` the
+    /// forward pass's output.
+    #[inline(always)]
+    fn back<const R: usize>(
+        &self,
+        mut x: [&mut [Complex64]; R],
+        w: &[[Complex64; MAX_COUPLED]; R],
+    ) {
+        let n = self.lu.f.len();
+        let mut q = [[ZERO; 2]; R];
+        for j in (0..=self.m).rev() {
+            let (start, end) = self.segment(j, n);
+            let x = &mut x;
+            match j {
+                0 => self.back_segment::<R, 0>(start, end, x, w, &mut q),
+                1 => self.back_segment::<R, 1>(start, end, x, w, &mut q),
+                2 => self.back_segment::<R, 2>(start, end, x, w, &mut q),
+                3 => self.back_segment::<R, 3>(start, end, x, w, &mut q),
+                _ => self.back_segment::<R, MAX_COUPLED>(start, end, x, w, &mut q),
+            }
+        }
+    }
+
+    #[inline(always)]
+    fn back_segment<const R: usize, const A: usize>(
+        &self,
+        start: usize,
+        end: usize,
+        x: &mut [&mut [Complex64]; R],
+        w: &[[Complex64; MAX_COUPLED]; R],
+        q: &mut [[Complex64; 2]; R],
+    ) {
+        let (m, n) = (self.m, self.lu.f.len());
+        for i in (start..end).rev() {
+            let xi = &self.lu.f[i].x;
+            let sp: &[[Complex64; 2]] = if A > 0 {
+                &self.spikes[i * m..i * m + A]
+            } else {
+                &[]
+            };
+            for r in 0..R {
+                let (mut y0, mut y1) = (x[r][2 * i], x[r][2 * i + 1]);
+                for k in 0..A {
+                    y0 -= w[r][k] * sp[k][0];
+                    y1 -= w[r][k] * sp[k][1];
+                }
+                if i + 1 < n {
+                    y0 -= xi[0][0] * q[r][0] + xi[0][1] * q[r][1];
+                    y1 -= xi[1][0] * q[r][0] + xi[1][1] * q[r][1];
+                }
+                q[r] = [y0, y1];
+                x[r][2 * i] = y0;
+                x[r][2 * i + 1] = y1;
+            }
+        }
+    }
+}
+
 /// Reusable storage for solving [`SplitStiffness`] systems of a fixed size.
 #[derive(Debug, Clone)]
 pub(crate) struct SplitLu {
-    forward: ChainLu,
-    backward: ChainLu,
-    /// `A_f^-1 e_k`, `A_b^-1 e_k` at every coupled translation `k` (flat, `2 nodes` each).
-    col_f: Vec<Vec<Complex64>>,
-    col_b: Vec<Vec<Complex64>>,
+    forward: SpikedChain,
+    backward: SpikedChain,
     /// LU (row-exchanged, unit lower) of the `2m x 2m` capacitance matrix.
     cap: [[Complex64; CAP]; CAP],
     perm: [usize; CAP],
@@ -263,18 +460,20 @@ impl SplitLu {
             return None;
         }
         let n = k.nodes();
+        let mut at = [0; MAX_COUPLED];
+        for (a, c) in at.iter_mut().zip(&k.couplings) {
+            *a = c.node;
+        }
         Some(SplitLu {
-            forward: ChainLu::new(n),
-            backward: ChainLu::new(n),
-            col_f: vec![vec![ZERO; 2 * n]; m],
-            col_b: vec![vec![ZERO; 2 * n]; m],
+            forward: SpikedChain::new(n, &at[..m]),
+            backward: SpikedChain::new(n, &at[..m]),
             cap: [[ZERO; CAP]; CAP],
             perm: [0; CAP],
         })
     }
 
-    /// Factorises both chains, solves for the coupling columns and factorises the
-    /// capacitance matrix. Does not allocate.
+    /// Factorises both chains (with their spikes) and the capacitance matrix. Does not
+    /// allocate.
     pub(crate) fn factor(&mut self, k: &SplitStiffness) -> Result<(), SplitPivotError> {
         self.forward.factor(&k.forward)?;
         self.backward.factor(&k.backward)?;
@@ -282,21 +481,15 @@ impl SplitLu {
         if m == 0 {
             return Ok(());
         }
-        for (j, c) in k.couplings.iter().enumerate() {
-            self.forward
-                .unit_column(&k.forward, &mut self.col_f[j], c.node);
-            self.backward
-                .unit_column(&k.backward, &mut self.col_b[j], c.node);
-        }
         let a = &mut self.cap;
         for r in 0..2 * m {
             a[r][..2 * m].fill(ZERO);
-            a[r][r] = Complex64::new(1.0, 0.0);
+            a[r][r] = ONE;
         }
-        for (r, cr) in k.couplings.iter().enumerate() {
+        for r in 0..m {
             for (l, cl) in k.couplings.iter().enumerate() {
-                a[r][m + l] = self.col_f[l][2 * cr.node] * cl.fg;
-                a[m + r][l] = self.col_b[l][2 * cr.node] * cl.gf;
+                a[r][m + l] = self.forward.g[r][l] * cl.fg;
+                a[m + r][l] = self.backward.g[r][l] * cl.gf;
             }
         }
         // Gaussian elimination with partial pivoting; the multipliers overwrite the zeros.
@@ -353,51 +546,194 @@ impl SplitLu {
         s
     }
 
-    /// With the last factorisation of `k`, solves in place `K' (qf, qb) = (load, 0)` (`qf`
-    /// holds the load on entry, `qb` is written: the unbalance load is purely forward, so the
-    /// backward chain has nothing to solve for it) and `K' (zf, zb) = (pf, pb)` (the probe).
-    /// Does not allocate.
+    /// With the last factorisation of `k`, solves `K' (qf, qb) = (load, 0)` (the unbalance
+    /// load is purely forward, so the backward chain has no forward pass for it) and
+    /// `K' (zf, zb) = (pf, pb)` (the probe): one forward and one back pass a right-hand side
+    /// and chain. Does not allocate.
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn solve_load_and_probe(
         &self,
         k: &SplitStiffness,
+        load: &[Complex64],
+        pf: &[Complex64],
+        pb: &[Complex64],
         qf: &mut [Complex64],
         qb: &mut [Complex64],
         zf: &mut [Complex64],
         zb: &mut [Complex64],
     ) {
-        self.forward.solve2(&k.forward, qf, zf);
-        self.backward.solve(&k.backward, zb, 0);
+        let df = self
+            .forward
+            .forward(&k.forward, [load, pf], [&mut *qf, &mut *zf]);
+        let db = self.backward.forward(&k.backward, [pb], [&mut *zb]);
+        let (mut wf, mut wb) = ([[ZERO; MAX_COUPLED]; 2], [[ZERO; MAX_COUPLED]; 2]);
         let m = k.couplings.len();
-        if m == 0 {
-            qb.iter_mut().for_each(|z| *z = ZERO);
-            return;
-        }
-        let (mut rq, mut rz) = ([ZERO; CAP], [ZERO; CAP]);
-        for (j, c) in k.couplings.iter().enumerate() {
-            rq[j] = qf[2 * c.node];
-            rz[j] = zf[2 * c.node];
-            rz[m + j] = zb[2 * c.node];
-        }
-        let (sq, sz) = (
-            self.capacitance_solve(m, &rq),
-            self.capacitance_solve(m, &rz),
-        );
-        for (j, c) in k.couplings.iter().enumerate() {
-            let (wq, wz) = (c.fg * sq[m + j], c.fg * sz[m + j]);
-            for ((x, y), col) in qf.iter_mut().zip(zf.iter_mut()).zip(&self.col_f[j]) {
-                *x -= wq * *col;
-                *y -= wz * *col;
+        if m > 0 {
+            let (mut rq, mut rz) = ([ZERO; CAP], [ZERO; CAP]);
+            rq[..m].copy_from_slice(&df[0][..m]);
+            rz[..m].copy_from_slice(&df[1][..m]);
+            rz[m..2 * m].copy_from_slice(&db[0][..m]);
+            let (sq, sz) = (
+                self.capacitance_solve(m, &rq),
+                self.capacitance_solve(m, &rz),
+            );
+            for (j, c) in k.couplings.iter().enumerate() {
+                wf[0][j] = c.fg * sq[m + j];
+                wf[1][j] = c.fg * sz[m + j];
+                wb[0][j] = c.gf * sq[j];
+                wb[1][j] = c.gf * sz[j];
             }
-            let (wq, wz) = (c.gf * sq[j], c.gf * sz[j]);
-            if j == 0 {
-                for ((x, y), col) in qb.iter_mut().zip(zb.iter_mut()).zip(&self.col_b[j]) {
-                    *x = -(wq * *col);
-                    *y -= wz * *col;
+        }
+        self.forward.back([qf, zf], &wf);
+        qb.fill(ZERO);
+        self.backward.back([qb, zb], &wb);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::assembly::{assemble_plane, BlockTridiagonal, ElementCache};
+    use crate::model::*;
+    use nalgebra::{DMatrix, DVector};
+
+    fn cross_coupled(scale: f64) -> BearingCoefficients {
+        BearingCoefficients {
+            kxx: 2e7 * scale,
+            kxy: -3e6,
+            kyx: 5e6,
+            kyy: 8e6 * scale,
+            cxx: 900.0,
+            cxy: 30.0,
+            cyx: -50.0,
+            cyy: 1500.0,
+        }
+    }
+
+    /// Nine nodes (eight elements of uneven length), a disk at node 2, an isotropic damped
+    /// bearing at node 5, anisotropic bearings at `aniso`, optionally pinned at node 0.
+    fn rotor(aniso: &[usize], pinned: bool) -> Rotor {
+        let m = Material::with_poisson(2.1e11, 7800.0, 0.3).unwrap();
+        let elements = (0..8)
+            .map(|e| {
+                let l = 0.08 + 0.03 * (e % 3) as f64;
+                ShaftElement::new(l, 0.05, 0.0, m, None, BeamTheory::Timoshenko).unwrap()
+            })
+            .collect();
+        let iso = BearingCoefficients {
+            kxx: 3e7,
+            kyy: 3e7,
+            cxx: 200.0,
+            cyy: 200.0,
+            ..Default::default()
+        };
+        let mut bearings = vec![Bearing::constant(5, iso).unwrap()];
+        for (j, &node) in aniso.iter().enumerate() {
+            bearings.push(Bearing::constant(node, cross_coupled(1.0 + 0.3 * j as f64)).unwrap());
+        }
+        let supports = if pinned {
+            vec![Support {
+                node: 0,
+                kind: SupportKind::Pinned,
+            }]
+        } else {
+            vec![]
+        };
+        Rotor::new(
+            "spikes",
+            elements,
+            vec![Disk::new(2, 4.0, 0.02, 0.04).unwrap()],
+            bearings,
+            supports,
+            vec![Unbalance::new(3, 1e-4, 0.0).unwrap()],
+        )
+        .unwrap()
+    }
+
+    /// The spiked chains with the capacitance system solve `K' (q, z) = ((load, 0), (pf, pb))`
+    /// as a dense LU (nalgebra, partial pivoting) of the assembled PLANE matrix does, mapped
+    /// through `T`: no coupling, one, two, three and `MAX_COUPLED` coupled nodes, at the ends,
+    /// adjacent, spread, unsorted, and next to a pinned support.
+    #[test]
+    fn spiked_chains_solve_the_assembled_plane_system() {
+        let cases: &[(&[usize], bool)] = &[
+            (&[], false),
+            (&[0], false),
+            (&[8], false),
+            (&[4], false),
+            (&[0, 8], false),
+            (&[3, 4], false),
+            (&[7, 8], false),
+            (&[0, 1, 2], false),
+            (&[1, 4, 6], false),
+            (&[0, 3, 4, 8], false),
+            (&[2, 3, 4, 5], false),
+            (&[1, 4, 8], true),
+            (&[5, 1], false),
+        ];
+        let i = Complex64::i();
+        for &(aniso, pinned) in cases {
+            let r = rotor(aniso, pinned);
+            let n = r.node_count();
+            let mut k = SplitStiffness::new(&r);
+            assert_eq!(k.coupled_nodes(), aniso.len(), "{aniso:?}");
+            let mut lu = SplitLu::new(&k).unwrap();
+            let mut plane = BlockTridiagonal::<4>::zeros(n);
+            let mut cache = ElementCache::new(&r);
+            for &w in &[150.0, 1700.0, 5200.0] {
+                cache.evaluate_plane(w, w).unwrap();
+                k.assemble(&r, w, w, &cache);
+                lu.factor(&k).unwrap();
+                let load: Vec<Complex64> = (0..2 * n)
+                    .map(|j| Complex64::new((j as f64 * 0.7).sin(), (j as f64 * 1.3).cos()))
+                    .collect();
+                let pf: Vec<Complex64> = (0..2 * n)
+                    .map(|j| Complex64::from_polar(1.0, j as f64 * 2.1))
+                    .collect();
+                let pb: Vec<Complex64> = (0..2 * n)
+                    .map(|j| Complex64::from_polar(1.0, 0.4 - j as f64 * 0.9))
+                    .collect();
+                let z = vec![ZERO; 2 * n];
+                let (mut qf, mut qb, mut zf, mut zb) = (z.clone(), z.clone(), z.clone(), z);
+                lu.solve_load_and_probe(&k, &load, &pf, &pb, &mut qf, &mut qb, &mut zf, &mut zb);
+                // The reference: the plane matrix, assembled independently, densely solved.
+                assemble_plane(&r, w, w, &mut plane).unwrap();
+                let dim = 4 * n;
+                let mut dense = DMatrix::<Complex64>::zeros(dim, dim);
+                let (mut e, mut col) = (vec![ZERO; dim], vec![ZERO; dim]);
+                for c in 0..dim {
+                    e.fill(ZERO);
+                    e[c] = ONE;
+                    plane.mul_vec(&e, &mut col);
+                    for (row, v) in col.iter().enumerate() {
+                        dense[(row, c)] = *v;
+                    }
                 }
-            } else {
-                for ((x, y), col) in qb.iter_mut().zip(zb.iter_mut()).zip(&self.col_b[j]) {
-                    *x -= wq * *col;
-                    *y -= wz * *col;
+                let to_plane = |f: &[Complex64], g: &[Complex64]| {
+                    let mut v = DVector::<Complex64>::zeros(dim);
+                    for node in 0..n {
+                        for d in 0..2 {
+                            let (a, b) = (f[2 * node + d], g[2 * node + d]);
+                            v[4 * node + d] = a + b;
+                            v[4 * node + d + 2] = -i * a + i * b;
+                        }
+                    }
+                    v
+                };
+                let dense_lu = dense.lu();
+                for (rf, rb, xf, xb) in [
+                    (&load[..], &vec![ZERO; 2 * n][..], &qf, &qb),
+                    (&pf[..], &pb[..], &zf, &zb),
+                ] {
+                    // K T x' = T r'  <=>  K' x' = r'.
+                    let want = dense_lu.solve(&to_plane(rf, rb)).unwrap();
+                    let got = to_plane(xf, xb);
+                    let scale = want.iter().fold(0.0f64, |m, v| m.max(v.norm()));
+                    let err = (&got - &want).iter().fold(0.0f64, |m, v| m.max(v.norm()));
+                    assert!(
+                        err <= 1e-10 * scale,
+                        "{aniso:?} pinned {pinned} at {w}: {err:e} vs {scale:e}"
+                    );
                 }
             }
         }
