@@ -15,6 +15,7 @@ pub(crate) mod refine;
 pub mod response;
 mod response_split;
 pub(crate) mod root_check;
+mod segment_lu;
 mod split_lu;
 pub mod unbalance;
 

@@ -438,6 +438,16 @@ impl<'r> Sweeper<'r> {
         self
     }
 
+    /// How many points the condensation onto the bearing nodes did not solve (the spiked
+    /// chains took over): a diagnostic of the tests.
+    #[cfg(test)]
+    pub(crate) fn condensed_misses(&self) -> usize {
+        match &self.engine {
+            Engine::Plane(_, Some(s)) => s.condensed_misses,
+            _ => 0,
+        }
+    }
+
     /// The rotor.
     pub fn rotor(&self) -> &'r Rotor {
         self.rotor

@@ -3,6 +3,7 @@
 //! the ORIGINAL plane system.
 
 use super::response::{inf_norm_cabs1, norm, FAST_PATH_BACKWARD_ERROR};
+use super::segment_lu::SegmentLu;
 use super::split_lu::{ChainLu, SplitLu};
 use super::unbalance::unbalance_loads_complex;
 use crate::assembly::{ElementCache, SplitStiffness};
@@ -16,6 +17,10 @@ const ZERO: Complex64 = Complex64::new(0.0, 0.0);
 #[derive(Debug, Clone)]
 pub(crate) struct SplitPath {
     k: SplitStiffness,
+    /// Condensation onto the bearing nodes (real arithmetic between them), tried first
+    /// (`None`: no bearings, or too many bearing nodes).
+    condensed: Option<SegmentLu>,
+    /// The spiked chains, when the condensation is not accepted or not available.
     lu: SplitLu,
     /// The load in forward/backward coordinates: forward only (`unbalance_loads_complex`,
     /// which is exactly the plane `F_X`), the backward part vanishes.
@@ -32,6 +37,8 @@ pub(crate) struct SplitPath {
     pb: Vec<Complex64>,
     /// Points whose solve this path did not accept (the plane form took over).
     pub(crate) misses: usize,
+    /// Points the condensation did not solve to rounding level (the spiked chains took over).
+    pub(crate) condensed_misses: usize,
 }
 
 /// What an accepted solve hands back: `||K||_inf` (`|re| + |im|`) of the plane matrix, the
@@ -51,6 +58,7 @@ impl SplitPath {
     pub(crate) fn new(rotor: &Rotor, probe: &[Complex64]) -> Option<Self> {
         let k = SplitStiffness::new(rotor);
         let lu = SplitLu::new(&k)?;
+        let condensed = SegmentLu::new(rotor, &k);
         let n = rotor.node_count();
         let z = vec![ZERO; 2 * n];
         let (mut pf, mut pb) = (z.clone(), z.clone());
@@ -64,6 +72,7 @@ impl SplitPath {
         }
         Some(SplitPath {
             k,
+            condensed,
             lu,
             load: z.clone(),
             qf: z.clone(),
@@ -75,6 +84,7 @@ impl SplitPath {
             pf,
             pb,
             misses: 0,
+            condensed_misses: 0,
         })
     }
 
@@ -121,6 +131,24 @@ impl SplitPath {
         nodes: &mut [NodeResponse],
     ) -> Option<Accepted> {
         self.k.assemble(rotor, speed, speed, cache);
+        if let Some(c) = &mut self.condensed {
+            if c.factor(&self.k).is_ok() {
+                c.solve_load_and_probe(
+                    &self.k,
+                    &self.load,
+                    &self.pf,
+                    &self.pb,
+                    &mut self.qf,
+                    &mut self.qb,
+                    &mut self.zf,
+                    &mut self.zb,
+                );
+                if let Some(a) = self.accept(f_norm, f_inf, nodes) {
+                    return Some(a);
+                }
+            }
+            self.condensed_misses += 1;
+        }
         self.lu.factor(&self.k).ok()?;
         self.lu.solve_load_and_probe(
             &self.k,
@@ -132,6 +160,12 @@ impl SplitPath {
             &mut self.zf,
             &mut self.zb,
         );
+        self.accept(f_norm, f_inf, nodes)
+    }
+
+    /// The check of the solution in `qf`, `qb` (and the probe's in `zf`, `zb`), writing
+    /// `nodes`: `None` when the backward error is not at rounding level.
+    fn accept(&mut self, f_norm: f64, f_inf: f64, nodes: &mut [NodeResponse]) -> Option<Accepted> {
         let pass = self.check_pass(nodes);
         // A NaN is not a maximum: it fails the checks through the sums.
         let z_inf = if pass.z_sum.is_finite() {

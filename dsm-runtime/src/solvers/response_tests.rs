@@ -327,6 +327,7 @@ fn forward_backward_path_agrees_with_the_plane_form() {
     }
     assert!(worst < 1e-9, "largest difference {worst:e}");
     assert_eq!(split.split_misses(), 0);
+    assert_eq!(split.condensed_misses(), 0);
     assert_eq!(plane.split_misses(), 0);
 }
 

@@ -595,6 +595,7 @@ mod tests {
     use super::*;
     use crate::assembly::{assemble_plane, BlockTridiagonal, ElementCache};
     use crate::model::*;
+    use crate::solvers::segment_lu::{SegmentLu, MAX_BEARING_NODES};
     use nalgebra::{DMatrix, DVector};
 
     fn cross_coupled(scale: f64) -> BearingCoefficients {
@@ -650,7 +651,8 @@ mod tests {
         .unwrap()
     }
 
-    /// The spiked chains with the capacitance system solve `K' (q, z) = ((load, 0), (pf, pb))`
+    /// The spiked chains with the capacitance system, and the condensation onto the bearing
+    /// nodes where it applies (at most `MAX_BEARING_NODES`), solve `K' (q, z) = ((load, 0), (pf, pb))`
     /// as a dense LU (nalgebra, partial pivoting) of the assembled PLANE matrix does, mapped
     /// through `T`: no coupling, one, two, three and `MAX_COUPLED` coupled nodes, at the ends,
     /// adjacent, spread, unsorted, and next to a pinned support.
@@ -678,6 +680,16 @@ mod tests {
             let mut k = SplitStiffness::new(&r);
             assert_eq!(k.coupled_nodes(), aniso.len(), "{aniso:?}");
             let mut lu = SplitLu::new(&k).unwrap();
+            let mut condensed = SegmentLu::new(&r, &k);
+            let mut bearing_nodes: Vec<usize> = aniso.to_vec();
+            bearing_nodes.push(5);
+            bearing_nodes.sort_unstable();
+            bearing_nodes.dedup();
+            assert_eq!(
+                condensed.is_some(),
+                bearing_nodes.len() <= MAX_BEARING_NODES,
+                "{aniso:?}"
+            );
             let mut plane = BlockTridiagonal::<4>::zeros(n);
             let mut cache = ElementCache::new(&r);
             for &w in &[150.0, 1700.0, 5200.0] {
@@ -696,6 +708,14 @@ mod tests {
                 let z = vec![ZERO; 2 * n];
                 let (mut qf, mut qb, mut zf, mut zb) = (z.clone(), z.clone(), z.clone(), z);
                 lu.solve_load_and_probe(&k, &load, &pf, &pb, &mut qf, &mut qb, &mut zf, &mut zb);
+                let mut solutions = vec![(qf, qb, zf, zb)];
+                if let Some(c) = &mut condensed {
+                    c.factor(&k).unwrap();
+                    let z = vec![ZERO; 2 * n];
+                    let (mut qf, mut qb, mut zf, mut zb) = (z.clone(), z.clone(), z.clone(), z);
+                    c.solve_load_and_probe(&k, &load, &pf, &pb, &mut qf, &mut qb, &mut zf, &mut zb);
+                    solutions.push((qf, qb, zf, zb));
+                }
                 // The reference: the plane matrix, assembled independently, densely solved.
                 assemble_plane(&r, w, w, &mut plane).unwrap();
                 let dim = 4 * n;
@@ -721,10 +741,10 @@ mod tests {
                     v
                 };
                 let dense_lu = dense.lu();
-                for (rf, rb, xf, xb) in [
-                    (&load[..], &vec![ZERO; 2 * n][..], &qf, &qb),
-                    (&pf[..], &pb[..], &zf, &zb),
-                ] {
+                let zero = vec![ZERO; 2 * n];
+                for (rf, rb, xf, xb) in solutions.iter().flat_map(|(qf, qb, zf, zb)| {
+                    [(&load[..], &zero[..], qf, qb), (&pf[..], &pb[..], zf, zb)]
+                }) {
                     // K T x' = T r'  <=>  K' x' = r'.
                     let want = dense_lu.solve(&to_plane(rf, rb)).unwrap();
                     let got = to_plane(xf, xb);
