@@ -46,25 +46,6 @@ impl NodeResponse {
         NodeResponse::from_plane(node, z, psi, mi * z, mi * psi)
     }
 
-    /// From the real-plane amplitudes `q = (X, a, Y, b)` [m, rad, m, rad] together with the
-    /// circular components `Zf = (X + iY)/2`, `Zb = conj(X - iY)/2` of the displacement \[m\]
-    /// when the solver has them already (forward/backward coordinates).
-    pub(crate) fn from_plane_and_circular(
-        node: usize,
-        q: [Complex64; 4],
-        forward: Complex64,
-        backward: Complex64,
-    ) -> Self {
-        NodeResponse {
-            node,
-            x: q[0],
-            y: q[2],
-            slope_x: q[1],
-            slope_y: q[3],
-            orbit: Orbit::from_circular(forward, backward),
-        }
-    }
-
     /// A point at rest.
     pub fn zero(node: usize) -> Self {
         let z = Complex64::new(0.0, 0.0);

@@ -8,7 +8,7 @@ use super::split_lu::{ChainLu, SplitLu};
 use super::unbalance::unbalance_loads_complex;
 use crate::assembly::{ElementCache, SplitStiffness};
 use crate::model::Rotor;
-use crate::results::NodeResponse;
+use crate::results::{NodeResponse, Orbit};
 use num_complex::Complex64;
 
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
@@ -37,6 +37,8 @@ pub(crate) struct SplitPath {
     pb: Vec<Complex64>,
     /// Points whose solve this path did not accept (the plane form took over).
     pub(crate) misses: usize,
+    /// Whether node `i` carries a bearing (elsewhere the diagonal blocks are real).
+    bearing_at: Vec<bool>,
     /// Points the condensation did not solve to rounding level (the spiked chains took over).
     pub(crate) condensed_misses: usize,
 }
@@ -84,6 +86,9 @@ impl SplitPath {
             pf,
             pb,
             misses: 0,
+            bearing_at: (0..n)
+                .map(|i| rotor.bearings.iter().any(|b| b.node == i))
+                .collect(),
             condensed_misses: 0,
         })
     }
@@ -230,16 +235,33 @@ impl SplitPath {
             let (df, db) = (&f.diag[i], &b.diag[i]);
             let (x0, x1) = (qf[2 * i], qf[2 * i + 1]);
             let (g0, g1) = (qb[2 * i], qb[2 * i + 1]);
-            let mut sf = [df[0][0] * x0 + df[0][1] * x1, df[1][0] * x0 + df[1][1] * x1];
-            let mut sb = [db[0][0] * g0 + db[0][1] * g1, db[1][0] * g0 + db[1][1] * g1];
             // A plane entry pair is `(p + q)/2` and `+-i (p - q)/2` (module doc of
             // `whirl_split`); `|a + b| + |a - b| = 2 max(|a|, |b|)` for reals, so the pair's
             // `|re| + |im|` sum is `max(|p.re|, |q.re|) + max(|p.im|, |q.im|)`, exactly.
             let mut row = [0.0f64; 2];
-            for r in 0..2 {
-                for c in 0..2 {
-                    let (p, q) = (df[r][c], db[r][c]);
-                    row[r] += p.re.abs().max(q.re.abs()) + p.im.abs().max(q.im.abs());
+            let (mut sf, mut sb);
+            if self.bearing_at[i] {
+                sf = [df[0][0] * x0 + df[0][1] * x1, df[1][0] * x0 + df[1][1] * x1];
+                sb = [db[0][0] * g0 + db[0][1] * g1, db[1][0] * g0 + db[1][1] * g1];
+                for r in 0..2 {
+                    for c in 0..2 {
+                        let (p, q) = (df[r][c], db[r][c]);
+                        row[r] += p.re.abs().max(q.re.abs()) + p.im.abs().max(q.im.abs());
+                    }
+                }
+            } else {
+                // Off the bearing nodes the diagonal blocks are real (`SplitStiffness::
+                // assemble`: element blocks, disks, supports).
+                debug_assert!(df.iter().chain(db).flatten().all(|z| z.im == 0.0));
+                let (df, db) = (
+                    [[df[0][0].re, df[0][1].re], [df[1][0].re, df[1][1].re]],
+                    [[db[0][0].re, db[0][1].re], [db[1][0].re, db[1][1].re]],
+                );
+                sf = [x0 * df[0][0] + x1 * df[0][1], x0 * df[1][0] + x1 * df[1][1]];
+                sb = [g0 * db[0][0] + g1 * db[0][1], g0 * db[1][0] + g1 * db[1][1]];
+                for r in 0..2 {
+                    row[r] =
+                        df[r][0].abs().max(db[r][0].abs()) + df[r][1].abs().max(db[r][1].abs());
                 }
             }
             if i + 1 < n {
@@ -297,7 +319,13 @@ impl SplitPath {
             if m > out.q_inf {
                 out.q_inf = m;
             }
-            nodes[i] = NodeResponse::from_plane_and_circular(i, [x, sx, y, sy], x0, g0.conj());
+            let out_node = &mut nodes[i];
+            out_node.node = i;
+            out_node.x = x;
+            out_node.slope_x = sx;
+            out_node.y = y;
+            out_node.slope_y = sy;
+            out_node.orbit = Orbit::from_circular(x0, g0.conj());
         }
         out.k_norm = out.k_norm.max(self.k.coupled_rows_norm());
         out
