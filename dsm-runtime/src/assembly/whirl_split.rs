@@ -210,7 +210,8 @@ impl SplitStiffness {
     /// Assembles `K'` at whirl `lambda` [rad/s] and spin `omega` [rad/s] from `cache`, which
     /// must have been evaluated in the real-plane form at the same speeds
     /// (`ElementCache::evaluate_plane`) for the rotor this storage was made for (validated by
-    /// the caller). Does not allocate.
+    /// the caller). Off the bearing nodes the diagonal blocks come out exactly real (element
+    /// blocks, disks, supports): the response solver relies on it. Does not allocate.
     pub(crate) fn assemble(
         &mut self,
         rotor: &Rotor,

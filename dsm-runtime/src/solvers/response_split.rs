@@ -1,5 +1,6 @@
 //! The response solver's first path for the real-plane form: the system in forward/backward
-//! coordinates ([`SplitStiffness`], solved by [`SplitLu`]), accepted on the backward error of
+//! coordinates ([`SplitStiffness`]), solved by condensation onto the bearing nodes
+//! ([`SegmentLu`]) or else by the spiked chains ([`SplitLu`]), accepted on the backward error of
 //! the ORIGINAL plane system.
 
 use super::response::{inf_norm_cabs1, norm, FAST_PATH_BACKWARD_ERROR};
@@ -37,6 +38,8 @@ pub(crate) struct SplitPath {
     pb: Vec<Complex64>,
     /// Points whose solve this path did not accept (the plane form took over).
     pub(crate) misses: usize,
+    /// The unbalanced nodes, increasing, each once.
+    loaded: Vec<usize>,
     /// Whether node `i` carries a bearing (elsewhere the diagonal blocks are real).
     bearing_at: Vec<bool>,
     /// Points the condensation did not solve to rounding level (the spiked chains took over).
@@ -86,6 +89,12 @@ impl SplitPath {
             pf,
             pb,
             misses: 0,
+            loaded: {
+                let mut at: Vec<usize> = rotor.unbalances.iter().map(|u| u.node).collect();
+                at.sort_unstable();
+                at.dedup();
+                at
+            },
             bearing_at: (0..n)
                 .map(|i| rotor.bearings.iter().any(|b| b.node == i))
                 .collect(),
@@ -96,12 +105,27 @@ impl SplitPath {
     /// Computes the unbalance load at spin `speed` [rad/s] and returns the 2-norm and the
     /// `|re| + |im|` infinity norm of the PLANE load `(F_X, 0, -i F_X, 0)` a node: `sqrt(2)`
     /// times, and equal to, those of the forward load.
+    /// Only the translations of the unbalanced nodes are loaded, so the norms are taken
+    /// over those entries (the zeros elsewhere change neither).
     pub(crate) fn load(&mut self, rotor: &Rotor, speed: f64) -> (f64, f64) {
         unbalance_loads_complex(rotor, speed, &mut self.load);
-        (
-            std::f64::consts::SQRT_2 * norm(&self.load),
-            inf_norm_cabs1(&self.load),
-        )
+        let entries = || self.loaded.iter().map(|&n| self.load[2 * n]);
+        let (big, inf) = entries().fold((0.0f64, 0.0f64), |(m, i), z| {
+            (
+                m.max(z.re.abs()).max(z.im.abs()),
+                i.max(z.re.abs() + z.im.abs()),
+            )
+        });
+        let two_norm = if big == 0.0 || !big.is_finite() {
+            big
+        } else {
+            let s = 1.0 / big;
+            big * entries()
+                .map(|z| (z.re * s).powi(2) + (z.im * s).powi(2))
+                .sum::<f64>()
+                .sqrt()
+        };
+        (std::f64::consts::SQRT_2 * two_norm, inf)
     }
 
     /// Solves at spin = whirl `speed` [rad/s] (after [`Self::load`] at the same speed) with
