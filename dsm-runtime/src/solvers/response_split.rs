@@ -46,6 +46,13 @@ pub(crate) struct SplitPath {
     pub(crate) condensed_misses: usize,
 }
 
+/// The condensation's own acceptance, stricter than [`FAST_PATH_BACKWARD_ERROR`]: it
+/// eliminates each segment between bearings from one end, without the bearings' support, so
+/// near a resonance of a segment clamped at its bearing nodes its backward error grows (to
+/// ~1e-15 where the chains along the whole shaft stay below ~4e-16); such points go to the
+/// spiked chains, which keeps the split path's answers as good as before.
+const CONDENSED_BACKWARD_ERROR: f64 = 2.0 * f64::EPSILON;
+
 /// What an accepted solve hands back: `||K||_inf` (`|re| + |im|`) of the plane matrix, the
 /// the norms of the solutions, the relative residual and the backward error.
 pub(crate) struct Accepted {
@@ -172,7 +179,7 @@ impl SplitPath {
                     &mut self.zf,
                     &mut self.zb,
                 );
-                if let Some(a) = self.accept(f_norm, f_inf, nodes) {
+                if let Some(a) = self.accept(f_norm, f_inf, nodes, CONDENSED_BACKWARD_ERROR) {
                     return Some(a);
                 }
             }
@@ -189,12 +196,18 @@ impl SplitPath {
             &mut self.zf,
             &mut self.zb,
         );
-        self.accept(f_norm, f_inf, nodes)
+        self.accept(f_norm, f_inf, nodes, FAST_PATH_BACKWARD_ERROR)
     }
 
     /// The check of the solution in `qf`, `qb` (and the probe's in `zf`, `zb`), writing
     /// `nodes`: `None` when the backward error is not at rounding level.
-    fn accept(&mut self, f_norm: f64, f_inf: f64, nodes: &mut [NodeResponse]) -> Option<Accepted> {
+    fn accept(
+        &mut self,
+        f_norm: f64,
+        f_inf: f64,
+        nodes: &mut [NodeResponse],
+        bound: f64,
+    ) -> Option<Accepted> {
         let pass = self.check_pass(nodes);
         // A NaN is not a maximum: it fails the checks through the sums.
         let z_inf = if pass.z_sum.is_finite() {
@@ -205,10 +218,7 @@ impl SplitPath {
         let scale = pass.k_norm * pass.q_inf + f_inf;
         // Every residual entry finite (a NaN makes the sum of squares NaN, an infinity the
         // maximum infinite; finite entries may still overflow the squares, handled below).
-        if pass.r_sq.is_nan()
-            || !pass.r_inf.is_finite()
-            || pass.r_inf > FAST_PATH_BACKWARD_ERROR * scale
-        {
+        if pass.r_sq.is_nan() || !pass.r_inf.is_finite() || pass.r_inf > bound * scale {
             return None;
         }
         // `T / sqrt(2)` is unitary: `||r_plane||_2^2 = 2 (||rf||^2 + ||rb||^2)`. The squares

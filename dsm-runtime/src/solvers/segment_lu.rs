@@ -497,8 +497,10 @@ fn lu_in_place<const S: usize>(
         if !best.is_finite() || best == 0.0 {
             return Err(SplitPivotError);
         }
-        a.swap(j, p);
-        perm.swap(j, p);
+        if p != j {
+            a.swap(j, p);
+            perm.swap(j, p);
+        }
         let inv = Complex64::new(1.0, 0.0) / a[j][j];
         for r in j + 1..S {
             let l = a[r][j] * inv;
