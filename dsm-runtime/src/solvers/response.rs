@@ -670,6 +670,29 @@ impl ResponseSweep {
         }
     }
 
+    /// [`Self::allocate`] with the node storage written by rayon's threads: on this VM first
+    /// touching fresh pages costs ~2 us a 4 KiB page (13.5 ms for 10000 points of
+    /// Nelson-McVaugh, a fifth of the serial sweep), which done on one thread capped the
+    /// 2-thread speed-up near 1.5x.
+    fn allocate_parallel(rotor: &Rotor, form: Form, speeds: &[f64]) -> Self {
+        let nn = rotor.node_count();
+        let n = speeds.len();
+        let mut nodes = Vec::with_capacity(n * nn);
+        (0..n * nn)
+            .into_par_iter()
+            .with_min_len(CHUNK * nn)
+            .map(|k| NodeResponse::zero(k % nn))
+            .collect_into_vec(&mut nodes);
+        ResponseSweep {
+            speeds: speeds.to_vec(),
+            residuals: vec![0.0; n],
+            form,
+            nodes_per_point: nn,
+            nodes,
+            errors: vec![None; n],
+        }
+    }
+
     /// Number of speeds.
     pub fn len(&self) -> usize {
         self.speeds.len()
@@ -739,7 +762,7 @@ pub fn sweep_parallel_observed(
     done: &(dyn Fn(usize) + Sync),
 ) -> Result<ResponseSweep, ResponseError> {
     let form = Sweeper::new(rotor)?.form();
-    let mut out = ResponseSweep::allocate(rotor, form, speeds);
+    let mut out = ResponseSweep::allocate_parallel(rotor, form, speeds);
     let nn = out.nodes_per_point;
     let ResponseSweep {
         speeds,
