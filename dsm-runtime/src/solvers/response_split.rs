@@ -5,7 +5,7 @@
 
 use super::response::{inf_norm_cabs1, norm, FAST_PATH_BACKWARD_ERROR};
 use super::segment_lu::SegmentLu;
-use super::split_lu::{ChainLu, SplitLu};
+use super::split_lu::{ChainLu, SplitLu, SplitRhs, SplitSolution};
 use super::unbalance::unbalance_loads_complex;
 use crate::assembly::{ElementCache, SplitStiffness};
 use crate::model::Rotor;
@@ -23,19 +23,14 @@ pub(crate) struct SplitPath {
     condensed: Option<SegmentLu>,
     /// The spiked chains, when the condensation is not accepted or not available.
     lu: SplitLu,
-    /// The load in forward/backward coordinates: forward only (`unbalance_loads_complex`,
-    /// which is exactly the plane `F_X`), the backward part vanishes.
-    load: Vec<Complex64>,
-    /// The response `(f, g)`, the probe's solution and the residual, flat `2 nodes` each.
-    qf: Vec<Complex64>,
-    qb: Vec<Complex64>,
-    zf: Vec<Complex64>,
-    zb: Vec<Complex64>,
+    /// The load in forward/backward coordinates (`unbalance_loads_complex`, which is exactly
+    /// the plane `F_X`) and the plane probe `p` as `T^-1 p`.
+    rhs: SplitRhs,
+    /// The response `(f, g)` and the probe's solution.
+    sol: SplitSolution,
+    /// The residual, flat `2 nodes` each.
     rf: Vec<Complex64>,
     rb: Vec<Complex64>,
-    /// The plane probe `p` as `T^-1 p`.
-    pf: Vec<Complex64>,
-    pb: Vec<Complex64>,
     /// Points whose solve this path did not accept (the plane form took over).
     pub(crate) misses: usize,
     /// The unbalanced nodes, increasing, each once.
@@ -86,15 +81,14 @@ impl SplitPath {
             k,
             condensed,
             lu,
-            load: z.clone(),
-            qf: z.clone(),
-            qb: z.clone(),
-            zf: z.clone(),
-            zb: z.clone(),
+            rhs: SplitRhs {
+                load: z.clone(),
+                pf,
+                pb,
+            },
+            sol: SplitSolution::new(n),
             rf: z.clone(),
             rb: z,
-            pf,
-            pb,
             misses: 0,
             loaded: {
                 let mut at: Vec<usize> = rotor.unbalances.iter().map(|u| u.node).collect();
@@ -115,8 +109,8 @@ impl SplitPath {
     /// Only the translations of the unbalanced nodes are loaded, so the norms are taken
     /// over those entries (the zeros elsewhere change neither).
     pub(crate) fn load(&mut self, rotor: &Rotor, speed: f64) -> (f64, f64) {
-        unbalance_loads_complex(rotor, speed, &mut self.load);
-        let entries = || self.loaded.iter().map(|&n| self.load[2 * n]);
+        unbalance_loads_complex(rotor, speed, &mut self.rhs.load);
+        let entries = || self.loaded.iter().map(|&n| self.rhs.load[2 * n]);
         let (big, inf) = entries().fold((0.0f64, 0.0f64), |(m, i), z| {
             (
                 m.max(z.re.abs()).max(z.im.abs()),
@@ -169,16 +163,7 @@ impl SplitPath {
         self.k.assemble(rotor, speed, speed, cache);
         if let Some(c) = &mut self.condensed {
             if c.factor(&self.k).is_ok() {
-                c.solve_load_and_probe(
-                    &self.k,
-                    &self.load,
-                    &self.pf,
-                    &self.pb,
-                    &mut self.qf,
-                    &mut self.qb,
-                    &mut self.zf,
-                    &mut self.zb,
-                );
+                c.solve_load_and_probe(&self.k, &self.rhs, &mut self.sol);
                 if let Some(a) = self.accept(f_norm, f_inf, nodes, CONDENSED_BACKWARD_ERROR) {
                     return Some(a);
                 }
@@ -186,16 +171,8 @@ impl SplitPath {
             self.condensed_misses += 1;
         }
         self.lu.factor(&self.k).ok()?;
-        self.lu.solve_load_and_probe(
-            &self.k,
-            &self.load,
-            &self.pf,
-            &self.pb,
-            &mut self.qf,
-            &mut self.qb,
-            &mut self.zf,
-            &mut self.zb,
-        );
+        self.lu
+            .solve_load_and_probe(&self.k, &self.rhs, &mut self.sol);
         self.accept(f_norm, f_inf, nodes, FAST_PATH_BACKWARD_ERROR)
     }
 
@@ -253,7 +230,7 @@ impl SplitPath {
     fn check_pass(&mut self, nodes: &mut [NodeResponse]) -> CheckPass {
         let (f, b) = (&self.k.forward, &self.k.backward);
         let couplings = &self.k.couplings;
-        let (qf, qb, zf, zb) = (&self.qf, &self.qb, &self.zf, &self.zb);
+        let (qf, qb, zf, zb) = (&self.sol.qf, &self.sol.qb, &self.sol.zf, &self.sol.zb);
         let n = f.diag.len();
         let i_unit = Complex64::i();
         let mut next = 0;
@@ -320,7 +297,10 @@ impl SplitPath {
                         lf[r][0].abs().max(lb[r][0].abs()) + lf[r][1].abs().max(lb[r][1].abs());
                 }
             }
-            let mut rf = [self.load[2 * i] - sf[0], self.load[2 * i + 1] - sf[1]];
+            let mut rf = [
+                self.rhs.load[2 * i] - sf[0],
+                self.rhs.load[2 * i + 1] - sf[1],
+            ];
             let mut rb = [-sb[0], -sb[1]];
             if next < couplings.len() && couplings[next].node == i {
                 rf[0] -= couplings[next].fg * g0;

@@ -25,7 +25,7 @@
 // Index loops mirror the block formulas.
 #![allow(clippy::needless_range_loop)]
 
-use super::split_lu::SplitPivotError;
+use super::split_lu::{SplitPivotError, SplitRhs, SplitSolution};
 use crate::assembly::{RealBlock2, SplitStiffness, WhirlChain};
 use num_complex::Complex64;
 
@@ -441,18 +441,15 @@ impl SegmentLu {
 
     /// With the last factorisation of `k`, solves `K' (qf, qb) = (load, 0)` and
     /// `K' (zf, zb) = (pf, pb)`. Does not allocate.
-    #[allow(clippy::too_many_arguments)]
     pub(crate) fn solve_load_and_probe(
         &self,
         k: &SplitStiffness,
-        load: &[Complex64],
-        pf: &[Complex64],
-        pb: &[Complex64],
-        qf: &mut [Complex64],
-        qb: &mut [Complex64],
-        zf: &mut [Complex64],
-        zb: &mut [Complex64],
+        rhs: &SplitRhs,
+        out: &mut SplitSolution,
     ) {
+        let (load, pf, pb) = (&rhs.load[..], &rhs.pf[..], &rhs.pb[..]);
+        let SplitSolution { qf, qb, zf, zb } = out;
+        let (qf, qb, zf, zb) = (&mut qf[..], &mut qb[..], &mut zf[..], &mut zb[..]);
         let (mut rq, mut rz) = ([ZERO; DIM], [ZERO; DIM]);
         for (j, &node) in self.at.iter().enumerate() {
             for d in 0..2 {

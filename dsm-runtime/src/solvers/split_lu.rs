@@ -442,6 +442,38 @@ impl SpikedChain {
     }
 }
 
+/// The right-hand sides of a response solve in forward/backward coordinates (flat, `2 nodes`
+/// entries each): the unbalance load, forward only (its backward part vanishes), and the
+/// condition probe's forward and backward halves.
+#[derive(Debug, Clone)]
+pub(crate) struct SplitRhs {
+    pub(crate) load: Vec<Complex64>,
+    pub(crate) pf: Vec<Complex64>,
+    pub(crate) pb: Vec<Complex64>,
+}
+
+/// The solutions for a [`SplitRhs`]: the response `(qf, qb)` and the probe's `(zf, zb)`.
+#[derive(Debug, Clone)]
+pub(crate) struct SplitSolution {
+    pub(crate) qf: Vec<Complex64>,
+    pub(crate) qb: Vec<Complex64>,
+    pub(crate) zf: Vec<Complex64>,
+    pub(crate) zb: Vec<Complex64>,
+}
+
+impl SplitSolution {
+    /// Zeros for `nodes` nodes.
+    pub(crate) fn new(nodes: usize) -> Self {
+        let z = vec![ZERO; 2 * nodes];
+        SplitSolution {
+            qf: z.clone(),
+            qb: z.clone(),
+            zf: z.clone(),
+            zb: z,
+        }
+    }
+}
+
 /// Reusable storage for solving [`SplitStiffness`] systems of a fixed size.
 #[derive(Debug, Clone)]
 pub(crate) struct SplitLu {
@@ -550,18 +582,15 @@ impl SplitLu {
     /// load is purely forward, so the backward chain has no forward pass for it) and
     /// `K' (zf, zb) = (pf, pb)` (the probe): one forward and one back pass a right-hand side
     /// and chain. Does not allocate.
-    #[allow(clippy::too_many_arguments)]
     pub(crate) fn solve_load_and_probe(
         &self,
         k: &SplitStiffness,
-        load: &[Complex64],
-        pf: &[Complex64],
-        pb: &[Complex64],
-        qf: &mut [Complex64],
-        qb: &mut [Complex64],
-        zf: &mut [Complex64],
-        zb: &mut [Complex64],
+        rhs: &SplitRhs,
+        out: &mut SplitSolution,
     ) {
+        let (load, pf, pb) = (&rhs.load[..], &rhs.pf[..], &rhs.pb[..]);
+        let SplitSolution { qf, qb, zf, zb } = out;
+        let (qf, qb, zf, zb) = (&mut qf[..], &mut qb[..], &mut zf[..], &mut zb[..]);
         let df = self
             .forward
             .forward(&k.forward, [load, pf], [&mut *qf, &mut *zf]);
@@ -705,16 +734,15 @@ mod tests {
                 let pb: Vec<Complex64> = (0..2 * n)
                     .map(|j| Complex64::from_polar(1.0, 0.4 - j as f64 * 0.9))
                     .collect();
-                let z = vec![ZERO; 2 * n];
-                let (mut qf, mut qb, mut zf, mut zb) = (z.clone(), z.clone(), z.clone(), z);
-                lu.solve_load_and_probe(&k, &load, &pf, &pb, &mut qf, &mut qb, &mut zf, &mut zb);
-                let mut solutions = vec![(qf, qb, zf, zb)];
+                let rhs = SplitRhs { load, pf, pb };
+                let mut out = SplitSolution::new(n);
+                lu.solve_load_and_probe(&k, &rhs, &mut out);
+                let mut solutions = vec![out];
                 if let Some(c) = &mut condensed {
                     c.factor(&k).unwrap();
-                    let z = vec![ZERO; 2 * n];
-                    let (mut qf, mut qb, mut zf, mut zb) = (z.clone(), z.clone(), z.clone(), z);
-                    c.solve_load_and_probe(&k, &load, &pf, &pb, &mut qf, &mut qb, &mut zf, &mut zb);
-                    solutions.push((qf, qb, zf, zb));
+                    let mut out = SplitSolution::new(n);
+                    c.solve_load_and_probe(&k, &rhs, &mut out);
+                    solutions.push(out);
                 }
                 // The reference: the plane matrix, assembled independently, densely solved.
                 assemble_plane(&r, w, w, &mut plane).unwrap();
@@ -742,8 +770,11 @@ mod tests {
                 };
                 let dense_lu = dense.lu();
                 let zero = vec![ZERO; 2 * n];
-                for (rf, rb, xf, xb) in solutions.iter().flat_map(|(qf, qb, zf, zb)| {
-                    [(&load[..], &zero[..], qf, qb), (&pf[..], &pb[..], zf, zb)]
+                for (rf, rb, xf, xb) in solutions.iter().flat_map(|o| {
+                    [
+                        (&rhs.load[..], &zero[..], &o.qf, &o.qb),
+                        (&rhs.pf[..], &rhs.pb[..], &o.zf, &o.zb),
+                    ]
                 }) {
                     // K T x' = T r'  <=>  K' x' = r'.
                     let want = dense_lu.solve(&to_plane(rf, rb)).unwrap();
