@@ -16,6 +16,7 @@ pub mod response;
 mod response_split;
 pub(crate) mod root_check;
 mod segment_lu;
+mod small_lu;
 mod split_lu;
 pub mod unbalance;
 

@@ -25,6 +25,7 @@
 // Index loops mirror the block formulas.
 #![allow(clippy::needless_range_loop)]
 
+use super::small_lu;
 use super::split_lu::{SplitPivotError, SplitRhs, SplitSolution};
 use crate::assembly::{RealBlock2, SplitStiffness, WhirlChain};
 use num_complex::Complex64;
@@ -423,19 +424,19 @@ impl SegmentLu {
             a[4 * j + 2][4 * j] += c.gf;
         }
         match m {
-            1 => lu_in_place::<4>(a, &mut self.perm),
-            2 => lu_in_place::<8>(a, &mut self.perm),
-            3 => lu_in_place::<12>(a, &mut self.perm),
-            _ => lu_in_place::<DIM>(a, &mut self.perm),
+            1 => small_lu::factor(a, &mut self.perm, 4, 0.0),
+            2 => small_lu::factor(a, &mut self.perm, 8, 0.0),
+            3 => small_lu::factor(a, &mut self.perm, 12, 0.0),
+            _ => small_lu::factor(a, &mut self.perm, DIM, 0.0),
         }
     }
 
     fn reduced_solve(&self, rhs: &[Complex64; DIM]) -> [Complex64; DIM] {
         match self.at.len() {
-            1 => lu_solve::<4>(&self.red, &self.perm, rhs),
-            2 => lu_solve::<8>(&self.red, &self.perm, rhs),
-            3 => lu_solve::<12>(&self.red, &self.perm, rhs),
-            _ => lu_solve::<DIM>(&self.red, &self.perm, rhs),
+            1 => small_lu::solve(&self.red, &self.perm, rhs, 4),
+            2 => small_lu::solve(&self.red, &self.perm, rhs, 8),
+            3 => small_lu::solve(&self.red, &self.perm, rhs, 12),
+            _ => small_lu::solve(&self.red, &self.perm, rhs, DIM),
         }
     }
 
@@ -469,76 +470,4 @@ impl SegmentLu {
         self.backward.back(segs, &self.at, qb, 1, &xq);
         self.backward.back(segs, &self.at, zb, 1, &xz);
     }
-}
-
-/// Gaussian elimination with partial pivoting of the leading `S x S` part of `a`; the
-/// multipliers overwrite the zeros. A vanishing pivot is an error.
-#[inline(always)]
-fn lu_in_place<const S: usize>(
-    a: &mut [[Complex64; DIM]; DIM],
-    perm: &mut [usize; DIM],
-) -> Result<(), SplitPivotError> {
-    for j in 0..S {
-        perm[j] = j;
-    }
-    for j in 0..S {
-        let mut p = j;
-        let mut best = cabs1(a[j][j]);
-        for r in j + 1..S {
-            let v = cabs1(a[r][j]);
-            if v > best {
-                p = r;
-                best = v;
-            }
-        }
-        if !best.is_finite() || best == 0.0 {
-            return Err(SplitPivotError);
-        }
-        if p != j {
-            a.swap(j, p);
-            perm.swap(j, p);
-        }
-        let inv = Complex64::new(1.0, 0.0) / a[j][j];
-        for r in j + 1..S {
-            let l = a[r][j] * inv;
-            a[r][j] = l;
-            if l != ZERO {
-                for c in j + 1..S {
-                    let u = a[j][c];
-                    a[r][c] -= l * u;
-                }
-            }
-        }
-    }
-    Ok(())
-}
-
-/// `a^-1 rhs` with the factors of [`lu_in_place`].
-#[inline(always)]
-fn lu_solve<const S: usize>(
-    a: &[[Complex64; DIM]; DIM],
-    perm: &[usize; DIM],
-    rhs: &[Complex64; DIM],
-) -> [Complex64; DIM] {
-    let mut s = [ZERO; DIM];
-    for r in 0..S {
-        let mut acc = rhs[perm[r]];
-        for c in 0..r {
-            acc -= a[r][c] * s[c];
-        }
-        s[r] = acc;
-    }
-    for r in (0..S).rev() {
-        let mut acc = s[r];
-        for c in r + 1..S {
-            acc -= a[r][c] * s[c];
-        }
-        s[r] = acc / a[r][r];
-    }
-    s
-}
-
-#[inline]
-fn cabs1(z: Complex64) -> f64 {
-    z.re.abs() + z.im.abs()
 }

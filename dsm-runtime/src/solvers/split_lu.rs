@@ -23,6 +23,7 @@
 // Index loops mirror the block formulas.
 #![allow(clippy::needless_range_loop)]
 
+use super::small_lu;
 use crate::assembly::{Block2, RealBlock2, SplitStiffness, WhirlChain};
 use num_complex::Complex64;
 
@@ -524,58 +525,14 @@ impl SplitLu {
                 a[m + r][l] = self.backward.g[r][l] * cl.gf;
             }
         }
-        // Gaussian elimination with partial pivoting; the multipliers overwrite the zeros.
-        let size = 2 * m;
+        // The multipliers overwrite the zeros.
         let tiny = 2.0 * f64::EPSILON * f64::EPSILON;
-        for j in 0..size {
-            self.perm[j] = j;
-        }
-        for j in 0..size {
-            let mut p = j;
-            for r in j + 1..size {
-                if cabs1(a[r][j]) > cabs1(a[p][j]) {
-                    p = r;
-                }
-            }
-            let best = cabs1(a[p][j]);
-            if !best.is_finite() || best <= tiny {
-                return Err(SplitPivotError);
-            }
-            a.swap(j, p);
-            self.perm.swap(j, p);
-            let inv = Complex64::new(1.0, 0.0) / a[j][j];
-            for r in j + 1..size {
-                let l = a[r][j] * inv;
-                a[r][j] = l;
-                for c in j + 1..size {
-                    let u = a[j][c];
-                    a[r][c] -= l * u;
-                }
-            }
-        }
-        Ok(())
+        small_lu::factor(a, &mut self.perm, 2 * m, tiny)
     }
 
     /// `s = M^-1 rhs` with the capacitance LU (`2m` entries used).
     fn capacitance_solve(&self, m: usize, rhs: &[Complex64; CAP]) -> [Complex64; CAP] {
-        let size = 2 * m;
-        let a = &self.cap;
-        let mut s = [ZERO; CAP];
-        for r in 0..size {
-            let mut acc = rhs[self.perm[r]];
-            for c in 0..r {
-                acc -= a[r][c] * s[c];
-            }
-            s[r] = acc;
-        }
-        for r in (0..size).rev() {
-            let mut acc = s[r];
-            for c in r + 1..size {
-                acc -= a[r][c] * s[c];
-            }
-            s[r] = acc / a[r][r];
-        }
-        s
+        small_lu::solve(&self.cap, &self.perm, rhs, 2 * m)
     }
 
     /// With the last factorisation of `k`, solves `K' (qf, qb) = (load, 0)` (the unbalance

@@ -1,0 +1,123 @@
+//! LU with partial pivoting of the leading `size x size` part of a fixed-capacity dense complex
+//! matrix, factorised once and applied to several right-hand sides: the small systems the
+//! response's split solvers end with (the bearing nodes' condensed system, the capacitance
+//! system). `#[inline(always)]`, so a call with a constant `size` compiles to fixed loops.
+
+// Index loops mirror the elimination formulas.
+#![allow(clippy::needless_range_loop)]
+
+use super::split_lu::SplitPivotError;
+use num_complex::Complex64;
+
+const ZERO: Complex64 = Complex64::new(0.0, 0.0);
+
+#[inline]
+fn cabs1(z: Complex64) -> f64 {
+    z.re.abs() + z.im.abs()
+}
+
+/// Factorises the leading `size x size` part of `a` in place (unit lower multipliers below the
+/// diagonal, rows exchanged as recorded in `perm`); a pivot whose `|re| + |im|` is at most
+/// `tiny` or not finite is an error.
+#[inline(always)]
+pub(crate) fn factor<const N: usize>(
+    a: &mut [[Complex64; N]; N],
+    perm: &mut [usize; N],
+    size: usize,
+    tiny: f64,
+) -> Result<(), SplitPivotError> {
+    for j in 0..size {
+        perm[j] = j;
+    }
+    for j in 0..size {
+        let mut p = j;
+        let mut best = cabs1(a[j][j]);
+        for r in j + 1..size {
+            let v = cabs1(a[r][j]);
+            if v > best {
+                p = r;
+                best = v;
+            }
+        }
+        if !best.is_finite() || best <= tiny {
+            return Err(SplitPivotError);
+        }
+        if p != j {
+            a.swap(j, p);
+            perm.swap(j, p);
+        }
+        let inv = Complex64::new(1.0, 0.0) / a[j][j];
+        for r in j + 1..size {
+            let l = a[r][j] * inv;
+            a[r][j] = l;
+            if l != ZERO {
+                for c in j + 1..size {
+                    let u = a[j][c];
+                    a[r][c] -= l * u;
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// `a^-1 rhs` (first `size` entries) with the factors of [`factor`].
+#[inline(always)]
+pub(crate) fn solve<const N: usize>(
+    a: &[[Complex64; N]; N],
+    perm: &[usize; N],
+    rhs: &[Complex64; N],
+    size: usize,
+) -> [Complex64; N] {
+    let mut s = [ZERO; N];
+    for r in 0..size {
+        let mut acc = rhs[perm[r]];
+        for c in 0..r {
+            acc -= a[r][c] * s[c];
+        }
+        s[r] = acc;
+    }
+    for r in (0..size).rev() {
+        let mut acc = s[r];
+        for c in r + 1..size {
+            acc -= a[r][c] * s[c];
+        }
+        s[r] = acc / a[r][r];
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn solves_the_leading_part_with_a_row_exchange() {
+        let c = |r: f64, i: f64| Complex64::new(r, i);
+        // Capacity 4, used 3; the unused row and column hold garbage that must not matter.
+        let mut a = [[c(9.0, 9.0); 4]; 4];
+        let m = [
+            [c(0.0, 0.0), c(2.0, 1.0), c(1.0, 0.0)],
+            [c(1.0, -1.0), c(0.0, 0.0), c(3.0, 0.0)],
+            [c(2.0, 0.0), c(1.0, 0.0), c(0.0, 2.0)],
+        ];
+        for i in 0..3 {
+            a[i][..3].copy_from_slice(&m[i]);
+        }
+        let x = [c(1.0, 2.0), c(-0.5, 0.0), c(0.25, -1.0)];
+        let mut b = [c(7.0, 7.0); 4];
+        for i in 0..3 {
+            b[i] = (0..3).map(|j| m[i][j] * x[j]).sum();
+        }
+        let mut perm = [0; 4];
+        factor(&mut a, &mut perm, 3, 0.0).unwrap();
+        let y = solve(&a, &perm, &b, 3);
+        for k in 0..3 {
+            assert!((y[k] - x[k]).norm() < 1e-14, "{k}: {} vs {}", y[k], x[k]);
+        }
+        let mut singular = [[c(1.0, 0.0), c(2.0, 0.0)], [c(2.0, 0.0), c(4.0, 0.0)]];
+        assert!(factor(&mut singular, &mut [0; 2], 2, 0.0).is_err());
+        let mut small = [[c(1e-40, 0.0)]];
+        assert!(factor(&mut small, &mut [0; 1], 1, 1e-30).is_err());
+    }
+}
