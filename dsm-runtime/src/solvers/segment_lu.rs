@@ -448,9 +448,8 @@ impl SegmentLu {
         rhs: &SplitRhs,
         out: &mut SplitSolution,
     ) {
-        let (load, pf, pb) = (&rhs.load[..], &rhs.pf[..], &rhs.pb[..]);
-        let SplitSolution { qf, qb, zf, zb } = out;
-        let (qf, qb, zf, zb) = (&mut qf[..], &mut qb[..], &mut zf[..], &mut zb[..]);
+        let (load, pf, pb) = rhs.parts();
+        let (qf, qb, zf, zb) = out.parts_mut();
         let (mut rq, mut rz) = ([ZERO; DIM], [ZERO; DIM]);
         for (j, &node) in self.at.iter().enumerate() {
             for d in 0..2 {

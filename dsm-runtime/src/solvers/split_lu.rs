@@ -462,7 +462,27 @@ pub(crate) struct SplitSolution {
     pub(crate) zb: Vec<Complex64>,
 }
 
+impl SplitRhs {
+    /// `(load, pf, pb)`.
+    pub(crate) fn parts(&self) -> (&[Complex64], &[Complex64], &[Complex64]) {
+        (&self.load, &self.pf, &self.pb)
+    }
+}
+
+/// The four solution vectors, borrowed apart.
+type Parts<'a> = (
+    &'a mut [Complex64],
+    &'a mut [Complex64],
+    &'a mut [Complex64],
+    &'a mut [Complex64],
+);
+
 impl SplitSolution {
+    /// `(qf, qb, zf, zb)`.
+    pub(crate) fn parts_mut(&mut self) -> Parts<'_> {
+        (&mut self.qf, &mut self.qb, &mut self.zf, &mut self.zb)
+    }
+
     /// Zeros for `nodes` nodes.
     pub(crate) fn new(nodes: usize) -> Self {
         let z = vec![ZERO; 2 * nodes];
@@ -545,9 +565,8 @@ impl SplitLu {
         rhs: &SplitRhs,
         out: &mut SplitSolution,
     ) {
-        let (load, pf, pb) = (&rhs.load[..], &rhs.pf[..], &rhs.pb[..]);
-        let SplitSolution { qf, qb, zf, zb } = out;
-        let (qf, qb, zf, zb) = (&mut qf[..], &mut qb[..], &mut zf[..], &mut zb[..]);
+        let (load, pf, pb) = rhs.parts();
+        let (qf, qb, zf, zb) = out.parts_mut();
         let df = self
             .forward
             .forward(&k.forward, [load, pf], [&mut *qf, &mut *zf]);
