@@ -3,7 +3,7 @@
 
 use super::band_lu::{BandLu, LuError};
 use super::block_lu::BlockLu;
-use super::response_split::{ForwardPath, SplitPath};
+use super::response_split::{Accepted, ForwardPath, SplitPath};
 use super::unbalance::{unbalance_loads_complex, unbalance_loads_plane};
 use crate::assembly::{
     assemble_complex_cached, assemble_complex_from_evaluated, assemble_plane_cached,
@@ -247,6 +247,17 @@ impl<const N: usize> Workspace<N> {
             });
         }
         Ok((residual, backward_error))
+    }
+
+    /// [`Self::check`] of a solve the first path accepted.
+    fn check_accepted(
+        &self,
+        speed: f64,
+        f_inf: f64,
+        a: &Accepted,
+    ) -> Result<(f64, f64), ResponseError> {
+        let solved = (a.residual, a.backward_error);
+        self.check(speed, a.k_norm, f_inf, a.q_inf, a.z_inf, solved)
     }
 
     /// The solve itself (`f != 0`; `k_norm`, `f_inf` the `|re| + |im|` infinity norms of `K`
@@ -505,25 +516,14 @@ impl<'r> Sweeper<'r> {
                         &mut w.q,
                         &mut w.z,
                     ) {
-                        let res = w.check(
-                            speed,
-                            a.k_norm,
-                            f_inf,
-                            a.q_inf,
-                            a.z_inf,
-                            (a.residual, a.backward_error),
-                        )?;
-                        for (n, out) in self.response.nodes.iter_mut().enumerate() {
-                            *out = NodeResponse::from_complex(n, w.q[2 * n], w.q[2 * n + 1]);
-                        }
+                        let res = w.check_accepted(speed, f_inf, &a)?;
+                        complex_nodes(&w.q, &mut self.response.nodes);
                         return Ok(self.finish(speed, res));
                     }
                     assemble_complex_from_evaluated(rotor, speed, speed, &self.elements, &mut w.k);
                 }
                 let res = w.solve(speed, fnorm)?;
-                for (n, out) in self.response.nodes.iter_mut().enumerate() {
-                    *out = NodeResponse::from_complex(n, w.q[2 * n], w.q[2 * n + 1]);
-                }
+                complex_nodes(&w.q, &mut self.response.nodes);
                 res
             }
             Engine::Complex(w, None) => {
@@ -534,9 +534,7 @@ impl<'r> Sweeper<'r> {
                         .map_err(assembly)?;
                 }
                 let res = w.solve(speed, fnorm)?;
-                for (n, out) in self.response.nodes.iter_mut().enumerate() {
-                    *out = NodeResponse::from_complex(n, w.q[2 * n], w.q[2 * n + 1]);
-                }
+                complex_nodes(&w.q, &mut self.response.nodes);
                 res
             }
             Engine::Plane(w, Some(split)) => {
@@ -554,14 +552,7 @@ impl<'r> Sweeper<'r> {
                         f_inf,
                         &mut self.response.nodes,
                     ) {
-                        let res = w.check(
-                            speed,
-                            a.k_norm,
-                            f_inf,
-                            a.q_inf,
-                            a.z_inf,
-                            (a.residual, a.backward_error),
-                        )?;
+                        let res = w.check_accepted(speed, f_inf, &a)?;
                         return Ok(self.finish(speed, res));
                     }
                     assemble_plane_from_evaluated(rotor, speed, speed, &self.elements, &mut w.k);
@@ -569,10 +560,7 @@ impl<'r> Sweeper<'r> {
                 // The plane form as before (block LU, banded LU), with its own load vector.
                 unbalance_loads_plane(rotor, speed, &mut w.f);
                 let res = w.solve(speed, norm(&w.f))?;
-                for (n, out) in self.response.nodes.iter_mut().enumerate() {
-                    let q = &w.q[4 * n..4 * n + 4];
-                    *out = NodeResponse::from_plane(n, q[0], q[1], q[2], q[3]);
-                }
+                plane_nodes(&w.q, &mut self.response.nodes);
                 res
             }
             Engine::Plane(w, None) => {
@@ -583,10 +571,7 @@ impl<'r> Sweeper<'r> {
                         .map_err(assembly)?;
                 }
                 let res = w.solve(speed, fnorm)?;
-                for (n, out) in self.response.nodes.iter_mut().enumerate() {
-                    let q = &w.q[4 * n..4 * n + 4];
-                    *out = NodeResponse::from_plane(n, q[0], q[1], q[2], q[3]);
-                }
+                plane_nodes(&w.q, &mut self.response.nodes);
                 res
             }
         };
@@ -627,6 +612,20 @@ impl<'r> Sweeper<'r> {
                 }
             }
         }
+    }
+}
+
+/// Node results from the complex-form solution `q` (`(Z, Psi)` a node).
+fn complex_nodes(q: &[Complex64], nodes: &mut [NodeResponse]) {
+    for (n, out) in nodes.iter_mut().enumerate() {
+        *out = NodeResponse::from_complex(n, q[2 * n], q[2 * n + 1]);
+    }
+}
+
+/// Node results from the plane-form solution `q` (`(X, a, Y, b)` a node).
+fn plane_nodes(q: &[Complex64], nodes: &mut [NodeResponse]) {
+    for (n, (out, q)) in nodes.iter_mut().zip(q.chunks_exact(4)).enumerate() {
+        *out = NodeResponse::from_plane(n, q[0], q[1], q[2], q[3]);
     }
 }
 

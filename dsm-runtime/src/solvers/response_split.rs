@@ -144,22 +144,6 @@ impl SplitPath {
         f_inf: f64,
         nodes: &mut [NodeResponse],
     ) -> Option<Accepted> {
-        let accepted = self.solve_and_check(rotor, speed, cache, f_norm, f_inf, nodes);
-        if accepted.is_none() {
-            self.misses += 1;
-        }
-        accepted
-    }
-
-    fn solve_and_check(
-        &mut self,
-        rotor: &Rotor,
-        speed: f64,
-        cache: &ElementCache,
-        f_norm: f64,
-        f_inf: f64,
-        nodes: &mut [NodeResponse],
-    ) -> Option<Accepted> {
         self.k.assemble(rotor, speed, speed, cache);
         if let Some(c) = &mut self.condensed {
             if c.factor(&self.k).is_ok() {
@@ -170,10 +154,15 @@ impl SplitPath {
             }
             self.condensed_misses += 1;
         }
-        self.lu.factor(&self.k).ok()?;
-        self.lu
-            .solve_load_and_probe(&self.k, &self.rhs, &mut self.sol);
-        self.accept(f_norm, f_inf, nodes, FAST_PATH_BACKWARD_ERROR)
+        let accepted = match self.lu.factor(&self.k) {
+            Ok(()) => {
+                self.lu
+                    .solve_load_and_probe(&self.k, &self.rhs, &mut self.sol);
+                self.accept(f_norm, f_inf, nodes, FAST_PATH_BACKWARD_ERROR)
+            }
+            Err(_) => None,
+        };
+        count_miss(&mut self.misses, accepted)
     }
 
     /// The check of the solution in `qf`, `qb` (and the probe's in `zf`, `zb`), writing
@@ -416,27 +405,10 @@ impl ForwardPath {
         q: &mut [Complex64],
         z: &mut [Complex64],
     ) -> Option<Accepted> {
-        let accepted = self.solve_and_check(rotor, speed, cache, f_norm, f_inf, probe, q, z);
-        if accepted.is_none() {
-            self.misses += 1;
-        }
-        accepted
-    }
-
-    #[allow(clippy::too_many_arguments)]
-    fn solve_and_check(
-        &mut self,
-        rotor: &Rotor,
-        speed: f64,
-        cache: &ElementCache,
-        f_norm: f64,
-        f_inf: f64,
-        probe: &[Complex64],
-        q: &mut [Complex64],
-        z: &mut [Complex64],
-    ) -> Option<Accepted> {
         self.k.assemble_forward(rotor, speed, speed, cache);
-        self.lu.factor(&self.k.forward).ok()?;
+        if self.lu.factor(&self.k.forward).is_err() {
+            return count_miss(&mut self.misses, None);
+        }
         q.copy_from_slice(&self.load);
         z.copy_from_slice(probe);
         self.lu.solve2(&self.k.forward, q, z);
@@ -444,13 +416,23 @@ impl ForwardPath {
         let (q_inf, _) = max_and_sum(q);
         let z_norms = max_and_sum(z);
         let r_norms = max_and_sum(&self.r);
-        accept(k_norm, q_inf, z_norms, r_norms, f_inf, f_norm, &self.r)
+        let accepted = accept(k_norm, q_inf, z_norms, r_norms, f_inf, f_norm, &self.r);
+        count_miss(&mut self.misses, accepted)
     }
 }
 
-/// The fast path's acceptance, shared by both chains' solves: `(max, sum)` of the `|re| + |im|`
-/// moduli of the probe solution and of the residual `r`; accepted when the normwise backward
-/// error `||r|| / (||K|| ||q|| + ||f||)` (infinity norms) is at rounding level.
+/// Counts a point the first path did not accept, and hands the result on.
+fn count_miss(misses: &mut usize, accepted: Option<Accepted>) -> Option<Accepted> {
+    if accepted.is_none() {
+        *misses += 1;
+    }
+    accepted
+}
+
+/// The forward chain's acceptance (the split path has its own check pass): `(max, sum)` of
+/// the `|re| + |im|` moduli of the probe solution and of the residual `r`; accepted when the
+/// normwise backward error `||r|| / (||K|| ||q|| + ||f||)` (infinity norms) is at rounding
+/// level.
 fn accept(
     k_norm: f64,
     q_inf: f64,
