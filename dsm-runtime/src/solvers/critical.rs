@@ -620,22 +620,13 @@ fn close_bracket(
     if a <= floor_speed {
         return None;
     }
-    let ea = c.evaluate(a).ok()?;
-    let (mut lo, mut hi) = match ea.count? {
-        n if n + 1 == k => (Some((a, ea)), None),
-        n if n == k => (None, Some((a, ea))),
-        _ => return None,
-    };
+    let (mut lo, mut hi) = (None, None);
+    place_end(c, k, a, &mut lo, &mut hi)?;
     if lo.is_some() {
-        let eb = c.evaluate(b).ok()?;
-        match eb.count? {
-            n if n == k => hi = Some((b, eb)),
-            n if n + 1 == k => lo = Some((b, eb)),
-            _ => return None,
-        }
+        place_end(c, k, b, &mut lo, &mut hi)?;
     }
     for _ in 0..STEPS {
-        match (lo, hi) {
+        let q = match (lo, hi) {
             (Some(l), Some(h)) => return (l.0 < h.0).then_some((l, h)),
             (None, Some(_)) => {
                 step *= CLOSE_WIDENING;
@@ -643,27 +634,36 @@ fn close_bracket(
                 if q <= floor_speed {
                     return floor.and_then(|f| hi.map(|h| (f, h)));
                 }
-                let e = c.evaluate(q).ok()?;
-                match e.count? {
-                    n if n + 1 == k => lo = Some((q, e)),
-                    n if n == k => hi = Some((q, e)),
-                    _ => return None,
-                }
+                q
             }
             (Some(_), None) => {
                 step *= CLOSE_WIDENING;
-                let q = g.speed + step;
-                let e = c.evaluate(q).ok()?;
-                match e.count? {
-                    n if n + 1 == k => lo = Some((q, e)),
-                    n if n == k => hi = Some((q, e)),
-                    _ => return None,
-                }
+                g.speed + step
             }
             (None, None) => return None,
-        }
+        };
+        place_end(c, k, q, &mut lo, &mut hi)?;
     }
     None
+}
+
+/// Evaluates `q` as an end of a count bracket of root `k`: `lo` when `J(q) = k - 1`, `hi`
+/// when `J(q) = k`. `None` when the evaluation fails, the count is undefined, or it is off by
+/// more than one root (the prediction is poor).
+fn place_end(
+    c: &mut Counter,
+    k: usize,
+    q: f64,
+    lo: &mut Option<(f64, Evaluation)>,
+    hi: &mut Option<(f64, Evaluation)>,
+) -> Option<()> {
+    let e = c.evaluate(q).ok()?;
+    match e.count? {
+        n if n + 1 == k => *lo = Some((q, e)),
+        n if n == k => *hi = Some((q, e)),
+        _ => return None,
+    }
+    Some(())
 }
 
 /// The largest relative spread of a prediction for which [`prediction_pair`] is tried (the
@@ -797,13 +797,7 @@ fn bracket_near(
     };
     let (mut lo, mut hi) = (None, None);
     for _ in 0..STEPS {
-        let e = c.evaluate(q).ok()?;
-        // A count off by more than one root: the prediction is poor.
-        match e.count? {
-            n if n + 1 == k => lo = Some((q, e)),
-            n if n == k => hi = Some((q, e)),
-            _ => return None,
-        }
+        place_end(c, k, q, &mut lo, &mut hi)?;
         q = match (lo, hi) {
             (Some(a), Some(b)) => return (a.0 < b.0).then_some((a, b)),
             (None, Some(_)) => {
