@@ -109,6 +109,29 @@ fn stiffness_from_transfer(t: [[f64; 4]; 4]) {
     ];
 }
 
+/// The same stiffness from the top half `[A, B]` of the transfer matrix only, by the symmetries
+/// of a uniform element (exact algebra): reciprocity `K = K^T` and end-for-end mirror symmetry
+/// `K = P K P`, `P: (Z0, Psi0, Z1, Psi1) -> (Z1, -Psi1, Z0, -Psi0)`; six distinct entries, no
+/// `C - D B^-1 A`. Used for the theories with shear only: the shear-rigid theories keep the
+/// full form, whose rounding the Rayleigh response of the stepped Nelson-McVaugh rotor needs
+/// (BENCHMARKS.md sections w10-kern and w11-kern).
+fn stiffness_from_transfer_symmetric(t: [[f64; 4]; 4]) {
+    let det_b = t[0][2] * t[1][3] - t[0][3] * t[1][2];
+    let b00 = t[1][3] / det_b;
+    let b01 = -t[0][3] / det_b;
+    let b10 = -t[1][2] / det_b;
+    let b11 = t[0][2] / det_b;
+    let k00 = b00 * t[0][0] + b01 * t[1][0];
+    let k01 = b00 * t[0][1] + b01 * t[1][1];
+    let k11 = b10 * t[0][1] + b11 * t[1][1];
+    let k = [
+        [k00, k01, -b00, -b01],
+        [k01, k11, b01, -b11],
+        [-b00, b01, k00, -k01],
+        [-b01, -b11, -k01, k11],
+    ];
+}
+
 /// Eq. 31: the 8x8 real-plane element, DOFs (X0, a0, X1, a1, Y0, b0, Y1, b1), from the forward
 /// matrix kf = K(lambda) and the backward matrix kb = K(-lambda):
 /// K11 = K22 = (Kf + Kb)/2, K12 = -K21 = (i/2)(Kf - Kb).

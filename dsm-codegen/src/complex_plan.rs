@@ -305,8 +305,9 @@ pub(crate) fn build_theory_complex(
         let (k, delta, named) = crate::plan::factored(g, k, delta, named);
         // Same rebuild as the forms above (hash-consed, so the shared nodes are the same).
         let exponent = crate::passes::factor::factor(g, exponent, &mut HashMap::new());
-        let what = match rg {
-            ComplexRegime::Transfer => "small arguments, `|V| + sqrt|V^2 + W| <= SERIES_RADIUS`: transfer matrix with generated series (formula sets `transfer`, `stiffness_from_transfer`)",
+        let transfer_what = format!("small arguments, `|V| + sqrt|V^2 + W| <= SERIES_RADIUS`: transfer matrix with generated series (formula sets `transfer`, `{}`)", crate::plan::stiffness_set(t));
+        let what: &str = match rg {
+            ComplexRegime::Transfer => &transfer_what,
             ComplexRegime::Closed => "elsewhere: Eq. 14 and 17 (formula sets `forward_element`, `layout`) in entire-function form, scaled by `exp(-mu1)` and `exp(-nu2)` (`nu2 = sqrt(tau2) = i mu2`, principal roots)",
         };
         let cspec = spec(&COMPLEX_FIELDS, &[]);

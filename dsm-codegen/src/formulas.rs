@@ -396,6 +396,7 @@ mod tests {
             "layout",
             "transfer",
             "stiffness_from_transfer",
+            "stiffness_from_transfer_symmetric",
             "anisotropic",
         ] {
             assert!(src.set(name).is_ok(), "{name}");

@@ -292,8 +292,9 @@ fn build_theory(
             }
         };
         let (k, delta, named) = factored(g, k, delta, named);
-        let what = match rg {
-            Regime::Transfer => "small arguments, `|V| + sqrt|V^2 + W| <= SERIES_RADIUS`: transfer matrix with generated series (formula sets `transfer`, `stiffness_from_transfer`)",
+        let transfer_what = format!("small arguments, `|V| + sqrt|V^2 + W| <= SERIES_RADIUS`: transfer matrix with generated series (formula sets `transfer`, `{}`)", stiffness_set(t));
+        let what: &str = match rg {
+            Regime::Transfer => &transfer_what,
             Regime::Hyperbolic => "`W >= 0`: Eq. 14 and 17 (formula sets `forward_element`, `layout`) in entire-function form, scaled by `exp(-mu1)`",
             Regime::Trigonometric => "`W < 0` (above the shear cut-off): Eq. 17 in entire-function form with `tau1 < 0` (equal to the formula set `forward_element_w_negative`)",
         };
@@ -711,6 +712,18 @@ fn transfer_regime_from_symbols(
     Ok((k, delta, vec![]))
 }
 
+/// The formula set that turns the transfer matrix into the stiffness matrix: the symmetric
+/// form (top half of T only, about a third fewer operations) where the element has shear; the
+/// shear-rigid theories keep the full form and its rounding (with the symmetric one the
+/// stepped-rotor Rayleigh response of `tests/paper_response.rs` moves by ~3e-9, bar 1e-9).
+pub(crate) fn stiffness_set(t: Theory) -> &'static str {
+    if t.has_shear() {
+        "stiffness_from_transfer_symmetric"
+    } else {
+        "stiffness_from_transfer"
+    }
+}
+
 /// The stiffness matrix and the normalised clamped determinant from the transfer matrix
 /// with the series coefficients `[ch0, ch1, sh0, sh1]`.
 fn transfer_from_series(
@@ -728,7 +741,10 @@ fn transfer_from_series(
     let tm = matrix(&out, "t")?;
     let esub = theory::element_substitutions(g, t);
     let tm = map_matrix(&tm, |x| Ok(g.substitute(x, &esub)))?;
-    let st = src.set("stiffness_from_transfer")?;
+    // The symmetric form (top half of T only, about a third fewer operations) where the
+    // element has shear; the shear-rigid theories keep the full form and its rounding (the
+    // stepped-rotor Rayleigh response moves by ~3e-9 with the symmetric one, bar 1e-9).
+    let st = src.set(stiffness_set(t))?;
     let so = st.evaluate(
         g,
         &[("t".to_string(), Value::Matrix(tm))].into_iter().collect(),
@@ -989,6 +1005,7 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
         "({}), each with the same proven bound (tail < twice its first term,\n`transfer_series_<theory>`); ",
         steps.join(", ")
     ));
+    header.push_str("the transfer stiffness of the theories with shear from the top half of the transfer matrix\n(symmetry and mirror symmetry, `stiffness_from_transfer_symmetric`; the shear-rigid theories keep\n`C - D B^-1 A`, whose rounding the stepped-rotor Rayleigh response needs); ");
     header.push_str("common factors out of sums (passes/factor.rs, exact algebra);\n");
     header.push_str("common-subexpression elimination by hash-consing; one reciprocal per divided input (`inv_l`,\n");
     header.push_str(
