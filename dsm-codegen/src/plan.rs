@@ -17,6 +17,7 @@ use crate::formulas::{FormulaError, FormulaSource, Value, SOURCE_PATH};
 use crate::ir::{Func, Graph, Id};
 use crate::passes::entire::{self, Roots};
 use crate::passes::factor;
+use crate::passes::prologue::{Prologue, SECTION_SYMBOLS};
 use crate::passes::scaling;
 use crate::passes::series::{self, Entire};
 use crate::passes::theory::{self, Theory};
@@ -200,6 +201,59 @@ pub(crate) struct Built {
     pub(crate) dispatch: Vec<TokenStream>,
 }
 
+/// The prepared (element-constant prologue) form of a kernel: the same outputs rewritten by
+/// `pro`, reading the section constants and the prologue slots from `e: &ElementPrologue`; its
+/// inputs are completed by [`finish_prepared`] once the theory's prologue is complete.
+fn prepared(g: &mut Graph, pro: &mut Prologue, k: &Kernel, params: TokenStream) -> Kernel {
+    let rw = |g: &mut Graph, pro: &mut Prologue, id: Id| pro.rewrite(g, id);
+    let output = match &k.output {
+        Output::Scalar(id) => Output::Scalar(rw(g, pro, *id)),
+        Output::Matrix(m) => Output::Matrix(
+            m.iter()
+                .map(|row| row.iter().map(|&x| rw(g, pro, x)).collect())
+                .collect(),
+        ),
+        Output::Struct(n, fs) => Output::Struct(
+            n.clone(),
+            fs.iter()
+                .map(|(f, x)| (f.clone(), rw(g, pro, *x)))
+                .collect(),
+        ),
+        Output::Array(v) => Output::Array(v.iter().map(|&x| rw(g, pro, x)).collect()),
+    };
+    let named = k
+        .named
+        .iter()
+        .map(|(n, x)| (n.clone(), rw(g, pro, *x)))
+        .collect();
+    let inputs = k
+        .inputs
+        .iter()
+        .filter(|(n, _)| !(n == "c" || SECTION_SYMBOLS.contains(&n.as_str())))
+        .cloned()
+        .collect();
+    let mut doc = k.doc.clone();
+    doc.push(" Prepared form: the element constants read from `e = prologue_<theory>(s)`.".into());
+    Kernel {
+        name: format!("{}_prepared", k.name),
+        doc,
+        params,
+        ret: k.ret.clone(),
+        inputs,
+        named,
+        output,
+        complex: None,
+        prelude: TokenStream::new(),
+    }
+}
+
+/// Adds the prologue reads to the prepared kernels of a theory (all its slots are known now).
+fn finish_prepared(pro: &Prologue, kernels: &mut [Kernel]) {
+    for k in kernels.iter_mut().filter(|k| k.name.ends_with("_prepared")) {
+        k.inputs.extend(pro.reads());
+    }
+}
+
 fn build_theory(
     g: &mut Graph,
     src: &FormulaSource,
@@ -209,6 +263,10 @@ fn build_theory(
     let th = t.ident();
     let mut kernels = Vec::new();
     let mut dispatch = Vec::new();
+
+    // The element-constant prologue (composite constants only where rounding may move).
+    let mut pro = Prologue::new(g, t.has_shear());
+    let mut prepared_kernels = Vec::new();
 
     // Invariants, per whirl.
     let inv = src.set("invariants")?;
@@ -246,7 +304,7 @@ fn build_theory(
             Whirl::SynchronousBackward => "synchronous backward whirl `lambda = -omega` [rad/s]",
             Whirl::General => "whirl `lambda` [rad/s] at spin `omega` [rad/s]",
         };
-        kernels.push(Kernel {
+        let kernel = Kernel {
             name: format!("invariants_{th}_{}", w.ident()),
             doc: vec![format!(
                 " Eq. 6 and 10 (formula set `invariants`), {} theory, {whirl_doc}.",
@@ -259,7 +317,18 @@ fn build_theory(
             output: Output::Struct("Invariants".into(), fields),
             complex: None,
             prelude: TokenStream::new(),
-        });
+        };
+        if w == Whirl::General {
+            let mut k = prepared(
+                g,
+                &mut pro,
+                &kernel,
+                quote!(e: &ElementPrologue, lambda: f64, omega: f64),
+            );
+            k.name = format!("invariants_{th}_prepared");
+            prepared_kernels.push(k);
+        }
+        kernels.push(kernel);
     }
 
     // Element kernels, per regime.
@@ -316,6 +385,14 @@ fn build_theory(
                 complex: None,
                 prelude: TokenStream::new(),
             });
+            let last = kernels.len() - 1;
+            let pk = prepared(
+                g,
+                &mut pro,
+                &kernels[last],
+                quote!(e: &ElementPrologue, p: &Invariants, series: &[f64; 4]),
+            );
+            prepared_kernels.push(pk);
             let (name, with, series) = (
                 ident(&format!("k4_{th}_transfer")),
                 ident(&with),
@@ -345,6 +422,14 @@ fn build_theory(
                 complex: None,
                 prelude: TokenStream::new(),
             });
+            let last = kernels.len() - 1;
+            let pk = prepared(
+                g,
+                &mut pro,
+                &kernels[last],
+                quote!(e: &ElementPrologue, p: &Invariants),
+            );
+            prepared_kernels.push(pk);
         }
         let scaled = if rg == Regime::Hyperbolic {
             ", times `exp(-mu1)`"
@@ -366,6 +451,73 @@ fn build_theory(
             prelude,
         });
     }
+
+    // The prologue kernel and the prepared kernels (its length is padded to the longest
+    // theory's by `generate`).
+    finish_prepared(&pro, &mut prepared_kernels);
+    let mut section_reads: Vec<(String, TokenStream)> = SECTION_SYMBOLS
+        .iter()
+        .map(|n| {
+            let i = ident(n);
+            (n.to_string(), quote!(s.#i))
+        })
+        .collect();
+    section_reads.push(("c".to_string(), quote!(s.shear_c)));
+    kernels.push(Kernel {
+        name: format!("prologue_{th}"),
+        doc: vec![format!(" The element constants of the {th} prepared kernels (slots 0..5 the section constants `l, ej, rho_a, rho_j, shear_c`), computed once per element (`passes/prologue.rs`).")],
+        params: quote!(s: &SectionConstants),
+        ret: quote!(ElementPrologue),
+        inputs: section_reads,
+        named: vec![],
+        output: Output::Array(pro.constants().to_vec()),
+        complex: None,
+        prelude: TokenStream::new(),
+    });
+    kernels.extend(prepared_kernels);
+    let prep_arms = [Regime::Transfer, Regime::Hyperbolic, Regime::Trigonometric].map(|rg| {
+        let v = rg.variant();
+        if rg == Regime::Transfer {
+            let f = ident(&format!("k4_{th}_transfer_with_prepared"));
+            let series = ident(&format!("transfer_series_{th}"));
+            quote!(#v => #f(e, p, &#series(p)))
+        } else {
+            let target = if regimes.contains(&rg) {
+                rg
+            } else {
+                Regime::Hyperbolic
+            };
+            let f = ident(&format!("k4_{th}_{}_prepared", target.ident()));
+            quote!(#v => #f(e, p))
+        }
+    });
+    let k4_prep = ident(&format!("k4_{th}_prepared"));
+    let pair_prep = ident(&format!("k4_{th}_pair_prepared"));
+    let inv_prep = ident(&format!("invariants_{th}_prepared"));
+    let with_prep = ident(&format!("k4_{th}_transfer_with_prepared"));
+    let series_fn = ident(&format!("transfer_series_{th}"));
+    let doc_kp = format!(" Forward 4x4 matrix of the {th} theory at the invariants `p` of the element with prologue `e` (`prologue_{th}`): dispatches on [`regime`].");
+    let doc_pp = format!(" The forward and backward 4x4 matrices `(Kf(lambda, omega), Kf(-lambda, omega))` of the {th} element with prologue `e` (`prologue_{th}`), whirl `lambda` and spin `omega` [rad/s]: where both are in the transfer regime, both series first and then both matrices in one straight-line block.");
+    dispatch.push(quote! {
+        #[doc = #doc_kp]
+        #[inline(always)]
+        pub fn #k4_prep(e: &ElementPrologue, p: &Invariants) -> [[f64; 4]; 4] {
+            match regime(p) { #(#prep_arms),* }
+        }
+        #[doc = #doc_pp]
+        #[inline(always)]
+        pub fn #pair_prep(e: &ElementPrologue, lambda: f64, omega: f64) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+            let pf = #inv_prep(e, lambda, omega);
+            let pb = #inv_prep(e, -lambda, omega);
+            if regime(&pf) == Regime::Transfer && regime(&pb) == Regime::Transfer {
+                let sf = #series_fn(&pf);
+                let sb = #series_fn(&pb);
+                (#with_prep(e, &pf, &sf), #with_prep(e, &pb, &sb))
+            } else {
+                (#k4_prep(e, &pf), #k4_prep(e, &pb))
+            }
+        }
+    });
 
     // Dispatch on the regime, outside the kernels.
     let arms = |prefix: &str| {
@@ -453,6 +605,35 @@ fn build_theory(
             w.ident().replace('_', " ")
         );
         let d8 = format!(" Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, {th} theory, {}: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.", w.ident().replace('_', " "));
+        if w == Whirl::General {
+            // The 8x8 through the prologue: bit for bit what the element cache computes. The
+            // single 4x4 keeps the unprepared arithmetic (the complex-form response, which
+            // uses it, sits near its backward-error test bar at one point; BENCHMARKS.md
+            // w11-kern); its prepared twin is `k4_<theory>_general_prepared`.
+            let pro_fn = ident(&format!("prologue_{th}"));
+            let name4p = ident(&format!("k4_{th}_general_prepared"));
+            let d4p = format!(" Forward 4x4 matrix `Kf`, {th} theory, general, of the element with prologue `e` (`prologue_{th}`): bit for bit the first matrix of `k4_{th}_pair_prepared`.");
+            dispatch.push(quote! {
+                // `inline`, not `always`: see the determinant dispatch above.
+                #[doc = #d4]
+                #[inline]
+                pub fn #name4(#params) -> [[f64; 4]; 4] {
+                    #k4(&#fwd)
+                }
+                #[doc = #d4p]
+                #[inline]
+                pub fn #name4p(e: &ElementPrologue, lambda: f64, omega: f64) -> [[f64; 4]; 4] {
+                    #k4_prep(e, &#inv_prep(e, lambda, omega))
+                }
+                #[doc = #d8]
+                #[inline]
+                pub fn #name8(#params) -> [[Complex64; 8]; 8] {
+                    let (kf, kb) = #pair_prep(&#pro_fn(s), lambda, omega);
+                    anisotropic(&kf, &kb)
+                }
+            });
+            continue;
+        }
         dispatch.push(quote! {
             // `inline`, not `always`: see the determinant dispatch above.
             #[doc = #d4]
@@ -935,8 +1116,39 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
         }
     });
     items.extend(anisotropic_combination(&mut g, &src)?);
+    let mut theories = Vec::new();
     for t in Theory::ALL {
-        let built = build_theory(&mut g, &src, &el, t)?;
+        theories.push(build_theory(&mut g, &src, &el, t)?);
+    }
+    // One prologue type for all theories: the longest, the others padded with zeros.
+    let is_prologue = |k: &Kernel| k.name.starts_with("prologue_");
+    let prologue_len = theories
+        .iter()
+        .flat_map(|b| b.kernels.iter().filter(|k| is_prologue(k)))
+        .map(|k| match &k.output {
+            Output::Array(v) => v.len(),
+            _ => 0,
+        })
+        .max()
+        .unwrap_or(0);
+    let zero = g.constant(0.0);
+    for b in &mut theories {
+        for k in b.kernels.iter_mut().filter(|k| is_prologue(k)) {
+            if let Output::Array(v) = &mut k.output {
+                v.resize(prologue_len, zero);
+            }
+        }
+    }
+    let n_prologue = lit(prologue_len);
+    items.extend(quote! {
+        /// Length of an [`ElementPrologue`].
+        pub const PROLOGUE_LEN: usize = #n_prologue;
+        /// The element constants of one element, computed once (`prologue_<theory>(s)`) and
+        /// read by the prepared kernels at every speed point; slots 0..5 are the section
+        /// constants `l, ej, rho_a, rho_j, shear_c`.
+        pub type ElementPrologue = [f64; PROLOGUE_LEN];
+    });
+    for built in theories {
         for k in &built.kernels {
             let (ts, st) = emit(&g, k);
             items.extend(ts);

@@ -306,20 +306,31 @@ proptest! {
         prop_assert!(max_diff4(&kb, &b) <= 1e-15 * norm4(&b), "{t} om={om}");
     }
 
-    /// The general pair is the two single matrices bit for bit, in the transfer regime (two
-    /// packed lanes of the same straight-line kernel) and elsewhere: the response sweep uses
-    /// the pair and must not depend on which way it was computed.
+    /// The general pair is the two single prepared matrices bit for bit, in the transfer
+    /// regime (two interleaved chains of the same straight-line kernel) and elsewhere: the
+    /// response sweep uses the pair and must not depend on which way it was computed. With
+    /// the element constants grouped into the prologue it equals the unprepared `k4` to
+    /// rounding (bit for bit for the shear-rigid theories, whose arithmetic is unchanged).
     #[test]
     fn general_pair_is_the_two_single_matrices_bit_for_bit(t in theory(), s in section(), lam in -3e4f64..3e4, ratio in -3.0f64..3.0) {
         let om = lam * ratio;
         let (kf, kb) = kernels::k4_pair(t, &s, lam, om);
-        let f = kernels::k4(t, &s, lam, om);
-        let b = kernels::k4(t, &s, -lam, om);
+        let e = kernels::prologue(t, &s);
+        let f = kernels::k4_prepared(t, &e, lam, om);
+        let b = kernels::k4_prepared(t, &e, -lam, om);
         for i in 0..4 {
             for j in 0..4 {
                 prop_assert_eq!(kf[i][j].to_bits(), f[i][j].to_bits(), "{} forward [{}][{}] lam={} om={}", t, i, j, lam, om);
                 prop_assert_eq!(kb[i][j].to_bits(), b[i][j].to_bits(), "{} backward [{}][{}] lam={} om={}", t, i, j, lam, om);
             }
+        }
+        let (uf, ub) = (kernels::k4(t, &s, lam, om), kernels::k4(t, &s, -lam, om));
+        if matches!(t, BeamTheory::EulerBernoulli | BeamTheory::Rayleigh) {
+            prop_assert_eq!(kf, uf, "{} lam={} om={}", t, lam, om);
+            prop_assert_eq!(kb, ub, "{} lam={} om={}", t, lam, om);
+        } else {
+            prop_assert!(max_diff4(&kf, &uf) <= 1e-12 * norm4(&uf), "{} lam={} om={}", t, lam, om);
+            prop_assert!(max_diff4(&kb, &ub) <= 1e-12 * norm4(&ub), "{} lam={} om={}", t, lam, om);
         }
     }
 }

@@ -1,10 +1,12 @@
 //! The passes, in pipeline order: [`theory`] and [`whirl`] specialisation, [`entire`]
 //! function form, [`scaling`] (large arguments), [`series`] (small arguments), [`factor`]
-//! (common factors out of sums), [`cse`].
+//! (common factors out of sums), [`prologue`] (element constants out of the per-point
+//! kernels), [`cse`].
 
 pub mod cse;
 pub mod entire;
 pub mod factor;
+pub mod prologue;
 pub mod scaling;
 pub mod series;
 pub mod theory;

@@ -5,7 +5,7 @@
 //! point: a uniform shaft cut into 10000 equal elements costs one call a point, not 10000.
 
 use super::error::AssemblyError;
-use crate::kernels::{self, ElementMatrix4, SectionConstants};
+use crate::kernels::{self, ElementMatrix4, ElementPrologue, SectionConstants};
 use crate::model::{BeamTheory, Rotor};
 use std::collections::HashMap;
 
@@ -21,6 +21,9 @@ pub struct ElementCache {
     distinct: Vec<(BeamTheory, SectionConstants, usize)>,
     /// How many elements each distinct element stands for.
     multiplicity: Vec<usize>,
+    /// The element constants of every distinct element ([`kernels::prologue`]): computed
+    /// here once, not at every speed point.
+    prologue: Vec<ElementPrologue>,
     /// `Kf(lambda, omega)` of every distinct element.
     forward: Vec<ElementMatrix4>,
     /// `Kb(lambda, omega) = Kf(-lambda, omega)` (real-plane form only): with `Kf` all Eq. 31
@@ -54,9 +57,14 @@ impl ElementCache {
         for &k in &of_element {
             multiplicity[k] += 1;
         }
+        let prologue = distinct
+            .iter()
+            .map(|(t, s, _)| kernels::prologue(*t, s))
+            .collect();
         ElementCache {
             of_element,
             multiplicity,
+            prologue,
             forward: vec![[[0.0; 4]; 4]; d],
             backward: vec![[[0.0; 4]; 4]; d],
             distinct,
@@ -101,8 +109,9 @@ impl ElementCache {
     /// (the same fused kernel call [`kernels::k8`] makes).
     pub(crate) fn evaluate_plane(&mut self, lambda: f64, omega: f64) -> Result<(), AssemblyError> {
         let pairs = self.forward.iter_mut().zip(self.backward.iter_mut());
-        for ((kf, kb), &(theory, s, first)) in pairs.zip(&self.distinct) {
-            let (f, b) = kernels::k4_pair(theory, &s, lambda, omega);
+        let elements = self.distinct.iter().zip(&self.prologue);
+        for ((kf, kb), (&(theory, _, first), e)) in pairs.zip(elements) {
+            let (f, b) = kernels::k4_pair_prepared(theory, e, lambda, omega);
             (*kf, *kb) = (f, b);
             if !all_finite(&f, &b) {
                 return Err(AssemblyError::NonFiniteElement {
@@ -198,7 +207,9 @@ mod tests {
         assert_eq!(m, [2, 2, 1]);
         cache.evaluate_plane(700.0, 700.0).unwrap();
         for (e, el) in rotor.elements.iter().enumerate() {
-            assert_eq!(cache.backward(e), &el.backward(700.0, 700.0));
+            let (f, b) = kernels::k4_pair(el.theory, &el.section_constants(), 700.0, 700.0);
+            assert_eq!(cache.forward(e), &f);
+            assert_eq!(cache.backward(e), &b);
         }
         cache.evaluate_complex(700.0, 700.0).unwrap();
         for (e, el) in rotor.elements.iter().enumerate() {

@@ -17,6 +17,8 @@ pub use num_complex::Complex64;
 pub type ElementMatrix4 = [[f64; 4]; 4];
 /// An 8x8 complex element matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`.
 pub type ElementMatrix8 = [[Complex64; 8]; 8];
+/// The element constants of one element for the general-whirl kernels ([`prologue`]).
+pub use generated::ElementPrologue;
 
 /// The section constants of a uniform element, all a kernel reads.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -197,7 +199,9 @@ pub fn k4_sync_pair(
 
 /// The forward and backward matrices `(Kf(lambda, omega), Kf(-lambda, omega))` at whirl
 /// `lambda` [rad/s] and spin `omega` [rad/s], the two halves of [`k8`] computed as `k8` computes
-/// them (one fused call: shared element constants, interleaved chains in the transfer regime).
+/// them (one fused call: shared element constants, interleaved chains in the transfer regime;
+/// through the element [`prologue`], so equal to two [`k4`] calls to rounding, and bit for bit
+/// to two [`k4_prepared`] calls).
 #[inline]
 pub fn k4_pair(
     theory: BeamTheory,
@@ -205,24 +209,59 @@ pub fn k4_pair(
     lambda: f64,
     omega: f64,
 ) -> (ElementMatrix4, ElementMatrix4) {
+    k4_pair_prepared(theory, &prologue(theory, s), lambda, omega)
+}
+
+/// The element constants of `s` that the general-whirl kernels need at every speed (`1/EJ`,
+/// `l^2/EJ`, ...: the generated `prologue_<theory>`), computed once per element; see
+/// [`k4_pair_prepared`].
+#[inline]
+pub fn prologue(theory: BeamTheory, s: &SectionConstants) -> ElementPrologue {
     use generated::*;
     match theory {
-        BeamTheory::EulerBernoulli => k4_euler_bernoulli_pair(
-            &invariants_euler_bernoulli_general(s, lambda, omega),
-            &invariants_euler_bernoulli_general(s, -lambda, omega),
-        ),
-        BeamTheory::Shear => k4_shear_pair(
-            &invariants_shear_general(s, lambda, omega),
-            &invariants_shear_general(s, -lambda, omega),
-        ),
-        BeamTheory::Rayleigh => k4_rayleigh_pair(
-            &invariants_rayleigh_general(s, lambda, omega),
-            &invariants_rayleigh_general(s, -lambda, omega),
-        ),
-        BeamTheory::Timoshenko => k4_timoshenko_pair(
-            &invariants_timoshenko_general(s, lambda, omega),
-            &invariants_timoshenko_general(s, -lambda, omega),
-        ),
+        BeamTheory::EulerBernoulli => prologue_euler_bernoulli(s),
+        BeamTheory::Shear => prologue_shear(s),
+        BeamTheory::Rayleigh => prologue_rayleigh(s),
+        BeamTheory::Timoshenko => prologue_timoshenko(s),
+    }
+}
+
+/// [`k4_pair`] of the element whose [`prologue`] is `e` (the same theory), at whirl `lambda`
+/// [rad/s] and spin `omega` [rad/s]: bit for bit `k4_pair(theory, s, lambda, omega)`, without
+/// recomputing the element constants.
+#[inline]
+pub fn k4_pair_prepared(
+    theory: BeamTheory,
+    e: &ElementPrologue,
+    lambda: f64,
+    omega: f64,
+) -> (ElementMatrix4, ElementMatrix4) {
+    use generated::*;
+    match theory {
+        BeamTheory::EulerBernoulli => k4_euler_bernoulli_pair_prepared(e, lambda, omega),
+        BeamTheory::Shear => k4_shear_pair_prepared(e, lambda, omega),
+        BeamTheory::Rayleigh => k4_rayleigh_pair_prepared(e, lambda, omega),
+        BeamTheory::Timoshenko => k4_timoshenko_pair_prepared(e, lambda, omega),
+    }
+}
+
+/// The forward 4x4 matrix `Kf(lambda, omega)` of the element whose [`prologue`] is `e` (the
+/// same theory), at whirl `lambda` [rad/s] and spin `omega` [rad/s]: bit for bit the first
+/// matrix of [`k4_pair_prepared`]; equal to [`k4`] to rounding (the element constants are
+/// grouped differently).
+#[inline]
+pub fn k4_prepared(
+    theory: BeamTheory,
+    e: &ElementPrologue,
+    lambda: f64,
+    omega: f64,
+) -> ElementMatrix4 {
+    use generated::*;
+    match theory {
+        BeamTheory::EulerBernoulli => k4_euler_bernoulli_general_prepared(e, lambda, omega),
+        BeamTheory::Shear => k4_shear_general_prepared(e, lambda, omega),
+        BeamTheory::Rayleigh => k4_rayleigh_general_prepared(e, lambda, omega),
+        BeamTheory::Timoshenko => k4_timoshenko_general_prepared(e, lambda, omega),
     }
 }
 
