@@ -876,8 +876,20 @@ fn series_variant(g: &mut Graph, t: Theory, rho: f64) -> ([Id; 4], (u32, u32)) {
             series::terms_needed(Entire::Sinhc, rho),
         )
     };
-    let (ch0, ch1) = series::divided_difference_coefficients_terms(g, Entire::Cosh, e1, e2, nc);
-    let (sh0, sh1) = series::divided_difference_coefficients_terms(g, Entire::Sinhc, e1, e2, ns);
+    // Horner's rule (fewer operations, another rounding) for the theories with shear; the
+    // shear-rigid ones keep their arithmetic (see `stiffness_set`). `e1 = -2V` is bound once.
+    let coefficients = if t.has_shear() {
+        series::horner_coefficients_terms
+    } else {
+        series::divided_difference_coefficients_terms
+    };
+    let e1 = if t.has_shear() && !t.v_vanishes() {
+        g.sym("e1")
+    } else {
+        e1
+    };
+    let (ch0, ch1) = coefficients(g, Entire::Cosh, e1, e2, nc);
+    let (sh0, sh1) = coefficients(g, Entire::Sinhc, e1, e2, ns);
     ([ch0, ch1, sh0, sh1], (nc, ns))
 }
 
@@ -961,6 +973,7 @@ fn series_kernels(g: &mut Graph, t: Theory) -> (Vec<Kernel>, TokenStream, Vec<St
             inputs: vec![
                 ("v".to_string(), quote!(v)),
                 ("w".to_string(), quote!(w)),
+                ("e1".to_string(), quote!(-2.0 * v)),
             ],
             named: vec![],
             output: Output::Array(c.to_vec()),

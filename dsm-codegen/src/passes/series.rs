@@ -116,6 +116,26 @@ pub fn divided_difference_coefficients_terms(
     (phi0, phi1)
 }
 
+/// `(phi0, phi1)` of `f` truncated after the Taylor term `n`, by Horner's rule in the
+/// quotient ring: `p(t) = sum_{k<=n} a_k t^k` reduced modulo `t^2 - e1 t + e2` (the
+/// characteristic polynomial of `X^2`) is `phi0 + phi1 t`, and with `r = a + b t`,
+/// `r t + a_k = (a_k - e2 b) + (a + e1 b) t`. The same polynomial as
+/// [`divided_difference_coefficients_terms`] (so the same truncation bound), in `4 (n - 1)`
+/// operations instead of about `6 n`; another rounding order.
+pub fn horner_coefficients_terms(g: &mut Graph, f: Entire, e1: Id, e2: Id, n: u32) -> (Id, Id) {
+    let mut a = g.constant(f.coefficient(n.saturating_sub(1)));
+    let mut b = g.constant(f.coefficient(n));
+    for k in (0..n.saturating_sub(1)).rev() {
+        let ak = g.constant(f.coefficient(k));
+        let e2b = g.mul(&[e2, b]);
+        let na = g.sub(ak, e2b);
+        let e1b = g.mul(&[e1, b]);
+        let nb = g.add(&[a, e1b]);
+        (a, b) = (na, nb);
+    }
+    (a, b)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -135,6 +155,33 @@ mod tests {
             t.sqrt().sinh() / t.sqrt()
         } else {
             (-t).sqrt().sin() / (-t).sqrt()
+        }
+    }
+
+    /// Horner's rule in the quotient ring gives the divided-difference coefficients (the same
+    /// truncated polynomial) to rounding, for every variant length.
+    #[test]
+    fn horner_form_equals_the_divided_differences() {
+        for f in [Entire::Cosh, Entire::Sinhc] {
+            for n in [2, 5, 6, 7, 10, 13] {
+                for &(t1, t2) in &[(3.9, -3.9), (0.5, -2.0), (1e-3, 1.1e-3), (-0.004, 0.006)] {
+                    let mut g = Graph::new();
+                    let (e1, e2) = (g.sym("e1"), g.sym("e2"));
+                    let (p0, p1) = divided_difference_coefficients_terms(&mut g, f, e1, e2, n);
+                    let (q0, q1) = horner_coefficients_terms(&mut g, f, e1, e2, n);
+                    let env: HashMap<String, f64> =
+                        [("e1".to_string(), t1 + t2), ("e2".to_string(), t1 * t2)]
+                            .into_iter()
+                            .collect();
+                    for (p, q) in [(p0, q0), (p1, q1)] {
+                        let (p, q) = (g.eval(p, &env).unwrap(), g.eval(q, &env).unwrap());
+                        assert!(
+                            (p - q).abs() <= 4e-16 * p.abs().max(1.0),
+                            "{f:?} {n} {t1} {t2}: {p} {q}"
+                        );
+                    }
+                }
+            }
         }
     }
 
