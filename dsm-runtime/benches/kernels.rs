@@ -10,7 +10,8 @@
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use dsm_runtime::kernels::{
-    self, generated, Complex64, ComplexRegime, Invariants, Regime, SectionConstants,
+    self, generated, Complex64, ComplexRegime, ElementPrologue, Invariants, Regime,
+    SectionConstants,
 };
 use dsm_runtime::{BeamTheory, Material, ShaftElement};
 use std::hint::black_box;
@@ -424,6 +425,30 @@ fn bench_batched(c: &mut Criterion) {
             carry
         })
     });
+    // The same batch through the prepared kernels with the element prologues computed once
+    // (what the element cache of a sweep does): general whirl `lambda = omega`.
+    let prologues: Vec<ElementPrologue> = batch
+        .iter()
+        .map(|(s, _)| kernels::prologue(BeamTheory::Timoshenko, s))
+        .collect();
+    g.bench_function("k4_prepared_hyperbolic_x32", |b| {
+        b.iter(|| {
+            for (e, (_, w)) in black_box(&prologues).iter().zip(&batch) {
+                black_box(kernels::k4_prepared(BeamTheory::Timoshenko, e, *w, *w));
+            }
+        })
+    });
+    g.bench_function("k4_prepared_hyperbolic_x32_dependent", |b| {
+        b.iter(|| {
+            let mut carry = 0.0;
+            for (e, (_, w)) in black_box(&prologues).iter().zip(&batch) {
+                let k = kernels::k4_prepared(BeamTheory::Timoshenko, e, *w + carry, *w + carry);
+                carry = 0.0 * k[0][0];
+                black_box(&k);
+            }
+            carry
+        })
+    });
     g.bench_function("transcendentals_chained_hyperbolic_x32_dependent", |b| {
         b.iter(|| {
             let mut carry = 0.0;
@@ -441,6 +466,17 @@ fn bench_batched(c: &mut Criterion) {
         b.iter(|| {
             for (t, s, w) in black_box(&nelson) {
                 black_box(kernels::k4_pair(*t, s, *w, *w));
+            }
+        })
+    });
+    let nelson_prologues: Vec<ElementPrologue> = nelson
+        .iter()
+        .map(|(t, s, _)| kernels::prologue(*t, s))
+        .collect();
+    g.bench_function("k4_pair_prepared_nelson_x18", |b| {
+        b.iter(|| {
+            for (e, (t, _, w)) in black_box(&nelson_prologues).iter().zip(&nelson) {
+                black_box(kernels::k4_pair_prepared(*t, e, *w, *w));
             }
         })
     });

@@ -24,6 +24,8 @@ pub struct ElementCache {
     /// The element constants of every distinct element ([`kernels::prologue`]): computed
     /// here once, not at every speed point.
     prologue: Vec<ElementPrologue>,
+    /// The beam theory of every element, if it is one for the whole rotor.
+    theory: Option<BeamTheory>,
     /// `Kf(lambda, omega)` of every distinct element.
     forward: Vec<ElementMatrix4>,
     /// `Kb(lambda, omega) = Kf(-lambda, omega)` (real-plane form only): with `Kf` all Eq. 31
@@ -61,10 +63,15 @@ impl ElementCache {
             .iter()
             .map(|(t, s, _)| kernels::prologue(*t, s))
             .collect();
+        let theory = match distinct.first() {
+            Some(&(t, _, _)) if distinct.iter().all(|d| d.0 == t) => Some(t),
+            _ => None,
+        };
         ElementCache {
             of_element,
             multiplicity,
             prologue,
+            theory,
             forward: vec![[[0.0; 4]; 4]; d],
             backward: vec![[[0.0; 4]; 4]; d],
             distinct,
@@ -108,10 +115,45 @@ impl ElementCache {
     /// `lambda` [rad/s] and spin `omega` [rad/s], the two halves of its Eq. 31 8x8 matrix
     /// (the same fused kernel call [`kernels::k8`] makes).
     pub(crate) fn evaluate_plane(&mut self, lambda: f64, omega: f64) -> Result<(), AssemblyError> {
+        use kernels::generated::*;
+        // One theory for the whole rotor (the usual case): its kernel inlined into the loop,
+        // no call and no copy of the returned pair; otherwise through the front door.
+        match self.theory {
+            Some(BeamTheory::Timoshenko) => self.fill_plane(
+                |_, e, l, o| k4_timoshenko_pair_prepared(e, l, o),
+                lambda,
+                omega,
+            ),
+            Some(BeamTheory::Shear) => {
+                self.fill_plane(|_, e, l, o| k4_shear_pair_prepared(e, l, o), lambda, omega)
+            }
+            Some(BeamTheory::Rayleigh) => self.fill_plane(
+                |_, e, l, o| k4_rayleigh_pair_prepared(e, l, o),
+                lambda,
+                omega,
+            ),
+            Some(BeamTheory::EulerBernoulli) => self.fill_plane(
+                |_, e, l, o| k4_euler_bernoulli_pair_prepared(e, l, o),
+                lambda,
+                omega,
+            ),
+            None => self.fill_plane(kernels::k4_pair_prepared, lambda, omega),
+        }
+    }
+
+    /// The loop of [`Self::evaluate_plane`] with the pair kernel `pair(theory, prologue,
+    /// lambda, omega)`.
+    #[inline(always)]
+    fn fill_plane(
+        &mut self,
+        pair: impl Fn(BeamTheory, &ElementPrologue, f64, f64) -> (ElementMatrix4, ElementMatrix4),
+        lambda: f64,
+        omega: f64,
+    ) -> Result<(), AssemblyError> {
         let pairs = self.forward.iter_mut().zip(self.backward.iter_mut());
         let elements = self.distinct.iter().zip(&self.prologue);
         for ((kf, kb), (&(theory, _, first), e)) in pairs.zip(elements) {
-            let (f, b) = kernels::k4_pair_prepared(theory, e, lambda, omega);
+            let (f, b) = pair(theory, e, lambda, omega);
             (*kf, *kb) = (f, b);
             if !all_finite(&f, &b) {
                 return Err(AssemblyError::NonFiniteElement {
@@ -187,6 +229,36 @@ mod tests {
                     k[i][j] = bad;
                     assert!(!all_finite(&k, &good), "forward [{i}][{j}] = {bad}");
                     assert!(!all_finite(&good, &k), "backward [{i}][{j}] = {bad}");
+                }
+            }
+        }
+    }
+
+    /// A rotor of one theory takes the inlined kernel of that theory: the same matrices, bit
+    /// for bit, as the front door (mixed theories, `equal_elements_share_one_matrix`).
+    #[test]
+    fn one_theory_rotors_get_the_front_door_matrices() {
+        let steel = Material::with_poisson(2.1e11, 7800.0, 0.3).unwrap();
+        for theory in [
+            BeamTheory::EulerBernoulli,
+            BeamTheory::Shear,
+            BeamTheory::Rayleigh,
+            BeamTheory::Timoshenko,
+        ] {
+            let els: Vec<ShaftElement> = [(0.1, 0.05), (0.02, 0.04), (0.4, 0.03)]
+                .iter()
+                .map(|&(l, d)| ShaftElement::new(l, d, 0.0, steel, None, theory).unwrap())
+                .collect();
+            let rotor = Rotor::new("one", els, vec![], vec![], vec![], vec![]).unwrap();
+            let mut cache = ElementCache::new(&rotor);
+            assert_eq!(cache.theory, Some(theory));
+            for (lambda, omega) in [(700.0, 700.0), (-3000.0, 1500.0), (9000.0, 0.0)] {
+                cache.evaluate_plane(lambda, omega).unwrap();
+                for (e, el) in rotor.elements.iter().enumerate() {
+                    let s = el.section_constants();
+                    let (f, b) = kernels::k4_pair(theory, &s, lambda, omega);
+                    assert_eq!(cache.forward(e), &f, "{theory} {lambda} {omega}");
+                    assert_eq!(cache.backward(e), &b, "{theory} {lambda} {omega}");
                 }
             }
         }
