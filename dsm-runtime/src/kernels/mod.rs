@@ -6,7 +6,8 @@
 //! [`k4`] and [`k8`] pick the kernel of a beam theory ([`k4_sync_pair`]: the synchronous
 //! forward and backward matrices of one element together), [`k4_complex`] and [`k8_complex`] the
 //! same for a complex whirl `lambda` (damped eigenvalues), [`direct`] is the naive
-//! transcription the benchmarks compare against.
+//! transcription the benchmarks compare against. [`prologue`] computes an element's constants
+//! once; [`k4_pair_prepared`] is the per-speed part a sweep runs (the element cache).
 
 pub mod direct;
 
