@@ -146,8 +146,9 @@ impl SplitPath {
     ) -> Option<Accepted> {
         self.k.assemble(rotor, speed, speed, cache);
         if let Some(c) = &mut self.condensed {
-            if c.factor(&self.k).is_ok() {
-                c.solve_load_and_probe(&self.k, &self.rhs, &mut self.sol);
+            if c.solve_load_and_probe(&self.k, &self.rhs, &mut self.sol)
+                .is_ok()
+            {
                 if let Some(a) = self.accept(f_norm, f_inf, nodes, CONDENSED_BACKWARD_ERROR) {
                     return Some(a);
                 }

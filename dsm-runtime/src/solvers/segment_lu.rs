@@ -162,21 +162,20 @@ fn re(a: &WhirlChain, i: usize) -> RealBlock2 {
     [[d[0][0].re, d[0][1].re], [d[1][0].re, d[1][1].re]]
 }
 
-/// One eliminated node: the LU of its Schur complement and `X = S^-1 (block to the next node
-/// eliminated after it, or to the front it passes its Schur complement to)`.
+/// One eliminated node's factor for the back pass, `X = S^-1 (block to the node eliminated
+/// after it, or to the front it passes its Schur complement to)` (its Schur complement `S` is
+/// only needed in the fused forward pass).
 #[derive(Debug, Clone, Copy, Default)]
 struct NodeFactor {
-    lu: RealLu,
     x: RealBlock2,
 }
 
 /// One kept translation `Z_s` of bearing node `s` and the elimination of its slope `Psi_s`
-/// right after it: `1 / pivot`, `x = (block (Psi_s, node s + 1)) / pivot`, and for every kept
+/// right after it: `x = (block (Psi_s, node s + 1)) / pivot`, and for every kept
 /// translation `k <= j` the solved column border `z[k] = (Psi_s, Z_k) / pivot` and the row
 /// border `v[k] = (Z_k, Psi_s)`.
 #[derive(Debug, Clone, Copy, Default)]
 struct BearingFactor {
-    inv: f64,
     x: [f64; 2],
     z: [f64; MAX],
     v: [f64; MAX],
@@ -207,14 +206,24 @@ struct ChainCondensation {
     corr: [[f64; MAX]; MAX],
 }
 
-/// Eliminates the nodes `start..end` between bearing nodes with a border of `K` kept
-/// translations (`s`, `w`, `v`: the running Schur complement, its column and row border),
-/// leaving them the front of node `end`, where `front_end` (the real diagonal block there
-/// with the kept translation's own entry zeroed, and the other end's correction applied) is
-/// taken instead of the diagonal.
+/// The running front of the elimination: the Schur complement `s` of the next node, its
+/// column border `w[dof][k]` and row border `v[k][dof]` to the kept translations, and per
+/// right-hand side the front's reduced right-hand side `f`.
+struct Front<const R: usize> {
+    s: RealBlock2,
+    w: [[f64; MAX]; 2],
+    v: [[f64; 2]; MAX],
+    f: [[Complex64; 2]; R],
+}
+
+/// Eliminates the nodes `start..end` along the shaft with a border of `K` kept translations
+/// (`K = 0` before the first bearing node), fused with the forward pass of the right-hand
+/// sides `src` (into `dst`) and their condensation into `red`. Leaves `fr` the front of node
+/// `end`, whose block `front_end` (the diagonal block with the kept translation's own entry
+/// zeroed and the other end's correction applied) is taken instead of the diagonal.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn eliminate_between<const K: usize>(
+fn eliminate_up<const K: usize, const R: usize>(
     a: &WhirlChain,
     start: usize,
     end: usize,
@@ -222,46 +231,94 @@ fn eliminate_between<const K: usize>(
     nodes: &mut [NodeFactor],
     border: &mut [[f64; 4]],
     corr: &mut [[f64; MAX]; MAX],
-    s: &mut RealBlock2,
-    w: &mut [[f64; MAX]; 2],
-    v: &mut [[f64; 2]; MAX],
+    fr: &mut Front<R>,
+    src: [&[Complex64]; R],
+    dst: &mut [&mut [Complex64]; R],
+    red: &mut [[Complex64; MAX]; R],
 ) -> Result<(), SplitPivotError> {
     let len = end - start;
-    let nodes = &mut nodes[start..end];
-    let upper = &a.upper[start..end];
-    let lower = &a.lower[start..end];
-    let border = &mut border[..len * K];
-    for i in 0..len {
-        let lu = RealLu::of(s)?;
-        let x = lu.solve_block(&upper[i]);
-        nodes[i] = NodeFactor { lu, x };
+    let run = nodes[start..end]
+        .iter_mut()
+        .zip(&a.upper[start..end])
+        .zip(&a.lower[start..end])
+        .zip(&a.diag[start + 1..end + 1])
+        .enumerate();
+    for (e, (((nf, up), lo), dn)) in run {
+        let i = start + e;
+        let lu = RealLu::of(&fr.s)?;
+        let x = lu.solve_block(up);
+        *nf = NodeFactor { x };
         let mut z = [[0.0; 2]; K];
-        for k in 0..K {
-            z[k] = lu.apply_real(w[0][k], w[1][k]);
-            border[i * K + k] = [z[k][0], z[k][1], v[k][0], v[k][1]];
-        }
-        for r in 0..K {
-            for c in 0..K {
-                corr[r][c] -= v[r][0] * z[c][0] + v[r][1] * z[c][1];
+        if K > 0 {
+            let bd = &mut border[e * K..e * K + K];
+            for k in 0..K {
+                z[k] = lu.apply_real(fr.w[0][k], fr.w[1][k]);
+                bd[k] = [z[k][0], z[k][1], fr.v[k][0], fr.v[k][1]];
+            }
+            for r in 0..K {
+                for c in 0..K {
+                    corr[r][c] -= fr.v[r][0] * z[c][0] + fr.v[r][1] * z[c][1];
+                }
             }
         }
-        let lo = &lower[i];
-        let next = if i + 1 < len {
-            re(a, start + i + 1)
+        for r in 0..R {
+            let p = lu.apply(fr.f[r]);
+            let d = &mut dst[r][2 * i..2 * i + 2];
+            d[0] = p[0];
+            d[1] = p[1];
+            for k in 0..K {
+                red[r][k] -= p[0] * fr.v[k][0] + p[1] * fr.v[k][1];
+            }
+            let c = apply(lo, p);
+            let b = &src[r][2 * i + 2..2 * i + 4];
+            fr.f[r] = [b[0] - c[0], b[1] - c[1]];
+        }
+        let next = if e + 1 < len {
+            [[dn[0][0].re, dn[0][1].re], [dn[1][0].re, dn[1][1].re]]
         } else {
             front_end
         };
-        *s = sub(&next, &mul(lo, &x));
+        fr.s = sub(&next, &mul(lo, &x));
         for k in 0..K {
-            w[0][k] = -(lo[0][0] * z[k][0] + lo[0][1] * z[k][1]);
-            w[1][k] = -(lo[1][0] * z[k][0] + lo[1][1] * z[k][1]);
-            v[k] = [
-                -(v[k][0] * x[0][0] + v[k][1] * x[1][0]),
-                -(v[k][0] * x[0][1] + v[k][1] * x[1][1]),
+            fr.w[0][k] = -(lo[0][0] * z[k][0] + lo[0][1] * z[k][1]);
+            fr.w[1][k] = -(lo[1][0] * z[k][0] + lo[1][1] * z[k][1]);
+            fr.v[k] = [
+                -(fr.v[k][0] * x[0][0] + fr.v[k][1] * x[1][0]),
+                -(fr.v[k][0] * x[0][1] + fr.v[k][1] * x[1][1]),
             ];
         }
     }
     Ok(())
+}
+
+/// The back pass over the nodes `start..end` (descending) with a border of `K` kept
+/// translations `xk`: `x` holds the forward pass's result there and the solution at `end`.
+#[inline(always)]
+fn back_up<const K: usize, const R: usize>(
+    nodes: &[NodeFactor],
+    border: &[[f64; 4]],
+    start: usize,
+    end: usize,
+    x: &mut [&mut [Complex64]; R],
+    xk: &[[Complex64; MAX]; R],
+) {
+    let mut q: [[Complex64; 2]; R] = std::array::from_fn(|r| pair(x[r], end));
+    for (e, nf) in nodes[start..end].iter().enumerate().rev() {
+        let i = start + e;
+        let bd = &border[e * K..e * K + K];
+        for r in 0..R {
+            let c = &mut x[r][2 * i..2 * i + 2];
+            let t = apply(&nf.x, q[r]);
+            let mut y = [c[0] - t[0], c[1] - t[1]];
+            for k in 0..K {
+                y[0] -= xk[r][k] * bd[k][0];
+                y[1] -= xk[r][k] * bd[k][1];
+            }
+            c[0] = y[0];
+            c[1] = y[1];
+            q[r] = y;
+        }
+    }
 }
 
 impl ChainCondensation {
@@ -276,22 +333,50 @@ impl ChainCondensation {
         }
     }
 
-    /// Eliminates every DOF of `a` but the kept translations.
-    fn factor(&mut self, a: &WhirlChain, layout: &Layout) -> Result<(), SplitPivotError> {
+    /// Eliminates every DOF of `a` but the kept translations, fused with the forward pass of
+    /// the right-hand sides `src` (into `dst`, overwritten at every node but the kept
+    /// translations) and their condensed right-hand sides `red[r][j]`.
+    fn factor_forward<const R: usize>(
+        &mut self,
+        a: &WhirlChain,
+        layout: &Layout,
+        src: [&[Complex64]; R],
+        dst: &mut [&mut [Complex64]; R],
+        red: &mut [[Complex64; MAX]; R],
+    ) -> Result<(), SplitPivotError> {
         let (at, n) = (&layout.at[..], layout.n);
         let m = at.len();
         let (first, last) = (at[0], at[m - 1]);
         // After the last bearing node, from the shaft's end: its correction of the last
-        // bearing node's block.
+        // bearing node's block and right-hand sides.
         let mut right = [[0.0; 2]; 2];
+        let mut right_f = [[ZERO; 2]; R];
         if last + 1 < n {
             let mut t = re(a, n - 1);
-            for i in (last + 1..n).rev() {
+            let mut g: [[Complex64; 2]; R] = std::array::from_fn(|r| pair(src[r], n - 1));
+            let run = self.nodes[last + 1..n]
+                .iter_mut()
+                .zip(&a.lower[last..n - 1])
+                .zip(&a.upper[last..n - 1])
+                .enumerate()
+                .rev();
+            for (e, ((nf, lo), up)) in run {
+                let i = last + 1 + e;
                 let lu = RealLu::of(&t)?;
-                let x = lu.solve_block(&a.lower[i - 1]);
-                self.nodes[i] = NodeFactor { lu, x };
-                let c = mul(&a.upper[i - 1], &x);
-                if i - 1 > last {
+                let x = lu.solve_block(lo);
+                *nf = NodeFactor { x };
+                for r in 0..R {
+                    let p = lu.apply(g[r]);
+                    put(dst[r], i, p);
+                    let c = apply(up, p);
+                    if e > 0 {
+                        g[r] = minus(pair(src[r], i - 1), c);
+                    } else {
+                        right_f[r] = c;
+                    }
+                }
+                let c = mul(up, &x);
+                if e > 0 {
                     t = sub(&re(a, i - 1), &c);
                 } else {
                     right = c;
@@ -309,56 +394,74 @@ impl ChainCondensation {
             d
         };
         // Before the first, from the other end.
-        let mut s = if first == 0 { front_of(0) } else { re(a, 0) };
-        for i in 0..first {
-            let lu = RealLu::of(&s)?;
-            let x = lu.solve_block(&a.upper[i]);
-            self.nodes[i] = NodeFactor { lu, x };
-            let next = if i + 1 < first {
-                re(a, i + 1)
-            } else {
-                front_of(first)
-            };
-            s = sub(&next, &mul(&a.lower[i], &x));
-        }
+        let mut fr = Front {
+            s: if first == 0 { front_of(0) } else { re(a, 0) },
+            w: [[0.0; MAX]; 2],
+            v: [[0.0; 2]; MAX],
+            f: std::array::from_fn(|r| pair(src[r], 0)),
+        };
         self.corr = [[0.0; MAX]; MAX];
-        let (mut w, mut v) = ([[0.0; MAX]; 2], [[0.0; 2]; MAX]);
+        eliminate_up::<0, R>(
+            a,
+            0,
+            first,
+            front_of(first),
+            &mut self.nodes,
+            &mut [],
+            &mut self.corr,
+            &mut fr,
+            src,
+            dst,
+            red,
+        )?;
         for j in 0..m {
             let node = at[j];
+            if node == last {
+                for r in 0..R {
+                    fr.f[r] = minus(fr.f[r], right_f[r]);
+                }
+            }
             // Split the front of bearing node `j`: `Z` kept, `Psi` eliminated.
+            let s = &fr.s;
             let corr = &mut self.corr;
             corr[j][j] += s[0][0];
             for k in 0..j {
-                corr[j][k] += w[0][k];
-                corr[k][j] += v[k][0];
+                corr[j][k] += fr.w[0][k];
+                corr[k][j] += fr.v[k][0];
             }
             let pivot = s[1][1];
             if !pivot.is_finite() || pivot == 0.0 {
                 return Err(SplitPivotError);
             }
             let inv = 1.0 / pivot;
-            let mut f = BearingFactor {
-                inv,
-                ..Default::default()
-            };
+            let mut b = BearingFactor::default();
             for k in 0..j {
-                f.z[k] = w[1][k] * inv;
-                f.v[k] = v[k][1];
+                b.z[k] = fr.w[1][k] * inv;
+                b.v[k] = fr.v[k][1];
             }
-            f.z[j] = s[1][0] * inv;
-            f.v[j] = s[0][1];
+            b.z[j] = s[1][0] * inv;
+            b.v[j] = s[0][1];
             for r in 0..=j {
                 for c in 0..=j {
-                    corr[r][c] -= f.v[r] * f.z[c];
+                    corr[r][c] -= b.v[r] * b.z[c];
+                }
+            }
+            let mut psi = [ZERO; R];
+            for r in 0..R {
+                red[r][j] = fr.f[r][0];
+                psi[r] = fr.f[r][1] * inv;
+                dst[r][2 * node + 1] = psi[r];
+                for k in 0..=j {
+                    red[r][k] -= psi[r] * b.v[k];
                 }
             }
             if j + 1 == m {
-                self.bearings[j] = f;
+                self.bearings[j] = b;
                 break;
             }
             let (up, lo) = (&a.upper[node], &a.lower[node]);
-            f.x = [up[1][0] * inv, up[1][1] * inv];
-            self.bearings[j] = f;
+            b.x = [up[1][0] * inv, up[1][1] * inv];
+            self.bearings[j] = b;
             let next = at[j + 1];
             let after = if node + 1 == next {
                 front_of(next)
@@ -367,31 +470,35 @@ impl ChainCondensation {
             };
             for r in 0..2 {
                 for c in 0..2 {
-                    s[r][c] = after[r][c] - lo[r][1] * f.x[c];
+                    fr.s[r][c] = after[r][c] - lo[r][1] * b.x[c];
                 }
             }
             for k in 0..=j {
-                w[0][k] = -lo[0][1] * f.z[k];
-                w[1][k] = -lo[1][1] * f.z[k];
-                v[k] = [-f.v[k] * f.x[0], -f.v[k] * f.x[1]];
+                fr.w[0][k] = -lo[0][1] * b.z[k];
+                fr.w[1][k] = -lo[1][1] * b.z[k];
+                fr.v[k] = [-b.v[k] * b.x[0], -b.v[k] * b.x[1]];
             }
-            w[0][j] += lo[0][0];
-            w[1][j] += lo[1][0];
-            v[j][0] += up[0][0];
-            v[j][1] += up[0][1];
+            fr.w[0][j] += lo[0][0];
+            fr.w[1][j] += lo[1][0];
+            fr.v[j][0] += up[0][0];
+            fr.v[j][1] += up[0][1];
+            for r in 0..R {
+                let c = [psi[r] * lo[0][1], psi[r] * lo[1][1]];
+                fr.f[r] = minus(pair(src[r], node + 1), c);
+            }
             if node + 1 < next {
-                let front_end = front_of(next);
-                let (start, border) = (node + 1, &mut self.border[layout.border_at[j]..]);
+                let (start, front_end) = (node + 1, front_of(next));
+                let border = &mut self.border[layout.border_at[j]..];
                 let (nodes, corr) = (&mut self.nodes, &mut self.corr);
                 match j {
-                    0 => eliminate_between::<1>(
-                        a, start, next, front_end, nodes, border, corr, &mut s, &mut w, &mut v,
+                    0 => eliminate_up::<1, R>(
+                        a, start, next, front_end, nodes, border, corr, &mut fr, src, dst, red,
                     ),
-                    1 => eliminate_between::<2>(
-                        a, start, next, front_end, nodes, border, corr, &mut s, &mut w, &mut v,
+                    1 => eliminate_up::<2, R>(
+                        a, start, next, front_end, nodes, border, corr, &mut fr, src, dst, red,
                     ),
-                    _ => eliminate_between::<3>(
-                        a, start, next, front_end, nodes, border, corr, &mut s, &mut w, &mut v,
+                    _ => eliminate_up::<3, R>(
+                        a, start, next, front_end, nodes, border, corr, &mut fr, src, dst, red,
                     ),
                 }?;
             }
@@ -399,106 +506,12 @@ impl ChainCondensation {
         Ok(())
     }
 
-    /// Forward pass of the right-hand sides `src` (into `dst`, overwritten at every node but
-    /// the kept translations) and their condensed right-hand sides `red[r][j]`.
-    fn forward<const R: usize>(
-        &self,
-        a: &WhirlChain,
-        layout: &Layout,
-        src: [&[Complex64]; R],
-        dst: [&mut [Complex64]; R],
-        red: &mut [[Complex64; MAX]; R],
-    ) {
-        let (at, n) = (&layout.at[..], layout.n);
-        let m = at.len();
-        let (first, last) = (at[0], at[m - 1]);
-        // The right-hand side of the running front, per right-hand side.
-        let mut f = [[ZERO; 2]; R];
-        for r in 0..R {
-            f[r] = pair(src[r], 0);
-        }
-        for i in 0..first {
-            let node = &self.nodes[i];
-            for r in 0..R {
-                let p = node.lu.apply(f[r]);
-                put(dst[r], i, p);
-                f[r] = minus(pair(src[r], i + 1), apply(&a.lower[i], p));
-            }
-        }
-        let mut right = [[ZERO; 2]; R];
-        if last + 1 < n {
-            let mut g = [[ZERO; 2]; R];
-            for r in 0..R {
-                g[r] = pair(src[r], n - 1);
-            }
-            for i in (last + 1..n).rev() {
-                let node = &self.nodes[i];
-                for r in 0..R {
-                    let p = node.lu.apply(g[r]);
-                    put(dst[r], i, p);
-                    let c = apply(&a.upper[i - 1], p);
-                    if i - 1 > last {
-                        g[r] = minus(pair(src[r], i - 1), c);
-                    } else {
-                        right[r] = c;
-                    }
-                }
-            }
-        }
-        if first == last {
-            for r in 0..R {
-                f[r] = minus(f[r], right[r]);
-            }
-        }
-        for j in 0..m {
-            let node = at[j];
-            let b = &self.bearings[j];
-            let mut psi = [ZERO; R];
-            for r in 0..R {
-                red[r][j] = f[r][0];
-                psi[r] = f[r][1] * b.inv;
-                dst[r][2 * node + 1] = psi[r];
-                for k in 0..=j {
-                    red[r][k] -= psi[r] * b.v[k];
-                }
-            }
-            if j + 1 == m {
-                break;
-            }
-            let lo = &a.lower[node];
-            let next = at[j + 1];
-            for r in 0..R {
-                let c = [psi[r] * lo[0][1], psi[r] * lo[1][1]];
-                f[r] = minus(pair(src[r], node + 1), c);
-            }
-            let width = j + 1;
-            let border = &self.border[layout.border_at[j]..];
-            for (e, i) in (node + 1..next).enumerate() {
-                let nf = &self.nodes[i];
-                let bd = &border[e * width..(e + 1) * width];
-                for r in 0..R {
-                    let p = nf.lu.apply(f[r]);
-                    put(dst[r], i, p);
-                    for k in 0..width {
-                        red[r][k] -= p[0] * bd[k][2] + p[1] * bd[k][3];
-                    }
-                    f[r] = minus(pair(src[r], i + 1), apply(&a.lower[i], p));
-                }
-            }
-            if next == last {
-                for r in 0..R {
-                    f[r] = minus(f[r], right[r]);
-                }
-            }
-        }
-    }
-
     /// The back pass in place (`x` holds the forward pass's result) with the kept
     /// translations `xk[r]`, which are also written into `x`.
     fn back<const R: usize>(
         &self,
         layout: &Layout,
-        x: [&mut [Complex64]; R],
+        x: &mut [&mut [Complex64]; R],
         xk: &[[Complex64; MAX]; R],
     ) {
         let (at, n) = (&layout.at[..], layout.n);
@@ -513,20 +526,12 @@ impl ChainCondensation {
         }
         for j in (0..m - 1).rev() {
             let (node, next) = (at[j], at[j + 1]);
-            let width = j + 1;
             let border = &self.border[layout.border_at[j]..];
-            for i in (node + 1..next).rev() {
-                let nf = &self.nodes[i];
-                let e = i - node - 1;
-                let bd = &border[e * width..(e + 1) * width];
-                for r in 0..R {
-                    let mut y = minus(pair(x[r], i), apply(&nf.x, pair(x[r], i + 1)));
-                    for k in 0..width {
-                        y[0] -= xk[r][k] * bd[k][0];
-                        y[1] -= xk[r][k] * bd[k][1];
-                    }
-                    put(x[r], i, y);
-                }
+            let (start, nodes) = (node + 1, &self.nodes);
+            match j {
+                0 => back_up::<1, R>(nodes, border, start, next, x, xk),
+                1 => back_up::<2, R>(nodes, border, start, next, x, xk),
+                _ => back_up::<3, R>(nodes, border, start, next, x, xk),
             }
             let b = &self.bearings[j];
             for r in 0..R {
@@ -538,20 +543,18 @@ impl ChainCondensation {
                 put(x[r], node, [xk[r][j], psi]);
             }
         }
-        for i in last + 1..n {
-            let nf = &self.nodes[i];
-            for r in 0..R {
-                let y = minus(pair(x[r], i), apply(&nf.x, pair(x[r], i - 1)));
-                put(x[r], i, y);
+        if last + 1 < n {
+            let mut q: [[Complex64; 2]; R] = std::array::from_fn(|r| pair(x[r], last));
+            for (e, nf) in self.nodes[last + 1..n].iter().enumerate() {
+                let i = last + 1 + e;
+                for r in 0..R {
+                    let y = minus(pair(x[r], i), apply(&nf.x, q[r]));
+                    put(x[r], i, y);
+                    q[r] = y;
+                }
             }
         }
-        for i in (0..first).rev() {
-            let nf = &self.nodes[i];
-            for r in 0..R {
-                let y = minus(pair(x[r], i), apply(&nf.x, pair(x[r], i + 1)));
-                put(x[r], i, y);
-            }
-        }
+        back_up::<0, R>(&self.nodes, &[], 0, first, x, xk);
     }
 }
 
@@ -603,14 +606,27 @@ impl SegmentLu {
         })
     }
 
-    /// Condenses both chains onto the kept translations and factorises the condensed
-    /// system. Does not allocate.
-    pub(crate) fn factor(&mut self, k: &SplitStiffness) -> Result<(), SplitPivotError> {
-        self.forward.factor(&k.forward, &self.layout)?;
-        self.backward.factor(&k.backward, &self.layout)?;
-        let at = &self.layout.at;
-        let m = at.len();
-        let size = 2 * m;
+    /// Factorises `k` (condensing both chains onto the kept translations, fused with the
+    /// right-hand sides' forward passes, then the condensed system) and solves
+    /// `K' (qf, qb) = (load, 0)` and `K' (zf, zb) = (pf, pb)`. Does not allocate.
+    pub(crate) fn solve_load_and_probe(
+        &mut self,
+        k: &SplitStiffness,
+        rhs: &SplitRhs,
+        out: &mut SplitSolution,
+    ) -> Result<(), SplitPivotError> {
+        let (load, pf, pb) = rhs.parts();
+        let (qf, _, zf, zb) = out.parts_mut();
+        let layout = &self.layout;
+        let m = layout.at.len();
+        let mut red_f = [[ZERO; MAX]; 2];
+        let mut red_b = [[ZERO; MAX]; 1];
+        self.forward
+            .factor_forward(&k.forward, layout, [load, pf], &mut [qf, zf], &mut red_f)?;
+        // The backward chain's load is zero, and so is its forward pass.
+        self.backward
+            .factor_forward(&k.backward, layout, [pb], &mut [zb], &mut red_b)?;
+        let at = &layout.at;
         let a = &mut self.red;
         for (h, (chain, cond)) in [(&k.forward, &self.forward), (&k.backward, &self.backward)]
             .into_iter()
@@ -628,53 +644,18 @@ impl SegmentLu {
             a[2 * j][2 * j + 1] += c.fg;
             a[2 * j + 1][2 * j] += c.gf;
         }
-        match m {
-            1 => small_lu::factor(a, &mut self.perm, 2, 0.0),
-            2 => small_lu::factor(a, &mut self.perm, 4, 0.0),
-            3 => small_lu::factor(a, &mut self.perm, 6, 0.0),
-            _ => small_lu::factor(a, &mut self.perm, size, 0.0),
-        }
-    }
-
-    fn reduced_solve(&self, rhs: &[Complex64; DIM]) -> [Complex64; DIM] {
-        match self.layout.at.len() {
-            1 => small_lu::solve(&self.red, &self.perm, rhs, 2),
-            2 => small_lu::solve(&self.red, &self.perm, rhs, 4),
-            3 => small_lu::solve(&self.red, &self.perm, rhs, 6),
-            _ => small_lu::solve(&self.red, &self.perm, rhs, DIM),
-        }
-    }
-
-    /// With the last factorisation of `k`, solves `K' (qf, qb) = (load, 0)` and
-    /// `K' (zf, zb) = (pf, pb)`. Does not allocate.
-    pub(crate) fn solve_load_and_probe(
-        &self,
-        k: &SplitStiffness,
-        rhs: &SplitRhs,
-        out: &mut SplitSolution,
-    ) {
-        let (load, pf, pb) = rhs.parts();
-        let (qf, qb, zf, zb) = out.parts_mut();
-        let layout = &self.layout;
-        let m = layout.at.len();
-        let mut red_f = [[ZERO; MAX]; 2];
-        let mut red_b = [[ZERO; MAX]; 1];
-        self.forward.forward(
-            &k.forward,
-            layout,
-            [load, pf],
-            [&mut *qf, &mut *zf],
-            &mut red_f,
-        );
-        self.backward
-            .forward(&k.backward, layout, [pb], [&mut *zb], &mut red_b);
         let (mut rq, mut rz) = ([ZERO; DIM], [ZERO; DIM]);
         for j in 0..m {
             rq[2 * j] = red_f[0][j];
             rz[2 * j] = red_f[1][j];
             rz[2 * j + 1] = red_b[0][j];
         }
-        let (xq, xz) = (self.reduced_solve(&rq), self.reduced_solve(&rz));
+        let (xq, xz) = match m {
+            1 => reduced_solve::<2>(a, &mut self.perm, &rq, &rz),
+            2 => reduced_solve::<4>(a, &mut self.perm, &rq, &rz),
+            3 => reduced_solve::<6>(a, &mut self.perm, &rq, &rz),
+            _ => reduced_solve::<DIM>(a, &mut self.perm, &rq, &rz),
+        }?;
         let (mut kf, mut kb) = ([[ZERO; MAX]; 2], [[ZERO; MAX]; 2]);
         for j in 0..m {
             kf[0][j] = xq[2 * j];
@@ -682,16 +663,182 @@ impl SegmentLu {
             kb[0][j] = xq[2 * j + 1];
             kb[1][j] = xz[2 * j + 1];
         }
-        self.forward.back(layout, [qf, zf], &kf);
-        // The backward chain's load is zero: its forward pass is zero everywhere.
+        let (qf, qb, zf, zb) = out.parts_mut();
+        self.forward.back(layout, &mut [qf, zf], &kf);
         qb.fill(ZERO);
-        self.backward.back(layout, [qb, zb], &kb);
+        self.backward.back(layout, &mut [qb, zb], &kb);
+        Ok(())
     }
 }
+
+/// Factorises the leading `size x size` part of the condensed system and solves it for two
+/// right-hand sides.
+#[inline(always)]
+fn reduced_solve<const SIZE: usize>(
+    a: &mut [[Complex64; DIM]; DIM],
+    perm: &mut [usize; DIM],
+    rq: &[Complex64; DIM],
+    rz: &[Complex64; DIM],
+) -> Result<([Complex64; DIM], [Complex64; DIM]), SplitPivotError> {
+    small_lu::factor(a, perm, SIZE, 0.0)?;
+    Ok((
+        small_lu::solve(a, perm, rq, SIZE),
+        small_lu::solve(a, perm, rz, SIZE),
+    ))
+}
+
 #[cfg(test)]
 mod tests {
+    use super::*;
+    use crate::assembly::{assemble_plane, BlockTridiagonal, ElementCache};
     use crate::model::*;
     use crate::solvers::Sweeper;
+    use nalgebra::{DMatrix, DVector};
+
+    /// `nodes - 1` uneven Timoshenko elements, disks at `disks`, a cross-coupled damped
+    /// bearing (each different) at every node of `bearings`, and `supports`.
+    fn rotor(nodes: usize, disks: &[usize], bearings: &[usize], supports: &[Support]) -> Rotor {
+        let m = Material::with_poisson(2.1e11, 7800.0, 0.3).unwrap();
+        let elements = (0..nodes - 1)
+            .map(|e| {
+                let l = 0.07 + 0.03 * (e % 3) as f64;
+                ShaftElement::new(l, 0.05, 0.0, m, None, BeamTheory::Timoshenko).unwrap()
+            })
+            .collect();
+        let bearings = bearings
+            .iter()
+            .enumerate()
+            .map(|(j, &node)| {
+                let s = 1.0 + 0.4 * j as f64;
+                let c = BearingCoefficients {
+                    kxx: 2e7 * s,
+                    kxy: -3e6,
+                    kyx: 5e6 * s,
+                    kyy: 8e6,
+                    cxx: 900.0,
+                    cxy: 30.0 * s,
+                    cyx: -50.0,
+                    cyy: 1500.0 / s,
+                };
+                Bearing::constant(node, c).unwrap()
+            })
+            .collect();
+        let disks = disks
+            .iter()
+            .map(|&node| Disk::new(node, 4.0, 0.02, 0.04).unwrap())
+            .collect();
+        Rotor::new(
+            "condensed",
+            elements,
+            disks,
+            bearings,
+            supports.to_vec(),
+            vec![Unbalance::new(nodes / 2, 1e-4, 0.0).unwrap()],
+        )
+        .unwrap()
+    }
+
+    /// The condensation solves `K' (q, z) = ((load, 0), (pf, pb))` as a dense LU (nalgebra,
+    /// partial pivoting) of the independently assembled PLANE matrix does, mapped through
+    /// `T`, for the layouts its elimination treats apart: one bearing node at either end or
+    /// inside, bearings at both ends, adjacent bearing nodes (at an end, inside, four in a
+    /// row), a disk on a bearing node, a support next to a bearing node or at a shaft end, and a
+    /// single element.
+    #[test]
+    fn condensation_solves_the_assembled_plane_system() {
+        let pinned = |node| Support {
+            node,
+            kind: SupportKind::Pinned,
+        };
+        let clamped = |node| Support {
+            node,
+            kind: SupportKind::Clamped,
+        };
+        // (nodes, disks, bearing nodes, supports)
+        type Case = (usize, Vec<usize>, Vec<usize>, Vec<Support>);
+        let cases: Vec<Case> = vec![
+            (9, vec![3], vec![0], vec![]),
+            (9, vec![3], vec![8], vec![]),
+            (9, vec![3], vec![4], vec![]),
+            (9, vec![3], vec![0, 8], vec![]),
+            (9, vec![3], vec![0, 1], vec![]),
+            (9, vec![3], vec![7, 8], vec![]),
+            (9, vec![2, 6], vec![3, 4], vec![]),
+            (9, vec![4], vec![3, 4, 5, 6], vec![]),
+            (9, vec![1, 5], vec![1, 5], vec![]),
+            (9, vec![2], vec![0, 3, 5, 8], vec![]),
+            (9, vec![2], vec![1, 4, 7], vec![pinned(5)]),
+            (9, vec![6], vec![2, 6], vec![clamped(3)]),
+            (9, vec![6], vec![2, 6], vec![pinned(0)]),
+            (2, vec![], vec![0, 1], vec![]),
+            (2, vec![0], vec![1], vec![]),
+        ];
+        let i = Complex64::i();
+        let one = Complex64::new(1.0, 0.0);
+        for (nodes, disks, at, supports) in &cases {
+            let r = rotor(*nodes, disks, at, supports);
+            let n = r.node_count();
+            let mut k = SplitStiffness::new(&r);
+            let mut lu = SegmentLu::new(&r, &k).unwrap();
+            let mut plane = BlockTridiagonal::<4>::zeros(n);
+            let mut cache = ElementCache::new(&r);
+            for &w in &[150.0, 1700.0, 5200.0] {
+                cache.evaluate_plane(w, w).unwrap();
+                k.assemble(&r, w, w, &cache);
+                let load: Vec<Complex64> = (0..2 * n)
+                    .map(|j| Complex64::new((j as f64 * 0.7).sin(), (j as f64 * 1.3).cos()))
+                    .collect();
+                let pf: Vec<Complex64> = (0..2 * n)
+                    .map(|j| Complex64::from_polar(1.0, j as f64 * 2.1))
+                    .collect();
+                let pb: Vec<Complex64> = (0..2 * n)
+                    .map(|j| Complex64::from_polar(1.0, 0.4 - j as f64 * 0.9))
+                    .collect();
+                let rhs = SplitRhs { load, pf, pb };
+                let mut out = SplitSolution::new(n);
+                lu.solve_load_and_probe(&k, &rhs, &mut out).unwrap();
+                assemble_plane(&r, w, w, &mut plane).unwrap();
+                let dim = 4 * n;
+                let mut dense = DMatrix::<Complex64>::zeros(dim, dim);
+                let (mut e, mut col) = (vec![ZERO; dim], vec![ZERO; dim]);
+                for c in 0..dim {
+                    e.fill(ZERO);
+                    e[c] = one;
+                    plane.mul_vec(&e, &mut col);
+                    for (row, v) in col.iter().enumerate() {
+                        dense[(row, c)] = *v;
+                    }
+                }
+                let to_plane = |f: &[Complex64], g: &[Complex64]| {
+                    let mut v = DVector::<Complex64>::zeros(dim);
+                    for node in 0..n {
+                        for d in 0..2 {
+                            let (a, b) = (f[2 * node + d], g[2 * node + d]);
+                            v[4 * node + d] = a + b;
+                            v[4 * node + d + 2] = -i * a + i * b;
+                        }
+                    }
+                    v
+                };
+                let dense_lu = dense.lu();
+                let zero = vec![ZERO; 2 * n];
+                for (rf, rb, xf, xb) in [
+                    (&rhs.load[..], &zero[..], &out.qf, &out.qb),
+                    (&rhs.pf[..], &rhs.pb[..], &out.zf, &out.zb),
+                ] {
+                    // K T x' = T r'  <=>  K' x' = r'.
+                    let want = dense_lu.solve(&to_plane(rf, rb)).unwrap();
+                    let got = to_plane(xf, xb);
+                    let scale = want.iter().fold(0.0f64, |m, v| m.max(v.norm()));
+                    let err = (&got - &want).iter().fold(0.0f64, |m, v| m.max(v.norm()));
+                    assert!(
+                        err <= 1e-10 * scale,
+                        "{nodes} nodes, bearings {at:?} at {w}: {err:e} vs {scale:e}"
+                    );
+                }
+            }
+        }
+    }
 
     /// The uniform shaft of the benchmarks: 1 m, d = 0.05 m, `n` equal elements, anisotropic
     /// bearings at both ends, unbalance at mid-span.

@@ -715,9 +715,8 @@ mod tests {
                 lu.solve_load_and_probe(&k, &rhs, &mut out);
                 let mut solutions = vec![out];
                 if let Some(c) = &mut condensed {
-                    c.factor(&k).unwrap();
                     let mut out = SplitSolution::new(n);
-                    c.solve_load_and_probe(&k, &rhs, &mut out);
+                    c.solve_load_and_probe(&k, &rhs, &mut out).unwrap();
                     solutions.push(out);
                 }
                 // The reference: the plane matrix, assembled independently, densely solved.
