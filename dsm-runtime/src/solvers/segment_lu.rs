@@ -45,21 +45,26 @@ const MAX: usize = MAX_BEARING_NODES;
 const DIM: usize = 2 * MAX;
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
 
-/// Row-exchanged LU of a real 2x2 Schur complement.
+/// LU of a real 2x2 Schur complement, its rows exchanged iff `SWAP` (partial pivoting: the
+/// exchange is decided once a node, so that every solve with it is straight-line code).
 #[derive(Debug, Clone, Copy, Default)]
-struct RealLu {
-    swap: bool,
+struct RealLu<const SWAP: bool> {
     l: f64,
     inv0: f64,
     u01: f64,
     inv1: f64,
 }
 
-impl RealLu {
+/// Whether partial pivoting exchanges the rows of `s`.
+#[inline(always)]
+fn pivot_swaps(s: &RealBlock2) -> bool {
+    s[1][0].abs() > s[0][0].abs()
+}
+
+impl<const SWAP: bool> RealLu<SWAP> {
     #[inline(always)]
     fn of(s: &RealBlock2) -> Result<Self, SplitPivotError> {
-        let swap = s[1][0].abs() > s[0][0].abs();
-        let (r0, r1) = if swap { (s[1], s[0]) } else { (s[0], s[1]) };
+        let (r0, r1) = if SWAP { (s[1], s[0]) } else { (s[0], s[1]) };
         if !r0[0].is_finite() || r0[0] == 0.0 {
             return Err(SplitPivotError);
         }
@@ -70,7 +75,6 @@ impl RealLu {
             return Err(SplitPivotError);
         }
         Ok(RealLu {
-            swap,
             l,
             inv0,
             u01: r0[1],
@@ -81,11 +85,7 @@ impl RealLu {
     /// `S^-1 (w0, w1)` for a complex vector.
     #[inline(always)]
     fn apply(&self, w: [Complex64; 2]) -> [Complex64; 2] {
-        let (w0, w1) = if self.swap {
-            (w[1], w[0])
-        } else {
-            (w[0], w[1])
-        };
+        let (w0, w1) = if SWAP { (w[1], w[0]) } else { (w[0], w[1]) };
         let y1 = (w1 - w0 * self.l) * self.inv1;
         let y0 = (w0 - y1 * self.u01) * self.inv0;
         [y0, y1]
@@ -94,7 +94,7 @@ impl RealLu {
     /// `S^-1 (w0, w1)` for a real vector.
     #[inline(always)]
     fn apply_real(&self, w0: f64, w1: f64) -> [f64; 2] {
-        let (w0, w1) = if self.swap { (w1, w0) } else { (w0, w1) };
+        let (w0, w1) = if SWAP { (w1, w0) } else { (w0, w1) };
         let y1 = (w1 - self.l * w0) * self.inv1;
         [(w0 - self.u01 * y1) * self.inv0, y1]
     }
@@ -244,51 +244,72 @@ fn eliminate_up<const K: usize, const R: usize>(
         .zip(&a.diag[start + 1..end + 1])
         .enumerate();
     for (e, (((nf, up), lo), dn)) in run {
-        let i = start + e;
-        let lu = RealLu::of(&fr.s)?;
-        let x = lu.solve_block(up);
-        *nf = NodeFactor { x };
-        let mut z = [[0.0; 2]; K];
-        if K > 0 {
-            let bd = &mut border[e * K..e * K + K];
-            for k in 0..K {
-                z[k] = lu.apply_real(fr.w[0][k], fr.w[1][k]);
-                bd[k] = [z[k][0], z[k][1], fr.v[k][0], fr.v[k][1]];
-            }
-            for r in 0..K {
-                for c in 0..K {
-                    corr[r][c] -= fr.v[r][0] * z[c][0] + fr.v[r][1] * z[c][1];
-                }
-            }
-        }
-        for r in 0..R {
-            let p = lu.apply(fr.f[r]);
-            let d = &mut dst[r][2 * i..2 * i + 2];
-            d[0] = p[0];
-            d[1] = p[1];
-            for k in 0..K {
-                red[r][k] -= p[0] * fr.v[k][0] + p[1] * fr.v[k][1];
-            }
-            let c = apply(lo, p);
-            let b = &src[r][2 * i + 2..2 * i + 4];
-            fr.f[r] = [b[0] - c[0], b[1] - c[1]];
-        }
         let next = if e + 1 < len {
             [[dn[0][0].re, dn[0][1].re], [dn[1][0].re, dn[1][1].re]]
         } else {
             front_end
         };
-        fr.s = sub(&next, &mul(lo, &x));
-        for k in 0..K {
-            fr.w[0][k] = -(lo[0][0] * z[k][0] + lo[0][1] * z[k][1]);
-            fr.w[1][k] = -(lo[1][0] * z[k][0] + lo[1][1] * z[k][1]);
-            fr.v[k] = [
-                -(fr.v[k][0] * x[0][0] + fr.v[k][1] * x[1][0]),
-                -(fr.v[k][0] * x[0][1] + fr.v[k][1] * x[1][1]),
-            ];
-        }
+        let bd = &mut border[e * K..e * K + K];
+        let i = start + e;
+        nf.x = if pivot_swaps(&fr.s) {
+            up_step::<K, R, true>(up, lo, next, i, bd, corr, fr, src, dst, red)
+        } else {
+            up_step::<K, R, false>(up, lo, next, i, bd, corr, fr, src, dst, red)
+        }?;
     }
     Ok(())
+}
+
+/// One node `i` of [`eliminate_up`] (`next`: the block the next front starts from, `bd`: the
+/// node's border storage); returns `X`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn up_step<const K: usize, const R: usize, const SWAP: bool>(
+    up: &RealBlock2,
+    lo: &RealBlock2,
+    next: RealBlock2,
+    i: usize,
+    bd: &mut [[f64; 4]],
+    corr: &mut [[f64; MAX]; MAX],
+    fr: &mut Front<R>,
+    src: [&[Complex64]; R],
+    dst: &mut [&mut [Complex64]; R],
+    red: &mut [[Complex64; MAX]; R],
+) -> Result<RealBlock2, SplitPivotError> {
+    let lu = RealLu::<SWAP>::of(&fr.s)?;
+    let x = lu.solve_block(up);
+    let mut z = [[0.0; 2]; K];
+    for k in 0..K {
+        z[k] = lu.apply_real(fr.w[0][k], fr.w[1][k]);
+        bd[k] = [z[k][0], z[k][1], fr.v[k][0], fr.v[k][1]];
+    }
+    for r in 0..K {
+        for c in 0..K {
+            corr[r][c] -= fr.v[r][0] * z[c][0] + fr.v[r][1] * z[c][1];
+        }
+    }
+    for r in 0..R {
+        let p = lu.apply(fr.f[r]);
+        let d = &mut dst[r][2 * i..2 * i + 2];
+        d[0] = p[0];
+        d[1] = p[1];
+        for k in 0..K {
+            red[r][k] -= p[0] * fr.v[k][0] + p[1] * fr.v[k][1];
+        }
+        let c = apply(lo, p);
+        let b = &src[r][2 * i + 2..2 * i + 4];
+        fr.f[r] = [b[0] - c[0], b[1] - c[1]];
+    }
+    fr.s = sub(&next, &mul(lo, &x));
+    for k in 0..K {
+        fr.w[0][k] = -(lo[0][0] * z[k][0] + lo[0][1] * z[k][1]);
+        fr.w[1][k] = -(lo[1][0] * z[k][0] + lo[1][1] * z[k][1]);
+        fr.v[k] = [
+            -(fr.v[k][0] * x[0][0] + fr.v[k][1] * x[1][0]),
+            -(fr.v[k][0] * x[0][1] + fr.v[k][1] * x[1][1]),
+        ];
+    }
+    Ok(x)
 }
 
 /// The back pass over the nodes `start..end` (descending) with a border of `K` kept
@@ -319,6 +340,29 @@ fn back_up<const K: usize, const R: usize>(
             q[r] = y;
         }
     }
+}
+
+/// One node `i` of the elimination from the shaft's far end towards the last bearing node
+/// (Schur complement `t`, `lo` its block to node `i - 1`, `up` the block back): the forward
+/// pass of the right-hand sides `g` (left as their corrections `up p` of node `i - 1`);
+/// returns `X = t^-1 lo`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn down_step<const R: usize, const SWAP: bool>(
+    t: &RealBlock2,
+    lo: &RealBlock2,
+    up: &RealBlock2,
+    i: usize,
+    g: &mut [[Complex64; 2]; R],
+    dst: &mut [&mut [Complex64]; R],
+) -> Result<RealBlock2, SplitPivotError> {
+    let lu = RealLu::<SWAP>::of(t)?;
+    for r in 0..R {
+        let p = lu.apply(g[r]);
+        put(dst[r], i, p);
+        g[r] = apply(up, p);
+    }
+    Ok(lu.solve_block(lo))
 }
 
 impl ChainCondensation {
@@ -362,24 +406,21 @@ impl ChainCondensation {
                 .rev();
             for (e, ((nf, lo), up)) in run {
                 let i = last + 1 + e;
-                let lu = RealLu::of(&t)?;
-                let x = lu.solve_block(lo);
-                *nf = NodeFactor { x };
-                for r in 0..R {
-                    let p = lu.apply(g[r]);
-                    put(dst[r], i, p);
-                    let c = apply(up, p);
-                    if e > 0 {
-                        g[r] = minus(pair(src[r], i - 1), c);
-                    } else {
-                        right_f[r] = c;
-                    }
-                }
+                let x = if pivot_swaps(&t) {
+                    down_step::<R, true>(&t, lo, up, i, &mut g, dst)
+                } else {
+                    down_step::<R, false>(&t, lo, up, i, &mut g, dst)
+                }?;
+                nf.x = x;
                 let c = mul(up, &x);
                 if e > 0 {
                     t = sub(&re(a, i - 1), &c);
+                    for r in 0..R {
+                        g[r] = minus(pair(src[r], i - 1), g[r]);
+                    }
                 } else {
                     right = c;
+                    right_f = g;
                 }
             }
         }
