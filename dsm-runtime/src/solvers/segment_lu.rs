@@ -55,6 +55,13 @@ struct RealLu<const SWAP: bool> {
     inv1: f64,
 }
 
+/// Whether `p` is finite and not zero (two float comparisons; false for NaN).
+#[inline(always)]
+fn usable_pivot(p: f64) -> bool {
+    let a = p.abs();
+    a > 0.0 && a <= f64::MAX
+}
+
 /// Whether partial pivoting exchanges the rows of `s`.
 #[inline(always)]
 fn pivot_swaps(s: &RealBlock2) -> bool {
@@ -65,13 +72,13 @@ impl<const SWAP: bool> RealLu<SWAP> {
     #[inline(always)]
     fn of(s: &RealBlock2) -> Result<Self, SplitPivotError> {
         let (r0, r1) = if SWAP { (s[1], s[0]) } else { (s[0], s[1]) };
-        if !r0[0].is_finite() || r0[0] == 0.0 {
+        if !usable_pivot(r0[0]) {
             return Err(SplitPivotError);
         }
         let inv0 = 1.0 / r0[0];
         let l = r1[0] * inv0;
         let u11 = r1[1] - l * r0[1];
-        if !u11.is_finite() || u11 == 0.0 {
+        if !usable_pivot(u11) {
             return Err(SplitPivotError);
         }
         Ok(RealLu {
@@ -197,9 +204,10 @@ struct Layout {
 #[derive(Debug, Clone)]
 struct ChainCondensation {
     nodes: Vec<NodeFactor>,
-    /// For the nodes between bearing nodes, per kept translation `k` of the border:
-    /// `(z0, z1, v0, v1)`, `z = S^-1 (block (node, Z_k))`, `v = block (Z_k, node)`.
-    border: Vec<[f64; 4]>,
+    /// For the nodes between bearing nodes, per kept translation `k` of the border the
+    /// solved column `z = S^-1 (block (node, Z_k))` (the back pass's; the row border is only
+    /// needed in the fused forward pass).
+    border: Vec<[f64; 2]>,
     bearings: [BearingFactor; MAX],
     /// Real part of the condensed system on the kept translations without the original
     /// translational diagonal entries of the bearing nodes (which are added complex).
@@ -229,7 +237,7 @@ fn eliminate_up<const K: usize, const R: usize>(
     end: usize,
     front_end: RealBlock2,
     nodes: &mut [NodeFactor],
-    border: &mut [[f64; 4]],
+    border: &mut [[f64; 2]],
     corr: &mut [[f64; MAX]; MAX],
     fr: &mut Front<R>,
     src: [&[Complex64]; R],
@@ -269,7 +277,7 @@ fn up_step<const K: usize, const R: usize, const SWAP: bool>(
     lo: &RealBlock2,
     next: RealBlock2,
     i: usize,
-    bd: &mut [[f64; 4]],
+    bd: &mut [[f64; 2]],
     corr: &mut [[f64; MAX]; MAX],
     fr: &mut Front<R>,
     src: [&[Complex64]; R],
@@ -281,7 +289,7 @@ fn up_step<const K: usize, const R: usize, const SWAP: bool>(
     let mut z = [[0.0; 2]; K];
     for k in 0..K {
         z[k] = lu.apply_real(fr.w[0][k], fr.w[1][k]);
-        bd[k] = [z[k][0], z[k][1], fr.v[k][0], fr.v[k][1]];
+        bd[k] = z[k];
     }
     for r in 0..K {
         for c in 0..K {
@@ -317,7 +325,7 @@ fn up_step<const K: usize, const R: usize, const SWAP: bool>(
 #[inline(always)]
 fn back_up<const K: usize, const R: usize>(
     nodes: &[NodeFactor],
-    border: &[[f64; 4]],
+    border: &[[f64; 2]],
     start: usize,
     end: usize,
     x: &mut [&mut [Complex64]; R],
@@ -371,7 +379,7 @@ impl ChainCondensation {
         let last = layout.border_at[m - 1];
         ChainCondensation {
             nodes: vec![NodeFactor::default(); layout.n],
-            border: vec![[0.0; 4]; last],
+            border: vec![[0.0; 2]; last],
             bearings: [BearingFactor::default(); MAX],
             corr: [[0.0; MAX]; MAX],
         }
@@ -471,7 +479,7 @@ impl ChainCondensation {
                 corr[k][j] += fr.v[k][0];
             }
             let pivot = s[1][1];
-            if !pivot.is_finite() || pivot == 0.0 {
+            if !usable_pivot(pivot) {
                 return Err(SplitPivotError);
             }
             let inv = 1.0 / pivot;
