@@ -12,7 +12,7 @@
 //! other end towards `s_{M-1}` (no kept DOF in the way: 2x2 Schur complements alone), and the
 //! nodes from `s_0` to `s_{M-1}` along the shaft with a BORDER: the coupling of the running
 //! Schur complement to the kept translations already passed (width 1 between the first two
-//! bearing nodes, up to `M` between the last two). What is left is a dense complex system of
+//! bearing nodes, `M - 1` between the last two). What is left is a dense complex system of
 //! `2 M` unknowns (both chains' kept translations, with the bearings and the f-g couplings in
 //! it), solved by LU with partial pivoting. A right-hand side then costs one real-matrix
 //! forward pass a chain (condensing it onto the kept translations), the small solve and one
