@@ -1,25 +1,31 @@
 //! Solver of the real-plane dynamic stiffness in forward/backward coordinates
-//! ([`SplitStiffness`]) by condensation onto the BEARING nodes, in real arithmetic between them.
+//! ([`SplitStiffness`]) by condensation onto the TRANSLATIONS of the bearing nodes, in real
+//! arithmetic everywhere else.
 //!
-//! In each chain every entry is real except the diagonal blocks of the nodes carrying bearings
-//! (damping and cross-coupling make them complex): element blocks are real, and disks add real
-//! terms (`-m lambda^2`, `-Jd lambda^2 +- Ip omega lambda`). The f-g coupling of anisotropic
-//! bearings also sits on bearing nodes. So with the bearing nodes `s_0 < .. < s_{M-1}` kept
-//! for last, every other node is eliminated in REAL arithmetic, segment by segment: the outer
-//! segments (before `s_0`, after `s_{M-1}`) condense onto their bearing node, each interior
-//! segment between `s_j` and `s_{j+1}` onto both (a real super-element: corrections of the two
-//! diagonal blocks and the coupling blocks between them). What is left is a dense complex
-//! system on the bearing nodes' DOFs (`4 M`: both chains, translation and slope), with the
-//! bearings and the f-g couplings in it, solved by LU with partial pivoting. A right-hand side
-//! then costs one real-matrix forward pass a chain (condensing the load onto the bearing nodes),
-//! the small solve and one back pass.
+//! In each chain every entry is real except the translational diagonal entry of the nodes
+//! carrying bearings (damping and cross-coupling make it complex; bearings act on
+//! translations only): element blocks are real, and disks add real terms (`-m lambda^2`,
+//! `-Jd lambda^2 +- Ip omega lambda`). The f-g coupling of anisotropic bearings also sits on
+//! those translations. So with the bearing translations `Z_{s_0}, .., Z_{s_{M-1}}` kept for
+//! last, every other DOF (the bearing nodes' slopes too) is eliminated in REAL arithmetic:
+//! the nodes before `s_0` from the shaft's end towards `s_0`, those after `s_{M-1}` from the
+//! other end towards `s_{M-1}` (no kept DOF in the way: 2x2 Schur complements alone), and the
+//! nodes from `s_0` to `s_{M-1}` along the shaft with a BORDER: the coupling of the running
+//! Schur complement to the kept translations already passed (width 1 between the first two
+//! bearing nodes, `M - 1` between the last two). What is left is a dense complex system of
+//! `2 M` unknowns (both chains' kept translations, with the bearings and the f-g couplings in
+//! it), solved by LU with partial pivoting. A right-hand side then costs one real-matrix
+//! forward pass a chain (condensing it onto the kept translations), the small solve and one
+//! back pass.
 //!
-//! No symmetry is assumed: the row blocks (bearing node, interior node) are carried along the
-//! elimination next to the column blocks. A pivot that vanishes is an error; an
-//! ill-conditioned segment that passes makes a poor answer, which the caller's backward-error
-//! check of the full system rejects (then the other solvers take over). The segments
-//! eliminate interior nodes from one end only, so a segment whose Schur complements come
-//! near singularity (a clamped-clamped resonance of the segment) is the weak point that check
+//! No symmetry is assumed: the chains are symmetric only to rounding (the element blocks'
+//! transposed pairs differ by up to ~1e-15 relative), and the caller accepts at a backward
+//! error of 2 eps, so the row blocks (kept translation, eliminated node) are carried next to
+//! the column blocks. A pivot that vanishes is an error; an ill-conditioned leading block that
+//! passes makes a poor answer, which the caller's backward-error check of the full system
+//! rejects (then the other solvers take over). The elimination runs from one end only and
+//! without the bearings' support, so near a resonance of a leading part of the shaft (the
+//! bearing translations held) its pivots come near singularity: the weak point that check
 //! guards.
 
 // Index loops mirror the block formulas.
@@ -30,38 +36,52 @@ use super::split_lu::{SplitPivotError, SplitRhs, SplitSolution};
 use crate::assembly::{RealBlock2, SplitStiffness, WhirlChain};
 use num_complex::Complex64;
 
-/// The largest number of bearing nodes this solver takes (a dense `4 M` complex system a
+/// The largest number of bearing nodes this solver takes (a dense `2 M` complex system a
 /// point); rotors with more use the spiked chains of `split_lu`.
 pub(crate) const MAX_BEARING_NODES: usize = 4;
-const DIM: usize = 4 * MAX_BEARING_NODES;
+const MAX: usize = MAX_BEARING_NODES;
+/// Size of the condensed system: the kept translation of bearing node `j` in chain `h`
+/// (0 forward, 1 backward) is unknown `2 j + h`.
+const DIM: usize = 2 * MAX;
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
 
-/// Row-exchanged LU of a real 2x2 Schur complement.
+/// LU of a real 2x2 Schur complement, its rows exchanged iff `SWAP` (partial pivoting: the
+/// exchange is decided once a node, so that every solve with it is straight-line code).
 #[derive(Debug, Clone, Copy, Default)]
-struct RealLu {
-    swap: bool,
+struct RealLu<const SWAP: bool> {
     l: f64,
     inv0: f64,
     u01: f64,
     inv1: f64,
 }
 
-impl RealLu {
+/// Whether `p` is finite and not zero (two float comparisons; false for NaN).
+#[inline(always)]
+fn usable_pivot(p: f64) -> bool {
+    let a = p.abs();
+    a > 0.0 && a <= f64::MAX
+}
+
+/// Whether partial pivoting exchanges the rows of `s`.
+#[inline(always)]
+fn pivot_swaps(s: &RealBlock2) -> bool {
+    s[1][0].abs() > s[0][0].abs()
+}
+
+impl<const SWAP: bool> RealLu<SWAP> {
     #[inline(always)]
     fn of(s: &RealBlock2) -> Result<Self, SplitPivotError> {
-        let swap = s[1][0].abs() > s[0][0].abs();
-        let (r0, r1) = if swap { (s[1], s[0]) } else { (s[0], s[1]) };
-        if !r0[0].is_finite() || r0[0] == 0.0 {
+        let (r0, r1) = if SWAP { (s[1], s[0]) } else { (s[0], s[1]) };
+        if !usable_pivot(r0[0]) {
             return Err(SplitPivotError);
         }
         let inv0 = 1.0 / r0[0];
         let l = r1[0] * inv0;
         let u11 = r1[1] - l * r0[1];
-        if !u11.is_finite() || u11 == 0.0 {
+        if !usable_pivot(u11) {
             return Err(SplitPivotError);
         }
         Ok(RealLu {
-            swap,
             l,
             inv0,
             u01: r0[1],
@@ -71,28 +91,27 @@ impl RealLu {
 
     /// `S^-1 (w0, w1)` for a complex vector.
     #[inline(always)]
-    fn apply(&self, w0: Complex64, w1: Complex64) -> (Complex64, Complex64) {
-        let (w0, w1) = if self.swap { (w1, w0) } else { (w0, w1) };
+    fn apply(&self, w: [Complex64; 2]) -> [Complex64; 2] {
+        let (w0, w1) = if SWAP { (w[1], w[0]) } else { (w[0], w[1]) };
         let y1 = (w1 - w0 * self.l) * self.inv1;
         let y0 = (w0 - y1 * self.u01) * self.inv0;
-        (y0, y1)
+        [y0, y1]
+    }
+
+    /// `S^-1 (w0, w1)` for a real vector.
+    #[inline(always)]
+    fn apply_real(&self, w0: f64, w1: f64) -> [f64; 2] {
+        let (w0, w1) = if SWAP { (w1, w0) } else { (w0, w1) };
+        let y1 = (w1 - self.l * w0) * self.inv1;
+        [(w0 - self.u01 * y1) * self.inv0, y1]
     }
 
     /// `S^-1 B` for a real block.
     #[inline(always)]
     fn solve_block(&self, b: &RealBlock2) -> RealBlock2 {
-        let (b0, b1) = if self.swap {
-            (b[1], b[0])
-        } else {
-            (b[0], b[1])
-        };
-        let mut x = [[0.0; 2]; 2];
-        for c in 0..2 {
-            let y1 = (b1[c] - self.l * b0[c]) * self.inv1;
-            x[1][c] = y1;
-            x[0][c] = (b0[c] - self.u01 * y1) * self.inv0;
-        }
-        x
+        let c0 = self.apply_real(b[0][0], b[1][0]);
+        let c1 = self.apply_real(b[0][1], b[1][1]);
+        [[c0[0], c1[0]], [c0[1], c1[1]]]
     }
 }
 
@@ -111,227 +130,493 @@ fn mul(a: &RealBlock2, b: &RealBlock2) -> RealBlock2 {
 }
 
 #[inline(always)]
-fn sub_assign(a: &mut RealBlock2, b: &RealBlock2) {
-    for r in 0..2 {
-        for c in 0..2 {
-            a[r][c] -= b[r][c];
-        }
-    }
+fn sub(a: &RealBlock2, b: &RealBlock2) -> RealBlock2 {
+    [
+        [a[0][0] - b[0][0], a[0][1] - b[0][1]],
+        [a[1][0] - b[1][0], a[1][1] - b[1][1]],
+    ]
+}
+
+/// `B p` for a real block and a complex vector.
+#[inline(always)]
+fn apply(b: &RealBlock2, p: [Complex64; 2]) -> [Complex64; 2] {
+    [
+        p[0] * b[0][0] + p[1] * b[0][1],
+        p[0] * b[1][0] + p[1] * b[1][1],
+    ]
 }
 
 #[inline(always)]
-fn neg(a: &RealBlock2) -> RealBlock2 {
-    [[-a[0][0], -a[0][1]], [-a[1][0], -a[1][1]]]
+fn minus(a: [Complex64; 2], b: [Complex64; 2]) -> [Complex64; 2] {
+    [a[0] - b[0], a[1] - b[1]]
 }
 
-/// `B (p0, p1)` for a real block and a complex vector.
 #[inline(always)]
-fn apply_real(b: &RealBlock2, p0: Complex64, p1: Complex64) -> (Complex64, Complex64) {
-    (p0 * b[0][0] + p1 * b[0][1], p0 * b[1][0] + p1 * b[1][1])
+fn pair(v: &[Complex64], i: usize) -> [Complex64; 2] {
+    [v[2 * i], v[2 * i + 1]]
 }
 
-/// The factors of one eliminated node `i` of a segment: the LU of its Schur complement,
-/// `X_i = S_i^-1 (block to i + 1)`, and with a bearing node `c` on the segment's left,
-/// `Z_i = S_i^-1 (block (i, c))` and the row block `V_i = (block (c, i))`.
+#[inline(always)]
+fn put(v: &mut [Complex64], i: usize, p: [Complex64; 2]) {
+    v[2 * i] = p[0];
+    v[2 * i + 1] = p[1];
+}
+
+/// The real part of a diagonal block (real off the bearing translations).
+#[inline(always)]
+fn re(a: &WhirlChain, i: usize) -> RealBlock2 {
+    let d = &a.diag[i];
+    [[d[0][0].re, d[0][1].re], [d[1][0].re, d[1][1].re]]
+}
+
+/// One eliminated node's factor for the back pass, `X = S^-1 (block to the node eliminated
+/// after it, or to the front it passes its Schur complement to)` (its Schur complement `S` is
+/// only needed in the fused forward pass).
 #[derive(Debug, Clone, Copy, Default)]
 struct NodeFactor {
-    lu: RealLu,
     x: RealBlock2,
-    z: RealBlock2,
-    v: RealBlock2,
 }
 
-/// Nodes `[start, end)` eliminated together, between bearing nodes `left` and `right`
-/// (indices into the bearing nodes; `None` at a shaft end).
-#[derive(Debug, Clone, Copy)]
-struct Segment {
-    start: usize,
-    end: usize,
-    left: Option<usize>,
-    right: Option<usize>,
+/// One kept translation `Z_s` of bearing node `s` and the elimination of its slope `Psi_s`
+/// right after it: `x = (block (Psi_s, node s + 1)) / pivot`, and for every kept
+/// translation `k <= j` the solved column border `z[k] = (Psi_s, Z_k) / pivot` and the row
+/// border `v[k] = (Z_k, Psi_s)`.
+#[derive(Debug, Clone, Copy, Default)]
+struct BearingFactor {
+    x: [f64; 2],
+    z: [f64; MAX],
+    v: [f64; MAX],
 }
 
-/// One chain's condensation: the node factors and, on the bearing nodes, the real
-/// corrections of the diagonal blocks and the blocks between consecutive bearing nodes.
+/// Where the bearing nodes sit (shared by both chains).
+#[derive(Debug, Clone)]
+struct Layout {
+    /// The bearing nodes, increasing.
+    at: Vec<usize>,
+    /// Node count.
+    n: usize,
+    /// Start in the border storage of the nodes between bearing nodes `j` and `j + 1` (width
+    /// `j + 1` a node).
+    border_at: [usize; MAX],
+}
+
+/// One chain's condensation.
 #[derive(Debug, Clone)]
 struct ChainCondensation {
     nodes: Vec<NodeFactor>,
-    corr: [RealBlock2; MAX_BEARING_NODES],
-    /// Block (`s_j`, `s_{j+1}`) and (`s_{j+1}`, `s_j`) after the elimination.
-    up: [RealBlock2; MAX_BEARING_NODES],
-    down: [RealBlock2; MAX_BEARING_NODES],
+    /// For the nodes between bearing nodes, per kept translation `k` of the border the
+    /// solved column `z = S^-1 (block (node, Z_k))` (the back pass's; the row border is only
+    /// needed in the fused forward pass).
+    border: Vec<[f64; 2]>,
+    bearings: [BearingFactor; MAX],
+    /// Real part of the condensed system on the kept translations without the original
+    /// translational diagonal entries of the bearing nodes (which are added complex).
+    corr: [[f64; MAX]; MAX],
+}
+
+/// The running front of the elimination: the Schur complement `s` of the next node, its
+/// column border `w[dof][k]` and row border `v[k][dof]` to the kept translations, and per
+/// right-hand side the front's reduced right-hand side `f`.
+struct Front<const R: usize> {
+    s: RealBlock2,
+    w: [[f64; MAX]; 2],
+    v: [[f64; 2]; MAX],
+    f: [[Complex64; 2]; R],
+}
+
+/// Eliminates the nodes `start..end` along the shaft with a border of `K` kept translations
+/// (`K = 0` before the first bearing node), fused with the forward pass of the right-hand
+/// sides `src` (into `dst`) and their condensation into `red`. Leaves `fr` the front of node
+/// `end`, whose block `front_end` (the diagonal block with the kept translation's own entry
+/// zeroed and the other end's correction applied) is taken instead of the diagonal.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn eliminate_up<const K: usize, const R: usize>(
+    a: &WhirlChain,
+    start: usize,
+    end: usize,
+    front_end: RealBlock2,
+    nodes: &mut [NodeFactor],
+    border: &mut [[f64; 2]],
+    corr: &mut [[f64; MAX]; MAX],
+    fr: &mut Front<R>,
+    src: [&[Complex64]; R],
+    dst: &mut [&mut [Complex64]; R],
+    red: &mut [[Complex64; MAX]; R],
+) -> Result<(), SplitPivotError> {
+    let len = end - start;
+    let run = nodes[start..end]
+        .iter_mut()
+        .zip(&a.upper[start..end])
+        .zip(&a.lower[start..end])
+        .zip(&a.diag[start + 1..end + 1])
+        .enumerate();
+    for (e, (((nf, up), lo), dn)) in run {
+        let next = if e + 1 < len {
+            [[dn[0][0].re, dn[0][1].re], [dn[1][0].re, dn[1][1].re]]
+        } else {
+            front_end
+        };
+        let bd = &mut border[e * K..e * K + K];
+        let i = start + e;
+        nf.x = if pivot_swaps(&fr.s) {
+            up_step::<K, R, true>(up, lo, next, i, bd, corr, fr, src, dst, red)
+        } else {
+            up_step::<K, R, false>(up, lo, next, i, bd, corr, fr, src, dst, red)
+        }?;
+    }
+    Ok(())
+}
+
+/// One node `i` of [`eliminate_up`] (`next`: the block the next front starts from, `bd`: the
+/// node's border storage); returns `X`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn up_step<const K: usize, const R: usize, const SWAP: bool>(
+    up: &RealBlock2,
+    lo: &RealBlock2,
+    next: RealBlock2,
+    i: usize,
+    bd: &mut [[f64; 2]],
+    corr: &mut [[f64; MAX]; MAX],
+    fr: &mut Front<R>,
+    src: [&[Complex64]; R],
+    dst: &mut [&mut [Complex64]; R],
+    red: &mut [[Complex64; MAX]; R],
+) -> Result<RealBlock2, SplitPivotError> {
+    let lu = RealLu::<SWAP>::of(&fr.s)?;
+    let x = lu.solve_block(up);
+    let mut z = [[0.0; 2]; K];
+    for k in 0..K {
+        z[k] = lu.apply_real(fr.w[0][k], fr.w[1][k]);
+        bd[k] = z[k];
+    }
+    for r in 0..K {
+        for c in 0..K {
+            corr[r][c] -= fr.v[r][0] * z[c][0] + fr.v[r][1] * z[c][1];
+        }
+    }
+    for r in 0..R {
+        let p = lu.apply(fr.f[r]);
+        let d = &mut dst[r][2 * i..2 * i + 2];
+        d[0] = p[0];
+        d[1] = p[1];
+        for k in 0..K {
+            red[r][k] -= p[0] * fr.v[k][0] + p[1] * fr.v[k][1];
+        }
+        let c = apply(lo, p);
+        let b = &src[r][2 * i + 2..2 * i + 4];
+        fr.f[r] = [b[0] - c[0], b[1] - c[1]];
+    }
+    fr.s = sub(&next, &mul(lo, &x));
+    for k in 0..K {
+        fr.w[0][k] = -(lo[0][0] * z[k][0] + lo[0][1] * z[k][1]);
+        fr.w[1][k] = -(lo[1][0] * z[k][0] + lo[1][1] * z[k][1]);
+        fr.v[k] = [
+            -(fr.v[k][0] * x[0][0] + fr.v[k][1] * x[1][0]),
+            -(fr.v[k][0] * x[0][1] + fr.v[k][1] * x[1][1]),
+        ];
+    }
+    Ok(x)
+}
+
+/// The back pass over the nodes `start..end` (descending) with a border of `K` kept
+/// translations `xk`: `x` holds the forward pass's result there and the solution at `end`.
+#[inline(always)]
+fn back_up<const K: usize, const R: usize>(
+    nodes: &[NodeFactor],
+    border: &[[f64; 2]],
+    start: usize,
+    end: usize,
+    x: &mut [&mut [Complex64]; R],
+    xk: &[[Complex64; MAX]; R],
+) {
+    let mut q: [[Complex64; 2]; R] = std::array::from_fn(|r| pair(x[r], end));
+    for (e, nf) in nodes[start..end].iter().enumerate().rev() {
+        let i = start + e;
+        let bd = &border[e * K..e * K + K];
+        for r in 0..R {
+            let c = &mut x[r][2 * i..2 * i + 2];
+            let t = apply(&nf.x, q[r]);
+            let mut y = [c[0] - t[0], c[1] - t[1]];
+            for k in 0..K {
+                y[0] -= xk[r][k] * bd[k][0];
+                y[1] -= xk[r][k] * bd[k][1];
+            }
+            c[0] = y[0];
+            c[1] = y[1];
+            q[r] = y;
+        }
+    }
+}
+
+/// One node `i` of the elimination from the shaft's far end towards the last bearing node
+/// (Schur complement `t`, `lo` its block to node `i - 1`, `up` the block back): the forward
+/// pass of the right-hand sides `g` (left as their corrections `up p` of node `i - 1`);
+/// returns `X = t^-1 lo`.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn down_step<const R: usize, const SWAP: bool>(
+    t: &RealBlock2,
+    lo: &RealBlock2,
+    up: &RealBlock2,
+    i: usize,
+    g: &mut [[Complex64; 2]; R],
+    dst: &mut [&mut [Complex64]; R],
+) -> Result<RealBlock2, SplitPivotError> {
+    let lu = RealLu::<SWAP>::of(t)?;
+    for r in 0..R {
+        let p = lu.apply(g[r]);
+        put(dst[r], i, p);
+        g[r] = apply(up, p);
+    }
+    Ok(lu.solve_block(lo))
 }
 
 impl ChainCondensation {
-    fn new(nodes: usize) -> Self {
+    fn new(layout: &Layout) -> Self {
+        let m = layout.at.len();
+        let last = layout.border_at[m - 1];
         ChainCondensation {
-            nodes: vec![NodeFactor::default(); nodes],
-            corr: [[[0.0; 2]; 2]; MAX_BEARING_NODES],
-            up: [[[0.0; 2]; 2]; MAX_BEARING_NODES],
-            down: [[[0.0; 2]; 2]; MAX_BEARING_NODES],
+            nodes: vec![NodeFactor::default(); layout.n],
+            border: vec![[0.0; 2]; last],
+            bearings: [BearingFactor::default(); MAX],
+            corr: [[0.0; MAX]; MAX],
         }
     }
 
-    /// Eliminates every segment of `a` (the real parts of the diagonal blocks off the
-    /// bearing nodes, which are real).
-    fn factor(&mut self, a: &WhirlChain, segments: &[Segment]) -> Result<(), SplitPivotError> {
-        let re = |i: usize| {
-            let d = &a.diag[i];
-            [[d[0][0].re, d[0][1].re], [d[1][0].re, d[1][1].re]]
-        };
-        self.corr = [[[0.0; 2]; 2]; MAX_BEARING_NODES];
-        for seg in segments {
-            let (start, end) = (seg.start, seg.end);
-            if start == end {
-                // Adjacent bearing nodes: their element block couples them directly.
-                if let Some(j) = seg.left {
-                    self.up[j] = a.upper[start - 1];
-                    self.down[j] = a.lower[start - 1];
-                }
-                continue;
-            }
-            let mut s = re(start);
-            // Blocks (c, i) and (i, c) to the left bearing node c.
-            let (mut v, mut w) = match seg.left {
-                Some(_) => (a.upper[start - 1], a.lower[start - 1]),
-                None => ([[0.0; 2]; 2], [[0.0; 2]; 2]),
-            };
-            for i in start..end {
-                let lu = RealLu::of(&s)?;
-                let mut node = NodeFactor {
-                    lu,
-                    ..Default::default()
-                };
-                if let Some(j) = seg.left {
-                    let z = lu.solve_block(&w);
-                    sub_assign(&mut self.corr[j], &mul(&v, &z));
-                    node.z = z;
-                    node.v = v;
-                }
-                if i + 1 < end || seg.right.is_some() {
-                    let x = lu.solve_block(&a.upper[i]);
-                    let lo = &a.lower[i];
-                    node.x = x;
-                    if i + 1 < end {
-                        s = re(i + 1);
-                        sub_assign(&mut s, &mul(lo, &x));
-                        if seg.left.is_some() {
-                            w = neg(&mul(lo, &node.z));
-                            v = neg(&mul(&v, &x));
-                        }
-                    } else if let Some(k) = seg.right {
-                        sub_assign(&mut self.corr[k], &mul(lo, &x));
-                        if let Some(j) = seg.left {
-                            self.up[j] = neg(&mul(&v, &x));
-                            self.down[j] = neg(&mul(lo, &node.z));
-                        }
+    /// Eliminates every DOF of `a` but the kept translations, fused with the forward pass of
+    /// the right-hand sides `src` (into `dst`, overwritten at every node but the kept
+    /// translations) and their condensed right-hand sides `red[r][j]`.
+    fn factor_forward<const R: usize>(
+        &mut self,
+        a: &WhirlChain,
+        layout: &Layout,
+        src: [&[Complex64]; R],
+        dst: &mut [&mut [Complex64]; R],
+        red: &mut [[Complex64; MAX]; R],
+    ) -> Result<(), SplitPivotError> {
+        let (at, n) = (&layout.at[..], layout.n);
+        let m = at.len();
+        let (first, last) = (at[0], at[m - 1]);
+        // After the last bearing node, from the shaft's end: its correction of the last
+        // bearing node's block and right-hand sides.
+        let mut right = [[0.0; 2]; 2];
+        let mut right_f = [[ZERO; 2]; R];
+        if last + 1 < n {
+            let mut t = re(a, n - 1);
+            let mut g: [[Complex64; 2]; R] = std::array::from_fn(|r| pair(src[r], n - 1));
+            let run = self.nodes[last + 1..n]
+                .iter_mut()
+                .zip(&a.lower[last..n - 1])
+                .zip(&a.upper[last..n - 1])
+                .enumerate()
+                .rev();
+            for (e, ((nf, lo), up)) in run {
+                let i = last + 1 + e;
+                let x = if pivot_swaps(&t) {
+                    down_step::<R, true>(&t, lo, up, i, &mut g, dst)
+                } else {
+                    down_step::<R, false>(&t, lo, up, i, &mut g, dst)
+                }?;
+                nf.x = x;
+                let c = mul(up, &x);
+                if e > 0 {
+                    t = sub(&re(a, i - 1), &c);
+                    for r in 0..R {
+                        g[r] = minus(pair(src[r], i - 1), g[r]);
                     }
+                } else {
+                    right = c;
+                    right_f = g;
                 }
-                self.nodes[i] = node;
+            }
+        }
+        // The front of a bearing node as its diagonal block: the translational entry goes to
+        // the condensed system complex, so it is zeroed here.
+        let front_of = |node: usize| {
+            let mut d = re(a, node);
+            d[0][0] = 0.0;
+            if node == last {
+                d = sub(&d, &right);
+            }
+            d
+        };
+        // Before the first, from the other end.
+        let mut fr = Front {
+            s: if first == 0 { front_of(0) } else { re(a, 0) },
+            w: [[0.0; MAX]; 2],
+            v: [[0.0; 2]; MAX],
+            f: std::array::from_fn(|r| pair(src[r], 0)),
+        };
+        self.corr = [[0.0; MAX]; MAX];
+        eliminate_up::<0, R>(
+            a,
+            0,
+            first,
+            front_of(first),
+            &mut self.nodes,
+            &mut [],
+            &mut self.corr,
+            &mut fr,
+            src,
+            dst,
+            red,
+        )?;
+        for j in 0..m {
+            let node = at[j];
+            if node == last {
+                for r in 0..R {
+                    fr.f[r] = minus(fr.f[r], right_f[r]);
+                }
+            }
+            // Split the front of bearing node `j`: `Z` kept, `Psi` eliminated.
+            let s = &fr.s;
+            let corr = &mut self.corr;
+            corr[j][j] += s[0][0];
+            for k in 0..j {
+                corr[j][k] += fr.w[0][k];
+                corr[k][j] += fr.v[k][0];
+            }
+            let pivot = s[1][1];
+            if !usable_pivot(pivot) {
+                return Err(SplitPivotError);
+            }
+            let inv = 1.0 / pivot;
+            let mut b = BearingFactor::default();
+            for k in 0..j {
+                b.z[k] = fr.w[1][k] * inv;
+                b.v[k] = fr.v[k][1];
+            }
+            b.z[j] = s[1][0] * inv;
+            b.v[j] = s[0][1];
+            for r in 0..=j {
+                for c in 0..=j {
+                    corr[r][c] -= b.v[r] * b.z[c];
+                }
+            }
+            let mut psi = [ZERO; R];
+            for r in 0..R {
+                red[r][j] = fr.f[r][0];
+                psi[r] = fr.f[r][1] * inv;
+                dst[r][2 * node + 1] = psi[r];
+                for k in 0..=j {
+                    red[r][k] -= psi[r] * b.v[k];
+                }
+            }
+            if j + 1 == m {
+                self.bearings[j] = b;
+                break;
+            }
+            let (up, lo) = (&a.upper[node], &a.lower[node]);
+            b.x = [up[1][0] * inv, up[1][1] * inv];
+            self.bearings[j] = b;
+            let next = at[j + 1];
+            let after = if node + 1 == next {
+                front_of(next)
+            } else {
+                re(a, node + 1)
+            };
+            for r in 0..2 {
+                for c in 0..2 {
+                    fr.s[r][c] = after[r][c] - lo[r][1] * b.x[c];
+                }
+            }
+            for k in 0..=j {
+                fr.w[0][k] = -lo[0][1] * b.z[k];
+                fr.w[1][k] = -lo[1][1] * b.z[k];
+                fr.v[k] = [-b.v[k] * b.x[0], -b.v[k] * b.x[1]];
+            }
+            fr.w[0][j] += lo[0][0];
+            fr.w[1][j] += lo[1][0];
+            fr.v[j][0] += up[0][0];
+            fr.v[j][1] += up[0][1];
+            for r in 0..R {
+                let c = [psi[r] * lo[0][1], psi[r] * lo[1][1]];
+                fr.f[r] = minus(pair(src[r], node + 1), c);
+            }
+            if node + 1 < next {
+                let (start, front_end) = (node + 1, front_of(next));
+                let border = &mut self.border[layout.border_at[j]..];
+                let (nodes, corr) = (&mut self.nodes, &mut self.corr);
+                match j {
+                    0 => eliminate_up::<1, R>(
+                        a, start, next, front_end, nodes, border, corr, &mut fr, src, dst, red,
+                    ),
+                    1 => eliminate_up::<2, R>(
+                        a, start, next, front_end, nodes, border, corr, &mut fr, src, dst, red,
+                    ),
+                    _ => eliminate_up::<3, R>(
+                        a, start, next, front_end, nodes, border, corr, &mut fr, src, dst, red,
+                    ),
+                }?;
             }
         }
         Ok(())
     }
 
-    /// `dst = S^-1`-forward pass of `src` over every segment (`dst` at the bearing nodes is
-    /// left alone) and the condensed right-hand side of chain `h` added into `red`.
-    fn forward(
+    /// The back pass in place (`x` holds the forward pass's result) with the kept
+    /// translations `xk[r]`, which are also written into `x`.
+    fn back<const R: usize>(
         &self,
-        a: &WhirlChain,
-        segments: &[Segment],
-        src: &[Complex64],
-        dst: &mut [Complex64],
-        h: usize,
-        red: &mut [Complex64; DIM],
+        layout: &Layout,
+        x: &mut [&mut [Complex64]; R],
+        xk: &[[Complex64; MAX]; R],
     ) {
-        for seg in segments {
-            let (start, end) = (seg.start, seg.end);
-            if start == end {
-                continue;
+        let (at, n) = (&layout.at[..], layout.n);
+        let m = at.len();
+        let (first, last) = (at[0], at[m - 1]);
+        for r in 0..R {
+            let psi = self.bearings[m - 1].z[..m]
+                .iter()
+                .zip(&xk[r][..m])
+                .fold(x[r][2 * last + 1], |acc, (z, k)| acc - k * z);
+            put(x[r], last, [xk[r][m - 1], psi]);
+        }
+        for j in (0..m - 1).rev() {
+            let (node, next) = (at[j], at[j + 1]);
+            let border = &self.border[layout.border_at[j]..];
+            let (start, nodes) = (node + 1, &self.nodes);
+            match j {
+                0 => back_up::<1, R>(nodes, border, start, next, x, xk),
+                1 => back_up::<2, R>(nodes, border, start, next, x, xk),
+                _ => back_up::<3, R>(nodes, border, start, next, x, xk),
             }
-            let (mut p0, mut p1) = (ZERO, ZERO);
-            for i in start..end {
-                let node = &self.nodes[i];
-                let (mut w0, mut w1) = (src[2 * i], src[2 * i + 1]);
-                if i > start {
-                    let (a0, a1) = apply_real(&a.lower[i - 1], p0, p1);
-                    w0 -= a0;
-                    w1 -= a1;
+            let b = &self.bearings[j];
+            for r in 0..R {
+                let q = pair(x[r], node + 1);
+                let mut psi = x[r][2 * node + 1] - q[0] * b.x[0] - q[1] * b.x[1];
+                for k in 0..=j {
+                    psi -= xk[r][k] * b.z[k];
                 }
-                (p0, p1) = node.lu.apply(w0, w1);
-                dst[2 * i] = p0;
-                dst[2 * i + 1] = p1;
-                if let Some(j) = seg.left {
-                    let (a0, a1) = apply_real(&node.v, p0, p1);
-                    red[4 * j + 2 * h] -= a0;
-                    red[4 * j + 2 * h + 1] -= a1;
-                }
-            }
-            if let Some(k) = seg.right {
-                let (a0, a1) = apply_real(&a.lower[end - 1], p0, p1);
-                red[4 * k + 2 * h] -= a0;
-                red[4 * k + 2 * h + 1] -= a1;
+                put(x[r], node, [xk[r][j], psi]);
             }
         }
-    }
-
-    /// The back pass in place over every segment with the bearing nodes' solution `xr`
-    /// (chain `h`), which is also written at the bearing nodes.
-    fn back(
-        &self,
-        segments: &[Segment],
-        at: &[usize],
-        x: &mut [Complex64],
-        h: usize,
-        xr: &[Complex64; DIM],
-    ) {
-        for seg in segments {
-            let (start, end) = (seg.start, seg.end);
-            let (mut q0, mut q1) = match seg.right {
-                Some(k) => (xr[4 * k + 2 * h], xr[4 * k + 2 * h + 1]),
-                None => (ZERO, ZERO),
-            };
-            let (c0, c1) = match seg.left {
-                Some(j) => (xr[4 * j + 2 * h], xr[4 * j + 2 * h + 1]),
-                None => (ZERO, ZERO),
-            };
-            for i in (start..end).rev() {
-                let node = &self.nodes[i];
-                let (mut y0, mut y1) = (x[2 * i], x[2 * i + 1]);
-                if i + 1 < end || seg.right.is_some() {
-                    let (a0, a1) = apply_real(&node.x, q0, q1);
-                    y0 -= a0;
-                    y1 -= a1;
+        if last + 1 < n {
+            let mut q: [[Complex64; 2]; R] = std::array::from_fn(|r| pair(x[r], last));
+            for (e, nf) in self.nodes[last + 1..n].iter().enumerate() {
+                let i = last + 1 + e;
+                for r in 0..R {
+                    let y = minus(pair(x[r], i), apply(&nf.x, q[r]));
+                    put(x[r], i, y);
+                    q[r] = y;
                 }
-                if seg.left.is_some() {
-                    let (a0, a1) = apply_real(&node.z, c0, c1);
-                    y0 -= a0;
-                    y1 -= a1;
-                }
-                (q0, q1) = (y0, y1);
-                x[2 * i] = y0;
-                x[2 * i + 1] = y1;
             }
         }
-        for (j, &node) in at.iter().enumerate() {
-            x[2 * node] = xr[4 * j + 2 * h];
-            x[2 * node + 1] = xr[4 * j + 2 * h + 1];
-        }
+        back_up::<0, R>(&self.nodes, &[], 0, first, x, xk);
     }
 }
 
 /// Reusable storage for solving [`SplitStiffness`] systems by condensation onto the bearing
-/// nodes.
+/// nodes' translations.
 #[derive(Debug, Clone)]
 pub(crate) struct SegmentLu {
-    /// The bearing nodes, increasing.
-    at: Vec<usize>,
+    layout: Layout,
     /// The bearing-node index of every coupling of the stiffness.
     coupling_at: Vec<usize>,
-    segments: Vec<Segment>,
     forward: ChainCondensation,
     backward: ChainCondensation,
-    /// LU (row-exchanged, unit lower) of the condensed `4 M` system.
+    /// LU (row-exchanged, unit lower) of the condensed `2 M` system.
     red: [[Complex64; DIM]; DIM],
     perm: [usize; DIM],
 }
@@ -351,122 +636,333 @@ impl SegmentLu {
             .iter()
             .map(|c| at.binary_search(&c.node).ok())
             .collect::<Option<Vec<usize>>>()?;
-        let n = k.nodes();
-        let mut segments = Vec::new();
-        if at[0] > 0 {
-            segments.push(Segment {
-                start: 0,
-                end: at[0],
-                left: None,
-                right: Some(0),
-            });
+        let mut border_at = [0; MAX];
+        for j in 1..at.len() {
+            border_at[j] = border_at[j - 1] + j * (at[j] - at[j - 1] - 1);
         }
-        for j in 0..at.len() - 1 {
-            segments.push(Segment {
-                start: at[j] + 1,
-                end: at[j + 1],
-                left: Some(j),
-                right: Some(j + 1),
-            });
-        }
-        let last = at.len() - 1;
-        if at[last] + 1 < n {
-            segments.push(Segment {
-                start: at[last] + 1,
-                end: n,
-                left: Some(last),
-                right: None,
-            });
-        }
-        Some(SegmentLu {
+        let layout = Layout {
             at,
+            n: k.nodes(),
+            border_at,
+        };
+        Some(SegmentLu {
             coupling_at,
-            segments,
-            forward: ChainCondensation::new(n),
-            backward: ChainCondensation::new(n),
+            forward: ChainCondensation::new(&layout),
+            backward: ChainCondensation::new(&layout),
+            layout,
             red: [[ZERO; DIM]; DIM],
             perm: [0; DIM],
         })
     }
 
-    /// Condenses both chains onto the bearing nodes and factorises the condensed system.
-    /// Does not allocate.
-    pub(crate) fn factor(&mut self, k: &SplitStiffness) -> Result<(), SplitPivotError> {
-        self.forward.factor(&k.forward, &self.segments)?;
-        self.backward.factor(&k.backward, &self.segments)?;
-        let m = self.at.len();
-        let size = 4 * m;
+    /// Factorises `k` (condensing both chains onto the kept translations, fused with the
+    /// right-hand sides' forward passes, then the condensed system) and solves
+    /// `K' (qf, qb) = (load, 0)` and `K' (zf, zb) = (pf, pb)`. Does not allocate.
+    pub(crate) fn solve_load_and_probe(
+        &mut self,
+        k: &SplitStiffness,
+        rhs: &SplitRhs,
+        out: &mut SplitSolution,
+    ) -> Result<(), SplitPivotError> {
+        let (load, pf, pb) = rhs.parts();
+        let (qf, _, zf, zb) = out.parts_mut();
+        let layout = &self.layout;
+        let m = layout.at.len();
+        let mut red_f = [[ZERO; MAX]; 2];
+        let mut red_b = [[ZERO; MAX]; 1];
+        self.forward
+            .factor_forward(&k.forward, layout, [load, pf], &mut [qf, zf], &mut red_f)?;
+        // The backward chain's load is zero, and so is its forward pass.
+        self.backward
+            .factor_forward(&k.backward, layout, [pb], &mut [zb], &mut red_b)?;
+        let at = &layout.at;
         let a = &mut self.red;
-        for r in 0..size {
-            a[r][..size].fill(ZERO);
-        }
         for (h, (chain, cond)) in [(&k.forward, &self.forward), (&k.backward, &self.backward)]
             .into_iter()
             .enumerate()
         {
-            for (j, &node) in self.at.iter().enumerate() {
-                for r in 0..2 {
-                    for c in 0..2 {
-                        a[4 * j + 2 * h + r][4 * j + 2 * h + c] =
-                            chain.diag[node][r][c] + cond.corr[j][r][c];
-                        if j + 1 < m {
-                            a[4 * j + 2 * h + r][4 * (j + 1) + 2 * h + c] =
-                                Complex64::new(cond.up[j][r][c], 0.0);
-                            a[4 * (j + 1) + 2 * h + r][4 * j + 2 * h + c] =
-                                Complex64::new(cond.down[j][r][c], 0.0);
-                        }
-                    }
+            for r in 0..m {
+                for c in 0..m {
+                    a[2 * r + h][2 * c + h] = Complex64::new(cond.corr[r][c], 0.0);
+                    a[2 * r + h][2 * c + 1 - h] = ZERO;
                 }
+                a[2 * r + h][2 * r + h] += chain.diag[at[r]][0][0];
             }
         }
         for (c, &j) in k.couplings.iter().zip(&self.coupling_at) {
-            a[4 * j][4 * j + 2] += c.fg;
-            a[4 * j + 2][4 * j] += c.gf;
+            a[2 * j][2 * j + 1] += c.fg;
+            a[2 * j + 1][2 * j] += c.gf;
         }
-        match m {
-            1 => small_lu::factor(a, &mut self.perm, 4, 0.0),
-            2 => small_lu::factor(a, &mut self.perm, 8, 0.0),
-            3 => small_lu::factor(a, &mut self.perm, 12, 0.0),
-            _ => small_lu::factor(a, &mut self.perm, DIM, 0.0),
-        }
-    }
-
-    fn reduced_solve(&self, rhs: &[Complex64; DIM]) -> [Complex64; DIM] {
-        match self.at.len() {
-            1 => small_lu::solve(&self.red, &self.perm, rhs, 4),
-            2 => small_lu::solve(&self.red, &self.perm, rhs, 8),
-            3 => small_lu::solve(&self.red, &self.perm, rhs, 12),
-            _ => small_lu::solve(&self.red, &self.perm, rhs, DIM),
-        }
-    }
-
-    /// With the last factorisation of `k`, solves `K' (qf, qb) = (load, 0)` and
-    /// `K' (zf, zb) = (pf, pb)`. Does not allocate.
-    pub(crate) fn solve_load_and_probe(
-        &self,
-        k: &SplitStiffness,
-        rhs: &SplitRhs,
-        out: &mut SplitSolution,
-    ) {
-        let (load, pf, pb) = rhs.parts();
-        let (qf, qb, zf, zb) = out.parts_mut();
         let (mut rq, mut rz) = ([ZERO; DIM], [ZERO; DIM]);
-        for (j, &node) in self.at.iter().enumerate() {
-            for d in 0..2 {
-                rq[4 * j + d] = load[2 * node + d];
-                rz[4 * j + d] = pf[2 * node + d];
-                rz[4 * j + 2 + d] = pb[2 * node + d];
+        for j in 0..m {
+            rq[2 * j] = red_f[0][j];
+            rz[2 * j] = red_f[1][j];
+            rz[2 * j + 1] = red_b[0][j];
+        }
+        let (xq, xz) = match m {
+            1 => reduced_solve::<2>(a, &mut self.perm, &rq, &rz),
+            2 => reduced_solve::<4>(a, &mut self.perm, &rq, &rz),
+            3 => reduced_solve::<6>(a, &mut self.perm, &rq, &rz),
+            _ => reduced_solve::<DIM>(a, &mut self.perm, &rq, &rz),
+        }?;
+        let (mut kf, mut kb) = ([[ZERO; MAX]; 2], [[ZERO; MAX]; 2]);
+        for j in 0..m {
+            kf[0][j] = xq[2 * j];
+            kf[1][j] = xz[2 * j];
+            kb[0][j] = xq[2 * j + 1];
+            kb[1][j] = xz[2 * j + 1];
+        }
+        let (qf, qb, zf, zb) = out.parts_mut();
+        self.forward.back(layout, &mut [qf, zf], &kf);
+        qb.fill(ZERO);
+        self.backward.back(layout, &mut [qb, zb], &kb);
+        Ok(())
+    }
+}
+
+/// Factorises the leading `size x size` part of the condensed system and solves it for two
+/// right-hand sides.
+#[inline(always)]
+fn reduced_solve<const SIZE: usize>(
+    a: &mut [[Complex64; DIM]; DIM],
+    perm: &mut [usize; DIM],
+    rq: &[Complex64; DIM],
+    rz: &[Complex64; DIM],
+) -> Result<([Complex64; DIM], [Complex64; DIM]), SplitPivotError> {
+    small_lu::factor(a, perm, SIZE, 0.0)?;
+    Ok((
+        small_lu::solve(a, perm, rq, SIZE),
+        small_lu::solve(a, perm, rz, SIZE),
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::assembly::{assemble_plane, BlockTridiagonal, ElementCache};
+    use crate::model::*;
+    use crate::solvers::Sweeper;
+    use nalgebra::{DMatrix, DVector};
+
+    /// `nodes - 1` uneven Timoshenko elements, disks at `disks`, a cross-coupled damped
+    /// bearing (each different) at every node of `bearings`, and `supports`.
+    fn rotor(nodes: usize, disks: &[usize], bearings: &[usize], supports: &[Support]) -> Rotor {
+        let m = Material::with_poisson(2.1e11, 7800.0, 0.3).unwrap();
+        let elements = (0..nodes - 1)
+            .map(|e| {
+                let l = 0.07 + 0.03 * (e % 3) as f64;
+                ShaftElement::new(l, 0.05, 0.0, m, None, BeamTheory::Timoshenko).unwrap()
+            })
+            .collect();
+        let bearings = bearings
+            .iter()
+            .enumerate()
+            .map(|(j, &node)| {
+                let s = 1.0 + 0.4 * j as f64;
+                let c = BearingCoefficients {
+                    kxx: 2e7 * s,
+                    kxy: -3e6,
+                    kyx: 5e6 * s,
+                    kyy: 8e6,
+                    cxx: 900.0,
+                    cxy: 30.0 * s,
+                    cyx: -50.0,
+                    cyy: 1500.0 / s,
+                };
+                Bearing::constant(node, c).unwrap()
+            })
+            .collect();
+        let disks = disks
+            .iter()
+            .map(|&node| Disk::new(node, 4.0, 0.02, 0.04).unwrap())
+            .collect();
+        Rotor::new(
+            "condensed",
+            elements,
+            disks,
+            bearings,
+            supports.to_vec(),
+            vec![Unbalance::new(nodes / 2, 1e-4, 0.0).unwrap()],
+        )
+        .unwrap()
+    }
+
+    /// The condensation solves `K' (q, z) = ((load, 0), (pf, pb))` as a dense LU (nalgebra,
+    /// partial pivoting) of the independently assembled PLANE matrix does, mapped through
+    /// `T`, for the layouts its elimination treats apart: one bearing node at either end or
+    /// inside, bearings at both ends, adjacent bearing nodes (at an end, inside, four in a
+    /// row), a disk on a bearing node, a support next to a bearing node or at a shaft end, and a
+    /// single element.
+    #[test]
+    fn condensation_solves_the_assembled_plane_system() {
+        let pinned = |node| Support {
+            node,
+            kind: SupportKind::Pinned,
+        };
+        let clamped = |node| Support {
+            node,
+            kind: SupportKind::Clamped,
+        };
+        // (nodes, disks, bearing nodes, supports)
+        type Case = (usize, Vec<usize>, Vec<usize>, Vec<Support>);
+        let cases: Vec<Case> = vec![
+            (9, vec![3], vec![0], vec![]),
+            (9, vec![3], vec![8], vec![]),
+            (9, vec![3], vec![4], vec![]),
+            (9, vec![3], vec![0, 8], vec![]),
+            (9, vec![3], vec![0, 1], vec![]),
+            (9, vec![3], vec![7, 8], vec![]),
+            (9, vec![2, 6], vec![3, 4], vec![]),
+            (9, vec![4], vec![3, 4, 5, 6], vec![]),
+            (9, vec![1, 5], vec![1, 5], vec![]),
+            (9, vec![2], vec![0, 3, 5, 8], vec![]),
+            (9, vec![2], vec![1, 4, 7], vec![pinned(5)]),
+            (9, vec![6], vec![2, 6], vec![clamped(3)]),
+            (9, vec![6], vec![2, 6], vec![pinned(0)]),
+            (2, vec![], vec![0, 1], vec![]),
+            (2, vec![0], vec![1], vec![]),
+        ];
+        let i = Complex64::i();
+        let one = Complex64::new(1.0, 0.0);
+        for (nodes, disks, at, supports) in &cases {
+            let r = rotor(*nodes, disks, at, supports);
+            let n = r.node_count();
+            let mut k = SplitStiffness::new(&r);
+            let mut lu = SegmentLu::new(&r, &k).unwrap();
+            let mut plane = BlockTridiagonal::<4>::zeros(n);
+            let mut cache = ElementCache::new(&r);
+            for &w in &[150.0, 1700.0, 5200.0] {
+                cache.evaluate_plane(w, w).unwrap();
+                k.assemble(&r, w, w, &cache);
+                let load: Vec<Complex64> = (0..2 * n)
+                    .map(|j| Complex64::new((j as f64 * 0.7).sin(), (j as f64 * 1.3).cos()))
+                    .collect();
+                let pf: Vec<Complex64> = (0..2 * n)
+                    .map(|j| Complex64::from_polar(1.0, j as f64 * 2.1))
+                    .collect();
+                let pb: Vec<Complex64> = (0..2 * n)
+                    .map(|j| Complex64::from_polar(1.0, 0.4 - j as f64 * 0.9))
+                    .collect();
+                let rhs = SplitRhs { load, pf, pb };
+                let mut out = SplitSolution::new(n);
+                lu.solve_load_and_probe(&k, &rhs, &mut out).unwrap();
+                assemble_plane(&r, w, w, &mut plane).unwrap();
+                let dim = 4 * n;
+                let mut dense = DMatrix::<Complex64>::zeros(dim, dim);
+                let (mut e, mut col) = (vec![ZERO; dim], vec![ZERO; dim]);
+                for c in 0..dim {
+                    e.fill(ZERO);
+                    e[c] = one;
+                    plane.mul_vec(&e, &mut col);
+                    for (row, v) in col.iter().enumerate() {
+                        dense[(row, c)] = *v;
+                    }
+                }
+                let to_plane = |f: &[Complex64], g: &[Complex64]| {
+                    let mut v = DVector::<Complex64>::zeros(dim);
+                    for node in 0..n {
+                        for d in 0..2 {
+                            let (a, b) = (f[2 * node + d], g[2 * node + d]);
+                            v[4 * node + d] = a + b;
+                            v[4 * node + d + 2] = -i * a + i * b;
+                        }
+                    }
+                    v
+                };
+                let dense_lu = dense.lu();
+                let zero = vec![ZERO; 2 * n];
+                for (rf, rb, xf, xb) in [
+                    (&rhs.load[..], &zero[..], &out.qf, &out.qb),
+                    (&rhs.pf[..], &rhs.pb[..], &out.zf, &out.zb),
+                ] {
+                    // K T x' = T r'  <=>  K' x' = r'.
+                    let want = dense_lu.solve(&to_plane(rf, rb)).unwrap();
+                    let got = to_plane(xf, xb);
+                    let scale = want.iter().fold(0.0f64, |m, v| m.max(v.norm()));
+                    let err = (&got - &want).iter().fold(0.0f64, |m, v| m.max(v.norm()));
+                    assert!(
+                        err <= 1e-10 * scale,
+                        "{nodes} nodes, bearings {at:?} at {w}: {err:e} vs {scale:e}"
+                    );
+                }
             }
         }
-        let segs = &self.segments;
-        self.forward.forward(&k.forward, segs, load, qf, 0, &mut rq);
-        self.forward.forward(&k.forward, segs, pf, zf, 0, &mut rz);
-        self.backward.forward(&k.backward, segs, pb, zb, 1, &mut rz);
-        let (xq, xz) = (self.reduced_solve(&rq), self.reduced_solve(&rz));
-        self.forward.back(segs, &self.at, qf, 0, &xq);
-        self.forward.back(segs, &self.at, zf, 0, &xz);
-        qb.fill(ZERO);
-        self.backward.back(segs, &self.at, qb, 1, &xq);
-        self.backward.back(segs, &self.at, zb, 1, &xz);
     }
+
+    /// The uniform shaft of the benchmarks: 1 m, d = 0.05 m, `n` equal elements, anisotropic
+    /// bearings at both ends, unbalance at mid-span.
+    fn uniform_shaft(n: usize) -> Rotor {
+        let steel = Material::with_poisson(2.1e11, 7800.0, 0.3).unwrap();
+        let el = ShaftElement::new(
+            1.0 / n as f64,
+            0.05,
+            0.0,
+            steel,
+            None,
+            BeamTheory::Timoshenko,
+        )
+        .unwrap();
+        let c = BearingCoefficients {
+            kxx: 1e7,
+            kyy: 5e6,
+            cxx: 1e3,
+            cyy: 1e3,
+            ..Default::default()
+        };
+        let bearings = vec![
+            Bearing::constant(0, c).unwrap(),
+            Bearing::constant(n, c).unwrap(),
+        ];
+        let unb = vec![Unbalance::new(n / 2, 1e-4, 0.0).unwrap()];
+        Rotor::new("uniform", vec![el; n], vec![], bearings, vec![], unb).unwrap()
+    }
+
+    /// How many of 3000 points from 10 to 3010 rad/s the condensation hands to the spiked
+    /// chains (its acceptance is 2 eps backward error), for the shipped real-plane rotors and
+    /// the benchmarks' uniform shafts: bounded by the counts measured when the bearing slopes
+    /// were first condensed in real arithmetic (a rise is a regression of the method), and
+    /// the split path as a whole accepts every point.
+    #[test]
+    fn condensation_hands_over_few_points() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../rotors/");
+        let mut rotors: Vec<(String, Rotor, usize)> = [
+            ("nelson-mcvaugh.toml", 0),
+            ("nelson-mcvaugh-rayleigh.toml", 0),
+            ("kikuchi-three-disk.toml", BOUND_KIKUCHI),
+        ]
+        .iter()
+        .map(|&(f, b)| {
+            (
+                f.to_string(),
+                Rotor::from_file(format!("{dir}{f}")).unwrap(),
+                b,
+            )
+        })
+        .collect();
+        for (n, b) in [
+            (2, BOUND_U2),
+            (10, BOUND_U10),
+            (100, BOUND_U100),
+            (1000, BOUND_U1000),
+        ] {
+            rotors.push((format!("uniform {n}"), uniform_shaft(n), b));
+        }
+        for (name, r, bound) in &rotors {
+            let mut s = Sweeper::new(r).unwrap();
+            let pts = 3000;
+            for i in 0..pts {
+                let w = 10.0 + 3000.0 * i as f64 / pts as f64;
+                s.solve(w).unwrap();
+            }
+            let handed = s.condensed_misses();
+            println!("{name}: {handed} of {pts} handed over");
+            assert!(handed <= *bound, "{name}: {handed} > {bound}");
+            assert_eq!(s.split_misses(), 0, "{name}");
+        }
+    }
+    const BOUND_KIKUCHI: usize = 46;
+    const BOUND_U2: usize = 52;
+    const BOUND_U10: usize = 33;
+    const BOUND_U100: usize = 4;
+    const BOUND_U1000: usize = 7;
 }
