@@ -367,105 +367,6 @@ impl SplitStiffness {
         }
     }
 
-    /// The residual `(rf, rb) = (load, 0) - K' (qf, qb)` of a solve with a purely forward
-    /// load, and in the same pass over the blocks [`Self::plane_inf_norm_cabs1`] (returned).
-    /// (The response solver fuses the same computation into its check pass.)
-    #[cfg(test)]
-    pub(crate) fn forward_load_residual(
-        &self,
-        load: &[Complex64],
-        qf: &[Complex64],
-        qb: &[Complex64],
-        rf: &mut [Complex64],
-        rb: &mut [Complex64],
-    ) -> f64 {
-        let cabs1 = |z: Complex64| z.re.abs() + z.im.abs();
-        let (f, b) = (&self.forward, &self.backward);
-        let n = f.diag.len();
-        let mut best = 0.0f64;
-        for i in 0..n {
-            let (df, db) = (&f.diag[i], &b.diag[i]);
-            let (x0, x1) = (qf[2 * i], qf[2 * i + 1]);
-            let (g0, g1) = (qb[2 * i], qb[2 * i + 1]);
-            let mut sf = [df[0][0] * x0 + df[0][1] * x1, df[1][0] * x0 + df[1][1] * x1];
-            let mut sb = [db[0][0] * g0 + db[0][1] * g1, db[1][0] * g0 + db[1][1] * g1];
-            let mut row = [0.0f64; 2];
-            for r in 0..2 {
-                for c in 0..2 {
-                    let (p, q) = (df[r][c], db[r][c]);
-                    row[r] += 0.5 * (cabs1(p + q) + cabs1(p - q));
-                }
-            }
-            if i + 1 < n {
-                let (uf, ub) = (&f.upper[i], &b.upper[i]);
-                let (x0, x1) = (qf[2 * i + 2], qf[2 * i + 3]);
-                let (g0, g1) = (qb[2 * i + 2], qb[2 * i + 3]);
-                for r in 0..2 {
-                    sf[r] += x0 * uf[r][0] + x1 * uf[r][1];
-                    sb[r] += g0 * ub[r][0] + g1 * ub[r][1];
-                    row[r] +=
-                        uf[r][0].abs().max(ub[r][0].abs()) + uf[r][1].abs().max(ub[r][1].abs());
-                }
-            }
-            if i > 0 {
-                let (lf, lb) = (&f.lower[i - 1], &b.lower[i - 1]);
-                let (x0, x1) = (qf[2 * i - 2], qf[2 * i - 1]);
-                let (g0, g1) = (qb[2 * i - 2], qb[2 * i - 1]);
-                for r in 0..2 {
-                    sf[r] += x0 * lf[r][0] + x1 * lf[r][1];
-                    sb[r] += g0 * lb[r][0] + g1 * lb[r][1];
-                    row[r] +=
-                        lf[r][0].abs().max(lb[r][0].abs()) + lf[r][1].abs().max(lb[r][1].abs());
-                }
-            }
-            rf[2 * i] = load[2 * i] - sf[0];
-            rf[2 * i + 1] = load[2 * i + 1] - sf[1];
-            rb[2 * i] = -sb[0];
-            rb[2 * i + 1] = -sb[1];
-            let m = row[0].max(row[1]);
-            if m > best {
-                best = m;
-            }
-        }
-        for c in &self.couplings {
-            rf[2 * c.node] -= c.fg * qb[2 * c.node];
-            rb[2 * c.node] -= c.gf * qf[2 * c.node];
-        }
-        best.max(self.coupled_rows_norm())
-    }
-
-    /// `||K||_inf` with `|re| + |im|` entries of the REAL-PLANE matrix `K = T K' T^-1`, from
-    /// the chains: an entry pair `(a, b)` of `A_f`, `A_b` is, in the plane, `(a + b)/2` and
-    /// `+-i (a - b)/2` in both the X and the Y row; a coupled node's translational entries
-    /// carry the bearing's `fg`, `gf` as well (module doc). Equal to the norm of the assembled
-    /// plane matrix up to the rounding of its entries.
-    #[cfg(test)]
-    pub(crate) fn plane_inf_norm_cabs1(&self) -> f64 {
-        let cabs1 = |z: Complex64| z.re.abs() + z.im.abs();
-        let (f, b) = (&self.forward, &self.backward);
-        let n = f.diag.len();
-        let mut best = 0.0f64;
-        for i in 0..n {
-            for r in 0..2 {
-                let mut s = 0.0;
-                for c in 0..2 {
-                    let (a, bb) = (f.diag[i][r][c], b.diag[i][r][c]);
-                    s += 0.5 * (cabs1(a + bb) + cabs1(a - bb));
-                    if i + 1 < n {
-                        s += f.upper[i][r][c].abs().max(b.upper[i][r][c].abs());
-                    }
-                    if i > 0 {
-                        s += f.lower[i - 1][r][c].abs().max(b.lower[i - 1][r][c].abs());
-                    }
-                }
-                if s > best {
-                    best = s;
-                }
-            }
-        }
-        best.max(self.coupled_rows_norm())
-    }
-
     /// The plane rows of the coupled translations (the bearing's `fg`, `gf` enter them), for
     /// the infinity norm; no smaller than the uncoupled sums of the same rows.
     pub(crate) fn coupled_rows_norm(&self) -> f64 {
@@ -580,8 +481,7 @@ mod tests {
         .unwrap()
     }
 
-    /// `T K' T^-1` is the assembled plane matrix, and the plane norm from the chains is its
-    /// norm.
+    /// `T K' T^-1` is the assembled plane matrix.
     #[test]
     fn split_matrix_is_the_plane_matrix_in_circular_coordinates() {
         let rotor = anisotropic_rotor();
@@ -624,22 +524,5 @@ mod tests {
         }
         let scale = k.inf_norm_cabs1();
         assert!(worst < 1e-14 * scale, "{worst:e} vs {scale:e}");
-        let norm = s.plane_inf_norm_cabs1();
-        assert!((norm - scale).abs() < 1e-14 * scale, "{norm} vs {scale}");
-        // The fused residual: the same norm, and `load - K' q` for an arbitrary `q`.
-        let qf: Vec<Complex64> = (0..2 * n).map(|k| Complex64::new(k as f64, 1.0)).collect();
-        let qb: Vec<Complex64> = (0..2 * n).map(|k| Complex64::new(-0.5, k as f64)).collect();
-        let load: Vec<Complex64> = (0..2 * n)
-            .map(|k| Complex64::new(1e3, -7.0 * k as f64))
-            .collect();
-        let (mut rf, mut rb) = (vec![ZERO; 2 * n], vec![ZERO; 2 * n]);
-        let fused = s.forward_load_residual(&load, &qf, &qb, &mut rf, &mut rb);
-        assert!((fused - scale).abs() < 1e-14 * scale, "{fused} vs {scale}");
-        let (mut yf, mut yb) = (vec![ZERO; 2 * n], vec![ZERO; 2 * n]);
-        s.mul_vec(&qf, &qb, &mut yf, &mut yb);
-        for k in 0..2 * n {
-            assert!((rf[k] - (load[k] - yf[k])).norm() < 1e-14 * scale * 2.0 * n as f64);
-            assert!((rb[k] + yb[k]).norm() < 1e-14 * scale * 2.0 * n as f64);
-        }
     }
 }

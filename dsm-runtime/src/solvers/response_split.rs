@@ -3,6 +3,8 @@
 //! ([`SegmentLu`]) or else by the spiked chains ([`SplitLu`]), accepted on the backward error of
 //! the ORIGINAL plane system.
 
+mod check;
+
 use super::response::{inf_norm_cabs1, norm, FAST_PATH_BACKWARD_ERROR};
 use super::segment_lu::SegmentLu;
 use super::split_lu::{ChainLu, SplitLu, SplitRhs, SplitSolution};
@@ -10,6 +12,7 @@ use super::unbalance::unbalance_loads_complex;
 use crate::assembly::{ElementCache, SplitStiffness};
 use crate::model::Rotor;
 use crate::results::{NodeResponse, Orbit};
+use check::{plane_inf_norm_cabs1, plane_max_and_sum, SplitCheck};
 use num_complex::Complex64;
 
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
@@ -28,15 +31,12 @@ pub(crate) struct SplitPath {
     rhs: SplitRhs,
     /// The response `(f, g)` and the probe's solution.
     sol: SplitSolution,
-    /// The residual, flat `2 nodes` each.
-    rf: Vec<Complex64>,
-    rb: Vec<Complex64>,
+    /// The self-check's view of `k`.
+    check: SplitCheck,
     /// Points whose solve this path did not accept (the plane form took over).
     pub(crate) misses: usize,
     /// The unbalanced nodes, increasing, each once.
     loaded: Vec<usize>,
-    /// Whether node `i` carries a bearing (elsewhere the diagonal blocks are real).
-    bearing_at: Vec<bool>,
     /// Points the condensation did not solve to rounding level (the spiked chains took over).
     pub(crate) condensed_misses: usize,
 }
@@ -66,6 +66,7 @@ impl SplitPath {
         let k = SplitStiffness::new(rotor);
         let lu = SplitLu::new(&k)?;
         let condensed = SegmentLu::new(rotor, &k);
+        let check = SplitCheck::new(rotor, &k);
         let n = rotor.node_count();
         let z = vec![ZERO; 2 * n];
         let (mut pf, mut pb) = (z.clone(), z.clone());
@@ -81,14 +82,9 @@ impl SplitPath {
             k,
             condensed,
             lu,
-            rhs: SplitRhs {
-                load: z.clone(),
-                pf,
-                pb,
-            },
+            rhs: SplitRhs { load: z, pf, pb },
             sol: SplitSolution::new(n),
-            rf: z.clone(),
-            rb: z,
+            check,
             misses: 0,
             loaded: {
                 let mut at: Vec<usize> = rotor.unbalances.iter().map(|u| u.node).collect();
@@ -96,9 +92,6 @@ impl SplitPath {
                 at.dedup();
                 at
             },
-            bearing_at: (0..n)
-                .map(|i| rotor.bearings.iter().any(|b| b.node == i))
-                .collect(),
             condensed_misses: 0,
         })
     }
@@ -165,8 +158,12 @@ impl SplitPath {
         count_miss(&mut self.misses, accepted)
     }
 
-    /// The check of the solution in `qf`, `qb` (and the probe's in `zf`, `zb`), writing
-    /// `nodes`: `None` when the backward error is not at rounding level.
+    /// The check of the solution in `sol` (response and probe): `None` when the backward
+    /// error is not at rounding level; otherwise every node's response is written to
+    /// `nodes`. All norms are those of the PLANE system of the other paths (module doc of
+    /// `check`), and the residual so mapped is `F - K q` of the assembled plane system up to
+    /// the rounding of `K`'s entries (`K'` is assembled from the same `Kf`, `Kb` as `K`, so
+    /// `T K' T^-1 = K + O(eps |K|)`): the acceptance judges the ORIGINAL system.
     fn accept(
         &mut self,
         f_norm: f64,
@@ -174,183 +171,56 @@ impl SplitPath {
         nodes: &mut [NodeResponse],
         bound: f64,
     ) -> Option<Accepted> {
-        let pass = self.check_pass(nodes);
-        // A NaN is not a maximum: it fails the checks through the sums.
-        let z_inf = if pass.z_sum.is_finite() {
-            pass.z_inf
-        } else {
-            f64::NAN
-        };
-        let scale = pass.k_norm * pass.q_inf + f_inf;
+        let (qf, qb, zf, zb) = (&self.sol.qf, &self.sol.qb, &self.sol.zf, &self.sol.zb);
+        let load = &self.rhs.load;
+        let k_norm = plane_inf_norm_cabs1(&self.k);
+        // A NaN in `q` makes the residual NaN, which fails below.
+        let (q_inf, _) = plane_max_and_sum(qf, qb);
+        let scale = k_norm * q_inf + f_inf;
+        let (r_inf, r_sq) = self.check.residual_norms(&self.k, load, qf, qb);
         // Every residual entry finite (a NaN makes the sum of squares NaN, an infinity the
         // maximum infinite; finite entries may still overflow the squares, handled below).
-        if pass.r_sq.is_nan() || !pass.r_inf.is_finite() || pass.r_inf > bound * scale {
+        if r_sq.is_nan() || !r_inf.is_finite() || r_inf > bound * scale {
             return None;
         }
-        // `T / sqrt(2)` is unitary: `||r_plane||_2^2 = 2 (||rf||^2 + ||rb||^2)`. The squares
-        // summed unscaled are exact to rounding in the normal range; outside it, rescale.
-        let r_norm = if (1e-280..1e280).contains(&pass.r_sq) {
-            (2.0 * pass.r_sq).sqrt()
-        } else {
-            let (a, b) = (norm(&self.rf), norm(&self.rb));
-            let m = a.max(b);
-            if m == 0.0 {
-                0.0
+        // The squares summed unscaled are exact to rounding in the normal range; outside it,
+        // rescale.
+        let r_norm = std::f64::consts::SQRT_2
+            * if (1e-280..1e280).contains(&r_sq) {
+                r_sq.sqrt()
             } else {
-                std::f64::consts::SQRT_2 * m * ((a / m).powi(2) + (b / m).powi(2)).sqrt()
-            }
-        };
+                self.check.residual_norm(&self.k, load, qf, qb)
+            };
+        // A NaN is not a maximum: it fails the condition check through the sum.
+        let (z_inf, z_sum) = plane_max_and_sum(zf, zb);
+        let z_inf = if z_sum.is_finite() { z_inf } else { f64::NAN };
+        write_nodes(qf, qb, nodes);
         Some(Accepted {
-            k_norm: pass.k_norm,
-            q_inf: pass.q_inf,
+            k_norm,
+            q_inf,
             z_inf,
             residual: r_norm / f_norm,
-            backward_error: pass.r_inf / scale,
+            backward_error: r_inf / scale,
         })
     }
+}
 
-    /// One pass over the nodes after the solves: the residual `(rf, rb) = (load, 0) - K' (qf,
-    /// qb)` (kept in `rf`, `rb`), the norms the acceptance needs, all in the PLANE
-    /// coordinates of the other paths (`X = f + g`, `Y = -i f + i g = i (g - f)`, likewise
-    /// for the slopes: `|re| + |im|` infinity norms of `K`, `q`, `z`, `r`), and every node's
-    /// response. The residual so mapped is `F - K q` of the assembled plane system up to the
-    /// rounding of `K`'s entries (`K'` is assembled from the same `Kf`, `Kb` as `K`, so
-    /// `T K' T^-1 = K + O(eps |K|)`): the acceptance judges the ORIGINAL system.
-    fn check_pass(&mut self, nodes: &mut [NodeResponse]) -> CheckPass {
-        let (f, b) = (&self.k.forward, &self.k.backward);
-        let couplings = &self.k.couplings;
-        let (qf, qb, zf, zb) = (&self.sol.qf, &self.sol.qb, &self.sol.zf, &self.sol.zb);
-        let n = f.diag.len();
-        let i_unit = Complex64::i();
-        let mut next = 0;
-        let mut out = CheckPass {
-            k_norm: 0.0,
-            q_inf: 0.0,
-            z_inf: 0.0,
-            z_sum: 0.0,
-            r_inf: 0.0,
-            r_sq: 0.0,
+/// Every node's response from the circular parts `(f, g)` of the solution: `X = f + g`,
+/// `Y = i (g - f)` (likewise for the slopes), and the orbit straight from `Zf = f`,
+/// `Zb = conj(g)`.
+fn write_nodes(qf: &[Complex64], qb: &[Complex64], nodes: &mut [NodeResponse]) {
+    let i_unit = Complex64::i();
+    let values = qf.chunks_exact(2).zip(qb.chunks_exact(2));
+    for (node, (out, (x, g))) in nodes.iter_mut().zip(values).enumerate() {
+        *out = NodeResponse {
+            node,
+            x: x[0] + g[0],
+            slope_x: x[1] + g[1],
+            y: i_unit * (g[0] - x[0]),
+            slope_y: i_unit * (g[1] - x[1]),
+            orbit: Orbit::from_circular(x[0], g[0].conj()),
         };
-        for i in 0..n {
-            let (df, db) = (&f.diag[i], &b.diag[i]);
-            let (x0, x1) = (qf[2 * i], qf[2 * i + 1]);
-            let (g0, g1) = (qb[2 * i], qb[2 * i + 1]);
-            // A plane entry pair is `(p + q)/2` and `+-i (p - q)/2` (module doc of
-            // `whirl_split`); `|a + b| + |a - b| = 2 max(|a|, |b|)` for reals, so the pair's
-            // `|re| + |im|` sum is `max(|p.re|, |q.re|) + max(|p.im|, |q.im|)`, exactly.
-            let mut row = [0.0f64; 2];
-            let (mut sf, mut sb);
-            if self.bearing_at[i] {
-                sf = [df[0][0] * x0 + df[0][1] * x1, df[1][0] * x0 + df[1][1] * x1];
-                sb = [db[0][0] * g0 + db[0][1] * g1, db[1][0] * g0 + db[1][1] * g1];
-                for r in 0..2 {
-                    for c in 0..2 {
-                        let (p, q) = (df[r][c], db[r][c]);
-                        row[r] += p.re.abs().max(q.re.abs()) + p.im.abs().max(q.im.abs());
-                    }
-                }
-            } else {
-                // Off the bearing nodes the diagonal blocks are real (`SplitStiffness::
-                // assemble`: element blocks, disks, supports).
-                debug_assert!(df.iter().chain(db).flatten().all(|z| z.im == 0.0));
-                let (df, db) = (
-                    [[df[0][0].re, df[0][1].re], [df[1][0].re, df[1][1].re]],
-                    [[db[0][0].re, db[0][1].re], [db[1][0].re, db[1][1].re]],
-                );
-                sf = [x0 * df[0][0] + x1 * df[0][1], x0 * df[1][0] + x1 * df[1][1]];
-                sb = [g0 * db[0][0] + g1 * db[0][1], g0 * db[1][0] + g1 * db[1][1]];
-                for r in 0..2 {
-                    row[r] =
-                        df[r][0].abs().max(db[r][0].abs()) + df[r][1].abs().max(db[r][1].abs());
-                }
-            }
-            if i + 1 < n {
-                let (uf, ub) = (&f.upper[i], &b.upper[i]);
-                let (y0, y1) = (qf[2 * i + 2], qf[2 * i + 3]);
-                let (h0, h1) = (qb[2 * i + 2], qb[2 * i + 3]);
-                for r in 0..2 {
-                    sf[r] += y0 * uf[r][0] + y1 * uf[r][1];
-                    sb[r] += h0 * ub[r][0] + h1 * ub[r][1];
-                    row[r] +=
-                        uf[r][0].abs().max(ub[r][0].abs()) + uf[r][1].abs().max(ub[r][1].abs());
-                }
-            }
-            if i > 0 {
-                let (lf, lb) = (&f.lower[i - 1], &b.lower[i - 1]);
-                let (y0, y1) = (qf[2 * i - 2], qf[2 * i - 1]);
-                let (h0, h1) = (qb[2 * i - 2], qb[2 * i - 1]);
-                for r in 0..2 {
-                    sf[r] += y0 * lf[r][0] + y1 * lf[r][1];
-                    sb[r] += h0 * lb[r][0] + h1 * lb[r][1];
-                    row[r] +=
-                        lf[r][0].abs().max(lb[r][0].abs()) + lf[r][1].abs().max(lb[r][1].abs());
-                }
-            }
-            let mut rf = [
-                self.rhs.load[2 * i] - sf[0],
-                self.rhs.load[2 * i + 1] - sf[1],
-            ];
-            let mut rb = [-sb[0], -sb[1]];
-            if next < couplings.len() && couplings[next].node == i {
-                rf[0] -= couplings[next].fg * g0;
-                rb[0] -= couplings[next].gf * x0;
-                next += 1;
-            }
-            let m = row[0].max(row[1]);
-            if m > out.k_norm {
-                out.k_norm = m;
-            }
-            for d in 0..2 {
-                out.r_sq += rf[d].norm_sqr() + rb[d].norm_sqr();
-                let m = cabs1(rf[d] + rb[d]).max(cabs1(rb[d] - rf[d]));
-                if m > out.r_inf {
-                    out.r_inf = m;
-                }
-                let (u, v) = (zf[2 * i + d], zb[2 * i + d]);
-                let (a, c) = (cabs1(u + v), cabs1(v - u));
-                out.z_sum += a + c;
-                let m = if a > c { a } else { c };
-                if m > out.z_inf {
-                    out.z_inf = m;
-                }
-            }
-            self.rf[2 * i..2 * i + 2].copy_from_slice(&rf);
-            self.rb[2 * i..2 * i + 2].copy_from_slice(&rb);
-            let (x, sx) = (x0 + g0, x1 + g1);
-            let (y, sy) = (i_unit * (g0 - x0), i_unit * (g1 - x1));
-            let m = cabs1(x).max(cabs1(y)).max(cabs1(sx)).max(cabs1(sy));
-            if m > out.q_inf {
-                out.q_inf = m;
-            }
-            let out_node = &mut nodes[i];
-            out_node.node = i;
-            out_node.x = x;
-            out_node.slope_x = sx;
-            out_node.y = y;
-            out_node.slope_y = sy;
-            out_node.orbit = Orbit::from_circular(x0, g0.conj());
-        }
-        out.k_norm = out.k_norm.max(self.k.coupled_rows_norm());
-        out
     }
-}
-
-/// What [`SplitPath::check_pass`] measures (plane coordinates, `|re| + |im|` entries): the
-/// infinity norms of `K`, the response, the probe's solution (and the sum of its moduli, not
-/// finite iff an entry is not), the residual's infinity norm and the sum of its squared moduli
-/// in forward/backward coordinates.
-struct CheckPass {
-    k_norm: f64,
-    q_inf: f64,
-    z_inf: f64,
-    z_sum: f64,
-    r_inf: f64,
-    r_sq: f64,
-}
-
-#[inline]
-fn cabs1(z: Complex64) -> f64 {
-    z.re.abs() + z.im.abs()
 }
 
 /// The complex form's (isotropic bearings) first path: its matrix IS the forward chain of

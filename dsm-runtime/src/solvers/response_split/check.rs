@@ -1,0 +1,478 @@
+//! The measurements of the split path's self-check, taken on the system in forward/backward
+//! coordinates but expressed in the PLANE coordinates of the other paths: the `|re| + |im|`
+//! infinity norms of `K`, of a plane vector given by its circular parts, and of the residual
+//! `F - K q`, and the residual's 2-norm.
+//!
+//! A plane pair is `X = f + g`, `Y = i (g - f)` (module doc of `assembly::whirl_split`), so the
+//! `|re| + |im|` moduli of the plane entries of a DOF are `cabs1(f + g)` and `cabs1(g - f)`;
+//! `T / sqrt(2)` is unitary, so `||r_plane||_2^2 = 2 (||rf||_2^2 + ||rb||_2^2)`.
+//!
+//! Each measurement is its own pass over contiguous storage (the residual's over the blocks,
+//! the norms' over the vectors): a few hundred instructions a node in all.
+
+use crate::assembly::{Block2, RealBlock2, SplitStiffness};
+use crate::model::Rotor;
+use num_complex::Complex64;
+
+const ZERO: Complex64 = Complex64::new(0.0, 0.0);
+const ZERO_BLOCK: RealBlock2 = [[0.0; 2]; 2];
+
+/// Which nodes of a [`SplitStiffness`] need the general residual rows: a complex diagonal
+/// block (bearings) or a forward/backward coupling (anisotropic bearings). Elsewhere the
+/// diagonal blocks are exactly real (`SplitStiffness::assemble`).
+#[derive(Debug, Clone)]
+pub(crate) struct SplitCheck {
+    general: Vec<bool>,
+}
+
+impl SplitCheck {
+    /// For `k` assembled from `rotor` (allocates).
+    pub(crate) fn new(rotor: &Rotor, k: &SplitStiffness) -> Self {
+        let mut general = vec![false; k.nodes()];
+        for b in &rotor.bearings {
+            general[b.node] = true;
+        }
+        for c in &k.couplings {
+            general[c.node] = true;
+        }
+        SplitCheck { general }
+    }
+
+    /// `(||r||_inf, ||rf||_2^2 + ||rb||_2^2)` of the residual `(rf, rb) = (load, 0) - K'
+    /// (qf, qb)`: the plane `|re| + |im|` infinity norm and the sum of the squared moduli in
+    /// forward/backward coordinates (unscaled: NaN if an entry is, infinite or zero when the
+    /// squares leave the normal range; see [`Self::residual_norm`]).
+    pub(crate) fn residual_norms(
+        &self,
+        k: &SplitStiffness,
+        load: &[Complex64],
+        qf: &[Complex64],
+        qb: &[Complex64],
+    ) -> (f64, f64) {
+        let n = k.nodes();
+        let (f, b) = (&k.forward, &k.backward);
+        let (mut inf, mut sq) = (0.0f64, 0.0f64);
+        let mut take = |(rf, rb): ([Complex64; 2], [Complex64; 2])| {
+            for d in 0..2 {
+                sq += rf[d].norm_sqr() + rb[d].norm_sqr();
+                inf = max(inf, max(cabs1(rf[d] + rb[d]), cabs1(rb[d] - rf[d])));
+            }
+        };
+        take(self.rows(k, 0, load, qf, qb));
+        // The interior nodes off the bearings straight from the storage (values at nodes
+        // `i - 1 ..= i + 1` as one slice of six).
+        for i in 1..n.saturating_sub(1) {
+            if self.general[i] {
+                take(self.rows(k, i, load, qf, qb));
+                continue;
+            }
+            let sf = real_rows(
+                &f.diag[i],
+                &f.upper[i],
+                &f.lower[i - 1],
+                &qf[2 * i - 2..2 * i + 4],
+            );
+            let sb = real_rows(
+                &b.diag[i],
+                &b.upper[i],
+                &b.lower[i - 1],
+                &qb[2 * i - 2..2 * i + 4],
+            );
+            let l = &load[2 * i..2 * i + 2];
+            take(([l[0] - sf[0], l[1] - sf[1]], [-sb[0], -sb[1]]));
+        }
+        if n > 1 {
+            take(self.rows(k, n - 1, load, qf, qb));
+        }
+        (inf, sq)
+    }
+
+    /// `sqrt(||rf||_2^2 + ||rb||_2^2)` of the same residual, scaled against overflow and
+    /// underflow of the squares: the rare path of [`Self::residual_norms`]' sum (two more
+    /// passes).
+    pub(crate) fn residual_norm(
+        &self,
+        k: &SplitStiffness,
+        load: &[Complex64],
+        qf: &[Complex64],
+        qb: &[Complex64],
+    ) -> f64 {
+        let n = k.nodes();
+        let entries = |i: usize| {
+            let (rf, rb) = self.rows(k, i, load, qf, qb);
+            [rf[0], rf[1], rb[0], rb[1]]
+        };
+        let big = (0..n)
+            .flat_map(entries)
+            .fold(0.0f64, |m, z| m.max(z.re.abs()).max(z.im.abs()));
+        if big == 0.0 || !big.is_finite() {
+            return big;
+        }
+        let s = 1.0 / big;
+        big * (0..n)
+            .flat_map(entries)
+            .map(|z| (z.re * s).powi(2) + (z.im * s).powi(2))
+            .sum::<f64>()
+            .sqrt()
+    }
+
+    /// The residual rows `(rf, rb)` of node `i` (the same arithmetic as the pass of
+    /// [`Self::residual_norms`]).
+    pub(crate) fn rows(
+        &self,
+        k: &SplitStiffness,
+        i: usize,
+        load: &[Complex64],
+        qf: &[Complex64],
+        qb: &[Complex64],
+    ) -> ([Complex64; 2], [Complex64; 2]) {
+        let n = k.nodes();
+        let (f, b) = (&k.forward, &k.backward);
+        let near = |v: &[Complex64]| {
+            let prev = if i > 0 { pair(v, i - 1) } else { [ZERO; 2] };
+            let next = if i + 1 < n { pair(v, i + 1) } else { [ZERO; 2] };
+            [prev, pair(v, i), next]
+        };
+        let (x, g) = (near(qf), near(qb));
+        if self.general[i] {
+            return general_rows(k, i, pair(load, i), x, g);
+        }
+        debug_assert!(f.diag[i]
+            .iter()
+            .chain(&b.diag[i])
+            .flatten()
+            .all(|z| z.im == 0.0));
+        let (uf, ub) = if i + 1 < n {
+            (&f.upper[i], &b.upper[i])
+        } else {
+            (&ZERO_BLOCK, &ZERO_BLOCK)
+        };
+        let (lf, lb) = if i > 0 {
+            (&f.lower[i - 1], &b.lower[i - 1])
+        } else {
+            (&ZERO_BLOCK, &ZERO_BLOCK)
+        };
+        let sf = real_rows(&f.diag[i], uf, lf, x.as_flattened());
+        let sb = real_rows(&b.diag[i], ub, lb, g.as_flattened());
+        let l = pair(load, i);
+        ([l[0] - sf[0], l[1] - sf[1]], [-sb[0], -sb[1]])
+    }
+}
+
+/// `||K||_inf` with `|re| + |im|` entries of the REAL-PLANE matrix `K = T K' T^-1`, from the
+/// chains: an entry pair `(p, q)` of `A_f`, `A_b` is, in the plane, `(p + q)/2` and
+/// `+-i (p - q)/2` in both the X and the Y row, whose moduli sum to `max(|p.re|, |q.re|) +
+/// max(|p.im|, |q.im|)` exactly (`|a + b| + |a - b| = 2 max(|a|, |b|)` for reals); a coupled
+/// node's translational rows carry the bearing's `fg`, `gf` as well (module doc of
+/// `whirl_split`). Equal to the norm of the assembled plane matrix up to the rounding of its
+/// entries.
+pub(crate) fn plane_inf_norm_cabs1(k: &SplitStiffness) -> f64 {
+    let (f, b) = (&k.forward, &k.backward);
+    let n = k.nodes();
+    let diag = |df: &Block2, db: &Block2| {
+        let mut row = [0.0; 2];
+        for (r, (pf, pb)) in row.iter_mut().zip(df.iter().zip(db)) {
+            *r = pair_max(pf[0].re, pb[0].re)
+                + pair_max(pf[0].im, pb[0].im)
+                + pair_max(pf[1].re, pb[1].re)
+                + pair_max(pf[1].im, pb[1].im);
+        }
+        row
+    };
+    let off = |row: &mut [f64; 2], pf: &RealBlock2, pb: &RealBlock2| {
+        for (r, (a, c)) in row.iter_mut().zip(pf.iter().zip(pb)) {
+            *r += pair_max(a[0], c[0]) + pair_max(a[1], c[1]);
+        }
+    };
+    let mut best = 0.0f64;
+    let mut take = |row: [f64; 2]| best = max(best, max(row[0], row[1]));
+    let mut first = diag(&f.diag[0], &b.diag[0]);
+    if n > 1 {
+        off(&mut first, &f.upper[0], &b.upper[0]);
+        let mut last = diag(&f.diag[n - 1], &b.diag[n - 1]);
+        off(&mut last, &f.lower[n - 2], &b.lower[n - 2]);
+        take(last);
+    }
+    take(first);
+    if n > 2 {
+        let interior = f.diag[1..n - 1]
+            .iter()
+            .zip(&b.diag[1..n - 1])
+            .zip(f.upper[1..].iter().zip(&b.upper[1..]))
+            .zip(f.lower.iter().zip(&b.lower));
+        for (((df, db), (uf, ub)), (lf, lb)) in interior {
+            let mut row = diag(df, db);
+            off(&mut row, uf, ub);
+            off(&mut row, lf, lb);
+            take(row);
+        }
+    }
+    best.max(k.coupled_rows_norm())
+}
+
+/// `(max, sum)` over the DOFs of the `|re| + |im|` moduli of the plane vector with circular
+/// parts `(f, g)` (both moduli of every DOF in the sum, the larger in the max): the sum is
+/// not finite iff an entry is not, where the max ignores a NaN.
+pub(crate) fn plane_max_and_sum(f: &[Complex64], g: &[Complex64]) -> (f64, f64) {
+    let (mut m, mut s) = (0.0f64, 0.0f64);
+    for (u, v) in f.iter().zip(g) {
+        let (a, c) = (cabs1(*u + *v), cabs1(*v - *u));
+        s += a + c;
+        m = max(m, max(a, c));
+    }
+    (m, s)
+}
+
+/// `(load, 0) - K' (x, g)` at node `i` of a node with bearings (complex diagonal blocks and
+/// perhaps a coupling), `x`, `g` the circular parts at nodes `i - 1`, `i`, `i + 1` (zero
+/// beyond the ends).
+#[inline(never)]
+fn general_rows(
+    k: &SplitStiffness,
+    i: usize,
+    load: [Complex64; 2],
+    x: [[Complex64; 2]; 3],
+    g: [[Complex64; 2]; 3],
+) -> ([Complex64; 2], [Complex64; 2]) {
+    let n = k.nodes();
+    let (f, b) = (&k.forward, &k.backward);
+    let mut rf = [ZERO; 2];
+    let mut rb = [ZERO; 2];
+    for r in 0..2 {
+        let (df, db) = (&f.diag[i][r], &b.diag[i][r]);
+        let mut sf = df[0] * x[1][0] + df[1] * x[1][1];
+        let mut sb = db[0] * g[1][0] + db[1] * g[1][1];
+        if i + 1 < n {
+            let (uf, ub) = (&f.upper[i][r], &b.upper[i][r]);
+            sf += x[2][0] * uf[0] + x[2][1] * uf[1];
+            sb += g[2][0] * ub[0] + g[2][1] * ub[1];
+        }
+        if i > 0 {
+            let (lf, lb) = (&f.lower[i - 1][r], &b.lower[i - 1][r]);
+            sf += x[0][0] * lf[0] + x[0][1] * lf[1];
+            sb += g[0][0] * lb[0] + g[0][1] * lb[1];
+        }
+        rf[r] = load[r] - sf;
+        rb[r] = -sb;
+    }
+    if let Some(c) = k.couplings.iter().find(|c| c.node == i) {
+        rf[0] -= c.fg * g[1][0];
+        rb[0] -= c.gf * x[1][0];
+    }
+    (rf, rb)
+}
+
+/// `A q` rows of a node whose diagonal block `d` is real (its imaginary parts are ignored),
+/// with the element blocks `u` (to node `i + 1`) and `l` (from node `i - 1`) and `w` the
+/// values at nodes `i - 1`, `i`, `i + 1` (six): real times complex as two real products.
+#[inline(always)]
+fn real_rows(d: &Block2, u: &RealBlock2, l: &RealBlock2, w: &[Complex64]) -> [Complex64; 2] {
+    let (p, c, x) = ((w[0], w[1]), (w[2], w[3]), (w[4], w[5]));
+    let row = |r: usize| {
+        let (d0, d1) = (d[r][0].re, d[r][1].re);
+        let (u0, u1, l0, l1) = (u[r][0], u[r][1], l[r][0], l[r][1]);
+        Complex64::new(
+            d0 * c.0.re + d1 * c.1.re + u0 * x.0.re + u1 * x.1.re + l0 * p.0.re + l1 * p.1.re,
+            d0 * c.0.im + d1 * c.1.im + u0 * x.0.im + u1 * x.1.im + l0 * p.0.im + l1 * p.1.im,
+        )
+    };
+    [row(0), row(1)]
+}
+
+#[inline(always)]
+fn pair(v: &[Complex64], node: usize) -> [Complex64; 2] {
+    [v[2 * node], v[2 * node + 1]]
+}
+
+#[inline(always)]
+fn cabs1(z: Complex64) -> f64 {
+    z.re.abs() + z.im.abs()
+}
+
+/// `max(|p|, |q|)`.
+#[inline(always)]
+fn pair_max(p: f64, q: f64) -> f64 {
+    max(p.abs(), q.abs())
+}
+
+/// The larger of two numbers, `a` if they are unordered (a NaN `b` is ignored): a single
+/// instruction, where `f64::max` spends three on NaN handling the callers do not need.
+#[inline(always)]
+fn max(a: f64, b: f64) -> f64 {
+    if b > a {
+        b
+    } else {
+        a
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::assembly::{assemble_plane, BlockTridiagonal, ElementCache};
+    use crate::model::*;
+
+    /// Anisotropic and isotropic bearings (one node with both), a disk, a pin and a clamp, and
+    /// free interior nodes: every kind of row of the check.
+    fn rotor() -> Rotor {
+        let m = Material::with_poisson(2.1e11, 7800.0, 0.3).unwrap();
+        let el = |l, d| ShaftElement::new(l, d, 0.0, m, None, BeamTheory::Timoshenko).unwrap();
+        let aniso = BearingCoefficients {
+            kxx: 1e7,
+            kxy: -2e6,
+            kyx: 3e6,
+            kyy: 5e6,
+            cxx: 1e3,
+            cxy: 40.0,
+            cyx: -70.0,
+            cyy: 2e3,
+        };
+        let iso = BearingCoefficients {
+            kxx: 2e7,
+            kyy: 2e7,
+            cxx: 10.0,
+            cyy: 10.0,
+            ..Default::default()
+        };
+        let elements = vec![
+            el(0.2, 0.05),
+            el(0.3, 0.05),
+            el(0.2, 0.07),
+            el(0.25, 0.05),
+            el(0.1, 0.04),
+            el(0.15, 0.05),
+        ];
+        Rotor::new(
+            "check",
+            elements,
+            vec![Disk::new(2, 5.0, 0.02, 0.04).unwrap()],
+            vec![
+                Bearing::constant(1, aniso).unwrap(),
+                Bearing::constant(1, iso).unwrap(),
+                Bearing::constant(4, aniso).unwrap(),
+            ],
+            vec![
+                Support {
+                    node: 0,
+                    kind: SupportKind::Pinned,
+                },
+                Support {
+                    node: 6,
+                    kind: SupportKind::Clamped,
+                },
+            ],
+            vec![],
+        )
+        .unwrap()
+    }
+
+    /// The split stiffness and the independently assembled plane matrix at one speed.
+    fn matrices(rotor: &Rotor, speed: f64) -> (SplitStiffness, BlockTridiagonal<4>) {
+        let mut cache = ElementCache::new(rotor);
+        cache.evaluate_plane(speed, speed).unwrap();
+        let mut s = SplitStiffness::new(rotor);
+        s.assemble(rotor, speed, speed, &cache);
+        let mut k = BlockTridiagonal::<4>::zeros(rotor.node_count());
+        assemble_plane(rotor, speed, speed, &mut k).unwrap();
+        (s, k)
+    }
+
+    /// The plane vector `(X, a, Y, b)` a node of the circular parts `(f, g)`.
+    fn to_plane(f: &[Complex64], g: &[Complex64]) -> Vec<Complex64> {
+        let i = Complex64::i();
+        let mut out = vec![ZERO; 2 * f.len()];
+        for node in 0..f.len() / 2 {
+            for d in 0..2 {
+                let (u, v) = (f[2 * node + d], g[2 * node + d]);
+                out[4 * node + d] = u + v;
+                out[4 * node + d + 2] = i * (v - u);
+            }
+        }
+        out
+    }
+
+    fn cabs1_inf(v: &[Complex64]) -> f64 {
+        v.iter().fold(0.0f64, |m, z| m.max(z.re.abs() + z.im.abs()))
+    }
+
+    #[test]
+    fn the_plane_norm_is_that_of_the_assembled_plane_matrix() {
+        let rotor = rotor();
+        for speed in [0.0, 300.0, 1300.0, 9000.0] {
+            let (s, k) = matrices(&rotor, speed);
+            let (got, want) = (plane_inf_norm_cabs1(&s), k.inf_norm_cabs1());
+            assert!(
+                (got - want).abs() <= 1e-14 * want,
+                "{speed}: {got} vs {want}"
+            );
+        }
+    }
+
+    #[test]
+    fn residual_norms_are_those_of_the_plane_residual() {
+        let rotor = rotor();
+        let n = rotor.node_count();
+        let (s, k) = matrices(&rotor, 1300.0);
+        let check = SplitCheck::new(&rotor, &s);
+        let wave = |a: f64, b: f64| -> Vec<Complex64> {
+            (0..2 * n)
+                .map(|j| Complex64::new((a * j as f64).sin(), (b * j as f64 + 0.3).cos()))
+                .collect()
+        };
+        let (qf, qb) = (wave(0.7, 1.1), wave(-0.4, 2.3));
+        let load: Vec<Complex64> = wave(1.9, 0.2).iter().map(|z| z * 1e6).collect();
+        // The plane residual `F - K q` with `F = T (load, 0)`.
+        let zero = vec![ZERO; 2 * n];
+        let (q, f) = (to_plane(&qf, &qb), to_plane(&load, &zero));
+        let mut kq = vec![ZERO; 4 * n];
+        k.mul_vec(&q, &mut kq);
+        let r: Vec<Complex64> = f.iter().zip(&kq).map(|(f, kq)| f - kq).collect();
+        let scale = k.inf_norm_cabs1() * cabs1_inf(&q);
+        let (inf, sq) = check.residual_norms(&s, &load, &qf, &qb);
+        let want_inf = cabs1_inf(&r);
+        assert!(
+            (inf - want_inf).abs() <= 1e-14 * scale,
+            "{inf} vs {want_inf}"
+        );
+        let want_2: f64 = r.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+        let got_2 = (2.0 * sq).sqrt();
+        assert!(
+            (got_2 - want_2).abs() <= 1e-14 * scale,
+            "{got_2} vs {want_2}"
+        );
+        let scaled = std::f64::consts::SQRT_2 * check.residual_norm(&s, &load, &qf, &qb);
+        assert!(
+            (scaled - want_2).abs() <= 1e-14 * scale,
+            "{scaled} vs {want_2}"
+        );
+        // Far outside the range of the squares the scaled norm still holds.
+        let big: Vec<Complex64> = load.iter().map(|z| z * 1e200).collect();
+        let (qf_big, qb_big): (Vec<_>, Vec<_>) = (
+            qf.iter().map(|z| z * 1e200).collect(),
+            qb.iter().map(|z| z * 1e200).collect(),
+        );
+        let (inf_big, sq_big) = check.residual_norms(&s, &big, &qf_big, &qb_big);
+        assert!(sq_big.is_infinite());
+        assert!((inf_big / 1e200 - want_inf).abs() <= 1e-14 * scale);
+        let norm_big = std::f64::consts::SQRT_2 * check.residual_norm(&s, &big, &qf_big, &qb_big);
+        assert!((norm_big / 1e200 - want_2).abs() <= 1e-14 * scale);
+    }
+
+    #[test]
+    fn vector_norms_are_those_of_the_plane_vector() {
+        let f: Vec<Complex64> = (0..8)
+            .map(|j| Complex64::new(j as f64 - 3.5, 0.25 * j as f64))
+            .collect();
+        let g: Vec<Complex64> = (0..8)
+            .map(|j| Complex64::new(1.0 / (1.0 + j as f64), -(j as f64)))
+            .collect();
+        let plane = to_plane(&f, &g);
+        let (m, s) = plane_max_and_sum(&f, &g);
+        assert_eq!(m, cabs1_inf(&plane));
+        let want: f64 = plane.iter().map(|z| z.re.abs() + z.im.abs()).sum();
+        assert!((s - want).abs() <= 1e-15 * want);
+        let mut bad = f.clone();
+        bad[3].im = f64::NAN;
+        assert!(plane_max_and_sum(&bad, &g).1.is_nan());
+    }
+}
