@@ -1,5 +1,7 @@
 //! Elliptic orbits of synchronous whirl (THEORY.md section 6, Eq. 35 and 36).
 
+mod angle;
+
 use num_complex::Complex64;
 use std::fmt;
 
@@ -55,8 +57,9 @@ impl Orbit {
     }
 
     /// The orbit with forward and backward circular components `Zf`, `Zb` \[m\] (what the
-    /// response solver in forward/backward coordinates has directly). One `atan2` a point:
-    /// the major axis lies at `(arg Zf + arg Zb)/2 = arg(Zf Zb)/2` modulo `pi`.
+    /// response solver in forward/backward coordinates has directly). One `atan2` a point
+    /// (within 2 ulp of the C library's, module `angle`): the major axis lies at
+    /// `(arg Zf + arg Zb)/2 = arg(Zf Zb)/2` modulo `pi`.
     pub fn from_circular(forward: Complex64, backward: Complex64) -> Orbit {
         let (f2, b2) = (forward.norm_sqr(), backward.norm_sqr());
         let (f, b) = (modulus(forward, f2), modulus(backward, b2));
@@ -73,7 +76,7 @@ impl Orbit {
                 half
             }
         } else {
-            0.5 * product.arg()
+            0.5 * angle::atan2(product.im, product.re)
         };
         // `arg` is in (-pi, pi], so half of it already is in (-pi/2, pi/2]; guard rounding.
         if angle <= -std::f64::consts::FRAC_PI_2 {
