@@ -60,6 +60,7 @@ impl Orbit {
     /// response solver in forward/backward coordinates has directly). One `atan2` a point
     /// (within 2 ulp of the C library's, module `angle`): the major axis lies at
     /// `(arg Zf + arg Zb)/2 = arg(Zf Zb)/2` modulo `pi`.
+    #[inline]
     pub fn from_circular(forward: Complex64, backward: Complex64) -> Orbit {
         let (f2, b2) = (forward.norm_sqr(), backward.norm_sqr());
         let (f, b) = (modulus(forward, f2), modulus(backward, b2));

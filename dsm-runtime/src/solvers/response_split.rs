@@ -5,10 +5,10 @@
 
 mod check;
 
-use super::response::{inf_norm_cabs1, norm, FAST_PATH_BACKWARD_ERROR};
+use super::response::{norm, FAST_PATH_BACKWARD_ERROR};
 use super::segment_lu::SegmentLu;
 use super::split_lu::{ChainLu, SplitLu, SplitRhs, SplitSolution};
-use super::unbalance::unbalance_loads_complex;
+use super::unbalance::unbalance_loads_complex_at;
 use crate::assembly::{ElementCache, SplitStiffness};
 use crate::model::Rotor;
 use crate::results::{NodeResponse, Orbit};
@@ -86,12 +86,7 @@ impl SplitPath {
             sol: SplitSolution::new(n),
             check,
             misses: 0,
-            loaded: {
-                let mut at: Vec<usize> = rotor.unbalances.iter().map(|u| u.node).collect();
-                at.sort_unstable();
-                at.dedup();
-                at
-            },
+            loaded: unbalanced_nodes(rotor),
             condensed_misses: 0,
         })
     }
@@ -102,23 +97,8 @@ impl SplitPath {
     /// Only the translations of the unbalanced nodes are loaded, so the norms are taken
     /// over those entries (the zeros elsewhere change neither).
     pub(crate) fn load(&mut self, rotor: &Rotor, speed: f64) -> (f64, f64) {
-        unbalance_loads_complex(rotor, speed, &mut self.rhs.load);
-        let entries = || self.loaded.iter().map(|&n| self.rhs.load[2 * n]);
-        let (big, inf) = entries().fold((0.0f64, 0.0f64), |(m, i), z| {
-            (
-                m.max(z.re.abs()).max(z.im.abs()),
-                i.max(z.re.abs() + z.im.abs()),
-            )
-        });
-        let two_norm = if big == 0.0 || !big.is_finite() {
-            big
-        } else {
-            let s = 1.0 / big;
-            big * entries()
-                .map(|z| (z.re * s).powi(2) + (z.im * s).powi(2))
-                .sum::<f64>()
-                .sqrt()
-        };
+        unbalance_loads_complex_at(rotor, speed, &self.loaded, &mut self.rhs.load);
+        let (two_norm, inf) = loaded_norms(&self.rhs.load, &self.loaded);
         (std::f64::consts::SQRT_2 * two_norm, inf)
     }
 
@@ -232,6 +212,8 @@ pub(crate) struct ForwardPath {
     lu: ChainLu,
     /// The complex-form load (`(Z, Psi)` a node) and residual.
     load: Vec<Complex64>,
+    /// The unbalanced nodes, increasing, each once.
+    loaded: Vec<usize>,
     r: Vec<Complex64>,
     /// Points whose solve this path did not accept.
     pub(crate) misses: usize,
@@ -246,6 +228,7 @@ impl ForwardPath {
             lu: ChainLu::new(k.nodes()),
             k,
             load: vec![ZERO; 2 * n],
+            loaded: unbalanced_nodes(rotor),
             r: vec![ZERO; 2 * n],
             misses: 0,
         }
@@ -254,8 +237,8 @@ impl ForwardPath {
     /// The complex-form load at spin `speed` [rad/s], with its 2-norm and `|re| + |im|`
     /// infinity norm.
     pub(crate) fn load(&mut self, rotor: &Rotor, speed: f64) -> (&[Complex64], f64, f64) {
-        unbalance_loads_complex(rotor, speed, &mut self.load);
-        let (n2, ni) = (norm(&self.load), inf_norm_cabs1(&self.load));
+        unbalance_loads_complex_at(rotor, speed, &self.loaded, &mut self.load);
+        let (n2, ni) = loaded_norms(&self.load, &self.loaded);
         (&self.load, n2, ni)
     }
 
@@ -289,6 +272,35 @@ impl ForwardPath {
         let accepted = accept(k_norm, q_inf, z_norms, r_norms, f_inf, f_norm, &self.r);
         count_miss(&mut self.misses, accepted)
     }
+}
+
+/// The unbalanced nodes of `rotor`, increasing, each once.
+fn unbalanced_nodes(rotor: &Rotor) -> Vec<usize> {
+    let mut at: Vec<usize> = rotor.unbalances.iter().map(|u| u.node).collect();
+    at.sort_unstable();
+    at.dedup();
+    at
+}
+
+/// The 2-norm and the `|re| + |im|` infinity norm of a load that is zero except on the
+/// translations of the nodes `loaded` (the zeros elsewhere change neither), the 2-norm scaled
+/// against overflow and underflow of the squares.
+fn loaded_norms(load: &[Complex64], loaded: &[usize]) -> (f64, f64) {
+    let entries = || loaded.iter().map(|&n| load[2 * n]);
+    let (big, inf) = entries().fold((0.0f64, 0.0f64), |(m, i), z| {
+        (
+            m.max(z.re.abs()).max(z.im.abs()),
+            i.max(z.re.abs() + z.im.abs()),
+        )
+    });
+    if big == 0.0 || !big.is_finite() {
+        return (big, inf);
+    }
+    let s = 1.0 / big;
+    let sum: f64 = entries()
+        .map(|z| (z.re * s).powi(2) + (z.im * s).powi(2))
+        .sum();
+    (big * sum.sqrt(), inf)
 }
 
 /// Counts a point the first path did not accept, and hands the result on.

@@ -20,6 +20,25 @@ pub fn unbalance_loads_complex(rotor: &Rotor, omega: f64, f: &mut [Complex64]) {
     }
 }
 
+/// As [`unbalance_loads_complex`], rewriting only the translations of the unbalanced nodes
+/// `loaded` (each once): `f` must be zero elsewhere, as an earlier call leaves it. The same
+/// sums in the same order, so the same bits; the untouched zeros of a long shaft cost nothing.
+pub(crate) fn unbalance_loads_complex_at(
+    rotor: &Rotor,
+    omega: f64,
+    loaded: &[usize],
+    f: &mut [Complex64],
+) {
+    for &n in loaded {
+        f[2 * n] = Complex64::new(0.0, 0.0);
+    }
+    for u in &rotor.unbalances {
+        if !is_fixed::<2, ComplexForm>(rotor, u.node, 0) {
+            f[2 * u.node] += Complex64::from_polar(u.me * omega * omega, u.phase);
+        }
+    }
+}
+
 /// Real-plane loads at spin `omega` [rad/s]: `F_X = me omega^2 exp(i phi)`,
 /// `F_Y = -i me omega^2 exp(i phi)` \[N\], i.e. `f_x = me omega^2 cos(omega t + phi)`,
 /// `f_y = me omega^2 sin(omega t + phi)`. Does not allocate.
@@ -61,6 +80,11 @@ mod tests {
         }
         let mut fc = vec![Complex64::new(0.0, 0.0); 4];
         unbalance_loads_complex(&r, w, &mut fc);
+        let mut at = vec![Complex64::new(0.0, 0.0); 4];
+        for _ in 0..2 {
+            unbalance_loads_complex_at(&r, w, &[1], &mut at);
+            assert_eq!(at, fc);
+        }
         // f_x + i f_y = F_Z exp(i omega t).
         assert!((fc[2] - (f[4] + Complex64::i() * f[6]) * 0.5).norm() < 1e-12 * fc[2].norm());
     }
