@@ -60,12 +60,29 @@ impl Orbit {
     /// response solver in forward/backward coordinates has directly). One `atan2` a point
     /// (within 2 ulp of the C library's, module `angle`): the major axis lies at
     /// `(arg Zf + arg Zb)/2 = arg(Zf Zb)/2` modulo `pi`.
-    #[inline]
+    // Always: the response solver's node output calls it for every node and point.
+    #[inline(always)]
     pub fn from_circular(forward: Complex64, backward: Complex64) -> Orbit {
         let (f2, b2) = (forward.norm_sqr(), backward.norm_sqr());
+        let normal = |s: f64| (1e-290..1e290).contains(&s);
+        if !(normal(f2) && normal(b2)) {
+            return Orbit::from_circular_general(forward, backward, f2, b2);
+        }
+        // Both squares in range: the moduli are their roots, and the product (of modulus at
+        // least 1e-290) neither vanishes nor overflows.
+        let product = forward * backward;
+        let angle = 0.5 * angle::atan2(product.im, product.re);
+        Orbit::with_axes(forward, backward, f2.sqrt(), b2.sqrt(), angle)
+    }
+
+    /// [`Self::from_circular`] for squared moduli `f2`, `b2` out of range: zero (a circle),
+    /// underflowing or overflowing.
+    #[cold]
+    #[inline(never)]
+    fn from_circular_general(forward: Complex64, backward: Complex64, f2: f64, b2: f64) -> Orbit {
         let (f, b) = (modulus(forward, f2), modulus(backward, b2));
         let product = forward * backward;
-        let mut angle = if b2 == 0.0 || f2 == 0.0 || !(product.re != 0.0 || product.im != 0.0) {
+        let angle = if b2 == 0.0 || f2 == 0.0 || !(product.re != 0.0 || product.im != 0.0) {
             // A circle (or a product lost to underflow): the phases one by one.
             let sum = forward.arg() + if b2 == 0.0 { 0.0 } else { backward.arg() };
             let half = 0.5 * sum;
@@ -79,10 +96,19 @@ impl Orbit {
         } else {
             0.5 * angle::atan2(product.im, product.re)
         };
+        Orbit::with_axes(forward, backward, f, b, angle)
+    }
+
+    /// The orbit of components `Zf`, `Zb` \[m\] of moduli `f`, `b` \[m\] whose major axis
+    /// lies at `angle` \[rad\] in `[-pi/2, pi/2]`.
+    #[inline(always)]
+    fn with_axes(forward: Complex64, backward: Complex64, f: f64, b: f64, angle: f64) -> Orbit {
         // `arg` is in (-pi, pi], so half of it already is in (-pi/2, pi/2]; guard rounding.
-        if angle <= -std::f64::consts::FRAC_PI_2 {
-            angle += std::f64::consts::PI;
-        }
+        let angle = if angle <= -std::f64::consts::FRAC_PI_2 {
+            angle + std::f64::consts::PI
+        } else {
+            angle
+        };
         Orbit {
             forward,
             backward,

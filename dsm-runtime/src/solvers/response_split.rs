@@ -12,7 +12,7 @@ use super::unbalance::unbalance_loads_complex_at;
 use crate::assembly::{ElementCache, SplitStiffness};
 use crate::model::Rotor;
 use crate::results::{NodeResponse, Orbit};
-use check::{plane_inf_norm_cabs1, plane_max_and_sum, SplitCheck};
+use check::{cabs1, max, plane_inf_norm_cabs1, SplitCheck};
 use num_complex::Complex64;
 
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
@@ -155,7 +155,7 @@ impl SplitPath {
         let load = &self.rhs.load;
         let k_norm = plane_inf_norm_cabs1(&self.k);
         // A NaN in `q` makes the residual NaN, which fails below.
-        let (q_inf, _) = plane_max_and_sum(qf, qb);
+        let (q_inf, z_inf, z_sum) = write_nodes(qf, qb, zf, zb, nodes);
         let scale = k_norm * q_inf + f_inf;
         let (r_inf, r_sq) = self.check.residual_norms(&self.k, load, qf, qb);
         // Every residual entry finite (a NaN makes the sum of squares NaN, an infinity the
@@ -172,9 +172,7 @@ impl SplitPath {
                 self.check.residual_norm(&self.k, load, qf, qb)
             };
         // A NaN is not a maximum: it fails the condition check through the sum.
-        let (z_inf, z_sum) = plane_max_and_sum(zf, zb);
         let z_inf = if z_sum.is_finite() { z_inf } else { f64::NAN };
-        write_nodes(qf, qb, nodes);
         Some(Accepted {
             k_norm,
             q_inf,
@@ -187,20 +185,42 @@ impl SplitPath {
 
 /// Every node's response from the circular parts `(f, g)` of the solution: `X = f + g`,
 /// `Y = i (g - f)` (likewise for the slopes), and the orbit straight from `Zf = f`,
-/// `Zb = conj(g)`.
-fn write_nodes(qf: &[Complex64], qb: &[Complex64], nodes: &mut [NodeResponse]) {
+/// `Zb = conj(g)`; in the same pass the plane norms of the solution and of the probe's `(zf,
+/// zb)`: `(q_inf, z_inf, z_sum)`, the `|re| + |im|` infinity norms and the probe's sum of
+/// moduli (as `check::plane_max_and_sum`, with which the tests compare).
+fn write_nodes(
+    qf: &[Complex64],
+    qb: &[Complex64],
+    zf: &[Complex64],
+    zb: &[Complex64],
+    nodes: &mut [NodeResponse],
+) -> (f64, f64, f64) {
     let i_unit = Complex64::i();
+    let (mut q_inf, mut z_inf, mut z_sum) = (0.0f64, 0.0f64, 0.0f64);
     let values = qf.chunks_exact(2).zip(qb.chunks_exact(2));
-    for (node, (out, (x, g))) in nodes.iter_mut().zip(values).enumerate() {
-        *out = NodeResponse {
-            node,
-            x: x[0] + g[0],
-            slope_x: x[1] + g[1],
-            y: i_unit * (g[0] - x[0]),
-            slope_y: i_unit * (g[1] - x[1]),
-            orbit: Orbit::from_circular(x[0], g[0].conj()),
-        };
+    let probe = zf.chunks_exact(2).zip(zb.chunks_exact(2));
+    for (node, ((out, (x, g)), (u, v))) in nodes.iter_mut().zip(values).zip(probe).enumerate() {
+        let (sum, sum_slope) = (x[0] + g[0], x[1] + g[1]);
+        let (dif, dif_slope) = (g[0] - x[0], g[1] - x[1]);
+        let m = max(
+            max(cabs1(sum), cabs1(dif)),
+            max(cabs1(sum_slope), cabs1(dif_slope)),
+        );
+        q_inf = max(q_inf, m);
+        for d in 0..2 {
+            let (a, c) = (cabs1(u[d] + v[d]), cabs1(v[d] - u[d]));
+            z_sum += a + c;
+            z_inf = max(z_inf, max(a, c));
+        }
+        // Field by field: the orbit is built in place, not on the stack and copied.
+        out.node = node;
+        out.x = sum;
+        out.slope_x = sum_slope;
+        out.y = i_unit * dif;
+        out.slope_y = i_unit * dif_slope;
+        out.orbit = Orbit::from_circular(x[0], g[0].conj());
     }
+    (q_inf, z_inf, z_sum)
 }
 
 /// The complex form's (isotropic bearings) first path: its matrix IS the forward chain of
@@ -350,4 +370,52 @@ fn max_and_sum(v: &[Complex64]) -> (f64, f64) {
         }
     }
     (max, sum)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::check::plane_max_and_sum;
+    use super::*;
+
+    /// The fused output pass against the plane vectors it stands for: the norms of
+    /// `plane_max_and_sum`, and the node results of the plane amplitudes.
+    #[test]
+    fn node_output_and_its_norms_are_those_of_the_plane_vectors() {
+        let n = 7;
+        let wave = |a: f64, b: f64| -> Vec<Complex64> {
+            (0..2 * n)
+                .map(|j| Complex64::new((a * j as f64).sin(), (b * j as f64 + 0.3).cos()))
+                .collect()
+        };
+        let (qf, qb, zf, zb) = (
+            wave(0.7, 1.1),
+            wave(-0.4, 2.3),
+            wave(1.3, 0.1),
+            wave(2.9, -0.8),
+        );
+        let mut nodes: Vec<NodeResponse> = (0..n).map(NodeResponse::zero).collect();
+        let (q_inf, z_inf, z_sum) = write_nodes(&qf, &qb, &zf, &zb, &mut nodes);
+        assert_eq!(q_inf, plane_max_and_sum(&qf, &qb).0);
+        assert_eq!((z_inf, z_sum), plane_max_and_sum(&zf, &zb));
+        let i = Complex64::i();
+        for (k, out) in nodes.iter().enumerate() {
+            let (f, g) = (&qf[2 * k..2 * k + 2], &qb[2 * k..2 * k + 2]);
+            let plane = [
+                f[0] + g[0],
+                f[1] + g[1],
+                i * (g[0] - f[0]),
+                i * (g[1] - f[1]),
+            ];
+            let want = NodeResponse::from_plane(k, plane[0], plane[1], plane[2], plane[3]);
+            assert_eq!(out.node, k);
+            assert_eq!(out.plane_dofs(), want.plane_dofs());
+            let o = (&out.orbit, &want.orbit);
+            assert!((o.0.forward - o.1.forward).norm() <= 1e-15);
+            assert!((o.0.backward - o.1.backward).norm() <= 1e-15);
+            approx::assert_relative_eq!(o.0.major, o.1.major, max_relative = 1e-14);
+            approx::assert_relative_eq!(o.0.minor, o.1.minor, max_relative = 1e-14);
+            approx::assert_relative_eq!(o.0.angle, o.1.angle, max_relative = 1e-13);
+            assert_eq!(o.0.whirl, o.1.whirl);
+        }
+    }
 }

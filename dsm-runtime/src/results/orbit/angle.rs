@@ -45,10 +45,10 @@ const PI_LO: f64 = 1.224_646_799_147_353_207_2e-16;
 
 /// `atan2(y, x)` [rad] in `[-pi, pi]`, with the C library's signs of zero and its values on
 /// the axes; non-finite arguments go to the C library.
-#[inline]
+#[inline(always)]
 pub(super) fn atan2(y: f64, x: f64) -> f64 {
     if !(y.is_finite() && x.is_finite()) {
-        return y.atan2(x);
+        return libm_atan2(y, x);
     }
     if y == 0.0 {
         // +-0 on the positive axis (and for x = +0), +-pi on the negative one.
@@ -66,8 +66,15 @@ pub(super) fn atan2(y: f64, x: f64) -> f64 {
     z.copysign(y)
 }
 
+/// The C library's `atan2`, out of the way of the inlined fast path.
+#[cold]
+#[inline(never)]
+fn libm_atan2(y: f64, x: f64) -> f64 {
+    y.atan2(x)
+}
+
 /// `atan(t)` for `t >= 0` (possibly infinite, when `y / x` overflows).
-#[inline]
+#[inline(always)]
 fn atan_of_ratio(t: f64) -> f64 {
     if t >= 7.378_697_629_483_820_6e19 {
         // 2^66 and beyond: pi/2 to the last bit.

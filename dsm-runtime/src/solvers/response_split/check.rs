@@ -59,27 +59,38 @@ impl SplitCheck {
             }
         };
         take(self.rows(k, 0, load, qf, qb));
-        // The interior nodes off the bearings straight from the storage (values at nodes
-        // `i - 1 ..= i + 1` as one slice of six).
-        for i in 1..n.saturating_sub(1) {
-            if self.general[i] {
-                take(self.rows(k, i, load, qf, qb));
-                continue;
+        if n > 2 {
+            // The interior nodes straight from the storage, zipped (no bounds checks): the
+            // blocks of node `i`, the values at nodes `i - 1`, `i`, `i + 1`, the load.
+            let m = n - 1;
+            fn pairs(
+                v: &[Complex64],
+                from: usize,
+                n: usize,
+            ) -> std::slice::ChunksExact<'_, Complex64> {
+                v[2 * from..2 * n].chunks_exact(2)
             }
-            let sf = real_rows(
-                &f.diag[i],
-                &f.upper[i],
-                &f.lower[i - 1],
-                &qf[2 * i - 2..2 * i + 4],
-            );
-            let sb = real_rows(
-                &b.diag[i],
-                &b.upper[i],
-                &b.lower[i - 1],
-                &qb[2 * i - 2..2 * i + 4],
-            );
-            let l = &load[2 * i..2 * i + 2];
-            take(([l[0] - sf[0], l[1] - sf[1]], [-sb[0], -sb[1]]));
+            let blocks = f.diag[1..m]
+                .iter()
+                .zip(&b.diag[1..m])
+                .zip(f.upper[1..].iter().zip(&b.upper[1..]))
+                .zip(f.lower.iter().zip(&b.lower));
+            let values = (pairs(qf, 0, n).zip(pairs(qf, 1, n)).zip(pairs(qf, 2, n)))
+                .zip(pairs(qb, 0, n).zip(pairs(qb, 1, n)).zip(pairs(qb, 2, n)));
+            let rest = pairs(load, 1, n).zip(&self.general[1..m]);
+            for (i, ((((df, db), (uf, ub)), (lf, lb)), ((x, g), (l, &general)))) in
+                (1..m).zip(blocks.zip(values.zip(rest)))
+            {
+                if general {
+                    take(self.rows(k, i, load, qf, qb));
+                    continue;
+                }
+                debug_assert!(df.iter().chain(db).flatten().all(|z| z.im == 0.0));
+                let (((xp, xc), xn), ((gp, gc), gn)) = (x, g);
+                let sf = real_rows(df, uf, lf, [xp, xc, xn]);
+                let sb = real_rows(db, ub, lb, [gp, gc, gn]);
+                take(([l[0] - sf[0], l[1] - sf[1]], [-sb[0], -sb[1]]));
+            }
         }
         if n > 1 {
             take(self.rows(k, n - 1, load, qf, qb));
@@ -152,8 +163,8 @@ impl SplitCheck {
         } else {
             (&ZERO_BLOCK, &ZERO_BLOCK)
         };
-        let sf = real_rows(&f.diag[i], uf, lf, x.as_flattened());
-        let sb = real_rows(&b.diag[i], ub, lb, g.as_flattened());
+        let sf = real_rows(&f.diag[i], uf, lf, [&x[0], &x[1], &x[2]]);
+        let sb = real_rows(&b.diag[i], ub, lb, [&g[0], &g[1], &g[2]]);
         let l = pair(load, i);
         ([l[0] - sf[0], l[1] - sf[1]], [-sb[0], -sb[1]])
     }
@@ -213,6 +224,7 @@ pub(crate) fn plane_inf_norm_cabs1(k: &SplitStiffness) -> f64 {
 /// `(max, sum)` over the DOFs of the `|re| + |im|` moduli of the plane vector with circular
 /// parts `(f, g)` (both moduli of every DOF in the sum, the larger in the max): the sum is
 /// not finite iff an entry is not, where the max ignores a NaN.
+#[cfg(test)]
 pub(crate) fn plane_max_and_sum(f: &[Complex64], g: &[Complex64]) -> (f64, f64) {
     let (mut m, mut s) = (0.0f64, 0.0f64);
     for (u, v) in f.iter().zip(g) {
@@ -264,10 +276,10 @@ fn general_rows(
 
 /// `A q` rows of a node whose diagonal block `d` is real (its imaginary parts are ignored),
 /// with the element blocks `u` (to node `i + 1`) and `l` (from node `i - 1`) and `w` the
-/// values at nodes `i - 1`, `i`, `i + 1` (six): real times complex as two real products.
+/// value pairs at nodes `i - 1`, `i`, `i + 1`: real times complex as two real products.
 #[inline(always)]
-fn real_rows(d: &Block2, u: &RealBlock2, l: &RealBlock2, w: &[Complex64]) -> [Complex64; 2] {
-    let (p, c, x) = ((w[0], w[1]), (w[2], w[3]), (w[4], w[5]));
+fn real_rows(d: &Block2, u: &RealBlock2, l: &RealBlock2, w: [&[Complex64]; 3]) -> [Complex64; 2] {
+    let (p, c, x) = ((w[0][0], w[0][1]), (w[1][0], w[1][1]), (w[2][0], w[2][1]));
     let row = |r: usize| {
         let (d0, d1) = (d[r][0].re, d[r][1].re);
         let (u0, u1, l0, l1) = (u[r][0], u[r][1], l[r][0], l[r][1]);
@@ -285,7 +297,7 @@ fn pair(v: &[Complex64], node: usize) -> [Complex64; 2] {
 }
 
 #[inline(always)]
-fn cabs1(z: Complex64) -> f64 {
+pub(super) fn cabs1(z: Complex64) -> f64 {
     z.re.abs() + z.im.abs()
 }
 
@@ -298,7 +310,7 @@ fn pair_max(p: f64, q: f64) -> f64 {
 /// The larger of two numbers, `a` if they are unordered (a NaN `b` is ignored): a single
 /// instruction, where `f64::max` spends three on NaN handling the callers do not need.
 #[inline(always)]
-fn max(a: f64, b: f64) -> f64 {
+pub(super) fn max(a: f64, b: f64) -> f64 {
     if b > a {
         b
     } else {
