@@ -115,6 +115,11 @@ impl ElementCache {
         Ok(())
     }
 
+    /// Which distinct element element `e` is (an index below [`Self::distinct_count`]).
+    pub(crate) fn distinct_of(&self, e: usize) -> usize {
+        self.of_element[e]
+    }
+
     /// The last evaluated forward 4x4 matrix of element `e`.
     pub(crate) fn forward(&self, e: usize) -> &ElementMatrix4 {
         &self.forward[self.of_element[e]]

@@ -410,6 +410,7 @@ impl<'r> Sweeper<'r> {
     /// Construction after validation; infallible.
     fn build(rotor: &'r Rotor, form: Form) -> Self {
         let nodes = rotor.node_count();
+        let elements = ElementCache::new(rotor);
         let engine = match form {
             Form::Complex => Engine::Complex(
                 Box::new(Workspace::new(nodes, |i| {
@@ -419,7 +420,7 @@ impl<'r> Sweeper<'r> {
             ),
             Form::RealPlane => {
                 let w = Workspace::new(nodes, |i| is_fixed::<4, PlaneForm>(rotor, i / 4, i % 4));
-                let split = SplitPath::new(rotor, &w.probe).map(Box::new);
+                let split = SplitPath::new(rotor, &w.probe, &elements).map(Box::new);
                 Engine::Plane(Box::new(w), split)
             }
         };
@@ -432,7 +433,7 @@ impl<'r> Sweeper<'r> {
         };
         Sweeper {
             rotor,
-            elements: ElementCache::new(rotor),
+            elements,
             engine,
             response,
         }

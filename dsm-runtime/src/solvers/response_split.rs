@@ -12,7 +12,7 @@ use super::unbalance::unbalance_loads_complex_at;
 use crate::assembly::{ElementCache, SplitStiffness};
 use crate::model::Rotor;
 use crate::results::{NodeResponse, Orbit};
-use check::{cabs1, max, plane_inf_norm_cabs1, SplitCheck};
+use check::{cabs1, max, SplitCheck};
 use num_complex::Complex64;
 
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
@@ -61,12 +61,13 @@ pub(crate) struct Accepted {
 
 impl SplitPath {
     /// `None` when the rotor has too many anisotropic bearings for the capacitance system.
-    /// `probe` is the plane form's fixed condition probe (`4 nodes` entries).
-    pub(crate) fn new(rotor: &Rotor, probe: &[Complex64]) -> Option<Self> {
+    /// `probe` is the plane form's fixed condition probe (`4 nodes` entries); `cache` the
+    /// element cache the solves will be given.
+    pub(crate) fn new(rotor: &Rotor, probe: &[Complex64], cache: &ElementCache) -> Option<Self> {
         let k = SplitStiffness::new(rotor);
         let lu = SplitLu::new(&k)?;
         let condensed = SegmentLu::new(rotor, &k);
-        let check = SplitCheck::new(rotor, &k);
+        let check = SplitCheck::new(rotor, &k, cache);
         let n = rotor.node_count();
         let z = vec![ZERO; 2 * n];
         let (mut pf, mut pb) = (z.clone(), z.clone());
@@ -121,7 +122,8 @@ impl SplitPath {
         if let Some(c) = &mut self.condensed {
             if c.factor(&self.k).is_ok() {
                 c.solve_load_and_probe(&self.k, &self.rhs, &mut self.sol);
-                if let Some(a) = self.accept(f_norm, f_inf, nodes, CONDENSED_BACKWARD_ERROR) {
+                if let Some(a) = self.accept(cache, f_norm, f_inf, nodes, CONDENSED_BACKWARD_ERROR)
+                {
                     return Some(a);
                 }
             }
@@ -131,7 +133,7 @@ impl SplitPath {
             Ok(()) => {
                 self.lu
                     .solve_load_and_probe(&self.k, &self.rhs, &mut self.sol);
-                self.accept(f_norm, f_inf, nodes, FAST_PATH_BACKWARD_ERROR)
+                self.accept(cache, f_norm, f_inf, nodes, FAST_PATH_BACKWARD_ERROR)
             }
             Err(_) => None,
         };
@@ -146,6 +148,7 @@ impl SplitPath {
     /// `T K' T^-1 = K + O(eps |K|)`): the acceptance judges the ORIGINAL system.
     fn accept(
         &mut self,
+        cache: &ElementCache,
         f_norm: f64,
         f_inf: f64,
         nodes: &mut [NodeResponse],
@@ -153,7 +156,7 @@ impl SplitPath {
     ) -> Option<Accepted> {
         let (qf, qb, zf, zb) = (&self.sol.qf, &self.sol.qb, &self.sol.zf, &self.sol.zb);
         let load = &self.rhs.load;
-        let k_norm = plane_inf_norm_cabs1(&self.k);
+        let k_norm = self.check.plane_inf_norm(&self.k, cache);
         // A NaN in `q` makes the residual NaN, which fails below.
         let (q_inf, z_inf, z_sum) = write_nodes(qf, qb, zf, zb, nodes);
         let scale = k_norm * q_inf + f_inf;

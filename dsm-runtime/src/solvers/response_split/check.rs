@@ -10,7 +10,7 @@
 //! Each measurement is its own pass over contiguous storage (the residual's over the blocks,
 //! the norms' over the vectors): a few hundred instructions a node in all.
 
-use crate::assembly::{Block2, RealBlock2, SplitStiffness};
+use crate::assembly::{Block2, ElementCache, RealBlock2, SplitStiffness};
 use crate::model::Rotor;
 use num_complex::Complex64;
 
@@ -19,23 +19,59 @@ const ZERO_BLOCK: RealBlock2 = [[0.0; 2]; 2];
 
 /// Which nodes of a [`SplitStiffness`] need the general residual rows: a complex diagonal
 /// block (bearings) or a forward/backward coupling (anisotropic bearings). Elsewhere the
-/// diagonal blocks are exactly real (`SplitStiffness::assemble`).
+/// diagonal blocks are exactly real (`SplitStiffness::assemble`). And the element blocks'
+/// share of the norm of `K`, once a distinct element.
 #[derive(Debug, Clone)]
 pub(crate) struct SplitCheck {
     general: Vec<bool>,
+    /// Nodes whose element blocks a support has cut (`eliminate_dof`: the supported node and
+    /// its neighbours): their norm rows come from the assembled blocks.
+    cut: Vec<bool>,
+    /// The distinct element of every element, and one element of every distinct one.
+    distinct_of: Vec<usize>,
+    first: Vec<usize>,
+    /// Per distinct element at the current point, rows `r = 0, 1`: `sum_c max(|Kf|, |Kb|)`
+    /// over the block to the right node (rows `r`, columns `2, 3`) and over the block from
+    /// the left node (rows `2 + r`, columns `0, 1`).
+    to_right: Vec<[f64; 2]>,
+    from_left: Vec<[f64; 2]>,
+    /// Whether summing the shares once a distinct element pays (at most half as many
+    /// distinct elements as elements); otherwise every row from the assembled blocks.
+    by_distinct: bool,
 }
 
 impl SplitCheck {
-    /// For `k` assembled from `rotor` (allocates).
-    pub(crate) fn new(rotor: &Rotor, k: &SplitStiffness) -> Self {
-        let mut general = vec![false; k.nodes()];
+    /// For `k` assembled from `rotor` and `cache` made for it (allocates).
+    pub(crate) fn new(rotor: &Rotor, k: &SplitStiffness, cache: &ElementCache) -> Self {
+        let n = k.nodes();
+        let mut general = vec![false; n];
         for b in &rotor.bearings {
             general[b.node] = true;
         }
         for c in &k.couplings {
             general[c.node] = true;
         }
-        SplitCheck { general }
+        let mut cut = vec![false; n];
+        for s in &rotor.supports {
+            cut[s.node.saturating_sub(1)..(s.node + 2).min(n)].fill(true);
+        }
+        let distinct_of: Vec<usize> = (0..cache.element_count())
+            .map(|e| cache.distinct_of(e))
+            .collect();
+        let d = cache.distinct_count();
+        let mut first = vec![usize::MAX; d];
+        for (e, &k) in distinct_of.iter().enumerate().rev() {
+            first[k] = e;
+        }
+        SplitCheck {
+            general,
+            cut,
+            first,
+            to_right: vec![[0.0; 2]; d],
+            from_left: vec![[0.0; 2]; d],
+            by_distinct: 2 * d <= distinct_of.len(),
+            distinct_of,
+        }
     }
 
     /// `(||r||_inf, ||rf||_2^2 + ||rb||_2^2)` of the residual `(rf, rb) = (load, 0) - K'
@@ -170,41 +206,91 @@ impl SplitCheck {
     }
 }
 
-/// `||K||_inf` with `|re| + |im|` entries of the REAL-PLANE matrix `K = T K' T^-1`, from the
-/// chains: an entry pair `(p, q)` of `A_f`, `A_b` is, in the plane, `(p + q)/2` and
-/// `+-i (p - q)/2` in both the X and the Y row, whose moduli sum to `max(|p.re|, |q.re|) +
-/// max(|p.im|, |q.im|)` exactly (`|a + b| + |a - b| = 2 max(|a|, |b|)` for reals); a coupled
-/// node's translational rows carry the bearing's `fg`, `gf` as well (module doc of
-/// `whirl_split`). Equal to the norm of the assembled plane matrix up to the rounding of its
-/// entries.
+impl SplitCheck {
+    /// `||K||_inf` with `|re| + |im|` entries of the REAL-PLANE matrix `K = T K' T^-1`, from
+    /// the chains of `k` (assembled from `cache` at the current point): an entry pair `(p, q)`
+    /// of `A_f`, `A_b` is, in the plane, `(p + q)/2` and `+-i (p - q)/2` in both the X and the
+    /// Y row, whose moduli sum to `max(|p.re|, |q.re|) + max(|p.im|, |q.im|)` exactly (`|a +
+    /// b| + |a - b| = 2 max(|a|, |b|)` for reals); a coupled node's translational rows carry
+    /// the bearing's `fg`, `gf` as well (module doc of `whirl_split`). Equal to the norm of
+    /// the assembled plane matrix up to the rounding of its entries. The element blocks
+    /// between nodes are those of the distinct elements (except where a support cut them), so
+    /// their share of every row is summed once a distinct element; the same sums in the same
+    /// order as row by row ([`plane_inf_norm_cabs1`]), so the same bits.
+    pub(crate) fn plane_inf_norm(&mut self, k: &SplitStiffness, cache: &ElementCache) -> f64 {
+        if !self.by_distinct {
+            return plane_inf_norm_cabs1(k);
+        }
+        let shares = self.to_right.iter_mut().zip(&mut self.from_left);
+        for ((right, left), &e) in shares.zip(&self.first) {
+            let (kf, kb) = (cache.forward(e), cache.backward(e));
+            for r in 0..2 {
+                right[r] = pair_max(kf[r][2], kb[r][2]) + pair_max(kf[r][3], kb[r][3]);
+                left[r] =
+                    pair_max(kf[2 + r][0], kb[2 + r][0]) + pair_max(kf[2 + r][1], kb[2 + r][1]);
+            }
+        }
+        let n = k.nodes();
+        let (f, b) = (&k.forward, &k.backward);
+        let mut best = max(exact_row_max(k, 0), exact_row_max(k, n - 1));
+        if n > 2 {
+            let m = n - 1;
+            let nodes = f.diag[1..m]
+                .iter()
+                .zip(&b.diag[1..m])
+                .zip(&self.cut[1..m])
+                .zip(self.distinct_of.windows(2));
+            for (i, (((df, db), &cut), lr)) in (1..m).zip(nodes) {
+                if cut {
+                    best = max(best, exact_row_max(k, i));
+                    continue;
+                }
+                let (left, right) = (&self.from_left[lr[0]], &self.to_right[lr[1]]);
+                let mut row = diag_rows(df, db);
+                for r in 0..2 {
+                    row[r] += right[r];
+                    row[r] += left[r];
+                }
+                best = max(best, max(row[0], row[1]));
+            }
+        }
+        best.max(k.coupled_rows_norm())
+    }
+}
+
+/// The diagonal block's share of the two plane norm rows of a node (see
+/// [`plane_inf_norm_cabs1`]).
+#[inline(always)]
+fn diag_rows(df: &Block2, db: &Block2) -> [f64; 2] {
+    let mut row = [0.0; 2];
+    for (r, (pf, pb)) in row.iter_mut().zip(df.iter().zip(db)) {
+        *r = pair_max(pf[0].re, pb[0].re)
+            + pair_max(pf[0].im, pb[0].im)
+            + pair_max(pf[1].re, pb[1].re)
+            + pair_max(pf[1].im, pb[1].im);
+    }
+    row
+}
+
+/// The larger plane norm row of node `i` from the assembled blocks (without the couplings).
+fn exact_row_max(k: &SplitStiffness, i: usize) -> f64 {
+    let (f, b) = (&k.forward, &k.backward);
+    let mut row = diag_rows(&f.diag[i], &b.diag[i]);
+    if i + 1 < k.nodes() {
+        add_off_diagonal(&mut row, &f.upper[i], &b.upper[i]);
+    }
+    if i > 0 {
+        add_off_diagonal(&mut row, &f.lower[i - 1], &b.lower[i - 1]);
+    }
+    max(row[0], row[1])
+}
+
+/// `||K||_inf` of the plane matrix row by row from the assembled blocks (see
+/// [`SplitCheck::plane_inf_norm`]).
 pub(crate) fn plane_inf_norm_cabs1(k: &SplitStiffness) -> f64 {
     let (f, b) = (&k.forward, &k.backward);
     let n = k.nodes();
-    let diag = |df: &Block2, db: &Block2| {
-        let mut row = [0.0; 2];
-        for (r, (pf, pb)) in row.iter_mut().zip(df.iter().zip(db)) {
-            *r = pair_max(pf[0].re, pb[0].re)
-                + pair_max(pf[0].im, pb[0].im)
-                + pair_max(pf[1].re, pb[1].re)
-                + pair_max(pf[1].im, pb[1].im);
-        }
-        row
-    };
-    let off = |row: &mut [f64; 2], pf: &RealBlock2, pb: &RealBlock2| {
-        for (r, (a, c)) in row.iter_mut().zip(pf.iter().zip(pb)) {
-            *r += pair_max(a[0], c[0]) + pair_max(a[1], c[1]);
-        }
-    };
-    let mut best = 0.0f64;
-    let mut take = |row: [f64; 2]| best = max(best, max(row[0], row[1]));
-    let mut first = diag(&f.diag[0], &b.diag[0]);
-    if n > 1 {
-        off(&mut first, &f.upper[0], &b.upper[0]);
-        let mut last = diag(&f.diag[n - 1], &b.diag[n - 1]);
-        off(&mut last, &f.lower[n - 2], &b.lower[n - 2]);
-        take(last);
-    }
-    take(first);
+    let mut best = max(exact_row_max(k, 0), exact_row_max(k, n - 1));
     if n > 2 {
         let interior = f.diag[1..n - 1]
             .iter()
@@ -212,13 +298,21 @@ pub(crate) fn plane_inf_norm_cabs1(k: &SplitStiffness) -> f64 {
             .zip(f.upper[1..].iter().zip(&b.upper[1..]))
             .zip(f.lower.iter().zip(&b.lower));
         for (((df, db), (uf, ub)), (lf, lb)) in interior {
-            let mut row = diag(df, db);
-            off(&mut row, uf, ub);
-            off(&mut row, lf, lb);
-            take(row);
+            let mut row = diag_rows(df, db);
+            add_off_diagonal(&mut row, uf, ub);
+            add_off_diagonal(&mut row, lf, lb);
+            best = max(best, max(row[0], row[1]));
         }
     }
     best.max(k.coupled_rows_norm())
+}
+
+/// Adds an element block's share to the two plane norm rows of a node.
+#[inline(always)]
+fn add_off_diagonal(row: &mut [f64; 2], pf: &RealBlock2, pb: &RealBlock2) {
+    for (r, (a, c)) in row.iter_mut().zip(pf.iter().zip(pb)) {
+        *r += pair_max(a[0], c[0]) + pair_max(a[1], c[1]);
+    }
 }
 
 /// `(max, sum)` over the DOFs of the `|re| + |im|` moduli of the plane vector with circular
@@ -321,7 +415,7 @@ pub(super) fn max(a: f64, b: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::assembly::{assemble_plane, BlockTridiagonal, ElementCache};
+    use crate::assembly::{assemble_plane, BlockTridiagonal};
     use crate::model::*;
 
     /// Anisotropic and isotropic bearings (one node with both), a disk, a pin and a clamp, and
@@ -346,13 +440,15 @@ mod tests {
             cyy: 10.0,
             ..Default::default()
         };
+        // Repeated elements: the norm's element shares are summed once a distinct element.
         let elements = vec![
             el(0.2, 0.05),
             el(0.3, 0.05),
-            el(0.2, 0.07),
-            el(0.25, 0.05),
+            el(0.2, 0.05),
+            el(0.3, 0.05),
             el(0.1, 0.04),
-            el(0.15, 0.05),
+            el(0.2, 0.05),
+            el(0.3, 0.05),
         ];
         Rotor::new(
             "check",
@@ -369,7 +465,7 @@ mod tests {
                     kind: SupportKind::Pinned,
                 },
                 Support {
-                    node: 6,
+                    node: 7,
                     kind: SupportKind::Clamped,
                 },
             ],
@@ -379,14 +475,14 @@ mod tests {
     }
 
     /// The split stiffness and the independently assembled plane matrix at one speed.
-    fn matrices(rotor: &Rotor, speed: f64) -> (SplitStiffness, BlockTridiagonal<4>) {
+    fn matrices(rotor: &Rotor, speed: f64) -> (SplitStiffness, BlockTridiagonal<4>, ElementCache) {
         let mut cache = ElementCache::new(rotor);
         cache.evaluate_plane(speed, speed).unwrap();
         let mut s = SplitStiffness::new(rotor);
         s.assemble(rotor, speed, speed, &cache);
         let mut k = BlockTridiagonal::<4>::zeros(rotor.node_count());
         assemble_plane(rotor, speed, speed, &mut k).unwrap();
-        (s, k)
+        (s, k, cache)
     }
 
     /// The plane vector `(X, a, Y, b)` a node of the circular parts `(f, g)`.
@@ -411,12 +507,15 @@ mod tests {
     fn the_plane_norm_is_that_of_the_assembled_plane_matrix() {
         let rotor = rotor();
         for speed in [0.0, 300.0, 1300.0, 9000.0] {
-            let (s, k) = matrices(&rotor, speed);
+            let (s, k, cache) = matrices(&rotor, speed);
             let (got, want) = (plane_inf_norm_cabs1(&s), k.inf_norm_cabs1());
             assert!(
                 (got - want).abs() <= 1e-14 * want,
                 "{speed}: {got} vs {want}"
             );
+            // By distinct element: the same bits.
+            let mut check = SplitCheck::new(&rotor, &s, &cache);
+            assert_eq!(check.plane_inf_norm(&s, &cache), got);
         }
     }
 
@@ -424,8 +523,8 @@ mod tests {
     fn residual_norms_are_those_of_the_plane_residual() {
         let rotor = rotor();
         let n = rotor.node_count();
-        let (s, k) = matrices(&rotor, 1300.0);
-        let check = SplitCheck::new(&rotor, &s);
+        let (s, k, cache) = matrices(&rotor, 1300.0);
+        let check = SplitCheck::new(&rotor, &s, &cache);
         let wave = |a: f64, b: f64| -> Vec<Complex64> {
             (0..2 * n)
                 .map(|j| Complex64::new((a * j as f64).sin(), (b * j as f64 + 0.3).cos()))
