@@ -173,35 +173,42 @@ impl SplitCheck {
         qf: &[Complex64],
         qb: &[Complex64],
     ) -> ([Complex64; 2], [Complex64; 2]) {
+        const NONE: [Complex64; 2] = [ZERO; 2];
         let n = k.nodes();
         let (f, b) = (&k.forward, &k.backward);
-        let near = |v: &[Complex64]| {
-            let prev = if i > 0 { pair(v, i - 1) } else { [ZERO; 2] };
-            let next = if i + 1 < n { pair(v, i + 1) } else { [ZERO; 2] };
-            [prev, pair(v, i), next]
-        };
-        let (x, g) = (near(qf), near(qb));
-        if self.general[i] {
-            return general_rows(k, i, pair(load, i), x, g);
-        }
-        debug_assert!(f.diag[i]
-            .iter()
-            .chain(&b.diag[i])
-            .flatten()
-            .all(|z| z.im == 0.0));
-        let (uf, ub) = if i + 1 < n {
-            (&f.upper[i], &b.upper[i])
+        let (xp, gp, lf, lb) = if i > 0 {
+            let at = 2 * i - 2..2 * i;
+            (&qf[at.clone()], &qb[at], &f.lower[i - 1], &b.lower[i - 1])
         } else {
-            (&ZERO_BLOCK, &ZERO_BLOCK)
+            (&NONE[..], &NONE[..], &ZERO_BLOCK, &ZERO_BLOCK)
         };
-        let (lf, lb) = if i > 0 {
-            (&f.lower[i - 1], &b.lower[i - 1])
+        let (xn, gn, uf, ub) = if i + 1 < n {
+            let at = 2 * i + 2..2 * i + 4;
+            (&qf[at.clone()], &qb[at], &f.upper[i], &b.upper[i])
         } else {
-            (&ZERO_BLOCK, &ZERO_BLOCK)
+            (&NONE[..], &NONE[..], &ZERO_BLOCK, &ZERO_BLOCK)
         };
-        let sf = real_rows(&f.diag[i], uf, lf, [&x[0], &x[1], &x[2]]);
-        let sb = real_rows(&b.diag[i], ub, lb, [&g[0], &g[1], &g[2]]);
-        let l = pair(load, i);
+        let (xc, gc) = (&qf[2 * i..2 * i + 2], &qb[2 * i..2 * i + 2]);
+        let (sf, sb) = if self.general[i] {
+            let mut sf = complex_rows(&f.diag[i], uf, lf, [xp, xc, xn]);
+            let mut sb = complex_rows(&b.diag[i], ub, lb, [gp, gc, gn]);
+            if let Some(c) = k.couplings.iter().find(|c| c.node == i) {
+                sf[0] += c.fg * gc[0];
+                sb[0] += c.gf * xc[0];
+            }
+            (sf, sb)
+        } else {
+            debug_assert!(f.diag[i]
+                .iter()
+                .chain(&b.diag[i])
+                .flatten()
+                .all(|z| z.im == 0.0));
+            (
+                real_rows(&f.diag[i], uf, lf, [xp, xc, xn]),
+                real_rows(&b.diag[i], ub, lb, [gp, gc, gn]),
+            )
+        };
+        let l = &load[2 * i..2 * i + 2];
         ([l[0] - sf[0], l[1] - sf[1]], [-sb[0], -sb[1]])
     }
 }
@@ -329,43 +336,21 @@ pub(crate) fn plane_max_and_sum(f: &[Complex64], g: &[Complex64]) -> (f64, f64) 
     (m, s)
 }
 
-/// `(load, 0) - K' (x, g)` at node `i` of a node with bearings (complex diagonal blocks and
-/// perhaps a coupling), `x`, `g` the circular parts at nodes `i - 1`, `i`, `i + 1` (zero
-/// beyond the ends).
-#[inline(never)]
-fn general_rows(
-    k: &SplitStiffness,
-    i: usize,
-    load: [Complex64; 2],
-    x: [[Complex64; 2]; 3],
-    g: [[Complex64; 2]; 3],
-) -> ([Complex64; 2], [Complex64; 2]) {
-    let n = k.nodes();
-    let (f, b) = (&k.forward, &k.backward);
-    let mut rf = [ZERO; 2];
-    let mut rb = [ZERO; 2];
-    for r in 0..2 {
-        let (df, db) = (&f.diag[i][r], &b.diag[i][r]);
-        let mut sf = df[0] * x[1][0] + df[1] * x[1][1];
-        let mut sb = db[0] * g[1][0] + db[1] * g[1][1];
-        if i + 1 < n {
-            let (uf, ub) = (&f.upper[i][r], &b.upper[i][r]);
-            sf += x[2][0] * uf[0] + x[2][1] * uf[1];
-            sb += g[2][0] * ub[0] + g[2][1] * ub[1];
-        }
-        if i > 0 {
-            let (lf, lb) = (&f.lower[i - 1][r], &b.lower[i - 1][r]);
-            sf += x[0][0] * lf[0] + x[0][1] * lf[1];
-            sb += g[0][0] * lb[0] + g[0][1] * lb[1];
-        }
-        rf[r] = load[r] - sf;
-        rb[r] = -sb;
-    }
-    if let Some(c) = k.couplings.iter().find(|c| c.node == i) {
-        rf[0] -= c.fg * g[1][0];
-        rb[0] -= c.gf * x[1][0];
-    }
-    (rf, rb)
+/// `A q` rows of a node with a complex diagonal block `d` (bearings), element blocks `u`,
+/// `l` and values `w` as [`real_rows`].
+#[inline(always)]
+fn complex_rows(
+    d: &Block2,
+    u: &RealBlock2,
+    l: &RealBlock2,
+    w: [&[Complex64]; 3],
+) -> [Complex64; 2] {
+    let (p, c, x) = ((w[0][0], w[0][1]), (w[1][0], w[1][1]), (w[2][0], w[2][1]));
+    let row = |r: usize| {
+        let (d0, d1) = (d[r][0], d[r][1]);
+        d0 * c.0 + d1 * c.1 + x.0 * u[r][0] + x.1 * u[r][1] + p.0 * l[r][0] + p.1 * l[r][1]
+    };
+    [row(0), row(1)]
 }
 
 /// `A q` rows of a node whose diagonal block `d` is real (its imaginary parts are ignored),
@@ -383,11 +368,6 @@ fn real_rows(d: &Block2, u: &RealBlock2, l: &RealBlock2, w: [&[Complex64]; 3]) -
         )
     };
     [row(0), row(1)]
-}
-
-#[inline(always)]
-fn pair(v: &[Complex64], node: usize) -> [Complex64; 2] {
-    [v[2 * node], v[2 * node + 1]]
 }
 
 #[inline(always)]
