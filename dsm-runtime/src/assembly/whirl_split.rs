@@ -127,6 +127,48 @@ impl WhirlChain {
     }
 }
 
+/// [`WhirlChain::fill`] of both chains at once from the forward and backward matrices of
+/// `cache`, in one pass over the elements (each element's pair looked up once, the next one
+/// carried on): the same entries.
+fn fill_pair(f: &mut WhirlChain, b: &mut WhirlChain, cache: &ElementCache) {
+    let n = f.diag.len();
+    let re = |v: f64| Complex64::new(v, 0.0);
+    let top_left = |k: &[[f64; 4]; 4]| [[k[0][0], k[0][1]], [k[1][0], k[1][1]]];
+    let diag = |d: [[f64; 2]; 2]| [[re(d[0][0]), re(d[0][1])], [re(d[1][0]), re(d[1][1])]];
+    if n == 1 {
+        f.diag[0] = [[ZERO; 2]; 2];
+        b.diag[0] = [[ZERO; 2]; 2];
+        return;
+    }
+    let (mut kf, mut kb) = (cache.forward(0), cache.backward(0));
+    f.diag[0] = diag(top_left(kf));
+    b.diag[0] = diag(top_left(kb));
+    let (fu, fl, fd) = (&mut f.upper, &mut f.lower, &mut f.diag[1..]);
+    let (bu, bl, bd) = (&mut b.upper, &mut b.lower, &mut b.diag[1..]);
+    let blocks = fu.iter_mut().zip(fl.iter_mut()).zip(fd.iter_mut());
+    let blocks = blocks.zip(bu.iter_mut().zip(bl.iter_mut()).zip(bd.iter_mut()));
+    for (e, (((fu, fl), fd), ((bu, bl), bd))) in blocks.enumerate() {
+        let mut df = [[kf[2][2], kf[2][3]], [kf[3][2], kf[3][3]]];
+        let mut db = [[kb[2][2], kb[2][3]], [kb[3][2], kb[3][3]]];
+        *fu = [[kf[0][2], kf[0][3]], [kf[1][2], kf[1][3]]];
+        *fl = [[kf[2][0], kf[2][1]], [kf[3][0], kf[3][1]]];
+        *bu = [[kb[0][2], kb[0][3]], [kb[1][2], kb[1][3]]];
+        *bl = [[kb[2][0], kb[2][1]], [kb[3][0], kb[3][1]]];
+        if e + 2 < n {
+            (kf, kb) = (cache.forward(e + 1), cache.backward(e + 1));
+            let (nf, nb) = (top_left(kf), top_left(kb));
+            for r in 0..2 {
+                for c in 0..2 {
+                    df[r][c] += nf[r][c];
+                    db[r][c] += nb[r][c];
+                }
+            }
+        }
+        *fd = diag(df);
+        *bd = diag(db);
+    }
+}
+
 /// The f-g coupling of one node carrying anisotropic bearings (at its translational DOF).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WhirlCoupling {
@@ -219,8 +261,7 @@ impl SplitStiffness {
         omega: f64,
         cache: &ElementCache,
     ) {
-        self.forward.fill(|e| cache.forward(e));
-        self.backward.fill(|e| cache.backward(e));
+        fill_pair(&mut self.forward, &mut self.backward, cache);
         let i = Complex64::i();
         for d in &rotor.disks {
             let m = -d.mass * lambda * lambda;
@@ -479,6 +520,21 @@ mod tests {
             vec![],
         )
         .unwrap()
+    }
+
+    /// Both chains filled in one pass are the chains filled one by one.
+    #[test]
+    fn pair_fill_is_the_single_fill() {
+        let rotor = anisotropic_rotor();
+        let mut cache = ElementCache::new(&rotor);
+        cache.evaluate_plane(800.0, 600.0).unwrap();
+        let n = rotor.node_count();
+        let (mut f, mut b) = (WhirlChain::zeros(n), WhirlChain::zeros(n));
+        fill_pair(&mut f, &mut b, &cache);
+        let (mut f1, mut b1) = (WhirlChain::zeros(n), WhirlChain::zeros(n));
+        f1.fill(|e| cache.forward(e));
+        b1.fill(|e| cache.backward(e));
+        assert_eq!((f, b), (f1, b1));
     }
 
     /// `T K' T^-1` is the assembled plane matrix.
