@@ -189,15 +189,19 @@ impl SplitCheck {
             (&NONE[..], &NONE[..], &ZERO_BLOCK, &ZERO_BLOCK)
         };
         let (xc, gc) = (&qf[2 * i..2 * i + 2], &qb[2 * i..2 * i + 2]);
-        let (sf, sb) = if self.general[i] {
-            let mut sf = complex_rows(&f.diag[i], uf, lf, [xp, xc, xn]);
-            let mut sb = complex_rows(&b.diag[i], ub, lb, [gp, gc, gn]);
+        let l = &load[2 * i..2 * i + 2];
+        if self.general[i] {
+            let sf = complex_rows(&f.diag[i], uf, lf, [xp, xc, xn]);
+            let sb = complex_rows(&b.diag[i], ub, lb, [gp, gc, gn]);
+            let mut rf = [l[0] - sf[0], l[1] - sf[1]];
+            let mut rb = [-sb[0], -sb[1]];
             if let Some(c) = k.couplings.iter().find(|c| c.node == i) {
-                sf[0] += c.fg * gc[0];
-                sb[0] += c.gf * xc[0];
+                rf[0] -= c.fg * gc[0];
+                rb[0] -= c.gf * xc[0];
             }
-            (sf, sb)
-        } else {
+            return (rf, rb);
+        }
+        let (sf, sb) = {
             debug_assert!(f.diag[i]
                 .iter()
                 .chain(&b.diag[i])
@@ -208,7 +212,6 @@ impl SplitCheck {
                 real_rows(&b.diag[i], ub, lb, [gp, gc, gn]),
             )
         };
-        let l = &load[2 * i..2 * i + 2];
         ([l[0] - sf[0], l[1] - sf[1]], [-sb[0], -sb[1]])
     }
 }
@@ -271,10 +274,9 @@ impl SplitCheck {
 fn diag_rows(df: &Block2, db: &Block2) -> [f64; 2] {
     let mut row = [0.0; 2];
     for (r, (pf, pb)) in row.iter_mut().zip(df.iter().zip(db)) {
-        *r = pair_max(pf[0].re, pb[0].re)
-            + pair_max(pf[0].im, pb[0].im)
-            + pair_max(pf[1].re, pb[1].re)
-            + pair_max(pf[1].im, pb[1].im);
+        // Entry by entry (as the acceptance bounds were set).
+        *r = (pair_max(pf[0].re, pb[0].re) + pair_max(pf[0].im, pb[0].im))
+            + (pair_max(pf[1].re, pb[1].re) + pair_max(pf[1].im, pb[1].im));
     }
     row
 }
@@ -348,7 +350,7 @@ fn complex_rows(
     let (p, c, x) = ((w[0][0], w[0][1]), (w[1][0], w[1][1]), (w[2][0], w[2][1]));
     let row = |r: usize| {
         let (d0, d1) = (d[r][0], d[r][1]);
-        d0 * c.0 + d1 * c.1 + x.0 * u[r][0] + x.1 * u[r][1] + p.0 * l[r][0] + p.1 * l[r][1]
+        (d0 * c.0 + d1 * c.1) + (x.0 * u[r][0] + x.1 * u[r][1]) + (p.0 * l[r][0] + p.1 * l[r][1])
     };
     [row(0), row(1)]
 }
@@ -362,9 +364,10 @@ fn real_rows(d: &Block2, u: &RealBlock2, l: &RealBlock2, w: [&[Complex64]; 3]) -
     let row = |r: usize| {
         let (d0, d1) = (d[r][0].re, d[r][1].re);
         let (u0, u1, l0, l1) = (u[r][0], u[r][1], l[r][0], l[r][1]);
+        // Summed block by block (diagonal, right, left), as the acceptance bounds were set.
         Complex64::new(
-            d0 * c.0.re + d1 * c.1.re + u0 * x.0.re + u1 * x.1.re + l0 * p.0.re + l1 * p.1.re,
-            d0 * c.0.im + d1 * c.1.im + u0 * x.0.im + u1 * x.1.im + l0 * p.0.im + l1 * p.1.im,
+            (d0 * c.0.re + d1 * c.1.re) + (u0 * x.0.re + u1 * x.1.re) + (l0 * p.0.re + l1 * p.1.re),
+            (d0 * c.0.im + d1 * c.1.im) + (u0 * x.0.im + u1 * x.1.im) + (l0 * p.0.im + l1 * p.1.im),
         )
     };
     [row(0), row(1)]
