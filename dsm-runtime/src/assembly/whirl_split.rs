@@ -127,6 +127,48 @@ impl WhirlChain {
     }
 }
 
+/// [`WhirlChain::fill`] of both chains at once from the forward and backward matrices of
+/// `cache`, in one pass over the elements (each element's pair looked up once, the next one
+/// carried on): the same entries.
+fn fill_pair(f: &mut WhirlChain, b: &mut WhirlChain, cache: &ElementCache) {
+    let n = f.diag.len();
+    let re = |v: f64| Complex64::new(v, 0.0);
+    let top_left = |k: &[[f64; 4]; 4]| [[k[0][0], k[0][1]], [k[1][0], k[1][1]]];
+    let diag = |d: [[f64; 2]; 2]| [[re(d[0][0]), re(d[0][1])], [re(d[1][0]), re(d[1][1])]];
+    if n == 1 {
+        f.diag[0] = [[ZERO; 2]; 2];
+        b.diag[0] = [[ZERO; 2]; 2];
+        return;
+    }
+    let (mut kf, mut kb) = (cache.forward(0), cache.backward(0));
+    f.diag[0] = diag(top_left(kf));
+    b.diag[0] = diag(top_left(kb));
+    let (fu, fl, fd) = (&mut f.upper, &mut f.lower, &mut f.diag[1..]);
+    let (bu, bl, bd) = (&mut b.upper, &mut b.lower, &mut b.diag[1..]);
+    let blocks = fu.iter_mut().zip(fl.iter_mut()).zip(fd.iter_mut());
+    let blocks = blocks.zip(bu.iter_mut().zip(bl.iter_mut()).zip(bd.iter_mut()));
+    for (e, (((fu, fl), fd), ((bu, bl), bd))) in blocks.enumerate() {
+        let mut df = [[kf[2][2], kf[2][3]], [kf[3][2], kf[3][3]]];
+        let mut db = [[kb[2][2], kb[2][3]], [kb[3][2], kb[3][3]]];
+        *fu = [[kf[0][2], kf[0][3]], [kf[1][2], kf[1][3]]];
+        *fl = [[kf[2][0], kf[2][1]], [kf[3][0], kf[3][1]]];
+        *bu = [[kb[0][2], kb[0][3]], [kb[1][2], kb[1][3]]];
+        *bl = [[kb[2][0], kb[2][1]], [kb[3][0], kb[3][1]]];
+        if e + 2 < n {
+            (kf, kb) = (cache.forward(e + 1), cache.backward(e + 1));
+            let (nf, nb) = (top_left(kf), top_left(kb));
+            for r in 0..2 {
+                for c in 0..2 {
+                    df[r][c] += nf[r][c];
+                    db[r][c] += nb[r][c];
+                }
+            }
+        }
+        *fd = diag(df);
+        *bd = diag(db);
+    }
+}
+
 /// The f-g coupling of one node carrying anisotropic bearings (at its translational DOF).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WhirlCoupling {
@@ -219,8 +261,7 @@ impl SplitStiffness {
         omega: f64,
         cache: &ElementCache,
     ) {
-        self.forward.fill(|e| cache.forward(e));
-        self.backward.fill(|e| cache.backward(e));
+        fill_pair(&mut self.forward, &mut self.backward, cache);
         let i = Complex64::i();
         for d in &rotor.disks {
             let m = -d.mass * lambda * lambda;
@@ -367,105 +408,6 @@ impl SplitStiffness {
         }
     }
 
-    /// The residual `(rf, rb) = (load, 0) - K' (qf, qb)` of a solve with a purely forward
-    /// load, and in the same pass over the blocks [`Self::plane_inf_norm_cabs1`] (returned).
-    /// (The response solver fuses the same computation into its check pass.)
-    #[cfg(test)]
-    pub(crate) fn forward_load_residual(
-        &self,
-        load: &[Complex64],
-        qf: &[Complex64],
-        qb: &[Complex64],
-        rf: &mut [Complex64],
-        rb: &mut [Complex64],
-    ) -> f64 {
-        let cabs1 = |z: Complex64| z.re.abs() + z.im.abs();
-        let (f, b) = (&self.forward, &self.backward);
-        let n = f.diag.len();
-        let mut best = 0.0f64;
-        for i in 0..n {
-            let (df, db) = (&f.diag[i], &b.diag[i]);
-            let (x0, x1) = (qf[2 * i], qf[2 * i + 1]);
-            let (g0, g1) = (qb[2 * i], qb[2 * i + 1]);
-            let mut sf = [df[0][0] * x0 + df[0][1] * x1, df[1][0] * x0 + df[1][1] * x1];
-            let mut sb = [db[0][0] * g0 + db[0][1] * g1, db[1][0] * g0 + db[1][1] * g1];
-            let mut row = [0.0f64; 2];
-            for r in 0..2 {
-                for c in 0..2 {
-                    let (p, q) = (df[r][c], db[r][c]);
-                    row[r] += 0.5 * (cabs1(p + q) + cabs1(p - q));
-                }
-            }
-            if i + 1 < n {
-                let (uf, ub) = (&f.upper[i], &b.upper[i]);
-                let (x0, x1) = (qf[2 * i + 2], qf[2 * i + 3]);
-                let (g0, g1) = (qb[2 * i + 2], qb[2 * i + 3]);
-                for r in 0..2 {
-                    sf[r] += x0 * uf[r][0] + x1 * uf[r][1];
-                    sb[r] += g0 * ub[r][0] + g1 * ub[r][1];
-                    row[r] +=
-                        uf[r][0].abs().max(ub[r][0].abs()) + uf[r][1].abs().max(ub[r][1].abs());
-                }
-            }
-            if i > 0 {
-                let (lf, lb) = (&f.lower[i - 1], &b.lower[i - 1]);
-                let (x0, x1) = (qf[2 * i - 2], qf[2 * i - 1]);
-                let (g0, g1) = (qb[2 * i - 2], qb[2 * i - 1]);
-                for r in 0..2 {
-                    sf[r] += x0 * lf[r][0] + x1 * lf[r][1];
-                    sb[r] += g0 * lb[r][0] + g1 * lb[r][1];
-                    row[r] +=
-                        lf[r][0].abs().max(lb[r][0].abs()) + lf[r][1].abs().max(lb[r][1].abs());
-                }
-            }
-            rf[2 * i] = load[2 * i] - sf[0];
-            rf[2 * i + 1] = load[2 * i + 1] - sf[1];
-            rb[2 * i] = -sb[0];
-            rb[2 * i + 1] = -sb[1];
-            let m = row[0].max(row[1]);
-            if m > best {
-                best = m;
-            }
-        }
-        for c in &self.couplings {
-            rf[2 * c.node] -= c.fg * qb[2 * c.node];
-            rb[2 * c.node] -= c.gf * qf[2 * c.node];
-        }
-        best.max(self.coupled_rows_norm())
-    }
-
-    /// `||K||_inf` with `|re| + |im|` entries of the REAL-PLANE matrix `K = T K' T^-1`, from
-    /// the chains: an entry pair `(a, b)` of `A_f`, `A_b` is, in the plane, `(a + b)/2` and
-    /// `+-i (a - b)/2` in both the X and the Y row; a coupled node's translational entries
-    /// carry the bearing's `fg`, `gf` as well (module doc). Equal to the norm of the assembled
-    /// plane matrix up to the rounding of its entries.
-    #[cfg(test)]
-    pub(crate) fn plane_inf_norm_cabs1(&self) -> f64 {
-        let cabs1 = |z: Complex64| z.re.abs() + z.im.abs();
-        let (f, b) = (&self.forward, &self.backward);
-        let n = f.diag.len();
-        let mut best = 0.0f64;
-        for i in 0..n {
-            for r in 0..2 {
-                let mut s = 0.0;
-                for c in 0..2 {
-                    let (a, bb) = (f.diag[i][r][c], b.diag[i][r][c]);
-                    s += 0.5 * (cabs1(a + bb) + cabs1(a - bb));
-                    if i + 1 < n {
-                        s += f.upper[i][r][c].abs().max(b.upper[i][r][c].abs());
-                    }
-                    if i > 0 {
-                        s += f.lower[i - 1][r][c].abs().max(b.lower[i - 1][r][c].abs());
-                    }
-                }
-                if s > best {
-                    best = s;
-                }
-            }
-        }
-        best.max(self.coupled_rows_norm())
-    }
-
     /// The plane rows of the coupled translations (the bearing's `fg`, `gf` enter them), for
     /// the infinity norm; no smaller than the uncoupled sums of the same rows.
     pub(crate) fn coupled_rows_norm(&self) -> f64 {
@@ -580,8 +522,22 @@ mod tests {
         .unwrap()
     }
 
-    /// `T K' T^-1` is the assembled plane matrix, and the plane norm from the chains is its
-    /// norm.
+    /// Both chains filled in one pass are the chains filled one by one.
+    #[test]
+    fn pair_fill_is_the_single_fill() {
+        let rotor = anisotropic_rotor();
+        let mut cache = ElementCache::new(&rotor);
+        cache.evaluate_plane(800.0, 600.0).unwrap();
+        let n = rotor.node_count();
+        let (mut f, mut b) = (WhirlChain::zeros(n), WhirlChain::zeros(n));
+        fill_pair(&mut f, &mut b, &cache);
+        let (mut f1, mut b1) = (WhirlChain::zeros(n), WhirlChain::zeros(n));
+        f1.fill(|e| cache.forward(e));
+        b1.fill(|e| cache.backward(e));
+        assert_eq!((f, b), (f1, b1));
+    }
+
+    /// `T K' T^-1` is the assembled plane matrix.
     #[test]
     fn split_matrix_is_the_plane_matrix_in_circular_coordinates() {
         let rotor = anisotropic_rotor();
@@ -624,22 +580,5 @@ mod tests {
         }
         let scale = k.inf_norm_cabs1();
         assert!(worst < 1e-14 * scale, "{worst:e} vs {scale:e}");
-        let norm = s.plane_inf_norm_cabs1();
-        assert!((norm - scale).abs() < 1e-14 * scale, "{norm} vs {scale}");
-        // The fused residual: the same norm, and `load - K' q` for an arbitrary `q`.
-        let qf: Vec<Complex64> = (0..2 * n).map(|k| Complex64::new(k as f64, 1.0)).collect();
-        let qb: Vec<Complex64> = (0..2 * n).map(|k| Complex64::new(-0.5, k as f64)).collect();
-        let load: Vec<Complex64> = (0..2 * n)
-            .map(|k| Complex64::new(1e3, -7.0 * k as f64))
-            .collect();
-        let (mut rf, mut rb) = (vec![ZERO; 2 * n], vec![ZERO; 2 * n]);
-        let fused = s.forward_load_residual(&load, &qf, &qb, &mut rf, &mut rb);
-        assert!((fused - scale).abs() < 1e-14 * scale, "{fused} vs {scale}");
-        let (mut yf, mut yb) = (vec![ZERO; 2 * n], vec![ZERO; 2 * n]);
-        s.mul_vec(&qf, &qb, &mut yf, &mut yb);
-        for k in 0..2 * n {
-            assert!((rf[k] - (load[k] - yf[k])).norm() < 1e-14 * scale * 2.0 * n as f64);
-            assert!((rb[k] + yb[k]).norm() < 1e-14 * scale * 2.0 * n as f64);
-        }
     }
 }
