@@ -84,8 +84,12 @@ pub struct Response {
     /// smaller than about `eps ||K|| ||q|| / ||F||`, the effect of rounding `q` to `f64`, which
     /// is large for rotors with short stiff elements (1e-10 for Nelson-McVaugh at 20000 rpm).
     pub residual: f64,
-    /// Normwise backward error `||K q - F||_2 / (||K||_F ||q||_2 + ||F||_2)`: how far, relative
-    /// to the data, the solved system is from the assembled one (about `1e-17` when healthy).
+    /// Normwise backward error: how far, relative to the data, the solved system is from the
+    /// assembled one (about `1e-17` when healthy). The direct solves (condensation, chains, block
+    /// LU) measure it in the infinity norm with `|re| + |im|` entries,
+    /// `||K q - F||_inf / (||K||_inf ||q||_inf + ||F||_inf)`, the norm their acceptance uses; the
+    /// refined banded-LU fallback (see [`Sweeper::fallback_points`]) in the 2-norm,
+    /// `||K q - F||_2 / (||K||_F ||q||_2 + ||F||_2)`. Either is at most [`MAX_BACKWARD_ERROR`].
     pub backward_error: f64,
     /// The formulation that was solved.
     pub form: Form,
