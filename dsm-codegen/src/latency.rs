@@ -220,6 +220,7 @@ fn ready(g: &Graph, id: Id, memo: &mut HashMap<Id, u32>) -> u32 {
         Node::Add(_) | Node::Mul(_) => latest(memo) + 4,
         Node::Pow(_, e) if *e < 0 => latest(memo) + 14,
         Node::Pow(_, _) => latest(memo) + 4,
+        Node::Call(crate::ir::Func::Bind, _) => latest(memo),
         Node::Call(f, _) => latest(memo) + call_latency(f.name()),
         Node::SelectGe(..) => latest(memo) + 2,
         Node::CopySign(..) => latest(memo) + 2,

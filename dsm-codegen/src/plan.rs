@@ -797,6 +797,23 @@ fn closed_regime(
                 Ok(g.substitute(y, &subst))
             })?;
             let (_deg, dd) = scaling::scale(g, d, entire::C1, entire::S1);
+            let k = if t.has_shear() {
+                let fg = (subst["big_f"], subst["big_g"]);
+                let parts = HyperbolicParts {
+                    big_f: fg.0,
+                    big_g: fg.1,
+                    tau1,
+                    tau2,
+                    q,
+                    c1h,
+                    s1h,
+                    c2,
+                    s2,
+                };
+                hyperbolic_shared_factors(g, &parts)
+            } else {
+                k
+            };
             (k, g.substitute(dd, &subst))
         }
         _ => {
@@ -810,7 +827,23 @@ fn closed_regime(
             named.push(("s1".into(), s1));
             subst.insert(entire::C1.into(), c1);
             subst.insert(entire::S1.into(), s1);
-            let k = map_matrix(&k, |x| Ok(g.substitute(x, &subst)))?;
+            let k = if t.has_shear() {
+                // Unscaled: cosh(mu1) = cos(m1), sinh(mu1)/mu1 = sin(m1)/m1, q = 1.
+                let parts = HyperbolicParts {
+                    big_f: subst["big_f"],
+                    big_g: subst["big_g"],
+                    tau1,
+                    tau2,
+                    q: g.constant(1.0),
+                    c1h: c1,
+                    s1h: s1,
+                    c2,
+                    s2,
+                };
+                hyperbolic_shared_factors(g, &parts)
+            } else {
+                map_matrix(&k, |x| Ok(g.substitute(x, &subst)))?
+            };
             (k, g.substitute(d, &subst))
         }
     };
@@ -825,6 +858,117 @@ fn closed_regime(
     let num = g.mul(&[delta_core, ej]);
     let delta = g.div(num, den);
     Ok((k, delta, named))
+}
+
+/// The values the closed-form element of the theories with shear is built from:
+/// `F = tau1 + sigma`, `G = tau2 + sigma` (no cancellation), the roots, `q = exp(-mu1)`, the
+/// scaled `c1h = cosh(mu1) q`, `s1h = sinh(mu1) q / mu1`, and `c2 = cos mu2`,
+/// `s2 = sin(mu2) / mu2`. The trigonometric regime (`W < 0`, `mu1 = i m1`) takes `q = 1`,
+/// `c1h = cos m1`, `s1h = sin(m1) / m1`.
+pub(crate) struct HyperbolicParts {
+    pub(crate) big_f: Id,
+    pub(crate) big_g: Id,
+    pub(crate) tau1: Id,
+    pub(crate) tau2: Id,
+    pub(crate) q: Id,
+    pub(crate) c1h: Id,
+    pub(crate) s1h: Id,
+    pub(crate) c2: Id,
+    pub(crate) s2: Id,
+}
+
+/// The scaled hyperbolic element of the theories with shear with its shared factors bound once
+/// (`Func::Bind`): the same algebra as the entire-function form of Eq. 14 and 17 after scaling
+/// (the six distinct entries over the one denominator
+/// `2 F G (c1h c2 - q) + s1h s2 (-tau2 F^2 - tau1 G^2)`), but without the flattening of
+/// products that made every entry recompute `s1h s2`, `F s1h`, `G s2` and its scale factor in
+/// its own factor order. `K = [[k00, k01, k02, k03], [k01, k11, -k03, k13],
+/// [k02, -k03, k00, -k01], [k03, k13, -k01, k11]]` (reciprocity and mirror symmetry).
+fn hyperbolic_shared_factors(g: &mut Graph, p: &HyperbolicParts) -> Vec<Vec<Id>> {
+    let bind = |g: &mut Graph, x: Id| g.call(Func::Bind, x);
+    let (f, gg) = (p.big_f, p.big_g);
+    let (ej, l) = (g.sym("ej"), g.sym("l"));
+    let s1 = bind(g, p.s1h);
+    let s2 = bind(g, p.s2);
+    let ch = bind(g, p.c1h);
+    let (q, c2) = (p.q, p.c2);
+    // Products shared by two entries each.
+    let x = g.mul(&[f, s1]);
+    let fs1 = bind(g, x);
+    let x = g.mul(&[gg, s2]);
+    let gs2 = bind(g, x);
+    let x = g.mul(&[gg, p.tau1, s1]);
+    let gt1s1 = bind(g, x);
+    let x = g.mul(&[f, p.tau2, s2]);
+    let ft2s2 = bind(g, x);
+    let x = g.mul(&[s1, s2]);
+    let s12 = bind(g, x);
+    // c1h c2 - q: the scaled cosh(mu1) cos(mu2) - 1.
+    let x = g.mul(&[ch, c2]);
+    let x = g.sub(x, q);
+    let cc = bind(g, x);
+    // The denominator and its one reciprocal.
+    let two = g.constant(2.0);
+    let fgp = g.mul(&[f, gg]);
+    let fg = bind(g, fgp);
+    let f2 = g.mul(&[p.tau2, f, f]);
+    let g2 = g.mul(&[p.tau1, gg, gg]);
+    let n1 = g.add(&[f2, g2]);
+    let n1 = g.neg(n1);
+    let a = g.mul(&[two, fg, cc]);
+    let b = g.mul(&[s12, n1]);
+    let den = g.add(&[a, b]);
+    let rd = g.pow(den, -1);
+    let rd = bind(g, rd);
+    let x = g.sub(f, gg);
+    let dfg = bind(g, x);
+    // The four scale factors `ej (F - G)^a (F G)^b / l^n / den`.
+    let li = |g: &mut Graph, n: i32| g.pow(l, -n);
+    let l3 = li(g, 3);
+    let l2 = li(g, 2);
+    let l1 = li(g, 1);
+    let x = g.mul(&[fg, dfg, ej, l3, rd]);
+    let sc3 = bind(g, x);
+    let x = g.mul(&[fg, ej, l2, rd]);
+    let sc2 = bind(g, x);
+    let x = g.mul(&[fg, dfg, ej, l2, rd]);
+    let sc2d = bind(g, x);
+    let x = g.mul(&[dfg, ej, l1, rd]);
+    let sc1 = bind(g, x);
+    // The six distinct entries.
+    let m = |g: &mut Graph, a: Id, b: Id| g.mul(&[a, b]);
+    let t_a = m(g, gs2, ch);
+    let t_b = m(g, fs1, c2);
+    let i00 = g.sub(t_a, t_b);
+    let k00 = m(g, sc3, i00);
+    let fpg = g.add(&[f, gg]);
+    let t_a = m(g, fpg, cc);
+    let f1 = g.mul(&[p.tau2, f]);
+    let g1 = g.mul(&[p.tau1, gg]);
+    let n2 = g.add(&[f1, g1]);
+    let t_b = m(g, s12, n2);
+    let i01 = g.sub(t_b, t_a);
+    let k01 = m(g, sc2, i01);
+    let t_a = m(g, gs2, q);
+    let i02 = g.sub(fs1, t_a);
+    let k02 = m(g, sc3, i02);
+    let t_a = m(g, q, c2);
+    let i03 = g.sub(t_a, ch);
+    let k03 = m(g, sc2d, i03);
+    let t_a = m(g, gt1s1, c2);
+    let t_b = m(g, ft2s2, ch);
+    let i11 = g.sub(t_a, t_b);
+    let k11 = m(g, sc1, i11);
+    let t_a = m(g, ft2s2, q);
+    let i13 = g.sub(t_a, gt1s1);
+    let k13 = m(g, sc1, i13);
+    let (mk01, mk03) = (g.neg(k01), g.neg(k03));
+    vec![
+        vec![k00, k01, k02, k03],
+        vec![k01, k11, mk03, k13],
+        vec![k02, mk03, k00, mk01],
+        vec![k03, k13, mk01, k11],
+    ]
 }
 
 /// The small-argument regime: the entire transfer matrix with generated series.
@@ -1232,6 +1376,7 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     ));
     header.push_str("the transfer stiffness of the theories with shear from the top half of the transfer matrix\n(symmetry and mirror symmetry, `stiffness_from_transfer_symmetric`; the shear-rigid theories keep\n`C - D B^-1 A`, whose rounding the stepped-rotor Rayleigh response needs); ");
     header.push_str("for the theories with shear the series by Horner's rule modulo the characteristic polynomial\n(`series::horner_coefficients_terms`, same polynomials) and an element-constant prologue\n(passes/prologue.rs: `prologue_<theory>(s)` computed once per element, read by the `*_prepared`\ngeneral-whirl kernels; identity for the shear-rigid theories); ");
+    header.push_str("the closed-form (hyperbolic, trigonometric) elements of the theories with shear as six\ndistinct entries over one reciprocal of the denominator, their shared factors (`F s1h`, `G s2`,\n`s1h s2`, the scale factors) bound once (`plan::hyperbolic_shared_factors`, `Func::Bind`, exact algebra);\n");
     header.push_str("common factors out of sums (passes/factor.rs, exact algebra);\n");
     header.push_str("common-subexpression elimination by hash-consing; one reciprocal per divided input (`inv_l`,\n");
     header.push_str(

@@ -3,7 +3,8 @@
 //! non-inlined wrapper so its cost is attributed to one symbol and to the lines of the
 //! generated source.
 //!
-//! Usage: `kernel_profile [calls]` (default 100000 calls per kernel) for the profiler, or
+//! Usage: `kernel_profile [calls]` (default 100000 calls per kernel) for the profiler,
+//! `kernel_profile --hyperbolic [calls]` for the hyperbolic sync-forward kernel alone, or
 //! `kernel_profile --time` for interleaved timings: the kernels are timed in alternating short
 //! batches and the minimum batch time is kept, so the ratios stay meaningful on a loaded machine
 //! where criterion's medians of kernel and baseline, taken minutes apart, are not comparable.
@@ -412,12 +413,26 @@ fn main() {
         time_all();
         return;
     }
+    let hyperbolic = std::env::args().nth(1).as_deref() == Some("--hyperbolic");
     let n: usize = std::env::args()
-        .nth(1)
+        .nth(if hyperbolic { 2 } else { 1 })
         .and_then(|a| a.parse().ok())
         .unwrap_or(100_000);
     let fig4 = section(0.3, 0.02);
     let nelson = section(0.0127, 0.0406);
+    if hyperbolic {
+        // Only the target of issue 6: the hyperbolic sync-forward front door and its
+        // transcendental calls, so callgrind's per-call counts need no subtraction.
+        let mut acc = 0.0;
+        for i in 0..n {
+            let w = 3000.0 + (i % 7) as f64 * 1e-3;
+            acc += sync_forward_timoshenko(black_box(&fig4), black_box(w))[0][0];
+            let (p, _) = kernels::invariants(BeamTheory::Timoshenko, &fig4, w, w);
+            acc += transcendentals_chained(black_box(p.v), black_box(p.w))[5];
+        }
+        println!("{acc}");
+        return;
+    }
     let (p_hyp, _) = kernels::invariants(BeamTheory::Timoshenko, &fig4, 3000.0, 3000.0);
     let (p_tr, _) = kernels::invariants(BeamTheory::Timoshenko, &nelson, 2000.0, 2000.0);
     let mut acc = 0.0;

@@ -207,6 +207,7 @@ impl ExprPrinter<'_> {
                     // MIN_POSITIVE (sinc at 0), for which any norm does: the cheap one.
                     Func::Abs => quote!(#arg.l1_norm()),
                     Func::Re => quote!(#arg.re),
+                    Func::Bind => quote!(#arg),
                     _ => {
                         let m = ident(f.name());
                         quote!(#arg.#m())
@@ -214,7 +215,9 @@ impl ExprPrinter<'_> {
                 };
                 (call, Prec::Atom)
             }
-            Node::Call(crate::ir::Func::Re | crate::ir::Func::Conj, x) => self.print(*x, false),
+            Node::Call(crate::ir::Func::Re | crate::ir::Func::Conj | crate::ir::Func::Bind, x) => {
+                self.print(*x, false)
+            }
             Node::Call(f, x) => {
                 let x = self.wrap(*x, Prec::Atom);
                 let m = ident(f.name());

@@ -190,7 +190,9 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
         let name = ident(&names[&id]);
         let def = printer.definition(id);
         if let Node::Call(f, _) = g.node(id) {
-            stats.calls.push(f.name());
+            if *f != crate::ir::Func::Bind {
+                stats.calls.push(f.name());
+            }
         }
         stats.lets += 1;
         body.extend(quote!(let #name = #def;));

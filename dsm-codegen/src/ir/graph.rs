@@ -24,6 +24,10 @@ pub enum Func {
     Re,
     /// Complex conjugate (the identity on real values).
     Conj,
+    /// The identity, bound to its own `let`: sums and products are not flattened through it,
+    /// so a factor shared by several entries (`F s1`, `1/den`) is computed once, in the
+    /// order the plan chose (LLVM does not reassociate).
+    Bind,
 }
 
 impl Func {
@@ -40,6 +44,7 @@ impl Func {
             Func::Abs => "abs",
             Func::Re => "re",
             Func::Conj => "conj",
+            Func::Bind => "bind",
         }
     }
 
@@ -62,7 +67,10 @@ impl Func {
 
     /// Whether a call costs a libm transcendental (for the cost report in headers).
     pub fn is_transcendental(self) -> bool {
-        !matches!(self, Func::Abs | Func::Sqrt | Func::Re | Func::Conj)
+        !matches!(
+            self,
+            Func::Abs | Func::Sqrt | Func::Re | Func::Conj | Func::Bind
+        )
     }
 
     pub fn eval(self, x: f64) -> f64 {
@@ -75,7 +83,7 @@ impl Func {
             Func::Sinh => x.sinh(),
             Func::Cosh => x.cosh(),
             Func::Abs => x.abs(),
-            Func::Re | Func::Conj => x,
+            Func::Re | Func::Conj | Func::Bind => x,
         }
     }
 }
@@ -467,6 +475,21 @@ impl Graph {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn bind_is_the_identity_and_keeps_its_product_whole() {
+        let mut g = Graph::new();
+        let (x, y, z) = (g.sym("x"), g.sym("y"), g.sym("z"));
+        let xy = g.mul(&[x, y]);
+        let b = g.call(Func::Bind, xy);
+        let p = g.mul(&[b, z]);
+        // Not flattened into `x y z`: the bound product is one factor.
+        assert!(matches!(g.node(p), Node::Mul(fs) if fs.len() == 2 && fs.contains(&b)));
+        let env: HashMap<String, f64> =
+            [("x".into(), 3.0), ("y".into(), 5.0), ("z".into(), 7.0)].into();
+        assert_eq!(g.eval(p, &env), Ok(105.0));
+        assert!(!Func::Bind.is_transcendental());
+    }
 
     #[test]
     fn hash_consing_makes_equal_expressions_one_node() {
