@@ -18,6 +18,8 @@ pub(crate) mod root_check;
 mod segment_lu;
 mod small_lu;
 mod split_lu;
+#[cfg(test)]
+mod split_reference;
 pub mod unbalance;
 
 pub use band_lu::{BandLu, LuError};

@@ -741,8 +741,8 @@ mod tests {
     use super::*;
     use crate::assembly::{assemble_plane, BlockTridiagonal, ElementCache};
     use crate::model::*;
+    use crate::solvers::split_reference::DensePlane;
     use crate::solvers::Sweeper;
-    use nalgebra::{DMatrix, DVector};
 
     /// `nodes - 1` uneven Timoshenko elements, disks at `disks`, a cross-coupled damped
     /// bearing (each different) at every node of `bearings`, and `supports`.
@@ -822,8 +822,6 @@ mod tests {
             (2, vec![], vec![0, 1], vec![]),
             (2, vec![0], vec![1], vec![]),
         ];
-        let i = Complex64::i();
-        let one = Complex64::new(1.0, 0.0);
         for (nodes, disks, at, supports) in &cases {
             let r = rotor(*nodes, disks, at, supports);
             let n = r.node_count();
@@ -847,39 +845,13 @@ mod tests {
                 let mut out = SplitSolution::new(n);
                 lu.solve_load_and_probe(&k, &rhs, &mut out).unwrap();
                 assemble_plane(&r, w, w, &mut plane).unwrap();
-                let dim = 4 * n;
-                let mut dense = DMatrix::<Complex64>::zeros(dim, dim);
-                let (mut e, mut col) = (vec![ZERO; dim], vec![ZERO; dim]);
-                for c in 0..dim {
-                    e.fill(ZERO);
-                    e[c] = one;
-                    plane.mul_vec(&e, &mut col);
-                    for (row, v) in col.iter().enumerate() {
-                        dense[(row, c)] = *v;
-                    }
-                }
-                let to_plane = |f: &[Complex64], g: &[Complex64]| {
-                    let mut v = DVector::<Complex64>::zeros(dim);
-                    for node in 0..n {
-                        for d in 0..2 {
-                            let (a, b) = (f[2 * node + d], g[2 * node + d]);
-                            v[4 * node + d] = a + b;
-                            v[4 * node + d + 2] = -i * a + i * b;
-                        }
-                    }
-                    v
-                };
-                let dense_lu = dense.lu();
+                let reference = DensePlane::new(&plane, n);
                 let zero = vec![ZERO; 2 * n];
                 for (rf, rb, xf, xb) in [
                     (&rhs.load[..], &zero[..], &out.qf, &out.qb),
                     (&rhs.pf[..], &rhs.pb[..], &out.zf, &out.zb),
                 ] {
-                    // K T x' = T r'  <=>  K' x' = r'.
-                    let want = dense_lu.solve(&to_plane(rf, rb)).unwrap();
-                    let got = to_plane(xf, xb);
-                    let scale = want.iter().fold(0.0f64, |m, v| m.max(v.norm()));
-                    let err = (&got - &want).iter().fold(0.0f64, |m, v| m.max(v.norm()));
+                    let (err, scale) = reference.error((rf, rb), (xf, xb));
                     assert!(
                         err <= 1e-10 * scale,
                         "{nodes} nodes, bearings {at:?} at {w}: {err:e} vs {scale:e}"

@@ -601,7 +601,7 @@ mod tests {
     use crate::assembly::{assemble_plane, BlockTridiagonal, ElementCache};
     use crate::model::*;
     use crate::solvers::segment_lu::{SegmentLu, MAX_BEARING_NODES};
-    use nalgebra::{DMatrix, DVector};
+    use crate::solvers::split_reference::DensePlane;
 
     fn cross_coupled(scale: f64) -> BearingCoefficients {
         BearingCoefficients {
@@ -678,7 +678,6 @@ mod tests {
             (&[1, 4, 8], true),
             (&[5, 1], false),
         ];
-        let i = Complex64::i();
         for &(aniso, pinned) in cases {
             let r = rotor(aniso, pinned);
             let n = r.node_count();
@@ -721,29 +720,7 @@ mod tests {
                 }
                 // The reference: the plane matrix, assembled independently, densely solved.
                 assemble_plane(&r, w, w, &mut plane).unwrap();
-                let dim = 4 * n;
-                let mut dense = DMatrix::<Complex64>::zeros(dim, dim);
-                let (mut e, mut col) = (vec![ZERO; dim], vec![ZERO; dim]);
-                for c in 0..dim {
-                    e.fill(ZERO);
-                    e[c] = ONE;
-                    plane.mul_vec(&e, &mut col);
-                    for (row, v) in col.iter().enumerate() {
-                        dense[(row, c)] = *v;
-                    }
-                }
-                let to_plane = |f: &[Complex64], g: &[Complex64]| {
-                    let mut v = DVector::<Complex64>::zeros(dim);
-                    for node in 0..n {
-                        for d in 0..2 {
-                            let (a, b) = (f[2 * node + d], g[2 * node + d]);
-                            v[4 * node + d] = a + b;
-                            v[4 * node + d + 2] = -i * a + i * b;
-                        }
-                    }
-                    v
-                };
-                let dense_lu = dense.lu();
+                let reference = DensePlane::new(&plane, n);
                 let zero = vec![ZERO; 2 * n];
                 for (rf, rb, xf, xb) in solutions.iter().flat_map(|o| {
                     [
@@ -751,11 +728,7 @@ mod tests {
                         (&rhs.pf[..], &rhs.pb[..], &o.zf, &o.zb),
                     ]
                 }) {
-                    // K T x' = T r'  <=>  K' x' = r'.
-                    let want = dense_lu.solve(&to_plane(rf, rb)).unwrap();
-                    let got = to_plane(xf, xb);
-                    let scale = want.iter().fold(0.0f64, |m, v| m.max(v.norm()));
-                    let err = (&got - &want).iter().fold(0.0f64, |m, v| m.max(v.norm()));
+                    let (err, scale) = reference.error((rf, rb), (xf, xb));
                     assert!(
                         err <= 1e-10 * scale,
                         "{aniso:?} pinned {pinned} at {w}: {err:e} vs {scale:e}"
