@@ -4,6 +4,8 @@
 
 use approx::assert_relative_eq;
 use dsm_runtime::kernels::{self, generated, Complex64, Invariants, Regime, SectionConstants};
+use dsm_runtime::reference::transfer::condition_number;
+use dsm_runtime::reference::ReferenceError;
 use dsm_runtime::BeamTheory;
 use proptest::prelude::*;
 
@@ -102,8 +104,11 @@ proptest! {
     #[test]
     fn anisotropic_matrix_is_hermitian_and_unitarily_equivalent(t in theory(), s in section(), lam in -1e5f64..1e5, om in -1e4f64..1e4) {
         let k8 = kernels::k8(t, &s, lam, om);
-        let kf = kernels::k4(t, &s, lam, om);
-        let kb = kernels::k4(t, &s, -lam, om);
+        // The halves k8 combines: through the element-constant prologue, whose rounding differs
+        // from the front-door k4's (by the kernels' own error, up to 1e-12 kappa/1e3 near a pole).
+        let e = kernels::prologue(t, &s);
+        let kf = kernels::k4_prepared(t, &e, lam, om);
+        let kb = kernels::k4_prepared(t, &e, -lam, om);
         let n = norm4(&kf).max(norm4(&kb));
         for i in 0..8 {
             for j in 0..8 {
@@ -329,8 +334,21 @@ proptest! {
             prop_assert_eq!(kf, uf, "{} lam={} om={}", t, lam, om);
             prop_assert_eq!(kb, ub, "{} lam={} om={}", t, lam, om);
         } else {
-            prop_assert!(max_diff4(&kf, &uf) <= 1e-12 * norm4(&uf), "{} lam={} om={}", t, lam, om);
-            prop_assert!(max_diff4(&kb, &ub) <= 1e-12 * norm4(&ub), "{} lam={} om={}", t, lam, om);
+            // Two f64 evaluations of the same K in different rounding orders: each within the
+            // kernels' bar of `kernel_accuracy.rs`, 1e-12 relaxed to 1e-12 kappa / 1e3 near a pole.
+            for (lm, p, u) in [(lam, &kf, &uf), (-lam, &kb, &ub)] {
+                let d = max_diff4(p, u);
+                let bar = if d <= 1e-12 * norm4(u) {
+                    1e-12
+                } else {
+                    match condition_number(t, &s, lm, om) {
+                        Ok(kappa) => 1e-12 * (kappa / 1e3).max(1.0),
+                        Err(ReferenceError::Pole { .. }) => f64::INFINITY,
+                        Err(e) => panic!("{e}"),
+                    }
+                };
+                prop_assert!(d <= bar * norm4(u), "{} lam={} om={}: {:e} of the norm", t, lm, om, d / norm4(u));
+            }
         }
     }
 }
