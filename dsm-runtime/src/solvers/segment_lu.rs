@@ -741,7 +741,7 @@ mod tests {
     use super::*;
     use crate::assembly::{assemble_plane, BlockTridiagonal, ElementCache};
     use crate::model::*;
-    use crate::solvers::split_reference::DensePlane;
+    use crate::solvers::split_reference::{test_rhs, DensePlane};
     use crate::solvers::Sweeper;
 
     /// `nodes - 1` uneven Timoshenko elements, disks at `disks`, a cross-coupled damped
@@ -832,26 +832,12 @@ mod tests {
             for &w in &[150.0, 1700.0, 5200.0] {
                 cache.evaluate_plane(w, w).unwrap();
                 k.assemble(&r, w, w, &cache);
-                let load: Vec<Complex64> = (0..2 * n)
-                    .map(|j| Complex64::new((j as f64 * 0.7).sin(), (j as f64 * 1.3).cos()))
-                    .collect();
-                let pf: Vec<Complex64> = (0..2 * n)
-                    .map(|j| Complex64::from_polar(1.0, j as f64 * 2.1))
-                    .collect();
-                let pb: Vec<Complex64> = (0..2 * n)
-                    .map(|j| Complex64::from_polar(1.0, 0.4 - j as f64 * 0.9))
-                    .collect();
-                let rhs = SplitRhs { load, pf, pb };
+                let rhs = test_rhs(n);
                 let mut out = SplitSolution::new(n);
                 lu.solve_load_and_probe(&k, &rhs, &mut out).unwrap();
                 assemble_plane(&r, w, w, &mut plane).unwrap();
                 let reference = DensePlane::new(&plane, n);
-                let zero = vec![ZERO; 2 * n];
-                for (rf, rb, xf, xb) in [
-                    (&rhs.load[..], &zero[..], &out.qf, &out.qb),
-                    (&rhs.pf[..], &rhs.pb[..], &out.zf, &out.zb),
-                ] {
-                    let (err, scale) = reference.error((rf, rb), (xf, xb));
+                for (err, scale) in reference.errors(&rhs, &out) {
                     assert!(
                         err <= 1e-10 * scale,
                         "{nodes} nodes, bearings {at:?} at {w}: {err:e} vs {scale:e}"

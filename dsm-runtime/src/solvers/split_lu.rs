@@ -601,7 +601,7 @@ mod tests {
     use crate::assembly::{assemble_plane, BlockTridiagonal, ElementCache};
     use crate::model::*;
     use crate::solvers::segment_lu::{SegmentLu, MAX_BEARING_NODES};
-    use crate::solvers::split_reference::DensePlane;
+    use crate::solvers::split_reference::{test_rhs, DensePlane};
 
     fn cross_coupled(scale: f64) -> BearingCoefficients {
         BearingCoefficients {
@@ -700,16 +700,7 @@ mod tests {
                 cache.evaluate_plane(w, w).unwrap();
                 k.assemble(&r, w, w, &cache);
                 lu.factor(&k).unwrap();
-                let load: Vec<Complex64> = (0..2 * n)
-                    .map(|j| Complex64::new((j as f64 * 0.7).sin(), (j as f64 * 1.3).cos()))
-                    .collect();
-                let pf: Vec<Complex64> = (0..2 * n)
-                    .map(|j| Complex64::from_polar(1.0, j as f64 * 2.1))
-                    .collect();
-                let pb: Vec<Complex64> = (0..2 * n)
-                    .map(|j| Complex64::from_polar(1.0, 0.4 - j as f64 * 0.9))
-                    .collect();
-                let rhs = SplitRhs { load, pf, pb };
+                let rhs = test_rhs(n);
                 let mut out = SplitSolution::new(n);
                 lu.solve_load_and_probe(&k, &rhs, &mut out);
                 let mut solutions = vec![out];
@@ -721,14 +712,7 @@ mod tests {
                 // The reference: the plane matrix, assembled independently, densely solved.
                 assemble_plane(&r, w, w, &mut plane).unwrap();
                 let reference = DensePlane::new(&plane, n);
-                let zero = vec![ZERO; 2 * n];
-                for (rf, rb, xf, xb) in solutions.iter().flat_map(|o| {
-                    [
-                        (&rhs.load[..], &zero[..], &o.qf, &o.qb),
-                        (&rhs.pf[..], &rhs.pb[..], &o.zf, &o.zb),
-                    ]
-                }) {
-                    let (err, scale) = reference.error((rf, rb), (xf, xb));
+                for (err, scale) in solutions.iter().flat_map(|o| reference.errors(&rhs, o)) {
                     assert!(
                         err <= 1e-10 * scale,
                         "{aniso:?} pinned {pinned} at {w}: {err:e} vs {scale:e}"

@@ -1,11 +1,26 @@
 //! Test reference of the forward/backward solvers (`split_lu`, `segment_lu`): the real-plane
 //! matrix, assembled independently (`assemble_plane`), densely factored by nalgebra.
 
+use super::split_lu::{SplitRhs, SplitSolution};
 use crate::assembly::BlockTridiagonal;
 use nalgebra::{linalg::LU, DMatrix, DVector, Dyn};
 use num_complex::Complex64;
 
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
+
+/// A load and a probe of unit-modulus entries for `n` nodes, with no repeating pattern.
+pub(crate) fn test_rhs(n: usize) -> SplitRhs {
+    let load = (0..2 * n)
+        .map(|j| Complex64::new((j as f64 * 0.7).sin(), (j as f64 * 1.3).cos()))
+        .collect();
+    let pf = (0..2 * n)
+        .map(|j| Complex64::from_polar(1.0, j as f64 * 2.1))
+        .collect();
+    let pb = (0..2 * n)
+        .map(|j| Complex64::from_polar(1.0, 0.4 - j as f64 * 0.9))
+        .collect();
+    SplitRhs { load, pf, pb }
+}
 
 /// Dense LU of the plane matrix `K` of `n` nodes (4 DOFs a node).
 pub(crate) struct DensePlane {
@@ -58,5 +73,15 @@ impl DensePlane {
         let scale = want.iter().fold(0.0f64, |m, v| m.max(v.norm()));
         let err = (&got - &want).iter().fold(0.0f64, |m, v| m.max(v.norm()));
         (err, scale)
+    }
+
+    /// [`Self::error`] of both solutions in `out`: the load's (its backward part zero) and
+    /// the probe's.
+    pub(crate) fn errors(&self, rhs: &SplitRhs, out: &SplitSolution) -> [(f64, f64); 2] {
+        let zero = vec![ZERO; rhs.load.len()];
+        [
+            self.error((&rhs.load, &zero), (&out.qf, &out.qb)),
+            self.error((&rhs.pf, &rhs.pb), (&out.zf, &out.zb)),
+        ]
     }
 }
