@@ -294,3 +294,23 @@ fn kikuchi_campbell_crossings_are_the_critical_speeds() {
         direct[0].speed
     );
 }
+
+/// Nelson-McVaugh (cross-coupled bearings, one real-plane branch) against the 40-digit
+/// matrix-exponential evaluation of `bench/reference/critical_mp.py` (its roots are certified by
+/// a sign change of the pole-free determinant; the scan there finds no other root below the
+/// 8th). Measured: 7.3e-13 at worst (the 2nd root); the rotor's short stiff elements make its
+/// f64 matrix the worst-conditioned of the paper's, so the bar is 1e-11, not Kikuchi's 1e-12.
+#[test]
+fn nelson_mcvaugh_critical_speeds_to_the_40_digit_evaluation() {
+    let r = rotor_file("nelson-mcvaugh.toml");
+    let path = format!(
+        "{}/tests/data/nelson_mcvaugh_critical_mp.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let refs: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let expect = numbers(&refs["critical_speeds"]);
+    assert_eq!(expect.len(), 8);
+    let got = critical_speeds(&r, CriticalQuery::First(expect.len())).unwrap();
+    let speeds: Vec<f64> = got.iter().map(|c| c.speed).collect();
+    compare("Nelson-McVaugh critical speeds", &speeds, &expect, 1e-11);
+}
