@@ -295,13 +295,14 @@ fn kikuchi_campbell_crossings_are_the_critical_speeds() {
     );
 }
 
-/// Nelson-McVaugh (cross-coupled bearings, one real-plane branch) against the 40-digit
-/// matrix-exponential evaluation of `bench/reference/critical_mp.py` (its roots are certified by
-/// a sign change of the pole-free determinant; the scan there finds no other root below the
-/// 8th). Measured: 7.3e-13 at worst (the 2nd root); the rotor's short stiff elements make its
-/// f64 matrix the worst-conditioned of the paper's, so the bar is 1e-11, not Kikuchi's 1e-12.
+/// Nelson-McVaugh (cross-coupled bearings, one real-plane branch): the first 8 critical speeds
+/// and the first 6 whirl speeds at 20000 rpm against the 40-digit matrix-exponential evaluation
+/// of `bench/reference/critical_mp.py` (its roots are certified by a sign change of the
+/// pole-free determinant; its scans find no other root below the last). Measured: 7.3e-13 and
+/// 9.6e-13 at worst; the rotor's short stiff elements make its f64 matrix the
+/// worst-conditioned of the paper's, so the bar is 1e-11, not Kikuchi's 1e-12.
 #[test]
-fn nelson_mcvaugh_critical_speeds_to_the_40_digit_evaluation() {
+fn nelson_mcvaugh_critical_and_whirl_speeds_to_the_40_digit_evaluation() {
     let r = rotor_file("nelson-mcvaugh.toml");
     let path = format!(
         "{}/tests/data/nelson_mcvaugh_critical_mp.json",
@@ -313,4 +314,16 @@ fn nelson_mcvaugh_critical_speeds_to_the_40_digit_evaluation() {
     let got = critical_speeds(&r, CriticalQuery::First(expect.len())).unwrap();
     let speeds: Vec<f64> = got.iter().map(|c| c.speed).collect();
     compare("Nelson-McVaugh critical speeds", &speeds, &expect, 1e-11);
+    let at = &refs["whirl_speeds_at_spin"];
+    let spin: f64 = at["spin"].as_str().unwrap().parse().unwrap();
+    let expect = numbers(&at["whirl_speeds"]);
+    assert_eq!(expect.len(), 6);
+    let got = whirl_speeds(&r, spin, CriticalQuery::First(expect.len())).unwrap();
+    let speeds: Vec<f64> = got.iter().map(|c| c.speed).collect();
+    compare(
+        "Nelson-McVaugh whirl speeds at 20000 rpm",
+        &speeds,
+        &expect,
+        1e-11,
+    );
 }

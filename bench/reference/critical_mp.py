@@ -1,16 +1,18 @@
-"""Undamped synchronous critical speeds of a rotor file in 40-digit arithmetic, independent of dsm.
+"""Undamped synchronous critical speeds (or whirl speeds at a fixed spin) of a rotor file in 40-digit
+arithmetic, independent of dsm.
 
 Route: every element's dynamic stiffness from the matrix exponential of the first-order field
 equations (THEORY.md section 2; not the closed forms of section 3 that dsm's generator uses), the
 8x8 real-plane element of Eq. 31, disks and bearings of section 5 with the damping dropped, and the
 determinant of the global Hermitian matrix. Each root is polished by the secant method from a
-starting value (dsm's f64 answer, passed on the command line or read from `dsm critical --json`),
+starting value (dsm's f64 answer, given on the command line),
 then certified by a sign change of the pole-free determinant (det K times every element's
 clamped-clamped determinant) across +-1e-25 relative.
 
 Usage: python critical_mp.py ROTOR.toml W1 [W2 ...]    (needs mpmath; Python >= 3.11 for tomllib)
 Prints JSON: {"rotor": ..., "digits": 40, "critical_speeds": ["...", ...]}.
-       python critical_mp.py ROTOR.toml --scan MAX N
+       python critical_mp.py ROTOR.toml --spin S W1 [W2 ...]    (whirl speeds at spin S [rad/s])
+       python critical_mp.py ROTOR.toml [--spin S] --scan MAX N
 Counts the sign changes of the pole-free determinant on N equal steps of (0, MAX] (20 digits):
 with steps finer than the spacing of the roots this is the number of critical speeds below MAX,
 found without any starting value (a check that the list above misses none).
@@ -71,15 +73,16 @@ def element_k(s, lam, omega, theory):
     return k, mp.det(t12)
 
 
-def global_det(rotor, secs, omega):
+def global_det(rotor, secs, lam, omega):
+    """(det K, det K times the elements' clamped-clamped determinants) at whirl lam, spin omega."""
     theory = rotor.get("beam", "timoshenko")
     n = len(secs) + 1
     size = 4 * n  # per node (X, a, Y, b)
     kg = mp.zeros(size, size)
     pole_free = mp.mpf(1)
     for e, s in enumerate(secs):
-        kf, df = element_k(s, omega, omega, theory)
-        kb, db = element_k(s, -omega, omega, theory)
+        kf, df = element_k(s, lam, omega, theory)
+        kb, db = element_k(s, -lam, omega, theory)
         pole_free *= df * db
         k11 = (kf + kb) / 2
         k12 = (kf - kb) * mp.mpc(0, 0.5)
@@ -95,12 +98,12 @@ def global_det(rotor, secs, omega):
     for d in rotor.get("disk", []):
         b = 4 * d["node"]
         mass, jd, ip = (mp.mpf(str(d[k])) for k in ("mass", "Jd", "Ip"))
-        kg[b, b] -= mass * omega**2
-        kg[b + 2, b + 2] -= mass * omega**2
-        kg[b + 1, b + 1] -= jd * omega**2
-        kg[b + 3, b + 3] -= jd * omega**2
-        kg[b + 1, b + 3] += mp.mpc(0, 1) * ip * omega**2
-        kg[b + 3, b + 1] -= mp.mpc(0, 1) * ip * omega**2
+        kg[b, b] -= mass * lam**2
+        kg[b + 2, b + 2] -= mass * lam**2
+        kg[b + 1, b + 1] -= jd * lam**2
+        kg[b + 3, b + 3] -= jd * lam**2
+        kg[b + 1, b + 3] += mp.mpc(0, 1) * ip * omega * lam
+        kg[b + 3, b + 1] -= mp.mpc(0, 1) * ip * omega * lam
     for brg in rotor.get("bearing", []):
         b = 4 * brg["node"]
         for (p, q), key in {(0, 0): "kxx", (0, 2): "kxy", (2, 0): "kyx", (2, 2): "kyy"}.items():
@@ -121,12 +124,21 @@ def main():
     if any("speeds" in b for b in rotor.get("bearing", [])):
         raise SystemExit("speed-dependent bearings are not handled")
     secs = [section(el, rotor["materials"]) for el in rotor["shaft"]]
+    args = sys.argv[2:]
+    spin = None
+    if args[0] == "--spin":
+        spin, args = mp.mpf(args[1]), args[2:]
+
+    def fn(w):
+        # Synchronous (critical speeds: whirl = spin = w) or whirl speeds w at a fixed spin.
+        return global_det(rotor, secs, w, w if spin is None else spin)[1]
+
     # The determinant scales like the entries' product; normalise for the secant's sake.
-    if sys.argv[2] == "--scan":
+    if args[0] == "--scan":
         mp.mp.dps = 20
-        top, steps = mp.mpf(sys.argv[3]), int(sys.argv[4])
+        top, steps = mp.mpf(args[1]), int(args[2])
         grid = [top * (k + 1) / steps for k in range(steps)]
-        values = [global_det(rotor, secs, w)[1] for w in grid]
+        values = [fn(w) for w in grid]
         brackets = [
             [mp.nstr(a, 12), mp.nstr(b, 12)]
             for a, b, fa, fb in zip(grid, grid[1:], values, values[1:])
@@ -135,16 +147,20 @@ def main():
         print(json.dumps({"rotor": path, "scan_max": str(top), "steps": steps, "first_sign": int(mp.sign(values[0])), "sign_changes": brackets}, indent=1))
         return
     roots = []
-    for w0 in sys.argv[2:]:
+    for w0 in args:
         w0 = mp.mpf(w0)
-        f = lambda w: global_det(rotor, secs, w)[1]
+        f = fn
         root = mp.findroot(f, (w0 * (1 - mp.mpf("1e-7")), w0 * (1 + mp.mpf("1e-7"))), solver="secant", tol=mp.mpf("1e-60"))
         h = abs(root) * mp.mpf("1e-25")
         lo, hi = f(root - h), f(root + h)
         if not (lo * hi < 0):
             raise SystemExit(f"no sign change of the pole-free determinant around {root}")
         roots.append(mp.nstr(root, 30))
-    print(json.dumps({"rotor": path, "digits": mp.mp.dps, "critical_speeds": roots}, indent=1))
+    key = "critical_speeds" if spin is None else "whirl_speeds"
+    out = {"rotor": path, "digits": mp.mp.dps, key: roots}
+    if spin is not None:
+        out["spin"] = str(spin)
+    print(json.dumps(out, indent=1))
 
 
 if __name__ == "__main__":
