@@ -20,6 +20,7 @@ use crate::passes::factor;
 use crate::passes::prologue::{Prologue, SECTION_SYMBOLS};
 use crate::passes::scaling;
 use crate::passes::series::{self, Entire};
+use crate::passes::speed_polynomial;
 use crate::passes::theory::{self, Theory};
 use crate::passes::whirl::{self, Whirl};
 use proc_macro2::TokenStream;
@@ -167,13 +168,18 @@ pub(crate) fn invariant_inputs() -> Vec<(String, TokenStream)> {
 /// `x` is 0 (or subnormal) and `z = 0` elsewhere. Both calls stay unconditional, so the
 /// compiler can fuse `sin` and `cos` of one argument into one `sincos`.
 pub(crate) fn sinc_select(g: &mut Graph, num: Id, x: Id) -> Id {
+    let (n, d) = sinc_parts(g, num, x);
+    g.div(n, d)
+}
+
+/// The numerator and denominator `(num + z, x + z)` of [`sinc_select`], for a kernel that
+/// folds the division into a common reciprocal.
+pub(crate) fn sinc_parts(g: &mut Graph, num: Id, x: Id) -> (Id, Id) {
     let tiny = g.constant(f64::MIN_POSITIVE);
     let one = g.constant(1.0);
     let zero = g.constant(0.0);
     let z = g.select_ge(tiny, x, one, zero);
-    let n = g.add(&[num, z]);
-    let d = g.add(&[x, z]);
-    g.div(n, d)
+    (g.add(&[num, z]), g.add(&[x, z]))
 }
 
 /// The roots `tau1, tau2` of `t^2 + 2 V t - W = 0` without cancellation: the root of larger
@@ -279,6 +285,14 @@ fn build_theory(
             let e = scalar(&inv_out, name)?;
             let e = g.substitute(e, &tsub);
             let e = g.substitute(e, &wsub);
+            // The synchronous invariants of the theories with shear by powers of the speed
+            // (a shorter chain to the transcendental calls; the shear-rigid theories keep
+            // their arithmetic bit for bit, see `stiffness_set`).
+            let e = if w != Whirl::General && t.has_shear() {
+                speed_polynomial::in_speed_squared(g, e, "omega")
+            } else {
+                e
+            };
             fields.push((name.to_string(), e));
         }
         let (params, inputs) = match w {
@@ -700,6 +714,7 @@ fn closed_regime(
     let c2 = g.call(Func::Cos, mu2);
     let sin2 = g.call(Func::Sin, mu2);
     let s2 = sinc_select(g, sin2, mu2);
+    let s2_parts = sinc_parts(g, sin2, mu2);
     named.push(("c2".into(), c2));
     named.push(("s2".into(), s2));
     subst.insert(entire::C2.into(), c2);
@@ -780,6 +795,7 @@ fn closed_regime(
             let mhalf = g.constant(-0.5);
             let num = g.mul(&[mhalf, em, em2]);
             let s1h = sinc_select(g, num, mu1);
+            let s1h_parts = sinc_parts(g, num, mu1);
             named.push(("q".into(), q));
             named.push(("c1h".into(), c1h));
             named.push(("s1h".into(), s1h));
@@ -806,9 +822,9 @@ fn closed_regime(
                     tau2,
                     q,
                     c1h,
-                    s1h,
+                    s1h: s1h_parts,
                     c2,
-                    s2,
+                    s2: s2_parts,
                 };
                 hyperbolic_shared_factors(g, &parts)
             } else {
@@ -823,6 +839,7 @@ fn closed_regime(
             let c1 = g.call(Func::Cos, m1);
             let sin1 = g.call(Func::Sin, m1);
             let s1 = sinc_select(g, sin1, m1);
+            let s1_parts = sinc_parts(g, sin1, m1);
             named.push(("c1".into(), c1));
             named.push(("s1".into(), s1));
             subst.insert(entire::C1.into(), c1);
@@ -836,9 +853,9 @@ fn closed_regime(
                     tau2,
                     q: g.constant(1.0),
                     c1h: c1,
-                    s1h: s1,
+                    s1h: s1_parts,
                     c2,
-                    s2,
+                    s2: s2_parts,
                 };
                 hyperbolic_shared_factors(g, &parts)
             } else {
@@ -863,7 +880,8 @@ fn closed_regime(
 /// The values the closed-form element of the theories with shear is built from:
 /// `F = tau1 + sigma`, `G = tau2 + sigma` (no cancellation), the roots, `q = exp(-mu1)`, the
 /// scaled `c1h = cosh(mu1) q`, `s1h = sinh(mu1) q / mu1`, and `c2 = cos mu2`,
-/// `s2 = sin(mu2) / mu2`. The trigonometric regime (`W < 0`, `mu1 = i m1`) takes `q = 1`,
+/// `s2 = sin(mu2) / mu2`, the two quotients as (numerator, denominator) pairs of
+/// [`sinc_parts`]. The trigonometric regime (`W < 0`, `mu1 = i m1`) takes `q = 1`,
 /// `c1h = cos m1`, `s1h = sin(m1) / m1`.
 pub(crate) struct HyperbolicParts {
     pub(crate) big_f: Id,
@@ -872,9 +890,9 @@ pub(crate) struct HyperbolicParts {
     pub(crate) tau2: Id,
     pub(crate) q: Id,
     pub(crate) c1h: Id,
-    pub(crate) s1h: Id,
+    pub(crate) s1h: (Id, Id),
     pub(crate) c2: Id,
-    pub(crate) s2: Id,
+    pub(crate) s2: (Id, Id),
 }
 
 /// The scaled hyperbolic element of the theories with shear with its shared factors bound once
@@ -882,14 +900,24 @@ pub(crate) struct HyperbolicParts {
 /// (the six distinct entries over the one denominator
 /// `2 F G (c1h c2 - q) + s1h s2 (-tau2 F^2 - tau1 G^2)`), but without the flattening of
 /// products that made every entry recompute `s1h s2`, `F s1h`, `G s2` and its scale factor in
-/// its own factor order. `K = [[k00, k01, k02, k03], [k01, k11, -k03, k13],
+/// its own factor order, and with the denominators `d1, d2` of `s1h, s2` folded into the one
+/// reciprocal (entries and denominator times `d1 d2`: one division after the calls instead of
+/// three, two of them in sequence on the latency chain). `K = [[k00, k01, k02, k03], [k01, k11, -k03, k13],
 /// [k02, -k03, k00, -k01], [k03, k13, -k01, k11]]` (reciprocity and mirror symmetry).
 fn hyperbolic_shared_factors(g: &mut Graph, p: &HyperbolicParts) -> Vec<Vec<Id>> {
     let bind = |g: &mut Graph, x: Id| g.call(Func::Bind, x);
     let (f, gg) = (p.big_f, p.big_g);
     let (ej, l) = (g.sym("ej"), g.sym("l"));
-    let s1 = bind(g, p.s1h);
-    let s2 = bind(g, p.s2);
+    // `s1h = n1/d1`, `s2 = n2/d2`: every entry and the denominator are taken times
+    // `d1 d2`, so the two quotients join the one reciprocal (one division after the calls, not
+    // three on the dependency chain); `S1 = s1h d1 d2 = n1 d2`, `S2 = n2 d1`, `S12 = n1 n2`.
+    let ((n1, d1), (n2, d2)) = (p.s1h, p.s2);
+    let x = g.mul(&[n1, d2]);
+    let s1 = bind(g, x);
+    let x = g.mul(&[n2, d1]);
+    let s2 = bind(g, x);
+    let x = g.mul(&[d1, d2]);
+    let dd = bind(g, x);
     let ch = bind(g, p.c1h);
     let (q, c2) = (p.q, p.c2);
     // Products shared by two entries each.
@@ -901,11 +929,13 @@ fn hyperbolic_shared_factors(g: &mut Graph, p: &HyperbolicParts) -> Vec<Vec<Id>>
     let gt1s1 = bind(g, x);
     let x = g.mul(&[f, p.tau2, s2]);
     let ft2s2 = bind(g, x);
-    let x = g.mul(&[s1, s2]);
+    let x = g.mul(&[n1, n2]);
     let s12 = bind(g, x);
-    // c1h c2 - q: the scaled cosh(mu1) cos(mu2) - 1.
+    // (c1h c2 - q) d1 d2: the scaled cosh(mu1) cos(mu2) - 1.
     let x = g.mul(&[ch, c2]);
     let x = g.sub(x, q);
+    let x = bind(g, x);
+    let x = g.mul(&[x, dd]);
     let cc = bind(g, x);
     // The denominator and its one reciprocal.
     let two = g.constant(2.0);
@@ -913,55 +943,76 @@ fn hyperbolic_shared_factors(g: &mut Graph, p: &HyperbolicParts) -> Vec<Vec<Id>>
     let fg = bind(g, fgp);
     let f2 = g.mul(&[p.tau2, f, f]);
     let g2 = g.mul(&[p.tau1, gg, gg]);
-    let n1 = g.add(&[f2, g2]);
-    let n1 = g.neg(n1);
-    let a = g.mul(&[two, fg, cc]);
-    let b = g.mul(&[s12, n1]);
+    let x = g.add(&[f2, g2]);
+    let x = g.neg(x);
+    let nn = bind(g, x);
+    // `2 F G cc` as `c1h (2 F G d1 d2 c2) - q (2 F G d1 d2)` and `S12 N` as `n1 (n2 N)`: the
+    // factors known before `exp_m1` returns grouped first, so the chain from its result to the
+    // reciprocal is five operations, not nine (the same rounding class: one product reordered).
+    let x = g.mul(&[two, fg, dd]);
+    let pre = bind(g, x);
+    let x = g.mul(&[pre, c2]);
+    let pc2 = bind(g, x);
+    let x = g.mul(&[ch, pc2]);
+    let y = g.mul(&[q, pre]);
+    let a = g.sub(x, y);
+    let x = g.mul(&[n2, nn]);
+    let n2n = bind(g, x);
+    let b = g.mul(&[n1, n2n]);
     let den = g.add(&[a, b]);
     let rd = g.pow(den, -1);
     let rd = bind(g, rd);
     let x = g.sub(f, gg);
     let dfg = bind(g, x);
-    // The four scale factors `ej (F - G)^a (F G)^b / l^n / den`.
+    // The four scale factors `ej (F - G)^a (F G)^b / l^n`, known before the calls; the
+    // reciprocal is the last factor of every entry (one product after the division).
     let li = |g: &mut Graph, n: i32| g.pow(l, -n);
     let l3 = li(g, 3);
     let l2 = li(g, 2);
     let l1 = li(g, 1);
-    let x = g.mul(&[fg, dfg, ej, l3, rd]);
+    let x = g.mul(&[fg, dfg, ej, l3]);
     let sc3 = bind(g, x);
-    let x = g.mul(&[fg, ej, l2, rd]);
+    let x = g.mul(&[fg, ej, l2]);
     let sc2 = bind(g, x);
-    let x = g.mul(&[fg, dfg, ej, l2, rd]);
+    let x = g.mul(&[fg, dfg, ej, l2]);
     let sc2d = bind(g, x);
-    let x = g.mul(&[dfg, ej, l1, rd]);
+    let x = g.mul(&[dfg, ej, l1]);
     let sc1 = bind(g, x);
     // The six distinct entries.
     let m = |g: &mut Graph, a: Id, b: Id| g.mul(&[a, b]);
+    let entry = |g: &mut Graph, sc: Id, inner: Id| {
+        let x = g.mul(&[sc, inner]);
+        let x = bind(g, x);
+        g.mul(&[x, rd])
+    };
     let t_a = m(g, gs2, ch);
     let t_b = m(g, fs1, c2);
     let i00 = g.sub(t_a, t_b);
-    let k00 = m(g, sc3, i00);
+    let k00 = entry(g, sc3, i00);
     let fpg = g.add(&[f, gg]);
     let t_a = m(g, fpg, cc);
     let f1 = g.mul(&[p.tau2, f]);
     let g1 = g.mul(&[p.tau1, gg]);
-    let n2 = g.add(&[f1, g1]);
-    let t_b = m(g, s12, n2);
+    let x = g.add(&[f1, g1]);
+    let t12 = bind(g, x);
+    let t_b = m(g, s12, t12);
     let i01 = g.sub(t_b, t_a);
-    let k01 = m(g, sc2, i01);
+    let k01 = entry(g, sc2, i01);
     let t_a = m(g, gs2, q);
     let i02 = g.sub(fs1, t_a);
-    let k02 = m(g, sc3, i02);
+    let k02 = entry(g, sc3, i02);
     let t_a = m(g, q, c2);
     let i03 = g.sub(t_a, ch);
-    let k03 = m(g, sc2d, i03);
+    let i03 = bind(g, i03);
+    let i03 = m(g, i03, dd);
+    let k03 = entry(g, sc2d, i03);
     let t_a = m(g, gt1s1, c2);
     let t_b = m(g, ft2s2, ch);
     let i11 = g.sub(t_a, t_b);
-    let k11 = m(g, sc1, i11);
+    let k11 = entry(g, sc1, i11);
     let t_a = m(g, ft2s2, q);
     let i13 = g.sub(t_a, gt1s1);
-    let k13 = m(g, sc1, i13);
+    let k13 = entry(g, sc1, i13);
     let (mk01, mk03) = (g.neg(k01), g.neg(k03));
     vec![
         vec![k00, k01, k02, k03],
@@ -1376,7 +1427,7 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     ));
     header.push_str("the transfer stiffness of the theories with shear from the top half of the transfer matrix\n(symmetry and mirror symmetry, `stiffness_from_transfer_symmetric`; the shear-rigid theories keep\n`C - D B^-1 A`, whose rounding the stepped-rotor Rayleigh response needs); ");
     header.push_str("for the theories with shear the series by Horner's rule modulo the characteristic polynomial\n(`series::horner_coefficients_terms`, same polynomials) and an element-constant prologue\n(passes/prologue.rs: `prologue_<theory>(s)` computed once per element, read by the `*_prepared`\ngeneral-whirl kernels; identity for the shear-rigid theories); ");
-    header.push_str("the closed-form (hyperbolic, trigonometric) elements of the theories with shear as six\ndistinct entries over one reciprocal of the denominator, their shared factors (`F s1h`, `G s2`,\n`s1h s2`, the scale factors) bound once (`plan::hyperbolic_shared_factors`, `Func::Bind`, exact algebra);\n");
+    header.push_str("the closed-form (hyperbolic, trigonometric) elements of the theories with shear as six\ndistinct entries over one reciprocal of the denominator (the denominators of s1h, s2 folded into it),\ntheir shared factors (`F s1h`, `G s2`, `s1h s2`, the scale factors) bound once (`plan::hyperbolic_shared_factors`, `Func::Bind`, exact algebra);\n");
     header.push_str("common factors out of sums (passes/factor.rs, exact algebra);\n");
     header.push_str("common-subexpression elimination by hash-consing; one reciprocal per divided input (`inv_l`,\n");
     header.push_str(
