@@ -507,11 +507,13 @@ fn build_theory(
     });
     let k4_prep = ident(&format!("k4_{th}_prepared"));
     let pair_prep = ident(&format!("k4_{th}_pair_prepared"));
+    let pair_into = ident(&format!("k4_{th}_pair_prepared_into"));
     let inv_prep = ident(&format!("invariants_{th}_prepared"));
     let with_prep = ident(&format!("k4_{th}_transfer_with_prepared"));
     let series_fn = ident(&format!("transfer_series_{th}"));
     let doc_kp = format!(" Forward 4x4 matrix of the {th} theory at the invariants `p` of the element with prologue `e` (`prologue_{th}`): dispatches on [`regime`].");
     let doc_pp = format!(" The forward and backward 4x4 matrices `(Kf(lambda, omega), Kf(-lambda, omega))` of the {th} element with prologue `e` (`prologue_{th}`), whirl `lambda` and spin `omega` [rad/s]: where both are in the transfer regime, both series first and then both matrices in one straight-line block.");
+    let doc_into = format!(" `k4_{th}_pair_prepared` written into `kf`, `kb` (the same arithmetic, bit for bit): each branch stores its matrices in place, where a returned pair is built in a temporary and copied (~30 instructions an element, callgrind).");
     dispatch.push(quote! {
         #[doc = #doc_kp]
         #[inline(always)]
@@ -529,6 +531,21 @@ fn build_theory(
                 (#with_prep(e, &pf, &sf), #with_prep(e, &pb, &sb))
             } else {
                 (#k4_prep(e, &pf), #k4_prep(e, &pb))
+            }
+        }
+        #[doc = #doc_into]
+        #[inline(always)]
+        pub fn #pair_into(e: &ElementPrologue, lambda: f64, omega: f64, kf: &mut [[f64; 4]; 4], kb: &mut [[f64; 4]; 4]) {
+            let pf = #inv_prep(e, lambda, omega);
+            let pb = #inv_prep(e, -lambda, omega);
+            if regime(&pf) == Regime::Transfer && regime(&pb) == Regime::Transfer {
+                let sf = #series_fn(&pf);
+                let sb = #series_fn(&pb);
+                *kf = #with_prep(e, &pf, &sf);
+                *kb = #with_prep(e, &pb, &sb);
+            } else {
+                *kf = #k4_prep(e, &pf);
+                *kb = #k4_prep(e, &pb);
             }
         }
     });

@@ -119,43 +119,55 @@ impl ElementCache {
         // One theory for the whole rotor (the usual case): its kernel inlined into the loop,
         // no call and no copy of the returned pair; otherwise through the front door.
         match self.theory {
-            Some(BeamTheory::Timoshenko) => self.fill_plane(
-                |_, e, l, o| k4_timoshenko_pair_prepared(e, l, o),
+            Some(BeamTheory::Timoshenko) => self.fill_plane::<true>(
+                |_, e, l, o, kf, kb| k4_timoshenko_pair_prepared_into(e, l, o, kf, kb),
                 lambda,
                 omega,
             ),
-            Some(BeamTheory::Shear) => {
-                self.fill_plane(|_, e, l, o| k4_shear_pair_prepared(e, l, o), lambda, omega)
-            }
-            Some(BeamTheory::Rayleigh) => self.fill_plane(
-                |_, e, l, o| k4_rayleigh_pair_prepared(e, l, o),
+            Some(BeamTheory::Shear) => self.fill_plane::<true>(
+                |_, e, l, o, kf, kb| k4_shear_pair_prepared_into(e, l, o, kf, kb),
                 lambda,
                 omega,
             ),
-            Some(BeamTheory::EulerBernoulli) => self.fill_plane(
-                |_, e, l, o| k4_euler_bernoulli_pair_prepared(e, l, o),
+            Some(BeamTheory::Rayleigh) => self.fill_plane::<false>(
+                |_, e, l, o, kf, kb| k4_rayleigh_pair_prepared_into(e, l, o, kf, kb),
                 lambda,
                 omega,
             ),
-            None => self.fill_plane(kernels::k4_pair_prepared, lambda, omega),
+            Some(BeamTheory::EulerBernoulli) => self.fill_plane::<false>(
+                |_, e, l, o, kf, kb| k4_euler_bernoulli_pair_prepared_into(e, l, o, kf, kb),
+                lambda,
+                omega,
+            ),
+            None => self.fill_plane::<false>(
+                |t, e, l, o, kf, kb| (*kf, *kb) = kernels::k4_pair_prepared(t, e, l, o),
+                lambda,
+                omega,
+            ),
         }
     }
 
     /// The loop of [`Self::evaluate_plane`] with the pair kernel `pair(theory, prologue,
-    /// lambda, omega)`.
+    /// lambda, omega, kf, kb)` writing `Kf`, `Kb` in place. `SYMMETRIC`: the kernels are of the
+    /// symmetric layout (the theories with shear, [`symmetric_entries_finite`]), so their six
+    /// distinct entries are all the check has to see.
     #[inline(always)]
-    fn fill_plane(
+    fn fill_plane<const SYMMETRIC: bool>(
         &mut self,
-        pair: impl Fn(BeamTheory, &ElementPrologue, f64, f64) -> (ElementMatrix4, ElementMatrix4),
+        pair: impl Fn(BeamTheory, &ElementPrologue, f64, f64, &mut ElementMatrix4, &mut ElementMatrix4),
         lambda: f64,
         omega: f64,
     ) -> Result<(), AssemblyError> {
         let pairs = self.forward.iter_mut().zip(self.backward.iter_mut());
         let elements = self.distinct.iter().zip(&self.prologue);
         for ((kf, kb), (&(theory, _, first), e)) in pairs.zip(elements) {
-            let (f, b) = pair(theory, e, lambda, omega);
-            (*kf, *kb) = (f, b);
-            if !all_finite(&f, &b) {
+            pair(theory, e, lambda, omega, kf, kb);
+            let finite = if SYMMETRIC {
+                symmetric_entries_finite(kf, kb)
+            } else {
+                all_finite(kf, kb)
+            };
+            if !finite {
                 return Err(AssemblyError::NonFiniteElement {
                     element: first,
                     lambda,
@@ -193,6 +205,24 @@ fn all_finite(kf: &ElementMatrix4, kb: &ElementMatrix4) -> bool {
             lanes[j] += f[j] * 0.0 + b[j] * 0.0;
         }
     }
+    (lanes[0] + lanes[1] + lanes[2] + lanes[3]).is_finite()
+}
+
+/// [`all_finite`] for two matrices of the symmetric layout of the theories with shear,
+/// `[[k00, k01, k02, k03], [k01, k11, -k03, k13], [k02, -k03, k00, -k01], [k03, k13, -k01, k11]]`
+/// (reciprocity and mirror symmetry, written so by the generator: every other entry is a copy
+/// or a negation of one of these six, finite exactly when it is; tested by
+/// `shear_theory_kernels_have_the_symmetric_layout`): only row 0 and `[1][1]`, `[1][3]` are
+/// looked at.
+fn symmetric_entries_finite(kf: &ElementMatrix4, kb: &ElementMatrix4) -> bool {
+    let mut lanes = [0.0f64; 4];
+    for j in 0..4 {
+        lanes[j] = kf[0][j] * 0.0 + kb[0][j] * 0.0;
+    }
+    lanes[0] += kf[1][1] * 0.0;
+    lanes[1] += kf[1][3] * 0.0;
+    lanes[2] += kb[1][1] * 0.0;
+    lanes[3] += kb[1][3] * 0.0;
     (lanes[0] + lanes[1] + lanes[2] + lanes[3]).is_finite()
 }
 
@@ -237,6 +267,68 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn symmetric_check_sees_the_six_distinct_entries() {
+        let good = [
+            [1.0e300, -2.0, 0.0, -0.0],
+            [3.0; 4],
+            [-1.0e-300; 4],
+            [f64::MAX; 4],
+        ];
+        assert!(symmetric_entries_finite(&good, &good));
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            for (i, j) in [(0, 0), (0, 1), (0, 2), (0, 3), (1, 1), (1, 3)] {
+                let mut k = good;
+                k[i][j] = bad;
+                assert!(!symmetric_entries_finite(&k, &good), "forward [{i}][{j}]");
+                assert!(!symmetric_entries_finite(&good, &k), "backward [{i}][{j}]");
+            }
+        }
+    }
+
+    /// The layout `symmetric_entries_finite` relies on: the generated matrices of the theories
+    /// with shear, in all three regimes (transfer, hyperbolic, trigonometric) and both whirls,
+    /// are copies and negations of row 0 and `[1][1]`, `[1][3]`, bit for bit.
+    #[test]
+    fn shear_theory_kernels_have_the_symmetric_layout() {
+        let steel = Material::with_poisson(2.1e11, 7800.0, 0.3).unwrap();
+        let mut regimes = Vec::new();
+        for theory in [BeamTheory::Shear, BeamTheory::Timoshenko] {
+            for (l, d) in [(0.0127, 0.04), (0.3, 0.02), (1.5, 0.05)] {
+                let el = ShaftElement::new(l, d, 0.0, steel, None, theory).unwrap();
+                let e = kernels::prologue(theory, &el.section_constants());
+                for (lambda, omega) in [
+                    (700.0, 700.0),
+                    (3000.0, 1500.0),
+                    (1.0e6, 0.0),
+                    (-5.0e4, 2.0e4),
+                ] {
+                    let s = el.section_constants();
+                    for whirl in [lambda, -lambda] {
+                        let regime = kernels::invariants(theory, &s, whirl, omega).1;
+                        if !regimes.contains(&regime) {
+                            regimes.push(regime);
+                        }
+                    }
+                    let (f, b) = kernels::k4_pair_prepared(theory, &e, lambda, omega);
+                    for k in [f, b] {
+                        let [k00, k01, k02, k03] = k[0];
+                        let (k11, k13) = (k[1][1], k[1][3]);
+                        let want = [
+                            [k00, k01, k02, k03],
+                            [k01, k11, -k03, k13],
+                            [k02, -k03, k00, -k01],
+                            [k03, k13, -k01, k11],
+                        ];
+                        let bits = |m: [[f64; 4]; 4]| m.map(|r| r.map(f64::to_bits));
+                        assert_eq!(bits(k), bits(want), "{theory} l {l} at {lambda} {omega}");
+                    }
+                }
+            }
+        }
+        assert_eq!(regimes.len(), 3, "all three regimes seen: {regimes:?}");
     }
 
     /// A rotor of one theory takes the inlined kernel of that theory: the same matrices, bit
