@@ -195,19 +195,29 @@ struct Layout {
     at: Vec<usize>,
     /// Node count.
     n: usize,
-    /// Start in the border storage of the nodes between bearing nodes `j` and `j + 1` (width
-    /// `j + 1` a node).
-    border_at: [usize; MAX],
 }
+
+/// Row widths (lanes, padded) of the bordered elimination of a chain with `R` right-hand
+/// sides, by border width `K = 1..=3`: `2 R` lanes of right-hand sides (re, im each), the two
+/// columns of the next node and `K` kept translations; padded to whole vector registers.
+const WIDTHS_R2: [usize; MAX - 1] = [8, 8, 12];
+const WIDTHS_R1: [usize; MAX - 1] = [6, 6, 8];
 
 /// One chain's condensation.
 #[derive(Debug, Clone)]
 struct ChainCondensation {
+    /// The factors of the nodes outside the bearing nodes' span (before the first, after the
+    /// last), eliminated without a border.
     nodes: Vec<NodeFactor>,
-    /// For the nodes between bearing nodes, per kept translation `k` of the border the
-    /// solved column `z = S^-1 (block (node, Z_k))` (the back pass's; the row border is only
-    /// needed in the fused forward pass).
-    border: Vec<[f64; 2]>,
+    /// Per node between bearing nodes its two SOLVED rows `S^-1 [f | B | w]` (lanes as
+    /// [`Row`]: the forward pass's result, `X = S^-1 B` with `B` the block to the node
+    /// eliminated after it, and the solved column border `z = S^-1 w`): all the back pass
+    /// needs, segment by segment.
+    solved: Vec<f64>,
+    /// Start in `solved` of the nodes between bearing nodes `j - 1` and `j` (`j >= 1`).
+    seg_at: [usize; MAX],
+    /// Row widths by border width `K = 1..=3` (`WIDTHS_R2` or `WIDTHS_R1`).
+    widths: [usize; MAX - 1],
     bearings: [BearingFactor; MAX],
     /// Real part of the condensed system on the kept translations without the original
     /// translational diagonal entries of the bearing nodes (which are added complex).
@@ -223,15 +233,309 @@ struct Front<const R: usize> {
     v: [[f64; 2]; MAX],
     f: [[Complex64; 2]; R],
 }
+/// The elimination of a segment with `R` right-hand sides and `K` kept translations works on
+/// rows of `W` lanes: lanes `0..2 R` the right-hand sides (re, im each), lanes `2 R, 2 R + 1`
+/// (the node lanes) the columns of the front node, then `K` lanes of kept translations, then
+/// padding. A node's two rows live in its slot of the solved storage: first its front (its
+/// Schur complement in the node lanes, its column border and reduced right-hand sides), then,
+/// eliminated in place, its solved rows `S^-1 [f | B | w]`. Kept translation `k`'s row holds
+/// its row border in the node lanes, its part of `corr` in the kept lanes and its condensed
+/// right-hand sides. One elimination step is then the same few operations on every lane of
+/// rows in memory, which the compiler turns into whole-register vector code.
+type Row<const W: usize> = [f64; W];
+
+/// Fills the padding lanes of `row` with copies of its last lane in use: any finite value
+/// would do (lanes never mix), and a copy rather than a zero keeps LLVM from the register
+/// form of `vmovq` (0x66 0x0F 0xD6), which valgrind 3.19 (the instruction counts) cannot
+/// decode.
+#[inline(always)]
+fn pad<const K: usize, const R: usize, const W: usize>(row: &mut Row<W>) {
+    let used = 2 * R + 2 + K;
+    for c in used..W {
+        row[c] = row[used - 1];
+    }
+}
+
+/// Writes the front `fr` into the slot `slot` (two rows).
+#[inline(always)]
+fn write_front<const K: usize, const R: usize, const W: usize>(fr: &Front<R>, slot: &mut [Row<W>]) {
+    let nl = 2 * R;
+    for (d, row) in slot.iter_mut().take(2).enumerate() {
+        for r in 0..R {
+            row[2 * r] = fr.f[r][d].re;
+            row[2 * r + 1] = fr.f[r][d].im;
+        }
+        row[nl] = fr.s[d][0];
+        row[nl + 1] = fr.s[d][1];
+        for k in 0..K {
+            row[nl + 2 + k] = fr.w[d][k];
+        }
+        pad::<K, R, W>(row);
+    }
+}
+
+/// Reads the front `fr` from the slot `slot` (the inverse of [`write_front`]).
+#[inline(always)]
+fn read_front<const K: usize, const R: usize, const W: usize>(slot: &[Row<W>], fr: &mut Front<R>) {
+    let nl = 2 * R;
+    for (d, row) in slot.iter().take(2).enumerate() {
+        for r in 0..R {
+            fr.f[r][d] = Complex64::new(row[2 * r], row[2 * r + 1]);
+        }
+        fr.s[d] = [row[nl], row[nl + 1]];
+        for k in 0..K {
+            fr.w[d][k] = row[nl + 2 + k];
+        }
+    }
+}
+
+/// Writes the kept translations' rows from the front's row border, `corr` and `red` (kept in
+/// memory, not in registers: so the compiler vectorises their updates as the front's).
+#[inline(always)]
+fn write_kept<const K: usize, const R: usize, const W: usize>(
+    fr: &Front<R>,
+    corr: &[[f64; MAX]; MAX],
+    red: &[[Complex64; MAX]; R],
+    kept: &mut [Row<W>],
+) {
+    let nl = 2 * R;
+    for (k, row) in kept.iter_mut().take(K).enumerate() {
+        for r in 0..R {
+            row[2 * r] = red[r][k].re;
+            row[2 * r + 1] = red[r][k].im;
+        }
+        row[nl] = fr.v[k][0];
+        row[nl + 1] = fr.v[k][1];
+        for c in 0..K {
+            row[nl + 2 + c] = corr[k][c];
+        }
+        pad::<K, R, W>(row);
+    }
+}
+
+/// The inverse of [`write_kept`].
+#[inline(always)]
+fn read_kept<const K: usize, const R: usize, const W: usize>(
+    kept: &[Row<W>],
+    fr: &mut Front<R>,
+    corr: &mut [[f64; MAX]; MAX],
+    red: &mut [[Complex64; MAX]; R],
+) {
+    let nl = 2 * R;
+    for (k, row) in kept.iter().take(K).enumerate() {
+        for r in 0..R {
+            red[r][k] = Complex64::new(row[2 * r], row[2 * r + 1]);
+        }
+        fr.v[k] = [row[nl], row[nl + 1]];
+        for c in 0..K {
+            corr[k][c] = row[nl + 2 + c];
+        }
+    }
+}
+
+/// Writes into `slot` the rows of node `i` before its elimination starts: its right-hand
+/// sides `src` and its diagonal block `diag` (real part; or a front block) in the node lanes.
+#[inline(always)]
+fn write_node<const R: usize, const W: usize>(
+    slot: &mut [Row<W>],
+    src: &[&[[Complex64; 2]]; R],
+    i: usize,
+    diag: &RealBlock2,
+) {
+    let nl = 2 * R;
+    let v: [&[Complex64; 2]; R] = std::array::from_fn(|r| &src[r][i]);
+    for (d, row) in slot.iter_mut().take(2).enumerate() {
+        for r in 0..R {
+            let v = v[r][d];
+            row[2 * r] = v.re;
+            row[2 * r + 1] = v.im;
+        }
+        row[nl] = diag[d][0];
+        row[nl + 1] = diag[d][1];
+        for c in nl + 2..W {
+            row[c] = 0.0;
+        }
+    }
+}
+
+/// Eliminates the front node in `rows[0..2]` (partial pivoting on its 2x2 Schur complement)
+/// with `to_next` its block to the next node and `from_next` the next node's block to it:
+/// leaves its solved rows `S^-1 [f | to_next | w]` there, and updates the next node's rows
+/// `rows[2..4]` into its front and the kept rows. `ok` is cleared if a pivot is not usable
+/// (checked once a segment: a bad pivot only spoils the lanes, it does not trap).
+#[inline(always)]
+fn eliminate_node<const K: usize, const R: usize, const W: usize>(
+    rows: &mut [Row<W>; 4],
+    to_next: &RealBlock2,
+    from_next: &RealBlock2,
+    kept: &mut [Row<W>],
+    ok: &mut bool,
+) {
+    let nl = 2 * R;
+    let swap = rows[1][nl].abs() > rows[0][nl].abs();
+    let (i0, i1) = (swap as usize, !swap as usize);
+    let (p00, p01, p10, p11) = (
+        rows[i0][nl],
+        rows[i0][nl + 1],
+        rows[i1][nl],
+        rows[i1][nl + 1],
+    );
+    let inv0 = 1.0 / p00;
+    let l = p10 * inv0;
+    let u11 = p11 - l * p01;
+    let inv1 = 1.0 / u11;
+    *ok &= usable_pivot(p00) & usable_pivot(u11);
+    for d in 0..2 {
+        rows[d][nl] = to_next[d][0];
+        rows[d][nl + 1] = to_next[d][1];
+    }
+    let (r0, r1) = (&rows[i0], &rows[i1]);
+    let mut y1 = [0.0; W];
+    for c in 0..W {
+        y1[c] = (r1[c] - l * r0[c]) * inv1;
+    }
+    let mut y0 = [0.0; W];
+    for c in 0..W {
+        y0[c] = (r0[c] - p01 * y1[c]) * inv0;
+    }
+    rows[0] = y0;
+    rows[1] = y1;
+    for d in 0..2 {
+        let (b0, b1) = (from_next[d][0], from_next[d][1]);
+        let row = &mut rows[2 + d];
+        for c in 0..W {
+            row[c] -= b0 * y0[c] + b1 * y1[c];
+        }
+    }
+    for row in kept.iter_mut().take(K) {
+        let (v0, v1) = (row[nl], row[nl + 1]);
+        row[nl] = 0.0;
+        row[nl + 1] = 0.0;
+        for c in 0..W {
+            row[c] -= v0 * y0[c] + v1 * y1[c];
+        }
+    }
+}
 
 /// Eliminates the nodes `start..end` along the shaft with a border of `K` kept translations
 /// (`K = 0` before the first bearing node), fused with the forward pass of the right-hand
+/// sides `src` and their condensation into `red`, in the slots of `solved` (one a node and one
+/// for the front it ends with). Leaves `fr` the front of node `end`, whose block `front_end`
+/// (the diagonal block with the kept translation's own entry zeroed and the other end's
+/// correction applied) is taken instead of the diagonal.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn eliminate_up<const K: usize, const R: usize, const W: usize>(
+    a: &WhirlChain,
+    start: usize,
+    end: usize,
+    front_end: RealBlock2,
+    solved: &mut [f64],
+    corr: &mut [[f64; MAX]; MAX],
+    fr: &mut Front<R>,
+    src: &[&[Complex64]; R],
+    red: &mut [[Complex64; MAX]; R],
+) -> Result<(), SplitPivotError> {
+    debug_assert!(2 * R + 2 + K <= W);
+    let len = end - start;
+    let (slots, kept) = solved.as_chunks_mut::<W>().0[..2 * len + 2 + K].split_at_mut(2 * len + 2);
+    write_front::<K, R, W>(fr, slots);
+    write_kept::<K, R, W>(fr, corr, red, kept);
+    let src: [&[[Complex64; 2]]; R] = std::array::from_fn(|r| src[r].as_chunks::<2>().0);
+    let blocks = a.upper[start..end].iter().zip(&a.lower[start..end]);
+    let mut ok = true;
+    for (e, (up, lo)) in blocks.enumerate() {
+        let i = start + e;
+        let next = if i + 1 < end { re(a, i + 1) } else { front_end };
+        let Ok(rows) = <&mut [Row<W>; 4]>::try_from(&mut slots[2 * e..2 * e + 4]) else {
+            return Err(SplitPivotError);
+        };
+        write_node::<R, W>(&mut rows[2..], &src, i + 1, &next);
+        eliminate_node::<K, R, W>(rows, up, lo, kept, &mut ok);
+    }
+    if !ok {
+        return Err(SplitPivotError);
+    }
+    read_front::<K, R, W>(&slots[2 * len..], fr);
+    read_kept::<K, R, W>(kept, fr, corr, red);
+    Ok(())
+}
+
+/// The solution's lanes (`R` right-hand sides, re and im) at node `i` of `x`.
+#[inline(always)]
+fn lanes<const R: usize>(x: &[&mut [Complex64]; R], i: usize) -> [[f64; 4]; 2] {
+    let mut q = [[0.0; 4]; 2];
+    for d in 0..2 {
+        for r in 0..R {
+            let v = x[r][2 * i + d];
+            q[d][2 * r] = v.re;
+            q[d][2 * r + 1] = v.im;
+        }
+    }
+    q
+}
+
+/// Writes the solution's lanes `y` at node `i` of `x`.
+#[inline(always)]
+fn put_lanes<const R: usize>(x: &mut [&mut [Complex64]; R], i: usize, y: &[[f64; 4]; 2]) {
+    for r in 0..R {
+        let c = &mut x[r][2 * i..2 * i + 2];
+        c[0] = Complex64::new(y[0][2 * r], y[0][2 * r + 1]);
+        c[1] = Complex64::new(y[1][2 * r], y[1][2 * r + 1]);
+    }
+}
+
+/// The back substitution of one node from its solved rows (`RS` right-hand sides stored
+/// there; those from `RS` to `RB` have a zero forward pass), `q` the solution at the node
+/// eliminated after it and `xk` the `K` kept translations' (lanes as [`lanes`]).
+#[inline(always)]
+fn back_node<const K: usize, const RS: usize, const RB: usize, const W: usize>(
+    solved: &[[f64; W]],
+    q: &[[f64; 4]; 2],
+    xk: &[[f64; 4]; MAX],
+) -> [[f64; 4]; 2] {
+    let nl = 2 * RS;
+    let mut y = [[0.0; 4]; 2];
+    for d in 0..2 {
+        let s = &solved[d];
+        for c in 0..2 * RB {
+            let p = if c < 2 * RS { s[c] } else { 0.0 };
+            let mut v = p - (s[nl] * q[0][c] + s[nl + 1] * q[1][c]);
+            for k in 0..K {
+                v -= s[nl + 2 + k] * xk[k][c];
+            }
+            y[d][c] = v;
+        }
+    }
+    y
+}
+
+/// The back pass over the nodes `start..end` (descending; `RB` right-hand sides, the first
+/// `RS` stored) with a border of `K` kept translations `xk`: the solution at `end` is in `x`.
+#[inline(always)]
+fn back_up<const K: usize, const RS: usize, const RB: usize, const W: usize>(
+    solved: &[f64],
+    start: usize,
+    end: usize,
+    x: &mut [&mut [Complex64]; RB],
+    xk: &[[f64; 4]; MAX],
+) {
+    let mut q = lanes(x, end);
+    let solved = &solved.as_chunks::<W>().0[..2 * (end - start)];
+    for (i, s) in (start..end).zip(solved.chunks_exact(2)).rev() {
+        q = back_node::<K, RS, RB, W>(s, &q, xk);
+        put_lanes(x, i, &q);
+    }
+}
+
+/// Eliminates the nodes `start..end` along the shaft with a border of `K` kept translations
+/// (`K = 0`, before the first bearing node: the bordered segments use [`eliminate_up`]), fused with the forward pass of the right-hand
 /// sides `src` (into `dst`) and their condensation into `red`. Leaves `fr` the front of node
 /// `end`, whose block `front_end` (the diagonal block with the kept translation's own entry
 /// zeroed and the other end's correction applied) is taken instead of the diagonal.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn eliminate_up<const K: usize, const R: usize>(
+fn eliminate_free<const K: usize, const R: usize>(
     a: &WhirlChain,
     start: usize,
     end: usize,
@@ -260,19 +564,19 @@ fn eliminate_up<const K: usize, const R: usize>(
         let bd = &mut border[e * K..e * K + K];
         let i = start + e;
         nf.x = if pivot_swaps(&fr.s) {
-            up_step::<K, R, true>(up, lo, next, i, bd, corr, fr, src, dst, red)
+            free_step::<K, R, true>(up, lo, next, i, bd, corr, fr, src, dst, red)
         } else {
-            up_step::<K, R, false>(up, lo, next, i, bd, corr, fr, src, dst, red)
+            free_step::<K, R, false>(up, lo, next, i, bd, corr, fr, src, dst, red)
         }?;
     }
     Ok(())
 }
 
-/// One node `i` of [`eliminate_up`] (`next`: the block the next front starts from, `bd`: the
+/// One node `i` of [`eliminate_free`] (`next`: the block the next front starts from, `bd`: the
 /// node's border storage); returns `X`.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn up_step<const K: usize, const R: usize, const SWAP: bool>(
+fn free_step<const K: usize, const R: usize, const SWAP: bool>(
     up: &RealBlock2,
     lo: &RealBlock2,
     next: RealBlock2,
@@ -321,9 +625,10 @@ fn up_step<const K: usize, const R: usize, const SWAP: bool>(
 }
 
 /// The back pass over the nodes `start..end` (descending) with a border of `K` kept
-/// translations `xk`: `x` holds the forward pass's result there and the solution at `end`.
+/// translations `xk`: `x` holds the forward pass's result there for the first `RS` right-hand
+/// sides (the others' is zero), and the solution at `end`.
 #[inline(always)]
-fn back_up<const K: usize, const R: usize>(
+fn back_free<const K: usize, const RS: usize, const R: usize>(
     nodes: &[NodeFactor],
     border: &[[f64; 2]],
     start: usize,
@@ -337,6 +642,10 @@ fn back_up<const K: usize, const R: usize>(
         let bd = &border[e * K..e * K + K];
         for r in 0..R {
             let c = &mut x[r][2 * i..2 * i + 2];
+            if r >= RS {
+                c[0] = ZERO;
+                c[1] = ZERO;
+            }
             let t = apply(&nf.x, q[r]);
             let mut y = [c[0] - t[0], c[1] - t[1]];
             for k in 0..K {
@@ -374,21 +683,31 @@ fn down_step<const R: usize, const SWAP: bool>(
 }
 
 impl ChainCondensation {
-    fn new(layout: &Layout) -> Self {
-        let m = layout.at.len();
-        let last = layout.border_at[m - 1];
+    fn new(layout: &Layout, widths: [usize; MAX - 1]) -> Self {
+        let at = &layout.at;
+        let mut seg_at = [0; MAX];
+        // A slot (two rows) a node, one for the front a segment ends with, and the rows of
+        // the segment's `j` kept translations.
+        let mut len = 0;
+        for j in 1..at.len() {
+            seg_at[j] = len;
+            len += widths[j - 1] * (2 * (at[j] - at[j - 1]) + j);
+        }
         ChainCondensation {
             nodes: vec![NodeFactor::default(); layout.n],
-            border: vec![[0.0; 2]; last],
+            solved: vec![0.0; len],
+            seg_at,
+            widths,
             bearings: [BearingFactor::default(); MAX],
             corr: [[0.0; MAX]; MAX],
         }
     }
 
     /// Eliminates every DOF of `a` but the kept translations, fused with the forward pass of
-    /// the right-hand sides `src` (into `dst`, overwritten at every node but the kept
-    /// translations) and their condensed right-hand sides `red[r][j]`.
-    fn factor_forward<const R: usize>(
+    /// the right-hand sides `src` (the results at the kept translations' slopes into `dst`,
+    /// the others kept for the back pass) and their condensed right-hand sides `red[r][j]`.
+    /// `W1..W3`: the row widths of `self.widths`.
+    fn factor_forward<const R: usize, const W1: usize, const W2: usize, const W3: usize>(
         &mut self,
         a: &WhirlChain,
         layout: &Layout,
@@ -396,9 +715,11 @@ impl ChainCondensation {
         dst: &mut [&mut [Complex64]; R],
         red: &mut [[Complex64; MAX]; R],
     ) -> Result<(), SplitPivotError> {
+        debug_assert_eq!(self.widths, [W1, W2, W3]);
         let (at, n) = (&layout.at[..], layout.n);
         let m = at.len();
         let (first, last) = (at[0], at[m - 1]);
+        let seg_at = self.seg_at;
         // After the last bearing node, from the shaft's end: its correction of the last
         // bearing node's block and right-hand sides.
         let mut right = [[0.0; 2]; 2];
@@ -450,7 +771,7 @@ impl ChainCondensation {
             f: std::array::from_fn(|r| pair(src[r], 0)),
         };
         self.corr = [[0.0; MAX]; MAX];
-        eliminate_up::<0, R>(
+        eliminate_free::<0, R>(
             a,
             0,
             first,
@@ -537,17 +858,17 @@ impl ChainCondensation {
             }
             if node + 1 < next {
                 let (start, front_end) = (node + 1, front_of(next));
-                let border = &mut self.border[layout.border_at[j]..];
-                let (nodes, corr) = (&mut self.nodes, &mut self.corr);
+                let solved = &mut self.solved[seg_at[j + 1]..];
+                let corr = &mut self.corr;
                 match j {
-                    0 => eliminate_up::<1, R>(
-                        a, start, next, front_end, nodes, border, corr, &mut fr, src, dst, red,
+                    0 => eliminate_up::<1, R, W1>(
+                        a, start, next, front_end, solved, corr, &mut fr, &src, red,
                     ),
-                    1 => eliminate_up::<2, R>(
-                        a, start, next, front_end, nodes, border, corr, &mut fr, src, dst, red,
+                    1 => eliminate_up::<2, R, W2>(
+                        a, start, next, front_end, solved, corr, &mut fr, &src, red,
                     ),
-                    _ => eliminate_up::<3, R>(
-                        a, start, next, front_end, nodes, border, corr, &mut fr, src, dst, red,
+                    _ => eliminate_up::<3, R, W3>(
+                        a, start, next, front_end, solved, corr, &mut fr, &src, red,
                     ),
                 }?;
             }
@@ -555,37 +876,54 @@ impl ChainCondensation {
         Ok(())
     }
 
-    /// The back pass in place (`x` holds the forward pass's result) with the kept
-    /// translations `xk[r]`, which are also written into `x`.
-    fn back<const R: usize>(
+    /// The back pass with the kept translations `xk[r]` for `RB` right-hand sides: the first
+    /// `RS` those of [`Self::factor_forward`] (its results at the bearing nodes' slopes in
+    /// `x`), the others of a zero forward pass (zero right-hand side on this chain). Writes
+    /// the whole solution into `x`.
+    fn back<const RS: usize, const RB: usize, const W1: usize, const W2: usize, const W3: usize>(
         &self,
         layout: &Layout,
-        x: &mut [&mut [Complex64]; R],
-        xk: &[[Complex64; MAX]; R],
+        x: &mut [&mut [Complex64]; RB],
+        xk: &[[Complex64; MAX]; RB],
     ) {
+        debug_assert_eq!(self.widths, [W1, W2, W3]);
         let (at, n) = (&layout.at[..], layout.n);
         let m = at.len();
         let (first, last) = (at[0], at[m - 1]);
-        for r in 0..R {
+        let forward_psi = |x: &[&mut [Complex64]; RB], r: usize, node: usize| {
+            if r < RS {
+                x[r][2 * node + 1]
+            } else {
+                ZERO
+            }
+        };
+        let mut kept = [[0.0; 4]; MAX];
+        for k in 0..m {
+            for r in 0..RB {
+                kept[k][2 * r] = xk[r][k].re;
+                kept[k][2 * r + 1] = xk[r][k].im;
+            }
+        }
+        for r in 0..RB {
             let psi = self.bearings[m - 1].z[..m]
                 .iter()
                 .zip(&xk[r][..m])
-                .fold(x[r][2 * last + 1], |acc, (z, k)| acc - k * z);
+                .fold(forward_psi(x, r, last), |acc, (z, k)| acc - k * z);
             put(x[r], last, [xk[r][m - 1], psi]);
         }
         for j in (0..m - 1).rev() {
             let (node, next) = (at[j], at[j + 1]);
-            let border = &self.border[layout.border_at[j]..];
-            let (start, nodes) = (node + 1, &self.nodes);
+            let solved = &self.solved[self.seg_at[j + 1]..];
+            let start = node + 1;
             match j {
-                0 => back_up::<1, R>(nodes, border, start, next, x, xk),
-                1 => back_up::<2, R>(nodes, border, start, next, x, xk),
-                _ => back_up::<3, R>(nodes, border, start, next, x, xk),
+                0 => back_up::<1, RS, RB, W1>(solved, start, next, x, &kept),
+                1 => back_up::<2, RS, RB, W2>(solved, start, next, x, &kept),
+                _ => back_up::<3, RS, RB, W3>(solved, start, next, x, &kept),
             }
             let b = &self.bearings[j];
-            for r in 0..R {
+            for r in 0..RB {
                 let q = pair(x[r], node + 1);
-                let mut psi = x[r][2 * node + 1] - q[0] * b.x[0] - q[1] * b.x[1];
+                let mut psi = forward_psi(x, r, node) - q[0] * b.x[0] - q[1] * b.x[1];
                 for k in 0..=j {
                     psi -= xk[r][k] * b.z[k];
                 }
@@ -593,17 +931,18 @@ impl ChainCondensation {
             }
         }
         if last + 1 < n {
-            let mut q: [[Complex64; 2]; R] = std::array::from_fn(|r| pair(x[r], last));
+            let mut q: [[Complex64; 2]; RB] = std::array::from_fn(|r| pair(x[r], last));
             for (e, nf) in self.nodes[last + 1..n].iter().enumerate() {
                 let i = last + 1 + e;
-                for r in 0..R {
-                    let y = minus(pair(x[r], i), apply(&nf.x, q[r]));
+                for r in 0..RB {
+                    let p = if r < RS { pair(x[r], i) } else { [ZERO; 2] };
+                    let y = minus(p, apply(&nf.x, q[r]));
                     put(x[r], i, y);
                     q[r] = y;
                 }
             }
         }
-        back_up::<0, R>(&self.nodes, &[], 0, first, x, xk);
+        back_free::<0, RS, RB>(&self.nodes, &[], 0, first, x, xk);
     }
 }
 
@@ -636,19 +975,11 @@ impl SegmentLu {
             .iter()
             .map(|c| at.binary_search(&c.node).ok())
             .collect::<Option<Vec<usize>>>()?;
-        let mut border_at = [0; MAX];
-        for j in 1..at.len() {
-            border_at[j] = border_at[j - 1] + j * (at[j] - at[j - 1] - 1);
-        }
-        let layout = Layout {
-            at,
-            n: k.nodes(),
-            border_at,
-        };
+        let layout = Layout { at, n: k.nodes() };
         Some(SegmentLu {
             coupling_at,
-            forward: ChainCondensation::new(&layout),
-            backward: ChainCondensation::new(&layout),
+            forward: ChainCondensation::new(&layout, WIDTHS_R2),
+            backward: ChainCondensation::new(&layout, WIDTHS_R1),
             layout,
             red: [[ZERO; DIM]; DIM],
             perm: [0; DIM],
@@ -670,11 +1001,21 @@ impl SegmentLu {
         let m = layout.at.len();
         let mut red_f = [[ZERO; MAX]; 2];
         let mut red_b = [[ZERO; MAX]; 1];
-        self.forward
-            .factor_forward(&k.forward, layout, [load, pf], &mut [qf, zf], &mut red_f)?;
+        self.forward.factor_forward::<2, 8, 8, 12>(
+            &k.forward,
+            layout,
+            [load, pf],
+            &mut [qf, zf],
+            &mut red_f,
+        )?;
         // The backward chain's load is zero, and so is its forward pass.
-        self.backward
-            .factor_forward(&k.backward, layout, [pb], &mut [zb], &mut red_b)?;
+        self.backward.factor_forward::<1, 6, 6, 8>(
+            &k.backward,
+            layout,
+            [pb],
+            &mut [zb],
+            &mut red_b,
+        )?;
         let at = &layout.at;
         let a = &mut self.red;
         for (h, (chain, cond)) in [(&k.forward, &self.forward), (&k.backward, &self.backward)]
@@ -713,9 +1054,11 @@ impl SegmentLu {
             kb[1][j] = xz[2 * j + 1];
         }
         let (qf, qb, zf, zb) = out.parts_mut();
-        self.forward.back(layout, &mut [qf, zf], &kf);
-        qb.fill(ZERO);
-        self.backward.back(layout, &mut [qb, zb], &kb);
+        self.forward
+            .back::<2, 2, 8, 8, 12>(layout, &mut [qf, zf], &kf);
+        // The backward chain's forward pass holds the probe alone (its load is zero).
+        self.backward
+            .back::<1, 2, 6, 6, 8>(layout, &mut [zb, qb], &[kb[1], kb[0]]);
         Ok(())
     }
 }
