@@ -240,7 +240,8 @@ struct Front<const R: usize> {
 /// Schur complement in the node lanes, its column border and reduced right-hand sides), then,
 /// eliminated in place, its solved rows `S^-1 [f | B | w]`. Kept translation `k`'s row holds
 /// its row border in the node lanes, its part of `corr` in the kept lanes and its condensed
-/// right-hand sides. One elimination step is then the same few operations on every lane of
+/// right-hand sides, followed by a row of the rounding errors of those sums (see
+/// [`eliminate_node`]). One elimination step is then the same few operations on every lane of
 /// rows in memory, which the compiler turns into whole-register vector code.
 type Row<const W: usize> = [f64; W];
 
@@ -289,8 +290,9 @@ fn read_front<const K: usize, const R: usize, const W: usize>(slot: &[Row<W>], f
     }
 }
 
-/// Writes the kept translations' rows from the front's row border, `corr` and `red` (kept in
-/// memory, not in registers: so the compiler vectorises their updates as the front's).
+/// Writes the kept translations' rows from the front's row border, `corr` and `red`, each
+/// followed by its (zero) row of rounding errors (kept in memory, not in registers: so the
+/// compiler vectorises their updates as the front's).
 #[inline(always)]
 fn write_kept<const K: usize, const R: usize, const W: usize>(
     fr: &Front<R>,
@@ -299,7 +301,9 @@ fn write_kept<const K: usize, const R: usize, const W: usize>(
     kept: &mut [Row<W>],
 ) {
     let nl = 2 * R;
-    for (k, row) in kept.iter_mut().take(K).enumerate() {
+    for (k, pair) in kept.chunks_exact_mut(2).take(K).enumerate() {
+        let [row, comp] = pair else { continue };
+        *comp = [0.0; W];
         for r in 0..R {
             row[2 * r] = red[r][k].re;
             row[2 * r + 1] = red[r][k].im;
@@ -313,7 +317,7 @@ fn write_kept<const K: usize, const R: usize, const W: usize>(
     }
 }
 
-/// The inverse of [`write_kept`].
+/// The inverse of [`write_kept`], the rounding errors added.
 #[inline(always)]
 fn read_kept<const K: usize, const R: usize, const W: usize>(
     kept: &[Row<W>],
@@ -322,13 +326,14 @@ fn read_kept<const K: usize, const R: usize, const W: usize>(
     red: &mut [[Complex64; MAX]; R],
 ) {
     let nl = 2 * R;
-    for (k, row) in kept.iter().take(K).enumerate() {
+    for (k, pair) in kept.chunks_exact(2).take(K).enumerate() {
+        let [row, comp] = pair else { continue };
         for r in 0..R {
-            red[r][k] = Complex64::new(row[2 * r], row[2 * r + 1]);
+            red[r][k] = Complex64::new(row[2 * r] + comp[2 * r], row[2 * r + 1] + comp[2 * r + 1]);
         }
         fr.v[k] = [row[nl], row[nl + 1]];
         for c in 0..K {
-            corr[k][c] = row[nl + 2 + c];
+            corr[k][c] = row[nl + 2 + c] + comp[nl + 2 + c];
         }
     }
 }
@@ -407,12 +412,27 @@ fn eliminate_node<const K: usize, const R: usize, const W: usize>(
             row[c] -= b0 * y0[c] + b1 * y1[c];
         }
     }
-    for row in kept.iter_mut().take(K) {
+    // The kept rows' condensed entries are sums over every node of the segment whose partial
+    // sums are far larger than the result (a long shaft's stiffness at a bearing is ~n^3
+    // smaller than an element's): summed plainly, their rounding errors pile up on these few
+    // entries and the backward error grows with the segment (median 0.17 / 0.37 / 0.87 eps at
+    // 100 / 1000 / 10000 elements, 12 % of the points over the 2 eps acceptance at 10000). So
+    // each sum carries its rounding error (Knuth's two-sum, exact in round-to-nearest) in the
+    // row after it, added at the segment's end: flat at 0.15 / 0.21 / 0.24 eps. The products
+    // need no such care (their errors are relative to the terms, not to the partial sums).
+    for pair in kept.chunks_exact_mut(2).take(K) {
+        let [row, comp] = pair else { continue };
         let (v0, v1) = (row[nl], row[nl + 1]);
         row[nl] = 0.0;
         row[nl + 1] = 0.0;
+        comp[nl] = 0.0;
+        comp[nl + 1] = 0.0;
         for c in 0..W {
-            row[c] -= v0 * y0[c] + v1 * y1[c];
+            let t = v0 * y0[c] + v1 * y1[c];
+            let sum = row[c] - t;
+            let back = sum - row[c];
+            comp[c] += (row[c] - (sum - back)) - (t + back);
+            row[c] = sum;
         }
     }
 }
@@ -438,7 +458,8 @@ fn eliminate_up<const K: usize, const R: usize, const W: usize>(
 ) -> Result<(), SplitPivotError> {
     debug_assert!(2 * R + 2 + K <= W);
     let len = end - start;
-    let (slots, kept) = solved.as_chunks_mut::<W>().0[..2 * len + 2 + K].split_at_mut(2 * len + 2);
+    let (slots, kept) =
+        solved.as_chunks_mut::<W>().0[..2 * len + 2 + 2 * K].split_at_mut(2 * len + 2);
     write_front::<K, R, W>(fr, slots);
     write_kept::<K, R, W>(fr, corr, red, kept);
     let src: [&[[Complex64; 2]]; R] = std::array::from_fn(|r| src[r].as_chunks::<2>().0);
@@ -686,12 +707,12 @@ impl ChainCondensation {
     fn new(layout: &Layout, widths: [usize; MAX - 1]) -> Self {
         let at = &layout.at;
         let mut seg_at = [0; MAX];
-        // A slot (two rows) a node, one for the front a segment ends with, and the rows of
-        // the segment's `j` kept translations.
+        // A slot (two rows) a node, one for the front a segment ends with, and two rows (sums,
+        // their rounding errors) for each of the segment's `j` kept translations.
         let mut len = 0;
         for j in 1..at.len() {
             seg_at[j] = len;
-            len += widths[j - 1] * (2 * (at[j] - at[j - 1]) + j);
+            len += widths[j - 1] * (2 * (at[j] - at[j - 1]) + 2 * j);
         }
         ChainCondensation {
             nodes: vec![NodeFactor::default(); layout.n],
@@ -1224,8 +1245,10 @@ mod tests {
     /// after the bearing slopes were condensed in real arithmetic (Kikuchi 43 / 49, uniform 67 /
     /// 50, 31 / 29, 3 / 4, 11 / 12, with the w11 kernels), at least 2 more. The points handed over
     /// sit within rounding of the 2 eps acceptance, so a kernel's rounding order moves a few of
-    /// them (46 -> 49 for Kikuchi); a rise beyond the margin is a regression of the method. The
-    /// split path as a whole accepts every point.
+    /// them (46 -> 49 for Kikuchi); a rise beyond the margin is a regression of the method. With
+    /// the border's sums compensated (w13) the counts are Kikuchi 51, uniform 62 / 29 / 5 / 2
+    /// (the 1000-element shaft's hand-overs were mostly that accumulation). The split path as a
+    /// whole accepts every point.
     #[test]
     fn condensation_hands_over_few_points() {
         let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../rotors/");
@@ -1264,6 +1287,24 @@ mod tests {
             assert_eq!(s.split_misses(), 0, "{name}");
         }
     }
+    /// The condensation's backward error does not grow with the length of the span between
+    /// bearings: on a 10000-element uniform shaft it hands over few of 300 points from 10 to
+    /// 3010 rad/s (bounded by 1.25x the count measured, at least 2 more). Before the border's
+    /// sums were compensated, 73 of 600 such points (12 %) went over the 2 eps acceptance.
+    #[test]
+    fn condensation_accepts_long_spans() {
+        let r = uniform_shaft(10000);
+        let mut s = Sweeper::new(&r).unwrap();
+        let pts = 300;
+        for i in 0..pts {
+            s.solve(10.0 + 3000.0 * i as f64 / pts as f64).unwrap();
+        }
+        let handed = s.condensed_misses();
+        println!("uniform 10000: {handed} of {pts} handed over");
+        assert!(handed <= BOUND_U10000, "{handed} > {BOUND_U10000}");
+        assert_eq!(s.split_misses(), 0);
+    }
+    const BOUND_U10000: usize = 3;
     const BOUND_KIKUCHI: usize = 62;
     const BOUND_U2: usize = 84;
     const BOUND_U10: usize = 42;
