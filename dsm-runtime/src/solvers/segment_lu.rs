@@ -27,6 +27,13 @@
 //! without the bearings' support, so near a resonance of a leading part of the shaft (the
 //! bearing translations held) its pivots come near singularity: the weak point that check
 //! guards.
+//!
+//! The span between the first and the last bearing node is eliminated as rows of lanes in
+//! memory (right-hand sides, the next node's columns, the kept translations), which the
+//! compiler turns into vector code; the shaft ends outside it, short in practice, keep scalar
+//! 2x2 code. The border's condensed entries are sums over the whole span with far larger
+//! partial sums, so they are summed with their rounding errors carried (two-sum): the backward
+//! error then does not grow with the span's length.
 
 // Index loops mirror the block formulas.
 #![allow(clippy::needless_range_loop)]
