@@ -58,7 +58,7 @@ fn rpm(n: f64) -> f64 {
 
 /// Relative error, and the error of `b` relative to the orbit size `a`.
 fn check_orbit(what: &str, n: &NodeResponse, a: f64, b: f64, tol: f64) {
-    let o = n.orbit;
+    let o = n.orbit();
     let ea = (o.major - a).abs() / a;
     let eb = (o.minor - b).abs() / a;
     assert!(
@@ -149,7 +149,7 @@ fn table2_rayleigh_reproduces_the_paper() {
         let paper: Vec<f64> = row["paper"].as_array().unwrap().iter().map(num).collect();
         let mut ours = Vec::new();
         for n in [20000.0, 40000.0] {
-            let o = unbalance_response(&rotor, rpm(n)).unwrap().nodes[4].orbit;
+            let o = unbalance_response(&rotor, rpm(n)).unwrap().nodes[4].orbit();
             ours.extend([o.major / E, o.minor / E]);
         }
         for (p, o) in paper.iter().zip(&ours) {
@@ -183,7 +183,7 @@ fn fig8_timoshenko_curve() {
             num(&p["b_e"]) * E,
             1e-9,
         );
-        assert_eq!(n.orbit.whirl, whirl(&p["whirl"]), "{} rad/s", speeds[i]);
+        assert_eq!(n.orbit().whirl, whirl(&p["whirl"]), "{} rad/s", speeds[i]);
     }
 }
 
@@ -222,7 +222,7 @@ fn fig8_rayleigh_curve() {
             num(&p["b_e"]) * E,
             1e-9,
         );
-        assert_eq!(r.nodes[4].orbit.whirl, whirl(&p["whirl"]));
+        assert_eq!(r.nodes[4].orbit().whirl, whirl(&p["whirl"]));
     }
 }
 
@@ -230,25 +230,25 @@ fn fig8_rayleigh_curve() {
 fn check_peak(rotor: &Rotor, node: usize, w: f64, a: f64, b: Option<f64>, class: Option<Whirl>) {
     let at = |w: f64| unbalance_response(rotor, w).unwrap().nodes[node];
     let n = at(w);
-    let rel = (n.orbit.major - a).abs() / a;
+    let rel = (n.orbit().major - a).abs() / a;
     assert!(
         rel <= 1e-9,
         "peak {w} rad/s: a {} vs {a} ({rel:.1e})",
-        n.orbit.major
+        n.orbit().major
     );
     if let Some(b) = b {
         assert!(
-            (n.orbit.minor - b).abs() <= 1e-9 * a,
+            (n.orbit().minor - b).abs() <= 1e-9 * a,
             "peak {w} rad/s: b {} vs {b}",
-            n.orbit.minor
+            n.orbit().minor
         );
     }
     if let Some(c) = class {
-        assert_eq!(n.orbit.whirl, c, "peak {w} rad/s");
+        assert_eq!(n.orbit().whirl, c, "peak {w} rad/s");
     }
     let dw = 1e-3 * w;
     assert!(
-        at(w - dw).orbit.major < n.orbit.major && at(w + dw).orbit.major < n.orbit.major,
+        at(w - dw).orbit().major < n.orbit().major && at(w + dw).orbit().major < n.orbit().major,
         "not a maximum at {w}"
     );
 }
@@ -305,7 +305,7 @@ fn kikuchi_fig6_response() {
             num(&p["b"]),
             1e-9,
         );
-        assert_eq!(d1.orbit.whirl, whirl(&p["whirl"]), "{what}");
+        assert_eq!(d1.orbit().whirl, whirl(&p["whirl"]), "{what}");
         check_orbit(
             &format!("disk 2 {what}"),
             &point.nodes[3],
@@ -365,7 +365,7 @@ fn splitting_elements_changes_nothing() {
         let b = unbalance_response(&split, w).unwrap();
         for n in 0..rotor.node_count() {
             let (p, q) = (a.nodes[n], b.nodes[2 * n]);
-            let size = p.orbit.major;
+            let size = p.orbit().major;
             assert!(
                 (p.x - q.x).norm() <= 1e-9 * size && (p.y - q.y).norm() <= 1e-9 * size,
                 "node {n} at {w}"
@@ -377,7 +377,7 @@ fn splitting_elements_changes_nothing() {
                     .unwrap();
                 let m = b.nodes[2 * n + 1];
                 assert!(
-                    (mid.x - m.x).norm() <= 1e-9 * m.orbit.major.max(size),
+                    (mid.x - m.x).norm() <= 1e-9 * m.orbit().major.max(size),
                     "mid {n} at {w}"
                 );
             }

@@ -52,7 +52,11 @@ fn nelson_mcvaugh(c: &mut Criterion) {
     g.bench_function("per_point", |b| {
         b.iter(|| {
             w = if w > 3000.0 { 100.0 } else { w + 0.37 };
-            black_box(sw.solve(black_box(w)).expect("solves").nodes[4].orbit.major)
+            black_box(
+                sw.solve(black_box(w)).expect("solves").nodes[4]
+                    .orbit()
+                    .major,
+            )
         })
     });
     let speeds: Vec<f64> = (0..10_000).map(|i| 10.0 + 0.3 * i as f64).collect();

@@ -11,7 +11,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     ))?;
     for c in critical_speeds(&rotor, CriticalQuery::First(6))? {
         // The disk sits at the free end, node 2: its share of the mode's largest orbit.
-        let disk = c.mode.nodes[2].orbit.major;
+        let disk = c.mode.nodes[2].orbit().major;
         println!(
             "{:>2} {:>9} {:>14.6} rad/s  disk orbit {:.3}",
             c.index,

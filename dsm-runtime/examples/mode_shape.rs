@@ -14,7 +14,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for p in c.mode.along(&rotor, 6)? {
         println!(
             "{:>8.4} m  major semi-axis {:>9.5}",
-            p.position, p.value.orbit.major
+            p.position,
+            p.value.orbit().major
         );
     }
     Ok(())

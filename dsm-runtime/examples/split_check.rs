@@ -37,7 +37,7 @@ fn main() {
     for w in [0.5, 120.0, 500.0, 1380.0, 1460.0, 2094.395, 3000.0] {
         let a = unbalance_response(&r, w).unwrap();
         let b = unbalance_response(&s, w).unwrap();
-        let (oa, ob) = (a.nodes[node].orbit, b.nodes[2 * node].orbit);
+        let (oa, ob) = (a.nodes[node].orbit(), b.nodes[2 * node].orbit());
         println!(
             "{w:9.3}: a {:.15e} vs {:.15e} rel {:.1e}; residual {:.1e} {:.1e}",
             oa.major,

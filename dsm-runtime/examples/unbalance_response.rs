@@ -14,7 +14,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let e = 1e-4; // the eccentricity of the file's unbalance [m]
     for (i, w) in speeds.iter().enumerate() {
         let p = sweep.point(i).map_err(|e| e.to_string())?;
-        let o = p.nodes[4].orbit;
+        let o = p.nodes[4].orbit();
         println!(
             "{w:>7.1} rad/s  a/e {:>10.5}  b/e {:>10.5}  {:?}  residual {:.1e}",
             o.major / e,

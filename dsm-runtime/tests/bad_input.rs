@@ -296,7 +296,7 @@ fn undamped_rotor_driven_exactly_at_a_critical_speed() {
             let near = unbalance_response(&r, c.speed * (1.0 + offset)).unwrap();
             assert!(near.backward_error < 1e-15, "{}", near.backward_error);
             assert!(near.residual < bar, "{offset}: {}", near.residual);
-            assert!(near.nodes.iter().all(|n| n.orbit.major.is_finite()));
+            assert!(near.nodes.iter().all(|n| n.orbit().major.is_finite()));
         }
     }
 }

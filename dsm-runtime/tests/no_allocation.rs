@@ -116,7 +116,7 @@ fn check(r: &Rotor, form_expected: Form) {
     let mut acc = 0.0;
     for i in 0..500 {
         let w = 10.0 + 7.3 * i as f64;
-        acc += sw.solve(w).unwrap().nodes[2].orbit.major;
+        acc += sw.solve(w).unwrap().nodes[2].orbit().major;
     }
     let fast = allocations() - before;
     // The first path of either form (forward/backward chains) took every point.
@@ -131,7 +131,7 @@ fn check(r: &Rotor, form_expected: Form) {
         let w = hard * (1.0 + k as f64 * f64::EPSILON);
         let res = sw.solve(w).unwrap();
         assert!(res.backward_error < 1e-14, "{}", res.backward_error);
-        acc += res.nodes[2].orbit.major;
+        acc += res.nodes[2].orbit().major;
     }
     let slow = allocations() - before;
     assert!(acc.is_finite());

@@ -152,8 +152,8 @@ fn assert_finite_response(resp: &solvers::Response) {
         for z in [n.x, n.y, n.slope_x, n.slope_y] {
             assert!(z.re.is_finite() && z.im.is_finite(), "{n:?}");
         }
-        assert!(n.orbit.major.is_finite() && n.orbit.minor.is_finite());
-        assert!(n.orbit.angle.is_finite());
+        assert!(n.orbit().major.is_finite() && n.orbit().minor.is_finite());
+        assert!(n.orbit().angle.is_finite());
     }
 }
 
@@ -187,7 +187,7 @@ proptest! {
             prop_assert!(c.speed.is_finite() && c.speed > 0.0);
             prop_assert!((0.0..=1.0).contains(&c.forward_fraction));
             for n in &c.mode.nodes {
-                prop_assert!(n.x.re.is_finite() && n.y.im.is_finite() && n.orbit.major.is_finite());
+                prop_assert!(n.x.re.is_finite() && n.y.im.is_finite() && n.orbit().major.is_finite());
             }
         }
     }

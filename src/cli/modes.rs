@@ -69,6 +69,7 @@ struct JsonOut {
 }
 
 fn json_point(position: f64, element: usize, n: &NodeResponse) -> JsonPoint {
+    let o = n.orbit();
     JsonPoint {
         position,
         element,
@@ -76,9 +77,9 @@ fn json_point(position: f64, element: usize, n: &NodeResponse) -> JsonPoint {
         y: [n.y.re, n.y.im],
         slope_x: [n.slope_x.re, n.slope_x.im],
         slope_y: [n.slope_y.re, n.slope_y.im],
-        a: n.orbit.major,
-        b: n.orbit.minor,
-        whirl: n.orbit.whirl.name(),
+        a: o.major,
+        b: o.minor,
+        whirl: o.whirl.name(),
     }
 }
 
@@ -161,7 +162,7 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
             "position [m]", "a", "b"
         )?;
         for p in &shape {
-            let o = p.value.orbit;
+            let o = p.value.orbit();
             writeln!(
                 out,
                 "{:>12.6}  {:>12.5e}  {:>12.5e}  {}",

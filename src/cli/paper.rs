@@ -318,7 +318,7 @@ fn table2(out: &mut impl Write) -> Result<(), CliError> {
         for (k, rpm) in [20000.0f64, 40000.0].into_iter().enumerate() {
             let w = rpm * std::f64::consts::PI / 30.0;
             let r = sw.solve(w).map_err(failed)?;
-            let o = r.nodes[4].orbit;
+            let o = r.nodes[4].orbit();
             let (a, b) = (o.major / e, o.minor / e);
             let (pa, pb) = (published[2 * k], published[2 * k + 1]);
             writeln!(
@@ -358,11 +358,11 @@ fn peaks(
     let mut curve = Vec::with_capacity(grid.len());
     for &w in &grid {
         let r = sw.solve(w).map_err(failed)?.nodes[node];
-        vals.push(r.orbit.major);
+        vals.push(r.orbit().major);
         curve.push((w, r));
     }
     let mut major = |w: f64| -> Result<f64, CliError> {
-        Ok(sw.solve(w).map_err(failed)?.nodes[node].orbit.major)
+        Ok(sw.solve(w).map_err(failed)?.nodes[node].orbit().major)
     };
     writeln!(
         out,

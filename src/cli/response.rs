@@ -204,8 +204,9 @@ fn plotted_node(args: &ResponseArgs, sweep: &ResponseSweep) -> usize {
     let mut best = (0, f64::NEG_INFINITY);
     for p in sweep.points().flatten() {
         for n in p.nodes {
-            if n.orbit.major > best.1 {
-                best = (n.node, n.orbit.major);
+            let major = n.orbit().major;
+            if major > best.1 {
+                best = (n.node, major);
             }
         }
     }
@@ -272,14 +273,15 @@ struct JsonOut {
 }
 
 fn json_node(n: &NodeResponse) -> JsonNode {
+    let o = n.orbit();
     JsonNode {
         node: n.node,
         x: [n.x.re, n.x.im],
         y: [n.y.re, n.y.im],
-        a: n.orbit.major,
-        b: n.orbit.minor,
-        angle: n.orbit.angle,
-        whirl: n.orbit.whirl.name(),
+        a: o.major,
+        b: o.minor,
+        angle: o.angle,
+        whirl: o.whirl.name(),
     }
 }
 
@@ -319,6 +321,7 @@ fn write_csv(sweep: &ResponseSweep, nodes: &[usize], out: &mut impl Write) -> Re
         if let Ok(p) = sweep.point(i) {
             for &k in nodes {
                 let n = &p.nodes[k];
+                let o = n.orbit();
                 writeln!(
                     out,
                     "{:e},{:e},{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{}",
@@ -329,10 +332,10 @@ fn write_csv(sweep: &ResponseSweep, nodes: &[usize], out: &mut impl Write) -> Re
                     n.x.im,
                     n.y.re,
                     n.y.im,
-                    n.orbit.major,
-                    n.orbit.minor,
-                    n.orbit.angle,
-                    n.orbit.whirl
+                    o.major,
+                    o.minor,
+                    o.angle,
+                    o.whirl
                 )?;
             }
         }
@@ -358,7 +361,7 @@ fn write_text(
                 writeln!(out, "speed {} rad/s (residual {:.1e})", p.speed, p.residual)?;
                 writeln!(out, "  node            a            b    angle  whirl")?;
                 for &k in nodes {
-                    let o = p.nodes[k].orbit;
+                    let o = p.nodes[k].orbit();
                     writeln!(
                         out,
                         "  {k:>4} {:>12.5e} {:>12.5e} {:>8.2}  {}",
@@ -437,7 +440,7 @@ mod tests {
         let lib = dsm_runtime::solvers::unbalance_response(&rotor(), 300.0).unwrap();
         // To the last bit but one: serde_json's default float parser (no `float_roundtrip`)
         // may round the printed shortest representation back to a neighbouring double.
-        let (json_a, lib_a) = (n["a"].as_f64().unwrap(), lib.nodes[2].orbit.major);
+        let (json_a, lib_a) = (n["a"].as_f64().unwrap(), lib.nodes[2].orbit().major);
         assert!(
             (json_a - lib_a).abs() <= 2.0 * f64::EPSILON * lib_a,
             "{json_a} vs {lib_a}"

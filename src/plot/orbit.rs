@@ -28,7 +28,7 @@ pub fn orbit_svg(
     unit: f64,
     unit_name: &str,
 ) -> Result<String, PlotError> {
-    let o = n.orbit;
+    let o = n.orbit();
     if !(o.major.is_finite() && o.minor.is_finite()) || o.major <= 0.0 {
         return Err(PlotError::NoData("the orbit is a point".into()));
     }
@@ -129,7 +129,7 @@ mod tests {
         assert_well_formed(&svg);
         assert_eq!(polylines_with(&svg, "#1F5FBF"), 1);
         assert!(svg.contains("X [m]") && svg.contains("Y [m]"));
-        assert!(svg.contains(n.orbit.whirl.name()));
+        assert!(svg.contains(n.orbit().whirl.name()));
         let ell = &polyline_points(&svg, "#1F5FBF")[0];
         assert_eq!(ell.len(), 361);
     }

@@ -68,7 +68,10 @@ pub fn response_svg(
 ) -> Result<String, PlotError> {
     let points: Vec<(f64, NodeResponse)> = points
         .iter()
-        .filter(|(w, n)| w.is_finite() && n.orbit.major.is_finite() && n.orbit.minor.is_finite())
+        .filter(|(w, n)| {
+            let o = n.orbit();
+            w.is_finite() && o.major.is_finite() && o.minor.is_finite()
+        })
         .cloned()
         .collect();
     if points.len() < 2 {
@@ -79,11 +82,11 @@ pub fn response_svg(
         .ok_or_else(|| PlotError::NoData("no speeds".into()))?;
     let major: Vec<(f64, f64)> = points
         .iter()
-        .map(|(w, n)| (*w, n.orbit.major / unit))
+        .map(|(w, n)| (*w, n.orbit().major / unit))
         .collect();
     let minor: Vec<(f64, f64)> = points
         .iter()
-        .map(|(w, n)| (*w, n.orbit.minor / unit))
+        .map(|(w, n)| (*w, n.orbit().minor / unit))
         .collect();
     let ymax = major.iter().map(|p| p.1).fold(0.0f64, f64::max);
     if ymax <= 0.0 {

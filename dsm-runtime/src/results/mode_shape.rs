@@ -77,10 +77,8 @@ impl ModeShape {
     /// nodes [-]; 1 for pure forward, 0 for pure backward whirl.
     pub fn forward_fraction(&self) -> f64 {
         let (f, b) = self.nodes.iter().fold((0.0, 0.0), |(f, b), n| {
-            (
-                f + n.orbit.forward.norm_sqr(),
-                b + n.orbit.backward.norm_sqr(),
-            )
+            let o = n.orbit();
+            (f + o.forward.norm_sqr(), b + o.backward.norm_sqr())
         });
         if f + b == 0.0 {
             // Only slopes move (nodal displacements all zero): judge by the slopes.

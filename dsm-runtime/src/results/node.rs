@@ -16,8 +16,6 @@ pub struct NodeResponse {
     pub slope_x: Complex64,
     /// Complex amplitude of the slope `b = dy/ds` \[rad\].
     pub slope_y: Complex64,
-    /// The orbit of the displacement.
-    pub orbit: Orbit,
 }
 
 impl NodeResponse {
@@ -35,7 +33,6 @@ impl NodeResponse {
             y,
             slope_x,
             slope_y,
-            orbit: Orbit::from_xy(x, y),
         }
     }
 
@@ -50,6 +47,14 @@ impl NodeResponse {
     pub fn zero(node: usize) -> Self {
         let z = Complex64::new(0.0, 0.0);
         NodeResponse::from_plane(node, z, z, z, z)
+    }
+
+    /// The orbit of the displacement ([`Orbit::from_xy`] of `x`, `y` \[m\]), computed when
+    /// asked rather than stored: a response sweep writes every node of every point, while a
+    /// Bode plot or a peak search reads a few nodes, and the orbit (two moduli and an
+    /// `atan2`) cost about as much a node as the response's own check pass.
+    pub fn orbit(&self) -> Orbit {
+        Orbit::from_xy(self.x, self.y)
     }
 
     /// The amplitudes in real-plane node order `(X, a, Y, b)`.

@@ -1396,7 +1396,7 @@ fn normalise(nodes: &mut [NodeResponse]) {
                 big = z;
             }
         }
-        major = major.max(n.orbit.major);
+        major = major.max(n.orbit().major);
     }
     if major == 0.0 || big.norm() == 0.0 {
         // A mode without nodal displacement (slopes only): scale by the slopes.

@@ -98,12 +98,12 @@ fn mode_shape_is_the_exact_sine_inside_the_elements() {
     for p in &pts {
         let expect = amp(p.position).abs() / top;
         assert!(
-            (p.value.orbit.major - expect).abs() < 1e-9,
+            (p.value.orbit().major - expect).abs() < 1e-9,
             "at {}: {} vs {expect}",
             p.position,
-            p.value.orbit.major
+            p.value.orbit().major
         );
-        assert!(p.value.orbit.backward.norm() < 1e-12);
+        assert!(p.value.orbit().backward.norm() < 1e-12);
     }
     assert_eq!(mode.whirl(), WhirlClass::Forward);
 }

@@ -11,7 +11,7 @@ use super::split_lu::{ChainLu, SplitLu, SplitRhs, SplitSolution};
 use super::unbalance::unbalance_loads_complex_at;
 use crate::assembly::{ElementCache, SplitStiffness};
 use crate::model::Rotor;
-use crate::results::{NodeResponse, Orbit};
+use crate::results::NodeResponse;
 use check::{cabs1, max, SplitCheck};
 use num_complex::Complex64;
 
@@ -188,8 +188,8 @@ impl SplitPath {
 }
 
 /// Every node's response from the circular parts `(f, g)` of the solution: `X = f + g`,
-/// `Y = i (g - f)` (likewise for the slopes), and the orbit straight from `Zf = f`,
-/// `Zb = conj(g)`; in the same pass the plane norms of the solution and of the probe's `(zf,
+/// `Y = i (g - f)` (likewise for the slopes; the orbit is the reader's, on demand); in the
+/// same pass the plane norms of the solution and of the probe's `(zf,
 /// zb)`: `(q_inf, z_inf, z_sum)`, the `|re| + |im|` infinity norms and the probe's sum of
 /// moduli (as `check::plane_max_and_sum`, with which the tests compare).
 fn write_nodes(
@@ -216,13 +216,13 @@ fn write_nodes(
             z_sum += a + c;
             z_inf = max(z_inf, max(a, c));
         }
-        // Field by field: the orbit is built in place, not on the stack and copied.
-        out.node = node;
-        out.x = sum;
-        out.slope_x = sum_slope;
-        out.y = i_unit * dif;
-        out.slope_y = i_unit * dif_slope;
-        out.orbit = Orbit::from_circular(x[0], g[0].conj());
+        *out = NodeResponse {
+            node,
+            x: sum,
+            slope_x: sum_slope,
+            y: i_unit * dif,
+            slope_y: i_unit * dif_slope,
+        };
     }
     (q_inf, z_inf, z_sum)
 }
@@ -412,14 +412,7 @@ mod tests {
             ];
             let want = NodeResponse::from_plane(k, plane[0], plane[1], plane[2], plane[3]);
             assert_eq!(out.node, k);
-            assert_eq!(out.plane_dofs(), want.plane_dofs());
-            let o = (&out.orbit, &want.orbit);
-            assert!((o.0.forward - o.1.forward).norm() <= 1e-15);
-            assert!((o.0.backward - o.1.backward).norm() <= 1e-15);
-            approx::assert_relative_eq!(o.0.major, o.1.major, max_relative = 1e-14);
-            approx::assert_relative_eq!(o.0.minor, o.1.minor, max_relative = 1e-14);
-            approx::assert_relative_eq!(o.0.angle, o.1.angle, max_relative = 1e-13);
-            assert_eq!(o.0.whirl, o.1.whirl);
+            assert_eq!(*out, want);
         }
     }
 }

@@ -61,8 +61,8 @@ fn complex_and_plane_forms_agree_for_isotropic_rotors() {
             for (a, b) in c.nodes.iter().zip(&p.nodes) {
                 assert!((a.x - b.x).norm() <= 1e-10 * scale);
                 assert!((a.y - b.y).norm() <= 1e-10 * scale);
-                assert!(b.orbit.backward.norm() <= 1e-10 * scale);
-                assert_eq!(a.orbit.whirl, Whirl::Forward);
+                assert!(b.orbit().backward.norm() <= 1e-10 * scale);
+                assert_eq!(a.orbit().whirl, Whirl::Forward);
             }
         }
     }
@@ -111,7 +111,7 @@ fn zero_speed_is_exactly_at_rest_and_bad_input_is_typed() {
     assert!(z
         .nodes
         .iter()
-        .all(|n| n.x == Complex64::new(0.0, 0.0) && n.orbit.major == 0.0));
+        .all(|n| n.x == Complex64::new(0.0, 0.0) && n.orbit().major == 0.0));
     assert_eq!(z.residual, 0.0);
     assert_eq!(
         unbalance_response(&r, f64::INFINITY),
@@ -157,8 +157,10 @@ fn undamped_critical_speed_gives_finite_or_typed_error() {
         match unbalance_response(&r, w) {
             Ok(resp) => {
                 for n in &resp.nodes {
-                    assert!(n.x.re.is_finite() && n.x.im.is_finite() && n.orbit.major.is_finite());
-                    largest = largest.max(n.orbit.major);
+                    assert!(
+                        n.x.re.is_finite() && n.x.im.is_finite() && n.orbit().major.is_finite()
+                    );
+                    largest = largest.max(n.orbit().major);
                 }
             }
             Err(ResponseError::Singular { .. }) | Err(ResponseError::NearlySingular { .. }) => {
@@ -168,7 +170,10 @@ fn undamped_critical_speed_gives_finite_or_typed_error() {
         }
     }
     let away = unbalance_response(&r, lo * 0.9).unwrap();
-    let away_max = away.nodes.iter().fold(0.0f64, |m, n| m.max(n.orbit.major));
+    let away_max = away
+        .nodes
+        .iter()
+        .fold(0.0f64, |m, n| m.max(n.orbit().major));
     assert!(
         largest > 1e6 * away_max,
         "no resonance: {largest} vs {away_max}"
@@ -245,7 +250,7 @@ fn interior_point_equals_an_inserted_node() {
             for (a, b) in inside.plane_dofs().iter().zip(reference.plane_dofs()) {
                 assert!((a - b).norm() <= 1e-9 * scale, "{a} vs {b}");
             }
-            assert!((inside.orbit.major - reference.orbit.major).abs() <= 1e-9 * scale);
+            assert!((inside.orbit().major - reference.orbit().major).abs() <= 1e-9 * scale);
             // The ends reproduce the nodes.
             assert_eq!(resp.in_element(&r, e, 0.0).unwrap().x, resp.nodes[e].x);
             assert!(resp.in_element(&r, e, el.length * 1.01).is_err());
@@ -309,16 +314,16 @@ fn forward_backward_path_agrees_with_the_plane_form() {
         let w = 20.0 + 31.7 * k as f64;
         let a = split.solve(w).unwrap().clone();
         let b = plane.solve(w).unwrap();
-        let scale = b.nodes.iter().fold(0.0f64, |m, n| m.max(n.orbit.major));
+        let scale = b.nodes.iter().fold(0.0f64, |m, n| m.max(n.orbit().major));
         for (x, y) in a.nodes.iter().zip(&b.nodes) {
             for (u, v) in x.plane_dofs().iter().zip(y.plane_dofs()) {
                 worst = worst.max((u - v).norm() / scale);
             }
-            assert!((x.orbit.major - y.orbit.major).abs() <= 1e-9 * scale);
-            assert!((x.orbit.minor - y.orbit.minor).abs() <= 1e-9 * scale);
-            assert_eq!(x.orbit.whirl, y.orbit.whirl);
-            if x.orbit.major - x.orbit.minor > 1e-6 * scale {
-                let d = (x.orbit.angle - y.orbit.angle).rem_euclid(std::f64::consts::PI);
+            assert!((x.orbit().major - y.orbit().major).abs() <= 1e-9 * scale);
+            assert!((x.orbit().minor - y.orbit().minor).abs() <= 1e-9 * scale);
+            assert_eq!(x.orbit().whirl, y.orbit().whirl);
+            if x.orbit().major - x.orbit().minor > 1e-6 * scale {
+                let d = (x.orbit().angle - y.orbit().angle).rem_euclid(std::f64::consts::PI);
                 assert!(d.min(std::f64::consts::PI - d) < 1e-6, "angle at {w}");
             }
         }
@@ -346,7 +351,7 @@ fn forward_chain_path_agrees_with_the_complex_block_lu() {
         let w = 20.0 + 31.7 * k as f64;
         let a = chain.solve(w).unwrap().clone();
         let b = reference.solve(w).unwrap();
-        let scale = b.nodes.iter().fold(0.0f64, |m, n| m.max(n.orbit.major));
+        let scale = b.nodes.iter().fold(0.0f64, |m, n| m.max(n.orbit().major));
         for (x, y) in a.nodes.iter().zip(&b.nodes) {
             for (u, v) in x.plane_dofs().iter().zip(y.plane_dofs()) {
                 assert!((u - v).norm() <= 1e-9 * scale, "{w}");

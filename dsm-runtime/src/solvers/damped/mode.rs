@@ -77,7 +77,7 @@ impl DampedMode {
             .enumerate()
             .map(|(n, q)| NodeResponse::from_plane(n, q[0], q[1], q[2], q[3]))
             .collect();
-        let major = nodes.iter().fold(0.0f64, |m, n| m.max(n.orbit.major));
+        let major = nodes.iter().fold(0.0f64, |m, n| m.max(n.orbit().major));
         if major > 0.0 {
             for n in nodes.iter_mut() {
                 *n = NodeResponse::from_plane(
@@ -100,10 +100,8 @@ impl DampedMode {
     /// [-] (1 pure forward, 0 pure backward).
     pub fn forward_fraction(&self) -> f64 {
         let (f, b) = self.nodes.iter().fold((0.0, 0.0), |(f, b), n| {
-            (
-                f + n.orbit.forward.norm_sqr(),
-                b + n.orbit.backward.norm_sqr(),
-            )
+            let o = n.orbit();
+            (f + o.forward.norm_sqr(), b + o.backward.norm_sqr())
         });
         if f + b == 0.0 {
             0.5
