@@ -87,14 +87,8 @@ impl SplitCheck {
     ) -> (f64, f64) {
         let n = k.nodes();
         let (f, b) = (&k.forward, &k.backward);
-        let (mut inf, mut sq) = (0.0f64, 0.0f64);
-        let mut take = |(rf, rb): ([Complex64; 2], [Complex64; 2])| {
-            for d in 0..2 {
-                sq += rf[d].norm_sqr() + rb[d].norm_sqr();
-                inf = max(inf, max(cabs1(rf[d] + rb[d]), cabs1(rb[d] - rf[d])));
-            }
-        };
-        take(self.rows(k, 0, load, qf, qb));
+        let mut acc = Residual::default();
+        acc.add_rows(self.rows(k, 0, load, qf, qb));
         if n > 2 {
             // The interior nodes straight from the storage, zipped (no bounds checks): the
             // blocks of node `i`, the values at nodes `i - 1`, `i`, `i + 1`, the load.
@@ -118,20 +112,24 @@ impl SplitCheck {
                 (1..m).zip(blocks.zip(values.zip(rest)))
             {
                 if general {
-                    take(self.rows(k, i, load, qf, qb));
+                    acc.add_rows(self.rows(k, i, load, qf, qb));
                     continue;
                 }
                 debug_assert!(df.iter().chain(db).flatten().all(|z| z.im == 0.0));
                 let (((xp, xc), xn), ((gp, gc), gn)) = (x, g);
-                let sf = real_rows(df, uf, lf, [xp, xc, xn]);
-                let sb = real_rows(db, ub, lb, [gp, gc, gn]);
-                take(([l[0] - sf[0], l[1] - sf[1]], [-sb[0], -sb[1]]));
+                let sf = real_lanes(df, uf, lf, [xp, xc, xn]);
+                let sb = real_lanes(db, ub, lb, [gp, gc, gn]);
+                let mut rf = lanes(l);
+                for (r, s) in rf.iter_mut().zip(sf) {
+                    *r -= s;
+                }
+                acc.add(rf, sb);
             }
         }
         if n > 1 {
-            take(self.rows(k, n - 1, load, qf, qb));
+            acc.add_rows(self.rows(k, n - 1, load, qf, qb));
         }
-        (inf, sq)
+        acc.norms()
     }
 
     /// `sqrt(||rf||_2^2 + ||rb||_2^2)` of the same residual, scaled against overflow and
@@ -371,6 +369,73 @@ fn real_rows(d: &Block2, u: &RealBlock2, l: &RealBlock2, w: [&[Complex64]; 3]) -
         )
     };
     [row(0), row(1)]
+}
+
+/// Two complex numbers (the two rows, or the two DOFs, of a node) as four lanes `[re, im, re,
+/// im]`: the check pass works on such quadruples, which the compiler keeps in one 256-bit
+/// register (AVX2) or two 128-bit ones.
+type Lanes = [f64; 4];
+
+#[inline(always)]
+fn lanes(v: &[Complex64]) -> Lanes {
+    [v[0].re, v[0].im, v[1].re, v[1].im]
+}
+
+/// The residual's norms as they accumulate node by node, four lanes each: the running
+/// maxima of the plane `|re| + |im|` moduli and the sums of the squares.
+#[derive(Default)]
+struct Residual {
+    inf: Lanes,
+    sq: Lanes,
+}
+
+impl Residual {
+    /// Adds one node's residual `(rf, rb) = (rf, -sb)` (lanes): the plane entries of a DOF
+    /// are `rf + rb = rf - sb` and `rb - rf = -(rf + sb)`.
+    #[inline(always)]
+    fn add(&mut self, rf: Lanes, sb: Lanes) {
+        let (mut a, mut c) = ([0.0; 4], [0.0; 4]);
+        for j in 0..4 {
+            a[j] = (rf[j] - sb[j]).abs();
+            c[j] = (rf[j] + sb[j]).abs();
+        }
+        let moduli = [a[0] + a[1], c[0] + c[1], a[2] + a[3], c[2] + c[3]];
+        for j in 0..4 {
+            self.sq[j] += rf[j] * rf[j] + sb[j] * sb[j];
+            self.inf[j] = max(self.inf[j], moduli[j]);
+        }
+    }
+
+    /// [`Self::add`] of rows `(rf, rb)` as [`SplitCheck::rows`] gives them.
+    fn add_rows(&mut self, (rf, rb): ([Complex64; 2], [Complex64; 2])) {
+        self.add(lanes(&rf), lanes(&[-rb[0], -rb[1]]));
+    }
+
+    /// `(||r||_inf, ||rf||_2^2 + ||rb||_2^2)`.
+    fn norms(&self) -> (f64, f64) {
+        let (m, s) = (&self.inf, &self.sq);
+        (
+            max(max(m[0], m[1]), max(m[2], m[3])),
+            (s[0] + s[1]) + (s[2] + s[3]),
+        )
+    }
+}
+
+/// [`real_rows`] as lanes `[re, im]` of both rows, column by column: `m q` for a real block
+/// `m` is `sum_c [m0c, m0c, m1c, m1c] * [re q_c, im q_c, re q_c, im q_c]`.
+#[inline(always)]
+fn real_lanes(d: &Block2, u: &RealBlock2, l: &RealBlock2, w: [&[Complex64]; 3]) -> Lanes {
+    let dr = [[d[0][0].re, d[0][1].re], [d[1][0].re, d[1][1].re]];
+    let (p, c, x) = (lanes(w[0]), lanes(w[1]), lanes(w[2]));
+    let mut out = [0.0; 4];
+    for (j, out) in out.iter_mut().enumerate() {
+        // Row `r`, real or imaginary part `h`: the values' lanes `h` (DOF 0), `2 + h` (DOF 1).
+        let (r, h) = (j / 2, j % 2);
+        *out = (dr[r][0] * c[h] + dr[r][1] * c[2 + h])
+            + (u[r][0] * x[h] + u[r][1] * x[2 + h])
+            + (l[r][0] * p[h] + l[r][1] * p[2 + h]);
+    }
+    out
 }
 
 #[inline(always)]
