@@ -12,7 +12,7 @@ use super::unbalance::unbalance_loads_complex_at;
 use crate::assembly::{ElementCache, SplitStiffness};
 use crate::model::Rotor;
 use crate::results::NodeResponse;
-use check::{cabs1, max, SplitCheck};
+use check::{lanes, max, plane_moduli, SplitCheck};
 use num_complex::Complex64;
 
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
@@ -200,31 +200,35 @@ fn write_nodes(
     nodes: &mut [NodeResponse],
 ) -> (f64, f64, f64) {
     let i_unit = Complex64::i();
-    let (mut q_inf, mut z_inf, mut z_sum) = (0.0f64, 0.0f64, 0.0f64);
+    // Lane-wise maxima and sums (module `check`), reduced at the end.
+    let (mut q_inf, mut z_inf, mut z_sum) = ([0.0f64; 4], [0.0f64; 4], [0.0f64; 4]);
     let values = qf.chunks_exact(2).zip(qb.chunks_exact(2));
     let probe = zf.chunks_exact(2).zip(zb.chunks_exact(2));
     for (node, ((out, (x, g)), (u, v))) in nodes.iter_mut().zip(values).zip(probe).enumerate() {
-        let (sum, sum_slope) = (x[0] + g[0], x[1] + g[1]);
-        let (dif, dif_slope) = (g[0] - x[0], g[1] - x[1]);
-        let m = max(
-            max(cabs1(sum), cabs1(dif)),
-            max(cabs1(sum_slope), cabs1(dif_slope)),
+        let (m, p) = (
+            plane_moduli(lanes(x), lanes(g)),
+            plane_moduli(lanes(u), lanes(v)),
         );
-        q_inf = max(q_inf, m);
-        for d in 0..2 {
-            let (a, c) = (cabs1(u[d] + v[d]), cabs1(v[d] - u[d]));
-            z_sum += a + c;
-            z_inf = max(z_inf, max(a, c));
+        for j in 0..4 {
+            q_inf[j] = max(q_inf[j], m[j]);
+            z_inf[j] = max(z_inf[j], p[j]);
+            z_sum[j] += p[j];
         }
+        let (dif, dif_slope) = (g[0] - x[0], g[1] - x[1]);
         *out = NodeResponse {
             node,
-            x: sum,
-            slope_x: sum_slope,
+            x: x[0] + g[0],
+            slope_x: x[1] + g[1],
             y: i_unit * dif,
             slope_y: i_unit * dif_slope,
         };
     }
-    (q_inf, z_inf, z_sum)
+    let largest = |v: [f64; 4]| max(max(v[0], v[1]), max(v[2], v[3]));
+    (
+        largest(q_inf),
+        largest(z_inf),
+        (z_sum[0] + z_sum[1]) + (z_sum[2] + z_sum[3]),
+    )
 }
 
 /// The complex form's (isotropic bearings) first path: its matrix IS the forward chain of
@@ -400,7 +404,10 @@ mod tests {
         let mut nodes: Vec<NodeResponse> = (0..n).map(NodeResponse::zero).collect();
         let (q_inf, z_inf, z_sum) = write_nodes(&qf, &qb, &zf, &zb, &mut nodes);
         assert_eq!(q_inf, plane_max_and_sum(&qf, &qb).0);
-        assert_eq!((z_inf, z_sum), plane_max_and_sum(&zf, &zb));
+        let (want_inf, want_sum) = plane_max_and_sum(&zf, &zb);
+        assert_eq!(z_inf, want_inf);
+        // Summed in another order.
+        approx::assert_relative_eq!(z_sum, want_sum, max_relative = 1e-15);
         let i = Complex64::i();
         for (k, out) in nodes.iter().enumerate() {
             let (f, g) = (&qf[2 * k..2 * k + 2], &qb[2 * k..2 * k + 2]);

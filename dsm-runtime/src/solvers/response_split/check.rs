@@ -223,8 +223,8 @@ impl SplitCheck {
     /// the bearing's `fg`, `gf` as well (module doc of `whirl_split`). Equal to the norm of
     /// the assembled plane matrix up to the rounding of its entries. The element blocks
     /// between nodes are those of the distinct elements (except where a support cut them), so
-    /// their share of every row is summed once a distinct element; the same sums in the same
-    /// order as row by row ([`plane_inf_norm_cabs1`]), so the same bits.
+    /// their share of every row is summed once a distinct element; the same entries as row by
+    /// row ([`plane_inf_norm_cabs1`], which sums them lane-wise), in another order.
     pub(crate) fn plane_inf_norm(&mut self, k: &SplitStiffness, cache: &ElementCache) -> f64 {
         if !self.by_distinct {
             return plane_inf_norm_cabs1(k);
@@ -304,12 +304,13 @@ pub(crate) fn plane_inf_norm_cabs1(k: &SplitStiffness) -> f64 {
             .zip(&b.diag[1..n - 1])
             .zip(f.upper[1..].iter().zip(&b.upper[1..]))
             .zip(f.lower.iter().zip(&b.lower));
+        let mut rows = [0.0f64; 4];
         for (((df, db), (uf, ub)), (lf, lb)) in interior {
-            let mut row = diag_rows(df, db);
-            add_off_diagonal(&mut row, uf, ub);
-            add_off_diagonal(&mut row, lf, lb);
-            best = max(best, max(row[0], row[1]));
+            for (m, r) in rows.iter_mut().zip(norm_lanes(df, db, (uf, ub), (lf, lb))) {
+                *m = max(*m, r);
+            }
         }
+        best = max(best, max(max(rows[0], rows[1]), max(rows[2], rows[3])));
     }
     best.max(k.coupled_rows_norm())
 }
@@ -374,11 +375,24 @@ fn real_rows(d: &Block2, u: &RealBlock2, l: &RealBlock2, w: [&[Complex64]; 3]) -
 /// Two complex numbers (the two rows, or the two DOFs, of a node) as four lanes `[re, im, re,
 /// im]`: the check pass works on such quadruples, which the compiler keeps in one 256-bit
 /// register (AVX2) or two 128-bit ones.
-type Lanes = [f64; 4];
+pub(super) type Lanes = [f64; 4];
 
 #[inline(always)]
-fn lanes(v: &[Complex64]) -> Lanes {
+pub(super) fn lanes(v: &[Complex64]) -> Lanes {
     [v[0].re, v[0].im, v[1].re, v[1].im]
+}
+
+/// The plane `|re| + |im|` moduli of the DOF pair with circular parts `f`, `g` (lanes):
+/// `[cabs1(f0 + g0), cabs1(f0 - g0), cabs1(f1 + g1), cabs1(f1 - g1)]`, as `X = f + g`,
+/// `Y = i (g - f)`.
+#[inline(always)]
+pub(super) fn plane_moduli(f: Lanes, g: Lanes) -> Lanes {
+    let (mut a, mut c) = ([0.0; 4], [0.0; 4]);
+    for j in 0..4 {
+        a[j] = (f[j] + g[j]).abs();
+        c[j] = (f[j] - g[j]).abs();
+    }
+    [a[0] + a[1], c[0] + c[1], a[2] + a[3], c[2] + c[3]]
 }
 
 /// The residual's norms as they accumulate node by node, four lanes each: the running
@@ -394,12 +408,8 @@ impl Residual {
     /// are `rf + rb = rf - sb` and `rb - rf = -(rf + sb)`.
     #[inline(always)]
     fn add(&mut self, rf: Lanes, sb: Lanes) {
-        let (mut a, mut c) = ([0.0; 4], [0.0; 4]);
-        for j in 0..4 {
-            a[j] = (rf[j] - sb[j]).abs();
-            c[j] = (rf[j] + sb[j]).abs();
-        }
-        let moduli = [a[0] + a[1], c[0] + c[1], a[2] + a[3], c[2] + c[3]];
+        // `{rf + rb, rb - rf}` and `{rf + sb, rf - sb}` have the same moduli.
+        let moduli = plane_moduli(rf, sb);
         for j in 0..4 {
             self.sq[j] += rf[j] * rf[j] + sb[j] * sb[j];
             self.inf[j] = max(self.inf[j], moduli[j]);
@@ -438,8 +448,40 @@ fn real_lanes(d: &Block2, u: &RealBlock2, l: &RealBlock2, w: [&[Complex64]; 3]) 
     out
 }
 
+/// The two plane norm rows of an interior node (see [`plane_inf_norm_cabs1`]), each in two
+/// lanes: lanes `2 r`, `2 r + 1` both hold row `r`.
 #[inline(always)]
-pub(super) fn cabs1(z: Complex64) -> f64 {
+fn norm_lanes(
+    df: &Block2,
+    db: &Block2,
+    (uf, ub): (&RealBlock2, &RealBlock2),
+    (lf, lb): (&RealBlock2, &RealBlock2),
+) -> Lanes {
+    let flat = |m: &RealBlock2| [m[0][0], m[0][1], m[1][0], m[1][1]];
+    let (uf, ub, lf, lb) = (flat(uf), flat(ub), flat(lf), flat(lb));
+    // The element blocks' entries `[r0c0, r0c1, r1c0, r1c1]`, then the diagonal's.
+    let mut half = [0.0; 4];
+    for j in 0..4 {
+        half[j] = pair_max(uf[j], ub[j]) + pair_max(lf[j], lb[j]);
+    }
+    for r in 0..2 {
+        let (pf, pb) = (lanes(&df[r]), lanes(&db[r]));
+        let mut d = [0.0; 4];
+        for j in 0..4 {
+            d[j] = pair_max(pf[j], pb[j]);
+        }
+        half[2 * r] += d[0] + d[2];
+        half[2 * r + 1] += d[1] + d[3];
+    }
+    let mut rows = [0.0; 4];
+    for j in 0..4 {
+        rows[j] = half[j] + half[j ^ 1];
+    }
+    rows
+}
+
+#[cfg(test)]
+fn cabs1(z: Complex64) -> f64 {
     z.re.abs() + z.im.abs()
 }
 
@@ -561,9 +603,13 @@ mod tests {
                 (got - want).abs() <= 1e-14 * want,
                 "{speed}: {got} vs {want}"
             );
-            // By distinct element: the same bits.
+            // By distinct element: the same entries summed in another order.
             let mut check = SplitCheck::new(&rotor, &s, &cache);
-            assert_eq!(check.plane_inf_norm(&s, &cache), got);
+            let by_distinct = check.plane_inf_norm(&s, &cache);
+            assert!(
+                (by_distinct - want).abs() <= 1e-14 * want,
+                "{speed}: {by_distinct} vs {want}"
+            );
         }
     }
 
