@@ -505,7 +505,7 @@ impl<'r> Sweeper<'r> {
         let assembly = |source| ResponseError::Assembly { speed, source };
         let (residual, backward_error) = match &mut self.engine {
             Engine::Complex(w, Some(chain)) => {
-                let (load, fnorm, f_inf) = chain.load(rotor, speed);
+                let (load, fnorm, f_inf) = chain.load(speed);
                 w.f.copy_from_slice(load);
                 if fnorm > 0.0 {
                     self.elements
@@ -543,7 +543,7 @@ impl<'r> Sweeper<'r> {
                 res
             }
             Engine::Plane(w, Some(split)) => {
-                let (fnorm, f_inf) = split.load(rotor, speed);
+                let (fnorm, f_inf) = split.load(speed);
                 if fnorm > 0.0 {
                     // The rotor was validated at construction and cannot have changed.
                     self.elements

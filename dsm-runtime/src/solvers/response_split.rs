@@ -8,7 +8,7 @@ mod check;
 use super::response::{norm, FAST_PATH_BACKWARD_ERROR};
 use super::segment_lu::SegmentLu;
 use super::split_lu::{ChainLu, SplitLu, SplitRhs, SplitSolution};
-use super::unbalance::unbalance_loads_complex_at;
+use super::unbalance::UnbalanceLoads;
 use crate::assembly::{ElementCache, SplitStiffness};
 use crate::model::Rotor;
 use crate::results::NodeResponse;
@@ -35,8 +35,8 @@ pub(crate) struct SplitPath {
     check: SplitCheck,
     /// Points whose solve this path did not accept (the plane form took over).
     pub(crate) misses: usize,
-    /// The unbalanced nodes, increasing, each once.
-    loaded: Vec<usize>,
+    /// The unbalance loads, prepared.
+    unbalance: UnbalanceLoads,
     /// Points the condensation did not solve to rounding level (the spiked chains took over).
     pub(crate) condensed_misses: usize,
 }
@@ -87,7 +87,7 @@ impl SplitPath {
             sol: SplitSolution::new(n),
             check,
             misses: 0,
-            loaded: unbalanced_nodes(rotor),
+            unbalance: UnbalanceLoads::new(rotor),
             condensed_misses: 0,
         })
     }
@@ -97,9 +97,9 @@ impl SplitPath {
     /// times, and equal to, those of the forward load.
     /// Only the translations of the unbalanced nodes are loaded, so the norms are taken
     /// over those entries (the zeros elsewhere change neither).
-    pub(crate) fn load(&mut self, rotor: &Rotor, speed: f64) -> (f64, f64) {
-        unbalance_loads_complex_at(rotor, speed, &self.loaded, &mut self.rhs.load);
-        let (two_norm, inf) = loaded_norms(&self.rhs.load, &self.loaded);
+    pub(crate) fn load(&mut self, speed: f64) -> (f64, f64) {
+        self.unbalance.write(speed, &mut self.rhs.load);
+        let (two_norm, inf) = loaded_norms(&self.rhs.load, self.unbalance.loaded());
         (std::f64::consts::SQRT_2 * two_norm, inf)
     }
 
@@ -240,8 +240,8 @@ pub(crate) struct ForwardPath {
     lu: ChainLu,
     /// The complex-form load (`(Z, Psi)` a node) and residual.
     load: Vec<Complex64>,
-    /// The unbalanced nodes, increasing, each once.
-    loaded: Vec<usize>,
+    /// The unbalance loads, prepared.
+    unbalance: UnbalanceLoads,
     r: Vec<Complex64>,
     /// Points whose solve this path did not accept.
     pub(crate) misses: usize,
@@ -256,7 +256,7 @@ impl ForwardPath {
             lu: ChainLu::new(k.nodes()),
             k,
             load: vec![ZERO; 2 * n],
-            loaded: unbalanced_nodes(rotor),
+            unbalance: UnbalanceLoads::new(rotor),
             r: vec![ZERO; 2 * n],
             misses: 0,
         }
@@ -264,9 +264,9 @@ impl ForwardPath {
 
     /// The complex-form load at spin `speed` [rad/s], with its 2-norm and `|re| + |im|`
     /// infinity norm.
-    pub(crate) fn load(&mut self, rotor: &Rotor, speed: f64) -> (&[Complex64], f64, f64) {
-        unbalance_loads_complex_at(rotor, speed, &self.loaded, &mut self.load);
-        let (n2, ni) = loaded_norms(&self.load, &self.loaded);
+    pub(crate) fn load(&mut self, speed: f64) -> (&[Complex64], f64, f64) {
+        self.unbalance.write(speed, &mut self.load);
+        let (n2, ni) = loaded_norms(&self.load, self.unbalance.loaded());
         (&self.load, n2, ni)
     }
 
@@ -300,14 +300,6 @@ impl ForwardPath {
         let accepted = accept(k_norm, q_inf, z_norms, r_norms, f_inf, f_norm, &self.r);
         count_miss(&mut self.misses, accepted)
     }
-}
-
-/// The unbalanced nodes of `rotor`, increasing, each once.
-fn unbalanced_nodes(rotor: &Rotor) -> Vec<usize> {
-    let mut at: Vec<usize> = rotor.unbalances.iter().map(|u| u.node).collect();
-    at.sort_unstable();
-    at.dedup();
-    at
 }
 
 /// The 2-norm and the `|re| + |im|` infinity norm of a load that is zero except on the

@@ -20,21 +20,47 @@ pub fn unbalance_loads_complex(rotor: &Rotor, omega: f64, f: &mut [Complex64]) {
     }
 }
 
-/// As [`unbalance_loads_complex`], rewriting only the translations of the unbalanced nodes
-/// `loaded` (each once): `f` must be zero elsewhere, as an earlier call leaves it. The same
-/// sums in the same order, so the same bits; the untouched zeros of a long shaft cost nothing.
-pub(crate) fn unbalance_loads_complex_at(
-    rotor: &Rotor,
-    omega: f64,
-    loaded: &[usize],
-    f: &mut [Complex64],
-) {
-    for &n in loaded {
-        f[2 * n] = Complex64::new(0.0, 0.0);
+/// [`unbalance_loads_complex`] prepared for many speeds: the unbalanced nodes (increasing,
+/// each once) and, for every unbalance on a node that is not rigidly supported, its node,
+/// `me` \[kg m\] and `exp(i phi)`, so a speed costs `me omega^2` times that (the same
+/// products as `Complex64::from_polar`, so the same bits) instead of a `sin`/`cos` each.
+#[derive(Debug, Clone)]
+pub(crate) struct UnbalanceLoads {
+    loaded: Vec<usize>,
+    terms: Vec<(usize, f64, Complex64)>,
+}
+
+impl UnbalanceLoads {
+    /// For `rotor` (allocates).
+    pub(crate) fn new(rotor: &Rotor) -> Self {
+        let mut loaded: Vec<usize> = rotor.unbalances.iter().map(|u| u.node).collect();
+        loaded.sort_unstable();
+        loaded.dedup();
+        let terms = rotor
+            .unbalances
+            .iter()
+            .filter(|u| !is_fixed::<2, ComplexForm>(rotor, u.node, 0))
+            .map(|u| (u.node, u.me, Complex64::new(u.phase.cos(), u.phase.sin())))
+            .collect();
+        UnbalanceLoads { loaded, terms }
     }
-    for u in &rotor.unbalances {
-        if !is_fixed::<2, ComplexForm>(rotor, u.node, 0) {
-            f[2 * u.node] += Complex64::from_polar(u.me * omega * omega, u.phase);
+
+    /// The unbalanced nodes, increasing, each once.
+    pub(crate) fn loaded(&self) -> &[usize] {
+        &self.loaded
+    }
+
+    /// As [`unbalance_loads_complex`] at spin `omega` [rad/s], rewriting only the
+    /// translations of the unbalanced nodes: `f` must be zero elsewhere, as an earlier call
+    /// leaves it. The same sums in the same order, so the same bits; the untouched zeros of a
+    /// long shaft cost nothing.
+    pub(crate) fn write(&self, omega: f64, f: &mut [Complex64]) {
+        for &n in &self.loaded {
+            f[2 * n] = Complex64::new(0.0, 0.0);
+        }
+        for &(node, me, unit) in &self.terms {
+            let r = me * omega * omega;
+            f[2 * node] += Complex64::new(r * unit.re, r * unit.im);
         }
     }
 }
@@ -80,9 +106,9 @@ mod tests {
         }
         let mut fc = vec![Complex64::new(0.0, 0.0); 4];
         unbalance_loads_complex(&r, w, &mut fc);
-        let mut at = vec![Complex64::new(0.0, 0.0); 4];
+        let (mut at, prepared) = (vec![Complex64::new(0.0, 0.0); 4], UnbalanceLoads::new(&r));
         for _ in 0..2 {
-            unbalance_loads_complex_at(&r, w, &[1], &mut at);
+            prepared.write(w, &mut at);
             assert_eq!(at, fc);
         }
         // f_x + i f_y = F_Z exp(i omega t).
