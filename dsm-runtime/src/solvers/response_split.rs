@@ -8,11 +8,11 @@ mod check;
 use super::response::{norm, FAST_PATH_BACKWARD_ERROR};
 use super::segment_lu::SegmentLu;
 use super::split_lu::{ChainLu, SplitLu, SplitRhs, SplitSolution};
-use super::unbalance::unbalance_loads_complex_at;
+use super::unbalance::UnbalanceLoads;
 use crate::assembly::{ElementCache, SplitStiffness};
 use crate::model::Rotor;
-use crate::results::{NodeResponse, Orbit};
-use check::{cabs1, max, SplitCheck};
+use crate::results::NodeResponse;
+use check::{lanes, max, plane_moduli, SplitCheck};
 use num_complex::Complex64;
 
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
@@ -35,8 +35,8 @@ pub(crate) struct SplitPath {
     check: SplitCheck,
     /// Points whose solve this path did not accept (the plane form took over).
     pub(crate) misses: usize,
-    /// The unbalanced nodes, increasing, each once.
-    loaded: Vec<usize>,
+    /// The unbalance loads, prepared.
+    unbalance: UnbalanceLoads,
     /// Points the condensation did not solve to rounding level (the spiked chains took over).
     pub(crate) condensed_misses: usize,
 }
@@ -87,7 +87,7 @@ impl SplitPath {
             sol: SplitSolution::new(n),
             check,
             misses: 0,
-            loaded: unbalanced_nodes(rotor),
+            unbalance: UnbalanceLoads::new(rotor),
             condensed_misses: 0,
         })
     }
@@ -97,9 +97,9 @@ impl SplitPath {
     /// times, and equal to, those of the forward load.
     /// Only the translations of the unbalanced nodes are loaded, so the norms are taken
     /// over those entries (the zeros elsewhere change neither).
-    pub(crate) fn load(&mut self, rotor: &Rotor, speed: f64) -> (f64, f64) {
-        unbalance_loads_complex_at(rotor, speed, &self.loaded, &mut self.rhs.load);
-        let (two_norm, inf) = loaded_norms(&self.rhs.load, &self.loaded);
+    pub(crate) fn load(&mut self, speed: f64) -> (f64, f64) {
+        self.unbalance.write(speed, &mut self.rhs.load);
+        let (two_norm, inf) = loaded_norms(&self.rhs.load, self.unbalance.loaded());
         (std::f64::consts::SQRT_2 * two_norm, inf)
     }
 
@@ -188,8 +188,8 @@ impl SplitPath {
 }
 
 /// Every node's response from the circular parts `(f, g)` of the solution: `X = f + g`,
-/// `Y = i (g - f)` (likewise for the slopes), and the orbit straight from `Zf = f`,
-/// `Zb = conj(g)`; in the same pass the plane norms of the solution and of the probe's `(zf,
+/// `Y = i (g - f)` (likewise for the slopes; the orbit is the reader's, on demand); in the
+/// same pass the plane norms of the solution and of the probe's `(zf,
 /// zb)`: `(q_inf, z_inf, z_sum)`, the `|re| + |im|` infinity norms and the probe's sum of
 /// moduli (as `check::plane_max_and_sum`, with which the tests compare).
 fn write_nodes(
@@ -200,31 +200,35 @@ fn write_nodes(
     nodes: &mut [NodeResponse],
 ) -> (f64, f64, f64) {
     let i_unit = Complex64::i();
-    let (mut q_inf, mut z_inf, mut z_sum) = (0.0f64, 0.0f64, 0.0f64);
+    // Lane-wise maxima and sums (module `check`), reduced at the end.
+    let (mut q_inf, mut z_inf, mut z_sum) = ([0.0f64; 4], [0.0f64; 4], [0.0f64; 4]);
     let values = qf.chunks_exact(2).zip(qb.chunks_exact(2));
     let probe = zf.chunks_exact(2).zip(zb.chunks_exact(2));
     for (node, ((out, (x, g)), (u, v))) in nodes.iter_mut().zip(values).zip(probe).enumerate() {
-        let (sum, sum_slope) = (x[0] + g[0], x[1] + g[1]);
-        let (dif, dif_slope) = (g[0] - x[0], g[1] - x[1]);
-        let m = max(
-            max(cabs1(sum), cabs1(dif)),
-            max(cabs1(sum_slope), cabs1(dif_slope)),
+        let (m, p) = (
+            plane_moduli(lanes(x), lanes(g)),
+            plane_moduli(lanes(u), lanes(v)),
         );
-        q_inf = max(q_inf, m);
-        for d in 0..2 {
-            let (a, c) = (cabs1(u[d] + v[d]), cabs1(v[d] - u[d]));
-            z_sum += a + c;
-            z_inf = max(z_inf, max(a, c));
+        for j in 0..4 {
+            q_inf[j] = max(q_inf[j], m[j]);
+            z_inf[j] = max(z_inf[j], p[j]);
+            z_sum[j] += p[j];
         }
-        // Field by field: the orbit is built in place, not on the stack and copied.
-        out.node = node;
-        out.x = sum;
-        out.slope_x = sum_slope;
-        out.y = i_unit * dif;
-        out.slope_y = i_unit * dif_slope;
-        out.orbit = Orbit::from_circular(x[0], g[0].conj());
+        let (dif, dif_slope) = (g[0] - x[0], g[1] - x[1]);
+        *out = NodeResponse {
+            node,
+            x: x[0] + g[0],
+            slope_x: x[1] + g[1],
+            y: i_unit * dif,
+            slope_y: i_unit * dif_slope,
+        };
     }
-    (q_inf, z_inf, z_sum)
+    let largest = |v: [f64; 4]| max(max(v[0], v[1]), max(v[2], v[3]));
+    (
+        largest(q_inf),
+        largest(z_inf),
+        (z_sum[0] + z_sum[1]) + (z_sum[2] + z_sum[3]),
+    )
 }
 
 /// The complex form's (isotropic bearings) first path: its matrix IS the forward chain of
@@ -236,8 +240,8 @@ pub(crate) struct ForwardPath {
     lu: ChainLu,
     /// The complex-form load (`(Z, Psi)` a node) and residual.
     load: Vec<Complex64>,
-    /// The unbalanced nodes, increasing, each once.
-    loaded: Vec<usize>,
+    /// The unbalance loads, prepared.
+    unbalance: UnbalanceLoads,
     r: Vec<Complex64>,
     /// Points whose solve this path did not accept.
     pub(crate) misses: usize,
@@ -252,7 +256,7 @@ impl ForwardPath {
             lu: ChainLu::new(k.nodes()),
             k,
             load: vec![ZERO; 2 * n],
-            loaded: unbalanced_nodes(rotor),
+            unbalance: UnbalanceLoads::new(rotor),
             r: vec![ZERO; 2 * n],
             misses: 0,
         }
@@ -260,9 +264,9 @@ impl ForwardPath {
 
     /// The complex-form load at spin `speed` [rad/s], with its 2-norm and `|re| + |im|`
     /// infinity norm.
-    pub(crate) fn load(&mut self, rotor: &Rotor, speed: f64) -> (&[Complex64], f64, f64) {
-        unbalance_loads_complex_at(rotor, speed, &self.loaded, &mut self.load);
-        let (n2, ni) = loaded_norms(&self.load, &self.loaded);
+    pub(crate) fn load(&mut self, speed: f64) -> (&[Complex64], f64, f64) {
+        self.unbalance.write(speed, &mut self.load);
+        let (n2, ni) = loaded_norms(&self.load, self.unbalance.loaded());
         (&self.load, n2, ni)
     }
 
@@ -296,14 +300,6 @@ impl ForwardPath {
         let accepted = accept(k_norm, q_inf, z_norms, r_norms, f_inf, f_norm, &self.r);
         count_miss(&mut self.misses, accepted)
     }
-}
-
-/// The unbalanced nodes of `rotor`, increasing, each once.
-fn unbalanced_nodes(rotor: &Rotor) -> Vec<usize> {
-    let mut at: Vec<usize> = rotor.unbalances.iter().map(|u| u.node).collect();
-    at.sort_unstable();
-    at.dedup();
-    at
 }
 
 /// The 2-norm and the `|re| + |im|` infinity norm of a load that is zero except on the
@@ -400,7 +396,10 @@ mod tests {
         let mut nodes: Vec<NodeResponse> = (0..n).map(NodeResponse::zero).collect();
         let (q_inf, z_inf, z_sum) = write_nodes(&qf, &qb, &zf, &zb, &mut nodes);
         assert_eq!(q_inf, plane_max_and_sum(&qf, &qb).0);
-        assert_eq!((z_inf, z_sum), plane_max_and_sum(&zf, &zb));
+        let (want_inf, want_sum) = plane_max_and_sum(&zf, &zb);
+        assert_eq!(z_inf, want_inf);
+        // Summed in another order.
+        approx::assert_relative_eq!(z_sum, want_sum, max_relative = 1e-15);
         let i = Complex64::i();
         for (k, out) in nodes.iter().enumerate() {
             let (f, g) = (&qf[2 * k..2 * k + 2], &qb[2 * k..2 * k + 2]);
@@ -412,14 +411,7 @@ mod tests {
             ];
             let want = NodeResponse::from_plane(k, plane[0], plane[1], plane[2], plane[3]);
             assert_eq!(out.node, k);
-            assert_eq!(out.plane_dofs(), want.plane_dofs());
-            let o = (&out.orbit, &want.orbit);
-            assert!((o.0.forward - o.1.forward).norm() <= 1e-15);
-            assert!((o.0.backward - o.1.backward).norm() <= 1e-15);
-            approx::assert_relative_eq!(o.0.major, o.1.major, max_relative = 1e-14);
-            approx::assert_relative_eq!(o.0.minor, o.1.minor, max_relative = 1e-14);
-            approx::assert_relative_eq!(o.0.angle, o.1.angle, max_relative = 1e-13);
-            assert_eq!(o.0.whirl, o.1.whirl);
+            assert_eq!(*out, want);
         }
     }
 }
