@@ -206,8 +206,8 @@ impl SplitCheck {
                 .flatten()
                 .all(|z| z.im == 0.0));
             (
-                real_rows(&f.diag[i], uf, lf, [xp, xc, xn]),
-                real_rows(&b.diag[i], ub, lb, [gp, gc, gn]),
+                complex_pair(real_lanes(&f.diag[i], uf, lf, [xp, xc, xn])),
+                complex_pair(real_lanes(&b.diag[i], ub, lb, [gp, gc, gn])),
             )
         };
         ([l[0] - sf[0], l[1] - sf[1]], [-sb[0], -sb[1]])
@@ -338,7 +338,7 @@ pub(crate) fn plane_max_and_sum(f: &[Complex64], g: &[Complex64]) -> (f64, f64) 
 }
 
 /// `A q` rows of a node with a complex diagonal block `d` (bearings), element blocks `u`,
-/// `l` and values `w` as [`real_rows`].
+/// `l` and values `w` as [`real_lanes`].
 #[inline(always)]
 fn complex_rows(
     d: &Block2,
@@ -354,24 +354,6 @@ fn complex_rows(
     [row(0), row(1)]
 }
 
-/// `A q` rows of a node whose diagonal block `d` is real (its imaginary parts are ignored),
-/// with the element blocks `u` (to node `i + 1`) and `l` (from node `i - 1`) and `w` the
-/// value pairs at nodes `i - 1`, `i`, `i + 1`: real times complex as two real products.
-#[inline(always)]
-fn real_rows(d: &Block2, u: &RealBlock2, l: &RealBlock2, w: [&[Complex64]; 3]) -> [Complex64; 2] {
-    let (p, c, x) = ((w[0][0], w[0][1]), (w[1][0], w[1][1]), (w[2][0], w[2][1]));
-    let row = |r: usize| {
-        let (d0, d1) = (d[r][0].re, d[r][1].re);
-        let (u0, u1, l0, l1) = (u[r][0], u[r][1], l[r][0], l[r][1]);
-        // Summed block by block (diagonal, right, left), as the acceptance bounds were set.
-        Complex64::new(
-            (d0 * c.0.re + d1 * c.1.re) + (u0 * x.0.re + u1 * x.1.re) + (l0 * p.0.re + l1 * p.1.re),
-            (d0 * c.0.im + d1 * c.1.im) + (u0 * x.0.im + u1 * x.1.im) + (l0 * p.0.im + l1 * p.1.im),
-        )
-    };
-    [row(0), row(1)]
-}
-
 /// Two complex numbers (the two rows, or the two DOFs, of a node) as four lanes `[re, im, re,
 /// im]`: the check pass works on such quadruples, which the compiler keeps in one 256-bit
 /// register (AVX2) or two 128-bit ones.
@@ -380,6 +362,12 @@ pub(super) type Lanes = [f64; 4];
 #[inline(always)]
 pub(super) fn lanes(v: &[Complex64]) -> Lanes {
     [v[0].re, v[0].im, v[1].re, v[1].im]
+}
+
+/// The inverse of [`lanes`].
+#[inline(always)]
+fn complex_pair(v: Lanes) -> [Complex64; 2] {
+    [Complex64::new(v[0], v[1]), Complex64::new(v[2], v[3])]
 }
 
 /// The plane `|re| + |im|` moduli of the DOF pair with circular parts `f`, `g` (lanes):
@@ -431,8 +419,12 @@ impl Residual {
     }
 }
 
-/// [`real_rows`] as lanes `[re, im]` of both rows, column by column: `m q` for a real block
-/// `m` is `sum_c [m0c, m0c, m1c, m1c] * [re q_c, im q_c, re q_c, im q_c]`.
+/// `A q` rows of a node whose diagonal block `d` is real (its imaginary parts are ignored),
+/// with the element blocks `u` (to node `i + 1`) and `l` (from node `i - 1`) and `w` the
+/// value pairs at nodes `i - 1`, `i`, `i + 1`, as lanes `[re, im]` of both rows, column by
+/// column: `m q` for a real block `m` is `sum_c [m0c, m0c, m1c, m1c] * [re q_c, im q_c, re
+/// q_c, im q_c]`, summed block by block (diagonal, right, left) as the acceptance bounds were
+/// set.
 #[inline(always)]
 fn real_lanes(d: &Block2, u: &RealBlock2, l: &RealBlock2, w: [&[Complex64]; 3]) -> Lanes {
     let dr = [[d[0][0].re, d[0][1].re], [d[1][0].re, d[1][1].re]];
