@@ -80,14 +80,13 @@ pub fn response_svg(
     let unit = style.unit;
     let (w0, w1) = padded_range(points.iter().map(|p| p.0), 0.0)
         .ok_or_else(|| PlotError::NoData("no speeds".into()))?;
-    let major: Vec<(f64, f64)> = points
+    let (major, minor): (Vec<_>, Vec<_>) = points
         .iter()
-        .map(|(w, n)| (*w, n.orbit().major / unit))
-        .collect();
-    let minor: Vec<(f64, f64)> = points
-        .iter()
-        .map(|(w, n)| (*w, n.orbit().minor / unit))
-        .collect();
+        .map(|(w, n)| {
+            let o = n.orbit();
+            ((*w, o.major / unit), (*w, o.minor / unit))
+        })
+        .unzip();
     let ymax = major.iter().map(|p| p.1).fold(0.0f64, f64::max);
     if ymax <= 0.0 {
         return Err(PlotError::NoData(
