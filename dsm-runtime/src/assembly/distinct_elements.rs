@@ -248,14 +248,17 @@ mod tests {
     use super::*;
     use crate::model::{Material, ShaftElement};
 
+    /// Finite entries from the extremes of the range (and a signed zero).
+    const FINITE: [[f64; 4]; 4] = [
+        [1.0e300, -2.0, 0.0, -0.0],
+        [3.0; 4],
+        [-1.0e-300; 4],
+        [f64::MAX; 4],
+    ];
+
     #[test]
     fn finiteness_check_sees_every_entry() {
-        let good = [
-            [1.0e300, -2.0, 0.0, -0.0],
-            [3.0; 4],
-            [-1.0e-300; 4],
-            [f64::MAX; 4],
-        ];
+        let good = FINITE;
         assert!(all_finite(&good, &good));
         for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
             for i in 0..4 {
@@ -271,12 +274,7 @@ mod tests {
 
     #[test]
     fn symmetric_check_sees_the_six_distinct_entries() {
-        let good = [
-            [1.0e300, -2.0, 0.0, -0.0],
-            [3.0; 4],
-            [-1.0e-300; 4],
-            [f64::MAX; 4],
-        ];
+        let good = FINITE;
         assert!(symmetric_entries_finite(&good, &good));
         for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
             for (i, j) in [(0, 0), (0, 1), (0, 2), (0, 3), (1, 1), (1, 3)] {
