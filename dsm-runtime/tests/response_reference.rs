@@ -1,0 +1,381 @@
+//! The unbalance response of random rotors against an independent dense solve.
+//!
+//! The rotors use everything a rotor file can say: up to seven elements of mixed beam theories,
+//! materials, hollow sections and shear coefficients; disks anywhere; one to three bearings at
+//! any node (interior ones give overhangs) that are isotropic, anisotropic, fully cross-coupled,
+//! damped or not, constant or speed-dependent; pinned and clamped supports; several unbalances
+//! with phases. The reference shares only the rotor's input data with the production code: every
+//! element from the arbitrary-precision transfer matrix (`reference::transfer::k8_reference`),
+//! the global real-plane matrix of THEORY.md section 5 assembled here, the supported degrees of
+//! freedom removed, and one dense LU solve (nalgebra) of the equilibrated system. It checks
+//! `unbalance_response` and the sweep (which takes the cached kernels and the condensation path)
+//! at once.
+//!
+//! The bar is relative to the largest displacement (slope) amplitude and scales with the
+//! equilibrated system's condition number (`max(1e-11, 100 eps cond)`): both solutions carry
+//! rounding errors of about `cond * eps`, so a fixed bar would fail honestly computed points near
+//! a resonance. Measured over 5800 random points (12 runs with `DSM_PROPTEST_RANDOM`) the largest
+//! difference was 0.34 of that bar, the median 4e-11 relative.
+
+mod common;
+
+use dsm_runtime::reference::transfer::k8_reference;
+use dsm_runtime::solvers::{sweep, unbalance_response};
+use dsm_runtime::*;
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
+use proptest::prelude::*;
+
+#[derive(Debug, Clone)]
+struct ElementSpec {
+    length: f64,
+    od: f64,
+    bore: f64,
+    steel: bool,
+    kappa: Option<f64>,
+    theory: BeamTheory,
+}
+
+#[derive(Debug, Clone)]
+enum BearingKind {
+    Isotropic,
+    Anisotropic,
+    CrossCoupled,
+    SpeedTable,
+}
+
+#[derive(Debug, Clone)]
+struct BearingSpec {
+    at: f64,
+    kind: BearingKind,
+    k: f64,
+    ratios: [f64; 3],
+    damping: f64,
+}
+
+#[derive(Debug, Clone)]
+struct Spec {
+    elements: Vec<ElementSpec>,
+    disks: Vec<(f64, f64, f64, f64)>,
+    bearings: Vec<BearingSpec>,
+    support: Option<(f64, bool)>,
+    unbalances: Vec<(f64, f64, f64)>,
+    speeds: Vec<f64>,
+}
+
+fn theory() -> impl Strategy<Value = BeamTheory> {
+    prop_oneof![
+        Just(BeamTheory::EulerBernoulli),
+        Just(BeamTheory::Shear),
+        Just(BeamTheory::Rayleigh),
+        Just(BeamTheory::Timoshenko),
+    ]
+}
+
+fn element() -> impl Strategy<Value = ElementSpec> {
+    (
+        0.03f64..0.5,
+        0.02f64..0.12,
+        prop_oneof![Just(0.0), 0.1f64..0.7],
+        any::<bool>(),
+        prop_oneof![Just(None), (0.5f64..0.95).prop_map(Some)],
+        theory(),
+    )
+        .prop_map(|(length, od, bore, steel, kappa, theory)| ElementSpec {
+            length,
+            od,
+            bore,
+            steel,
+            kappa,
+            theory,
+        })
+}
+
+fn bearing() -> impl Strategy<Value = BearingSpec> {
+    (
+        0.0f64..1.0,
+        prop_oneof![
+            Just(BearingKind::Isotropic),
+            Just(BearingKind::Anisotropic),
+            Just(BearingKind::CrossCoupled),
+            Just(BearingKind::SpeedTable),
+        ],
+        (5.0f64..8.5).prop_map(|e| 10f64.powf(e)),
+        [0.2f64..1.5, -0.5f64..0.5, -0.5f64..0.5],
+        prop_oneof![Just(0.0), 10.0f64..3e3],
+    )
+        .prop_map(|(at, kind, k, ratios, damping)| BearingSpec {
+            at,
+            kind,
+            k,
+            ratios,
+            damping,
+        })
+}
+
+fn spec() -> impl Strategy<Value = Spec> {
+    (
+        prop::collection::vec(element(), 1..=7),
+        prop::collection::vec(
+            (0.0f64..1.0, 0.1f64..30.0, 1e-4f64..0.3, 0.0f64..2.2),
+            0..=3,
+        ),
+        prop::collection::vec(bearing(), 1..=3),
+        prop_oneof![Just(None), (0.0f64..1.0, any::<bool>()).prop_map(Some)],
+        prop::collection::vec((0.0f64..1.0, 1e-5f64..1e-3, -3.2f64..3.2), 1..=3),
+        prop::collection::vec((1.0f64..3.5).prop_map(|e| 10f64.powf(e)), 1..=3),
+    )
+        .prop_map(
+            |(elements, disks, bearings, support, unbalances, speeds)| Spec {
+                elements,
+                disks,
+                bearings,
+                support,
+                unbalances,
+                speeds,
+            },
+        )
+}
+
+fn coefficients(b: &BearingSpec, scale: f64) -> BearingCoefficients {
+    let (k, [r, p, q], c) = (b.k * scale, b.ratios, b.damping * scale);
+    match b.kind {
+        BearingKind::Isotropic => BearingCoefficients {
+            kxx: k,
+            kyy: k,
+            kxy: p * k,
+            kyx: -p * k,
+            cxx: c,
+            cyy: c,
+            cxy: q * c,
+            cyx: -q * c,
+        },
+        BearingKind::Anisotropic => BearingCoefficients {
+            kxx: k,
+            kyy: r * k,
+            cxx: c,
+            cyy: r * c,
+            ..Default::default()
+        },
+        BearingKind::CrossCoupled | BearingKind::SpeedTable => BearingCoefficients {
+            kxx: k,
+            kyy: r * k,
+            kxy: p * k,
+            kyx: q * k,
+            cxx: c,
+            cyy: r * c,
+            cxy: q * c,
+            cyx: p * c,
+        },
+    }
+}
+
+/// The rotor of a spec; `None` when two things land on one node in a way a rotor forbids
+/// (a support on a bearing's node), which the strategy then discards.
+fn build(s: &Spec) -> Option<Rotor> {
+    let steel = Material::with_poisson(2.1e11, 7850.0, 0.3).unwrap();
+    let aluminium = Material::with_poisson(7.0e10, 2700.0, 0.33).unwrap();
+    let elements: Vec<ShaftElement> = s
+        .elements
+        .iter()
+        .map(|e| {
+            let m = if e.steel { steel } else { aluminium };
+            ShaftElement::new(e.length, e.od, e.bore * e.od, m, e.kappa, e.theory).unwrap()
+        })
+        .collect();
+    let last = elements.len();
+    let node = |f: f64| ((f * (last + 1) as f64) as usize).min(last);
+    let disks = s
+        .disks
+        .iter()
+        .map(|&(at, mass, jd, ip)| Disk::new(node(at), mass, jd, ip * jd).unwrap())
+        .collect();
+    let mut bearings: Vec<Bearing> = Vec::new();
+    for b in &s.bearings {
+        let n = node(b.at);
+        if bearings.iter().any(|o| o.node == n) {
+            continue;
+        }
+        bearings.push(match b.kind {
+            BearingKind::SpeedTable => Bearing::table(
+                n,
+                vec![50.0, 800.0, 2500.0],
+                vec![
+                    coefficients(b, 1.0),
+                    coefficients(b, 1.7),
+                    coefficients(b, 0.6),
+                ],
+            )
+            .unwrap(),
+            _ => Bearing::constant(n, coefficients(b, 1.0)).unwrap(),
+        });
+    }
+    let supports: Vec<Support> = s
+        .support
+        .iter()
+        .map(|&(at, clamped)| Support {
+            node: node(at),
+            kind: if clamped {
+                SupportKind::Clamped
+            } else {
+                SupportKind::Pinned
+            },
+        })
+        .collect();
+    if supports
+        .iter()
+        .any(|p| bearings.iter().any(|b| b.node == p.node))
+    {
+        return None;
+    }
+    let unbalances = s
+        .unbalances
+        .iter()
+        .map(|&(at, me, phase)| Unbalance::new(node(at), me, phase).unwrap())
+        .collect();
+    Some(Rotor::new("random", elements, disks, bearings, supports, unbalances).unwrap())
+}
+
+/// The reference response at spin `omega` [rad/s]: per node `(X, a, Y, b)` [m, rad, m, rad],
+/// and the condition number of the equilibrated system that was solved.
+fn reference_response(r: &Rotor, omega: f64) -> (Vec<[Complex64; 4]>, f64) {
+    let nodes = r.node_count();
+    let n = 4 * nodes;
+    let zero = Complex64::new(0.0, 0.0);
+    let i = Complex64::new(0.0, 1.0);
+    let mut k = DMatrix::from_element(n, n, zero);
+    for (e, el) in r.elements.iter().enumerate() {
+        let ke = k8_reference(el.theory, &el.section_constants(), omega, omega).unwrap();
+        // Element DOFs (X0, a0, X1, a1, Y0, b0, Y1, b1); global (X, a, Y, b) a node.
+        let dof = [
+            4 * e,
+            4 * e + 1,
+            4 * e + 4,
+            4 * e + 5,
+            4 * e + 2,
+            4 * e + 3,
+            4 * e + 6,
+            4 * e + 7,
+        ];
+        for p in 0..8 {
+            for q in 0..8 {
+                k[(dof[p], dof[q])] += ke[p][q];
+            }
+        }
+    }
+    let w2 = omega * omega;
+    for d in &r.disks {
+        let b = 4 * d.node;
+        for (p, inertia) in [(0, d.mass), (1, d.jd), (2, d.mass), (3, d.jd)] {
+            k[(b + p, b + p)] -= inertia * w2;
+        }
+        k[(b + 1, b + 3)] += i * d.ip * w2;
+        k[(b + 3, b + 1)] -= i * d.ip * w2;
+    }
+    for brg in &r.bearings {
+        let c = brg.at(omega);
+        let b = 4 * brg.node;
+        for (p, q, kk, cc) in [
+            (0, 0, c.kxx, c.cxx),
+            (0, 2, c.kxy, c.cxy),
+            (2, 0, c.kyx, c.cyx),
+            (2, 2, c.kyy, c.cyy),
+        ] {
+            k[(b + p, b + q)] += Complex64::new(kk, omega * cc);
+        }
+    }
+    let mut f = DVector::from_element(n, zero);
+    for u in &r.unbalances {
+        let fx = Complex64::from_polar(u.me * w2, u.phase);
+        f[4 * u.node] += fx;
+        f[4 * u.node + 2] += -i * fx;
+    }
+    let mut fixed = vec![false; n];
+    for s in &r.supports {
+        let b = 4 * s.node;
+        fixed[b] = true;
+        fixed[b + 2] = true;
+        if s.kind == SupportKind::Clamped {
+            fixed[b + 1] = true;
+            fixed[b + 3] = true;
+        }
+    }
+    let free: Vec<usize> = (0..n).filter(|&d| !fixed[d]).collect();
+    let m = free.len();
+    // Equilibrate (unit diagonal magnitudes) so the condition number measures the problem, not
+    // the mix of metres and radians.
+    let scale: Vec<f64> = free
+        .iter()
+        .map(|&d| 1.0 / k[(d, d)].norm().max(f64::MIN_POSITIVE).sqrt())
+        .collect();
+    let ks = DMatrix::from_fn(m, m, |p, q| k[(free[p], free[q])] * scale[p] * scale[q]);
+    let fs = DVector::from_fn(m, |p, _| f[free[p]] * scale[p]);
+    let sv = ks.clone().singular_values();
+    let cond = sv.max() / sv.min();
+    let ys = ks
+        .lu()
+        .solve(&fs)
+        .expect("the reference system is singular");
+    let mut q = vec![[zero; 4]; nodes];
+    for (p, &d) in free.iter().enumerate() {
+        q[d / 4][d % 4] = ys[p] * scale[p];
+    }
+    (q, cond)
+}
+
+/// The largest difference between dsm's node records and the reference, relative to the
+/// largest displacement amplitude (X, Y) and to the largest slope amplitude (a, b) separately.
+fn difference(nodes: &[results::NodeResponse], reference: &[[Complex64; 4]]) -> f64 {
+    let biggest = |idx: [usize; 2]| {
+        reference
+            .iter()
+            .flat_map(|q| idx.map(|j| q[j].norm()))
+            .fold(0.0, f64::max)
+    };
+    let (disp, slope) = (biggest([0, 2]), biggest([1, 3]));
+    let mut worst: f64 = 0.0;
+    for (nr, q) in nodes.iter().zip(reference) {
+        let got = [nr.x, nr.slope_x, nr.y, nr.slope_y];
+        for j in 0..4 {
+            let norm = if j % 2 == 0 { disp } else { slope };
+            if norm > 0.0 {
+                worst = worst.max((got[j] - q[j]).norm() / norm);
+            }
+        }
+    }
+    worst
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: 256,
+        rng_seed: common::rotor_seed(),
+        ..ProptestConfig::default()
+    })]
+
+    #[test]
+    fn response_of_random_rotors_matches_a_dense_reference_solve(s in spec()) {
+        let Some(r) = build(&s) else { return Ok(()) };
+        let swept = sweep(&r, &s.speeds).unwrap();
+        for (p, &w) in s.speeds.iter().enumerate() {
+            let (q, cond) = reference_response(&r, w);
+            // A refusal (NearlySingular: dsm's estimate, in unscaled norms, above 1e12) is
+            // right only where the problem is ill-conditioned in any scaling.
+            let single = match unbalance_response(&r, w) {
+                Ok(single) => single,
+                Err(e) => {
+                    prop_assert!(cond > 1e9, "refused at {w} rad/s (cond {cond:e}): {e}\n{r:?}");
+                    prop_assert!(swept.point(p).is_err());
+                    continue;
+                }
+            };
+            // Forward error <= condition x backward error, both solves backward stable.
+            let bar = (100.0 * f64::EPSILON * cond).max(1e-11);
+            let d = difference(&single.nodes, &q);
+            prop_assert!(d <= bar, "unbalance_response at {w} rad/s: {d:e} > {bar:e} (cond {cond:e})\n{r:?}");
+            let point = swept.point(p).unwrap();
+            let d = difference(point.nodes, &q);
+            prop_assert!(d <= bar, "sweep at {w} rad/s: {d:e} > {bar:e} (cond {cond:e})\n{r:?}");
+        }
+    }
+}
