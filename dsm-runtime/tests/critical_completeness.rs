@@ -129,13 +129,7 @@ fn random_rotor(seed: u64) -> Rotor {
             });
         }
         2 => {
-            // (A clamped last node trips an index bug in the FE reference's real-plane
-            // forward-fraction helper, so anisotropic rotors are clamped at node 0.)
-            let end = if g.unit() < 0.5 || anisotropic {
-                0
-            } else {
-                nodes - 1
-            };
+            let end = if g.unit() < 0.5 { 0 } else { nodes - 1 };
             supports.push(Support {
                 node: end,
                 kind: SupportKind::Clamped,
