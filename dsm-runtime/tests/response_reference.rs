@@ -9,7 +9,8 @@
 //! the global real-plane matrix of THEORY.md section 5 assembled here, the supported degrees of
 //! freedom removed, and one dense LU solve (nalgebra) of the equilibrated system. It checks
 //! `unbalance_response` and the sweep (which takes the cached kernels and the condensation path)
-//! at once.
+//! at once. `Response::in_element` is checked the same way, against the reference response at
+//! the node of the rotor cut at that point.
 //!
 //! The bar is relative to the largest displacement (slope) amplitude and scales with the
 //! equilibrated system's condition number (`max(1e-11, 100 eps cond)`): both solutions carry
@@ -20,6 +21,7 @@
 mod common;
 
 use dsm_runtime::reference::transfer::k8_reference;
+use dsm_runtime::results::InteriorError;
 use dsm_runtime::solvers::{sweep, unbalance_response};
 use dsm_runtime::*;
 use nalgebra::{DMatrix, DVector};
@@ -346,6 +348,31 @@ fn difference(nodes: &[results::NodeResponse], reference: &[[Complex64; 4]]) -> 
     worst
 }
 
+/// `r` with element `e` cut at `s` [m] from its left end: the cut is a new node `e + 1`, and
+/// everything at a later node moves one node on.
+fn split(r: &Rotor, e: usize, s: f64) -> Rotor {
+    let mut out = r.clone();
+    let el = r.elements[e];
+    out.elements[e].length = s;
+    out.elements.insert(
+        e + 1,
+        ShaftElement {
+            length: el.length - s,
+            ..el
+        },
+    );
+    let shift = |n: &mut usize| {
+        if *n > e {
+            *n += 1;
+        }
+    };
+    out.disks.iter_mut().for_each(|d| shift(&mut d.node));
+    out.bearings.iter_mut().for_each(|b| shift(&mut b.node));
+    out.supports.iter_mut().for_each(|p| shift(&mut p.node));
+    out.unbalances.iter_mut().for_each(|u| shift(&mut u.node));
+    out
+}
+
 proptest! {
     #![proptest_config(ProptestConfig {
         cases: 256,
@@ -376,6 +403,46 @@ proptest! {
             let point = swept.point(p).unwrap();
             let d = difference(point.nodes, &q);
             prop_assert!(d <= bar, "sweep at {w} rad/s: {d:e} > {bar:e} (cond {cond:e})\n{r:?}");
+        }
+    }
+
+    /// `Response::in_element` against the reference response at the node of the rotor cut
+    /// there (the same physics: the cut changes nothing).
+    #[test]
+    fn response_inside_an_element_matches_the_reference_at_a_cut(
+        s in spec(),
+        pick in 0.0f64..1.0,
+        at in 0.05f64..0.95,
+    ) {
+        let Some(r) = build(&s) else { return Ok(()) };
+        let e = ((pick * r.elements.len() as f64) as usize).min(r.elements.len() - 1);
+        let cut = at * r.elements[e].length;
+        let w = s.speeds[0];
+        let (q, cond) = reference_response(&split(&r, e, cut), w);
+        let Ok(resp) = unbalance_response(&r, w) else { return Ok(()) };
+        if cond > 1e11 {
+            return Ok(());
+        }
+        let inside = match resp.in_element(&r, e, cut) {
+            Ok(n) => n,
+            // A clamped-clamped resonance of a piece: reported, not a number.
+            Err(InteriorError::Resonant { .. }) => return Ok(()),
+            Err(err) => return Err(TestCaseError::fail(format!("{err}"))),
+        };
+        // The bar of the whole response, applied to the one node: dsm's end nodes and the
+        // reference both carry `cond * eps` errors, so relative to the rotor's largest
+        // amplitudes.
+        let bar = (100.0 * f64::EPSILON * cond).max(1e-11);
+        let (disp, slope) = q.iter().fold((0.0f64, 0.0f64), |(a, b), n| {
+            (a.max(n[0].norm()).max(n[2].norm()), b.max(n[1].norm()).max(n[3].norm()))
+        });
+        let got = [inside.x, inside.slope_x, inside.y, inside.slope_y];
+        for j in 0..4 {
+            let norm = if j % 2 == 0 { disp } else { slope };
+            let diff = (got[j] - q[e + 1][j]).norm();
+            // A load on a supported node moves nothing: then exactly nothing inside either.
+            let d = if norm > 0.0 { diff / norm } else { diff };
+            prop_assert!(d <= bar, "dof {j} at {cut} m in element {e}, {w} rad/s: {d:e} > {bar:e}\n{r:?}");
         }
     }
 }
