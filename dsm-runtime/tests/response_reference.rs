@@ -10,7 +10,8 @@
 //! freedom removed, and one dense LU solve (nalgebra) of the equilibrated system. It checks
 //! `unbalance_response` and the sweep (which takes the cached kernels and the condensation path)
 //! at once. `Response::in_element` is checked the same way, against the reference response at
-//! the node of the rotor cut at that point.
+//! the node of the rotor cut at that point; and the critical speeds and whirl speeds of the
+//! same rotors (made conservative) with their mode shapes as eigenpairs of the reference matrix.
 //!
 //! The bar is relative to the largest displacement (slope) amplitude and scales with the
 //! equilibrated system's condition number (`max(1e-11, 100 eps cond)`): both solutions carry
@@ -22,7 +23,9 @@ mod common;
 
 use dsm_runtime::reference::transfer::k8_reference;
 use dsm_runtime::results::InteriorError;
-use dsm_runtime::solvers::{sweep, unbalance_response};
+use dsm_runtime::solvers::{
+    critical_speeds, sweep, unbalance_response, whirl_speeds, CriticalQuery,
+};
 use dsm_runtime::*;
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
@@ -238,16 +241,21 @@ fn build(s: &Spec) -> Option<Rotor> {
     Some(Rotor::new("random", elements, disks, bearings, supports, unbalances).unwrap())
 }
 
-/// The reference response at spin `omega` [rad/s]: per node `(X, a, Y, b)` [m, rad, m, rad],
-/// and the condition number of the equilibrated system that was solved.
-fn reference_response(r: &Rotor, omega: f64) -> (Vec<[Complex64; 4]>, f64) {
-    let nodes = r.node_count();
-    let n = 4 * nodes;
+/// The reference dynamic stiffness at whirl `lambda` and spin `omega` [rad/s] (THEORY.md
+/// section 5), equilibrated (unit diagonal magnitudes, so that conditioning measures the
+/// problem, not the mix of metres and radians) and reduced to the free degrees of freedom:
+/// `(D K D, D, free)` with the free global DOFs `4 node + {X, a, Y, b}`.
+fn reference_matrix(
+    r: &Rotor,
+    lambda: f64,
+    omega: f64,
+) -> (DMatrix<Complex64>, Vec<f64>, Vec<usize>) {
+    let n = 4 * r.node_count();
     let zero = Complex64::new(0.0, 0.0);
     let i = Complex64::new(0.0, 1.0);
     let mut k = DMatrix::from_element(n, n, zero);
     for (e, el) in r.elements.iter().enumerate() {
-        let ke = k8_reference(el.theory, &el.section_constants(), omega, omega).unwrap();
+        let ke = k8_reference(el.theory, &el.section_constants(), lambda, omega).unwrap();
         // Element DOFs (X0, a0, X1, a1, Y0, b0, Y1, b1); global (X, a, Y, b) a node.
         let dof = [
             4 * e,
@@ -265,14 +273,13 @@ fn reference_response(r: &Rotor, omega: f64) -> (Vec<[Complex64; 4]>, f64) {
             }
         }
     }
-    let w2 = omega * omega;
     for d in &r.disks {
         let b = 4 * d.node;
         for (p, inertia) in [(0, d.mass), (1, d.jd), (2, d.mass), (3, d.jd)] {
-            k[(b + p, b + p)] -= inertia * w2;
+            k[(b + p, b + p)] -= inertia * lambda * lambda;
         }
-        k[(b + 1, b + 3)] += i * d.ip * w2;
-        k[(b + 3, b + 1)] -= i * d.ip * w2;
+        k[(b + 1, b + 3)] += i * d.ip * omega * lambda;
+        k[(b + 3, b + 1)] -= i * d.ip * omega * lambda;
     }
     for brg in &r.bearings {
         let c = brg.at(omega);
@@ -283,14 +290,8 @@ fn reference_response(r: &Rotor, omega: f64) -> (Vec<[Complex64; 4]>, f64) {
             (2, 0, c.kyx, c.cyx),
             (2, 2, c.kyy, c.cyy),
         ] {
-            k[(b + p, b + q)] += Complex64::new(kk, omega * cc);
+            k[(b + p, b + q)] += Complex64::new(kk, lambda * cc);
         }
-    }
-    let mut f = DVector::from_element(n, zero);
-    for u in &r.unbalances {
-        let fx = Complex64::from_polar(u.me * w2, u.phase);
-        f[4 * u.node] += fx;
-        f[4 * u.node + 2] += -i * fx;
     }
     let mut fixed = vec![false; n];
     for s in &r.supports {
@@ -303,26 +304,53 @@ fn reference_response(r: &Rotor, omega: f64) -> (Vec<[Complex64; 4]>, f64) {
         }
     }
     let free: Vec<usize> = (0..n).filter(|&d| !fixed[d]).collect();
-    let m = free.len();
-    // Equilibrate (unit diagonal magnitudes) so the condition number measures the problem, not
-    // the mix of metres and radians.
     let scale: Vec<f64> = free
         .iter()
         .map(|&d| 1.0 / k[(d, d)].norm().max(f64::MIN_POSITIVE).sqrt())
         .collect();
+    let m = free.len();
     let ks = DMatrix::from_fn(m, m, |p, q| k[(free[p], free[q])] * scale[p] * scale[q]);
-    let fs = DVector::from_fn(m, |p, _| f[free[p]] * scale[p]);
+    (ks, scale, free)
+}
+
+/// The reference response at spin `omega` [rad/s]: per node `(X, a, Y, b)` [m, rad, m, rad],
+/// and the condition number of the equilibrated system that was solved.
+fn reference_response(r: &Rotor, omega: f64) -> (Vec<[Complex64; 4]>, f64) {
+    let zero = Complex64::new(0.0, 0.0);
+    let (ks, scale, free) = reference_matrix(r, omega, omega);
+    let mut f = vec![zero; 4 * r.node_count()];
+    for u in &r.unbalances {
+        let fx = Complex64::from_polar(u.me * omega * omega, u.phase);
+        f[4 * u.node] += fx;
+        f[4 * u.node + 2] += -Complex64::i() * fx;
+    }
+    let fs = DVector::from_fn(free.len(), |p, _| f[free[p]] * scale[p]);
     let sv = ks.clone().singular_values();
     let cond = sv.max() / sv.min();
     let ys = ks
         .lu()
         .solve(&fs)
         .expect("the reference system is singular");
-    let mut q = vec![[zero; 4]; nodes];
+    let mut q = vec![[zero; 4]; r.node_count()];
     for (p, &d) in free.iter().enumerate() {
         q[d / 4][d % 4] = ys[p] * scale[p];
     }
     (q, cond)
+}
+
+/// How far a mode `(speed, shape)` is from an eigenpair of the reference at whirl `lambda`,
+/// spin `omega` [rad/s]: the equilibrated matrix's smallest singular value relative to its
+/// largest (0 at an exact root), and the relative residual `|D K D y| / (|D K D| |y|)` of the
+/// mode in the equilibrated variables `y = D^-1 q`.
+fn eigen_defects(r: &Rotor, lambda: f64, omega: f64, mode: &[results::NodeResponse]) -> (f64, f64) {
+    let (ks, scale, free) = reference_matrix(r, lambda, omega);
+    let sv = ks.clone().singular_values();
+    let y = DVector::from_fn(free.len(), |p, _| {
+        let n = &mode[free[p] / 4];
+        [n.x, n.slope_x, n.y, n.slope_y][free[p] % 4] / scale[p]
+    });
+    let residual = (&ks * &y).norm() / (sv.max() * y.norm());
+    (sv.min() / sv.max(), residual)
 }
 
 /// The largest difference between dsm's node records and the reference, relative to the
@@ -370,6 +398,41 @@ fn split(r: &Rotor, e: usize, s: f64) -> Rotor {
     out.bearings.iter_mut().for_each(|b| shift(&mut b.node));
     out.supports.iter_mut().for_each(|p| shift(&mut p.node));
     out.unbalances.iter_mut().for_each(|u| shift(&mut u.node));
+    out
+}
+
+/// The bar of [`eigen_defects`] for a computed eigenpair.
+const DEFECT: f64 = 1e-10;
+
+/// `r` with every bearing's damping dropped and its cross-coupled stiffness made symmetric
+/// (`kxy = kyx`): the conservative rotor critical and whirl speeds belong to.
+fn conservative(r: &Rotor) -> Rotor {
+    let fix = |c: &BearingCoefficients| BearingCoefficients {
+        kxy: 0.5 * (c.kxy + c.kyx),
+        kyx: 0.5 * (c.kxy + c.kyx),
+        cxx: 0.0,
+        cxy: 0.0,
+        cyx: 0.0,
+        cyy: 0.0,
+        ..*c
+    };
+    let mut out = r.clone();
+    for b in &mut out.bearings {
+        b.law = match &b.law {
+            BearingLaw::Constant(c) => BearingLaw::Constant(fix(c)),
+            BearingLaw::Table {
+                speeds,
+                coefficients,
+                interpolation,
+                extrapolation,
+            } => BearingLaw::Table {
+                speeds: speeds.clone(),
+                coefficients: coefficients.iter().map(fix).collect(),
+                interpolation: *interpolation,
+                extrapolation: *extrapolation,
+            },
+        };
+    }
     out
 }
 
@@ -443,6 +506,46 @@ proptest! {
             // A load on a supported node moves nothing: then exactly nothing inside either.
             let d = if norm > 0.0 { diff / norm } else { diff };
             prop_assert!(d <= bar, "dof {j} at {cut} m in element {e}, {w} rad/s: {d:e} > {bar:e}\n{r:?}");
+        }
+    }
+
+}
+
+proptest! {
+    // Twelve reference evaluations and SVDs a case: fewer cases.
+    #![proptest_config(ProptestConfig {
+        cases: 64,
+        rng_seed: common::rotor_seed(),
+        ..ProptestConfig::default()
+    })]
+
+    /// Critical speeds and whirl speeds with their mode shapes are eigenpairs of the reference
+    /// matrix: at each speed the equilibrated reference is singular to rounding, and the mode
+    /// is its null vector (measured over 888 of each: at most 6e-13 and 1.4e-12; a relative
+    /// error of 1e-9 in a speed gives about 1e-9).
+    #[test]
+    fn critical_and_whirl_speeds_are_eigenpairs_of_the_reference(s in spec(), spin in 0.0f64..3000.0) {
+        let Some(r) = build(&s) else { return Ok(()) };
+        let r = conservative(&r);
+        // (A typed refusal, e.g. a root dsm cannot separate from an element pole in f64, is
+        // the completeness tests' business.)
+        let Ok(crit) = critical_speeds(&r, CriticalQuery::First(6)) else { return Ok(()) };
+        for c in &crit {
+            let (smin, res) = eigen_defects(&r, c.speed, c.speed, &c.mode.nodes);
+            prop_assert!(
+                smin <= DEFECT && res <= DEFECT,
+                "critical speed {} rad/s: smallest singular value {smin:e}, mode residual {res:e}\n{r:?}",
+                c.speed
+            );
+        }
+        let Ok(whirl) = whirl_speeds(&r, spin, CriticalQuery::First(6)) else { return Ok(()) };
+        for w in &whirl {
+            let (smin, res) = eigen_defects(&r, w.speed, spin, &w.mode.nodes);
+            prop_assert!(
+                smin <= DEFECT && res <= DEFECT,
+                "whirl speed {} rad/s at spin {spin}: smallest singular value {smin:e}, mode residual {res:e}\n{r:?}",
+                w.speed
+            );
         }
     }
 }
