@@ -300,3 +300,74 @@ fn undamped_rotor_driven_exactly_at_a_critical_speed() {
         }
     }
 }
+
+/// Regression: an absurd but valid rotor (a 50 um fibre 1.7 m long carrying a 2.5 kg disk on
+/// 0.015 N/m bearings with 2.6e5 N s/m damping, stiffness indefinite) made nalgebra's
+/// unbounded QR iteration in the eigenvalue prediction spin forever. Every dense eigensolver
+/// now has an iteration limit: the search answers (here with a typed error) in milliseconds.
+#[test]
+fn absurd_damped_rotor_answers_instead_of_hanging() {
+    use dsm_runtime::solvers::damped::first_damped_eigenvalues;
+    let m = Material::with_poisson(
+        1.670_872_152_970_88e12,
+        5.840284449789735,
+        -0.2179457635918361,
+    )
+    .unwrap();
+    let el = ShaftElement::new(
+        1.684398333802302,
+        5.281441178346937e-5,
+        2.2854281231513624e-5,
+        m,
+        None,
+        BeamTheory::Timoshenko,
+    )
+    .unwrap();
+    let bc = BearingCoefficients {
+        kxx: 0.015523462742434551,
+        kxy: -0.026290424088569863,
+        kyx: -0.026290424088569863,
+        kyy: 0.010866423919704186,
+        cxx: 256262.2119530226,
+        cyy: 256262.2119530226,
+        ..Default::default()
+    };
+    let rotor = Rotor::new(
+        "fibre",
+        vec![el; 2],
+        vec![Disk::new(
+            1,
+            2.4888117671473857,
+            0.5010473344903953,
+            0.15387065373160586,
+        )
+        .unwrap()],
+        vec![
+            Bearing::constant(0, bc).unwrap(),
+            Bearing::constant(2, bc).unwrap(),
+        ],
+        vec![],
+        vec![],
+    )
+    .unwrap();
+    // In a thread, so that a regression fails the test instead of hanging the suite.
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(first_damped_eigenvalues(
+            &rotor,
+            5.788447820709786e-5,
+            2,
+            10.0,
+            1e9,
+        ));
+    });
+    match rx.recv_timeout(std::time::Duration::from_secs(60)) {
+        Ok(Ok(sol)) => {
+            for e in &sol.eigenvalues {
+                assert!(e.lambda.re.is_finite() && e.lambda.im.is_finite());
+            }
+        }
+        Ok(Err(e)) => assert!(!e.to_string().is_empty()),
+        Err(_) => panic!("first_damped_eigenvalues did not return within 60 s"),
+    }
+}

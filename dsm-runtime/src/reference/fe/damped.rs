@@ -29,7 +29,10 @@ pub fn damped_eigenvalues(model: &FeModel, spin: f64) -> Result<Vec<Complex64>, 
     if a.iter().any(|v| !v.is_finite()) {
         return Err(FeError::Unsupported);
     }
-    let nu = a.complex_eigenvalues();
+    // Bounded iterations: nalgebra's `complex_eigenvalues` has none and can hang.
+    let nu = nalgebra::Schur::try_new(a, f64::EPSILON, 100 * 2 * n)
+        .ok_or(FeError::NoConvergence)?
+        .complex_eigenvalues();
     let max = nu.iter().fold(0.0_f64, |m, v| m.max(v.norm()));
     let floor = 64.0 * f64::EPSILON * (2 * n) as f64 * max;
     let mut out: Vec<Complex64> = nu

@@ -12,6 +12,7 @@
 
 use super::contour::{gk15, pole_free_at, PhasePoint, Rectangle};
 use super::error::DampedError;
+use super::predict::ITERATIONS_PER_ORDER;
 use super::stiffness::DampedStiffness;
 use nalgebra::DMatrix;
 use num_complex::Complex64;
@@ -196,7 +197,18 @@ pub fn estimates(mom: &Moments, rect: &Rectangle, m: usize) -> Vec<Complex64> {
     if m == 0 {
         return Vec::new();
     }
-    let svd = mom.a0.clone().svd(true, true);
+    // Bounded iterations (nalgebra's `svd` and `Schur::new` have none and can hang on badly
+    // scaled input); no estimates is then the answer, and the caller reports the shortfall.
+    let order_a0 = mom.a0.nrows().max(mom.a0.ncols());
+    let Some(svd) = nalgebra::SVD::try_new(
+        mom.a0.clone(),
+        true,
+        true,
+        f64::EPSILON,
+        ITERATIONS_PER_ORDER * order_a0,
+    ) else {
+        return Vec::new();
+    };
     let (Some(u), Some(vt)) = (svd.u.as_ref(), svd.v_t.as_ref()) else {
         return Vec::new();
     };
@@ -216,7 +228,9 @@ pub fn estimates(mom: &Moments, rect: &Rectangle, m: usize) -> Vec<Complex64> {
         }
     }
     let (c, rho) = (rect.center(), rect.radius());
-    let schur = nalgebra::Schur::new(b);
+    let Some(schur) = nalgebra::Schur::try_new(b, f64::EPSILON, ITERATIONS_PER_ORDER * m) else {
+        return Vec::new();
+    };
     let (_, t) = schur.unpack();
     (0..m).map(|i| c + t[(i, i)] * rho).collect()
 }

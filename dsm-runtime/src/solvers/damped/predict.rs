@@ -23,6 +23,10 @@ use num_complex::Complex64;
 /// finite element or more, in proportion to its length).
 const SHAFT_ELEMENTS: f64 = 8.0;
 
+/// QR sweeps allowed a matrix order in the dense eigensolvers (LAPACK allows 30; converged
+/// problems here take a few).
+pub(crate) const ITERATIONS_PER_ORDER: usize = 100;
+
 /// Predicted damped eigenvalues `lambda` [rad/s] (motion `exp(i lambda t)`) with
 /// `Re lambda > 0`, ascending in `Re lambda`, from `modes` planar modes (at least); `None`
 /// when the coarse model cannot be built (it is only a guess: the caller then searches
@@ -63,7 +67,9 @@ pub(crate) fn predicted_eigenvalues(
     let lk = l.solve_lower_triangular(&kp)?;
     let mut a = l.solve_lower_triangular(&lk.transpose())?;
     a = (&a + a.transpose()) * 0.5;
-    let eig = SymmetricEigen::new(a);
+    // Bounded iterations: nalgebra's `new` iterates without limit and never returns on some
+    // badly scaled input (a guess is not worth a hang).
+    let eig = SymmetricEigen::try_new(a, f64::EPSILON, ITERATIONS_PER_ORDER * p)?;
     let mut order: Vec<usize> = (0..p).collect();
     order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
     let r = modes.max(1).min(p);
@@ -98,12 +104,13 @@ pub(crate) fn predicted_eigenvalues(
     if state.iter().any(|v| !v.is_finite()) {
         return None;
     }
-    let mut out: Vec<Complex64> = state
-        .complex_eigenvalues()
-        .iter()
-        .map(|s| -Complex64::i() * s)
-        .filter(|l| l.re > 0.0 && l.re.is_finite() && l.im.is_finite())
-        .collect();
+    let mut out: Vec<Complex64> =
+        nalgebra::Schur::try_new(state, f64::EPSILON, ITERATIONS_PER_ORDER * 2 * q)?
+            .complex_eigenvalues()
+            .iter()
+            .map(|s| -Complex64::i() * s)
+            .filter(|l| l.re > 0.0 && l.re.is_finite() && l.im.is_finite())
+            .collect();
     out.sort_by(|a, b| a.re.total_cmp(&b.re));
     Some(out)
 }
