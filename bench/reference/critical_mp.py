@@ -3,7 +3,7 @@ arithmetic, independent of dsm.
 
 Route: every element's dynamic stiffness from the matrix exponential of the first-order field
 equations (THEORY.md section 2; not the closed forms of section 3 that dsm's generator uses), the
-8x8 real-plane element of Eq. 31, disks and bearings of section 5 with the damping dropped, and the
+8x8 real-plane element of Eq. 31, disks, bearings and rigid supports of section 5 with the damping dropped, and the
 determinant of the global Hermitian matrix. Each root is polished by the secant method from a
 starting value (dsm's f64 answer, given on the command line),
 then certified by a sign change of the pole-free determinant (det K times every element's
@@ -108,8 +108,14 @@ def global_det(rotor, secs, lam, omega):
         b = 4 * brg["node"]
         for (p, q), key in {(0, 0): "kxx", (0, 2): "kxy", (2, 0): "kyx", (2, 2): "kyy"}.items():
             kg[b + p, b + q] += mp.mpf(str(brg.get(key, 0)))
-    if rotor.get("support"):
-        raise SystemExit("supports are not handled by this script")
+    # Rigid supports: their DOFs are removed (pinned: X, Y; clamped: also both slopes).
+    fixed = set()
+    for sup in rotor.get("support", []):
+        b = 4 * sup["node"]
+        fixed |= {b, b + 2} | ({b + 1, b + 3} if sup.get("kind", "pinned") == "clamped" else set())
+    if fixed:
+        free = [i for i in range(size) if i not in fixed]
+        kg = mp.matrix([[kg[i, j] for j in free] for i in free])
     det = mp.det(kg)
     return mp.re(det), mp.re(det) * pole_free
 

@@ -319,23 +319,37 @@ fn a_root_on_a_bisection_point_is_found() {
     assert!(crit.windows(2).all(|p| p[0].speed <= p[1].speed));
 }
 
-/// A clamped Euler-Bernoulli element with a bearing at its free end: its 10th and 11th roots
-/// lie within ~1e-6 of the element's clamped-clamped pole near 2.02e6 rad/s (clamped-free and
-/// clamped-clamped frequencies converge exponentially), closer than the inertia can resolve in
-/// f64. dsm must say so (a typed count error naming the speed, where FE has the roots), not
-/// return a number; found by the proptest above.
+/// A clamped Euler-Bernoulli element with a bearing at its free end: its 9th to 12th roots
+/// lie within ~1e-6 of the element's clamped-clamped poles near 2.02e6 and 3.02e6 rad/s
+/// (clamped-free and clamped-clamped frequencies converge exponentially). Found by the
+/// proptest above; until the count's matrices were equilibrated (`Counter`'s fixed diagonal
+/// scaling) the inertia could not resolve them in f64 and dsm reported a typed count error.
+/// Now all twelve are found and agree with the 40-digit evaluation of
+/// `bench/reference/critical_mp.py` (measured: 2.2e-13 up to the 8th, 3.5e-12 next to the
+/// pole, 8.8e-11 for the 11th).
 #[test]
-fn a_root_fused_with_an_element_pole_is_an_error_naming_it() {
+// The references are quoted to all the digits they were computed to.
+#[allow(clippy::excessive_precision)]
+fn roots_next_to_an_element_pole_are_resolved() {
     let rotor = random_rotor(3108519673037066343);
-    let r = critical_speeds(&rotor, CriticalQuery::First(10));
-    assert!(r.is_err());
-    assert!(criticals_or_pole_clash(&rotor, r).unwrap().is_none());
-    // Below the clash every root is found and matches FE.
-    let below: Vec<f64> = critical_speeds(&rotor, CriticalQuery::Below(2.0e6))
-        .unwrap()
-        .iter()
-        .map(|c| c.speed)
-        .collect();
-    assert!(!below.is_empty());
-    matches_fe(&rotor, &below, None, "critical").unwrap();
+    let reference = [
+        35622.8139517716732452812692921,
+        35663.4222188934364683564386555,
+        223063.420546896293404897091853,
+        223069.911100149438205429204719,
+        624572.481719944470772236475095,
+        624574.79961826091981310482831,
+        1223910.34059306152211064304496,
+        1223911.52341818884963867175485,
+        2023210.5852870122139554190387,
+        2023211.30081508620899369039473,
+        3022325.85194713398558193422133,
+        3022326.33093605965152482899109,
+    ];
+    let found = critical_speeds(&rotor, CriticalQuery::First(12)).unwrap();
+    assert_eq!(found.len(), 12);
+    for (c, r) in found.iter().zip(reference) {
+        let rel = ((c.speed - r) / r).abs();
+        assert!(rel < 2e-10, "{} vs {r}: {rel:e}", c.speed);
+    }
 }

@@ -60,6 +60,34 @@ impl<const N: usize> BlockTridiagonal<N> {
         }
     }
 
+    /// `A <- S A S` with `S = diag(s)` (`s.len() == dim()`, positive entries): a congruence,
+    /// so the inertia is unchanged (Sylvester) and the determinant changes by the constant
+    /// positive factor `prod s_i^2`.
+    pub fn scale_symmetric(&mut self, s: &[f64]) {
+        let nodes = self.diag.len();
+        for k in 0..nodes {
+            let sk = &s[N * k..N * (k + 1)];
+            for (i, row) in self.diag[k].iter_mut().enumerate() {
+                for (j, a) in row.iter_mut().enumerate() {
+                    *a *= sk[i] * sk[j];
+                }
+            }
+            if k + 1 < nodes {
+                let sn = &s[N * (k + 1)..N * (k + 2)];
+                for (i, row) in self.upper[k].iter_mut().enumerate() {
+                    for (j, a) in row.iter_mut().enumerate() {
+                        *a *= sk[i] * sn[j];
+                    }
+                }
+                for (i, row) in self.lower[k].iter_mut().enumerate() {
+                    for (j, a) in row.iter_mut().enumerate() {
+                        *a *= sn[i] * sk[j];
+                    }
+                }
+            }
+        }
+    }
+
     /// The diagonal block of `node`.
     pub fn diag(&self, node: usize) -> &Block<N> {
         &self.diag[node]

@@ -105,6 +105,14 @@ pub struct Counter<'r> {
     /// `(lo, hi, J0)`: an interval of a fixed-spin branch on which `J0` is known
     /// ([`Self::hold_clamped`]).
     clamped_known: Option<(f64, f64, usize)>,
+    /// The fixed equilibration `S` of every global DOF: every assembled matrix is held as
+    /// `S K S`. Without it a bearing far stiffer than the shaft (1e12-1e14 N/m, a common
+    /// stand-in for a rigid support) dominates the norm the factorisations are backward
+    /// stable in, and rounding of order `eps * k` swamps the shaft's own stiffness: the roots
+    /// of a 10 mm shaft on 1e14 N/m bearings came out 1e-5 wrong. `S` is congruence by a
+    /// positive diagonal, so the counts (Sylvester) and the roots are unchanged; vectors
+    /// solved for are `S^-1 q` ([`Self::unscale`]).
+    scale: Vec<f64>,
 }
 
 impl<'r> Counter<'r> {
@@ -122,7 +130,7 @@ impl<'r> Counter<'r> {
             ),
         };
         let previous = (None, None, k.clone());
-        Counter {
+        let mut counter = Counter {
             rotor,
             branch,
             elements: ElementCache::new(rotor),
@@ -133,7 +141,59 @@ impl<'r> Counter<'r> {
             stash: Vec::new(),
             previous,
             clamped_known: None,
-        }
+            scale: Vec::new(),
+        };
+        counter.scale = counter.static_scale();
+        counter
+    }
+
+    /// `S = 1/sqrt|K_ii(0)|` from the diagonal of the static matrix (whirl 0 at the branch's
+    /// spin at `p = 0`): shaft and bearing stiffness, positive on every free DOF; 1 where it
+    /// is not (supported DOFs hold 1 already, and a failed assembly leaves `S = I`).
+    fn static_scale(&mut self) -> Vec<f64> {
+        let (lambda, omega) = self.branch.speeds(0.0);
+        let diagonal: Vec<f64> = match &mut self.k {
+            Storage::Complex(a, _) => {
+                let ok = assemble_complex_cached(self.rotor, lambda, omega, &mut self.elements, a);
+                (0..a.dim())
+                    .map(|i| {
+                        if ok.is_ok() {
+                            a.get(i, i).re.abs()
+                        } else {
+                            1.0
+                        }
+                    })
+                    .collect()
+            }
+            Storage::Plane(a, _) => {
+                let ok = assemble_plane_cached(self.rotor, lambda, omega, &mut self.elements, a);
+                (0..a.dim())
+                    .map(|i| {
+                        if ok.is_ok() {
+                            a.get(i, i).re.abs()
+                        } else {
+                            1.0
+                        }
+                    })
+                    .collect()
+            }
+        };
+        diagonal
+            .into_iter()
+            .map(|d| {
+                let s = 1.0 / d.sqrt();
+                if d > 0.0 && s.is_finite() && s > 0.0 {
+                    s
+                } else {
+                    1.0
+                }
+            })
+            .collect()
+    }
+
+    /// `q = S v`: the physical vector of a vector `v` solved for with the held `S K S`.
+    pub(crate) fn unscale(&self, v: &[Complex64]) -> Vec<Complex64> {
+        v.iter().zip(&self.scale).map(|(z, s)| z * s).collect()
     }
 
     /// Keeps the current matrix and factors (when both are at the same speed) for later
@@ -218,12 +278,15 @@ impl<'r> Counter<'r> {
         self.assembled_at = None;
         self.factored_at = None;
         let (lambda, omega) = self.branch.speeds(p);
+        let scale = &self.scale;
         let r = match &mut self.k {
             Storage::Complex(a, _) => {
                 assemble_complex_cached(self.rotor, lambda, omega, &mut self.elements, a)
+                    .map(|()| a.scale_symmetric(scale))
             }
             Storage::Plane(a, _) => {
                 assemble_plane_cached(self.rotor, lambda, omega, &mut self.elements, a)
+                    .map(|()| a.scale_symmetric(scale))
             }
         };
         if r.is_ok() {

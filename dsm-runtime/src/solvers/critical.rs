@@ -1022,7 +1022,7 @@ fn modes_at_root(
     match vector {
         Some(v) if multiplicity == 1 => {
             let (_, spin) = c.branch().speeds(speed);
-            Ok(vec![to_mode(c.branch().form, speed, spin, &v)])
+            Ok(vec![to_mode(c.branch().form, speed, spin, &c.unscale(&v))])
         }
         _ => mode_shapes(c, speed, multiplicity),
     }
@@ -1340,7 +1340,7 @@ fn mode_shapes(c: &mut Counter, p: f64, m: usize) -> Result<Vec<ModeShape>, Crit
             Ok(vs) => {
                 return Ok(vs
                     .into_iter()
-                    .map(|v| to_mode(branch.form, p, spin, &v))
+                    .map(|v| to_mode(branch.form, p, spin, &c.unscale(&v)))
                     .collect());
             }
             Err(e) => last = e,
