@@ -8,7 +8,7 @@
 //! fold the kernel to a constant nor hoist it out of the loop; every output goes through
 //! `black_box` so no entry is dead code.
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{criterion_group, BenchmarkId, Criterion};
 use dsm_runtime::kernels::{
     self, generated, Complex64, ComplexRegime, ElementPrologue, Invariants, Regime,
     SectionConstants,
@@ -624,9 +624,442 @@ fn bench_complex(c: &mut Criterion) {
     g.finish();
 }
 
+// The transcendental calls of a kernel of one regime, from its invariants, chained as the
+// generated kernel chains them (each argument from the previous result), padded with zeros:
+// the bare cost a kernel is compared with (issue 6, "kernel <= 1.5x its transcendental
+// calls"). `sin` and `cos` of one argument are one `sincos` here as in the compiled kernels.
+
+/// Transfer regime: the dispatch's `sqrt(V^2 + W)` is the only call (the series are
+/// polynomials).
+#[inline(always)]
+fn calls_transfer(p: &Invariants) -> [f64; 7] {
+    [p.disc.sqrt(), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+}
+
+/// Euler-Bernoulli, `W >= 0` (`V = 0`, `V^2 + W = W`): `tau = sqrt(W)`, `mu = sqrt(tau)`, then
+/// `sin`, `cos` and `exp_m1` of `mu`.
+#[inline(always)]
+fn calls_hyperbolic_euler_bernoulli(p: &Invariants) -> [f64; 7] {
+    let tau = p.w.sqrt();
+    let mu = tau.sqrt();
+    let (s, c) = mu.sin_cos();
+    [tau, mu, s, c, (-mu).exp_m1(), 0.0, 0.0]
+}
+
+/// `W >= 0` with `V != 0` (Rayleigh, shear beam, Timoshenko): `sqrt(V^2 + W)`, the stable
+/// roots (one division), `sqrt` of each, `exp_m1(-mu1)`, `sin` and `cos` of `mu2`.
+#[inline(always)]
+fn calls_hyperbolic(p: &Invariants) -> [f64; 7] {
+    let root = p.disc.sqrt();
+    let t = p.v + root.copysign(p.v);
+    let (tau1, tau2) = if p.v >= 0.0 {
+        (p.w / t, -t)
+    } else {
+        (-t, p.w / t)
+    };
+    let mu1 = tau1.sqrt();
+    let mu2 = (-tau2).sqrt();
+    let (s, c) = mu2.sin_cos();
+    [root, mu1, mu2, (-mu1).exp_m1(), s, c, 0.0]
+}
+
+/// `W < 0` (Timoshenko above the shear cut-off): `sqrt(V^2 + W)`, the stable roots, `sqrt` of
+/// each, `sin` and `cos` of both.
+#[inline(always)]
+fn calls_trigonometric(p: &Invariants) -> [f64; 7] {
+    let root = p.disc.sqrt();
+    let t = p.v + root.copysign(p.v);
+    let (tau1, tau2) = if p.v >= 0.0 {
+        (p.w / t, -t)
+    } else {
+        (-t, p.w / t)
+    };
+    let m1 = (-tau1).sqrt();
+    let mu2 = (-tau2).sqrt();
+    let (s1, c1) = m1.sin_cos();
+    let (s2, c2) = mu2.sin_cos();
+    [root, m1, mu2, s1, c1, s2, c2]
+}
+
+/// The chained calls of the kernel of `theory` in `regime` (a match the branch predictor
+/// learns, not an indirect call: the calls inline as they do in the kernel).
+#[inline(always)]
+fn calls(theory: BeamTheory, regime: Regime, p: &Invariants) -> [f64; 7] {
+    match (regime, theory) {
+        (Regime::Transfer, _) => calls_transfer(p),
+        (Regime::Hyperbolic, BeamTheory::EulerBernoulli) => calls_hyperbolic_euler_bernoulli(p),
+        (Regime::Hyperbolic, _) => calls_hyperbolic(p),
+        (Regime::Trigonometric, _) => calls_trigonometric(p),
+    }
+}
+
+/// Element `l` x `d` [m] of Fig. 4 steel in `theory`.
+fn section_of(theory: BeamTheory, l: f64, d: f64) -> SectionConstants {
+    ShaftElement::new(l, d, 0.0, steel(), None, theory)
+        .expect("valid element")
+        .section_constants()
+}
+
+/// One kernel family at one point: the whirls `(lambda, omega)` [rad/s] its calls are taken at
+/// (one for a 4x4, forward and backward for an 8x8 or a pair) and the regime they must be in.
+struct FamilyPoint {
+    theory: BeamTheory,
+    s: SectionConstants,
+    whirls: Vec<(f64, f64, Regime)>,
+}
+
+impl FamilyPoint {
+    fn new(theory: BeamTheory, s: SectionConstants, whirls: &[(f64, f64, Regime)]) -> Self {
+        for &(lambda, omega, regime) in whirls {
+            let (_, picked) = kernels::invariants(theory, &s, lambda, omega);
+            assert_eq!(picked, regime, "{theory:?} at ({lambda}, {omega}) rad/s");
+        }
+        FamilyPoint {
+            theory,
+            s,
+            whirls: whirls.to_vec(),
+        }
+    }
+
+    /// Each whirl's invariants and regime, the arguments of its chained calls.
+    fn calls(&self) -> Vec<(Invariants, Regime)> {
+        self.whirls
+            .iter()
+            .map(|&(lambda, omega, regime)| {
+                (
+                    kernels::invariants(self.theory, &self.s, lambda, omega).0,
+                    regime,
+                )
+            })
+            .collect()
+    }
+}
+
+/// Criterion group `vs_calls`: every generated kernel family the sweeps use, each as
+/// `<family>/kernel` next to `<family>/calls`, the same transcendental calls on the same
+/// arguments chained as the kernel chains them (from its invariants); the ratios are printed
+/// after the run (`print_ratios`). The transfer kernels' only call is the dispatch's square
+/// root, so their ratio is large by construction: it says what their arithmetic costs.
+fn bench_against_calls(c: &mut Criterion) {
+    use BeamTheory::{EulerBernoulli, Rayleigh, Timoshenko};
+    use Regime::{Hyperbolic, Transfer, Trigonometric};
+    let (fig4_l, fig4_d, nel_l, nel_d) = (0.3, 0.02, 0.0127, 0.0406);
+    let mut g = c.benchmark_group("vs_calls");
+    // The 4x4 front doors, one regime each: synchronous forward where the sweeps call them,
+    // the general whirl for the trigonometric regime (Campbell diagrams, high whirl speeds).
+    let k4_points: [(&str, BeamTheory, f64, f64, f64, f64, Regime); 8] = [
+        (
+            "k4_euler_bernoulli_hyperbolic",
+            EulerBernoulli,
+            fig4_l,
+            fig4_d,
+            3000.0,
+            3000.0,
+            Hyperbolic,
+        ),
+        (
+            "k4_euler_bernoulli_transfer",
+            EulerBernoulli,
+            nel_l,
+            nel_d,
+            2000.0,
+            2000.0,
+            Transfer,
+        ),
+        (
+            "k4_rayleigh_hyperbolic",
+            Rayleigh,
+            fig4_l,
+            fig4_d,
+            3000.0,
+            3000.0,
+            Hyperbolic,
+        ),
+        (
+            "k4_rayleigh_transfer",
+            Rayleigh,
+            nel_l,
+            nel_d,
+            2000.0,
+            2000.0,
+            Transfer,
+        ),
+        (
+            "k4_timoshenko_hyperbolic",
+            Timoshenko,
+            fig4_l,
+            fig4_d,
+            3000.0,
+            3000.0,
+            Hyperbolic,
+        ),
+        (
+            "k4_timoshenko_transfer",
+            Timoshenko,
+            nel_l,
+            nel_d,
+            2000.0,
+            2000.0,
+            Transfer,
+        ),
+        (
+            "k4_timoshenko_transfer_fig4_w500",
+            Timoshenko,
+            fig4_l,
+            fig4_d,
+            500.0,
+            500.0,
+            Transfer,
+        ),
+        (
+            "k4_timoshenko_trigonometric",
+            Timoshenko,
+            fig4_l,
+            fig4_d,
+            1.0e6,
+            0.0,
+            Trigonometric,
+        ),
+    ];
+    for (name, theory, l, d, lambda, omega, regime) in k4_points {
+        let f = FamilyPoint::new(theory, section_of(theory, l, d), &[(lambda, omega, regime)]);
+        let s = f.s;
+        g.bench_function(BenchmarkId::new(name, "kernel"), |b| {
+            if lambda == omega {
+                b.iter(|| {
+                    kernels::k4_sync_forward(black_box(theory), black_box(&s), black_box(omega))
+                })
+            } else {
+                b.iter(|| {
+                    kernels::k4(
+                        black_box(theory),
+                        black_box(&s),
+                        black_box(lambda),
+                        black_box(omega),
+                    )
+                })
+            }
+        });
+        let [(p, r)] = f.calls()[..] else {
+            unreachable!("one whirl")
+        };
+        g.bench_function(BenchmarkId::new(name, "calls"), |b| {
+            b.iter(|| calls(theory, r, black_box(&p)))
+        });
+    }
+    // The 8x8 of Eq. 31 at the synchronous speed: forward and backward whirl, both calls sets.
+    let k8_points: [(&str, BeamTheory, f64, f64, f64, Regime, Regime); 3] = [
+        (
+            "k8_sync_timoshenko_hyperbolic",
+            Timoshenko,
+            fig4_l,
+            fig4_d,
+            3000.0,
+            Hyperbolic,
+            Hyperbolic,
+        ),
+        (
+            "k8_sync_timoshenko_transfer",
+            Timoshenko,
+            nel_l,
+            nel_d,
+            2000.0,
+            Transfer,
+            Transfer,
+        ),
+        (
+            "k8_sync_euler_bernoulli_hyperbolic",
+            EulerBernoulli,
+            fig4_l,
+            fig4_d,
+            3000.0,
+            Hyperbolic,
+            Hyperbolic,
+        ),
+    ];
+    for (name, theory, l, d, omega, rf, rb) in k8_points {
+        let f = FamilyPoint::new(
+            theory,
+            section_of(theory, l, d),
+            &[(omega, omega, rf), (-omega, omega, rb)],
+        );
+        let s = f.s;
+        g.bench_function(BenchmarkId::new(name, "kernel"), |b| {
+            b.iter(|| kernels::k8_sync(black_box(theory), black_box(&s), black_box(omega)))
+        });
+        let [(pf, rf), (pb, rb)] = f.calls()[..] else {
+            unreachable!("two whirls")
+        };
+        g.bench_function(BenchmarkId::new(name, "calls"), |b| {
+            b.iter(|| {
+                (
+                    calls(theory, rf, black_box(&pf)),
+                    calls(theory, rb, black_box(&pb)),
+                )
+            })
+        });
+    }
+    // The prepared pair (forward and backward 4x4 from the element prologue), what the
+    // response's element cache evaluates: one hyperbolic element, and the 18 transfer-regime
+    // elements of Nelson-McVaugh at 2000 rad/s as one batch.
+    let f = FamilyPoint::new(
+        Timoshenko,
+        section_of(Timoshenko, fig4_l, fig4_d),
+        &[(3000.0, 3000.0, Hyperbolic), (-3000.0, 3000.0, Hyperbolic)],
+    );
+    let e = kernels::prologue(Timoshenko, &f.s);
+    g.bench_function(
+        BenchmarkId::new("k4_pair_prepared_timoshenko_hyperbolic", "kernel"),
+        |b| {
+            b.iter(|| {
+                kernels::k4_pair_prepared(
+                    Timoshenko,
+                    black_box(&e),
+                    black_box(3000.0),
+                    black_box(3000.0),
+                )
+            })
+        },
+    );
+    let [(pf, rf), (pb, rb)] = f.calls()[..] else {
+        unreachable!("two whirls")
+    };
+    g.bench_function(
+        BenchmarkId::new("k4_pair_prepared_timoshenko_hyperbolic", "calls"),
+        |b| {
+            b.iter(|| {
+                (
+                    calls(Timoshenko, rf, black_box(&pf)),
+                    calls(Timoshenko, rb, black_box(&pb)),
+                )
+            })
+        },
+    );
+    let nelson = nelson_batch();
+    let nelson_prologues: Vec<(BeamTheory, ElementPrologue, f64)> = nelson
+        .iter()
+        .map(|(t, s, w)| (*t, kernels::prologue(*t, s), *w))
+        .collect();
+    let nelson_calls: Vec<(BeamTheory, Invariants, Regime)> = nelson
+        .iter()
+        .flat_map(|(t, s, w)| {
+            FamilyPoint::new(*t, *s, &[(*w, *w, Transfer), (-*w, *w, Transfer)])
+                .calls()
+                .into_iter()
+                .map(|(p, r)| (*t, p, r))
+        })
+        .collect();
+    g.throughput(criterion::Throughput::Elements(nelson.len() as u64));
+    g.bench_function(
+        BenchmarkId::new("k4_pair_prepared_nelson_x18", "kernel"),
+        |b| {
+            b.iter(|| {
+                for (t, e, w) in black_box(&nelson_prologues) {
+                    black_box(kernels::k4_pair_prepared(*t, e, *w, *w));
+                }
+            })
+        },
+    );
+    g.bench_function(
+        BenchmarkId::new("k4_pair_prepared_nelson_x18", "calls"),
+        |b| {
+            b.iter(|| {
+                for (t, p, r) in black_box(&nelson_calls) {
+                    black_box(calls(*t, *r, p));
+                }
+            })
+        },
+    );
+    g.finish();
+}
+
+/// The median [ns] criterion stored for `group/function[/value]` in THIS run (`None` if the
+/// benchmark was filtered out or its estimates predate `since`).
+fn median_ns(id: &str, since: std::time::SystemTime) -> Option<f64> {
+    let root = std::env::var_os("CRITERION_HOME")
+        .map(std::path::PathBuf::from)
+        .or_else(|| {
+            std::env::var_os("CARGO_TARGET_DIR")
+                .map(|t| std::path::PathBuf::from(t).join("criterion"))
+        })
+        .unwrap_or_else(|| {
+            std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../target/criterion"))
+        });
+    let path = root.join(id).join("new").join("estimates.json");
+    let fresh = std::fs::metadata(&path).ok()?.modified().ok()? >= since;
+    if !fresh {
+        return None;
+    }
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).ok()?).ok()?;
+    json["median"]["point_estimate"].as_f64()
+}
+
+/// After the run: each kernel's median next to its chained calls' median and their ratio
+/// (criterion times kernel and calls seconds apart; on a loaded machine prefer the interleaved
+/// `kernel_profile --time`).
+fn print_ratios(since: std::time::SystemTime) {
+    let mut pairs: Vec<(String, String, String)> = [
+        "k4_euler_bernoulli_hyperbolic",
+        "k4_euler_bernoulli_transfer",
+        "k4_rayleigh_hyperbolic",
+        "k4_rayleigh_transfer",
+        "k4_timoshenko_hyperbolic",
+        "k4_timoshenko_transfer",
+        "k4_timoshenko_transfer_fig4_w500",
+        "k4_timoshenko_trigonometric",
+        "k8_sync_timoshenko_hyperbolic",
+        "k8_sync_timoshenko_transfer",
+        "k8_sync_euler_bernoulli_hyperbolic",
+        "k4_pair_prepared_timoshenko_hyperbolic",
+        "k4_pair_prepared_nelson_x18",
+    ]
+    .iter()
+    .map(|f| {
+        (
+            f.to_string(),
+            format!("vs_calls/{f}/kernel"),
+            format!("vs_calls/{f}/calls"),
+        )
+    })
+    .collect();
+    for (name, kernel, calls) in [
+        (
+            "batched hyperbolic x32, independent",
+            "batched/k4_sync_forward_hyperbolic_x32",
+            "batched/transcendentals_chained_hyperbolic_x32",
+        ),
+        (
+            "batched hyperbolic x32, dependent",
+            "batched/k4_sync_forward_hyperbolic_x32_dependent",
+            "batched/transcendentals_chained_hyperbolic_x32_dependent",
+        ),
+    ] {
+        pairs.push((name.to_string(), kernel.to_string(), calls.to_string()));
+    }
+    let mut header = false;
+    for (name, kernel, calls) in pairs {
+        let (Some(k), Some(t)) = (median_ns(&kernel, since), median_ns(&calls, since)) else {
+            continue;
+        };
+        if !header {
+            println!("\nkernel time / its chained transcendental calls (criterion medians):");
+            header = true;
+        }
+        println!("{name:<42} {k:>10.1} ns {t:>10.1} ns {:>6.2}x", k / t);
+    }
+}
+
 criterion_group! {
     name = benches;
     config = criterion_config();
-    targets = bench_front_doors, bench_pieces, bench_transcendentals, bench_batched, bench_complex
+    targets = bench_front_doors, bench_pieces, bench_transcendentals, bench_batched, bench_complex,
+        bench_against_calls
 }
-criterion_main!(benches);
+
+fn main() {
+    let since = std::time::SystemTime::now();
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+    print_ratios(since);
+}
