@@ -8,6 +8,10 @@
 //! `kernel_profile --time` for interleaved timings: the kernels are timed in alternating short
 //! batches and the minimum batch time is kept, so the ratios stay meaningful on a loaded machine
 //! where criterion's medians of kernel and baseline, taken minutes apart, are not comparable.
+//! `kernel_profile --families` times every kernel family the sweeps use the same way, each next
+//! to its own transcendental calls chained from its invariants, and prints the ratios (the
+//! interleaved twin of the criterion group `vs_calls` in `benches/kernels.rs`);
+//! `kernel_profile --families <case> <n>` runs one of those cases `n` times, for callgrind.
 
 use dsm_runtime::kernels::{
     self, direct, generated, ElementMatrix4, ElementMatrix8, SectionConstants,
@@ -172,6 +176,395 @@ fn interleaved(cases: &mut [Case<'_>]) -> Vec<f64> {
     }
     black_box(sink);
     best
+}
+
+/// The transcendental calls of the kernel of `theory` in `regime`, from its invariants,
+/// chained as the generated kernel chains them (the same functions as the criterion group
+/// `vs_calls`): transfer, the dispatch's `sqrt(V^2 + W)` alone; Euler-Bernoulli hyperbolic,
+/// `sqrt(W)`, its `sqrt`, `sincos`, `exp_m1`; hyperbolic with `V`, `sqrt(V^2 + W)`, the stable
+/// roots, two `sqrt`, `exp_m1(-mu1)`, `sincos(mu2)`; trigonometric, two `sqrt`, two `sincos`.
+#[inline(always)]
+fn calls_of(theory: BeamTheory, regime: kernels::Regime, p: &kernels::Invariants) -> [f64; 7] {
+    use kernels::Regime;
+    let roots = || {
+        let root = p.disc.sqrt();
+        let t = p.v + root.copysign(p.v);
+        let (tau1, tau2) = if p.v >= 0.0 {
+            (p.w / t, -t)
+        } else {
+            (-t, p.w / t)
+        };
+        (root, tau1, tau2)
+    };
+    match (regime, theory) {
+        (Regime::Transfer, _) => [p.disc.sqrt(), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        (Regime::Hyperbolic, BeamTheory::EulerBernoulli) => {
+            let tau = p.w.sqrt();
+            let mu = tau.sqrt();
+            let (s, c) = mu.sin_cos();
+            [tau, mu, s, c, (-mu).exp_m1(), 0.0, 0.0]
+        }
+        (Regime::Hyperbolic, _) => {
+            let (root, tau1, tau2) = roots();
+            let (mu1, mu2) = (tau1.sqrt(), (-tau2).sqrt());
+            let (s, c) = mu2.sin_cos();
+            [root, mu1, mu2, (-mu1).exp_m1(), s, c, 0.0]
+        }
+        (Regime::Trigonometric, _) => {
+            let (root, tau1, tau2) = roots();
+            let (m1, mu2) = ((-tau1).sqrt(), (-tau2).sqrt());
+            let (s1, c1) = m1.sin_cos();
+            let (s2, c2) = mu2.sin_cos();
+            [root, m1, mu2, s1, c1, s2, c2]
+        }
+    }
+}
+
+/// `calls_of` specialised to one theory and regime, not inlined (one symbol for callgrind, no
+/// run-time match on the kind in the measured calls).
+type CallsOf = fn(&kernels::Invariants) -> [f64; 7];
+
+fn calls_chained_of(theory: BeamTheory, regime: kernels::Regime) -> CallsOf {
+    use kernels::Regime::{Hyperbolic, Transfer, Trigonometric};
+    #[inline(never)]
+    fn transfer(p: &kernels::Invariants) -> [f64; 7] {
+        calls_of(BeamTheory::Timoshenko, Transfer, p)
+    }
+    #[inline(never)]
+    fn hyperbolic_euler_bernoulli(p: &kernels::Invariants) -> [f64; 7] {
+        calls_of(BeamTheory::EulerBernoulli, Hyperbolic, p)
+    }
+    #[inline(never)]
+    fn hyperbolic(p: &kernels::Invariants) -> [f64; 7] {
+        calls_of(BeamTheory::Timoshenko, Hyperbolic, p)
+    }
+    #[inline(never)]
+    fn trigonometric(p: &kernels::Invariants) -> [f64; 7] {
+        calls_of(BeamTheory::Timoshenko, Trigonometric, p)
+    }
+    match (regime, theory) {
+        (Transfer, _) => transfer,
+        (Hyperbolic, BeamTheory::EulerBernoulli) => hyperbolic_euler_bernoulli,
+        (Hyperbolic, _) => hyperbolic,
+        (Trigonometric, _) => trigonometric,
+    }
+}
+
+/// The harness of a calls case without the calls (its instructions are the overhead to
+/// subtract from the callgrind counts of `--families <case> <n>`).
+#[inline(never)]
+fn no_calls_of(p: &kernels::Invariants) -> [f64; 7] {
+    [p.w, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+}
+
+#[inline(never)]
+fn k4_sync_forward_of(theory: BeamTheory, s: &SectionConstants, omega: f64) -> ElementMatrix4 {
+    kernels::k4_sync_forward(theory, s, omega)
+}
+
+#[inline(never)]
+fn k4_of(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: f64) -> ElementMatrix4 {
+    kernels::k4(theory, s, lambda, omega)
+}
+
+#[inline(never)]
+fn k8_sync_of(theory: BeamTheory, s: &SectionConstants, omega: f64) -> ElementMatrix8 {
+    kernels::k8_sync(theory, s, omega)
+}
+
+#[inline(never)]
+fn pair_prepared_of(
+    theory: BeamTheory,
+    e: &kernels::ElementPrologue,
+    omega: f64,
+) -> (ElementMatrix4, ElementMatrix4) {
+    kernels::k4_pair_prepared(theory, e, omega, omega)
+}
+
+/// `--families`: every kernel family the sweeps use, interleaved with its chained calls;
+/// with `count = Some((case, n))` only case number `case` (0-based, in the printed order), `n`
+/// times, for callgrind (instructions a call = difference of two `n`, divided).
+fn time_families(count: Option<(usize, usize)>) {
+    use kernels::Regime::{Hyperbolic, Transfer, Trigonometric};
+    use BeamTheory::{EulerBernoulli, Rayleigh, Timoshenko};
+    let sec = |theory, l, d| {
+        let steel = Material::with_poisson(2.06e11, 7800.0, 0.3).expect("valid steel");
+        ShaftElement::new(l, d, 0.0, steel, None, theory)
+            .expect("valid element")
+            .section_constants()
+    };
+    let inv = |theory, s: &SectionConstants, lambda, omega, regime| {
+        let (p, picked) = kernels::invariants(theory, s, lambda, omega);
+        assert_eq!(picked, regime, "{theory:?} at ({lambda}, {omega}) rad/s");
+        p
+    };
+    let drift = |i: usize| (i % 7) as f64 * 1e-3;
+    let mut cases: Vec<Case<'_>> = Vec::new();
+    // 4x4 families: (name, theory, l, d, lambda, omega, regime); lambda == omega is the
+    // synchronous front door, otherwise the general whirl.
+    let k4_points = [
+        (
+            "k4 euler_bernoulli hyperbolic (fig4 3000)",
+            EulerBernoulli,
+            0.3,
+            0.02,
+            3000.0,
+            3000.0,
+            Hyperbolic,
+        ),
+        (
+            "k4 euler_bernoulli transfer (nelson 2000)",
+            EulerBernoulli,
+            0.0127,
+            0.0406,
+            2000.0,
+            2000.0,
+            Transfer,
+        ),
+        (
+            "k4 rayleigh hyperbolic (fig4 3000)",
+            Rayleigh,
+            0.3,
+            0.02,
+            3000.0,
+            3000.0,
+            Hyperbolic,
+        ),
+        (
+            "k4 rayleigh transfer (nelson 2000)",
+            Rayleigh,
+            0.0127,
+            0.0406,
+            2000.0,
+            2000.0,
+            Transfer,
+        ),
+        (
+            "k4 timoshenko hyperbolic (fig4 3000)",
+            Timoshenko,
+            0.3,
+            0.02,
+            3000.0,
+            3000.0,
+            Hyperbolic,
+        ),
+        (
+            "k4 timoshenko transfer (nelson 2000)",
+            Timoshenko,
+            0.0127,
+            0.0406,
+            2000.0,
+            2000.0,
+            Transfer,
+        ),
+        (
+            "k4 timoshenko transfer (fig4 500)",
+            Timoshenko,
+            0.3,
+            0.02,
+            500.0,
+            500.0,
+            Transfer,
+        ),
+        (
+            "k4 timoshenko trigonometric (fig4 1e6, 0)",
+            Timoshenko,
+            0.3,
+            0.02,
+            1.0e6,
+            0.0,
+            Trigonometric,
+        ),
+    ];
+    for (name, theory, l, d, lambda, omega, regime) in k4_points {
+        let s = sec(theory, l, d);
+        let p = inv(theory, &s, lambda, omega, regime);
+        cases.push((
+            name,
+            Box::new(move |i| {
+                if lambda == omega {
+                    k4_sync_forward_of(theory, black_box(&s), black_box(omega + drift(i)))[0][0]
+                } else {
+                    k4_of(
+                        theory,
+                        black_box(&s),
+                        black_box(lambda + drift(i)),
+                        black_box(omega),
+                    )[0][0]
+                }
+            }),
+        ));
+        let c = calls_chained_of(theory, regime);
+        cases.push((
+            "  its calls",
+            Box::new(move |i| {
+                let mut q = p;
+                q.w *= 1.0 + drift(i) * 1e-9;
+                c(black_box(&q))[6]
+            }),
+        ));
+    }
+    let k8_points = [
+        (
+            "k8_sync timoshenko hyperbolic (fig4 3000)",
+            Timoshenko,
+            0.3,
+            0.02,
+            3000.0,
+            Hyperbolic,
+            Hyperbolic,
+        ),
+        (
+            "k8_sync timoshenko transfer (nelson 2000)",
+            Timoshenko,
+            0.0127,
+            0.0406,
+            2000.0,
+            Transfer,
+            Transfer,
+        ),
+        (
+            "k8_sync euler_bernoulli hyperbolic (fig4 3000)",
+            EulerBernoulli,
+            0.3,
+            0.02,
+            3000.0,
+            Hyperbolic,
+            Hyperbolic,
+        ),
+    ];
+    for (name, theory, l, d, omega, rf, rb) in k8_points {
+        let s = sec(theory, l, d);
+        let (pf, pb) = (
+            inv(theory, &s, omega, omega, rf),
+            inv(theory, &s, -omega, omega, rb),
+        );
+        cases.push((
+            name,
+            Box::new(move |i| {
+                k8_sync_of(theory, black_box(&s), black_box(omega + drift(i)))[0][0].re
+            }),
+        ));
+        let (cf, cb) = (calls_chained_of(theory, rf), calls_chained_of(theory, rb));
+        cases.push((
+            "  its calls (both whirls)",
+            Box::new(move |i| {
+                let (mut qf, mut qb) = (pf, pb);
+                qf.w *= 1.0 + drift(i) * 1e-9;
+                qb.w *= 1.0 + drift(i) * 1e-9;
+                cf(black_box(&qf))[6] + cb(black_box(&qb))[6]
+            }),
+        ));
+    }
+    // The prepared pair of the response's element cache: one hyperbolic element, and the
+    // 18 elements of Nelson-McVaugh at 2000 rad/s (transfer, both whirls) per element.
+    let s = sec(Timoshenko, 0.3, 0.02);
+    let e = kernels::prologue(Timoshenko, &s);
+    let (pf, pb) = (
+        inv(Timoshenko, &s, 3000.0, 3000.0, Hyperbolic),
+        inv(Timoshenko, &s, -3000.0, 3000.0, Hyperbolic),
+    );
+    cases.push((
+        "k4_pair_prepared timoshenko hyperbolic (fig4 3000)",
+        Box::new(move |i| {
+            pair_prepared_of(Timoshenko, black_box(&e), black_box(3000.0 + drift(i))).1[0][0]
+        }),
+    ));
+    let c = calls_chained_of(Timoshenko, Hyperbolic);
+    cases.push((
+        "  its calls (both whirls)",
+        Box::new(move |i| {
+            let (mut qf, mut qb) = (pf, pb);
+            qf.w *= 1.0 + drift(i) * 1e-9;
+            qb.w *= 1.0 + drift(i) * 1e-9;
+            c(black_box(&qf))[6] + c(black_box(&qb))[6]
+        }),
+    ));
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../rotors/nelson-mcvaugh.toml");
+    let rotor = dsm_runtime::Rotor::from_file(path).expect("the Nelson-McVaugh rotor file");
+    let nelson: Vec<(BeamTheory, kernels::ElementPrologue)> = rotor
+        .elements
+        .iter()
+        .map(|el| {
+            (
+                el.theory,
+                kernels::prologue(el.theory, &el.section_constants()),
+            )
+        })
+        .collect();
+    let nelson_inv: Vec<(CallsOf, kernels::Invariants)> = rotor
+        .elements
+        .iter()
+        .flat_map(|el| {
+            let (s, c) = (
+                el.section_constants(),
+                calls_chained_of(el.theory, Transfer),
+            );
+            [
+                (c, inv(el.theory, &s, 2000.0, 2000.0, Transfer)),
+                (c, inv(el.theory, &s, -2000.0, 2000.0, Transfer)),
+            ]
+        })
+        .collect();
+    let per = nelson.len() as f64;
+    cases.push((
+        "k4_pair_prepared nelson x18 (2000), per element",
+        Box::new(move |i| {
+            let mut acc = 0.0;
+            for (t, e) in black_box(&nelson) {
+                acc += pair_prepared_of(*t, e, 2000.0 + drift(i)).1[0][0];
+            }
+            acc / per
+        }),
+    ));
+    cases.push((
+        "  its calls (both whirls), x18, per element",
+        Box::new(move |i| {
+            let mut acc = 0.0;
+            for (c, p) in black_box(&nelson_inv) {
+                let mut q = *p;
+                q.w *= 1.0 + drift(i) * 1e-9;
+                acc += c(&q)[0];
+            }
+            acc / per
+        }),
+    ));
+    let p = inv(
+        Timoshenko,
+        &sec(Timoshenko, 0.3, 0.02),
+        3000.0,
+        3000.0,
+        Hyperbolic,
+    );
+    cases.push((
+        "harness overhead of a calls case (no calls)",
+        Box::new(move |i| {
+            let mut q = p;
+            q.w *= 1.0 + drift(i) * 1e-9;
+            let f: CallsOf = black_box(no_calls_of);
+            f(black_box(&q))[0]
+        }),
+    ));
+    if let Some((case, n)) = count {
+        let f = &mut cases[case].1;
+        let mut sink = 0.0;
+        for i in 0..n {
+            sink += f(i);
+        }
+        println!("{}: {sink}", cases[case].0);
+        return;
+    }
+    let best = interleaved(&mut cases);
+    let mut kernel_ns = f64::NAN;
+    for ((name, _), ns) in cases.iter().zip(best) {
+        let ns = if name.contains("x18") { ns / per } else { ns };
+        if name.starts_with("  ") {
+            println!("{ns:8.1} ns  {name:<52} ratio {:5.2}x", kernel_ns / ns);
+        } else {
+            kernel_ns = ns;
+            println!("{ns:8.1} ns  {name}");
+        }
+    }
 }
 
 fn time_all() {
@@ -411,6 +804,11 @@ fn time_all() {
 fn main() {
     if std::env::args().nth(1).as_deref() == Some("--time") {
         time_all();
+        return;
+    }
+    if std::env::args().nth(1).as_deref() == Some("--families") {
+        let arg = |k: usize| std::env::args().nth(k).and_then(|a| a.parse().ok());
+        time_families(arg(2).zip(arg(3)));
         return;
     }
     let hyperbolic = std::env::args().nth(1).as_deref() == Some("--hyperbolic");
