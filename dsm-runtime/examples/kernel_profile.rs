@@ -184,22 +184,18 @@ fn interleaved(cases: &mut [Case<'_>]) -> Vec<f64> {
 /// `sqrt(W)`, its `sqrt`, `sincos`, `exp_m1`; hyperbolic with `V`, `sqrt(V^2 + W)`, the stable
 /// roots, two `sqrt`, `exp_m1(-mu1)`, `sincos(mu2)`; trigonometric, two `sqrt`, two `sincos`.
 #[inline(always)]
-fn calls_of(theory: BeamTheory, regime: kernels::Regime, p: &kernels::Invariants) -> [f64; 7] {
+fn calls_of(theory: BeamTheory, regime: kernels::Regime, v: f64, w: f64, disc: f64) -> [f64; 7] {
     use kernels::Regime;
     let roots = || {
-        let root = p.disc.sqrt();
-        let t = p.v + root.copysign(p.v);
-        let (tau1, tau2) = if p.v >= 0.0 {
-            (p.w / t, -t)
-        } else {
-            (-t, p.w / t)
-        };
+        let root = disc.sqrt();
+        let t = v + root.copysign(v);
+        let (tau1, tau2) = if v >= 0.0 { (w / t, -t) } else { (-t, w / t) };
         (root, tau1, tau2)
     };
     match (regime, theory) {
-        (Regime::Transfer, _) => [p.disc.sqrt(), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        (Regime::Transfer, _) => [disc.sqrt(), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
         (Regime::Hyperbolic, BeamTheory::EulerBernoulli) => {
-            let tau = p.w.sqrt();
+            let tau = w.sqrt();
             let mu = tau.sqrt();
             let (s, c) = mu.sin_cos();
             [tau, mu, s, c, (-mu).exp_m1(), 0.0, 0.0]
@@ -221,26 +217,38 @@ fn calls_of(theory: BeamTheory, regime: kernels::Regime, p: &kernels::Invariants
 }
 
 /// `calls_of` specialised to one theory and regime, not inlined (one symbol for callgrind, no
-/// run-time match on the kind in the measured calls).
-type CallsOf = fn(&kernels::Invariants) -> [f64; 7];
+/// run-time match on the kind in the measured calls), the invariants `(V, W, V^2 + W)` passed
+/// in registers as the kernels' `(s, omega)` are.
+type CallsOf = fn(f64, f64, f64) -> [f64; 7];
+
+/// The chained calls at the invariants `p`, `W` drifted by the relative `dw` (nothing
+/// loop-invariant).
+#[inline(always)]
+fn call_at(c: CallsOf, p: &kernels::Invariants, dw: f64) -> [f64; 7] {
+    c(
+        black_box(p.v),
+        black_box(p.w * (1.0 + dw)),
+        black_box(p.disc),
+    )
+}
 
 fn calls_chained_of(theory: BeamTheory, regime: kernels::Regime) -> CallsOf {
     use kernels::Regime::{Hyperbolic, Transfer, Trigonometric};
     #[inline(never)]
-    fn transfer(p: &kernels::Invariants) -> [f64; 7] {
-        calls_of(BeamTheory::Timoshenko, Transfer, p)
+    fn transfer(v: f64, w: f64, disc: f64) -> [f64; 7] {
+        calls_of(BeamTheory::Timoshenko, Transfer, v, w, disc)
     }
     #[inline(never)]
-    fn hyperbolic_euler_bernoulli(p: &kernels::Invariants) -> [f64; 7] {
-        calls_of(BeamTheory::EulerBernoulli, Hyperbolic, p)
+    fn hyperbolic_euler_bernoulli(v: f64, w: f64, disc: f64) -> [f64; 7] {
+        calls_of(BeamTheory::EulerBernoulli, Hyperbolic, v, w, disc)
     }
     #[inline(never)]
-    fn hyperbolic(p: &kernels::Invariants) -> [f64; 7] {
-        calls_of(BeamTheory::Timoshenko, Hyperbolic, p)
+    fn hyperbolic(v: f64, w: f64, disc: f64) -> [f64; 7] {
+        calls_of(BeamTheory::Timoshenko, Hyperbolic, v, w, disc)
     }
     #[inline(never)]
-    fn trigonometric(p: &kernels::Invariants) -> [f64; 7] {
-        calls_of(BeamTheory::Timoshenko, Trigonometric, p)
+    fn trigonometric(v: f64, w: f64, disc: f64) -> [f64; 7] {
+        calls_of(BeamTheory::Timoshenko, Trigonometric, v, w, disc)
     }
     match (regime, theory) {
         (Transfer, _) => transfer,
@@ -253,8 +261,8 @@ fn calls_chained_of(theory: BeamTheory, regime: kernels::Regime) -> CallsOf {
 /// The harness of a calls case without the calls (its instructions are the overhead to
 /// subtract from the callgrind counts of `--families <case> <n>`).
 #[inline(never)]
-fn no_calls_of(p: &kernels::Invariants) -> [f64; 7] {
-    [p.w, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+fn no_calls_of(v: f64, w: f64, disc: f64) -> [f64; 7] {
+    [w, v, disc, 0.0, 0.0, 0.0, 0.0]
 }
 
 #[inline(never)]
@@ -397,11 +405,7 @@ fn time_families(count: Option<(usize, usize)>) {
         let c = calls_chained_of(theory, regime);
         cases.push((
             "  its calls",
-            Box::new(move |i| {
-                let mut q = p;
-                q.w *= 1.0 + drift(i) * 1e-9;
-                c(black_box(&q))[6]
-            }),
+            Box::new(move |i| call_at(c, &p, drift(i) * 1e-9)[6]),
         ));
     }
     let k8_points = [
@@ -449,10 +453,7 @@ fn time_families(count: Option<(usize, usize)>) {
         cases.push((
             "  its calls (both whirls)",
             Box::new(move |i| {
-                let (mut qf, mut qb) = (pf, pb);
-                qf.w *= 1.0 + drift(i) * 1e-9;
-                qb.w *= 1.0 + drift(i) * 1e-9;
-                cf(black_box(&qf))[6] + cb(black_box(&qb))[6]
+                call_at(cf, &pf, drift(i) * 1e-9)[6] + call_at(cb, &pb, drift(i) * 1e-9)[6]
             }),
         ));
     }
@@ -474,10 +475,7 @@ fn time_families(count: Option<(usize, usize)>) {
     cases.push((
         "  its calls (both whirls)",
         Box::new(move |i| {
-            let (mut qf, mut qb) = (pf, pb);
-            qf.w *= 1.0 + drift(i) * 1e-9;
-            qb.w *= 1.0 + drift(i) * 1e-9;
-            c(black_box(&qf))[6] + c(black_box(&qb))[6]
+            call_at(c, &pf, drift(i) * 1e-9)[6] + call_at(c, &pb, drift(i) * 1e-9)[6]
         }),
     ));
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../rotors/nelson-mcvaugh.toml");
@@ -522,9 +520,7 @@ fn time_families(count: Option<(usize, usize)>) {
         Box::new(move |i| {
             let mut acc = 0.0;
             for (c, p) in black_box(&nelson_inv) {
-                let mut q = *p;
-                q.w *= 1.0 + drift(i) * 1e-9;
-                acc += c(&q)[0];
+                acc += c(p.v, p.w * (1.0 + drift(i) * 1e-9), p.disc)[0];
             }
             acc / per
         }),
@@ -538,12 +534,7 @@ fn time_families(count: Option<(usize, usize)>) {
     );
     cases.push((
         "harness overhead of a calls case (no calls)",
-        Box::new(move |i| {
-            let mut q = p;
-            q.w *= 1.0 + drift(i) * 1e-9;
-            let f: CallsOf = black_box(no_calls_of);
-            f(black_box(&q))[0]
-        }),
+        Box::new(move |i| call_at(black_box(no_calls_of), &p, drift(i) * 1e-9)[0]),
     ));
     if let Some((case, n)) = count {
         let f = &mut cases[case].1;
