@@ -400,10 +400,13 @@ fn bench_batched(c: &mut Criterion) {
     let n = batch.len() as u64;
     let mut g = c.benchmark_group("batched");
     g.throughput(criterion::Throughput::Elements(n));
+    // The Timoshenko front door itself (what `kernels::k4_sync_forward(Timoshenko, ..)` is
+    // inlined): this binary also calls that dispatcher with a run-time theory, after which LLVM
+    // keeps it out of line, with its theory switch and the returned matrix copied.
     g.bench_function("k4_sync_forward_hyperbolic_x32", |b| {
         b.iter(|| {
             for (s, w) in black_box(&batch) {
-                black_box(kernels::k4_sync_forward(BeamTheory::Timoshenko, s, *w));
+                black_box(generated::k4_timoshenko_sync_forward(s, *w));
             }
         })
     });
@@ -418,7 +421,7 @@ fn bench_batched(c: &mut Criterion) {
         b.iter(|| {
             let mut carry = 0.0;
             for (s, w) in black_box(&batch) {
-                let k = kernels::k4_sync_forward(BeamTheory::Timoshenko, s, *w + carry);
+                let k = generated::k4_timoshenko_sync_forward(s, *w + carry);
                 carry = 0.0 * k[0][0];
                 black_box(&k);
             }
