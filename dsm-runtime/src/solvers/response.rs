@@ -49,8 +49,9 @@ pub enum ResponseError {
     /// The dynamic stiffness is singular to working precision although every pivot passed:
     /// its condition estimate exceeds [`MAX_CONDITION`], so the response (unbounded, or not
     /// unique when the load does not excite the singular mode) cannot be trusted: an undamped
-    /// rotor at a critical speed.
-    #[error("at {speed} rad/s the dynamic stiffness is singular to working precision (condition number ~{condition:.1e}): a critical speed of an undamped rotor; the steady-state response is unbounded there")]
+    /// rotor at a critical speed; also a rotor whose parts differ in stiffness by about 1e12
+    /// or more (a short, thick shaft on very soft bearings), whose response f64 cannot certify.
+    #[error("at {speed} rad/s the dynamic stiffness is singular to working precision (condition number ~{condition:.1e}): a critical speed of an undamped rotor, where the steady-state response is unbounded, or stiffnesses too far apart (~1e12) to certify the response in double precision")]
     NearlySingular {
         /// Spin speed [rad/s].
         speed: f64,
