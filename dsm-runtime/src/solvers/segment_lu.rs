@@ -983,9 +983,6 @@ pub(crate) struct SegmentLu {
     coupling_at: Vec<usize>,
     forward: ChainCondensation,
     backward: ChainCondensation,
-    /// LU (row-exchanged, unit lower) of the condensed `2 M` system.
-    red: [[Complex64; DIM]; DIM],
-    perm: [usize; DIM],
 }
 
 impl SegmentLu {
@@ -1009,8 +1006,6 @@ impl SegmentLu {
             forward: ChainCondensation::new(&layout, WIDTHS_R2),
             backward: ChainCondensation::new(&layout, WIDTHS_R1),
             layout,
-            red: [[ZERO; DIM]; DIM],
-            perm: [0; DIM],
         })
     }
 
@@ -1044,35 +1039,11 @@ impl SegmentLu {
             &mut [zb],
             &mut red_b,
         )?;
-        let at = &layout.at;
-        let a = &mut self.red;
-        for (h, (chain, cond)) in [(&k.forward, &self.forward), (&k.backward, &self.backward)]
-            .into_iter()
-            .enumerate()
-        {
-            for r in 0..m {
-                for c in 0..m {
-                    a[2 * r + h][2 * c + h] = Complex64::new(cond.corr[r][c], 0.0);
-                    a[2 * r + h][2 * c + 1 - h] = ZERO;
-                }
-                a[2 * r + h][2 * r + h] += chain.diag[at[r]][0][0];
-            }
-        }
-        for (c, &j) in k.couplings.iter().zip(&self.coupling_at) {
-            a[2 * j][2 * j + 1] += c.fg;
-            a[2 * j + 1][2 * j] += c.gf;
-        }
-        let (mut rq, mut rz) = ([ZERO; DIM], [ZERO; DIM]);
-        for j in 0..m {
-            rq[2 * j] = red_f[0][j];
-            rz[2 * j] = red_f[1][j];
-            rz[2 * j + 1] = red_b[0][j];
-        }
         let (xq, xz) = match m {
-            1 => reduced_solve::<2>(a, &mut self.perm, &rq, &rz),
-            2 => reduced_solve::<4>(a, &mut self.perm, &rq, &rz),
-            3 => reduced_solve::<6>(a, &mut self.perm, &rq, &rz),
-            _ => reduced_solve::<DIM>(a, &mut self.perm, &rq, &rz),
+            1 => condensed_solve::<2>(k, self, &red_f, &red_b),
+            2 => condensed_solve::<4>(k, self, &red_f, &red_b),
+            3 => condensed_solve::<6>(k, self, &red_f, &red_b),
+            _ => condensed_solve::<DIM>(k, self, &red_f, &red_b),
         }?;
         let (mut kf, mut kb) = ([[ZERO; MAX]; 2], [[ZERO; MAX]; 2]);
         for j in 0..m {
@@ -1091,20 +1062,52 @@ impl SegmentLu {
     }
 }
 
-/// Factorises the leading `size x size` part of the condensed system and solves it for two
-/// right-hand sides.
+/// Assembles the condensed system of `SIZE = 2 M` unknowns (unknown `2 j + h`: the kept
+/// translation of bearing node `j` in chain `h`, 0 forward, 1 backward) from both chains'
+/// condensations `lu` and the bearing entries of `k`, and solves it for the condensed load
+/// (`red_f[0]`) and probe (`red_f[1]`, `red_b[0]`). A local matrix of the exact size: its
+/// loops unroll.
 #[inline(always)]
-fn reduced_solve<const SIZE: usize>(
-    a: &mut [[Complex64; DIM]; DIM],
-    perm: &mut [usize; DIM],
-    rq: &[Complex64; DIM],
-    rz: &[Complex64; DIM],
+fn condensed_solve<const SIZE: usize>(
+    k: &SplitStiffness,
+    lu: &SegmentLu,
+    red_f: &[[Complex64; MAX]; 2],
+    red_b: &[[Complex64; MAX]; 1],
 ) -> Result<([Complex64; DIM], [Complex64; DIM]), SplitPivotError> {
-    small_lu::factor(a, perm, SIZE, 0.0)?;
-    Ok((
-        small_lu::solve(a, perm, rq, SIZE),
-        small_lu::solve(a, perm, rz, SIZE),
-    ))
+    let m = SIZE / 2;
+    let at = &lu.layout.at;
+    let mut a = [[ZERO; SIZE]; SIZE];
+    for (h, (chain, cond)) in [(&k.forward, &lu.forward), (&k.backward, &lu.backward)]
+        .into_iter()
+        .enumerate()
+    {
+        for r in 0..m {
+            for c in 0..m {
+                a[2 * r + h][2 * c + h] = Complex64::new(cond.corr[r][c], 0.0);
+            }
+            a[2 * r + h][2 * r + h] += chain.diag[at[r]][0][0];
+        }
+    }
+    for (c, &j) in k.couplings.iter().zip(&lu.coupling_at) {
+        a[2 * j][2 * j + 1] += c.fg;
+        a[2 * j + 1][2 * j] += c.gf;
+    }
+    let (mut rq, mut rz) = ([ZERO; SIZE], [ZERO; SIZE]);
+    for j in 0..m {
+        rq[2 * j] = red_f[0][j];
+        rz[2 * j] = red_f[1][j];
+        rz[2 * j + 1] = red_b[0][j];
+    }
+    let mut perm = [0; SIZE];
+    small_lu::factor(&mut a, &mut perm, SIZE, 0.0)?;
+    let (sq, sz) = (
+        small_lu::solve(&a, &perm, &rq, SIZE),
+        small_lu::solve(&a, &perm, &rz, SIZE),
+    );
+    let (mut xq, mut xz) = ([ZERO; DIM], [ZERO; DIM]);
+    xq[..SIZE].copy_from_slice(&sq);
+    xz[..SIZE].copy_from_slice(&sz);
+    Ok((xq, xz))
 }
 
 #[cfg(test)]

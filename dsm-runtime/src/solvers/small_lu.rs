@@ -17,8 +17,9 @@ fn cabs1(z: Complex64) -> f64 {
 }
 
 /// Factorises the leading `size x size` part of `a` in place (unit lower multipliers below the
-/// diagonal, rows exchanged as recorded in `perm`); a pivot whose `|re| + |im|` is at most
-/// `tiny` or not finite is an error.
+/// diagonal, the upper factor above it and the INVERSE pivots on it, so that each solve
+/// multiplies instead of dividing; rows exchanged as recorded in `perm`); a pivot whose
+/// `|re| + |im|` is at most `tiny` or not finite is an error.
 #[inline(always)]
 pub(crate) fn factor<const N: usize>(
     a: &mut [[Complex64; N]; N],
@@ -47,6 +48,7 @@ pub(crate) fn factor<const N: usize>(
             perm.swap(j, p);
         }
         let inv = Complex64::new(1.0, 0.0) / a[j][j];
+        a[j][j] = inv;
         for r in j + 1..size {
             let l = a[r][j] * inv;
             a[r][j] = l;
@@ -82,7 +84,7 @@ pub(crate) fn solve<const N: usize>(
         for c in r + 1..size {
             acc -= a[r][c] * s[c];
         }
-        s[r] = acc / a[r][r];
+        s[r] = acc * a[r][r];
     }
     s
 }
