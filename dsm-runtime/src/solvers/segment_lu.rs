@@ -1100,10 +1100,7 @@ fn condensed_solve<const SIZE: usize>(
     }
     let mut perm = [0; SIZE];
     small_lu::factor(&mut a, &mut perm, SIZE, 0.0)?;
-    let (sq, sz) = (
-        small_lu::solve(&a, &perm, &rq, SIZE),
-        small_lu::solve(&a, &perm, &rz, SIZE),
-    );
+    let [sq, sz] = small_lu::solve2(&a, &perm, [&rq, &rz], SIZE);
     let (mut xq, mut xz) = ([ZERO; DIM], [ZERO; DIM]);
     xq[..SIZE].copy_from_slice(&sq);
     xz[..SIZE].copy_from_slice(&sz);

@@ -89,6 +89,39 @@ pub(crate) fn solve<const N: usize>(
     s
 }
 
+/// `a^-1 rhs[k]` (first `size` entries) for two right-hand sides at once with the factors of
+/// [`factor`]: the same operations as two [`solve`]s, each factor entry loaded once.
+#[inline(always)]
+pub(crate) fn solve2<const N: usize>(
+    a: &[[Complex64; N]; N],
+    perm: &[usize; N],
+    rhs: [&[Complex64; N]; 2],
+    size: usize,
+) -> [[Complex64; N]; 2] {
+    let mut s = [[ZERO; N]; 2];
+    for r in 0..size {
+        let mut acc = [rhs[0][perm[r]], rhs[1][perm[r]]];
+        for c in 0..r {
+            let l = a[r][c];
+            acc[0] -= l * s[0][c];
+            acc[1] -= l * s[1][c];
+        }
+        s[0][r] = acc[0];
+        s[1][r] = acc[1];
+    }
+    for r in (0..size).rev() {
+        let mut acc = [s[0][r], s[1][r]];
+        for c in r + 1..size {
+            let u = a[r][c];
+            acc[0] -= u * s[0][c];
+            acc[1] -= u * s[1][c];
+        }
+        s[0][r] = acc[0] * a[r][r];
+        s[1][r] = acc[1] * a[r][r];
+    }
+    s
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -116,6 +149,14 @@ mod tests {
         let y = solve(&a, &perm, &b, 3);
         for k in 0..3 {
             assert!((y[k] - x[k]).norm() < 1e-14, "{k}: {} vs {}", y[k], x[k]);
+        }
+        // Two right-hand sides at once: the second the first times (1 - 2i).
+        let b2 = b.map(|v| v * c(1.0, -2.0));
+        let [y0, y1] = solve2(&a, &perm, [&b, &b2], 3);
+        for k in 0..3 {
+            assert!((y0[k] - x[k]).norm() < 1e-14, "{k}: {} vs {}", y0[k], x[k]);
+            let x1 = x[k] * c(1.0, -2.0);
+            assert!((y1[k] - x1).norm() < 1e-13, "{k}: {} vs {x1}", y1[k]);
         }
         let mut singular = [[c(1.0, 0.0), c(2.0, 0.0)], [c(2.0, 0.0), c(4.0, 0.0)]];
         assert!(factor(&mut singular, &mut [0; 2], 2, 0.0).is_err());
