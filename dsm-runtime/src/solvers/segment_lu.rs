@@ -40,7 +40,7 @@
 
 use super::small_lu;
 use super::split_lu::{SplitPivotError, SplitRhs, SplitSolution};
-use crate::assembly::{RealBlock2, SplitStiffness, WhirlChain};
+use crate::assembly::{Block2, RealBlock2, SplitStiffness, WhirlChain};
 use num_complex::Complex64;
 
 /// The largest number of bearing nodes this solver takes (a dense `2 M` complex system a
@@ -171,9 +171,14 @@ fn put(v: &mut [Complex64], i: usize, p: [Complex64; 2]) {
 
 /// The real part of a diagonal block (real off the bearing translations).
 #[inline(always)]
-fn re(a: &WhirlChain, i: usize) -> RealBlock2 {
-    let d = &a.diag[i];
+fn real_part(d: &Block2) -> RealBlock2 {
     [[d[0][0].re, d[0][1].re], [d[1][0].re, d[1][1].re]]
+}
+
+/// The real part of the diagonal block of node `i`.
+#[inline(always)]
+fn re(a: &WhirlChain, i: usize) -> RealBlock2 {
+    real_part(&a.diag[i])
 }
 
 /// One eliminated node's factor for the back pass, `X = S^-1 (block to the node eliminated
@@ -556,52 +561,8 @@ fn back_up<const K: usize, const RS: usize, const RB: usize, const W: usize>(
     }
 }
 
-/// Eliminates the nodes `start..end` along the shaft with a border of `K` kept translations
-/// (`K = 0`, before the first bearing node: the bordered segments use [`eliminate_up`]), fused with the forward pass of the right-hand
-/// sides `src` (into `dst`) and their condensation into `red`. Leaves `fr` the front of node
-/// `end`, whose block `front_end` (the diagonal block with the kept translation's own entry
-/// zeroed and the other end's correction applied) is taken instead of the diagonal.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn eliminate_free<const K: usize, const R: usize>(
-    a: &WhirlChain,
-    start: usize,
-    end: usize,
-    front_end: RealBlock2,
-    nodes: &mut [NodeFactor],
-    border: &mut [[f64; 2]],
-    corr: &mut [[f64; MAX]; MAX],
-    fr: &mut Front<R>,
-    src: [&[Complex64]; R],
-    dst: &mut [&mut [Complex64]; R],
-    red: &mut [[Complex64; MAX]; R],
-) -> Result<(), SplitPivotError> {
-    let len = end - start;
-    let run = nodes[start..end]
-        .iter_mut()
-        .zip(&a.upper[start..end])
-        .zip(&a.lower[start..end])
-        .zip(&a.diag[start + 1..end + 1])
-        .enumerate();
-    for (e, (((nf, up), lo), dn)) in run {
-        let next = if e + 1 < len {
-            [[dn[0][0].re, dn[0][1].re], [dn[1][0].re, dn[1][1].re]]
-        } else {
-            front_end
-        };
-        let bd = &mut border[e * K..e * K + K];
-        let i = start + e;
-        nf.x = if pivot_swaps(&fr.s) {
-            free_step::<K, R, true>(up, lo, next, i, bd, corr, fr, src, dst, red)
-        } else {
-            free_step::<K, R, false>(up, lo, next, i, bd, corr, fr, src, dst, red)
-        }?;
-    }
-    Ok(())
-}
-
-/// One node `i` of [`eliminate_free`] (`next`: the block the next front starts from, `bd`: the
-/// node's border storage); returns `X`.
+/// One node `i` of the elimination from the shaft's start (`next`: the block the next front
+/// starts from, `bd`: the node's border storage, `K` kept translations); returns `X`.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn free_step<const K: usize, const R: usize, const SWAP: bool>(
@@ -710,6 +671,112 @@ fn down_step<const R: usize, const SWAP: bool>(
     Ok(lu.solve_block(lo))
 }
 
+/// The state of one chain's elimination of the shaft's end after the last bearing node: the
+/// running Schur complement `t` and reduced right-hand sides `g`, and at the end the
+/// correction of the last bearing node's block (`right`) and right-hand sides (`right_f`).
+struct Ends<const R: usize> {
+    t: RealBlock2,
+    g: [[Complex64; 2]; R],
+    right: RealBlock2,
+    right_f: [[Complex64; 2]; R],
+}
+
+impl<const R: usize> Ends<R> {
+    /// Before the first node of the elimination (the shaft's last node, `n - 1`).
+    fn start(a: &WhirlChain, n: usize, src: &[&[Complex64]; R]) -> Self {
+        Ends {
+            t: re(a, n - 1),
+            g: std::array::from_fn(|r| pair(src[r], n - 1)),
+            right: [[0.0; 2]; 2],
+            right_f: [[ZERO; 2]; R],
+        }
+    }
+}
+
+/// The front of bearing node `node` as its diagonal block: the translational entry goes to
+/// the condensed system complex, so it is zeroed here; the last bearing node `last` takes the
+/// correction `right` of the shaft's end after it.
+#[inline(always)]
+fn front_of(a: &WhirlChain, node: usize, last: usize, right: &RealBlock2) -> RealBlock2 {
+    let mut d = re(a, node);
+    d[0][0] = 0.0;
+    if node == last {
+        d = sub(&d, right);
+    }
+    d
+}
+
+/// The front of the shaft's first node, before the elimination from that end (`first` the
+/// first bearing node).
+fn start_front<const R: usize>(
+    a: &WhirlChain,
+    first: usize,
+    last: usize,
+    right: &RealBlock2,
+    src: &[&[Complex64]; R],
+) -> Front<R> {
+    Front {
+        s: if first == 0 {
+            front_of(a, 0, last, right)
+        } else {
+            re(a, 0)
+        },
+        w: [[0.0; MAX]; 2],
+        v: [[0.0; 2]; MAX],
+        f: std::array::from_fn(|r| pair(src[r], 0)),
+    }
+}
+
+/// Per node after the last bearing node `last` (increasing): its factor, its blocks to and
+/// from the node before it, that node's diagonal block (the inputs of the far end's
+/// elimination).
+fn down_run<'a>(
+    a: &'a WhirlChain,
+    nodes: &'a mut [NodeFactor],
+    last: usize,
+) -> impl DoubleEndedIterator<Item = DownNode<'a>> + ExactSizeIterator {
+    let n = a.nodes();
+    nodes[last + 1..n]
+        .iter_mut()
+        .zip(&a.lower[last..n - 1])
+        .zip(&a.upper[last..n - 1])
+        .zip(&a.diag[last..n - 1])
+        .map(|(((nf, lo), up), prev)| (nf, lo, up, prev))
+}
+type DownNode<'a> = (
+    &'a mut NodeFactor,
+    &'a RealBlock2,
+    &'a RealBlock2,
+    &'a Block2,
+);
+
+/// Per node before the first bearing node `first`: its factor, its blocks to and from the
+/// next node, and the block the next front starts from (`end` for `first`'s).
+fn free_run<'a>(
+    a: &'a WhirlChain,
+    nodes: &'a mut [NodeFactor],
+    first: usize,
+    end: RealBlock2,
+) -> impl Iterator<
+    Item = (
+        &'a mut NodeFactor,
+        &'a RealBlock2,
+        &'a RealBlock2,
+        RealBlock2,
+    ),
+> {
+    nodes[..first]
+        .iter_mut()
+        .zip(&a.upper[..first])
+        .zip(&a.lower[..first])
+        .zip(&a.diag[1..first + 1])
+        .enumerate()
+        .map(move |(i, (((nf, up), lo), dn))| {
+            let next = if i + 1 < first { real_part(dn) } else { end };
+            (nf, up, lo, next)
+        })
+}
+
 impl ChainCondensation {
     fn new(layout: &Layout, widths: [usize; MAX - 1]) -> Self {
         let at = &layout.at;
@@ -731,10 +798,70 @@ impl ChainCondensation {
         }
     }
 
-    /// Eliminates every DOF of `a` but the kept translations, fused with the forward pass of
-    /// the right-hand sides `src` (the results at the kept translations' slopes into `dst`,
-    /// the others kept for the back pass) and their condensed right-hand sides `red[r][j]`.
-    /// `W1..W3`: the row widths of `self.widths`.
+    /// One node `i` after the last bearing node (`e = i - last - 1`; `nf` its factor, `lo`,
+    /// `up` its blocks to and from node `i - 1`, `prev` the diagonal block of `i - 1`) of the
+    /// elimination from the shaft's far end, fused with the forward pass of the right-hand
+    /// sides `src` (into `dst`): updates `st` to the next node's Schur complement, or, at the
+    /// node next to the last bearing node, to its correction of that node's block and
+    /// right-hand sides.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn down_node<const R: usize>(
+        (nf, lo, up, prev): (&mut NodeFactor, &RealBlock2, &RealBlock2, &Block2),
+        i: usize,
+        e: usize,
+        src: &[&[Complex64]; R],
+        dst: &mut [&mut [Complex64]; R],
+        st: &mut Ends<R>,
+    ) -> Result<(), SplitPivotError> {
+        let t = &st.t;
+        let x = if pivot_swaps(t) {
+            down_step::<R, true>(t, lo, up, i, &mut st.g, dst)
+        } else {
+            down_step::<R, false>(t, lo, up, i, &mut st.g, dst)
+        }?;
+        nf.x = x;
+        let c = mul(up, &x);
+        if e > 0 {
+            st.t = sub(&real_part(prev), &c);
+            for r in 0..R {
+                st.g[r] = minus(pair(src[r], i - 1), st.g[r]);
+            }
+        } else {
+            st.right = c;
+            st.right_f = st.g;
+        }
+        Ok(())
+    }
+
+    /// One node `i` before the first bearing node of the elimination from the shaft's start
+    /// (`nf` its factor, `up`, `lo` its blocks to and from node `i + 1`, `next` the block the
+    /// next front starts from), the front `fr`, fused with the forward pass of `src` (into
+    /// `dst`).
+    #[inline(always)]
+    fn free_node<const R: usize>(
+        (nf, up, lo, next): (&mut NodeFactor, &RealBlock2, &RealBlock2, RealBlock2),
+        i: usize,
+        fr: &mut Front<R>,
+        src: [&[Complex64]; R],
+        dst: &mut [&mut [Complex64]; R],
+    ) -> Result<(), SplitPivotError> {
+        let (bd, corr, red) = (&mut [], &mut [[0.0; MAX]; MAX], &mut [[ZERO; MAX]; R]);
+        nf.x = if pivot_swaps(&fr.s) {
+            free_step::<0, R, true>(up, lo, next, i, bd, corr, fr, src, dst, red)
+        } else {
+            free_step::<0, R, false>(up, lo, next, i, bd, corr, fr, src, dst, red)
+        }?;
+        Ok(())
+    }
+
+    /// Eliminates every DOF of `a` between the first and the last bearing node but the kept
+    /// translations, fused with the forward pass of the right-hand sides `src` (the results at
+    /// the kept translations' slopes into `dst`, the others kept for the back pass) and their
+    /// condensed right-hand sides `red[r][j]`; the shaft's ends are done (`ends`: the front of
+    /// the first bearing node and the other end's correction). `W1..W3`: the row widths of
+    /// `self.widths`.
+    #[allow(clippy::too_many_arguments)]
     fn factor_forward<const R: usize, const W1: usize, const W2: usize, const W3: usize>(
         &mut self,
         a: &WhirlChain,
@@ -742,76 +869,17 @@ impl ChainCondensation {
         src: [&[Complex64]; R],
         dst: &mut [&mut [Complex64]; R],
         red: &mut [[Complex64; MAX]; R],
+        ends: Ends<R>,
+        mut fr: Front<R>,
     ) -> Result<(), SplitPivotError> {
         debug_assert_eq!(self.widths, [W1, W2, W3]);
-        let (at, n) = (&layout.at[..], layout.n);
+        let at = &layout.at[..];
         let m = at.len();
-        let (first, last) = (at[0], at[m - 1]);
+        let last = at[m - 1];
         let seg_at = self.seg_at;
-        // After the last bearing node, from the shaft's end: its correction of the last
-        // bearing node's block and right-hand sides.
-        let mut right = [[0.0; 2]; 2];
-        let mut right_f = [[ZERO; 2]; R];
-        if last + 1 < n {
-            let mut t = re(a, n - 1);
-            let mut g: [[Complex64; 2]; R] = std::array::from_fn(|r| pair(src[r], n - 1));
-            let run = self.nodes[last + 1..n]
-                .iter_mut()
-                .zip(&a.lower[last..n - 1])
-                .zip(&a.upper[last..n - 1])
-                .enumerate()
-                .rev();
-            for (e, ((nf, lo), up)) in run {
-                let i = last + 1 + e;
-                let x = if pivot_swaps(&t) {
-                    down_step::<R, true>(&t, lo, up, i, &mut g, dst)
-                } else {
-                    down_step::<R, false>(&t, lo, up, i, &mut g, dst)
-                }?;
-                nf.x = x;
-                let c = mul(up, &x);
-                if e > 0 {
-                    t = sub(&re(a, i - 1), &c);
-                    for r in 0..R {
-                        g[r] = minus(pair(src[r], i - 1), g[r]);
-                    }
-                } else {
-                    right = c;
-                    right_f = g;
-                }
-            }
-        }
-        // The front of a bearing node as its diagonal block: the translational entry goes to
-        // the condensed system complex, so it is zeroed here.
-        let front_of = |node: usize| {
-            let mut d = re(a, node);
-            d[0][0] = 0.0;
-            if node == last {
-                d = sub(&d, &right);
-            }
-            d
-        };
-        // Before the first, from the other end.
-        let mut fr = Front {
-            s: if first == 0 { front_of(0) } else { re(a, 0) },
-            w: [[0.0; MAX]; 2],
-            v: [[0.0; 2]; MAX],
-            f: std::array::from_fn(|r| pair(src[r], 0)),
-        };
+        let (right, right_f) = (ends.right, ends.right_f);
+        let front_of = |node: usize| front_of(a, node, last, &right);
         self.corr = [[0.0; MAX]; MAX];
-        eliminate_free::<0, R>(
-            a,
-            0,
-            first,
-            front_of(first),
-            &mut self.nodes,
-            &mut [],
-            &mut self.corr,
-            &mut fr,
-            src,
-            dst,
-            red,
-        )?;
         for j in 0..m {
             let node = at[j];
             if node == last {
@@ -1024,20 +1092,41 @@ impl SegmentLu {
         let m = layout.at.len();
         let mut red_f = [[ZERO; MAX]; 2];
         let mut red_b = [[ZERO; MAX]; 1];
-        self.forward.factor_forward::<2, 8, 8, 12>(
-            &k.forward,
-            layout,
-            [load, pf],
-            &mut [qf, zf],
-            &mut red_f,
-        )?;
         // The backward chain's load is zero, and so is its forward pass.
+        let (src_f, src_b) = ([load, pf], [pb]);
+        let (mut dst_f, mut dst_b) = ([qf, zf], [zb]);
+        let (kf, kb) = (&k.forward, &k.backward);
+        let (at, n) = (&layout.at, layout.n);
+        let (first, last) = (at[0], at[m - 1]);
+        // The shaft's ends, both chains node by node: their eliminations are independent
+        // recurrences (divisions on the critical path), so the processor overlaps them.
+        let (mut ends_f, mut ends_b) = (Ends::start(kf, n, &src_f), Ends::start(kb, n, &src_b));
+        let (nodes_f, nodes_b) = (&mut self.forward.nodes, &mut self.backward.nodes);
+        let run = down_run(kf, nodes_f, last)
+            .zip(down_run(kb, nodes_b, last))
+            .enumerate()
+            .rev();
+        for (e, (f, b)) in run {
+            let i = last + 1 + e;
+            ChainCondensation::down_node(f, i, e, &src_f, &mut dst_f, &mut ends_f)?;
+            ChainCondensation::down_node(b, i, e, &src_b, &mut dst_b, &mut ends_b)?;
+        }
+        let mut fr_f = start_front(kf, first, last, &ends_f.right, &src_f);
+        let mut fr_b = start_front(kb, first, last, &ends_b.right, &src_b);
+        let end_f = front_of(kf, first, last, &ends_f.right);
+        let end_b = front_of(kb, first, last, &ends_b.right);
+        let (nodes_f, nodes_b) = (&mut self.forward.nodes, &mut self.backward.nodes);
+        let run = free_run(kf, nodes_f, first, end_f).zip(free_run(kb, nodes_b, first, end_b));
+        let run = run.enumerate();
+        for (i, (f, b)) in run {
+            ChainCondensation::free_node(f, i, &mut fr_f, src_f, &mut dst_f)?;
+            ChainCondensation::free_node(b, i, &mut fr_b, src_b, &mut dst_b)?;
+        }
+        self.forward.factor_forward::<2, 8, 8, 12>(
+            kf, layout, src_f, &mut dst_f, &mut red_f, ends_f, fr_f,
+        )?;
         self.backward.factor_forward::<1, 6, 6, 8>(
-            &k.backward,
-            layout,
-            [pb],
-            &mut [zb],
-            &mut red_b,
+            kb, layout, src_b, &mut dst_b, &mut red_b, ends_b, fr_b,
         )?;
         let (xq, xz) = match m {
             1 => condensed_solve::<2>(k, self, &red_f, &red_b),
