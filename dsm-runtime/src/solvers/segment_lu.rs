@@ -449,49 +449,135 @@ fn eliminate_node<const K: usize, const R: usize, const W: usize>(
     }
 }
 
-/// Eliminates the nodes `start..end` along the shaft with a border of `K` kept translations
-/// (`K = 0` before the first bearing node), fused with the forward pass of the right-hand
-/// sides `src` and their condensation into `red`, in the slots of `solved` (one a node and one
-/// for the front it ends with). Leaves `fr` the front of node `end`, whose block `front_end`
-/// (the diagonal block with the kept translation's own entry zeroed and the other end's
-/// correction applied) is taken instead of the diagonal.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn eliminate_up<const K: usize, const R: usize, const W: usize>(
-    a: &WhirlChain,
+/// One chain's elimination of the nodes `start..end` along the shaft with a border of `K`
+/// kept translations, fused with the forward pass of the right-hand sides `src` and their
+/// condensation, in the slots of its solved storage (one a node and one for the front it
+/// ends with) and the kept rows after them. [`Self::begin`] writes the front and the kept
+/// rows, [`Self::node`] eliminates one node, [`Self::finish`] reads the front of node `end`
+/// (whose block `front_end`, the diagonal block with the kept translation's own entry zeroed
+/// and the other end's correction applied, is taken instead of the diagonal) and the kept rows
+/// back. Apart so that both chains' spans run node by node in one loop.
+struct Span<'a, const K: usize, const R: usize, const W: usize> {
+    a: &'a WhirlChain,
     start: usize,
     end: usize,
     front_end: RealBlock2,
-    solved: &mut [f64],
-    corr: &mut [[f64; MAX]; MAX],
-    fr: &mut Front<R>,
-    src: &[&[Complex64]; R],
-    red: &mut [[Complex64; MAX]; R],
-) -> Result<(), SplitPivotError> {
-    debug_assert!(2 * R + 2 + K <= W);
-    let len = end - start;
-    let (slots, kept) =
-        solved.as_chunks_mut::<W>().0[..2 * len + 2 + 2 * K].split_at_mut(2 * len + 2);
-    write_front::<K, R, W>(fr, slots);
-    write_kept::<K, R, W>(fr, corr, red, kept);
-    let src: [&[[Complex64; 2]]; R] = std::array::from_fn(|r| src[r].as_chunks::<2>().0);
-    let blocks = a.upper[start..end].iter().zip(&a.lower[start..end]);
-    let mut ok = true;
-    for (e, (up, lo)) in blocks.enumerate() {
-        let i = start + e;
-        let next = if i + 1 < end { re(a, i + 1) } else { front_end };
-        let Ok(rows) = <&mut [Row<W>; 4]>::try_from(&mut slots[2 * e..2 * e + 4]) else {
+    slots: &'a mut [Row<W>],
+    kept: &'a mut [Row<W>],
+    src: [&'a [[Complex64; 2]]; R],
+    ok: bool,
+}
+
+impl<'a, const K: usize, const R: usize, const W: usize> Span<'a, K, R, W> {
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn begin(
+        a: &'a WhirlChain,
+        start: usize,
+        end: usize,
+        front_end: RealBlock2,
+        solved: &'a mut [f64],
+        corr: &[[f64; MAX]; MAX],
+        fr: &Front<R>,
+        src: &[&'a [Complex64]; R],
+        red: &[[Complex64; MAX]; R],
+    ) -> Self {
+        debug_assert!(2 * R + 2 + K <= W);
+        let len = end - start;
+        let (slots, kept) =
+            solved.as_chunks_mut::<W>().0[..2 * len + 2 + 2 * K].split_at_mut(2 * len + 2);
+        write_front::<K, R, W>(fr, slots);
+        write_kept::<K, R, W>(fr, corr, red, kept);
+        Span {
+            a,
+            start,
+            end,
+            front_end,
+            slots,
+            kept,
+            src: std::array::from_fn(|r| src[r].as_chunks::<2>().0),
+            ok: true,
+        }
+    }
+
+    /// Eliminates node `start + e`.
+    #[inline(always)]
+    fn node(&mut self, e: usize) -> Result<(), SplitPivotError> {
+        let (a, i) = (self.a, self.start + e);
+        let next = if i + 1 < self.end {
+            re(a, i + 1)
+        } else {
+            self.front_end
+        };
+        let Ok(rows) = <&mut [Row<W>; 4]>::try_from(&mut self.slots[2 * e..2 * e + 4]) else {
             return Err(SplitPivotError);
         };
-        write_node::<R, W>(&mut rows[2..], &src, i + 1, &next);
-        eliminate_node::<K, R, W>(rows, up, lo, kept, &mut ok);
+        write_node::<R, W>(&mut rows[2..], &self.src, i + 1, &next);
+        eliminate_node::<K, R, W>(rows, &a.upper[i], &a.lower[i], self.kept, &mut self.ok);
+        Ok(())
     }
-    if !ok {
-        return Err(SplitPivotError);
+
+    #[inline(always)]
+    fn finish(
+        self,
+        corr: &mut [[f64; MAX]; MAX],
+        fr: &mut Front<R>,
+        red: &mut [[Complex64; MAX]; R],
+    ) -> Result<(), SplitPivotError> {
+        if !self.ok {
+            return Err(SplitPivotError);
+        }
+        read_front::<K, R, W>(&self.slots[2 * (self.end - self.start)..], fr);
+        read_kept::<K, R, W>(self.kept, fr, corr, red);
+        Ok(())
     }
-    read_front::<K, R, W>(&slots[2 * len..], fr);
-    read_kept::<K, R, W>(kept, fr, corr, red);
-    Ok(())
+}
+
+/// One chain's side of [`both_spans`]: its matrix, condensation, front, right-hand sides and
+/// condensed right-hand sides.
+struct SpanSide<'a, 'b, const R: usize> {
+    a: &'a WhirlChain,
+    cond: &'b mut ChainCondensation,
+    fr: &'b mut Front<R>,
+    src: &'b [&'a [Complex64]; R],
+    red: &'b mut [[Complex64; MAX]; R],
+    last: usize,
+    right: RealBlock2,
+}
+
+/// Eliminates the span between bearing nodes `j` and `j + 1` (nodes `node + 1..next`) of
+/// both chains node by node in one loop (their recurrences are independent, with divisions
+/// on the critical path: the processor overlaps them). `WF`, `WB`: the row widths for `K`.
+#[inline(always)]
+fn both_spans<
+    const K: usize,
+    const RF: usize,
+    const WF: usize,
+    const RB: usize,
+    const WB: usize,
+>(
+    j: usize,
+    node: usize,
+    next: usize,
+    f: SpanSide<'_, '_, RF>,
+    b: SpanSide<'_, '_, RB>,
+) -> Result<(), SplitPivotError> {
+    let start = node + 1;
+    let fe_f = front_of(f.a, next, f.last, &f.right);
+    let fe_b = front_of(b.a, next, b.last, &b.right);
+    let (sf, sb) = (f.cond.seg_at[j + 1], b.cond.seg_at[j + 1]);
+    let (solved_f, corr_f) = (&mut f.cond.solved[sf..], &mut f.cond.corr);
+    let (solved_b, corr_b) = (&mut b.cond.solved[sb..], &mut b.cond.corr);
+    let mut span_f =
+        Span::<K, RF, WF>::begin(f.a, start, next, fe_f, solved_f, corr_f, f.fr, f.src, f.red);
+    let mut span_b =
+        Span::<K, RB, WB>::begin(b.a, start, next, fe_b, solved_b, corr_b, b.fr, b.src, b.red);
+    for e in 0..next - start {
+        span_f.node(e)?;
+        span_b.node(e)?;
+    }
+    span_f.finish(corr_f, f.fr, f.red)?;
+    span_b.finish(corr_b, b.fr, b.red)
 }
 
 /// The solution's lanes (`R` right-hand sides, re and im) at node `i` of `x`.
@@ -855,125 +941,103 @@ impl ChainCondensation {
         Ok(())
     }
 
-    /// Eliminates every DOF of `a` between the first and the last bearing node but the kept
-    /// translations, fused with the forward pass of the right-hand sides `src` (the results at
-    /// the kept translations' slopes into `dst`, the others kept for the back pass) and their
-    /// condensed right-hand sides `red[r][j]`; the shaft's ends are done (`ends`: the front of
-    /// the first bearing node and the other end's correction). `W1..W3`: the row widths of
-    /// `self.widths`.
+    /// Splits the front `fr` of bearing node `j` (`Z` kept, `Psi` eliminated), fused with the
+    /// forward pass of the right-hand sides `src` (the result at its slope into `dst`) and their
+    /// condensed right-hand sides `red[r][j]`; unless it is the last, leaves `fr` the front of
+    /// the node after it. `ends`: the other end's correction of the last bearing node.
     #[allow(clippy::too_many_arguments)]
-    fn factor_forward<const R: usize, const W1: usize, const W2: usize, const W3: usize>(
+    #[inline(always)]
+    fn bearing_split<const R: usize>(
         &mut self,
         a: &WhirlChain,
         layout: &Layout,
-        src: [&[Complex64]; R],
+        j: usize,
+        src: &[&[Complex64]; R],
         dst: &mut [&mut [Complex64]; R],
         red: &mut [[Complex64; MAX]; R],
-        ends: Ends<R>,
-        mut fr: Front<R>,
+        fr: &mut Front<R>,
+        ends: &Ends<R>,
     ) -> Result<(), SplitPivotError> {
-        debug_assert_eq!(self.widths, [W1, W2, W3]);
         let at = &layout.at[..];
         let m = at.len();
         let last = at[m - 1];
-        let seg_at = self.seg_at;
-        let (right, right_f) = (ends.right, ends.right_f);
-        let front_of = |node: usize| front_of(a, node, last, &right);
-        self.corr = [[0.0; MAX]; MAX];
-        for j in 0..m {
-            let node = at[j];
-            if node == last {
-                for r in 0..R {
-                    fr.f[r] = minus(fr.f[r], right_f[r]);
-                }
-            }
-            // Split the front of bearing node `j`: `Z` kept, `Psi` eliminated.
-            let s = &fr.s;
-            let corr = &mut self.corr;
-            corr[j][j] += s[0][0];
-            for k in 0..j {
-                corr[j][k] += fr.w[0][k];
-                corr[k][j] += fr.v[k][0];
-            }
-            let pivot = s[1][1];
-            if !usable_pivot(pivot) {
-                return Err(SplitPivotError);
-            }
-            let inv = 1.0 / pivot;
-            let mut b = BearingFactor::default();
-            for k in 0..j {
-                b.z[k] = fr.w[1][k] * inv;
-                b.v[k] = fr.v[k][1];
-            }
-            b.z[j] = s[1][0] * inv;
-            b.v[j] = s[0][1];
-            for r in 0..=j {
-                for c in 0..=j {
-                    corr[r][c] -= b.v[r] * b.z[c];
-                }
-            }
-            let mut psi = [ZERO; R];
+        let (right, right_f) = (&ends.right, &ends.right_f);
+        let node = at[j];
+        if node == last {
             for r in 0..R {
-                red[r][j] = fr.f[r][0];
-                psi[r] = fr.f[r][1] * inv;
-                dst[r][2 * node + 1] = psi[r];
-                for k in 0..=j {
-                    red[r][k] -= psi[r] * b.v[k];
-                }
+                fr.f[r] = minus(fr.f[r], right_f[r]);
             }
-            if j + 1 == m {
-                self.bearings[j] = b;
-                break;
+        }
+        // Split the front of bearing node `j`: `Z` kept, `Psi` eliminated.
+        let s = &fr.s;
+        let corr = &mut self.corr;
+        corr[j][j] += s[0][0];
+        for k in 0..j {
+            corr[j][k] += fr.w[0][k];
+            corr[k][j] += fr.v[k][0];
+        }
+        let pivot = s[1][1];
+        if !usable_pivot(pivot) {
+            return Err(SplitPivotError);
+        }
+        let inv = 1.0 / pivot;
+        let mut b = BearingFactor::default();
+        for k in 0..j {
+            b.z[k] = fr.w[1][k] * inv;
+            b.v[k] = fr.v[k][1];
+        }
+        b.z[j] = s[1][0] * inv;
+        b.v[j] = s[0][1];
+        for r in 0..=j {
+            for c in 0..=j {
+                corr[r][c] -= b.v[r] * b.z[c];
             }
-            let (up, lo) = (&a.upper[node], &a.lower[node]);
-            b.x = [up[1][0] * inv, up[1][1] * inv];
-            self.bearings[j] = b;
-            let next = at[j + 1];
-            let after = if node + 1 == next {
-                front_of(next)
-            } else {
-                re(a, node + 1)
-            };
-            for r in 0..2 {
-                for c in 0..2 {
-                    fr.s[r][c] = after[r][c] - lo[r][1] * b.x[c];
-                }
-            }
+        }
+        let mut psi = [ZERO; R];
+        for r in 0..R {
+            red[r][j] = fr.f[r][0];
+            psi[r] = fr.f[r][1] * inv;
+            dst[r][2 * node + 1] = psi[r];
             for k in 0..=j {
-                fr.w[0][k] = -lo[0][1] * b.z[k];
-                fr.w[1][k] = -lo[1][1] * b.z[k];
-                fr.v[k] = [-b.v[k] * b.x[0], -b.v[k] * b.x[1]];
+                red[r][k] -= psi[r] * b.v[k];
             }
-            fr.w[0][j] += lo[0][0];
-            fr.w[1][j] += lo[1][0];
-            fr.v[j][0] += up[0][0];
-            fr.v[j][1] += up[0][1];
-            for r in 0..R {
-                let c = [psi[r] * lo[0][1], psi[r] * lo[1][1]];
-                fr.f[r] = minus(pair(src[r], node + 1), c);
+        }
+        if j + 1 == m {
+            self.bearings[j] = b;
+            return Ok(());
+        }
+        let (up, lo) = (&a.upper[node], &a.lower[node]);
+        b.x = [up[1][0] * inv, up[1][1] * inv];
+        self.bearings[j] = b;
+        let next = at[j + 1];
+        let after = if node + 1 == next {
+            front_of(a, next, last, right)
+        } else {
+            re(a, node + 1)
+        };
+        for r in 0..2 {
+            for c in 0..2 {
+                fr.s[r][c] = after[r][c] - lo[r][1] * b.x[c];
             }
-            if node + 1 < next {
-                let (start, front_end) = (node + 1, front_of(next));
-                let solved = &mut self.solved[seg_at[j + 1]..];
-                let corr = &mut self.corr;
-                match j {
-                    0 => eliminate_up::<1, R, W1>(
-                        a, start, next, front_end, solved, corr, &mut fr, &src, red,
-                    ),
-                    1 => eliminate_up::<2, R, W2>(
-                        a, start, next, front_end, solved, corr, &mut fr, &src, red,
-                    ),
-                    _ => eliminate_up::<3, R, W3>(
-                        a, start, next, front_end, solved, corr, &mut fr, &src, red,
-                    ),
-                }?;
-            }
+        }
+        for k in 0..=j {
+            fr.w[0][k] = -lo[0][1] * b.z[k];
+            fr.w[1][k] = -lo[1][1] * b.z[k];
+            fr.v[k] = [-b.v[k] * b.x[0], -b.v[k] * b.x[1]];
+        }
+        fr.w[0][j] += lo[0][0];
+        fr.w[1][j] += lo[1][0];
+        fr.v[j][0] += up[0][0];
+        fr.v[j][1] += up[0][1];
+        for r in 0..R {
+            let c = [psi[r] * lo[0][1], psi[r] * lo[1][1]];
+            fr.f[r] = minus(pair(src[r], node + 1), c);
         }
         Ok(())
     }
 
     /// The back pass with the kept translations `xk[r]` for `RB` right-hand sides: the first
-    /// `RS` those of [`Self::factor_forward`] (its results at the bearing nodes' slopes in
+    /// `RS` those of [`Self::bearing_split`] and the spans (their results at the bearing nodes' slopes in
     /// `x`), the others of a zero forward pass (zero right-hand side on this chain). Writes
     /// the whole solution into `x`.
     fn back<const RS: usize, const RB: usize, const W1: usize, const W2: usize, const W3: usize>(
@@ -1122,12 +1186,46 @@ impl SegmentLu {
             ChainCondensation::free_node(f, i, &mut fr_f, src_f, &mut dst_f)?;
             ChainCondensation::free_node(b, i, &mut fr_b, src_b, &mut dst_b)?;
         }
-        self.forward.factor_forward::<2, 8, 8, 12>(
-            kf, layout, src_f, &mut dst_f, &mut red_f, ends_f, fr_f,
-        )?;
-        self.backward.factor_forward::<1, 6, 6, 8>(
-            kb, layout, src_b, &mut dst_b, &mut red_b, ends_b, fr_b,
-        )?;
+        self.forward.corr = [[0.0; MAX]; MAX];
+        self.backward.corr = [[0.0; MAX]; MAX];
+        for j in 0..m {
+            let (f, b) = (&mut self.forward, &mut self.backward);
+            f.bearing_split(
+                kf, layout, j, &src_f, &mut dst_f, &mut red_f, &mut fr_f, &ends_f,
+            )?;
+            b.bearing_split(
+                kb, layout, j, &src_b, &mut dst_b, &mut red_b, &mut fr_b, &ends_b,
+            )?;
+            if j + 1 == m {
+                break;
+            }
+            let (node, next) = (at[j], at[j + 1]);
+            if node + 1 < next {
+                let f = SpanSide {
+                    a: kf,
+                    cond: f,
+                    fr: &mut fr_f,
+                    src: &src_f,
+                    red: &mut red_f,
+                    last,
+                    right: ends_f.right,
+                };
+                let b = SpanSide {
+                    a: kb,
+                    cond: b,
+                    fr: &mut fr_b,
+                    src: &src_b,
+                    red: &mut red_b,
+                    last,
+                    right: ends_b.right,
+                };
+                match j {
+                    0 => both_spans::<1, 2, 8, 1, 6>(j, node, next, f, b),
+                    1 => both_spans::<2, 2, 8, 1, 6>(j, node, next, f, b),
+                    _ => both_spans::<3, 2, 12, 1, 8>(j, node, next, f, b),
+                }?;
+            }
+        }
         let (xq, xz) = match m {
             1 => condensed_solve::<2>(k, self, &red_f, &red_b),
             2 => condensed_solve::<4>(k, self, &red_f, &red_b),
