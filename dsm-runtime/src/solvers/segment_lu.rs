@@ -40,7 +40,7 @@
 
 use super::small_lu;
 use super::split_lu::{SplitPivotError, SplitRhs, SplitSolution};
-use crate::assembly::{RealBlock2, SplitStiffness, WhirlChain};
+use crate::assembly::{Block2, RealBlock2, SplitStiffness, WhirlChain};
 use num_complex::Complex64;
 
 /// The largest number of bearing nodes this solver takes (a dense `2 M` complex system a
@@ -171,9 +171,14 @@ fn put(v: &mut [Complex64], i: usize, p: [Complex64; 2]) {
 
 /// The real part of a diagonal block (real off the bearing translations).
 #[inline(always)]
-fn re(a: &WhirlChain, i: usize) -> RealBlock2 {
-    let d = &a.diag[i];
+fn real_part(d: &Block2) -> RealBlock2 {
     [[d[0][0].re, d[0][1].re], [d[1][0].re, d[1][1].re]]
+}
+
+/// The real part of the diagonal block of node `i`.
+#[inline(always)]
+fn re(a: &WhirlChain, i: usize) -> RealBlock2 {
+    real_part(&a.diag[i])
 }
 
 /// One eliminated node's factor for the back pass, `X = S^-1 (block to the node eliminated
@@ -444,49 +449,135 @@ fn eliminate_node<const K: usize, const R: usize, const W: usize>(
     }
 }
 
-/// Eliminates the nodes `start..end` along the shaft with a border of `K` kept translations
-/// (`K = 0` before the first bearing node), fused with the forward pass of the right-hand
-/// sides `src` and their condensation into `red`, in the slots of `solved` (one a node and one
-/// for the front it ends with). Leaves `fr` the front of node `end`, whose block `front_end`
-/// (the diagonal block with the kept translation's own entry zeroed and the other end's
-/// correction applied) is taken instead of the diagonal.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn eliminate_up<const K: usize, const R: usize, const W: usize>(
-    a: &WhirlChain,
+/// One chain's elimination of the nodes `start..end` along the shaft with a border of `K`
+/// kept translations, fused with the forward pass of the right-hand sides `src` and their
+/// condensation, in the slots of its solved storage (one a node and one for the front it
+/// ends with) and the kept rows after them. [`Self::begin`] writes the front and the kept
+/// rows, [`Self::node`] eliminates one node, [`Self::finish`] reads the front of node `end`
+/// (whose block `front_end`, the diagonal block with the kept translation's own entry zeroed
+/// and the other end's correction applied, is taken instead of the diagonal) and the kept rows
+/// back. Apart so that both chains' spans run node by node in one loop.
+struct Span<'a, const K: usize, const R: usize, const W: usize> {
+    a: &'a WhirlChain,
     start: usize,
     end: usize,
     front_end: RealBlock2,
-    solved: &mut [f64],
-    corr: &mut [[f64; MAX]; MAX],
-    fr: &mut Front<R>,
-    src: &[&[Complex64]; R],
-    red: &mut [[Complex64; MAX]; R],
-) -> Result<(), SplitPivotError> {
-    debug_assert!(2 * R + 2 + K <= W);
-    let len = end - start;
-    let (slots, kept) =
-        solved.as_chunks_mut::<W>().0[..2 * len + 2 + 2 * K].split_at_mut(2 * len + 2);
-    write_front::<K, R, W>(fr, slots);
-    write_kept::<K, R, W>(fr, corr, red, kept);
-    let src: [&[[Complex64; 2]]; R] = std::array::from_fn(|r| src[r].as_chunks::<2>().0);
-    let blocks = a.upper[start..end].iter().zip(&a.lower[start..end]);
-    let mut ok = true;
-    for (e, (up, lo)) in blocks.enumerate() {
-        let i = start + e;
-        let next = if i + 1 < end { re(a, i + 1) } else { front_end };
-        let Ok(rows) = <&mut [Row<W>; 4]>::try_from(&mut slots[2 * e..2 * e + 4]) else {
+    slots: &'a mut [Row<W>],
+    kept: &'a mut [Row<W>],
+    src: [&'a [[Complex64; 2]]; R],
+    ok: bool,
+}
+
+impl<'a, const K: usize, const R: usize, const W: usize> Span<'a, K, R, W> {
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn begin(
+        a: &'a WhirlChain,
+        start: usize,
+        end: usize,
+        front_end: RealBlock2,
+        solved: &'a mut [f64],
+        corr: &[[f64; MAX]; MAX],
+        fr: &Front<R>,
+        src: &[&'a [Complex64]; R],
+        red: &[[Complex64; MAX]; R],
+    ) -> Self {
+        debug_assert!(2 * R + 2 + K <= W);
+        let len = end - start;
+        let (slots, kept) =
+            solved.as_chunks_mut::<W>().0[..2 * len + 2 + 2 * K].split_at_mut(2 * len + 2);
+        write_front::<K, R, W>(fr, slots);
+        write_kept::<K, R, W>(fr, corr, red, kept);
+        Span {
+            a,
+            start,
+            end,
+            front_end,
+            slots,
+            kept,
+            src: std::array::from_fn(|r| src[r].as_chunks::<2>().0),
+            ok: true,
+        }
+    }
+
+    /// Eliminates node `start + e`.
+    #[inline(always)]
+    fn node(&mut self, e: usize) -> Result<(), SplitPivotError> {
+        let (a, i) = (self.a, self.start + e);
+        let next = if i + 1 < self.end {
+            re(a, i + 1)
+        } else {
+            self.front_end
+        };
+        let Ok(rows) = <&mut [Row<W>; 4]>::try_from(&mut self.slots[2 * e..2 * e + 4]) else {
             return Err(SplitPivotError);
         };
-        write_node::<R, W>(&mut rows[2..], &src, i + 1, &next);
-        eliminate_node::<K, R, W>(rows, up, lo, kept, &mut ok);
+        write_node::<R, W>(&mut rows[2..], &self.src, i + 1, &next);
+        eliminate_node::<K, R, W>(rows, &a.upper[i], &a.lower[i], self.kept, &mut self.ok);
+        Ok(())
     }
-    if !ok {
-        return Err(SplitPivotError);
+
+    #[inline(always)]
+    fn finish(
+        self,
+        corr: &mut [[f64; MAX]; MAX],
+        fr: &mut Front<R>,
+        red: &mut [[Complex64; MAX]; R],
+    ) -> Result<(), SplitPivotError> {
+        if !self.ok {
+            return Err(SplitPivotError);
+        }
+        read_front::<K, R, W>(&self.slots[2 * (self.end - self.start)..], fr);
+        read_kept::<K, R, W>(self.kept, fr, corr, red);
+        Ok(())
     }
-    read_front::<K, R, W>(&slots[2 * len..], fr);
-    read_kept::<K, R, W>(kept, fr, corr, red);
-    Ok(())
+}
+
+/// One chain's side of [`both_spans`]: its matrix, condensation, front, right-hand sides and
+/// condensed right-hand sides.
+struct SpanSide<'a, 'b, const R: usize> {
+    a: &'a WhirlChain,
+    cond: &'b mut ChainCondensation,
+    fr: &'b mut Front<R>,
+    src: &'b [&'a [Complex64]; R],
+    red: &'b mut [[Complex64; MAX]; R],
+    last: usize,
+    right: RealBlock2,
+}
+
+/// Eliminates the span between bearing nodes `j` and `j + 1` (nodes `node + 1..next`) of
+/// both chains node by node in one loop (their recurrences are independent, with divisions
+/// on the critical path: the processor overlaps them). `WF`, `WB`: the row widths for `K`.
+#[inline(always)]
+fn both_spans<
+    const K: usize,
+    const RF: usize,
+    const WF: usize,
+    const RB: usize,
+    const WB: usize,
+>(
+    j: usize,
+    node: usize,
+    next: usize,
+    f: SpanSide<'_, '_, RF>,
+    b: SpanSide<'_, '_, RB>,
+) -> Result<(), SplitPivotError> {
+    let start = node + 1;
+    let fe_f = front_of(f.a, next, f.last, &f.right);
+    let fe_b = front_of(b.a, next, b.last, &b.right);
+    let (sf, sb) = (f.cond.seg_at[j + 1], b.cond.seg_at[j + 1]);
+    let (solved_f, corr_f) = (&mut f.cond.solved[sf..], &mut f.cond.corr);
+    let (solved_b, corr_b) = (&mut b.cond.solved[sb..], &mut b.cond.corr);
+    let mut span_f =
+        Span::<K, RF, WF>::begin(f.a, start, next, fe_f, solved_f, corr_f, f.fr, f.src, f.red);
+    let mut span_b =
+        Span::<K, RB, WB>::begin(b.a, start, next, fe_b, solved_b, corr_b, b.fr, b.src, b.red);
+    for e in 0..next - start {
+        span_f.node(e)?;
+        span_b.node(e)?;
+    }
+    span_f.finish(corr_f, f.fr, f.red)?;
+    span_b.finish(corr_b, b.fr, b.red)
 }
 
 /// The solution's lanes (`R` right-hand sides, re and im) at node `i` of `x`.
@@ -556,52 +647,8 @@ fn back_up<const K: usize, const RS: usize, const RB: usize, const W: usize>(
     }
 }
 
-/// Eliminates the nodes `start..end` along the shaft with a border of `K` kept translations
-/// (`K = 0`, before the first bearing node: the bordered segments use [`eliminate_up`]), fused with the forward pass of the right-hand
-/// sides `src` (into `dst`) and their condensation into `red`. Leaves `fr` the front of node
-/// `end`, whose block `front_end` (the diagonal block with the kept translation's own entry
-/// zeroed and the other end's correction applied) is taken instead of the diagonal.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn eliminate_free<const K: usize, const R: usize>(
-    a: &WhirlChain,
-    start: usize,
-    end: usize,
-    front_end: RealBlock2,
-    nodes: &mut [NodeFactor],
-    border: &mut [[f64; 2]],
-    corr: &mut [[f64; MAX]; MAX],
-    fr: &mut Front<R>,
-    src: [&[Complex64]; R],
-    dst: &mut [&mut [Complex64]; R],
-    red: &mut [[Complex64; MAX]; R],
-) -> Result<(), SplitPivotError> {
-    let len = end - start;
-    let run = nodes[start..end]
-        .iter_mut()
-        .zip(&a.upper[start..end])
-        .zip(&a.lower[start..end])
-        .zip(&a.diag[start + 1..end + 1])
-        .enumerate();
-    for (e, (((nf, up), lo), dn)) in run {
-        let next = if e + 1 < len {
-            [[dn[0][0].re, dn[0][1].re], [dn[1][0].re, dn[1][1].re]]
-        } else {
-            front_end
-        };
-        let bd = &mut border[e * K..e * K + K];
-        let i = start + e;
-        nf.x = if pivot_swaps(&fr.s) {
-            free_step::<K, R, true>(up, lo, next, i, bd, corr, fr, src, dst, red)
-        } else {
-            free_step::<K, R, false>(up, lo, next, i, bd, corr, fr, src, dst, red)
-        }?;
-    }
-    Ok(())
-}
-
-/// One node `i` of [`eliminate_free`] (`next`: the block the next front starts from, `bd`: the
-/// node's border storage); returns `X`.
+/// One node `i` of the elimination from the shaft's start (`next`: the block the next front
+/// starts from, `bd`: the node's border storage, `K` kept translations); returns `X`.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn free_step<const K: usize, const R: usize, const SWAP: bool>(
@@ -710,6 +757,112 @@ fn down_step<const R: usize, const SWAP: bool>(
     Ok(lu.solve_block(lo))
 }
 
+/// The state of one chain's elimination of the shaft's end after the last bearing node: the
+/// running Schur complement `t` and reduced right-hand sides `g`, and at the end the
+/// correction of the last bearing node's block (`right`) and right-hand sides (`right_f`).
+struct Ends<const R: usize> {
+    t: RealBlock2,
+    g: [[Complex64; 2]; R],
+    right: RealBlock2,
+    right_f: [[Complex64; 2]; R],
+}
+
+impl<const R: usize> Ends<R> {
+    /// Before the first node of the elimination (the shaft's last node, `n - 1`).
+    fn start(a: &WhirlChain, n: usize, src: &[&[Complex64]; R]) -> Self {
+        Ends {
+            t: re(a, n - 1),
+            g: std::array::from_fn(|r| pair(src[r], n - 1)),
+            right: [[0.0; 2]; 2],
+            right_f: [[ZERO; 2]; R],
+        }
+    }
+}
+
+/// The front of bearing node `node` as its diagonal block: the translational entry goes to
+/// the condensed system complex, so it is zeroed here; the last bearing node `last` takes the
+/// correction `right` of the shaft's end after it.
+#[inline(always)]
+fn front_of(a: &WhirlChain, node: usize, last: usize, right: &RealBlock2) -> RealBlock2 {
+    let mut d = re(a, node);
+    d[0][0] = 0.0;
+    if node == last {
+        d = sub(&d, right);
+    }
+    d
+}
+
+/// The front of the shaft's first node, before the elimination from that end (`first` the
+/// first bearing node).
+fn start_front<const R: usize>(
+    a: &WhirlChain,
+    first: usize,
+    last: usize,
+    right: &RealBlock2,
+    src: &[&[Complex64]; R],
+) -> Front<R> {
+    Front {
+        s: if first == 0 {
+            front_of(a, 0, last, right)
+        } else {
+            re(a, 0)
+        },
+        w: [[0.0; MAX]; 2],
+        v: [[0.0; 2]; MAX],
+        f: std::array::from_fn(|r| pair(src[r], 0)),
+    }
+}
+
+/// Per node after the last bearing node `last` (increasing): its factor, its blocks to and
+/// from the node before it, that node's diagonal block (the inputs of the far end's
+/// elimination).
+fn down_run<'a>(
+    a: &'a WhirlChain,
+    nodes: &'a mut [NodeFactor],
+    last: usize,
+) -> impl DoubleEndedIterator<Item = DownNode<'a>> + ExactSizeIterator {
+    let n = a.nodes();
+    nodes[last + 1..n]
+        .iter_mut()
+        .zip(&a.lower[last..n - 1])
+        .zip(&a.upper[last..n - 1])
+        .zip(&a.diag[last..n - 1])
+        .map(|(((nf, lo), up), prev)| (nf, lo, up, prev))
+}
+type DownNode<'a> = (
+    &'a mut NodeFactor,
+    &'a RealBlock2,
+    &'a RealBlock2,
+    &'a Block2,
+);
+
+/// Per node before the first bearing node `first`: its factor, its blocks to and from the
+/// next node, and the block the next front starts from (`end` for `first`'s).
+fn free_run<'a>(
+    a: &'a WhirlChain,
+    nodes: &'a mut [NodeFactor],
+    first: usize,
+    end: RealBlock2,
+) -> impl Iterator<
+    Item = (
+        &'a mut NodeFactor,
+        &'a RealBlock2,
+        &'a RealBlock2,
+        RealBlock2,
+    ),
+> {
+    nodes[..first]
+        .iter_mut()
+        .zip(&a.upper[..first])
+        .zip(&a.lower[..first])
+        .zip(&a.diag[1..first + 1])
+        .enumerate()
+        .map(move |(i, (((nf, up), lo), dn))| {
+            let next = if i + 1 < first { real_part(dn) } else { end };
+            (nf, up, lo, next)
+        })
+}
+
 impl ChainCondensation {
     fn new(layout: &Layout, widths: [usize; MAX - 1]) -> Self {
         let at = &layout.at;
@@ -731,181 +884,160 @@ impl ChainCondensation {
         }
     }
 
-    /// Eliminates every DOF of `a` but the kept translations, fused with the forward pass of
-    /// the right-hand sides `src` (the results at the kept translations' slopes into `dst`,
-    /// the others kept for the back pass) and their condensed right-hand sides `red[r][j]`.
-    /// `W1..W3`: the row widths of `self.widths`.
-    fn factor_forward<const R: usize, const W1: usize, const W2: usize, const W3: usize>(
+    /// One node `i` after the last bearing node (`e = i - last - 1`; `nf` its factor, `lo`,
+    /// `up` its blocks to and from node `i - 1`, `prev` the diagonal block of `i - 1`) of the
+    /// elimination from the shaft's far end, fused with the forward pass of the right-hand
+    /// sides `src` (into `dst`): updates `st` to the next node's Schur complement, or, at the
+    /// node next to the last bearing node, to its correction of that node's block and
+    /// right-hand sides.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn down_node<const R: usize>(
+        (nf, lo, up, prev): (&mut NodeFactor, &RealBlock2, &RealBlock2, &Block2),
+        i: usize,
+        e: usize,
+        src: &[&[Complex64]; R],
+        dst: &mut [&mut [Complex64]; R],
+        st: &mut Ends<R>,
+    ) -> Result<(), SplitPivotError> {
+        let t = &st.t;
+        let x = if pivot_swaps(t) {
+            down_step::<R, true>(t, lo, up, i, &mut st.g, dst)
+        } else {
+            down_step::<R, false>(t, lo, up, i, &mut st.g, dst)
+        }?;
+        nf.x = x;
+        let c = mul(up, &x);
+        if e > 0 {
+            st.t = sub(&real_part(prev), &c);
+            for r in 0..R {
+                st.g[r] = minus(pair(src[r], i - 1), st.g[r]);
+            }
+        } else {
+            st.right = c;
+            st.right_f = st.g;
+        }
+        Ok(())
+    }
+
+    /// One node `i` before the first bearing node of the elimination from the shaft's start
+    /// (`nf` its factor, `up`, `lo` its blocks to and from node `i + 1`, `next` the block the
+    /// next front starts from), the front `fr`, fused with the forward pass of `src` (into
+    /// `dst`).
+    #[inline(always)]
+    fn free_node<const R: usize>(
+        (nf, up, lo, next): (&mut NodeFactor, &RealBlock2, &RealBlock2, RealBlock2),
+        i: usize,
+        fr: &mut Front<R>,
+        src: [&[Complex64]; R],
+        dst: &mut [&mut [Complex64]; R],
+    ) -> Result<(), SplitPivotError> {
+        let (bd, corr, red) = (&mut [], &mut [[0.0; MAX]; MAX], &mut [[ZERO; MAX]; R]);
+        nf.x = if pivot_swaps(&fr.s) {
+            free_step::<0, R, true>(up, lo, next, i, bd, corr, fr, src, dst, red)
+        } else {
+            free_step::<0, R, false>(up, lo, next, i, bd, corr, fr, src, dst, red)
+        }?;
+        Ok(())
+    }
+
+    /// Splits the front `fr` of bearing node `j` (`Z` kept, `Psi` eliminated), fused with the
+    /// forward pass of the right-hand sides `src` (the result at its slope into `dst`) and their
+    /// condensed right-hand sides `red[r][j]`; unless it is the last, leaves `fr` the front of
+    /// the node after it. `ends`: the other end's correction of the last bearing node.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn bearing_split<const R: usize>(
         &mut self,
         a: &WhirlChain,
         layout: &Layout,
-        src: [&[Complex64]; R],
+        j: usize,
+        src: &[&[Complex64]; R],
         dst: &mut [&mut [Complex64]; R],
         red: &mut [[Complex64; MAX]; R],
+        fr: &mut Front<R>,
+        ends: &Ends<R>,
     ) -> Result<(), SplitPivotError> {
-        debug_assert_eq!(self.widths, [W1, W2, W3]);
-        let (at, n) = (&layout.at[..], layout.n);
+        let at = &layout.at[..];
         let m = at.len();
-        let (first, last) = (at[0], at[m - 1]);
-        let seg_at = self.seg_at;
-        // After the last bearing node, from the shaft's end: its correction of the last
-        // bearing node's block and right-hand sides.
-        let mut right = [[0.0; 2]; 2];
-        let mut right_f = [[ZERO; 2]; R];
-        if last + 1 < n {
-            let mut t = re(a, n - 1);
-            let mut g: [[Complex64; 2]; R] = std::array::from_fn(|r| pair(src[r], n - 1));
-            let run = self.nodes[last + 1..n]
-                .iter_mut()
-                .zip(&a.lower[last..n - 1])
-                .zip(&a.upper[last..n - 1])
-                .enumerate()
-                .rev();
-            for (e, ((nf, lo), up)) in run {
-                let i = last + 1 + e;
-                let x = if pivot_swaps(&t) {
-                    down_step::<R, true>(&t, lo, up, i, &mut g, dst)
-                } else {
-                    down_step::<R, false>(&t, lo, up, i, &mut g, dst)
-                }?;
-                nf.x = x;
-                let c = mul(up, &x);
-                if e > 0 {
-                    t = sub(&re(a, i - 1), &c);
-                    for r in 0..R {
-                        g[r] = minus(pair(src[r], i - 1), g[r]);
-                    }
-                } else {
-                    right = c;
-                    right_f = g;
-                }
+        let last = at[m - 1];
+        let (right, right_f) = (&ends.right, &ends.right_f);
+        let node = at[j];
+        if node == last {
+            for r in 0..R {
+                fr.f[r] = minus(fr.f[r], right_f[r]);
             }
         }
-        // The front of a bearing node as its diagonal block: the translational entry goes to
-        // the condensed system complex, so it is zeroed here.
-        let front_of = |node: usize| {
-            let mut d = re(a, node);
-            d[0][0] = 0.0;
-            if node == last {
-                d = sub(&d, &right);
+        // Split the front of bearing node `j`: `Z` kept, `Psi` eliminated.
+        let s = &fr.s;
+        let corr = &mut self.corr;
+        corr[j][j] += s[0][0];
+        for k in 0..j {
+            corr[j][k] += fr.w[0][k];
+            corr[k][j] += fr.v[k][0];
+        }
+        let pivot = s[1][1];
+        if !usable_pivot(pivot) {
+            return Err(SplitPivotError);
+        }
+        let inv = 1.0 / pivot;
+        let mut b = BearingFactor::default();
+        for k in 0..j {
+            b.z[k] = fr.w[1][k] * inv;
+            b.v[k] = fr.v[k][1];
+        }
+        b.z[j] = s[1][0] * inv;
+        b.v[j] = s[0][1];
+        for r in 0..=j {
+            for c in 0..=j {
+                corr[r][c] -= b.v[r] * b.z[c];
             }
-            d
-        };
-        // Before the first, from the other end.
-        let mut fr = Front {
-            s: if first == 0 { front_of(0) } else { re(a, 0) },
-            w: [[0.0; MAX]; 2],
-            v: [[0.0; 2]; MAX],
-            f: std::array::from_fn(|r| pair(src[r], 0)),
-        };
-        self.corr = [[0.0; MAX]; MAX];
-        eliminate_free::<0, R>(
-            a,
-            0,
-            first,
-            front_of(first),
-            &mut self.nodes,
-            &mut [],
-            &mut self.corr,
-            &mut fr,
-            src,
-            dst,
-            red,
-        )?;
-        for j in 0..m {
-            let node = at[j];
-            if node == last {
-                for r in 0..R {
-                    fr.f[r] = minus(fr.f[r], right_f[r]);
-                }
-            }
-            // Split the front of bearing node `j`: `Z` kept, `Psi` eliminated.
-            let s = &fr.s;
-            let corr = &mut self.corr;
-            corr[j][j] += s[0][0];
-            for k in 0..j {
-                corr[j][k] += fr.w[0][k];
-                corr[k][j] += fr.v[k][0];
-            }
-            let pivot = s[1][1];
-            if !usable_pivot(pivot) {
-                return Err(SplitPivotError);
-            }
-            let inv = 1.0 / pivot;
-            let mut b = BearingFactor::default();
-            for k in 0..j {
-                b.z[k] = fr.w[1][k] * inv;
-                b.v[k] = fr.v[k][1];
-            }
-            b.z[j] = s[1][0] * inv;
-            b.v[j] = s[0][1];
-            for r in 0..=j {
-                for c in 0..=j {
-                    corr[r][c] -= b.v[r] * b.z[c];
-                }
-            }
-            let mut psi = [ZERO; R];
-            for r in 0..R {
-                red[r][j] = fr.f[r][0];
-                psi[r] = fr.f[r][1] * inv;
-                dst[r][2 * node + 1] = psi[r];
-                for k in 0..=j {
-                    red[r][k] -= psi[r] * b.v[k];
-                }
-            }
-            if j + 1 == m {
-                self.bearings[j] = b;
-                break;
-            }
-            let (up, lo) = (&a.upper[node], &a.lower[node]);
-            b.x = [up[1][0] * inv, up[1][1] * inv];
-            self.bearings[j] = b;
-            let next = at[j + 1];
-            let after = if node + 1 == next {
-                front_of(next)
-            } else {
-                re(a, node + 1)
-            };
-            for r in 0..2 {
-                for c in 0..2 {
-                    fr.s[r][c] = after[r][c] - lo[r][1] * b.x[c];
-                }
-            }
+        }
+        let mut psi = [ZERO; R];
+        for r in 0..R {
+            red[r][j] = fr.f[r][0];
+            psi[r] = fr.f[r][1] * inv;
+            dst[r][2 * node + 1] = psi[r];
             for k in 0..=j {
-                fr.w[0][k] = -lo[0][1] * b.z[k];
-                fr.w[1][k] = -lo[1][1] * b.z[k];
-                fr.v[k] = [-b.v[k] * b.x[0], -b.v[k] * b.x[1]];
+                red[r][k] -= psi[r] * b.v[k];
             }
-            fr.w[0][j] += lo[0][0];
-            fr.w[1][j] += lo[1][0];
-            fr.v[j][0] += up[0][0];
-            fr.v[j][1] += up[0][1];
-            for r in 0..R {
-                let c = [psi[r] * lo[0][1], psi[r] * lo[1][1]];
-                fr.f[r] = minus(pair(src[r], node + 1), c);
+        }
+        if j + 1 == m {
+            self.bearings[j] = b;
+            return Ok(());
+        }
+        let (up, lo) = (&a.upper[node], &a.lower[node]);
+        b.x = [up[1][0] * inv, up[1][1] * inv];
+        self.bearings[j] = b;
+        let next = at[j + 1];
+        let after = if node + 1 == next {
+            front_of(a, next, last, right)
+        } else {
+            re(a, node + 1)
+        };
+        for r in 0..2 {
+            for c in 0..2 {
+                fr.s[r][c] = after[r][c] - lo[r][1] * b.x[c];
             }
-            if node + 1 < next {
-                let (start, front_end) = (node + 1, front_of(next));
-                let solved = &mut self.solved[seg_at[j + 1]..];
-                let corr = &mut self.corr;
-                match j {
-                    0 => eliminate_up::<1, R, W1>(
-                        a, start, next, front_end, solved, corr, &mut fr, &src, red,
-                    ),
-                    1 => eliminate_up::<2, R, W2>(
-                        a, start, next, front_end, solved, corr, &mut fr, &src, red,
-                    ),
-                    _ => eliminate_up::<3, R, W3>(
-                        a, start, next, front_end, solved, corr, &mut fr, &src, red,
-                    ),
-                }?;
-            }
+        }
+        for k in 0..=j {
+            fr.w[0][k] = -lo[0][1] * b.z[k];
+            fr.w[1][k] = -lo[1][1] * b.z[k];
+            fr.v[k] = [-b.v[k] * b.x[0], -b.v[k] * b.x[1]];
+        }
+        fr.w[0][j] += lo[0][0];
+        fr.w[1][j] += lo[1][0];
+        fr.v[j][0] += up[0][0];
+        fr.v[j][1] += up[0][1];
+        for r in 0..R {
+            let c = [psi[r] * lo[0][1], psi[r] * lo[1][1]];
+            fr.f[r] = minus(pair(src[r], node + 1), c);
         }
         Ok(())
     }
 
     /// The back pass with the kept translations `xk[r]` for `RB` right-hand sides: the first
-    /// `RS` those of [`Self::factor_forward`] (its results at the bearing nodes' slopes in
+    /// `RS` those of [`Self::bearing_split`] and the spans (their results at the bearing nodes' slopes in
     /// `x`), the others of a zero forward pass (zero right-hand side on this chain). Writes
     /// the whole solution into `x`.
     fn back<const RS: usize, const RB: usize, const W1: usize, const W2: usize, const W3: usize>(
@@ -983,9 +1115,6 @@ pub(crate) struct SegmentLu {
     coupling_at: Vec<usize>,
     forward: ChainCondensation,
     backward: ChainCondensation,
-    /// LU (row-exchanged, unit lower) of the condensed `2 M` system.
-    red: [[Complex64; DIM]; DIM],
-    perm: [usize; DIM],
 }
 
 impl SegmentLu {
@@ -1009,8 +1138,6 @@ impl SegmentLu {
             forward: ChainCondensation::new(&layout, WIDTHS_R2),
             backward: ChainCondensation::new(&layout, WIDTHS_R1),
             layout,
-            red: [[ZERO; DIM]; DIM],
-            perm: [0; DIM],
         })
     }
 
@@ -1029,50 +1156,81 @@ impl SegmentLu {
         let m = layout.at.len();
         let mut red_f = [[ZERO; MAX]; 2];
         let mut red_b = [[ZERO; MAX]; 1];
-        self.forward.factor_forward::<2, 8, 8, 12>(
-            &k.forward,
-            layout,
-            [load, pf],
-            &mut [qf, zf],
-            &mut red_f,
-        )?;
         // The backward chain's load is zero, and so is its forward pass.
-        self.backward.factor_forward::<1, 6, 6, 8>(
-            &k.backward,
-            layout,
-            [pb],
-            &mut [zb],
-            &mut red_b,
-        )?;
-        let at = &layout.at;
-        let a = &mut self.red;
-        for (h, (chain, cond)) in [(&k.forward, &self.forward), (&k.backward, &self.backward)]
-            .into_iter()
+        let (src_f, src_b) = ([load, pf], [pb]);
+        let (mut dst_f, mut dst_b) = ([qf, zf], [zb]);
+        let (kf, kb) = (&k.forward, &k.backward);
+        let (at, n) = (&layout.at, layout.n);
+        let (first, last) = (at[0], at[m - 1]);
+        // The shaft's ends, both chains node by node: their eliminations are independent
+        // recurrences (divisions on the critical path), so the processor overlaps them.
+        let (mut ends_f, mut ends_b) = (Ends::start(kf, n, &src_f), Ends::start(kb, n, &src_b));
+        let (nodes_f, nodes_b) = (&mut self.forward.nodes, &mut self.backward.nodes);
+        let run = down_run(kf, nodes_f, last)
+            .zip(down_run(kb, nodes_b, last))
             .enumerate()
-        {
-            for r in 0..m {
-                for c in 0..m {
-                    a[2 * r + h][2 * c + h] = Complex64::new(cond.corr[r][c], 0.0);
-                    a[2 * r + h][2 * c + 1 - h] = ZERO;
-                }
-                a[2 * r + h][2 * r + h] += chain.diag[at[r]][0][0];
+            .rev();
+        for (e, (f, b)) in run {
+            let i = last + 1 + e;
+            ChainCondensation::down_node(f, i, e, &src_f, &mut dst_f, &mut ends_f)?;
+            ChainCondensation::down_node(b, i, e, &src_b, &mut dst_b, &mut ends_b)?;
+        }
+        let mut fr_f = start_front(kf, first, last, &ends_f.right, &src_f);
+        let mut fr_b = start_front(kb, first, last, &ends_b.right, &src_b);
+        let end_f = front_of(kf, first, last, &ends_f.right);
+        let end_b = front_of(kb, first, last, &ends_b.right);
+        let (nodes_f, nodes_b) = (&mut self.forward.nodes, &mut self.backward.nodes);
+        let run = free_run(kf, nodes_f, first, end_f).zip(free_run(kb, nodes_b, first, end_b));
+        let run = run.enumerate();
+        for (i, (f, b)) in run {
+            ChainCondensation::free_node(f, i, &mut fr_f, src_f, &mut dst_f)?;
+            ChainCondensation::free_node(b, i, &mut fr_b, src_b, &mut dst_b)?;
+        }
+        self.forward.corr = [[0.0; MAX]; MAX];
+        self.backward.corr = [[0.0; MAX]; MAX];
+        for j in 0..m {
+            let (f, b) = (&mut self.forward, &mut self.backward);
+            f.bearing_split(
+                kf, layout, j, &src_f, &mut dst_f, &mut red_f, &mut fr_f, &ends_f,
+            )?;
+            b.bearing_split(
+                kb, layout, j, &src_b, &mut dst_b, &mut red_b, &mut fr_b, &ends_b,
+            )?;
+            if j + 1 == m {
+                break;
+            }
+            let (node, next) = (at[j], at[j + 1]);
+            if node + 1 < next {
+                let f = SpanSide {
+                    a: kf,
+                    cond: f,
+                    fr: &mut fr_f,
+                    src: &src_f,
+                    red: &mut red_f,
+                    last,
+                    right: ends_f.right,
+                };
+                let b = SpanSide {
+                    a: kb,
+                    cond: b,
+                    fr: &mut fr_b,
+                    src: &src_b,
+                    red: &mut red_b,
+                    last,
+                    right: ends_b.right,
+                };
+                match j {
+                    0 => both_spans::<1, 2, 8, 1, 6>(j, node, next, f, b),
+                    1 => both_spans::<2, 2, 8, 1, 6>(j, node, next, f, b),
+                    _ => both_spans::<3, 2, 12, 1, 8>(j, node, next, f, b),
+                }?;
             }
         }
-        for (c, &j) in k.couplings.iter().zip(&self.coupling_at) {
-            a[2 * j][2 * j + 1] += c.fg;
-            a[2 * j + 1][2 * j] += c.gf;
-        }
-        let (mut rq, mut rz) = ([ZERO; DIM], [ZERO; DIM]);
-        for j in 0..m {
-            rq[2 * j] = red_f[0][j];
-            rz[2 * j] = red_f[1][j];
-            rz[2 * j + 1] = red_b[0][j];
-        }
         let (xq, xz) = match m {
-            1 => reduced_solve::<2>(a, &mut self.perm, &rq, &rz),
-            2 => reduced_solve::<4>(a, &mut self.perm, &rq, &rz),
-            3 => reduced_solve::<6>(a, &mut self.perm, &rq, &rz),
-            _ => reduced_solve::<DIM>(a, &mut self.perm, &rq, &rz),
+            1 => condensed_solve::<2>(k, self, &red_f, &red_b),
+            2 => condensed_solve::<4>(k, self, &red_f, &red_b),
+            3 => condensed_solve::<6>(k, self, &red_f, &red_b),
+            _ => condensed_solve::<DIM>(k, self, &red_f, &red_b),
         }?;
         let (mut kf, mut kb) = ([[ZERO; MAX]; 2], [[ZERO; MAX]; 2]);
         for j in 0..m {
@@ -1091,20 +1249,49 @@ impl SegmentLu {
     }
 }
 
-/// Factorises the leading `size x size` part of the condensed system and solves it for two
-/// right-hand sides.
+/// Assembles the condensed system of `SIZE = 2 M` unknowns (unknown `2 j + h`: the kept
+/// translation of bearing node `j` in chain `h`, 0 forward, 1 backward) from both chains'
+/// condensations `lu` and the bearing entries of `k`, and solves it for the condensed load
+/// (`red_f[0]`) and probe (`red_f[1]`, `red_b[0]`). A local matrix of the exact size: its
+/// loops unroll.
 #[inline(always)]
-fn reduced_solve<const SIZE: usize>(
-    a: &mut [[Complex64; DIM]; DIM],
-    perm: &mut [usize; DIM],
-    rq: &[Complex64; DIM],
-    rz: &[Complex64; DIM],
+fn condensed_solve<const SIZE: usize>(
+    k: &SplitStiffness,
+    lu: &SegmentLu,
+    red_f: &[[Complex64; MAX]; 2],
+    red_b: &[[Complex64; MAX]; 1],
 ) -> Result<([Complex64; DIM], [Complex64; DIM]), SplitPivotError> {
-    small_lu::factor(a, perm, SIZE, 0.0)?;
-    Ok((
-        small_lu::solve(a, perm, rq, SIZE),
-        small_lu::solve(a, perm, rz, SIZE),
-    ))
+    let m = SIZE / 2;
+    let at = &lu.layout.at;
+    let mut a = [[ZERO; SIZE]; SIZE];
+    for (h, (chain, cond)) in [(&k.forward, &lu.forward), (&k.backward, &lu.backward)]
+        .into_iter()
+        .enumerate()
+    {
+        for r in 0..m {
+            for c in 0..m {
+                a[2 * r + h][2 * c + h] = Complex64::new(cond.corr[r][c], 0.0);
+            }
+            a[2 * r + h][2 * r + h] += chain.diag[at[r]][0][0];
+        }
+    }
+    for (c, &j) in k.couplings.iter().zip(&lu.coupling_at) {
+        a[2 * j][2 * j + 1] += c.fg;
+        a[2 * j + 1][2 * j] += c.gf;
+    }
+    let (mut rq, mut rz) = ([ZERO; SIZE], [ZERO; SIZE]);
+    for j in 0..m {
+        rq[2 * j] = red_f[0][j];
+        rz[2 * j] = red_f[1][j];
+        rz[2 * j + 1] = red_b[0][j];
+    }
+    let mut perm = [0; SIZE];
+    small_lu::factor(&mut a, &mut perm, SIZE, 0.0)?;
+    let [sq, sz] = small_lu::solve2(&a, &perm, [&rq, &rz], SIZE);
+    let (mut xq, mut xz) = ([ZERO; DIM], [ZERO; DIM]);
+    xq[..SIZE].copy_from_slice(&sq);
+    xz[..SIZE].copy_from_slice(&sz);
+    Ok((xq, xz))
 }
 
 #[cfg(test)]

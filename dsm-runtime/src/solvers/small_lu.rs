@@ -17,8 +17,9 @@ fn cabs1(z: Complex64) -> f64 {
 }
 
 /// Factorises the leading `size x size` part of `a` in place (unit lower multipliers below the
-/// diagonal, rows exchanged as recorded in `perm`); a pivot whose `|re| + |im|` is at most
-/// `tiny` or not finite is an error.
+/// diagonal, the upper factor above it and the INVERSE pivots on it, so that each solve
+/// multiplies instead of dividing; rows exchanged as recorded in `perm`); a pivot whose
+/// `|re| + |im|` is at most `tiny` or not finite is an error.
 #[inline(always)]
 pub(crate) fn factor<const N: usize>(
     a: &mut [[Complex64; N]; N],
@@ -47,6 +48,7 @@ pub(crate) fn factor<const N: usize>(
             perm.swap(j, p);
         }
         let inv = Complex64::new(1.0, 0.0) / a[j][j];
+        a[j][j] = inv;
         for r in j + 1..size {
             let l = a[r][j] * inv;
             a[r][j] = l;
@@ -82,7 +84,40 @@ pub(crate) fn solve<const N: usize>(
         for c in r + 1..size {
             acc -= a[r][c] * s[c];
         }
-        s[r] = acc / a[r][r];
+        s[r] = acc * a[r][r];
+    }
+    s
+}
+
+/// `a^-1 rhs[k]` (first `size` entries) for two right-hand sides at once with the factors of
+/// [`factor`]: the same operations as two [`solve`]s, each factor entry loaded once.
+#[inline(always)]
+pub(crate) fn solve2<const N: usize>(
+    a: &[[Complex64; N]; N],
+    perm: &[usize; N],
+    rhs: [&[Complex64; N]; 2],
+    size: usize,
+) -> [[Complex64; N]; 2] {
+    let mut s = [[ZERO; N]; 2];
+    for r in 0..size {
+        let mut acc = [rhs[0][perm[r]], rhs[1][perm[r]]];
+        for c in 0..r {
+            let l = a[r][c];
+            acc[0] -= l * s[0][c];
+            acc[1] -= l * s[1][c];
+        }
+        s[0][r] = acc[0];
+        s[1][r] = acc[1];
+    }
+    for r in (0..size).rev() {
+        let mut acc = [s[0][r], s[1][r]];
+        for c in r + 1..size {
+            let u = a[r][c];
+            acc[0] -= u * s[0][c];
+            acc[1] -= u * s[1][c];
+        }
+        s[0][r] = acc[0] * a[r][r];
+        s[1][r] = acc[1] * a[r][r];
     }
     s
 }
@@ -114,6 +149,14 @@ mod tests {
         let y = solve(&a, &perm, &b, 3);
         for k in 0..3 {
             assert!((y[k] - x[k]).norm() < 1e-14, "{k}: {} vs {}", y[k], x[k]);
+        }
+        // Two right-hand sides at once: the second the first times (1 - 2i).
+        let b2 = b.map(|v| v * c(1.0, -2.0));
+        let [y0, y1] = solve2(&a, &perm, [&b, &b2], 3);
+        for k in 0..3 {
+            assert!((y0[k] - x[k]).norm() < 1e-14, "{k}: {} vs {}", y0[k], x[k]);
+            let x1 = x[k] * c(1.0, -2.0);
+            assert!((y1[k] - x1).norm() < 1e-13, "{k}: {} vs {x1}", y1[k]);
         }
         let mut singular = [[c(1.0, 0.0), c(2.0, 0.0)], [c(2.0, 0.0), c(4.0, 0.0)]];
         assert!(factor(&mut singular, &mut [0; 2], 2, 0.0).is_err());
