@@ -157,7 +157,8 @@ impl SplitPath {
     ) -> Option<Accepted> {
         let (qf, qb, zf, zb) = (&self.sol.qf, &self.sol.qb, &self.sol.zf, &self.sol.zb);
         let load = &self.rhs.load;
-        let k_norm = self.check.plane_inf_norm(&self.k, cache);
+        self.check.prepare(cache);
+        let k_norm = self.check.plane_inf_norm(&self.k);
         // A NaN in `q` makes the residual NaN, which fails below.
         let (q_inf, z_inf, z_sum) = write_nodes(qf, qb, zf, zb, nodes);
         let scale = k_norm * q_inf + f_inf;
@@ -199,7 +200,6 @@ fn write_nodes(
     zb: &[Complex64],
     nodes: &mut [NodeResponse],
 ) -> (f64, f64, f64) {
-    let i_unit = Complex64::i();
     // Lane-wise maxima and sums (module `check`), reduced at the end.
     let (mut q_inf, mut z_inf, mut z_sum) = ([0.0f64; 4], [0.0f64; 4], [0.0f64; 4]);
     let values = qf.chunks_exact(2).zip(qb.chunks_exact(2));
@@ -215,12 +215,14 @@ fn write_nodes(
             z_sum[j] += p[j];
         }
         let (dif, dif_slope) = (g[0] - x[0], g[1] - x[1]);
+        // `i (g - f)` without multiplying by the zero real part of `i`: the same number for
+        // finite entries, up to the sign of a zero (a non-finite one fails the check).
         *out = NodeResponse {
             node,
             x: x[0] + g[0],
             slope_x: x[1] + g[1],
-            y: i_unit * dif,
-            slope_y: i_unit * dif_slope,
+            y: Complex64::new(-dif.im, dif.re),
+            slope_y: Complex64::new(-dif_slope.im, dif_slope.re),
         };
     }
     let largest = |v: [f64; 4]| max(max(v[0], v[1]), max(v[2], v[3]));

@@ -19,25 +19,48 @@ const ZERO_BLOCK: RealBlock2 = [[0.0; 2]; 2];
 
 /// Which nodes of a [`SplitStiffness`] need the general residual rows: a complex diagonal
 /// block (bearings) or a forward/backward coupling (anisotropic bearings). Elsewhere the
-/// diagonal blocks are exactly real (`SplitStiffness::assemble`). And the element blocks'
-/// share of the norm of `K`, once a distinct element.
+/// diagonal blocks are exactly real (`SplitStiffness::assemble`). And, when the shaft repeats
+/// few element pairs, the blocks of its plain nodes once a distinct pair ([`ElementTable`]).
 #[derive(Debug, Clone)]
 pub(crate) struct SplitCheck {
     general: Vec<bool>,
-    /// Nodes whose element blocks a support has cut (`eliminate_dof`: the supported node and
-    /// its neighbours): their norm rows come from the assembled blocks.
-    cut: Vec<bool>,
-    /// The distinct element of every element, and one element of every distinct one.
-    distinct_of: Vec<usize>,
+    /// A node's `[pair, left, right]` in `table` (`NOT_PLAIN` first: the node's blocks are
+    /// read from the assembled chains), `n` entries.
+    slots: Vec<[u32; 3]>,
+    /// `None` when the shaft repeats too few element pairs for it to pay.
+    table: Option<ElementTable>,
+}
+
+/// A slot's pair of a node whose rows come from the assembled chains.
+const NOT_PLAIN: u32 = u32::MAX;
+
+/// An element block's two columns in the residual's lanes: `[m0c, m0c, m1c, m1c]`, `c = 0, 1`
+/// (so that `m q` is `sum_c column_c * [re q_c, im q_c, re q_c, im q_c]`, no shuffle of `m`).
+type Columns = [Lanes; 2];
+
+/// The blocks of the plain nodes (interior, no bearing, disk or support on them or, for a
+/// support, next to them) once a distinct element and once a distinct pair (left element,
+/// right element) of elements, at the current point ([`SplitCheck::prepare`]): such a node's
+/// blocks are exactly its two elements' (its diagonal their corners' sum, `fill_pair`'s
+/// arithmetic), so its residual rows are computed from a few small tables instead of the
+/// assembled chains (~256 bytes a node less to read, and the diagonal's real parts are not
+/// gathered from complex storage), and its norm rows once a pair.
+#[derive(Debug, Clone)]
+struct ElementTable {
+    /// One element of every distinct one.
     first: Vec<usize>,
-    /// Per distinct element at the current point, rows `r = 0, 1`: `sum_c max(|Kf|, |Kb|)`
-    /// over the block to the right node (rows `r`, columns `2, 3`) and over the block from
-    /// the left node (rows `2 + r`, columns `0, 1`).
-    to_right: Vec<[f64; 2]>,
-    from_left: Vec<[f64; 2]>,
-    /// Whether summing the shares once a distinct element pays (at most half as many
-    /// distinct elements as elements); otherwise every row from the assembled blocks.
-    by_distinct: bool,
+    /// Every distinct pair's `(left, right)` elements (ones of them).
+    pairs: Vec<(usize, usize)>,
+    /// The interior nodes that are not plain.
+    others: Vec<usize>,
+    /// Per distinct element: the block to the right node (rows `0, 1`, columns `2, 3`) and
+    /// from the left node (rows `2, 3`, columns `0, 1`), forward then backward:
+    /// `[upper_f, lower_f, upper_b, lower_b]`.
+    blocks: Vec<[Columns; 4]>,
+    /// Per distinct pair: the node's diagonal block, forward and backward.
+    diag: Vec<[Columns; 2]>,
+    /// The largest plane norm row of the plain nodes.
+    plain_norm: f64,
 }
 
 impl SplitCheck {
@@ -51,26 +74,36 @@ impl SplitCheck {
         for c in &k.couplings {
             general[c.node] = true;
         }
-        let mut cut = vec![false; n];
-        for s in &rotor.supports {
-            cut[s.node.saturating_sub(1)..(s.node + 2).min(n)].fill(true);
+        let mut plain = vec![n > 2; n];
+        plain[0] = false;
+        plain[n - 1] = false;
+        for (p, g) in plain.iter_mut().zip(&general) {
+            *p &= !g;
         }
-        let distinct_of: Vec<usize> = (0..cache.element_count())
-            .map(|e| cache.distinct_of(e))
-            .collect();
-        let d = cache.distinct_count();
-        let mut first = vec![usize::MAX; d];
-        for (e, &k) in distinct_of.iter().enumerate().rev() {
-            first[k] = e;
+        for d in &rotor.disks {
+            plain[d.node] = false;
+        }
+        for s in &rotor.supports {
+            plain[s.node.saturating_sub(1)..(s.node + 2).min(n)].fill(false);
+        }
+        let mut slots = vec![[NOT_PLAIN; 3]; n];
+        let table = ElementTable::new(cache, &plain, &mut slots);
+        if table.is_none() {
+            // Every node's rows from the chains.
+            slots.fill([NOT_PLAIN; 3]);
         }
         SplitCheck {
             general,
-            cut,
-            first,
-            to_right: vec![[0.0; 2]; d],
-            from_left: vec![[0.0; 2]; d],
-            by_distinct: 2 * d <= distinct_of.len(),
-            distinct_of,
+            slots,
+            table,
+        }
+    }
+
+    /// Fills the element tables from `cache` at the current point (before
+    /// [`Self::plane_inf_norm`] and [`Self::residual_norms`] there).
+    pub(crate) fn prepare(&mut self, cache: &ElementCache) {
+        if let Some(t) = &mut self.table {
+            t.fill(cache);
         }
     }
 
@@ -86,50 +119,84 @@ impl SplitCheck {
         qb: &[Complex64],
     ) -> (f64, f64) {
         let n = k.nodes();
-        let (f, b) = (&k.forward, &k.backward);
         let mut acc = Residual::default();
         acc.add_rows(self.rows(k, 0, load, qf, qb));
         if n > 2 {
-            // The interior nodes straight from the storage, zipped (no bounds checks): the
-            // blocks of node `i`, the values at nodes `i - 1`, `i`, `i + 1`, the load.
-            let m = n - 1;
-            fn pairs(
-                v: &[Complex64],
-                from: usize,
-                n: usize,
-            ) -> std::slice::ChunksExact<'_, Complex64> {
-                v[2 * from..2 * n].chunks_exact(2)
-            }
-            let blocks = f.diag[1..m]
-                .iter()
-                .zip(&b.diag[1..m])
-                .zip(f.upper[1..].iter().zip(&b.upper[1..]))
-                .zip(f.lower.iter().zip(&b.lower));
-            let values = (pairs(qf, 0, n).zip(pairs(qf, 1, n)).zip(pairs(qf, 2, n)))
-                .zip(pairs(qb, 0, n).zip(pairs(qb, 1, n)).zip(pairs(qb, 2, n)));
-            let rest = pairs(load, 1, n).zip(&self.general[1..m]);
-            for (i, ((((df, db), (uf, ub)), (lf, lb)), ((x, g), (l, &general)))) in
-                (1..m).zip(blocks.zip(values.zip(rest)))
-            {
-                if general {
-                    acc.add_rows(self.rows(k, i, load, qf, qb));
-                    continue;
-                }
-                debug_assert!(df.iter().chain(db).flatten().all(|z| z.im == 0.0));
-                let (((xp, xc), xn), ((gp, gc), gn)) = (x, g);
-                let sf = real_lanes(df, uf, lf, [xp, xc, xn]);
-                let sb = real_lanes(db, ub, lb, [gp, gc, gn]);
-                let mut rf = lanes(l);
-                for (r, s) in rf.iter_mut().zip(sf) {
-                    *r -= s;
-                }
-                acc.add(rf, sb);
+            // The element table's loop or the chains' (no test of a node's slot in it).
+            if self.table.is_some() {
+                self.interior_rows::<true>(k, load, qf, qb, &mut acc);
+            } else {
+                self.interior_rows::<false>(k, load, qf, qb, &mut acc);
             }
         }
         if n > 1 {
             acc.add_rows(self.rows(k, n - 1, load, qf, qb));
         }
         acc.norms()
+    }
+
+    /// Adds the residual rows of the interior nodes to `acc`, straight from the storage,
+    /// zipped (no bounds checks): the blocks of node `i`, the values at nodes `i - 1`, `i`,
+    /// `i + 1`, the load; `TABLED`: the plain nodes' blocks from the element table.
+    #[inline(always)]
+    fn interior_rows<const TABLED: bool>(
+        &self,
+        k: &SplitStiffness,
+        load: &[Complex64],
+        qf: &[Complex64],
+        qb: &[Complex64],
+        acc: &mut Residual,
+    ) {
+        let n = k.nodes();
+        let (f, b) = (&k.forward, &k.backward);
+        let m = n - 1;
+        fn pairs(v: &[Complex64], from: usize, n: usize) -> std::slice::ChunksExact<'_, Complex64> {
+            v[2 * from..2 * n].chunks_exact(2)
+        }
+        let blocks = f.diag[1..m]
+            .iter()
+            .zip(&b.diag[1..m])
+            .zip(f.upper[1..].iter().zip(&b.upper[1..]))
+            .zip(f.lower.iter().zip(&b.lower));
+        let values = (pairs(qf, 0, n).zip(pairs(qf, 1, n)).zip(pairs(qf, 2, n)))
+            .zip(pairs(qb, 0, n).zip(pairs(qb, 1, n)).zip(pairs(qb, 2, n)));
+        let rest = pairs(load, 1, n).zip(self.general[1..m].iter().zip(&self.slots[1..m]));
+        let (blocks_of, diag_of) = match &self.table {
+            Some(t) => (&t.blocks[..], &t.diag[..]),
+            None => (&[][..], &[][..]),
+        };
+        for (i, ((((df, db), (uf, ub)), (lf, lb)), ((x, g), (l, (&general, slot))))) in
+            (1..m).zip(blocks.zip(values.zip(rest)))
+        {
+            if general {
+                acc.add_rows(self.rows(k, i, load, qf, qb));
+                continue;
+            }
+            let (((xp, xc), xn), ((gp, gc), gn)) = (x, g);
+            let (sf, sb) = if TABLED && slot[0] != NOT_PLAIN {
+                // A plain node: its blocks from the table.
+                let (d, left, right) = (
+                    &diag_of[slot[0] as usize],
+                    &blocks_of[slot[1] as usize],
+                    &blocks_of[slot[2] as usize],
+                );
+                (
+                    column_lanes(&d[0], &right[0], &left[1], [xp, xc, xn]),
+                    column_lanes(&d[1], &right[2], &left[3], [gp, gc, gn]),
+                )
+            } else {
+                debug_assert!(df.iter().chain(db).flatten().all(|z| z.im == 0.0));
+                (
+                    real_lanes(df, uf, lf, [xp, xc, xn]),
+                    real_lanes(db, ub, lb, [gp, gc, gn]),
+                )
+            };
+            let mut rf = lanes(l);
+            for (r, s) in rf.iter_mut().zip(sf) {
+                *r -= s;
+            }
+            acc.add(rf, sb);
+        }
     }
 
     /// `sqrt(||rf||_2^2 + ||rb||_2^2)` of the same residual, scaled against overflow and
@@ -216,54 +283,145 @@ impl SplitCheck {
 
 impl SplitCheck {
     /// `||K||_inf` with `|re| + |im|` entries of the REAL-PLANE matrix `K = T K' T^-1`, from
-    /// the chains of `k` (assembled from `cache` at the current point): an entry pair `(p, q)`
-    /// of `A_f`, `A_b` is, in the plane, `(p + q)/2` and `+-i (p - q)/2` in both the X and the
-    /// Y row, whose moduli sum to `max(|p.re|, |q.re|) + max(|p.im|, |q.im|)` exactly (`|a +
-    /// b| + |a - b| = 2 max(|a|, |b|)` for reals); a coupled node's translational rows carry
-    /// the bearing's `fg`, `gf` as well (module doc of `whirl_split`). Equal to the norm of
-    /// the assembled plane matrix up to the rounding of its entries. The element blocks
-    /// between nodes are those of the distinct elements (except where a support cut them), so
-    /// their share of every row is summed once a distinct element; the same entries as row by
-    /// row ([`plane_inf_norm_cabs1`], which sums them lane-wise), in another order.
-    pub(crate) fn plane_inf_norm(&mut self, k: &SplitStiffness, cache: &ElementCache) -> f64 {
-        if !self.by_distinct {
+    /// the chains of `k` (assembled from the cache of [`Self::prepare`] at the current point):
+    /// an entry pair `(p, q)` of `A_f`, `A_b` is, in the plane, `(p + q)/2` and `+-i (p - q)/2`
+    /// in both the X and the Y row, whose moduli sum to `max(|p.re|, |q.re|) + max(|p.im|,
+    /// |q.im|)` exactly (`|a + b| + |a - b| = 2 max(|a|, |b|)` for reals); a coupled node's
+    /// translational rows carry the bearing's `fg`, `gf` as well (module doc of
+    /// `whirl_split`). Equal to the norm of the assembled plane matrix up to the rounding of
+    /// its entries. With the element table, the plain nodes' rows are summed once a distinct
+    /// pair of elements; the same entries as row by row ([`plane_inf_norm_cabs1`], which sums
+    /// them lane-wise), in another order.
+    pub(crate) fn plane_inf_norm(&self, k: &SplitStiffness) -> f64 {
+        let Some(t) = &self.table else {
             return plane_inf_norm_cabs1(k);
-        }
-        let shares = self.to_right.iter_mut().zip(&mut self.from_left);
-        for ((right, left), &e) in shares.zip(&self.first) {
-            let (kf, kb) = (cache.forward(e), cache.backward(e));
-            for r in 0..2 {
-                right[r] = pair_max(kf[r][2], kb[r][2]) + pair_max(kf[r][3], kb[r][3]);
-                left[r] =
-                    pair_max(kf[2 + r][0], kb[2 + r][0]) + pair_max(kf[2 + r][1], kb[2 + r][1]);
-            }
-        }
+        };
         let n = k.nodes();
-        let (f, b) = (&k.forward, &k.backward);
         let mut best = max(exact_row_max(k, 0), exact_row_max(k, n - 1));
-        if n > 2 {
-            let m = n - 1;
-            let nodes = f.diag[1..m]
-                .iter()
-                .zip(&b.diag[1..m])
-                .zip(&self.cut[1..m])
-                .zip(self.distinct_of.windows(2));
-            for (i, (((df, db), &cut), lr)) in (1..m).zip(nodes) {
-                if cut {
-                    best = max(best, exact_row_max(k, i));
-                    continue;
-                }
-                let (left, right) = (&self.from_left[lr[0]], &self.to_right[lr[1]]);
-                let mut row = diag_rows(df, db);
-                for r in 0..2 {
-                    row[r] += right[r];
-                    row[r] += left[r];
-                }
-                best = max(best, max(row[0], row[1]));
-            }
+        for &i in &t.others {
+            best = max(best, exact_row_max(k, i));
         }
-        best.max(k.coupled_rows_norm())
+        max(best, t.plain_norm).max(k.coupled_rows_norm())
     }
+}
+
+impl ElementTable {
+    /// The table of the nodes marked `plain` (and their `slots`), `None` when there are more
+    /// than half as many distinct pairs as plain nodes (it would not pay).
+    fn new(cache: &ElementCache, plain: &[bool], slots: &mut [[u32; 3]]) -> Option<Self> {
+        let d = cache.distinct_count();
+        let mut first = vec![usize::MAX; d];
+        for e in (0..cache.element_count()).rev() {
+            first[cache.distinct_of(e)] = e;
+        }
+        let mut pairs: Vec<(usize, usize)> = Vec::new();
+        let mut others = Vec::new();
+        let mut count = 0;
+        for (i, (&p, slot)) in plain.iter().zip(slots.iter_mut()).enumerate() {
+            if !p {
+                if i > 0 && i + 1 < plain.len() {
+                    others.push(i);
+                }
+                continue;
+            }
+            count += 1;
+            let (l, r) = (cache.distinct_of(i - 1), cache.distinct_of(i));
+            let key = (first[l], first[r]);
+            let at = match pairs.iter().position(|&q| q == key) {
+                Some(at) => at,
+                None => {
+                    pairs.push(key);
+                    pairs.len() - 1
+                }
+            };
+            // Worse than the chains already: stop searching (the search is quadratic).
+            if 2 * pairs.len() > plain.len() {
+                return None;
+            }
+            *slot = [at as u32, l as u32, r as u32];
+        }
+        if 2 * pairs.len() > count {
+            return None;
+        }
+        Some(ElementTable {
+            blocks: vec![[[[0.0; 4]; 2]; 4]; d],
+            diag: vec![[[[0.0; 4]; 2]; 2]; pairs.len()],
+            first,
+            pairs,
+            others,
+            plain_norm: 0.0,
+        })
+    }
+
+    /// The tables from `cache`'s matrices at the current point.
+    fn fill(&mut self, cache: &ElementCache) {
+        let corner = |k: &[[f64; 4]; 4], r: usize, c: usize| -> RealBlock2 {
+            [[k[r][c], k[r][c + 1]], [k[r + 1][c], k[r + 1][c + 1]]]
+        };
+        for (blocks, &e) in self.blocks.iter_mut().zip(&self.first) {
+            let (kf, kb) = (cache.forward(e), cache.backward(e));
+            *blocks = [
+                columns(&corner(kf, 0, 2)),
+                columns(&corner(kf, 2, 0)),
+                columns(&corner(kb, 0, 2)),
+                columns(&corner(kb, 2, 0)),
+            ];
+        }
+        let mut best = 0.0f64;
+        for (diag, &(l, r)) in self.diag.iter_mut().zip(&self.pairs) {
+            let (lf, lb, rf, rb) = (
+                cache.forward(l),
+                cache.backward(l),
+                cache.forward(r),
+                cache.backward(r),
+            );
+            // `fill_pair`'s sums: the left element's corner plus the right one's.
+            let sum = |a: &[[f64; 4]; 4], b: &[[f64; 4]; 4]| -> RealBlock2 {
+                let (p, q) = (corner(a, 2, 2), corner(b, 0, 0));
+                [
+                    [p[0][0] + q[0][0], p[0][1] + q[0][1]],
+                    [p[1][0] + q[1][0], p[1][1] + q[1][1]],
+                ]
+            };
+            let (df, db) = (sum(lf, rf), sum(lb, rb));
+            *diag = [columns(&df), columns(&db)];
+            // The node's norm rows as `exact_row_max` sums them (the diagonal's zero
+            // imaginary parts add nothing).
+            let mut row = [0.0; 2];
+            for (r, (pf, pb)) in row.iter_mut().zip(df.iter().zip(&db)) {
+                *r = pair_max(pf[0], pb[0]) + pair_max(pf[1], pb[1]);
+            }
+            add_off_diagonal(&mut row, &corner(rf, 0, 2), &corner(rb, 0, 2));
+            add_off_diagonal(&mut row, &corner(lf, 2, 0), &corner(lb, 2, 0));
+            best = max(best, max(row[0], row[1]));
+        }
+        self.plain_norm = best;
+    }
+}
+
+/// A real block's [`Columns`].
+#[inline(always)]
+fn columns(m: &RealBlock2) -> Columns {
+    [
+        [m[0][0], m[0][0], m[1][0], m[1][0]],
+        [m[0][1], m[0][1], m[1][1], m[1][1]],
+    ]
+}
+
+/// `A q` rows of a plain node as [`real_lanes`] (the same products, summed in the same order)
+/// from the blocks' [`Columns`].
+#[inline(always)]
+fn column_lanes(d: &Columns, u: &Columns, l: &Columns, w: [&[Complex64]; 3]) -> Lanes {
+    let v = |z: &Complex64| [z.re, z.im, z.re, z.im];
+    let (p, c, x) = (w[0], w[1], w[2]);
+    let (p0, p1, c0, c1, x0, x1) = (v(&p[0]), v(&p[1]), v(&c[0]), v(&c[1]), v(&x[0]), v(&x[1]));
+    let mut out = [0.0; 4];
+    for (j, out) in out.iter_mut().enumerate() {
+        *out = (d[0][j] * c0[j] + d[1][j] * c1[j])
+            + (u[0][j] * x0[j] + u[1][j] * x1[j])
+            + (l[0][j] * p0[j] + l[1][j] * p1[j]);
+    }
+    out
 }
 
 /// The diagonal block's share of the two plane norm rows of a node (see
@@ -503,8 +661,45 @@ mod tests {
     /// Anisotropic and isotropic bearings (one node with both), a disk, a pin and a clamp, and
     /// free interior nodes: every kind of row of the check.
     fn rotor() -> Rotor {
-        let m = Material::with_poisson(2.1e11, 7800.0, 0.3).unwrap();
-        let el = |l, d| ShaftElement::new(l, d, 0.0, m, None, BeamTheory::Timoshenko).unwrap();
+        let el =
+            |l, d| ShaftElement::new(l, d, 0.0, steel(), None, BeamTheory::Timoshenko).unwrap();
+        let elements = vec![
+            el(0.2, 0.05),
+            el(0.3, 0.05),
+            el(0.2, 0.05),
+            el(0.3, 0.05),
+            el(0.1, 0.04),
+            el(0.2, 0.05),
+            el(0.3, 0.05),
+        ];
+        with_elements(elements, [1, 4], 2)
+    }
+
+    /// Two elements alternating twelve times: few distinct pairs, so the plain nodes' rows come
+    /// from the element table; bearings, a disk and supports elsewhere.
+    fn repeated_rotor() -> Rotor {
+        let el =
+            |l, d| ShaftElement::new(l, d, 0.0, steel(), None, BeamTheory::Timoshenko).unwrap();
+        let elements = (0..12)
+            .map(|e| {
+                if e % 2 == 0 {
+                    el(0.2, 0.05)
+                } else {
+                    el(0.15, 0.06)
+                }
+            })
+            .collect();
+        with_elements(elements, [3, 8], 5)
+    }
+
+    fn steel() -> Material {
+        Material::with_poisson(2.1e11, 7800.0, 0.3).unwrap()
+    }
+
+    /// An anisotropic and an isotropic bearing at `bearings[0]`, an anisotropic one at
+    /// `bearings[1]`, a disk at `disk`, pinned at the left end and clamped at the right.
+    fn with_elements(elements: Vec<ShaftElement>, bearings: [usize; 2], disk: usize) -> Rotor {
+        let last = elements.len();
         let aniso = BearingCoefficients {
             kxx: 1e7,
             kxy: -2e6,
@@ -522,24 +717,14 @@ mod tests {
             cyy: 10.0,
             ..Default::default()
         };
-        // Repeated elements: the norm's element shares are summed once a distinct element.
-        let elements = vec![
-            el(0.2, 0.05),
-            el(0.3, 0.05),
-            el(0.2, 0.05),
-            el(0.3, 0.05),
-            el(0.1, 0.04),
-            el(0.2, 0.05),
-            el(0.3, 0.05),
-        ];
         Rotor::new(
             "check",
             elements,
-            vec![Disk::new(2, 5.0, 0.02, 0.04).unwrap()],
+            vec![Disk::new(disk, 5.0, 0.02, 0.04).unwrap()],
             vec![
-                Bearing::constant(1, aniso).unwrap(),
-                Bearing::constant(1, iso).unwrap(),
-                Bearing::constant(4, aniso).unwrap(),
+                Bearing::constant(bearings[0], aniso).unwrap(),
+                Bearing::constant(bearings[0], iso).unwrap(),
+                Bearing::constant(bearings[1], aniso).unwrap(),
             ],
             vec![
                 Support {
@@ -547,7 +732,7 @@ mod tests {
                     kind: SupportKind::Pinned,
                 },
                 Support {
-                    node: 7,
+                    node: last,
                     kind: SupportKind::Clamped,
                 },
             ],
@@ -587,30 +772,46 @@ mod tests {
 
     #[test]
     fn the_plane_norm_is_that_of_the_assembled_plane_matrix() {
-        let rotor = rotor();
-        for speed in [0.0, 300.0, 1300.0, 9000.0] {
-            let (s, k, cache) = matrices(&rotor, speed);
-            let (got, want) = (plane_inf_norm_cabs1(&s), k.inf_norm_cabs1());
-            assert!(
-                (got - want).abs() <= 1e-14 * want,
-                "{speed}: {got} vs {want}"
-            );
-            // By distinct element: the same entries summed in another order.
-            let mut check = SplitCheck::new(&rotor, &s, &cache);
-            let by_distinct = check.plane_inf_norm(&s, &cache);
-            assert!(
-                (by_distinct - want).abs() <= 1e-14 * want,
-                "{speed}: {by_distinct} vs {want}"
-            );
+        for (rotor, tabled) in [(rotor(), false), (repeated_rotor(), true)] {
+            for speed in [0.0, 300.0, 1300.0, 9000.0] {
+                let (s, k, cache) = matrices(&rotor, speed);
+                let (got, want) = (plane_inf_norm_cabs1(&s), k.inf_norm_cabs1());
+                assert!(
+                    (got - want).abs() <= 1e-14 * want,
+                    "{speed}: {got} vs {want}"
+                );
+                let mut check = SplitCheck::new(&rotor, &s, &cache);
+                assert_eq!(check.table.is_some(), tabled);
+                check.prepare(&cache);
+                // The plain nodes once a pair: the same entries summed in another order.
+                let by_pair = check.plane_inf_norm(&s);
+                assert!(
+                    (by_pair - want).abs() <= 1e-14 * want,
+                    "{speed}: {by_pair} vs {want}"
+                );
+                // And a plain node's row exactly as from the assembled blocks.
+                if let Some(t) = &check.table {
+                    let plain =
+                        (1..rotor.node_count() - 1).filter(|&i| check.slots[i][0] != NOT_PLAIN);
+                    let from_blocks = plain.map(|i| exact_row_max(&s, i)).fold(0.0, max);
+                    assert_eq!(t.plain_norm, from_blocks);
+                }
+            }
         }
     }
 
     #[test]
     fn residual_norms_are_those_of_the_plane_residual() {
-        let rotor = rotor();
+        for rotor in [rotor(), repeated_rotor()] {
+            residual_norms_against_the_plane_residual(&rotor);
+        }
+    }
+
+    fn residual_norms_against_the_plane_residual(rotor: &Rotor) {
         let n = rotor.node_count();
-        let (s, k, cache) = matrices(&rotor, 1300.0);
-        let check = SplitCheck::new(&rotor, &s, &cache);
+        let (s, k, cache) = matrices(rotor, 1300.0);
+        let mut check = SplitCheck::new(rotor, &s, &cache);
+        check.prepare(&cache);
         let wave = |a: f64, b: f64| -> Vec<Complex64> {
             (0..2 * n)
                 .map(|j| Complex64::new((a * j as f64).sin(), (b * j as f64 + 0.3).cos()))
@@ -637,6 +838,13 @@ mod tests {
             (got_2 - want_2).abs() <= 1e-14 * scale,
             "{got_2} vs {want_2}"
         );
+        // The element table's rows are the assembled chains' to the bit.
+        if check.table.is_some() {
+            let mut chains = check.clone();
+            chains.table = None;
+            chains.slots.fill([NOT_PLAIN; 3]);
+            assert_eq!(chains.residual_norms(&s, &load, &qf, &qb), (inf, sq));
+        }
         let scaled = std::f64::consts::SQRT_2 * check.residual_norm(&s, &load, &qf, &qb);
         assert!(
             (scaled - want_2).abs() <= 1e-14 * scale,
