@@ -186,9 +186,10 @@ impl SplitCheck {
                 )
             } else {
                 debug_assert!(df.iter().chain(db).flatten().all(|z| z.im == 0.0));
+                // As `real_lanes`, the blocks' columns built first.
                 (
-                    real_lanes(df, uf, lf, [xp, xc, xn]),
-                    real_lanes(db, ub, lb, [gp, gc, gn]),
+                    column_lanes(&real_columns(df), &columns(uf), &columns(lf), [xp, xc, xn]),
+                    column_lanes(&real_columns(db), &columns(ub), &columns(lb), [gp, gc, gn]),
                 )
             };
             let mut rf = lanes(l);
@@ -405,6 +406,15 @@ fn columns(m: &RealBlock2) -> Columns {
     [
         [m[0][0], m[0][0], m[1][0], m[1][0]],
         [m[0][1], m[0][1], m[1][1], m[1][1]],
+    ]
+}
+
+/// The [`Columns`] of the real parts of a diagonal block.
+#[inline(always)]
+fn real_columns(d: &Block2) -> Columns {
+    [
+        [d[0][0].re, d[0][0].re, d[1][0].re, d[1][0].re],
+        [d[0][1].re, d[0][1].re, d[1][1].re, d[1][1].re],
     ]
 }
 
