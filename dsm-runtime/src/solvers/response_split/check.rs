@@ -307,8 +307,8 @@ impl SplitCheck {
 }
 
 impl ElementTable {
-    /// The table of the nodes marked `plain` (and their `slots`), `None` when there are more
-    /// than half as many distinct pairs as plain nodes (it would not pay).
+    /// The table of the nodes marked `plain` (and their `slots`), `None` when there are none
+    /// or more than half as many distinct pairs as plain nodes (it would not pay).
     fn new(cache: &ElementCache, plain: &[bool], slots: &mut [[u32; 3]]) -> Option<Self> {
         let d = cache.distinct_count();
         let mut first = vec![usize::MAX; d];
@@ -316,6 +316,7 @@ impl ElementTable {
             first[cache.distinct_of(e)] = e;
         }
         let mut pairs: Vec<(usize, usize)> = Vec::new();
+        let mut index = std::collections::HashMap::new();
         let mut others = Vec::new();
         let mut count = 0;
         for (i, (&p, slot)) in plain.iter().zip(slots.iter_mut()).enumerate() {
@@ -328,20 +329,14 @@ impl ElementTable {
             count += 1;
             let (l, r) = (cache.distinct_of(i - 1), cache.distinct_of(i));
             let key = (first[l], first[r]);
-            let at = match pairs.iter().position(|&q| q == key) {
-                Some(at) => at,
-                None => {
-                    pairs.push(key);
-                    pairs.len() - 1
-                }
-            };
-            // Worse than the chains already: stop searching (the search is quadratic).
-            if 2 * pairs.len() > plain.len() {
-                return None;
-            }
+            let at = *index.entry(key).or_insert_with(|| {
+                pairs.push(key);
+                pairs.len() - 1
+            });
             *slot = [at as u32, l as u32, r as u32];
         }
-        if 2 * pairs.len() > count {
+        // Without plain nodes, or with too many pairs, the chains' loop is the cheaper.
+        if count == 0 || 2 * pairs.len() > count {
             return None;
         }
         Some(ElementTable {
