@@ -12,6 +12,8 @@
 
 mod common;
 
+use common::Rng;
+
 use dsm_runtime::reference::fe::{self, FeModel, Mesh};
 use dsm_runtime::solvers::clamped_count::CountError;
 use dsm_runtime::solvers::{
@@ -19,26 +21,6 @@ use dsm_runtime::solvers::{
 };
 use dsm_runtime::*;
 use proptest::prelude::*;
-
-struct Rng(u64);
-impl Rng {
-    fn unit(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64) / ((1u64 << 53) as f64)
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.unit()
-    }
-    fn log_range(&mut self, a: f64, b: f64) -> f64 {
-        (a.ln() + (b.ln() - a.ln()) * self.unit()).exp()
-    }
-    fn below(&mut self, n: usize) -> usize {
-        ((self.unit() * n as f64) as usize).min(n - 1)
-    }
-}
 
 /// A random supported rotor (never free: two bearings, two pinned supports, a clamped end, or
 /// a pinned support and a bearing).

@@ -12,31 +12,13 @@
 
 mod common;
 
+use common::Rng;
+
 use dsm_runtime::reference::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
 use dsm_runtime::solvers::damped::{damped_eigenvalues, DampedRegion};
 use dsm_runtime::*;
 use num_complex::Complex64;
 use proptest::prelude::*;
-
-struct Rng(u64);
-impl Rng {
-    fn unit(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64) / ((1u64 << 53) as f64)
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.unit()
-    }
-    fn log_range(&mut self, a: f64, b: f64) -> f64 {
-        (a.ln() + (b.ln() - a.ln()) * self.unit()).exp()
-    }
-    fn below(&mut self, n: usize) -> usize {
-        ((self.unit() * n as f64) as usize).min(n - 1)
-    }
-}
 
 /// A random damped rotor and a spin [rad/s].
 fn random_rotor(seed: u64) -> (Rotor, f64) {

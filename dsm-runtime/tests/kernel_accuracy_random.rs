@@ -14,21 +14,12 @@ mod common;
 use dsm_runtime::kernels::{self, ElementMatrix4, ElementMatrix8};
 use dsm_runtime::reference::transfer::{condition_number, k4_reference, k8_reference};
 use dsm_runtime::reference::ReferenceError;
-use dsm_runtime::{BeamTheory, Material, ShaftElement};
+use dsm_runtime::{Material, ShaftElement};
 use proptest::prelude::*;
 
 const STRICT: f64 = 1e-12;
 const KAPPA_STRICT: f64 = 1e3;
 const KAPPA_POLE: f64 = 1e6;
-
-fn theory() -> impl Strategy<Value = BeamTheory> {
-    prop_oneof![
-        Just(BeamTheory::EulerBernoulli),
-        Just(BeamTheory::Shear),
-        Just(BeamTheory::Rayleigh),
-        Just(BeamTheory::Timoshenko),
-    ]
-}
 
 fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
     (lo.log10()..hi.log10()).prop_map(|e| 10f64.powf(e))
@@ -41,7 +32,7 @@ fn element() -> impl Strategy<Value = ShaftElement> {
         log_uniform(5e-3, 0.6),
         prop_oneof![Just(0.0), 0.05f64..0.95],
         prop_oneof![Just(None), (0.3f64..1.0).prop_map(Some)],
-        theory(),
+        common::theory(),
     )
         .prop_map(|((e, rho, nu), l, od, bore, kappa, t)| {
             let m = Material::with_poisson(e, rho, nu).unwrap();

@@ -44,21 +44,12 @@ struct Spec {
     unbalance_node: usize,
 }
 
-fn theory() -> impl Strategy<Value = BeamTheory> {
-    prop_oneof![
-        Just(BeamTheory::EulerBernoulli),
-        Just(BeamTheory::Shear),
-        Just(BeamTheory::Rayleigh),
-        Just(BeamTheory::Timoshenko),
-    ]
-}
-
 prop_compose! {
     fn spec(isotropic: bool, damped: bool)(n in 1usize..=4)(
         lengths in prop::collection::vec(0.1f64..0.6, n),
         ods in prop::collection::vec(0.02f64..0.08, n),
         bore in 0.0f64..0.5,
-        theory in theory(),
+        theory in common::theory(),
         e in 1e11f64..3e11,
         rho in 2000f64..9000.0,
         nu in 0.2f64..0.35,

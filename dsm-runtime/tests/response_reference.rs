@@ -68,15 +68,6 @@ struct Spec {
     speeds: Vec<f64>,
 }
 
-fn theory() -> impl Strategy<Value = BeamTheory> {
-    prop_oneof![
-        Just(BeamTheory::EulerBernoulli),
-        Just(BeamTheory::Shear),
-        Just(BeamTheory::Rayleigh),
-        Just(BeamTheory::Timoshenko),
-    ]
-}
-
 fn element() -> impl Strategy<Value = ElementSpec> {
     (
         0.03f64..0.5,
@@ -84,7 +75,7 @@ fn element() -> impl Strategy<Value = ElementSpec> {
         prop_oneof![Just(0.0), 0.1f64..0.7],
         any::<bool>(),
         prop_oneof![Just(None), (0.5f64..0.95).prop_map(Some)],
-        theory(),
+        common::theory(),
     )
         .prop_map(|(length, od, bore, steel, kappa, theory)| ElementSpec {
             length,

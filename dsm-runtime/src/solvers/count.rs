@@ -152,43 +152,16 @@ impl<'r> Counter<'r> {
     /// is not (supported DOFs hold 1 already, and a failed assembly leaves `S = I`).
     fn static_scale(&mut self) -> Vec<f64> {
         let (lambda, omega) = self.branch.speeds(0.0);
-        let diagonal: Vec<f64> = match &mut self.k {
+        match &mut self.k {
             Storage::Complex(a, _) => {
                 let ok = assemble_complex_cached(self.rotor, lambda, omega, &mut self.elements, a);
-                (0..a.dim())
-                    .map(|i| {
-                        if ok.is_ok() {
-                            a.get(i, i).re.abs()
-                        } else {
-                            1.0
-                        }
-                    })
-                    .collect()
+                equilibration(a, ok.is_ok())
             }
             Storage::Plane(a, _) => {
                 let ok = assemble_plane_cached(self.rotor, lambda, omega, &mut self.elements, a);
-                (0..a.dim())
-                    .map(|i| {
-                        if ok.is_ok() {
-                            a.get(i, i).re.abs()
-                        } else {
-                            1.0
-                        }
-                    })
-                    .collect()
+                equilibration(a, ok.is_ok())
             }
-        };
-        diagonal
-            .into_iter()
-            .map(|d| {
-                let s = 1.0 / d.sqrt();
-                if d > 0.0 && s.is_finite() && s > 0.0 {
-                    s
-                } else {
-                    1.0
-                }
-            })
-            .collect()
+        }
     }
 
     /// `q = S v`: the physical vector of a vector `v` solved for with the held `S K S`.
@@ -535,6 +508,22 @@ impl<'r> Counter<'r> {
             Storage::Complex(..) => None,
         })
     }
+}
+
+/// `1/sqrt|a_ii|` of every DOF of `a` (1 where that is not a positive finite number, or for
+/// all DOFs when `a` did not assemble).
+fn equilibration<const N: usize>(a: &BlockTridiagonal<N>, assembled: bool) -> Vec<f64> {
+    (0..a.dim())
+        .map(|i| {
+            let d = if assembled { a.get(i, i).re.abs() } else { 1.0 };
+            let s = 1.0 / d.sqrt();
+            if d > 0.0 && s.is_finite() && s > 0.0 {
+                s
+            } else {
+                1.0
+            }
+        })
+        .collect()
 }
 
 /// `||a||_F` as [`BlockTridiagonal::frobenius_norm`], from unscaled squares where they can
