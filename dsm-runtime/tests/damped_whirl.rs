@@ -293,3 +293,90 @@ fn mode_inside_an_element_equals_the_node_of_the_split_rotor() {
         assert!((ea.mode.forward_fraction() - eb.mode.forward_fraction()).abs() < 0.05);
     }
 }
+
+/// A long slender shaft with a disk of large polar inertia at high spin (Ip Omega = 3.3e4
+/// kg m^2/s) on cross-coupled bearings: its backward conical whirl sits at
+/// `lambda ~ 0.0015` rad/s, below the searched `min_frequency` = 0.01 rad/s, with its mirror
+/// image `-conj lambda` beside it. That pair, 0.008 rad/s outside the low-frequency edge of
+/// a contour 16 rad/s tall, turned the phase of `F` by nearly `2 pi` between two samples,
+/// which read as nothing: the count held one eigenvalue too many and the search ended in
+/// `Incomplete` (found by a random-rotor fuzz). The first two eigenvalues above 0.01 rad/s
+/// against a converged FE state-space model.
+#[test]
+fn mirror_pair_beside_the_low_frequency_edge_does_not_spoil_the_count() {
+    use dsm_runtime::{BeamTheory, Disk, Material, ShaftElement};
+    let material = Material::with_poisson(
+        231_611_658_725.687_44,
+        7_921.764_131_390_755,
+        0.209_429_298_385_916_42,
+    )
+    .unwrap();
+    let od = 0.006_895_506_909_670_767_6;
+    let element = ShaftElement::new(
+        1.527_699_128_591_921_7,
+        od,
+        0.105_036_772_459_622_3 * od,
+        material,
+        None,
+        BeamTheory::Timoshenko,
+    )
+    .unwrap();
+    let k = 130_180.946_455_678_66;
+    let q = -0.787_559_932_480_446_3 * k;
+    let bc = BearingCoefficients {
+        kxx: k,
+        kyy: 0.7 * k,
+        kxy: q,
+        kyx: q,
+        cxx: 36.007_383_782_886_87,
+        cyy: 36.007_383_782_886_87,
+        ..Default::default()
+    };
+    let jd = 25.450_381_538_184_708;
+    let disk = Disk::new(
+        2,
+        0.113_537_351_169_788_47,
+        jd,
+        0.731_579_696_976_634_3 * jd,
+    )
+    .unwrap();
+    let bearings = vec![
+        Bearing::constant(0, bc).unwrap(),
+        Bearing::constant(4, bc).unwrap(),
+    ];
+    let rotor = Rotor::new(
+        "slender",
+        vec![element; 4],
+        vec![disk],
+        bearings,
+        vec![],
+        vec![],
+    )
+    .unwrap();
+    let spin = 1_753.760_319_596_234_2;
+    let sol = first_damped_eigenvalues(&rotor, spin, 2, 10.0, 1e9).unwrap();
+    assert_eq!(sol.eigenvalues.len(), 2);
+    assert_eq!(
+        sol.counted,
+        sol.eigenvalues
+            .iter()
+            .map(|e| e.multiplicity)
+            .sum::<usize>()
+    );
+    let fe: Vec<Complex64> = fe_damped(&FeModel::new(&rotor, &Mesh::Uniform(16)).unwrap(), spin)
+        .unwrap()
+        .into_iter()
+        .filter(|z| z.re > 0.01)
+        .collect();
+    // The FE model sees the backward whirl below 0.01 rad/s too.
+    assert!(
+        fe_damped(&FeModel::new(&rotor, &Mesh::Uniform(4)).unwrap(), spin)
+            .unwrap()
+            .iter()
+            .any(|z| z.re > 0.0 && z.re < 0.005)
+    );
+    for (e, f) in sol.eigenvalues.iter().zip(&fe) {
+        let err = (e.lambda - f).norm() / f.norm();
+        assert!(err < 1e-7, "{} vs FE {f}: {err:e}", e.lambda);
+    }
+}

@@ -2,7 +2,9 @@
 //! multiplicities, subdivision until they agree.
 
 use super::beyn::{estimates, moments, random_block};
-use super::contour::{multiplicity, winding_number_sampled, Rectangle};
+use super::contour::{
+    multiplicity, winding_number_deflated, winding_number_sampled, PhasePoint, Rectangle,
+};
 use super::error::DampedError;
 use super::mode::DampedMode;
 use super::polish::{border, polish};
@@ -135,6 +137,9 @@ const QUAD_TOL: f64 = 1e-3;
 /// Deepest subdivision.
 const MAX_DEPTH: usize = 12;
 
+/// Certified eigenvalues with multiplicity, and the count they add up to.
+type Recounted = (Vec<(Complex64, usize)>, usize);
+
 struct Search<'a, 'r> {
     k: &'a mut DampedStiffness<'r>,
     seed: u64,
@@ -164,6 +169,10 @@ impl Search<'_, '_> {
         }
         let seeds = estimates(&mom, &rect, m);
         let mut roots: Vec<Complex64> = Vec::new();
+        // Where the polishing stalled at the rounding level of the bordered function (an
+        // ill-conditioned eigenvalue): eigenvalues only if the argument principle around them
+        // says so.
+        let mut rough: Vec<Complex64> = Vec::new();
         for attempt in 0..2 {
             let bseed = self.next_seed();
             let (b, c) = border(self.k, bseed);
@@ -178,24 +187,44 @@ impl Search<'_, '_> {
                 if attempt > 0 && roots.iter().any(|r| same(*r, s)) {
                     continue;
                 }
-                let Ok(r) = polish(self.k, s, &deflate, &b, &c) else {
-                    continue;
+                // A root at `Re < 0` is the mirror image of one at `Re > 0`.
+                let mirror = |z: Complex64| if z.re < 0.0 { -z.conj() } else { z };
+                let r = match polish(self.k, s, &deflate, &b, &c) {
+                    Ok(r) => mirror(r),
+                    Err(DampedError::NoConvergence { near }) => {
+                        let near = mirror(near);
+                        if rect.contains(near)
+                            && !roots.iter().chain(&rough).any(|x| close(*x, near))
+                            && !self.found.iter().any(|x| close(x.0, near))
+                        {
+                            rough.push(near);
+                        }
+                        continue;
+                    }
+                    Err(_) => continue,
                 };
                 if !roots.iter().any(|x| same(*x, r)) && !self.found.iter().any(|x| same(x.0, r)) {
                     roots.push(r);
                 }
+            }
+            rough.retain(|x| !roots.iter().any(|r| close(*r, *x)));
+            // A converged polish from a narrower rectangle is worth the subdivision: the
+            // rough roots are the last resort, at the deepest level.
+            if depth < MAX_DEPTH {
+                rough.clear();
             }
             let inside: Vec<Complex64> = roots
                 .iter()
                 .copied()
                 .filter(|r| rect.contains(*r))
                 .collect();
+            let candidates: Vec<Complex64> = roots.iter().chain(&rough).copied().collect();
             // Every polished root is a zero of the bordered function, hence an eigenvalue of
             // multiplicity at least one: as many distinct ones as counted are all simple.
-            let total = if inside.len() == m {
+            let total = if inside.len() == m && rough.is_empty() {
                 inside.into_iter().map(|r| (r, 1)).collect()
             } else {
-                self.multiplicities(&rect, &roots)?
+                self.multiplicities(&rect, &candidates)?
             };
             if total.iter().map(|x| x.1).sum::<usize>() == m {
                 self.found.extend(total);
@@ -203,9 +232,15 @@ impl Search<'_, '_> {
                 return Ok(());
             }
         }
+        let candidates: Vec<Complex64> = roots.iter().chain(&rough).copied().collect();
+        if let Some((total, counted)) = self.recount(&rect, &mom.phases, &candidates)? {
+            self.found.extend(total);
+            self.counted += counted;
+            return Ok(());
+        }
         if depth >= MAX_DEPTH {
             let found = self
-                .multiplicities(&rect, &roots)?
+                .multiplicities(&rect, &candidates)?
                 .iter()
                 .map(|x| x.1)
                 .sum();
@@ -216,7 +251,63 @@ impl Search<'_, '_> {
                 re_hi: rect.re_hi,
             });
         }
-        self.split(rect, depth, &roots)
+        self.split(rect, depth, &candidates)
+    }
+
+    /// The count of `rect` again, on the same phase samples, with every eigenvalue known in
+    /// or near it and the mirror images `-conj lambda` divided out (the same winding number
+    /// in exact arithmetic, see `winding_number_deflated`), and the certified eigenvalues
+    /// inside with that count if their multiplicities add up to it.
+    ///
+    /// Why: the zeros of `F` come in mirror pairs `(lambda, -conj lambda)`, so a mode with
+    /// `Re lambda` near zero (overdamped, or the backward whirl of a heavy gyroscopic disk)
+    /// puts two zeros, or two overdamped modes on the imaginary axis, at a distance of about
+    /// `min_frequency` outside the low-frequency edge, a thousandth of the edge's length.
+    /// Between two phase samples far apart compared with that distance, the phase of `F`
+    /// turns by nearly `2 pi`, which reads as nearly zero: no refinement, and the count is
+    /// one too many. Divided out, those zeros leave the phase slow there.
+    fn recount(
+        &mut self,
+        rect: &Rectangle,
+        phases: &[PhasePoint],
+        candidates: &[Complex64],
+    ) -> Result<Option<Recounted>, DampedError> {
+        let inside = self.multiplicities(rect, candidates)?;
+        let scale = rect.radius();
+        let on_contour = |z: &Complex64| rect.boundary_distance(*z) <= 1e-9 * scale.max(z.norm());
+        if inside.iter().any(|(z, _)| on_contour(z)) {
+            return Ok(None);
+        }
+        let outside = candidates
+            .iter()
+            .copied()
+            .chain(self.found.iter().map(|f| f.0))
+            .filter(|z| !rect.contains(*z) && !on_contour(z));
+        let mut zeros: Vec<Complex64> = Vec::new();
+        for z in inside.iter().map(|f| f.0).chain(outside) {
+            for w in [z, -z.conj()] {
+                // Only the certified zeros inside may be divided out: another one inside
+                // (the mirror image of a root found at `Re < 0`) would lower the count.
+                let known_inside = inside.iter().any(|f| same(f.0, w));
+                if (rect.contains(w) && !known_inside) || on_contour(&w) {
+                    continue;
+                }
+                if !zeros.iter().any(|x| same(*x, w)) {
+                    zeros.push(w);
+                }
+            }
+        }
+        let corners = rect.corners();
+        let extra = match winding_number_deflated(self.k, &corners, phases.to_vec(), 0, &zeros) {
+            Ok(w) => w,
+            Err(DampedError::OnContour { .. }) => return Ok(None),
+            Err(e) => return Err(e),
+        };
+        let counted = inside.len() as i64 + extra;
+        if extra < 0 || inside.iter().map(|f| f.1 as i64).sum::<i64>() != counted {
+            return Ok(None);
+        }
+        Ok(Some((inside, counted as usize)))
     }
 
     /// The roots inside `rect` with their multiplicities (spurious ones, of multiplicity
@@ -240,7 +331,13 @@ impl Search<'_, '_> {
             for &(o, _) in &self.found {
                 radius = radius.min(0.3 * (o - r).norm());
             }
-            let mult = multiplicity(self.k, r, radius)?;
+            // A phase that cannot be followed around the square certifies nothing: the root
+            // is left out (the count then disagrees and the rectangle is split).
+            let mult = match multiplicity(self.k, r, radius) {
+                Ok(m) => m,
+                Err(DampedError::OnContour { .. }) => 0,
+                Err(e) => return Err(e),
+            };
             if mult > 0 {
                 out.push((r, mult));
             }
@@ -280,6 +377,11 @@ impl Search<'_, '_> {
 
 fn same(a: Complex64, b: Complex64) -> bool {
     (a - b).norm() <= 1e-9 * a.norm().max(b.norm())
+}
+
+/// Within the rounding scatter of an ill-conditioned eigenvalue (see [`polish`]): one root.
+fn close(a: Complex64, b: Complex64) -> bool {
+    (a - b).norm() <= 1e-5 * a.norm().max(b.norm())
 }
 
 /// Every damped eigenvalue (complex whirl speed) of `rotor` at spin `spin` [rad/s] in

@@ -56,7 +56,7 @@ pub enum DampedError {
     /// Polishing an eigenvalue did not converge.
     #[error("eigenvalue polishing did not converge near lambda = {near} rad/s")]
     NoConvergence {
-        /// The last iterate [rad/s].
+        /// The best iterate (smallest residual) [rad/s].
         near: Complex64,
     },
 }

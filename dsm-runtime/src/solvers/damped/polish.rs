@@ -61,6 +61,13 @@ fn bordered(
 
 /// Polishes the estimate `start` [rad/s] to an eigenvalue, deflating the eigenvalues
 /// `found`; `b`, `c` come from `border`.
+///
+/// [`DampedError::NoConvergence`] carries the iterate of smallest `|f|`: where the
+/// eigenvalue is ill-conditioned in f64 (a stiff shaft on soft bearings: `K` entries 1e9
+/// times the bearing stiffness, so `K(lambda) x` of a rigid-body mode loses nine digits to
+/// cancellation) the secant steps wander at the rounding level of `f`, far above 1e-11, and
+/// that iterate is the eigenvalue to the accuracy f64 allows; callers may certify it by the
+/// argument principle around it.
 pub fn polish(
     k: &mut DampedStiffness,
     start: Complex64,
@@ -76,6 +83,12 @@ pub fn polish(
     let mut f1 = bordered(k, b, c, found, x1, &mut work)?;
     let mut small_steps = 0;
     let mut last_rel = (x1 - x0).norm() / x1.norm();
+    // The iterate of smallest |f|: where the iteration ends up if rounding stops it.
+    let mut best = if f1.norm() < f0.norm() {
+        (x1, f1.norm())
+    } else {
+        (x0, f0.norm())
+    };
     for _ in 0..MAX_STEPS {
         if f1 == Complex64::new(0.0, 0.0) {
             return Ok(x1);
@@ -104,6 +117,9 @@ pub fn polish(
         }
         last_rel = rel;
         let f2 = bordered(k, b, c, found, x2, &mut work)?;
+        if f2.norm() < best.1 {
+            best = (x2, f2.norm());
+        }
         x0 = x1;
         f0 = f1;
         x1 = x2;
@@ -119,7 +135,7 @@ pub fn polish(
             }
         }
     }
-    Err(DampedError::NoConvergence { near: x1 })
+    Err(DampedError::NoConvergence { near: best.0 })
 }
 
 /// Generic border vectors `(b, c)` for [`polish`] (zero on fixed DOFs).
