@@ -224,7 +224,7 @@ impl Search<'_, '_> {
             let total = if inside.len() == m && rough.is_empty() {
                 inside.into_iter().map(|r| (r, 1)).collect()
             } else {
-                self.multiplicities(&rect, &candidates)?
+                self.multiplicities(&rect, &candidates, &rough)?
             };
             if total.iter().map(|x| x.1).sum::<usize>() == m {
                 self.found.extend(total);
@@ -233,14 +233,14 @@ impl Search<'_, '_> {
             }
         }
         let candidates: Vec<Complex64> = roots.iter().chain(&rough).copied().collect();
-        if let Some((total, counted)) = self.recount(&rect, &mom.phases, &candidates)? {
+        if let Some((total, counted)) = self.recount(&rect, &mom.phases, &candidates, &rough)? {
             self.found.extend(total);
             self.counted += counted;
             return Ok(());
         }
         if depth >= MAX_DEPTH {
             let found = self
-                .multiplicities(&rect, &candidates)?
+                .multiplicities(&rect, &candidates, &rough)?
                 .iter()
                 .map(|x| x.1)
                 .sum();
@@ -271,8 +271,9 @@ impl Search<'_, '_> {
         rect: &Rectangle,
         phases: &[PhasePoint],
         candidates: &[Complex64],
+        rough: &[Complex64],
     ) -> Result<Option<Recounted>, DampedError> {
-        let inside = self.multiplicities(rect, candidates)?;
+        let inside = self.multiplicities(rect, candidates, rough)?;
         let scale = rect.radius();
         let on_contour = |z: &Complex64| rect.boundary_distance(*z) <= 1e-9 * scale.max(z.norm());
         if inside.iter().any(|(z, _)| on_contour(z)) {
@@ -311,33 +312,52 @@ impl Search<'_, '_> {
     }
 
     /// The roots inside `rect` with their multiplicities (spurious ones, of multiplicity
-    /// zero, dropped).
+    /// zero, dropped). Around a `rough` root (a polish stalled at rounding) the square grows
+    /// to a thousandth of `|lambda|`, inside `rect`, until it holds a zero of `F`: the
+    /// computed zeros of `F` (a determinant) and of the bordered function (a solve) of an
+    /// ill-conditioned eigenvalue differ by their rounding; the eigenvalue is then certified
+    /// (and accurate) only to within the square.
     fn multiplicities(
         &mut self,
         rect: &Rectangle,
         roots: &[Complex64],
+        rough: &[Complex64],
     ) -> Result<Vec<(Complex64, usize)>, DampedError> {
         let mut out = Vec::new();
         for (i, &r) in roots.iter().enumerate() {
             if !rect.contains(r) {
                 continue;
             }
-            let mut radius = 1e-5 * r.norm();
+            let mut cap = f64::INFINITY;
             for (j, &o) in roots.iter().enumerate() {
                 if j != i {
-                    radius = radius.min(0.3 * (o - r).norm());
+                    cap = cap.min(0.3 * (o - r).norm());
                 }
             }
             for &(o, _) in &self.found {
-                radius = radius.min(0.3 * (o - r).norm());
+                cap = cap.min(0.3 * (o - r).norm());
             }
-            // A phase that cannot be followed around the square certifies nothing: the root
-            // is left out (the count then disagrees and the rectangle is split).
-            let mult = match multiplicity(self.k, r, radius) {
-                Ok(m) => m,
-                Err(DampedError::OnContour { .. }) => 0,
-                Err(e) => return Err(e),
+            let is_rough = rough.contains(&r);
+            let sizes: &[f64] = if is_rough {
+                cap = cap.min(rect.boundary_distance(r));
+                &[1e-5, 1e-4, 1e-3]
+            } else {
+                &[1e-5]
             };
+            let mut mult = 0;
+            for &size in sizes {
+                let radius = (size * r.norm()).min(cap);
+                // A phase that cannot be followed around the square certifies nothing: the
+                // root is left out (the count then disagrees and the rectangle is split).
+                mult = match multiplicity(self.k, r, radius) {
+                    Ok(m) => m,
+                    Err(DampedError::OnContour { .. }) => 0,
+                    Err(e) => return Err(e),
+                };
+                if mult > 0 || radius >= cap {
+                    break;
+                }
+            }
             if mult > 0 {
                 out.push((r, mult));
             }
