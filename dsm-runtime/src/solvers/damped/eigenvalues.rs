@@ -169,10 +169,6 @@ impl Search<'_, '_> {
         }
         let seeds = estimates(&mom, &rect, m);
         let mut roots: Vec<Complex64> = Vec::new();
-        // Where the polishing stalled at the rounding level of the bordered function (an
-        // ill-conditioned eigenvalue): eigenvalues only if the argument principle around them
-        // says so.
-        let mut rough: Vec<Complex64> = Vec::new();
         for attempt in 0..2 {
             let bseed = self.next_seed();
             let (b, c) = border(self.k, bseed);
@@ -189,42 +185,29 @@ impl Search<'_, '_> {
                 }
                 // A root at `Re < 0` is the mirror image of one at `Re > 0`.
                 let mirror = |z: Complex64| if z.re < 0.0 { -z.conj() } else { z };
-                let r = match polish(self.k, s, &deflate, &b, &c) {
-                    Ok(r) => mirror(r),
-                    Err(DampedError::NoConvergence { near }) => {
-                        let near = mirror(near);
-                        if rect.contains(near)
-                            && !roots.iter().chain(&rough).any(|x| close(*x, near))
-                            && !self.found.iter().any(|x| close(x.0, near))
-                        {
-                            rough.push(near);
-                        }
-                        continue;
-                    }
-                    Err(_) => continue,
+                // A polish that stalls at rounding (an eigenvalue ill-conditioned in f64, e.g.
+                // the rigid-body mode of a shaft ~1e9 times stiffer than its bearings) gives
+                // no root: the argument principle could certify it only to within a square of
+                // up to 1e-3 |lambda|, and an eigenvalue carries no accuracy of its own to say
+                // so, so the search reports `Incomplete` instead of a rough number.
+                let Ok(r) = polish(self.k, s, &deflate, &b, &c).map(mirror) else {
+                    continue;
                 };
                 if !roots.iter().any(|x| same(*x, r)) && !self.found.iter().any(|x| same(x.0, r)) {
                     roots.push(r);
                 }
-            }
-            rough.retain(|x| !roots.iter().any(|r| close(*r, *x)));
-            // A converged polish from a narrower rectangle is worth the subdivision: the
-            // rough roots are the last resort, at the deepest level.
-            if depth < MAX_DEPTH {
-                rough.clear();
             }
             let inside: Vec<Complex64> = roots
                 .iter()
                 .copied()
                 .filter(|r| rect.contains(*r))
                 .collect();
-            let candidates: Vec<Complex64> = roots.iter().chain(&rough).copied().collect();
             // Every polished root is a zero of the bordered function, hence an eigenvalue of
             // multiplicity at least one: as many distinct ones as counted are all simple.
-            let total = if inside.len() == m && rough.is_empty() {
+            let total = if inside.len() == m {
                 inside.into_iter().map(|r| (r, 1)).collect()
             } else {
-                self.multiplicities(&rect, &candidates, &rough)?
+                self.multiplicities(&rect, &roots)?
             };
             if total.iter().map(|x| x.1).sum::<usize>() == m {
                 self.found.extend(total);
@@ -232,15 +215,14 @@ impl Search<'_, '_> {
                 return Ok(());
             }
         }
-        let candidates: Vec<Complex64> = roots.iter().chain(&rough).copied().collect();
-        if let Some((total, counted)) = self.recount(&rect, &mom.phases, &candidates, &rough)? {
+        if let Some((total, counted)) = self.recount(&rect, &mom.phases, &roots)? {
             self.found.extend(total);
             self.counted += counted;
             return Ok(());
         }
         if depth >= MAX_DEPTH {
             let found = self
-                .multiplicities(&rect, &candidates, &rough)?
+                .multiplicities(&rect, &roots)?
                 .iter()
                 .map(|x| x.1)
                 .sum();
@@ -251,7 +233,7 @@ impl Search<'_, '_> {
                 re_hi: rect.re_hi,
             });
         }
-        self.split(rect, depth, &candidates)
+        self.split(rect, depth, &roots)
     }
 
     /// The count of `rect` again, on the same phase samples, with every eigenvalue known in
@@ -271,9 +253,8 @@ impl Search<'_, '_> {
         rect: &Rectangle,
         phases: &[PhasePoint],
         candidates: &[Complex64],
-        rough: &[Complex64],
     ) -> Result<Option<Recounted>, DampedError> {
-        let inside = self.multiplicities(rect, candidates, rough)?;
+        let inside = self.multiplicities(rect, candidates)?;
         let scale = rect.radius();
         let on_contour = |z: &Complex64| rect.boundary_distance(*z) <= 1e-9 * scale.max(z.norm());
         if inside.iter().any(|(z, _)| on_contour(z)) {
@@ -312,52 +293,33 @@ impl Search<'_, '_> {
     }
 
     /// The roots inside `rect` with their multiplicities (spurious ones, of multiplicity
-    /// zero, dropped). Around a `rough` root (a polish stalled at rounding) the square grows
-    /// to a thousandth of `|lambda|`, inside `rect`, until it holds a zero of `F`: the
-    /// computed zeros of `F` (a determinant) and of the bordered function (a solve) of an
-    /// ill-conditioned eigenvalue differ by their rounding; the eigenvalue is then certified
-    /// (and accurate) only to within the square.
+    /// zero, dropped).
     fn multiplicities(
         &mut self,
         rect: &Rectangle,
         roots: &[Complex64],
-        rough: &[Complex64],
     ) -> Result<Vec<(Complex64, usize)>, DampedError> {
         let mut out = Vec::new();
         for (i, &r) in roots.iter().enumerate() {
             if !rect.contains(r) {
                 continue;
             }
-            let mut cap = f64::INFINITY;
+            let mut radius = 1e-5 * r.norm();
             for (j, &o) in roots.iter().enumerate() {
                 if j != i {
-                    cap = cap.min(0.3 * (o - r).norm());
+                    radius = radius.min(0.3 * (o - r).norm());
                 }
             }
             for &(o, _) in &self.found {
-                cap = cap.min(0.3 * (o - r).norm());
+                radius = radius.min(0.3 * (o - r).norm());
             }
-            let is_rough = rough.contains(&r);
-            let sizes: &[f64] = if is_rough {
-                cap = cap.min(rect.boundary_distance(r));
-                &[1e-5, 1e-4, 1e-3]
-            } else {
-                &[1e-5]
+            // A phase that cannot be followed around the square certifies nothing: the root
+            // is left out (the count then disagrees and the rectangle is split).
+            let mult = match multiplicity(self.k, r, radius) {
+                Ok(m) => m,
+                Err(DampedError::OnContour { .. }) => 0,
+                Err(e) => return Err(e),
             };
-            let mut mult = 0;
-            for &size in sizes {
-                let radius = (size * r.norm()).min(cap);
-                // A phase that cannot be followed around the square certifies nothing: the
-                // root is left out (the count then disagrees and the rectangle is split).
-                mult = match multiplicity(self.k, r, radius) {
-                    Ok(m) => m,
-                    Err(DampedError::OnContour { .. }) => 0,
-                    Err(e) => return Err(e),
-                };
-                if mult > 0 || radius >= cap {
-                    break;
-                }
-            }
             if mult > 0 {
                 out.push((r, mult));
             }
@@ -397,11 +359,6 @@ impl Search<'_, '_> {
 
 fn same(a: Complex64, b: Complex64) -> bool {
     (a - b).norm() <= 1e-9 * a.norm().max(b.norm())
-}
-
-/// Within the rounding scatter of an ill-conditioned eigenvalue (see [`polish`]): one root.
-fn close(a: Complex64, b: Complex64) -> bool {
-    (a - b).norm() <= 1e-5 * a.norm().max(b.norm())
 }
 
 /// Every damped eigenvalue (complex whirl speed) of `rotor` at spin `spin` [rad/s] in
