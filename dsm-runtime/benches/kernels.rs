@@ -738,52 +738,9 @@ impl FamilyPoint {
     }
 }
 
-/// The front doors of one theory as fn pointers to monomorphic functions, each with its
-/// generated kernel inlined (as in a sweep, where the theory is known): through
-/// `kernels::k4_sync_forward(black_box(theory), ..)` the kernel would sit behind the run-time
-/// theory dispatch of a front door LLVM no longer inlines (+17 instructions a call in
-/// `kernel_profile`).
-type K4Sync = fn(&SectionConstants, f64) -> kernels::ElementMatrix4;
-type K4General = fn(&SectionConstants, f64, f64) -> kernels::ElementMatrix4;
-type K8Sync = fn(&SectionConstants, f64) -> kernels::ElementMatrix8;
-type PairPrepared = fn(&ElementPrologue, f64) -> (kernels::ElementMatrix4, kernels::ElementMatrix4);
-
-fn k4_sync_of(theory: BeamTheory) -> K4Sync {
-    match theory {
-        BeamTheory::EulerBernoulli => |s, w| generated::k4_euler_bernoulli_sync_forward(s, w),
-        BeamTheory::Shear => |s, w| generated::k4_shear_sync_forward(s, w),
-        BeamTheory::Rayleigh => |s, w| generated::k4_rayleigh_sync_forward(s, w),
-        BeamTheory::Timoshenko => |s, w| generated::k4_timoshenko_sync_forward(s, w),
-    }
-}
-
-fn k4_general_of(theory: BeamTheory) -> K4General {
-    match theory {
-        BeamTheory::EulerBernoulli => |s, l, w| generated::k4_euler_bernoulli_general(s, l, w),
-        BeamTheory::Shear => |s, l, w| generated::k4_shear_general(s, l, w),
-        BeamTheory::Rayleigh => |s, l, w| generated::k4_rayleigh_general(s, l, w),
-        BeamTheory::Timoshenko => |s, l, w| generated::k4_timoshenko_general(s, l, w),
-    }
-}
-
-fn k8_sync_of(theory: BeamTheory) -> K8Sync {
-    match theory {
-        BeamTheory::EulerBernoulli => |s, w| generated::k8_euler_bernoulli_sync_forward(s, w),
-        BeamTheory::Shear => |s, w| generated::k8_shear_sync_forward(s, w),
-        BeamTheory::Rayleigh => |s, w| generated::k8_rayleigh_sync_forward(s, w),
-        BeamTheory::Timoshenko => |s, w| generated::k8_timoshenko_sync_forward(s, w),
-    }
-}
-
-fn pair_prepared_of(theory: BeamTheory) -> PairPrepared {
-    match theory {
-        BeamTheory::EulerBernoulli => |e, w| generated::k4_euler_bernoulli_pair_prepared(e, w, w),
-        BeamTheory::Shear => |e, w| generated::k4_shear_pair_prepared(e, w, w),
-        BeamTheory::Rayleigh => |e, w| generated::k4_rayleigh_pair_prepared(e, w, w),
-        BeamTheory::Timoshenko => |e, w| generated::k4_timoshenko_pair_prepared(e, w, w),
-    }
-}
-
+// The front doors of one theory as fn pointers (`kernels::k4_sync_forward_of` and its
+// siblings), as a sweep calls them: through `kernels::k4_sync_forward(black_box(theory), ..)`
+// the kernel would sit behind a dispatch LLVM no longer inlines.
 /// Criterion group `vs_calls`: every generated kernel family the sweeps use, each as
 /// `<family>/kernel` next to `<family>/calls`, the same transcendental calls on the same
 /// arguments chained as the kernel chains them (from its invariants); the ratios are printed
@@ -873,7 +830,7 @@ fn bench_against_calls(c: &mut Criterion) {
     for (name, theory, l, d, lambda, omega, regime) in k4_points {
         let f = FamilyPoint::new(theory, section_of(theory, l, d), &[(lambda, omega, regime)]);
         let s = f.s;
-        let (sync, general) = (k4_sync_of(theory), k4_general_of(theory));
+        let (sync, general) = (kernels::k4_sync_forward_of(theory), kernels::k4_of(theory));
         g.bench_function(BenchmarkId::new(name, "kernel"), |b| {
             if lambda == omega {
                 b.iter(|| sync(black_box(&s), black_box(omega)))
@@ -924,7 +881,7 @@ fn bench_against_calls(c: &mut Criterion) {
             section_of(theory, l, d),
             &[(omega, omega, rf), (-omega, omega, rb)],
         );
-        let (s, k8) = (f.s, k8_sync_of(theory));
+        let (s, k8) = (f.s, kernels::k8_sync_of(theory));
         g.bench_function(BenchmarkId::new(name, "kernel"), |b| {
             b.iter(|| k8(black_box(&s), black_box(omega)))
         });
@@ -976,9 +933,15 @@ fn bench_against_calls(c: &mut Criterion) {
         },
     );
     let nelson = nelson_batch();
-    let nelson_prologues: Vec<(PairPrepared, ElementPrologue, f64)> = nelson
+    let nelson_prologues: Vec<(_, ElementPrologue, f64)> = nelson
         .iter()
-        .map(|(t, s, w)| (pair_prepared_of(*t), kernels::prologue(*t, s), *w))
+        .map(|(t, s, w)| {
+            (
+                kernels::k4_sync_pair_prepared_of(*t),
+                kernels::prologue(*t, s),
+                *w,
+            )
+        })
         .collect();
     let nelson_calls: Vec<(BeamTheory, Invariants, Regime)> = nelson
         .iter()

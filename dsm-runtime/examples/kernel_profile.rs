@@ -265,51 +265,10 @@ fn no_calls_of(v: f64, w: f64, disc: f64) -> [f64; 7] {
     [w, v, disc, 0.0, 0.0, 0.0, 0.0]
 }
 
-// The front doors of one theory as fn pointers to monomorphic functions (each generated kernel
-// inlined into its own function, as in a sweep): through `kernels::k4_sync_forward(theory, ..)`
-// with a run-time theory, LLVM would stop inlining that front door everywhere in this binary,
-// `sync_forward_timoshenko` included (+17 instructions a call there).
-type K4Sync = fn(&SectionConstants, f64) -> ElementMatrix4;
-type K4General = fn(&SectionConstants, f64, f64) -> ElementMatrix4;
-type K8Sync = fn(&SectionConstants, f64) -> ElementMatrix8;
-type PairPrepared = fn(&kernels::ElementPrologue, f64) -> (ElementMatrix4, ElementMatrix4);
-
-fn k4_sync_forward_of(theory: BeamTheory) -> K4Sync {
-    match theory {
-        BeamTheory::EulerBernoulli => |s, w| generated::k4_euler_bernoulli_sync_forward(s, w),
-        BeamTheory::Shear => |s, w| generated::k4_shear_sync_forward(s, w),
-        BeamTheory::Rayleigh => |s, w| generated::k4_rayleigh_sync_forward(s, w),
-        BeamTheory::Timoshenko => |s, w| generated::k4_timoshenko_sync_forward(s, w),
-    }
-}
-
-fn k4_of(theory: BeamTheory) -> K4General {
-    match theory {
-        BeamTheory::EulerBernoulli => |s, l, w| generated::k4_euler_bernoulli_general(s, l, w),
-        BeamTheory::Shear => |s, l, w| generated::k4_shear_general(s, l, w),
-        BeamTheory::Rayleigh => |s, l, w| generated::k4_rayleigh_general(s, l, w),
-        BeamTheory::Timoshenko => |s, l, w| generated::k4_timoshenko_general(s, l, w),
-    }
-}
-
-fn k8_sync_of(theory: BeamTheory) -> K8Sync {
-    match theory {
-        BeamTheory::EulerBernoulli => |s, w| generated::k8_euler_bernoulli_sync_forward(s, w),
-        BeamTheory::Shear => |s, w| generated::k8_shear_sync_forward(s, w),
-        BeamTheory::Rayleigh => |s, w| generated::k8_rayleigh_sync_forward(s, w),
-        BeamTheory::Timoshenko => |s, w| generated::k8_timoshenko_sync_forward(s, w),
-    }
-}
-
-fn pair_prepared_of(theory: BeamTheory) -> PairPrepared {
-    match theory {
-        BeamTheory::EulerBernoulli => |e, w| generated::k4_euler_bernoulli_pair_prepared(e, w, w),
-        BeamTheory::Shear => |e, w| generated::k4_shear_pair_prepared(e, w, w),
-        BeamTheory::Rayleigh => |e, w| generated::k4_rayleigh_pair_prepared(e, w, w),
-        BeamTheory::Timoshenko => |e, w| generated::k4_timoshenko_pair_prepared(e, w, w),
-    }
-}
-
+// The front doors of one theory as fn pointers (`kernels::k4_sync_forward_of` and its
+// siblings): through `kernels::k4_sync_forward(theory, ..)` with a run-time theory, LLVM would
+// stop inlining that front door everywhere in this binary, `sync_forward_timoshenko` included
+// (+17 instructions a call there).
 /// `--families`: every kernel family the sweeps use, interleaved with its chained calls;
 /// with `count = Some((case, n))` only case number `case` (0-based, in the printed order), `n`
 /// times, for callgrind (instructions a call = difference of two `n`, divided).
@@ -408,7 +367,7 @@ fn time_families(count: Option<(usize, usize)>) {
     for (name, theory, l, d, lambda, omega, regime) in k4_points {
         let s = sec(theory, l, d);
         let p = inv(theory, &s, lambda, omega, regime);
-        let (sync, general) = (k4_sync_forward_of(theory), k4_of(theory));
+        let (sync, general) = (kernels::k4_sync_forward_of(theory), kernels::k4_of(theory));
         cases.push((
             name,
             Box::new(move |i| {
@@ -464,7 +423,7 @@ fn time_families(count: Option<(usize, usize)>) {
             inv(theory, &s, omega, omega, rf),
             inv(theory, &s, -omega, omega, rb),
         );
-        let k8 = k8_sync_of(theory);
+        let k8 = kernels::k8_sync_of(theory);
         cases.push((
             name,
             Box::new(move |i| k8(black_box(&s), black_box(omega + drift(i)))[0][0].re),
@@ -485,7 +444,7 @@ fn time_families(count: Option<(usize, usize)>) {
         inv(Timoshenko, &s, 3000.0, 3000.0, Hyperbolic),
         inv(Timoshenko, &s, -3000.0, 3000.0, Hyperbolic),
     );
-    let pair = pair_prepared_of(Timoshenko);
+    let pair = kernels::k4_sync_pair_prepared_of(Timoshenko);
     cases.push((
         "k4_pair_prepared timoshenko hyperbolic (fig4 3000)",
         Box::new(move |i| pair(black_box(&e), black_box(3000.0 + drift(i))).1[0][0]),
@@ -499,12 +458,12 @@ fn time_families(count: Option<(usize, usize)>) {
     ));
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../rotors/nelson-mcvaugh.toml");
     let rotor = dsm_runtime::Rotor::from_file(path).expect("the Nelson-McVaugh rotor file");
-    let nelson: Vec<(PairPrepared, kernels::ElementPrologue)> = rotor
+    let nelson: Vec<(_, kernels::ElementPrologue)> = rotor
         .elements
         .iter()
         .map(|el| {
             (
-                pair_prepared_of(el.theory),
+                kernels::k4_sync_pair_prepared_of(el.theory),
                 kernels::prologue(el.theory, &el.section_constants()),
             )
         })

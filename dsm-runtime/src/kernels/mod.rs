@@ -266,6 +266,58 @@ pub fn k4_prepared(
     }
 }
 
+/// [`k4_sync_forward`] with the theory resolved once: a plain function whose body is the
+/// theory's generated kernel. A caller that holds the theory only at run time and calls many
+/// times (a benchmark, a sweep of its own) keeps this pointer; through the front door with a
+/// run-time theory LLVM may keep the dispatch out of line everywhere in the binary (+17
+/// instructions a call measured in `kernel_profile`).
+pub fn k4_sync_forward_of(theory: BeamTheory) -> fn(&SectionConstants, f64) -> ElementMatrix4 {
+    use generated::*;
+    match theory {
+        BeamTheory::EulerBernoulli => |s, w| k4_euler_bernoulli_sync_forward(s, w),
+        BeamTheory::Shear => |s, w| k4_shear_sync_forward(s, w),
+        BeamTheory::Rayleigh => |s, w| k4_rayleigh_sync_forward(s, w),
+        BeamTheory::Timoshenko => |s, w| k4_timoshenko_sync_forward(s, w),
+    }
+}
+
+/// [`k4`] with the theory resolved once (see [`k4_sync_forward_of`]); arguments `(s, lambda,
+/// omega)` [rad/s].
+pub fn k4_of(theory: BeamTheory) -> fn(&SectionConstants, f64, f64) -> ElementMatrix4 {
+    use generated::*;
+    match theory {
+        BeamTheory::EulerBernoulli => |s, l, w| k4_euler_bernoulli_general(s, l, w),
+        BeamTheory::Shear => |s, l, w| k4_shear_general(s, l, w),
+        BeamTheory::Rayleigh => |s, l, w| k4_rayleigh_general(s, l, w),
+        BeamTheory::Timoshenko => |s, l, w| k4_timoshenko_general(s, l, w),
+    }
+}
+
+/// [`k8_sync`] with the theory resolved once (see [`k4_sync_forward_of`]).
+pub fn k8_sync_of(theory: BeamTheory) -> fn(&SectionConstants, f64) -> ElementMatrix8 {
+    use generated::*;
+    match theory {
+        BeamTheory::EulerBernoulli => |s, w| k8_euler_bernoulli_sync_forward(s, w),
+        BeamTheory::Shear => |s, w| k8_shear_sync_forward(s, w),
+        BeamTheory::Rayleigh => |s, w| k8_rayleigh_sync_forward(s, w),
+        BeamTheory::Timoshenko => |s, w| k8_timoshenko_sync_forward(s, w),
+    }
+}
+
+/// The synchronous [`k4_pair_prepared`] (`lambda = omega`) with the theory resolved once (see
+/// [`k4_sync_forward_of`]): the element cache's pair at spin `omega` [rad/s].
+pub fn k4_sync_pair_prepared_of(
+    theory: BeamTheory,
+) -> fn(&ElementPrologue, f64) -> (ElementMatrix4, ElementMatrix4) {
+    use generated::*;
+    match theory {
+        BeamTheory::EulerBernoulli => |e, w| k4_euler_bernoulli_pair_prepared(e, w, w),
+        BeamTheory::Shear => |e, w| k4_shear_pair_prepared(e, w, w),
+        BeamTheory::Rayleigh => |e, w| k4_rayleigh_pair_prepared(e, w, w),
+        BeamTheory::Timoshenko => |e, w| k4_timoshenko_pair_prepared(e, w, w),
+    }
+}
+
 /// The 8x8 real-plane matrix of Eq. 31 at whirl `lambda` [rad/s] and spin `omega` [rad/s].
 #[inline]
 pub fn k8(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: f64) -> ElementMatrix8 {
