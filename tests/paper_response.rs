@@ -131,7 +131,7 @@ fn table2_timoshenko_to_reference() {
 
 #[test]
 fn table2_rayleigh_to_reference() {
-    // Measured: 1.7e-10 at 20000 rpm, 7.3e-11 at 40000 rpm (all six rows).
+    // Measured: 5.9e-10 at 20000 rpm, 1.4e-10 at 40000 rpm (all six rows).
     table2(BeamTheory::Rayleigh, 1e-9);
 }
 

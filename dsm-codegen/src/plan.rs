@@ -830,8 +830,14 @@ fn closed_regime(
                 Ok(g.substitute(y, &subst))
             })?;
             let (_deg, dd) = scaling::scale(g, d, entire::C1, entire::S1);
-            let k = if t.has_shear() {
-                let fg = (subst["big_f"], subst["big_g"]);
+            // Rayleigh: no shear, `sigma = 0`, so `F = tau1`, `G = tau2` exactly (and no
+            // cancellation: `F - G = 2 sqrt(V^2 + W)`); the same one-reciprocal form.
+            let k = if t.has_shear() || t == Theory::Rayleigh {
+                let fg = if t.has_shear() {
+                    (subst["big_f"], subst["big_g"])
+                } else {
+                    (tau1, tau2)
+                };
                 let parts = HyperbolicParts {
                     big_f: fg.0,
                     big_g: fg.1,
@@ -1444,7 +1450,7 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     ));
     header.push_str("the transfer stiffness of the theories with shear from the top half of the transfer matrix\n(symmetry and mirror symmetry, `stiffness_from_transfer_symmetric`; the shear-rigid theories keep\n`C - D B^-1 A`, whose rounding the stepped-rotor Rayleigh response needs); ");
     header.push_str("for the theories with shear the series by Horner's rule modulo the characteristic polynomial\n(`series::horner_coefficients_terms`, same polynomials) and an element-constant prologue\n(passes/prologue.rs: `prologue_<theory>(s)` computed once per element, read by the `*_prepared`\ngeneral-whirl kernels; identity for the shear-rigid theories); ");
-    header.push_str("the closed-form (hyperbolic, trigonometric) elements of the theories with shear as six\ndistinct entries over one reciprocal of the denominator (the denominators of s1h, s2 folded into it),\ntheir shared factors (`F s1h`, `G s2`, `s1h s2`, the scale factors) bound once (`plan::hyperbolic_shared_factors`, `Func::Bind`, exact algebra);\n");
+    header.push_str("the closed-form (hyperbolic, trigonometric) elements of the theories with shear, and the hyperbolic\nRayleigh element (`F = tau1`, `G = tau2`), as six distinct entries over one reciprocal of the denominator (the denominators of s1h, s2 folded into it),\ntheir shared factors (`F s1h`, `G s2`, `s1h s2`, the scale factors) bound once (`plan::hyperbolic_shared_factors`, `Func::Bind`, exact algebra);\n");
     header.push_str("the synchronous invariants of the theories with shear by powers of omega^2 with bound\nelement-constant coefficients (passes/speed_polynomial.rs: a shorter chain to the calls);\n");
     header.push_str("common factors out of sums (passes/factor.rs, exact algebra);\n");
     header.push_str("common-subexpression elimination by hash-consing; one reciprocal per divided input (`inv_l`,\n");
