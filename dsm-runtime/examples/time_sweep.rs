@@ -14,7 +14,9 @@ fn main() {
     let mut acc = 0.0;
     for i in 0..n {
         let w = 10.0 + 3000.0 * i as f64 / n as f64;
-        acc += s.solve(w).unwrap().nodes[4].orbit().major;
+        let nodes = &s.solve(w).unwrap().nodes;
+        // Node 4 (Nelson-McVaugh's disk), or the last node of a shorter rotor.
+        acc += nodes[4.min(nodes.len() - 1)].orbit().major;
     }
     let dt = t.elapsed().as_secs_f64() / n as f64;
     println!("{:.2} us per point ({acc:e})", dt * 1e6);
