@@ -10,7 +10,9 @@
 //! where criterion's medians of kernel and baseline, taken minutes apart, are not comparable.
 //! `kernel_profile --families` times every kernel family the sweeps use the same way, each next
 //! to its own transcendental calls chained from its invariants, and prints the ratios (the
-//! interleaved twin of the criterion group `vs_calls` in `benches/kernels.rs`);
+//! interleaved twin of the criterion group `vs_calls` in `benches/kernels.rs`), and the
+//! hyperbolic Rayleigh and Timoshenko kernels once more from their invariants (the calls' own
+//! starting point: what the front door adds is then the invariants and the regime choice);
 //! `kernel_profile --families <case> <n>` runs one of those cases `n` times, for callgrind.
 
 use dsm_runtime::kernels::{
@@ -503,6 +505,37 @@ fn time_families(count: Option<(usize, usize)>) {
             acc / per
         }),
     ));
+    // The hyperbolic kernels alone, from their invariants (the calls' own starting point): the
+    // front door's extra is then the invariants' speed polynomial and the regime choice.
+    type RegimeKernel = fn(&kernels::Invariants) -> ElementMatrix4;
+    let from_invariants: [(&str, BeamTheory, RegimeKernel); 2] = [
+        (
+            "k4 rayleigh hyperbolic from its invariants (fig4 3000)",
+            Rayleigh,
+            |p| generated::k4_rayleigh_hyperbolic(p),
+        ),
+        (
+            "k4 timoshenko hyperbolic from its invariants (fig4 3000)",
+            Timoshenko,
+            |p| generated::k4_timoshenko_hyperbolic(p),
+        ),
+    ];
+    for (name, theory, kernel) in from_invariants {
+        let p = inv(theory, &sec(theory, 0.3, 0.02), 3000.0, 3000.0, Hyperbolic);
+        cases.push((
+            name,
+            Box::new(move |i| {
+                let mut q = p;
+                q.w *= 1.0 + drift(i) * 1e-9;
+                kernel(black_box(&q))[0][0]
+            }),
+        ));
+        let c = calls_chained_of(theory, Hyperbolic);
+        cases.push((
+            "  its calls",
+            Box::new(move |i| call_at(c, &p, drift(i) * 1e-9)[6]),
+        ));
+    }
     let p = inv(
         Timoshenko,
         &sec(Timoshenko, 0.3, 0.02),
