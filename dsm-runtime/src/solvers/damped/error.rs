@@ -26,8 +26,12 @@ pub enum DampedError {
         lambda: Complex64,
     },
     /// The argument-principle count and the eigenvalues found still disagree after every
-    /// subdivision of the region.
-    #[error("incomplete: {counted} eigenvalues counted but {found} found in Re lambda [{re_lo}, {re_hi}] rad/s")]
+    /// subdivision of the region: some eigenvalue there could not be resolved to the search's
+    /// accuracy in double precision. On random rotors (fixed-seed fuzz, BENCHMARKS.md) 29 of
+    /// the 33 cases in 1513 had a shaft (`48 EJ / L^3`) 2e6 to 3e11 times stiffer than its
+    /// bearings (its rigid-body modes then ill-conditioned in f64: finite elements scatter
+    /// too).
+    #[error("incomplete: {counted} eigenvalues counted but {found} found in Re lambda [{re_lo}, {re_hi}] rad/s (an eigenvalue there could not be resolved in double precision; typically a shaft ~1e6 or more times stiffer than its bearings)")]
     Incomplete {
         /// Argument-principle count.
         counted: usize,
