@@ -649,17 +649,24 @@ fn calls_hyperbolic_euler_bernoulli(p: &Invariants) -> [f64; 7] {
     [tau, mu, s, c, (-mu).exp_m1(), 0.0, 0.0]
 }
 
+/// `sqrt(V^2 + W)` and the two roots `tau1, tau2` without cancellation (one division), as the
+/// kernels with `V` compute them.
+#[inline(always)]
+fn stable_roots(p: &Invariants) -> (f64, f64, f64) {
+    let root = p.disc.sqrt();
+    let t = p.v + root.copysign(p.v);
+    if p.v >= 0.0 {
+        (root, p.w / t, -t)
+    } else {
+        (root, -t, p.w / t)
+    }
+}
+
 /// `W >= 0` with `V != 0` (Rayleigh, shear beam, Timoshenko): `sqrt(V^2 + W)`, the stable
 /// roots (one division), `sqrt` of each, `exp_m1(-mu1)`, `sin` and `cos` of `mu2`.
 #[inline(always)]
 fn calls_hyperbolic(p: &Invariants) -> [f64; 7] {
-    let root = p.disc.sqrt();
-    let t = p.v + root.copysign(p.v);
-    let (tau1, tau2) = if p.v >= 0.0 {
-        (p.w / t, -t)
-    } else {
-        (-t, p.w / t)
-    };
+    let (root, tau1, tau2) = stable_roots(p);
     let mu1 = tau1.sqrt();
     let mu2 = (-tau2).sqrt();
     let (s, c) = mu2.sin_cos();
@@ -670,13 +677,7 @@ fn calls_hyperbolic(p: &Invariants) -> [f64; 7] {
 /// each, `sin` and `cos` of both.
 #[inline(always)]
 fn calls_trigonometric(p: &Invariants) -> [f64; 7] {
-    let root = p.disc.sqrt();
-    let t = p.v + root.copysign(p.v);
-    let (tau1, tau2) = if p.v >= 0.0 {
-        (p.w / t, -t)
-    } else {
-        (-t, p.w / t)
-    };
+    let (root, tau1, tau2) = stable_roots(p);
     let m1 = (-tau1).sqrt();
     let mu2 = (-tau2).sqrt();
     let (s1, c1) = m1.sin_cos();
