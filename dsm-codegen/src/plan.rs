@@ -918,7 +918,8 @@ pub(crate) struct HyperbolicParts {
     pub(crate) s2: (Id, Id),
 }
 
-/// The scaled hyperbolic element of the theories with shear with its shared factors bound once
+/// The scaled hyperbolic element of the theories with shear (and of Rayleigh, with `F = tau1`,
+/// `G = tau2`) with its shared factors bound once
 /// (`Func::Bind`): the same algebra as the entire-function form of Eq. 14 and 17 after scaling
 /// (the six distinct entries over the one denominator
 /// `2 F G (c1h c2 - q) + s1h s2 (-tau2 F^2 - tau1 G^2)`), but without the flattening of

@@ -506,7 +506,7 @@ fn time_families(count: Option<(usize, usize)>) {
         }),
     ));
     // The hyperbolic kernels alone, from their invariants (the calls' own starting point): the
-    // front door's extra is then the invariants' speed polynomial and the regime choice.
+    // front door's extra is then the invariants and the regime choice.
     type RegimeKernel = fn(&kernels::Invariants) -> ElementMatrix4;
     let from_invariants: [(&str, BeamTheory, RegimeKernel); 2] = [
         (

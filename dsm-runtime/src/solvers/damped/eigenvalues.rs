@@ -186,8 +186,8 @@ impl Search<'_, '_> {
                 // A root at `Re < 0` is the mirror image of one at `Re > 0`.
                 let mirror = |z: Complex64| if z.re < 0.0 { -z.conj() } else { z };
                 // A polish that stalls at rounding (an eigenvalue ill-conditioned in f64, e.g.
-                // the rigid-body mode of a shaft ~1e9 times stiffer than its bearings) gives
-                // no root: the argument principle could certify it only to within a square of
+                // the rigid-body mode of a shaft ~1e6 or more times stiffer than its bearings)
+                // gives no root: the argument principle could certify it only to within a square of
                 // up to 1e-3 |lambda|, and an eigenvalue carries no accuracy of its own to say
                 // so, so the search reports `Incomplete` instead of a rough number.
                 let Ok(r) = polish(self.k, s, &deflate, &b, &c).map(mirror) else {
