@@ -1327,6 +1327,20 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     let n_steps = lit(SERIES_STEPS.len());
     let steps = SERIES_STEPS.iter().map(|&r| crate::emit::expr::float(r));
     items.extend(quote! {
+        /// `a * b + c`: one fused multiply-add (one rounding) where the target has FMA, the
+        /// two operations elsewhere (libm's software `fma` would cost a call).
+        #[inline(always)]
+        fn fma(a: f64, b: f64, c: f64) -> f64 {
+            #[cfg(target_feature = "fma")]
+            {
+                a.mul_add(b, c)
+            }
+            #[cfg(not(target_feature = "fma"))]
+            {
+                a * b + c
+            }
+        }
+
         /// Radius of the small-argument regime: `|V| + sqrt|V^2 + W|` bounds `|tau1|, |tau2|`.
         pub const SERIES_RADIUS: f64 = #rho_lit;
         /// Radii of the series variants of the real transfer regime, smallest first
@@ -1454,6 +1468,7 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     header.push_str("the closed-form (hyperbolic, trigonometric) elements of the theories with shear, and the hyperbolic\nRayleigh element (`F = tau1`, `G = tau2`), as six distinct entries over one reciprocal of the denominator (the denominators of s1h, s2 folded into it),\ntheir shared factors (`F s1h`, `G s2`, `s1h s2`, the scale factors) bound once (`plan::hyperbolic_shared_factors`, `Func::Bind`, exact algebra);\n");
     header.push_str("the synchronous invariants of the theories with shear by powers of omega^2 with bound\nelement-constant coefficients (passes/speed_polynomial.rs: a shorter chain to the calls);\n");
     header.push_str("common factors out of sums (passes/factor.rs, exact algebra);\n");
+    header.push_str("in the real kernels, a sum's product terms as fused multiply-adds (`fma(a, b, c)`: one\nrounding where the target has FMA, `a * b + c` elsewhere; emit/expr.rs `fused_sum`);\n");
     header.push_str("common-subexpression elimination by hash-consing; one reciprocal per divided input (`inv_l`,\n");
     header.push_str(
         "`inv_ej`); products print their most shared factors first (real before complex);\n",

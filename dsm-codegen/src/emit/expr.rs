@@ -30,6 +30,9 @@ pub struct ExprPrinter<'a> {
     /// When each node's value is ready ([`crate::latency::ready_times`]): the latest factor
     /// of a product prints last.
     pub ready: &'a HashMap<Id, u32>,
+    /// Print real sums with a product term as `fma(a, b, c)` (the generated file's helper:
+    /// one fused instruction where the target has FMA, `a * b + c` elsewhere).
+    pub fused: bool,
 }
 
 /// The name of the bound reciprocal of the input symbol `s`.
@@ -139,36 +142,8 @@ impl ExprPrinter<'_> {
                 let i = ident(s);
                 (quote!(#i), Prec::Atom)
             }
-            Node::Add(ts) => {
-                // Positive terms first, then subtractions.
-                let mut pos = Vec::new();
-                let mut neg = Vec::new();
-                for &t in ts {
-                    match self.negated(t) {
-                        Some(n) => neg.push(n),
-                        None => pos.push(self.wrap(t, Prec::Sum)),
-                    }
-                }
-                let mut out = TokenStream::new();
-                let mut first = true;
-                for p in pos {
-                    if first {
-                        out = p;
-                        first = false;
-                    } else {
-                        out = quote!(#out + #p);
-                    }
-                }
-                for n in neg {
-                    if first {
-                        out = quote!(-#n);
-                        first = false;
-                    } else {
-                        out = quote!(#out - #n);
-                    }
-                }
-                (out, Prec::Sum)
-            }
+            Node::Add(ts) if self.fused && !self.complex.contains(&id) => self.fused_sum(ts),
+            Node::Add(ts) => self.plain_sum(ts),
             Node::Mul(fs) => self.product(fs),
             Node::Pow(b, e) if *e < 0 && self.reciprocal(*b).is_some() => {
                 let inv = self.reciprocal(*b).unwrap_or_default();
@@ -244,6 +219,132 @@ impl ExprPrinter<'_> {
         }
     }
 
+    /// A real sum with its product terms fused: the other terms summed first (as the plain
+    /// printer would), then each product `a b` folded in as `fma(a, b, acc)`, so a sum of `n`
+    /// products is `n - 1` fused operations after one multiplication.
+    fn fused_sum(&self, ts: &[Id]) -> (TokenStream, Prec) {
+        let (mut fusable, rest): (Vec<(TokenStream, TokenStream)>, Vec<Id>) = {
+            let mut f = Vec::new();
+            let mut r = Vec::new();
+            for &t in ts {
+                match self.split_product(t) {
+                    Some(ab) => f.push(ab),
+                    None => r.push(t),
+                }
+            }
+            (f, r)
+        };
+        if fusable.is_empty() {
+            return self.plain_sum(ts);
+        }
+        let mut acc = if rest.is_empty() {
+            let (a, b) = fusable.remove(0);
+            quote!(#a * #b)
+        } else {
+            self.plain_sum(&rest).0
+        };
+        for (a, b) in fusable {
+            acc = quote!(fma(#a, #b, #acc));
+        }
+        (acc, Prec::Atom)
+    }
+
+    /// The plain printing of a sum: positive terms first, then subtractions.
+    fn plain_sum(&self, ts: &[Id]) -> (TokenStream, Prec) {
+        let mut pos = Vec::new();
+        let mut neg = Vec::new();
+        for &t in ts {
+            match self.negated(t) {
+                Some(n) => neg.push(n),
+                None => pos.push(self.wrap(t, Prec::Sum)),
+            }
+        }
+        let mut out = TokenStream::new();
+        let mut first = true;
+        for p in pos {
+            if first {
+                out = p;
+                first = false;
+            } else {
+                out = quote!(#out + #p);
+            }
+        }
+        for n in neg {
+            if first {
+                out = quote!(-#n);
+                first = false;
+            } else {
+                out = quote!(#out - #n);
+            }
+        }
+        (out, Prec::Sum)
+    }
+
+    /// An unnamed real product term `t` without a divisor as its two operands `(a, b)` with
+    /// `a * b` the printed product (its sign in `a`); `None` for anything else.
+    fn split_product(&self, t: Id) -> Option<(TokenStream, TokenStream)> {
+        if self.names.contains_key(&t) || self.complex.contains(&t) {
+            return None;
+        }
+        let (c, fs): (f64, Vec<Id>) = match self.g.node(t) {
+            Node::Mul(fs) => match self.g.const_value(fs[0]) {
+                Some(c) => (c, fs[1..].to_vec()),
+                None => (1.0, fs.clone()),
+            },
+            Node::Pow(_, 2) => (1.0, vec![t]),
+            _ => return None,
+        };
+        let mut num = self.numerator_factors(&fs)?;
+        if c.abs() != 1.0 {
+            num.insert(0, float(c.abs()));
+        }
+        if num.len() < 2 {
+            return None;
+        }
+        let b = num.pop()?;
+        let mut a = num[0].clone();
+        for n in &num[1..] {
+            a = quote!(#a * #n);
+        }
+        if c < 0.0 {
+            a = if num.len() == 1 && c.abs() != 1.0 {
+                float(c)
+            } else {
+                quote!(-(#a))
+            };
+        }
+        Some((a, b))
+    }
+
+    /// The printed factors of a product of `fs` in the order [`Self::product_with`] prints
+    /// them, or `None` if any factor divides.
+    fn numerator_factors(&self, fs: &[Id]) -> Option<Vec<TokenStream>> {
+        let mut out = Vec::new();
+        for f in self.print_order(fs) {
+            let (base, e) = match self.g.node(f) {
+                Node::Pow(b, e) if !self.names.contains_key(&f) => (*b, *e),
+                _ => (f, 1),
+            };
+            let b = match self.reciprocal(base) {
+                Some(inv) if e < 0 => inv,
+                _ if e < 0 => return None,
+                _ => self.wrap(base, Prec::Atom),
+            };
+            match e.abs() {
+                1 => out.push(b),
+                2 => {
+                    out.push(b.clone());
+                    out.push(b);
+                }
+                n => {
+                    let n = Literal::i32_unsuffixed(n);
+                    out.push(quote!(#b.powi(#n)));
+                }
+            }
+        }
+        Some(out)
+    }
+
     /// The bound reciprocal `inv_s` of `b` if `b` is such an input symbol.
     fn reciprocal(&self, b: Id) -> Option<TokenStream> {
         match self.g.node(b) {
@@ -282,10 +383,8 @@ impl ExprPrinter<'_> {
         }
     }
 
-    /// `c * (factors with positive powers) / (factors with negative powers)`.
-    fn product_with(&self, c: f64, fs: &[Id]) -> (TokenStream, Prec) {
-        let mut num: Vec<TokenStream> = Vec::new();
-        let mut den: Vec<TokenStream> = Vec::new();
+    /// The factors of a product in print order.
+    fn print_order(&self, fs: &[Id]) -> Vec<Id> {
         let mut fs = fs.to_vec();
         // Real factors before complex ones (a real product is one multiplication, a complex
         // one six), then the most shared first; but the factor ready last (the reciprocal of
@@ -308,7 +407,14 @@ impl ExprPrinter<'_> {
                 fs.push(f);
             }
         }
-        for &f in &fs {
+        fs
+    }
+
+    /// `c * (factors with positive powers) / (factors with negative powers)`.
+    fn product_with(&self, c: f64, fs: &[Id]) -> (TokenStream, Prec) {
+        let mut num: Vec<TokenStream> = Vec::new();
+        let mut den: Vec<TokenStream> = Vec::new();
+        for f in self.print_order(fs) {
             let (base, e) = match self.g.node(f) {
                 Node::Pow(b, e) if !self.names.contains_key(&f) => (*b, *e),
                 _ => (f, 1),
@@ -356,5 +462,52 @@ impl ExprPrinter<'_> {
         } else {
             (out, Prec::Product)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn printed(g: &Graph, id: Id, fused: bool, complex: &HashSet<Id>) -> String {
+        let none = HashMap::new();
+        let p = ExprPrinter {
+            g,
+            names: &HashMap::new(),
+            complex,
+            recip: &HashSet::new(),
+            shared: &none,
+            ready: &HashMap::new(),
+            fused,
+        };
+        p.definition(id).to_string().replace(' ', "")
+    }
+
+    #[test]
+    fn real_sums_fuse_their_products_and_keep_signs() {
+        let mut g = Graph::new();
+        let (a, b, c, d) = (g.sym("a"), g.sym("b"), g.sym("c"), g.sym("d"));
+        let ab = g.mul(&[a, b]);
+        let half_cd = {
+            let h = g.constant(-0.5);
+            g.mul(&[h, c, d])
+        };
+        let sum = g.add(&[ab, half_cd, d]);
+        let none = HashSet::new();
+        let fused = printed(&g, sum, true, &none);
+        // The non-product term is the addend; each product one fma, its sign in `a`.
+        assert_eq!(fused.matches("fma(").count(), 2, "{fused}");
+        assert!(fused.contains("-0.5") || fused.contains("-(0.5"), "{fused}");
+        assert_eq!(printed(&g, sum, false, &none).matches("fma(").count(), 0);
+        // A complex sum stays plain (num-complex arithmetic, no real fma).
+        let complex: HashSet<Id> = [sum, ab].into_iter().collect();
+        assert_eq!(printed(&g, sum, true, &complex).matches("fma(").count(), 0);
+        // A quotient is not a product term.
+        let q = {
+            let inv = g.pow(c, -1);
+            g.mul(&[a, inv])
+        };
+        let s2 = g.add(&[q, d]);
+        assert_eq!(printed(&g, s2, true, &none).matches("fma(").count(), 0);
     }
 }

@@ -168,6 +168,7 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
     } else {
         HashMap::new()
     };
+    let is_complex_kernel = k.complex.is_some();
     let printer = ExprPrinter {
         g,
         names: &names,
@@ -175,6 +176,7 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
         recip: &recip,
         shared: &shared,
         ready: &ready,
+        fused: !is_complex_kernel,
     };
     // A real value where the kernel returns `Complex64`.
     let out_expr = |id: Id, want_complex: bool| {
