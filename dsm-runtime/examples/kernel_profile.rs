@@ -357,6 +357,15 @@ fn time_families(count: Option<(usize, usize)>) {
             Transfer,
         ),
         (
+            "k4 timoshenko hyperbolic general (fig4 3000, 1000)",
+            Timoshenko,
+            0.3,
+            0.02,
+            3000.0,
+            1000.0,
+            Hyperbolic,
+        ),
+        (
             "k4 timoshenko trigonometric (fig4 1e6, 0)",
             Timoshenko,
             0.3,
@@ -536,6 +545,35 @@ fn time_families(count: Option<(usize, usize)>) {
             Box::new(move |i| call_at(c, &p, drift(i) * 1e-9)[6]),
         ));
     }
+    // The 8x8 of Eq. 31 from both whirls' invariants: two regime kernels and the combination.
+    #[inline(never)]
+    fn k8_from(pf: &kernels::Invariants, pb: &kernels::Invariants) -> ElementMatrix8 {
+        generated::anisotropic(
+            &generated::k4_timoshenko_hyperbolic(pf),
+            &generated::k4_timoshenko_hyperbolic(pb),
+        )
+    }
+    let s = sec(Timoshenko, 0.3, 0.02);
+    let (pf, pb) = (
+        inv(Timoshenko, &s, 3000.0, 3000.0, Hyperbolic),
+        inv(Timoshenko, &s, -3000.0, 3000.0, Hyperbolic),
+    );
+    cases.push((
+        "k8 timoshenko hyperbolic from its invariants (fig4 3000)",
+        Box::new(move |i| {
+            let (mut f, mut b) = (pf, pb);
+            f.w *= 1.0 + drift(i) * 1e-9;
+            b.w *= 1.0 + drift(i) * 1e-9;
+            k8_from(black_box(&f), black_box(&b))[0][0].re
+        }),
+    ));
+    let c = calls_chained_of(Timoshenko, Hyperbolic);
+    cases.push((
+        "  its calls (both whirls)",
+        Box::new(move |i| {
+            call_at(c, &pf, drift(i) * 1e-9)[6] + call_at(c, &pb, drift(i) * 1e-9)[6]
+        }),
+    ));
     let p = inv(
         Timoshenko,
         &sec(Timoshenko, 0.3, 0.02),
