@@ -697,6 +697,58 @@ fn calls(theory: BeamTheory, regime: Regime, p: &Invariants) -> [f64; 7] {
     }
 }
 
+/// The generated invariants a front door computes ahead of its regime kernel: the synchronous
+/// forward ones where `lambda == omega`, else the general whirl's (a `calls_from_inputs`
+/// case starts where the front door starts, from `(s, lambda, omega)`).
+#[inline(always)]
+fn front_door_invariants(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: f64,
+    omega: f64,
+) -> Invariants {
+    use generated::*;
+    match (theory, lambda == omega) {
+        (BeamTheory::EulerBernoulli, true) => invariants_euler_bernoulli_sync_forward(s, omega),
+        (BeamTheory::Shear, true) => invariants_shear_sync_forward(s, omega),
+        (BeamTheory::Rayleigh, true) => invariants_rayleigh_sync_forward(s, omega),
+        (BeamTheory::Timoshenko, true) => invariants_timoshenko_sync_forward(s, omega),
+        (BeamTheory::EulerBernoulli, false) => invariants_euler_bernoulli_general(s, lambda, omega),
+        (BeamTheory::Shear, false) => invariants_shear_general(s, lambda, omega),
+        (BeamTheory::Rayleigh, false) => invariants_rayleigh_general(s, lambda, omega),
+        (BeamTheory::Timoshenko, false) => invariants_timoshenko_general(s, lambda, omega),
+    }
+}
+
+/// The synchronous forward and backward invariants at spin `omega` [rad/s], as `k8_sync`
+/// computes them.
+#[inline(always)]
+fn sync_invariants_pair(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    omega: f64,
+) -> (Invariants, Invariants) {
+    use generated::*;
+    match theory {
+        BeamTheory::EulerBernoulli => (
+            invariants_euler_bernoulli_sync_forward(s, omega),
+            invariants_euler_bernoulli_sync_backward(s, omega),
+        ),
+        BeamTheory::Shear => (
+            invariants_shear_sync_forward(s, omega),
+            invariants_shear_sync_backward(s, omega),
+        ),
+        BeamTheory::Rayleigh => (
+            invariants_rayleigh_sync_forward(s, omega),
+            invariants_rayleigh_sync_backward(s, omega),
+        ),
+        BeamTheory::Timoshenko => (
+            invariants_timoshenko_sync_forward(s, omega),
+            invariants_timoshenko_sync_backward(s, omega),
+        ),
+    }
+}
+
 /// Element `l` x `d` [m] of Fig. 4 steel in `theory`.
 fn section_of(theory: BeamTheory, l: f64, d: f64) -> SectionConstants {
     ShaftElement::new(l, d, 0.0, steel(), None, theory)
@@ -744,8 +796,10 @@ impl FamilyPoint {
 // the kernel would sit behind a dispatch LLVM no longer inlines.
 /// Criterion group `vs_calls`: every generated kernel family the sweeps use, each as
 /// `<family>/kernel` next to `<family>/calls`, the same transcendental calls on the same
-/// arguments chained as the kernel chains them (from its invariants); the ratios are printed
-/// after the run (`print_ratios`). The transfer kernels' only call is the dispatch's square
+/// arguments chained as the kernel chains them (from its invariants), and, for the front
+/// doors, `<family>/calls_from_inputs`: the same calls from the front door's own inputs
+/// `(s, lambda, omega)`, the generated invariants first; the ratios are printed after the run
+/// (`print_ratios`). The transfer kernels' only call is the dispatch's square
 /// root, so their ratio is large by construction: it says what their arithmetic costs.
 fn bench_against_calls(c: &mut Criterion) {
     use BeamTheory::{EulerBernoulli, Rayleigh, Timoshenko};
@@ -845,6 +899,12 @@ fn bench_against_calls(c: &mut Criterion) {
         g.bench_function(BenchmarkId::new(name, "calls"), |b| {
             b.iter(|| calls(theory, r, black_box(&p)))
         });
+        g.bench_function(BenchmarkId::new(name, "calls_from_inputs"), |b| {
+            b.iter(|| {
+                let p = front_door_invariants(theory, black_box(&s), black_box(lambda), omega);
+                calls(theory, r, &p)
+            })
+        });
     }
     // The 8x8 of Eq. 31 at the synchronous speed: forward and backward whirl, both calls sets.
     let k8_points: [(&str, BeamTheory, f64, f64, f64, Regime, Regime); 3] = [
@@ -895,6 +955,13 @@ fn bench_against_calls(c: &mut Criterion) {
                     calls(theory, rf, black_box(&pf)),
                     calls(theory, rb, black_box(&pb)),
                 )
+            })
+        });
+        g.bench_function(BenchmarkId::new(name, "calls_from_inputs"), |b| {
+            b.iter(|| {
+                let w = black_box(omega);
+                let (pf, pb) = sync_invariants_pair(theory, black_box(&s), w);
+                (calls(theory, rf, &pf), calls(theory, rb, &pb))
             })
         });
     }
@@ -1019,12 +1086,19 @@ fn print_ratios(since: std::time::SystemTime) {
         "k4_pair_prepared_nelson_x18",
     ]
     .iter()
-    .map(|f| {
-        (
-            f.to_string(),
-            format!("vs_calls/{f}/kernel"),
-            format!("vs_calls/{f}/calls"),
-        )
+    .flat_map(|f| {
+        [
+            (
+                f.to_string(),
+                format!("vs_calls/{f}/kernel"),
+                format!("vs_calls/{f}/calls"),
+            ),
+            (
+                format!("{f} (calls from inputs)"),
+                format!("vs_calls/{f}/kernel"),
+                format!("vs_calls/{f}/calls_from_inputs"),
+            ),
+        ]
     })
     .collect();
     for (name, kernel, calls) in [
@@ -1050,7 +1124,7 @@ fn print_ratios(since: std::time::SystemTime) {
             println!("\nkernel time / its chained transcendental calls (criterion medians):");
             header = true;
         }
-        println!("{name:<42} {k:>10.1} ns {t:>10.1} ns {:>6.2}x", k / t);
+        println!("{name:<62} {k:>10.1} ns {t:>10.1} ns {:>6.2}x", k / t);
     }
 }
 

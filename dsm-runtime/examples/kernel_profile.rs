@@ -10,7 +10,9 @@
 //! where criterion's medians of kernel and baseline, taken minutes apart, are not comparable.
 //! `kernel_profile --families` times every kernel family the sweeps use the same way, each next
 //! to its own transcendental calls chained from its invariants, and prints the ratios (the
-//! interleaved twin of the criterion group `vs_calls` in `benches/kernels.rs`), and the
+//! interleaved twin of the criterion group `vs_calls` in `benches/kernels.rs`), each front door
+//! also next to the same calls from its own inputs `(s, lambda, omega)` (the generated
+//! invariants inlined ahead of the calls in one function, as the front door has them), and the
 //! hyperbolic Rayleigh and Timoshenko kernels once more from their invariants (the calls' own
 //! starting point: what the front door adds is then the invariants and the regime choice);
 //! `kernel_profile --families <case> <n>` runs one of those cases `n` times, for callgrind.
@@ -260,6 +262,117 @@ fn calls_chained_of(theory: BeamTheory, regime: kernels::Regime) -> CallsOf {
     }
 }
 
+/// The chained calls of `theory` in `regime` from the front door's own inputs `(s, lambda,
+/// omega)`: the generated invariants (the synchronous forward ones, `lambda` taken as `omega`,
+/// if `sync`) inlined ahead of the calls in one function, as the front door has them ahead of
+/// its regime kernel.
+type CallsFromInputs = fn(&SectionConstants, f64, f64) -> [f64; 7];
+
+fn calls_from_inputs_of(
+    theory: BeamTheory,
+    regime: kernels::Regime,
+    sync: bool,
+) -> CallsFromInputs {
+    use kernels::Regime::{Hyperbolic, Transfer, Trigonometric};
+    macro_rules! chained {
+        ($inv:expr, $theory:expr, $regime:expr) => {{
+            #[inline(never)]
+            fn f(s: &SectionConstants, l: f64, w: f64) -> [f64; 7] {
+                #[allow(clippy::redundant_closure_call)]
+                let p: kernels::Invariants = ($inv)(s, l, w);
+                calls_of($theory, $regime, p.v, p.w, p.disc)
+            }
+            f as CallsFromInputs
+        }};
+    }
+    use BeamTheory::{EulerBernoulli, Rayleigh, Timoshenko};
+    match (theory, regime, sync) {
+        (EulerBernoulli, Hyperbolic, true) => chained!(
+            |s, l, _| generated::invariants_euler_bernoulli_sync_forward(s, l),
+            EulerBernoulli,
+            Hyperbolic
+        ),
+        (Rayleigh, Hyperbolic, true) => chained!(
+            |s, l, _| generated::invariants_rayleigh_sync_forward(s, l),
+            Rayleigh,
+            Hyperbolic
+        ),
+        (Timoshenko, Hyperbolic, true) => chained!(
+            |s, l, _| generated::invariants_timoshenko_sync_forward(s, l),
+            Timoshenko,
+            Hyperbolic
+        ),
+        (Timoshenko, Hyperbolic, false) => chained!(
+            generated::invariants_timoshenko_general,
+            Timoshenko,
+            Hyperbolic
+        ),
+        (Timoshenko, Trigonometric, false) => chained!(
+            generated::invariants_timoshenko_general,
+            Timoshenko,
+            Trigonometric
+        ),
+        (EulerBernoulli, _, true) => chained!(
+            |s, l, _| generated::invariants_euler_bernoulli_sync_forward(s, l),
+            EulerBernoulli,
+            Transfer
+        ),
+        (Rayleigh, _, true) => chained!(
+            |s, l, _| generated::invariants_rayleigh_sync_forward(s, l),
+            Rayleigh,
+            Transfer
+        ),
+        (_, _, true) => chained!(
+            |s, l, _| generated::invariants_timoshenko_sync_forward(s, l),
+            Timoshenko,
+            Transfer
+        ),
+        _ => unreachable!("no such front-door case in `time_families`"),
+    }
+}
+
+/// Both synchronous whirls' chained calls of `theory` (both in `regime`) from `(s, omega)`, the
+/// forward and backward invariants inlined ahead of them in one function, as `k8_sync` has them.
+type PairCallsFromInputs = fn(&SectionConstants, f64) -> ([f64; 7], [f64; 7]);
+
+fn pair_calls_from_inputs_of(theory: BeamTheory, regime: kernels::Regime) -> PairCallsFromInputs {
+    use kernels::Regime::{Hyperbolic, Transfer};
+    macro_rules! both {
+        ($fwd:path, $bwd:path, $theory:expr, $regime:expr) => {{
+            #[inline(never)]
+            fn f(s: &SectionConstants, w: f64) -> ([f64; 7], [f64; 7]) {
+                let (pf, pb) = ($fwd(s, w), $bwd(s, w));
+                (
+                    calls_of($theory, $regime, pf.v, pf.w, pf.disc),
+                    calls_of($theory, $regime, pb.v, pb.w, pb.disc),
+                )
+            }
+            f as PairCallsFromInputs
+        }};
+    }
+    match (theory, regime) {
+        (BeamTheory::Timoshenko, Hyperbolic) => both!(
+            generated::invariants_timoshenko_sync_forward,
+            generated::invariants_timoshenko_sync_backward,
+            BeamTheory::Timoshenko,
+            Hyperbolic
+        ),
+        (BeamTheory::Timoshenko, Transfer) => both!(
+            generated::invariants_timoshenko_sync_forward,
+            generated::invariants_timoshenko_sync_backward,
+            BeamTheory::Timoshenko,
+            Transfer
+        ),
+        (BeamTheory::EulerBernoulli, Hyperbolic) => both!(
+            generated::invariants_euler_bernoulli_sync_forward,
+            generated::invariants_euler_bernoulli_sync_backward,
+            BeamTheory::EulerBernoulli,
+            Hyperbolic
+        ),
+        _ => unreachable!("no such k8 case in `time_families`"),
+    }
+}
+
 /// The harness of a calls case without the calls (its instructions are the overhead to
 /// subtract from the callgrind counts of `--families <case> <n>`).
 #[inline(never)]
@@ -398,6 +511,19 @@ fn time_families(count: Option<(usize, usize)>) {
             "  its calls",
             Box::new(move |i| call_at(c, &p, drift(i) * 1e-9)[6]),
         ));
+        // The same calls from the front door's own inputs: the generated invariants of
+        // `(s, omega)` first (what the front door adds to its regime kernel), then the calls.
+        let from_inputs = calls_from_inputs_of(theory, regime, lambda == omega);
+        cases.push((
+            "  its calls from (s, omega), invariants first",
+            Box::new(move |i| {
+                from_inputs(
+                    black_box(&s),
+                    black_box(lambda + drift(i) * 1e-9),
+                    black_box(omega),
+                )[6]
+            }),
+        ));
     }
     let k8_points = [
         (
@@ -444,6 +570,14 @@ fn time_families(count: Option<(usize, usize)>) {
             "  its calls (both whirls)",
             Box::new(move |i| {
                 call_at(cf, &pf, drift(i) * 1e-9)[6] + call_at(cb, &pb, drift(i) * 1e-9)[6]
+            }),
+        ));
+        let both = pair_calls_from_inputs_of(theory, rf);
+        cases.push((
+            "  its calls from (s, omega), both whirls",
+            Box::new(move |i| {
+                let (f, b) = both(black_box(&s), black_box(omega + drift(i) * 1e-9));
+                f[6] + b[6]
             }),
         ));
     }
