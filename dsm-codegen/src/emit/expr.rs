@@ -106,6 +106,21 @@ pub fn float(v: f64) -> TokenStream {
     }
 }
 
+/// Pushes the factors of `b^|e|`: `b`, `b b` (a product LLVM shares), or `b.powi(|e|)`.
+fn push_power(target: &mut Vec<TokenStream>, b: TokenStream, e: i32) {
+    match e.abs() {
+        1 => target.push(b),
+        2 => {
+            target.push(b.clone());
+            target.push(b);
+        }
+        n => {
+            let n = Literal::i32_unsuffixed(n);
+            target.push(quote!(#b.powi(#n)));
+        }
+    }
+}
+
 impl ExprPrinter<'_> {
     /// The expression of `id`, its own definition (not its name, even if named).
     pub fn definition(&self, id: Id) -> TokenStream {
@@ -330,17 +345,7 @@ impl ExprPrinter<'_> {
                 _ if e < 0 => return None,
                 _ => self.wrap(base, Prec::Atom),
             };
-            match e.abs() {
-                1 => out.push(b),
-                2 => {
-                    out.push(b.clone());
-                    out.push(b);
-                }
-                n => {
-                    let n = Literal::i32_unsuffixed(n);
-                    out.push(quote!(#b.powi(#n)));
-                }
-            }
+            push_power(&mut out, b, e);
         }
         Some(out)
     }
@@ -426,17 +431,7 @@ impl ExprPrinter<'_> {
                     self.wrap(base, Prec::Atom),
                 ),
             };
-            match e.abs() {
-                1 => target.push(b),
-                2 => {
-                    target.push(b.clone());
-                    target.push(b);
-                }
-                n => {
-                    let n = Literal::i32_unsuffixed(n);
-                    target.push(quote!(#b.powi(#n)));
-                }
-            }
+            push_power(target, b, e);
         }
         let negative = c < 0.0;
         let mag = c.abs();
