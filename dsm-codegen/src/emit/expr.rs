@@ -249,7 +249,9 @@ impl ExprPrinter<'_> {
             }
             (f, r)
         };
-        if fusable.is_empty() {
+        // Nothing to fuse, or a lone product (the IR's sums have two terms or more; a product
+        // alone is not a sum and must keep its own precedence).
+        if fusable.is_empty() || (rest.is_empty() && fusable.len() == 1) {
             return self.plain_sum(ts);
         }
         let mut acc = if rest.is_empty() {
