@@ -168,7 +168,7 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
     } else {
         HashMap::new()
     };
-    let is_complex_kernel = k.complex.is_some();
+    let is_complex = k.complex.is_some();
     let printer = ExprPrinter {
         g,
         names: &names,
@@ -176,7 +176,7 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
         recip: &recip,
         shared: &shared,
         ready: &ready,
-        fused: !is_complex_kernel,
+        fused: !is_complex,
     };
     // A real value where the kernel returns `Complex64`.
     let out_expr = |id: Id, want_complex: bool| {
@@ -187,7 +187,6 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
             e
         }
     };
-    let is_complex = k.complex.is_some();
     for &id in &sched.order {
         let name = ident(&names[&id]);
         let def = printer.definition(id);
