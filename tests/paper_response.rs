@@ -125,14 +125,14 @@ fn table2(theory: BeamTheory, tol: f64) {
 
 #[test]
 fn table2_timoshenko_to_reference() {
-    // Measured: 6.6e-13 (kernels with FMA; 4.3e-12 in a baseline x86-64 build).
+    // Measured: 6.6e-13 (kernels with FMA; 4.7e-12 in a baseline x86-64 build).
     table2(BeamTheory::Timoshenko, 1e-9);
 }
 
 #[test]
 fn table2_rayleigh_to_reference() {
-    // Measured: 7.9e-10 at 20000 rpm, 1.9e-10 at 40000 rpm (all six rows; kernels with FMA;
-    // 5.9e-10 / 1.4e-10 in a baseline x86-64 build): the last-bit rounding of the element
+    // Measured: 8.0e-10 at 20000 rpm, 1.3e-10 at 40000 rpm (all six rows; kernels with FMA;
+    // 6.5e-10 / 1.4e-10 in a baseline x86-64 build): the last-bit rounding of the element
     // matrices, amplified by the global matrix's condition (~1e7, module doc), moves it.
     table2(BeamTheory::Rayleigh, 1e-9);
 }
