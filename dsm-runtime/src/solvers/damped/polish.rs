@@ -66,8 +66,9 @@ fn bordered(
 /// eigenvalue is ill-conditioned in f64 (a stiff shaft on soft bearings: `K` entries 1e9
 /// times the bearing stiffness, so `K(lambda) x` of a rigid-body mode loses nine digits to
 /// cancellation) the secant steps wander at the rounding level of `f`, far above 1e-11, and
-/// that iterate is the eigenvalue to the accuracy f64 allows; callers may certify it by the
-/// argument principle around it.
+/// that iterate is the eigenvalue to the accuracy f64 allows. The damped search does not use
+/// it: without an error bar of its own it would be a rough number, so the search reports
+/// [`DampedError::Incomplete`] instead.
 pub fn polish(
     k: &mut DampedStiffness,
     start: Complex64,
