@@ -14,7 +14,8 @@
 //! also next to the same calls from its own inputs `(s, lambda, omega)` (the generated
 //! invariants inlined ahead of the calls in one function, as the front door has them), and the
 //! hyperbolic Rayleigh and Timoshenko kernels once more from their invariants (the calls' own
-//! starting point: what the front door adds is then the invariants and the regime choice);
+//! starting point: what the front door adds is then the invariants and the regime choice), each
+//! 8x8 of Eq. 31 next to its two 4x4 halves alone, and the Eq. 31 combination alone;
 //! `kernel_profile --families <case> <n>` runs one of those cases `n` times, for callgrind.
 
 use dsm_runtime::kernels::{
@@ -373,6 +374,20 @@ fn pair_calls_from_inputs_of(theory: BeamTheory, regime: kernels::Regime) -> Pai
     }
 }
 
+/// [`kernels::k4_sync_pair`] with the theory resolved once, as `k8_sync_of` resolves it.
+type SyncPair = fn(&SectionConstants, f64) -> (ElementMatrix4, ElementMatrix4);
+
+fn sync_pair_of(theory: BeamTheory) -> SyncPair {
+    match theory {
+        BeamTheory::EulerBernoulli => {
+            |s, w| kernels::k4_sync_pair(BeamTheory::EulerBernoulli, s, w)
+        }
+        BeamTheory::Shear => |s, w| kernels::k4_sync_pair(BeamTheory::Shear, s, w),
+        BeamTheory::Rayleigh => |s, w| kernels::k4_sync_pair(BeamTheory::Rayleigh, s, w),
+        BeamTheory::Timoshenko => |s, w| kernels::k4_sync_pair(BeamTheory::Timoshenko, s, w),
+    }
+}
+
 /// The harness of a calls case without the calls (its instructions are the overhead to
 /// subtract from the callgrind counts of `--families <case> <n>`).
 #[inline(never)]
@@ -580,7 +595,29 @@ fn time_families(count: Option<(usize, usize)>) {
                 f[6] + b[6]
             }),
         ));
+        // The 8x8 less its Eq. 31 combination: what the 1 KiB result adds to the arithmetic.
+        let pair = sync_pair_of(theory);
+        cases.push((
+            "  its two 4x4 halves alone (k4_sync_pair)",
+            Box::new(move |i| pair(black_box(&s), black_box(omega + drift(i))).1[0][0]),
+        ));
     }
+    // The Eq. 31 combination alone, from two ready 4x4 halves: 64 complex entries stored into
+    // the caller's 1 KiB result (its cost depends on that buffer's alignment, BENCHMARKS.md).
+    let s = sec(Timoshenko, 0.3, 0.02);
+    let (kf, kb) = kernels::k4_sync_pair(Timoshenko, &s, 3000.0);
+    #[inline(never)]
+    fn combination(kf: &ElementMatrix4, kb: &ElementMatrix4) -> ElementMatrix8 {
+        generated::anisotropic(kf, kb)
+    }
+    cases.push((
+        "anisotropic (Eq. 31 combination) alone, from both halves",
+        Box::new(move |i| {
+            let mut f = kf;
+            f[0][0] += drift(i);
+            combination(black_box(&f), black_box(&kb))[0][0].re
+        }),
+    ));
     // The prepared pair of the response's element cache: one hyperbolic element, and the
     // 18 elements of Nelson-McVaugh at 2000 rad/s (transfer, both whirls) per element.
     let s = sec(Timoshenko, 0.3, 0.02);

@@ -319,6 +319,10 @@ pub fn k4_sync_pair_prepared_of(
 }
 
 /// The 8x8 real-plane matrix of Eq. 31 at whirl `lambda` [rad/s] and spin `omega` [rad/s].
+///
+/// It is [`k4_pair`] and the combination into 64 complex entries; writing that 1 KiB result
+/// is 15-20 % of its time (BENCHMARKS.md, session 18), so code that only scatters the
+/// element into a larger matrix is faster with the two halves.
 #[inline]
 pub fn k8(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: f64) -> ElementMatrix8 {
     use generated::*;
