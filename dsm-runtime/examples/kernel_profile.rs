@@ -374,20 +374,6 @@ fn pair_calls_from_inputs_of(theory: BeamTheory, regime: kernels::Regime) -> Pai
     }
 }
 
-/// [`kernels::k4_sync_pair`] with the theory resolved once, as `k8_sync_of` resolves it.
-type SyncPair = fn(&SectionConstants, f64) -> (ElementMatrix4, ElementMatrix4);
-
-fn sync_pair_of(theory: BeamTheory) -> SyncPair {
-    match theory {
-        BeamTheory::EulerBernoulli => {
-            |s, w| kernels::k4_sync_pair(BeamTheory::EulerBernoulli, s, w)
-        }
-        BeamTheory::Shear => |s, w| kernels::k4_sync_pair(BeamTheory::Shear, s, w),
-        BeamTheory::Rayleigh => |s, w| kernels::k4_sync_pair(BeamTheory::Rayleigh, s, w),
-        BeamTheory::Timoshenko => |s, w| kernels::k4_sync_pair(BeamTheory::Timoshenko, s, w),
-    }
-}
-
 /// The harness of a calls case without the calls (its instructions are the overhead to
 /// subtract from the callgrind counts of `--families <case> <n>`).
 #[inline(never)]
@@ -596,7 +582,7 @@ fn time_families(count: Option<(usize, usize)>) {
             }),
         ));
         // The 8x8 less its Eq. 31 combination: what the 1 KiB result adds to the arithmetic.
-        let pair = sync_pair_of(theory);
+        let pair = kernels::k4_sync_pair_of(theory);
         cases.push((
             "  its two 4x4 halves alone (k4_sync_pair)",
             Box::new(move |i| pair(black_box(&s), black_box(omega + drift(i))).1[0][0]),

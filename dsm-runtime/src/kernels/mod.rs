@@ -304,6 +304,19 @@ pub fn k8_sync_of(theory: BeamTheory) -> fn(&SectionConstants, f64) -> ElementMa
     }
 }
 
+/// [`k4_sync_pair`] with the theory resolved once (see [`k4_sync_forward_of`]): the two halves
+/// of [`k8_sync`] at spin `omega` [rad/s].
+pub fn k4_sync_pair_of(
+    theory: BeamTheory,
+) -> fn(&SectionConstants, f64) -> (ElementMatrix4, ElementMatrix4) {
+    match theory {
+        BeamTheory::EulerBernoulli => |s, w| k4_sync_pair(BeamTheory::EulerBernoulli, s, w),
+        BeamTheory::Shear => |s, w| k4_sync_pair(BeamTheory::Shear, s, w),
+        BeamTheory::Rayleigh => |s, w| k4_sync_pair(BeamTheory::Rayleigh, s, w),
+        BeamTheory::Timoshenko => |s, w| k4_sync_pair(BeamTheory::Timoshenko, s, w),
+    }
+}
+
 /// The synchronous [`k4_pair_prepared`] (`lambda = omega`) with the theory resolved once (see
 /// [`k4_sync_forward_of`]): the element cache's pair at spin `omega` [rad/s].
 pub fn k4_sync_pair_prepared_of(
