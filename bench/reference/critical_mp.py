@@ -2,7 +2,7 @@
 arithmetic, independent of dsm.
 
 Route: every element's dynamic stiffness from the matrix exponential of the first-order field
-equations (THEORY.md section 2; not the closed forms of section 3 that dsm's generator uses), the
+equations (docs/theory.md section 2; not the closed forms of section 3 that dsm's generator uses), the
 8x8 real-plane element of Eq. 31, disks, bearings and rigid supports of section 5 with the damping dropped, and the
 determinant of the global Hermitian matrix. Each root is polished by the secant method from a
 starting value (dsm's f64 answer, given on the command line),

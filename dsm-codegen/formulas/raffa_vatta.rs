@@ -1,5 +1,5 @@
 // The closed forms of Raffa & Vatta (1996), "The Dynamic Stiffness Method for Linear
-// Rotor-Bearing Systems", as corrected in THEORY.md. This file is the ONLY place the formulas
+// Rotor-Bearing Systems", as corrected in docs/theory.md. This file is the ONLY place the formulas
 // are written; dsm-codegen parses it with `syn` and derives every kernel from it.
 //
 // Syntax: each `fn` is a formula set; its parameters are its inputs, its `let` statements the
@@ -29,7 +29,7 @@ fn roots(v: f64, w: f64) {
     let mu2 = sqrt(v + sqrt(v * v + w));
 }
 
-/// Eq. 14 and 17 (W > 0), in the paper's sign convention (THEORY.md section 3): the sign of
+/// Eq. 14 and 17 (W > 0), in the paper's sign convention (docs/theory.md section 3): the sign of
 /// `g` and the leading minus of `K24` are corrected.
 fn forward_element(mu1: f64, mu2: f64, sigma: f64, l: f64, ej: f64) {
     let f = (mu1 + sigma / mu1) / l;
@@ -58,7 +58,7 @@ fn forward_element_w_negative(m1: f64, mu2: f64, sigma: f64, l: f64, ej: f64) {
     let k23 = -(ej / d1) * f1 * g * p1 * (cos(mu2) - cos(m1));
 }
 
-/// Eq. 17's layout in the paper's convention, then THEORY.md's: `K = S K_paper S`,
+/// Eq. 17's layout in the paper's convention, then docs/theory.md's: `K = S K_paper S`,
 /// `S = diag(1, -1, 1, -1)`.
 fn layout(k11: f64, k22: f64, k13: f64, k24: f64, k12: f64, k23: f64) {
     let k_paper = [

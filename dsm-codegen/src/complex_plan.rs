@@ -2,7 +2,7 @@
 //! [`crate::plan`], emitted once more with `Complex64` arithmetic for a complex whirl `lambda`
 //! at a real spin `omega`.
 //!
-//! THEORY.md section 4: the element matrix is an analytic function of `lambda`, so the
+//! docs/theory.md section 4: the element matrix is an analytic function of `lambda`, so the
 //! closed forms hold for complex `lambda` by analytic continuation. What changes is only what
 //! grows: for complex `lambda` both roots `tau1, tau2` of `t^2 + 2 V t - W = 0` are complex,
 //! and `cos mu2` grows like `cosh mu1` does. Writing `cos mu2 = cosh nu2`, `sin mu2 / mu2 =
@@ -317,7 +317,7 @@ pub(crate) fn build_theory_complex(
                 format!(
                     " Forward 4x4 dynamic stiffness for complex `lambda`, {th} theory, {what}."
                 ),
-                " DOFs `(Z0, Psi0, Z1, Psi1)`, THEORY.md section 1 convention.".into(),
+                " DOFs `(Z0, Psi0, Z1, Psi1)`, docs/theory.md section 1 convention.".into(),
             ],
             params: quote!(p: &ComplexInvariants),
             ret: quote!([[Complex64; 4]; 4]),

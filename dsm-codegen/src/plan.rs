@@ -389,7 +389,7 @@ fn build_theory(
                 name: with.clone(),
                 doc: vec![
                     format!(" Forward 4x4 dynamic stiffness, {th} theory, {what}, from the series coefficients `series = transfer_series_{th}(p)`."),
-                    " DOFs `(Z0, Psi0, Z1, Psi1)`, THEORY.md section 1 convention.".into(),
+                    " DOFs `(Z0, Psi0, Z1, Psi1)`, docs/theory.md section 1 convention.".into(),
                 ],
                 params: quote!(p: &Invariants, series: &[f64; 4]),
                 ret: quote!([[f64; 4]; 4]),
@@ -415,7 +415,7 @@ fn build_theory(
             let doc = format!(" Forward 4x4 dynamic stiffness, {th} theory, {what}.");
             dispatch.push(quote! {
                 #[doc = #doc]
-                /// DOFs `(Z0, Psi0, Z1, Psi1)`, THEORY.md section 1 convention.
+                /// DOFs `(Z0, Psi0, Z1, Psi1)`, docs/theory.md section 1 convention.
                 #[inline(always)]
                 pub fn #name(p: &Invariants) -> [[f64; 4]; 4] {
                     #with(p, &#series(p))
@@ -426,7 +426,7 @@ fn build_theory(
                 name: format!("k4_{th}_{}", rg.ident()),
                 doc: vec![
                     format!(" Forward 4x4 dynamic stiffness, {th} theory, {what}."),
-                    " DOFs `(Z0, Psi0, Z1, Psi1)`, THEORY.md section 1 convention.".into(),
+                    " DOFs `(Z0, Psi0, Z1, Psi1)`, docs/theory.md section 1 convention.".into(),
                 ],
                 params: quote!(p: &Invariants),
                 ret: quote!([[f64; 4]; 4]),
@@ -1424,7 +1424,7 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     header.push_str(". Do not edit: change the formulas or the generator.\n\n");
     header.push_str("Source formulas: Raffa & Vatta (1996) Eq. 6 and 10 (invariants V, W, sigma), Eq. 14 and 17\n");
     header.push_str(
-        "(forward element, THEORY.md section 3 with its corrections), the W < 0 real form, the\n",
+        "(forward element, docs/theory.md section 3 with its corrections), the W < 0 real form, the\n",
     );
     header.push_str(
         "first-order field equations (transfer matrix) and Eq. 31 (8x8 anisotropic element).\n\n",
@@ -1490,7 +1490,7 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     header.push_str("pole, where the condition number kappa of K in (lambda, omega, l) exceeds 1e3, the bar is\n");
     header.push_str("1e-12 kappa/1e3: no f64 evaluation can do better. No NaN; infinity only exactly at a pole.\n\n");
     header.push_str("Complex kernels (`*_complex`, issue 8): the same formulas, IR and passes emitted once more\n");
-    header.push_str("with Complex64 arithmetic for complex lambda, real omega (analytic continuation, THEORY.md\n");
+    header.push_str("with Complex64 arithmetic for complex lambda, real omega (analytic continuation, docs/theory.md\n");
     header.push_str("section 4; Kb = K(-lambda), never a conjugate). Regimes: `transfer` (same series, same radius,\n");
     header.push_str("|V| and |V^2 + W| as moduli) and `closed`: the entire-function form with BOTH roots scaled,\n");
     header.push_str(

@@ -1,6 +1,6 @@
 //! Certifies the production element kernels `kernels::k4` and `kernels::k8` against the
 //! independent arbitrary-precision transfer-matrix reference, over a deterministic sweep of
-//! every regime THEORY.md section 7 warns about: `mu` from 1e-6 to 1e3 (by frequency and by
+//! every regime docs/theory.md section 7 warns about: `mu` from 1e-6 to 1e3 (by frequency and by
 //! length), `lambda -> 0` with and without spin, `lambda = 0`, `W > 0`, `W < 0` and points
 //! straddling `W = 0` by 1e-3 .. 1e-9, synchronous forward and backward and general whirl, very
 //! short and long elements, all four beam theories, a solid and a hollow shaft.

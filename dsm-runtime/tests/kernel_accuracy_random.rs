@@ -4,7 +4,7 @@
 //! coefficients, all four beam theories, spins from 1e-2 to 1e5 rad/s of either sign, whirls
 //! synchronous forward and backward, general and zero.
 //!
-//! `kernel_accuracy.rs` walks the regimes of THEORY.md section 7 on two sections on purpose;
+//! `kernel_accuracy.rs` walks the regimes of docs/theory.md section 7 on two sections on purpose;
 //! this file draws the elements a user might bring instead. The bar is the same: norm-wise
 //! `max|dK| / max|K| <= 1e-12`, relaxed in proportion to the reference's condition number above
 //! 1e3, and only finiteness within about 1e-6 of an element pole (condition above 1e6).

@@ -6,7 +6,7 @@
 //! damped or not, constant or speed-dependent; pinned and clamped supports; several unbalances
 //! with phases. The reference shares only the rotor's input data with the production code: every
 //! element from the arbitrary-precision transfer matrix (`reference::transfer::k8_reference`),
-//! the global real-plane matrix of THEORY.md section 5 assembled here, the supported degrees of
+//! the global real-plane matrix of docs/theory.md section 5 assembled here, the supported degrees of
 //! freedom removed, and one dense LU solve (nalgebra) of the equilibrated system. It checks
 //! `unbalance_response` and the sweep (which takes the cached kernels and the condensation path)
 //! at once. `Response::in_element` is checked the same way, against the reference response at
@@ -232,7 +232,7 @@ fn build(s: &Spec) -> Option<Rotor> {
     Some(Rotor::new("random", elements, disks, bearings, supports, unbalances).unwrap())
 }
 
-/// The reference dynamic stiffness at whirl `lambda` and spin `omega` [rad/s] (THEORY.md
+/// The reference dynamic stiffness at whirl `lambda` and spin `omega` [rad/s] (docs/theory.md
 /// section 5), equilibrated (unit diagonal magnitudes, so that conditioning measures the
 /// problem, not the mix of metres and radians) and reduced to the free degrees of freedom:
 /// `(D K D, D, free)` with the free global DOFs `4 node + {X, a, Y, b}`.

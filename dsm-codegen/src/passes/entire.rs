@@ -1,4 +1,4 @@
-//! Entire-function form (THEORY.md section 7, trap 2).
+//! Entire-function form (docs/theory.md section 7, trap 2).
 //!
 //! Eq. 17 is written in `mu1, mu2` with `f = (mu1 + sigma/mu1)/l`, which is infinite at
 //! `mu1 = 0` (W -> 0) although every entry is finite there. This pass rewrites the entries in

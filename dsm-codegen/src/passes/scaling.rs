@@ -1,4 +1,4 @@
-//! Exponential scaling (THEORY.md section 7, trap 3).
+//! Exponential scaling (docs/theory.md section 7, trap 3).
 //!
 //! `cosh mu1` and `sinh mu1` overflow near `mu1 = 710` and swamp the bounded terms long
 //! before. In the entire-function form every hyperbolic factor is `C1` or `S1`; this pass

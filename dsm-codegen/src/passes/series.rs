@@ -1,4 +1,4 @@
-//! The small-argument regime (THEORY.md section 7, trap 1).
+//! The small-argument regime (docs/theory.md section 7, trap 1).
 //!
 //! Near `lambda = 0` the closed form is `0/0`: `mu1, mu2 -> 0` and numerators and `D` vanish
 //! together, losing about `4 log10(1/mu)` digits. There the kernels use the transfer matrix

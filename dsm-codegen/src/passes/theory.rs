@@ -1,6 +1,6 @@
 //! Specialisation to a beam theory, with constant folding.
 //!
-//! Theories switch terms of the Timoshenko beam off (THEORY.md section 2): no shear is
+//! Theories switch terms of the Timoshenko beam off (docs/theory.md section 2): no shear is
 //! `c = 0` (so `sigma = 0`), no rotary inertia is `r = 0`. Substituting the zeros into the IR
 //! folds them away; for Euler-Bernoulli `V = 0` as well, so `tau2 = -tau1` and `mu2 = mu1`.
 

@@ -1,4 +1,4 @@
-//! Assembly of the global dynamic stiffness matrix of a rotor (THEORY.md sections 4 and 5).
+//! Assembly of the global dynamic stiffness matrix of a rotor (docs/theory.md sections 4 and 5).
 
 use super::block_tridiagonal::{Block, BlockTridiagonal};
 use super::distinct_elements::ElementCache;

@@ -14,7 +14,7 @@ pub enum AssemblyError {
         omega: f64,
     },
     /// An element matrix is infinite or undefined: the element sits on one of its own
-    /// clamped-clamped natural frequencies (a pole, THEORY.md section 7.4), or the kernel
+    /// clamped-clamped natural frequencies (a pole, docs/theory.md section 7.4), or the kernel
     /// failed at this argument (e.g. the direct kernel at `lambda = 0`).
     #[error("element {element} has no finite dynamic stiffness at whirl {lambda} rad/s, spin {omega} rad/s (an element pole or a kernel failure)")]
     NonFiniteElement {

@@ -7,7 +7,7 @@
 //! factorised `L B L^H` with Bunch-Kaufman symmetric-indefinite pivoting inside the block,
 //! which gives its inertia (Sylvester again) and `D_k^-1 U_k` in one pass. There is no pivoting between nodes, so a singular
 //! intermediate pivot block is reported as a breakdown instead of being worked around; this is
-//! the Wittrick-Williams count `s(K)` of THEORY.md section 8.
+//! the Wittrick-Williams count `s(K)` of docs/theory.md section 8.
 // Index loops mirror the matrix formulas; iterator chains would obscure them.
 #![allow(clippy::needless_range_loop)]
 

@@ -1,4 +1,4 @@
-//! Global dynamic stiffness assembly (THEORY.md sections 4 and 5).
+//! Global dynamic stiffness assembly (docs/theory.md sections 4 and 5).
 //!
 //! Two formulations: the complex form (4x4 element matrices, DOFs `(Z, Psi)` a node) when
 //! every bearing is isotropic, and the real-plane form (8x8 element matrices of Eq. 31, DOFs

@@ -1,6 +1,6 @@
-//! A direct f64 transcription of Eq. 14 and 17 (THEORY.md section 3): no scaling, no series,
+//! A direct f64 transcription of Eq. 14 and 17 (docs/theory.md section 3): no scaling, no series,
 //! no common subexpressions. It is the baseline the generated kernels are benchmarked against,
-//! and it overflows and loses digits exactly where THEORY.md section 7 says.
+//! and it overflows and loses digits exactly where docs/theory.md section 7 says.
 
 use super::{ElementMatrix4, SectionConstants};
 use crate::model::BeamTheory;
@@ -25,7 +25,7 @@ pub fn invariants(
     (v, w, m * c * l * l)
 }
 
-/// Eq. 17 as printed (with THEORY.md's corrections), then `S K S`.
+/// Eq. 17 as printed (with docs/theory.md's corrections), then `S K S`.
 pub fn k4_direct(
     theory: BeamTheory,
     s: &SectionConstants,

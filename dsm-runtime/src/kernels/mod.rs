@@ -406,7 +406,7 @@ pub fn invariants(
 /// [rad/s] (convention `exp(i lambda t)`: `Im lambda > 0` decays) at a real spin `omega` [rad/s].
 ///
 /// The backward matrix is `Kb(lambda, omega) = k4_complex(theory, s, -lambda, omega)`
-/// (equivalently `k4_complex(theory, s, lambda, -omega)`): THEORY.md section 4, the analytic
+/// (equivalently `k4_complex(theory, s, lambda, -omega)`): docs/theory.md section 4, the analytic
 /// continuation, never a complex conjugate. The matrix is complex symmetric (not Hermitian)
 /// and `k4_complex(.., conj(lambda), ..) = conj(k4_complex(.., lambda, ..))`; on the real axis
 /// it equals [`k4`] to rounding.

@@ -3,7 +3,7 @@
 use std::fmt;
 use std::str::FromStr;
 
-/// Which terms of the rotating Timoshenko beam an element keeps (THEORY.md section 2).
+/// Which terms of the rotating Timoshenko beam an element keeps (docs/theory.md section 2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum BeamTheory {
     /// Bending only: no shear deformation, no rotary or gyroscopic inertia.

@@ -51,7 +51,7 @@ impl BearingCoefficients {
         }
     }
 
-    /// Isotropic in the sense that keeps the 4x4 complex form (THEORY.md section 5):
+    /// Isotropic in the sense that keeps the 4x4 complex form (docs/theory.md section 5):
     /// `kxx = kyy`, `kxy = -kyx`, and likewise for damping.
     pub fn is_isotropic(&self) -> bool {
         self.kxx == self.kyy

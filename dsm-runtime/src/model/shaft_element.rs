@@ -24,7 +24,7 @@ pub struct ShaftElement {
     pub theory: BeamTheory,
 }
 
-/// Cowper's shear coefficient of a hollow circle (THEORY.md section 1), for Poisson's ratio
+/// Cowper's shear coefficient of a hollow circle (docs/theory.md section 1), for Poisson's ratio
 /// `nu` [-] and diameter ratio `m = id/od` [-].
 pub fn cowper_kappa(nu: f64, m: f64) -> f64 {
     let m2 = m * m;

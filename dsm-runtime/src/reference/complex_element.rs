@@ -1,7 +1,7 @@
 //! The element dynamic stiffness for COMPLEX whirl `lambda` (damped eigenvalues) from the
 //! transfer matrix of the first-order field equations, in f64 complex arithmetic.
 //!
-//! It integrates THEORY.md section 2 directly and shares no formula with the closed forms of
+//! It integrates docs/theory.md section 2 directly and shares no formula with the closed forms of
 //! Eq. 17: with `m = rhoA lambda^2`, `r = rhoJ (lambda^2 - 2 omega lambda)`, `c = 1/(kappa G A)`
 //! (now complex numbers) the dimensionless state `(Z, l Psi, Q l^3/EJ, M l^2/EJ)` over `s/l`
 //! obeys `u' = H u`, `H = [[0,1,gamma,0],[0,0,0,1],[-beta,0,0,0],[0,-rho,-1,0]]`
@@ -231,7 +231,7 @@ fn transfer(beta: Complex64, gamma: Complex64, rho: Complex64) -> ComplexMatrix4
 
 /// The forward element matrix `Kf(lambda, omega)` [N/m, N, N m by entry], DOFs
 /// `(Z0, Psi0, Z1, Psi1)`, for complex whirl `lambda` [rad/s] (motion `exp(i lambda t)`) at
-/// spin `omega` [rad/s], in THEORY.md's sign convention. Entries are non-finite exactly at an
+/// spin `omega` [rad/s], in docs/theory.md's sign convention. Entries are non-finite exactly at an
 /// element pole (clamped-clamped root); see the module doc for the accuracy.
 pub fn k4_complex_reference(
     theory: BeamTheory,
@@ -283,7 +283,7 @@ pub fn k4_complex_reference(
 /// The 8x8 real-plane matrix of Eq. 31 for complex whirl `lambda` [rad/s] at spin `omega`
 /// [rad/s], DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`: `K11 = K22 = (Kf + Kb)/2`,
 /// `K12 = -K21 = (i/2)(Kf - Kb)` with `Kb = Kf(-lambda)` (analytic continuation, not the
-/// conjugate; THEORY.md section 4).
+/// conjugate; docs/theory.md section 4).
 pub fn k8_complex_reference(
     theory: BeamTheory,
     s: &SectionConstants,

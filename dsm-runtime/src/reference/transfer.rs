@@ -1,8 +1,8 @@
 //! The element dynamic stiffness from the transfer matrix of the first-order field equations,
 //! evaluated in arbitrary precision. It shares no formula with the closed forms of Eq. 17: it
-//! integrates THEORY.md section 2 directly.
+//! integrates docs/theory.md section 2 directly.
 //!
-//! For harmonic whirl the state `(Z, Psi, Q, M)` obeys (THEORY.md section 2, with
+//! For harmonic whirl the state `(Z, Psi, Q, M)` obeys (docs/theory.md section 2, with
 //! `z_tt = -lambda^2 Z` and `psi_t = i lambda Psi`):
 //!
 //! ```text
@@ -32,7 +32,7 @@ use num_complex::Complex64;
 pub(super) type Big = FBig<HalfEven, 2>;
 type BigMatrix4 = [[Big; 4]; 4];
 
-/// The dimensionless invariants of an element at one whirl frequency (THEORY.md section 3),
+/// The dimensionless invariants of an element at one whirl frequency (docs/theory.md section 3),
 /// computed in high precision and rounded to f64.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Invariants {
@@ -125,7 +125,7 @@ impl BigElement {
         })
     }
 
-    /// `(m, r, c)` of THEORY.md section 2.
+    /// `(m, r, c)` of docs/theory.md section 2.
     fn harmonic_coefficients(&self, lambda: &Big, omega: &Big) -> (Big, Big, Big) {
         let lam2 = lambda * lambda;
         let m = &self.rho_a * &lam2;
@@ -394,7 +394,7 @@ fn round_matrix(k: &BigMatrix4, lambda: f64) -> Result<[[f64; 4]; 4], ReferenceE
 }
 
 /// The forward element dynamic stiffness `Kf(lambda, omega)` [N/m, N, N m by entry], DOFs
-/// `(Z0, Psi0, Z1, Psi1)`, for whirl `lambda` [rad/s] at spin `omega` [rad/s], in THEORY.md's
+/// `(Z0, Psi0, Z1, Psi1)`, for whirl `lambda` [rad/s] at spin `omega` [rad/s], in docs/theory.md's
 /// sign convention, correctly computed to f64 from the f64 inputs (at [`working_precision`]).
 /// `lambda = 0` gives the static stiffness.
 pub fn k4_reference(
@@ -423,7 +423,7 @@ pub fn k4_reference_with_precision(
     round_matrix(&k4_big(theory, s, &lam, &om, bits)?, lambda)
 }
 
-/// The 8x8 real-plane element matrix of Eq. 31 (THEORY.md section 4), DOFs
+/// The 8x8 real-plane element matrix of Eq. 31 (docs/theory.md section 4), DOFs
 /// `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, for whirl `lambda` [rad/s] at spin `omega` [rad/s]:
 /// `K11 = K22 = (Kf + Kb)/2`, `K12 = -K21 = (i/2)(Kf - Kb)` with `Kb = Kf(-lambda)`, combined
 /// before rounding.
@@ -457,7 +457,7 @@ pub fn k8_reference(
     Ok(k)
 }
 
-/// The invariants `V`, `W`, `sigma`, `mu1`, `mu2` of THEORY.md section 3 for whirl `lambda`
+/// The invariants `V`, `W`, `sigma`, `mu1`, `mu2` of docs/theory.md section 3 for whirl `lambda`
 /// [rad/s] at spin `omega` [rad/s], evaluated in 192-bit arithmetic so that `W` and `mu1` near
 /// `W = 0` are correct to f64.
 pub fn invariants(
@@ -575,7 +575,7 @@ mod tests {
     use super::*;
     use approx::assert_relative_eq;
 
-    /// Solid 20 mm steel shaft of THEORY.md's reference cases, length `l` \[m\].
+    /// Solid 20 mm steel shaft of docs/theory.md's reference cases, length `l` \[m\].
     fn solid(l: f64) -> SectionConstants {
         let (e, rho, nu, kappa) = (206e9, 7800.0, 0.3, 0.8863636363636364);
         let g = e / (2.0 * (1.0 + nu));

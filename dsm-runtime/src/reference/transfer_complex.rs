@@ -3,7 +3,7 @@
 //! arithmetic: the complex counterpart of [`super::transfer`], sharing no formula with the
 //! closed forms of Eq. 17.
 //!
-//! The field equations (THEORY.md section 2) hold for any complex `lambda` with
+//! The field equations (docs/theory.md section 2) hold for any complex `lambda` with
 //! `z = Z exp(i lambda t)`: `Z' = Psi + c Q`, `Psi' = M/EJ`, `Q' = -m Z`, `M' = -Q - r Psi`
 //! with the complex `m = rhoA lambda^2` and `r = rhoJ (lambda^2 - 2 omega lambda)`. The transfer
 //! matrix `exp(H)` of the dimensionless system is entire in `lambda`, so this evaluation is the

@@ -1,4 +1,4 @@
-//! Results: node amplitudes, orbits (THEORY.md section 6), the exact field inside elements,
+//! Results: node amplitudes, orbits (docs/theory.md section 6), the exact field inside elements,
 //! and mode shapes.
 
 mod interior;

@@ -1,4 +1,4 @@
-//! Elliptic orbits of synchronous whirl (THEORY.md section 6, Eq. 35 and 36).
+//! Elliptic orbits of synchronous whirl (docs/theory.md section 6, Eq. 35 and 36).
 
 mod angle;
 

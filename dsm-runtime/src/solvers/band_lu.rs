@@ -188,7 +188,7 @@ impl BandLu {
 
     /// The determinant of the last successfully factorised matrix as `(phase, log10 |det|)`:
     /// `det = phase * 10^log10_abs` with `|phase| = 1`, so it neither overflows nor underflows
-    /// for large rotors. Useful for pole-free root functions (THEORY.md section 7.4). Returns
+    /// for large rotors. Useful for pole-free root functions (docs/theory.md section 7.4). Returns
     /// `None` before a successful factorisation.
     pub fn determinant(&self) -> Option<(Complex64, f64)> {
         if !self.factored {

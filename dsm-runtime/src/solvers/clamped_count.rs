@@ -1,4 +1,4 @@
-//! The proven clamped-clamped count `J0` of one uniform element (THEORY.md section 8).
+//! The proven clamped-clamped count `J0` of one uniform element (docs/theory.md section 8).
 //!
 //! `J0(l)` is the number of natural frequencies of the element with both ends clamped that lie
 //! below the whirl speed `|lambda|`, for the same problem (same spin law). A sign-change count

@@ -1,5 +1,5 @@
 //! The Wittrick-Williams count `J(p) = J0(p) + s(K(p))` and the pole-free root function of one
-//! branch of an eigenproblem (THEORY.md section 8).
+//! branch of an eigenproblem (docs/theory.md section 8).
 //!
 //! A branch is a one-parameter family of global matrices in one formulation, parametrised by
 //! `p > 0` [rad/s]: the whirl speed is `lambda = sign p` and the spin `omega` is either `p`

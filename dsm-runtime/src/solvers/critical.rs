@@ -1,4 +1,4 @@
-//! Undamped critical speeds and whirl speeds that never miss a root (THEORY.md sections 7, 8).
+//! Undamped critical speeds and whirl speeds that never miss a root (docs/theory.md sections 7, 8).
 //!
 //! # Method
 //! Each eigenproblem splits into branches ([`BranchForm`]): for isotropic bearings the complex

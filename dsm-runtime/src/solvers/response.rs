@@ -1,4 +1,4 @@
-//! Steady-state synchronous unbalance response (THEORY.md section 5): solve
+//! Steady-state synchronous unbalance response (docs/theory.md section 5): solve
 //! `K(omega, omega) q = F(omega)` at whirl = spin.
 
 use super::band_lu::{BandLu, LuError};

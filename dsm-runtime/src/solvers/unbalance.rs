@@ -1,4 +1,4 @@
-//! The synchronous unbalance load vector (THEORY.md section 5).
+//! The synchronous unbalance load vector (docs/theory.md section 5).
 
 use crate::assembly::{is_fixed, ComplexForm, PlaneForm};
 use crate::model::Rotor;

@@ -21,7 +21,7 @@ pub struct ClassifiedCriticalSpeed {
     /// The critical speed [rad/s].
     pub speed: f64,
     /// `sum |Zf|^2 / sum (|Zf|^2 + |Zb|^2)` over the displacements of the mode at the rotor
-    /// nodes (THEORY.md section 6), so that it does not depend on the mesh: above 1/2 the mode
+    /// nodes (docs/theory.md section 6), so that it does not depend on the mesh: above 1/2 the mode
     /// whirls mostly forward.
     pub forward_fraction: f64,
 }

@@ -1,5 +1,5 @@
 //! The Nelson (1980) finite rotor element: Timoshenko beam with interdependent (shear-dependent)
-//! cubic interpolation, in THEORY.md's complex notation.
+//! cubic interpolation, in docs/theory.md's complex notation.
 //!
 //! DOFs `(Z0, Psi0, Z1, Psi1)`, the same order and sign convention as the dynamic stiffness
 //! kernels, so the element's whirl matrix is `K - lambda^2 M + lambda omega G`.
@@ -89,7 +89,7 @@ fn symmetric(mut a: Matrix4) -> Matrix4 {
     a
 }
 
-/// THEORY.md section 7.1: the static Timoshenko stiffness, which the interdependent
+/// docs/theory.md section 7.1: the static Timoshenko stiffness, which the interdependent
 /// interpolation reproduces exactly.
 fn static_stiffness(ej: f64, l: f64, phi: f64) -> Matrix4 {
     let f = ej / (l * l * l * (1.0 + phi));

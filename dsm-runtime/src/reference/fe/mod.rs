@@ -3,7 +3,7 @@
 //!
 //! It shares no formula with the dynamic stiffness kernels, so it is the independent check of
 //! the exact method: the FE results converge to the exact ones as the mesh is refined.
-//! Conventions are THEORY.md's: complex form `(Z, Psi)` per node with
+//! Conventions are docs/theory.md's: complex form `(Z, Psi)` per node with
 //! `K(lambda, omega) = K - lambda^2 M + lambda omega G`, real-plane form `(X, a, Y, b)`.
 
 mod assembly;

@@ -1,4 +1,4 @@
-//! Steady unbalance response at one spin speed (THEORY.md sections 5 and 6).
+//! Steady unbalance response at one spin speed (docs/theory.md sections 5 and 6).
 
 use super::assembly::FeModel;
 use super::FeError;

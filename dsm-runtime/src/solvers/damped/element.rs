@@ -8,7 +8,7 @@ use crate::kernels::{ElementMatrix8, SectionConstants};
 use crate::model::BeamTheory;
 use num_complex::Complex64;
 
-/// The 8x8 real-plane element matrix (Eq. 31, THEORY.md section 4), DOFs
+/// The 8x8 real-plane element matrix (Eq. 31, docs/theory.md section 4), DOFs
 /// `(X0, a0, X1, a1, Y0, b0, Y1, b1)` [N/m, N, N m by entry], for complex whirl `lambda`
 /// [rad/s] (motion `exp(i lambda t)`) at spin `omega` [rad/s], with `Kb = Kf(-lambda)`
 /// continued analytically. Non-finite entries exactly at an element pole.

@@ -11,7 +11,7 @@
 //! matrix blocks). The element's node-to-node coupling block `K_e01` is `-(EJ/l^3) S B^-1 S`
 //! in each whirl sense, so `det K_e01 = const / (det B_f det B_b)` with nonzero analytic
 //! `det B`: it is never zero, and infinite exactly at the element's poles. Hence
-//! `F(lambda) = det K(lambda) / prod_e det K_e01(lambda)` (THEORY.md section 7.4,
+//! `F(lambda) = det K(lambda) / prod_e det K_e01(lambda)` (docs/theory.md section 7.4,
 //! `det K prod_e D_e` normalised) is analytic in `lambda` and vanishes exactly at the
 //! eigenvalues, with their algebraic multiplicities. It is computed from the element
 //! matrices alone, whatever the element function.
