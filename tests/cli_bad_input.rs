@@ -1,4 +1,4 @@
-//! Bad input on the command line, by running the `dsm` binary: every class of issue 7 gets one
+//! Bad input on the command line, by running the `dsm` binary: every class of bad input gets one
 //! line on stderr naming what is wrong (for rotor files: file, line, key and value) and exit
 //! code 2. Also: piped output carries no progress-bar bytes.
 

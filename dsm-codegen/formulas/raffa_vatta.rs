@@ -114,7 +114,7 @@ fn stiffness_from_transfer(t: [[f64; 4]; 4]) {
 /// `K = P K P`, `P: (Z0, Psi0, Z1, Psi1) -> (Z1, -Psi1, Z0, -Psi0)`; six distinct entries, no
 /// `C - D B^-1 A`. Used for the theories with shear only: the shear-rigid theories keep the
 /// full form, whose rounding the Rayleigh response of the stepped Nelson-McVaugh rotor needs
-/// (BENCHMARKS.md sections w10-kern and w11-kern).
+/// (BENCHMARKS.md, "Kernel rounding and the stepped-rotor response").
 fn stiffness_from_transfer_symmetric(t: [[f64; 4]; 4]) {
     let det_b = t[0][2] * t[1][3] - t[0][3] * t[1][2];
     let b00 = t[1][3] / det_b;

@@ -1,4 +1,4 @@
-//! The complex-`lambda` kernels (damped whirl, issue 8): the same formulas, IR and passes as
+//! The complex-`lambda` kernels (damped whirl): the same formulas, IR and passes as
 //! [`crate::plan`], emitted once more with `Complex64` arithmetic for a complex whirl `lambda`
 //! at a real spin `omega`.
 //!

@@ -639,8 +639,8 @@ fn build_theory(
         if w == Whirl::General {
             // The 8x8 through the prologue: bit for bit what the element cache computes. The
             // single 4x4 keeps the unprepared arithmetic (the complex-form response, which
-            // uses it, sits near its backward-error test bar at one point; BENCHMARKS.md
-            // w11-kern); its prepared twin is `k4_<theory>_general_prepared`.
+            // uses it, sits near its backward-error test bar at one point; BENCHMARKS.md, "Kernel
+            // rounding and the stepped-rotor response"); its prepared twin is `k4_<theory>_general_prepared`.
             let pro_fn = ident(&format!("prologue_{th}"));
             let name4p = ident(&format!("k4_{th}_general_prepared"));
             let d4p = format!(" Forward 4x4 matrix `Kf`, {th} theory, general, of the element with prologue `e` (`prologue_{th}`): bit for bit the first matrix of `k4_{th}_pair_prepared`.");
@@ -1489,7 +1489,7 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     header.push_str("W and across W = 0, lambda = 0 and lambda -> 0 (dsm-runtime/tests/kernel_accuracy.rs). Near a\n");
     header.push_str("pole, where the condition number kappa of K in (lambda, omega, l) exceeds 1e3, the bar is\n");
     header.push_str("1e-12 kappa/1e3: no f64 evaluation can do better. No NaN; infinity only exactly at a pole.\n\n");
-    header.push_str("Complex kernels (`*_complex`, issue 8): the same formulas, IR and passes emitted once more\n");
+    header.push_str("Complex kernels (`*_complex`, damped whirl): the same formulas, IR and passes emitted once more\n");
     header.push_str("with Complex64 arithmetic for complex lambda, real omega (analytic continuation, docs/theory.md\n");
     header.push_str("section 4; Kb = K(-lambda), never a conjugate). Regimes: `transfer` (same series, same radius,\n");
     header.push_str("|V| and |V^2 + W| as moduli) and `closed`: the entire-function form with BOTH roots scaled,\n");

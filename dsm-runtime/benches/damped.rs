@@ -1,6 +1,6 @@
 //! Speed of the damped eigenvalue search: every damped eigenvalue of the Kikuchi rotor up to
 //! 1600 rad/s at spin 1000 rad/s (six modes), and the first 8 of Nelson-McVaugh at
-//! 2000 rad/s (the target).
+//! 2000 rad/s (target: 5 ms, BENCHMARKS.md).
 //!
 //! Run: `cargo bench -p dsm-runtime --bench damped`; figures in `BENCHMARKS.md`.
 

@@ -629,8 +629,8 @@ fn bench_complex(c: &mut Criterion) {
 
 // The transcendental calls of a kernel of one regime, from its invariants, chained as the
 // generated kernel chains them (each argument from the previous result), padded with zeros:
-// the bare cost a kernel is compared with (issue 6, "kernel <= 1.5x its transcendental
-// calls"). `sin` and `cos` of one argument are one `sincos` here as in the compiled kernels.
+// the bare cost a kernel is compared with (the target "kernel <= 1.5x its transcendental
+// calls", BENCHMARKS.md). `sin` and `cos` of one argument are one `sincos` here as in the compiled kernels.
 
 /// Transfer regime: the dispatch's `sqrt(V^2 + W)` is the only call (the series are
 /// polynomials).

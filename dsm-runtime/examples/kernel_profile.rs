@@ -1016,7 +1016,7 @@ fn main() {
     let fig4 = section(0.3, 0.02);
     let nelson = section(0.0127, 0.0406);
     if hyperbolic {
-        // Only the target of issue 6: the hyperbolic sync-forward front door and its
+        // Only the kernel target's case: the hyperbolic sync-forward front door and its
         // transcendental calls, so callgrind's per-call counts need no subtraction.
         let mut acc = 0.0;
         for i in 0..n {

@@ -1,5 +1,5 @@
 //! Every class of bad input at the library API is a typed error, never a panic or a number
-//! (issue 7). The rotor-file classes are in `rotor_file.rs`; here: the constructors of the
+//! (README, "What dsm guarantees"). The rotor-file classes are in `rotor_file.rs`; here: the constructors of the
 //! model, the consistency of a rotor, and the queries of every analysis.
 
 use dsm_runtime::solvers::{

@@ -1,4 +1,4 @@
-//! Properties of the analyses over random valid rotors (issue 7), with modest case counts so
+//! Properties of the analyses over random valid rotors, with modest case counts so
 //! the file runs in seconds:
 //! - no NaN or infinity in any response, critical speed or mode shape away from the poles
 //!   (the forward critical speeds of undamped rotors, which are kept 1e-3 relative away);

@@ -1,4 +1,4 @@
-//! Fuzzing the command line in-process (issue 7): arbitrary argument vectors and mutations of
+//! Fuzzing the command line in-process: arbitrary argument vectors and mutations of
 //! valid command lines go through the parser and the command dispatch of [`super::app::run`].
 //! Every outcome must be success or a one-line error with exit code 1 or 2; a panic fails
 //! the test (proptest records the case in `proptest-regressions/`, committed). Run time is

@@ -1,4 +1,4 @@
-//! Helpers shared by the subcommands' unit tests.
+//! Functions shared by the subcommands' unit tests.
 
 use clap::{Args, Command, FromArgMatches};
 

@@ -30,7 +30,7 @@ pub struct ExprPrinter<'a> {
     /// When each node's value is ready ([`crate::latency::ready_times`]): the latest factor
     /// of a product prints last.
     pub ready: &'a HashMap<Id, u32>,
-    /// Print real sums with a product term as `fma(a, b, c)` (the generated file's helper:
+    /// Print real sums with a product term as `fma(a, b, c)` (a function of the generated file:
     /// one fused instruction where the target has FMA, `a * b + c` elsewhere).
     pub fused: bool,
 }

@@ -158,7 +158,7 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
     // Latency order (the latest factor last) only where there is a transcendental chain to
     // shorten. The transfer kernels keep their order: at a stiff stepped rotor the response
     // is sensitive to their last-bit rounding at its test bar (Nelson-McVaugh Rayleigh,
-    // Table 2 to 1e-9 moves by 1e-9 with any reordering: condition ~1e7; BENCHMARKS.md w10-kern).
+    // Table 2 to 1e-9 moves by 1e-9 with any reordering: condition ~1e7; BENCHMARKS.md, "Kernel rounding and the stepped-rotor response").
     let transcendental = sched
         .order
         .iter()

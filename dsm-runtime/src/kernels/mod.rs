@@ -170,7 +170,7 @@ pub fn k4_sync_backward(theory: BeamTheory, s: &SectionConstants, omega: f64) ->
 /// spin `omega` [rad/s], equal to `(k4_sync_forward(..), k4_sync_backward(..))`: computed
 /// together, the element constants are shared and, where both whirls are in the transfer
 /// regime, the two independent chains are interleaved (1.3x-1.7x the time of one call,
-/// BENCHMARKS.md section `w9-kern`).
+/// BENCHMARKS.md, "Kernels").
 #[inline]
 pub fn k4_sync_pair(
     theory: BeamTheory,
@@ -334,7 +334,7 @@ pub fn k4_sync_pair_prepared_of(
 /// The 8x8 real-plane matrix of Eq. 31 at whirl `lambda` [rad/s] and spin `omega` [rad/s].
 ///
 /// It is [`k4_pair`] and the combination into 64 complex entries; writing that 1 KiB result
-/// is 15-20 % of its time (BENCHMARKS.md, session 18), so code that only scatters the
+/// is 15-20 % of its time (BENCHMARKS.md, "The 8x8 of Eq. 31"), so code that only scatters the
 /// element into a larger matrix is faster with the two halves.
 #[inline]
 pub fn k8(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: f64) -> ElementMatrix8 {

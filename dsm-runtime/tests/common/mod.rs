@@ -1,4 +1,4 @@
-//! Helpers shared by the property tests of `dsm-runtime`.
+//! Functions shared by the property tests of `dsm-runtime`.
 
 // Each test binary compiles this module for itself and uses part of it.
 #![allow(dead_code)]
