@@ -1,5 +1,5 @@
 //! `dsm import-ross` against ROSS itself: the two rotor files saved by ROSS 3.1.0 in
-//! `../shared/ross/` are imported through the CLI binary, analysed with dsm, and compared with
+//! `tests/data/ross/*.toml` are imported through the CLI binary, analysed with dsm, and compared with
 //! ROSS's own results in `tests/data/ross/*.json` (written by `bench/ross/reference.py`).
 //!
 //! ROSS is a finite-element code: its results carry a discretisation error that shrinks as the
@@ -14,8 +14,9 @@ use std::process::Command;
 
 const DSM: &str = env!("CARGO_BIN_EXE_dsm");
 
-fn shared(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("../shared/ross/{name}.toml"))
+/// A rotor file saved by ROSS, in `tests/data/ross/`.
+fn ross_file(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/data/ross/{name}.toml"))
 }
 
 fn fixture(name: &str) -> Value {
@@ -35,7 +36,7 @@ fn run(args: &[&str]) -> (i32, String, String) {
 /// Imports a ROSS file through the CLI into a temporary dsm rotor file, with the fixture's
 /// unbalance appended; returns its path.
 fn imported(name: &str, fx: &Value) -> PathBuf {
-    let (code, out, err) = run(&["import-ross", shared(name).to_str().unwrap()]);
+    let (code, out, err) = run(&["import-ross", ross_file(name).to_str().unwrap()]);
     assert_eq!(code, 0, "import-ross {name}: {err}");
     assert!(err.is_empty(), "unexpected warnings: {err}");
     let u = &fx["unbalance"];
@@ -233,7 +234,7 @@ fn sample_rotor_unbalance_response_agrees_with_ross() {
 
 #[test]
 fn unrepresentable_ross_elements_are_errors_with_exit_2() {
-    let text = std::fs::read_to_string(shared("sample_rotor")).unwrap();
+    let text = std::fs::read_to_string(ross_file("sample_rotor")).unwrap();
     let dir = std::env::temp_dir().join(format!("dsm-import-ross-bad-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     for (old, new, expect) in [

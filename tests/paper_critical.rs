@@ -1,6 +1,6 @@
 //! Paper reproduction: critical speeds and whirl speeds of Raffa & Vatta (1996) and of
 //! Kikuchi's three-disk rotor against the independent 40-digit references in
-//! `../shared/reference/`, with the rotors read from the shipped files in `rotors/`.
+//! `tests/data/reference/`, with the rotors read from the shipped files in `rotors/`.
 
 use dsm_runtime::results::WhirlClass;
 use dsm_runtime::solvers::{
@@ -305,7 +305,7 @@ fn kikuchi_campbell_crossings_are_the_critical_speeds() {
 fn nelson_mcvaugh_critical_and_whirl_speeds_to_the_40_digit_evaluation() {
     let r = rotor_file("nelson-mcvaugh.toml");
     let path = format!(
-        "{}/tests/data/nelson_mcvaugh_critical_mp.json",
+        "{}/tests/data/reference/nelson_mcvaugh_critical_mp.json",
         env!("CARGO_MANIFEST_DIR")
     );
     let refs: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();

@@ -1,5 +1,5 @@
 //! Paper reproduction: unbalance responses of Raffa & Vatta (1996) against the independent
-//! 40-digit references in `../shared/reference/`.
+//! 40-digit references in `tests/data/reference/`.
 //!
 //! The rotors are read with `Rotor::from_file` from the shipped copies in `rotors/`.
 //!

@@ -8,7 +8,7 @@ and file parsing), prints the ratios and the accuracy of ROSS against dsm (exact
 ROSS elements the first 4 critical speeds need for 1e-4 relative accuracy, with that cost.
 
     cargo build --release
-    /work/ross-venv/bin/python bench/ross/compare.py      # any Python with requirements.txt
+    python bench/ross/compare.py      # any Python with requirements.txt
 
 Not part of the test command. Figures go into BENCHMARKS.md by hand.
 """

@@ -1,6 +1,6 @@
 """ROSS's own results for the two ROSS 3.1.0 rotor files, for tests/import_ross.rs.
 
-Loads each file of ../shared/ross/ in ROSS, on ROSS's own mesh and on refined meshes (every
+Loads each ROSS file tests/data/ross/NAME.toml in ROSS, on ROSS's own mesh and on refined meshes (every
 shaft element split into 2, 4, 8 equal elements, disks and bearings moved to the same
 stations), and saves to tests/data/ross/NAME.json:
 
@@ -11,7 +11,7 @@ stations), and saves to tests/data/ross/NAME.json:
 - `response`: unbalance response (run_unbalance_response) at one node over spin speeds: the
   complex X and Y amplitudes [m] (ROSS's convention: x(t) = Re(X exp(i omega t))).
 
-Run from the repository root:  /work/ross-venv/bin/python bench/ross/reference.py
+Run from the repository root:  python bench/ross/reference.py
 (needs ross-rotordynamics, see requirements.txt). Not part of the test command.
 """
 
@@ -27,7 +27,6 @@ import ross as rs
 warnings.filterwarnings("ignore")
 
 ROOT = Path(__file__).resolve().parents[2]
-SHARED = ROOT.parent / "shared" / "ross"
 OUT = ROOT / "tests" / "data" / "ross"
 REFINEMENTS = [1, 2, 4, 8]
 
@@ -154,7 +153,7 @@ def main():
     for name, case in CASES.items():
         if only and name not in only:
             continue
-        base = rs.Rotor.load(SHARED / f"{name}.toml")
+        base = rs.Rotor.load(OUT / f"{name}.toml")
         meshes = []
         for k in REFINEMENTS:
             rotor = refine(base, k)
@@ -169,7 +168,7 @@ def main():
             print(name, k, m.get("critical"), file=sys.stderr)
         node, me, phase = case["unbalance"]
         fixture = dict(
-            source=f"../shared/ross/{name}.toml",
+            source=f"tests/data/ross/{name}.toml",
             ross_version=rs.__version__,
             units="rad/s, m, kg m",
             unbalance=dict(node=node, me=me, phase=phase),

@@ -1,7 +1,7 @@
 //! Completeness of the certified root search: on random rotors (steps, hollow sections, all
 //! four beam theories, disks, isotropic and symmetric anisotropic bearings, rigid supports)
 //! the critical speeds and whirl speeds below a bound match, one to one, those of the
-//! independent consistent finite-element model (`reference::fe`, Nelson elements, shares no
+//! independent consistent finite-element model (`fe`, Nelson elements, shares no
 //! formula with the dynamic stiffness kernels) refined until it has converged below that
 //! bound: no root missed, none invented.
 //!
@@ -14,7 +14,7 @@ mod common;
 
 use common::Rng;
 
-use dsm_runtime::reference::fe::{self, FeModel, Mesh};
+use dsm_runtime::fe::{self, FeModel, Mesh};
 use dsm_runtime::solvers::clamped_count::CountError;
 use dsm_runtime::solvers::{
     critical_speeds, whirl_speeds, CriticalError, CriticalQuery, CriticalSpeed,

@@ -1,6 +1,6 @@
 //! Completeness and accuracy of the damped eigenvalue search on random rotors: every damped
 //! eigenvalue in a region matches, one to one, an eigenvalue of the independent state-space
-//! finite-element model (`reference::fe::damped_eigenvalues`, Nelson elements, shares no
+//! finite-element model (`fe::damped_eigenvalues`, Nelson elements, shares no
 //! formula with the dynamic stiffness kernels) where that model has converged.
 //!
 //! The rotors: one to four elements of random theory and section, disks, two bearings (or a
@@ -14,7 +14,7 @@ mod common;
 
 use common::Rng;
 
-use dsm_runtime::reference::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
+use dsm_runtime::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
 use dsm_runtime::solvers::damped::{damped_eigenvalues, DampedRegion};
 use dsm_runtime::*;
 use num_complex::Complex64;

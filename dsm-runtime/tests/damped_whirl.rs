@@ -1,8 +1,9 @@
 //! Damped whirl eigenvalues by the dynamic stiffness method against independent references:
-//! the 40-digit DSM values of `shared/reference/kikuchi_fig6.json` and the converged
-//! state-space finite-element model (`reference::fe::damped_eigenvalues`).
+//! the 40-digit DSM values of `tests/data/reference/kikuchi_fig6.json` and the converged
+//! state-space finite-element model (`fe::damped_eigenvalues`). Reads the shipped Kikuchi rotor file: needs the `io` feature.
+#![cfg(feature = "io")]
 
-use dsm_runtime::reference::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
+use dsm_runtime::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
 use dsm_runtime::solvers::damped::contour::{winding_number, Rectangle};
 use dsm_runtime::solvers::damped::{
     damped_eigenvalues, first_damped_eigenvalues, stability_map, DampedRegion, DampedStiffness,
@@ -12,21 +13,19 @@ use num_complex::Complex64;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 
-fn shared(sub: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .ancestors()
-        .map(|a| a.join("shared").join(sub))
-        .find(|p| p.exists())
-        .expect("shared/ next to the workspace")
+/// A directory of the workspace (`tests/data/reference`, `rotors`).
+fn workspace(sub: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(sub)
 }
 
 fn reference(file: &str) -> Value {
-    let text = std::fs::read_to_string(shared("reference").join(file)).expect("reference file");
+    let path = workspace("tests/data/reference").join(file);
+    let text = std::fs::read_to_string(&path).expect("reference file");
     serde_json::from_str(&text).expect("valid json")
 }
 
 fn kikuchi() -> Rotor {
-    Rotor::from_file(shared("rotors").join("kikuchi-three-disk.toml")).expect("rotor file")
+    Rotor::from_file(workspace("rotors").join("kikuchi-three-disk.toml")).expect("rotor file")
 }
 
 #[test]

@@ -1,5 +1,5 @@
 //! The generated kernels against the independent 40-digit element references
-//! (`shared/reference/element_reference.json`).
+//! (`tests/data/reference/element_reference.json`).
 
 use dsm_runtime::kernels::{self, SectionConstants};
 use dsm_runtime::{BeamTheory, Material, ShaftElement};
@@ -16,9 +16,9 @@ fn num(v: &Value) -> f64 {
 fn cases() -> Vec<Value> {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../../shared/reference/element_reference.json"
+        "/../tests/data/reference/element_reference.json"
     );
-    let text = std::fs::read_to_string(path).expect("shared/reference is beside the repository");
+    let text = std::fs::read_to_string(path).expect("tests/data/reference/element_reference.json");
     let v: Value = serde_json::from_str(&text).unwrap();
     v["cases"].as_array().unwrap().clone()
 }

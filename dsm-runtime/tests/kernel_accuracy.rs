@@ -10,12 +10,12 @@
 //! is relaxed to `1e-12 kappa / 1e3` where the reference's condition number `kappa` exceeds 1e3,
 //! and beyond `kappa = 1e6` (within about 1e-6 of a pole) only finiteness is required.
 
-use dsm_runtime::kernels::{self, SectionConstants};
-use dsm_runtime::reference::transfer::{
+use dsm_reference::transfer::{
     condition_number, invariants, k4_reference, k4_reference_with_precision, k8_reference,
     working_precision,
 };
-use dsm_runtime::reference::ReferenceError;
+use dsm_reference::ReferenceError;
+use dsm_runtime::kernels::{self, SectionConstants};
 use dsm_runtime::{BeamTheory, Material, ShaftElement};
 use num_complex::Complex64;
 

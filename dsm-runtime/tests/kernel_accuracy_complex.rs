@@ -1,6 +1,6 @@
 //! Certifies the complex-`lambda` kernels `kernels::k4_complex` and `kernels::k8_complex`
 //! (damped whirl, issue 8) against the independent arbitrary-precision complex transfer
-//! matrix (`reference::transfer_complex`), over a deterministic sweep: all four beam theories,
+//! matrix (`dsm_reference::transfer_complex`), over a deterministic sweep: all four beam theories,
 //! a solid and a hollow shaft, short and long elements, `|mu|` from 1e-6 to 1e3, damping
 //! ratios -0.5 .. 0.5 (`lambda = w (sqrt(1 - zeta^2) + i zeta)`, convention `exp(i lambda t)`,
 //! so `zeta > 0` decays), forward and backward whirl, no spin, synchronous-like, general and
@@ -11,12 +11,12 @@
 //! number `kappa` exceeds 1e3, and only finiteness beyond `kappa = 1e6`. Also: on the real
 //! axis `k8_complex == k8` and `k4_complex == k4` to 1e-14.
 
-use dsm_runtime::kernels::{self, SectionConstants};
-use dsm_runtime::reference::transfer_complex::{
+use dsm_reference::transfer_complex::{
     condition_number_complex, k4_reference_complex, k4_reference_complex_with_precision,
     k8_reference_complex, working_precision_complex,
 };
-use dsm_runtime::reference::ReferenceError;
+use dsm_reference::ReferenceError;
+use dsm_runtime::kernels::{self, SectionConstants};
 use dsm_runtime::{BeamTheory, Material, ShaftElement};
 use num_complex::Complex64;
 use rayon::prelude::*;
@@ -485,4 +485,49 @@ fn harness_flags_an_inexact_kernel() {
         !o.pass && o.err > 1e-11,
         "a 100-bit reference must fail: {o:?}"
     );
+}
+
+/// The damped solver's one element evaluation (`solvers::damped::element::k8`) against the f64
+/// transfer-matrix element `dsm_reference::complex_element`.
+mod damped_element {
+    use dsm_reference::complex_element::k8_complex_reference;
+    use dsm_runtime::kernels::SectionConstants;
+    use dsm_runtime::solvers::damped::element::k8;
+    use dsm_runtime::BeamTheory;
+    use num_complex::Complex64;
+
+    /// The generated kernel and the f64 transfer-matrix element (an independent route, exact to
+    /// ~1e-13 for mu <= 3) agree where both are accurate.
+    #[test]
+    fn generated_kernel_matches_the_transfer_matrix_element() {
+        let s = SectionConstants {
+            l: 0.25,
+            ej: 2.06e11 * std::f64::consts::PI * 0.05f64.powi(4) / 64.0,
+            rho_a: 7800.0 * std::f64::consts::PI * 0.05f64.powi(2) / 4.0,
+            rho_j: 7800.0 * std::f64::consts::PI * 0.05f64.powi(4) / 64.0,
+            shear_c: 1.0 / (0.886 * 7.9e10 * std::f64::consts::PI * 0.05f64.powi(2) / 4.0),
+        };
+        let mut worst = 0.0f64;
+        for theory in BeamTheory::ALL {
+            for (re, im) in [
+                (300.0, 15.0),
+                (1500.0, -80.0),
+                (4000.0, 400.0),
+                (50.0, 20.0),
+            ] {
+                for omega in [0.0, 1200.0] {
+                    let lambda = Complex64::new(re, im);
+                    let a = k8(theory, &s, lambda, omega);
+                    let b = k8_complex_reference(theory, &s, lambda, omega);
+                    let norm = b.iter().flatten().map(|z| z.norm()).fold(0.0, f64::max);
+                    for (ra, rb) in a.iter().zip(&b) {
+                        for (za, zb) in ra.iter().zip(rb) {
+                            worst = worst.max((za - zb).norm() / norm);
+                        }
+                    }
+                }
+            }
+        }
+        assert!(worst < 1e-11, "worst {worst:e}");
+    }
 }

@@ -1,5 +1,5 @@
 //! Every public element kernel on random elements and speeds against the arbitrary-precision
-//! transfer-matrix reference (`reference::transfer`): random materials, lengths from 1 mm to
+//! transfer-matrix reference (`dsm_reference::transfer`): random materials, lengths from 1 mm to
 //! 5 m, diameters from 5 mm to 0.6 m, bores up to 95 % of the diameter, given or Cowper shear
 //! coefficients, all four beam theories, spins from 1e-2 to 1e5 rad/s of either sign, whirls
 //! synchronous forward and backward, general and zero.
@@ -11,9 +11,9 @@
 
 mod common;
 
+use dsm_reference::transfer::{condition_number, k4_reference, k8_reference};
+use dsm_reference::ReferenceError;
 use dsm_runtime::kernels::{self, ElementMatrix4, ElementMatrix8};
-use dsm_runtime::reference::transfer::{condition_number, k4_reference, k8_reference};
-use dsm_runtime::reference::ReferenceError;
 use dsm_runtime::{Material, ShaftElement};
 use proptest::prelude::*;
 

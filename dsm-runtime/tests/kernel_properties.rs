@@ -3,9 +3,9 @@
 #![allow(clippy::needless_range_loop)]
 
 use approx::assert_relative_eq;
+use dsm_reference::transfer::condition_number;
+use dsm_reference::ReferenceError;
 use dsm_runtime::kernels::{self, generated, Complex64, Invariants, Regime, SectionConstants};
-use dsm_runtime::reference::transfer::condition_number;
-use dsm_runtime::reference::ReferenceError;
 use dsm_runtime::BeamTheory;
 use proptest::prelude::*;
 

@@ -1,24 +1,19 @@
 //! The arbitrary-precision transfer-matrix reference against the independent 40-digit oracle
-//! (`shared/reference/element_reference.json`): every case, `K_forward` and `K8_aniso`.
+//! (`tests/data/reference/element_reference.json`): every case, `K_forward` and `K8_aniso`.
 
+use dsm_reference::transfer::{invariants, k4_reference, k8_reference};
 use dsm_runtime::kernels::SectionConstants;
-use dsm_runtime::reference::transfer::{invariants, k4_reference, k8_reference};
 use dsm_runtime::BeamTheory;
 use serde_json::Value;
 use std::f64::consts::PI;
 
-/// `shared/` sits beside the workspace root (`../../shared` from this crate); in a git worktree
-/// one level further down it is one more level up.
+/// The oracle file in the workspace's `tests/data/reference/`.
 fn oracle_text() -> String {
-    let base = env!("CARGO_MANIFEST_DIR");
-    let candidates = [
-        "/../../shared/reference/element_reference.json",
-        "/../../../shared/reference/element_reference.json",
-    ];
-    candidates
-        .iter()
-        .find_map(|c| std::fs::read_to_string(format!("{base}{c}")).ok())
-        .expect("shared/reference/element_reference.json beside the workspace")
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../tests/data/reference/element_reference.json"
+    );
+    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
 fn number(v: &Value) -> f64 {

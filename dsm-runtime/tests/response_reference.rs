@@ -5,7 +5,7 @@
 //! any node (interior ones give overhangs) that are isotropic, anisotropic, fully cross-coupled,
 //! damped or not, constant or speed-dependent; pinned and clamped supports; several unbalances
 //! with phases. The reference shares only the rotor's input data with the production code: every
-//! element from the arbitrary-precision transfer matrix (`reference::transfer::k8_reference`),
+//! element from the arbitrary-precision transfer matrix (`dsm_reference::transfer::k8_reference`),
 //! the global real-plane matrix of docs/theory.md section 5 assembled here, the supported degrees of
 //! freedom removed, and one dense LU solve (nalgebra) of the equilibrated system. It checks
 //! `unbalance_response` and the sweep (which takes the cached kernels and the condensation path)
@@ -21,7 +21,7 @@
 
 mod common;
 
-use dsm_runtime::reference::transfer::k8_reference;
+use dsm_reference::transfer::k8_reference;
 use dsm_runtime::results::InteriorError;
 use dsm_runtime::solvers::{
     critical_speeds, sweep, unbalance_response, whirl_speeds, CriticalQuery,

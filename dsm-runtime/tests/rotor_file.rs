@@ -1,5 +1,6 @@
 //! Rotor files: the shipped examples load with the right data, every kind of mistake is
-//! reported on one line with file, line, key and value, and no input makes the loader panic.
+//! reported on one line with file, line, key and value, and no input makes the loader panic. Needs the `io` feature.
+#![cfg(feature = "io")]
 
 use approx::assert_relative_eq;
 use dsm_runtime::{

@@ -7,6 +7,7 @@ mod error;
 mod interpolation;
 mod material;
 mod rotor;
+#[cfg(feature = "io")]
 mod rotor_file;
 mod shaft_element;
 mod support;
@@ -19,6 +20,7 @@ pub use error::InvalidValue;
 pub use interpolation::{Extrapolation, Interpolation, UnknownInterpolation};
 pub use material::Material;
 pub use rotor::{Rotor, RotorError};
+#[cfg(feature = "io")]
 pub use rotor_file::RotorFileError;
 pub use shaft_element::{cowper_kappa, ShaftElement};
 pub use support::{Support, SupportKind};

@@ -5,6 +5,7 @@
 use super::critical::{whirl_speeds_guided, CriticalError, Direction, Guess, WhirlSpeed};
 use crate::model::Rotor;
 use crate::results::WhirlClass;
+#[cfg(feature = "parallel")]
 use rayon::prelude::*;
 
 /// Whirl speeds at each spin of a grid.
@@ -100,7 +101,8 @@ fn lagrange(pts: &[(f64, f64)], x: f64) -> f64 {
 }
 
 /// The lowest `count` whirl speeds (forward and backward together) at each spin in `spins`
-/// [rad/s], computed in parallel. Along the grid each spin's roots are predicted from the
+/// [rad/s], computed in parallel (with the `parallel` feature; without it, on the calling
+/// thread, with the same result to the bit). Along the grid each spin's roots are predicted from the
 /// previous ones and certified by counts around the predictions (falling back to the full
 /// search where they do not certify), which gives the same roots as
 /// [`whirl_speeds`](super::critical::whirl_speeds) at a fraction of the cost.
@@ -128,24 +130,27 @@ pub fn campbell_observed(
     }
     // Continuation runs along chunks of consecutive spins fixed by the grid alone, so the
     // result does not depend on the number of threads or their timing.
-    let whirl = spins
-        .par_chunks(CHUNK)
-        .map(|chunk| {
-            let mut history: Vec<(f64, Vec<Vec<f64>>)> = Vec::with_capacity(HISTORY);
-            let mut out = Vec::with_capacity(chunk.len());
-            for &s in chunk {
-                let guesses = predict(&history, s, count);
-                let (w, per_branch) =
-                    whirl_speeds_guided(rotor, s, count, Direction::Both, guesses.as_deref())?;
-                done(1);
-                if history.len() == HISTORY {
-                    history.remove(0);
-                }
-                history.push((s, per_branch));
-                out.push(w);
+    let run = |chunk: &[f64]| {
+        let mut history: Vec<(f64, Vec<Vec<f64>>)> = Vec::with_capacity(HISTORY);
+        let mut out = Vec::with_capacity(chunk.len());
+        for &s in chunk {
+            let guesses = predict(&history, s, count);
+            let (w, per_branch) =
+                whirl_speeds_guided(rotor, s, count, Direction::Both, guesses.as_deref())?;
+            done(1);
+            if history.len() == HISTORY {
+                history.remove(0);
             }
-            Ok(out)
-        })
+            history.push((s, per_branch));
+            out.push(w);
+        }
+        Ok(out)
+    };
+    #[cfg(feature = "parallel")]
+    let chunks = spins.par_chunks(CHUNK).map(run);
+    #[cfg(not(feature = "parallel"))]
+    let chunks = spins.chunks(CHUNK).map(run);
+    let whirl = chunks
         .collect::<Result<Vec<Vec<_>>, CriticalError>>()?
         .into_iter()
         .flatten()
@@ -156,7 +161,8 @@ pub fn campbell_observed(
     })
 }
 
-#[cfg(test)]
+// The tests read the shipped rotor files.
+#[cfg(all(test, feature = "io"))]
 mod tests {
     use super::*;
     use crate::solvers::critical::{whirl_speeds, CriticalQuery};

@@ -13,6 +13,7 @@ use crate::assembly::{
 use crate::model::{Rotor, RotorError};
 use crate::results::{response_in_element, InteriorError, NodeResponse};
 use num_complex::Complex64;
+#[cfg(feature = "parallel")]
 use rayon::prelude::*;
 
 /// Why an unbalance response could not be computed.
@@ -679,6 +680,7 @@ impl ResponseSweep {
     /// touching fresh pages costs ~2 us a 4 KiB page (13.5 ms for 10000 points of
     /// Nelson-McVaugh, a fifth of the serial sweep), which done on one thread capped the
     /// 2-thread speed-up near 1.5x.
+    #[cfg(feature = "parallel")]
     fn allocate_parallel(rotor: &Rotor, form: Form, speeds: &[f64]) -> Self {
         let nn = rotor.node_count();
         let n = speeds.len();
@@ -752,15 +754,17 @@ pub fn sweep(rotor: &Rotor, speeds: &[f64]) -> Result<ResponseSweep, ResponseErr
 /// Points a parallel task takes at once: enough to amortise one [`Sweeper`] a task.
 const CHUNK: usize = 16;
 
-/// As [`sweep`], on rayon's thread pool. Every point runs exactly the arithmetic of the serial
-/// sweep (each point is assembled and factorised from scratch in its own workspace), so the
-/// results are bit-identical to [`sweep`].
+/// As [`sweep`], on rayon's thread pool (with the `parallel` feature; without it, on the
+/// calling thread). Every point runs exactly the arithmetic of the serial sweep (each point is
+/// assembled and factorised from scratch in its own workspace), so the results are
+/// bit-identical to [`sweep`].
 pub fn sweep_parallel(rotor: &Rotor, speeds: &[f64]) -> Result<ResponseSweep, ResponseError> {
     sweep_parallel_observed(rotor, speeds, &|_| {})
 }
 
 /// As [`sweep_parallel`], calling `done(n)` from the worker threads each time `n` more points
 /// are finished (for a progress display). The results do not depend on `done`.
+#[cfg(feature = "parallel")]
 pub fn sweep_parallel_observed(
     rotor: &Rotor,
     speeds: &[f64],
@@ -788,5 +792,36 @@ pub fn sweep_parallel_observed(
                 done(s.len());
             },
         );
+    Ok(out)
+}
+
+/// As [`sweep_parallel`], calling `done(n)` each time `n` more points are finished (for a
+/// progress display). The results do not depend on `done`. Without the `parallel` feature the
+/// points run in order on the calling thread, in the same chunks as on the thread pool.
+#[cfg(not(feature = "parallel"))]
+pub fn sweep_parallel_observed(
+    rotor: &Rotor,
+    speeds: &[f64],
+    done: &(dyn Fn(usize) + Sync),
+) -> Result<ResponseSweep, ResponseError> {
+    let mut sw = Sweeper::new(rotor)?;
+    let mut out = ResponseSweep::allocate(rotor, sw.form(), speeds);
+    let nn = out.nodes_per_point;
+    let ResponseSweep {
+        speeds,
+        residuals,
+        nodes,
+        errors,
+        ..
+    } = &mut out;
+    for (((s, r), n), e) in speeds
+        .chunks(CHUNK)
+        .zip(residuals.chunks_mut(CHUNK))
+        .zip(nodes.chunks_mut(CHUNK * nn))
+        .zip(errors.chunks_mut(CHUNK))
+    {
+        sw.fill(s, r, n, e);
+        done(s.len());
+    }
     Ok(out)
 }

@@ -1444,6 +1444,7 @@ mod tests {
     /// (the 1000-element shaft's hand-overs were mostly that accumulation). The split path as a
     /// whole accepts every point.
     #[test]
+    #[cfg(feature = "io")] // reads the shipped rotor files
     fn condensation_hands_over_few_points() {
         let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../rotors/");
         let mut rotors: Vec<(String, Rotor, usize)> = [
@@ -1499,9 +1500,14 @@ mod tests {
         assert_eq!(s.split_misses(), 0);
     }
     const BOUND_U10000: usize = 3;
+    #[cfg(feature = "io")]
     const BOUND_KIKUCHI: usize = 62;
+    #[cfg(feature = "io")]
     const BOUND_U2: usize = 84;
+    #[cfg(feature = "io")]
     const BOUND_U10: usize = 42;
+    #[cfg(feature = "io")]
     const BOUND_U100: usize = 6;
+    #[cfg(feature = "io")]
     const BOUND_U1000: usize = 15;
 }

@@ -614,14 +614,15 @@ fn search(
     }))
 }
 
-#[cfg(test)]
+// The tests read the shipped rotor files.
+#[cfg(all(test, feature = "io"))]
 mod tests {
     use super::*;
 
     fn reference_kikuchi(spin: f64) -> Vec<Complex64> {
         let path = concat!(
             env!("CARGO_MANIFEST_DIR"),
-            "/../../shared/reference/kikuchi_fig6.json"
+            "/../tests/data/reference/kikuchi_fig6.json"
         );
         let text = std::fs::read_to_string(path).unwrap();
         let v: serde_json::Value = serde_json::from_str(&text).unwrap();

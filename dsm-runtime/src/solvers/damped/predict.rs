@@ -14,8 +14,8 @@
 //! eigenproblem of the size of one plane and a dense state-space eigenproblem four times
 //! the number of modes kept.
 
+use crate::fe::{FeModel, Mesh};
 use crate::model::Rotor;
-use crate::reference::fe::{FeModel, Mesh};
 use nalgebra::{DMatrix, SymmetricEigen};
 use num_complex::Complex64;
 
@@ -115,7 +115,8 @@ pub(crate) fn predicted_eigenvalues(
     Some(out)
 }
 
-#[cfg(test)]
+// The tests read the shipped rotor files.
+#[cfg(all(test, feature = "io"))]
 mod tests {
     use super::*;
 

@@ -7,7 +7,7 @@
 //! obeys `u' = H u`, `H = [[0,1,gamma,0],[0,0,0,1],[-beta,0,0,0],[0,-rho,-1,0]]`
 //! (`beta = m l^4/EJ`, `gamma = c EJ/l^2`, `rho = r l^2/EJ`), and `T = exp(H) = [[A, B], [C, D]]`
 //! gives the end loads `(-F0, F1) = [[B^-1 A, -B^-1], [C - D B^-1 A, D B^-1]] (u0, u1)`, as in
-//! [`super::transfer`]. Here `exp(H)` is a Taylor series after an exact power-of-two balancing
+//! [`crate::transfer`]. Here `exp(H)` is a Taylor series after an exact power-of-two balancing
 //! and scaling, then repeated squaring, in f64.
 //!
 //! # Accuracy limit
@@ -19,8 +19,8 @@
 //! `eps / distance` relative error. It is the stand-in for the generated complex kernels and
 //! stays as their independent test reference.
 
-use crate::kernels::{ElementMatrix8, SectionConstants};
-use crate::model::BeamTheory;
+use dsm_runtime::kernels::{ElementMatrix8, SectionConstants};
+use dsm_runtime::BeamTheory;
 use num_complex::Complex64;
 
 /// A 4x4 complex matrix, row-major.
@@ -310,7 +310,7 @@ pub fn k8_complex_reference(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kernels;
+    use dsm_runtime::kernels;
 
     fn section() -> SectionConstants {
         // d = 0.04 m steel, 0.2 m long (the Kikuchi rotor's element).

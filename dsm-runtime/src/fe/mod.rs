@@ -1,8 +1,12 @@
 //! A consistent Timoshenko finite-element model of a [`Rotor`](crate::model::Rotor): the
 //! Nelson (1980) element with interdependent interpolation, dense `nalgebra` matrices.
 //!
-//! It shares no formula with the dynamic stiffness kernels, so it is the independent check of
-//! the exact method: the FE results converge to the exact ones as the mesh is refined.
+//! Two uses: the damped solver's predictor (`solvers::damped`) takes the eigenvalues of a
+//! coarse FE model as the first guesses it polishes on the exact stiffness, and `dsm paper`
+//! prints FE columns beside the exact values to show the mesh convergence of finite elements
+//! towards the exact elements. It shares no formula with the dynamic stiffness kernels, so the
+//! tests also use it as an independent check: the FE results converge to the exact ones as the
+//! mesh is refined.
 //! Conventions are docs/theory.md's: complex form `(Z, Psi)` per node with
 //! `K(lambda, omega) = K - lambda^2 M + lambda omega G`, real-plane form `(X, a, Y, b)`.
 

@@ -1,6 +1,6 @@
 //! The element dynamic stiffness at a complex whirl `lambda` (damped eigenvalues), from the
 //! transfer matrix of the first-order field equations in arbitrary-precision complex
-//! arithmetic: the complex counterpart of [`super::transfer`], sharing no formula with the
+//! arithmetic: the complex counterpart of [`crate::transfer`], sharing no formula with the
 //! closed forms of Eq. 17.
 //!
 //! The field equations (docs/theory.md section 2) hold for any complex `lambda` with
@@ -12,10 +12,10 @@
 //! scaling and squaring, and the working precision grows with the exponential growth of the
 //! blocks ([`working_precision_complex`]). Only the final `K` is rounded to f64.
 
-use super::transfer::{balanced_norm, balancing_exponents, check_inputs, to_big, to_f64, Big};
-use super::ReferenceError;
-use crate::kernels::SectionConstants;
-use crate::model::BeamTheory;
+use crate::transfer::{balanced_norm, balancing_exponents, check_inputs, to_big, to_f64, Big};
+use crate::ReferenceError;
+use dsm_runtime::kernels::SectionConstants;
+use dsm_runtime::BeamTheory;
 use num_complex::Complex64;
 
 /// A complex number of two arbitrary-precision reals.
@@ -464,7 +464,7 @@ pub fn condition_number_complex(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::reference::transfer::{k4_reference, k8_reference};
+    use crate::transfer::{k4_reference, k8_reference};
 
     fn solid(l: f64) -> SectionConstants {
         let (e, rho, nu, kappa) = (206e9, 7800.0, 0.3, 0.8863636363636364);

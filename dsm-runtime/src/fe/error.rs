@@ -1,4 +1,4 @@
-//! Errors of the finite-element reference model.
+//! Errors of the finite-element model.
 
 use crate::model::RotorError;
 

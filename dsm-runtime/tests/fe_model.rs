@@ -1,7 +1,7 @@
-//! The finite-element reference model against the independent 40-digit FE and DSM results in
-//! `shared/reference/`.
+//! The finite-element model (`fe`) against the independent 40-digit FE and DSM results in
+//! `tests/data/reference/`.
 
-use dsm_runtime::reference::fe::{
+use dsm_runtime::fe::{
     critical_speeds, critical_speeds_real_plane, damped_eigenvalues, unbalance_response,
     unbalance_response_complex, whirl_speeds, whirl_speeds_real_plane, FeModel, Mesh, Whirl,
 };
@@ -12,14 +12,10 @@ use dsm_runtime::{
 use serde_json::Value;
 
 fn reference(file: &str) -> Value {
-    // `shared/` sits next to the workspace root of the main checkout; worktrees live one level
-    // deeper, so look upwards.
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .ancestors()
-        .map(|a| a.join("shared/reference"))
-        .find(|p| p.is_dir())
-        .expect("shared/reference next to the workspace");
-    let path = dir.join(file).display().to_string();
+    let path = format!(
+        "{}/../tests/data/reference/{file}",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     serde_json::from_str(&text).expect("valid json")
 }
@@ -424,7 +420,7 @@ fn fig4_whirl_speeds_converge_to_the_exact_ones() {
         let spin = row["spin"].as_f64().unwrap();
         let w = [0, 1, 2].map(|i| whirl_speeds(&models[i], spin).unwrap());
         for key in ["forward", "backward"] {
-            let pick = |s: &dsm_runtime::reference::fe::WhirlSpeeds| {
+            let pick = |s: &dsm_runtime::fe::WhirlSpeeds| {
                 if key == "forward" {
                     s.forward.clone()
                 } else {
@@ -582,7 +578,7 @@ fn nelson_mcvaugh_timoshenko_response_converges_to_the_exact_one() {
 
 #[test]
 fn analyses_refuse_what_they_cannot_model() {
-    use dsm_runtime::reference::fe::FeError;
+    use dsm_runtime::fe::FeError;
     let fig4 = fig4(BeamTheory::Timoshenko);
     assert!(matches!(
         FeModel::new(&fig4, &Mesh::PerElement(vec![2])),

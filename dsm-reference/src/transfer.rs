@@ -23,13 +23,13 @@
 //! `2 mu1 log2(e)` bits, so the working precision grows with `mu1` ([`working_precision`]).
 //! Only the final `K` is rounded to f64.
 
-use super::ReferenceError;
-use crate::kernels::SectionConstants;
-use crate::model::BeamTheory;
+use crate::ReferenceError;
 use dashu_float::{round::mode::HalfEven, FBig};
+use dsm_runtime::kernels::SectionConstants;
+use dsm_runtime::BeamTheory;
 use num_complex::Complex64;
 
-pub(super) type Big = FBig<HalfEven, 2>;
+pub(crate) type Big = FBig<HalfEven, 2>;
 type BigMatrix4 = [[Big; 4]; 4];
 
 /// The dimensionless invariants of an element at one whirl frequency (docs/theory.md section 3),
@@ -60,16 +60,16 @@ struct BigElement {
     shear_c: Big,
 }
 
-pub(super) fn to_big(field: &'static str, value: f64, bits: usize) -> Result<Big, ReferenceError> {
+pub(crate) fn to_big(field: &'static str, value: f64, bits: usize) -> Result<Big, ReferenceError> {
     let x = Big::try_from(value).map_err(|_| ReferenceError::NonFinite { field, value })?;
     Ok(x.with_precision(bits).value())
 }
 
-pub(super) fn to_f64(x: &Big) -> f64 {
+pub(crate) fn to_f64(x: &Big) -> f64 {
     x.to_f64().value()
 }
 
-pub(super) fn check_inputs(
+pub(crate) fn check_inputs(
     s: &SectionConstants,
     lambda: f64,
     omega: f64,
@@ -159,7 +159,7 @@ fn system_matrix(beta: &Big, gamma: &Big, rho: &Big, zero: &Big) -> BigMatrix4 {
 /// Parlett-Reinsch balancing with radix 2: exponents `e` such that `D^-1 H D`, `D = diag(2^e)`,
 /// has comparable row and column norms. Powers of two keep the similarity exact in binary
 /// arithmetic; it tames `gamma >> 1` (very short shear elements) and `beta >> 1` (large `mu`).
-pub(super) fn balancing_exponents(h: &[[f64; 4]; 4]) -> [i64; 4] {
+pub(crate) fn balancing_exponents(h: &[[f64; 4]; 4]) -> [i64; 4] {
     let mut a = *h;
     let mut e = [0i64; 4];
     for _ in 0..200 {
@@ -294,7 +294,7 @@ fn f64_system_matrix(beta: f64, gamma: f64, rho: f64) -> [[f64; 4]; 4] {
     ]
 }
 
-pub(super) fn balanced_norm(h: &[[f64; 4]; 4], e: &[i64; 4]) -> f64 {
+pub(crate) fn balanced_norm(h: &[[f64; 4]; 4], e: &[i64; 4]) -> f64 {
     (0..4)
         .map(|j| {
             (0..4)
