@@ -1,4 +1,4 @@
-"""dsm side by side with ROSS (issue 6): the same rotors, the same problems, the same run.
+"""dsm side by side with ROSS: the same rotors, the same problems, the same run.
 
 Builds the Nelson-McVaugh rotor (rotors/nelson-mcvaugh.toml, through the inverse of
 `dsm import-ross`: our rotor file -> ROSS elements) and a uniform shaft in ROSS, times ROSS's

@@ -83,7 +83,7 @@ fn fe_first(rotor: &Rotor, spin: f64, n: usize) -> Vec<Complex64> {
         .collect()
 }
 
-/// The benchmark case: the first 8 of Nelson-McVaugh at 2000 rad/s, certified (count
+/// The damped benchmark case (`benches/damped.rs`): the first 8 of Nelson-McVaugh at 2000 rad/s, certified (count
 /// equals found) and equal to a converged FE state-space model.
 #[test]
 fn nelson_mcvaugh_first_eight_match_the_fe_model() {

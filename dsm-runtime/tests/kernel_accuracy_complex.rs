@@ -1,5 +1,5 @@
 //! Certifies the complex-`lambda` kernels `kernels::k4_complex` and `kernels::k8_complex`
-//! (damped whirl, issue 8) against the independent arbitrary-precision complex transfer
+//! (damped whirl) against the independent arbitrary-precision complex transfer
 //! matrix (`dsm_reference::transfer_complex`), over a deterministic sweep: all four beam theories,
 //! a solid and a hollow shaft, short and long elements, `|mu|` from 1e-6 to 1e3, damping
 //! ratios -0.5 .. 0.5 (`lambda = w (sqrt(1 - zeta^2) + i zeta)`, convention `exp(i lambda t)`,

@@ -676,8 +676,8 @@ impl ResponseSweep {
         }
     }
 
-    /// [`Self::allocate`] with the node storage written by rayon's threads: on this VM first
-    /// touching fresh pages costs ~2 us a 4 KiB page (13.5 ms for 10000 points of
+    /// [`Self::allocate`] with the node storage written by rayon's threads: first touching
+    /// fresh pages costs ~2 us a 4 KiB page (13.5 ms for 10000 points of
     /// Nelson-McVaugh, a fifth of the serial sweep), which done on one thread capped the
     /// 2-thread speed-up near 1.5x.
     #[cfg(feature = "parallel")]
