@@ -102,9 +102,9 @@ fn lagrange(pts: &[(f64, f64)], x: f64) -> f64 {
 
 /// The lowest `count` whirl speeds (forward and backward together) at each spin in `spins`
 /// [rad/s], computed in parallel (with the `parallel` feature; without it, on the calling
-/// thread, with the same result to the bit). Along the grid each spin's roots are predicted from the
-/// previous ones and certified by counts around the predictions (falling back to the full
-/// search where they do not certify), which gives the same roots as
+/// thread, with the same result to the bit). Along the grid each spin's roots are predicted
+/// from the previous ones and certified by counts around the predictions (falling back to the
+/// full search where they do not certify), which gives the same roots as
 /// [`whirl_speeds`](super::critical::whirl_speeds) at a fraction of the cost.
 pub fn campbell(
     rotor: &Rotor,
