@@ -9,7 +9,7 @@
 //! # Cargo features
 //! Both are on by default; a library user who needs neither builds with
 //! `default-features = false` and keeps every analysis.
-//! - `parallel` (rayon): [`solvers::sweep_parallel`] and [`solvers::campbell`] spread their
+//! - `parallel` (rayon): [`solvers::sweep_parallel`] and [`solvers::campbell()`] spread their
 //!   points over rayon's thread pool. Without it they run on the calling thread, with the same
 //!   results to the bit.
 //! - `io` (serde, toml): rotor files (`docs/rotor-file.md`): `Rotor::from_file`,
