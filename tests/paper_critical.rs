@@ -3,7 +3,7 @@
 //! `../shared/reference/`, with the rotors read from the shipped files in `rotors/`.
 
 use dsm_runtime::results::WhirlClass;
-use dsm_runtime::solvers::{
+use dsm_runtime::analyses::{
     critical_speeds, critical_speeds_in, whirl_speeds, whirl_speeds_in, CriticalQuery, Direction,
 };
 use dsm_runtime::*;
@@ -272,7 +272,7 @@ fn kikuchi_campbell_crossings_are_the_critical_speeds() {
     let r = rotor_file("kikuchi-three-disk.toml");
     let crit = critical_speeds(&r, CriticalQuery::First(4)).unwrap();
     let spins: Vec<f64> = crit.iter().map(|c| c.speed).collect();
-    let d = dsm_runtime::solvers::campbell(&r, &spins, 10).unwrap();
+    let d = dsm_runtime::analyses::campbell(&r, &spins, 10).unwrap();
     for (c, ws) in crit.iter().zip(&d.whirl) {
         let hit = ws
             .iter()

@@ -16,7 +16,7 @@
 //! `cargo test --release -- --ignored`.
 
 use dsm_runtime::results::{NodeResponse, Whirl};
-use dsm_runtime::solvers::{sweep_parallel, unbalance_response};
+use dsm_runtime::analyses::{sweep_parallel, unbalance_response};
 use dsm_runtime::*;
 use num_complex::Complex64;
 use serde_json::Value;

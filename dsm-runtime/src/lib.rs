@@ -1,16 +1,15 @@
 //! `dsm-runtime`: exact rotordynamics by the dynamic stiffness method (Raffa & Vatta, 1996).
-//!
-//! Layers, in the order data flows: [`model`] (what the engineer draws) -> [`kernels`]
-//! (generated exact element matrices) -> [`assembly`] -> [`solvers`] -> [`results`].
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod analyses;
 pub mod assembly;
 pub mod kernels;
+pub mod linalg;
 pub mod model;
 pub mod reference;
 pub mod results;
-pub mod solvers;
+pub mod roots;
 
 pub use model::*;
 

@@ -3,8 +3,8 @@
 //! state-space finite-element model (`reference::fe::damped_eigenvalues`).
 
 use dsm_runtime::reference::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
-use dsm_runtime::solvers::damped::contour::{winding_number, Rectangle};
-use dsm_runtime::solvers::damped::{
+use dsm_runtime::analyses::damped::contour::{winding_number, Rectangle};
+use dsm_runtime::analyses::damped::{
     damped_eigenvalues, first_damped_eigenvalues, stability_map, DampedRegion, DampedStiffness,
 };
 use dsm_runtime::{Bearing, BearingCoefficients, Rotor};

@@ -9,7 +9,7 @@
 #![allow(unsafe_code)]
 
 use dsm_runtime::assembly::Form;
-use dsm_runtime::solvers::Sweeper;
+use dsm_runtime::analyses::Sweeper;
 use dsm_runtime::*;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;

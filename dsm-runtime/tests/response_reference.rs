@@ -23,7 +23,7 @@ mod common;
 
 use dsm_runtime::reference::transfer::k8_reference;
 use dsm_runtime::results::InteriorError;
-use dsm_runtime::solvers::{
+use dsm_runtime::analyses::{
     critical_speeds, sweep, unbalance_response, whirl_speeds, CriticalQuery,
 };
 use dsm_runtime::*;

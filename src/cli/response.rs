@@ -3,7 +3,7 @@
 use super::error::CliError;
 use clap::{ArgGroup, Args};
 use dsm_runtime::results::NodeResponse;
-use dsm_runtime::solvers::{sweep_parallel_observed, ResponseError, ResponseSweep};
+use dsm_runtime::analyses::{sweep_parallel_observed, ResponseError, ResponseSweep};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
@@ -437,7 +437,7 @@ mod tests {
         assert!(n["a"].as_f64().unwrap() >= n["b"].as_f64().unwrap());
         assert!(n["whirl"] == "forward" || n["whirl"] == "backward");
         // Same numbers as the library.
-        let lib = dsm_runtime::solvers::unbalance_response(&rotor(), 300.0).unwrap();
+        let lib = dsm_runtime::analyses::unbalance_response(&rotor(), 300.0).unwrap();
         // To the last bit but one: serde_json's default float parser (no `float_roundtrip`)
         // may round the printed shortest representation back to a neighbouring double.
         let (json_a, lib_a) = (n["a"].as_f64().unwrap(), lib.nodes[2].orbit().major);

@@ -3,7 +3,7 @@
 
 use super::{draw_err, labels, padded_range, tick, PlotError};
 use dsm_runtime::results::WhirlClass;
-use dsm_runtime::solvers::CampbellDiagram;
+use dsm_runtime::analyses::CampbellDiagram;
 use plotters::prelude::*;
 
 /// Colour of forward-whirl curves.
@@ -170,7 +170,7 @@ pub fn campbell_svg(
 mod tests {
     use super::super::svg_check::*;
     use super::*;
-    use dsm_runtime::solvers::{campbell, critical_speeds, CriticalQuery};
+    use dsm_runtime::analyses::{campbell, critical_speeds, CriticalQuery};
     use dsm_runtime::Rotor;
 
     fn fig4() -> Rotor {

@@ -160,7 +160,7 @@ mod tests {
     use super::super::rotor::tests::shipped;
     use super::super::svg_check::*;
     use super::*;
-    use dsm_runtime::solvers::{critical_speeds, CriticalQuery};
+    use dsm_runtime::analyses::{critical_speeds, CriticalQuery};
 
     #[test]
     fn first_mode_of_fig4() {

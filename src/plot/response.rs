@@ -268,7 +268,7 @@ fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate<From = (f64, f64)>>(
 mod tests {
     use super::super::svg_check::*;
     use super::*;
-    use dsm_runtime::solvers::Sweeper;
+    use dsm_runtime::analyses::Sweeper;
     use dsm_runtime::Rotor;
 
     fn hex(c: RGBColor) -> String {

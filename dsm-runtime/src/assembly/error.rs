@@ -37,24 +37,3 @@ pub enum AssemblyError {
     #[error(transparent)]
     Rotor(#[from] RotorError),
 }
-
-/// Why the block `LDL^H` factorisation (Sylvester inertia) failed.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum InertiaError {
-    /// The matrix is not Hermitian (damping, cross-coupled stiffness in the complex form,
-    /// non-symmetric bearings), so it has no real inertia.
-    #[error(
-        "the matrix is not Hermitian (damped or non-symmetric bearings?); its inertia is undefined"
-    )]
-    NotHermitian,
-    /// A pivot block is (numerically) singular: the matrix is singular or the factorisation
-    /// without pivoting between nodes broke down. Perturb the speed slightly and retry.
-    #[error("block LDL^H breakdown at node {node}: pivot block singular to working precision (smallest |pivot| / block norm = {ratio:e})")]
-    Breakdown {
-        /// Node whose pivot block is singular.
-        node: usize,
-        /// Smallest |1x1 pivot or eigenvalue of a 2x2 pivot| of that block's `LDL^H`, over the
-        /// block's Frobenius norm.
-        ratio: f64,
-    },
-}

@@ -2,8 +2,7 @@
 
 use super::assemble::{assemble_complex, assemble_plane, Form};
 use super::block_tridiagonal::BlockTridiagonal;
-use super::error::{AssemblyError, InertiaError};
-use super::inertia::Inertia;
+use super::error::AssemblyError;
 use crate::model::Rotor;
 use nalgebra::DMatrix;
 use num_complex::Complex64;
@@ -94,15 +93,6 @@ impl GlobalMatrix {
         match self {
             GlobalMatrix::Complex(a) => a.is_hermitian(rel_tol),
             GlobalMatrix::RealPlane(a) => a.is_hermitian(rel_tol),
-        }
-    }
-
-    /// Sylvester inertia of a Hermitian `K` (see [`BlockTridiagonal::inertia`]). Rigidly
-    /// supported DOFs are identity rows and count among the positive eigenvalues.
-    pub fn inertia(&self) -> Result<Inertia, InertiaError> {
-        match self {
-            GlobalMatrix::Complex(a) => a.inertia(),
-            GlobalMatrix::RealPlane(a) => a.inertia(),
         }
     }
 

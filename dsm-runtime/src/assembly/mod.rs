@@ -1,18 +1,21 @@
-//! Global dynamic stiffness assembly (docs/theory.md sections 4 and 5).
+//! Floor 3, assembly: the global dynamic stiffness of a rotor from its element matrices
+//! (docs/theory.md sections 4 and 5), the element tables, the matrix forms and the unbalance
+//! loads. Uses `model` and `kernels` only.
 //!
 //! Two formulations: the complex form (4x4 element matrices, DOFs `(Z, Psi)` a node) when
 //! every bearing is isotropic, and the real-plane form (8x8 element matrices of Eq. 31, DOFs
-//! `(X, a, Y, b)` a node) otherwise. The matrix is stored block-tridiagonal; rigid supports
-//! are eliminated by identity rows and columns.
+//! `(X, a, Y, b)` a node) otherwise; the real-plane form is also held in circular
+//! (forward/backward) coordinates ([`CircularStiffness`]). The matrix is stored
+//! block-tridiagonal; rigid supports are eliminated by identity rows and columns.
 
 mod assemble;
 mod block_tridiagonal;
+mod circular;
 mod distinct_elements;
+mod element;
 mod error;
-mod extended_residual;
 mod global;
-mod inertia;
-mod whirl_split;
+pub(crate) mod unbalance_loads;
 
 pub(crate) use assemble::{
     apply_supports, assemble_complex_from_evaluated, assemble_plane_from_evaluated, scatter_plane,
@@ -22,13 +25,12 @@ pub use assemble::{
     assemble_complex, assemble_complex_cached, assemble_plane, assemble_plane_cached, is_fixed,
     ComplexForm, Form, Formulation, PlaneForm, COMPLEX_DOFS, PLANE_DOFS,
 };
+pub(crate) use block_tridiagonal::zero_block;
 pub use block_tridiagonal::{Block, BlockTridiagonal};
+pub use circular::{Block2, RealBlock2, SplitStiffness, WhirlChain, WhirlCoupling};
 pub use distinct_elements::ElementCache;
-pub use error::{AssemblyError, InertiaError};
+pub use error::AssemblyError;
 pub use global::GlobalMatrix;
-pub(crate) use inertia::LdlFactors;
-pub use inertia::{Inertia, LdlSummary};
-pub use whirl_split::{Block2, RealBlock2, SplitStiffness, WhirlChain, WhirlCoupling};
 
 #[cfg(test)]
 pub(crate) mod tests;

@@ -3,7 +3,6 @@
 use super::beam::BeamTheory;
 use super::error::{non_negative, positive, InvalidValue};
 use super::material::Material;
-use crate::kernels::{self, ElementMatrix4, ElementMatrix8, SectionConstants};
 use std::f64::consts::PI;
 
 /// A uniform (hollow) circular shaft segment, described exactly by the rotating beam of its
@@ -76,35 +75,5 @@ impl ShaftElement {
     /// Mass `rho A l` \[kg\].
     pub fn mass(&self) -> f64 {
         self.material.rho * self.area() * self.length
-    }
-
-    /// The constants the kernels read: `EJ` [N m^2], `rho A` [kg/m], `rho J` [kg m],
-    /// `1/(kappa G A)` [1/N] and `l` \[m\].
-    pub fn section_constants(&self) -> SectionConstants {
-        let a = self.area();
-        let j = self.second_moment();
-        SectionConstants {
-            l: self.length,
-            ej: self.material.e * j,
-            rho_a: self.material.rho * a,
-            rho_j: self.material.rho * j,
-            shear_c: 1.0 / (self.kappa * self.material.g * a),
-        }
-    }
-
-    /// The 4x4 forward dynamic stiffness `Kf(lambda, omega)` [N/m, N, N m] of the element for
-    /// whirl frequency `lambda` [rad/s] and spin `omega` [rad/s], DOFs `(Z0, Psi0, Z1, Psi1)`.
-    pub fn forward(&self, lambda: f64, omega: f64) -> ElementMatrix4 {
-        kernels::k4(self.theory, &self.section_constants(), lambda, omega)
-    }
-
-    /// The 4x4 backward dynamic stiffness `Kb(lambda, omega) = Kf(-lambda, omega)`.
-    pub fn backward(&self, lambda: f64, omega: f64) -> ElementMatrix4 {
-        kernels::k4(self.theory, &self.section_constants(), -lambda, omega)
-    }
-
-    /// The 8x8 real-plane dynamic stiffness (Eq. 31), DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`.
-    pub fn anisotropic(&self, lambda: f64, omega: f64) -> ElementMatrix8 {
-        kernels::k8(self.theory, &self.section_constants(), lambda, omega)
     }
 }

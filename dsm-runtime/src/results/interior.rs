@@ -10,7 +10,7 @@ use super::node::NodeResponse;
 use crate::assembly::Form;
 use crate::kernels::{self, SectionConstants};
 use crate::model::Rotor;
-use crate::solvers::dense_block::solve_block;
+use crate::linalg::dense_block::solve_block;
 use num_complex::Complex64;
 
 /// Why the response inside an element could not be computed.
@@ -59,7 +59,7 @@ pub enum InteriorError {
 
 /// The synchronous response at distance `s` \[m\] from the left end of `element`, at spin
 /// `speed` [rad/s], from the responses of the element's end nodes (`left`, `right`, e.g. from
-/// [`crate::solvers::Response::nodes`]). Uses the complex form for isotropic rotors and the
+/// [`crate::analyses::Response::nodes`]). Uses the complex form for isotropic rotors and the
 /// real-plane form otherwise, like the unbalance response.
 pub fn response_in_element(
     rotor: &Rotor,

@@ -7,7 +7,7 @@ use super::error::DampedError;
 use super::polish::{border, polish};
 use super::stiffness::DampedStiffness;
 use crate::model::Rotor;
-use crate::solvers::bracket::{brent, BracketError};
+use crate::roots::bracket::{brent, BracketError};
 use num_complex::Complex64;
 
 /// The first damped eigenvalues at one spin speed.

@@ -11,8 +11,7 @@
 // Index loops mirror the matrix formulas; iterator chains would obscure them.
 #![allow(clippy::needless_range_loop)]
 
-use super::block_tridiagonal::{zero_block, Block, BlockTridiagonal};
-use super::error::InertiaError;
+use crate::assembly::{zero_block, Block, BlockTridiagonal, GlobalMatrix};
 use num_complex::Complex64;
 
 /// Counts of negative, (numerically) zero and positive eigenvalues of a Hermitian matrix.
@@ -577,6 +576,38 @@ fn hermitize<const N: usize>(d: &mut Block<N>) {
             let m = (d[i][j] + d[j][i].conj()) * 0.5;
             d[i][j] = m;
             d[j][i] = m.conj();
+        }
+    }
+}
+
+/// Why the block `LDL^H` factorisation (Sylvester inertia) failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum InertiaError {
+    /// The matrix is not Hermitian (damping, cross-coupled stiffness in the complex form,
+    /// non-symmetric bearings), so it has no real inertia.
+    #[error(
+        "the matrix is not Hermitian (damped or non-symmetric bearings?); its inertia is undefined"
+    )]
+    NotHermitian,
+    /// A pivot block is (numerically) singular: the matrix is singular or the factorisation
+    /// without pivoting between nodes broke down. Perturb the speed slightly and retry.
+    #[error("block LDL^H breakdown at node {node}: pivot block singular to working precision (smallest |pivot| / block norm = {ratio:e})")]
+    Breakdown {
+        /// Node whose pivot block is singular.
+        node: usize,
+        /// Smallest |1x1 pivot or eigenvalue of a 2x2 pivot| of that block's `LDL^H`, over the
+        /// block's Frobenius norm.
+        ratio: f64,
+    },
+}
+
+impl GlobalMatrix {
+    /// Sylvester inertia of a Hermitian `K` (see [`BlockTridiagonal::inertia`]). Rigidly
+    /// supported DOFs are identity rows and count among the positive eigenvalues.
+    pub fn inertia(&self) -> Result<Inertia, InertiaError> {
+        match self {
+            GlobalMatrix::Complex(a) => a.inertia(),
+            GlobalMatrix::RealPlane(a) => a.inertia(),
         }
     }
 }

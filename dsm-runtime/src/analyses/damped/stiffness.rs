@@ -16,20 +16,20 @@
 //! eigenvalues, with their algebraic multiplicities. It is computed from the element
 //! matrices alone, whatever the element function.
 
-use super::block_factor::BlockFactor;
+use crate::linalg::damped_block_factor::BlockFactor;
 use super::element;
 use super::error::DampedError;
 use crate::assembly::{
-    apply_supports, is_fixed, scatter_plane, Block, BlockTridiagonal, PlaneForm, PLANE_LEFT,
-    PLANE_RIGHT,
+    apply_supports, is_fixed, scatter_plane, Block, BlockTridiagonal, PlaneForm, PLANE_DOFS,
+    PLANE_LEFT, PLANE_RIGHT,
 };
 use crate::kernels::{ElementMatrix8, SectionConstants};
 use crate::model::{BearingCoefficients, Rotor};
-use crate::solvers::band_lu::BandLu;
+use crate::linalg::band_lu::BandLu;
 use num_complex::Complex64;
 
 /// DOFs a node in the real-plane form.
-pub const DOFS: usize = 4;
+pub(crate) const DOFS: usize = PLANE_DOFS;
 
 /// `F(lambda)` as `phase * 10^log10_abs`, `|phase| = 1`.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,7 +1,7 @@
 //! Test reference of the forward/backward solvers (`split_lu`, `segment_lu`): the real-plane
 //! matrix, assembled independently (`assemble_plane`), densely factored by nalgebra.
 
-use super::split_lu::{SplitRhs, SplitSolution};
+use super::spiked_lu::{SplitRhs, SplitSolution};
 use crate::assembly::BlockTridiagonal;
 use nalgebra::{linalg::LU, DMatrix, DVector, Dyn};
 use num_complex::Complex64;

@@ -1,10 +1,10 @@
 //! Steady-state synchronous unbalance response (docs/theory.md section 5): solve
 //! `K(omega, omega) q = F(omega)` at whirl = spin.
 
-use super::band_lu::{BandLu, LuError};
-use super::block_lu::BlockLu;
-use super::response_split::{Accepted, ForwardPath, SplitPath};
-use super::unbalance::{unbalance_loads_complex, unbalance_loads_plane};
+use crate::linalg::band_lu::{BandLu, LuError};
+use crate::linalg::block_lu::BlockLu;
+use super::circular_path::{Accepted, ForwardPath, SplitPath};
+use crate::assembly::unbalance_loads::{unbalance_loads_complex, unbalance_loads_plane};
 use crate::assembly::{
     assemble_complex_cached, assemble_complex_from_evaluated, assemble_plane_cached,
     assemble_plane_from_evaluated, is_fixed, AssemblyError, BlockTridiagonal, ComplexForm,

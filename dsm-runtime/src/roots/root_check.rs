@@ -19,9 +19,9 @@
 //! eigenvalue of similar size is nearly constant (stiff high-frequency modes). Roots closer
 //! together than a step (or multiple roots, isolated only to rounding) get closer neighbours.
 
-use super::band_lu::BandLu;
+use crate::linalg::band_lu::BandLu;
 use super::count::{BranchForm, Counter};
-use super::null_vector::null_vectors;
+use crate::linalg::null_vector::null_vectors;
 use crate::assembly::{is_fixed, BlockTridiagonal, ComplexForm, PlaneForm};
 use num_complex::Complex64;
 
@@ -234,7 +234,7 @@ fn inverse_iteration(
                 *z = Complex64::new(0.0, 0.0);
             }
         }
-        if !super::null_vector::scale_to_unit(&mut v) {
+        if !crate::linalg::null_vector::scale_to_unit(&mut v) {
             return None;
         }
     }
@@ -353,7 +353,7 @@ fn residual_of_null_vector<const N: usize>(
 mod tests {
     use super::*;
     use crate::model::*;
-    use crate::solvers::count::{Branch, Spin};
+    use crate::roots::count::{Branch, Spin};
     use std::f64::consts::PI;
 
     /// A pinned-pinned Euler-Bernoulli shaft: critical speeds `(n pi / L)^2 sqrt(EI / (rho A))`.

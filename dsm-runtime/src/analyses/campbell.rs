@@ -159,7 +159,7 @@ pub fn campbell_observed(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::solvers::critical::{whirl_speeds, CriticalQuery};
+    use crate::analyses::critical::{whirl_speeds, CriticalQuery};
 
     fn nelson_mcvaugh() -> Rotor {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../rotors/nelson-mcvaugh.toml");

@@ -5,10 +5,10 @@
 
 mod check;
 
-use super::response::{norm, FAST_PATH_BACKWARD_ERROR};
-use super::segment_lu::SegmentLu;
-use super::split_lu::{ChainLu, SplitLu, SplitRhs, SplitSolution};
-use super::unbalance::UnbalanceLoads;
+use super::solver::{norm, FAST_PATH_BACKWARD_ERROR};
+use crate::linalg::segment_lu::SegmentLu;
+use crate::linalg::spiked_lu::{ChainLu, SplitLu, SplitRhs, SplitSolution};
+use crate::assembly::unbalance_loads::UnbalanceLoads;
 use crate::assembly::{ElementCache, SplitStiffness};
 use crate::model::Rotor;
 use crate::results::NodeResponse;

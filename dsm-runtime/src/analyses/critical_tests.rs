@@ -362,7 +362,7 @@ fn rotors_without_a_certified_count_are_refused() {
     }
     for q in [
         CriticalQuery::First(0),
-        CriticalQuery::First(crate::solvers::MAX_ROOTS + 1),
+        CriticalQuery::First(crate::analyses::MAX_ROOTS + 1),
     ] {
         assert!(matches!(
             critical_speeds(&ok, q),

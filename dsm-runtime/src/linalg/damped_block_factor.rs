@@ -14,11 +14,10 @@
 // Index loops mirror the block formulas; iterator chains would obscure them.
 #![allow(clippy::needless_range_loop)]
 
-use super::stiffness::DOFS;
-use crate::assembly::BlockTridiagonal;
+use crate::assembly::{BlockTridiagonal, PLANE_DOFS};
 use num_complex::Complex64;
 
-const N: usize = DOFS;
+const N: usize = PLANE_DOFS;
 type Block = [[Complex64; N]; N];
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
 
@@ -269,7 +268,7 @@ fn solve_lu_vec(lu: &Block, piv: &[usize; N], b: &mut [Complex64; N]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::solvers::band_lu::BandLu;
+    use crate::linalg::band_lu::BandLu;
 
     fn random_matrix(nodes: usize, seed: u64) -> BlockTridiagonal<N> {
         let mut s = seed;

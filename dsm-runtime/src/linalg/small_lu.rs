@@ -6,8 +6,12 @@
 // Index loops mirror the elimination formulas.
 #![allow(clippy::needless_range_loop)]
 
-use super::split_lu::SplitPivotError;
 use num_complex::Complex64;
+
+/// A pivot (of a small system, a chain block or a capacitance system) that vanished to
+/// working precision.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ZeroPivot;
 
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
 
@@ -26,7 +30,7 @@ pub(crate) fn factor<const N: usize>(
     perm: &mut [usize; N],
     size: usize,
     tiny: f64,
-) -> Result<(), SplitPivotError> {
+) -> Result<(), ZeroPivot> {
     for j in 0..size {
         perm[j] = j;
     }
@@ -41,7 +45,7 @@ pub(crate) fn factor<const N: usize>(
             }
         }
         if !best.is_finite() || best <= tiny {
-            return Err(SplitPivotError);
+            return Err(ZeroPivot);
         }
         if p != j {
             a.swap(j, p);

@@ -50,9 +50,7 @@ fn reciprocal(z: Complex64, c: f64) -> Complex64 {
     Complex64::new(a * t, -b * t)
 }
 
-/// A pivot (chain block or capacitance) that vanished to working precision.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct SplitPivotError;
+pub(crate) use super::small_lu::ZeroPivot;
 
 /// One node of a chain's block LU: the LU with row exchange of the Schur complement `S_i`
 /// and `X_i = S_i^-1 U_i`.
@@ -69,19 +67,19 @@ struct NodeLu {
 impl NodeLu {
     /// The row-exchanged LU of the Schur complement `s` (`x` still unset).
     #[inline(always)]
-    fn of(s: &Block2) -> Result<NodeLu, SplitPivotError> {
+    fn of(s: &Block2) -> Result<NodeLu, ZeroPivot> {
         let swap = cabs1(s[1][0]) > cabs1(s[0][0]);
         let (r0, r1) = if swap { (s[1], s[0]) } else { (s[0], s[1]) };
         let p0 = cabs1(r0[0]);
         if !p0.is_finite() || p0 == 0.0 {
-            return Err(SplitPivotError);
+            return Err(ZeroPivot);
         }
         let inv0 = reciprocal(r0[0], p0);
         let l = r1[0] * inv0;
         let u11 = r1[1] - l * r0[1];
         let p1 = cabs1(u11);
         if !p1.is_finite() || p1 == 0.0 {
-            return Err(SplitPivotError);
+            return Err(ZeroPivot);
         }
         Ok(NodeLu {
             swap,
@@ -151,7 +149,7 @@ impl ChainLu {
     /// Factorises `a`; a pivot that is zero or not finite is an error. Tiny pivots are not
     /// screened here: whatever they do to the solution, the caller accepts it only on the
     /// backward error of the full system.
-    pub(crate) fn factor(&mut self, a: &WhirlChain) -> Result<(), SplitPivotError> {
+    pub(crate) fn factor(&mut self, a: &WhirlChain) -> Result<(), ZeroPivot> {
         let n = self.f.len();
         debug_assert_eq!(a.nodes(), n);
         let mut s = a.diag[0];
@@ -248,7 +246,7 @@ impl SpikedChain {
     }
 
     /// Factorises `a` and, in the same pass, forms the spikes and `G`.
-    fn factor(&mut self, a: &WhirlChain) -> Result<(), SplitPivotError> {
+    fn factor(&mut self, a: &WhirlChain) -> Result<(), ZeroPivot> {
         let n = a.nodes();
         debug_assert_eq!(self.lu.f.len(), n);
         self.g = [[ZERO; MAX_COUPLED]; MAX_COUPLED];
@@ -285,7 +283,7 @@ impl SpikedChain {
         end: usize,
         s: &mut Block2,
         carry: &mut [[Complex64; 2]; MAX_COUPLED],
-    ) -> Result<(), SplitPivotError> {
+    ) -> Result<(), ZeroPivot> {
         let (m, n) = (self.m, a.nodes());
         for i in start..end {
             let mut node = NodeLu::of(s)?;
@@ -527,7 +525,7 @@ impl SplitLu {
 
     /// Factorises both chains (with their spikes) and the capacitance matrix. Does not
     /// allocate.
-    pub(crate) fn factor(&mut self, k: &SplitStiffness) -> Result<(), SplitPivotError> {
+    pub(crate) fn factor(&mut self, k: &SplitStiffness) -> Result<(), ZeroPivot> {
         self.forward.factor(&k.forward)?;
         self.backward.factor(&k.backward)?;
         let m = k.couplings.len();
@@ -600,8 +598,8 @@ mod tests {
     use super::*;
     use crate::assembly::{assemble_plane, BlockTridiagonal, ElementCache};
     use crate::model::*;
-    use crate::solvers::segment_lu::{SegmentLu, MAX_BEARING_NODES};
-    use crate::solvers::split_reference::{test_rhs, DensePlane};
+    use crate::linalg::segment_lu::{SegmentLu, MAX_BEARING_NODES};
+    use crate::linalg::dense_plane::{test_rhs, DensePlane};
 
     fn cross_coupled(scale: f64) -> BearingCoefficients {
         BearingCoefficients {

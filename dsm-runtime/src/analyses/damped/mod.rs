@@ -24,7 +24,6 @@
 //! See `docs/damped.md` for what is guaranteed.
 
 pub mod beyn;
-mod block_factor;
 pub mod contour;
 mod eigenvalues;
 pub mod element;

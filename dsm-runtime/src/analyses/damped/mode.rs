@@ -7,7 +7,7 @@ use super::stiffness::{DampedStiffness, DOFS};
 use crate::kernels::SectionConstants;
 use crate::model::Rotor;
 use crate::results::{InteriorError, NodeResponse, WhirlClass};
-use crate::solvers::dense_block::solve_block;
+use crate::linalg::dense_block::solve_block;
 use num_complex::Complex64;
 
 /// Solves of the inverse iteration for a mode shape.

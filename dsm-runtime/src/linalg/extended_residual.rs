@@ -6,7 +6,7 @@
 //! arithmetic (error-free `TwoSum`/`TwoProduct` via fused multiply-add) recovers the solution
 //! of the double-precision system to working accuracy while the LU stays in `f64`.
 
-use super::block_tridiagonal::BlockTridiagonal;
+use crate::assembly::BlockTridiagonal;
 use num_complex::Complex64;
 
 /// A double-double accumulator (`hi + lo`, unevaluated).

@@ -6,12 +6,12 @@
 //! (synchronous critical speeds) or fixed (whirl speeds at one spin). `J(p)` is the number of
 //! roots of the branch in `(0, p)`.
 
-use super::band_lu::BandLu;
+use crate::linalg::band_lu::BandLu;
 use super::clamped_count::{clamped_count, CountError};
 use crate::assembly::{
-    assemble_complex_cached, assemble_plane_cached, BlockTridiagonal, ElementCache, LdlFactors,
-    LdlSummary,
+    assemble_complex_cached, assemble_plane_cached, BlockTridiagonal, ElementCache,
 };
+use crate::linalg::{LdlFactors, LdlSummary};
 use crate::kernels;
 use crate::model::Rotor;
 use num_complex::Complex64;
@@ -339,7 +339,7 @@ impl<'r> Counter<'r> {
                     })
                 }
             },
-            Err(crate::solvers::LuError::Singular { .. }) => return Ok((0.0, f64::NEG_INFINITY)),
+            Err(crate::linalg::LuError::Singular { .. }) => return Ok((0.0, f64::NEG_INFINITY)),
             Err(e) => {
                 return Err(CountError::Degenerate {
                     lambda,

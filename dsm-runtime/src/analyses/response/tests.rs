@@ -1,6 +1,6 @@
 //! Unit tests of the unbalance response.
 
-use super::response::*;
+use super::solver::*;
 use crate::assembly::tests::{anisotropic_symmetric_undamped, isotropic_damped, steel, test_rotor};
 use crate::assembly::{Form, GlobalMatrix};
 use crate::model::*;

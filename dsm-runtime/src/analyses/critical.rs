@@ -6,7 +6,7 @@
 //! Hermitian real-plane 8x8 form, which holds both senses of whirl. On each branch the
 //! Wittrick-Williams count `J(p) = J0(p) + s(K(p))` ([`Counter::count`]) is the number of
 //! roots in `(0, p)`: `s` is the Sylvester inertia of the banded global matrix and `J0` the
-//! proven clamped-clamped count of the elements ([`clamped_count`](super::clamped_count)).
+//! proven clamped-clamped count of the elements ([`clamped_count`](crate::roots::clamped_count)).
 //! Bisection on `J` isolates every root in an interval holding exactly one; Brent's method on
 //! the pole-free function `det K * prod_e D_e` ([`Counter::pole_free`]) polishes it to
 //! full precision; `det K` comes from the pivots of the same block `LDL^H` as the count, so
@@ -36,12 +36,12 @@
 //! ([`CriticalError::NonSymmetricBearing`]): their matrix is not Hermitian, so their critical
 //! speeds are damped (complex) eigenvalues, which this module does not compute.
 
-use super::band_lu::BandLu;
-use super::bracket::{anderson_bjorck_from, brent, brent_from, BracketError};
-use super::clamped_count::CountError;
-use super::count::{Branch, BranchForm, Counter, Evaluation, Spin};
-use super::null_vector::null_vectors;
-use super::refine::split_near_poles;
+use crate::linalg::band_lu::BandLu;
+use crate::roots::bracket::{anderson_bjorck_from, brent, brent_from, BracketError};
+use crate::roots::clamped_count::CountError;
+use crate::roots::count::{Branch, BranchForm, Counter, Evaluation, Spin};
+use crate::linalg::null_vector::null_vectors;
+use crate::roots::refine::split_near_poles;
 use crate::assembly::{is_fixed, ComplexForm, PlaneForm};
 use crate::model::{BearingCoefficients, BearingLaw, Rotor, RotorError, SupportKind};
 use crate::results::{ModeShape, NodeResponse, WhirlClass};
@@ -124,7 +124,7 @@ pub enum CriticalError {
     },
     /// A polished root failed its self-check: the global matrix is not clearly more singular
     /// there than next to it (see `root_check`), so the number is not reported.
-    #[error("the root found at {speed} rad/s fails its self-check: smallest eigenvalue of the dynamic stiffness there is {ratio:.3} times that at its neighbours (below {max} expected: a root is a local minimum) and {relative:.1e} of the matrix norm (at most {floor:.0e} accepted)", max = super::root_check::MAX_RATIO, floor = super::root_check::MAX_RELATIVE_SIGMA)]
+    #[error("the root found at {speed} rad/s fails its self-check: smallest eigenvalue of the dynamic stiffness there is {ratio:.3} times that at its neighbours (below {max} expected: a root is a local minimum) and {relative:.1e} of the matrix norm (at most {floor:.0e} accepted)", max = crate::roots::root_check::MAX_RATIO, floor = crate::roots::root_check::MAX_RELATIVE_SIGMA)]
     Unverified {
         /// The rejected root [rad/s].
         speed: f64,
@@ -1114,7 +1114,7 @@ enum Polisher {
     AndersonBjorck,
 }
 
-/// The polished root `speed` passes the check of [`root_check`](super::root_check), or is an
+/// The polished root `speed` passes the check of [`root_check`](crate::roots::root_check), or is an
 /// error; the check's null vector at the root, when it has one.
 fn self_check(
     c: &mut Counter,
@@ -1122,13 +1122,13 @@ fn self_check(
     iv: Interval,
     given: Option<(f64, f64)>,
 ) -> Result<Option<Vec<Complex64>>, CriticalError> {
-    let checked = super::root_check::check_root_with(
+    let checked = crate::roots::root_check::check_root_with(
         c,
         speed,
         (iv.a, iv.ca),
         (iv.b, iv.cb),
         given,
-        super::root_check::Neighbours::IfNeeded,
+        crate::roots::root_check::Neighbours::IfNeeded,
     )
     .map_err(|what| CriticalError::Mode { speed, what })?;
     if checked.check.passes() {

@@ -39,7 +39,8 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::small_lu;
-use super::split_lu::{SplitPivotError, SplitRhs, SplitSolution};
+use super::small_lu::ZeroPivot;
+use super::spiked_lu::{SplitRhs, SplitSolution};
 use crate::assembly::{Block2, RealBlock2, SplitStiffness, WhirlChain};
 use num_complex::Complex64;
 
@@ -77,16 +78,16 @@ fn pivot_swaps(s: &RealBlock2) -> bool {
 
 impl<const SWAP: bool> RealLu<SWAP> {
     #[inline(always)]
-    fn of(s: &RealBlock2) -> Result<Self, SplitPivotError> {
+    fn of(s: &RealBlock2) -> Result<Self, ZeroPivot> {
         let (r0, r1) = if SWAP { (s[1], s[0]) } else { (s[0], s[1]) };
         if !usable_pivot(r0[0]) {
-            return Err(SplitPivotError);
+            return Err(ZeroPivot);
         }
         let inv0 = 1.0 / r0[0];
         let l = r1[0] * inv0;
         let u11 = r1[1] - l * r0[1];
         if !usable_pivot(u11) {
-            return Err(SplitPivotError);
+            return Err(ZeroPivot);
         }
         Ok(RealLu {
             l,
@@ -502,7 +503,7 @@ impl<'a, const K: usize, const R: usize, const W: usize> Span<'a, K, R, W> {
 
     /// Eliminates node `start + e`.
     #[inline(always)]
-    fn node(&mut self, e: usize) -> Result<(), SplitPivotError> {
+    fn node(&mut self, e: usize) -> Result<(), ZeroPivot> {
         let (a, i) = (self.a, self.start + e);
         let next = if i + 1 < self.end {
             re(a, i + 1)
@@ -510,7 +511,7 @@ impl<'a, const K: usize, const R: usize, const W: usize> Span<'a, K, R, W> {
             self.front_end
         };
         let Ok(rows) = <&mut [Row<W>; 4]>::try_from(&mut self.slots[2 * e..2 * e + 4]) else {
-            return Err(SplitPivotError);
+            return Err(ZeroPivot);
         };
         write_node::<R, W>(&mut rows[2..], &self.src, i + 1, &next);
         eliminate_node::<K, R, W>(rows, &a.upper[i], &a.lower[i], self.kept, &mut self.ok);
@@ -523,9 +524,9 @@ impl<'a, const K: usize, const R: usize, const W: usize> Span<'a, K, R, W> {
         corr: &mut [[f64; MAX]; MAX],
         fr: &mut Front<R>,
         red: &mut [[Complex64; MAX]; R],
-    ) -> Result<(), SplitPivotError> {
+    ) -> Result<(), ZeroPivot> {
         if !self.ok {
-            return Err(SplitPivotError);
+            return Err(ZeroPivot);
         }
         read_front::<K, R, W>(&self.slots[2 * (self.end - self.start)..], fr);
         read_kept::<K, R, W>(self.kept, fr, corr, red);
@@ -561,7 +562,7 @@ fn both_spans<
     next: usize,
     f: SpanSide<'_, '_, RF>,
     b: SpanSide<'_, '_, RB>,
-) -> Result<(), SplitPivotError> {
+) -> Result<(), ZeroPivot> {
     let start = node + 1;
     let fe_f = front_of(f.a, next, f.last, &f.right);
     let fe_b = front_of(b.a, next, b.last, &b.right);
@@ -662,7 +663,7 @@ fn free_step<const K: usize, const R: usize, const SWAP: bool>(
     src: [&[Complex64]; R],
     dst: &mut [&mut [Complex64]; R],
     red: &mut [[Complex64; MAX]; R],
-) -> Result<RealBlock2, SplitPivotError> {
+) -> Result<RealBlock2, ZeroPivot> {
     let lu = RealLu::<SWAP>::of(&fr.s)?;
     let x = lu.solve_block(up);
     let mut z = [[0.0; 2]; K];
@@ -747,7 +748,7 @@ fn down_step<const R: usize, const SWAP: bool>(
     i: usize,
     g: &mut [[Complex64; 2]; R],
     dst: &mut [&mut [Complex64]; R],
-) -> Result<RealBlock2, SplitPivotError> {
+) -> Result<RealBlock2, ZeroPivot> {
     let lu = RealLu::<SWAP>::of(t)?;
     for r in 0..R {
         let p = lu.apply(g[r]);
@@ -899,7 +900,7 @@ impl ChainCondensation {
         src: &[&[Complex64]; R],
         dst: &mut [&mut [Complex64]; R],
         st: &mut Ends<R>,
-    ) -> Result<(), SplitPivotError> {
+    ) -> Result<(), ZeroPivot> {
         let t = &st.t;
         let x = if pivot_swaps(t) {
             down_step::<R, true>(t, lo, up, i, &mut st.g, dst)
@@ -931,7 +932,7 @@ impl ChainCondensation {
         fr: &mut Front<R>,
         src: [&[Complex64]; R],
         dst: &mut [&mut [Complex64]; R],
-    ) -> Result<(), SplitPivotError> {
+    ) -> Result<(), ZeroPivot> {
         let (bd, corr, red) = (&mut [], &mut [[0.0; MAX]; MAX], &mut [[ZERO; MAX]; R]);
         nf.x = if pivot_swaps(&fr.s) {
             free_step::<0, R, true>(up, lo, next, i, bd, corr, fr, src, dst, red)
@@ -957,7 +958,7 @@ impl ChainCondensation {
         red: &mut [[Complex64; MAX]; R],
         fr: &mut Front<R>,
         ends: &Ends<R>,
-    ) -> Result<(), SplitPivotError> {
+    ) -> Result<(), ZeroPivot> {
         let at = &layout.at[..];
         let m = at.len();
         let last = at[m - 1];
@@ -978,7 +979,7 @@ impl ChainCondensation {
         }
         let pivot = s[1][1];
         if !usable_pivot(pivot) {
-            return Err(SplitPivotError);
+            return Err(ZeroPivot);
         }
         let inv = 1.0 / pivot;
         let mut b = BearingFactor::default();
@@ -1149,7 +1150,7 @@ impl SegmentLu {
         k: &SplitStiffness,
         rhs: &SplitRhs,
         out: &mut SplitSolution,
-    ) -> Result<(), SplitPivotError> {
+    ) -> Result<(), ZeroPivot> {
         let (load, pf, pb) = rhs.parts();
         let (qf, _, zf, zb) = out.parts_mut();
         let layout = &self.layout;
@@ -1260,7 +1261,7 @@ fn condensed_solve<const SIZE: usize>(
     lu: &SegmentLu,
     red_f: &[[Complex64; MAX]; 2],
     red_b: &[[Complex64; MAX]; 1],
-) -> Result<([Complex64; DIM], [Complex64; DIM]), SplitPivotError> {
+) -> Result<([Complex64; DIM], [Complex64; DIM]), ZeroPivot> {
     let m = SIZE / 2;
     let at = &lu.layout.at;
     let mut a = [[ZERO; SIZE]; SIZE];
@@ -1299,8 +1300,8 @@ mod tests {
     use super::*;
     use crate::assembly::{assemble_plane, BlockTridiagonal, ElementCache};
     use crate::model::*;
-    use crate::solvers::split_reference::{test_rhs, DensePlane};
-    use crate::solvers::Sweeper;
+    use crate::linalg::dense_plane::{test_rhs, DensePlane};
+    use crate::analyses::response::solver::Sweeper;
 
     /// `nodes - 1` uneven Timoshenko elements, disks at `disks`, a cross-coupled damped
     /// bearing (each different) at every node of `bearings`, and `supports`.
