@@ -2,8 +2,8 @@
 //! Kikuchi's three-disk rotor against the independent 40-digit references in
 //! `../shared/reference/`, with the rotors read from the shipped files in `rotors/`.
 
-use dsm_runtime::results::WhirlClass;
-use dsm_runtime::analyses::{
+use dsm_runtime::WhirlClass;
+use dsm_runtime::{
     critical_speeds, critical_speeds_in, whirl_speeds, whirl_speeds_in, CriticalQuery, Direction,
 };
 use dsm_runtime::*;
@@ -272,7 +272,7 @@ fn kikuchi_campbell_crossings_are_the_critical_speeds() {
     let r = rotor_file("kikuchi-three-disk.toml");
     let crit = critical_speeds(&r, CriticalQuery::First(4)).unwrap();
     let spins: Vec<f64> = crit.iter().map(|c| c.speed).collect();
-    let d = dsm_runtime::analyses::campbell(&r, &spins, 10).unwrap();
+    let d = dsm_runtime::campbell(&r, &spins, 10).unwrap();
     for (c, ws) in crit.iter().zip(&d.whirl) {
         let hit = ws
             .iter()

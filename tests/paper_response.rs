@@ -15,8 +15,8 @@
 //! (`cargo run --release -p dsm-runtime --example split_check`). Run it with
 //! `cargo test --release -- --ignored`.
 
-use dsm_runtime::results::{NodeResponse, Whirl};
-use dsm_runtime::analyses::{sweep_parallel, unbalance_response};
+use dsm_runtime::{NodeResponse, Whirl};
+use dsm_runtime::{sweep_parallel, unbalance_response};
 use dsm_runtime::*;
 use num_complex::Complex64;
 use serde_json::Value;

@@ -5,7 +5,7 @@
 //! Run: `cargo bench -p dsm-runtime --bench critical`; figures in `BENCHMARKS.md`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use dsm_runtime::analyses::{
+use dsm_runtime::{
     campbell, critical_speeds, critical_speeds_in, CriticalQuery, Direction,
 };
 use dsm_runtime::Rotor;

@@ -1,7 +1,7 @@
 //! A Campbell diagram of the Fig. 4 rotor: the lowest whirl speeds over spin speed, each curve
 //! named by its count index: `cargo run --release -p dsm-runtime --example campbell`.
 
-use dsm_runtime::analyses::campbell;
+use dsm_runtime::campbell;
 use dsm_runtime::Rotor;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -1,7 +1,7 @@
 //! The first forward and backward critical speeds of the paper's Fig. 4 rotor, with their
 //! mode shapes: `cargo run --release -p dsm-runtime --example critical_speeds`.
 
-use dsm_runtime::analyses::{critical_speeds, CriticalQuery};
+use dsm_runtime::{critical_speeds, CriticalQuery};
 use dsm_runtime::Rotor;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -2,7 +2,7 @@
 //! instability of its cross-coupled variant:
 //! `cargo run --release -p dsm-runtime --example damped_eigenvalues`.
 
-use dsm_runtime::analyses::damped::{damped_eigenvalues, onset_speed, DampedRegion};
+use dsm_runtime::{damped_eigenvalues, onset_speed, DampedRegion};
 use dsm_runtime::Rotor;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

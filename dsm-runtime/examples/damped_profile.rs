@@ -3,7 +3,7 @@
 //! `cargo run --release -p dsm-runtime --example damped_profile -- ROTOR.toml SPIN N REPEAT [MAX]`
 //! (with `MAX`: every eigenvalue below `MAX` rad/s instead of the first `N`).
 
-use dsm_runtime::analyses::damped::{damped_eigenvalues, first_damped_eigenvalues, DampedRegion};
+use dsm_runtime::{damped_eigenvalues, first_damped_eigenvalues, DampedRegion};
 use dsm_runtime::Rotor;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

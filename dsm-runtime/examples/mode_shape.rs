@@ -1,7 +1,7 @@
 //! The exact shape of the first forward mode of the Fig. 4 rotor along the shaft, inside the
 //! elements too: `cargo run --release -p dsm-runtime --example mode_shape`.
 
-use dsm_runtime::analyses::{critical_speeds_in, CriticalQuery, Direction};
+use dsm_runtime::{critical_speeds_in, CriticalQuery, Direction};
 use dsm_runtime::Rotor;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -1,6 +1,6 @@
 //! Splitting every element in two must not change the exact response (a self-consistency
 //! probe of the kernels on short elements).
-use dsm_runtime::analyses::unbalance_response;
+use dsm_runtime::unbalance_response;
 use dsm_runtime::Rotor;
 
 fn split(r: &Rotor) -> Rotor {

@@ -1,5 +1,5 @@
 //! Probe: one 10000-point sweep of a rotor file, serial or parallel (`par`), for perf stat.
-use dsm_runtime::analyses::{sweep, sweep_parallel};
+use dsm_runtime::{sweep, sweep_parallel};
 use dsm_runtime::Rotor;
 fn main() {
     let mut a = std::env::args().skip(1);

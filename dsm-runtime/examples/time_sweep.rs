@@ -1,5 +1,5 @@
 //! Rough timing of the unbalance response per speed point (the benchmarks are the reference).
-use dsm_runtime::analyses::Sweeper;
+use dsm_runtime::Sweeper;
 use dsm_runtime::Rotor;
 fn main() {
     let path = std::env::args().nth(1).unwrap();

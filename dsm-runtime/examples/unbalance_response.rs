@@ -1,7 +1,7 @@
 //! The unbalance response of the Nelson-McVaugh rotor at the disk, 0 to 3000 rad/s (the
 //! paper's Fig. 8): `cargo run --release -p dsm-runtime --example unbalance_response`.
 
-use dsm_runtime::analyses::sweep_parallel;
+use dsm_runtime::sweep_parallel;
 use dsm_runtime::Rotor;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

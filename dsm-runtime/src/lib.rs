@@ -11,7 +11,23 @@ pub mod reference;
 pub mod results;
 pub mod roots;
 
+pub use analyses::campbell::{campbell, campbell_observed, CampbellDiagram};
+pub use analyses::critical::{
+    critical_speeds, critical_speeds_in, undamped, whirl_speeds, whirl_speeds_in, CriticalError,
+    CriticalQuery, CriticalSpeed, Direction, WhirlSpeed, MAX_ROOTS, MAX_SPEED,
+};
+pub use analyses::damped::{
+    damped_eigenvalues, first_damped_eigenvalues, onset_speed, stability_map, DampedEigenvalue,
+    DampedError, DampedMode, DampedRegion, DampedSolution, DampedStiffness, Onset, StabilityMap,
+    StabilityPoint,
+};
+pub use analyses::{ResponseError, MAX_BACKWARD_ERROR, MAX_CONDITION};
+pub use assembly::{AssemblyError, Form, GlobalMatrix};
+pub use linalg::{Inertia, InertiaError};
 pub use model::*;
+pub use num_complex::Complex64;
+pub use results::*;
+pub use roots::clamped_count::CountError;
 
 /// The workspace README, compiled so that its Rust example is a doctest.
 #[doc = include_str!("../../README.md")]

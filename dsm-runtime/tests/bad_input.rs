@@ -2,7 +2,7 @@
 //! (issue 7). The rotor-file classes are in `rotor_file.rs`; here: the constructors of the
 //! model, the consistency of a rotor, and the queries of every analysis.
 
-use dsm_runtime::analyses::{
+use dsm_runtime::{
     campbell, critical_speeds, sweep, sweep_parallel, unbalance_response, whirl_speeds,
     CriticalError, CriticalQuery, ResponseError, MAX_ROOTS, MAX_SPEED,
 };
@@ -307,7 +307,7 @@ fn undamped_rotor_driven_exactly_at_a_critical_speed() {
 /// now has an iteration limit: the search answers (here with a typed error) in milliseconds.
 #[test]
 fn absurd_damped_rotor_answers_instead_of_hanging() {
-    use dsm_runtime::analyses::damped::first_damped_eigenvalues;
+    use dsm_runtime::first_damped_eigenvalues;
     let m = Material::with_poisson(
         1.670_872_152_970_88e12,
         5.840284449789735,

@@ -15,8 +15,8 @@ mod common;
 use common::Rng;
 
 use dsm_runtime::reference::fe::{self, FeModel, Mesh};
-use dsm_runtime::roots::clamped_count::CountError;
-use dsm_runtime::analyses::{
+use dsm_runtime::CountError;
+use dsm_runtime::{
     critical_speeds, whirl_speeds, CriticalError, CriticalQuery, CriticalSpeed,
 };
 use dsm_runtime::*;

@@ -4,7 +4,7 @@
 
 use dsm_runtime::reference::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
 use dsm_runtime::analyses::damped::contour::{winding_number, Rectangle};
-use dsm_runtime::analyses::damped::{
+use dsm_runtime::{
     damped_eigenvalues, first_damped_eigenvalues, stability_map, DampedRegion, DampedStiffness,
 };
 use dsm_runtime::{Bearing, BearingCoefficients, Rotor};

@@ -9,7 +9,7 @@
 #![allow(unsafe_code)]
 
 use dsm_runtime::assembly::Form;
-use dsm_runtime::analyses::Sweeper;
+use dsm_runtime::Sweeper;
 use dsm_runtime::*;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -111,7 +111,7 @@ fn check(r: &Rotor, form_expected: Form) {
     let hard = singular_first_block(r);
     // Warm-up point: lazily initialised state outside the sweeper (none expected) is set up.
     sw.solve(500.0).unwrap();
-    let misses_before = sw.split_misses();
+    let misses_before = sw.fast_path_misses();
     let before = allocations();
     let mut acc = 0.0;
     for i in 0..500 {
@@ -121,7 +121,7 @@ fn check(r: &Rotor, form_expected: Form) {
     let fast = allocations() - before;
     // The first path of either form (forward/backward chains) took every point.
     assert_eq!(
-        sw.split_misses(),
+        sw.fast_path_misses(),
         misses_before,
         "points off the forward/backward path"
     );

@@ -14,8 +14,8 @@
 
 mod common;
 
-use dsm_runtime::results::WhirlClass;
-use dsm_runtime::analyses::{
+use dsm_runtime::WhirlClass;
+use dsm_runtime::{
     critical_speeds, sweep, sweep_parallel, unbalance_response, CriticalQuery,
 };
 use dsm_runtime::*;
@@ -138,7 +138,7 @@ fn speeds_away_from_roots(r: &Rotor, fractions: &[f64]) -> Vec<f64> {
         .collect()
 }
 
-fn assert_finite_response(resp: &dsm_runtime::analyses::Response) {
+fn assert_finite_response(resp: &dsm_runtime::Response) {
     for n in &resp.nodes {
         for z in [n.x, n.y, n.slope_x, n.slope_y] {
             assert!(z.re.is_finite() && z.im.is_finite(), "{n:?}");

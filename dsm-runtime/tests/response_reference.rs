@@ -22,8 +22,8 @@
 mod common;
 
 use dsm_runtime::reference::transfer::k8_reference;
-use dsm_runtime::results::InteriorError;
-use dsm_runtime::analyses::{
+use dsm_runtime::InteriorError;
+use dsm_runtime::{
     critical_speeds, sweep, unbalance_response, whirl_speeds, CriticalQuery,
 };
 use dsm_runtime::*;

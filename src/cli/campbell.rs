@@ -6,8 +6,8 @@ use super::response::{parse_speeds, SpeedRange};
 use super::roots::cli_error;
 use super::whirl::JsonWhirl;
 use clap::{ArgGroup, Args};
-use dsm_runtime::results::WhirlClass;
-use dsm_runtime::analyses::{campbell_observed, CampbellDiagram};
+use dsm_runtime::WhirlClass;
+use dsm_runtime::{campbell_observed, CampbellDiagram};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
@@ -85,7 +85,7 @@ fn curve_keys(d: &CampbellDiagram) -> Vec<(WhirlClass, usize)> {
 /// `dsm campbell` on an already loaded rotor.
 pub fn execute(args: &CampbellArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
     let spins = args.spins.speeds();
-    super::limits::count("--count", args.count, dsm_runtime::analyses::MAX_ROOTS)?;
+    super::limits::count("--count", args.count, dsm_runtime::MAX_ROOTS)?;
     if let Some(path) = &args.svg {
         super::svg::check_writable(path)?;
     }

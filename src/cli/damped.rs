@@ -4,7 +4,7 @@
 use super::error::CliError;
 use super::load::load_rotor_with;
 use clap::{ArgGroup, Args};
-use dsm_runtime::analyses::damped::{
+use dsm_runtime::{
     damped_eigenvalues, first_damped_eigenvalues, DampedEigenvalue, DampedError, DampedRegion,
     DampedSolution,
 };

@@ -3,7 +3,7 @@
 //! Speeds [rad/s] must be finite and not negative (a negative spin is the mirror image of a
 //! positive one: give the positive one). Counts must be at least 1 and at most a cap that
 //! keeps a run within minutes: [`MAX_SPEEDS`] points a speed grid, [`MAX_POINTS`] points a
-//! shaft element, and [`dsm_runtime::analyses::MAX_ROOTS`] roots a query.
+//! shaft element, and [`dsm_runtime::MAX_ROOTS`] roots a query.
 
 use super::error::CliError;
 

@@ -4,8 +4,8 @@ use super::error::CliError;
 use super::load::load_rotor_with;
 use super::roots::cli_error;
 use clap::{ArgGroup, Args};
-use dsm_runtime::results::{ModeShape, NodeResponse, WhirlClass};
-use dsm_runtime::analyses::{critical_speeds, whirl_speeds, CriticalQuery};
+use dsm_runtime::{ModeShape, NodeResponse, WhirlClass};
+use dsm_runtime::{critical_speeds, whirl_speeds, CriticalQuery};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
@@ -95,7 +95,7 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
         if i == 0 {
             Err(CliError::BadInput(format!("{flag} counts from 1")))
         } else {
-            super::limits::count(flag, i, dsm_runtime::analyses::MAX_ROOTS)
+            super::limits::count(flag, i, dsm_runtime::MAX_ROOTS)
         }
     };
     let points = super::limits::count("--points", args.points, super::limits::MAX_POINTS)?;

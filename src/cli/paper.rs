@@ -4,8 +4,8 @@
 use super::error::CliError;
 use clap::Args;
 use dsm_runtime::reference::fe::{self, FeModel, Mesh};
-use dsm_runtime::results::NodeResponse;
-use dsm_runtime::analyses::{campbell, critical_speeds_in, CriticalQuery, Direction, Sweeper};
+use dsm_runtime::NodeResponse;
+use dsm_runtime::{campbell, critical_speeds_in, CriticalQuery, Direction, Sweeper};
 use dsm_runtime::{BeamTheory, Rotor};
 use std::io::Write;
 use std::path::{Path, PathBuf};

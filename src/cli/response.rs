@@ -2,8 +2,8 @@
 
 use super::error::CliError;
 use clap::{ArgGroup, Args};
-use dsm_runtime::results::NodeResponse;
-use dsm_runtime::analyses::{sweep_parallel_observed, ResponseError, ResponseSweep};
+use dsm_runtime::NodeResponse;
+use dsm_runtime::{sweep_parallel_observed, ResponseError, ResponseSweep};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
@@ -171,7 +171,7 @@ pub fn execute(args: &ResponseArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     } else {
         write_text(&rotor, &sweep, &nodes, out)?;
     }
-    let failed: Vec<&ResponseError> = sweep.points().filter_map(|p| p.err()).collect();
+    let failed: Vec<ResponseError> = sweep.points().filter_map(|p| p.err()).collect();
     match failed.first() {
         None => Ok(()),
         Some(first) => {
@@ -437,7 +437,7 @@ mod tests {
         assert!(n["a"].as_f64().unwrap() >= n["b"].as_f64().unwrap());
         assert!(n["whirl"] == "forward" || n["whirl"] == "backward");
         // Same numbers as the library.
-        let lib = dsm_runtime::analyses::unbalance_response(&rotor(), 300.0).unwrap();
+        let lib = dsm_runtime::unbalance_response(&rotor(), 300.0).unwrap();
         // To the last bit but one: serde_json's default float parser (no `float_roundtrip`)
         // may round the printed shortest representation back to a neighbouring double.
         let (json_a, lib_a) = (n["a"].as_f64().unwrap(), lib.nodes[2].orbit().major);

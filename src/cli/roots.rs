@@ -2,7 +2,7 @@
 
 use super::error::CliError;
 use clap::{ArgGroup, Args, ValueEnum};
-use dsm_runtime::analyses::{CriticalError, CriticalQuery, Direction};
+use dsm_runtime::{CriticalError, CriticalQuery, Direction};
 
 /// How many roots: `--count N` (the lowest N) or `--max W` (all up to W rad/s).
 #[derive(Debug, Clone, Copy, Args)]
@@ -41,7 +41,7 @@ impl RootSelection {
             (Some(n), None) => Ok(CriticalQuery::First(super::limits::count(
                 "--count",
                 n,
-                dsm_runtime::analyses::MAX_ROOTS,
+                dsm_runtime::MAX_ROOTS,
             )?)),
             (None, None) => Ok(CriticalQuery::First(10)),
         }

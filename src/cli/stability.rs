@@ -7,7 +7,7 @@ use super::load::load_rotor_with;
 use super::response::{parse_speeds, SpeedRange};
 use super::svg::{check_writable, save};
 use clap::Args;
-use dsm_runtime::analyses::damped::{stability_map, StabilityMap};
+use dsm_runtime::{stability_map, StabilityMap};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;

@@ -2,7 +2,7 @@
 
 use super::error::CliError;
 use crate::plot::{write_svg, PlotError};
-use dsm_runtime::analyses::{critical_speeds, CriticalQuery};
+use dsm_runtime::{critical_speeds, CriticalQuery};
 use dsm_runtime::Rotor;
 use std::path::Path;
 

@@ -4,7 +4,7 @@ use super::error::CliError;
 use super::load::load_rotor_with;
 use super::roots::{cli_error, RootSelection};
 use clap::Args;
-use dsm_runtime::analyses::{whirl_speeds_in, WhirlSpeed};
+use dsm_runtime::{whirl_speeds_in, WhirlSpeed};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;

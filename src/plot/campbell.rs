@@ -2,8 +2,8 @@
 //! different colours, the 1X line (whirl = spin) and the critical speeds on it.
 
 use super::{draw_err, labels, padded_range, tick, PlotError};
-use dsm_runtime::results::WhirlClass;
-use dsm_runtime::analyses::CampbellDiagram;
+use dsm_runtime::WhirlClass;
+use dsm_runtime::CampbellDiagram;
 use plotters::prelude::*;
 
 /// Colour of forward-whirl curves.
@@ -170,7 +170,7 @@ pub fn campbell_svg(
 mod tests {
     use super::super::svg_check::*;
     use super::*;
-    use dsm_runtime::analyses::{campbell, critical_speeds, CriticalQuery};
+    use dsm_runtime::{campbell, critical_speeds, CriticalQuery};
     use dsm_runtime::Rotor;
 
     fn fig4() -> Rotor {

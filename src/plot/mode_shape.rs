@@ -4,7 +4,7 @@
 
 use super::rotor::node_positions;
 use super::{draw_err, tick, PlotError};
-use dsm_runtime::results::{ModeShape, ShapePoint};
+use dsm_runtime::{ModeShape, ShapePoint};
 use dsm_runtime::{Rotor, SupportKind};
 use num_complex::Complex64;
 use plotters::prelude::*;
@@ -160,7 +160,7 @@ mod tests {
     use super::super::rotor::tests::shipped;
     use super::super::svg_check::*;
     use super::*;
-    use dsm_runtime::analyses::{critical_speeds, CriticalQuery};
+    use dsm_runtime::{critical_speeds, CriticalQuery};
 
     #[test]
     fn first_mode_of_fig4() {

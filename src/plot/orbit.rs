@@ -2,7 +2,7 @@
 //! Re(Y e^{iΩt}))`, its principal axes and its whirl direction.
 
 use super::{draw_err, tick, PlotError};
-use dsm_runtime::results::NodeResponse;
+use dsm_runtime::NodeResponse;
 use plotters::prelude::*;
 
 /// Colour of the ellipse.

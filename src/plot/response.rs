@@ -2,7 +2,7 @@
 //! (linear or logarithmic), the critical speeds marked, and the phase of `X` below.
 
 use super::{draw_err, labels, padded_range, tick, PlotError};
-use dsm_runtime::results::NodeResponse;
+use dsm_runtime::NodeResponse;
 use plotters::prelude::*;
 
 /// Colour of the major semi-axis curve.
@@ -268,7 +268,7 @@ fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate<From = (f64, f64)>>(
 mod tests {
     use super::super::svg_check::*;
     use super::*;
-    use dsm_runtime::analyses::Sweeper;
+    use dsm_runtime::Sweeper;
     use dsm_runtime::Rotor;
 
     fn hex(c: RGBColor) -> String {

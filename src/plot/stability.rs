@@ -2,7 +2,7 @@
 //! the zero line (stability limit) and the onset speed.
 
 use super::{draw_err, padded_range, tick, PlotError};
-use dsm_runtime::analyses::damped::StabilityMap;
+use dsm_runtime::StabilityMap;
 use plotters::prelude::*;
 
 /// Colours of the modes by index, cycled.

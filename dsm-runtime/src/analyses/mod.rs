@@ -16,7 +16,4 @@ pub use critical::{
     critical_speeds, critical_speeds_in, undamped, whirl_speeds, whirl_speeds_in, CriticalError,
     CriticalQuery, CriticalSpeed, Direction, WhirlSpeed, MAX_ROOTS, MAX_SPEED,
 };
-pub use response::{
-    sweep, sweep_parallel, sweep_parallel_observed, unbalance_response, unbalance_response_in,
-    Response, ResponseError, ResponseSweep, SweepPoint, Sweeper, MAX_BACKWARD_ERROR, MAX_CONDITION,
-};
+pub use response::{ResponseError, MAX_BACKWARD_ERROR, MAX_CONDITION};

@@ -10,6 +10,7 @@ pub(crate) mod dense_block;
 pub(crate) mod dense_plane;
 mod extended_residual;
 pub(crate) mod inertia;
+pub(crate) mod norms;
 pub(crate) mod null_vector;
 pub(crate) mod segment_lu;
 pub(crate) mod small_lu;

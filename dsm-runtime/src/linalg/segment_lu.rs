@@ -1301,7 +1301,7 @@ mod tests {
     use crate::assembly::{assemble_plane, BlockTridiagonal, ElementCache};
     use crate::model::*;
     use crate::linalg::dense_plane::{test_rhs, DensePlane};
-    use crate::analyses::response::solver::Sweeper;
+    use crate::results::Sweeper;
 
     /// `nodes - 1` uneven Timoshenko elements, disks at `disks`, a cross-coupled damped
     /// bearing (each different) at every node of `bearings`, and `supports`.
@@ -1479,7 +1479,7 @@ mod tests {
             let handed = s.condensed_misses();
             println!("{name}: {handed} of {pts} handed over");
             assert!(handed <= *bound, "{name}: {handed} > {bound}");
-            assert_eq!(s.split_misses(), 0, "{name}");
+            assert_eq!(s.fast_path_misses(), 0, "{name}");
         }
     }
     /// The condensation's backward error does not grow with the length of the span between
@@ -1497,7 +1497,7 @@ mod tests {
         let handed = s.condensed_misses();
         println!("uniform 10000: {handed} of {pts} handed over");
         assert!(handed <= BOUND_U10000, "{handed} > {BOUND_U10000}");
-        assert_eq!(s.split_misses(), 0);
+        assert_eq!(s.fast_path_misses(), 0);
     }
     const BOUND_U10000: usize = 3;
     const BOUND_KIKUCHI: usize = 62;

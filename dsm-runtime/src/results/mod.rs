@@ -1,12 +1,19 @@
-//! Results: node amplitudes, orbits (docs/theory.md section 6), the exact field inside elements,
-//! and mode shapes.
+//! Floor 7, results: every public result type and the entry points a user calls. Each entry
+//! point runs an analysis and packages its raw answer into a result that knows its derived
+//! quantities (node amplitudes, orbits (docs/theory.md section 6), mode shapes, whirl
+//! classes, the exact field inside elements). Uses every floor below.
 
 mod interior;
 mod mode_shape;
 mod node;
 mod orbit;
+mod response;
 
 pub use interior::{field_in_element, response_in_element, InteriorError};
 pub use mode_shape::{ModeShape, ShapePoint, WhirlClass};
 pub use node::NodeResponse;
 pub use orbit::{Orbit, Whirl};
+pub use response::{
+    sweep, sweep_parallel, sweep_parallel_observed, unbalance_response, unbalance_response_with,
+    Response, ResponseSweep, SweepPoint, Sweeper,
+};

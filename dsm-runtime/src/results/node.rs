@@ -1,6 +1,7 @@
 //! The response of one node (or one point of the shaft).
 
 use super::orbit::Orbit;
+use crate::analyses::response::PlaneAmplitudes;
 use num_complex::Complex64;
 
 /// Synchronous response of one point of the shaft: `x = Re[X exp(i omega t)]` etc.
@@ -60,5 +61,18 @@ impl NodeResponse {
     /// The amplitudes in real-plane node order `(X, a, Y, b)`.
     pub fn plane_dofs(&self) -> [Complex64; 4] {
         [self.x, self.slope_x, self.y, self.slope_y]
+    }
+}
+
+impl PlaneAmplitudes for NodeResponse {
+    #[inline]
+    fn from_plane(
+        node: usize,
+        x: Complex64,
+        slope_x: Complex64,
+        y: Complex64,
+        slope_y: Complex64,
+    ) -> Self {
+        NodeResponse::from_plane(node, x, slope_x, y, slope_y)
     }
 }

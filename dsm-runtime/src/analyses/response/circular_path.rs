@@ -5,13 +5,14 @@
 
 mod check;
 
-use super::solver::{norm, FAST_PATH_BACKWARD_ERROR};
+use super::accept::{Accepted, FAST_PATH_BACKWARD_ERROR};
+use super::nodes::PlaneAmplitudes;
+use crate::linalg::norms::norm;
 use crate::linalg::segment_lu::SegmentLu;
 use crate::linalg::spiked_lu::{ChainLu, SplitLu, SplitRhs, SplitSolution};
 use crate::assembly::unbalance_loads::UnbalanceLoads;
 use crate::assembly::{ElementCache, SplitStiffness};
 use crate::model::Rotor;
-use crate::results::NodeResponse;
 use check::{lanes, max, plane_moduli, SplitCheck};
 use num_complex::Complex64;
 
@@ -47,17 +48,6 @@ pub(crate) struct SplitPath {
 /// ~1e-15 where the chains along the whole shaft stay below ~4e-16); such points go to the
 /// spiked chains, which keeps the split path's answers as good as before.
 const CONDENSED_BACKWARD_ERROR: f64 = 2.0 * f64::EPSILON;
-
-/// What an accepted solve hands back: `||K||_inf` (`|re| + |im|`) of the plane matrix, the
-/// the norms of the solutions, the relative residual and the backward error.
-pub(crate) struct Accepted {
-    pub(crate) k_norm: f64,
-    /// `|re| + |im|` infinity norms of the plane response and probe solution.
-    pub(crate) q_inf: f64,
-    pub(crate) z_inf: f64,
-    pub(crate) residual: f64,
-    pub(crate) backward_error: f64,
-}
 
 impl SplitPath {
     /// `None` when the rotor has too many anisotropic bearings for the capacitance system.
@@ -109,14 +99,14 @@ impl SplitPath {
     /// `nodes`. `None` when a pivot vanished or the backward error is not at rounding level
     /// (counted in `misses`; `nodes` is then partly written and must be overwritten).
     #[allow(clippy::too_many_arguments)]
-    pub(crate) fn try_solve(
+    pub(crate) fn try_solve<T: PlaneAmplitudes>(
         &mut self,
         rotor: &Rotor,
         speed: f64,
         cache: &ElementCache,
         f_norm: f64,
         f_inf: f64,
-        nodes: &mut [NodeResponse],
+        nodes: &mut [T],
     ) -> Option<Accepted> {
         self.k.assemble(rotor, speed, speed, cache);
         if let Some(c) = &mut self.condensed {
@@ -147,12 +137,12 @@ impl SplitPath {
     /// `check`), and the residual so mapped is `F - K q` of the assembled plane system up to
     /// the rounding of `K`'s entries (`K'` is assembled from the same `Kf`, `Kb` as `K`, so
     /// `T K' T^-1 = K + O(eps |K|)`): the acceptance judges the ORIGINAL system.
-    fn accept(
+    fn accept<T: PlaneAmplitudes>(
         &mut self,
         cache: &ElementCache,
         f_norm: f64,
         f_inf: f64,
-        nodes: &mut [NodeResponse],
+        nodes: &mut [T],
         bound: f64,
     ) -> Option<Accepted> {
         let (qf, qb, zf, zb) = (&self.sol.qf, &self.sol.qb, &self.sol.zf, &self.sol.zb);
@@ -193,12 +183,12 @@ impl SplitPath {
 /// same pass the plane norms of the solution and of the probe's `(zf,
 /// zb)`: `(q_inf, z_inf, z_sum)`, the `|re| + |im|` infinity norms and the probe's sum of
 /// moduli (as `check::plane_max_and_sum`, with which the tests compare).
-fn write_nodes(
+fn write_nodes<T: PlaneAmplitudes>(
     qf: &[Complex64],
     qb: &[Complex64],
     zf: &[Complex64],
     zb: &[Complex64],
-    nodes: &mut [NodeResponse],
+    nodes: &mut [T],
 ) -> (f64, f64, f64) {
     // Lane-wise maxima and sums (module `check`), reduced at the end.
     let (mut q_inf, mut z_inf, mut z_sum) = ([0.0f64; 4], [0.0f64; 4], [0.0f64; 4]);
@@ -217,13 +207,13 @@ fn write_nodes(
         let (dif, dif_slope) = (g[0] - x[0], g[1] - x[1]);
         // `i (g - f)` without multiplying by the zero real part of `i`: the same number for
         // finite entries, up to the sign of a zero (a non-finite one fails the check).
-        *out = NodeResponse {
+        *out = T::from_plane(
             node,
-            x: x[0] + g[0],
-            slope_x: x[1] + g[1],
-            y: Complex64::new(-dif.im, dif.re),
-            slope_y: Complex64::new(-dif_slope.im, dif_slope.re),
-        };
+            x[0] + g[0],
+            x[1] + g[1],
+            Complex64::new(-dif.im, dif.re),
+            Complex64::new(-dif_slope.im, dif_slope.re),
+        );
     }
     let largest = |v: [f64; 4]| max(max(v[0], v[1]), max(v[2], v[3]));
     (
@@ -378,6 +368,7 @@ fn max_and_sum(v: &[Complex64]) -> (f64, f64) {
 mod tests {
     use super::check::plane_max_and_sum;
     use super::*;
+    use crate::results::NodeResponse;
 
     /// The fused output pass against the plane vectors it stands for: the norms of
     /// `plane_max_and_sum`, and the node results of the plane amplitudes.

@@ -1,13 +1,14 @@
-//! The synchronous unbalance response: the solver ([`solver`]) and its fast path in circular
-//! coordinates ([`circular_path`]).
+//! The synchronous unbalance response: the solver with its checks ([`solver`]) and its fast
+//! path in circular (forward/backward) coordinates (`circular_path`).
 
+mod accept;
 mod circular_path;
+mod nodes;
 pub(crate) mod solver;
 
 #[cfg(test)]
 mod tests;
 
-pub use solver::{
-    sweep, sweep_parallel, sweep_parallel_observed, unbalance_response, unbalance_response_in,
-    Response, ResponseError, ResponseSweep, SweepPoint, Sweeper, MAX_BACKWARD_ERROR, MAX_CONDITION,
-};
+pub(crate) use nodes::PlaneAmplitudes;
+pub(crate) use solver::ResponseSolver;
+pub use solver::{ResponseError, MAX_BACKWARD_ERROR, MAX_CONDITION};

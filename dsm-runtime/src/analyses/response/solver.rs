@@ -1,9 +1,13 @@
 //! Steady-state synchronous unbalance response (docs/theory.md section 5): solve
-//! `K(omega, omega) q = F(omega)` at whirl = spin.
+//! `K(omega, omega) q = F(omega)` at whirl = spin, each point checked (condition estimate,
+//! backward error) before it is handed on.
 
 use crate::linalg::band_lu::{BandLu, LuError};
 use crate::linalg::block_lu::BlockLu;
-use super::circular_path::{Accepted, ForwardPath, SplitPath};
+use super::accept::{Accepted, FAST_PATH_BACKWARD_ERROR};
+use super::circular_path::{ForwardPath, SplitPath};
+use super::nodes::{complex_nodes, plane_nodes, PlaneAmplitudes};
+use crate::linalg::norms::{inf_norm_cabs1, norm};
 use crate::assembly::unbalance_loads::{unbalance_loads_complex, unbalance_loads_plane};
 use crate::assembly::{
     assemble_complex_cached, assemble_complex_from_evaluated, assemble_plane_cached,
@@ -11,9 +15,7 @@ use crate::assembly::{
     ElementCache, Form, PlaneForm,
 };
 use crate::model::{Rotor, RotorError};
-use crate::results::{response_in_element, InteriorError, NodeResponse};
 use num_complex::Complex64;
-use rayon::prelude::*;
 
 /// Why an unbalance response could not be computed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -74,69 +76,6 @@ pub enum ResponseError {
         /// Spin speed [rad/s].
         speed: f64,
     },
-}
-
-/// The unbalance response at one spin speed.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Response {
-    /// Spin speed `omega` [rad/s] (= whirl speed).
-    pub speed: f64,
-    /// Relative residual `||K q - F||_2 / ||F||_2` of the solve (0 when `F = 0`). It cannot be
-    /// smaller than about `eps ||K|| ||q|| / ||F||`, the effect of rounding `q` to `f64`, which
-    /// is large for rotors with short stiff elements (1e-10 for Nelson-McVaugh at 20000 rpm).
-    pub residual: f64,
-    /// Normwise backward error: how far, relative to the data, the solved system is from the
-    /// assembled one (about `1e-17` when healthy). The direct solves (condensation, chains, block
-    /// LU) measure it in the infinity norm with `|re| + |im|` entries,
-    /// `||K q - F||_inf / (||K||_inf ||q||_inf + ||F||_inf)`, the norm their acceptance uses; the
-    /// refined banded-LU fallback (see [`Sweeper::fallback_points`]) in the 2-norm,
-    /// `||K q - F||_2 / (||K||_F ||q||_2 + ||F||_2)`. Either is at most [`MAX_BACKWARD_ERROR`].
-    pub backward_error: f64,
-    /// The formulation that was solved.
-    pub form: Form,
-    /// The response of every node, by node index.
-    pub nodes: Vec<NodeResponse>,
-}
-
-impl Response {
-    /// The exact response at distance `s` \[m\] from the left end of `element` (see
-    /// [`response_in_element`]).
-    pub fn in_element(
-        &self,
-        rotor: &Rotor,
-        element: usize,
-        s: f64,
-    ) -> Result<NodeResponse, InteriorError> {
-        let count = rotor.elements.len();
-        if element >= count || element + 1 >= self.nodes.len() {
-            return Err(InteriorError::NoElement { element, count });
-        }
-        response_in_element(
-            rotor,
-            element,
-            s,
-            self.speed,
-            &self.nodes[element],
-            &self.nodes[element + 1],
-        )
-    }
-}
-
-/// The unbalance response of `rotor` at spin `speed` [rad/s], in the form the rotor needs
-/// (complex for isotropic bearings, real-plane otherwise). Allocates; for many speeds use a
-/// [`Sweeper`] or [`sweep`].
-pub fn unbalance_response(rotor: &Rotor, speed: f64) -> Result<Response, ResponseError> {
-    Ok(Sweeper::new(rotor)?.solve(speed)?.clone())
-}
-
-/// As [`unbalance_response`], in a chosen form (the real-plane form is valid for every rotor;
-/// the complex form only for isotropic bearings).
-pub fn unbalance_response_in(
-    rotor: &Rotor,
-    speed: f64,
-    form: Form,
-) -> Result<Response, ResponseError> {
-    Ok(Sweeper::with_form(rotor, form)?.solve(speed)?.clone())
 }
 
 /// Preallocated storage for one formulation.
@@ -345,34 +284,6 @@ pub const MAX_BACKWARD_ERROR: f64 = 1e-12;
 /// whenever `cond < 1e10` and the loop stops as soon as the correction is below rounding.
 const MAX_REFINEMENTS: usize = 3;
 
-/// Largest normwise backward error (in units of the data) the block LU may leave; above it
-/// the banded LU with refinement takes over. A backward-stable solve gives a few `eps`.
-pub(super) const FAST_PATH_BACKWARD_ERROR: f64 = 64.0 * f64::EPSILON;
-
-pub(super) fn inf_norm_cabs1(v: &[Complex64]) -> f64 {
-    v.iter().fold(0.0f64, |m, z| m.max(z.re.abs() + z.im.abs()))
-}
-
-pub(super) fn norm(v: &[Complex64]) -> f64 {
-    // Scaled by the largest component against overflow of the squares for huge amplitudes
-    // (no `hypot` a entry: this runs several times a point).
-    let m = v
-        .iter()
-        .fold(0.0f64, |m, z| m.max(z.re.abs()).max(z.im.abs()));
-    if m == 0.0 || !m.is_finite() {
-        return m;
-    }
-    let inv = 1.0 / m;
-    m * v
-        .iter()
-        .map(|z| {
-            let (re, im) = (z.re * inv, z.im * inv);
-            re * re + im * im
-        })
-        .sum::<f64>()
-        .sqrt()
-}
-
 #[derive(Debug, Clone)]
 enum Engine {
     /// The complex workspace (fallbacks and their storage) and the forward-chain path tried
@@ -383,25 +294,19 @@ enum Engine {
     Plane(Box<Workspace<4>>, Option<Box<SplitPath>>),
 }
 
-/// A reusable unbalance-response solver for one rotor: all storage is allocated in
-/// [`Sweeper::new`], and [`Sweeper::solve`] does no heap allocation, so sweeping many speeds
-/// costs only arithmetic.
+/// The unbalance-response solver of one rotor: all storage is allocated at construction, and
+/// [`ResponseSolver::solve`] does no heap allocation, so solving many speeds costs only
+/// arithmetic.
 #[derive(Debug, Clone)]
-pub struct Sweeper<'r> {
+pub(crate) struct ResponseSolver<'r> {
     rotor: &'r Rotor,
     elements: ElementCache,
     engine: Engine,
-    response: Response,
 }
 
-impl<'r> Sweeper<'r> {
-    /// A solver for `rotor` in the form it needs ([`Form::for_rotor`]).
-    pub fn new(rotor: &'r Rotor) -> Result<Self, ResponseError> {
-        Self::with_form(rotor, Form::for_rotor(rotor))
-    }
-
-    /// A solver for `rotor` in `form`.
-    pub fn with_form(rotor: &'r Rotor, form: Form) -> Result<Self, ResponseError> {
+impl<'r> ResponseSolver<'r> {
+    /// A solver for `rotor` in `form`, after the rotor's checks.
+    pub(crate) fn new(rotor: &'r Rotor, form: Form) -> Result<Self, ResponseError> {
         rotor.validate()?;
         if rotor.unbalances.is_empty() {
             return Err(ResponseError::NoUnbalance);
@@ -413,7 +318,7 @@ impl<'r> Sweeper<'r> {
     }
 
     /// Construction after validation; infallible.
-    fn build(rotor: &'r Rotor, form: Form) -> Self {
+    pub(crate) fn build(rotor: &'r Rotor, form: Form) -> Self {
         let nodes = rotor.node_count();
         let elements = ElementCache::new(rotor);
         let engine = match form {
@@ -429,27 +334,19 @@ impl<'r> Sweeper<'r> {
                 Engine::Plane(Box::new(w), split)
             }
         };
-        let response = Response {
-            speed: 0.0,
-            residual: 0.0,
-            backward_error: 0.0,
-            form,
-            nodes: (0..nodes).map(NodeResponse::zero).collect(),
-        };
-        Sweeper {
+        ResponseSolver {
             rotor,
             elements,
             engine,
-            response,
         }
     }
 
-    /// Drops the forward/backward path, so that the real-plane form solves as before it
-    /// (block LU, banded LU): the reference of the tests.
+    /// Drops the fast path, so that the real-plane form solves as before it (block LU,
+    /// banded LU): the reference of the tests.
     #[cfg(test)]
-    pub(crate) fn without_split_path(mut self) -> Self {
+    pub(crate) fn without_fast_path(mut self) -> Self {
         match &mut self.engine {
-            Engine::Plane(_, split) => *split = None,
+            Engine::Plane(_, fast) => *fast = None,
             Engine::Complex(_, chain) => *chain = None,
         }
         self
@@ -466,29 +363,28 @@ impl<'r> Sweeper<'r> {
     }
 
     /// The rotor.
-    pub fn rotor(&self) -> &'r Rotor {
+    pub(crate) fn rotor(&self) -> &'r Rotor {
         self.rotor
     }
 
     /// The formulation in use.
-    pub fn form(&self) -> Form {
-        self.response.form
+    pub(crate) fn form(&self) -> Form {
+        match self.engine {
+            Engine::Complex(..) => Form::Complex,
+            Engine::Plane(..) => Form::RealPlane,
+        }
     }
 
-    /// How many points since construction the block LU could not solve to rounding level,
-    /// so that the banded LU with refinement took over (a diagnostic of the solver path).
-    pub fn fallback_points(&self) -> usize {
+    /// Points since construction that needed the banded LU with refinement.
+    pub(crate) fn fallback_points(&self) -> usize {
         match &self.engine {
             Engine::Complex(w, _) => w.fallbacks,
             Engine::Plane(w, _) => w.fallbacks,
         }
     }
 
-    /// How many points since construction the first path did not accept (the forward/backward
-    /// chains of the real-plane form, the forward chain of the complex form), so that the
-    /// general block LU (and, if needed, the banded LU) took over (a diagnostic of the solver
-    /// path).
-    pub fn split_misses(&self) -> usize {
+    /// Points since construction that the fast path did not accept.
+    pub(crate) fn fast_path_misses(&self) -> usize {
         match &self.engine {
             Engine::Plane(_, Some(s)) => s.misses,
             Engine::Complex(_, Some(s)) => s.misses,
@@ -496,9 +392,14 @@ impl<'r> Sweeper<'r> {
         }
     }
 
-    /// The response at spin `speed` [rad/s], computed into internal storage (no allocation).
-    /// At `speed = 0` the unbalance force vanishes and the response is exactly zero.
-    pub fn solve(&mut self, speed: f64) -> Result<&Response, ResponseError> {
+    /// Solves at spin `speed` [rad/s] and writes every node's amplitudes into `nodes` (no
+    /// allocation); returns the relative residual and the backward error of the solve. At
+    /// `speed = 0` the unbalance force vanishes and the response is exactly zero.
+    pub(crate) fn solve<T: PlaneAmplitudes>(
+        &mut self,
+        speed: f64,
+        nodes: &mut [T],
+    ) -> Result<(f64, f64), ResponseError> {
         if !speed.is_finite() {
             return Err(ResponseError::NonFiniteSpeed(speed));
         }
@@ -523,13 +424,13 @@ impl<'r> Sweeper<'r> {
                         &mut w.z,
                     ) {
                         let res = w.check_accepted(speed, f_inf, &a)?;
-                        complex_nodes(&w.q, &mut self.response.nodes);
-                        return Ok(self.finish(speed, res));
+                        complex_nodes(&w.q, nodes);
+                        return Ok(res);
                     }
                     assemble_complex_from_evaluated(rotor, speed, speed, &self.elements, &mut w.k);
                 }
                 let res = w.solve(speed, fnorm)?;
-                complex_nodes(&w.q, &mut self.response.nodes);
+                complex_nodes(&w.q, nodes);
                 res
             }
             Engine::Complex(w, None) => {
@@ -540,7 +441,7 @@ impl<'r> Sweeper<'r> {
                         .map_err(assembly)?;
                 }
                 let res = w.solve(speed, fnorm)?;
-                complex_nodes(&w.q, &mut self.response.nodes);
+                complex_nodes(&w.q, nodes);
                 res
             }
             Engine::Plane(w, Some(split)) => {
@@ -556,17 +457,17 @@ impl<'r> Sweeper<'r> {
                         &self.elements,
                         fnorm,
                         f_inf,
-                        &mut self.response.nodes,
+                        nodes,
                     ) {
                         let res = w.check_accepted(speed, f_inf, &a)?;
-                        return Ok(self.finish(speed, res));
+                        return Ok(res);
                     }
                     assemble_plane_from_evaluated(rotor, speed, speed, &self.elements, &mut w.k);
                 }
                 // The plane form as before (block LU, banded LU), with its own load vector.
                 unbalance_loads_plane(rotor, speed, &mut w.f);
                 let res = w.solve(speed, norm(&w.f))?;
-                plane_nodes(&w.q, &mut self.response.nodes);
+                plane_nodes(&w.q, nodes);
                 res
             }
             Engine::Plane(w, None) => {
@@ -577,216 +478,11 @@ impl<'r> Sweeper<'r> {
                         .map_err(assembly)?;
                 }
                 let res = w.solve(speed, fnorm)?;
-                plane_nodes(&w.q, &mut self.response.nodes);
+                plane_nodes(&w.q, nodes);
                 res
             }
         };
-        Ok(self.finish(speed, (residual, backward_error)))
+        Ok((residual, backward_error))
     }
 
-    /// Stamps the solved point (nodes already written) with its speed and check figures.
-    fn finish(&mut self, speed: f64, (residual, backward_error): (f64, f64)) -> &Response {
-        self.response.speed = speed;
-        self.response.residual = residual;
-        self.response.backward_error = backward_error;
-        &self.response
-    }
-
-    /// Computes every speed of `out` into `out` (no allocation).
-    fn fill(
-        &mut self,
-        speeds: &[f64],
-        residuals: &mut [f64],
-        nodes: &mut [NodeResponse],
-        errors: &mut [Option<ResponseError>],
-    ) {
-        let nn = self.response.nodes.len();
-        for (i, &w) in speeds.iter().enumerate() {
-            let slot = &mut nodes[i * nn..(i + 1) * nn];
-            match self.solve(w) {
-                Ok(r) => {
-                    residuals[i] = r.residual;
-                    slot.copy_from_slice(&r.nodes);
-                    errors[i] = None;
-                }
-                Err(e) => {
-                    residuals[i] = f64::NAN;
-                    for (n, s) in slot.iter_mut().enumerate() {
-                        *s = NodeResponse::zero(n);
-                    }
-                    errors[i] = Some(e);
-                }
-            }
-        }
-    }
-}
-
-/// Node results from the complex-form solution `q` (`(Z, Psi)` a node).
-fn complex_nodes(q: &[Complex64], nodes: &mut [NodeResponse]) {
-    for (n, out) in nodes.iter_mut().enumerate() {
-        *out = NodeResponse::from_complex(n, q[2 * n], q[2 * n + 1]);
-    }
-}
-
-/// Node results from the plane-form solution `q` (`(X, a, Y, b)` a node).
-fn plane_nodes(q: &[Complex64], nodes: &mut [NodeResponse]) {
-    for (n, (out, q)) in nodes.iter_mut().zip(q.chunks_exact(4)).enumerate() {
-        *out = NodeResponse::from_plane(n, q[0], q[1], q[2], q[3]);
-    }
-}
-
-/// Responses at many speeds, stored flat (point-major) so a sweep allocates once.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ResponseSweep {
-    /// Spin speeds [rad/s].
-    pub speeds: Vec<f64>,
-    /// Relative residual of every point; meaningless where the point failed, so it is only
-    /// handed out through [`ResponseSweep::point`].
-    residuals: Vec<f64>,
-    /// The formulation.
-    pub form: Form,
-    nodes_per_point: usize,
-    nodes: Vec<NodeResponse>,
-    errors: Vec<Option<ResponseError>>,
-}
-
-/// One point of a [`ResponseSweep`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SweepPoint<'a> {
-    /// Spin speed [rad/s].
-    pub speed: f64,
-    /// Relative residual.
-    pub residual: f64,
-    /// The response of every node.
-    pub nodes: &'a [NodeResponse],
-}
-
-impl ResponseSweep {
-    fn allocate(rotor: &Rotor, form: Form, speeds: &[f64]) -> Self {
-        let nn = rotor.node_count();
-        let n = speeds.len();
-        ResponseSweep {
-            speeds: speeds.to_vec(),
-            residuals: vec![0.0; n],
-            form,
-            nodes_per_point: nn,
-            nodes: (0..n * nn).map(|k| NodeResponse::zero(k % nn)).collect(),
-            errors: vec![None; n],
-        }
-    }
-
-    /// [`Self::allocate`] with the node storage written by rayon's threads: on this VM first
-    /// touching fresh pages costs ~2 us a 4 KiB page (13.5 ms for 10000 points of
-    /// Nelson-McVaugh, a fifth of the serial sweep), which done on one thread capped the
-    /// 2-thread speed-up near 1.5x.
-    fn allocate_parallel(rotor: &Rotor, form: Form, speeds: &[f64]) -> Self {
-        let nn = rotor.node_count();
-        let n = speeds.len();
-        let mut nodes = Vec::with_capacity(n * nn);
-        (0..n * nn)
-            .into_par_iter()
-            .with_min_len(CHUNK * nn)
-            .map(|k| NodeResponse::zero(k % nn))
-            .collect_into_vec(&mut nodes);
-        ResponseSweep {
-            speeds: speeds.to_vec(),
-            residuals: vec![0.0; n],
-            form,
-            nodes_per_point: nn,
-            nodes,
-            errors: vec![None; n],
-        }
-    }
-
-    /// Number of speeds.
-    pub fn len(&self) -> usize {
-        self.speeds.len()
-    }
-
-    /// Whether there are no speeds.
-    pub fn is_empty(&self) -> bool {
-        self.speeds.is_empty()
-    }
-
-    /// Point `i`, or the error that point met.
-    pub fn point(&self, i: usize) -> Result<SweepPoint<'_>, &ResponseError> {
-        if let Some(e) = &self.errors[i] {
-            return Err(e);
-        }
-        let nn = self.nodes_per_point;
-        Ok(SweepPoint {
-            speed: self.speeds[i],
-            residual: self.residuals[i],
-            nodes: &self.nodes[i * nn..(i + 1) * nn],
-        })
-    }
-
-    /// All points in order.
-    pub fn points(&self) -> impl Iterator<Item = Result<SweepPoint<'_>, &ResponseError>> + '_ {
-        (0..self.len()).map(move |i| self.point(i))
-    }
-
-    /// The largest residual over the successful points (0 if none).
-    pub fn max_residual(&self) -> f64 {
-        self.residuals
-            .iter()
-            .filter(|r| !r.is_nan())
-            .fold(0.0, |m, &r| m.max(r))
-    }
-}
-
-/// Unbalance responses at every speed in `speeds` [rad/s], serially. Errors of single points
-/// (e.g. an undamped rotor exactly at a critical speed) are kept per point.
-pub fn sweep(rotor: &Rotor, speeds: &[f64]) -> Result<ResponseSweep, ResponseError> {
-    let mut sw = Sweeper::new(rotor)?;
-    let mut out = ResponseSweep::allocate(rotor, sw.form(), speeds);
-    sw.fill(
-        &out.speeds.clone(),
-        &mut out.residuals,
-        &mut out.nodes,
-        &mut out.errors,
-    );
-    Ok(out)
-}
-
-/// Points a parallel task takes at once: enough to amortise one [`Sweeper`] a task.
-const CHUNK: usize = 16;
-
-/// As [`sweep`], on rayon's thread pool. Every point runs exactly the arithmetic of the serial
-/// sweep (each point is assembled and factorised from scratch in its own workspace), so the
-/// results are bit-identical to [`sweep`].
-pub fn sweep_parallel(rotor: &Rotor, speeds: &[f64]) -> Result<ResponseSweep, ResponseError> {
-    sweep_parallel_observed(rotor, speeds, &|_| {})
-}
-
-/// As [`sweep_parallel`], calling `done(n)` from the worker threads each time `n` more points
-/// are finished (for a progress display). The results do not depend on `done`.
-pub fn sweep_parallel_observed(
-    rotor: &Rotor,
-    speeds: &[f64],
-    done: &(dyn Fn(usize) + Sync),
-) -> Result<ResponseSweep, ResponseError> {
-    let form = Sweeper::new(rotor)?.form();
-    let mut out = ResponseSweep::allocate_parallel(rotor, form, speeds);
-    let nn = out.nodes_per_point;
-    let ResponseSweep {
-        speeds,
-        residuals,
-        nodes,
-        errors,
-        ..
-    } = &mut out;
-    speeds
-        .par_chunks(CHUNK)
-        .zip(residuals.par_chunks_mut(CHUNK))
-        .zip(nodes.par_chunks_mut(CHUNK * nn))
-        .zip(errors.par_chunks_mut(CHUNK))
-        .for_each_init(
-            || Sweeper::build(rotor, form),
-            |sw, (((s, r), n), e)| {
-                sw.fill(s, r, n, e);
-                done(s.len());
-            },
-        );
-    Ok(out)
 }

@@ -1,6 +1,7 @@
 //! Unit tests of the unbalance response.
 
 use super::solver::*;
+use crate::results::*;
 use crate::assembly::tests::{anisotropic_symmetric_undamped, isotropic_damped, steel, test_rotor};
 use crate::assembly::{Form, GlobalMatrix};
 use crate::model::*;
@@ -55,8 +56,8 @@ fn complex_and_plane_forms_agree_for_isotropic_rotors() {
     for theory in BeamTheory::ALL {
         let r = test_rotor(isotropic_damped(), theory);
         for w in [300.0, 1500.0, 4000.0] {
-            let c = unbalance_response_in(&r, w, Form::Complex).unwrap();
-            let p = unbalance_response_in(&r, w, Form::RealPlane).unwrap();
+            let c = unbalance_response_with(&r, w, Form::Complex).unwrap();
+            let p = unbalance_response_with(&r, w, Form::RealPlane).unwrap();
             let scale = c.nodes.iter().fold(0.0f64, |m, n| m.max(n.x.norm()));
             for (a, b) in c.nodes.iter().zip(&p.nodes) {
                 assert!((a.x - b.x).norm() <= 1e-10 * scale);
@@ -68,7 +69,7 @@ fn complex_and_plane_forms_agree_for_isotropic_rotors() {
     }
     let aniso = test_rotor(aniso_damped(), BeamTheory::Timoshenko);
     assert_eq!(
-        unbalance_response_in(&aniso, 100.0, Form::Complex),
+        unbalance_response_with(&aniso, 100.0, Form::Complex),
         Err(ResponseError::FormNotApplicable)
     );
 }
@@ -308,7 +309,7 @@ fn forward_backward_path_agrees_with_the_plane_form() {
     )
     .unwrap();
     let mut split = Sweeper::new(&r).unwrap();
-    let mut plane = Sweeper::new(&r).unwrap().without_split_path();
+    let mut plane = Sweeper::new(&r).unwrap().without_fast_path();
     let mut worst = 0.0f64;
     for k in 0..300 {
         let w = 20.0 + 31.7 * k as f64;
@@ -331,12 +332,12 @@ fn forward_backward_path_agrees_with_the_plane_form() {
         assert!((a.residual - b.residual).abs() < 1e-9, "{w}");
     }
     assert!(worst < 1e-9, "largest difference {worst:e}");
-    assert_eq!(split.split_misses(), 0);
+    assert_eq!(split.fast_path_misses(), 0);
     // Near the resonances of the segments between bearings (clamped there) the condensation
     // hands a few points to the spiked chains.
     let handed_over = split.condensed_misses();
     assert!(handed_over <= 15, "{handed_over} of 300 points handed over");
-    assert_eq!(plane.split_misses(), 0);
+    assert_eq!(plane.fast_path_misses(), 0);
 }
 
 /// The complex form's forward-chain path gives the general complex block LU's answer and is
@@ -346,7 +347,7 @@ fn forward_chain_path_agrees_with_the_complex_block_lu() {
     let r = test_rotor(isotropic_damped(), BeamTheory::Timoshenko);
     let mut chain = Sweeper::new(&r).unwrap();
     assert_eq!(chain.form(), Form::Complex);
-    let mut reference = Sweeper::new(&r).unwrap().without_split_path();
+    let mut reference = Sweeper::new(&r).unwrap().without_fast_path();
     for k in 0..300 {
         let w = 20.0 + 31.7 * k as f64;
         let a = chain.solve(w).unwrap().clone();
@@ -359,5 +360,5 @@ fn forward_chain_path_agrees_with_the_complex_block_lu() {
         }
         assert!(a.backward_error < 1e-15, "{w}: {}", a.backward_error);
     }
-    assert_eq!(chain.split_misses(), 0);
+    assert_eq!(chain.fast_path_misses(), 0);
 }
