@@ -3,10 +3,8 @@
 //! `../shared/reference/`, with the rotors read from the shipped files in `rotors/`.
 
 use dsm_runtime::WhirlClass;
-use dsm_runtime::{
-    critical_speeds, critical_speeds_in, whirl_speeds, whirl_speeds_in, CriticalQuery, Direction,
-};
 use dsm_runtime::*;
+use dsm_runtime::{critical_speeds, whirl_speeds, CriticalQuery, Direction};
 use serde_json::Value;
 
 mod support;
@@ -47,7 +45,7 @@ fn table1_forward_critical_speeds() {
     let r = rotor_file("raffa-vatta-fig4.toml");
     let refs = reference("fig4_table1.json");
     let expect = numbers(&refs["forward_critical_speeds_str"]);
-    let got = critical_speeds_in(&r, CriticalQuery::First(10), Direction::Forward).unwrap();
+    let got = critical_speeds(&r, CriticalQuery::First(10).direction(Direction::Forward)).unwrap();
     let speeds: Vec<f64> = got.iter().map(|c| c.speed).collect();
     compare("Table 1 forward", &speeds, &expect, 1e-12);
     for (k, c) in got.iter().enumerate() {
@@ -74,8 +72,11 @@ fn table1_backward_critical_speeds() {
     let r = rotor_file("raffa-vatta-fig4.toml");
     let refs = reference("fig4_table1.json");
     let expect = numbers(&refs["backward_critical_speeds_str"]);
-    let got =
-        critical_speeds_in(&r, CriticalQuery::First(expect.len()), Direction::Backward).unwrap();
+    let got = critical_speeds(
+        &r,
+        CriticalQuery::First(expect.len()).direction(Direction::Backward),
+    )
+    .unwrap();
     let speeds: Vec<f64> = got.iter().map(|c| c.speed).collect();
     compare("Table 1 backward", &speeds, &expect, 1e-12);
     assert!(got.iter().all(|c| c.whirl == WhirlClass::Backward));
@@ -104,10 +105,9 @@ fn table1_other_beam_theories() {
             ("backward", Direction::Backward),
         ] {
             let expect = numbers(&other[name][dir]);
-            let got = critical_speeds_in(
+            let got = critical_speeds(
                 &rt,
-                CriticalQuery::Below(expect.last().unwrap() * 1.0001),
-                direction,
+                CriticalQuery::Below(expect.last().unwrap() * 1.0001).direction(direction),
             )
             .unwrap();
             let speeds: Vec<f64> = got.iter().map(|c| c.speed).collect();
@@ -139,7 +139,8 @@ fn first_n_and_below_w_agree_beyond_the_reference_lists() {
     let r = rotor_file("raffa-vatta-fig4.toml").with_theory(BeamTheory::Rayleigh);
     let refs = reference("fig4_table1.json");
     let expect = numbers(&refs["other_theories_same_geometry"]["rayleigh"]["forward"]);
-    let first = critical_speeds_in(&r, CriticalQuery::First(30), Direction::Forward).unwrap();
+    let first =
+        critical_speeds(&r, CriticalQuery::First(30).direction(Direction::Forward)).unwrap();
     assert_eq!(first.len(), 30);
     let speeds: Vec<f64> = first.iter().map(|c| c.speed).collect();
     compare(
@@ -148,8 +149,11 @@ fn first_n_and_below_w_agree_beyond_the_reference_lists() {
         &expect,
         1e-12,
     );
-    let below =
-        critical_speeds_in(&r, CriticalQuery::Below(speeds[29]), Direction::Forward).unwrap();
+    let below = critical_speeds(
+        &r,
+        CriticalQuery::Below(speeds[29]).direction(Direction::Forward),
+    )
+    .unwrap();
     assert_eq!(below.len(), 30);
     for (a, b) in below.iter().zip(&first) {
         assert_eq!(a.index, b.index);
@@ -170,11 +174,10 @@ fn table1_whirl_speeds() {
         let spin = case["spin"].as_f64().unwrap();
         let fwd = numbers(&case["forward"]);
         let bwd: Vec<f64> = numbers(&case["backward"]).iter().map(|x| -x).collect();
-        let got = whirl_speeds_in(
+        let got = whirl_speeds(
             &r,
             spin,
-            CriticalQuery::First(fwd.len()),
-            Direction::Forward,
+            CriticalQuery::First(fwd.len()).direction(Direction::Forward),
         )
         .unwrap();
         let speeds: Vec<f64> = got.iter().map(|w| w.speed).collect();
@@ -184,11 +187,10 @@ fn table1_whirl_speeds() {
             &fwd,
             1e-12,
         );
-        let got = whirl_speeds_in(
+        let got = whirl_speeds(
             &r,
             spin,
-            CriticalQuery::First(bwd.len()),
-            Direction::Backward,
+            CriticalQuery::First(bwd.len()).direction(Direction::Backward),
         )
         .unwrap();
         let speeds: Vec<f64> = got.iter().map(|w| w.speed).collect();
@@ -212,13 +214,12 @@ fn table1_whirl_speeds() {
 #[test]
 fn synchronous_line_crosses_whirl_curves_at_critical_speeds() {
     let r = rotor_file("raffa-vatta-fig4.toml");
-    let crit = critical_speeds_in(&r, CriticalQuery::First(4), Direction::Forward).unwrap();
+    let crit = critical_speeds(&r, CriticalQuery::First(4).direction(Direction::Forward)).unwrap();
     for c in &crit {
-        let ws = whirl_speeds_in(
+        let ws = whirl_speeds(
             &r,
             c.speed,
-            CriticalQuery::Below(c.speed * 1.01),
-            Direction::Forward,
+            CriticalQuery::Below(c.speed * 1.01).direction(Direction::Forward),
         )
         .unwrap();
         let w = ws.iter().find(|w| w.index == c.index).unwrap();

@@ -15,9 +15,9 @@
 //! (`cargo run --release -p dsm-runtime --example split_check`). Run it with
 //! `cargo test --release -- --ignored`.
 
-use dsm_runtime::{NodeResponse, Whirl};
-use dsm_runtime::{sweep_parallel, unbalance_response};
 use dsm_runtime::*;
+use dsm_runtime::{sweep_parallel, unbalance_response};
+use dsm_runtime::{NodeResponse, Whirl};
 use num_complex::Complex64;
 use serde_json::Value;
 

@@ -5,10 +5,8 @@
 //! Run: `cargo bench -p dsm-runtime --bench critical`; figures in `BENCHMARKS.md`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use dsm_runtime::{
-    campbell, critical_speeds, critical_speeds_in, CriticalQuery, Direction,
-};
 use dsm_runtime::Rotor;
+use dsm_runtime::{campbell, critical_speeds, CriticalQuery, Direction};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -25,8 +23,11 @@ fn roots(c: &mut Criterion) {
     g.bench_function("fig4_first_10_forward", |b| {
         b.iter(|| {
             black_box(
-                critical_speeds_in(&fig4, CriticalQuery::First(10), Direction::Forward)
-                    .expect("roots"),
+                critical_speeds(
+                    &fig4,
+                    CriticalQuery::First(10).direction(Direction::Forward),
+                )
+                .expect("roots"),
             )
         })
     });

@@ -5,8 +5,8 @@
 //! Run: `cargo bench -p dsm-runtime --bench damped`; figures in `BENCHMARKS.md`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use dsm_runtime::{damped_eigenvalues, first_damped_eigenvalues, DampedRegion};
 use dsm_runtime::Rotor;
+use dsm_runtime::{damped_eigenvalues, first_damped_eigenvalues, DampedRegion};
 use std::hint::black_box;
 use std::time::Duration;
 

@@ -5,8 +5,8 @@
 //! Run: `cargo bench -p dsm-runtime --bench response`; figures in `BENCHMARKS.md`.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use dsm_runtime::{sweep, sweep_parallel, Sweeper};
 use dsm_runtime::*;
+use dsm_runtime::{sweep, sweep_parallel, Sweeper};
 use std::hint::black_box;
 use std::time::Duration;
 

@@ -1,8 +1,8 @@
 //! The first forward and backward critical speeds of the paper's Fig. 4 rotor, with their
 //! mode shapes: `cargo run --release -p dsm-runtime --example critical_speeds`.
 
-use dsm_runtime::{critical_speeds, CriticalQuery};
 use dsm_runtime::Rotor;
+use dsm_runtime::{critical_speeds, CriticalQuery};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let rotor = Rotor::from_file(concat!(

@@ -2,8 +2,8 @@
 //! instability of its cross-coupled variant:
 //! `cargo run --release -p dsm-runtime --example damped_eigenvalues`.
 
-use dsm_runtime::{damped_eigenvalues, onset_speed, DampedRegion};
 use dsm_runtime::Rotor;
+use dsm_runtime::{damped_eigenvalues, onset_speed, DampedRegion};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../rotors/");

@@ -3,8 +3,8 @@
 //! `cargo run --release -p dsm-runtime --example damped_profile -- ROTOR.toml SPIN N REPEAT [MAX]`
 //! (with `MAX`: every eigenvalue below `MAX` rad/s instead of the first `N`).
 
-use dsm_runtime::{damped_eigenvalues, first_damped_eigenvalues, DampedRegion};
 use dsm_runtime::Rotor;
+use dsm_runtime::{damped_eigenvalues, first_damped_eigenvalues, DampedRegion};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();

@@ -1,6 +1,6 @@
 //! Probe: one 10000-point sweep of a rotor file, serial or parallel (`par`), for perf stat.
-use dsm_runtime::{sweep, sweep_parallel};
 use dsm_runtime::Rotor;
+use dsm_runtime::{sweep, sweep_parallel};
 fn main() {
     let mut a = std::env::args().skip(1);
     let r = Rotor::from_file(a.next().unwrap()).unwrap();

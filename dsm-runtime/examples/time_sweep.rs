@@ -1,6 +1,6 @@
 //! Rough timing of the unbalance response per speed point (the benchmarks are the reference).
-use dsm_runtime::Sweeper;
 use dsm_runtime::Rotor;
+use dsm_runtime::Sweeper;
 fn main() {
     let path = std::env::args().nth(1).unwrap();
     let r = Rotor::from_file(&path).unwrap();

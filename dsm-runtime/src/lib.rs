@@ -11,15 +11,13 @@ pub mod reference;
 pub mod results;
 pub mod roots;
 
-pub use analyses::campbell::{campbell, campbell_observed, CampbellDiagram};
-pub use analyses::critical::{
-    critical_speeds, critical_speeds_in, undamped, whirl_speeds, whirl_speeds_in, CriticalError,
-    CriticalQuery, CriticalSpeed, Direction, WhirlSpeed, MAX_ROOTS, MAX_SPEED,
-};
 pub use analyses::damped::{
     damped_eigenvalues, first_damped_eigenvalues, onset_speed, stability_map, DampedEigenvalue,
     DampedError, DampedMode, DampedRegion, DampedSolution, DampedStiffness, Onset, StabilityMap,
     StabilityPoint,
+};
+pub use analyses::{
+    undamped, CriticalError, CriticalQuery, Direction, RootQuery, MAX_ROOTS, MAX_SPEED,
 };
 pub use analyses::{ResponseError, MAX_BACKWARD_ERROR, MAX_CONDITION};
 pub use assembly::{AssemblyError, Form, GlobalMatrix};

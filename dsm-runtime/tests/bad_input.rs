@@ -2,11 +2,11 @@
 //! (issue 7). The rotor-file classes are in `rotor_file.rs`; here: the constructors of the
 //! model, the consistency of a rotor, and the queries of every analysis.
 
+use dsm_runtime::*;
 use dsm_runtime::{
     campbell, critical_speeds, sweep, sweep_parallel, unbalance_response, whirl_speeds,
     CriticalError, CriticalQuery, ResponseError, MAX_ROOTS, MAX_SPEED,
 };
-use dsm_runtime::*;
 
 fn steel() -> Material {
     Material::with_poisson(2.1e11, 7800.0, 0.3).unwrap()

@@ -16,10 +16,8 @@ use common::Rng;
 
 use dsm_runtime::reference::fe::{self, FeModel, Mesh};
 use dsm_runtime::CountError;
-use dsm_runtime::{
-    critical_speeds, whirl_speeds, CriticalError, CriticalQuery, CriticalSpeed,
-};
 use dsm_runtime::*;
+use dsm_runtime::{critical_speeds, whirl_speeds, CriticalError, CriticalQuery, CriticalSpeed};
 use proptest::prelude::*;
 
 /// A random supported rotor (never free: two bearings, two pinned supports, a clamped end, or

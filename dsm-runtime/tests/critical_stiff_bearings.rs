@@ -4,8 +4,8 @@
 //! of order `eps * k` swamped the shaft's stiffness: relative errors 2e-10, 8e-9 and 1.1e-5 at
 //! 1e10, 1e12 and 1e14 N/m. Now about 1e-14 at every stiffness.
 
-use dsm_runtime::{critical_speeds, CriticalQuery};
 use dsm_runtime::*;
+use dsm_runtime::{critical_speeds, CriticalQuery};
 
 /// A 1 m steel shaft of 10 mm in four equal Timoshenko elements, bearings of stiffness `k`
 /// [N/m] at both ends.

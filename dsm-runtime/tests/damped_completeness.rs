@@ -15,8 +15,8 @@ mod common;
 use common::Rng;
 
 use dsm_runtime::reference::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
-use dsm_runtime::{damped_eigenvalues, DampedRegion};
 use dsm_runtime::*;
+use dsm_runtime::{damped_eigenvalues, DampedRegion};
 use num_complex::Complex64;
 use proptest::prelude::*;
 

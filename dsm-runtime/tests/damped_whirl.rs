@@ -2,8 +2,8 @@
 //! the 40-digit DSM values of `shared/reference/kikuchi_fig6.json` and the converged
 //! state-space finite-element model (`reference::fe::damped_eigenvalues`).
 
-use dsm_runtime::reference::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
 use dsm_runtime::analyses::damped::contour::{winding_number, Rectangle};
+use dsm_runtime::reference::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
 use dsm_runtime::{
     damped_eigenvalues, first_damped_eigenvalues, stability_map, DampedRegion, DampedStiffness,
 };

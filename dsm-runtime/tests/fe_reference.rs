@@ -652,12 +652,8 @@ fn fe_real_plane_whirl_speeds_with_the_last_node_clamped() {
     let spin = 500.0;
     let model = FeModel::new(&rotor, &Mesh::Uniform(32)).unwrap();
     let fe = whirl_speeds_real_plane(&model, spin).unwrap();
-    let exact = dsm_runtime::whirl_speeds(
-        &rotor,
-        spin,
-        dsm_runtime::CriticalQuery::First(6),
-    )
-    .unwrap();
+    let exact =
+        dsm_runtime::whirl_speeds(&rotor, spin, dsm_runtime::CriticalQuery::First(6)).unwrap();
     for (f, e) in fe.iter().zip(&exact) {
         println!(
             "fe {:.9} ({:.3}) exact {:.9} ({:.3})",

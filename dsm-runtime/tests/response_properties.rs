@@ -15,10 +15,8 @@
 mod common;
 
 use dsm_runtime::WhirlClass;
-use dsm_runtime::{
-    critical_speeds, sweep, sweep_parallel, unbalance_response, CriticalQuery,
-};
 use dsm_runtime::*;
+use dsm_runtime::{critical_speeds, sweep, sweep_parallel, unbalance_response, CriticalQuery};
 use proptest::prelude::*;
 
 /// How the rotor is held.

@@ -23,10 +23,8 @@ mod common;
 
 use dsm_runtime::reference::transfer::k8_reference;
 use dsm_runtime::InteriorError;
-use dsm_runtime::{
-    critical_speeds, sweep, unbalance_response, whirl_speeds, CriticalQuery,
-};
 use dsm_runtime::*;
+use dsm_runtime::{critical_speeds, sweep, unbalance_response, whirl_speeds, CriticalQuery};
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use proptest::prelude::*;

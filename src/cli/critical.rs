@@ -4,7 +4,7 @@ use super::error::CliError;
 use super::load::load_rotor_with;
 use super::roots::{cli_error, RootSelection};
 use clap::Args;
-use dsm_runtime::{critical_speeds_in, CriticalSpeed};
+use dsm_runtime::{critical_speeds, CriticalSpeed};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
@@ -47,8 +47,11 @@ pub fn run(args: &CriticalArgs, out: &mut impl Write) -> Result<(), CliError> {
 
 /// `dsm critical` on an already loaded rotor.
 pub fn execute(args: &CriticalArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
-    let speeds = critical_speeds_in(rotor, args.select.query()?, args.select.direction())
-        .map_err(cli_error)?;
+    let speeds = critical_speeds(
+        rotor,
+        args.select.query()?.direction(args.select.direction()),
+    )
+    .map_err(cli_error)?;
     if args.json {
         write_json(&speeds, out)
     } else {

@@ -5,7 +5,7 @@ use super::error::CliError;
 use clap::Args;
 use dsm_runtime::reference::fe::{self, FeModel, Mesh};
 use dsm_runtime::NodeResponse;
-use dsm_runtime::{campbell, critical_speeds_in, CriticalQuery, Direction, Sweeper};
+use dsm_runtime::{campbell, critical_speeds, CriticalQuery, Direction, Sweeper};
 use dsm_runtime::{BeamTheory, Rotor};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -291,8 +291,11 @@ fn table1(out: &mut impl Write) -> Result<String, CliError> {
 
 /// The first ten forward critical speeds by the dynamic stiffness method.
 fn dsm_table1(rotor: &Rotor) -> Result<Vec<f64>, CliError> {
-    let roots =
-        critical_speeds_in(rotor, CriticalQuery::First(10), Direction::Forward).map_err(failed)?;
+    let roots = critical_speeds(
+        rotor,
+        CriticalQuery::First(10).direction(Direction::Forward),
+    )
+    .map_err(failed)?;
     Ok(roots.into_iter().map(|r| r.speed).collect())
 }
 

@@ -2,8 +2,8 @@
 
 use super::error::CliError;
 use crate::plot::{write_svg, PlotError};
-use dsm_runtime::{critical_speeds, CriticalQuery};
 use dsm_runtime::Rotor;
+use dsm_runtime::{critical_speeds, CriticalQuery};
 use std::path::Path;
 
 /// Maps a plot error: an unwritable file or nothing to plot is bad input (exit code 2).

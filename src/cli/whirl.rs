@@ -4,7 +4,7 @@ use super::error::CliError;
 use super::load::load_rotor_with;
 use super::roots::{cli_error, RootSelection};
 use clap::Args;
-use dsm_runtime::{whirl_speeds_in, WhirlSpeed};
+use dsm_runtime::{whirl_speeds, WhirlSpeed};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
@@ -62,11 +62,10 @@ pub fn run(args: &WhirlArgs, out: &mut impl Write) -> Result<(), CliError> {
 /// `dsm whirl` on an already loaded rotor.
 pub fn execute(args: &WhirlArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
     super::limits::speed("--spin", args.spin)?;
-    let ws = whirl_speeds_in(
+    let ws = whirl_speeds(
         rotor,
         args.spin,
-        args.select.query()?,
-        args.select.direction(),
+        args.select.query()?.direction(args.select.direction()),
     )
     .map_err(cli_error)?;
     if args.json {

@@ -2,8 +2,8 @@
 //! different colours, the 1X line (whirl = spin) and the critical speeds on it.
 
 use super::{draw_err, labels, padded_range, tick, PlotError};
-use dsm_runtime::WhirlClass;
 use dsm_runtime::CampbellDiagram;
+use dsm_runtime::WhirlClass;
 use plotters::prelude::*;
 
 /// Colour of forward-whirl curves.
@@ -170,8 +170,8 @@ pub fn campbell_svg(
 mod tests {
     use super::super::svg_check::*;
     use super::*;
-    use dsm_runtime::{campbell, critical_speeds, CriticalQuery};
     use dsm_runtime::Rotor;
+    use dsm_runtime::{campbell, critical_speeds, CriticalQuery};
 
     fn fig4() -> Rotor {
         Rotor::from_file(format!(

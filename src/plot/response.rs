@@ -268,8 +268,8 @@ fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate<From = (f64, f64)>>(
 mod tests {
     use super::super::svg_check::*;
     use super::*;
-    use dsm_runtime::Sweeper;
     use dsm_runtime::Rotor;
+    use dsm_runtime::Sweeper;
 
     fn hex(c: RGBColor) -> String {
         format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2)

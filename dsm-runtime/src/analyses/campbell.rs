@@ -2,36 +2,9 @@
 //! count index (no mode tracking by shape is needed: the Wittrick-Williams count numbers the
 //! roots of every branch at every spin the same way).
 
-use super::critical::{whirl_speeds_guided, CriticalError, Direction, Guess, WhirlSpeed};
+use super::critical::{whirl_roots_guided, CriticalError, Direction, Guess, Root};
 use crate::model::Rotor;
-use crate::results::WhirlClass;
 use rayon::prelude::*;
-
-/// Whirl speeds at each spin of a grid.
-#[derive(Debug, Clone, PartialEq)]
-pub struct CampbellDiagram {
-    /// The spin speeds [rad/s].
-    pub spins: Vec<f64>,
-    /// The whirl speeds at each spin, ascending in speed (see [`WhirlSpeed`]).
-    pub whirl: Vec<Vec<WhirlSpeed>>,
-}
-
-impl CampbellDiagram {
-    /// One curve: for each spin, the whirl speed [rad/s] of the branch `whirl` with count
-    /// index `index` (`None` where it was not computed). For isotropic rotors `whirl` is
-    /// `Forward` or `Backward`; for anisotropic bearings every root belongs to one branch,
-    /// so pass `None` to match any class.
-    pub fn curve(&self, whirl: Option<WhirlClass>, index: usize) -> Vec<Option<f64>> {
-        self.whirl
-            .iter()
-            .map(|ws| {
-                ws.iter()
-                    .find(|w| w.index == index && whirl.is_none_or(|c| c == w.whirl))
-                    .map(|w| w.speed)
-            })
-            .collect()
-    }
-}
 
 /// Spins a chunk: continuation runs within a chunk, chunks run in parallel. Each chunk
 /// starts with a full search (about three times the cost of a continued spin, and its next
@@ -100,27 +73,19 @@ fn lagrange(pts: &[(f64, f64)], x: f64) -> f64 {
 }
 
 /// The lowest `count` whirl speeds (forward and backward together) at each spin in `spins`
-/// [rad/s], computed in parallel. Along the grid each spin's roots are predicted from the
-/// previous ones and certified by counts around the predictions (falling back to the full
-/// search where they do not certify), which gives the same roots as
-/// [`whirl_speeds`](super::critical::whirl_speeds) at a fraction of the cost.
-pub fn campbell(
-    rotor: &Rotor,
-    spins: &[f64],
-    count: usize,
-) -> Result<CampbellDiagram, CriticalError> {
-    campbell_observed(rotor, spins, count, &|_| {})
-}
-
-/// As [`campbell`], calling `done(1)` from the worker threads as each spin is finished (for a
-/// progress display). The results do not depend on `done`. An empty grid is an
-/// [`CriticalError::InvalidQuery`].
-pub fn campbell_observed(
+/// [rad/s], computed in parallel, each spin's roots handed to `package` on the thread that
+/// found them. Along the grid each spin's roots are predicted from the previous ones and
+/// certified by counts around the predictions (falling back to the full search where they
+/// do not certify), which gives the same roots as the full search at a fraction of the cost.
+/// `done(1)` is called from the worker threads as each spin is finished (for a progress
+/// display). An empty grid is an [`CriticalError::InvalidQuery`].
+pub(crate) fn campbell_roots<T: Send>(
     rotor: &Rotor,
     spins: &[f64],
     count: usize,
     done: &(dyn Fn(usize) + Sync),
-) -> Result<CampbellDiagram, CriticalError> {
+    package: impl Fn(Vec<Root>) -> T + Sync,
+) -> Result<Vec<T>, CriticalError> {
     if spins.is_empty() {
         return Err(CriticalError::InvalidQuery(
             "a Campbell diagram needs at least one spin speed".into(),
@@ -128,38 +93,35 @@ pub fn campbell_observed(
     }
     // Continuation runs along chunks of consecutive spins fixed by the grid alone, so the
     // result does not depend on the number of threads or their timing.
-    let whirl = spins
+    Ok(spins
         .par_chunks(CHUNK)
         .map(|chunk| {
             let mut history: Vec<(f64, Vec<Vec<f64>>)> = Vec::with_capacity(HISTORY);
             let mut out = Vec::with_capacity(chunk.len());
             for &s in chunk {
                 let guesses = predict(&history, s, count);
-                let (w, per_branch) =
-                    whirl_speeds_guided(rotor, s, count, Direction::Both, guesses.as_deref())?;
+                let (roots, per_branch) =
+                    whirl_roots_guided(rotor, s, count, Direction::Both, guesses.as_deref())?;
                 done(1);
                 if history.len() == HISTORY {
                     history.remove(0);
                 }
                 history.push((s, per_branch));
-                out.push(w);
+                out.push(package(roots));
             }
             Ok(out)
         })
         .collect::<Result<Vec<Vec<_>>, CriticalError>>()?
         .into_iter()
         .flatten()
-        .collect();
-    Ok(CampbellDiagram {
-        spins: spins.to_vec(),
-        whirl,
-    })
+        .collect())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::analyses::critical::{whirl_speeds, CriticalQuery};
+    use crate::analyses::critical::CriticalQuery;
+    use crate::results::{campbell, whirl_speeds};
 
     fn nelson_mcvaugh() -> Rotor {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../rotors/nelson-mcvaugh.toml");

@@ -36,15 +36,14 @@
 //! ([`CriticalError::NonSymmetricBearing`]): their matrix is not Hermitian, so their critical
 //! speeds are damped (complex) eigenvalues, which this module does not compute.
 
+use crate::assembly::{is_fixed, ComplexForm, PlaneForm};
 use crate::linalg::band_lu::BandLu;
+use crate::linalg::null_vector::null_vectors;
+use crate::model::{BearingCoefficients, BearingLaw, Rotor, RotorError, SupportKind};
 use crate::roots::bracket::{anderson_bjorck_from, brent, brent_from, BracketError};
 use crate::roots::clamped_count::CountError;
 use crate::roots::count::{Branch, BranchForm, Counter, Evaluation, Spin};
-use crate::linalg::null_vector::null_vectors;
 use crate::roots::refine::split_near_poles;
-use crate::assembly::{is_fixed, ComplexForm, PlaneForm};
-use crate::model::{BearingCoefficients, BearingLaw, Rotor, RotorError, SupportKind};
-use crate::results::{ModeShape, NodeResponse, WhirlClass};
 use num_complex::Complex64;
 
 /// Which roots to find.
@@ -143,112 +142,85 @@ pub enum CriticalError {
     },
 }
 
-/// An undamped synchronous critical speed.
-#[derive(Debug, Clone, PartialEq)]
-pub struct CriticalSpeed {
-    /// The count `J` just above this speed: the mode number within its branch (isotropic
-    /// rotors: the k-th forward or the k-th backward critical speed; anisotropic bearings:
-    /// the k-th critical speed of either sense). A root of multiplicity `m` appears `m` times
-    /// with consecutive indices.
-    pub index: usize,
-    /// The critical speed `omega` [rad/s].
-    pub speed: f64,
-    /// Forward, backward or mixed whirl, by [`Self::forward_fraction`].
-    pub whirl: WhirlClass,
-    /// Forward-whirl energy fraction of the mode [-] (1: pure forward, 0: pure backward).
-    pub forward_fraction: f64,
-    /// The mode shape (whirl frequency = spin = the critical speed).
-    pub mode: ModeShape,
+/// Which roots to find: a range ([`CriticalQuery`]) and the senses of whirl ([`Direction`]).
+/// A [`CriticalQuery`] alone asks for both senses; [`CriticalQuery::direction`] narrows it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RootQuery {
+    /// The range of roots.
+    pub range: CriticalQuery,
+    /// The senses of whirl.
+    pub direction: Direction,
 }
 
-/// An undamped natural whirl speed at a fixed spin.
-#[derive(Debug, Clone, PartialEq)]
-pub struct WhirlSpeed {
-    /// The count `J` just above this whirl speed, within its branch (as for
-    /// [`CriticalSpeed::index`]).
-    pub index: usize,
-    /// The whirl speed `|lambda|` [rad/s].
-    pub speed: f64,
-    /// The spin speed `omega` [rad/s].
-    pub spin: f64,
-    /// Forward, backward or mixed whirl.
-    pub whirl: WhirlClass,
-    /// Forward-whirl energy fraction of the mode [-].
-    pub forward_fraction: f64,
-    /// The mode shape.
-    pub mode: ModeShape,
+impl From<CriticalQuery> for RootQuery {
+    fn from(range: CriticalQuery) -> Self {
+        RootQuery {
+            range,
+            direction: Direction::Both,
+        }
+    }
 }
 
-/// The undamped synchronous critical speeds of `rotor` (forward and backward whirl), ascending.
-pub fn critical_speeds(
+impl CriticalQuery {
+    /// The roots of this range in the senses of whirl `direction` only (a single sense for
+    /// isotropic bearings only).
+    pub fn direction(self, direction: Direction) -> RootQuery {
+        RootQuery {
+            range: self,
+            direction,
+        }
+    }
+}
+
+/// The undamped synchronous critical speeds of `rotor` for `query`, ascending, each with the
+/// null vector of its mode.
+pub(crate) fn synchronous_roots(
     rotor: &Rotor,
-    query: CriticalQuery,
-) -> Result<Vec<CriticalSpeed>, CriticalError> {
-    critical_speeds_in(rotor, query, Direction::Both)
+    query: RootQuery,
+) -> Result<Vec<Root>, CriticalError> {
+    solve(rotor, Spin::Synchronous, query.range, query.direction)
 }
 
-/// As [`critical_speeds`], for one sense of whirl (isotropic bearings only).
-pub fn critical_speeds_in(
-    rotor: &Rotor,
-    query: CriticalQuery,
-    direction: Direction,
-) -> Result<Vec<CriticalSpeed>, CriticalError> {
-    let roots = solve(rotor, Spin::Synchronous, query, direction)?;
-    Ok(roots
-        .into_iter()
-        .map(|r| CriticalSpeed {
-            index: r.index,
-            speed: r.speed,
-            whirl: WhirlClass::of_fraction(r.fraction),
-            forward_fraction: r.fraction,
-            mode: r.mode,
-        })
-        .collect())
-}
-
-/// The undamped whirl speeds (natural frequencies) of `rotor` at spin `spin` [rad/s],
-/// forward (`lambda > 0`) and backward (`lambda < 0`), ascending in `|lambda|`.
-pub fn whirl_speeds(
+/// The undamped whirl speeds of `rotor` at spin `spin` [rad/s] for `query`, ascending in
+/// `|lambda|`, each with the null vector of its mode.
+pub(crate) fn whirl_roots(
     rotor: &Rotor,
     spin: f64,
-    query: CriticalQuery,
-) -> Result<Vec<WhirlSpeed>, CriticalError> {
-    whirl_speeds_in(rotor, spin, query, Direction::Both)
+    query: RootQuery,
+) -> Result<Vec<Root>, CriticalError> {
+    check_spin(spin)?;
+    solve(rotor, Spin::Fixed(spin), query.range, query.direction)
 }
 
-/// As [`whirl_speeds`], for one sense of whirl (isotropic bearings only).
-pub fn whirl_speeds_in(
-    rotor: &Rotor,
-    spin: f64,
-    query: CriticalQuery,
-    direction: Direction,
-) -> Result<Vec<WhirlSpeed>, CriticalError> {
+/// A spin speed must be a finite number.
+fn check_spin(spin: f64) -> Result<(), CriticalError> {
     if !spin.is_finite() {
         return Err(CriticalError::InvalidQuery(format!(
             "spin {spin} rad/s is not finite"
         )));
     }
-    let roots = solve(rotor, Spin::Fixed(spin), query, direction)?;
-    Ok(roots
-        .into_iter()
-        .map(|r| WhirlSpeed {
-            index: r.index,
-            speed: r.speed,
-            spin,
-            whirl: WhirlClass::of_fraction(r.fraction),
-            forward_fraction: r.fraction,
-            mode: r.mode,
-        })
-        .collect())
+    Ok(())
 }
 
-/// A root of one branch, with its mode.
+/// A root of one branch, with the null vector of its mode: what the results floor makes a
+/// critical or whirl speed of.
 #[derive(Debug, Clone)]
-struct Root {
-    index: usize,
-    speed: f64,
-    fraction: f64,
-    mode: ModeShape,
+pub(crate) struct Root {
+    /// The count `J` just above the root, within its branch (the mode number).
+    pub(crate) index: usize,
+    /// The root `p` [rad/s]: the critical speed, or the whirl speed `|lambda|`.
+    pub(crate) speed: f64,
+    /// The spin speed [rad/s] at the root.
+    pub(crate) spin: f64,
+    /// The branch's matrix form, which says how `vector` reads.
+    pub(crate) form: BranchForm,
+    /// The null vector of `K` at the root, unscaled (DOFs of `form`: `(Z, Psi)` or
+    /// `(X, a, Y, b)` a node), on the nodes of the rotor it was found on: the rotor's own,
+    /// or, where its elements were subdivided next to element poles (see `refine`), the
+    /// refined rotor's.
+    pub(crate) vector: Vec<Complex64>,
+    /// For a refined rotor, the refined node of each original node.
+    pub(crate) node_of: Option<Vec<usize>>,
 }
 
 /// The rotor with all bearing damping removed, the problem the critical speeds belong to;
@@ -396,42 +368,26 @@ pub(crate) struct Guess {
     pub spread: f64,
 }
 
-/// The whirl speeds of `rotor` at `spin` (as [`whirl_speeds_in`] with
+/// The whirl speeds of `rotor` at `spin` (as [`whirl_roots`] with
 /// [`CriticalQuery::First`]`(n)`), using `guesses[branch][k]` (the predicted `k+1`-th root of
 /// each branch) when given: see [`continued_roots`]. Also returns the roots of each branch
 /// by index, for the next prediction. The result is the one the plain search certifies; only
 /// the work differs.
-pub(crate) fn whirl_speeds_guided(
+pub(crate) fn whirl_roots_guided(
     rotor: &Rotor,
     spin: f64,
     n: usize,
     direction: Direction,
     guesses: Option<&[Vec<Guess>]>,
-) -> Result<(Vec<WhirlSpeed>, Vec<Vec<f64>>), CriticalError> {
-    if !spin.is_finite() {
-        return Err(CriticalError::InvalidQuery(format!(
-            "spin {spin} rad/s is not finite"
-        )));
-    }
-    let (roots, per_branch) = solve_guided(
+) -> Result<(Vec<Root>, Vec<Vec<f64>>), CriticalError> {
+    check_spin(spin)?;
+    solve_guided(
         rotor,
         Spin::Fixed(spin),
         CriticalQuery::First(n),
         direction,
         guesses,
-    )?;
-    let whirl = roots
-        .into_iter()
-        .map(|r| WhirlSpeed {
-            index: r.index,
-            speed: r.speed,
-            spin,
-            whirl: WhirlClass::of_fraction(r.fraction),
-            forward_fraction: r.fraction,
-            mode: r.mode,
-        })
-        .collect();
-    Ok((whirl, per_branch))
+    )
 }
 
 /// As [`solve`], with optional guesses for a [`CriticalQuery::First`] query; also returns the
@@ -567,7 +523,7 @@ fn continued_roots(c: &mut Counter, guesses: &[Guess]) -> Option<Vec<Root>> {
         };
         let vector = self_check(c, x, iso, given).ok()?;
         let modes = modes_at_root(c, x, 1, vector).ok()?;
-        push_roots(&mut out, c.branch().form, i + 1, Some(n), x, modes);
+        push_roots(&mut out, c.branch(), i + 1, Some(n), x, modes, None);
     }
     c.clear_stash();
     (out.len() == n).then_some(out)
@@ -961,69 +917,64 @@ fn branch_roots(c: &mut Counter, query: CriticalQuery) -> Result<Vec<Root>, Crit
         let iv = narrow(c, iv)?;
         // Polish on a rotor without element poles next to the root (see `refine`).
         let widened = (iv.a * (1.0 - POLE_MARGIN), iv.b * (1.0 + POLE_MARGIN));
-        let (speed, modes) = match split_near_poles(c.rotor(), c.branch(), widened.0, widened.1) {
-            Some(refined) => {
-                let mut rc = Counter::new(&refined.rotor, c.branch());
-                let speed = polish_certified(&mut rc, iv)?;
-                let vector = self_check(&mut rc, speed, iv, None)?;
-                let modes = modes_at_root(&mut rc, speed, multiplicity, vector)?
-                    .into_iter()
-                    .map(|m| original_nodes(m, &refined.node_of))
-                    .collect::<Vec<_>>();
-                (speed, modes)
-            }
-            None => {
-                let speed = polish_certified(c, iv)?;
-                let vector = self_check(c, speed, iv, None)?;
-                (speed, modes_at_root(c, speed, multiplicity, vector)?)
-            }
-        };
-        push_roots(&mut out, c.branch().form, first, wanted, speed, modes);
+        let (speed, modes, node_of) =
+            match split_near_poles(c.rotor(), c.branch(), widened.0, widened.1) {
+                Some(refined) => {
+                    let mut rc = Counter::new(&refined.rotor, c.branch());
+                    let speed = polish_certified(&mut rc, iv)?;
+                    let vector = self_check(&mut rc, speed, iv, None)?;
+                    let modes = modes_at_root(&mut rc, speed, multiplicity, vector)?;
+                    (speed, modes, Some(refined.node_of))
+                }
+                None => {
+                    let speed = polish_certified(c, iv)?;
+                    let vector = self_check(c, speed, iv, None)?;
+                    (speed, modes_at_root(c, speed, multiplicity, vector)?, None)
+                }
+            };
+        push_roots(&mut out, c.branch(), first, wanted, speed, modes, node_of);
     }
     Ok(out)
 }
 
-/// Appends the roots `first, first + 1, ...` at `speed` with their modes (up to `wanted`).
+/// Appends the roots `first, first + 1, ...` at `speed` with their null vectors (up to
+/// `wanted`).
 fn push_roots(
     out: &mut Vec<Root>,
-    form: BranchForm,
+    branch: Branch,
     first: usize,
     wanted: Option<usize>,
     speed: f64,
-    modes: Vec<ModeShape>,
+    vectors: Vec<Vec<Complex64>>,
+    node_of: Option<Vec<usize>>,
 ) {
-    for (k, mode) in modes.into_iter().enumerate() {
+    let (_, spin) = branch.speeds(speed);
+    for (k, vector) in vectors.into_iter().enumerate() {
         let index = first + k;
         if wanted.is_some_and(|n| index > n) {
             break;
         }
-        let fraction = match form {
-            BranchForm::ComplexForward => 1.0,
-            BranchForm::ComplexBackward => 0.0,
-            BranchForm::Plane => mode.forward_fraction(),
-        };
         out.push(Root {
             index,
             speed,
-            fraction,
-            mode,
+            spin,
+            form: branch.form,
+            vector,
+            node_of: node_of.clone(),
         });
     }
 }
 
-/// The mode shapes at a root: the self-check's null vector for a simple root, else inverse
+/// The unscaled null vectors at a root: the self-check's for a simple root, else inverse
 /// iteration with the banded LU.
 fn modes_at_root(
     c: &mut Counter,
     speed: f64,
     multiplicity: usize,
     vector: Option<Vec<Complex64>>,
-) -> Result<Vec<ModeShape>, CriticalError> {
+) -> Result<Vec<Vec<Complex64>>, CriticalError> {
     match vector {
-        Some(v) if multiplicity == 1 => {
-            let (_, spin) = c.branch().speeds(speed);
-            Ok(vec![to_mode(c.branch().form, speed, spin, &c.unscale(&v))])
-        }
+        Some(v) if multiplicity == 1 => Ok(vec![c.unscale(&v)]),
         _ => mode_shapes(c, speed, multiplicity),
     }
 }
@@ -1160,19 +1111,6 @@ fn count_at_end(c: &mut Counter, w: f64) -> Result<usize, CriticalError> {
 /// before polishing it (see `refine`): the root is then found to about `eps / POLE_MARGIN`.
 const POLE_MARGIN: f64 = 1e-2;
 
-/// The mode shape of a refined rotor restricted to the original nodes.
-fn original_nodes(mut m: ModeShape, node_of: &[usize]) -> ModeShape {
-    m.nodes = node_of
-        .iter()
-        .enumerate()
-        .map(|(k, &r)| NodeResponse {
-            node: k,
-            ..m.nodes[r]
-        })
-        .collect();
-    m
-}
-
 /// Narrows a single-root interval by the count to 1e-3 relative, so the root function varies
 /// over few decades inside it and element poles nearby are easy to spot.
 fn narrow(c: &mut Counter, iv: Interval) -> Result<Interval, CriticalError> {
@@ -1290,12 +1228,11 @@ fn verify(c: &mut Counter, iv: Interval, x: f64) -> bool {
     cb == Some(iv.ca) && ca == Some(iv.cb)
 }
 
-/// `m` orthonormal mode shapes of the branch at the root `p`.
-fn mode_shapes(c: &mut Counter, p: f64, m: usize) -> Result<Vec<ModeShape>, CriticalError> {
+/// `m` orthonormal null vectors (unscaled) of the branch at the root `p`.
+fn mode_shapes(c: &mut Counter, p: f64, m: usize) -> Result<Vec<Vec<Complex64>>, CriticalError> {
     let branch = c.branch();
     let rotor = c.rotor();
     let nodes = rotor.node_count();
-    let (_, spin) = branch.speeds(p);
     let mut last = String::new();
     for k in 0..10 {
         // A polished root is singular to working precision and the LU refuses pivots below
@@ -1338,10 +1275,7 @@ fn mode_shapes(c: &mut Counter, p: f64, m: usize) -> Result<Vec<ModeShape>, Crit
         };
         match vectors {
             Ok(vs) => {
-                return Ok(vs
-                    .into_iter()
-                    .map(|v| to_mode(branch.form, p, spin, &c.unscale(&v)))
-                    .collect());
+                return Ok(vs.into_iter().map(|v| c.unscale(&v)).collect());
             }
             Err(e) => last = e,
         }
@@ -1350,76 +1284,4 @@ fn mode_shapes(c: &mut Counter, p: f64, m: usize) -> Result<Vec<ModeShape>, Crit
         speed: p,
         what: last,
     })
-}
-
-/// Real-plane node amplitudes at whirl frequency `p` from a branch's null vector, normalised.
-fn to_mode(form: BranchForm, p: f64, spin: f64, v: &[Complex64]) -> ModeShape {
-    let i = Complex64::i();
-    let mut nodes: Vec<NodeResponse> = match form {
-        BranchForm::Plane => v
-            .chunks(4)
-            .enumerate()
-            .map(|(n, q)| NodeResponse::from_plane(n, q[0], q[1], q[2], q[3]))
-            .collect(),
-        // z = Z exp(i p t): X = Z, Y = -i Z.
-        BranchForm::ComplexForward => v
-            .chunks(2)
-            .enumerate()
-            .map(|(n, q)| NodeResponse::from_complex(n, q[0], q[1]))
-            .collect(),
-        // z = Z exp(-i p t) = conj(conj Z exp(i p t)): X = conj Z, Y = i conj Z.
-        BranchForm::ComplexBackward => v
-            .chunks(2)
-            .enumerate()
-            .map(|(n, q)| {
-                let (z, psi) = (q[0].conj(), q[1].conj());
-                NodeResponse::from_plane(n, z, psi, i * z, i * psi)
-            })
-            .collect(),
-    };
-    normalise(&mut nodes);
-    ModeShape {
-        frequency: p,
-        spin,
-        nodes,
-    }
-}
-
-/// Scales so the largest major semi-axis is 1 and the largest displacement amplitude is real
-/// and positive.
-fn normalise(nodes: &mut [NodeResponse]) {
-    let mut big = Complex64::new(0.0, 0.0);
-    let mut major = 0.0f64;
-    for n in nodes.iter() {
-        for z in [n.x, n.y] {
-            if z.norm() > big.norm() {
-                big = z;
-            }
-        }
-        major = major.max(n.orbit().major);
-    }
-    if major == 0.0 || big.norm() == 0.0 {
-        // A mode without nodal displacement (slopes only): scale by the slopes.
-        for n in nodes.iter() {
-            for z in [n.slope_x, n.slope_y] {
-                if z.norm() > big.norm() {
-                    big = z;
-                }
-            }
-        }
-        if big.norm() == 0.0 {
-            return;
-        }
-        major = big.norm();
-    }
-    let factor = (big.conj() / big.norm()) / major;
-    for n in nodes.iter_mut() {
-        *n = NodeResponse::from_plane(
-            n.node,
-            n.x * factor,
-            n.slope_x * factor,
-            n.y * factor,
-            n.slope_y * factor,
-        );
-    }
 }

@@ -2,7 +2,7 @@
 
 use super::critical::*;
 use crate::model::*;
-use crate::results::WhirlClass;
+use crate::results::*;
 use approx::assert_relative_eq;
 use std::f64::consts::PI;
 
@@ -50,7 +50,7 @@ fn pinned_pinned_euler_bernoulli_shaft_in_unequal_elements() {
         vec![],
     )
     .unwrap();
-    let fwd = critical_speeds_in(&r, CriticalQuery::First(12), Direction::Forward).unwrap();
+    let fwd = critical_speeds(&r, CriticalQuery::First(12).direction(Direction::Forward)).unwrap();
     assert_eq!(fwd.len(), 12);
     for (k, c) in fwd.iter().enumerate() {
         assert_eq!(c.index, k + 1);
@@ -84,7 +84,7 @@ fn mode_shape_is_the_exact_sine_inside_the_elements() {
         vec![],
     )
     .unwrap();
-    let c = critical_speeds_in(&r, CriticalQuery::First(3), Direction::Forward).unwrap();
+    let c = critical_speeds(&r, CriticalQuery::First(3).direction(Direction::Forward)).unwrap();
     let mode = &c[2].mode;
     let pts = mode.along(&r, 7).unwrap();
     assert_eq!(pts.len(), 3 * 7 + 1);
@@ -166,7 +166,7 @@ fn clamped_element_roots_are_counted_by_j0_alone() {
         7.853_204_624_095_838,
         10.995_607_838_001_67,
     ];
-    let c = critical_speeds_in(&r, CriticalQuery::First(3), Direction::Forward).unwrap();
+    let c = critical_speeds(&r, CriticalQuery::First(3).direction(Direction::Forward)).unwrap();
     for (c, x) in c.iter().zip(betal) {
         assert_relative_eq!(c.speed, x * x * scale, max_relative = 1e-12);
     }
@@ -202,7 +202,11 @@ fn anisotropic_plane_roots_are_the_union_of_the_two_isotropic_planes() {
     let mut union: Vec<f64> = [4e6, 1e6]
         .iter()
         .flat_map(|&k| {
-            critical_speeds_in(&make(k, k), CriticalQuery::First(4), Direction::Forward).unwrap()
+            critical_speeds(
+                &make(k, k),
+                CriticalQuery::First(4).direction(Direction::Forward),
+            )
+            .unwrap()
         })
         .map(|c| c.speed)
         .collect();
@@ -213,7 +217,10 @@ fn anisotropic_plane_roots_are_the_union_of_the_two_isotropic_planes() {
         assert_eq!(a.whirl, WhirlClass::Mixed);
     }
     assert!(matches!(
-        critical_speeds_in(&make(4e6, 1e6), CriticalQuery::First(2), Direction::Forward),
+        critical_speeds(
+            &make(4e6, 1e6),
+            CriticalQuery::First(2).direction(Direction::Forward)
+        ),
         Err(CriticalError::CoupledDirections)
     ));
 }
@@ -427,10 +434,9 @@ fn speed_dependent_bearings_give_fixed_points_of_the_frozen_problem() {
         } else {
             Direction::Backward
         };
-        let near = critical_speeds_in(
+        let near = critical_speeds(
             &rf,
-            CriticalQuery::Between(c.speed * (1.0 - 1e-9), c.speed * (1.0 + 1e-9)),
-            dir,
+            CriticalQuery::Between(c.speed * (1.0 - 1e-9), c.speed * (1.0 + 1e-9)).direction(dir),
         )
         .unwrap();
         assert_eq!(

@@ -1299,8 +1299,8 @@ fn condensed_solve<const SIZE: usize>(
 mod tests {
     use super::*;
     use crate::assembly::{assemble_plane, BlockTridiagonal, ElementCache};
-    use crate::model::*;
     use crate::linalg::dense_plane::{test_rhs, DensePlane};
+    use crate::model::*;
     use crate::results::Sweeper;
 
     /// `nodes - 1` uneven Timoshenko elements, disks at `disks`, a cross-coupled damped

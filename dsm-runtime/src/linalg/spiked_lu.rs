@@ -597,9 +597,9 @@ impl SplitLu {
 mod tests {
     use super::*;
     use crate::assembly::{assemble_plane, BlockTridiagonal, ElementCache};
-    use crate::model::*;
-    use crate::linalg::segment_lu::{SegmentLu, MAX_BEARING_NODES};
     use crate::linalg::dense_plane::{test_rhs, DensePlane};
+    use crate::linalg::segment_lu::{SegmentLu, MAX_BEARING_NODES};
+    use crate::model::*;
 
     fn cross_coupled(scale: f64) -> BearingCoefficients {
         BearingCoefficients {

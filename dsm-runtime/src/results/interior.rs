@@ -9,8 +9,8 @@
 use super::node::NodeResponse;
 use crate::assembly::Form;
 use crate::kernels::{self, SectionConstants};
-use crate::model::Rotor;
 use crate::linalg::dense_block::solve_block;
+use crate::model::Rotor;
 use num_complex::Complex64;
 
 /// Why the response inside an element could not be computed.

@@ -3,12 +3,16 @@
 //! quantities (node amplitudes, orbits (docs/theory.md section 6), mode shapes, whirl
 //! classes, the exact field inside elements). Uses every floor below.
 
+mod campbell;
+mod critical;
 mod interior;
 mod mode_shape;
 mod node;
 mod orbit;
 mod response;
 
+pub use campbell::{campbell, campbell_observed, CampbellDiagram};
+pub use critical::{critical_speeds, whirl_speeds, CriticalSpeed, WhirlSpeed};
 pub use interior::{field_in_element, response_in_element, InteriorError};
 pub use mode_shape::{ModeShape, ShapePoint, WhirlClass};
 pub use node::NodeResponse;

@@ -188,7 +188,6 @@ impl<'r> Sweeper<'r> {
     }
 }
 
-
 /// Responses at many speeds, stored flat (point-major) so a sweep allocates once.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ResponseSweep {

@@ -6,13 +6,13 @@
 //! (synchronous critical speeds) or fixed (whirl speeds at one spin). `J(p)` is the number of
 //! roots of the branch in `(0, p)`.
 
-use crate::linalg::band_lu::BandLu;
 use super::clamped_count::{clamped_count, CountError};
 use crate::assembly::{
     assemble_complex_cached, assemble_plane_cached, BlockTridiagonal, ElementCache,
 };
-use crate::linalg::{LdlFactors, LdlSummary};
 use crate::kernels;
+use crate::linalg::band_lu::BandLu;
+use crate::linalg::{LdlFactors, LdlSummary};
 use crate::model::Rotor;
 use num_complex::Complex64;
 

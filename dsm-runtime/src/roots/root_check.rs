@@ -19,10 +19,10 @@
 //! eigenvalue of similar size is nearly constant (stiff high-frequency modes). Roots closer
 //! together than a step (or multiple roots, isolated only to rounding) get closer neighbours.
 
-use crate::linalg::band_lu::BandLu;
 use super::count::{BranchForm, Counter};
-use crate::linalg::null_vector::null_vectors;
 use crate::assembly::{is_fixed, BlockTridiagonal, ComplexForm, PlaneForm};
+use crate::linalg::band_lu::BandLu;
+use crate::linalg::null_vector::null_vectors;
 use num_complex::Complex64;
 
 /// Relative distances of the neighbours from the root, tried in turn until no other root lies

@@ -5,9 +5,9 @@ use super::element;
 use super::error::DampedError;
 use super::stiffness::{DampedStiffness, DOFS};
 use crate::kernels::SectionConstants;
+use crate::linalg::dense_block::solve_block;
 use crate::model::Rotor;
 use crate::results::{InteriorError, NodeResponse, WhirlClass};
-use crate::linalg::dense_block::solve_block;
 use num_complex::Complex64;
 
 /// Solves of the inverse iteration for a mode shape.

@@ -16,7 +16,6 @@
 //! eigenvalues, with their algebraic multiplicities. It is computed from the element
 //! matrices alone, whatever the element function.
 
-use crate::linalg::damped_block_factor::BlockFactor;
 use super::element;
 use super::error::DampedError;
 use crate::assembly::{
@@ -24,8 +23,9 @@ use crate::assembly::{
     PLANE_LEFT, PLANE_RIGHT,
 };
 use crate::kernels::{ElementMatrix8, SectionConstants};
-use crate::model::{BearingCoefficients, Rotor};
 use crate::linalg::band_lu::BandLu;
+use crate::linalg::damped_block_factor::BlockFactor;
+use crate::model::{BearingCoefficients, Rotor};
 use num_complex::Complex64;
 
 /// DOFs a node in the real-plane form.

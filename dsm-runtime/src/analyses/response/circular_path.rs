@@ -7,11 +7,11 @@ mod check;
 
 use super::accept::{Accepted, FAST_PATH_BACKWARD_ERROR};
 use super::nodes::PlaneAmplitudes;
+use crate::assembly::unbalance_loads::UnbalanceLoads;
+use crate::assembly::{ElementCache, SplitStiffness};
 use crate::linalg::norms::norm;
 use crate::linalg::segment_lu::SegmentLu;
 use crate::linalg::spiked_lu::{ChainLu, SplitLu, SplitRhs, SplitSolution};
-use crate::assembly::unbalance_loads::UnbalanceLoads;
-use crate::assembly::{ElementCache, SplitStiffness};
 use crate::model::Rotor;
 use check::{lanes, max, plane_moduli, SplitCheck};
 use num_complex::Complex64;

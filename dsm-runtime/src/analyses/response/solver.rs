@@ -2,18 +2,18 @@
 //! `K(omega, omega) q = F(omega)` at whirl = spin, each point checked (condition estimate,
 //! backward error) before it is handed on.
 
-use crate::linalg::band_lu::{BandLu, LuError};
-use crate::linalg::block_lu::BlockLu;
 use super::accept::{Accepted, FAST_PATH_BACKWARD_ERROR};
 use super::circular_path::{ForwardPath, SplitPath};
 use super::nodes::{complex_nodes, plane_nodes, PlaneAmplitudes};
-use crate::linalg::norms::{inf_norm_cabs1, norm};
 use crate::assembly::unbalance_loads::{unbalance_loads_complex, unbalance_loads_plane};
 use crate::assembly::{
     assemble_complex_cached, assemble_complex_from_evaluated, assemble_plane_cached,
     assemble_plane_from_evaluated, is_fixed, AssemblyError, BlockTridiagonal, ComplexForm,
     ElementCache, Form, PlaneForm,
 };
+use crate::linalg::band_lu::{BandLu, LuError};
+use crate::linalg::block_lu::BlockLu;
+use crate::linalg::norms::{inf_norm_cabs1, norm};
 use crate::model::{Rotor, RotorError};
 use num_complex::Complex64;
 
@@ -451,14 +451,9 @@ impl<'r> ResponseSolver<'r> {
                     self.elements
                         .evaluate_plane(speed, speed)
                         .map_err(assembly)?;
-                    if let Some(a) = split.try_solve(
-                        rotor,
-                        speed,
-                        &self.elements,
-                        fnorm,
-                        f_inf,
-                        nodes,
-                    ) {
+                    if let Some(a) =
+                        split.try_solve(rotor, speed, &self.elements, fnorm, f_inf, nodes)
+                    {
                         let res = w.check_accepted(speed, f_inf, &a)?;
                         return Ok(res);
                     }
@@ -484,5 +479,4 @@ impl<'r> ResponseSolver<'r> {
         };
         Ok((residual, backward_error))
     }
-
 }

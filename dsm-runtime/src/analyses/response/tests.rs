@@ -1,11 +1,11 @@
 //! Unit tests of the unbalance response.
 
 use super::solver::*;
-use crate::results::*;
 use crate::assembly::tests::{anisotropic_symmetric_undamped, isotropic_damped, steel, test_rotor};
 use crate::assembly::{Form, GlobalMatrix};
 use crate::model::*;
 use crate::results::Whirl;
+use crate::results::*;
 use nalgebra::DVector;
 use num_complex::Complex64;
 
