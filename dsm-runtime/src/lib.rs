@@ -11,11 +11,7 @@ pub mod reference;
 pub mod results;
 pub mod roots;
 
-pub use analyses::damped::{
-    damped_eigenvalues, first_damped_eigenvalues, onset_speed, stability_map, DampedEigenvalue,
-    DampedError, DampedMode, DampedRegion, DampedSolution, DampedStiffness, Onset, StabilityMap,
-    StabilityPoint,
-};
+pub use analyses::damped::{DampedError, DampedRegion};
 pub use analyses::{
     undamped, CriticalError, CriticalQuery, Direction, RootQuery, MAX_ROOTS, MAX_SPEED,
 };

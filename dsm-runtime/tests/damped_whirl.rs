@@ -3,10 +3,9 @@
 //! state-space finite-element model (`reference::fe::damped_eigenvalues`).
 
 use dsm_runtime::analyses::damped::contour::{winding_number, Rectangle};
+use dsm_runtime::analyses::damped::DampedStiffness;
 use dsm_runtime::reference::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
-use dsm_runtime::{
-    damped_eigenvalues, first_damped_eigenvalues, stability_map, DampedRegion, DampedStiffness,
-};
+use dsm_runtime::{damped_eigenvalues, first_damped_eigenvalues, stability_map, DampedRegion};
 use dsm_runtime::{Bearing, BearingCoefficients, Rotor};
 use num_complex::Complex64;
 use serde_json::Value;

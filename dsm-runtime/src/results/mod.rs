@@ -5,14 +5,19 @@
 
 mod campbell;
 mod critical;
+mod damped;
 mod interior;
 mod mode_shape;
 mod node;
 mod orbit;
 mod response;
+mod stability;
 
 pub use campbell::{campbell, campbell_observed, CampbellDiagram};
 pub use critical::{critical_speeds, whirl_speeds, CriticalSpeed, WhirlSpeed};
+pub use damped::{
+    damped_eigenvalues, first_damped_eigenvalues, DampedEigenvalue, DampedMode, DampedSolution,
+};
 pub use interior::{field_in_element, response_in_element, InteriorError};
 pub use mode_shape::{ModeShape, ShapePoint, WhirlClass};
 pub use node::NodeResponse;
@@ -21,3 +26,4 @@ pub use response::{
     sweep, sweep_parallel, sweep_parallel_observed, unbalance_response, unbalance_response_with,
     Response, ResponseSweep, SweepPoint, Sweeper,
 };
+pub use stability::{onset_speed, stability_map, Onset, StabilityMap, StabilityPoint};

@@ -25,8 +25,6 @@ pub struct Moments {
     pub a1: DMatrix<Complex64>,
     /// The pole-free function at every quadrature node, for the argument principle.
     pub phases: Vec<PhasePoint>,
-    /// The estimated absolute quadrature error of `A_0` (Frobenius).
-    pub error: f64,
 }
 
 struct Panel {
@@ -154,7 +152,6 @@ pub fn moments(
                 a0: total,
                 a1,
                 phases,
-                error: err,
             });
         }
         // Split every panel carrying more than its share of the error.

@@ -6,7 +6,7 @@ use super::contour::{
     multiplicity, winding_number_deflated, winding_number_sampled, PhasePoint, Rectangle,
 };
 use super::error::DampedError;
-use super::mode::DampedMode;
+use super::mode::mode_vector;
 use super::polish::{border, polish};
 use super::predict::predicted_eigenvalues;
 use super::predicted::{search_first, search_rectangle};
@@ -72,62 +72,39 @@ impl DampedRegion {
     }
 }
 
-/// One damped eigenvalue (complex whirl speed) with its mode.
+/// One damped eigenvalue with the null vector of its mode: what the results floor makes a
+/// damped eigenvalue of.
 #[derive(Debug, Clone, PartialEq)]
-pub struct DampedEigenvalue {
+pub(crate) struct Eigenvalue {
     /// Position in ascending damped frequency, from 1.
-    pub index: usize,
-    /// `lambda` [rad/s], motion `exp(i lambda t)`: `Re` the damped frequency, `Im > 0` decay.
-    pub lambda: Complex64,
-    /// Algebraic multiplicity (argument principle around it); 2 for the double modes of an
-    /// isotropic rotor at rest.
-    pub multiplicity: usize,
-    /// The mode shape (for a multiple eigenvalue: one vector of its eigenspace).
-    pub mode: DampedMode,
-}
-
-impl DampedEigenvalue {
-    /// Damped natural frequency `Re lambda` [rad/s].
-    pub fn frequency(&self) -> f64 {
-        self.lambda.re
-    }
-
-    /// Growth rate `-Im lambda` [1/s]: positive is unstable.
-    pub fn growth_rate(&self) -> f64 {
-        -self.lambda.im
-    }
-
-    /// Damping ratio `Im lambda / |lambda|` [-]: negative is unstable.
-    pub fn damping_ratio(&self) -> f64 {
-        self.lambda.im / self.lambda.norm()
-    }
-
-    /// Logarithmic decrement `2 pi Im lambda / Re lambda` [-]: the log of the ratio of two
-    /// successive amplitude peaks; negative is unstable (API 684).
-    pub fn log_decrement(&self) -> f64 {
-        2.0 * std::f64::consts::PI * self.lambda.im / self.lambda.re
-    }
-
-    /// Whether the mode decays (`Im lambda > 0`).
-    pub fn is_stable(&self) -> bool {
-        self.lambda.im > 0.0
-    }
+    pub(crate) index: usize,
+    /// `lambda` [rad/s], motion `exp(i lambda t)`.
+    pub(crate) lambda: Complex64,
+    /// Algebraic multiplicity (argument principle around it).
+    pub(crate) multiplicity: usize,
+    /// The null vector of `K(lambda)` (see [`mode_vector`]), `(X, a, Y, b)` a node.
+    pub(crate) vector: Vec<Complex64>,
 }
 
 /// The damped eigenvalues of a rotor at one spin in one region.
 #[derive(Debug, Clone, PartialEq)]
-pub struct DampedSolution {
+pub(crate) struct Eigenvalues {
     /// Spin speed [rad/s].
-    pub spin: f64,
+    pub(crate) spin: f64,
     /// The region searched.
-    pub region: DampedRegion,
+    pub(crate) region: DampedRegion,
     /// Every eigenvalue in the region, ascending in damped frequency.
-    pub eigenvalues: Vec<DampedEigenvalue>,
-    /// The argument-principle count over the (slightly enlarged) searched rectangles, equal to
-    /// the sum of the multiplicities found there.
-    pub counted: usize,
+    pub(crate) eigenvalues: Vec<Eigenvalue>,
+    /// The argument-principle count over the searched rectangles.
+    pub(crate) counted: usize,
     /// Global matrix evaluations used.
-    pub evaluations: usize,
+    pub(crate) evaluations: usize,
+}
+
+/// Logarithmic decrement `2 pi Im lambda / Re lambda` [-] of an eigenvalue `lambda` [rad/s]:
+/// the log of the ratio of two successive amplitude peaks; negative is unstable (API 684).
+pub(crate) fn log_decrement(lambda: Complex64) -> f64 {
+    2.0 * std::f64::consts::PI * lambda.im / lambda.re
 }
 
 /// Block size of random vectors (more eigenvalues in a rectangle: it is split).
@@ -368,11 +345,11 @@ fn same(a: Complex64, b: Complex64) -> bool {
 /// characteristic function over a rectangle slightly larger than `region` equals the sum of
 /// the multiplicities of the polished eigenvalues found in it, or an error is returned
 /// ([`DampedError::Incomplete`], [`DampedError::OnContour`]).
-pub fn damped_eigenvalues(
+pub(crate) fn eigenvalues_in(
     rotor: &Rotor,
     spin: f64,
     region: &DampedRegion,
-) -> Result<DampedSolution, DampedError> {
+) -> Result<Eigenvalues, DampedError> {
     region.check()?;
     if let Some(sol) = fast_region(rotor, spin, region)? {
         return Ok(sol);
@@ -386,13 +363,13 @@ const PAD: f64 = 0.0213;
 /// Planar modes of the prediction model to start with.
 const PREDICTED_MODES: usize = 12;
 
-/// The fast path of [`damped_eigenvalues`]: predictions polished and certified over the
+/// The fast path of [`eigenvalues_in`]: predictions polished and certified over the
 /// padded region; `None` if they do not account for the count.
 fn fast_region(
     rotor: &Rotor,
     spin: f64,
     region: &DampedRegion,
-) -> Result<Option<DampedSolution>, DampedError> {
+) -> Result<Option<Eigenvalues>, DampedError> {
     let mut k = DampedStiffness::new(rotor, spin)?;
     let rect = Rectangle {
         re_lo: region.min_frequency * (1.0 - 2.0 * PAD),
@@ -430,19 +407,19 @@ fn finish(
     region: DampedRegion,
     mut found: Vec<(Complex64, usize)>,
     counted: usize,
-) -> Result<DampedSolution, DampedError> {
+) -> Result<Eigenvalues, DampedError> {
     found.sort_by(|a, b| a.0.re.total_cmp(&b.0.re));
     let mut eigenvalues = Vec::with_capacity(found.len());
     for (i, (lambda, mult)) in found.into_iter().enumerate() {
-        let mode = DampedMode::compute(k, lambda)?;
-        eigenvalues.push(DampedEigenvalue {
+        let vector = mode_vector(k, lambda)?;
+        eigenvalues.push(Eigenvalue {
             index: i + 1,
             lambda,
             multiplicity: mult,
-            mode,
+            vector,
         });
     }
-    Ok(DampedSolution {
+    Ok(Eigenvalues {
         spin,
         region,
         eigenvalues,
@@ -458,13 +435,13 @@ fn finish(
 /// principle. Fallback: frequency strips `(f_(k-1), f_k]` with `f_k = 2^k first_guess`
 /// [rad/s] (at most up to `limit`), each with the band of `up_to(f_k)`, until they hold
 /// `count` eigenvalues (with multiplicity). `region` in the result is that of the last top.
-pub fn first_damped_eigenvalues(
+pub(crate) fn first_eigenvalues(
     rotor: &Rotor,
     spin: f64,
     count: usize,
     first_guess: f64,
     limit: f64,
-) -> Result<DampedSolution, DampedError> {
+) -> Result<Eigenvalues, DampedError> {
     let region = DampedRegion::up_to(first_guess);
     region.check()?;
     if !(limit.is_finite() && limit >= first_guess) {
@@ -497,7 +474,7 @@ pub fn first_damped_eigenvalues(
     Ok(sol)
 }
 
-/// The fast path of [`first_damped_eigenvalues`]: predictions polished up to the `count`-th,
+/// The fast path of [`first_eigenvalues`]: predictions polished up to the `count`-th,
 /// the rectangle up to halfway to the next one certified; `None` if they do not account for
 /// the count.
 fn fast_first(
@@ -505,7 +482,7 @@ fn fast_first(
     spin: f64,
     count: usize,
     region: &DampedRegion,
-) -> Result<Option<DampedSolution>, DampedError> {
+) -> Result<Option<Eigenvalues>, DampedError> {
     let mut k = DampedStiffness::new(rotor, spin)?;
     // Each planar mode gives a forward and a backward whirl mode: half the count and a few
     // more reach past the count-th eigenvalue; no fewer than eight, or the truncation of the
@@ -547,7 +524,7 @@ fn search(
     region: &DampedRegion,
     more: impl Fn(&[(Complex64, usize)]) -> bool,
     tops: &[f64],
-) -> Result<DampedSolution, DampedError> {
+) -> Result<Eigenvalues, DampedError> {
     let mut k = DampedStiffness::new(rotor, spin)?;
     let mut last = None;
     // The searched rectangles are padded so that eigenvalues on a region boundary are inside
@@ -659,7 +636,7 @@ mod tests {
             assert!(err < 1e-9, "{} vs {e}: {err:e}", g.lambda);
         }
         // The fast path gives the same eigenvalues with far fewer evaluations of K.
-        let fast = damped_eigenvalues(&rotor, 1000.0, &region).unwrap();
+        let fast = eigenvalues_in(&rotor, 1000.0, &region).unwrap();
         assert_eq!(fast.eigenvalues.len(), sol.eigenvalues.len());
         assert!(fast.evaluations < sol.evaluations / 2);
     }

@@ -23,22 +23,22 @@
 //!
 //! See `docs/damped.md` for what is guaranteed.
 
-pub mod beyn;
+mod beyn;
 pub mod contour;
 mod eigenvalues;
-pub mod element;
+pub(crate) mod element;
 mod error;
 mod mode;
-pub mod polish;
+mod polish;
 mod predict;
 mod predicted;
 mod stability;
-pub mod stiffness;
+mod stiffness;
 
-pub use eigenvalues::{
-    damped_eigenvalues, first_damped_eigenvalues, DampedEigenvalue, DampedRegion, DampedSolution,
+pub(crate) use eigenvalues::{
+    eigenvalues_in, first_eigenvalues, log_decrement, Eigenvalue, Eigenvalues,
 };
+pub use eigenvalues::DampedRegion;
 pub use error::DampedError;
-pub use mode::DampedMode;
-pub use stability::{onset_speed, stability_map, Onset, StabilityMap, StabilityPoint};
+pub(crate) use stability::stability_scan;
 pub use stiffness::DampedStiffness;

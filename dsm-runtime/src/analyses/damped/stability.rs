@@ -2,7 +2,7 @@
 //! speed of instability (a logarithmic decrement crossing zero) located by bracketing and
 //! Brent's method on the growth rate of the crossing mode.
 
-use super::eigenvalues::{first_damped_eigenvalues, DampedEigenvalue};
+use super::eigenvalues::{first_eigenvalues, log_decrement, Eigenvalue};
 use super::error::DampedError;
 use super::polish::{border, polish};
 use super::stiffness::DampedStiffness;
@@ -10,54 +10,37 @@ use crate::model::Rotor;
 use crate::roots::bracket::{brent, BracketError};
 use num_complex::Complex64;
 
-/// The first damped eigenvalues at one spin speed.
+/// The first damped eigenvalues at one spin speed, with their mode vectors.
 #[derive(Debug, Clone, PartialEq)]
-pub struct StabilityPoint {
+pub(crate) struct ScanPoint {
     /// Spin speed [rad/s].
-    pub spin: f64,
+    pub(crate) spin: f64,
     /// The first eigenvalues by ascending damped frequency.
-    pub eigenvalues: Vec<DampedEigenvalue>,
+    pub(crate) eigenvalues: Vec<Eigenvalue>,
 }
 
-impl StabilityPoint {
+impl ScanPoint {
     /// The smallest logarithmic decrement [-] among the eigenvalues (`inf` if none).
-    pub fn min_log_decrement(&self) -> f64 {
+    fn min_log_decrement(&self) -> f64 {
         self.eigenvalues
             .iter()
-            .map(|e| e.log_decrement())
+            .map(|e| log_decrement(e.lambda))
             .fold(f64::INFINITY, f64::min)
     }
 }
 
-/// The onset of instability: the lowest spin speed of the map's range at which a mode's
-/// logarithmic decrement crosses zero from above.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Onset {
-    /// The onset spin speed [rad/s], to about 1e-9 relative.
-    pub spin: f64,
-    /// The eigenvalue of the crossing mode there [rad/s] (`Im lambda ~ 0`).
-    pub lambda: Complex64,
-}
-
-/// Damped eigenvalues over spin speed.
-#[derive(Debug, Clone, PartialEq)]
-pub struct StabilityMap {
-    /// How many eigenvalues each point lists.
-    pub modes: usize,
-    /// One point a spin speed, in the order given.
-    pub points: Vec<StabilityPoint>,
-    /// The first onset of instability between consecutive points, if any.
-    pub onset: Option<Onset>,
-}
+/// The onset of instability found by a scan: the spin speed [rad/s] and the eigenvalue of
+/// the crossing mode there [rad/s].
+pub(crate) type OnsetPoint = (f64, Complex64);
 
 /// The first `modes` damped eigenvalues at each of `spins` [rad/s] (ascending), and the
 /// onset speed of instability between the first pair of neighbouring spins where the least
 /// logarithmic decrement changes from positive to non-positive.
-pub fn stability_map(
+pub(crate) fn stability_scan(
     rotor: &Rotor,
     spins: &[f64],
     modes: usize,
-) -> Result<StabilityMap, DampedError> {
+) -> Result<(Vec<ScanPoint>, Option<OnsetPoint>), DampedError> {
     if let Some(&s) = spins.iter().find(|s| !s.is_finite()) {
         return Err(DampedError::BadInput {
             what: "spin speed",
@@ -79,11 +62,11 @@ pub fn stability_map(
     let mut points = Vec::with_capacity(spins.len());
     let mut guess = 500.0;
     for &spin in spins {
-        let sol = first_damped_eigenvalues(rotor, spin, modes, guess, 1e7)?;
+        let sol = first_eigenvalues(rotor, spin, modes, guess, 1e7)?;
         if let Some(top) = sol.eigenvalues.last() {
-            guess = 1.25 * top.frequency();
+            guess = 1.25 * top.lambda.re;
         }
-        points.push(StabilityPoint {
+        points.push(ScanPoint {
             spin,
             eigenvalues: sol.eigenvalues,
         });
@@ -95,11 +78,7 @@ pub fn stability_map(
             break;
         }
     }
-    Ok(StabilityMap {
-        modes,
-        points,
-        onset,
-    })
+    Ok((points, onset))
 }
 
 /// The onset between a stable point `a` and an unstable point `b`: the least-damped mode
@@ -108,9 +87,9 @@ pub fn stability_map(
 /// that spin from the linear prediction between the bracket ends.
 fn locate_onset(
     rotor: &Rotor,
-    a: &StabilityPoint,
-    b: &StabilityPoint,
-) -> Result<Onset, DampedError> {
+    a: &ScanPoint,
+    b: &ScanPoint,
+) -> Result<OnsetPoint, DampedError> {
     let lb = b
         .eigenvalues
         .iter()
@@ -157,24 +136,5 @@ fn locate_onset(
     let (bv, cv) = border(&k, 0xB0BD);
     let guess = la + (lb - la) * ((z.x - a.spin) / (b.spin - a.spin));
     let lambda = polish(&mut k, guess, &[], &bv, &cv)?;
-    Ok(Onset { spin: z.x, lambda })
-}
-
-/// The onset speed of instability [rad/s] in `[from, to]` scanning `steps` equal intervals
-/// with the first `modes` eigenvalues; [`DampedError::NoOnset`] if every scanned point has
-/// the same stability.
-pub fn onset_speed(
-    rotor: &Rotor,
-    from: f64,
-    to: f64,
-    steps: usize,
-    modes: usize,
-) -> Result<Onset, DampedError> {
-    let n = steps.max(1);
-    let spins: Vec<f64> = (0..=n)
-        .map(|i| from + (to - from) * i as f64 / n as f64)
-        .collect();
-    stability_map(rotor, &spins, modes)?
-        .onset
-        .ok_or(DampedError::NoOnset { from, to })
+    Ok((z.x, lambda))
 }
