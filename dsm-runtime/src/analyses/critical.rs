@@ -43,7 +43,7 @@ use crate::model::{BearingCoefficients, BearingLaw, Rotor, RotorError, SupportKi
 use crate::roots::bracket::{anderson_bjorck_from, brent, brent_from, BracketError};
 use crate::roots::clamped_count::CountError;
 use crate::roots::count::{Branch, BranchForm, Counter, Evaluation, Spin};
-use crate::roots::refine::split_near_poles;
+use crate::roots::refine::subdivide_near_poles;
 use num_complex::Complex64;
 
 /// Which roots to find.
@@ -482,7 +482,7 @@ fn continued_roots(c: &mut Counter, guesses: &[Guess]) -> Option<Vec<Root>> {
     let mut out = Vec::with_capacity(n);
     for (i, &(lo, hi)) in brackets.iter().enumerate() {
         let widened = (lo.0 * (1.0 - POLE_MARGIN), hi.0 * (1.0 + POLE_MARGIN));
-        if split_near_poles(c.rotor(), c.branch(), widened.0, widened.1).is_some() {
+        if subdivide_near_poles(c.rotor(), c.branch(), widened.0, widened.1).is_some() {
             return None;
         }
         let bracket = Interval {
@@ -918,7 +918,7 @@ fn branch_roots(c: &mut Counter, query: CriticalQuery) -> Result<Vec<Root>, Crit
         // Polish on a rotor without element poles next to the root (see `refine`).
         let widened = (iv.a * (1.0 - POLE_MARGIN), iv.b * (1.0 + POLE_MARGIN));
         let (speed, modes, node_of) =
-            match split_near_poles(c.rotor(), c.branch(), widened.0, widened.1) {
+            match subdivide_near_poles(c.rotor(), c.branch(), widened.0, widened.1) {
                 Some(refined) => {
                     let mut rc = Counter::new(&refined.rotor, c.branch());
                     let speed = polish_certified(&mut rc, iv)?;
@@ -1107,7 +1107,7 @@ fn count_at_end(c: &mut Counter, w: f64) -> Result<usize, CriticalError> {
     }
 }
 
-/// Elements with a clamped-clamped root within this relative distance of a root are split
+/// Elements with a clamped-clamped root within this relative distance of a root are subdivided
 /// before polishing it (see `refine`): the root is then found to about `eps / POLE_MARGIN`.
 const POLE_MARGIN: f64 = 1e-2;
 

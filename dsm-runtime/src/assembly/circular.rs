@@ -184,7 +184,7 @@ pub struct WhirlCoupling {
 /// doc): the forward chain `A_f`, the backward chain `A_b` and the couplings of the nodes
 /// with anisotropic bearings.
 #[derive(Debug, Clone, PartialEq)]
-pub struct SplitStiffness {
+pub struct CircularStiffness {
     /// `A_f`, from the forward element matrices `Kf`.
     pub(crate) forward: WhirlChain,
     /// `A_b`, from the backward element matrices `Kb`.
@@ -196,7 +196,7 @@ pub struct SplitStiffness {
     slot_of_bearing: Vec<Option<usize>>,
 }
 
-impl SplitStiffness {
+impl CircularStiffness {
     /// Storage for `rotor` (allocates; the set of coupled nodes is fixed here, in increasing
     /// node order: the solver's elimination runs along the shaft).
     pub fn new(rotor: &Rotor) -> Self {
@@ -231,7 +231,7 @@ impl SplitStiffness {
                 }
             })
             .collect();
-        SplitStiffness {
+        CircularStiffness {
             forward: WhirlChain::zeros(nodes),
             backward: WhirlChain::zeros(nodes),
             couplings,
@@ -539,12 +539,12 @@ mod tests {
 
     /// `T K' T^-1` is the assembled plane matrix.
     #[test]
-    fn split_matrix_is_the_plane_matrix_in_circular_coordinates() {
+    fn circular_matrix_is_the_plane_matrix_in_circular_coordinates() {
         let rotor = anisotropic_rotor();
         let (lambda, omega) = (1300.0, 1300.0);
         let mut cache = ElementCache::new(&rotor);
         cache.evaluate_plane(lambda, omega).unwrap();
-        let mut s = SplitStiffness::new(&rotor);
+        let mut s = CircularStiffness::new(&rotor);
         assert_eq!(s.coupled_nodes(), 2);
         s.assemble(&rotor, lambda, omega, &cache);
         let n = rotor.node_count();

@@ -27,7 +27,7 @@ pub use assemble::{
 };
 pub(crate) use block_tridiagonal::zero_block;
 pub use block_tridiagonal::{Block, BlockTridiagonal};
-pub use circular::{Block2, RealBlock2, SplitStiffness, WhirlChain, WhirlCoupling};
+pub use circular::{Block2, CircularStiffness, RealBlock2, WhirlChain, WhirlCoupling};
 pub use distinct_elements::ElementCache;
 pub use error::AssemblyError;
 pub use global::GlobalMatrix;

@@ -1,7 +1,7 @@
-//! Test reference of the forward/backward solvers (`split_lu`, `segment_lu`): the real-plane
+//! Test reference of the forward/backward solvers (`spiked_lu`, `segment_lu`): the real-plane
 //! matrix, assembled independently (`assemble_plane`), densely factored by nalgebra.
 
-use super::spiked_lu::{SplitRhs, SplitSolution};
+use super::spiked_lu::{CircularRhs, CircularSolution};
 use crate::assembly::BlockTridiagonal;
 use nalgebra::{linalg::LU, DMatrix, DVector, Dyn};
 use num_complex::Complex64;
@@ -9,7 +9,7 @@ use num_complex::Complex64;
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
 
 /// A load and a probe of unit-modulus entries for `n` nodes, with no repeating pattern.
-pub(crate) fn test_rhs(n: usize) -> SplitRhs {
+pub(crate) fn test_rhs(n: usize) -> CircularRhs {
     let load = (0..2 * n)
         .map(|j| Complex64::new((j as f64 * 0.7).sin(), (j as f64 * 1.3).cos()))
         .collect();
@@ -19,7 +19,7 @@ pub(crate) fn test_rhs(n: usize) -> SplitRhs {
     let pb = (0..2 * n)
         .map(|j| Complex64::from_polar(1.0, 0.4 - j as f64 * 0.9))
         .collect();
-    SplitRhs { load, pf, pb }
+    CircularRhs { load, pf, pb }
 }
 
 /// Dense LU of the plane matrix `K` of `n` nodes (4 DOFs a node).
@@ -77,7 +77,7 @@ impl DensePlane {
 
     /// [`Self::error`] of both solutions in `out`: the load's (its backward part zero) and
     /// the probe's.
-    pub(crate) fn errors(&self, rhs: &SplitRhs, out: &SplitSolution) -> [(f64, f64); 2] {
+    pub(crate) fn errors(&self, rhs: &CircularRhs, out: &CircularSolution) -> [(f64, f64); 2] {
         let zero = vec![ZERO; rhs.load.len()];
         [
             self.error((&rhs.load, &zero), (&out.qf, &out.qb)),

@@ -1,5 +1,5 @@
 //! Solver of the real-plane dynamic stiffness in forward/backward coordinates
-//! ([`SplitStiffness`]) by condensation onto the TRANSLATIONS of the bearing nodes, in real
+//! ([`CircularStiffness`]) by condensation onto the TRANSLATIONS of the bearing nodes, in real
 //! arithmetic everywhere else.
 //!
 //! In each chain every entry is real except the translational diagonal entry of the nodes
@@ -40,12 +40,12 @@
 
 use super::small_lu;
 use super::small_lu::ZeroPivot;
-use super::spiked_lu::{SplitRhs, SplitSolution};
-use crate::assembly::{Block2, RealBlock2, SplitStiffness, WhirlChain};
+use super::spiked_lu::{CircularRhs, CircularSolution};
+use crate::assembly::{Block2, CircularStiffness, RealBlock2, WhirlChain};
 use num_complex::Complex64;
 
 /// The largest number of bearing nodes this solver takes (a dense `2 M` complex system a
-/// point); rotors with more use the spiked chains of `split_lu`.
+/// point); rotors with more use the spiked chains of `spiked_lu`.
 pub(crate) const MAX_BEARING_NODES: usize = 4;
 const MAX: usize = MAX_BEARING_NODES;
 /// Size of the condensed system: the kept translation of bearing node `j` in chain `h`
@@ -1107,7 +1107,7 @@ impl ChainCondensation {
     }
 }
 
-/// Reusable storage for solving [`SplitStiffness`] systems by condensation onto the bearing
+/// Reusable storage for solving [`CircularStiffness`] systems by condensation onto the bearing
 /// nodes' translations.
 #[derive(Debug, Clone)]
 pub(crate) struct SegmentLu {
@@ -1121,7 +1121,7 @@ pub(crate) struct SegmentLu {
 impl SegmentLu {
     /// Storage for `k` of `rotor`; `None` without bearings or with more than
     /// [`MAX_BEARING_NODES`] bearing nodes.
-    pub(crate) fn new(rotor: &crate::model::Rotor, k: &SplitStiffness) -> Option<Self> {
+    pub(crate) fn new(rotor: &crate::model::Rotor, k: &CircularStiffness) -> Option<Self> {
         let mut at: Vec<usize> = rotor.bearings.iter().map(|b| b.node).collect();
         at.sort_unstable();
         at.dedup();
@@ -1147,9 +1147,9 @@ impl SegmentLu {
     /// `K' (qf, qb) = (load, 0)` and `K' (zf, zb) = (pf, pb)`. Does not allocate.
     pub(crate) fn solve_load_and_probe(
         &mut self,
-        k: &SplitStiffness,
-        rhs: &SplitRhs,
-        out: &mut SplitSolution,
+        k: &CircularStiffness,
+        rhs: &CircularRhs,
+        out: &mut CircularSolution,
     ) -> Result<(), ZeroPivot> {
         let (load, pf, pb) = rhs.parts();
         let (qf, _, zf, zb) = out.parts_mut();
@@ -1257,7 +1257,7 @@ impl SegmentLu {
 /// loops unroll.
 #[inline(always)]
 fn condensed_solve<const SIZE: usize>(
-    k: &SplitStiffness,
+    k: &CircularStiffness,
     lu: &SegmentLu,
     red_f: &[[Complex64; MAX]; 2],
     red_b: &[[Complex64; MAX]; 1],
@@ -1384,7 +1384,7 @@ mod tests {
         for (nodes, disks, at, supports) in &cases {
             let r = rotor(*nodes, disks, at, supports);
             let n = r.node_count();
-            let mut k = SplitStiffness::new(&r);
+            let mut k = CircularStiffness::new(&r);
             let mut lu = SegmentLu::new(&r, &k).unwrap();
             let mut plane = BlockTridiagonal::<4>::zeros(n);
             let mut cache = ElementCache::new(&r);
@@ -1392,7 +1392,7 @@ mod tests {
                 cache.evaluate_plane(w, w).unwrap();
                 k.assemble(&r, w, w, &cache);
                 let rhs = test_rhs(n);
-                let mut out = SplitSolution::new(n);
+                let mut out = CircularSolution::new(n);
                 lu.solve_load_and_probe(&k, &rhs, &mut out).unwrap();
                 assemble_plane(&r, w, w, &mut plane).unwrap();
                 let reference = DensePlane::new(&plane, n);

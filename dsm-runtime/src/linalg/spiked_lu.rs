@@ -1,5 +1,5 @@
 //! Solver of the real-plane dynamic stiffness in forward/backward coordinates
-//! ([`SplitStiffness`]): `K' = diag(A_f, A_b) + C`, `C` the f-g coupling of the `m` nodes with
+//! ([`CircularStiffness`]): `K' = diag(A_f, A_b) + C`, `C` the f-g coupling of the `m` nodes with
 //! anisotropic bearings (at their translational DOF).
 //!
 //! Each chain gets a block LU (block Thomas with 2x2 blocks, partial pivoting inside each block;
@@ -24,7 +24,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::small_lu;
-use crate::assembly::{Block2, RealBlock2, SplitStiffness, WhirlChain};
+use crate::assembly::{Block2, CircularStiffness, RealBlock2, WhirlChain};
 use num_complex::Complex64;
 
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
@@ -445,22 +445,22 @@ impl SpikedChain {
 /// entries each): the unbalance load, forward only (its backward part vanishes), and the
 /// condition probe's forward and backward halves.
 #[derive(Debug, Clone)]
-pub(crate) struct SplitRhs {
+pub(crate) struct CircularRhs {
     pub(crate) load: Vec<Complex64>,
     pub(crate) pf: Vec<Complex64>,
     pub(crate) pb: Vec<Complex64>,
 }
 
-/// The solutions for a [`SplitRhs`]: the response `(qf, qb)` and the probe's `(zf, zb)`.
+/// The solutions for a [`CircularRhs`]: the response `(qf, qb)` and the probe's `(zf, zb)`.
 #[derive(Debug, Clone)]
-pub(crate) struct SplitSolution {
+pub(crate) struct CircularSolution {
     pub(crate) qf: Vec<Complex64>,
     pub(crate) qb: Vec<Complex64>,
     pub(crate) zf: Vec<Complex64>,
     pub(crate) zb: Vec<Complex64>,
 }
 
-impl SplitRhs {
+impl CircularRhs {
     /// `(load, pf, pb)`.
     pub(crate) fn parts(&self) -> (&[Complex64], &[Complex64], &[Complex64]) {
         (&self.load, &self.pf, &self.pb)
@@ -475,7 +475,7 @@ type Parts<'a> = (
     &'a mut [Complex64],
 );
 
-impl SplitSolution {
+impl CircularSolution {
     /// `(qf, qb, zf, zb)`.
     pub(crate) fn parts_mut(&mut self) -> Parts<'_> {
         (&mut self.qf, &mut self.qb, &mut self.zf, &mut self.zb)
@@ -484,7 +484,7 @@ impl SplitSolution {
     /// Zeros for `nodes` nodes.
     pub(crate) fn new(nodes: usize) -> Self {
         let z = vec![ZERO; 2 * nodes];
-        SplitSolution {
+        CircularSolution {
             qf: z.clone(),
             qb: z.clone(),
             zf: z.clone(),
@@ -493,9 +493,9 @@ impl SplitSolution {
     }
 }
 
-/// Reusable storage for solving [`SplitStiffness`] systems of a fixed size.
+/// Reusable storage for solving [`CircularStiffness`] systems of a fixed size.
 #[derive(Debug, Clone)]
-pub(crate) struct SplitLu {
+pub(crate) struct SpikedLu {
     forward: SpikedChain,
     backward: SpikedChain,
     /// LU (row-exchanged, unit lower) of the `2m x 2m` capacitance matrix.
@@ -503,9 +503,9 @@ pub(crate) struct SplitLu {
     perm: [usize; CAP],
 }
 
-impl SplitLu {
+impl SpikedLu {
     /// Storage for `k`'s size; `None` when it has more than [`MAX_COUPLED`] coupled nodes.
-    pub(crate) fn new(k: &SplitStiffness) -> Option<Self> {
+    pub(crate) fn new(k: &CircularStiffness) -> Option<Self> {
         let m = k.coupled_nodes();
         if m > MAX_COUPLED {
             return None;
@@ -515,7 +515,7 @@ impl SplitLu {
         for (a, c) in at.iter_mut().zip(&k.couplings) {
             *a = c.node;
         }
-        Some(SplitLu {
+        Some(SpikedLu {
             forward: SpikedChain::new(n, &at[..m]),
             backward: SpikedChain::new(n, &at[..m]),
             cap: [[ZERO; CAP]; CAP],
@@ -525,7 +525,7 @@ impl SplitLu {
 
     /// Factorises both chains (with their spikes) and the capacitance matrix. Does not
     /// allocate.
-    pub(crate) fn factor(&mut self, k: &SplitStiffness) -> Result<(), ZeroPivot> {
+    pub(crate) fn factor(&mut self, k: &CircularStiffness) -> Result<(), ZeroPivot> {
         self.forward.factor(&k.forward)?;
         self.backward.factor(&k.backward)?;
         let m = k.couplings.len();
@@ -559,9 +559,9 @@ impl SplitLu {
     /// and chain. Does not allocate.
     pub(crate) fn solve_load_and_probe(
         &self,
-        k: &SplitStiffness,
-        rhs: &SplitRhs,
-        out: &mut SplitSolution,
+        k: &CircularStiffness,
+        rhs: &CircularRhs,
+        out: &mut CircularSolution,
     ) {
         let (load, pf, pb) = rhs.parts();
         let (qf, qb, zf, zb) = out.parts_mut();
@@ -679,9 +679,9 @@ mod tests {
         for &(aniso, pinned) in cases {
             let r = rotor(aniso, pinned);
             let n = r.node_count();
-            let mut k = SplitStiffness::new(&r);
+            let mut k = CircularStiffness::new(&r);
             assert_eq!(k.coupled_nodes(), aniso.len(), "{aniso:?}");
-            let mut lu = SplitLu::new(&k).unwrap();
+            let mut lu = SpikedLu::new(&k).unwrap();
             let mut condensed = SegmentLu::new(&r, &k);
             let mut bearing_nodes: Vec<usize> = aniso.to_vec();
             bearing_nodes.push(5);
@@ -699,11 +699,11 @@ mod tests {
                 k.assemble(&r, w, w, &cache);
                 lu.factor(&k).unwrap();
                 let rhs = test_rhs(n);
-                let mut out = SplitSolution::new(n);
+                let mut out = CircularSolution::new(n);
                 lu.solve_load_and_probe(&k, &rhs, &mut out);
                 let mut solutions = vec![out];
                 if let Some(c) = &mut condensed {
-                    let mut out = SplitSolution::new(n);
+                    let mut out = CircularSolution::new(n);
                     c.solve_load_and_probe(&k, &rhs, &mut out).unwrap();
                     solutions.push(out);
                 }

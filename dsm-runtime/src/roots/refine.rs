@@ -1,13 +1,13 @@
-//! Splitting the elements whose clamped-clamped roots (the poles of their dynamic stiffness)
+//! Subdividing the elements whose clamped-clamped roots (the poles of their dynamic stiffness)
 //! lie next to a root being polished.
 //!
 //! Why: within a relative distance `d` of an element pole the entries of the element matrix
 //! are of size `1/d` times their regular part, which they carry only to `eps/d`, so a global
 //! root next to a pole is found to `eps/d` at best (6e-11 for the 11th mode of a pinned shaft
-//! whose 0.5 m element has a pole 1e-8 away). Splitting the element in two is exact in the
+//! whose 0.5 m element has a pole 1e-8 away). Subdividing the element in two is exact in the
 //! dynamic stiffness method -- the same rotor with one more node -- and moves the element's
 //! poles far away (a half element's roots are 2 to 4 times higher), so the polished root
-//! regains full precision. Counts are unchanged by the split.
+//! regains full precision. Counts are unchanged by the subdivision.
 
 use super::clamped_count::clamped_count;
 use super::count::{Branch, BranchForm};
@@ -47,9 +47,14 @@ fn pole_inside(
     }
 }
 
-/// The rotor with every element that has a pole in `[lo, hi]` split (recursively, so that no
+/// The rotor with every element that has a pole in `[lo, hi]` subdivided (recursively, so that no
 /// piece keeps one), or `None` when no element has.
-pub(crate) fn split_near_poles(rotor: &Rotor, branch: Branch, lo: f64, hi: f64) -> Option<Refined> {
+pub(crate) fn subdivide_near_poles(
+    rotor: &Rotor,
+    branch: Branch,
+    lo: f64,
+    hi: f64,
+) -> Option<Refined> {
     let mut pieces_of: Vec<usize> = Vec::with_capacity(rotor.elements.len());
     let mut any = false;
     for el in &rotor.elements {

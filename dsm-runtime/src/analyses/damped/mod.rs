@@ -35,10 +35,10 @@ mod predicted;
 mod stability;
 mod stiffness;
 
+pub use eigenvalues::DampedRegion;
 pub(crate) use eigenvalues::{
     eigenvalues_in, first_eigenvalues, log_decrement, Eigenvalue, Eigenvalues,
 };
-pub use eigenvalues::DampedRegion;
 pub use error::DampedError;
 pub(crate) use stability::stability_scan;
 pub use stiffness::DampedStiffness;

@@ -85,11 +85,7 @@ pub(crate) fn stability_scan(
 /// at `b` is followed back to `a` (nearest eigenvalue), and its decay rate `Im lambda(spin)`
 /// is bracketed and solved by Brent's method, each evaluation polishing the eigenvalue at
 /// that spin from the linear prediction between the bracket ends.
-fn locate_onset(
-    rotor: &Rotor,
-    a: &ScanPoint,
-    b: &ScanPoint,
-) -> Result<OnsetPoint, DampedError> {
+fn locate_onset(rotor: &Rotor, a: &ScanPoint, b: &ScanPoint) -> Result<OnsetPoint, DampedError> {
     let lb = b
         .eigenvalues
         .iter()

@@ -1,6 +1,6 @@
 //! The response solver's first path for the real-plane form: the system in forward/backward
-//! coordinates ([`SplitStiffness`]), solved by condensation onto the bearing nodes
-//! ([`SegmentLu`]) or else by the spiked chains ([`SplitLu`]), accepted on the backward error of
+//! coordinates ([`CircularStiffness`]), solved by condensation onto the bearing nodes
+//! ([`SegmentLu`]) or else by the spiked chains ([`SpikedLu`]), accepted on the backward error of
 //! the ORIGINAL plane system.
 
 mod check;
@@ -8,32 +8,32 @@ mod check;
 use super::accept::{Accepted, FAST_PATH_BACKWARD_ERROR};
 use super::nodes::PlaneAmplitudes;
 use crate::assembly::unbalance_loads::UnbalanceLoads;
-use crate::assembly::{ElementCache, SplitStiffness};
+use crate::assembly::{CircularStiffness, ElementCache};
 use crate::linalg::norms::norm;
 use crate::linalg::segment_lu::SegmentLu;
-use crate::linalg::spiked_lu::{ChainLu, SplitLu, SplitRhs, SplitSolution};
+use crate::linalg::spiked_lu::{ChainLu, CircularRhs, CircularSolution, SpikedLu};
 use crate::model::Rotor;
-use check::{lanes, max, plane_moduli, SplitCheck};
+use check::{lanes, max, plane_moduli, CircularCheck};
 use num_complex::Complex64;
 
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
 
 /// Storage of the forward/backward path (allocated once a sweeper).
 #[derive(Debug, Clone)]
-pub(crate) struct SplitPath {
-    k: SplitStiffness,
+pub(crate) struct CircularPath {
+    k: CircularStiffness,
     /// Condensation onto the bearing nodes (real arithmetic between them), tried first
     /// (`None`: no bearings, or too many bearing nodes).
     condensed: Option<SegmentLu>,
     /// The spiked chains, when the condensation is not accepted or not available.
-    lu: SplitLu,
+    lu: SpikedLu,
     /// The load in forward/backward coordinates (`unbalance_loads_complex`, which is exactly
     /// the plane `F_X`) and the plane probe `p` as `T^-1 p`.
-    rhs: SplitRhs,
+    rhs: CircularRhs,
     /// The response `(f, g)` and the probe's solution.
-    sol: SplitSolution,
+    sol: CircularSolution,
     /// The self-check's view of `k`.
-    check: SplitCheck,
+    check: CircularCheck,
     /// Points whose solve this path did not accept (the plane form took over).
     pub(crate) misses: usize,
     /// The unbalance loads, prepared.
@@ -46,18 +46,18 @@ pub(crate) struct SplitPath {
 /// eliminates each segment between bearings from one end, without the bearings' support, so
 /// near a resonance of a segment clamped at its bearing nodes its backward error grows (to
 /// ~1e-15 where the chains along the whole shaft stay below ~4e-16); such points go to the
-/// spiked chains, which keeps the split path's answers as good as before.
+/// spiked chains, which keeps the circular path's answers as good as before.
 const CONDENSED_BACKWARD_ERROR: f64 = 2.0 * f64::EPSILON;
 
-impl SplitPath {
+impl CircularPath {
     /// `None` when the rotor has too many anisotropic bearings for the capacitance system.
     /// `probe` is the plane form's fixed condition probe (`4 nodes` entries); `cache` the
     /// element cache the solves will be given.
     pub(crate) fn new(rotor: &Rotor, probe: &[Complex64], cache: &ElementCache) -> Option<Self> {
-        let k = SplitStiffness::new(rotor);
-        let lu = SplitLu::new(&k)?;
+        let k = CircularStiffness::new(rotor);
+        let lu = SpikedLu::new(&k)?;
         let condensed = SegmentLu::new(rotor, &k);
-        let check = SplitCheck::new(rotor, &k, cache);
+        let check = CircularCheck::new(rotor, &k, cache);
         let n = rotor.node_count();
         let z = vec![ZERO; 2 * n];
         let (mut pf, mut pb) = (z.clone(), z.clone());
@@ -69,12 +69,12 @@ impl SplitPath {
                 pb[2 * node + d] = (x - i * y) * 0.5;
             }
         }
-        Some(SplitPath {
+        Some(CircularPath {
             k,
             condensed,
             lu,
-            rhs: SplitRhs { load: z, pf, pb },
-            sol: SplitSolution::new(n),
+            rhs: CircularRhs { load: z, pf, pb },
+            sol: CircularSolution::new(n),
             check,
             misses: 0,
             unbalance: UnbalanceLoads::new(rotor),
@@ -224,11 +224,11 @@ fn write_nodes<T: PlaneAmplitudes>(
 }
 
 /// The complex form's (isotropic bearings) first path: its matrix IS the forward chain of
-/// [`SplitStiffness`] (real element blocks between nodes), solved by the chain block LU; the
+/// [`CircularStiffness`] (real element blocks between nodes), solved by the chain block LU; the
 /// general complex 2x2 block LU and the banded LU stay as fallbacks.
 #[derive(Debug, Clone)]
 pub(crate) struct ForwardPath {
-    k: SplitStiffness,
+    k: CircularStiffness,
     lu: ChainLu,
     /// The complex-form load (`(Z, Psi)` a node) and residual.
     load: Vec<Complex64>,
@@ -242,7 +242,7 @@ pub(crate) struct ForwardPath {
 impl ForwardPath {
     /// For a rotor with isotropic bearings only.
     pub(crate) fn new(rotor: &Rotor) -> Self {
-        let k = SplitStiffness::new(rotor);
+        let k = CircularStiffness::new(rotor);
         let n = rotor.node_count();
         ForwardPath {
             lu: ChainLu::new(k.nodes()),
@@ -323,7 +323,7 @@ fn count_miss(misses: &mut usize, accepted: Option<Accepted>) -> Option<Accepted
     accepted
 }
 
-/// The forward chain's acceptance (the split path has its own check pass): `(max, sum)` of
+/// The forward chain's acceptance (the circular path has its own check pass): `(max, sum)` of
 /// the `|re| + |im|` moduli of the probe solution and of the residual `r`; accepted when the
 /// normwise backward error `||r|| / (||K|| ||q|| + ||f||)` (infinity norms) is at rounding
 /// level.

@@ -3,7 +3,7 @@
 //! backward error) before it is handed on.
 
 use super::accept::{Accepted, FAST_PATH_BACKWARD_ERROR};
-use super::circular_path::{ForwardPath, SplitPath};
+use super::circular_path::{CircularPath, ForwardPath};
 use super::nodes::{complex_nodes, plane_nodes, PlaneAmplitudes};
 use crate::assembly::unbalance_loads::{unbalance_loads_complex, unbalance_loads_plane};
 use crate::assembly::{
@@ -291,7 +291,7 @@ enum Engine {
     Complex(Box<Workspace<2>>, Option<Box<ForwardPath>>),
     /// The plane workspace (fallbacks and their storage) and the forward/backward path
     /// tried first (`None`: too many anisotropic bearings for it).
-    Plane(Box<Workspace<4>>, Option<Box<SplitPath>>),
+    Plane(Box<Workspace<4>>, Option<Box<CircularPath>>),
 }
 
 /// The unbalance-response solver of one rotor: all storage is allocated at construction, and
@@ -330,7 +330,7 @@ impl<'r> ResponseSolver<'r> {
             ),
             Form::RealPlane => {
                 let w = Workspace::new(nodes, |i| is_fixed::<4, PlaneForm>(rotor, i / 4, i % 4));
-                let split = SplitPath::new(rotor, &w.probe, &elements).map(Box::new);
+                let split = CircularPath::new(rotor, &w.probe, &elements).map(Box::new);
                 Engine::Plane(Box::new(w), split)
             }
         };

@@ -1,28 +1,28 @@
-//! The measurements of the split path's self-check, taken on the system in forward/backward
+//! The measurements of the circular path's self-check, taken on the system in forward/backward
 //! coordinates but expressed in the PLANE coordinates of the other paths: the `|re| + |im|`
 //! infinity norms of `K`, of a plane vector given by its circular parts, and of the residual
 //! `F - K q`, and the residual's 2-norm.
 //!
-//! A plane pair is `X = f + g`, `Y = i (g - f)` (module doc of `assembly::whirl_split`), so the
+//! A plane pair is `X = f + g`, `Y = i (g - f)` (module doc of `assembly::circular`), so the
 //! `|re| + |im|` moduli of the plane entries of a DOF are `cabs1(f + g)` and `cabs1(g - f)`;
 //! `T / sqrt(2)` is unitary, so `||r_plane||_2^2 = 2 (||rf||_2^2 + ||rb||_2^2)`.
 //!
 //! Each measurement is its own pass over contiguous storage (the residual's over the blocks,
 //! the norms' over the vectors): a few hundred instructions a node in all.
 
-use crate::assembly::{Block2, ElementCache, RealBlock2, SplitStiffness};
+use crate::assembly::{Block2, CircularStiffness, ElementCache, RealBlock2};
 use crate::model::Rotor;
 use num_complex::Complex64;
 
 const ZERO: Complex64 = Complex64::new(0.0, 0.0);
 const ZERO_BLOCK: RealBlock2 = [[0.0; 2]; 2];
 
-/// Which nodes of a [`SplitStiffness`] need the general residual rows: a complex diagonal
+/// Which nodes of a [`CircularStiffness`] need the general residual rows: a complex diagonal
 /// block (bearings) or a forward/backward coupling (anisotropic bearings). Elsewhere the
-/// diagonal blocks are exactly real (`SplitStiffness::assemble`). And, when the shaft repeats
+/// diagonal blocks are exactly real (`CircularStiffness::assemble`). And, when the shaft repeats
 /// few element pairs, the blocks of its plain nodes once a distinct pair ([`ElementTable`]).
 #[derive(Debug, Clone)]
-pub(crate) struct SplitCheck {
+pub(crate) struct CircularCheck {
     general: Vec<bool>,
     /// A node's `[pair, left, right]` in `table` (`NOT_PLAIN` first: the node's blocks are
     /// read from the assembled chains), `n` entries.
@@ -40,7 +40,7 @@ type Columns = [Lanes; 2];
 
 /// The blocks of the plain nodes (interior, no bearing, disk or support on them or, for a
 /// support, next to them) once a distinct element and once a distinct pair (left element,
-/// right element) of elements, at the current point ([`SplitCheck::prepare`]): such a node's
+/// right element) of elements, at the current point ([`CircularCheck::prepare`]): such a node's
 /// blocks are exactly its two elements' (its diagonal their corners' sum, `fill_pair`'s
 /// arithmetic), so its residual rows are computed from a few small tables instead of the
 /// assembled chains (~256 bytes a node less to read, and the diagonal's real parts are not
@@ -63,9 +63,9 @@ struct ElementTable {
     plain_norm: f64,
 }
 
-impl SplitCheck {
+impl CircularCheck {
     /// For `k` assembled from `rotor` and `cache` made for it (allocates).
-    pub(crate) fn new(rotor: &Rotor, k: &SplitStiffness, cache: &ElementCache) -> Self {
+    pub(crate) fn new(rotor: &Rotor, k: &CircularStiffness, cache: &ElementCache) -> Self {
         let n = k.nodes();
         let mut general = vec![false; n];
         for b in &rotor.bearings {
@@ -92,7 +92,7 @@ impl SplitCheck {
             // Every node's rows from the chains.
             slots.fill([NOT_PLAIN; 3]);
         }
-        SplitCheck {
+        CircularCheck {
             general,
             slots,
             table,
@@ -113,7 +113,7 @@ impl SplitCheck {
     /// squares leave the normal range; see [`Self::residual_norm`]).
     pub(crate) fn residual_norms(
         &self,
-        k: &SplitStiffness,
+        k: &CircularStiffness,
         load: &[Complex64],
         qf: &[Complex64],
         qb: &[Complex64],
@@ -141,7 +141,7 @@ impl SplitCheck {
     #[inline(always)]
     fn interior_rows<const TABLED: bool>(
         &self,
-        k: &SplitStiffness,
+        k: &CircularStiffness,
         load: &[Complex64],
         qf: &[Complex64],
         qb: &[Complex64],
@@ -205,7 +205,7 @@ impl SplitCheck {
     /// passes).
     pub(crate) fn residual_norm(
         &self,
-        k: &SplitStiffness,
+        k: &CircularStiffness,
         load: &[Complex64],
         qf: &[Complex64],
         qb: &[Complex64],
@@ -233,7 +233,7 @@ impl SplitCheck {
     /// [`Self::residual_norms`]).
     pub(crate) fn rows(
         &self,
-        k: &SplitStiffness,
+        k: &CircularStiffness,
         i: usize,
         load: &[Complex64],
         qf: &[Complex64],
@@ -282,18 +282,18 @@ impl SplitCheck {
     }
 }
 
-impl SplitCheck {
+impl CircularCheck {
     /// `||K||_inf` with `|re| + |im|` entries of the REAL-PLANE matrix `K = T K' T^-1`, from
     /// the chains of `k` (assembled from the cache of [`Self::prepare`] at the current point):
     /// an entry pair `(p, q)` of `A_f`, `A_b` is, in the plane, `(p + q)/2` and `+-i (p - q)/2`
     /// in both the X and the Y row, whose moduli sum to `max(|p.re|, |q.re|) + max(|p.im|,
     /// |q.im|)` exactly (`|a + b| + |a - b| = 2 max(|a|, |b|)` for reals); a coupled node's
     /// translational rows carry the bearing's `fg`, `gf` as well (module doc of
-    /// `whirl_split`). Equal to the norm of the assembled plane matrix up to the rounding of
+    /// `assembly::circular`). Equal to the norm of the assembled plane matrix up to the rounding of
     /// its entries. With the element table, the plain nodes' rows are summed once a distinct
     /// pair of elements; the same entries as row by row ([`plane_inf_norm_cabs1`], which sums
     /// them lane-wise), in another order.
-    pub(crate) fn plane_inf_norm(&self, k: &SplitStiffness) -> f64 {
+    pub(crate) fn plane_inf_norm(&self, k: &CircularStiffness) -> f64 {
         let Some(t) = &self.table else {
             return plane_inf_norm_cabs1(k);
         };
@@ -443,7 +443,7 @@ fn diag_rows(df: &Block2, db: &Block2) -> [f64; 2] {
 }
 
 /// The larger plane norm row of node `i` from the assembled blocks (without the couplings).
-fn exact_row_max(k: &SplitStiffness, i: usize) -> f64 {
+fn exact_row_max(k: &CircularStiffness, i: usize) -> f64 {
     let (f, b) = (&k.forward, &k.backward);
     let mut row = diag_rows(&f.diag[i], &b.diag[i]);
     if i + 1 < k.nodes() {
@@ -456,8 +456,8 @@ fn exact_row_max(k: &SplitStiffness, i: usize) -> f64 {
 }
 
 /// `||K||_inf` of the plane matrix row by row from the assembled blocks (see
-/// [`SplitCheck::plane_inf_norm`]).
-pub(crate) fn plane_inf_norm_cabs1(k: &SplitStiffness) -> f64 {
+/// [`CircularCheck::plane_inf_norm`]).
+pub(crate) fn plane_inf_norm_cabs1(k: &CircularStiffness) -> f64 {
     let (f, b) = (&k.forward, &k.backward);
     let n = k.nodes();
     let mut best = max(exact_row_max(k, 0), exact_row_max(k, n - 1));
@@ -567,7 +567,7 @@ impl Residual {
         }
     }
 
-    /// [`Self::add`] of rows `(rf, rb)` as [`SplitCheck::rows`] gives them.
+    /// [`Self::add`] of rows `(rf, rb)` as [`CircularCheck::rows`] gives them.
     fn add_rows(&mut self, (rf, rb): ([Complex64; 2], [Complex64; 2])) {
         self.add(lanes(&rf), lanes(&[-rb[0], -rb[1]]));
     }
@@ -746,11 +746,14 @@ mod tests {
         .unwrap()
     }
 
-    /// The split stiffness and the independently assembled plane matrix at one speed.
-    fn matrices(rotor: &Rotor, speed: f64) -> (SplitStiffness, BlockTridiagonal<4>, ElementCache) {
+    /// The circular stiffness and the independently assembled plane matrix at one speed.
+    fn matrices(
+        rotor: &Rotor,
+        speed: f64,
+    ) -> (CircularStiffness, BlockTridiagonal<4>, ElementCache) {
         let mut cache = ElementCache::new(rotor);
         cache.evaluate_plane(speed, speed).unwrap();
-        let mut s = SplitStiffness::new(rotor);
+        let mut s = CircularStiffness::new(rotor);
         s.assemble(rotor, speed, speed, &cache);
         let mut k = BlockTridiagonal::<4>::zeros(rotor.node_count());
         assemble_plane(rotor, speed, speed, &mut k).unwrap();
@@ -785,7 +788,7 @@ mod tests {
                     (got - want).abs() <= 1e-14 * want,
                     "{speed}: {got} vs {want}"
                 );
-                let mut check = SplitCheck::new(&rotor, &s, &cache);
+                let mut check = CircularCheck::new(&rotor, &s, &cache);
                 assert_eq!(check.table.is_some(), tabled);
                 check.prepare(&cache);
                 // The plain nodes once a pair: the same entries summed in another order.
@@ -815,7 +818,7 @@ mod tests {
     fn residual_norms_against_the_plane_residual(rotor: &Rotor) {
         let n = rotor.node_count();
         let (s, k, cache) = matrices(rotor, 1300.0);
-        let mut check = SplitCheck::new(rotor, &s, &cache);
+        let mut check = CircularCheck::new(rotor, &s, &cache);
         check.prepare(&cache);
         let wave = |a: f64, b: f64| -> Vec<Complex64> {
             (0..2 * n)
