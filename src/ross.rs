@@ -290,11 +290,11 @@ pub fn import(text: &str, file: &str) -> Result<Imported, RossImportError> {
         .and_then(|s| s.to_str())
         .unwrap_or("ross-rotor")
         .to_string();
-    let mut rotor = Rotor::new(stem, elements, rotor_disks, rotor_bearings, vec![], vec![])
-        .map_err(|e| top_err("(rotor)", String::new(), &e.to_string()))?;
-    rotor.description = Some(format!(
-        "imported from the ROSS file {file} by dsm import-ross"
-    ));
+    let rotor = Rotor::new(stem, elements, rotor_disks, rotor_bearings, vec![], vec![])
+        .map_err(|e| top_err("(rotor)", String::new(), &e.to_string()))?
+        .with_description(Some(format!(
+            "imported from the ROSS file {file} by dsm import-ross"
+        )));
     Ok(Imported { rotor, warnings })
 }
 
@@ -650,7 +650,7 @@ color = "#525252"
     #[test]
     fn a_uniform_element_imports_with_cowper_kappa() {
         let r = import(SHAFT, "r.toml").unwrap().rotor;
-        let e = &r.elements[0];
+        let e = &r.elements()[0];
         assert_eq!(e.theory, BeamTheory::Timoshenko);
         assert_eq!((e.length, e.od, e.id), (0.25, 0.05, 0.0));
         assert_eq!(e.material.g, 8.12e10);
@@ -670,7 +670,7 @@ color = "#525252"
             .rotor;
         let nu: f64 = 2.11e11 / (2.0 * 8.12e10) - 1.0;
         let k = 6.0 * (1.0 + nu) / (7.0 + 12.0 * nu + 4.0 * nu * nu);
-        approx::assert_relative_eq!(r.elements[0].kappa, k, max_relative = 1e-15);
+        approx::assert_relative_eq!(r.elements()[0].kappa, k, max_relative = 1e-15);
     }
 
     #[test]
@@ -723,7 +723,7 @@ color = "#525252"
 
     #[test]
     fn beam_flags_select_the_theory() {
-        let r = |t: &str| import(t, "r.toml").unwrap().rotor.elements[0].theory;
+        let r = |t: &str| import(t, "r.toml").unwrap().rotor.elements()[0].theory;
         assert_eq!(
             r(&with("shear_effects = true", "shear_effects = false")),
             BeamTheory::Rayleigh
@@ -743,13 +743,17 @@ color = "#525252"
     #[test]
     fn bearings_constant_and_tabulated() {
         let b = bearing("kxx = [1e6,]\ncxx = [10.0,]\nkzz = [0.0,]").unwrap();
-        let c = b.rotor.bearings[0].at(123.0);
+        let c = b.rotor.bearings()[0].at(123.0);
         // kyy and cyy default to kxx and cxx, as in ROSS.
         assert_eq!((c.kxx, c.kyy, c.cxx, c.cyy), (1e6, 1e6, 10.0, 10.0));
         assert!(b.warnings.is_empty());
         let b = bearing("kxx = [1e6, 3e6]\ncxx = [0.0, 0.0]\nspeed = [0.0, 100.0]").unwrap();
         // ROSS extrapolates linearly beyond the table.
-        approx::assert_relative_eq!(b.rotor.bearings[0].at(200.0).kxx, 5e6, max_relative = 1e-15);
+        approx::assert_relative_eq!(
+            b.rotor.bearings()[0].at(200.0).kxx,
+            5e6,
+            max_relative = 1e-15
+        );
         let w = bearing("kxx = [1e6,]\ncxx = [0.0,]\nkzz = [5e5,]")
             .unwrap()
             .warnings;

@@ -32,17 +32,22 @@ fn num(v: &Value) -> f64 {
 /// last element `last` long (0.0127 m for 358.1 mm, 0.0102 m for 355.6 mm, 0.0096 m for
 /// 355.0 mm) and the disk's polar inertia `ip`.
 fn nelson_mcvaugh(theory: BeamTheory, last: f64, ip: f64) -> Rotor {
-    let mut r = match theory {
+    let r = match theory {
         BeamTheory::Rayleigh => rotor_file("nelson-mcvaugh-rayleigh.toml"),
         _ => rotor_file("nelson-mcvaugh.toml").with_theory(theory),
     };
     assert_eq!(
-        (r.elements.len(), r.disks[0].node, r.elements[17].length),
+        (
+            r.elements().len(),
+            r.disks()[0].node,
+            r.elements()[17].length
+        ),
         (18, 4, 0.0127)
     );
+    let mut r = r.into_parts();
     r.elements[17].length = last;
     r.disks[0].ip = ip;
-    r
+    r.build().unwrap()
 }
 
 /// `kikuchi-three-disk.toml`: disks at nodes 2, 3, 4; unbalance at disk 1 (node 2).
@@ -348,9 +353,9 @@ fn kikuchi_fig6_peaks() {
 #[test]
 fn splitting_elements_changes_nothing() {
     let rotor = nelson_mcvaugh(BeamTheory::Timoshenko, 0.0127, 0.00203);
-    let mut split = rotor.clone();
+    let mut split = rotor.clone().into_parts();
     split.elements = rotor
-        .elements
+        .elements()
         .iter()
         .flat_map(|e| {
             [ShaftElement {
@@ -362,6 +367,7 @@ fn splitting_elements_changes_nothing() {
     split.disks.iter_mut().for_each(|d| d.node *= 2);
     split.bearings.iter_mut().for_each(|b| b.node *= 2);
     split.unbalances.iter_mut().for_each(|u| u.node *= 2);
+    let split = split.build().unwrap();
     for w in [500.0, 1449.883156079261, 2094.0] {
         let a = unbalance_response(&rotor, w).unwrap();
         let b = unbalance_response(&split, w).unwrap();
@@ -375,7 +381,7 @@ fn splitting_elements_changes_nothing() {
             // The inserted mid-nodes equal the exact interior field of the coarse rotor.
             if n + 1 < rotor.node_count() {
                 let mid = a
-                    .in_element(&rotor, n, rotor.elements[n].length / 2.0)
+                    .in_element(&rotor, n, rotor.elements()[n].length / 2.0)
                     .unwrap();
                 let m = b.nodes[2 * n + 1];
                 assert!(
@@ -394,7 +400,7 @@ fn splitting_elements_changes_nothing() {
 fn kikuchi_inertia_counts_critical_speeds() {
     use dsm_runtime::assembly::GlobalMatrix;
     let refs = reference("kikuchi_fig6.json");
-    let mut rotor = kikuchi();
+    let mut rotor = kikuchi().into_parts();
     for b in &mut rotor.bearings {
         let c = BearingCoefficients {
             cxx: 0.0,
@@ -403,6 +409,7 @@ fn kikuchi_inertia_counts_critical_speeds() {
         };
         *b = Bearing::constant(b.node, c).unwrap();
     }
+    let rotor = rotor.build().unwrap();
     let count = |w: f64| {
         GlobalMatrix::assembled(&rotor, w, w)
             .unwrap()

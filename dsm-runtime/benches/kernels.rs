@@ -382,7 +382,7 @@ fn nelson_batch() -> Vec<(BeamTheory, SectionConstants, f64)> {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../rotors/nelson-mcvaugh.toml");
     let rotor = dsm_runtime::Rotor::from_file(path).expect("the Nelson-McVaugh rotor file");
     rotor
-        .elements
+        .elements()
         .iter()
         .map(|e| (e.theory, e.section_constants(), 2000.0))
         .collect()

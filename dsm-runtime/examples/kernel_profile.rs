@@ -627,7 +627,7 @@ fn time_families(count: Option<(usize, usize)>) {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../rotors/nelson-mcvaugh.toml");
     let rotor = dsm_runtime::Rotor::from_file(path).expect("the Nelson-McVaugh rotor file");
     let nelson: Vec<(_, kernels::ElementPrologue)> = rotor
-        .elements
+        .elements()
         .iter()
         .map(|el| {
             (
@@ -637,7 +637,7 @@ fn time_families(count: Option<(usize, usize)>) {
         })
         .collect();
     let nelson_inv: Vec<(CallsOf, kernels::Invariants)> = rotor
-        .elements
+        .elements()
         .iter()
         .flat_map(|el| {
             let (s, c) = (

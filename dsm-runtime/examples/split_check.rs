@@ -4,9 +4,9 @@ use dsm_runtime::unbalance_response;
 use dsm_runtime::Rotor;
 
 fn split(r: &Rotor) -> Rotor {
-    let mut s = r.clone();
+    let mut s = r.clone().into_parts();
     s.elements = r
-        .elements
+        .elements()
         .iter()
         .flat_map(|e| {
             let mut h = *e;
@@ -26,7 +26,7 @@ fn split(r: &Rotor) -> Rotor {
     for u in &mut s.unbalances {
         u.node *= 2;
     }
-    s
+    s.build().unwrap()
 }
 
 fn main() {

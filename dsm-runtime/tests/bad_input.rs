@@ -156,8 +156,9 @@ fn inconsistent_rotors() {
     )
     .unwrap_err();
     assert_eq!(e, RotorError::SupportAndBearing { node: 1 });
-    // A rotor edited after construction is checked again by every analysis.
-    let mut edited = simple();
+    // A rotor edited after construction is checked again when it is built: an inconsistent
+    // rotor never reaches an analysis.
+    let mut edited = simple().into_parts();
     edited.bearings.push(Bearing {
         node: 0,
         law: BearingLaw::Constant(BearingCoefficients {
@@ -167,19 +168,12 @@ fn inconsistent_rotors() {
         }),
     });
     assert_eq!(
-        critical_speeds(&edited, CriticalQuery::First(1)).unwrap_err(),
-        CriticalError::Rotor(RotorError::SupportAndBearing { node: 0 })
-    );
-    assert_eq!(
-        unbalance_response(&edited, 100.0).unwrap_err(),
-        ResponseError::Rotor(RotorError::SupportAndBearing { node: 0 })
+        edited.clone().build().unwrap_err(),
+        RotorError::SupportAndBearing { node: 0 }
     );
     edited.bearings.clear();
     edited.elements.clear();
-    assert_eq!(
-        unbalance_response(&edited, 100.0).unwrap_err(),
-        ResponseError::Rotor(RotorError::NoElements)
-    );
+    assert_eq!(edited.build().unwrap_err(), RotorError::NoElements);
 }
 
 #[test]
@@ -261,8 +255,9 @@ fn non_finite_speeds_and_missing_unbalance_in_the_response() {
     let s = sweep(&r, &[100.0, f64::INFINITY, 200.0]).unwrap();
     assert!(s.point(0).is_ok() && s.point(2).is_ok());
     assert!(matches!(s.point(1), Err(ResponseError::NonFiniteSpeed(_))));
-    let mut none = r.clone();
+    let mut none = r.clone().into_parts();
     none.unbalances.clear();
+    let none = none.build().unwrap();
     assert_eq!(
         sweep_parallel(&none, &[100.0]).unwrap_err(),
         ResponseError::NoUnbalance

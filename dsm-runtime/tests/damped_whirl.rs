@@ -57,7 +57,7 @@ fn kikuchi_damped_whirl_matches_the_40_digit_reference() {
 /// The Kikuchi shaft and disks on isotropic bearings with speed-proportional cross-coupled
 /// stiffness (`kxy = -kyx = q spin`), which destabilises forward whirl above some speed.
 fn cross_coupled() -> Rotor {
-    let mut rotor = kikuchi();
+    let mut rotor = kikuchi().into_parts();
     let at = |q: f64| BearingCoefficients {
         kxx: 1.0e7,
         kyy: 1.0e7,
@@ -71,7 +71,7 @@ fn cross_coupled() -> Rotor {
         .iter()
         .map(|&n| Bearing::table(n, vec![0.0, 4000.0], vec![at(0.0), at(1.0e6)]).unwrap())
         .collect();
-    rotor
+    rotor.build().unwrap()
 }
 
 fn fe_first(rotor: &Rotor, spin: f64, n: usize) -> Vec<Complex64> {
@@ -157,7 +157,7 @@ fn argument_principle_count_equals_the_eigenvalues_found() {
 
 #[test]
 fn isotropic_rotor_at_rest_has_double_eigenvalues() {
-    let mut rotor = cross_coupled();
+    let mut rotor = cross_coupled().into_parts();
     for b in rotor.bearings.iter_mut() {
         let c = BearingCoefficients {
             kxx: 1.0e7,
@@ -168,6 +168,7 @@ fn isotropic_rotor_at_rest_has_double_eigenvalues() {
         };
         *b = Bearing::constant(b.node, c).unwrap();
     }
+    let rotor = rotor.build().unwrap();
     let sol = damped_eigenvalues(&rotor, 0.0, &DampedRegion::up_to(1000.0)).unwrap();
     assert!(!sol.eigenvalues.is_empty());
     for e in &sol.eigenvalues {
@@ -246,7 +247,7 @@ fn mode_inside_an_element_equals_the_node_of_the_split_rotor() {
     // Splitting element 2 at its middle is the same rotor with one more node (exact in the
     // dynamic stiffness method): the interior shape there must be that node's amplitude.
     let rotor = kikuchi();
-    let mut split = rotor.clone();
+    let mut split = rotor.clone().into_parts();
     let mut half = split.elements[2];
     half.length *= 0.5;
     split.elements[2] = half;
@@ -266,6 +267,7 @@ fn mode_inside_an_element_equals_the_node_of_the_split_rotor() {
             u.node += 1;
         }
     }
+    let split = split.build().unwrap();
     let region = DampedRegion::up_to(1000.0);
     let a = damped_eigenvalues(&rotor, 1000.0, &region).unwrap();
     let b = damped_eigenvalues(&split, 1000.0, &region).unwrap();

@@ -75,7 +75,7 @@ fn fig4_mesh(name: &str) -> Mesh {
 fn fig4_forward_critical_speeds_match_the_fe_columns() {
     let r = reference("fig4_table1.json");
     let rotor = fig4(BeamTheory::Timoshenko);
-    assert!((rotor.elements[0].kappa - r["kappa"].as_f64().unwrap()).abs() < 1e-15);
+    assert!((rotor.elements()[0].kappa - r["kappa"].as_f64().unwrap()).abs() < 1e-15);
     let mut worst = 0.0_f64;
     for (mesh, values) in r["fe_columns"].as_object().unwrap() {
         let model = FeModel::new(&rotor, &fig4_mesh(mesh)).unwrap();
@@ -595,8 +595,9 @@ fn analyses_refuse_what_they_cannot_model() {
         FeModel::new(&fig4, &Mesh::Uniform(0)),
         Err(FeError::Mesh { .. })
     ));
-    let mut free = fig4.clone();
+    let mut free = fig4.clone().into_parts();
     free.supports.clear();
+    let free = free.build().unwrap();
     let model = FeModel::new(&free, &Mesh::Uniform(2)).unwrap();
     assert_eq!(
         critical_speeds(&model, Whirl::Forward),
@@ -615,12 +616,13 @@ fn analyses_refuse_what_they_cannot_model() {
         unbalance_response(&model, f64::NAN),
         Err(FeError::NonFiniteSpeed(_))
     ));
-    let mut circulatory = nelson_mcvaugh(BeamTheory::Rayleigh);
+    let mut circulatory = nelson_mcvaugh(BeamTheory::Rayleigh).into_parts();
     for b in &mut circulatory.bearings {
         let mut c = b.at(0.0);
         c.kyx = -c.kxy;
         *b = Bearing::constant(b.node, c).unwrap();
     }
+    let circulatory = circulatory.build().unwrap();
     let model = FeModel::new(&circulatory, &Mesh::Uniform(1)).unwrap();
     assert_eq!(
         critical_speeds_real_plane(&model),

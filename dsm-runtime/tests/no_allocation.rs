@@ -81,7 +81,7 @@ fn rotor(kxx: f64, kyy: f64) -> Rotor {
 /// is singular to working precision and the banded LU must take over.
 fn singular_first_block(r: &Rotor) -> f64 {
     let det = |w: f64| {
-        let k = r.elements[0].forward(w, w);
+        let k = r.elements()[0].forward(w, w);
         k[0][0] * k[1][1] - k[0][1] * k[1][0]
     };
     let (mut lo, mut hi) = (100.0, 3000.0);

@@ -119,7 +119,7 @@ fn build(s: &Spec, unbalance_nodes: &[usize]) -> Rotor {
 /// Speeds in (10, 5000) rad/s at least 1e-3 relative away from every critical speed of the
 /// rotor (undamped rotors; damped ones have no real poles), from fractions in (0, 1).
 fn speeds_away_from_roots(r: &Rotor, fractions: &[f64]) -> Vec<f64> {
-    let undamped = r.bearings.iter().all(|b| b.at(0.0).cxx == 0.0);
+    let undamped = r.bearings().iter().all(|b| b.at(0.0).cxx == 0.0);
     let roots: Vec<f64> = if undamped {
         critical_speeds(r, CriticalQuery::Below(6000.0))
             .unwrap()

@@ -243,7 +243,7 @@ fn reference_matrix(
     let zero = Complex64::new(0.0, 0.0);
     let i = Complex64::new(0.0, 1.0);
     let mut k = DMatrix::from_element(n, n, zero);
-    for (e, el) in r.elements.iter().enumerate() {
+    for (e, el) in r.elements().iter().enumerate() {
         let ke = k8_reference(el.theory, &el.section_constants(), lambda, omega).unwrap();
         // Element DOFs (X0, a0, X1, a1, Y0, b0, Y1, b1); global (X, a, Y, b) a node.
         let dof = [
@@ -262,7 +262,7 @@ fn reference_matrix(
             }
         }
     }
-    for d in &r.disks {
+    for d in r.disks() {
         let b = 4 * d.node;
         for (p, inertia) in [(0, d.mass), (1, d.jd), (2, d.mass), (3, d.jd)] {
             k[(b + p, b + p)] -= inertia * lambda * lambda;
@@ -270,7 +270,7 @@ fn reference_matrix(
         k[(b + 1, b + 3)] += i * d.ip * omega * lambda;
         k[(b + 3, b + 1)] -= i * d.ip * omega * lambda;
     }
-    for brg in &r.bearings {
+    for brg in r.bearings() {
         let c = brg.at(omega);
         let b = 4 * brg.node;
         for (p, q, kk, cc) in [
@@ -283,7 +283,7 @@ fn reference_matrix(
         }
     }
     let mut fixed = vec![false; n];
-    for s in &r.supports {
+    for s in r.supports() {
         let b = 4 * s.node;
         fixed[b] = true;
         fixed[b + 2] = true;
@@ -308,7 +308,7 @@ fn reference_response(r: &Rotor, omega: f64) -> (Vec<[Complex64; 4]>, f64) {
     let zero = Complex64::new(0.0, 0.0);
     let (ks, scale, free) = reference_matrix(r, omega, omega);
     let mut f = vec![zero; 4 * r.node_count()];
-    for u in &r.unbalances {
+    for u in r.unbalances() {
         let fx = Complex64::from_polar(u.me * omega * omega, u.phase);
         f[4 * u.node] += fx;
         f[4 * u.node + 2] += -Complex64::i() * fx;
@@ -368,8 +368,8 @@ fn difference(nodes: &[results::NodeResponse], reference: &[[Complex64; 4]]) -> 
 /// `r` with element `e` cut at `s` [m] from its left end: the cut is a new node `e + 1`, and
 /// everything at a later node moves one node on.
 fn split(r: &Rotor, e: usize, s: f64) -> Rotor {
-    let mut out = r.clone();
-    let el = r.elements[e];
+    let mut out = r.clone().into_parts();
+    let el = r.elements()[e];
     out.elements[e].length = s;
     out.elements.insert(
         e + 1,
@@ -387,7 +387,7 @@ fn split(r: &Rotor, e: usize, s: f64) -> Rotor {
     out.bearings.iter_mut().for_each(|b| shift(&mut b.node));
     out.supports.iter_mut().for_each(|p| shift(&mut p.node));
     out.unbalances.iter_mut().for_each(|u| shift(&mut u.node));
-    out
+    out.build().unwrap()
 }
 
 /// The bar of [`eigen_defects`] for a computed eigenpair.
@@ -405,7 +405,7 @@ fn conservative(r: &Rotor) -> Rotor {
         cyy: 0.0,
         ..*c
     };
-    let mut out = r.clone();
+    let mut out = r.clone().into_parts();
     for b in &mut out.bearings {
         b.law = match &b.law {
             BearingLaw::Constant(c) => BearingLaw::Constant(fix(c)),
@@ -422,7 +422,7 @@ fn conservative(r: &Rotor) -> Rotor {
             },
         };
     }
-    out
+    out.build().unwrap()
 }
 
 proptest! {
@@ -467,8 +467,8 @@ proptest! {
         at in 0.05f64..0.95,
     ) {
         let Some(r) = build(&s) else { return Ok(()) };
-        let e = ((pick * r.elements.len() as f64) as usize).min(r.elements.len() - 1);
-        let cut = at * r.elements[e].length;
+        let e = ((pick * r.elements().len() as f64) as usize).min(r.elements().len() - 1);
+        let cut = at * r.elements()[e].length;
         let w = s.speeds[0];
         let (q, cond) = reference_response(&split(&r, e, cut), w);
         let Ok(resp) = unbalance_response(&r, w) else { return Ok(()) };

@@ -29,37 +29,37 @@ const EXAMPLES: [&str; 4] = [
 #[test]
 fn raffa_vatta_fig4_loads() {
     let r = example("raffa-vatta-fig4");
-    assert_eq!(r.name, "raffa-vatta-fig4");
-    assert_eq!(r.elements.len(), 2);
+    assert_eq!(r.name(), "raffa-vatta-fig4");
+    assert_eq!(r.elements().len(), 2);
     assert_eq!(r.node_count(), 3);
-    let e = &r.elements[0];
+    let e = &r.elements()[0];
     assert_eq!(e.theory, BeamTheory::Timoshenko);
     assert_eq!((e.length, e.od, e.id), (0.6, 0.02, 0.0));
-    assert_eq!(r.elements[1].length, 0.3);
+    assert_eq!(r.elements()[1].length, 0.3);
     assert_eq!(e.material.e, 2.06e11);
     assert_eq!(e.material.rho, 7800.0);
     assert_relative_eq!(e.material.g, 2.06e11 / 2.6, max_relative = 1e-15);
     // Cowper's solid-circle value 6 (1 + nu) / (7 + 6 nu).
     assert_relative_eq!(e.kappa, 7.8 / 8.8, max_relative = 1e-15);
-    assert_eq!(r.supports.len(), 2);
+    assert_eq!(r.supports().len(), 2);
     assert_eq!(
-        (r.supports[0].node, r.supports[0].kind),
+        (r.supports()[0].node, r.supports()[0].kind),
         (0, SupportKind::Pinned)
     );
     assert_eq!(
-        (r.supports[1].node, r.supports[1].kind),
+        (r.supports()[1].node, r.supports()[1].kind),
         (1, SupportKind::Pinned)
     );
-    assert!(r.bearings.is_empty());
-    assert_eq!(r.disks.len(), 1);
-    let d = r.disks[0];
+    assert!(r.bearings().is_empty());
+    assert_eq!(r.disks().len(), 1);
+    let d = r.disks()[0];
     assert_eq!((d.node, d.mass, d.jd, d.ip), (2, 15.4017, 0.24065, 0.48130));
-    assert_eq!(r.unbalances.len(), 1);
+    assert_eq!(r.unbalances().len(), 1);
     assert_eq!(
         (
-            r.unbalances[0].node,
-            r.unbalances[0].me,
-            r.unbalances[0].phase
+            r.unbalances()[0].node,
+            r.unbalances()[0].me,
+            r.unbalances()[0].phase
         ),
         (2, 1.0e-4, 0.0)
     );
@@ -73,19 +73,19 @@ fn nelson_mcvaugh_loads() {
         ("nelson-mcvaugh-rayleigh", BeamTheory::Rayleigh),
     ] {
         let r = example(name);
-        assert_eq!(r.elements.len(), 18, "{name}");
-        assert!(r.elements.iter().all(|e| e.theory == theory), "{name}");
-        let total: f64 = r.elements.iter().map(|e| e.length).sum();
+        assert_eq!(r.elements().len(), 18, "{name}");
+        assert!(r.elements().iter().all(|e| e.theory == theory), "{name}");
+        let total: f64 = r.elements().iter().map(|e| e.length).sum();
         assert_relative_eq!(total, 0.3581, max_relative = 1e-12);
-        assert_eq!((r.elements[6].od, r.elements[6].id), (0.066, 0.0304));
-        assert_eq!((r.elements[17].od, r.elements[17].id), (0.0406, 0.0304));
-        assert_eq!(r.elements[0].material.e, 2.078e11);
-        assert_eq!(r.disks.len(), 1);
-        assert_eq!((r.disks[0].node, r.disks[0].mass), (4, 1.401));
-        assert_eq!(r.bearings.len(), 2);
-        assert_eq!(r.bearings[0].node, 10);
-        assert_eq!(r.bearings[1].node, 14);
-        let BearingLaw::Constant(c) = r.bearings[1].law else {
+        assert_eq!((r.elements()[6].od, r.elements()[6].id), (0.066, 0.0304));
+        assert_eq!((r.elements()[17].od, r.elements()[17].id), (0.0406, 0.0304));
+        assert_eq!(r.elements()[0].material.e, 2.078e11);
+        assert_eq!(r.disks().len(), 1);
+        assert_eq!((r.disks()[0].node, r.disks()[0].mass), (4, 1.401));
+        assert_eq!(r.bearings().len(), 2);
+        assert_eq!(r.bearings()[0].node, 10);
+        assert_eq!(r.bearings()[1].node, 14);
+        let BearingLaw::Constant(c) = r.bearings()[1].law else {
             panic!("constant bearing")
         };
         assert_eq!(
@@ -94,35 +94,38 @@ fn nelson_mcvaugh_loads() {
         );
         assert_eq!((c.cxx, c.cxy, c.cyx, c.cyy), (1.752e3, 0.0, 0.0, 1.752e3));
         assert!(!r.is_isotropic());
-        assert!(r.supports.is_empty());
-        assert_eq!((r.unbalances[0].node, r.unbalances[0].me), (4, 1.401e-4));
+        assert!(r.supports().is_empty());
+        assert_eq!(
+            (r.unbalances()[0].node, r.unbalances()[0].me),
+            (4, 1.401e-4)
+        );
     }
 }
 
 #[test]
 fn kikuchi_three_disk_loads() {
     let r = example("kikuchi-three-disk");
-    assert_eq!(r.elements.len(), 6);
-    assert!(r.elements.iter().all(|e| e.kappa == 0.680272108843537));
+    assert_eq!(r.elements().len(), 6);
+    assert!(r.elements().iter().all(|e| e.kappa == 0.680272108843537));
     assert_relative_eq!(r.node_positions()[6], 1.062, max_relative = 1e-12);
     assert_eq!(
-        r.disks.iter().map(|d| d.node).collect::<Vec<_>>(),
+        r.disks().iter().map(|d| d.node).collect::<Vec<_>>(),
         [2, 3, 4]
     );
     assert!(r
-        .disks
+        .disks()
         .iter()
         .all(|d| (d.mass, d.jd, d.ip) == (13.47, 0.0511, 0.102)));
     assert_eq!(
-        r.bearings.iter().map(|b| b.node).collect::<Vec<_>>(),
+        r.bearings().iter().map(|b| b.node).collect::<Vec<_>>(),
         [1, 5]
     );
-    let c = r.bearings[0].at(100.0);
+    let c = r.bearings()[0].at(100.0);
     assert_eq!(
         (c.kxx, c.kyy, c.kxy, c.cxx, c.cyy),
         (1.0e7, 5.0e6, 0.0, 2.0e3, 2.0e3)
     );
-    assert_eq!((r.unbalances.len(), r.unbalances[0].me), (1, 1.347e-4));
+    assert_eq!((r.unbalances().len(), r.unbalances()[0].me), (1, 1.347e-4));
 }
 
 #[test]
@@ -174,20 +177,20 @@ phase = 1.5707963267948966
 "#;
     let r = Rotor::from_toml_str(text, "odd.toml").unwrap_or_else(|e| panic!("{e}"));
     assert_relative_eq!(
-        r.elements[0].material.nu,
+        r.elements()[0].material.nu,
         2.0e11 / (2.0 * 7.7e10) - 1.0,
         max_relative = 1e-15
     );
-    assert_eq!(r.elements[0].theory, BeamTheory::Shear);
-    assert_eq!(r.elements[1].theory, BeamTheory::EulerBernoulli);
+    assert_eq!(r.elements()[0].theory, BeamTheory::Shear);
+    assert_eq!(r.elements()[1].theory, BeamTheory::EulerBernoulli);
     assert_eq!(
-        r.description.as_deref(),
+        r.description().as_deref(),
         Some("G instead of nu; a \"quoted\" word\nsecond line, Lagerung über Öl")
     );
-    let c = r.bearings[0].at(150.0);
+    let c = r.bearings()[0].at(150.0);
     assert_relative_eq!(c.kxx, 2.5e7, max_relative = 1e-15);
     assert_relative_eq!(c.cyx, 0.5, max_relative = 1e-15);
-    assert_eq!(r.supports[0].kind, SupportKind::Clamped);
+    assert_eq!(r.supports()[0].kind, SupportKind::Clamped);
     let back =
         Rotor::from_toml_str(&r.to_toml_string(), "w.toml").unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(back, r);
@@ -249,7 +252,7 @@ fn message(text: &str) -> String {
 #[test]
 fn base_is_valid() {
     let r = Rotor::from_toml_str(BASE, "t.toml").unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(r.elements.len(), 2);
+    assert_eq!(r.elements().len(), 2);
 }
 
 #[test]
@@ -667,12 +670,12 @@ fn pchip_table_with_linear_extrapolation_reads_and_round_trips() {
     let r = Rotor::from_toml_str(&text, "t.toml").unwrap_or_else(|e| panic!("{e}"));
     // SciPy: PchipInterpolator([0, 1, 3, 4], [0, 2, 3, 7])(2.0) and its end slope 5.1666...
     assert_relative_eq!(
-        r.bearings[0].at(2.0).kxx,
+        r.bearings()[0].at(2.0).kxx,
         2.471042471042471,
         max_relative = 1e-14
     );
     assert_relative_eq!(
-        r.bearings[0].at(5.0).kxx,
+        r.bearings()[0].at(5.0).kxx,
         12.166666666666668,
         max_relative = 1e-14
     );
@@ -843,9 +846,9 @@ prop_compose! {
         let supports = if n > 1 { vec![Support { node: 1, kind }] } else { Vec::new() };
         let unbalances = unbalances.iter().enumerate()
             .map(|(i, &(me, phase))| Unbalance::new(i.min(n), me, phase).unwrap()).collect();
-        let mut r = Rotor::new("random", elements, disks, bearings, supports, unbalances).unwrap();
-        r.description = Some("generated\n\"rotor\"".to_string());
-        r
+        Rotor::new("random", elements, disks, bearings, supports, unbalances)
+            .unwrap()
+            .with_description(Some("generated\n\"rotor\"".to_string()))
     }
 }
 

@@ -97,7 +97,7 @@ pub fn execute(args: &CampbellArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     if let Some(path) = &args.svg {
         let top = spins.iter().copied().fold(0.0, f64::max);
         let crit = super::svg::criticals_below(rotor, top)?;
-        let title = format!("Campbell diagram: {}", rotor.name);
+        let title = format!("Campbell diagram: {}", rotor.name());
         super::svg::save(
             path,
             crate::plot::campbell::campbell_svg(&title, &d, rotor.is_isotropic(), &crit),
@@ -161,7 +161,7 @@ pub fn execute(args: &CampbellArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
         writeln!(
             out,
             "Campbell diagram of {}: whirl speeds [rad/s] (index/whirl)",
-            rotor.name
+            rotor.name()
         )?;
         for (spin, ws) in d.spins.iter().zip(&d.whirl) {
             write!(out, "spin {spin:>12.4}:")?;

@@ -55,7 +55,7 @@ pub fn execute(args: &CriticalArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     if args.json {
         write_json(&speeds, out)
     } else {
-        writeln!(out, "undamped critical speeds of {} [rad/s]", rotor.name)?;
+        writeln!(out, "undamped critical speeds of {} [rad/s]", rotor.name())?;
         writeln!(
             out,
             "index  {:>24}  {:>8}  {:>16}",

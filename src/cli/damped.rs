@@ -128,7 +128,8 @@ pub fn execute(args: &DampedArgs, rotor: &Rotor, out: &mut impl Write) -> Result
         writeln!(
             out,
             "damped whirl eigenvalues of {} at spin {} rad/s (lambda: motion exp(i lambda t))",
-            rotor.name, args.spin
+            rotor.name(),
+            args.spin
         )?;
         writeln!(
             out,

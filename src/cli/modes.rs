@@ -130,7 +130,7 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
         .along(rotor, points)
         .map_err(|e| CliError::Failed(e.to_string()))?;
     if let Some(path) = &args.svg {
-        let title = format!("{} mode {index} ({class} whirl)", rotor.name);
+        let title = format!("{} mode {index} ({class} whirl)", rotor.name());
         super::svg::save(
             path,
             crate::plot::mode_shape::mode_shape_svg(&title, rotor, &mode, &shape),
@@ -154,7 +154,7 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
         writeln!(
             out,
             "mode of {} at {} rad/s (spin {} rad/s): index {index}, {class} whirl, forward fraction {fraction:.6}",
-            rotor.name, mode.frequency, mode.spin
+            rotor.name(), mode.frequency, mode.spin
         )?;
         writeln!(
             out,

@@ -313,10 +313,11 @@ fn table2(out: &mut impl Write) -> Result<(), CliError> {
         "length", "rpm", "a/e", "paper", "dev", "b/e", "paper", "dev"
     )?;
     for (mm, last, published) in TABLE2 {
-        let mut rotor = base.clone();
-        if let Some(el) = rotor.elements.last_mut() {
+        let mut parts = base.clone().into_parts();
+        if let Some(el) = parts.elements.last_mut() {
             el.length = last;
         }
+        let rotor = parts.build().map_err(failed)?;
         let mut sw = Sweeper::new(&rotor).map_err(failed)?;
         for (k, rpm) in [20000.0f64, 40000.0].into_iter().enumerate() {
             let w = rpm * std::f64::consts::PI / 30.0;

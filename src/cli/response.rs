@@ -233,14 +233,14 @@ fn write_plots(args: &ResponseArgs, rotor: &Rotor, sweep: &ResponseSweep) -> Res
             log: args.log,
             ..Default::default()
         };
-        let title = format!("Unbalance response of {}, node {node}", rotor.name);
+        let title = format!("Unbalance response of {}, node {node}", rotor.name());
         super::svg::save(
             path,
             crate::plot::response::response_svg(&title, &points, &crit, &style),
         )?;
     }
     if let (Some(path), Some((w, n))) = (&args.orbit_svg, points.first()) {
-        let title = format!("Orbit of {}, node {node}, at {w} rad/s", rotor.name);
+        let title = format!("Orbit of {}, node {node}, at {w} rad/s", rotor.name());
         super::svg::save(path, crate::plot::orbit::orbit_svg(&title, n, 1.0, "m"))?;
     }
     Ok(())
@@ -352,7 +352,7 @@ fn write_text(
     writeln!(
         out,
         "unbalance response of {} ({} form); a, b semi-axes [m], angle [deg]",
-        rotor.name,
+        rotor.name(),
         form_name(sweep)
     )?;
     for i in 0..sweep.len() {

@@ -72,7 +72,7 @@ pub fn execute(args: &StabilityArgs, rotor: &Rotor, out: &mut impl Write) -> Res
     let spins = args.spins.speeds();
     let map = stability_map(rotor, &spins, args.modes).map_err(damped_error)?;
     if let Some(p) = &args.svg {
-        let title = format!("{}: stability map", rotor.name);
+        let title = format!("{}: stability map", rotor.name());
         save(p, crate::plot::stability::stability_svg(&title, &map))?;
     }
     if args.json {
@@ -104,7 +104,7 @@ fn text(rotor: &Rotor, map: &StabilityMap, out: &mut impl Write) -> Result<(), C
     writeln!(
         out,
         "stability map of {}: damped frequency [rad/s] / logarithmic decrement of the first {} eigenvalues",
-        rotor.name, map.modes
+        rotor.name(), map.modes
     )?;
     for p in &map.points {
         write!(out, "spin {:>12.4}:", p.spin)?;

@@ -79,7 +79,8 @@ pub fn execute(args: &WhirlArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
         writeln!(
             out,
             "undamped whirl speeds of {} at spin {} rad/s [rad/s]",
-            rotor.name, args.spin
+            rotor.name(),
+            args.spin
         )?;
         writeln!(
             out,

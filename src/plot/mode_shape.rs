@@ -110,7 +110,7 @@ pub fn mode_shape_svg(
             .label("Y plane")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], Y_PLANE.stroke_width(2)));
         let tri_w = 0.015 * length;
-        for d in &rotor.disks {
+        for d in rotor.disks() {
             let x = xs.get(d.node).copied().unwrap_or(0.0);
             chart
                 .draw_series([Rectangle::new(
@@ -119,7 +119,7 @@ pub fn mode_shape_svg(
                 )])
                 .map_err(draw_err)?;
         }
-        for b in &rotor.bearings {
+        for b in rotor.bearings() {
             let x = xs.get(b.node).copied().unwrap_or(0.0);
             chart
                 .draw_series([Polygon::new(
@@ -128,7 +128,7 @@ pub fn mode_shape_svg(
                 )])
                 .map_err(draw_err)?;
         }
-        for s in &rotor.supports {
+        for s in rotor.supports() {
             let x = xs.get(s.node).copied().unwrap_or(0.0);
             let shape = match s.kind {
                 SupportKind::Pinned => vec![(x, -1.12), (x - tri_w, -1.3), (x + tri_w, -1.3)],
@@ -181,10 +181,10 @@ mod tests {
         assert_eq!(polylines_with(&svg, "#1F5FBF"), 2);
         assert_eq!(polylines_with(&svg, "#C03020"), 2);
         assert_eq!(polyline_points(&svg, "#1F5FBF")[0].len(), pts.len());
-        assert_eq!(svg.matches("fill=\"#4682B4\"").count(), rotor.disks.len());
+        assert_eq!(svg.matches("fill=\"#4682B4\"").count(), rotor.disks().len());
         assert_eq!(
             svg.matches("fill=\"#E08010\"").count() + svg.matches("fill=\"#202020\"").count(),
-            rotor.bearings.len() + rotor.supports.len()
+            rotor.bearings().len() + rotor.supports().len()
         );
         assert!(
             svg.contains("axial position [m]")

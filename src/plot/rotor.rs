@@ -18,7 +18,7 @@ pub const SUPPORT: RGBColor = RGBColor(0x20, 0x20, 0x20);
 /// Axial positions \[m\] of the nodes, from the left end.
 pub fn node_positions(rotor: &Rotor) -> Vec<f64> {
     let mut x = vec![0.0];
-    for e in &rotor.elements {
+    for e in rotor.elements() {
         x.push(x.last().copied().unwrap_or(0.0) + e.length);
     }
     x
@@ -44,20 +44,20 @@ pub fn rotor_svg(rotor: &Rotor) -> Result<String, PlotError> {
         return Err(PlotError::NoData("the rotor has no shaft".into()));
     }
     let shaft_r = rotor
-        .elements
+        .elements()
         .iter()
         .map(|e| e.od / 2.0)
         .fold(0.0, f64::max);
     let radius_at = |node: usize| -> f64 {
         let l = node
             .checked_sub(1)
-            .and_then(|i| rotor.elements.get(i))
+            .and_then(|i| rotor.elements().get(i))
             .map_or(0.0, |e| e.od / 2.0);
-        let r = rotor.elements.get(node).map_or(0.0, |e| e.od / 2.0);
+        let r = rotor.elements().get(node).map_or(0.0, |e| e.od / 2.0);
         l.max(r)
     };
     let disks: Vec<(f64, f64, f64)> = rotor
-        .disks
+        .disks()
         .iter()
         .map(|d| {
             let x = xs.get(d.node).copied().unwrap_or(0.0);
@@ -87,8 +87,8 @@ pub fn rotor_svg(rotor: &Rotor) -> Result<String, PlotError> {
             .caption(
                 format!(
                     "{} ({} elements, {} nodes)",
-                    rotor.name,
-                    rotor.elements.len(),
+                    rotor.name(),
+                    rotor.elements().len(),
                     xs.len()
                 ),
                 ("sans-serif", 20),
@@ -107,7 +107,7 @@ pub fn rotor_svg(rotor: &Rotor) -> Result<String, PlotError> {
             .y_label_formatter(&tick)
             .draw()
             .map_err(draw_err)?;
-        for (e, el) in rotor.elements.iter().enumerate() {
+        for (e, el) in rotor.elements().iter().enumerate() {
             let (x0, x1) = (xs[e], xs[e + 1]);
             chart
                 .draw_series([Rectangle::new(
@@ -145,7 +145,7 @@ pub fn rotor_svg(rotor: &Rotor) -> Result<String, PlotError> {
                 )])
                 .map_err(draw_err)?;
         }
-        for b in &rotor.bearings {
+        for b in rotor.bearings() {
             let (x, r) = (xs.get(b.node).copied().unwrap_or(0.0), radius_at(b.node));
             chart
                 .draw_series([Polygon::new(
@@ -165,7 +165,7 @@ pub fn rotor_svg(rotor: &Rotor) -> Result<String, PlotError> {
                 )])
                 .map_err(draw_err)?;
         }
-        for s in &rotor.supports {
+        for s in rotor.supports() {
             let (x, r) = (xs.get(s.node).copied().unwrap_or(0.0), radius_at(s.node));
             let shape = match s.kind {
                 SupportKind::Pinned => vec![
@@ -246,31 +246,31 @@ pub(crate) mod tests {
             assert_well_formed(&svg);
             assert_eq!(
                 count(&svg, "rect", "fill=\"#B8B8B8\""),
-                rotor.elements.len(),
+                rotor.elements().len(),
                 "{name}"
             );
             assert_eq!(
                 count(&svg, "rect", "fill=\"#4682B4\""),
-                rotor.disks.len(),
+                rotor.disks().len(),
                 "{name}"
             );
             assert_eq!(
                 count(&svg, "polygon", "fill=\"#E08010\""),
-                rotor.bearings.len(),
+                rotor.bearings().len(),
                 "{name}"
             );
             assert_eq!(
                 count(&svg, "polygon", "fill=\"#202020\""),
-                rotor.supports.len(),
+                rotor.supports().len(),
                 "{name}"
             );
             let t = texts(&svg);
             assert_eq!(
                 t.iter().filter(|s| *s == "bearing").count(),
-                rotor.bearings.len()
+                rotor.bearings().len()
             );
             assert!(svg.contains("axial position [m]") && svg.contains("radius [m]"));
-            for k in 1..=rotor.disks.len() {
+            for k in 1..=rotor.disks().len() {
                 assert!(t.contains(&format!("disk {k}")));
             }
         }

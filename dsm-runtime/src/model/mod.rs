@@ -18,7 +18,7 @@ pub use disk::Disk;
 pub use error::InvalidValue;
 pub use interpolation::{Extrapolation, Interpolation, UnknownInterpolation};
 pub use material::Material;
-pub use rotor::{Rotor, RotorError};
+pub use rotor::{Rotor, RotorError, RotorParts};
 pub use rotor_file::RotorFileError;
 pub use shaft_element::{cowper_kappa, ShaftElement};
 pub use support::{Support, SupportKind};

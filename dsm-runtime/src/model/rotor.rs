@@ -2,9 +2,25 @@
 
 use super::{BeamTheory, Bearing, Disk, ShaftElement, Support, Unbalance};
 
-/// A rotor-bearing system. Node 0 is the left end; element `i` joins nodes `i` and `i + 1`.
+/// A rotor-bearing system, consistent by construction: it is built only by [`Rotor::new`],
+/// [`RotorParts::build`] or from a rotor file, each of which checks it. Node 0 is the left
+/// end; element `i` joins nodes `i` and `i + 1`. Its parts are read through accessors; to
+/// change a rotor, take its [`Rotor::into_parts`], edit them and build again.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rotor {
+    pub(crate) name: String,
+    pub(crate) description: Option<String>,
+    pub(crate) elements: Vec<ShaftElement>,
+    pub(crate) disks: Vec<Disk>,
+    pub(crate) bearings: Vec<Bearing>,
+    pub(crate) supports: Vec<Support>,
+    pub(crate) unbalances: Vec<Unbalance>,
+}
+
+/// The parts of a rotor, open for editing and not yet checked; [`RotorParts::build`] checks
+/// them into a [`Rotor`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct RotorParts {
     /// A short name.
     pub name: String,
     /// Free text.
@@ -19,6 +35,23 @@ pub struct Rotor {
     pub supports: Vec<Support>,
     /// Unbalances.
     pub unbalances: Vec<Unbalance>,
+}
+
+impl RotorParts {
+    /// The rotor of these parts, checked for consistency ([`RotorError`]).
+    pub fn build(self) -> Result<Rotor, RotorError> {
+        let rotor = Rotor {
+            name: self.name,
+            description: self.description,
+            elements: self.elements,
+            disks: self.disks,
+            bearings: self.bearings,
+            supports: self.supports,
+            unbalances: self.unbalances,
+        };
+        rotor.validate()?;
+        Ok(rotor)
+    }
 }
 
 /// What makes a rotor inconsistent as a whole.
@@ -61,7 +94,7 @@ impl Rotor {
         supports: Vec<Support>,
         unbalances: Vec<Unbalance>,
     ) -> Result<Self, RotorError> {
-        let rotor = Rotor {
+        RotorParts {
             name: name.into(),
             description: None,
             elements,
@@ -69,9 +102,62 @@ impl Rotor {
             bearings,
             supports,
             unbalances,
-        };
-        rotor.validate()?;
-        Ok(rotor)
+        }
+        .build()
+    }
+
+    /// The parts of the rotor, to edit and [`RotorParts::build`] again.
+    pub fn into_parts(self) -> RotorParts {
+        RotorParts {
+            name: self.name,
+            description: self.description,
+            elements: self.elements,
+            disks: self.disks,
+            bearings: self.bearings,
+            supports: self.supports,
+            unbalances: self.unbalances,
+        }
+    }
+
+    /// The same rotor with the free text `description`.
+    pub fn with_description(mut self, description: Option<String>) -> Self {
+        self.description = description;
+        self
+    }
+
+    /// A short name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Free text.
+    pub fn description(&self) -> Option<&str> {
+        self.description.as_deref()
+    }
+
+    /// The shaft elements from the left end.
+    pub fn elements(&self) -> &[ShaftElement] {
+        &self.elements
+    }
+
+    /// Rigid disks.
+    pub fn disks(&self) -> &[Disk] {
+        &self.disks
+    }
+
+    /// Linear bearings.
+    pub fn bearings(&self) -> &[Bearing] {
+        &self.bearings
+    }
+
+    /// Rigid supports.
+    pub fn supports(&self) -> &[Support] {
+        &self.supports
+    }
+
+    /// Unbalances.
+    pub fn unbalances(&self) -> &[Unbalance] {
+        &self.unbalances
     }
 
     /// Number of nodes (`elements + 1`).
@@ -79,8 +165,9 @@ impl Rotor {
         self.elements.len() + 1
     }
 
-    /// Checks node indices and the combinations of parts at nodes.
-    pub fn validate(&self) -> Result<(), RotorError> {
+    /// Checks node indices and the combinations of parts at nodes (every construction path
+    /// does).
+    pub(crate) fn validate(&self) -> Result<(), RotorError> {
         if self.elements.is_empty() {
             return Err(RotorError::NoElements);
         }
