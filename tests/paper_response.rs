@@ -398,7 +398,7 @@ fn splitting_elements_changes_nothing() {
 /// Kikuchi's elements is near 2.9e4 rad/s). Checked on both sides of every reference root.
 #[test]
 fn kikuchi_inertia_counts_critical_speeds() {
-    use dsm_runtime::assembly::GlobalMatrix;
+    use dsm_runtime::GlobalMatrix;
     let refs = reference("kikuchi_fig6.json");
     let mut rotor = kikuchi().into_parts();
     for b in &mut rotor.bearings {

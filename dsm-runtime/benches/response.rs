@@ -95,7 +95,7 @@ fn element_count(c: &mut Criterion) {
 /// dsm's block/banded solvers. The dense solve is cubic in the element count, so it stops at
 /// 300 elements (1000 would take about a minute a point).
 fn dense_baseline(c: &mut Criterion) {
-    use dsm_runtime::assembly::{Form, GlobalMatrix};
+    use dsm_runtime::{Form, GlobalMatrix};
     use nalgebra::{DMatrix, DVector};
     use num_complex::Complex64;
     let mut g = c.benchmark_group("response_uniform_shaft_dense_lu");

@@ -3,13 +3,13 @@
 #![warn(missing_docs)]
 
 pub mod analyses;
-pub mod assembly;
+pub(crate) mod assembly;
 pub mod kernels;
-pub mod linalg;
+pub(crate) mod linalg;
 pub mod model;
 pub mod reference;
 pub mod results;
-pub mod roots;
+pub(crate) mod roots;
 
 pub use analyses::damped::{DampedError, DampedRegion};
 pub use analyses::{
@@ -17,7 +17,7 @@ pub use analyses::{
 };
 pub use analyses::{ResponseError, MAX_BACKWARD_ERROR, MAX_CONDITION};
 pub use assembly::{AssemblyError, Form, GlobalMatrix};
-pub use linalg::{Inertia, InertiaError};
+pub use linalg::{Inertia, InertiaError, LdlSummary, LuError};
 pub use model::*;
 pub use num_complex::Complex64;
 pub use results::*;

@@ -8,7 +8,7 @@
 // A global allocator is an `unsafe impl` by definition; it only forwards to `System`.
 #![allow(unsafe_code)]
 
-use dsm_runtime::assembly::Form;
+use dsm_runtime::Form;
 use dsm_runtime::Sweeper;
 use dsm_runtime::*;
 use std::alloc::{GlobalAlloc, Layout, System};

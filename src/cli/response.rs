@@ -380,8 +380,8 @@ fn write_text(
 
 fn form_name(sweep: &ResponseSweep) -> &'static str {
     match sweep.form {
-        dsm_runtime::assembly::Form::Complex => "complex 4x4",
-        dsm_runtime::assembly::Form::RealPlane => "real-plane 8x8",
+        dsm_runtime::Form::Complex => "complex 4x4",
+        dsm_runtime::Form::RealPlane => "real-plane 8x8",
     }
 }
 

@@ -6,7 +6,7 @@
 pub(crate) mod campbell;
 pub(crate) mod critical;
 pub mod damped;
-pub mod response;
+pub(crate) mod response;
 
 #[cfg(test)]
 mod critical_tests;

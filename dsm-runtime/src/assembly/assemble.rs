@@ -49,12 +49,8 @@ const COMPLEX_MAP: [(usize, usize); 4] = [(0, 0), (0, 1), (1, 0), (1, 1)];
 /// Implemented for `N = 2` (complex form) and `N = 4` (real-plane form), so assembly and the
 /// solvers are monomorphised for each block size.
 pub trait Formulation<const N: usize> {
-    /// The form.
-    const FORM: Form;
     /// Node-local DOFs fixed by a pinned support (the displacements).
     const PINNED: &'static [usize];
-    /// Node-local DOFs of the displacements `X`, `Y` (or `Z`), where forces act.
-    const DISPLACEMENTS: &'static [usize];
 }
 
 /// Marker type of the complex form.
@@ -65,15 +61,11 @@ pub struct ComplexForm;
 pub struct PlaneForm;
 
 impl Formulation<2> for ComplexForm {
-    const FORM: Form = Form::Complex;
     const PINNED: &'static [usize] = &[0];
-    const DISPLACEMENTS: &'static [usize] = &[0];
 }
 
 impl Formulation<4> for PlaneForm {
-    const FORM: Form = Form::RealPlane;
     const PINNED: &'static [usize] = &[0, 2];
-    const DISPLACEMENTS: &'static [usize] = &[0, 2];
 }
 
 /// Adds an element matrix `k` (local DOFs through `map`) between nodes `e` and `e + 1`.

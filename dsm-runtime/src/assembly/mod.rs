@@ -17,18 +17,19 @@ mod error;
 mod global;
 pub(crate) mod unbalance_loads;
 
+#[cfg(test)]
+pub(crate) use assemble::assemble_plane;
+pub use assemble::Form;
 pub(crate) use assemble::{
     apply_supports, assemble_complex_from_evaluated, assemble_plane_from_evaluated, scatter_plane,
     PLANE_LEFT, PLANE_RIGHT,
 };
-pub use assemble::{
-    assemble_complex, assemble_complex_cached, assemble_plane, assemble_plane_cached, is_fixed,
-    ComplexForm, Form, Formulation, PlaneForm, COMPLEX_DOFS, PLANE_DOFS,
+pub(crate) use assemble::{
+    assemble_complex_cached, assemble_plane_cached, is_fixed, ComplexForm, PlaneForm, PLANE_DOFS,
 };
-pub(crate) use block_tridiagonal::zero_block;
-pub use block_tridiagonal::{Block, BlockTridiagonal};
-pub use circular::{Block2, CircularStiffness, RealBlock2, WhirlChain, WhirlCoupling};
-pub use distinct_elements::ElementCache;
+pub(crate) use block_tridiagonal::{zero_block, Block, BlockTridiagonal};
+pub(crate) use circular::{Block2, CircularStiffness, RealBlock2, WhirlChain};
+pub(crate) use distinct_elements::ElementCache;
 pub use error::AssemblyError;
 pub use global::GlobalMatrix;
 

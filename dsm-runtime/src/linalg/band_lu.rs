@@ -73,11 +73,6 @@ impl BandLu {
         }
     }
 
-    /// Number of unknowns.
-    pub fn dim(&self) -> usize {
-        self.n
-    }
-
     #[inline]
     fn idx(&self, row: usize, col: usize) -> usize {
         row * self.width + (col + self.kl - row)

@@ -58,6 +58,7 @@ impl<const N: usize> BlockLu<N> {
     }
 
     /// Solves `A q = b` in place (`b` becomes `q`). Does not allocate.
+    #[cfg(test)]
     pub fn solve(
         &mut self,
         a: &BlockTridiagonal<N>,

@@ -16,7 +16,6 @@ pub(crate) mod segment_lu;
 pub(crate) mod small_lu;
 pub(crate) mod spiked_lu;
 
-pub use band_lu::{BandLu, LuError};
-pub use block_lu::{BlockLu, BlockPivotError};
+pub use band_lu::LuError;
 pub(crate) use inertia::LdlFactors;
 pub use inertia::{Inertia, InertiaError, LdlSummary};
