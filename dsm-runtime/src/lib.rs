@@ -1,4 +1,47 @@
 //! `dsm-runtime`: exact rotordynamics by the dynamic stiffness method (Raffa & Vatta, 1996).
+//!
+//! # Use
+//! Build a [`Rotor`] ([`Rotor::new`], [`RotorParts::build`] or [`Rotor::from_file`]; every
+//! path checks it), call an entry point, read the result it returns. Units are SI; speeds,
+//! whirl frequencies and eigenvalues are in rad/s.
+//! - Unbalance response: [`unbalance_response`], [`Sweeper`] (many speeds, no allocation a
+//!   point), [`sweep`], [`sweep_parallel`] -> [`Response`], [`ResponseSweep`].
+//! - Undamped critical and whirl speeds, certified by the Wittrick-Williams count:
+//!   [`critical_speeds`], [`whirl_speeds`], [`campbell`] -> [`CriticalSpeed`],
+//!   [`WhirlSpeed`], [`CampbellDiagram`], each root with its [`ModeShape`].
+//! - Damped whirl: [`damped_eigenvalues`], [`first_damped_eigenvalues`], [`stability_map`],
+//!   [`onset_speed`] -> [`DampedSolution`], [`StabilityMap`], [`Onset`].
+//!
+//! Everything a user names is re-exported here, [`Complex64`] included.
+//!
+//! # Names
+//! One rule for the variants of an entry point:
+//! - the plain name does the common case (`unbalance_response`, `critical_speeds`);
+//! - `_with` takes how to compute it, the matrix [`Form`], as one more argument
+//!   (`unbalance_response_with`, `Sweeper::with_form`);
+//! - which roots to find is the query argument, never the name: a [`CriticalQuery`] (a range),
+//!   narrowed to one sense of whirl by [`CriticalQuery::direction`] (a [`RootQuery`]);
+//! - `_parallel` runs on rayon's thread pool with the serial answer, `_observed` also calls a
+//!   progress callback, `first_` asks for the lowest `n`.
+//!
+//! # Layout
+//! The runtime reads bottom-up: a module imports only from its own floor or lower, and no two
+//! files import each other.
+//! 1. [`model`]: what the engineer draws (rotor, shaft elements, materials, beam theories,
+//!    disks, bearings, supports, unbalances, the rotor file).
+//! 2. [`kernels`]: the generated exact element matrices.
+//! 3. `assembly`: the block-tridiagonal global matrix, the element tables, the matrix forms
+//!    (complex, real-plane and circular), the unbalance loads.
+//! 4. `linalg`: every hand-written factorisation and solve, `LDL^H` inertia, null vectors.
+//! 5. `roots`: bracketing, the Wittrick-Williams count, clamped-clamped counts, root checks,
+//!    subdivision next to element poles.
+//! 6. [`analyses`]: the computations; they return crate-internal raw answers (roots with
+//!    their null vectors, DOF solutions, eigenvalues).
+//! 7. [`results`]: every public result type and the entry points, which run an analysis and
+//!    package its answer into a result that knows its derived quantities (mode shapes,
+//!    orbits, whirl classes, node amplitudes).
+//!
+//! [`reference`] holds the independent reference models the tests certify against.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
@@ -16,7 +59,7 @@ pub use analyses::{
     undamped, CriticalError, CriticalQuery, Direction, RootQuery, MAX_ROOTS, MAX_SPEED,
 };
 pub use analyses::{ResponseError, MAX_BACKWARD_ERROR, MAX_CONDITION};
-pub use assembly::{AssemblyError, Form, GlobalMatrix};
+pub use assembly::{AssemblyError, BlockTridiagonal, Form, GlobalMatrix};
 pub use linalg::{Inertia, InertiaError, LdlSummary, LuError};
 pub use model::*;
 pub use num_complex::Complex64;

@@ -27,7 +27,8 @@ pub(crate) use assemble::{
 pub(crate) use assemble::{
     assemble_complex_cached, assemble_plane_cached, is_fixed, ComplexForm, PlaneForm, PLANE_DOFS,
 };
-pub(crate) use block_tridiagonal::{zero_block, Block, BlockTridiagonal};
+pub use block_tridiagonal::BlockTridiagonal;
+pub(crate) use block_tridiagonal::{zero_block, Block};
 pub(crate) use circular::{Block2, CircularStiffness, RealBlock2, WhirlChain};
 pub(crate) use distinct_elements::ElementCache;
 pub use error::AssemblyError;

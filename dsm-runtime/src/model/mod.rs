@@ -1,4 +1,5 @@
-//! The rotor model: what a rotor engineer draws, in SI units.
+//! Floor 1, the model: what a rotor engineer draws, in SI units. Imports nothing of the
+//! runtime.
 
 mod beam;
 mod bearing;

@@ -1,6 +1,7 @@
-//! Damped whirl: complex eigenvalues `lambda` of `K(lambda, omega) q = 0` (motion
-//! `exp(i lambda t)`, `Im lambda > 0` decays), their logarithmic decrements and mode shapes,
-//! and stability maps over spin speed.
+//! Damped whirl, part of the analyses floor (uses `roots` and below): complex eigenvalues
+//! `lambda` of `K(lambda, omega) q = 0` (motion `exp(i lambda t)`, `Im lambda > 0` decays)
+//! with the null vectors of their modes, and stability scans over spin speed; `results`
+//! makes damped eigenvalues, mode shapes and stability maps of them.
 //!
 //! # Method
 //! The damped dynamic stiffness is assembled in the real-plane form for complex `lambda`
