@@ -53,6 +53,7 @@ impl WhirlChain {
     }
 
     /// Fills the chain with the element matrices `k(e)` (4x4, DOFs `(Z0, Psi0, Z1, Psi1)`).
+    #[inline]
     fn fill<'a>(&mut self, k: impl Fn(usize) -> &'a [[f64; 4]; 4]) {
         let n = self.diag.len();
         let re = |v: f64| Complex64::new(v, 0.0);
@@ -130,6 +131,7 @@ impl WhirlChain {
 /// [`WhirlChain::fill`] of both chains at once from the forward and backward matrices of
 /// `cache`, in one pass over the elements (each element's pair looked up once, the next one
 /// carried on): the same entries.
+#[inline]
 fn fill_pair(f: &mut WhirlChain, b: &mut WhirlChain, cache: &ElementCache) {
     let n = f.diag.len();
     let re = |v: f64| Complex64::new(v, 0.0);
@@ -254,6 +256,7 @@ impl CircularStiffness {
     /// (`ElementCache::evaluate_plane`) for the rotor this storage was made for (validated by
     /// the caller). Off the bearing nodes the diagonal blocks come out exactly real (element
     /// blocks, disks, supports): the response solver relies on it. Does not allocate.
+    #[inline]
     pub(crate) fn assemble(
         &mut self,
         rotor: &Rotor,
@@ -313,6 +316,7 @@ impl CircularStiffness {
     /// with isotropic bearings this is exactly the complex-form matrix (DOFs `(Z, Psi)`), since
     /// an isotropic bearing's forward entry is `(kxx - i kxy) + i lambda (cxx - i cxy)`.
     /// Does not allocate.
+    #[inline]
     pub(crate) fn assemble_forward(
         &mut self,
         rotor: &Rotor,
@@ -348,6 +352,7 @@ impl CircularStiffness {
 
     /// The forward chain's residual `r = load - A_f q` and, in the same pass, its own
     /// `||A_f||_inf` with `|re| + |im|` entries (returned): the complex form's norm.
+    #[inline]
     pub(crate) fn forward_residual(
         &self,
         load: &[Complex64],

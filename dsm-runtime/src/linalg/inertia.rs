@@ -60,6 +60,7 @@ const BUNCH_KAUFMAN_ALPHA: f64 = 0.640_388_203_202_208_4;
 /// of `d`, like those of an eigensolver; a pivot below `N eps max|d_ij|` is counted as zero.
 /// About `N^3/6` multiply-adds plus `N^2` a right-hand side, against several Jacobi sweeps
 /// of `O(N^3)` each for an eigendecomposition.
+#[inline]
 fn pivoted_ldl<const N: usize>(mut d: Block<N>, upper: Option<&Block<N>>) -> PivotBlock<N> {
     let mut u = upper.copied().unwrap_or_else(zero_block::<N>);
     // The largest entry is at most the spectral radius: the zero band is no wider than an
@@ -536,6 +537,7 @@ fn hermitian_det<const N: usize>(d: &Block<N>) -> f64 {
 /// [`BlockTridiagonal::is_hermitian`] (squared moduli, a NaN anywhere fails), with plain
 /// comparisons for the maxima (NaNs are caught by the asymmetry, which any NaN entry makes
 /// NaN), about half its instructions; it runs before every factorisation.
+#[inline]
 fn hermitian_within<const N: usize>(a: &BlockTridiagonal<N>, rel_tol: f64) -> bool {
     let (mut max_sq, mut diff_sq, mut nan) = (0.0f64, 0.0f64, false);
     let mut see = |z: Complex64, w: Complex64| {
@@ -569,6 +571,7 @@ fn hermitian_within<const N: usize>(a: &BlockTridiagonal<N>, rel_tol: f64) -> bo
 }
 
 /// Removes the rounding-level anti-Hermitian part of a pivot block.
+#[inline]
 fn hermitize<const N: usize>(d: &mut Block<N>) {
     for i in 0..N {
         d[i][i].im = 0.0;

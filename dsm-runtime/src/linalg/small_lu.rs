@@ -1,7 +1,8 @@
 //! LU with partial pivoting of the leading `size x size` part of a fixed-capacity dense complex
 //! matrix, factorised once and applied to several right-hand sides: the small systems the
-//! response's circular-coordinate solvers end with (the bearing nodes' condensed system, the capacitance
-//! system). `#[inline(always)]`, so a call with a constant `size` compiles to fixed loops.
+//! response's circular-coordinate solvers end with (the bearing nodes' condensed system, the
+//! capacitance system). `#[inline(always)]`, so a call with a constant `size` compiles to
+//! fixed loops.
 
 // Index loops mirror the elimination formulas.
 #![allow(clippy::needless_range_loop)]

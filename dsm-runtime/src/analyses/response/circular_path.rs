@@ -87,6 +87,7 @@ impl CircularPath {
     /// times, and equal to, those of the forward load.
     /// Only the translations of the unbalanced nodes are loaded, so the norms are taken
     /// over those entries (the zeros elsewhere change neither).
+    #[inline]
     pub(crate) fn load(&mut self, speed: f64) -> (f64, f64) {
         self.unbalance.write(speed, &mut self.rhs.load);
         let (two_norm, inf) = loaded_norms(&self.rhs.load, self.unbalance.loaded());
@@ -99,6 +100,7 @@ impl CircularPath {
     /// `nodes`. `None` when a pivot vanished or the backward error is not at rounding level
     /// (counted in `misses`; `nodes` is then partly written and must be overwritten).
     #[allow(clippy::too_many_arguments)]
+    #[inline]
     pub(crate) fn try_solve<T: PlaneAmplitudes>(
         &mut self,
         rotor: &Rotor,
@@ -256,6 +258,7 @@ impl ForwardPath {
 
     /// The complex-form load at spin `speed` [rad/s], with its 2-norm and `|re| + |im|`
     /// infinity norm.
+    #[inline]
     pub(crate) fn load(&mut self, speed: f64) -> (&[Complex64], f64, f64) {
         self.unbalance.write(speed, &mut self.load);
         let (n2, ni) = loaded_norms(&self.load, self.unbalance.loaded());
@@ -267,6 +270,7 @@ impl ForwardPath {
     /// solution (`probe` in, `2 nodes` entries each). `None` (counted) when a pivot vanished
     /// or the backward error is not at rounding level.
     #[allow(clippy::too_many_arguments)]
+    #[inline]
     pub(crate) fn try_solve(
         &mut self,
         rotor: &Rotor,
@@ -297,6 +301,7 @@ impl ForwardPath {
 /// The 2-norm and the `|re| + |im|` infinity norm of a load that is zero except on the
 /// translations of the nodes `loaded` (the zeros elsewhere change neither), the 2-norm scaled
 /// against overflow and underflow of the squares.
+#[inline]
 fn loaded_norms(load: &[Complex64], loaded: &[usize]) -> (f64, f64) {
     let entries = || loaded.iter().map(|&n| load[2 * n]);
     let (big, inf) = entries().fold((0.0f64, 0.0f64), |(m, i), z| {
@@ -316,6 +321,7 @@ fn loaded_norms(load: &[Complex64], loaded: &[usize]) -> (f64, f64) {
 }
 
 /// Counts a point the first path did not accept, and hands the result on.
+#[inline]
 fn count_miss(misses: &mut usize, accepted: Option<Accepted>) -> Option<Accepted> {
     if accepted.is_none() {
         *misses += 1;
@@ -327,6 +333,7 @@ fn count_miss(misses: &mut usize, accepted: Option<Accepted>) -> Option<Accepted
 /// the `|re| + |im|` moduli of the probe solution and of the residual `r`; accepted when the
 /// normwise backward error `||r|| / (||K|| ||q|| + ||f||)` (infinity norms) is at rounding
 /// level.
+#[inline]
 fn accept(
     k_norm: f64,
     q_inf: f64,
@@ -352,6 +359,7 @@ fn accept(
 }
 
 /// The `|re| + |im|` infinity norm of `v` and the sum of those moduli.
+#[inline]
 fn max_and_sum(v: &[Complex64]) -> (f64, f64) {
     let (mut max, mut sum) = (0.0f64, 0.0f64);
     for z in v {

@@ -395,6 +395,9 @@ impl<'r> ResponseSolver<'r> {
     /// Solves at spin `speed` [rad/s] and writes every node's amplitudes into `nodes` (no
     /// allocation); returns the relative residual and the backward error of the solve. At
     /// `speed = 0` the unbalance force vanishes and the response is exactly zero.
+    // Inlined into its one caller, `results::Sweeper::solve`, so a point costs what it cost
+    // when the two were one function (callgrind, BENCHMARKS.md).
+    #[inline(always)]
     pub(crate) fn solve<T: PlaneAmplitudes>(
         &mut self,
         speed: f64,
