@@ -5,8 +5,8 @@
 //! Run: `cargo bench -p dsm-runtime --bench response`; figures in `BENCHMARKS.md`.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use dsm_runtime::solvers::{sweep, sweep_parallel, Sweeper};
 use dsm_runtime::*;
+use dsm_runtime::{sweep, sweep_parallel, Sweeper};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -95,7 +95,7 @@ fn element_count(c: &mut Criterion) {
 /// dsm's block/banded solvers. The dense solve is cubic in the element count, so it stops at
 /// 300 elements (1000 would take about a minute a point).
 fn dense_baseline(c: &mut Criterion) {
-    use dsm_runtime::assembly::{Form, GlobalMatrix};
+    use dsm_runtime::{Form, GlobalMatrix};
     use nalgebra::{DMatrix, DVector};
     use num_complex::Complex64;
     let mut g = c.benchmark_group("response_uniform_shaft_dense_lu");

@@ -487,12 +487,12 @@ fn harness_flags_an_inexact_kernel() {
     );
 }
 
-/// The damped solver's one element evaluation (`solvers::damped::element::k8`) against the f64
+/// The damped analysis's one element evaluation (`kernels::k8_complex`, behind every damped element) against the f64
 /// transfer-matrix element `dsm_reference::complex_element`.
 mod damped_element {
     use dsm_reference::complex_element::k8_complex_reference;
     use dsm_runtime::kernels::SectionConstants;
-    use dsm_runtime::solvers::damped::element::k8;
+    use dsm_runtime::kernels::k8_complex as k8;
     use dsm_runtime::BeamTheory;
     use num_complex::Complex64;
 

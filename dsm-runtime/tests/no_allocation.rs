@@ -8,8 +8,8 @@
 // A global allocator is an `unsafe impl` by definition; it only forwards to `System`.
 #![allow(unsafe_code)]
 
-use dsm_runtime::assembly::Form;
-use dsm_runtime::solvers::Sweeper;
+use dsm_runtime::Form;
+use dsm_runtime::Sweeper;
 use dsm_runtime::*;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -81,7 +81,7 @@ fn rotor(kxx: f64, kyy: f64) -> Rotor {
 /// is singular to working precision and the banded LU must take over.
 fn singular_first_block(r: &Rotor) -> f64 {
     let det = |w: f64| {
-        let k = r.elements[0].forward(w, w);
+        let k = r.elements()[0].forward(w, w);
         k[0][0] * k[1][1] - k[0][1] * k[1][0]
     };
     let (mut lo, mut hi) = (100.0, 3000.0);
@@ -111,7 +111,7 @@ fn check(r: &Rotor, form_expected: Form) {
     let hard = singular_first_block(r);
     // Warm-up point: lazily initialised state outside the sweeper (none expected) is set up.
     sw.solve(500.0).unwrap();
-    let misses_before = sw.split_misses();
+    let misses_before = sw.fast_path_misses();
     let before = allocations();
     let mut acc = 0.0;
     for i in 0..500 {
@@ -121,7 +121,7 @@ fn check(r: &Rotor, form_expected: Form) {
     let fast = allocations() - before;
     // The first path of either form (forward/backward chains) took every point.
     assert_eq!(
-        sw.split_misses(),
+        sw.fast_path_misses(),
         misses_before,
         "points off the forward/backward path"
     );

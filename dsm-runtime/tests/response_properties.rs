@@ -14,11 +14,9 @@
 
 mod common;
 
-use dsm_runtime::results::WhirlClass;
-use dsm_runtime::solvers::{
-    critical_speeds, sweep, sweep_parallel, unbalance_response, CriticalQuery,
-};
+use dsm_runtime::WhirlClass;
 use dsm_runtime::*;
+use dsm_runtime::{critical_speeds, sweep, sweep_parallel, unbalance_response, CriticalQuery};
 use proptest::prelude::*;
 
 /// How the rotor is held.
@@ -121,7 +119,7 @@ fn build(s: &Spec, unbalance_nodes: &[usize]) -> Rotor {
 /// Speeds in (10, 5000) rad/s at least 1e-3 relative away from every critical speed of the
 /// rotor (undamped rotors; damped ones have no real poles), from fractions in (0, 1).
 fn speeds_away_from_roots(r: &Rotor, fractions: &[f64]) -> Vec<f64> {
-    let undamped = r.bearings.iter().all(|b| b.at(0.0).cxx == 0.0);
+    let undamped = r.bearings().iter().all(|b| b.at(0.0).cxx == 0.0);
     let roots: Vec<f64> = if undamped {
         critical_speeds(r, CriticalQuery::Below(6000.0))
             .unwrap()
@@ -138,7 +136,7 @@ fn speeds_away_from_roots(r: &Rotor, fractions: &[f64]) -> Vec<f64> {
         .collect()
 }
 
-fn assert_finite_response(resp: &solvers::Response) {
+fn assert_finite_response(resp: &dsm_runtime::Response) {
     for n in &resp.nodes {
         for z in [n.x, n.y, n.slope_x, n.slope_y] {
             assert!(z.re.is_finite() && z.im.is_finite(), "{n:?}");

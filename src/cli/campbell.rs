@@ -6,8 +6,8 @@ use super::response::{parse_speeds, SpeedRange};
 use super::roots::cli_error;
 use super::whirl::JsonWhirl;
 use clap::{ArgGroup, Args};
-use dsm_runtime::results::WhirlClass;
-use dsm_runtime::solvers::{campbell_observed, CampbellDiagram};
+use dsm_runtime::WhirlClass;
+use dsm_runtime::{campbell_observed, CampbellDiagram};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
@@ -85,7 +85,7 @@ fn curve_keys(d: &CampbellDiagram) -> Vec<(WhirlClass, usize)> {
 /// `dsm campbell` on an already loaded rotor.
 pub fn execute(args: &CampbellArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
     let spins = args.spins.speeds();
-    super::limits::count("--count", args.count, dsm_runtime::solvers::MAX_ROOTS)?;
+    super::limits::count("--count", args.count, dsm_runtime::MAX_ROOTS)?;
     if let Some(path) = &args.svg {
         super::svg::check_writable(path)?;
     }
@@ -97,7 +97,7 @@ pub fn execute(args: &CampbellArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     if let Some(path) = &args.svg {
         let top = spins.iter().copied().fold(0.0, f64::max);
         let crit = super::svg::criticals_below(rotor, top)?;
-        let title = format!("Campbell diagram: {}", rotor.name);
+        let title = format!("Campbell diagram: {}", rotor.name());
         super::svg::save(
             path,
             crate::plot::campbell::campbell_svg(&title, &d, rotor.is_isotropic(), &crit),
@@ -161,7 +161,7 @@ pub fn execute(args: &CampbellArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
         writeln!(
             out,
             "Campbell diagram of {}: whirl speeds [rad/s] (index/whirl)",
-            rotor.name
+            rotor.name()
         )?;
         for (spin, ws) in d.spins.iter().zip(&d.whirl) {
             write!(out, "spin {spin:>12.4}:")?;

@@ -4,7 +4,7 @@
 use super::error::CliError;
 use super::load::load_rotor_with;
 use clap::{ArgGroup, Args};
-use dsm_runtime::solvers::damped::{
+use dsm_runtime::{
     damped_eigenvalues, first_damped_eigenvalues, DampedEigenvalue, DampedError, DampedRegion,
     DampedSolution,
 };
@@ -128,7 +128,8 @@ pub fn execute(args: &DampedArgs, rotor: &Rotor, out: &mut impl Write) -> Result
         writeln!(
             out,
             "damped whirl eigenvalues of {} at spin {} rad/s (lambda: motion exp(i lambda t))",
-            rotor.name, args.spin
+            rotor.name(),
+            args.spin
         )?;
         writeln!(
             out,

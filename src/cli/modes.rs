@@ -4,9 +4,9 @@ use super::error::CliError;
 use super::load::load_rotor_with;
 use super::roots::cli_error;
 use clap::{ArgGroup, Args};
-use dsm_runtime::results::{ModeShape, NodeResponse, WhirlClass};
-use dsm_runtime::solvers::{critical_speeds, whirl_speeds, CriticalQuery};
+use dsm_runtime::{critical_speeds, whirl_speeds, CriticalQuery};
 use dsm_runtime::{BeamTheory, Rotor};
+use dsm_runtime::{ModeShape, NodeResponse, WhirlClass};
 use serde::Serialize;
 use std::io::Write;
 use std::path::PathBuf;
@@ -95,7 +95,7 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
         if i == 0 {
             Err(CliError::BadInput(format!("{flag} counts from 1")))
         } else {
-            super::limits::count(flag, i, dsm_runtime::solvers::MAX_ROOTS)
+            super::limits::count(flag, i, dsm_runtime::MAX_ROOTS)
         }
     };
     let points = super::limits::count("--points", args.points, super::limits::MAX_POINTS)?;
@@ -130,7 +130,7 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
         .along(rotor, points)
         .map_err(|e| CliError::Failed(e.to_string()))?;
     if let Some(path) = &args.svg {
-        let title = format!("{} mode {index} ({class} whirl)", rotor.name);
+        let title = format!("{} mode {index} ({class} whirl)", rotor.name());
         super::svg::save(
             path,
             crate::plot::mode_shape::mode_shape_svg(&title, rotor, &mode, &shape),
@@ -154,7 +154,7 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
         writeln!(
             out,
             "mode of {} at {} rad/s (spin {} rad/s): index {index}, {class} whirl, forward fraction {fraction:.6}",
-            rotor.name, mode.frequency, mode.spin
+            rotor.name(), mode.frequency, mode.spin
         )?;
         writeln!(
             out,

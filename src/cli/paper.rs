@@ -4,8 +4,8 @@
 use super::error::CliError;
 use clap::Args;
 use dsm_runtime::fe::{self, FeModel, Mesh};
-use dsm_runtime::results::NodeResponse;
-use dsm_runtime::solvers::{campbell, critical_speeds_in, CriticalQuery, Direction, Sweeper};
+use dsm_runtime::NodeResponse;
+use dsm_runtime::{campbell, critical_speeds, CriticalQuery, Direction, Sweeper};
 use dsm_runtime::{BeamTheory, Rotor};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -291,8 +291,11 @@ fn table1(out: &mut impl Write) -> Result<String, CliError> {
 
 /// The first ten forward critical speeds by the dynamic stiffness method.
 fn dsm_table1(rotor: &Rotor) -> Result<Vec<f64>, CliError> {
-    let roots =
-        critical_speeds_in(rotor, CriticalQuery::First(10), Direction::Forward).map_err(failed)?;
+    let roots = critical_speeds(
+        rotor,
+        CriticalQuery::First(10).direction(Direction::Forward),
+    )
+    .map_err(failed)?;
     Ok(roots.into_iter().map(|r| r.speed).collect())
 }
 
@@ -310,10 +313,11 @@ fn table2(out: &mut impl Write) -> Result<(), CliError> {
         "length", "rpm", "a/e", "paper", "dev", "b/e", "paper", "dev"
     )?;
     for (mm, last, published) in TABLE2 {
-        let mut rotor = base.clone();
-        if let Some(el) = rotor.elements.last_mut() {
+        let mut parts = base.clone().into_parts();
+        if let Some(el) = parts.elements.last_mut() {
             el.length = last;
         }
+        let rotor = parts.build().map_err(failed)?;
         let mut sw = Sweeper::new(&rotor).map_err(failed)?;
         for (k, rpm) in [20000.0f64, 40000.0].into_iter().enumerate() {
             let w = rpm * std::f64::consts::PI / 30.0;

@@ -2,8 +2,8 @@
 
 use super::error::CliError;
 use clap::{ArgGroup, Args};
-use dsm_runtime::results::NodeResponse;
-use dsm_runtime::solvers::{sweep_parallel_observed, ResponseError, ResponseSweep};
+use dsm_runtime::NodeResponse;
+use dsm_runtime::{sweep_parallel_observed, ResponseError, ResponseSweep};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
@@ -171,7 +171,7 @@ pub fn execute(args: &ResponseArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     } else {
         write_text(&rotor, &sweep, &nodes, out)?;
     }
-    let failed: Vec<&ResponseError> = sweep.points().filter_map(|p| p.err()).collect();
+    let failed: Vec<ResponseError> = sweep.points().filter_map(|p| p.err()).collect();
     match failed.first() {
         None => Ok(()),
         Some(first) => {
@@ -233,14 +233,14 @@ fn write_plots(args: &ResponseArgs, rotor: &Rotor, sweep: &ResponseSweep) -> Res
             log: args.log,
             ..Default::default()
         };
-        let title = format!("Unbalance response of {}, node {node}", rotor.name);
+        let title = format!("Unbalance response of {}, node {node}", rotor.name());
         super::svg::save(
             path,
             crate::plot::response::response_svg(&title, &points, &crit, &style),
         )?;
     }
     if let (Some(path), Some((w, n))) = (&args.orbit_svg, points.first()) {
-        let title = format!("Orbit of {}, node {node}, at {w} rad/s", rotor.name);
+        let title = format!("Orbit of {}, node {node}, at {w} rad/s", rotor.name());
         super::svg::save(path, crate::plot::orbit::orbit_svg(&title, n, 1.0, "m"))?;
     }
     Ok(())
@@ -352,7 +352,7 @@ fn write_text(
     writeln!(
         out,
         "unbalance response of {} ({} form); a, b semi-axes [m], angle [deg]",
-        rotor.name,
+        rotor.name(),
         form_name(sweep)
     )?;
     for i in 0..sweep.len() {
@@ -380,8 +380,8 @@ fn write_text(
 
 fn form_name(sweep: &ResponseSweep) -> &'static str {
     match sweep.form {
-        dsm_runtime::assembly::Form::Complex => "complex 4x4",
-        dsm_runtime::assembly::Form::RealPlane => "real-plane 8x8",
+        dsm_runtime::Form::Complex => "complex 4x4",
+        dsm_runtime::Form::RealPlane => "real-plane 8x8",
     }
 }
 
@@ -437,7 +437,7 @@ mod tests {
         assert!(n["a"].as_f64().unwrap() >= n["b"].as_f64().unwrap());
         assert!(n["whirl"] == "forward" || n["whirl"] == "backward");
         // Same numbers as the library.
-        let lib = dsm_runtime::solvers::unbalance_response(&rotor(), 300.0).unwrap();
+        let lib = dsm_runtime::unbalance_response(&rotor(), 300.0).unwrap();
         // To the last bit but one: serde_json's default float parser (no `float_roundtrip`)
         // may round the printed shortest representation back to a neighbouring double.
         let (json_a, lib_a) = (n["a"].as_f64().unwrap(), lib.nodes[2].orbit().major);

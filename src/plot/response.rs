@@ -2,7 +2,7 @@
 //! (linear or logarithmic), the critical speeds marked, and the phase of `X` below.
 
 use super::{draw_err, labels, padded_range, tick, PlotError};
-use dsm_runtime::results::NodeResponse;
+use dsm_runtime::NodeResponse;
 use plotters::prelude::*;
 
 /// Colour of the major semi-axis curve.
@@ -268,8 +268,8 @@ fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate<From = (f64, f64)>>(
 mod tests {
     use super::super::svg_check::*;
     use super::*;
-    use dsm_runtime::solvers::Sweeper;
     use dsm_runtime::Rotor;
+    use dsm_runtime::Sweeper;
 
     fn hex(c: RGBColor) -> String {
         format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2)

@@ -1,7 +1,7 @@
 //! A consistent Timoshenko finite-element model of a [`Rotor`](crate::model::Rotor): the
 //! Nelson (1980) element with interdependent interpolation, dense `nalgebra` matrices.
 //!
-//! Two uses: the damped solver's predictor (`solvers::damped`) takes the eigenvalues of a
+//! Two uses: the damped solver's predictor (`analyses::damped`) takes the eigenvalues of a
 //! coarse FE model as the first guesses it polishes on the exact stiffness, and `dsm paper`
 //! prints FE columns beside the exact values to show the mesh convergence of finite elements
 //! towards the exact elements. It shares no formula with the dynamic stiffness kernels, so the

@@ -1,4 +1,5 @@
-//! The rotor model: what a rotor engineer draws, in SI units.
+//! Floor 1, the model: what a rotor engineer draws, in SI units. Imports nothing of the
+//! runtime.
 
 mod beam;
 mod bearing;
@@ -19,7 +20,7 @@ pub use disk::Disk;
 pub use error::InvalidValue;
 pub use interpolation::{Extrapolation, Interpolation, UnknownInterpolation};
 pub use material::Material;
-pub use rotor::{Rotor, RotorError};
+pub use rotor::{Rotor, RotorError, RotorParts};
 #[cfg(feature = "io")]
 pub use rotor_file::RotorFileError;
 pub use shaft_element::{cowper_kappa, ShaftElement};

@@ -1,0 +1,644 @@
+//! All damped eigenvalues in a region: argument-principle count, Beyn estimates, polishing,
+//! multiplicities, subdivision until they agree.
+
+use super::beyn::{estimates, moments, random_block};
+use super::contour::{
+    multiplicity, winding_number_deflated, winding_number_sampled, PhasePoint, Rectangle,
+};
+use super::error::DampedError;
+use super::mode::mode_vector;
+use super::polish::{border, polish};
+use super::predict::predicted_eigenvalues;
+use super::predicted::{search_first, search_rectangle};
+use super::stiffness::DampedStiffness;
+use crate::model::Rotor;
+use num_complex::Complex64;
+
+/// The region of the whirl plane searched: `min_frequency < Re lambda <= max_frequency`
+/// [rad/s], `-max_growth <= Im lambda <= max_decay` [1/s], with `lambda` in the convention
+/// `exp(i lambda t)` (`Im lambda > 0` decays). Modes with `Re lambda < 0` are the mirror
+/// images `-conj lambda` of these and are not listed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DampedRegion {
+    /// Smallest damped natural frequency [rad/s] (exclusive), positive.
+    pub min_frequency: f64,
+    /// Largest damped natural frequency [rad/s].
+    pub max_frequency: f64,
+    /// Largest decay rate `Im lambda` [1/s].
+    pub max_decay: f64,
+    /// Largest growth rate `-Im lambda` [1/s].
+    pub max_growth: f64,
+}
+
+impl DampedRegion {
+    /// Frequencies in `(max_frequency / 1000, max_frequency]` [rad/s], decay rates up to
+    /// `max_frequency` (damping ratios up to 0.7 at the top frequency, more below) and growth
+    /// rates up to `max_frequency / sqrt 3` (every damping ratio above -0.5).
+    pub fn up_to(max_frequency: f64) -> Self {
+        DampedRegion {
+            min_frequency: 1e-3 * max_frequency,
+            max_frequency,
+            max_decay: max_frequency,
+            max_growth: max_frequency / 3f64.sqrt(),
+        }
+    }
+
+    fn check(&self) -> Result<(), DampedError> {
+        let bad = |what, value: f64| Err(DampedError::BadInput { what, value });
+        if !(self.max_frequency.is_finite() && self.max_frequency > 0.0) {
+            return bad("maximum frequency", self.max_frequency);
+        }
+        if !(self.min_frequency.is_finite()
+            && self.min_frequency > 0.0
+            && self.min_frequency < self.max_frequency)
+        {
+            return bad("minimum frequency", self.min_frequency);
+        }
+        if !(self.max_decay.is_finite() && self.max_decay > 0.0) {
+            return bad("maximum decay rate", self.max_decay);
+        }
+        if !(self.max_growth.is_finite() && self.max_growth > 0.0) {
+            return bad("maximum growth rate", self.max_growth);
+        }
+        Ok(())
+    }
+
+    /// Whether `lambda` [rad/s] lies in the region.
+    pub fn contains(&self, lambda: Complex64) -> bool {
+        lambda.re > self.min_frequency
+            && lambda.re <= self.max_frequency
+            && lambda.im <= self.max_decay
+            && lambda.im >= -self.max_growth
+    }
+}
+
+/// One damped eigenvalue with the null vector of its mode: what the results floor makes a
+/// damped eigenvalue of.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Eigenvalue {
+    /// Position in ascending damped frequency, from 1.
+    pub(crate) index: usize,
+    /// `lambda` [rad/s], motion `exp(i lambda t)`.
+    pub(crate) lambda: Complex64,
+    /// Algebraic multiplicity (argument principle around it).
+    pub(crate) multiplicity: usize,
+    /// The null vector of `K(lambda)` (see [`mode_vector`]), `(X, a, Y, b)` a node.
+    pub(crate) vector: Vec<Complex64>,
+}
+
+/// The damped eigenvalues of a rotor at one spin in one region.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Eigenvalues {
+    /// Spin speed [rad/s].
+    pub(crate) spin: f64,
+    /// The region searched.
+    pub(crate) region: DampedRegion,
+    /// Every eigenvalue in the region, ascending in damped frequency.
+    pub(crate) eigenvalues: Vec<Eigenvalue>,
+    /// The argument-principle count over the searched rectangles.
+    pub(crate) counted: usize,
+    /// Global matrix evaluations used.
+    pub(crate) evaluations: usize,
+}
+
+/// Logarithmic decrement `2 pi Im lambda / Re lambda` [-] of an eigenvalue `lambda` [rad/s]:
+/// the log of the ratio of two successive amplitude peaks; negative is unstable (API 684).
+pub(crate) fn log_decrement(lambda: Complex64) -> f64 {
+    2.0 * std::f64::consts::PI * lambda.im / lambda.re
+}
+
+/// Block size of random vectors (more eigenvalues in a rectangle: it is split).
+const BLOCK: usize = 12;
+/// Relative quadrature tolerance of the moments.
+const QUAD_TOL: f64 = 1e-3;
+/// Deepest subdivision.
+const MAX_DEPTH: usize = 12;
+
+/// Certified eigenvalues with multiplicity, and the count they add up to.
+type Recounted = (Vec<(Complex64, usize)>, usize);
+
+struct Search<'a, 'r> {
+    k: &'a mut DampedStiffness<'r>,
+    seed: u64,
+    /// Distinct eigenvalues with multiplicity, from every rectangle.
+    found: Vec<(Complex64, usize)>,
+    counted: usize,
+}
+
+impl Search<'_, '_> {
+    fn next_seed(&mut self) -> u64 {
+        self.seed += 1;
+        self.seed
+    }
+
+    fn rectangle(&mut self, rect: Rectangle, depth: usize) -> Result<(), DampedError> {
+        let free = self.k.free_dofs();
+        let l = BLOCK.min(free).max(1);
+        let seed = self.next_seed();
+        let v = random_block(self.k, l, seed);
+        let mom = moments(self.k, &rect, &v, QUAD_TOL, 256)?;
+        let m = winding_number_sampled(self.k, &rect.corners(), mom.phases.clone(), 0)?;
+        if m == 0 {
+            return Ok(());
+        }
+        if m + 2 > l && depth < MAX_DEPTH {
+            return self.split(rect, depth, &[]);
+        }
+        let seeds = estimates(&mom, &rect, m);
+        let mut roots: Vec<Complex64> = Vec::new();
+        for attempt in 0..2 {
+            let bseed = self.next_seed();
+            let (b, c) = border(self.k, bseed);
+            for &s in &seeds {
+                let mut deflate: Vec<Complex64> = roots.clone();
+                // Roots already known from neighbouring rectangles steer starts away too.
+                for &(r, _) in &self.found {
+                    if !deflate.iter().any(|d| same(*d, r)) {
+                        deflate.push(r);
+                    }
+                }
+                if attempt > 0 && roots.iter().any(|r| same(*r, s)) {
+                    continue;
+                }
+                // A root at `Re < 0` is the mirror image of one at `Re > 0`.
+                let mirror = |z: Complex64| if z.re < 0.0 { -z.conj() } else { z };
+                // A polish that stalls at rounding (an eigenvalue ill-conditioned in f64, e.g.
+                // the rigid-body mode of a shaft ~1e6 or more times stiffer than its bearings)
+                // gives no root: the argument principle could certify it only to within a square of
+                // up to 1e-3 |lambda|, and an eigenvalue carries no accuracy of its own to say
+                // so, so the search reports `Incomplete` instead of a rough number.
+                let Ok(r) = polish(self.k, s, &deflate, &b, &c).map(mirror) else {
+                    continue;
+                };
+                if !roots.iter().any(|x| same(*x, r)) && !self.found.iter().any(|x| same(x.0, r)) {
+                    roots.push(r);
+                }
+            }
+            let inside: Vec<Complex64> = roots
+                .iter()
+                .copied()
+                .filter(|r| rect.contains(*r))
+                .collect();
+            // Every polished root is a zero of the bordered function, hence an eigenvalue of
+            // multiplicity at least one: as many distinct ones as counted are all simple.
+            let total = if inside.len() == m {
+                inside.into_iter().map(|r| (r, 1)).collect()
+            } else {
+                self.multiplicities(&rect, &roots)?
+            };
+            if total.iter().map(|x| x.1).sum::<usize>() == m {
+                self.found.extend(total);
+                self.counted += m;
+                return Ok(());
+            }
+        }
+        if let Some((total, counted)) = self.recount(&rect, &mom.phases, &roots)? {
+            self.found.extend(total);
+            self.counted += counted;
+            return Ok(());
+        }
+        if depth >= MAX_DEPTH {
+            let found = self
+                .multiplicities(&rect, &roots)?
+                .iter()
+                .map(|x| x.1)
+                .sum();
+            return Err(DampedError::Incomplete {
+                counted: m,
+                found,
+                re_lo: rect.re_lo,
+                re_hi: rect.re_hi,
+            });
+        }
+        self.split(rect, depth, &roots)
+    }
+
+    /// The count of `rect` again, on the same phase samples, with every eigenvalue known in
+    /// or near it and the mirror images `-conj lambda` divided out (the same winding number
+    /// in exact arithmetic, see `winding_number_deflated`), and the certified eigenvalues
+    /// inside with that count if their multiplicities add up to it.
+    ///
+    /// Why: the zeros of `F` come in mirror pairs `(lambda, -conj lambda)`, so a mode with
+    /// `Re lambda` near zero (overdamped, or the backward whirl of a heavy gyroscopic disk)
+    /// puts two zeros, or two overdamped modes on the imaginary axis, at a distance of about
+    /// `min_frequency` outside the low-frequency edge, a thousandth of the edge's length.
+    /// Between two phase samples far apart compared with that distance, the phase of `F`
+    /// turns by nearly `2 pi`, which reads as nearly zero: no refinement, and the count is
+    /// one too many. Divided out, those zeros leave the phase slow there.
+    fn recount(
+        &mut self,
+        rect: &Rectangle,
+        phases: &[PhasePoint],
+        candidates: &[Complex64],
+    ) -> Result<Option<Recounted>, DampedError> {
+        let inside = self.multiplicities(rect, candidates)?;
+        let scale = rect.radius();
+        let on_contour = |z: &Complex64| rect.boundary_distance(*z) <= 1e-9 * scale.max(z.norm());
+        if inside.iter().any(|(z, _)| on_contour(z)) {
+            return Ok(None);
+        }
+        let outside = candidates
+            .iter()
+            .copied()
+            .chain(self.found.iter().map(|f| f.0))
+            .filter(|z| !rect.contains(*z) && !on_contour(z));
+        let mut zeros: Vec<Complex64> = Vec::new();
+        for z in inside.iter().map(|f| f.0).chain(outside) {
+            for w in [z, -z.conj()] {
+                // Only the certified zeros inside may be divided out: another one inside
+                // (the mirror image of a root found at `Re < 0`) would lower the count.
+                let known_inside = inside.iter().any(|f| same(f.0, w));
+                if (rect.contains(w) && !known_inside) || on_contour(&w) {
+                    continue;
+                }
+                if !zeros.iter().any(|x| same(*x, w)) {
+                    zeros.push(w);
+                }
+            }
+        }
+        let corners = rect.corners();
+        let extra = match winding_number_deflated(self.k, &corners, phases.to_vec(), 0, &zeros) {
+            Ok(w) => w,
+            Err(DampedError::OnContour { .. }) => return Ok(None),
+            Err(e) => return Err(e),
+        };
+        let counted = inside.len() as i64 + extra;
+        if extra < 0 || inside.iter().map(|f| f.1 as i64).sum::<i64>() != counted {
+            return Ok(None);
+        }
+        Ok(Some((inside, counted as usize)))
+    }
+
+    /// The roots inside `rect` with their multiplicities (spurious ones, of multiplicity
+    /// zero, dropped).
+    fn multiplicities(
+        &mut self,
+        rect: &Rectangle,
+        roots: &[Complex64],
+    ) -> Result<Vec<(Complex64, usize)>, DampedError> {
+        let mut out = Vec::new();
+        for (i, &r) in roots.iter().enumerate() {
+            if !rect.contains(r) {
+                continue;
+            }
+            let mut radius = 1e-5 * r.norm();
+            for (j, &o) in roots.iter().enumerate() {
+                if j != i {
+                    radius = radius.min(0.3 * (o - r).norm());
+                }
+            }
+            for &(o, _) in &self.found {
+                radius = radius.min(0.3 * (o - r).norm());
+            }
+            // A phase that cannot be followed around the square certifies nothing: the root
+            // is left out (the count then disagrees and the rectangle is split).
+            let mult = match multiplicity(self.k, r, radius) {
+                Ok(m) => m,
+                Err(DampedError::OnContour { .. }) => 0,
+                Err(e) => return Err(e),
+            };
+            if mult > 0 {
+                out.push((r, mult));
+            }
+        }
+        Ok(out)
+    }
+
+    /// Splits `rect` in two at a real part far from the known `roots` and searches both.
+    fn split(
+        &mut self,
+        rect: Rectangle,
+        depth: usize,
+        roots: &[Complex64],
+    ) -> Result<(), DampedError> {
+        let width = rect.re_hi - rect.re_lo;
+        let mid = 0.5 * (rect.re_lo + rect.re_hi);
+        let mut best = (mid, -1.0);
+        for j in -6..=6 {
+            let x = mid + 0.04 * width * j as f64;
+            let gap = roots
+                .iter()
+                .chain(self.found.iter().map(|f| &f.0))
+                .map(|r| (r.re - x).abs())
+                .fold(f64::INFINITY, f64::min)
+                .min(width);
+            // Prefer the middle among equally clear cuts.
+            let score = gap - 1e-3 * width * (j as f64).abs();
+            if score > best.1 {
+                best = (x, score);
+            }
+        }
+        let (a, b) = rect.split_at(best.0);
+        self.rectangle(a, depth + 1)?;
+        self.rectangle(b, depth + 1)
+    }
+}
+
+fn same(a: Complex64, b: Complex64) -> bool {
+    (a - b).norm() <= 1e-9 * a.norm().max(b.norm())
+}
+
+/// Every damped eigenvalue (complex whirl speed) of `rotor` at spin `spin` [rad/s] in
+/// `region`, each polished to about 1e-12 relative, with multiplicity and mode shape.
+///
+/// What is guaranteed (see `docs/damped.md`): the argument-principle count of the pole-free
+/// characteristic function over a rectangle slightly larger than `region` equals the sum of
+/// the multiplicities of the polished eigenvalues found in it, or an error is returned
+/// ([`DampedError::Incomplete`], [`DampedError::OnContour`]).
+pub(crate) fn eigenvalues_in(
+    rotor: &Rotor,
+    spin: f64,
+    region: &DampedRegion,
+) -> Result<Eigenvalues, DampedError> {
+    region.check()?;
+    if let Some(sol) = fast_region(rotor, spin, region)? {
+        return Ok(sol);
+    }
+    search(rotor, spin, region, |_| true, &[region.max_frequency])
+}
+
+/// Padding of the searched rectangles outwards (relative), first try: eigenvalues on the
+/// region boundary are then inside.
+const PAD: f64 = 0.0213;
+/// Planar modes of the prediction model to start with.
+const PREDICTED_MODES: usize = 12;
+
+/// The fast path of [`eigenvalues_in`]: predictions polished and certified over the
+/// padded region; `None` if they do not account for the count.
+fn fast_region(
+    rotor: &Rotor,
+    spin: f64,
+    region: &DampedRegion,
+) -> Result<Option<Eigenvalues>, DampedError> {
+    let mut k = DampedStiffness::new(rotor, spin)?;
+    let rect = Rectangle {
+        re_lo: region.min_frequency * (1.0 - 2.0 * PAD),
+        re_hi: region.max_frequency * (1.0 + PAD),
+        im_lo: -region.max_growth - PAD * region.max_frequency,
+        im_hi: region.max_decay + PAD * region.max_frequency,
+    };
+    // Enough modes that the predictions reach past the rectangle.
+    let mut modes = PREDICTED_MODES;
+    let predictions = loop {
+        let Some(p) = predicted_eigenvalues(rotor, spin, modes) else {
+            return Ok(None);
+        };
+        let reach = p.iter().filter(|z| z.re > rect.re_hi).count();
+        if reach >= 2 || modes >= 4 * PREDICTED_MODES {
+            break p;
+        }
+        modes *= 2;
+    };
+    let Some(cert) = search_rectangle(&mut k, rect, &predictions)? else {
+        return Ok(None);
+    };
+    let found: Vec<(Complex64, usize)> = cert
+        .found
+        .into_iter()
+        .filter(|(r, _)| region.contains(*r))
+        .collect();
+    finish(&mut k, spin, *region, found, cert.counted).map(Some)
+}
+
+/// The solution from the eigenvalues found (ascending order, indices, mode shapes).
+fn finish(
+    k: &mut DampedStiffness,
+    spin: f64,
+    region: DampedRegion,
+    mut found: Vec<(Complex64, usize)>,
+    counted: usize,
+) -> Result<Eigenvalues, DampedError> {
+    found.sort_by(|a, b| a.0.re.total_cmp(&b.0.re));
+    let mut eigenvalues = Vec::with_capacity(found.len());
+    for (i, (lambda, mult)) in found.into_iter().enumerate() {
+        let vector = mode_vector(k, lambda)?;
+        eigenvalues.push(Eigenvalue {
+            index: i + 1,
+            lambda,
+            multiplicity: mult,
+            vector,
+        });
+    }
+    Ok(Eigenvalues {
+        spin,
+        region,
+        eigenvalues,
+        counted,
+        evaluations: k.evaluations(),
+    })
+}
+
+/// The first `count` damped eigenvalues by ascending damped frequency at spin `spin`
+/// [rad/s], above `first_guess / 1000` [rad/s]. Fast path: the rectangle up to `top`
+/// [rad/s], halfway between the `count`-th eigenvalue and the next predicted one, with the
+/// decay and growth band of [`DampedRegion::up_to`]`(top)`, certified by the argument
+/// principle. Fallback: frequency strips `(f_(k-1), f_k]` with `f_k = 2^k first_guess`
+/// [rad/s] (at most up to `limit`), each with the band of `up_to(f_k)`, until they hold
+/// `count` eigenvalues (with multiplicity). `region` in the result is that of the last top.
+pub(crate) fn first_eigenvalues(
+    rotor: &Rotor,
+    spin: f64,
+    count: usize,
+    first_guess: f64,
+    limit: f64,
+) -> Result<Eigenvalues, DampedError> {
+    let region = DampedRegion::up_to(first_guess);
+    region.check()?;
+    if !(limit.is_finite() && limit >= first_guess) {
+        return Err(DampedError::BadInput {
+            what: "search limit",
+            value: limit,
+        });
+    }
+    if let Some(sol) = fast_first(rotor, spin, count, &region)? {
+        return Ok(sol);
+    }
+    let mut tops = vec![first_guess];
+    while *tops.last().unwrap_or(&limit) < limit {
+        let next = (2.0 * tops[tops.len() - 1]).min(limit);
+        tops.push(next);
+    }
+    let mut sol = search(
+        rotor,
+        spin,
+        &region,
+        |found: &[(Complex64, usize)]| found.iter().map(|f| f.1).sum::<usize>() < count,
+        &tops,
+    )?;
+    let mut kept = 0;
+    sol.eigenvalues.retain(|e| {
+        let keep = kept < count;
+        kept += e.multiplicity;
+        keep
+    });
+    Ok(sol)
+}
+
+/// The fast path of [`first_eigenvalues`]: predictions polished up to the `count`-th,
+/// the rectangle up to halfway to the next one certified; `None` if they do not account for
+/// the count.
+fn fast_first(
+    rotor: &Rotor,
+    spin: f64,
+    count: usize,
+    region: &DampedRegion,
+) -> Result<Option<Eigenvalues>, DampedError> {
+    let mut k = DampedStiffness::new(rotor, spin)?;
+    // Each planar mode gives a forward and a backward whirl mode: half the count and a few
+    // more reach past the count-th eigenvalue; no fewer than eight, or the truncation of the
+    // modal basis spoils the predictions of rotors with heavy disks.
+    let Some(predictions) = predicted_eigenvalues(rotor, spin, (count.div_ceil(2) + 3).max(8))
+    else {
+        return Ok(None);
+    };
+    let Some((top, cert)) = search_first(&mut k, count, region.min_frequency, PAD, &predictions)?
+    else {
+        return Ok(None);
+    };
+    let reg = DampedRegion {
+        max_frequency: top,
+        max_decay: top,
+        max_growth: top / 3f64.sqrt(),
+        ..*region
+    };
+    let mut found: Vec<(Complex64, usize)> = cert
+        .found
+        .into_iter()
+        .filter(|(r, _)| reg.contains(*r))
+        .collect();
+    found.sort_by(|a, b| a.0.re.total_cmp(&b.0.re));
+    let mut kept = 0;
+    found.retain(|e| {
+        let keep = kept < count;
+        kept += e.1;
+        keep
+    });
+    finish(&mut k, spin, reg, found, cert.counted).map(Some)
+}
+
+/// Searches the strips `(top_(k-1), top_k]` (the first from `region.min_frequency`) while
+/// `more` says so, each padded outwards at its top, with the band of `up_to(top_k)`.
+fn search(
+    rotor: &Rotor,
+    spin: f64,
+    region: &DampedRegion,
+    more: impl Fn(&[(Complex64, usize)]) -> bool,
+    tops: &[f64],
+) -> Result<Eigenvalues, DampedError> {
+    let mut k = DampedStiffness::new(rotor, spin)?;
+    let mut last = None;
+    // The searched rectangles are padded so that eigenvalues on a region boundary are inside
+    // them; if one sits on a padded contour, a different padding is tried.
+    'pads: for pad in [0.0213, 0.0377, 0.0611] {
+        let mut search = Search {
+            k: &mut k,
+            seed: 0x5EED,
+            found: Vec::new(),
+            counted: 0,
+        };
+        let mut lo = region.min_frequency * (1.0 - 2.0 * pad);
+        let mut reg = *region;
+        for (i, &top) in tops.iter().enumerate() {
+            reg = if i == 0 {
+                *region
+            } else {
+                DampedRegion {
+                    max_frequency: top,
+                    max_decay: top,
+                    max_growth: top / 3f64.sqrt(),
+                    ..*region
+                }
+            };
+            let hi = top * (1.0 + pad);
+            let rect = Rectangle {
+                re_lo: lo,
+                re_hi: hi,
+                im_lo: -reg.max_growth - pad * top,
+                im_hi: reg.max_decay + pad * top,
+            };
+            match search.rectangle(rect, 0) {
+                Ok(()) => {}
+                Err(e @ DampedError::OnContour { .. }) => {
+                    last = Some(e);
+                    continue 'pads;
+                }
+                Err(e) => return Err(e),
+            }
+            lo = hi;
+            let inside: Vec<(Complex64, usize)> = search
+                .found
+                .iter()
+                .copied()
+                .filter(|(r, _)| r.re > region.min_frequency && r.re <= top)
+                .collect();
+            if !more(&inside) {
+                break;
+            }
+        }
+        let counted = search.counted;
+        let mut found = std::mem::take(&mut search.found);
+        let top = reg.max_frequency;
+        found.retain(|(r, _)| {
+            r.re > region.min_frequency && r.re <= top && r.im <= reg.max_decay + 0.1 * top
+        });
+        if tops.len() == 1 {
+            found.retain(|(r, _)| region.contains(*r));
+        }
+        return finish(&mut k, spin, reg, found, counted);
+    }
+    Err(last.unwrap_or(DampedError::OnContour {
+        near: Complex64::new(region.max_frequency, 0.0),
+    }))
+}
+
+// The tests read the shipped rotor files.
+#[cfg(all(test, feature = "io"))]
+mod tests {
+    use super::*;
+
+    fn reference_kikuchi(spin: f64) -> Vec<Complex64> {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../tests/data/reference/kikuchi_fig6.json"
+        );
+        let text = std::fs::read_to_string(path).unwrap();
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let case = v["damped_whirl"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["spin"].as_f64() == Some(spin))
+            .unwrap()
+            .clone();
+        case["lam"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| Complex64::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+            .collect()
+    }
+
+    /// The contour-integral search (the fallback of the predicted path, which every public
+    /// call now takes first) still finds the 40-digit Kikuchi eigenvalues, with the count.
+    #[test]
+    fn contour_integral_fallback_matches_the_40_digit_reference() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../rotors/kikuchi-three-disk.toml"
+        );
+        let rotor = Rotor::from_file(path).unwrap();
+        let region = DampedRegion::up_to(1700.0);
+        let sol = search(&rotor, 1000.0, &region, |_| true, &[region.max_frequency]).unwrap();
+        let expect = reference_kikuchi(1000.0);
+        assert_eq!(sol.counted, sol.eigenvalues.len());
+        assert!(sol.eigenvalues.len() >= expect.len());
+        for (g, e) in sol.eigenvalues.iter().zip(&expect) {
+            let err = (g.lambda - e).norm() / e.norm();
+            assert!(err < 1e-9, "{} vs {e}: {err:e}", g.lambda);
+        }
+        // The fast path gives the same eigenvalues with far fewer evaluations of K.
+        let fast = eigenvalues_in(&rotor, 1000.0, &region).unwrap();
+        assert_eq!(fast.eigenvalues.len(), sol.eigenvalues.len());
+        assert!(fast.evaluations < sol.evaluations / 2);
+    }
+}

@@ -1,0 +1,17 @@
+//! Floor 6, analyses: the computations on the dynamic stiffness (unbalance response,
+//! critical speeds, whirl speeds, Campbell diagrams, damped eigenvalues, stability). They
+//! return crate-internal raw answers (roots with their null vectors, DOF solutions,
+//! eigenvalues) that `results` packages. Uses `roots` and below.
+
+pub(crate) mod campbell;
+pub(crate) mod critical;
+pub mod damped;
+pub(crate) mod response;
+
+#[cfg(test)]
+mod critical_tests;
+
+pub use critical::{
+    undamped, CriticalError, CriticalQuery, Direction, RootQuery, MAX_ROOTS, MAX_SPEED,
+};
+pub use response::{ResponseError, MAX_BACKWARD_ERROR, MAX_CONDITION};
