@@ -10,8 +10,18 @@ mod ross;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    match cli::app::run(std::env::args_os(), &mut std::io::stdout().lock()) {
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    let result = cli::app::run(std::env::args_os(), &mut out)
+        .and_then(|()| std::io::Write::flush(&mut out).map_err(cli::error::CliError::from));
+    match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => cli::error::fail(&e),
+        // The reader has what it wanted (`dsm response ... | head`): a quiet end.
+        Err(e) if e.is_closed_pipe() => ExitCode::SUCCESS,
+        Err(e) => {
+            // Whatever was written before the error still reaches the reader.
+            let _ = std::io::Write::flush(&mut out);
+            cli::error::fail(&e)
+        }
     }
 }

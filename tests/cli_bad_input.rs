@@ -200,7 +200,7 @@ fn rotors_that_make_no_sense_as_a_whole() {
         let extra: &[&str] = match cmd {
             "whirl" => &["--spin", "100"],
             "campbell" => &["--spins", "0:100:3"],
-            "modes" => &["--critical", "1"],
+            "modes" => &["--critical", "1f"],
             _ => &[],
         };
         let mut args = vec![cmd, p.as_str()];
@@ -223,7 +223,7 @@ fn ranges_empty_reversed_negative_or_too_large() {
         "-10:100:5",
         "0:nan:5",
         "0:100:0",
-        "0:100:1000001",
+        "0:1e9:5",
         "0:100",
         "a:b:c",
     ] {

@@ -1,6 +1,7 @@
 //! `dsm-codegen`: print or write the generated kernels for inspection.
 #![forbid(unsafe_code)]
 
+use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -20,12 +21,27 @@ OPTIONS:
 ";
 
 fn main() -> ExitCode {
+    let stdout = std::io::stdout();
+    let mut out = std::io::BufWriter::new(stdout.lock());
+    match run(&mut out).and_then(|code| out.flush().map(|()| code)) {
+        Ok(code) => code,
+        // A closed pipe (`dsm-codegen --latency | head`) is the reader's way to say "enough".
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("dsm-codegen: cannot write output: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Runs the command line, writing to `out`; the exit code, or the error writing `out`.
+fn run(out: &mut impl Write) -> std::io::Result<ExitCode> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let files = match dsm_codegen::generate() {
         Ok(f) => f,
         Err(e) => {
             eprintln!("dsm-codegen: {e}");
-            return ExitCode::FAILURE;
+            return Ok(ExitCode::FAILURE);
         }
     };
     match args
@@ -36,22 +52,22 @@ fn main() -> ExitCode {
     {
         [] | ["--print"] => {
             for f in &files {
-                print!("{}", f.contents);
+                write!(out, "{}", f.contents)?;
             }
         }
-        ["-h"] | ["--help"] => print!("{HELP}"),
+        ["-h"] | ["--help"] => write!(out, "{HELP}")?,
         ["--latency"] => {
-            println!("kernel: critical path, of it after the last transcendental, operations (cycles, dsm_codegen::latency)");
+            writeln!(out, "kernel: critical path, of it after the last transcendental, operations (cycles, dsm_codegen::latency)")?;
             for f in &files {
                 match dsm_codegen::latency::critical_paths(&f.contents) {
                     Ok(paths) => {
                         for (name, p) in paths {
-                            println!("{name}: {} {} {}", p.total, p.tail(), p.operations);
+                            writeln!(out, "{name}: {} {} {}", p.total, p.tail(), p.operations)?;
                         }
                     }
                     Err(e) => {
                         eprintln!("dsm-codegen: cannot parse {}: {e}", f.name);
-                        return ExitCode::FAILURE;
+                        return Ok(ExitCode::FAILURE);
                     }
                 }
             }
@@ -59,7 +75,7 @@ fn main() -> ExitCode {
         ["--list"] => {
             for f in &files {
                 for k in &f.kernels {
-                    println!("{k}");
+                    writeln!(out, "{k}")?;
                 }
             }
         }
@@ -67,36 +83,36 @@ fn main() -> ExitCode {
             let mut found = false;
             for f in &files {
                 if let Some(text) = extract(&f.contents, name) {
-                    print!("{text}");
+                    write!(out, "{text}")?;
                     found = true;
                 }
             }
             if !found {
                 eprintln!("dsm-codegen: no kernel `{name}` (see --list)");
-                return ExitCode::from(2);
+                return Ok(ExitCode::from(2));
             }
         }
         ["--out", dir] => {
             let dir = PathBuf::from(dir);
             if let Err(e) = std::fs::create_dir_all(&dir) {
                 eprintln!("dsm-codegen: cannot create {}: {e}", dir.display());
-                return ExitCode::FAILURE;
+                return Ok(ExitCode::FAILURE);
             }
             for f in &files {
                 let path = dir.join(&f.name);
                 if let Err(e) = std::fs::write(&path, &f.contents) {
                     eprintln!("dsm-codegen: cannot write {}: {e}", path.display());
-                    return ExitCode::FAILURE;
+                    return Ok(ExitCode::FAILURE);
                 }
-                println!("{}", path.display());
+                writeln!(out, "{}", path.display())?;
             }
         }
         _ => {
             eprintln!("dsm-codegen: unknown arguments {args:?}\n\n{HELP}");
-            return ExitCode::from(2);
+            return Ok(ExitCode::from(2));
         }
     }
-    ExitCode::SUCCESS
+    Ok(ExitCode::SUCCESS)
 }
 
 /// The text of `pub fn NAME` with its doc comments, from the generated file.

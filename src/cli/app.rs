@@ -40,6 +40,27 @@ enum Command {
     ImportRoss(super::import_ross::ImportRossArgs),
 }
 
+/// A value the parsers of [`super::speed`] and friends refused, as `--flag VALUE: why`; any
+/// other parse failure as clap words it, on one line.
+fn parse_error(e: &clap::Error) -> String {
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    let context = |kind| match e.get(kind) {
+        Some(ContextValue::String(s)) => Some(s.clone()),
+        _ => None,
+    };
+    if e.kind() == ErrorKind::ValueValidation {
+        if let (Some(arg), Some(value)) = (
+            context(ContextKind::InvalidArg),
+            context(ContextKind::InvalidValue),
+        ) {
+            let flag = arg.split_whitespace().next().unwrap_or(&arg);
+            let why = std::error::Error::source(e).map_or_else(String::new, |s| s.to_string());
+            return first_line(&format!("{flag} {value}: {why}"));
+        }
+    }
+    first_line(&e.to_string())
+}
+
 /// Parses `argv` (program name first) and runs the subcommand, writing its output to `out`.
 /// `--help` and `--version` write clap's text to `out` and succeed; every other parse failure
 /// is bad input (exit code 2) on one line.
@@ -54,7 +75,7 @@ where
             write!(out, "{}", e.render())?;
             return Ok(());
         }
-        Err(e) => return Err(CliError::BadInput(first_line(&e.to_string()))),
+        Err(e) => return Err(CliError::BadInput(parse_error(&e))),
     };
     match &cli.command {
         Command::Paper(args) => super::paper::run(args, out),

@@ -1,17 +1,30 @@
 //! `dsm campbell`: whirl speeds over a grid of spin speeds, curves identified by count index.
+//!
+//! The grid is solved in chunks (each by the library's parallel Campbell computation, the
+//! chunks aligned with its own so the roots are the same), and the rows are written as each
+//! chunk is done. Text and CSV keep nothing; `--json` (its `curves`) and `--svg` keep the
+//! whirl speeds without mode shapes, at most [`MAX_KEPT_SPINS`] spins.
 
 use super::error::CliError;
 use super::load::load_rotor_with;
-use super::response::{parse_speeds, SpeedRange};
+use super::output::{mode_label, Column, Format, JsonWriter, Style, Table};
 use super::roots::cli_error;
+use super::speed::{parse_speeds, SpeedRange};
 use super::whirl::JsonWhirl;
+use crate::plot::campbell::{curve_keys, curve_of, SpinRow};
 use clap::{ArgGroup, Args};
-use dsm_runtime::results::WhirlClass;
-use dsm_runtime::solvers::{campbell_observed, CampbellDiagram};
+use dsm_runtime::solvers::campbell_observed;
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
 use std::path::PathBuf;
+
+/// The most spins `--json` (its `curves`) and `--svg` may hold: they keep every whirl speed.
+pub const MAX_KEPT_SPINS: usize = 100_000;
+
+/// Spins a chunk: a multiple of the library's own chunk of 50, so the continuation runs
+/// over the same spins as in one call.
+const CHUNK: usize = 50 * 16;
 
 /// Arguments of `dsm campbell`.
 #[derive(Debug, Clone, Args)]
@@ -19,9 +32,9 @@ use std::path::PathBuf;
 pub struct CampbellArgs {
     /// The rotor file (TOML).
     pub rotor: PathBuf,
-    /// Evenly spaced spin speeds [rad/s], both ends included.
-    #[arg(long, value_name = "START:STOP:COUNT", value_parser = parse_speeds, allow_hyphen_values = true)]
-    pub spins: SpeedRange,
+    /// Evenly spaced spin speeds, both ends included (`0:3000:31`, `0:30000rpm:301`).
+    #[arg(long, visible_alias = "spins", value_name = "START:STOP:COUNT", value_parser = parse_speeds, allow_hyphen_values = true)]
+    pub speeds: SpeedRange,
     /// Whirl speeds a spin (forward and backward together, lowest first).
     #[arg(long, value_name = "N", default_value_t = 8)]
     pub count: usize,
@@ -55,127 +68,154 @@ struct JsonCurve {
     speeds: Vec<Option<f64>>,
 }
 
-#[derive(Serialize)]
-struct JsonOut {
-    spins: Vec<f64>,
-    points: Vec<JsonPoint>,
-    curves: Vec<JsonCurve>,
-}
-
 /// Runs `dsm campbell`, writing to `out`.
 pub fn run(args: &CampbellArgs, out: &mut impl Write) -> Result<(), CliError> {
     let rotor = load_rotor_with(&args.rotor, args.beam)?;
-    execute(args, &rotor, out)
+    execute(args, &rotor, out).map_err(|e| e.in_file(&args.rotor))
 }
 
-/// The curves `(whirl class, index)` present anywhere in the diagram, ordered.
-fn curve_keys(d: &CampbellDiagram) -> Vec<(WhirlClass, usize)> {
-    let mut keys: Vec<(WhirlClass, usize)> = Vec::new();
-    for ws in &d.whirl {
-        for w in ws {
-            if !keys.contains(&(w.whirl, w.index)) {
-                keys.push((w.whirl, w.index));
+const COLUMNS: [Column; 6] = [
+    Column::new("spin", "rad/s", 16, Style::Exact),
+    Column::new("mode", "", 4, Style::Exact),
+    Column::new("index", "", 5, Style::Exact),
+    Column::new("whirl", "", 8, Style::Exact),
+    Column::new("speed", "rad/s", 22, Style::Exact),
+    Column::new("forward_fraction", "", 8, Style::Fixed(6)),
+];
+
+/// Where the rows go: a JSON document or text/CSV lines.
+enum Sink<'w, W: Write> {
+    Json(JsonWriter<'w, W>),
+    Rows(&'w mut W),
+}
+
+/// The start of the output: the JSON document up to its `points`, or the title and header.
+fn begin<'w, W: Write>(
+    format: Format,
+    rotor: &Rotor,
+    grid: &SpeedRange,
+    table: &Table,
+    out: &'w mut W,
+) -> Result<Sink<'w, W>, CliError> {
+    Ok(match format {
+        Format::Json => {
+            let mut j = JsonWriter::object(out)?;
+            j.units(&[("spin", "rad/s"), ("speed", "rad/s"), ("speeds", "rad/s")])?;
+            j.begin_array("spins")?;
+            for k in 0..grid.count {
+                j.element(&grid.at(k))?;
             }
+            j.end()?;
+            j.begin_array("points")?;
+            Sink::Json(j)
         }
-    }
-    keys.sort_by_key(|&(c, i)| (c.name(), i));
-    keys
+        Format::Text => {
+            writeln!(
+                out,
+                "Campbell diagram of {}: whirl speeds at each spin, lowest first",
+                rotor.name
+            )?;
+            table.header(out)?;
+            Sink::Rows(out)
+        }
+        Format::Csv => {
+            table.header(out)?;
+            Sink::Rows(out)
+        }
+    })
 }
 
 /// `dsm campbell` on an already loaded rotor.
-pub fn execute(args: &CampbellArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
-    let spins = args.spins.speeds();
+pub fn execute<W: Write>(args: &CampbellArgs, rotor: &Rotor, out: &mut W) -> Result<(), CliError> {
+    let grid = args.speeds;
     super::limits::count("--count", args.count, dsm_runtime::solvers::MAX_ROOTS)?;
+    let keep = args.json || args.svg.is_some();
+    if keep && grid.count > MAX_KEPT_SPINS {
+        return Err(CliError::BadInput(format!(
+            "--json and --svg hold at most {MAX_KEPT_SPINS} spins (the grid has {}); \
+             stream the rows with --csv",
+            grid.count
+        )));
+    }
     if let Some(path) = &args.svg {
         super::svg::check_writable(path)?;
     }
+    let isotropic = rotor.is_isotropic();
+    let format = Format::of(args.json, args.csv);
+    let table = Table::new(&COLUMNS, format);
+    // Nothing is written before the first chunk is solved: a rotor the solver refuses
+    // gets its one error line and no output.
+    let mut out = Some(out);
+    let mut sink: Option<Sink<'_, W>> = None;
     let progress =
-        super::progress::Progress::new(spins.len(), "campbell", !(args.json || args.quiet));
-    let d = campbell_observed(rotor, &spins, args.count, &|n| progress.inc(n));
+        super::progress::Progress::new(grid.count, "campbell", !(args.json || args.quiet));
+    let mut kept: Vec<SpinRow> = Vec::new();
+    let mut from = 0;
+    while from < grid.count {
+        let spins = grid.slice(from, from + CHUNK);
+        from += spins.len();
+        let d = campbell_observed(rotor, &spins, args.count, &|n| progress.inc(n))
+            .map_err(cli_error)?;
+        if sink.is_none() {
+            if let Some(out) = out.take() {
+                sink = Some(begin(format, rotor, &grid, &table, out)?);
+            }
+        }
+        let Some(sink) = sink.as_mut() else {
+            break;
+        };
+        for (&spin, ws) in d.spins.iter().zip(&d.whirl) {
+            match sink {
+                Sink::Json(j) => j.element(&JsonPoint {
+                    spin,
+                    whirl_speeds: ws.iter().map(|w| JsonWhirl::new(w, isotropic)).collect(),
+                })?,
+                Sink::Rows(out) => {
+                    for w in ws {
+                        table.row(
+                            *out,
+                            &[
+                                spin.into(),
+                                mode_label(w.index, w.whirl, isotropic).into(),
+                                w.index.into(),
+                                w.whirl.name().into(),
+                                w.speed.into(),
+                                w.forward_fraction.into(),
+                            ],
+                        )?;
+                    }
+                }
+            }
+            if keep {
+                kept.push((
+                    spin,
+                    ws.iter().map(|w| (w.whirl, w.index, w.speed)).collect(),
+                ));
+            }
+        }
+    }
     progress.finish();
-    let d = d.map_err(cli_error)?;
+    if let Some(Sink::Json(mut j)) = sink {
+        j.end()?;
+        // Anisotropic rotors have one branch: a curve is its index, whatever the class.
+        j.begin_array("curves")?;
+        for (c, i) in curve_keys(&kept, isotropic) {
+            j.element(&JsonCurve {
+                whirl: c.map_or("any", |c| c.name()),
+                index: i,
+                speeds: curve_of(&kept, c, i),
+            })?;
+        }
+        j.finish()?;
+    }
     if let Some(path) = &args.svg {
-        let top = spins.iter().copied().fold(0.0, f64::max);
+        let top = grid.stop;
         let crit = super::svg::criticals_below(rotor, top)?;
         let title = format!("Campbell diagram: {}", rotor.name);
         super::svg::save(
             path,
-            crate::plot::campbell::campbell_svg(&title, &d, rotor.is_isotropic(), &crit),
+            crate::plot::campbell::campbell_svg_of(&title, &kept, isotropic, &crit),
         )?;
-    }
-    if args.json {
-        let points = d
-            .spins
-            .iter()
-            .zip(&d.whirl)
-            .map(|(&spin, ws)| JsonPoint {
-                spin,
-                whirl_speeds: ws.iter().map(JsonWhirl::from).collect(),
-            })
-            .collect();
-        // Anisotropic rotors have one branch: a curve is its index, whatever the class.
-        let isotropic = rotor.is_isotropic();
-        let curves = if isotropic {
-            curve_keys(&d)
-                .into_iter()
-                .map(|(c, i)| JsonCurve {
-                    whirl: c.name(),
-                    index: i,
-                    speeds: d.curve(Some(c), i),
-                })
-                .collect()
-        } else {
-            let mut idx: Vec<usize> = d.whirl.iter().flatten().map(|w| w.index).collect();
-            idx.sort_unstable();
-            idx.dedup();
-            idx.into_iter()
-                .map(|i| JsonCurve {
-                    whirl: "any",
-                    index: i,
-                    speeds: d.curve(None, i),
-                })
-                .collect()
-        };
-        serde_json::to_writer(
-            &mut *out,
-            &JsonOut {
-                spins: d.spins.clone(),
-                points,
-                curves,
-            },
-        )
-        .map_err(|e| CliError::Failed(e.to_string()))?;
-        writeln!(out)?;
-    } else if args.csv {
-        writeln!(out, "spin,index,whirl,speed,forward_fraction")?;
-        for (spin, ws) in d.spins.iter().zip(&d.whirl) {
-            for w in ws {
-                writeln!(
-                    out,
-                    "{:e},{},{},{:e},{:e}",
-                    spin, w.index, w.whirl, w.speed, w.forward_fraction
-                )?;
-            }
-        }
-    } else {
-        writeln!(
-            out,
-            "Campbell diagram of {}: whirl speeds [rad/s] (index/whirl)",
-            rotor.name
-        )?;
-        for (spin, ws) in d.spins.iter().zip(&d.whirl) {
-            write!(out, "spin {spin:>12.4}:")?;
-            for w in ws {
-                write!(
-                    out,
-                    "  {:.6e} ({}{})",
-                    w.speed,
-                    w.index,
-                    &w.whirl.name()[..1]
-                )?;
-            }
-            writeln!(out)?;
-        }
     }
     Ok(())
 }
@@ -207,6 +247,37 @@ mod tests {
         assert!((s[0].as_f64().unwrap() / 55.46349506893993 - 1.0).abs() < 1e-12);
         assert!((s[1].as_f64().unwrap() / 116.81645799143864 - 1.0).abs() < 1e-12);
         assert!((s[6].as_f64().unwrap() / 138.42008613011177 - 1.0).abs() < 1e-12);
+    }
+
+    /// Streamed in chunks, the diagram is the library's whole diagram to the last bit.
+    #[test]
+    fn streamed_rows_equal_the_whole_diagram() {
+        let n = CHUNK + 61;
+        let spec = format!("0:3000:{n}");
+        let rotor = crate::cli::load::load_rotor(std::path::Path::new(&fig4())).unwrap();
+        let grid = parse_speeds(&spec).unwrap();
+        let whole = dsm_runtime::solvers::campbell(&rotor, &grid.speeds(), 3).unwrap();
+        let args = parse(&[&fig4(), "--speeds", &spec, "--count", "3", "--csv"]).unwrap();
+        let mut out = Vec::new();
+        run(&args, &mut out).unwrap();
+        let text = String::from_utf8(out).unwrap();
+        let rows: Vec<Vec<&str>> = text
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').collect())
+            .collect();
+        assert_eq!(rows.len(), 3 * n);
+        for (row, w) in rows.iter().zip(whole.whirl.iter().flatten()) {
+            assert_eq!(row[0].parse::<f64>().unwrap(), w.spin);
+            assert_eq!(row[4].parse::<f64>().unwrap(), w.speed);
+            assert_eq!(row[2].parse::<usize>().unwrap(), w.index);
+        }
+        let args = parse(&[&fig4(), "--speeds", &spec, "--count", "3", "--json"]).unwrap();
+        let mut out = Vec::new();
+        run(&args, &mut out).unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+        assert_eq!(v["points"].as_array().unwrap().len(), n);
+        assert_eq!(v["units"]["speed"], "rad/s");
     }
 
     #[test]

@@ -2,16 +2,21 @@
 
 use super::error::CliError;
 use super::load::load_rotor_with;
-use super::roots::{cli_error, RootSelection};
-use clap::Args;
-use dsm_runtime::solvers::{critical_speeds_in, CriticalSpeed};
+use super::output::Format;
+use super::roots::{cli_error, draw_roots, write_roots, RootRow, RootSelection};
+use clap::{ArgGroup, Args};
+use dsm_runtime::solvers::critical_speeds_in;
 use dsm_runtime::{BeamTheory, Rotor};
-use serde::Serialize;
 use std::io::Write;
 use std::path::PathBuf;
 
 /// Arguments of `dsm critical`.
+///
+/// Each root is labelled by its count index within its branch: `1f`, `2f`, ... the forward
+/// and `1b`, `2b`, ... the backward critical speeds of a rotor on isotropic bearings, `1`,
+/// `2`, ... for anisotropic bearings (one branch). `dsm modes --critical` takes the label.
 #[derive(Debug, Clone, Args)]
+#[command(group(ArgGroup::new("format").args(["json", "csv"])))]
 pub struct CriticalArgs {
     /// The rotor file (TOML).
     pub rotor: PathBuf,
@@ -24,65 +29,51 @@ pub struct CriticalArgs {
     /// JSON output.
     #[arg(long)]
     pub json: bool,
-}
-
-#[derive(Serialize)]
-struct JsonCritical {
-    index: usize,
-    speed: f64,
-    whirl: &'static str,
-    forward_fraction: f64,
-}
-
-#[derive(Serialize)]
-struct JsonOut {
-    critical_speeds: Vec<JsonCritical>,
+    /// CSV output, one row a critical speed.
+    #[arg(long)]
+    pub csv: bool,
+    /// Also draw the mode shapes of the critical speeds found as SVG: one panel a root, the
+    /// rotor's outline under them.
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
 }
 
 /// Runs `dsm critical`, writing to `out`.
 pub fn run(args: &CriticalArgs, out: &mut impl Write) -> Result<(), CliError> {
     let rotor = load_rotor_with(&args.rotor, args.beam)?;
-    execute(args, &rotor, out)
+    execute(args, &rotor, out).map_err(|e| e.in_file(&args.rotor))
 }
 
 /// `dsm critical` on an already loaded rotor.
 pub fn execute(args: &CriticalArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
+    if let Some(path) = &args.svg {
+        super::svg::check_writable(path)?;
+    }
     let speeds = critical_speeds_in(rotor, args.select.query()?, args.select.direction())
         .map_err(cli_error)?;
-    if args.json {
-        write_json(&speeds, out)
-    } else {
-        writeln!(out, "undamped critical speeds of {} [rad/s]", rotor.name)?;
-        writeln!(
-            out,
-            "index  {:>24}  {:>8}  {:>16}",
-            "speed", "whirl", "forward fraction"
-        )?;
-        for c in &speeds {
-            writeln!(
-                out,
-                "{:>5}  {:>24.17e}  {:>8}  {:>16.6}",
-                c.index, c.speed, c.whirl, c.forward_fraction
-            )?;
-        }
-        Ok(())
-    }
-}
-
-fn write_json(speeds: &[CriticalSpeed], out: &mut impl Write) -> Result<(), CliError> {
-    let critical_speeds = speeds
+    let rows: Vec<RootRow> = speeds
         .iter()
-        .map(|c| JsonCritical {
+        .map(|c| RootRow {
             index: c.index,
             speed: c.speed,
-            whirl: c.whirl.name(),
+            whirl: c.whirl,
             forward_fraction: c.forward_fraction,
+            mode: &c.mode,
         })
         .collect();
-    serde_json::to_writer(&mut *out, &JsonOut { critical_speeds })
-        .map_err(|e| CliError::Failed(e.to_string()))?;
-    writeln!(out)?;
-    Ok(())
+    if let Some(path) = &args.svg {
+        let title = format!("Critical speeds of {}: mode shapes", rotor.name);
+        draw_roots(path, rotor, &title, &rows)?;
+    }
+    write_roots(
+        Format::of(args.json, args.csv),
+        rotor,
+        &format!("undamped critical speeds of {}", rotor.name),
+        &[],
+        "critical_speeds",
+        &rows,
+        out,
+    )
 }
 
 #[cfg(test)]
@@ -132,15 +123,40 @@ mod tests {
         let args = parse(&[&fig4(), "--count", "3"]).unwrap();
         let mut out = Vec::new();
         run(&args, &mut out).unwrap();
-        assert_eq!(String::from_utf8(out).unwrap().lines().count(), 2 + 3);
+        let text = String::from_utf8(out).unwrap();
+        assert_eq!(text.lines().count(), 2 + 3);
+        // One label a root: the branch's count index and its sense.
+        let labels: Vec<&str> = text
+            .lines()
+            .skip(2)
+            .map(|l| l.split_whitespace().next().unwrap())
+            .collect();
+        assert_eq!(labels, ["1b", "1f", "2b"]);
+    }
+
+    #[test]
+    fn svg_of_the_mode_shapes() {
+        let path = std::env::temp_dir().join(format!("dsm-critical-{}.svg", std::process::id()));
+        let p = path.display().to_string();
+        let args = parse(&[&fig4(), "--count", "3", "--svg", &p]).unwrap();
+        run(&args, &mut Vec::new()).unwrap();
+        let svg = std::fs::read_to_string(&path).unwrap();
+        assert!(svg.contains("mode 1b") && svg.contains("mode 1f") && svg.contains("mode 2b"));
+        assert!(svg.contains("radius [m]"));
+        let _ = std::fs::remove_file(&path);
     }
 
     #[test]
     fn bad_input_is_exit_code_2() {
         assert!(parse(&[&fig4(), "--count", "3", "--max", "100"]).is_err());
         assert!(parse(&[&fig4(), "--direction", "sideways"]).is_err());
-        let e = run(&parse(&[&fig4(), "--max", "-5"]).unwrap(), &mut Vec::new()).unwrap_err();
-        assert_eq!(e.exit_code(), 2);
+        // Speeds are checked where they are parsed (exit code 2 from the command line).
+        assert!(parse(&[&fig4(), "--max", "-5"]).is_err());
+        assert!(parse(&[&fig4(), "--max", "2e8"]).is_err());
+        assert_eq!(
+            parse(&[&fig4(), "--max", "60Hz"]).unwrap().select.max,
+            Some(120.0 * std::f64::consts::PI)
+        );
         let e = run(&parse(&["missing.toml"]).unwrap(), &mut Vec::new()).unwrap_err();
         assert_eq!(e.exit_code(), 2);
         assert!(!e.to_string().contains('\n'));

@@ -3,6 +3,7 @@
 
 use super::error::CliError;
 use super::load::load_rotor_with;
+use super::output::{Column, Format, JsonWriter, Style, Table};
 use clap::{ArgGroup, Args};
 use dsm_runtime::solvers::damped::{
     damped_eigenvalues, first_damped_eigenvalues, DampedEigenvalue, DampedError, DampedRegion,
@@ -21,20 +22,23 @@ pub(crate) const SEARCH_LIMIT: f64 = 1e7;
 /// Arguments of `dsm damped`.
 #[derive(Debug, Clone, Args)]
 #[command(group(ArgGroup::new("how_many").args(["count", "max_frequency"])))]
+#[command(group(ArgGroup::new("format").args(["json", "csv"])))]
 pub struct DampedArgs {
     /// The rotor file (TOML).
     pub rotor: PathBuf,
-    /// Spin speed [rad/s].
-    #[arg(long, value_name = "OMEGA", allow_negative_numbers = true)]
+    /// Spin speed: rad/s, or with a unit (`500`, `4775rpm`, `80Hz`).
+    #[arg(long, visible_alias = "speed", value_name = "OMEGA", value_parser = super::speed::parse_speed, allow_negative_numbers = true)]
     pub spin: f64,
     /// The lowest N eigenvalues by damped frequency [default: 6].
     #[arg(long, value_name = "N")]
     pub count: Option<usize>,
-    /// Every eigenvalue with damped frequency up to F [rad/s] (damping ratio above -0.5).
+    /// Every eigenvalue with damped frequency up to F: rad/s, or with a unit (damping ratio
+    /// above -0.5).
     #[arg(
         long,
         visible_alias = "max",
         value_name = "F",
+        value_parser = super::speed::parse_positive_speed,
         allow_negative_numbers = true
     )]
     pub max_frequency: Option<f64>,
@@ -44,6 +48,9 @@ pub struct DampedArgs {
     /// JSON output.
     #[arg(long)]
     pub json: bool,
+    /// CSV output, one row an eigenvalue.
+    #[arg(long)]
+    pub csv: bool,
 }
 
 /// One eigenvalue in JSON (`lambda` in the convention `exp(i lambda t)`).
@@ -76,12 +83,6 @@ impl From<&DampedEigenvalue> for JsonEigenvalue {
     }
 }
 
-#[derive(Serialize)]
-struct JsonOut {
-    spin: f64,
-    eigenvalues: Vec<JsonEigenvalue>,
-}
-
 /// Input problems are exit code 2, numerical failures exit code 1.
 pub(crate) fn damped_error(e: DampedError) -> CliError {
     match e {
@@ -93,23 +94,12 @@ pub(crate) fn damped_error(e: DampedError) -> CliError {
 /// Runs `dsm damped`, writing to `out`.
 pub fn run(args: &DampedArgs, out: &mut impl Write) -> Result<(), CliError> {
     let rotor = load_rotor_with(&args.rotor, args.beam)?;
-    execute(args, &rotor, out)
+    execute(args, &rotor, out).map_err(|e| e.in_file(&args.rotor))
 }
 
 /// `dsm damped` on an already loaded rotor.
 pub fn execute(args: &DampedArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
-    if !args.spin.is_finite() {
-        return Err(CliError::BadInput(format!(
-            "--spin {} is not finite",
-            args.spin
-        )));
-    }
     let sol: DampedSolution = match (args.max_frequency, args.count) {
-        (Some(f), _) if !(f.is_finite() && f > 0.0) => {
-            return Err(CliError::BadInput(format!(
-                "--max-frequency {f} must be a positive frequency in rad/s"
-            )))
-        }
         (Some(f), _) => damped_eigenvalues(rotor, args.spin, &DampedRegion::up_to(f)),
         (None, Some(0)) => return Err(CliError::BadInput("--count must be at least 1".into())),
         (None, n) => {
@@ -117,41 +107,61 @@ pub fn execute(args: &DampedArgs, rotor: &Rotor, out: &mut impl Write) -> Result
         }
     }
     .map_err(damped_error)?;
-    if args.json {
-        let o = JsonOut {
-            spin: args.spin,
-            eigenvalues: sol.eigenvalues.iter().map(JsonEigenvalue::from).collect(),
-        };
-        serde_json::to_writer(&mut *out, &o).map_err(|e| CliError::Failed(e.to_string()))?;
-        writeln!(out)?;
-    } else {
-        writeln!(
-            out,
-            "damped whirl eigenvalues of {} at spin {} rad/s (lambda: motion exp(i lambda t))",
-            rotor.name, args.spin
-        )?;
-        writeln!(
-            out,
-            "index  {:>22}  {:>14}  {:>12}  {:>12}  {:>8}  {:>5}",
-            "frequency [rad/s]", "growth [1/s]", "damp. ratio", "log. decr.", "whirl", "mult."
-        )?;
+    let format = Format::of(args.json, args.csv);
+    if format == Format::Json {
+        let mut j = JsonWriter::object(out)?;
+        j.units(&[
+            ("spin", "rad/s"),
+            ("frequency", "rad/s"),
+            ("growth", "1/s"),
+            ("lambda", "rad/s"),
+        ])?;
+        j.field("spin", &args.spin)?;
+        j.begin_array("eigenvalues")?;
         for e in &sol.eigenvalues {
-            writeln!(
-                out,
-                "{:>5}  {:>22.15e}  {:>14.6e}  {:>12.6}  {:>12.6}  {:>8}  {:>5}{}",
-                e.index,
-                e.frequency(),
-                e.growth_rate(),
-                e.damping_ratio(),
-                e.log_decrement(),
-                e.mode.whirl().name(),
-                e.multiplicity,
-                if e.is_stable() { "" } else { "  UNSTABLE" }
-            )?;
+            j.element(&JsonEigenvalue::from(e))?;
         }
+        j.finish()?;
+        return Ok(());
+    }
+    if format == Format::Text {
+        writeln!(
+            out,
+            "damped whirl eigenvalues of {} at spin {} (lambda: motion exp(i lambda t), growth = -Im lambda)",
+            rotor.name,
+            super::output::speed(args.spin)
+        )?;
+    }
+    let t = Table::new(&COLUMNS, format);
+    t.header(out)?;
+    for e in &sol.eigenvalues {
+        t.row(
+            out,
+            &[
+                e.index.into(),
+                e.frequency().into(),
+                e.growth_rate().into(),
+                e.damping_ratio().into(),
+                e.log_decrement().into(),
+                e.mode.whirl().name().into(),
+                e.multiplicity.into(),
+                if e.is_stable() { "stable" } else { "UNSTABLE" }.into(),
+            ],
+        )?;
     }
     Ok(())
 }
+
+const COLUMNS: [Column; 8] = [
+    Column::new("index", "", 5, Style::Exact),
+    Column::new("frequency", "rad/s", 22, Style::Exact),
+    Column::new("growth", "1/s", 13, Style::Sci(6)),
+    Column::new("damping_ratio", "", 9, Style::Fixed(6)),
+    Column::new("log_dec", "", 9, Style::Fixed(6)),
+    Column::new("whirl", "", 8, Style::Exact),
+    Column::new("multiplicity", "", 5, Style::Exact),
+    Column::new("stability", "", 9, Style::Exact),
+];
 
 #[cfg(test)]
 mod tests {
@@ -203,23 +213,17 @@ mod tests {
     fn bad_input_is_exit_code_2() {
         assert!(parse(&[&kikuchi()]).is_err());
         assert!(parse(&[&kikuchi(), "--spin", "1", "--count", "2", "--max", "9"]).is_err());
-        for argv in [
-            vec![kikuchi(), "--spin".into(), "inf".into()],
-            vec![
-                kikuchi(),
-                "--spin".into(),
-                "0".into(),
-                "--max".into(),
-                "-5".into(),
-            ],
-            vec![
-                kikuchi(),
-                "--spin".into(),
-                "0".into(),
-                "--count".into(),
-                "0".into(),
-            ],
-        ] {
+        // Speeds are checked where they are parsed (exit code 2 from the command line).
+        assert!(parse(&[&kikuchi(), "--spin", "inf"]).is_err());
+        assert!(parse(&[&kikuchi(), "--spin", "0", "--max", "-5"]).is_err());
+        assert!(parse(&[&kikuchi(), "--spin", "1e9"]).is_err());
+        for argv in [vec![
+            kikuchi(),
+            "--spin".into(),
+            "0".into(),
+            "--count".into(),
+            "0".into(),
+        ]] {
             let argv: Vec<&str> = argv.iter().map(String::as_str).collect();
             let e = run(&parse(&argv).unwrap(), &mut Vec::new()).unwrap_err();
             assert_eq!(e.exit_code(), 2);

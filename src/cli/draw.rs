@@ -15,13 +15,20 @@ pub struct DrawArgs {
     /// The SVG file to write.
     #[arg(long, value_name = "FILE")]
     pub svg: PathBuf,
+    /// JSON output: `{"svg": FILE}`.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Runs `dsm draw`, printing where the drawing is.
 pub fn run(args: &DrawArgs, out: &mut impl Write) -> Result<(), CliError> {
     let rotor = load_rotor(&args.rotor)?;
-    save(&args.svg, crate::plot::rotor::rotor_svg(&rotor))?;
-    writeln!(out, "wrote {}", args.svg.display())?;
+    save(&args.svg, crate::plot::rotor::rotor_svg(&rotor)).map_err(|e| e.in_file(&args.rotor))?;
+    if args.json {
+        super::output::write_value(out, &serde_json::json!({ "svg": args.svg }))?;
+    } else {
+        writeln!(out, "wrote {}", args.svg.display())?;
+    }
     Ok(())
 }
 
@@ -42,15 +49,29 @@ mod tests {
             &DrawArgs {
                 rotor: rotor.clone(),
                 svg: svg.clone(),
+                json: true,
             },
             &mut Vec::new(),
         )
         .unwrap();
         let text = std::fs::read_to_string(&svg).unwrap();
+        let mut out = Vec::new();
+        run(
+            &DrawArgs {
+                rotor: rotor.clone(),
+                svg: svg.clone(),
+                json: true,
+            },
+            &mut out,
+        )
+        .unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+        assert_eq!(v["svg"].as_str(), Some(svg.to_str().unwrap()));
         assert!(text.trim_start().starts_with("<svg") && text.trim_end().ends_with("</svg>"));
         let bad = DrawArgs {
             rotor,
             svg: dir.join("no/such/dir/k.svg"),
+            json: false,
         };
         assert_eq!(run(&bad, &mut Vec::new()).unwrap_err().exit_code(), 2);
         let _ = std::fs::remove_dir_all(&dir);

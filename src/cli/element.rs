@@ -42,11 +42,11 @@ pub struct ElementArgs {
     /// Shear coefficient [-] (default: Cowper's for a hollow circle).
     #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub kappa: Option<f64>,
-    /// Whirl frequency lambda [rad/s] (positive: forward).
-    #[arg(long, value_name = "LAM", allow_negative_numbers = true)]
+    /// Whirl frequency lambda: rad/s, or with a unit (positive: forward, negative: backward).
+    #[arg(long, value_name = "LAM", value_parser = super::speed::parse_signed_speed, allow_negative_numbers = true)]
     pub lambda: f64,
-    /// Spin speed omega [rad/s].
-    #[arg(long, value_name = "OMEGA", allow_negative_numbers = true)]
+    /// Spin speed omega: rad/s, or with a unit.
+    #[arg(long, value_name = "OMEGA", value_parser = super::speed::parse_signed_speed, allow_negative_numbers = true)]
     pub spin: f64,
     /// JSON output (the default; the flag is accepted for symmetry with other commands).
     #[arg(long)]
@@ -104,7 +104,6 @@ pub fn run(a: &ElementArgs, out: &mut impl Write) -> Result<(), CliError> {
             .map(|row| row.iter().map(|z| [z.re, z.im]).collect())
             .collect(),
     };
-    serde_json::to_writer_pretty(&mut *out, &json).map_err(|e| CliError::Io(e.into()))?;
-    writeln!(out)?;
+    super::output::write_value(out, &json)?;
     Ok(())
 }

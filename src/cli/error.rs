@@ -17,6 +17,31 @@ pub enum CliError {
 }
 
 impl CliError {
+    /// The error with the rotor file it concerns named first (`FILE: what is wrong`), as the
+    /// loader names it: for failures of the solvers on a loaded file. Messages that already
+    /// name the file, and write errors, are left as they are.
+    pub fn in_file(self, path: &std::path::Path) -> CliError {
+        let file = path.display().to_string();
+        let name = |m: String| {
+            if m.starts_with(&file) {
+                m
+            } else {
+                format!("{file}: {m}")
+            }
+        };
+        match self {
+            CliError::BadInput(m) => CliError::BadInput(name(m)),
+            CliError::Failed(m) => CliError::Failed(name(m)),
+            CliError::Io(e) => CliError::Io(e),
+        }
+    }
+
+    /// Whether the error is the reader closing the output (`dsm ... | head`): the end of the
+    /// output, not a failure.
+    pub fn is_closed_pipe(&self) -> bool {
+        matches!(self, CliError::Io(e) if e.kind() == std::io::ErrorKind::BrokenPipe)
+    }
+
     /// The process exit code.
     pub fn exit_code(&self) -> u8 {
         match self {

@@ -11,6 +11,10 @@ use std::path::PathBuf;
 pub struct ImportRossArgs {
     /// The rotor file saved by ROSS 3.x (`rotor.save("rotor.toml")`).
     pub ross_file: PathBuf,
+    /// JSON output: `{"rotor": the dsm rotor file as text, "warnings": [...]}` (the warnings
+    /// also on stderr).
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Runs `dsm import-ross`: the dsm rotor file on `out`, one warning a line on stderr for each
@@ -23,11 +27,19 @@ pub fn run(args: &ImportRossArgs, out: &mut impl Write) -> Result<(), CliError> 
     for w in &imported.warnings {
         eprintln!("warning: {w}");
     }
-    writeln!(
-        out,
+    let text = format!(
         "# Imported from the ROSS file {file} by `dsm import-ross`: same nodes, elements, disks\n\
-         # and bearings. Add [[unbalance]] tables for `dsm response`.\n"
-    )?;
-    out.write_all(imported.rotor.to_toml_string().as_bytes())?;
+         # and bearings. Add [[unbalance]] tables for `dsm response`.\n\n{}",
+        imported.rotor.to_toml_string()
+    );
+    if args.json {
+        let warnings: Vec<String> = imported.warnings.iter().map(|w| w.to_string()).collect();
+        super::output::write_value(
+            out,
+            &serde_json::json!({ "rotor": text, "warnings": warnings }),
+        )?;
+    } else {
+        out.write_all(text.as_bytes())?;
+    }
     Ok(())
 }

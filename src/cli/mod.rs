@@ -13,10 +13,12 @@ pub mod import_ross;
 pub mod limits;
 pub mod load;
 pub mod modes;
+pub mod output;
 pub mod paper;
 pub mod progress;
 pub mod response;
 pub mod roots;
+pub mod speed;
 pub mod stability;
 pub mod svg;
 #[cfg(test)]

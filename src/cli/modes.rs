@@ -2,35 +2,43 @@
 
 use super::error::CliError;
 use super::load::load_rotor_with;
-use super::roots::cli_error;
+use super::output::{mode_label, orbit_whirl, Column, Format, JsonWriter, Style, Table};
+use super::roots::{cli_error, parse_mode, ModePick};
 use clap::{ArgGroup, Args};
 use dsm_runtime::results::{ModeShape, NodeResponse, WhirlClass};
-use dsm_runtime::solvers::{critical_speeds, whirl_speeds, CriticalQuery};
+use dsm_runtime::solvers::{critical_speeds_in, whirl_speeds_in};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
 use std::path::PathBuf;
 
 /// Arguments of `dsm modes`.
+///
+/// A mode is named by the label `dsm critical` and `dsm whirl` print: its count index within
+/// its branch, `1f`, `2b`, ... (isotropic bearings: a forward and a backward branch) or `1`,
+/// `2`, ... (anisotropic bearings: one branch).
 #[derive(Debug, Clone, Args)]
 #[command(group(ArgGroup::new("which").required(true).args(["critical", "whirl"])))]
+#[command(group(ArgGroup::new("format").args(["json", "csv"])))]
 pub struct ModesArgs {
     /// The rotor file (TOML).
     pub rotor: PathBuf,
-    /// The I-th critical speed, counting from 1 in the ascending list of `dsm critical`.
-    #[arg(long, value_name = "I")]
-    pub critical: Option<usize>,
-    /// Spin speed [rad/s] for `--whirl`.
+    /// The critical speed labelled MODE by `dsm critical` (`1f`, `2b`, or `3` for a rotor of
+    /// one branch).
+    #[arg(long, value_name = "MODE", value_parser = parse_mode)]
+    pub critical: Option<ModePick>,
+    /// Spin speed for `--whirl`: rad/s, or with a unit (`500`, `4775rpm`, `80Hz`).
     #[arg(
         long,
         value_name = "OMEGA",
         requires = "whirl",
+        value_parser = super::speed::parse_speed,
         allow_negative_numbers = true
     )]
     pub spin: Option<f64>,
-    /// The I-th whirl speed at `--spin`, counting from 1 in the ascending list of `dsm whirl`.
-    #[arg(long, value_name = "I", requires = "spin")]
-    pub whirl: Option<usize>,
+    /// The whirl speed at `--spin` labelled MODE by `dsm whirl` (`1f`, `2b`, or `3`).
+    #[arg(long, value_name = "MODE", requires = "spin", value_parser = parse_mode)]
+    pub whirl: Option<ModePick>,
     /// Points a shaft element (ends included).
     #[arg(long, value_name = "N", default_value_t = 10)]
     pub points: usize,
@@ -40,6 +48,9 @@ pub struct ModesArgs {
     /// JSON output.
     #[arg(long)]
     pub json: bool,
+    /// CSV output, one row a point along the shaft.
+    #[arg(long)]
+    pub csv: bool,
     /// Also write the shape along the shaft as SVG.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
@@ -58,17 +69,7 @@ struct JsonPoint {
     whirl: &'static str,
 }
 
-#[derive(Serialize)]
-struct JsonOut {
-    speed: f64,
-    spin: f64,
-    index: usize,
-    whirl: &'static str,
-    forward_fraction: f64,
-    points: Vec<JsonPoint>,
-}
-
-fn json_point(position: f64, element: usize, n: &NodeResponse) -> JsonPoint {
+fn json_point(position: f64, element: usize, n: &NodeResponse, scale: f64) -> JsonPoint {
     let o = n.orbit();
     JsonPoint {
         position,
@@ -79,95 +80,134 @@ fn json_point(position: f64, element: usize, n: &NodeResponse) -> JsonPoint {
         slope_y: [n.slope_y.re, n.slope_y.im],
         a: o.major,
         b: o.minor,
-        whirl: o.whirl.name(),
+        whirl: orbit_whirl(&o, scale),
     }
 }
 
 /// Runs `dsm modes`, writing to `out`.
 pub fn run(args: &ModesArgs, out: &mut impl Write) -> Result<(), CliError> {
     let rotor = load_rotor_with(&args.rotor, args.beam)?;
-    execute(args, &rotor, out)
+    execute(args, &rotor, out).map_err(|e| e.in_file(&args.rotor))
+}
+
+const COLUMNS: [Column; 5] = [
+    Column::new("position", "m", 12, Style::Fixed(6)),
+    Column::new("element", "", 7, Style::Exact),
+    Column::new("a", "-", 12, Style::Sci(5)),
+    Column::new("b", "-", 12, Style::Sci(5)),
+    Column::new("whirl", "", 8, Style::Exact),
+];
+
+/// The mode `pick` among the roots `(index, class, forward fraction, mode)` found.
+fn find(
+    list: Vec<(usize, WhirlClass, f64, ModeShape)>,
+    pick: ModePick,
+    what: &str,
+) -> Result<(usize, WhirlClass, f64, ModeShape), CliError> {
+    list.into_iter().find(|r| r.0 == pick.index).ok_or_else(|| {
+        CliError::BadInput(format!("the rotor has no {what} with index {}", pick.index))
+    })
 }
 
 /// `dsm modes` on an already loaded rotor.
 pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
-    let pick = |i: usize, flag: &str| {
-        if i == 0 {
-            Err(CliError::BadInput(format!("{flag} counts from 1")))
-        } else {
-            super::limits::count(flag, i, dsm_runtime::solvers::MAX_ROOTS)
+    let points = super::limits::count("--points", args.points, super::limits::MAX_POINTS)?;
+    let (index, class, fraction, mode) = match (args.critical, args.spin, args.whirl) {
+        (Some(pick), _, _) => {
+            let (q, d) = pick.query(rotor, "--critical")?;
+            let list = critical_speeds_in(rotor, q, d).map_err(cli_error)?;
+            let list = list
+                .into_iter()
+                .map(|c| (c.index, c.whirl, c.forward_fraction, c.mode))
+                .collect();
+            find(list, pick, "critical speed")?
+        }
+        (None, Some(spin), Some(pick)) => {
+            let (q, d) = pick.query(rotor, "--whirl")?;
+            let list = whirl_speeds_in(rotor, spin, q, d).map_err(cli_error)?;
+            let list = list
+                .into_iter()
+                .map(|w| (w.index, w.whirl, w.forward_fraction, w.mode))
+                .collect();
+            find(
+                list,
+                pick,
+                &format!("whirl speed at spin {}", super::output::speed(spin)),
+            )?
+        }
+        _ => {
+            return Err(CliError::BadInput(
+                "give --critical MODE, or --spin OMEGA with --whirl MODE".into(),
+            ))
         }
     };
-    let points = super::limits::count("--points", args.points, super::limits::MAX_POINTS)?;
-    let (index, class, fraction, mode): (usize, WhirlClass, f64, ModeShape) =
-        match (args.critical, args.spin, args.whirl) {
-            (Some(i), _, _) => {
-                let i = pick(i, "--critical")?;
-                let list = critical_speeds(rotor, CriticalQuery::First(i)).map_err(cli_error)?;
-                let c = list.into_iter().nth(i - 1).ok_or_else(|| {
-                    CliError::BadInput(format!("the rotor has fewer than {i} critical speeds"))
-                })?;
-                (c.index, c.whirl, c.forward_fraction, c.mode)
-            }
-            (None, Some(spin), Some(i)) => {
-                let i = pick(i, "--whirl")?;
-                super::limits::speed("--spin", spin)?;
-                let list = whirl_speeds(rotor, spin, CriticalQuery::First(i)).map_err(cli_error)?;
-                let w = list.into_iter().nth(i - 1).ok_or_else(|| {
-                    CliError::BadInput(format!(
-                        "the rotor has fewer than {i} whirl speeds at spin {spin} rad/s"
-                    ))
-                })?;
-                (w.index, w.whirl, w.forward_fraction, w.mode)
-            }
-            _ => {
-                return Err(CliError::BadInput(
-                    "give --critical I, or --spin OMEGA with --whirl I".into(),
-                ))
-            }
-        };
+    let label = mode_label(index, class, rotor.is_isotropic());
     let shape = mode
         .along(rotor, points)
         .map_err(|e| CliError::Failed(e.to_string()))?;
+    let scale = shape
+        .iter()
+        .map(|p| p.value.orbit().major)
+        .fold(0.0, f64::max);
     if let Some(path) = &args.svg {
-        let title = format!("{} mode {index} ({class} whirl)", rotor.name);
+        let title = format!("{} mode {label} ({class} whirl)", rotor.name);
         super::svg::save(
             path,
             crate::plot::mode_shape::mode_shape_svg(&title, rotor, &mode, &shape),
         )?;
     }
-    if args.json {
-        let o = JsonOut {
-            speed: mode.frequency,
-            spin: mode.spin,
-            index,
-            whirl: class.name(),
-            forward_fraction: fraction,
-            points: shape
-                .iter()
-                .map(|p| json_point(p.position, p.element, &p.value))
-                .collect(),
-        };
-        serde_json::to_writer(&mut *out, &o).map_err(|e| CliError::Failed(e.to_string()))?;
-        writeln!(out)?;
-    } else {
-        writeln!(
-            out,
-            "mode of {} at {} rad/s (spin {} rad/s): index {index}, {class} whirl, forward fraction {fraction:.6}",
-            rotor.name, mode.frequency, mode.spin
-        )?;
-        writeln!(
-            out,
-            "{:>12}  {:>12}  {:>12}  whirl",
-            "position [m]", "a", "b"
-        )?;
-        for p in &shape {
-            let o = p.value.orbit();
-            writeln!(
-                out,
-                "{:>12.6}  {:>12.5e}  {:>12.5e}  {}",
-                p.position, o.major, o.minor, o.whirl
-            )?;
+    match Format::of(args.json, args.csv) {
+        Format::Json => {
+            let mut j = JsonWriter::object(out)?;
+            j.units(&[
+                ("speed", "rad/s"),
+                ("spin", "rad/s"),
+                ("position", "m"),
+                ("x", "-"),
+                ("y", "-"),
+                ("slope_x", "1/m"),
+                ("slope_y", "1/m"),
+                ("a", "-"),
+                ("b", "-"),
+            ])?;
+            j.field("speed", &mode.frequency)?;
+            j.field("spin", &mode.spin)?;
+            j.field("mode", &label)?;
+            j.field("index", &index)?;
+            j.field("whirl", class.name())?;
+            j.field("forward_fraction", &fraction)?;
+            j.begin_array("points")?;
+            for p in &shape {
+                j.element(&json_point(p.position, p.element, &p.value, scale))?;
+            }
+            j.finish()?;
+        }
+        format => {
+            if format == Format::Text {
+                writeln!(
+                    out,
+                    "mode {label} of {} at {} (spin {}): {class} whirl, forward fraction {fraction:.6}; \
+                     a, b semi-axes normalised to the largest motion",
+                    rotor.name,
+                    super::output::speed(mode.frequency),
+                    super::output::speed(mode.spin)
+                )?;
+            }
+            let t = Table::new(&COLUMNS, format);
+            t.header(out)?;
+            for p in &shape {
+                let o = p.value.orbit();
+                t.row(
+                    out,
+                    &[
+                        p.position.into(),
+                        p.element.into(),
+                        o.major.into(),
+                        o.minor.into(),
+                        orbit_whirl(&o, scale).into(),
+                    ],
+                )?;
+            }
         }
     }
     Ok(())
@@ -185,11 +225,11 @@ mod tests {
 
     #[test]
     fn json_shape_along_the_shaft() {
-        let args = parse(&[&fig4(), "--critical", "2", "--points", "4", "--json"]).unwrap();
+        let args = parse(&[&fig4(), "--critical", "1f", "--points", "4", "--json"]).unwrap();
         let mut out = Vec::new();
         run(&args, &mut out).unwrap();
         let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
-        // Second in the merged list: the first forward critical speed, 69.83 rad/s.
+        // The first forward critical speed, 69.83 rad/s (second in the ascending list).
         assert!((v["speed"].as_f64().unwrap() / 69.829_723_137_777_3 - 1.0).abs() < 1e-12);
         assert_eq!(v["whirl"], "forward");
         let pts = v["points"].as_array().unwrap();
@@ -209,26 +249,48 @@ mod tests {
 
     #[test]
     fn whirl_mode_and_bad_input() {
-        let args = parse(&[&fig4(), "--spin", "500", "--whirl", "1"]).unwrap();
+        let args = parse(&[&fig4(), "--spin", "500", "--whirl", "1b"]).unwrap();
         let mut out = Vec::new();
         run(&args, &mut out).unwrap();
         assert!(String::from_utf8(out).unwrap().contains("backward whirl"));
         assert!(parse(&[&fig4()]).is_err());
         assert!(parse(&[&fig4(), "--whirl", "1"]).is_err());
         assert!(parse(&[&fig4(), "--critical", "1", "--whirl", "1", "--spin", "0"]).is_err());
+        assert!(parse(&[&fig4(), "--critical", "0"]).is_err());
+        // On isotropic bearings the roots come in two branches: the label names one.
         let e = run(
-            &parse(&[&fig4(), "--critical", "0"]).unwrap(),
+            &parse(&[&fig4(), "--critical", "2"]).unwrap(),
             &mut Vec::new(),
         )
         .unwrap_err();
         assert_eq!(e.exit_code(), 2);
+        assert!(e.to_string().contains("2f or 2b"), "{e}");
+    }
+
+    /// One index rule: the label `dsm critical` prints picks the same root in `dsm modes`,
+    /// and the title says that label.
+    #[test]
+    fn the_label_of_critical_picks_the_same_mode() {
+        for (label, speed) in [("1b", 46.6), ("1f", 69.83), ("2b", 205.5)] {
+            let args = parse(&[&fig4(), "--critical", label, "--json"]).unwrap();
+            let mut out = Vec::new();
+            run(&args, &mut out).unwrap();
+            let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+            assert_eq!(v["mode"], label);
+            let got = v["speed"].as_f64().unwrap();
+            assert!((got / speed - 1.0).abs() < 2e-3, "{label}: {got}");
+        }
+        let args = parse(&[&fig4(), "--spin", "1000", "--whirl", "2f"]).unwrap();
+        let mut out = Vec::new();
+        run(&args, &mut out).unwrap();
+        assert!(String::from_utf8(out).unwrap().starts_with("mode 2f of"));
     }
 
     #[test]
     fn svg_of_the_shape() {
         let path = std::env::temp_dir().join(format!("dsm-modes-{}.svg", std::process::id()));
         let p = path.display().to_string();
-        let args = parse(&[&fig4(), "--critical", "2", "--svg", &p]).unwrap();
+        let args = parse(&[&fig4(), "--critical", "1f", "--svg", &p]).unwrap();
         run(&args, &mut Vec::new()).unwrap();
         let svg = std::fs::read_to_string(&path).unwrap();
         assert!(svg.contains("X plane") && svg.contains("axial position [m]"));

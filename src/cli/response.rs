@@ -1,6 +1,12 @@
 //! `dsm response`: the steady-state unbalance response at one or many spin speeds.
+//!
+//! A grid of speeds is solved in chunks: each chunk by the library's parallel sweep, its rows
+//! written in order and then dropped, so memory does not grow with the number of speeds
+//! (only `--svg` keeps the curve it draws, at most [`MAX_PLOT_SPEEDS`] speeds).
 
 use super::error::CliError;
+use super::output::{Column, Format, JsonWriter, Style, Table};
+use super::speed::{parse_speed, parse_speeds, SpeedRange};
 use clap::{ArgGroup, Args};
 use dsm_runtime::results::NodeResponse;
 use dsm_runtime::solvers::{sweep_parallel_observed, ResponseError, ResponseSweep};
@@ -9,6 +15,9 @@ use serde::Serialize;
 use std::io::Write;
 use std::path::PathBuf;
 
+/// The most speeds a `--svg` curve may hold (the plot keeps every point of the curve).
+pub const MAX_PLOT_SPEEDS: usize = 100_000;
+
 /// Arguments of `dsm response`.
 #[derive(Debug, Clone, Args)]
 #[command(group(ArgGroup::new("speed_choice").required(true).args(["speed", "speeds"])))]
@@ -16,11 +25,11 @@ use std::path::PathBuf;
 pub struct ResponseArgs {
     /// The rotor file (TOML).
     pub rotor: PathBuf,
-    /// One spin speed [rad/s].
-    #[arg(long, value_name = "W", allow_negative_numbers = true)]
+    /// One spin speed: rad/s, or with a unit (`1715.59`, `16383rpm`, `273Hz`).
+    #[arg(long, visible_alias = "spin", value_name = "W", value_parser = parse_speed, allow_negative_numbers = true)]
     pub speed: Option<f64>,
-    /// Evenly spaced spin speeds [rad/s], both ends included.
-    #[arg(long, value_name = "START:STOP:COUNT", value_parser = parse_speeds, allow_hyphen_values = true)]
+    /// Evenly spaced spin speeds, both ends included (`10:4000:400`, `0:30000rpm:301`).
+    #[arg(long, visible_alias = "spins", value_name = "START:STOP:COUNT", value_parser = parse_speeds, allow_hyphen_values = true)]
     pub speeds: Option<SpeedRange>,
     /// Report only these nodes (repeatable; default: every node).
     #[arg(long = "node", value_name = "K")]
@@ -49,91 +58,216 @@ pub struct ResponseArgs {
     pub orbit_svg: Option<PathBuf>,
 }
 
-/// `START:STOP:COUNT`: `COUNT` speeds [rad/s] from `START` to `STOP` inclusive.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SpeedRange {
-    /// First speed [rad/s].
-    pub start: f64,
-    /// Last speed [rad/s].
-    pub stop: f64,
-    /// Number of speeds (at least 1).
-    pub count: usize,
-}
-
-impl SpeedRange {
-    /// The speeds [rad/s].
-    pub fn speeds(&self) -> Vec<f64> {
-        if self.count == 1 {
-            return vec![self.start];
-        }
-        let step = (self.stop - self.start) / (self.count - 1) as f64;
-        (0..self.count)
-            .map(|k| {
-                if k + 1 == self.count {
-                    self.stop
-                } else {
-                    self.start + step * k as f64
-                }
-            })
-            .collect()
-    }
-}
-
-pub(crate) fn parse_speeds(s: &str) -> Result<SpeedRange, String> {
-    let parts: Vec<&str> = s.split(':').collect();
-    let [a, b, c] = parts.as_slice() else {
-        return Err(format!("`{s}` is not START:STOP:COUNT"));
-    };
-    let num = |t: &str, what: &str| -> Result<f64, String> {
-        let v: f64 = t
-            .trim()
-            .parse()
-            .map_err(|_| format!("{what} `{t}` is not a number"))?;
-        if !v.is_finite() {
-            Err(format!("{what} `{t}` is not finite"))
-        } else if v < 0.0 {
-            Err(format!(
-                "{what} `{t}` is negative: speeds are positive rad/s"
-            ))
-        } else {
-            Ok(v)
-        }
-    };
-    let count: usize = c
-        .trim()
-        .parse()
-        .map_err(|_| format!("COUNT `{c}` is not a whole number"))?;
-    let count = super::limits::count("COUNT", count, super::limits::MAX_SPEEDS)
-        .map_err(|e| e.to_string())?;
-    let (start, stop) = (num(a, "START")?, num(b, "STOP")?);
-    if stop < start {
-        return Err(format!(
-            "`{s}` is reversed: STOP {stop} is below START {start}"
-        ));
-    }
-    if stop == start && count > 1 {
-        return Err(format!(
-            "`{s}` is empty: START = STOP with COUNT {count} (use COUNT 1 for one speed)"
-        ));
-    }
-    Ok(SpeedRange { start, stop, count })
-}
-
 /// Runs `dsm response`, writing to `out`.
 pub fn run(args: &ResponseArgs, out: &mut impl Write) -> Result<(), CliError> {
     let rotor = super::load::load_rotor(&args.rotor)?;
-    execute(args, &rotor, out)
+    execute(args, &rotor, out).map_err(|e| e.in_file(&args.rotor))
+}
+
+/// Speeds a chunk: enough for both threads of the parallel sweep, few enough that a chunk's
+/// responses stay within a few MB whatever the rotor.
+fn chunk_len(nodes: usize) -> usize {
+    let bytes = std::mem::size_of::<NodeResponse>() * nodes.max(1);
+    ((4 << 20) / bytes).clamp(256, 16_384)
+}
+
+/// The columns of the CSV output.
+const CSV_COLUMNS: [Column; 11] = [
+    Column::new("speed", "rad/s", 0, Style::Exact),
+    Column::new("residual", "", 0, Style::Exact),
+    Column::new("node", "", 0, Style::Exact),
+    Column::new("x_re", "m", 0, Style::Exact),
+    Column::new("x_im", "m", 0, Style::Exact),
+    Column::new("y_re", "m", 0, Style::Exact),
+    Column::new("y_im", "m", 0, Style::Exact),
+    Column::new("a", "m", 0, Style::Exact),
+    Column::new("b", "m", 0, Style::Exact),
+    Column::new("angle", "deg", 0, Style::Exact),
+    Column::new("whirl", "", 0, Style::Exact),
+];
+
+/// The columns of the text output.
+const TEXT_COLUMNS: [Column; 7] = [
+    Column::new("speed", "rad/s", 20, Style::Exact),
+    Column::new("node", "", 4, Style::Exact),
+    Column::new("a", "m", 12, Style::Sci(5)),
+    Column::new("b", "m", 12, Style::Sci(5)),
+    Column::new("angle", "deg", 8, Style::Fixed(2)),
+    Column::new("whirl", "", 8, Style::Exact),
+    Column::new("residual", "", 8, Style::Sci(1)),
+];
+
+/// The unit of every dimensioned JSON key.
+const JSON_UNITS: [(&str, &str); 6] = [
+    ("speed", "rad/s"),
+    ("x", "m"),
+    ("y", "m"),
+    ("a", "m"),
+    ("b", "m"),
+    ("angle", "deg"),
+];
+
+/// The rows of the chosen format, written point by point.
+enum Writer<'w, W: Write> {
+    Table(Table, &'w mut W),
+    Json(JsonWriter<'w, W>),
+}
+
+impl<'w, W: Write> Writer<'w, W> {
+    fn begin(format: Format, rotor: &Rotor, out: &'w mut W) -> Result<Self, CliError> {
+        Ok(match format {
+            Format::Json => {
+                let mut j = JsonWriter::object(out)?;
+                j.units(&JSON_UNITS)?;
+                j.begin_array("points")?;
+                Writer::Json(j)
+            }
+            Format::Csv => {
+                let t = Table::new(&CSV_COLUMNS, format);
+                t.header(out)?;
+                Writer::Table(t, out)
+            }
+            Format::Text => {
+                let form = match dsm_runtime::solvers::Sweeper::new(rotor)
+                    .ok()
+                    .map(|s| s.form())
+                {
+                    Some(dsm_runtime::assembly::Form::RealPlane) => " (real-plane 8x8 form)",
+                    Some(dsm_runtime::assembly::Form::Complex) => " (complex 4x4 form)",
+                    None => "",
+                };
+                writeln!(
+                    out,
+                    "unbalance response of {}{form}: a, b semi-axes of the orbit, angle of a from x",
+                    rotor.name
+                )?;
+                let t = Table::new(&TEXT_COLUMNS, format);
+                t.header(out)?;
+                Writer::Table(t, out)
+            }
+        })
+    }
+
+    fn point(
+        &mut self,
+        speed: f64,
+        point: Result<(f64, &[NodeResponse]), &ResponseError>,
+        nodes: &[usize],
+    ) -> Result<(), CliError> {
+        // The largest motion at this speed: a node far below it does not move.
+        let scale = point.map_or(0.0, |(_, all)| {
+            all.iter().map(|n| n.orbit().major).fold(0.0, f64::max)
+        });
+        match self {
+            Writer::Json(j) => match point {
+                Ok((residual, all)) => j.element(&JsonPoint {
+                    speed,
+                    residual: Some(residual),
+                    error: None,
+                    nodes: nodes.iter().map(|&k| json_node(&all[k], scale)).collect(),
+                })?,
+                Err(e) => j.element(&JsonPoint {
+                    speed,
+                    residual: None,
+                    error: Some(e.to_string()),
+                    nodes: vec![],
+                })?,
+            },
+            Writer::Table(t, out) => {
+                let csv = t.format() == Format::Csv;
+                match point {
+                    Ok((residual, all)) => {
+                        for &k in nodes {
+                            let n = &all[k];
+                            let o = n.orbit();
+                            let angle = o.angle.to_degrees();
+                            let whirl = super::output::orbit_whirl(&o, scale);
+                            if csv {
+                                t.row(
+                                    *out,
+                                    &[
+                                        speed.into(),
+                                        residual.into(),
+                                        k.into(),
+                                        n.x.re.into(),
+                                        n.x.im.into(),
+                                        n.y.re.into(),
+                                        n.y.im.into(),
+                                        o.major.into(),
+                                        o.minor.into(),
+                                        angle.into(),
+                                        whirl.into(),
+                                    ],
+                                )?;
+                            } else {
+                                t.row(
+                                    *out,
+                                    &[
+                                        speed.into(),
+                                        k.into(),
+                                        o.major.into(),
+                                        o.minor.into(),
+                                        angle.into(),
+                                        whirl.into(),
+                                        residual.into(),
+                                    ],
+                                )?;
+                            }
+                        }
+                    }
+                    Err(e) if !csv => writeln!(out, "speed {}: {e}", super::output::speed(speed))?,
+                    Err(_) => {}
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn finish(self) -> Result<(), CliError> {
+        if let Writer::Json(j) = self {
+            j.finish()?;
+        }
+        Ok(())
+    }
+}
+
+/// What the plots keep of the sweep: the curve of every node they may draw.
+struct PlotData {
+    /// The nodes kept (the first `--node`, else every node).
+    nodes: Vec<usize>,
+    /// For each kept node, `(speed, response)` along the sweep.
+    curves: Vec<Vec<(f64, NodeResponse)>>,
+}
+
+impl PlotData {
+    /// The node drawn: the first `--node`, else the one with the largest major semi-axis.
+    fn node(&self) -> (usize, &[(f64, NodeResponse)]) {
+        let mut best = (0, f64::NEG_INFINITY);
+        for (i, c) in self.curves.iter().enumerate() {
+            for (_, n) in c {
+                let major = n.orbit().major;
+                if major > best.1 {
+                    best = (i, major);
+                }
+            }
+        }
+        (self.nodes[best.0], &self.curves[best.0])
+    }
 }
 
 /// `dsm response` on an already loaded rotor.
-pub fn execute(args: &ResponseArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
+pub fn execute<W: Write>(args: &ResponseArgs, rotor: &Rotor, out: &mut W) -> Result<(), CliError> {
     let rotor = match args.beam {
         Some(t) => rotor.with_theory(t),
         None => rotor.clone(),
     };
-    let speeds = match (args.speed, args.speeds) {
-        (Some(w), _) => vec![super::limits::speed("--speed", w)?],
-        (None, Some(r)) => r.speeds(),
+    let grid = match (args.speed, args.speeds) {
+        (Some(w), _) => SpeedRange {
+            start: w,
+            stop: w,
+            count: 1,
+        },
+        (None, Some(r)) => r,
         (None, None) => return Err(CliError::BadInput("give --speed or --speeds".into())),
     };
     let last = rotor.node_count() - 1;
@@ -152,77 +286,117 @@ pub fn execute(args: &ResponseArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
             "--svg needs --speeds START:STOP:COUNT".into(),
         ));
     }
+    if args.svg.is_some() && grid.count > MAX_PLOT_SPEEDS {
+        return Err(CliError::BadInput(format!(
+            "--svg draws at most {MAX_PLOT_SPEEDS} speeds (the grid has {}); \
+             write the rows with --csv and plot them elsewhere",
+            grid.count
+        )));
+    }
     if args.orbit_svg.is_some() && args.speed.is_none() {
         return Err(CliError::BadInput("--orbit-svg needs --speed W".into()));
     }
     for path in args.svg.iter().chain(&args.orbit_svg) {
         super::svg::check_writable(path)?;
     }
+    let mut plot = (args.svg.is_some() || args.orbit_svg.is_some()).then(|| {
+        let kept: Vec<usize> = match args.nodes.first() {
+            Some(&k) => vec![k],
+            None => nodes.clone(),
+        };
+        PlotData {
+            curves: vec![Vec::new(); kept.len()],
+            nodes: kept,
+        }
+    });
+    let format = Format::of(args.json, args.csv);
     let progress =
-        super::progress::Progress::new(speeds.len(), "response", !(args.json || args.quiet));
-    let sweep = sweep_parallel_observed(&rotor, &speeds, &|n| progress.inc(n));
+        super::progress::Progress::new(grid.count, "response", !(args.json || args.quiet));
+    // Nothing is written before the first chunk is solved: a rotor the solver refuses gets
+    // its one error line and no output.
+    let mut out = Some(out);
+    let mut writer: Option<Writer<'_, W>> = None;
+    let mut failures = Failures::default();
+    let chunk = chunk_len(rotor.node_count());
+    let mut from = 0;
+    while from < grid.count {
+        let speeds = grid.slice(from, from + chunk);
+        from += speeds.len();
+        let sweep: ResponseSweep = sweep_parallel_observed(&rotor, &speeds, &|n| progress.inc(n))
+            .map_err(|e| CliError::BadInput(e.to_string()))?;
+        if writer.is_none() {
+            if let Some(out) = out.take() {
+                writer = Some(Writer::begin(format, &rotor, out)?);
+            }
+        }
+        let Some(writer) = writer.as_mut() else {
+            break;
+        };
+        for (i, &w) in speeds.iter().enumerate() {
+            let point = sweep.point(i).map(|p| (p.residual, p.nodes));
+            writer.point(w, point, &nodes)?;
+            match point {
+                Ok((_, all)) => {
+                    if let Some(plot) = &mut plot {
+                        for (c, &k) in plot.curves.iter_mut().zip(&plot.nodes) {
+                            c.push((w, all[k]));
+                        }
+                    }
+                }
+                Err(e) => failures.add(e),
+            }
+        }
+    }
     progress.finish();
-    let sweep = sweep.map_err(|e| CliError::BadInput(e.to_string()))?;
-    write_plots(args, &rotor, &sweep)?;
-    if args.json {
-        write_json(&sweep, &nodes, out)?;
-    } else if args.csv {
-        write_csv(&sweep, &nodes, out)?;
-    } else {
-        write_text(&rotor, &sweep, &nodes, out)?;
+    if let Some(writer) = writer {
+        writer.finish()?;
     }
-    let failed: Vec<&ResponseError> = sweep.points().filter_map(|p| p.err()).collect();
-    match failed.first() {
-        None => Ok(()),
-        Some(first) => {
-            let message = format!(
-                "{} of {} speeds failed; first: {first}",
-                failed.len(),
-                sweep.len()
-            );
-            // Asking for the steady state at a pole of an undamped rotor is a question
-            // without an answer (bad input); anything else is a numerical failure.
-            if failed.iter().all(|e| {
-                matches!(
-                    e,
-                    ResponseError::Singular { .. } | ResponseError::NearlySingular { .. }
-                )
-            }) {
-                Err(CliError::BadInput(message))
-            } else {
-                Err(CliError::Failed(message))
-            }
+    if let Some(plot) = &plot {
+        write_plots(args, &rotor, plot)?;
+    }
+    failures.result(grid.count)
+}
+
+/// The failed points of a sweep: how many, the first, whether all were poles.
+#[derive(Default)]
+struct Failures {
+    count: usize,
+    first: Option<String>,
+    all_poles: bool,
+}
+
+impl Failures {
+    fn add(&mut self, e: &ResponseError) {
+        let pole = matches!(
+            e,
+            ResponseError::Singular { .. } | ResponseError::NearlySingular { .. }
+        );
+        if self.count == 0 {
+            self.first = Some(e.to_string());
+            self.all_poles = pole;
+        } else {
+            self.all_poles &= pole;
+        }
+        self.count += 1;
+    }
+
+    fn result(&self, len: usize) -> Result<(), CliError> {
+        let Some(first) = &self.first else {
+            return Ok(());
+        };
+        let message = format!("{} of {len} speeds failed; first: {first}", self.count);
+        // Asking for the steady state at a pole of an undamped rotor is a question without
+        // an answer (bad input); anything else is a numerical failure.
+        if self.all_poles {
+            Err(CliError::BadInput(message))
+        } else {
+            Err(CliError::Failed(message))
         }
     }
 }
 
-/// The node plotted: the first `--node`, else the one with the largest major semi-axis.
-fn plotted_node(args: &ResponseArgs, sweep: &ResponseSweep) -> usize {
-    if let Some(&k) = args.nodes.first() {
-        return k;
-    }
-    let mut best = (0, f64::NEG_INFINITY);
-    for p in sweep.points().flatten() {
-        for n in p.nodes {
-            let major = n.orbit().major;
-            if major > best.1 {
-                best = (n.node, major);
-            }
-        }
-    }
-    best.0
-}
-
-fn write_plots(args: &ResponseArgs, rotor: &Rotor, sweep: &ResponseSweep) -> Result<(), CliError> {
-    if args.svg.is_none() && args.orbit_svg.is_none() {
-        return Ok(());
-    }
-    let node = plotted_node(args, sweep);
-    let points: Vec<(f64, NodeResponse)> = sweep
-        .points()
-        .flatten()
-        .map(|p| (p.speed, p.nodes[node]))
-        .collect();
+fn write_plots(args: &ResponseArgs, rotor: &Rotor, plot: &PlotData) -> Result<(), CliError> {
+    let (node, points) = plot.node();
     if let Some(path) = &args.svg {
         let top = points.iter().map(|p| p.0).fold(0.0, f64::max);
         let crit: Vec<f64> = super::svg::criticals_below(rotor, top)?
@@ -236,11 +410,15 @@ fn write_plots(args: &ResponseArgs, rotor: &Rotor, sweep: &ResponseSweep) -> Res
         let title = format!("Unbalance response of {}, node {node}", rotor.name);
         super::svg::save(
             path,
-            crate::plot::response::response_svg(&title, &points, &crit, &style),
+            crate::plot::response::response_svg(&title, points, &crit, &style),
         )?;
     }
     if let (Some(path), Some((w, n))) = (&args.orbit_svg, points.first()) {
-        let title = format!("Orbit of {}, node {node}, at {w} rad/s", rotor.name);
+        let title = format!(
+            "Orbit of {}, node {node}, at {}",
+            rotor.name,
+            super::output::speed(*w)
+        );
         super::svg::save(path, crate::plot::orbit::orbit_svg(&title, n, 1.0, "m"))?;
     }
     Ok(())
@@ -267,12 +445,7 @@ struct JsonPoint {
     nodes: Vec<JsonNode>,
 }
 
-#[derive(Serialize)]
-struct JsonOut {
-    points: Vec<JsonPoint>,
-}
-
-fn json_node(n: &NodeResponse) -> JsonNode {
+fn json_node(n: &NodeResponse, scale: f64) -> JsonNode {
     let o = n.orbit();
     JsonNode {
         node: n.node,
@@ -280,108 +453,8 @@ fn json_node(n: &NodeResponse) -> JsonNode {
         y: [n.y.re, n.y.im],
         a: o.major,
         b: o.minor,
-        angle: o.angle,
-        whirl: o.whirl.name(),
-    }
-}
-
-fn write_json(
-    sweep: &ResponseSweep,
-    nodes: &[usize],
-    out: &mut impl Write,
-) -> Result<(), CliError> {
-    let points = (0..sweep.len())
-        .map(|i| match sweep.point(i) {
-            Ok(p) => JsonPoint {
-                speed: p.speed,
-                residual: Some(p.residual),
-                error: None,
-                nodes: nodes.iter().map(|&k| json_node(&p.nodes[k])).collect(),
-            },
-            Err(e) => JsonPoint {
-                speed: sweep.speeds[i],
-                residual: None,
-                error: Some(e.to_string()),
-                nodes: vec![],
-            },
-        })
-        .collect();
-    serde_json::to_writer(&mut *out, &JsonOut { points })
-        .map_err(|e| CliError::Failed(e.to_string()))?;
-    writeln!(out)?;
-    Ok(())
-}
-
-fn write_csv(sweep: &ResponseSweep, nodes: &[usize], out: &mut impl Write) -> Result<(), CliError> {
-    writeln!(
-        out,
-        "speed,residual,node,x_re,x_im,y_re,y_im,a,b,angle,whirl"
-    )?;
-    for i in 0..sweep.len() {
-        if let Ok(p) = sweep.point(i) {
-            for &k in nodes {
-                let n = &p.nodes[k];
-                let o = n.orbit();
-                writeln!(
-                    out,
-                    "{:e},{:e},{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{}",
-                    p.speed,
-                    p.residual,
-                    k,
-                    n.x.re,
-                    n.x.im,
-                    n.y.re,
-                    n.y.im,
-                    o.major,
-                    o.minor,
-                    o.angle,
-                    o.whirl
-                )?;
-            }
-        }
-    }
-    Ok(())
-}
-
-fn write_text(
-    rotor: &Rotor,
-    sweep: &ResponseSweep,
-    nodes: &[usize],
-    out: &mut impl Write,
-) -> Result<(), CliError> {
-    writeln!(
-        out,
-        "unbalance response of {} ({} form); a, b semi-axes [m], angle [deg]",
-        rotor.name,
-        form_name(sweep)
-    )?;
-    for i in 0..sweep.len() {
-        match sweep.point(i) {
-            Ok(p) => {
-                writeln!(out, "speed {} rad/s (residual {:.1e})", p.speed, p.residual)?;
-                writeln!(out, "  node            a            b    angle  whirl")?;
-                for &k in nodes {
-                    let o = p.nodes[k].orbit();
-                    writeln!(
-                        out,
-                        "  {k:>4} {:>12.5e} {:>12.5e} {:>8.2}  {}",
-                        o.major,
-                        o.minor,
-                        o.angle.to_degrees(),
-                        o.whirl
-                    )?;
-                }
-            }
-            Err(e) => writeln!(out, "speed {} rad/s: {e}", sweep.speeds[i])?,
-        }
-    }
-    Ok(())
-}
-
-fn form_name(sweep: &ResponseSweep) -> &'static str {
-    match sweep.form {
-        dsm_runtime::assembly::Form::Complex => "complex 4x4",
-        dsm_runtime::assembly::Form::RealPlane => "real-plane 8x8",
+        angle: o.angle.to_degrees(),
+        whirl: super::output::orbit_whirl(&o, scale),
     }
 }
 
@@ -455,7 +528,7 @@ mod tests {
         execute(&args, &rotor(), &mut out).unwrap();
         let text = String::from_utf8(out).unwrap();
         assert_eq!(text.lines().count(), 1 + 3);
-        assert!(text.starts_with("speed,residual,node,"));
+        assert!(text.starts_with("speed [rad/s],residual,node,"));
         let args = parse(&["r.toml", "--speed", "250"]).unwrap();
         let mut out = Vec::new();
         execute(&args, &rotor(), &mut out).unwrap();
@@ -502,6 +575,47 @@ mod tests {
         assert_eq!(parse_speeds("5:5:1").unwrap().speeds(), vec![5.0]);
         assert!(parse_speeds("a:2:3").is_err());
         assert!(parse_speeds("1:inf:3").is_err());
+    }
+
+    /// Streamed in chunks, the rows are the library's whole sweep to the last bit.
+    #[test]
+    fn streamed_rows_equal_the_whole_sweep() {
+        let r = rotor();
+        let n = 3 * chunk_len(r.node_count()) + 7;
+        let spec = format!("10:900:{n}");
+        let grid = parse_speeds(&spec).unwrap();
+        let whole = dsm_runtime::solvers::sweep_parallel(&r, &grid.speeds()).unwrap();
+        let args = parse(&["r.toml", "--speeds", &spec, "--node", "2", "--json"]).unwrap();
+        let mut out = Vec::new();
+        execute(&args, &r, &mut out).unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+        let points = v["points"].as_array().unwrap();
+        assert_eq!(points.len(), n);
+        let args = parse(&["r.toml", "--speeds", &spec, "--node", "2", "--csv"]).unwrap();
+        let mut csv = Vec::new();
+        execute(&args, &r, &mut csv).unwrap();
+        let csv = String::from_utf8(csv).unwrap();
+        let rows: Vec<&str> = csv.lines().skip(1).collect();
+        assert_eq!(rows.len(), n);
+        for (i, (p, row)) in points.iter().zip(&rows).enumerate() {
+            let lib = whole.point(i).unwrap();
+            let x = lib.nodes[2].x;
+            let cells: Vec<&str> = row.split(',').collect();
+            assert_eq!(cells[0].parse::<f64>().unwrap(), lib.speed);
+            assert_eq!(cells[3].parse::<f64>().unwrap(), x.re, "row {i}");
+            assert_eq!(cells[4].parse::<f64>().unwrap(), x.im, "row {i}");
+            // serde_json's default parser may land one ulp off the printed shortest digits.
+            let js = p["speed"].as_f64().unwrap();
+            assert!(
+                (js - lib.speed).abs() <= f64::EPSILON * lib.speed,
+                "row {i}"
+            );
+            let jx = p["nodes"][0]["x"][0].as_f64().unwrap();
+            assert!(
+                (jx - x.re).abs() <= 2.0 * f64::EPSILON * x.re.abs(),
+                "row {i}"
+            );
+        }
     }
 
     #[test]

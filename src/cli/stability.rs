@@ -1,26 +1,35 @@
 //! `dsm stability`: the first damped eigenvalues over a range of spin speeds, the onset
 //! speed of instability, and an SVG of logarithmic decrement against spin speed.
+//!
+//! The grid is solved in chunks of [`CHUNK`] spins, each chunk starting at the last spin of
+//! the one before (so an onset between two chunks is found), its rows written as it is done.
+//! Only `--svg` keeps something: the logarithmic decrements it draws.
 
 use super::damped::{damped_error, JsonEigenvalue};
 use super::error::CliError;
 use super::load::load_rotor_with;
-use super::response::{parse_speeds, SpeedRange};
+use super::output::{Column, Format, JsonWriter, Style, Table};
+use super::speed::{parse_speeds, SpeedRange};
 use super::svg::{check_writable, save};
-use clap::Args;
-use dsm_runtime::solvers::damped::{stability_map, StabilityMap};
+use clap::{ArgGroup, Args};
+use dsm_runtime::solvers::damped::{stability_map, Onset};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
 use std::path::PathBuf;
 
+/// Spins a chunk.
+const CHUNK: usize = 32;
+
 /// Arguments of `dsm stability`.
 #[derive(Debug, Clone, Args)]
+#[command(group(ArgGroup::new("format").args(["json", "csv"])))]
 pub struct StabilityArgs {
     /// The rotor file (TOML).
     pub rotor: PathBuf,
-    /// Evenly spaced spin speeds [rad/s], both ends included.
-    #[arg(long, value_name = "START:STOP:COUNT", value_parser = parse_speeds)]
-    pub spins: SpeedRange,
+    /// Evenly spaced spin speeds, both ends included (`0:2500:51`, `0:24000rpm:51`).
+    #[arg(long, visible_alias = "spins", value_name = "START:STOP:COUNT", value_parser = parse_speeds)]
+    pub speeds: SpeedRange,
     /// Eigenvalues a spin, lowest damped frequency first.
     #[arg(long, visible_alias = "count", value_name = "N", default_value_t = 4)]
     pub modes: usize,
@@ -30,6 +39,9 @@ pub struct StabilityArgs {
     /// JSON output.
     #[arg(long)]
     pub json: bool,
+    /// CSV output, one row a spin and eigenvalue.
+    #[arg(long)]
+    pub csv: bool,
     /// Also write logarithmic decrement against spin speed as SVG.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
@@ -48,83 +60,166 @@ struct JsonOnset {
     lambda: [f64; 2],
 }
 
-#[derive(Serialize)]
-struct JsonOut {
-    spins: Vec<f64>,
-    points: Vec<JsonPoint>,
-    onset: Option<JsonOnset>,
-}
-
 /// Runs `dsm stability`, writing to `out`.
 pub fn run(args: &StabilityArgs, out: &mut impl Write) -> Result<(), CliError> {
     let rotor = load_rotor_with(&args.rotor, args.beam)?;
-    execute(args, &rotor, out)
+    execute(args, &rotor, out).map_err(|e| e.in_file(&args.rotor))
+}
+
+const COLUMNS: [Column; 7] = [
+    Column::new("spin", "rad/s", 16, Style::Exact),
+    Column::new("index", "", 5, Style::Exact),
+    Column::new("frequency", "rad/s", 14, Style::Fixed(4)),
+    Column::new("growth", "1/s", 12, Style::Sci(4)),
+    Column::new("log_dec", "", 10, Style::Fixed(5)),
+    Column::new("whirl", "", 8, Style::Exact),
+    Column::new("multiplicity", "", 5, Style::Exact),
+];
+
+/// Where the rows go: a JSON document or text/CSV lines.
+enum Sink<'w, W: Write> {
+    Json(JsonWriter<'w, W>),
+    Rows(&'w mut W, Table),
+}
+
+/// The start of the output: the JSON document up to its `points`, or the title and header.
+fn begin<'w, W: Write>(
+    format: Format,
+    rotor: &Rotor,
+    args: &StabilityArgs,
+    out: &'w mut W,
+) -> Result<Sink<'w, W>, CliError> {
+    let grid = args.speeds;
+    Ok(match format {
+        Format::Json => {
+            let mut j = JsonWriter::object(out)?;
+            j.units(&[
+                ("spin", "rad/s"),
+                ("spins", "rad/s"),
+                ("frequency", "rad/s"),
+                ("growth", "1/s"),
+                ("lambda", "rad/s"),
+            ])?;
+            j.begin_array("spins")?;
+            for k in 0..grid.count {
+                j.element(&grid.at(k))?;
+            }
+            j.end()?;
+            j.begin_array("points")?;
+            Sink::Json(j)
+        }
+        _ => {
+            if format == Format::Text {
+                writeln!(
+                    out,
+                    "stability map of {}: the first {} damped eigenvalues at each spin \
+                     (lambda: motion exp(i lambda t), growth = -Im lambda)",
+                    rotor.name, args.modes
+                )?;
+            }
+            let t = Table::new(&COLUMNS, format);
+            t.header(out)?;
+            Sink::Rows(out, t)
+        }
+    })
 }
 
 /// `dsm stability` on an already loaded rotor.
-pub fn execute(args: &StabilityArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
+pub fn execute<W: Write>(args: &StabilityArgs, rotor: &Rotor, out: &mut W) -> Result<(), CliError> {
     if args.modes == 0 {
         return Err(CliError::BadInput("--modes must be at least 1".into()));
     }
     if let Some(p) = &args.svg {
         check_writable(p)?;
     }
-    let spins = args.spins.speeds();
-    let map = stability_map(rotor, &spins, args.modes).map_err(damped_error)?;
-    if let Some(p) = &args.svg {
-        let title = format!("{}: stability map", rotor.name);
-        save(p, crate::plot::stability::stability_svg(&title, &map))?;
-    }
-    if args.json {
-        let o = JsonOut {
-            spins: spins.clone(),
-            points: map
-                .points
-                .iter()
-                .map(|p| JsonPoint {
+    let grid = args.speeds;
+    let format = Format::of(args.json, args.csv);
+    // Nothing is written before the first chunk is solved: a rotor the solver refuses
+    // gets its one error line and no output.
+    let mut out = Some(out);
+    let mut sink: Option<Sink<'_, W>> = None;
+    let mut kept: Vec<crate::plot::stability::SpinRow> = Vec::new();
+    let mut onset: Option<Onset> = None;
+    let mut from = 0;
+    while from < grid.count {
+        // Each chunk after the first starts at the last spin of the one before.
+        let first = from.saturating_sub(1);
+        let spins = grid.slice(first, from + CHUNK);
+        let map = stability_map(rotor, &spins, args.modes).map_err(damped_error)?;
+        if sink.is_none() {
+            if let Some(out) = out.take() {
+                sink = Some(begin(format, rotor, args, out)?);
+            }
+        }
+        let Some(sink) = sink.as_mut() else {
+            break;
+        };
+        if onset.is_none() {
+            onset = map.onset;
+        }
+        for p in &map.points[from - first..] {
+            match sink {
+                Sink::Json(j) => j.element(&JsonPoint {
                     spin: p.spin,
                     eigenvalues: p.eigenvalues.iter().map(JsonEigenvalue::from).collect(),
-                })
-                .collect(),
-            onset: map.onset.map(|o| JsonOnset {
-                spin: o.spin,
-                frequency: o.lambda.re,
-                lambda: [o.lambda.re, o.lambda.im],
-            }),
-        };
-        serde_json::to_writer(&mut *out, &o).map_err(|e| CliError::Failed(e.to_string()))?;
-        writeln!(out)?;
-    } else {
-        text(rotor, &map, out)?;
-    }
-    Ok(())
-}
-
-fn text(rotor: &Rotor, map: &StabilityMap, out: &mut impl Write) -> Result<(), CliError> {
-    writeln!(
-        out,
-        "stability map of {}: damped frequency [rad/s] / logarithmic decrement of the first {} eigenvalues",
-        rotor.name, map.modes
-    )?;
-    for p in &map.points {
-        write!(out, "spin {:>12.4}:", p.spin)?;
-        for e in &p.eigenvalues {
-            write!(
-                out,
-                "  {:>10.3} / {:>9.5}",
-                e.frequency(),
-                e.log_decrement()
-            )?;
+                })?,
+                Sink::Rows(out, t) => {
+                    for e in &p.eigenvalues {
+                        t.row(
+                            *out,
+                            &[
+                                p.spin.into(),
+                                e.index.into(),
+                                e.frequency().into(),
+                                e.growth_rate().into(),
+                                e.log_decrement().into(),
+                                e.mode.whirl().name().into(),
+                                e.multiplicity.into(),
+                            ],
+                        )?;
+                    }
+                }
+            }
+            if args.svg.is_some() {
+                kept.push((
+                    p.spin,
+                    p.eigenvalues.iter().map(|e| e.log_decrement()).collect(),
+                ));
+            }
         }
-        writeln!(out)?;
+        from = first + spins.len();
     }
-    match map.onset {
-        Some(o) => writeln!(
-            out,
-            "onset of instability at spin {:.12e} rad/s (whirl frequency {:.9e} rad/s)",
-            o.spin, o.lambda.re
-        )?,
-        None => writeln!(out, "no onset of instability in the range")?,
+    match sink {
+        None => {}
+        Some(Sink::Json(mut j)) => {
+            j.end()?;
+            j.field(
+                "onset",
+                &onset.map(|o| JsonOnset {
+                    spin: o.spin,
+                    frequency: o.lambda.re,
+                    lambda: [o.lambda.re, o.lambda.im],
+                }),
+            )?;
+            j.finish()?;
+        }
+        Some(Sink::Rows(out, _)) if format == Format::Text => match onset {
+            Some(o) => writeln!(
+                out,
+                "onset of instability at spin {} (whirl frequency {})",
+                super::output::speed(o.spin),
+                super::output::speed(o.lambda.re)
+            )?,
+            None => writeln!(out, "no onset of instability in the range")?,
+        },
+        Some(Sink::Rows(..)) => {}
+    }
+    if let Some(p) = &args.svg {
+        let title = format!("{}: stability map", rotor.name);
+        save(
+            p,
+            crate::plot::stability::stability_svg_of(&title, &kept, onset.map(|o| o.spin)),
+        )?;
     }
     Ok(())
 }
@@ -192,6 +287,48 @@ mod tests {
         assert!((spin - 532.9).abs() < 0.1, "{spin}");
         let lam = v["onset"]["lambda"].as_array().unwrap();
         assert!(lam[1].as_f64().unwrap().abs() < 1e-9 * lam[0].as_f64().unwrap());
+    }
+
+    /// Streamed in chunks, the rows are those of the whole map, and an onset between two
+    /// chunks is found.
+    #[test]
+    fn streamed_rows_equal_the_whole_map() {
+        let file = format!(
+            "{}/rotors/kikuchi-cross-coupled.toml",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let rotor = crate::cli::load::load_rotor(std::path::Path::new(&file)).unwrap();
+        // 40 spins, 20 rad/s apart: the onset (532.9 rad/s) lies in the second chunk's first
+        // interval is not needed; it is wherever the grid puts it.
+        let spec = "0:780:40";
+        let whole = stability_map(&rotor, &parse_speeds(spec).unwrap().speeds(), 2).unwrap();
+        let args = parse(&[&file, "--speeds", spec, "--modes", "2", "--json"]).unwrap();
+        let mut out = Vec::new();
+        run(&args, &mut out).unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+        let pts = v["points"].as_array().unwrap();
+        assert_eq!(pts.len(), 40);
+        for (p, w) in pts.iter().zip(&whole.points) {
+            assert_eq!(p["spin"].as_f64().unwrap(), w.spin);
+            for (e, x) in p["eigenvalues"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .zip(&w.eigenvalues)
+            {
+                let f = e["frequency"].as_f64().unwrap();
+                assert!(
+                    (f / x.frequency() - 1.0).abs() < 1e-9,
+                    "{f} vs {}",
+                    x.frequency()
+                );
+            }
+        }
+        let spin = v["onset"]["spin"].as_f64().unwrap();
+        assert!(
+            (spin / whole.onset.unwrap().spin - 1.0).abs() < 1e-9,
+            "{spin}"
+        );
     }
 
     #[test]

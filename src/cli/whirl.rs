@@ -2,8 +2,9 @@
 
 use super::error::CliError;
 use super::load::load_rotor_with;
-use super::roots::{cli_error, RootSelection};
-use clap::Args;
+use super::output::{mode_label, Format};
+use super::roots::{cli_error, draw_roots, write_roots, RootRow, RootSelection};
+use clap::{ArgGroup, Args};
 use dsm_runtime::solvers::{whirl_speeds_in, WhirlSpeed};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
@@ -11,12 +12,16 @@ use std::io::Write;
 use std::path::PathBuf;
 
 /// Arguments of `dsm whirl`.
+///
+/// Each root is labelled as in `dsm critical`: `1f`, `1b`, ... by its count index within its
+/// branch (`1`, `2`, ... for anisotropic bearings); `dsm modes --whirl` takes the label.
 #[derive(Debug, Clone, Args)]
+#[command(group(ArgGroup::new("format").args(["json", "csv"])))]
 pub struct WhirlArgs {
     /// The rotor file (TOML).
     pub rotor: PathBuf,
-    /// Spin speed [rad/s].
-    #[arg(long, value_name = "OMEGA", allow_negative_numbers = true)]
+    /// Spin speed: rad/s, or with a unit (`500`, `4775rpm`, `80Hz`).
+    #[arg(long, visible_alias = "speed", value_name = "OMEGA", value_parser = super::speed::parse_speed, allow_negative_numbers = true)]
     pub spin: f64,
     /// How many, and which direction.
     #[command(flatten)]
@@ -27,19 +32,29 @@ pub struct WhirlArgs {
     /// JSON output.
     #[arg(long)]
     pub json: bool,
+    /// CSV output, one row a whirl speed.
+    #[arg(long)]
+    pub csv: bool,
+    /// Also draw the mode shapes of the whirl speeds found as SVG: one panel a root, the
+    /// rotor's outline under them.
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
 }
 
 /// One whirl speed in JSON.
 #[derive(Serialize)]
 pub(crate) struct JsonWhirl {
+    pub mode: String,
     pub index: usize,
     pub speed: f64,
     pub whirl: &'static str,
 }
 
-impl From<&WhirlSpeed> for JsonWhirl {
-    fn from(w: &WhirlSpeed) -> Self {
+impl JsonWhirl {
+    /// `w` of a rotor whose roots come in two branches (`two_branches`) or one.
+    pub fn new(w: &WhirlSpeed, two_branches: bool) -> Self {
         JsonWhirl {
+            mode: mode_label(w.index, w.whirl, two_branches),
             index: w.index,
             speed: w.speed,
             whirl: w.whirl.name(),
@@ -47,21 +62,17 @@ impl From<&WhirlSpeed> for JsonWhirl {
     }
 }
 
-#[derive(Serialize)]
-struct JsonOut {
-    spin: f64,
-    whirl_speeds: Vec<JsonWhirl>,
-}
-
 /// Runs `dsm whirl`, writing to `out`.
 pub fn run(args: &WhirlArgs, out: &mut impl Write) -> Result<(), CliError> {
     let rotor = load_rotor_with(&args.rotor, args.beam)?;
-    execute(args, &rotor, out)
+    execute(args, &rotor, out).map_err(|e| e.in_file(&args.rotor))
 }
 
 /// `dsm whirl` on an already loaded rotor.
 pub fn execute(args: &WhirlArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
-    super::limits::speed("--spin", args.spin)?;
+    if let Some(path) = &args.svg {
+        super::svg::check_writable(path)?;
+    }
     let ws = whirl_speeds_in(
         rotor,
         args.spin,
@@ -69,33 +80,30 @@ pub fn execute(args: &WhirlArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
         args.select.direction(),
     )
     .map_err(cli_error)?;
-    if args.json {
-        let o = JsonOut {
-            spin: args.spin,
-            whirl_speeds: ws.iter().map(JsonWhirl::from).collect(),
-        };
-        serde_json::to_writer(&mut *out, &o).map_err(|e| CliError::Failed(e.to_string()))?;
-        writeln!(out)?;
-    } else {
-        writeln!(
-            out,
-            "undamped whirl speeds of {} at spin {} rad/s [rad/s]",
-            rotor.name, args.spin
-        )?;
-        writeln!(
-            out,
-            "index  {:>24}  {:>8}  {:>16}",
-            "speed", "whirl", "forward fraction"
-        )?;
-        for w in &ws {
-            writeln!(
-                out,
-                "{:>5}  {:>24.17e}  {:>8}  {:>16.6}",
-                w.index, w.speed, w.whirl, w.forward_fraction
-            )?;
-        }
+    let rows: Vec<RootRow> = ws
+        .iter()
+        .map(|w| RootRow {
+            index: w.index,
+            speed: w.speed,
+            whirl: w.whirl,
+            forward_fraction: w.forward_fraction,
+            mode: &w.mode,
+        })
+        .collect();
+    let spin = super::output::speed(args.spin);
+    if let Some(path) = &args.svg {
+        let title = format!("Whirl speeds of {} at spin {spin}: mode shapes", rotor.name);
+        draw_roots(path, rotor, &title, &rows)?;
     }
-    Ok(())
+    write_roots(
+        Format::of(args.json, args.csv),
+        rotor,
+        &format!("undamped whirl speeds of {} at spin {spin}", rotor.name),
+        &[("spin", args.spin)],
+        "whirl_speeds",
+        &rows,
+        out,
+    )
 }
 
 #[cfg(test)]
@@ -144,11 +152,10 @@ mod tests {
     fn bad_input_is_exit_code_2() {
         assert!(parse(&[&fig4()]).is_err());
         assert!(parse(&[&fig4(), "--spin", "abc"]).is_err());
-        let e = run(
-            &parse(&[&fig4(), "--spin", "inf"]).unwrap(),
-            &mut Vec::new(),
-        )
-        .unwrap_err();
-        assert_eq!(e.exit_code(), 2);
+        // Speeds are checked where they are parsed (exit code 2 from the command line).
+        assert!(parse(&[&fig4(), "--spin", "inf"]).is_err());
+        assert!(parse(&[&fig4(), "--spin", "1e12"]).is_err());
+        let args = parse(&[&fig4(), "--spin", "4775rpm", "--count", "1", "--json"]).unwrap();
+        assert!((args.spin - 4775.0 * std::f64::consts::PI / 30.0).abs() < 1e-12);
     }
 }

@@ -34,21 +34,58 @@ fn colour(c: Option<WhirlClass>) -> RGBColor {
 /// [rad/s].
 pub type Curve = (Option<WhirlClass>, usize, Vec<Vec<(f64, f64)>>);
 
-/// The curves of the diagram: `(class, index, runs of (spin, whirl speed))`, a run broken
-/// wherever the curve was not computed. `None` class: anisotropic, one branch by index.
-pub fn curves(d: &CampbellDiagram, isotropic: bool) -> Vec<Curve> {
+/// One spin of a diagram as far as a plot needs it: the spin [rad/s] and its whirl speeds
+/// `(class, index, speed [rad/s])`, without mode shapes (what a streamed diagram keeps).
+pub type SpinRow = (f64, Vec<(WhirlClass, usize, f64)>);
+
+/// The rows of a whole diagram.
+pub fn rows(d: &CampbellDiagram) -> Vec<SpinRow> {
+    d.spins
+        .iter()
+        .zip(&d.whirl)
+        .map(|(&s, ws)| (s, ws.iter().map(|w| (w.whirl, w.index, w.speed)).collect()))
+        .collect()
+}
+
+/// The curve keys `(class, index)` of `rows`, ordered (class `None` when not `isotropic`).
+pub fn curve_keys(rows: &[SpinRow], isotropic: bool) -> Vec<(Option<WhirlClass>, usize)> {
     let mut keys: Vec<(Option<WhirlClass>, usize)> = Vec::new();
-    for w in d.whirl.iter().flatten() {
-        let k = (if isotropic { Some(w.whirl) } else { None }, w.index);
+    for (c, i, _) in rows.iter().flat_map(|r| &r.1) {
+        let k = (if isotropic { Some(*c) } else { None }, *i);
         if !keys.contains(&k) {
             keys.push(k);
         }
     }
     keys.sort_by_key(|&(c, i)| (c.map(WhirlClass::name), i));
-    keys.into_iter()
+    keys
+}
+
+/// One curve of `rows`: at each spin, the speed of class `c` (any if `None`) and index `i`.
+pub fn curve_of(rows: &[SpinRow], c: Option<WhirlClass>, i: usize) -> Vec<Option<f64>> {
+    rows.iter()
+        .map(|(_, ws)| {
+            ws.iter()
+                .find(|w| w.1 == i && c.is_none_or(|c| c == w.0))
+                .map(|w| w.2)
+        })
+        .collect()
+}
+
+/// The curves of the diagram: `(class, index, runs of (spin, whirl speed))`, a run broken
+/// wherever the curve was not computed. `None` class: anisotropic, one branch by index.
+#[cfg(test)]
+pub fn curves(d: &CampbellDiagram, isotropic: bool) -> Vec<Curve> {
+    curves_of(&rows(d), isotropic)
+}
+
+/// [`curves`] of the rows of a diagram.
+pub fn curves_of(rows: &[SpinRow], isotropic: bool) -> Vec<Curve> {
+    curve_keys(rows, isotropic)
+        .into_iter()
         .map(|(c, i)| {
             let mut runs = vec![Vec::new()];
-            for (&spin, v) in d.spins.iter().zip(d.curve(c, i)) {
+            for ((spin, _), v) in rows.iter().zip(curve_of(rows, c, i)) {
+                let spin = *spin;
                 match v {
                     Some(v) if v.is_finite() => {
                         runs.last_mut().map(|r| r.push((spin, v))).unwrap_or(())
@@ -70,8 +107,18 @@ pub fn campbell_svg(
     isotropic: bool,
     criticals: &[CriticalMark],
 ) -> Result<String, PlotError> {
-    let cs = curves(d, isotropic);
-    let (s0, s1) = padded_range(d.spins.iter().copied(), 0.0)
+    campbell_svg_of(title, &rows(d), isotropic, criticals)
+}
+
+/// [`campbell_svg`] of the rows of a diagram.
+pub fn campbell_svg_of(
+    title: &str,
+    rows: &[SpinRow],
+    isotropic: bool,
+    criticals: &[CriticalMark],
+) -> Result<String, PlotError> {
+    let cs = curves_of(rows, isotropic);
+    let (s0, s1) = padded_range(rows.iter().map(|r| r.0), 0.0)
         .ok_or_else(|| PlotError::NoData("no spin speeds".into()))?;
     let top = cs
         .iter()

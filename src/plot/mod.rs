@@ -4,6 +4,7 @@
 pub mod campbell;
 mod labels;
 pub mod mode_shape;
+pub mod modes;
 pub mod orbit;
 pub mod response;
 pub mod rotor;

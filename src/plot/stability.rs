@@ -2,7 +2,6 @@
 //! the zero line (stability limit) and the onset speed.
 
 use super::{draw_err, padded_range, tick, PlotError};
-use dsm_runtime::solvers::damped::StabilityMap;
 use plotters::prelude::*;
 
 /// Colours of the modes by index, cycled.
@@ -15,30 +14,32 @@ const PALETTE: [RGBColor; 6] = [
     RGBColor(0x10, 0x90, 0xa0),
 ];
 
+/// One spin of a map as far as the plot needs it: the spin [rad/s] and the logarithmic
+/// decrements of its eigenvalues, ascending damped frequency (what a streamed map keeps).
+pub type SpinRow = (f64, Vec<f64>);
+
 /// The curves: for mode index `i` (ascending damped frequency at each spin), the points
 /// `(spin, log decrement)` [rad/s, -].
-pub fn curves(map: &StabilityMap) -> Vec<Vec<(f64, f64)>> {
-    let n = map
-        .points
-        .iter()
-        .map(|p| p.eigenvalues.len())
-        .max()
-        .unwrap_or(0);
+pub fn curves_of(rows: &[SpinRow]) -> Vec<Vec<(f64, f64)>> {
+    let n = rows.iter().map(|p| p.1.len()).max().unwrap_or(0);
     (0..n)
         .map(|i| {
-            map.points
-                .iter()
-                .filter_map(|p| p.eigenvalues.get(i).map(|e| (p.spin, e.log_decrement())))
+            rows.iter()
+                .filter_map(|p| p.1.get(i).map(|&d| (p.0, d)))
                 .filter(|(_, d)| d.is_finite())
                 .collect()
         })
         .collect()
 }
 
-/// The stability map as SVG.
-pub fn stability_svg(title: &str, map: &StabilityMap) -> Result<String, PlotError> {
-    let cs = curves(map);
-    let (s0, s1) = padded_range(map.points.iter().map(|p| p.spin), 0.0)
+/// The stability map as SVG, from the rows of a map and the onset speed [rad/s].
+pub fn stability_svg_of(
+    title: &str,
+    rows: &[SpinRow],
+    onset: Option<f64>,
+) -> Result<String, PlotError> {
+    let cs = curves_of(rows);
+    let (s0, s1) = padded_range(rows.iter().map(|p| p.0), 0.0)
         .ok_or_else(|| PlotError::NoData("no spin speeds".into()))?;
     let (d0, d1) = padded_range(
         cs.iter().flatten().map(|p| p.1).chain(std::iter::once(0.0)),
@@ -86,13 +87,13 @@ pub fn stability_svg(title: &str, map: &StabilityMap) -> Result<String, PlotErro
                 BLACK.stroke_width(1),
             ))
             .map_err(draw_err)?;
-        if let Some(o) = map.onset {
+        if let Some(onset) = onset {
             chart
                 .draw_series(std::iter::once(
-                    EmptyElement::at((o.spin, 0.0))
+                    EmptyElement::at((onset, 0.0))
                         + Circle::new((0, 0), 6, BLACK.filled())
                         + Text::new(
-                            format!("onset {:.1} rad/s", o.spin),
+                            format!("onset {onset:.1} rad/s"),
                             (10, -18),
                             ("sans-serif", 14).into_font(),
                         ),

@@ -30,6 +30,19 @@ impl WhirlClass {
         }
     }
 
+    /// The class of one point's orbit by the same rule, its fraction being
+    /// `|Zf|^2 / (|Zf|^2 + |Zb|^2)`; `None` for a point that does not move: a major semi-axis
+    /// of at most `1e-12` times `scale`, the largest motion of the mode or response it
+    /// belongs to (a pinned node is not "forward").
+    pub fn of_orbit(orbit: &crate::results::Orbit, scale: f64) -> Option<WhirlClass> {
+        let (f, b) = (orbit.forward.norm_sqr(), orbit.backward.norm_sqr());
+        if !(orbit.major > 1e-12 * scale) || f + b == 0.0 {
+            None
+        } else {
+            Some(WhirlClass::of_fraction(f / (f + b)))
+        }
+    }
+
     /// `"forward"`, `"backward"` or `"mixed"`.
     pub fn name(self) -> &'static str {
         match self {

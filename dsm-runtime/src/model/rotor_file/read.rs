@@ -270,7 +270,10 @@ impl<'a> Reader<'a> {
                     line,
                     key: table.key(&k.name),
                     value: self.cx.shown(v),
-                    expected: allowed.join(", "),
+                    expected: match nearest(&k.name, allowed) {
+                        Some(near) => format!("{}; did you mean `{near}`?", allowed.join(", ")),
+                        None => allowed.join(", "),
+                    },
                 });
             }
         }
@@ -743,4 +746,49 @@ fn offending(column: &[(f64, &Node)], value: f64) -> Option<usize> {
         .copied()
         .find(|&j| !column[j].0.is_finite() || (j > 0 && column[j].0 <= column[j - 1].0))
         .or_else(|| candidates.first().copied())
+}
+
+/// The allowed name nearest to a misspelt `name` (`disc` -> `disk`), if one is within a third
+/// of its length in edits (at least one edit), ignoring case.
+fn nearest<'s>(name: &str, allowed: &[&'s str]) -> Option<&'s str> {
+    let lower = name.to_ascii_lowercase();
+    let limit = (name.chars().count() / 3).max(1);
+    allowed
+        .iter()
+        .map(|a| (edit_distance(&lower, &a.to_ascii_lowercase()), *a))
+        .filter(|&(d, _)| d <= limit)
+        .min_by_key(|&(d, _)| d)
+        .map(|(_, a)| a)
+}
+
+/// Levenshtein distance of `a` and `b` (in characters).
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diag = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let next = (row[j + 1] + 1)
+                .min(row[j] + 1)
+                .min(diag + usize::from(ca != cb));
+            diag = row[j + 1];
+            row[j + 1] = next;
+        }
+    }
+    row[b.len()]
+}
+
+#[cfg(test)]
+mod nearest_tests {
+    use super::*;
+
+    #[test]
+    fn a_misspelt_name_finds_its_neighbour() {
+        assert_eq!(nearest("disc", &["shaft", "disk", "bearing"]), Some("disk"));
+        assert_eq!(nearest("odd", &["od", "id", "length"]), Some("od"));
+        assert_eq!(nearest("Lenght", &["od", "length"]), Some("length"));
+        assert_eq!(nearest("colour", &["od", "id", "length"]), None);
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+    }
 }

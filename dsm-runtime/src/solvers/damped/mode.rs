@@ -110,13 +110,10 @@ impl DampedMode {
         }
     }
 
-    /// Forward when the forward fraction is at least one half, backward otherwise.
+    /// The class of [`Self::forward_fraction`], by the one rule of
+    /// [`WhirlClass::of_fraction`].
     pub fn whirl(&self) -> WhirlClass {
-        if self.forward_fraction() >= 0.5 {
-            WhirlClass::Forward
-        } else {
-            WhirlClass::Backward
-        }
+        WhirlClass::of_fraction(self.forward_fraction())
     }
 
     /// The exact shape at distance `s` \[m\] from the left end of `element`: the element cut

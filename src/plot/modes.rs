@@ -1,0 +1,258 @@
+//! Several mode shapes of one rotor in one figure (`dsm critical --svg`, `dsm whirl --svg`):
+//! one panel a root, stacked, sharing the axial axis, with the rotor's outline under them
+//! (shaft, disks, bearings, supports at their stations) so each shape reads against the
+//! machine.
+
+use super::mode_shape::{real_shapes, X_PLANE, Y_PLANE};
+use super::rotor::{disk_size, node_positions, BEARING, DISK, SHAFT, SUPPORT};
+use super::{draw_err, tick, PlotError};
+use dsm_runtime::results::ShapePoint;
+use dsm_runtime::{Rotor, SupportKind};
+use plotters::prelude::*;
+
+/// Height of one mode panel [px].
+const PANEL_H: u32 = 230;
+/// Height of the outline panel [px].
+const OUTLINE_H: u32 = 190;
+/// Height of the title band [px].
+const TITLE_H: u32 = 40;
+/// Width of the figure [px].
+const WIDTH: u32 = 900;
+
+/// One panel: its caption and the shape along the shaft ([`ModeShape::along`]).
+///
+/// [`ModeShape::along`]: dsm_runtime::results::ModeShape::along
+pub struct Panel {
+    /// The caption (index, class, speed).
+    pub caption: String,
+    /// The shape along the shaft.
+    pub points: Vec<ShapePoint>,
+}
+
+/// The figure: `title`, one panel a mode (X and Y planes normalised to 1, dashed lines at
+/// the stations of disks, bearings and supports), and the outline of `rotor` at the bottom.
+pub fn modes_svg(title: &str, rotor: &Rotor, panels: &[Panel]) -> Result<String, PlotError> {
+    if panels.is_empty() {
+        return Err(PlotError::NoData("no roots to draw".into()));
+    }
+    let xs = node_positions(rotor);
+    let length = *xs.last().unwrap_or(&0.0);
+    if !(length > 0.0) {
+        return Err(PlotError::NoData("the rotor has no shaft".into()));
+    }
+    let shapes: Vec<Vec<(f64, f64, f64)>> = panels.iter().map(|p| real_shapes(&p.points)).collect();
+    if shapes.iter().any(|s| {
+        s.len() < 2
+            || s.iter()
+                .any(|p| !(p.0.is_finite() && p.1.is_finite() && p.2.is_finite()))
+    }) {
+        return Err(PlotError::NoData(
+            "a mode shape has fewer than two finite points".into(),
+        ));
+    }
+    let (x0, x1) = (-0.03 * length, 1.03 * length);
+    let stations: Vec<f64> = rotor
+        .disks
+        .iter()
+        .map(|d| d.node)
+        .chain(rotor.bearings.iter().map(|b| b.node))
+        .chain(rotor.supports.iter().map(|s| s.node))
+        .filter_map(|n| xs.get(n).copied())
+        .collect();
+    let n = panels.len() as u32;
+    let height = TITLE_H + n * PANEL_H + OUTLINE_H;
+    let mut buf = String::new();
+    {
+        let root = SVGBackend::with_string(&mut buf, (WIDTH, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(draw_err)?;
+        let (top, rest) = root.split_vertically(TITLE_H);
+        top.titled(title, ("sans-serif", 20)).map_err(draw_err)?;
+        let (modes, outline) = rest.split_vertically(n * PANEL_H);
+        let areas = modes.split_evenly((panels.len(), 1));
+        for (k, ((area, panel), shape)) in areas.iter().zip(panels).zip(&shapes).enumerate() {
+            let mut chart = ChartBuilder::on(area)
+                .caption(&panel.caption, ("sans-serif", 15))
+                .margin_left(15)
+                .margin_right(15)
+                .margin_top(4)
+                .margin_bottom(4)
+                .x_label_area_size(25)
+                .y_label_area_size(55)
+                .build_cartesian_2d(x0..x1, -1.2..1.2)
+                .map_err(draw_err)?;
+            chart
+                .configure_mesh()
+                .disable_x_mesh()
+                .y_desc("shape [-]")
+                .x_label_formatter(&tick)
+                .y_label_formatter(&tick)
+                .y_labels(5)
+                .draw()
+                .map_err(draw_err)?;
+            for &x in &stations {
+                chart
+                    .draw_series(DashedLineSeries::new(
+                        [(x, -1.2), (x, 1.2)],
+                        4,
+                        4,
+                        BLACK.mix(0.35).stroke_width(1),
+                    ))
+                    .map_err(draw_err)?;
+            }
+            chart
+                .draw_series([PathElement::new(
+                    vec![(0.0, 0.0), (length, 0.0)],
+                    BLACK.stroke_width(1),
+                )])
+                .map_err(draw_err)?;
+            for (plane, colour, which) in [("X plane", X_PLANE, 1), ("Y plane", Y_PLANE, 2)] {
+                let line = chart
+                    .draw_series(LineSeries::new(
+                        shape
+                            .iter()
+                            .map(move |p| (p.0, if which == 1 { p.1 } else { p.2 })),
+                        colour.stroke_width(2),
+                    ))
+                    .map_err(draw_err)?;
+                if k == 0 {
+                    line.label(plane).legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
+                    });
+                }
+            }
+            if k == 0 {
+                chart
+                    .configure_series_labels()
+                    .position(SeriesLabelPosition::UpperRight)
+                    .background_style(WHITE.mix(0.85))
+                    .border_style(BLACK)
+                    .draw()
+                    .map_err(draw_err)?;
+            }
+        }
+        draw_outline(&outline, rotor, &xs, (x0, x1))?;
+        root.present().map_err(draw_err)?;
+    }
+    Ok(buf)
+}
+
+/// The rotor's outline under the panels: the shaft's radius profile (radial scale
+/// exaggerated to fill the band), disks, bearings and supports.
+fn draw_outline<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    rotor: &Rotor,
+    xs: &[f64],
+    (x0, x1): (f64, f64),
+) -> Result<(), PlotError> {
+    let length = xs.last().copied().unwrap_or(1.0);
+    let shaft_r = rotor
+        .elements
+        .iter()
+        .map(|e| e.od / 2.0)
+        .fold(0.0, f64::max);
+    let disks: Vec<(f64, f64, f64)> = rotor
+        .disks
+        .iter()
+        .map(|d| {
+            let x = xs.get(d.node).copied().unwrap_or(0.0);
+            let (r, h) = disk_size(d.mass, d.ip, d.jd).unwrap_or((3.0 * shaft_r, 0.0));
+            (x, r.max(1.5 * shaft_r), h.max(0.006 * length))
+        })
+        .collect();
+    let tallest = disks.iter().map(|d| d.1).fold(shaft_r, f64::max);
+    let half = 1.45 * tallest.max(f64::MIN_POSITIVE);
+    let mut chart = ChartBuilder::on(area)
+        .margin_left(15)
+        .margin_right(15)
+        .margin_top(8)
+        .margin_bottom(8)
+        .x_label_area_size(40)
+        .y_label_area_size(55)
+        .build_cartesian_2d(x0..x1, -half..half)
+        .map_err(draw_err)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc("axial position [m]")
+        .y_desc("radius [m]")
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .y_labels(3)
+        .draw()
+        .map_err(draw_err)?;
+    for (e, el) in rotor.elements.iter().enumerate() {
+        let (a, b) = (xs[e], xs[e + 1]);
+        let r = el.od / 2.0;
+        chart
+            .draw_series([
+                Rectangle::new([(a, -r), (b, r)], SHAFT.filled()),
+                Rectangle::new([(a, -r), (b, r)], BLACK.stroke_width(1)),
+            ])
+            .map_err(draw_err)?;
+    }
+    for &(x, r, h) in &disks {
+        chart
+            .draw_series([Rectangle::new(
+                [(x - h / 2.0, -r), (x + h / 2.0, r)],
+                DISK.filled(),
+            )])
+            .map_err(draw_err)?;
+    }
+    let tri_w = 0.015 * length;
+    let base = -half * 0.98;
+    let tip = -shaft_r.max(0.05 * half);
+    let triangle = |x: f64| vec![(x, tip), (x - tri_w, base), (x + tri_w, base)];
+    for b in &rotor.bearings {
+        let x = xs.get(b.node).copied().unwrap_or(0.0);
+        chart
+            .draw_series([Polygon::new(triangle(x), BEARING.filled())])
+            .map_err(draw_err)?;
+    }
+    for s in &rotor.supports {
+        let x = xs.get(s.node).copied().unwrap_or(0.0);
+        let shape = match s.kind {
+            SupportKind::Pinned => triangle(x),
+            SupportKind::Clamped => vec![
+                (x - tri_w / 3.0, tip),
+                (x + tri_w / 3.0, tip),
+                (x + tri_w / 3.0, base),
+                (x - tri_w / 3.0, base),
+            ],
+        };
+        chart
+            .draw_series([Polygon::new(shape, SUPPORT.filled())])
+            .map_err(draw_err)?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::rotor::tests::shipped;
+    use super::super::svg_check::*;
+    use super::*;
+    use dsm_runtime::solvers::{critical_speeds, CriticalQuery};
+
+    #[test]
+    fn one_panel_a_root_and_the_outline() {
+        let rotor = shipped("raffa-vatta-fig4.toml");
+        let panels: Vec<Panel> = critical_speeds(&rotor, CriticalQuery::First(3))
+            .unwrap()
+            .into_iter()
+            .map(|c| Panel {
+                caption: format!("{} rad/s", c.speed),
+                points: c.mode.along(&rotor, 10).unwrap(),
+            })
+            .collect();
+        let svg = modes_svg("critical speeds", &rotor, &panels).unwrap();
+        assert_well_formed(&svg);
+        assert_eq!(
+            polylines_with(&svg, "#1F5FBF"),
+            3 + 1,
+            "X plane: a panel each, legend"
+        );
+        assert_eq!(svg.matches("fill=\"#4682B4\"").count(), rotor.disks.len());
+        assert!(svg.contains("axial position [m]") && svg.contains("radius [m]"));
+        assert!(modes_svg("none", &rotor, &[]).is_err());
+    }
+}

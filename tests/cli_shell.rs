@@ -1,0 +1,288 @@
+//! The command line as one shell, by running the `dsm` binary: speeds with units and one
+//! cap, a closed pipe ends quietly, misspelt names get a suggestion, solver errors name the
+//! file, implausible sizes get a warning, and one label names a mode in every command.
+
+use std::io::Read;
+use std::path::PathBuf;
+use std::process::{Command, Output, Stdio};
+
+fn dsm(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_dsm"))
+        .args(args)
+        .output()
+        .expect("the dsm binary runs")
+}
+
+fn rotor(name: &str) -> String {
+    format!("{}/rotors/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn scratch(name: &str, text: &str) -> String {
+    let dir: PathBuf = std::env::temp_dir().join(format!("dsm-cli-shell-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path.display().to_string()
+}
+
+fn json(o: &Output) -> serde_json::Value {
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+fn error_line(o: &Output) -> String {
+    let err = String::from_utf8(o.stderr.clone()).unwrap();
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    err
+}
+
+#[test]
+fn speeds_in_rpm_and_hz_are_the_same_run() {
+    let f = rotor("raffa-vatta-fig4.toml");
+    let rad = json(&dsm(&[
+        "whirl",
+        &f,
+        "--spin",
+        "314.1592653589793",
+        "--count",
+        "3",
+        "--json",
+    ]));
+    let rpm = json(&dsm(&[
+        "whirl", &f, "--spin", "3000rpm", "--count", "3", "--json",
+    ]));
+    let hz = json(&dsm(&[
+        "whirl", &f, "--spin", "50Hz", "--count", "3", "--json",
+    ]));
+    assert_eq!(rpm["units"]["spin"], "rad/s");
+    for v in [&rpm, &hz] {
+        let (a, b) = (v["spin"].as_f64().unwrap(), rad["spin"].as_f64().unwrap());
+        assert!((a / b - 1.0).abs() < 1e-15, "{a} vs {b}");
+    }
+    let r = json(&dsm(&[
+        "response",
+        &f,
+        "--speeds",
+        "0:30000rpm:3",
+        "--node",
+        "2",
+        "--json",
+    ]));
+    let last = r["points"][2]["speed"].as_f64().unwrap();
+    assert!(
+        (last - 1000.0 * std::f64::consts::PI).abs() < 1e-9,
+        "{last}"
+    );
+    assert_eq!(r["units"]["speed"], "rad/s");
+    assert_eq!(r["units"]["angle"], "deg");
+    let csv = dsm(&[
+        "response", &f, "--speed", "100rad/s", "--node", "2", "--csv",
+    ]);
+    let text = String::from_utf8(csv.stdout).unwrap();
+    assert!(
+        text.starts_with("speed [rad/s],residual,node,x_re [m]"),
+        "{text}"
+    );
+    assert!(text.contains("angle [deg]"));
+}
+
+#[test]
+fn one_speed_cap_everywhere() {
+    let f = rotor("raffa-vatta-fig4.toml");
+    for args in [
+        vec!["response", f.as_str(), "--speed", "1e9"],
+        vec!["response", f.as_str(), "--speed", "1e300"],
+        vec!["response", f.as_str(), "--speeds", "0:1e9:3"],
+        vec!["whirl", f.as_str(), "--spin", "1e12"],
+        vec!["damped", f.as_str(), "--spin", "2e8"],
+        vec!["critical", f.as_str(), "--max", "1e10rpm"],
+        vec!["campbell", f.as_str(), "--speeds", "0:1e9:3"],
+        vec!["modes", f.as_str(), "--spin", "1e9", "--whirl", "1f"],
+    ] {
+        let err = error_line(&dsm(&args));
+        assert!(err.contains("1e8 rad/s"), "{args:?}: {err}");
+        assert!(err.len() < 200, "{args:?}: no 300-digit numbers: {err}");
+        assert_eq!(
+            err.matches("1e300").count().min(1),
+            usize::from(args.contains(&"1e300"))
+        );
+    }
+    let err = error_line(&dsm(&["whirl", &f, "--spin", "5 furlongs"]));
+    assert!(err.contains("unknown unit"), "{err}");
+}
+
+/// `dsm ... | head`: the reader closes the pipe; dsm stops with exit 0 and says nothing.
+#[test]
+fn a_closed_pipe_ends_quietly() {
+    let f = rotor("nelson-mcvaugh.toml");
+    for args in [
+        vec![
+            "response",
+            f.as_str(),
+            "--speeds",
+            "10:4000:200000",
+            "--node",
+            "4",
+            "--csv",
+        ],
+        vec![
+            "response",
+            f.as_str(),
+            "--speeds",
+            "10:4000:200000",
+            "--node",
+            "4",
+            "--json",
+        ],
+        vec![
+            "response",
+            f.as_str(),
+            "--speeds",
+            "10:4000:200000",
+            "--node",
+            "4",
+        ],
+        vec![
+            "campbell",
+            f.as_str(),
+            "--speeds",
+            "0:3000:3000",
+            "--count",
+            "2",
+        ],
+    ] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_dsm"))
+            .args(&args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut stdout = child.stdout.take().unwrap();
+        let mut first = [0u8; 256];
+        stdout.read_exact(&mut first).unwrap();
+        drop(stdout);
+        let o = child.wait_with_output().unwrap();
+        assert_eq!(o.status.code(), Some(0), "{args:?}");
+        assert!(
+            o.stderr.is_empty(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+    }
+}
+
+#[test]
+fn a_misspelt_table_or_key_gets_a_suggestion() {
+    let text = std::fs::read_to_string(rotor("raffa-vatta-fig4.toml")).unwrap();
+    let p = scratch("disc.toml", &text.replace("[[disk]]", "[[disc]]"));
+    let err = error_line(&dsm(&["critical", &p]));
+    assert!(
+        err.contains(&p) && err.contains("did you mean `disk`?"),
+        "{err}"
+    );
+    let p = scratch(
+        "lenght.toml",
+        &text.replacen("length = 0.6", "lenght = 0.6", 1),
+    );
+    let err = error_line(&dsm(&["critical", &p]));
+    assert!(err.contains("did you mean `length`?"), "{err}");
+}
+
+#[test]
+fn solver_errors_name_the_file() {
+    let p = rotor("kikuchi-cross-coupled.toml");
+    let err = error_line(&dsm(&["critical", &p, "--count", "2"]));
+    assert!(err.starts_with(&format!("error: {p}: ")), "{err}");
+    let text = std::fs::read_to_string(rotor("raffa-vatta-fig4.toml")).unwrap();
+    let free = text
+        .replace("[[support]]\nnode = 0\nkind = \"pinned\"\n", "")
+        .replace("[[support]]\nnode = 1\nkind = \"pinned\"\n", "");
+    let p = scratch("free.toml", &free);
+    let err = error_line(&dsm(&["whirl", &p, "--spin", "100"]));
+    assert!(err.starts_with(&format!("error: {p}: ")), "{err}");
+}
+
+#[test]
+fn a_length_typed_in_mm_is_warned_about() {
+    let text = std::fs::read_to_string(rotor("raffa-vatta-fig4.toml")).unwrap();
+    let p = scratch(
+        "mm.toml",
+        &text.replacen("length = 0.6 ", "length = 600 ", 1),
+    );
+    let o = dsm(&["critical", &p, "--count", "1"]);
+    assert!(o.status.success());
+    let err = String::from_utf8(o.stderr).unwrap();
+    assert!(
+        err.starts_with("warning: ") && err.contains("shaft[0].length = 600 m"),
+        "{err}"
+    );
+}
+
+/// One index rule: the label `dsm critical` prints for a root picks that root in
+/// `dsm modes`, in text and JSON alike; `dsm whirl` and `dsm modes --whirl` the same.
+#[test]
+fn one_label_names_a_mode_everywhere() {
+    let f = rotor("raffa-vatta-fig4.toml");
+    let list = json(&dsm(&["critical", &f, "--count", "4", "--json"]));
+    let mut labels = Vec::new();
+    for c in list["critical_speeds"].as_array().unwrap() {
+        let label = c["mode"].as_str().unwrap().to_string();
+        let index = c["index"].as_u64().unwrap();
+        assert_eq!(
+            label,
+            format!("{index}{}", &c["whirl"].as_str().unwrap()[..1])
+        );
+        let m = json(&dsm(&["modes", &f, "--critical", &label, "--json"]));
+        assert_eq!(m["mode"], label.as_str());
+        // The same root (found by a query for its branch alone: equal to rounding).
+        let (a, b) = (m["speed"].as_f64().unwrap(), c["speed"].as_f64().unwrap());
+        assert!((a / b - 1.0).abs() < 1e-12, "{label}: {a} vs {b}");
+        labels.push(label);
+    }
+    assert_eq!(labels, ["1b", "1f", "2b", "2f"]);
+    let text = String::from_utf8(dsm(&["critical", &f, "--count", "4"]).stdout).unwrap();
+    let printed: Vec<&str> = text
+        .lines()
+        .skip(2)
+        .map(|l| l.split_whitespace().next().unwrap())
+        .collect();
+    assert_eq!(printed, labels);
+    let ws = json(&dsm(&[
+        "whirl", &f, "--spin", "1000", "--count", "3", "--json",
+    ]));
+    let third = &ws["whirl_speeds"][2];
+    let label = third["mode"].as_str().unwrap();
+    let o = dsm(&["modes", &f, "--spin", "1000", "--whirl", label]);
+    assert!(String::from_utf8(o.stdout)
+        .unwrap()
+        .starts_with(&format!("mode {label} of")));
+    // An anisotropic rotor has one branch: labels are bare indices.
+    let k = rotor("kikuchi-three-disk.toml");
+    let list = json(&dsm(&["critical", &k, "--count", "3", "--json"]));
+    let first = &list["critical_speeds"][0];
+    assert_eq!(first["mode"], "1");
+    let m = json(&dsm(&["modes", &k, "--critical", "1", "--json"]));
+    let (a, b) = (
+        m["speed"].as_f64().unwrap(),
+        first["speed"].as_f64().unwrap(),
+    );
+    assert!((a / b - 1.0).abs() < 1e-12, "{a} vs {b}");
+}
+
+#[test]
+fn every_command_takes_json() {
+    let f = rotor("raffa-vatta-fig4.toml");
+    let svg = scratch("draw.svg", "");
+    let v = json(&dsm(&["draw", &f, "--svg", &svg, "--json"]));
+    assert_eq!(v["svg"], svg.as_str());
+    // The ROSS files live where the ROSS comparison finds them.
+    for dir in ["tests/data/ross", "../shared/ross"] {
+        let ross = format!("{}/{dir}/rotor_example.toml", env!("CARGO_MANIFEST_DIR"));
+        if std::path::Path::new(&ross).exists() {
+            let v = json(&dsm(&["import-ross", &ross, "--json"]));
+            assert!(v["rotor"].as_str().unwrap().contains("[[shaft]]"));
+            assert!(v["warnings"].is_array());
+        }
+    }
+}
