@@ -177,12 +177,17 @@ pub fn draw_roots(
                 .mode
                 .along(rotor, 16)
                 .map_err(|e| CliError::Failed(e.to_string()))?;
+            let spin = if r.mode.spin == r.speed {
+                String::new()
+            } else {
+                format!(" (spin {})", super::output::speed(r.mode.spin))
+            };
             let caption = format!(
-                "mode {}: {} whirl at {} (spin {})",
+                "mode {}: {} whirl at {}{spin}, forward fraction {:.3}",
                 mode_label(r.index, r.whirl, two),
                 r.whirl.name(),
                 super::output::speed(r.speed),
-                super::output::speed(r.mode.spin)
+                r.forward_fraction
             );
             Ok(crate::plot::modes::Panel { caption, points })
         })

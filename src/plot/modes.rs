@@ -67,9 +67,28 @@ pub fn modes_svg(title: &str, rotor: &Rotor, panels: &[Panel]) -> Result<String,
         root.fill(&WHITE).map_err(draw_err)?;
         let (top, rest) = root.split_vertically(TITLE_H);
         top.titled(title, ("sans-serif", 20)).map_err(draw_err)?;
+        // The legend in the title band, clear of every curve.
+        let y = (TITLE_H as i32) - 10;
+        for (k, (plane, colour)) in [("X plane", X_PLANE), ("Y plane", Y_PLANE)]
+            .into_iter()
+            .enumerate()
+        {
+            let x = WIDTH as i32 - 190 + 95 * k as i32;
+            top.draw(&PathElement::new(
+                vec![(x, y), (x + 22, y)],
+                colour.stroke_width(2),
+            ))
+            .map_err(draw_err)?;
+            top.draw(&Text::new(
+                plane,
+                (x + 27, y - 6),
+                ("sans-serif", 13).into_font(),
+            ))
+            .map_err(draw_err)?;
+        }
         let (modes, outline) = rest.split_vertically(n * PANEL_H);
         let areas = modes.split_evenly((panels.len(), 1));
-        for (k, ((area, panel), shape)) in areas.iter().zip(panels).zip(&shapes).enumerate() {
+        for ((area, panel), shape) in areas.iter().zip(panels).zip(&shapes) {
             let mut chart = ChartBuilder::on(area)
                 .caption(&panel.caption, ("sans-serif", 15))
                 .margin_left(15)
@@ -83,6 +102,7 @@ pub fn modes_svg(title: &str, rotor: &Rotor, panels: &[Panel]) -> Result<String,
             chart
                 .configure_mesh()
                 .disable_x_mesh()
+                .light_line_style(WHITE.mix(0.0))
                 .y_desc("shape [-]")
                 .x_label_formatter(&tick)
                 .y_label_formatter(&tick)
@@ -105,28 +125,14 @@ pub fn modes_svg(title: &str, rotor: &Rotor, panels: &[Panel]) -> Result<String,
                     BLACK.stroke_width(1),
                 )])
                 .map_err(draw_err)?;
-            for (plane, colour, which) in [("X plane", X_PLANE, 1), ("Y plane", Y_PLANE, 2)] {
-                let line = chart
+            for (colour, which) in [(X_PLANE, 1), (Y_PLANE, 2)] {
+                chart
                     .draw_series(LineSeries::new(
                         shape
                             .iter()
                             .map(move |p| (p.0, if which == 1 { p.1 } else { p.2 })),
                         colour.stroke_width(2),
                     ))
-                    .map_err(draw_err)?;
-                if k == 0 {
-                    line.label(plane).legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
-                    });
-                }
-            }
-            if k == 0 {
-                chart
-                    .configure_series_labels()
-                    .position(SeriesLabelPosition::UpperRight)
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(BLACK)
-                    .draw()
                     .map_err(draw_err)?;
             }
         }
