@@ -16,6 +16,9 @@ pub struct PaperArgs {
     /// Folder for the figures (SVG), created if missing.
     #[arg(long, value_name = "DIR", default_value = "paper-out")]
     pub out: PathBuf,
+    /// JSON output: every table row and peak with its published or reference value.
+    #[arg(long)]
+    pub json: bool,
 }
 
 const FIG4: (&str, &str) = (
@@ -114,6 +117,24 @@ const TABLE2: [(f64, f64, [f64; 4]); 3] = [
     (355.0, 0.0096, [2.04141, 1.48724, 0.74465, 0.69940]),
 ];
 
+/// The response peaks of Fig. 8 (Timoshenko, 358.1 mm, disk node 4): speed [rad/s] and
+/// a/e [-] of the reference evaluation of the same curve (the paper draws the curve).
+const FIG8_PEAKS: [(f64, f64); 2] = [
+    (1449.883156079261, 6.906426192061414),
+    (1715.5883775573081, 18.578756049942587),
+];
+/// The peaks of Fig. 6 (Kikuchi, disk 1, node 2): speed [rad/s] and a [mm], reference
+/// evaluation of the same curve.
+const FIG6_PEAKS: [(f64, f64); 7] = [
+    (238.9226149295785, 7.581518109524044e-2),
+    (257.8289445525309, 2.967858656682013e-1),
+    (718.4888160198811, 1.4138916974851996e-2),
+    (882.082985229217, 5.5465090211132264e-2),
+    (1495.5129323282497, 8.583885860749275e-3),
+    (1948.235287469552, 8.900797971374866e-3),
+    (2527.891797663208, 4.5434469702193954e-2),
+];
+
 fn load((name, text): (&str, &str)) -> Result<Rotor, CliError> {
     Rotor::from_toml_str(text, name).map_err(|e| CliError::Failed(e.to_string()))
 }
@@ -130,8 +151,32 @@ fn rel(ours: f64, published: f64) -> f64 {
 pub fn run(a: &PaperArgs, out: &mut impl Write) -> Result<(), CliError> {
     std::fs::create_dir_all(&a.out)
         .map_err(|e| CliError::BadInput(format!("cannot create {}: {e}", a.out.display())))?;
-    let fig4 = table1(out)?;
-    table2(out)?;
+    let mut report = serde_json::Map::new();
+    if a.json {
+        let mut text = std::io::sink();
+        let figures = report_all(a, &mut text, &mut report)?;
+        report.insert("figures".into(), figures.into());
+        report.insert(
+            "units".into(),
+            serde_json::json!({"speed": "rad/s", "fig6 a": "mm", "fig8 a": "a/e [-]", "length": "mm"}),
+        );
+        super::output::write_value(out, &report)?;
+        Ok(())
+    } else {
+        report_all(a, out, &mut report).map(|_| ())
+    }
+}
+
+/// Writes the text report to `out` and the same numbers into `report`; returns where the
+/// figures are.
+fn report_all(
+    a: &PaperArgs,
+    out: &mut impl Write,
+    report: &mut serde_json::Map<String, serde_json::Value>,
+) -> Result<serde_json::Map<String, serde_json::Value>, CliError> {
+    let (fig4, t1) = table1(out)?;
+    report.insert("table1".into(), t1.into());
+    report.insert("table2".into(), table2(out)?.into());
     let nm = load(NM)?;
     let fig8 = peaks(
         out,
@@ -140,7 +185,10 @@ pub fn run(a: &PaperArgs, out: &mut impl Write) -> Result<(), CliError> {
         4,
         1.0e-4,
         (10.0, 3000.0),
+        &FIG8_PEAKS,
     )?;
+    report.insert("fig8_peaks".into(), fig8.1.into());
+    let fig8 = fig8.0;
     let kik = load(KIKUCHI)?;
     let fig6 = peaks(
         out,
@@ -149,7 +197,10 @@ pub fn run(a: &PaperArgs, out: &mut impl Write) -> Result<(), CliError> {
         2,
         1.0e-3,
         (5.0, 3000.0),
+        &FIG6_PEAKS,
     )?;
+    report.insert("fig6_peaks".into(), fig6.1.into());
+    let fig6 = fig6.0;
     let files = [
         (
             "Fig. 4 Campbell diagram",
@@ -180,11 +231,13 @@ pub fn run(a: &PaperArgs, out: &mut impl Write) -> Result<(), CliError> {
         ),
     ];
     writeln!(out, "Figures (SVG):")?;
+    let mut figures = serde_json::Map::new();
     for (what, path, svg) in &files {
         write_figure(path, svg)?;
         writeln!(out, "  {what}: {}", path.display())?;
+        figures.insert(what.to_string(), path.display().to_string().into());
     }
-    Ok(())
+    Ok(figures)
 }
 
 fn write_figure(path: &Path, svg: &str) -> Result<(), CliError> {
@@ -227,7 +280,8 @@ fn fig4_campbell(rotor: &Rotor) -> Result<String, CliError> {
     .map_err(super::svg::plot_error)
 }
 
-fn table1(out: &mut impl Write) -> Result<String, CliError> {
+fn table1(out: &mut impl Write) -> Result<(String, Vec<serde_json::Value>), CliError> {
+    let mut rows = Vec::new();
     let rotor = load(FIG4)?;
     writeln!(
         out,
@@ -270,6 +324,15 @@ fn table1(out: &mut impl Write) -> Result<String, CliError> {
                 ""
             )?,
         }
+        rows.push(serde_json::json!({
+            "mode": i + 1,
+            "dsm": ours,
+            "paper": TABLE1_DSM[i],
+            "deviation": ours.map(|w| rel(w, TABLE1_DSM[i])),
+            "fe": fe_cols.iter().zip(TABLE1_FE.iter()).map(|((n, w), (_, p))| {
+                serde_json::json!({"elements": n, "ours": w.get(i), "paper": p[i]})
+            }).collect::<Vec<_>>(),
+        }));
         for ((_, w), (_, published)) in fe_cols.iter().zip(TABLE1_FE.iter()) {
             let p = published[i]
                 .map(|v| format!("{v}"))
@@ -286,7 +349,7 @@ fn table1(out: &mut impl Write) -> Result<String, CliError> {
         "Two exact DSM elements give every mode; twelve finite elements are still {:.1} % high on mode 10.\n",
         100.0 * (fe_cols[3].1.get(9).copied().unwrap_or(f64::NAN) / dsm.get(9).copied().unwrap_or(f64::NAN) - 1.0)
     )?;
-    fig4_campbell(&rotor)
+    Ok((fig4_campbell(&rotor)?, rows))
 }
 
 /// The first ten forward critical speeds by the dynamic stiffness method.
@@ -296,7 +359,8 @@ fn dsm_table1(rotor: &Rotor) -> Result<Vec<f64>, CliError> {
     Ok(roots.into_iter().map(|r| r.speed).collect())
 }
 
-fn table2(out: &mut impl Write) -> Result<(), CliError> {
+fn table2(out: &mut impl Write) -> Result<Vec<serde_json::Value>, CliError> {
+    let mut rows = Vec::new();
     let base = load(NM_RAYLEIGH)?;
     let e = 1.0e-4;
     writeln!(
@@ -327,10 +391,14 @@ fn table2(out: &mut impl Write) -> Result<(), CliError> {
                 rel(a, pa),
                 rel(b, pb)
             )?;
+            rows.push(serde_json::json!({
+                "length": mm, "rpm": rpm, "a_e": a, "a_e_paper": pa, "a_deviation": rel(a, pa),
+                "b_e": b, "b_e_paper": pb, "b_deviation": rel(b, pb),
+            }));
         }
     }
     writeln!(out)?;
-    Ok(())
+    Ok(rows)
 }
 
 /// Local maxima of the major semi-axis at `node` over `range` [rad/s], located to 1e-9.
@@ -342,7 +410,9 @@ fn peaks(
     node: usize,
     unit: f64,
     range: (f64, f64),
-) -> Result<Vec<(f64, NodeResponse)>, CliError> {
+    reference: &[(f64, f64)],
+) -> Result<(Vec<(f64, NodeResponse)>, Vec<serde_json::Value>), CliError> {
+    let mut rows = Vec::new();
     let rotor = if title.contains("Timoshenko") {
         rotor.with_theory(BeamTheory::Timoshenko)
     } else {
@@ -364,11 +434,11 @@ fn peaks(
     let mut major = |w: f64| -> Result<f64, CliError> {
         Ok(sw.solve(w).map_err(failed)?.nodes[node].orbit().major)
     };
+    let what = if unit == 1.0e-4 { "a/e" } else { "a [mm]" };
     writeln!(
         out,
-        "{:>14} {:>14}",
-        "speed [rad/s]",
-        if unit == 1.0e-4 { "a/e" } else { "a [mm]" }
+        "{:>14} {:>14} {:>9} {:>12} {:>12} {:>9}",
+        "speed [rad/s]", "reference", "dev", what, "reference", "dev"
     )?;
     for i in 1..n {
         if vals[i] > vals[i - 1] && vals[i] >= vals[i + 1] {
@@ -393,11 +463,33 @@ fn peaks(
                 }
             }
             let w = 0.5 * (lo + hi);
-            writeln!(out, "{w:>14.6} {:>14.6}", major(w)? / unit)?;
+            let a = major(w)? / unit;
+            // The reference peak nearest in speed.
+            let near = reference
+                .iter()
+                .min_by(|p, q| (p.0 - w).abs().total_cmp(&(q.0 - w).abs()))
+                .copied();
+            match near {
+                Some((rw, ra)) => writeln!(
+                    out,
+                    "{w:>14.6} {rw:>14.6} {:>+9.1e} {a:>12.6} {ra:>12.6} {:>+9.1e}",
+                    rel(w, rw),
+                    rel(a, ra)
+                )?,
+                None => writeln!(out, "{w:>14.6} {:>14} {:>9} {a:>12.6}", "-", "")?,
+            }
+            rows.push(serde_json::json!({
+                "speed": w, "reference_speed": near.map(|r| r.0),
+                "speed_deviation": near.map(|r| rel(w, r.0)),
+                "a": a, "reference_a": near.map(|r| r.1), "a_deviation": near.map(|r| rel(a, r.1)),
+            }));
         }
     }
-    writeln!(out)?;
-    Ok(curve)
+    writeln!(
+        out,
+        "(reference: an independent evaluation of the same curve; the paper draws it)\n"
+    )?;
+    Ok((curve, rows))
 }
 
 #[cfg(test)]
@@ -408,7 +500,14 @@ mod tests {
     fn writes_the_three_figures_and_says_where() {
         let dir = std::env::temp_dir().join(format!("dsm-paper-{}", std::process::id()));
         let mut text = Vec::new();
-        run(&PaperArgs { out: dir.clone() }, &mut text).unwrap();
+        run(
+            &PaperArgs {
+                out: dir.clone(),
+                json: false,
+            },
+            &mut text,
+        )
+        .unwrap();
         let text = String::from_utf8(text).unwrap();
         for name in [
             "fig4-campbell.svg",
@@ -433,6 +532,25 @@ mod tests {
             .unwrap();
         let end = major.find("/>").unwrap();
         assert_eq!(major[..end].matches(',').count(), 3001);
+        // The peaks beside their reference values, and the same numbers in JSON.
+        assert!(text.contains("reference") && text.contains("1715.588"));
+        let mut out = Vec::new();
+        run(
+            &PaperArgs {
+                out: dir.clone(),
+                json: true,
+            },
+            &mut out,
+        )
+        .unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+        let peaks = v["fig8_peaks"].as_array().unwrap();
+        assert_eq!(peaks.len(), 2);
+        for p in peaks {
+            assert!(p["a_deviation"].as_f64().unwrap().abs() < 1e-6, "{p}");
+        }
+        assert_eq!(v["fig6_peaks"].as_array().unwrap().len(), 7);
+        assert_eq!(v["table1"].as_array().unwrap().len(), 10);
         let _ = std::fs::remove_dir_all(&dir);
     }
 }
