@@ -8,11 +8,26 @@ use std::io::Write;
 /// Exact rotordynamics by the dynamic stiffness method (Raffa & Vatta, 1996). SI units,
 /// speeds in rad/s.
 #[derive(Debug, Parser)]
-#[command(name = "dsm", version, about)]
+#[command(name = "dsm", version, about, after_help = CONVENTIONS)]
 pub struct Cli {
     #[command(subcommand)]
     command: Command,
 }
+
+/// The conventions every subcommand shares (docs/cli.md), at the end of `dsm --help`.
+const CONVENTIONS: &str = "\
+Conventions (docs/cli.md):
+  Speeds      a number with an optional unit: 1715.59 (rad/s), 16383rpm, 273Hz; grids
+              START:STOP:COUNT (0:30000rpm:301); at most 1e8 rad/s. Outputs give rad/s.
+  Units       one per quantity in every format: rad/s, m, deg, 1/s; text and CSV headers
+              say `name [unit]`, JSON documents carry a \"units\" object.
+  Modes       a root is labelled by its count index within its branch: 1f, 2f, 1b, 2b on
+              isotropic bearings (forward and backward branches), 1, 2, 3 on anisotropic
+              ones; `dsm modes --critical 1f` takes the label `dsm critical` prints.
+  Whirl       forward if the forward-whirl energy fraction is above 0.6, backward below
+              0.4, mixed between; a point that does not move: none.
+  Output      text, --csv or --json; sweeps stream their rows; a closed pipe ends quietly.
+  Exit codes  0 done, 2 bad input, 1 a numerical failure of valid input.";
 
 #[derive(Debug, Subcommand)]
 enum Command {
