@@ -217,16 +217,11 @@ mod tests {
         assert!(parse(&[&kikuchi(), "--spin", "inf"]).is_err());
         assert!(parse(&[&kikuchi(), "--spin", "0", "--max", "-5"]).is_err());
         assert!(parse(&[&kikuchi(), "--spin", "1e9"]).is_err());
-        for argv in [vec![
-            kikuchi(),
-            "--spin".into(),
-            "0".into(),
-            "--count".into(),
-            "0".into(),
-        ]] {
-            let argv: Vec<&str> = argv.iter().map(String::as_str).collect();
-            let e = run(&parse(&argv).unwrap(), &mut Vec::new()).unwrap_err();
-            assert_eq!(e.exit_code(), 2);
-        }
+        let e = run(
+            &parse(&[&kikuchi(), "--spin", "0", "--count", "0"]).unwrap(),
+            &mut Vec::new(),
+        )
+        .unwrap_err();
+        assert_eq!(e.exit_code(), 2);
     }
 }

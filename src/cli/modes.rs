@@ -30,6 +30,7 @@ pub struct ModesArgs {
     /// Spin speed for `--whirl`: rad/s, or with a unit (`500`, `4775rpm`, `80Hz`).
     #[arg(
         long,
+        visible_alias = "speed",
         value_name = "OMEGA",
         requires = "whirl",
         value_parser = super::speed::parse_speed,

@@ -401,6 +401,9 @@ fn table2(out: &mut impl Write) -> Result<Vec<serde_json::Value>, CliError> {
     Ok(rows)
 }
 
+/// A response curve at one node `(speed, response)` and its peaks as JSON rows.
+type Peaks = (Vec<(f64, NodeResponse)>, Vec<serde_json::Value>);
+
 /// Local maxima of the major semi-axis at `node` over `range` [rad/s], located to 1e-9.
 /// Returns the response at `node` on the grid, for the figure.
 fn peaks(
@@ -411,7 +414,7 @@ fn peaks(
     unit: f64,
     range: (f64, f64),
     reference: &[(f64, f64)],
-) -> Result<(Vec<(f64, NodeResponse)>, Vec<serde_json::Value>), CliError> {
+) -> Result<Peaks, CliError> {
     let mut rows = Vec::new();
     let rotor = if title.contains("Timoshenko") {
         rotor.with_theory(BeamTheory::Timoshenko)

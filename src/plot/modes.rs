@@ -37,7 +37,7 @@ pub fn modes_svg(title: &str, rotor: &Rotor, panels: &[Panel]) -> Result<String,
     }
     let xs = node_positions(rotor);
     let length = *xs.last().unwrap_or(&0.0);
-    if !(length > 0.0) {
+    if length.is_nan() || length <= 0.0 {
         return Err(PlotError::NoData("the rotor has no shaft".into()));
     }
     let shapes: Vec<Vec<(f64, f64, f64)>> = panels.iter().map(|p| real_shapes(&p.points)).collect();

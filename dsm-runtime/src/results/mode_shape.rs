@@ -36,10 +36,10 @@ impl WhirlClass {
     /// belongs to (a pinned node is not "forward").
     pub fn of_orbit(orbit: &crate::results::Orbit, scale: f64) -> Option<WhirlClass> {
         let (f, b) = (orbit.forward.norm_sqr(), orbit.backward.norm_sqr());
-        if !(orbit.major > 1e-12 * scale) || f + b == 0.0 {
-            None
-        } else {
+        if orbit.major > 1e-12 * scale && f + b > 0.0 {
             Some(WhirlClass::of_fraction(f / (f + b)))
+        } else {
+            None
         }
     }
 
