@@ -5,7 +5,7 @@ use dsm_runtime::{BeamTheory, Rotor};
 use std::path::Path;
 
 /// Loads a rotor file; every mistake in it is bad input (exit code 2) with the loader's
-/// one-line message (file, line, key, value). Values no real machine has (see
+/// one-line message (file, line, key, value). Values no real rotor has (see
 /// [`plausibility_warnings`]) get a warning on stderr, not an error.
 pub fn load_rotor(path: &Path) -> Result<Rotor, CliError> {
     let rotor = Rotor::from_file(path).map_err(|e| CliError::BadInput(e.to_string()))?;
@@ -15,7 +15,7 @@ pub fn load_rotor(path: &Path) -> Result<Rotor, CliError> {
     Ok(rotor)
 }
 
-/// Shaft elements longer than this [m] are not in any real machine (a length typed in mm).
+/// Shaft elements longer than this [m] are in no real rotor (a length typed in mm).
 const MAX_ELEMENT_LENGTH: f64 = 50.0;
 /// Nor shorter than this [m] (a length typed in km, or a slip of the exponent).
 const MIN_ELEMENT_LENGTH: f64 = 1e-4;
@@ -24,14 +24,14 @@ const MAX_DIAMETER: f64 = 5.0;
 /// Shaft diameters below this [m] (0.1 mm).
 const MIN_DIAMETER: f64 = 1e-4;
 
-/// One line for every shaft length or diameter outside the range of real machines: valid
+/// One line for every shaft length or diameter outside the range of real rotors: valid
 /// input, but most likely a value in the wrong unit, so the user looks twice.
 pub fn plausibility_warnings(rotor: &Rotor) -> Vec<String> {
     let mut out = Vec::new();
     for (i, e) in rotor.elements.iter().enumerate() {
         if e.length > MAX_ELEMENT_LENGTH {
             out.push(format!(
-                "shaft[{i}].length = {} m is longer than any real machine's shaft element \
+                "shaft[{i}].length = {} m is longer than the shaft element of any real rotor \
                  (lengths are in m; was it typed in mm?)",
                 e.length
             ));

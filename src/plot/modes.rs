@@ -1,7 +1,7 @@
 //! Several mode shapes of one rotor in one figure (`dsm critical --svg`, `dsm whirl --svg`):
 //! one panel a root, stacked, sharing the axial axis, with the rotor's outline under them
 //! (shaft, disks, bearings, supports at their stations) so each shape reads against the
-//! machine.
+//! rotor.
 
 use super::mode_shape::{real_shapes, X_PLANE, Y_PLANE};
 use super::rotor::{disk_size, node_positions, BEARING, DISK, SHAFT, SUPPORT};
