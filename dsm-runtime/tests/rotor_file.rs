@@ -282,11 +282,11 @@ fn unknown_keys_anywhere() {
     );
     assert_eq!(
         message(&edit("rho = 7800.0", "rho = 7800.0\nrh0 = 1")),
-        "t.toml:6: materials.steel.rh0 = 1: unknown key (expected one of: E, rho, nu, G)"
+        "t.toml:6: materials.steel.rh0 = 1: unknown key (expected one of: E, rho, nu, G; did you mean `rho`?)"
     );
     assert_eq!(
         message(&edit("length = 0.5\nod = 0.05\nmaterial = \"steel\"\n\n[[bearing]]", "length = 0.5\nOD = 0.05\nmaterial = \"steel\"\n\n[[bearing]]")),
-        "t.toml:15: shaft[1].OD = 0.05: unknown key (expected one of: length, od, id, material, kappa, beam)"
+        "t.toml:15: shaft[1].OD = 0.05: unknown key (expected one of: length, od, id, material, kappa, beam; did you mean `od`?)"
     );
     assert_eq!(
         message(&edit("kyy = 1e7", "kyy = 1e7\nkzz = 1e7")),
