@@ -55,6 +55,7 @@ pub struct ElementArgs {
 
 #[derive(Serialize)]
 struct ElementJson {
+    units: serde_json::Value,
     #[serde(rename = "K4_forward")]
     k4_forward: [[f64; 4]; 4],
     #[serde(rename = "K4_backward")]
@@ -97,6 +98,13 @@ pub fn run(a: &ElementArgs, out: &mut impl Write) -> Result<(), CliError> {
         )));
     }
     let json = ElementJson {
+        // SI: translation-translation entries in N/m, translation-rotation in N (per rad),
+        // rotation-rotation in N m (per rad).
+        units: serde_json::json!({
+            "K4_forward": "SI: N/m, N, N m by DOF pair",
+            "K4_backward": "SI: N/m, N, N m by DOF pair",
+            "K8": "SI: N/m, N, N m by DOF pair",
+        }),
         k4_forward: kf,
         k4_backward: kb,
         k8: k8
