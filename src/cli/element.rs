@@ -42,11 +42,11 @@ pub struct ElementArgs {
     /// Shear coefficient [-] (default: Cowper's for a hollow circle).
     #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub kappa: Option<f64>,
-    /// Whirl frequency lambda [rad/s] (positive: forward).
-    #[arg(long, value_name = "LAM", allow_negative_numbers = true)]
+    /// Whirl frequency lambda: rad/s, or with a unit (positive: forward, negative: backward).
+    #[arg(long, value_name = "LAM", value_parser = super::speed::parse_signed_speed, allow_negative_numbers = true)]
     pub lambda: f64,
-    /// Spin speed omega [rad/s].
-    #[arg(long, value_name = "OMEGA", allow_negative_numbers = true)]
+    /// Spin speed omega: rad/s, or with a unit.
+    #[arg(long, value_name = "OMEGA", value_parser = super::speed::parse_signed_speed, allow_negative_numbers = true)]
     pub spin: f64,
     /// JSON output (the default; the flag is accepted for symmetry with other commands).
     #[arg(long)]
@@ -55,6 +55,7 @@ pub struct ElementArgs {
 
 #[derive(Serialize)]
 struct ElementJson {
+    units: serde_json::Value,
     #[serde(rename = "K4_forward")]
     k4_forward: [[f64; 4]; 4],
     #[serde(rename = "K4_backward")]
@@ -97,6 +98,13 @@ pub fn run(a: &ElementArgs, out: &mut impl Write) -> Result<(), CliError> {
         )));
     }
     let json = ElementJson {
+        // SI: translation-translation entries in N/m, translation-rotation in N (per rad),
+        // rotation-rotation in N m (per rad).
+        units: serde_json::json!({
+            "K4_forward": "SI: N/m, N, N m by DOF pair",
+            "K4_backward": "SI: N/m, N, N m by DOF pair",
+            "K8": "SI: N/m, N, N m by DOF pair",
+        }),
         k4_forward: kf,
         k4_backward: kb,
         k8: k8
@@ -104,7 +112,6 @@ pub fn run(a: &ElementArgs, out: &mut impl Write) -> Result<(), CliError> {
             .map(|row| row.iter().map(|z| [z.re, z.im]).collect())
             .collect(),
     };
-    serde_json::to_writer_pretty(&mut *out, &json).map_err(|e| CliError::Io(e.into()))?;
-    writeln!(out)?;
+    super::output::write_value(out, &json)?;
     Ok(())
 }
