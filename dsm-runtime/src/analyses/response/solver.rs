@@ -396,7 +396,7 @@ impl<'r> ResponseSolver<'r> {
     /// allocation); returns the relative residual and the backward error of the solve. At
     /// `speed = 0` the unbalance force vanishes and the response is exactly zero.
     // Inlined into its one caller, `results::Sweeper::solve`, so a point costs what it cost
-    // when the two were one function (callgrind, BENCHMARKS.md).
+    // when the two were one function (callgrind instruction counts).
     #[inline(always)]
     pub(crate) fn solve<T: PlaneAmplitudes>(
         &mut self,
