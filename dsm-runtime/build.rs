@@ -1,7 +1,9 @@
-//! Generates the element kernels into OUT_DIR (prost-build style); they are `include!`d by
-//! `src/kernels/mod.rs`. Cargo reruns this only when the generator or its formulas change:
-//! the generator is a build dependency, so any change to dsm-codegen (its formula source is
-//! `include_str!`d into it) rebuilds it and reruns this script.
+//! Generates the element kernels into OUT_DIR (prost-build style); `src/kernels/mod.rs`
+//! `include!`s that fresh copy, never the committed `src/kernels/generated.rs` (the copy for
+//! review, which `dsm-codegen/tests/committed.rs` holds equal to the generator's output).
+//! Cargo reruns this only when the generator or its formulas change: the generator is a build
+//! dependency, so any change to dsm-codegen (its formula source is `include_str!`d into it)
+//! rebuilds it and reruns this script.
 #![forbid(unsafe_code)]
 
 fn main() {

@@ -139,3 +139,13 @@ fn anisotropic(kf: [[f64; 4]; 4], kb: [[f64; 4]; 4]) {
     let k_xx = 0.5 * (kf + kb);
     let k_xy_over_i = 0.5 * (kf - kb);
 }
+
+/// The exponentially scaled hyperbolic functions of a root `x` (`Re x >= 0`, so `|q| <= 1`):
+/// `q = exp(-x)`, `ch = cosh(x) q` and `sh_x = sinh(x) q = (1 - q^2)/2` (the kernels divide it
+/// by `x`), all from `em = exp(-x) - 1`: no overflow at large `x`, no cancellation at small.
+fn scaled_hyperbolic(x: f64) {
+    let em = expm1(-x);
+    let q = 1.0 + em;
+    let ch = 0.5 * (1.0 + q * q);
+    let sh_x = -0.5 * em * (2.0 + em);
+}

@@ -15,7 +15,8 @@ OPTIONS:
     --latency      the critical path of every generated function (cycles, see dsm_codegen::latency)
     --print        print the whole generated file to stdout (the default)
     --print NAME   print only the kernel NAME (for example k4_timoshenko_hyperbolic)
-    --out DIR      write the generated files into DIR
+    --out DIR      write the generated files into DIR (the committed copy:
+                   --out dsm-runtime/src/kernels/)
     -h, --help     this help
 ";
 

@@ -465,6 +465,7 @@ impl ExprPrinter<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ir::Func;
 
     fn printed(g: &Graph, id: Id, fused: bool, complex: &HashSet<Id>) -> String {
         let none = HashMap::new();
@@ -506,5 +507,23 @@ mod tests {
         };
         let s2 = g.add(&[q, d]);
         assert_eq!(printed(&g, s2, true, &none).matches("fma(").count(), 0);
+    }
+
+    /// The emitter's type inference: a value is complex when it depends on a complex input
+    /// other than through `re` or `abs`; a select is complex when a branch is.
+    #[test]
+    fn complex_values_are_inferred_through_the_graph() {
+        let mut g = Graph::new();
+        let (z, x) = (g.sym("z"), g.sym("x"));
+        let zx = g.mul(&[z, x]);
+        let re = g.call(Func::Re, zx);
+        let abs = g.call(Func::Abs, z);
+        let xx = g.mul(&[x, x]);
+        let zero = g.constant(0.0);
+        let sel = g.select_ge(re, zero, zx, xx);
+        let symbols: HashSet<String> = ["z".to_string()].into_iter().collect();
+        let c = complex_nodes(&g, &[re, abs, sel, xx], &symbols);
+        assert!(c.contains(&z) && c.contains(&zx) && c.contains(&sel));
+        assert!(!c.contains(&re) && !c.contains(&abs) && !c.contains(&xx) && !c.contains(&x));
     }
 }

@@ -113,6 +113,15 @@ fn divided_symbols(
     out
 }
 
+/// The name `ts` consists of, if it is a single identifier.
+fn single_ident(ts: &TokenStream) -> Option<String> {
+    let mut tokens = ts.clone().into_iter();
+    match (tokens.next(), tokens.next()) {
+        (Some(proc_macro2::TokenTree::Ident(i)), None) => Some(i.to_string()),
+        _ => None,
+    }
+}
+
 pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
     let roots = k.output.roots();
     let named_ids: HashSet<Id> = k.named.iter().map(|n| n.1).collect();
@@ -169,6 +178,25 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
         HashMap::new()
     };
     let is_complex = k.complex.is_some();
+    // A value whose definition is another value's name (a bound or real-part value of a named
+    // one, a reciprocal input) takes that name instead of a `let` of its own.
+    let mut aliased = HashSet::new();
+    for &id in &sched.order {
+        let def = ExprPrinter {
+            g,
+            names: &names,
+            complex: &complex,
+            recip: &recip,
+            shared: &shared,
+            ready: &ready,
+            fused: !is_complex,
+        }
+        .definition(id);
+        if let Some(name) = single_ident(&def) {
+            aliased.insert(id);
+            names.insert(id, name);
+        }
+    }
     let printer = ExprPrinter {
         g,
         names: &names,
@@ -187,7 +215,7 @@ pub fn emit(g: &Graph, k: &Kernel) -> (TokenStream, KernelStats) {
             e
         }
     };
-    for &id in &sched.order {
+    for &id in sched.order.iter().filter(|id| !aliased.contains(id)) {
         let name = ident(&names[&id]);
         let def = printer.definition(id);
         if let Node::Call(f, _) = g.node(id) {

@@ -6,7 +6,7 @@
 //! whole nodes (`l^3`, `1/EJ`, `l^4/EJ`), and the element-constant factors of a product or
 //! terms of a sum grouped into one (`l^2 sh1 r/EJ` -> `pe7 sh1 r` with `pe7 = l^2/EJ`). Grouping
 //! reassociates products, so it changes rounding; a theory where that must not happen (the
-//! shear-rigid ones, see `plan::stiffness_set`) gets the identity rewrite and a prologue of the
+//! shear-rigid ones, see `plan::transfer::stiffness_set`) gets the identity rewrite and a prologue of the
 //! section constants themselves, so its kernels keep their arithmetic bit for bit.
 
 use crate::ir::{Graph, Id, Node};
@@ -62,7 +62,7 @@ impl Prologue {
     pub fn reads(&self) -> Vec<(String, TokenStream)> {
         let mut out = Vec::new();
         for k in 0..self.consts.len() {
-            let i = crate::plan::lit(k);
+            let i = proc_macro2::Literal::usize_unsuffixed(k);
             let name = match SECTION_SYMBOLS.get(k) {
                 Some(s) => s.to_string(),
                 None => Self::slot_name(k),

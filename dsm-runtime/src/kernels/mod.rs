@@ -1,8 +1,9 @@
 //! Element dynamic stiffness kernels.
 //!
 //! The kernels are generated at build time by `dsm-codegen` from the closed forms of the paper
-//! (`dsm-codegen/formulas/raffa_vatta.rs`) into `OUT_DIR` and included in [`generated`]; print
-//! them with `cargo run -p dsm-codegen -- --print`. This module is the typed front door:
+//! (`dsm-codegen/formulas/raffa_vatta.rs`) into `OUT_DIR` and included in [`generated`]; the
+//! same text is committed as `generated.rs` beside this file, for review (the compiled copy is
+//! always the fresh one; `dsm-codegen/tests/committed.rs` fails while the two differ). This module is the typed front door:
 //! [`k4`] and [`k8`] pick the kernel of a beam theory ([`k4_sync_pair`]: the synchronous
 //! forward and backward matrices of one element together), [`k4_complex`] and [`k8_complex`] the
 //! same for a complex whirl `lambda` (damped eigenvalues), [`direct`] is the naive
@@ -127,7 +128,7 @@ pub mod generated {
         Complex64, ComplexInvariants, ComplexRegime, Invariants, Regime, ScaledDeterminant,
         SectionConstants,
     };
-    include!(concat!(env!("OUT_DIR"), "/kernels.rs"));
+    include!(concat!(env!("OUT_DIR"), "/generated.rs"));
 }
 
 /// The forward 4x4 matrix `Kf(lambda, omega)` for whirl `lambda` [rad/s] at spin `omega` [rad/s].
