@@ -34,6 +34,24 @@ impl Theory {
         }
     }
 
+    /// The name of the theory's type (and of the run-time `BeamTheory` variant).
+    pub fn type_name(self) -> &'static str {
+        match self {
+            Theory::EulerBernoulli => "EulerBernoulli",
+            Theory::Shear => "Shear",
+            Theory::Rayleigh => "Rayleigh",
+            Theory::Timoshenko => "Timoshenko",
+        }
+    }
+
+    /// Whether every real 4x4 matrix of the theory has the symmetric layout (six distinct
+    /// entries, reciprocity and mirror symmetry bit for bit): the theories with shear, whose
+    /// transfer regime uses `stiffness_from_transfer_symmetric` and whose closed regimes the
+    /// shared-factor form (`plan::shared_factors`).
+    pub fn symmetric_layout(self) -> bool {
+        self.has_shear()
+    }
+
     pub fn has_shear(self) -> bool {
         matches!(self, Theory::Shear | Theory::Timoshenko)
     }

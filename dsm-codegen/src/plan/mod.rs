@@ -80,7 +80,8 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
         }
     }
     items.extend(theory_types::theory_types());
-    let contents = render(&header::header(), items)?;
+    let mut contents = render(&header::header(), items)?;
+    contents.push_str(&theory_types::dispatch_macro());
     Ok(vec![GeneratedFile {
         name: "generated.rs".into(),
         contents,

@@ -90,6 +90,9 @@ pub(crate) fn stable_roots(g: &mut Graph, scalar: Scalar, t: Theory) -> (Id, Id)
     }
 }
 
+/// The matrix and the determinant over `big_f`, `big_g`, and the values of `F` and `G`.
+pub(crate) type SplitForms = (Vec<Vec<Id>>, Id, Id, Id);
+
 /// `F = tau1 + sigma` and `G = tau2 + sigma` (`f = F/(l mu1)`, `g = G/(l mu2)`) cancel badly in
 /// short, shear-dominated elements; with `U = sigma/2 - l^2 r/(2 EJ)` and `R = sqrt(V^2 + W)`
 /// they are `U + R` and `U - R`, and `F G = -l^4 m/EJ` exactly: the one without cancellation
@@ -100,7 +103,7 @@ pub(crate) fn split_f_g(
     scalar: Scalar,
     k: &[Vec<Id>],
     d: Id,
-) -> Result<(Vec<Vec<Id>>, Id, Id, Id), GenerateError> {
+) -> Result<SplitForms, GenerateError> {
     let (sigma, tau1s, tau2s) = (g.sym("sigma"), g.sym(entire::TAU1), g.sym(entire::TAU2));
     let f_node = g.add(&[tau1s, sigma]);
     let g_node = g.add(&[tau2s, sigma]);

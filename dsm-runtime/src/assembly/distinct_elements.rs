@@ -5,7 +5,7 @@
 //! point: a uniform shaft cut into 10000 equal elements costs one call a point, not 10000.
 
 use super::error::AssemblyError;
-use crate::kernels::{self, ElementMatrix4, ElementPrologue, SectionConstants};
+use crate::kernels::{self, ElementMatrix4, ElementPrologue, SectionConstants, Theory};
 use crate::model::{BeamTheory, Rotor};
 use std::collections::HashMap;
 
@@ -115,30 +115,15 @@ impl ElementCache {
     /// `lambda` [rad/s] and spin `omega` [rad/s], the two halves of its Eq. 31 8x8 matrix
     /// (the same fused kernel call [`kernels::k8`] makes).
     pub(crate) fn evaluate_plane(&mut self, lambda: f64, omega: f64) -> Result<(), AssemblyError> {
-        use kernels::generated::*;
         // One theory for the whole rotor (the usual case): its kernel inlined into the loop,
         // no call and no copy of the returned pair; otherwise through the front door.
         match self.theory {
-            Some(BeamTheory::Timoshenko) => self.fill_plane::<true>(
-                |_, e, l, o, kf, kb| k4_timoshenko_pair_prepared_into(e, l, o, kf, kb),
-                lambda,
-                omega,
-            ),
-            Some(BeamTheory::Shear) => self.fill_plane::<true>(
-                |_, e, l, o, kf, kb| k4_shear_pair_prepared_into(e, l, o, kf, kb),
-                lambda,
-                omega,
-            ),
-            Some(BeamTheory::Rayleigh) => self.fill_plane::<false>(
-                |_, e, l, o, kf, kb| k4_rayleigh_pair_prepared_into(e, l, o, kf, kb),
-                lambda,
-                omega,
-            ),
-            Some(BeamTheory::EulerBernoulli) => self.fill_plane::<false>(
-                |_, e, l, o, kf, kb| k4_euler_bernoulli_pair_prepared_into(e, l, o, kf, kb),
-                lambda,
-                omega,
-            ),
+            Some(theory) => kernels::with_theory!(theory, T => self
+                .fill_plane::<{ T::SYMMETRIC_LAYOUT }>(
+                    |_, e, l, o, kf, kb| T::k4_pair_prepared_into(e, l, o, kf, kb),
+                    lambda,
+                    omega,
+                )),
             None => self.fill_plane::<false>(
                 |t, e, l, o, kf, kb| (*kf, *kb) = kernels::k4_pair_prepared(t, e, l, o),
                 lambda,
@@ -149,8 +134,8 @@ impl ElementCache {
 
     /// The loop of [`Self::evaluate_plane`] with the pair kernel `pair(theory, prologue,
     /// lambda, omega, kf, kb)` writing `Kf`, `Kb` in place. `SYMMETRIC`: the kernels are of the
-    /// symmetric layout (the theories with shear, [`symmetric_entries_finite`]), so their six
-    /// distinct entries are all the check has to see.
+    /// symmetric layout ([`kernels::Theory::SYMMETRIC_LAYOUT`], [`symmetric_entries_finite`]),
+    /// so their six distinct entries are all the check has to see.
     #[inline(always)]
     fn fill_plane<const SYMMETRIC: bool>(
         &mut self,
@@ -293,7 +278,10 @@ mod tests {
     fn shear_theory_kernels_have_the_symmetric_layout() {
         let steel = Material::with_poisson(2.1e11, 7800.0, 0.3).unwrap();
         let mut regimes = Vec::new();
-        for theory in [BeamTheory::Shear, BeamTheory::Timoshenko] {
+        let symmetric = BeamTheory::ALL
+            .into_iter()
+            .filter(|&t| kernels::with_theory!(t, T => T::SYMMETRIC_LAYOUT));
+        for theory in symmetric {
             for (l, d) in [(0.0127, 0.04), (0.3, 0.02), (1.5, 0.05)] {
                 let el = ShaftElement::new(l, d, 0.0, steel, None, theory).unwrap();
                 let e = kernels::prologue(theory, &el.section_constants());

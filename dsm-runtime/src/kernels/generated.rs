@@ -5305,3 +5305,632 @@ pub fn clamped_determinant_timoshenko_general_complex(
         &invariants_timoshenko_complex(s, lambda, omega),
     )
 }
+/// A beam theory as a type: its facts and its kernels, implemented by one zero-sized
+/// type per theory; `with_theory!` maps a run-time [`BeamTheory`] to it. Generic code
+/// over `T: Theory` is monomorphised: no dispatch in its loops.
+pub trait Theory {
+    /// The run-time value.
+    const THEORY: BeamTheory;
+    /// The name in rotor files and on the command line.
+    const NAME: &'static str;
+    /// Shear deformation modelled (`c = 1/(kappa G A)` kept).
+    const HAS_SHEAR: bool;
+    /// Rotary and gyroscopic inertia modelled (`rho J` kept).
+    const HAS_ROTARY_INERTIA: bool;
+    /// Every real 4x4 matrix has the symmetric layout `[[k00, k01, k02, k03], [k01, k11,
+    /// -k03, k13], [k02, -k03, k00, -k01], [k03, k13, -k01, k11]]` bit for bit: its six
+    /// distinct entries are all a finiteness check has to see.
+    const SYMMETRIC_LAYOUT: bool;
+    /// The invariants (Eq. 6 and 10) at whirl `lambda`, spin `omega` [rad/s].
+    fn invariants(s: &SectionConstants, lambda: f64, omega: f64) -> Invariants;
+    /// The invariants at `lambda = omega` [rad/s].
+    fn invariants_sync_forward(s: &SectionConstants, omega: f64) -> Invariants;
+    /// The invariants at `lambda = -omega` [rad/s].
+    fn invariants_sync_backward(s: &SectionConstants, omega: f64) -> Invariants;
+    /// The forward 4x4 matrix at the invariants `p` (dispatches on the regime).
+    fn k4(p: &Invariants) -> [[f64; 4]; 4];
+    /// The forward 4x4 matrices at a forward and a backward set of invariants, the two chains interleaved where both are in the transfer regime.
+    fn k4_pair(pf: &Invariants, pb: &Invariants) -> ([[f64; 4]; 4], [[f64; 4]; 4]);
+    /// The normalised clamped-clamped determinant at the invariants `p`.
+    fn clamped_determinant(p: &Invariants) -> f64;
+    /// The forward 4x4 matrix `Kf(lambda, omega)`.
+    fn k4_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[f64; 4]; 4];
+    /// The synchronous forward matrix `Kf(omega, omega)`.
+    fn k4_sync_forward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4];
+    /// The synchronous backward matrix `Kf(-omega, omega)`.
+    fn k4_sync_backward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4];
+    /// The Eq. 31 8x8 matrix at whirl `lambda`, spin `omega`.
+    fn k8_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[Complex64; 8]; 8];
+    /// The Eq. 31 8x8 matrix at `lambda = omega`.
+    fn k8_sync_forward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8];
+    /// The Eq. 31 8x8 matrix at `lambda = -omega`.
+    fn k8_sync_backward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8];
+    /// The element constants of the prepared kernels, computed once per element.
+    fn prologue(s: &SectionConstants) -> ElementPrologue;
+    /// `Kf(lambda, omega)` of the element with prologue `e`.
+    fn k4_general_prepared(
+        e: &ElementPrologue,
+        lambda: f64,
+        omega: f64,
+    ) -> [[f64; 4]; 4];
+    /// `(Kf(lambda, omega), Kf(-lambda, omega))` of the element with prologue `e`.
+    fn k4_pair_prepared(
+        e: &ElementPrologue,
+        lambda: f64,
+        omega: f64,
+    ) -> ([[f64; 4]; 4], [[f64; 4]; 4]);
+    /// The invariants at a complex whirl `lambda`, real spin `omega` [rad/s].
+    fn invariants_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> ComplexInvariants;
+    /// The forward 4x4 matrix at complex invariants `p` (dispatches on the regime).
+    fn k4_complex(p: &ComplexInvariants) -> [[Complex64; 4]; 4];
+    /// The scaled clamped-clamped determinant at complex invariants `p`.
+    fn clamped_determinant_complex(p: &ComplexInvariants) -> ScaledDeterminant;
+    /// The forward 4x4 matrix at a complex whirl `lambda`.
+    fn k4_general_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> [[Complex64; 4]; 4];
+    /// The Eq. 31 8x8 matrix at a complex whirl `lambda`.
+    fn k8_general_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> [[Complex64; 8]; 8];
+    /// The scaled clamped-clamped determinant at a complex whirl `lambda`.
+    fn clamped_determinant_general_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> ScaledDeterminant;
+    /// `k4_pair_prepared` written into `kf`, `kb` (bit for bit the same).
+    fn k4_pair_prepared_into(
+        e: &ElementPrologue,
+        lambda: f64,
+        omega: f64,
+        kf: &mut [[f64; 4]; 4],
+        kb: &mut [[f64; 4]; 4],
+    );
+}
+/// The euler-bernoulli beam theory (zero-sized): its facts and kernels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct EulerBernoulli;
+impl Theory for EulerBernoulli {
+    const THEORY: BeamTheory = BeamTheory::EulerBernoulli;
+    const NAME: &'static str = "euler-bernoulli";
+    const HAS_SHEAR: bool = false;
+    const HAS_ROTARY_INERTIA: bool = false;
+    const SYMMETRIC_LAYOUT: bool = false;
+    #[inline(always)]
+    fn invariants(s: &SectionConstants, lambda: f64, omega: f64) -> Invariants {
+        invariants_euler_bernoulli_general(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn invariants_sync_forward(s: &SectionConstants, omega: f64) -> Invariants {
+        invariants_euler_bernoulli_sync_forward(s, omega)
+    }
+    #[inline(always)]
+    fn invariants_sync_backward(s: &SectionConstants, omega: f64) -> Invariants {
+        invariants_euler_bernoulli_sync_backward(s, omega)
+    }
+    #[inline(always)]
+    fn k4(p: &Invariants) -> [[f64; 4]; 4] {
+        k4_euler_bernoulli(p)
+    }
+    #[inline(always)]
+    fn k4_pair(pf: &Invariants, pb: &Invariants) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+        k4_euler_bernoulli_pair(pf, pb)
+    }
+    #[inline(always)]
+    fn clamped_determinant(p: &Invariants) -> f64 {
+        clamped_determinant_euler_bernoulli(p)
+    }
+    #[inline(always)]
+    fn k4_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[f64; 4]; 4] {
+        k4_euler_bernoulli_general(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k4_sync_forward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
+        k4_euler_bernoulli_sync_forward(s, omega)
+    }
+    #[inline(always)]
+    fn k4_sync_backward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
+        k4_euler_bernoulli_sync_backward(s, omega)
+    }
+    #[inline(always)]
+    fn k8_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[Complex64; 8]; 8] {
+        k8_euler_bernoulli_general(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k8_sync_forward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
+        k8_euler_bernoulli_sync_forward(s, omega)
+    }
+    #[inline(always)]
+    fn k8_sync_backward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
+        k8_euler_bernoulli_sync_backward(s, omega)
+    }
+    #[inline(always)]
+    fn prologue(s: &SectionConstants) -> ElementPrologue {
+        prologue_euler_bernoulli(s)
+    }
+    #[inline(always)]
+    fn k4_general_prepared(
+        e: &ElementPrologue,
+        lambda: f64,
+        omega: f64,
+    ) -> [[f64; 4]; 4] {
+        k4_euler_bernoulli_general_prepared(e, lambda, omega)
+    }
+    #[inline(always)]
+    fn k4_pair_prepared(
+        e: &ElementPrologue,
+        lambda: f64,
+        omega: f64,
+    ) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+        k4_euler_bernoulli_pair_prepared(e, lambda, omega)
+    }
+    #[inline(always)]
+    fn invariants_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> ComplexInvariants {
+        invariants_euler_bernoulli_complex(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k4_complex(p: &ComplexInvariants) -> [[Complex64; 4]; 4] {
+        k4_euler_bernoulli_complex(p)
+    }
+    #[inline(always)]
+    fn clamped_determinant_complex(p: &ComplexInvariants) -> ScaledDeterminant {
+        clamped_determinant_euler_bernoulli_complex(p)
+    }
+    #[inline(always)]
+    fn k4_general_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> [[Complex64; 4]; 4] {
+        k4_euler_bernoulli_general_complex(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k8_general_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> [[Complex64; 8]; 8] {
+        k8_euler_bernoulli_general_complex(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn clamped_determinant_general_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> ScaledDeterminant {
+        clamped_determinant_euler_bernoulli_general_complex(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k4_pair_prepared_into(
+        e: &ElementPrologue,
+        lambda: f64,
+        omega: f64,
+        kf: &mut [[f64; 4]; 4],
+        kb: &mut [[f64; 4]; 4],
+    ) {
+        k4_euler_bernoulli_pair_prepared_into(e, lambda, omega, kf, kb)
+    }
+}
+/// The shear beam theory (zero-sized): its facts and kernels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Shear;
+impl Theory for Shear {
+    const THEORY: BeamTheory = BeamTheory::Shear;
+    const NAME: &'static str = "shear";
+    const HAS_SHEAR: bool = true;
+    const HAS_ROTARY_INERTIA: bool = false;
+    const SYMMETRIC_LAYOUT: bool = true;
+    #[inline(always)]
+    fn invariants(s: &SectionConstants, lambda: f64, omega: f64) -> Invariants {
+        invariants_shear_general(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn invariants_sync_forward(s: &SectionConstants, omega: f64) -> Invariants {
+        invariants_shear_sync_forward(s, omega)
+    }
+    #[inline(always)]
+    fn invariants_sync_backward(s: &SectionConstants, omega: f64) -> Invariants {
+        invariants_shear_sync_backward(s, omega)
+    }
+    #[inline(always)]
+    fn k4(p: &Invariants) -> [[f64; 4]; 4] {
+        k4_shear(p)
+    }
+    #[inline(always)]
+    fn k4_pair(pf: &Invariants, pb: &Invariants) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+        k4_shear_pair(pf, pb)
+    }
+    #[inline(always)]
+    fn clamped_determinant(p: &Invariants) -> f64 {
+        clamped_determinant_shear(p)
+    }
+    #[inline(always)]
+    fn k4_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[f64; 4]; 4] {
+        k4_shear_general(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k4_sync_forward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
+        k4_shear_sync_forward(s, omega)
+    }
+    #[inline(always)]
+    fn k4_sync_backward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
+        k4_shear_sync_backward(s, omega)
+    }
+    #[inline(always)]
+    fn k8_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[Complex64; 8]; 8] {
+        k8_shear_general(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k8_sync_forward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
+        k8_shear_sync_forward(s, omega)
+    }
+    #[inline(always)]
+    fn k8_sync_backward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
+        k8_shear_sync_backward(s, omega)
+    }
+    #[inline(always)]
+    fn prologue(s: &SectionConstants) -> ElementPrologue {
+        prologue_shear(s)
+    }
+    #[inline(always)]
+    fn k4_general_prepared(
+        e: &ElementPrologue,
+        lambda: f64,
+        omega: f64,
+    ) -> [[f64; 4]; 4] {
+        k4_shear_general_prepared(e, lambda, omega)
+    }
+    #[inline(always)]
+    fn k4_pair_prepared(
+        e: &ElementPrologue,
+        lambda: f64,
+        omega: f64,
+    ) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+        k4_shear_pair_prepared(e, lambda, omega)
+    }
+    #[inline(always)]
+    fn invariants_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> ComplexInvariants {
+        invariants_shear_complex(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k4_complex(p: &ComplexInvariants) -> [[Complex64; 4]; 4] {
+        k4_shear_complex(p)
+    }
+    #[inline(always)]
+    fn clamped_determinant_complex(p: &ComplexInvariants) -> ScaledDeterminant {
+        clamped_determinant_shear_complex(p)
+    }
+    #[inline(always)]
+    fn k4_general_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> [[Complex64; 4]; 4] {
+        k4_shear_general_complex(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k8_general_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> [[Complex64; 8]; 8] {
+        k8_shear_general_complex(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn clamped_determinant_general_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> ScaledDeterminant {
+        clamped_determinant_shear_general_complex(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k4_pair_prepared_into(
+        e: &ElementPrologue,
+        lambda: f64,
+        omega: f64,
+        kf: &mut [[f64; 4]; 4],
+        kb: &mut [[f64; 4]; 4],
+    ) {
+        k4_shear_pair_prepared_into(e, lambda, omega, kf, kb)
+    }
+}
+/// The rayleigh beam theory (zero-sized): its facts and kernels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Rayleigh;
+impl Theory for Rayleigh {
+    const THEORY: BeamTheory = BeamTheory::Rayleigh;
+    const NAME: &'static str = "rayleigh";
+    const HAS_SHEAR: bool = false;
+    const HAS_ROTARY_INERTIA: bool = true;
+    const SYMMETRIC_LAYOUT: bool = false;
+    #[inline(always)]
+    fn invariants(s: &SectionConstants, lambda: f64, omega: f64) -> Invariants {
+        invariants_rayleigh_general(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn invariants_sync_forward(s: &SectionConstants, omega: f64) -> Invariants {
+        invariants_rayleigh_sync_forward(s, omega)
+    }
+    #[inline(always)]
+    fn invariants_sync_backward(s: &SectionConstants, omega: f64) -> Invariants {
+        invariants_rayleigh_sync_backward(s, omega)
+    }
+    #[inline(always)]
+    fn k4(p: &Invariants) -> [[f64; 4]; 4] {
+        k4_rayleigh(p)
+    }
+    #[inline(always)]
+    fn k4_pair(pf: &Invariants, pb: &Invariants) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+        k4_rayleigh_pair(pf, pb)
+    }
+    #[inline(always)]
+    fn clamped_determinant(p: &Invariants) -> f64 {
+        clamped_determinant_rayleigh(p)
+    }
+    #[inline(always)]
+    fn k4_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[f64; 4]; 4] {
+        k4_rayleigh_general(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k4_sync_forward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
+        k4_rayleigh_sync_forward(s, omega)
+    }
+    #[inline(always)]
+    fn k4_sync_backward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
+        k4_rayleigh_sync_backward(s, omega)
+    }
+    #[inline(always)]
+    fn k8_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[Complex64; 8]; 8] {
+        k8_rayleigh_general(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k8_sync_forward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
+        k8_rayleigh_sync_forward(s, omega)
+    }
+    #[inline(always)]
+    fn k8_sync_backward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
+        k8_rayleigh_sync_backward(s, omega)
+    }
+    #[inline(always)]
+    fn prologue(s: &SectionConstants) -> ElementPrologue {
+        prologue_rayleigh(s)
+    }
+    #[inline(always)]
+    fn k4_general_prepared(
+        e: &ElementPrologue,
+        lambda: f64,
+        omega: f64,
+    ) -> [[f64; 4]; 4] {
+        k4_rayleigh_general_prepared(e, lambda, omega)
+    }
+    #[inline(always)]
+    fn k4_pair_prepared(
+        e: &ElementPrologue,
+        lambda: f64,
+        omega: f64,
+    ) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+        k4_rayleigh_pair_prepared(e, lambda, omega)
+    }
+    #[inline(always)]
+    fn invariants_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> ComplexInvariants {
+        invariants_rayleigh_complex(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k4_complex(p: &ComplexInvariants) -> [[Complex64; 4]; 4] {
+        k4_rayleigh_complex(p)
+    }
+    #[inline(always)]
+    fn clamped_determinant_complex(p: &ComplexInvariants) -> ScaledDeterminant {
+        clamped_determinant_rayleigh_complex(p)
+    }
+    #[inline(always)]
+    fn k4_general_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> [[Complex64; 4]; 4] {
+        k4_rayleigh_general_complex(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k8_general_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> [[Complex64; 8]; 8] {
+        k8_rayleigh_general_complex(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn clamped_determinant_general_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> ScaledDeterminant {
+        clamped_determinant_rayleigh_general_complex(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k4_pair_prepared_into(
+        e: &ElementPrologue,
+        lambda: f64,
+        omega: f64,
+        kf: &mut [[f64; 4]; 4],
+        kb: &mut [[f64; 4]; 4],
+    ) {
+        k4_rayleigh_pair_prepared_into(e, lambda, omega, kf, kb)
+    }
+}
+/// The timoshenko beam theory (zero-sized): its facts and kernels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Timoshenko;
+impl Theory for Timoshenko {
+    const THEORY: BeamTheory = BeamTheory::Timoshenko;
+    const NAME: &'static str = "timoshenko";
+    const HAS_SHEAR: bool = true;
+    const HAS_ROTARY_INERTIA: bool = true;
+    const SYMMETRIC_LAYOUT: bool = true;
+    #[inline(always)]
+    fn invariants(s: &SectionConstants, lambda: f64, omega: f64) -> Invariants {
+        invariants_timoshenko_general(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn invariants_sync_forward(s: &SectionConstants, omega: f64) -> Invariants {
+        invariants_timoshenko_sync_forward(s, omega)
+    }
+    #[inline(always)]
+    fn invariants_sync_backward(s: &SectionConstants, omega: f64) -> Invariants {
+        invariants_timoshenko_sync_backward(s, omega)
+    }
+    #[inline(always)]
+    fn k4(p: &Invariants) -> [[f64; 4]; 4] {
+        k4_timoshenko(p)
+    }
+    #[inline(always)]
+    fn k4_pair(pf: &Invariants, pb: &Invariants) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+        k4_timoshenko_pair(pf, pb)
+    }
+    #[inline(always)]
+    fn clamped_determinant(p: &Invariants) -> f64 {
+        clamped_determinant_timoshenko(p)
+    }
+    #[inline(always)]
+    fn k4_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[f64; 4]; 4] {
+        k4_timoshenko_general(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k4_sync_forward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
+        k4_timoshenko_sync_forward(s, omega)
+    }
+    #[inline(always)]
+    fn k4_sync_backward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
+        k4_timoshenko_sync_backward(s, omega)
+    }
+    #[inline(always)]
+    fn k8_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[Complex64; 8]; 8] {
+        k8_timoshenko_general(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k8_sync_forward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
+        k8_timoshenko_sync_forward(s, omega)
+    }
+    #[inline(always)]
+    fn k8_sync_backward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
+        k8_timoshenko_sync_backward(s, omega)
+    }
+    #[inline(always)]
+    fn prologue(s: &SectionConstants) -> ElementPrologue {
+        prologue_timoshenko(s)
+    }
+    #[inline(always)]
+    fn k4_general_prepared(
+        e: &ElementPrologue,
+        lambda: f64,
+        omega: f64,
+    ) -> [[f64; 4]; 4] {
+        k4_timoshenko_general_prepared(e, lambda, omega)
+    }
+    #[inline(always)]
+    fn k4_pair_prepared(
+        e: &ElementPrologue,
+        lambda: f64,
+        omega: f64,
+    ) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+        k4_timoshenko_pair_prepared(e, lambda, omega)
+    }
+    #[inline(always)]
+    fn invariants_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> ComplexInvariants {
+        invariants_timoshenko_complex(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k4_complex(p: &ComplexInvariants) -> [[Complex64; 4]; 4] {
+        k4_timoshenko_complex(p)
+    }
+    #[inline(always)]
+    fn clamped_determinant_complex(p: &ComplexInvariants) -> ScaledDeterminant {
+        clamped_determinant_timoshenko_complex(p)
+    }
+    #[inline(always)]
+    fn k4_general_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> [[Complex64; 4]; 4] {
+        k4_timoshenko_general_complex(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k8_general_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> [[Complex64; 8]; 8] {
+        k8_timoshenko_general_complex(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn clamped_determinant_general_complex(
+        s: &SectionConstants,
+        lambda: Complex64,
+        omega: f64,
+    ) -> ScaledDeterminant {
+        clamped_determinant_timoshenko_general_complex(s, lambda, omega)
+    }
+    #[inline(always)]
+    fn k4_pair_prepared_into(
+        e: &ElementPrologue,
+        lambda: f64,
+        omega: f64,
+        kf: &mut [[f64; 4]; 4],
+        kb: &mut [[f64; 4]; 4],
+    ) {
+        k4_timoshenko_pair_prepared_into(e, lambda, omega, kf, kb)
+    }
+}
+
+/// `with_theory!(theory, T => body)`: `body` with `T` the type of the run-time `theory` (one
+/// `match`, each arm monomorphised; `T::..` needs the trait `Theory` in scope).
+macro_rules! with_theory {
+    ($theory:expr, $t:ident => $body:expr) => {
+        match $theory {
+            $crate::model::BeamTheory::EulerBernoulli => {
+                type $t = $crate::kernels::generated::EulerBernoulli;
+                $body
+            }
+            $crate::model::BeamTheory::Shear => {
+                type $t = $crate::kernels::generated::Shear;
+                $body
+            }
+            $crate::model::BeamTheory::Rayleigh => {
+                type $t = $crate::kernels::generated::Rayleigh;
+                $body
+            }
+            $crate::model::BeamTheory::Timoshenko => {
+                type $t = $crate::kernels::generated::Timoshenko;
+                $body
+            }
+        }
+    };
+}
+pub(crate) use with_theory;

@@ -125,46 +125,46 @@ pub struct ScaledDeterminant {
 #[allow(missing_docs)]
 pub mod generated {
     use super::{
-        Complex64, ComplexInvariants, ComplexRegime, Invariants, Regime, ScaledDeterminant,
-        SectionConstants,
+        BeamTheory, Complex64, ComplexInvariants, ComplexRegime, Invariants, Regime,
+        ScaledDeterminant, SectionConstants,
     };
     include!(concat!(env!("OUT_DIR"), "/generated.rs"));
+}
+
+pub(crate) use generated::with_theory;
+pub use generated::Theory;
+
+/// The synchronous pair of theory `T` (see [`k4_sync_pair`]).
+#[inline(always)]
+fn sync_pair<T: Theory>(s: &SectionConstants, omega: f64) -> (ElementMatrix4, ElementMatrix4) {
+    T::k4_pair(
+        &T::invariants_sync_forward(s, omega),
+        &T::invariants_sync_backward(s, omega),
+    )
+}
+
+/// The synchronous prepared pair of theory `T` (see [`k4_sync_pair_prepared_of`]).
+#[inline(always)]
+fn sync_pair_prepared<T: Theory>(e: &ElementPrologue, omega: f64) -> (ElementMatrix4, ElementMatrix4) {
+    T::k4_pair_prepared(e, omega, omega)
 }
 
 /// The forward 4x4 matrix `Kf(lambda, omega)` for whirl `lambda` [rad/s] at spin `omega` [rad/s].
 #[inline]
 pub fn k4(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: f64) -> ElementMatrix4 {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => k4_euler_bernoulli_general(s, lambda, omega),
-        BeamTheory::Shear => k4_shear_general(s, lambda, omega),
-        BeamTheory::Rayleigh => k4_rayleigh_general(s, lambda, omega),
-        BeamTheory::Timoshenko => k4_timoshenko_general(s, lambda, omega),
-    }
+    with_theory!(theory, T => T::k4_general(s, lambda, omega))
 }
 
 /// The synchronous forward matrix `Kf(omega, omega)` at spin `omega` [rad/s].
 #[inline]
 pub fn k4_sync_forward(theory: BeamTheory, s: &SectionConstants, omega: f64) -> ElementMatrix4 {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => k4_euler_bernoulli_sync_forward(s, omega),
-        BeamTheory::Shear => k4_shear_sync_forward(s, omega),
-        BeamTheory::Rayleigh => k4_rayleigh_sync_forward(s, omega),
-        BeamTheory::Timoshenko => k4_timoshenko_sync_forward(s, omega),
-    }
+    with_theory!(theory, T => T::k4_sync_forward(s, omega))
 }
 
 /// The synchronous backward matrix `Kf(-omega, omega)` at spin `omega` [rad/s].
 #[inline]
 pub fn k4_sync_backward(theory: BeamTheory, s: &SectionConstants, omega: f64) -> ElementMatrix4 {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => k4_euler_bernoulli_sync_backward(s, omega),
-        BeamTheory::Shear => k4_shear_sync_backward(s, omega),
-        BeamTheory::Rayleigh => k4_rayleigh_sync_backward(s, omega),
-        BeamTheory::Timoshenko => k4_timoshenko_sync_backward(s, omega),
-    }
+    with_theory!(theory, T => T::k4_sync_backward(s, omega))
 }
 
 /// The synchronous forward and backward matrices `(Kf(omega, omega), Kf(-omega, omega))` at
@@ -178,25 +178,7 @@ pub fn k4_sync_pair(
     s: &SectionConstants,
     omega: f64,
 ) -> (ElementMatrix4, ElementMatrix4) {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => k4_euler_bernoulli_pair(
-            &invariants_euler_bernoulli_sync_forward(s, omega),
-            &invariants_euler_bernoulli_sync_backward(s, omega),
-        ),
-        BeamTheory::Shear => k4_shear_pair(
-            &invariants_shear_sync_forward(s, omega),
-            &invariants_shear_sync_backward(s, omega),
-        ),
-        BeamTheory::Rayleigh => k4_rayleigh_pair(
-            &invariants_rayleigh_sync_forward(s, omega),
-            &invariants_rayleigh_sync_backward(s, omega),
-        ),
-        BeamTheory::Timoshenko => k4_timoshenko_pair(
-            &invariants_timoshenko_sync_forward(s, omega),
-            &invariants_timoshenko_sync_backward(s, omega),
-        ),
-    }
+    with_theory!(theory, T => sync_pair::<T>(s, omega))
 }
 
 /// The forward and backward matrices `(Kf(lambda, omega), Kf(-lambda, omega))` at whirl
@@ -211,7 +193,7 @@ pub fn k4_pair(
     lambda: f64,
     omega: f64,
 ) -> (ElementMatrix4, ElementMatrix4) {
-    k4_pair_prepared(theory, &prologue(theory, s), lambda, omega)
+    with_theory!(theory, T => T::k4_pair_prepared(&T::prologue(s), lambda, omega))
 }
 
 /// The element constants of `s` that the general-whirl kernels need at every speed (`1/EJ`,
@@ -219,13 +201,7 @@ pub fn k4_pair(
 /// [`k4_pair_prepared`].
 #[inline]
 pub fn prologue(theory: BeamTheory, s: &SectionConstants) -> ElementPrologue {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => prologue_euler_bernoulli(s),
-        BeamTheory::Shear => prologue_shear(s),
-        BeamTheory::Rayleigh => prologue_rayleigh(s),
-        BeamTheory::Timoshenko => prologue_timoshenko(s),
-    }
+    with_theory!(theory, T => T::prologue(s))
 }
 
 /// [`k4_pair`] of the element whose [`prologue`] is `e` (the same theory), at whirl `lambda`
@@ -238,13 +214,7 @@ pub fn k4_pair_prepared(
     lambda: f64,
     omega: f64,
 ) -> (ElementMatrix4, ElementMatrix4) {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => k4_euler_bernoulli_pair_prepared(e, lambda, omega),
-        BeamTheory::Shear => k4_shear_pair_prepared(e, lambda, omega),
-        BeamTheory::Rayleigh => k4_rayleigh_pair_prepared(e, lambda, omega),
-        BeamTheory::Timoshenko => k4_timoshenko_pair_prepared(e, lambda, omega),
-    }
+    with_theory!(theory, T => T::k4_pair_prepared(e, lambda, omega))
 }
 
 /// The forward 4x4 matrix `Kf(lambda, omega)` of the element whose [`prologue`] is `e` (the
@@ -258,13 +228,7 @@ pub fn k4_prepared(
     lambda: f64,
     omega: f64,
 ) -> ElementMatrix4 {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => k4_euler_bernoulli_general_prepared(e, lambda, omega),
-        BeamTheory::Shear => k4_shear_general_prepared(e, lambda, omega),
-        BeamTheory::Rayleigh => k4_rayleigh_general_prepared(e, lambda, omega),
-        BeamTheory::Timoshenko => k4_timoshenko_general_prepared(e, lambda, omega),
-    }
+    with_theory!(theory, T => T::k4_general_prepared(e, lambda, omega))
 }
 
 /// [`k4_sync_forward`] with the theory resolved once: a plain function whose body is the
@@ -273,36 +237,18 @@ pub fn k4_prepared(
 /// run-time theory LLVM may keep the dispatch out of line everywhere in the binary (+17
 /// instructions a call measured in `kernel_profile`).
 pub fn k4_sync_forward_of(theory: BeamTheory) -> fn(&SectionConstants, f64) -> ElementMatrix4 {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => |s, w| k4_euler_bernoulli_sync_forward(s, w),
-        BeamTheory::Shear => |s, w| k4_shear_sync_forward(s, w),
-        BeamTheory::Rayleigh => |s, w| k4_rayleigh_sync_forward(s, w),
-        BeamTheory::Timoshenko => |s, w| k4_timoshenko_sync_forward(s, w),
-    }
+    with_theory!(theory, T => T::k4_sync_forward as fn(&SectionConstants, f64) -> ElementMatrix4)
 }
 
 /// [`k4`] with the theory resolved once (see [`k4_sync_forward_of`]); arguments `(s, lambda,
 /// omega)` [rad/s].
 pub fn k4_of(theory: BeamTheory) -> fn(&SectionConstants, f64, f64) -> ElementMatrix4 {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => |s, l, w| k4_euler_bernoulli_general(s, l, w),
-        BeamTheory::Shear => |s, l, w| k4_shear_general(s, l, w),
-        BeamTheory::Rayleigh => |s, l, w| k4_rayleigh_general(s, l, w),
-        BeamTheory::Timoshenko => |s, l, w| k4_timoshenko_general(s, l, w),
-    }
+    with_theory!(theory, T => T::k4_general as fn(&SectionConstants, f64, f64) -> ElementMatrix4)
 }
 
 /// [`k8_sync`] with the theory resolved once (see [`k4_sync_forward_of`]).
 pub fn k8_sync_of(theory: BeamTheory) -> fn(&SectionConstants, f64) -> ElementMatrix8 {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => |s, w| k8_euler_bernoulli_sync_forward(s, w),
-        BeamTheory::Shear => |s, w| k8_shear_sync_forward(s, w),
-        BeamTheory::Rayleigh => |s, w| k8_rayleigh_sync_forward(s, w),
-        BeamTheory::Timoshenko => |s, w| k8_timoshenko_sync_forward(s, w),
-    }
+    with_theory!(theory, T => T::k8_sync_forward as fn(&SectionConstants, f64) -> ElementMatrix8)
 }
 
 /// [`k4_sync_pair`] with the theory resolved once (see [`k4_sync_forward_of`]): the two halves
@@ -310,12 +256,7 @@ pub fn k8_sync_of(theory: BeamTheory) -> fn(&SectionConstants, f64) -> ElementMa
 pub fn k4_sync_pair_of(
     theory: BeamTheory,
 ) -> fn(&SectionConstants, f64) -> (ElementMatrix4, ElementMatrix4) {
-    match theory {
-        BeamTheory::EulerBernoulli => |s, w| k4_sync_pair(BeamTheory::EulerBernoulli, s, w),
-        BeamTheory::Shear => |s, w| k4_sync_pair(BeamTheory::Shear, s, w),
-        BeamTheory::Rayleigh => |s, w| k4_sync_pair(BeamTheory::Rayleigh, s, w),
-        BeamTheory::Timoshenko => |s, w| k4_sync_pair(BeamTheory::Timoshenko, s, w),
-    }
+    with_theory!(theory, T => sync_pair::<T> as fn(&SectionConstants, f64) -> (ElementMatrix4, ElementMatrix4))
 }
 
 /// The synchronous [`k4_pair_prepared`] (`lambda = omega`) with the theory resolved once (see
@@ -323,13 +264,7 @@ pub fn k4_sync_pair_of(
 pub fn k4_sync_pair_prepared_of(
     theory: BeamTheory,
 ) -> fn(&ElementPrologue, f64) -> (ElementMatrix4, ElementMatrix4) {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => |e, w| k4_euler_bernoulli_pair_prepared(e, w, w),
-        BeamTheory::Shear => |e, w| k4_shear_pair_prepared(e, w, w),
-        BeamTheory::Rayleigh => |e, w| k4_rayleigh_pair_prepared(e, w, w),
-        BeamTheory::Timoshenko => |e, w| k4_timoshenko_pair_prepared(e, w, w),
-    }
+    with_theory!(theory, T => sync_pair_prepared::<T> as fn(&ElementPrologue, f64) -> (ElementMatrix4, ElementMatrix4))
 }
 
 /// The 8x8 real-plane matrix of Eq. 31 at whirl `lambda` [rad/s] and spin `omega` [rad/s].
@@ -339,25 +274,13 @@ pub fn k4_sync_pair_prepared_of(
 /// element into a larger matrix is faster with the two halves.
 #[inline]
 pub fn k8(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: f64) -> ElementMatrix8 {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => k8_euler_bernoulli_general(s, lambda, omega),
-        BeamTheory::Shear => k8_shear_general(s, lambda, omega),
-        BeamTheory::Rayleigh => k8_rayleigh_general(s, lambda, omega),
-        BeamTheory::Timoshenko => k8_timoshenko_general(s, lambda, omega),
-    }
+    with_theory!(theory, T => T::k8_general(s, lambda, omega))
 }
 
 /// The synchronous 8x8 matrix (`lambda = omega`) at spin `omega` [rad/s].
 #[inline]
 pub fn k8_sync(theory: BeamTheory, s: &SectionConstants, omega: f64) -> ElementMatrix8 {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => k8_euler_bernoulli_sync_forward(s, omega),
-        BeamTheory::Shear => k8_shear_sync_forward(s, omega),
-        BeamTheory::Rayleigh => k8_rayleigh_sync_forward(s, omega),
-        BeamTheory::Timoshenko => k8_timoshenko_sync_forward(s, omega),
-    }
+    with_theory!(theory, T => T::k8_sync_forward(s, omega))
 }
 
 /// The normalised clamped-clamped determinant `det(B) EJ^2/l^4` of the element at
@@ -370,19 +293,7 @@ pub fn clamped_determinant(
     lambda: f64,
     omega: f64,
 ) -> f64 {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => clamped_determinant_euler_bernoulli(
-            &invariants_euler_bernoulli_general(s, lambda, omega),
-        ),
-        BeamTheory::Shear => clamped_determinant_shear(&invariants_shear_general(s, lambda, omega)),
-        BeamTheory::Rayleigh => {
-            clamped_determinant_rayleigh(&invariants_rayleigh_general(s, lambda, omega))
-        }
-        BeamTheory::Timoshenko => {
-            clamped_determinant_timoshenko(&invariants_timoshenko_general(s, lambda, omega))
-        }
-    }
+    with_theory!(theory, T => T::clamped_determinant(&T::invariants(s, lambda, omega)))
 }
 
 /// The invariants of an element at `(lambda, omega)` [rad/s] and the regime they select.
@@ -392,14 +303,8 @@ pub fn invariants(
     lambda: f64,
     omega: f64,
 ) -> (Invariants, Regime) {
-    use generated::*;
-    let p = match theory {
-        BeamTheory::EulerBernoulli => invariants_euler_bernoulli_general(s, lambda, omega),
-        BeamTheory::Shear => invariants_shear_general(s, lambda, omega),
-        BeamTheory::Rayleigh => invariants_rayleigh_general(s, lambda, omega),
-        BeamTheory::Timoshenko => invariants_timoshenko_general(s, lambda, omega),
-    };
-    (p, regime(&p))
+    let p = with_theory!(theory, T => T::invariants(s, lambda, omega));
+    (p, generated::regime(&p))
 }
 
 /// The forward 4x4 matrix `Kf(lambda, omega)` [N/m, N, N m by entry], DOFs
@@ -427,13 +332,7 @@ pub fn k4_complex(
     lambda: Complex64,
     omega: f64,
 ) -> [[Complex64; 4]; 4] {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => k4_euler_bernoulli_general_complex(s, lambda, omega),
-        BeamTheory::Shear => k4_shear_general_complex(s, lambda, omega),
-        BeamTheory::Rayleigh => k4_rayleigh_general_complex(s, lambda, omega),
-        BeamTheory::Timoshenko => k4_timoshenko_general_complex(s, lambda, omega),
-    }
+    with_theory!(theory, T => T::k4_general_complex(s, lambda, omega))
 }
 
 /// The 8x8 real-plane matrix of Eq. 31 [N/m, N, N m by entry], DOFs
@@ -450,13 +349,7 @@ pub fn k8_complex(
     lambda: Complex64,
     omega: f64,
 ) -> ElementMatrix8 {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => k8_euler_bernoulli_general_complex(s, lambda, omega),
-        BeamTheory::Shear => k8_shear_general_complex(s, lambda, omega),
-        BeamTheory::Rayleigh => k8_rayleigh_general_complex(s, lambda, omega),
-        BeamTheory::Timoshenko => k8_timoshenko_general_complex(s, lambda, omega),
-    }
+    with_theory!(theory, T => T::k8_general_complex(s, lambda, omega))
 }
 
 /// The normalised clamped-clamped determinant `det(B) EJ^2/l^4` [-] of the element at a
@@ -470,15 +363,7 @@ pub fn clamped_determinant_complex(
     lambda: Complex64,
     omega: f64,
 ) -> ScaledDeterminant {
-    use generated::*;
-    match theory {
-        BeamTheory::EulerBernoulli => {
-            clamped_determinant_euler_bernoulli_general_complex(s, lambda, omega)
-        }
-        BeamTheory::Shear => clamped_determinant_shear_general_complex(s, lambda, omega),
-        BeamTheory::Rayleigh => clamped_determinant_rayleigh_general_complex(s, lambda, omega),
-        BeamTheory::Timoshenko => clamped_determinant_timoshenko_general_complex(s, lambda, omega),
-    }
+    with_theory!(theory, T => T::clamped_determinant_general_complex(s, lambda, omega))
 }
 
 /// The invariants of an element at a complex whirl `lambda` [rad/s] and real spin `omega`
@@ -489,12 +374,24 @@ pub fn invariants_complex(
     lambda: Complex64,
     omega: f64,
 ) -> (ComplexInvariants, ComplexRegime) {
-    use generated::*;
-    let p = match theory {
-        BeamTheory::EulerBernoulli => invariants_euler_bernoulli_complex(s, lambda, omega),
-        BeamTheory::Shear => invariants_shear_complex(s, lambda, omega),
-        BeamTheory::Rayleigh => invariants_rayleigh_complex(s, lambda, omega),
-        BeamTheory::Timoshenko => invariants_timoshenko_complex(s, lambda, omega),
-    };
-    (p, regime_complex(&p))
+    let p = with_theory!(theory, T => T::invariants_complex(s, lambda, omega));
+    (p, generated::regime_complex(&p))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The generated theory types are the run-time theories, with the same facts.
+    #[test]
+    fn theory_types_match_the_beam_theories() {
+        for theory in BeamTheory::ALL {
+            with_theory!(theory, T => {
+                assert_eq!(T::THEORY, theory);
+                assert_eq!(T::NAME, theory.name());
+                assert_eq!(T::HAS_SHEAR, theory.has_shear());
+                assert_eq!(T::HAS_ROTARY_INERTIA, theory.has_rotary_inertia());
+            });
+        }
+    }
 }
