@@ -9,6 +9,7 @@
 //! `black_box` so no entry is dead code.
 
 use criterion::{criterion_group, BenchmarkId, Criterion};
+use dsm_runtime::kernels::Theory;
 use dsm_runtime::kernels::{
     self, generated, Complex64, ComplexRegime, ElementPrologue, Invariants, Regime,
     SectionConstants,
@@ -16,6 +17,17 @@ use dsm_runtime::kernels::{
 use dsm_runtime::{BeamTheory, Material, ShaftElement};
 use std::hint::black_box;
 use std::time::Duration;
+
+/// The synchronous forward invariants as the element cache computes them (through the element
+/// prologue: the generated synchronous invariants are prepared only).
+fn sync_forward<T: Theory>(s: &SectionConstants, omega: f64) -> Invariants {
+    T::invariants_sync_forward_prepared(&T::prologue(s), omega)
+}
+
+/// The synchronous backward invariants (see [`sync_forward`]).
+fn sync_backward<T: Theory>(s: &SectionConstants, omega: f64) -> Invariants {
+    T::invariants_sync_backward_prepared(&T::prologue(s), omega)
+}
 
 /// One benchmark point: an element and the whirl and spin speeds [rad/s] it is evaluated at.
 #[derive(Clone, Copy)]
@@ -181,10 +193,7 @@ fn bench_pieces(c: &mut Criterion) {
     let mut g = c.benchmark_group("invariants");
     g.bench_function("timoshenko_sync_forward", |b| {
         b.iter(|| {
-            generated::invariants_timoshenko_sync_forward(
-                black_box(&w3000.s),
-                black_box(w3000.omega),
-            )
+            sync_forward::<generated::Timoshenko>(black_box(&w3000.s), black_box(w3000.omega))
         })
     });
     g.bench_function("timoshenko_general", |b| {
@@ -406,7 +415,7 @@ fn bench_batched(c: &mut Criterion) {
     g.bench_function("k4_sync_forward_hyperbolic_x32", |b| {
         b.iter(|| {
             for (s, w) in black_box(&batch) {
-                black_box(generated::k4_timoshenko_sync_forward(s, *w));
+                black_box(kernels::k4_sync_forward(BeamTheory::Timoshenko, s, *w));
             }
         })
     });
@@ -421,7 +430,7 @@ fn bench_batched(c: &mut Criterion) {
         b.iter(|| {
             let mut carry = 0.0;
             for (s, w) in black_box(&batch) {
-                let k = generated::k4_timoshenko_sync_forward(s, *w + carry);
+                let k = kernels::k4_sync_forward(BeamTheory::Timoshenko, s, *w + carry);
                 carry = 0.0 * k[0][0];
                 black_box(&k);
             }
@@ -709,10 +718,10 @@ fn front_door_invariants(
 ) -> Invariants {
     use generated::*;
     match (theory, lambda == omega) {
-        (BeamTheory::EulerBernoulli, true) => invariants_euler_bernoulli_sync_forward(s, omega),
-        (BeamTheory::Shear, true) => invariants_shear_sync_forward(s, omega),
-        (BeamTheory::Rayleigh, true) => invariants_rayleigh_sync_forward(s, omega),
-        (BeamTheory::Timoshenko, true) => invariants_timoshenko_sync_forward(s, omega),
+        (BeamTheory::EulerBernoulli, true) => sync_forward::<generated::EulerBernoulli>(s, omega),
+        (BeamTheory::Shear, true) => sync_forward::<generated::Shear>(s, omega),
+        (BeamTheory::Rayleigh, true) => sync_forward::<generated::Rayleigh>(s, omega),
+        (BeamTheory::Timoshenko, true) => sync_forward::<generated::Timoshenko>(s, omega),
         (BeamTheory::EulerBernoulli, false) => invariants_euler_bernoulli_general(s, lambda, omega),
         (BeamTheory::Shear, false) => invariants_shear_general(s, lambda, omega),
         (BeamTheory::Rayleigh, false) => invariants_rayleigh_general(s, lambda, omega),
@@ -728,23 +737,22 @@ fn sync_invariants_pair(
     s: &SectionConstants,
     omega: f64,
 ) -> (Invariants, Invariants) {
-    use generated::*;
     match theory {
         BeamTheory::EulerBernoulli => (
-            invariants_euler_bernoulli_sync_forward(s, omega),
-            invariants_euler_bernoulli_sync_backward(s, omega),
+            sync_forward::<generated::EulerBernoulli>(s, omega),
+            sync_backward::<generated::EulerBernoulli>(s, omega),
         ),
         BeamTheory::Shear => (
-            invariants_shear_sync_forward(s, omega),
-            invariants_shear_sync_backward(s, omega),
+            sync_forward::<generated::Shear>(s, omega),
+            sync_backward::<generated::Shear>(s, omega),
         ),
         BeamTheory::Rayleigh => (
-            invariants_rayleigh_sync_forward(s, omega),
-            invariants_rayleigh_sync_backward(s, omega),
+            sync_forward::<generated::Rayleigh>(s, omega),
+            sync_backward::<generated::Rayleigh>(s, omega),
         ),
         BeamTheory::Timoshenko => (
-            invariants_timoshenko_sync_forward(s, omega),
-            invariants_timoshenko_sync_backward(s, omega),
+            sync_forward::<generated::Timoshenko>(s, omega),
+            sync_backward::<generated::Timoshenko>(s, omega),
         ),
     }
 }

@@ -18,12 +18,24 @@
 //! 8x8 of Eq. 31 next to its two 4x4 halves alone, and the Eq. 31 combination alone;
 //! `kernel_profile --families <case> <n>` runs one of those cases `n` times, for callgrind.
 
+use dsm_runtime::kernels::Theory;
 use dsm_runtime::kernels::{
     self, direct, generated, ElementMatrix4, ElementMatrix8, SectionConstants,
 };
 use dsm_runtime::{BeamTheory, Material, ShaftElement};
 use std::hint::black_box;
 use std::time::Instant;
+
+/// The synchronous forward invariants as the element cache computes them (through the element
+/// prologue: the generated synchronous invariants are prepared only).
+fn sync_forward<T: Theory>(s: &SectionConstants, omega: f64) -> kernels::Invariants {
+    T::invariants_sync_forward_prepared(&T::prologue(s), omega)
+}
+
+/// The synchronous backward invariants (see [`sync_forward`]).
+fn sync_backward<T: Theory>(s: &SectionConstants, omega: f64) -> kernels::Invariants {
+    T::invariants_sync_backward_prepared(&T::prologue(s), omega)
+}
 
 fn section(l: f64, d: f64) -> SectionConstants {
     let steel = Material::with_poisson(2.06e11, 7800.0, 0.3).expect("valid steel");
@@ -49,7 +61,7 @@ fn k8_sync_timoshenko(s: &SectionConstants, omega: f64) -> ElementMatrix8 {
 
 #[inline(never)]
 fn invariants_then_hyperbolic(s: &SectionConstants, omega: f64) -> ElementMatrix4 {
-    generated::k4_timoshenko_hyperbolic(&generated::invariants_timoshenko_sync_forward(s, omega))
+    generated::k4_timoshenko_hyperbolic(&sync_forward::<generated::Timoshenko>(s, omega))
 }
 
 #[inline(never)]
@@ -112,7 +124,7 @@ fn sin_cos_apart(x: f64) -> f64 {
 
 #[inline(never)]
 fn invariants_sync_forward(s: &SectionConstants, omega: f64) -> kernels::Invariants {
-    generated::invariants_timoshenko_sync_forward(s, omega)
+    sync_forward::<generated::Timoshenko>(s, omega)
 }
 
 #[inline(never)]
@@ -289,17 +301,17 @@ fn calls_from_inputs_of(
     use BeamTheory::{EulerBernoulli, Rayleigh, Timoshenko};
     match (theory, regime, sync) {
         (EulerBernoulli, Hyperbolic, true) => chained!(
-            |s, l, _| generated::invariants_euler_bernoulli_sync_forward(s, l),
+            |s, l, _| sync_forward::<generated::EulerBernoulli>(s, l),
             EulerBernoulli,
             Hyperbolic
         ),
         (Rayleigh, Hyperbolic, true) => chained!(
-            |s, l, _| generated::invariants_rayleigh_sync_forward(s, l),
+            |s, l, _| sync_forward::<generated::Rayleigh>(s, l),
             Rayleigh,
             Hyperbolic
         ),
         (Timoshenko, Hyperbolic, true) => chained!(
-            |s, l, _| generated::invariants_timoshenko_sync_forward(s, l),
+            |s, l, _| sync_forward::<generated::Timoshenko>(s, l),
             Timoshenko,
             Hyperbolic
         ),
@@ -314,17 +326,17 @@ fn calls_from_inputs_of(
             Trigonometric
         ),
         (EulerBernoulli, _, true) => chained!(
-            |s, l, _| generated::invariants_euler_bernoulli_sync_forward(s, l),
+            |s, l, _| sync_forward::<generated::EulerBernoulli>(s, l),
             EulerBernoulli,
             Transfer
         ),
         (Rayleigh, _, true) => chained!(
-            |s, l, _| generated::invariants_rayleigh_sync_forward(s, l),
+            |s, l, _| sync_forward::<generated::Rayleigh>(s, l),
             Rayleigh,
             Transfer
         ),
         (_, _, true) => chained!(
-            |s, l, _| generated::invariants_timoshenko_sync_forward(s, l),
+            |s, l, _| sync_forward::<generated::Timoshenko>(s, l),
             Timoshenko,
             Transfer
         ),
@@ -353,20 +365,20 @@ fn pair_calls_from_inputs_of(theory: BeamTheory, regime: kernels::Regime) -> Pai
     }
     match (theory, regime) {
         (BeamTheory::Timoshenko, Hyperbolic) => both!(
-            generated::invariants_timoshenko_sync_forward,
-            generated::invariants_timoshenko_sync_backward,
+            sync_forward::<generated::Timoshenko>,
+            sync_backward::<generated::Timoshenko>,
             BeamTheory::Timoshenko,
             Hyperbolic
         ),
         (BeamTheory::Timoshenko, Transfer) => both!(
-            generated::invariants_timoshenko_sync_forward,
-            generated::invariants_timoshenko_sync_backward,
+            sync_forward::<generated::Timoshenko>,
+            sync_backward::<generated::Timoshenko>,
             BeamTheory::Timoshenko,
             Transfer
         ),
         (BeamTheory::EulerBernoulli, Hyperbolic) => both!(
-            generated::invariants_euler_bernoulli_sync_forward,
-            generated::invariants_euler_bernoulli_sync_backward,
+            sync_forward::<generated::EulerBernoulli>,
+            sync_backward::<generated::EulerBernoulli>,
             BeamTheory::EulerBernoulli,
             Hyperbolic
         ),

@@ -245,7 +245,6 @@ mod tests {
                 format!("k4_{th}_complex_transfer"),
                 format!("k4_{th}_complex_closed"),
                 format!("k8_{th}_general_complex"),
-                format!("clamped_determinant_{th}_general_complex"),
             ] {
                 assert!(text.contains(&format!("pub fn {name}(")), "{name}");
             }

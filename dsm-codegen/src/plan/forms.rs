@@ -67,7 +67,10 @@ pub(crate) struct EntireElement {
     pub(crate) d: Id,
 }
 
-pub(crate) fn entire_element(g: &mut Graph, src: &FormulaSource) -> Result<EntireElement, GenerateError> {
+pub(crate) fn entire_element(
+    g: &mut Graph,
+    src: &FormulaSource,
+) -> Result<EntireElement, GenerateError> {
     let fe = src.set("forward_element")?;
     let out = fe.evaluate_symbolic(g)?;
     let layout = src.set("layout")?;
@@ -101,6 +104,8 @@ pub(crate) fn entire_element(g: &mut Graph, src: &FormulaSource) -> Result<Entir
 pub(crate) struct Built {
     pub(crate) kernels: Vec<Kernel>,
     pub(crate) dispatch: Vec<TokenStream>,
+    /// The number of element-prologue slots the kernels read (0 without a prologue).
+    pub(crate) prologue_len: usize,
 }
 
 /// The forms of one regime: the 4x4 matrix, the normalised clamped-clamped determinant and

@@ -4,7 +4,6 @@
 
 use super::regime::{Regime, Scalar};
 use crate::emit::expr::ident;
-use crate::passes::whirl::Whirl;
 use proc_macro2::TokenStream;
 use quote::quote;
 
@@ -37,6 +36,27 @@ pub(crate) fn real_front_doors(th: &str, regimes: &[Regime]) -> Vec<TokenStream>
     let doc_kp = format!(" Forward 4x4 matrix of the {th} theory at the invariants `p` of the element with prologue `e` (`prologue_{th}`): dispatches on [`regime`].");
     let doc_pp = format!(" The forward and backward 4x4 matrices `(Kf(lambda, omega), Kf(-lambda, omega))` of the {th} element with prologue `e` (`prologue_{th}`), whirl `lambda` and spin `omega` [rad/s]: where both are in the transfer regime, both series first and then both matrices in one straight-line block.");
     let doc_into = format!(" `k4_{th}_pair_prepared` written into `kf`, `kb` (the same arithmetic, bit for bit): each branch stores its matrices in place, where a returned pair is built in a temporary and copied (~30 instructions an element, callgrind).");
+    let sync_into = ident(&format!("k4_{th}_sync_pair_prepared_into"));
+    let inv_sf = ident(&format!("invariants_{th}_sync_forward_prepared"));
+    let inv_sb = ident(&format!("invariants_{th}_sync_backward_prepared"));
+    let doc_sync = format!(" The synchronous forward and backward 4x4 matrices `(Kf(omega, omega), Kf(-omega, omega))` of the {th} element with prologue `e` (`prologue_{th}`), spin `omega` [rad/s], written into `kf`, `kb`: the synchronous invariants (by powers of the speed where the theory has shear) with the element constants of `e`, both chains interleaved in the transfer regime.");
+    dispatch.push(quote! {
+        #[doc = #doc_sync]
+        #[inline(always)]
+        pub fn #sync_into(e: &ElementPrologue, omega: f64, kf: &mut [[f64; 4]; 4], kb: &mut [[f64; 4]; 4]) {
+            let pf = #inv_sf(e, omega);
+            let pb = #inv_sb(e, omega);
+            if regime(&pf) == Regime::Transfer && regime(&pb) == Regime::Transfer {
+                let sf = #series_fn(&pf);
+                let sb = #series_fn(&pb);
+                *kf = #with_prep(e, &pf, &sf);
+                *kb = #with_prep(e, &pb, &sb);
+            } else {
+                *kf = #k4_prep(e, &pf);
+                *kb = #k4_prep(e, &pb);
+            }
+        }
+    });
     dispatch.push(quote! {
         #[doc = #doc_kp]
         #[inline(always)]
@@ -91,23 +111,6 @@ pub(crate) fn real_front_doors(th: &str, regimes: &[Regime]) -> Vec<TokenStream>
     let det_arms = arms("clamped_determinant");
     let k4 = ident(&format!("k4_{th}"));
     let det = ident(&format!("clamped_determinant_{th}"));
-    let pair = ident(&format!("k4_{th}_pair"));
-    let tr_with = ident(&format!("k4_{th}_transfer_with"));
-    let tr_series = ident(&format!("transfer_series_{th}"));
-    let doc_pair = format!(" The forward 4x4 matrices of the {th} theory at two sets of invariants (a forward and a backward whirl): where both are in the transfer regime, both series first and then both matrices in one straight-line block, so the two independent dependency chains overlap.");
-    dispatch.push(quote! {
-        #[doc = #doc_pair]
-        #[inline(always)]
-        pub fn #pair(pf: &Invariants, pb: &Invariants) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
-            if regime(pf) == Regime::Transfer && regime(pb) == Regime::Transfer {
-                let sf = #tr_series(pf);
-                let sb = #tr_series(pb);
-                (#tr_with(pf, &sf), #tr_with(pb, &sb))
-            } else {
-                (#k4(pf), #k4(pb))
-            }
-        }
-    });
     let doc_k4 = format!(
         " Forward 4x4 matrix of the {th} theory at the invariants `p`: dispatches on [`regime`]."
     );
@@ -127,82 +130,37 @@ pub(crate) fn real_front_doors(th: &str, regimes: &[Regime]) -> Vec<TokenStream>
             match regime(p) { #det_arms }
         }
     });
-    for w in Whirl::ALL {
-        let inv = ident(&format!("invariants_{th}_{}", w.ident()));
-        let name4 = ident(&format!("k4_{th}_{}", w.ident()));
-        let name8 = ident(&format!("k8_{th}_{}", w.ident()));
-        let (params, fwd, bwd) = match w {
-            Whirl::SynchronousForward => {
-                let b = ident(&format!("invariants_{th}_sync_backward"));
-                (
-                    quote!(s: &SectionConstants, omega: f64),
-                    quote!(#inv(s, omega)),
-                    quote!(#b(s, omega)),
-                )
-            }
-            Whirl::SynchronousBackward => {
-                let f = ident(&format!("invariants_{th}_sync_forward"));
-                (
-                    quote!(s: &SectionConstants, omega: f64),
-                    quote!(#inv(s, omega)),
-                    quote!(#f(s, omega)),
-                )
-            }
-            Whirl::General => (
-                quote!(s: &SectionConstants, lambda: f64, omega: f64),
-                quote!(#inv(s, lambda, omega)),
-                quote!(#inv(s, -lambda, omega)),
-            ),
-        };
-        let d4 = format!(
-            " Forward 4x4 matrix `Kf`, {th} theory, {}.",
-            w.ident().replace('_', " ")
-        );
-        let d8 = format!(" Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, {th} theory, {}: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.", w.ident().replace('_', " "));
-        if w == Whirl::General {
-            // The 8x8 through the prologue: bit for bit what the element cache computes. The
-            // single 4x4 keeps the unprepared arithmetic (the complex-form response, which
-            // uses it, sits near its backward-error test bar at one point; BENCHMARKS.md
-            // w11-kern); its prepared twin is `k4_<theory>_general_prepared`.
-            let pro_fn = ident(&format!("prologue_{th}"));
-            let name4p = ident(&format!("k4_{th}_general_prepared"));
-            let d4p = format!(" Forward 4x4 matrix `Kf`, {th} theory, general, of the element with prologue `e` (`prologue_{th}`): bit for bit the first matrix of `k4_{th}_pair_prepared`.");
-            dispatch.push(quote! {
-                // `inline`, not `always`: see the determinant dispatch above.
-                #[doc = #d4]
-                #[inline]
-                pub fn #name4(#params) -> [[f64; 4]; 4] {
-                    #k4(&#fwd)
-                }
-                #[doc = #d4p]
-                #[inline]
-                pub fn #name4p(e: &ElementPrologue, lambda: f64, omega: f64) -> [[f64; 4]; 4] {
-                    #k4_prep(e, &#inv_prep(e, lambda, omega))
-                }
-                #[doc = #d8]
-                #[inline]
-                pub fn #name8(#params) -> [[Complex64; 8]; 8] {
-                    let (kf, kb) = #pair_prep(&#pro_fn(s), lambda, omega);
-                    anisotropic(&kf, &kb)
-                }
-            });
-            continue;
+    // The general whirl only: the synchronous matrices (`lambda = +-omega`) are wanted as a
+    // pair by every production caller (the element cache of the response and the critical
+    // speeds, `k4_<theory>_sync_pair_prepared_into`), so neither a single synchronous 4x4, nor
+    // an unprepared synchronous pair, nor a synchronous 8x8 is generated: measured, the
+    // prepared pair is the fastest of them (callgrind, the Nelson-McVaugh response), and one
+    // half, or the 8x8 through `anisotropic`, is a composition of it.
+    let inv = ident(&format!("invariants_{th}_general"));
+    let name4 = ident(&format!("k4_{th}_general"));
+    let name8 = ident(&format!("k8_{th}_general"));
+    let pro_fn = ident(&format!("prologue_{th}"));
+    let d4 = format!(" Forward 4x4 matrix `Kf`, {th} theory, general.");
+    let d8 = format!(" Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, {th} theory, general: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.");
+    // The 8x8 through the prologue: bit for bit what the element cache computes. The single
+    // 4x4 keeps the unprepared arithmetic (the complex-form response, which uses it, sits near
+    // its backward-error test bar at one point; BENCHMARKS.md w11-kern). No prepared single
+    // 4x4 of its own: every prepared caller wants the pair, and one half is
+    // `k4_<theory>_prepared(e, &invariants_<theory>_prepared(..))`.
+    dispatch.push(quote! {
+        // `inline`, not `always`: see the determinant dispatch above.
+        #[doc = #d4]
+        #[inline]
+        pub fn #name4(s: &SectionConstants, lambda: f64, omega: f64) -> [[f64; 4]; 4] {
+            #k4(&#inv(s, lambda, omega))
         }
-        dispatch.push(quote! {
-            // `inline`, not `always`: see the determinant dispatch above.
-            #[doc = #d4]
-            #[inline]
-            pub fn #name4(#params) -> [[f64; 4]; 4] {
-                #k4(&#fwd)
-            }
-            #[doc = #d8]
-            #[inline]
-            pub fn #name8(#params) -> [[Complex64; 8]; 8] {
-                let (kf, kb) = #pair(&#fwd, &#bwd);
-                anisotropic(&kf, &kb)
-            }
-        });
-    }
+        #[doc = #d8]
+        #[inline]
+        pub fn #name8(s: &SectionConstants, lambda: f64, omega: f64) -> [[Complex64; 8]; 8] {
+            let (kf, kb) = #pair_prep(&#pro_fn(s), lambda, omega);
+            anisotropic(&kf, &kb)
+        }
+    });
     dispatch
 }
 
@@ -221,14 +179,13 @@ pub(crate) fn complex_front_doors(th: &str) -> Vec<TokenStream> {
     let k4 = ident(&format!("k4_{th}_complex"));
     let det = ident(&format!("clamped_determinant_{th}_complex"));
     let inv = ident(&format!("invariants_{th}_complex"));
-    let k4g = ident(&format!("k4_{th}_general_complex"));
     let k8g = ident(&format!("k8_{th}_general_complex"));
-    let detg = ident(&format!("clamped_determinant_{th}_general_complex"));
     let doc_k4 = format!(" Forward 4x4 matrix of the {th} theory at complex invariants `p`: dispatches on [`regime_complex`].");
     let doc_det = format!(" Normalised clamped-clamped determinant of the {th} theory at complex invariants `p`: dispatches on [`regime_complex`].");
-    let doc_k4g = format!(" Forward 4x4 matrix `Kf(lambda, omega)`, {th} theory, complex whirl `lambda` [rad/s], spin `omega` [rad/s].");
     let doc_k8g = format!(" Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, {th} theory, complex whirl `lambda` [rad/s], spin `omega` [rad/s]: from `Kf = K(lambda)` and the analytic continuation `Kb = K(-lambda)`.");
-    let doc_detg = format!(" Normalised clamped-clamped determinant, {th} theory, complex whirl `lambda` [rad/s], spin `omega` [rad/s].");
+    // The 4x4 matrix and the determinant at `(s, lambda, omega)` are not generated: the
+    // damped analyses take the 8x8 only (its halves are what `k8_<theory>_general_complex`
+    // computes), and a caller of one half composes the invariants and the dispatch.
     let dispatch = vec![quote! {
         #[doc = #doc_k4]
         #[inline]
@@ -240,20 +197,10 @@ pub(crate) fn complex_front_doors(th: &str) -> Vec<TokenStream> {
         pub fn #det(p: &ComplexInvariants) -> ScaledDeterminant {
             match regime_complex(p) { #det_arms }
         }
-        #[doc = #doc_k4g]
-        #[inline]
-        pub fn #k4g(s: &SectionConstants, lambda: Complex64, omega: f64) -> [[Complex64; 4]; 4] {
-            #k4(&#inv(s, lambda, omega))
-        }
         #[doc = #doc_k8g]
         #[inline]
         pub fn #k8g(s: &SectionConstants, lambda: Complex64, omega: f64) -> [[Complex64; 8]; 8] {
             anisotropic_complex(&#k4(&#inv(s, lambda, omega)), &#k4(&#inv(s, -lambda, omega)))
-        }
-        #[doc = #doc_detg]
-        #[inline]
-        pub fn #detg(s: &SectionConstants, lambda: Complex64, omega: f64) -> ScaledDeterminant {
-            #det(&#inv(s, lambda, omega))
         }
     }];
     dispatch

@@ -34,7 +34,7 @@ mod transfer;
 pub use forms::GenerateError;
 pub use transfer::{SERIES_RADIUS, SERIES_STEPS};
 
-use crate::emit::kernel::{emit, Kernel, Output};
+use crate::emit::kernel::emit;
 use crate::emit::render;
 use crate::formulas::FormulaSource;
 use crate::ir::Graph;
@@ -65,11 +65,13 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
         items.extend(combination::combination(&mut g, &src, scalar)?);
         let mut theories = Vec::new();
         for t in Theory::ALL {
-            theories.push(theory_kernels::theory_kernels(&mut g, &src, &el, t, scalar)?);
+            theories.push(theory_kernels::theory_kernels(
+                &mut g, &src, &el, t, scalar,
+            )?);
         }
         if scalar == Scalar::Real {
-            let kernels = theories.iter_mut().flat_map(|b| b.kernels.iter_mut());
-            items.extend(pad_prologues(&mut g, kernels));
+            let len = theories.iter().map(|b| b.prologue_len).max().unwrap_or(0);
+            items.extend(prologue_type(len));
         }
         for built in theories {
             for k in &built.kernels {
@@ -89,20 +91,8 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
     }])
 }
 
-/// One prologue type for all theories: the longest, the others padded with zeros.
-fn pad_prologues<'a>(g: &mut Graph, kernels: impl Iterator<Item = &'a mut Kernel>) -> TokenStream {
-    let mut prologues: Vec<&mut Vec<_>> = kernels
-        .filter(|k| k.name.starts_with("prologue_"))
-        .filter_map(|k| match &mut k.output {
-            Output::Array(v) => Some(v),
-            _ => None,
-        })
-        .collect();
-    let len = prologues.iter().map(|v| v.len()).max().unwrap_or(0);
-    let zero = g.constant(0.0);
-    for v in &mut prologues {
-        v.resize(len, zero);
-    }
+/// One prologue type for all theories: as long as the longest, the others padded with zeros.
+fn prologue_type(len: usize) -> TokenStream {
     let n = Literal::usize_unsuffixed(len);
     quote! {
         /// Length of an [`ElementPrologue`].

@@ -150,8 +150,15 @@ pub(crate) fn scaled_hyperbolic(
     named: &mut Vec<(String, Id)>,
 ) -> Result<(Id, Id, (Id, Id)), GenerateError> {
     let set = src.set("scaled_hyperbolic")?;
-    let out = set.evaluate(g, &[("x".to_string(), Value::Scalar(x))].into_iter().collect())?;
-    let (q, ch, sh_x) = (scalar_of(&out, "q")?, scalar_of(&out, "ch")?, scalar_of(&out, "sh_x")?);
+    let out = set.evaluate(
+        g,
+        &[("x".to_string(), Value::Scalar(x))].into_iter().collect(),
+    )?;
+    let (q, ch, sh_x) = (
+        scalar_of(&out, "q")?,
+        scalar_of(&out, "ch")?,
+        scalar_of(&out, "sh_x")?,
+    );
     let sh = sinc_select(g, scalar, sh_x, x);
     named.push((names[0].into(), q));
     named.push((names[1].into(), ch));

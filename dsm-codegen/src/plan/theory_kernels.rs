@@ -5,9 +5,11 @@
 use super::closed::{complex_closed_regime, real_closed_regime};
 use super::forms::{factored, lit, map_matrix, Built, EntireElement, GenerateError};
 use super::invariants::{invariant_inputs, invariant_kernels};
-use super::prepared::{finish_prepared, prepared, prologue_kernel};
+use super::prepared::{finish_prepared, prepared, prologue_kernels};
 use super::regime::{Regime, Scalar};
-use super::transfer::{series_kernels, stiffness_set, transfer_regime, transfer_regime_from_symbols};
+use super::transfer::{
+    series_kernels, stiffness_set, transfer_regime, transfer_regime_from_symbols,
+};
 use crate::emit::expr::ident;
 use crate::emit::kernel::{Kernel, Output};
 use crate::formulas::FormulaSource;
@@ -37,12 +39,18 @@ pub(crate) fn theory_kernels(
     let mut pro = (scalar == Scalar::Real).then(|| Prologue::new(g, t.has_shear()));
     let mut prepared_kernels = Vec::new();
 
+    let mut synchronous = Vec::new();
+    let mut prologue_len = 0;
     for (w, kernel) in invariant_kernels(g, src, t, scalar)? {
         if let (Some(pro), Whirl::General) = (pro.as_mut(), w) {
             let params = quote!(e: &ElementPrologue, lambda: f64, omega: f64);
             let mut k = prepared(g, pro, &kernel, params);
             k.name = format!("invariants_{th}_prepared");
             prepared_kernels.push(k);
+        } else if pro.is_some() {
+            // Synchronous: only its prepared form is emitted (see `front::real_front_doors`).
+            synchronous.push(kernel);
+            continue;
         }
         kernels.push(kernel);
     }
@@ -79,7 +87,17 @@ pub(crate) fn theory_kernels(
             None => {
                 let pro = pro.as_mut().expect("real kernels have a prologue");
                 let forms = (k, delta, named);
-                real_regime_kernels(g, pro, th, rg, &what, forms, &mut kernels, &mut prepared_kernels, &mut dispatch);
+                real_regime_kernels(
+                    g,
+                    pro,
+                    th,
+                    rg,
+                    &what,
+                    forms,
+                    &mut kernels,
+                    &mut prepared_kernels,
+                    &mut dispatch,
+                );
             }
             Some(e) => {
                 // Same rebuild as the forms above (hash-consed, so the shared nodes are the same).
@@ -90,15 +108,29 @@ pub(crate) fn theory_kernels(
     }
 
     match pro {
-        Some(pro) => {
+        Some(mut pro) => {
+            // The prepared synchronous invariants last: their element constants take the
+            // prologue slots after every other kernel's, which keep theirs.
+            let split = pro.constants().len();
+            for k in &synchronous {
+                let k = prepared(g, &mut pro, k, quote!(e: &ElementPrologue, omega: f64));
+                prepared_kernels.push(k);
+            }
             finish_prepared(&pro, &mut prepared_kernels);
-            kernels.push(prologue_kernel(th, &pro));
+            let (prologue, glue) = prologue_kernels(th, &pro, split);
+            prologue_len = pro.constants().len();
+            kernels.extend(prologue);
+            dispatch.push(glue);
             kernels.extend(prepared_kernels);
             dispatch.extend(super::front::real_front_doors(th, &regimes));
         }
         None => dispatch.extend(super::front::complex_front_doors(th)),
     }
-    Ok(Built { kernels, dispatch })
+    Ok(Built {
+        kernels,
+        dispatch,
+        prologue_len,
+    })
 }
 
 /// What the kernels of regime `rg` evaluate, for their docs.

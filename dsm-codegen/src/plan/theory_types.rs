@@ -49,26 +49,20 @@ const K4C: &str = "[[Complex64; 4]; 4]";
 
 const METHODS: &[Method] = &[
     m("invariants", "The invariants (Eq. 6 and 10) at whirl `lambda`, spin `omega` [rad/s].", &[S, LAMBDA, OMEGA], "Invariants", "invariants_{th}_general"),
-    m("invariants_sync_forward", "The invariants at `lambda = omega` [rad/s].", &[S, OMEGA], "Invariants", "invariants_{th}_sync_forward"),
-    m("invariants_sync_backward", "The invariants at `lambda = -omega` [rad/s].", &[S, OMEGA], "Invariants", "invariants_{th}_sync_backward"),
     m("k4", "The forward 4x4 matrix at the invariants `p` (dispatches on the regime).", &[P], K4, "k4_{th}"),
-    m("k4_pair", "The forward 4x4 matrices at a forward and a backward set of invariants, the two chains interleaved where both are in the transfer regime.", &[("pf", "&Invariants"), ("pb", "&Invariants")], K4_PAIR, "k4_{th}_pair"),
     m("clamped_determinant", "The normalised clamped-clamped determinant at the invariants `p`.", &[P], "f64", "clamped_determinant_{th}"),
     m("k4_general", "The forward 4x4 matrix `Kf(lambda, omega)`.", &[S, LAMBDA, OMEGA], K4, "k4_{th}_general"),
-    m("k4_sync_forward", "The synchronous forward matrix `Kf(omega, omega)`.", &[S, OMEGA], K4, "k4_{th}_sync_forward"),
-    m("k4_sync_backward", "The synchronous backward matrix `Kf(-omega, omega)`.", &[S, OMEGA], K4, "k4_{th}_sync_backward"),
     m("k8_general", "The Eq. 31 8x8 matrix at whirl `lambda`, spin `omega`.", &[S, LAMBDA, OMEGA], K8, "k8_{th}_general"),
-    m("k8_sync_forward", "The Eq. 31 8x8 matrix at `lambda = omega`.", &[S, OMEGA], K8, "k8_{th}_sync_forward"),
-    m("k8_sync_backward", "The Eq. 31 8x8 matrix at `lambda = -omega`.", &[S, OMEGA], K8, "k8_{th}_sync_backward"),
     m("prologue", "The element constants of the prepared kernels, computed once per element.", &[S], "ElementPrologue", "prologue_{th}"),
-    m("k4_general_prepared", "`Kf(lambda, omega)` of the element with prologue `e`.", &[E, LAMBDA, OMEGA], K4, "k4_{th}_general_prepared"),
+    m("invariants_prepared", "The invariants at whirl `lambda`, spin `omega` of the element with prologue `e`.", &[E, LAMBDA, OMEGA], "Invariants", "invariants_{th}_prepared"),
+    m("invariants_sync_forward_prepared", "The invariants at `lambda = omega` [rad/s] of the element with prologue `e`.", &[E, OMEGA], "Invariants", "invariants_{th}_sync_forward_prepared"),
+    m("invariants_sync_backward_prepared", "The invariants at `lambda = -omega` [rad/s] of the element with prologue `e`.", &[E, OMEGA], "Invariants", "invariants_{th}_sync_backward_prepared"),
+    m("k4_prepared", "The forward 4x4 matrix at the invariants `p` of the element with prologue `e` (dispatches on the regime).", &[E, P], K4, "k4_{th}_prepared"),
     m("k4_pair_prepared", "`(Kf(lambda, omega), Kf(-lambda, omega))` of the element with prologue `e`.", &[E, LAMBDA, OMEGA], K4_PAIR, "k4_{th}_pair_prepared"),
     m("invariants_complex", "The invariants at a complex whirl `lambda`, real spin `omega` [rad/s].", &[S, LAMBDA_C, OMEGA], "ComplexInvariants", "invariants_{th}_complex"),
     m("k4_complex", "The forward 4x4 matrix at complex invariants `p` (dispatches on the regime).", &[PC], K4C, "k4_{th}_complex"),
     m("clamped_determinant_complex", "The scaled clamped-clamped determinant at complex invariants `p`.", &[PC], "ScaledDeterminant", "clamped_determinant_{th}_complex"),
-    m("k4_general_complex", "The forward 4x4 matrix at a complex whirl `lambda`.", &[S, LAMBDA_C, OMEGA], K4C, "k4_{th}_general_complex"),
     m("k8_general_complex", "The Eq. 31 8x8 matrix at a complex whirl `lambda`.", &[S, LAMBDA_C, OMEGA], K8, "k8_{th}_general_complex"),
-    m("clamped_determinant_general_complex", "The scaled clamped-clamped determinant at a complex whirl `lambda`.", &[S, LAMBDA_C, OMEGA], "ScaledDeterminant", "clamped_determinant_{th}_general_complex"),
 ];
 
 fn tokens(s: &str) -> TokenStream {
@@ -116,6 +110,9 @@ pub(crate) fn theory_types() -> TokenStream {
             #(#decls)*
             /// `k4_pair_prepared` written into `kf`, `kb` (bit for bit the same).
             fn k4_pair_prepared_into(e: &ElementPrologue, lambda: f64, omega: f64, kf: &mut [[f64; 4]; 4], kb: &mut [[f64; 4]; 4]);
+            /// The synchronous pair `(Kf(omega, omega), Kf(-omega, omega))` of the element with
+            /// prologue `e`, written into `kf`, `kb`.
+            fn k4_sync_pair_prepared_into(e: &ElementPrologue, omega: f64, kf: &mut [[f64; 4]; 4], kb: &mut [[f64; 4]; 4]);
         }
     };
     for t in Theory::ALL {
@@ -127,7 +124,10 @@ pub(crate) fn theory_types() -> TokenStream {
             t.has_rotary_inertia(),
             t.symmetric_layout(),
         );
-        let doc = format!(" The {} beam theory (zero-sized): its facts and kernels.", name);
+        let doc = format!(
+            " The {} beam theory (zero-sized): its facts and kernels.",
+            name
+        );
         let fns = METHODS.iter().zip(&sigs).map(|(m, sig)| {
             let target = ident(&m.target.replace("{th}", th));
             let args = m.params.iter().map(|(n, _)| ident(n));
@@ -137,6 +137,7 @@ pub(crate) fn theory_types() -> TokenStream {
             }
         });
         let into = ident(&format!("k4_{th}_pair_prepared_into"));
+        let sync_into = ident(&format!("k4_{th}_sync_pair_prepared_into"));
         items.extend(quote! {
             #[doc = #doc]
             #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -151,6 +152,10 @@ pub(crate) fn theory_types() -> TokenStream {
                 #[inline(always)]
                 fn k4_pair_prepared_into(e: &ElementPrologue, lambda: f64, omega: f64, kf: &mut [[f64; 4]; 4], kb: &mut [[f64; 4]; 4]) {
                     #into(e, lambda, omega, kf, kb)
+                }
+                #[inline(always)]
+                fn k4_sync_pair_prepared_into(e: &ElementPrologue, omega: f64, kf: &mut [[f64; 4]; 4], kb: &mut [[f64; 4]; 4]) {
+                    #sync_into(e, omega, kf, kb)
                 }
             }
         });

@@ -98,7 +98,10 @@ impl ElementCache {
     }
 
     /// Evaluates the 4x4 forward matrix of every distinct element at whirl `lambda` [rad/s]
-    /// and spin `omega` [rad/s].
+    /// and spin `omega` [rad/s]. The general kernel at every `lambda`, also at `lambda =
+    /// +-omega`: through the synchronous kernels the first ten critical speeds of the
+    /// Raffa-Vatta Fig. 4 rotor took 3.3 times the instructions (callgrind, `dsm critical
+    /// --count 10`).
     pub(crate) fn evaluate_complex(
         &mut self,
         lambda: f64,
@@ -113,17 +116,40 @@ impl ElementCache {
 
     /// Evaluates the forward and backward 4x4 matrices of every distinct element at whirl
     /// `lambda` [rad/s] and spin `omega` [rad/s], the two halves of its Eq. 31 8x8 matrix
-    /// (the same fused kernel call [`kernels::k8`] makes).
+    /// (the same fused kernel call [`kernels::k8`] makes); at `lambda = +-omega` the
+    /// synchronous pair ([`kernels::k4_sync_pair_prepared`]).
     pub(crate) fn evaluate_plane(&mut self, lambda: f64, omega: f64) -> Result<(), AssemblyError> {
         // One theory for the whole rotor (the usual case): its kernel inlined into the loop,
         // no call and no copy of the returned pair; otherwise through the front door.
         match self.theory {
+            Some(theory) if lambda == omega => kernels::with_theory!(theory, T => self
+            .fill_plane::<{ T::SYMMETRIC_LAYOUT }>(
+                |_, e, _, o, kf, kb| T::k4_sync_pair_prepared_into(e, o, kf, kb),
+                lambda,
+                omega,
+            )),
+            Some(theory) if lambda == -omega => kernels::with_theory!(theory, T => self
+            .fill_plane::<{ T::SYMMETRIC_LAYOUT }>(
+                |_, e, _, o, kf, kb| T::k4_sync_pair_prepared_into(e, o, kb, kf),
+                lambda,
+                omega,
+            )),
             Some(theory) => kernels::with_theory!(theory, T => self
-                .fill_plane::<{ T::SYMMETRIC_LAYOUT }>(
-                    |_, e, l, o, kf, kb| T::k4_pair_prepared_into(e, l, o, kf, kb),
-                    lambda,
-                    omega,
-                )),
+            .fill_plane::<{ T::SYMMETRIC_LAYOUT }>(
+                |_, e, l, o, kf, kb| T::k4_pair_prepared_into(e, l, o, kf, kb),
+                lambda,
+                omega,
+            )),
+            None if lambda == omega => self.fill_plane::<false>(
+                |t, e, _, o, kf, kb| (*kf, *kb) = kernels::k4_sync_pair_prepared(t, e, o),
+                lambda,
+                omega,
+            ),
+            None if lambda == -omega => self.fill_plane::<false>(
+                |t, e, _, o, kf, kb| (*kb, *kf) = kernels::k4_sync_pair_prepared(t, e, o),
+                lambda,
+                omega,
+            ),
             None => self.fill_plane::<false>(
                 |t, e, l, o, kf, kb| (*kf, *kb) = kernels::k4_pair_prepared(t, e, l, o),
                 lambda,
@@ -133,9 +159,9 @@ impl ElementCache {
     }
 
     /// The loop of [`Self::evaluate_plane`] with the pair kernel `pair(theory, prologue,
-    /// lambda, omega, kf, kb)` writing `Kf`, `Kb` in place. `SYMMETRIC`: the kernels are of the
-    /// symmetric layout ([`kernels::Theory::SYMMETRIC_LAYOUT`], [`symmetric_entries_finite`]),
-    /// so their six distinct entries are all the check has to see.
+    /// lambda, omega, kf, kb)` writing `Kf`, `Kb` in place. `SYMMETRIC`: the kernels
+    /// are of the symmetric layout ([`kernels::Theory::SYMMETRIC_LAYOUT`],
+    /// [`symmetric_entries_finite`]), so their six distinct entries are all the check has to see.
     #[inline(always)]
     fn fill_plane<const SYMMETRIC: bool>(
         &mut self,
@@ -339,11 +365,30 @@ mod tests {
                 cache.evaluate_plane(lambda, omega).unwrap();
                 for (e, el) in rotor.elements.iter().enumerate() {
                     let s = el.section_constants();
-                    let (f, b) = kernels::k4_pair(theory, &s, lambda, omega);
+                    let (f, b) = front_door_pair(theory, &s, lambda, omega);
                     assert_eq!(cache.forward(e), &f, "{theory} {lambda} {omega}");
                     assert_eq!(cache.backward(e), &b, "{theory} {lambda} {omega}");
                 }
             }
+        }
+    }
+
+    /// The front door the cache's pair at `(lambda, omega)` equals bit for bit: the
+    /// synchronous pair at `lambda = +-omega`, the general one elsewhere.
+    fn front_door_pair(
+        theory: BeamTheory,
+        s: &SectionConstants,
+        lambda: f64,
+        omega: f64,
+    ) -> (ElementMatrix4, ElementMatrix4) {
+        let e = kernels::prologue(theory, s);
+        if lambda == omega {
+            kernels::k4_sync_pair_prepared(theory, &e, omega)
+        } else if lambda == -omega {
+            let (f, b) = kernels::k4_sync_pair_prepared(theory, &e, omega);
+            (b, f)
+        } else {
+            kernels::k4_pair(theory, s, lambda, omega)
         }
     }
 
@@ -360,15 +405,17 @@ mod tests {
         assert_eq!(cache.element_count(), 5);
         let m: Vec<usize> = cache.distinct().map(|(_, _, m)| m).collect();
         assert_eq!(m, [2, 2, 1]);
-        cache.evaluate_plane(700.0, 700.0).unwrap();
-        for (e, el) in rotor.elements.iter().enumerate() {
-            let (f, b) = kernels::k4_pair(el.theory, &el.section_constants(), 700.0, 700.0);
-            assert_eq!(cache.forward(e), &f);
-            assert_eq!(cache.backward(e), &b);
-        }
-        cache.evaluate_complex(700.0, 700.0).unwrap();
-        for (e, el) in rotor.elements.iter().enumerate() {
-            assert_eq!(cache.forward(e), &el.forward(700.0, 700.0));
+        for (lambda, omega) in [(700.0, 700.0), (-700.0, 700.0), (900.0, 700.0)] {
+            cache.evaluate_plane(lambda, omega).unwrap();
+            for (e, el) in rotor.elements.iter().enumerate() {
+                let (f, b) = front_door_pair(el.theory, &el.section_constants(), lambda, omega);
+                assert_eq!(cache.forward(e), &f);
+                assert_eq!(cache.backward(e), &b);
+            }
+            cache.evaluate_complex(lambda, omega).unwrap();
+            for (e, el) in rotor.elements.iter().enumerate() {
+                assert_eq!(cache.forward(e), &el.forward(lambda, omega));
+            }
         }
     }
 }

@@ -163,59 +163,11 @@ pub fn anisotropic(kf: &[[f64; 4]; 4], kb: &[[f64; 4]; 4]) -> [[Complex64; 8]; 8
     ]
 }
 /// Length of an [`ElementPrologue`].
-pub const PROLOGUE_LEN: usize = 25;
+pub const PROLOGUE_LEN: usize = 35;
 /// The element constants of one element, computed once (`prologue_<theory>(s)`) and
 /// read by the prepared kernels at every speed point; slots 0..5 are the section
 /// constants `l, ej, rho_a, rho_j, shear_c`.
 pub type ElementPrologue = [f64; PROLOGUE_LEN];
-/// Eq. 6 and 10 (formula set `invariants`), euler_bernoulli theory, synchronous forward whirl `lambda = omega` [rad/s].
-#[inline(always)]
-#[allow(clippy::all, unused_parens, unused_variables)]
-pub fn invariants_euler_bernoulli_sync_forward(
-    s: &SectionConstants,
-    omega: f64,
-) -> Invariants {
-    let rho_a = s.rho_a;
-    let ej = s.ej;
-    let l = s.l;
-    let inv_ej = 1.0 / ej;
-    let t1 = omega * omega;
-    Invariants {
-        l: l,
-        ej: ej,
-        m: rho_a * t1,
-        r: 0.0,
-        c: 0.0,
-        v: 0.0,
-        w: rho_a * t1 * inv_ej * l.powi(4),
-        sigma: 0.0,
-        disc: rho_a * t1 * inv_ej * l.powi(4),
-    }
-}
-/// Eq. 6 and 10 (formula set `invariants`), euler_bernoulli theory, synchronous backward whirl `lambda = -omega` [rad/s].
-#[inline(always)]
-#[allow(clippy::all, unused_parens, unused_variables)]
-pub fn invariants_euler_bernoulli_sync_backward(
-    s: &SectionConstants,
-    omega: f64,
-) -> Invariants {
-    let rho_a = s.rho_a;
-    let ej = s.ej;
-    let l = s.l;
-    let inv_ej = 1.0 / ej;
-    let t1 = omega * omega;
-    Invariants {
-        l: l,
-        ej: ej,
-        m: rho_a * t1,
-        r: 0.0,
-        c: 0.0,
-        v: 0.0,
-        w: rho_a * t1 * inv_ej * l.powi(4),
-        sigma: 0.0,
-        disc: rho_a * t1 * inv_ej * l.powi(4),
-    }
-}
 /// Eq. 6 and 10 (formula set `invariants`), euler_bernoulli theory, whirl `lambda` [rad/s] at spin `omega` [rad/s].
 #[inline(always)]
 #[allow(clippy::all, unused_parens, unused_variables)]
@@ -594,42 +546,16 @@ pub fn clamped_determinant_euler_bernoulli_hyperbolic(p: &Invariants) -> f64 {
     let q = 1.0 + t1;
     -(0.5 * ej * inv_l.powi(4) * inv_m * fma(0.5 * c2, fma(q, q, 1.0), -q))
 }
-/// The element constants of the euler_bernoulli prepared kernels (slots 0..5 the section constants `l, ej, rho_a, rho_j, shear_c`), computed once per element (`passes/prologue.rs`).
+/// The element constants of the euler_bernoulli general-whirl prepared kernels (slots 0..5 the section constants `l, ej, rho_a, rho_j, shear_c`), computed once per element (`passes/prologue.rs`).
 #[inline(always)]
 #[allow(clippy::all, unused_parens, unused_variables)]
-pub fn prologue_euler_bernoulli(s: &SectionConstants) -> ElementPrologue {
+pub fn prologue_euler_bernoulli_general(s: &SectionConstants) -> [f64; 5] {
     let l = s.l;
     let ej = s.ej;
     let rho_a = s.rho_a;
     let rho_j = s.rho_j;
     let shear_c = s.shear_c;
-    [
-        l,
-        ej,
-        rho_a,
-        rho_j,
-        shear_c,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-    ]
+    [l, ej, rho_a, rho_j, shear_c]
 }
 /// Eq. 6 and 10 (formula set `invariants`), euler_bernoulli theory, whirl `lambda` [rad/s] at spin `omega` [rad/s].
 /// Prepared form: the element constants read from `e = prologue_<theory>(s)`.
@@ -765,6 +691,56 @@ pub fn k4_euler_bernoulli_hyperbolic_prepared(
         ],
     ]
 }
+/// Eq. 6 and 10 (formula set `invariants`), euler_bernoulli theory, synchronous forward whirl `lambda = omega` [rad/s].
+/// Prepared form: the element constants read from `e = prologue_<theory>(s)`.
+#[inline(always)]
+#[allow(clippy::all, unused_parens, unused_variables)]
+pub fn invariants_euler_bernoulli_sync_forward_prepared(
+    e: &ElementPrologue,
+    omega: f64,
+) -> Invariants {
+    let l = e[0];
+    let ej = e[1];
+    let rho_a = e[2];
+    let inv_ej = 1.0 / ej;
+    let t1 = omega * omega;
+    Invariants {
+        l: l,
+        ej: ej,
+        m: rho_a * t1,
+        r: 0.0,
+        c: 0.0,
+        v: 0.0,
+        w: rho_a * t1 * inv_ej * l.powi(4),
+        sigma: 0.0,
+        disc: rho_a * t1 * inv_ej * l.powi(4),
+    }
+}
+/// Eq. 6 and 10 (formula set `invariants`), euler_bernoulli theory, synchronous backward whirl `lambda = -omega` [rad/s].
+/// Prepared form: the element constants read from `e = prologue_<theory>(s)`.
+#[inline(always)]
+#[allow(clippy::all, unused_parens, unused_variables)]
+pub fn invariants_euler_bernoulli_sync_backward_prepared(
+    e: &ElementPrologue,
+    omega: f64,
+) -> Invariants {
+    let l = e[0];
+    let ej = e[1];
+    let rho_a = e[2];
+    let inv_ej = 1.0 / ej;
+    let t1 = omega * omega;
+    Invariants {
+        l: l,
+        ej: ej,
+        m: rho_a * t1,
+        r: 0.0,
+        c: 0.0,
+        v: 0.0,
+        w: rho_a * t1 * inv_ej * l.powi(4),
+        sigma: 0.0,
+        disc: rho_a * t1 * inv_ej * l.powi(4),
+    }
+}
 /// Series coefficients `[ch0, ch1, sh0, sh1]` of the transfer matrix, euler_bernoulli theory: the variant with the fewest terms for the radius `|V| + sqrt|V^2 + W|` (see `SERIES_STEPS`).
 #[inline(always)]
 pub fn transfer_series_euler_bernoulli(p: &Invariants) -> [f64; 4] {
@@ -784,6 +760,33 @@ pub fn transfer_series_euler_bernoulli(p: &Invariants) -> [f64; 4] {
 #[inline(always)]
 pub fn k4_euler_bernoulli_transfer(p: &Invariants) -> [[f64; 4]; 4] {
     k4_euler_bernoulli_transfer_with(p, &transfer_series_euler_bernoulli(p))
+}
+/// The element constants of the euler_bernoulli prepared kernels, computed once per element: `prologue_euler_bernoulli_general` then `prologue_euler_bernoulli_synchronous`, the rest zero.
+#[inline]
+pub fn prologue_euler_bernoulli(s: &SectionConstants) -> ElementPrologue {
+    let mut e = [0.0; PROLOGUE_LEN];
+    e[..5].copy_from_slice(&prologue_euler_bernoulli_general(s));
+    e
+}
+/// The synchronous forward and backward 4x4 matrices `(Kf(omega, omega), Kf(-omega, omega))` of the euler_bernoulli element with prologue `e` (`prologue_euler_bernoulli`), spin `omega` [rad/s], written into `kf`, `kb`: the synchronous invariants (by powers of the speed where the theory has shear) with the element constants of `e`, both chains interleaved in the transfer regime.
+#[inline(always)]
+pub fn k4_euler_bernoulli_sync_pair_prepared_into(
+    e: &ElementPrologue,
+    omega: f64,
+    kf: &mut [[f64; 4]; 4],
+    kb: &mut [[f64; 4]; 4],
+) {
+    let pf = invariants_euler_bernoulli_sync_forward_prepared(e, omega);
+    let pb = invariants_euler_bernoulli_sync_backward_prepared(e, omega);
+    if regime(&pf) == Regime::Transfer && regime(&pb) == Regime::Transfer {
+        let sf = transfer_series_euler_bernoulli(&pf);
+        let sb = transfer_series_euler_bernoulli(&pb);
+        *kf = k4_euler_bernoulli_transfer_with_prepared(e, &pf, &sf);
+        *kb = k4_euler_bernoulli_transfer_with_prepared(e, &pb, &sb);
+    } else {
+        *kf = k4_euler_bernoulli_prepared(e, &pf);
+        *kb = k4_euler_bernoulli_prepared(e, &pb);
+    }
 }
 /// Forward 4x4 matrix of the euler_bernoulli theory at the invariants `p` of the element with prologue `e` (`prologue_euler_bernoulli`): dispatches on [`regime`].
 #[inline(always)]
@@ -844,23 +847,6 @@ pub fn k4_euler_bernoulli_pair_prepared_into(
         *kb = k4_euler_bernoulli_prepared(e, &pb);
     }
 }
-/// The forward 4x4 matrices of the euler_bernoulli theory at two sets of invariants (a forward and a backward whirl): where both are in the transfer regime, both series first and then both matrices in one straight-line block, so the two independent dependency chains overlap.
-#[inline(always)]
-pub fn k4_euler_bernoulli_pair(
-    pf: &Invariants,
-    pb: &Invariants,
-) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
-    if regime(pf) == Regime::Transfer && regime(pb) == Regime::Transfer {
-        let sf = transfer_series_euler_bernoulli(pf);
-        let sb = transfer_series_euler_bernoulli(pb);
-        (
-            k4_euler_bernoulli_transfer_with(pf, &sf),
-            k4_euler_bernoulli_transfer_with(pb, &sb),
-        )
-    } else {
-        (k4_euler_bernoulli(pf), k4_euler_bernoulli(pb))
-    }
-}
 /// Forward 4x4 matrix of the euler_bernoulli theory at the invariants `p`: dispatches on [`regime`].
 #[inline(always)]
 pub fn k4_euler_bernoulli(p: &Invariants) -> [[f64; 4]; 4] {
@@ -879,46 +865,6 @@ pub fn clamped_determinant_euler_bernoulli(p: &Invariants) -> f64 {
         Regime::Trigonometric => clamped_determinant_euler_bernoulli_hyperbolic(p),
     }
 }
-/// Forward 4x4 matrix `Kf`, euler_bernoulli theory, sync forward.
-#[inline]
-pub fn k4_euler_bernoulli_sync_forward(
-    s: &SectionConstants,
-    omega: f64,
-) -> [[f64; 4]; 4] {
-    k4_euler_bernoulli(&invariants_euler_bernoulli_sync_forward(s, omega))
-}
-/// Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, euler_bernoulli theory, sync forward: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.
-#[inline]
-pub fn k8_euler_bernoulli_sync_forward(
-    s: &SectionConstants,
-    omega: f64,
-) -> [[Complex64; 8]; 8] {
-    let (kf, kb) = k4_euler_bernoulli_pair(
-        &invariants_euler_bernoulli_sync_forward(s, omega),
-        &invariants_euler_bernoulli_sync_backward(s, omega),
-    );
-    anisotropic(&kf, &kb)
-}
-/// Forward 4x4 matrix `Kf`, euler_bernoulli theory, sync backward.
-#[inline]
-pub fn k4_euler_bernoulli_sync_backward(
-    s: &SectionConstants,
-    omega: f64,
-) -> [[f64; 4]; 4] {
-    k4_euler_bernoulli(&invariants_euler_bernoulli_sync_backward(s, omega))
-}
-/// Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, euler_bernoulli theory, sync backward: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.
-#[inline]
-pub fn k8_euler_bernoulli_sync_backward(
-    s: &SectionConstants,
-    omega: f64,
-) -> [[Complex64; 8]; 8] {
-    let (kf, kb) = k4_euler_bernoulli_pair(
-        &invariants_euler_bernoulli_sync_backward(s, omega),
-        &invariants_euler_bernoulli_sync_forward(s, omega),
-    );
-    anisotropic(&kf, &kb)
-}
 /// Forward 4x4 matrix `Kf`, euler_bernoulli theory, general.
 #[inline]
 pub fn k4_euler_bernoulli_general(
@@ -927,18 +873,6 @@ pub fn k4_euler_bernoulli_general(
     omega: f64,
 ) -> [[f64; 4]; 4] {
     k4_euler_bernoulli(&invariants_euler_bernoulli_general(s, lambda, omega))
-}
-/// Forward 4x4 matrix `Kf`, euler_bernoulli theory, general, of the element with prologue `e` (`prologue_euler_bernoulli`): bit for bit the first matrix of `k4_euler_bernoulli_pair_prepared`.
-#[inline]
-pub fn k4_euler_bernoulli_general_prepared(
-    e: &ElementPrologue,
-    lambda: f64,
-    omega: f64,
-) -> [[f64; 4]; 4] {
-    k4_euler_bernoulli_prepared(
-        e,
-        &invariants_euler_bernoulli_prepared(e, lambda, omega),
-    )
 }
 /// Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, euler_bernoulli theory, general: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.
 #[inline]
@@ -953,64 +887,6 @@ pub fn k8_euler_bernoulli_general(
         omega,
     );
     anisotropic(&kf, &kb)
-}
-/// Eq. 6 and 10 (formula set `invariants`), shear theory, synchronous forward whirl `lambda = omega` [rad/s].
-#[inline(always)]
-#[allow(clippy::all, unused_parens, unused_variables)]
-pub fn invariants_shear_sync_forward(s: &SectionConstants, omega: f64) -> Invariants {
-    let rho_a = s.rho_a;
-    let shear_c = s.shear_c;
-    let ej = s.ej;
-    let l = s.l;
-    let inv_ej = 1.0 / ej;
-    let t1 = omega * omega;
-    let t2 = l * l;
-    let t3 = 0.5 * rho_a * shear_c * t2;
-    let t4 = l.powi(4);
-    let t5 = rho_a * t4 * inv_ej;
-    let t6 = rho_a * shear_c * t2;
-    let t7 = 0.25 * t4 * rho_a * rho_a * shear_c * shear_c;
-    let t8 = fma(t1, t7, t5);
-    Invariants {
-        l: l,
-        ej: ej,
-        m: t1 * rho_a,
-        r: 0.0,
-        c: shear_c,
-        v: t1 * t3,
-        w: t1 * t5,
-        sigma: t1 * t6,
-        disc: t1 * t8,
-    }
-}
-/// Eq. 6 and 10 (formula set `invariants`), shear theory, synchronous backward whirl `lambda = -omega` [rad/s].
-#[inline(always)]
-#[allow(clippy::all, unused_parens, unused_variables)]
-pub fn invariants_shear_sync_backward(s: &SectionConstants, omega: f64) -> Invariants {
-    let rho_a = s.rho_a;
-    let shear_c = s.shear_c;
-    let ej = s.ej;
-    let l = s.l;
-    let inv_ej = 1.0 / ej;
-    let t1 = omega * omega;
-    let t2 = l * l;
-    let t3 = 0.5 * rho_a * shear_c * t2;
-    let t4 = l.powi(4);
-    let t5 = rho_a * t4 * inv_ej;
-    let t6 = rho_a * shear_c * t2;
-    let t7 = 0.25 * t4 * rho_a * rho_a * shear_c * shear_c;
-    let t8 = fma(t1, t7, t5);
-    Invariants {
-        l: l,
-        ej: ej,
-        m: t1 * rho_a,
-        r: 0.0,
-        c: shear_c,
-        v: t1 * t3,
-        w: t1 * t5,
-        sigma: t1 * t6,
-        disc: t1 * t8,
-    }
 }
 /// Eq. 6 and 10 (formula set `invariants`), shear theory, whirl `lambda` [rad/s] at spin `omega` [rad/s].
 #[inline(always)]
@@ -1352,10 +1228,10 @@ pub fn clamped_determinant_shear_hyperbolic(p: &Invariants) -> f64 {
                 / ((mu2 + t14) * (mu1 + t15)),
         ) / ((tau1 + t5) * (tau1 + t5))
 }
-/// The element constants of the shear prepared kernels (slots 0..5 the section constants `l, ej, rho_a, rho_j, shear_c`), computed once per element (`passes/prologue.rs`).
+/// The element constants of the shear general-whirl prepared kernels (slots 0..5 the section constants `l, ej, rho_a, rho_j, shear_c`), computed once per element (`passes/prologue.rs`).
 #[inline(always)]
 #[allow(clippy::all, unused_parens, unused_variables)]
-pub fn prologue_shear(s: &SectionConstants) -> ElementPrologue {
+pub fn prologue_shear_general(s: &SectionConstants) -> [f64; 21] {
     let l = s.l;
     let ej = s.ej;
     let rho_a = s.rho_a;
@@ -1388,11 +1264,24 @@ pub fn prologue_shear(s: &SectionConstants) -> ElementPrologue {
         -(inv_ej * t3),
         ej * inv_l.powi(3),
         ej * inv_l * inv_l,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
     ]
+}
+/// The element constants of the shear synchronous prepared invariants (prologue slots from the end of the general ones on), computed once per element (`passes/prologue.rs`).
+#[inline(always)]
+#[allow(clippy::all, unused_parens, unused_variables)]
+pub fn prologue_shear_synchronous(s: &SectionConstants) -> [f64; 4] {
+    let l = s.l;
+    let ej = s.ej;
+    let rho_a = s.rho_a;
+    let shear_c = s.shear_c;
+    let inv_ej = 1.0 / ej;
+    let t1 = l * l;
+    let t2 = 0.5 * rho_a * shear_c * t1;
+    let t3 = l.powi(4);
+    let t4 = rho_a * t3 * inv_ej;
+    let t5 = rho_a * shear_c * t1;
+    let t6 = 0.25 * t3 * rho_a * rho_a * shear_c * shear_c;
+    [t2, t4, t5, t6]
 }
 /// Eq. 6 and 10 (formula set `invariants`), shear theory, whirl `lambda` [rad/s] at spin `omega` [rad/s].
 /// Prepared form: the element constants read from `e = prologue_<theory>(s)`.
@@ -1552,6 +1441,66 @@ pub fn k4_shear_hyperbolic_prepared(
         [t42 * t25, t47 * t25, -(t38 * t25), t46 * t25],
     ]
 }
+/// Eq. 6 and 10 (formula set `invariants`), shear theory, synchronous forward whirl `lambda = omega` [rad/s].
+/// Prepared form: the element constants read from `e = prologue_<theory>(s)`.
+#[inline(always)]
+#[allow(clippy::all, unused_parens, unused_variables)]
+pub fn invariants_shear_sync_forward_prepared(
+    e: &ElementPrologue,
+    omega: f64,
+) -> Invariants {
+    let l = e[0];
+    let ej = e[1];
+    let rho_a = e[2];
+    let shear_c = e[4];
+    let pe21 = e[21];
+    let pe22 = e[22];
+    let pe23 = e[23];
+    let pe24 = e[24];
+    let t1 = omega * omega;
+    let t2 = fma(t1, pe24, pe22);
+    Invariants {
+        l: l,
+        ej: ej,
+        m: t1 * rho_a,
+        r: 0.0,
+        c: shear_c,
+        v: t1 * pe21,
+        w: t1 * pe22,
+        sigma: t1 * pe23,
+        disc: t1 * t2,
+    }
+}
+/// Eq. 6 and 10 (formula set `invariants`), shear theory, synchronous backward whirl `lambda = -omega` [rad/s].
+/// Prepared form: the element constants read from `e = prologue_<theory>(s)`.
+#[inline(always)]
+#[allow(clippy::all, unused_parens, unused_variables)]
+pub fn invariants_shear_sync_backward_prepared(
+    e: &ElementPrologue,
+    omega: f64,
+) -> Invariants {
+    let l = e[0];
+    let ej = e[1];
+    let rho_a = e[2];
+    let shear_c = e[4];
+    let pe21 = e[21];
+    let pe22 = e[22];
+    let pe23 = e[23];
+    let pe24 = e[24];
+    let t1 = omega * omega;
+    let t2 = fma(t1, pe24, pe22);
+    Invariants {
+        l: l,
+        ej: ej,
+        m: t1 * rho_a,
+        r: 0.0,
+        c: shear_c,
+        v: t1 * pe21,
+        w: t1 * pe22,
+        sigma: t1 * pe23,
+        disc: t1 * t2,
+    }
+}
 /// Series coefficients `[ch0, ch1, sh0, sh1]` of the transfer matrix, shear theory: the variant with the fewest terms for the radius `|V| + sqrt|V^2 + W|` (see `SERIES_STEPS`).
 #[inline(always)]
 pub fn transfer_series_shear(p: &Invariants) -> [f64; 4] {
@@ -1571,6 +1520,34 @@ pub fn transfer_series_shear(p: &Invariants) -> [f64; 4] {
 #[inline(always)]
 pub fn k4_shear_transfer(p: &Invariants) -> [[f64; 4]; 4] {
     k4_shear_transfer_with(p, &transfer_series_shear(p))
+}
+/// The element constants of the shear prepared kernels, computed once per element: `prologue_shear_general` then `prologue_shear_synchronous`, the rest zero.
+#[inline]
+pub fn prologue_shear(s: &SectionConstants) -> ElementPrologue {
+    let mut e = [0.0; PROLOGUE_LEN];
+    e[..21].copy_from_slice(&prologue_shear_general(s));
+    e[21..25].copy_from_slice(&prologue_shear_synchronous(s));
+    e
+}
+/// The synchronous forward and backward 4x4 matrices `(Kf(omega, omega), Kf(-omega, omega))` of the shear element with prologue `e` (`prologue_shear`), spin `omega` [rad/s], written into `kf`, `kb`: the synchronous invariants (by powers of the speed where the theory has shear) with the element constants of `e`, both chains interleaved in the transfer regime.
+#[inline(always)]
+pub fn k4_shear_sync_pair_prepared_into(
+    e: &ElementPrologue,
+    omega: f64,
+    kf: &mut [[f64; 4]; 4],
+    kb: &mut [[f64; 4]; 4],
+) {
+    let pf = invariants_shear_sync_forward_prepared(e, omega);
+    let pb = invariants_shear_sync_backward_prepared(e, omega);
+    if regime(&pf) == Regime::Transfer && regime(&pb) == Regime::Transfer {
+        let sf = transfer_series_shear(&pf);
+        let sb = transfer_series_shear(&pb);
+        *kf = k4_shear_transfer_with_prepared(e, &pf, &sf);
+        *kb = k4_shear_transfer_with_prepared(e, &pb, &sb);
+    } else {
+        *kf = k4_shear_prepared(e, &pf);
+        *kb = k4_shear_prepared(e, &pb);
+    }
 }
 /// Forward 4x4 matrix of the shear theory at the invariants `p` of the element with prologue `e` (`prologue_shear`): dispatches on [`regime`].
 #[inline(always)]
@@ -1624,20 +1601,6 @@ pub fn k4_shear_pair_prepared_into(
         *kb = k4_shear_prepared(e, &pb);
     }
 }
-/// The forward 4x4 matrices of the shear theory at two sets of invariants (a forward and a backward whirl): where both are in the transfer regime, both series first and then both matrices in one straight-line block, so the two independent dependency chains overlap.
-#[inline(always)]
-pub fn k4_shear_pair(
-    pf: &Invariants,
-    pb: &Invariants,
-) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
-    if regime(pf) == Regime::Transfer && regime(pb) == Regime::Transfer {
-        let sf = transfer_series_shear(pf);
-        let sb = transfer_series_shear(pb);
-        (k4_shear_transfer_with(pf, &sf), k4_shear_transfer_with(pb, &sb))
-    } else {
-        (k4_shear(pf), k4_shear(pb))
-    }
-}
 /// Forward 4x4 matrix of the shear theory at the invariants `p`: dispatches on [`regime`].
 #[inline(always)]
 pub fn k4_shear(p: &Invariants) -> [[f64; 4]; 4] {
@@ -1656,47 +1619,10 @@ pub fn clamped_determinant_shear(p: &Invariants) -> f64 {
         Regime::Trigonometric => clamped_determinant_shear_hyperbolic(p),
     }
 }
-/// Forward 4x4 matrix `Kf`, shear theory, sync forward.
-#[inline]
-pub fn k4_shear_sync_forward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
-    k4_shear(&invariants_shear_sync_forward(s, omega))
-}
-/// Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, shear theory, sync forward: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.
-#[inline]
-pub fn k8_shear_sync_forward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
-    let (kf, kb) = k4_shear_pair(
-        &invariants_shear_sync_forward(s, omega),
-        &invariants_shear_sync_backward(s, omega),
-    );
-    anisotropic(&kf, &kb)
-}
-/// Forward 4x4 matrix `Kf`, shear theory, sync backward.
-#[inline]
-pub fn k4_shear_sync_backward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
-    k4_shear(&invariants_shear_sync_backward(s, omega))
-}
-/// Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, shear theory, sync backward: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.
-#[inline]
-pub fn k8_shear_sync_backward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
-    let (kf, kb) = k4_shear_pair(
-        &invariants_shear_sync_backward(s, omega),
-        &invariants_shear_sync_forward(s, omega),
-    );
-    anisotropic(&kf, &kb)
-}
 /// Forward 4x4 matrix `Kf`, shear theory, general.
 #[inline]
 pub fn k4_shear_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[f64; 4]; 4] {
     k4_shear(&invariants_shear_general(s, lambda, omega))
-}
-/// Forward 4x4 matrix `Kf`, shear theory, general, of the element with prologue `e` (`prologue_shear`): bit for bit the first matrix of `k4_shear_pair_prepared`.
-#[inline]
-pub fn k4_shear_general_prepared(
-    e: &ElementPrologue,
-    lambda: f64,
-    omega: f64,
-) -> [[f64; 4]; 4] {
-    k4_shear_prepared(e, &invariants_shear_prepared(e, lambda, omega))
 }
 /// Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, shear theory, general: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.
 #[inline]
@@ -1707,63 +1633,6 @@ pub fn k8_shear_general(
 ) -> [[Complex64; 8]; 8] {
     let (kf, kb) = k4_shear_pair_prepared(&prologue_shear(s), lambda, omega);
     anisotropic(&kf, &kb)
-}
-/// Eq. 6 and 10 (formula set `invariants`), rayleigh theory, synchronous forward whirl `lambda = omega` [rad/s].
-#[inline(always)]
-#[allow(clippy::all, unused_parens, unused_variables)]
-pub fn invariants_rayleigh_sync_forward(s: &SectionConstants, omega: f64) -> Invariants {
-    let rho_a = s.rho_a;
-    let rho_j = s.rho_j;
-    let ej = s.ej;
-    let l = s.l;
-    let inv_ej = 1.0 / ej;
-    let t1 = omega * omega;
-    let t3 = l.powi(4);
-    Invariants {
-        l: l,
-        ej: ej,
-        m: t1 * rho_a,
-        r: -(t1 * rho_j),
-        c: 0.0,
-        v: -(0.5 * t1 * rho_j * inv_ej * l * l),
-        w: t1 * rho_a * inv_ej * t3,
-        sigma: 0.0,
-        disc: fma(
-            0.25 * t3 * inv_ej * inv_ej * omega.powi(4) * rho_j,
-            rho_j,
-            t1 * rho_a * inv_ej * t3,
-        ),
-    }
-}
-/// Eq. 6 and 10 (formula set `invariants`), rayleigh theory, synchronous backward whirl `lambda = -omega` [rad/s].
-#[inline(always)]
-#[allow(clippy::all, unused_parens, unused_variables)]
-pub fn invariants_rayleigh_sync_backward(
-    s: &SectionConstants,
-    omega: f64,
-) -> Invariants {
-    let rho_a = s.rho_a;
-    let rho_j = s.rho_j;
-    let ej = s.ej;
-    let l = s.l;
-    let inv_ej = 1.0 / ej;
-    let t1 = omega * omega;
-    let t3 = l.powi(4);
-    Invariants {
-        l: l,
-        ej: ej,
-        m: t1 * rho_a,
-        r: 3.0 * t1 * rho_j,
-        c: 0.0,
-        v: 1.5 * t1 * rho_j * inv_ej * l * l,
-        w: t1 * rho_a * inv_ej * t3,
-        sigma: 0.0,
-        disc: fma(
-            2.25 * t3 * inv_ej * inv_ej * omega.powi(4) * rho_j,
-            rho_j,
-            t1 * rho_a * inv_ej * t3,
-        ),
-    }
 }
 /// Eq. 6 and 10 (formula set `invariants`), rayleigh theory, whirl `lambda` [rad/s] at spin `omega` [rad/s].
 #[inline(always)]
@@ -2470,42 +2339,16 @@ pub fn clamped_determinant_rayleigh_hyperbolic(p: &Invariants) -> f64 {
                 / ((mu2 + t8) * (mu1 + t9)),
         ) / ((tau1 + t5) * (tau1 + t5))
 }
-/// The element constants of the rayleigh prepared kernels (slots 0..5 the section constants `l, ej, rho_a, rho_j, shear_c`), computed once per element (`passes/prologue.rs`).
+/// The element constants of the rayleigh general-whirl prepared kernels (slots 0..5 the section constants `l, ej, rho_a, rho_j, shear_c`), computed once per element (`passes/prologue.rs`).
 #[inline(always)]
 #[allow(clippy::all, unused_parens, unused_variables)]
-pub fn prologue_rayleigh(s: &SectionConstants) -> ElementPrologue {
+pub fn prologue_rayleigh_general(s: &SectionConstants) -> [f64; 5] {
     let l = s.l;
     let ej = s.ej;
     let rho_a = s.rho_a;
     let rho_j = s.rho_j;
     let shear_c = s.shear_c;
-    [
-        l,
-        ej,
-        rho_a,
-        rho_j,
-        shear_c,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-    ]
+    [l, ej, rho_a, rho_j, shear_c]
 }
 /// Eq. 6 and 10 (formula set `invariants`), rayleigh theory, whirl `lambda` [rad/s] at spin `omega` [rad/s].
 /// Prepared form: the element constants read from `e = prologue_<theory>(s)`.
@@ -2668,6 +2511,68 @@ pub fn k4_rayleigh_hyperbolic_prepared(
         [t40 * t29, t45 * t29, -(t36 * t29), t44 * t29],
     ]
 }
+/// Eq. 6 and 10 (formula set `invariants`), rayleigh theory, synchronous forward whirl `lambda = omega` [rad/s].
+/// Prepared form: the element constants read from `e = prologue_<theory>(s)`.
+#[inline(always)]
+#[allow(clippy::all, unused_parens, unused_variables)]
+pub fn invariants_rayleigh_sync_forward_prepared(
+    e: &ElementPrologue,
+    omega: f64,
+) -> Invariants {
+    let l = e[0];
+    let ej = e[1];
+    let rho_a = e[2];
+    let rho_j = e[3];
+    let inv_ej = 1.0 / ej;
+    let t1 = omega * omega;
+    let t3 = l.powi(4);
+    Invariants {
+        l: l,
+        ej: ej,
+        m: t1 * rho_a,
+        r: -(t1 * rho_j),
+        c: 0.0,
+        v: -(0.5 * t1 * rho_j * inv_ej * l * l),
+        w: t1 * rho_a * inv_ej * t3,
+        sigma: 0.0,
+        disc: fma(
+            0.25 * t3 * inv_ej * inv_ej * omega.powi(4) * rho_j,
+            rho_j,
+            t1 * rho_a * inv_ej * t3,
+        ),
+    }
+}
+/// Eq. 6 and 10 (formula set `invariants`), rayleigh theory, synchronous backward whirl `lambda = -omega` [rad/s].
+/// Prepared form: the element constants read from `e = prologue_<theory>(s)`.
+#[inline(always)]
+#[allow(clippy::all, unused_parens, unused_variables)]
+pub fn invariants_rayleigh_sync_backward_prepared(
+    e: &ElementPrologue,
+    omega: f64,
+) -> Invariants {
+    let l = e[0];
+    let ej = e[1];
+    let rho_a = e[2];
+    let rho_j = e[3];
+    let inv_ej = 1.0 / ej;
+    let t1 = omega * omega;
+    let t3 = l.powi(4);
+    Invariants {
+        l: l,
+        ej: ej,
+        m: t1 * rho_a,
+        r: 3.0 * t1 * rho_j,
+        c: 0.0,
+        v: 1.5 * t1 * rho_j * inv_ej * l * l,
+        w: t1 * rho_a * inv_ej * t3,
+        sigma: 0.0,
+        disc: fma(
+            2.25 * t3 * inv_ej * inv_ej * omega.powi(4) * rho_j,
+            rho_j,
+            t1 * rho_a * inv_ej * t3,
+        ),
+    }
+}
 /// Series coefficients `[ch0, ch1, sh0, sh1]` of the transfer matrix, rayleigh theory: the variant with the fewest terms for the radius `|V| + sqrt|V^2 + W|` (see `SERIES_STEPS`).
 #[inline(always)]
 pub fn transfer_series_rayleigh(p: &Invariants) -> [f64; 4] {
@@ -2687,6 +2592,33 @@ pub fn transfer_series_rayleigh(p: &Invariants) -> [f64; 4] {
 #[inline(always)]
 pub fn k4_rayleigh_transfer(p: &Invariants) -> [[f64; 4]; 4] {
     k4_rayleigh_transfer_with(p, &transfer_series_rayleigh(p))
+}
+/// The element constants of the rayleigh prepared kernels, computed once per element: `prologue_rayleigh_general` then `prologue_rayleigh_synchronous`, the rest zero.
+#[inline]
+pub fn prologue_rayleigh(s: &SectionConstants) -> ElementPrologue {
+    let mut e = [0.0; PROLOGUE_LEN];
+    e[..5].copy_from_slice(&prologue_rayleigh_general(s));
+    e
+}
+/// The synchronous forward and backward 4x4 matrices `(Kf(omega, omega), Kf(-omega, omega))` of the rayleigh element with prologue `e` (`prologue_rayleigh`), spin `omega` [rad/s], written into `kf`, `kb`: the synchronous invariants (by powers of the speed where the theory has shear) with the element constants of `e`, both chains interleaved in the transfer regime.
+#[inline(always)]
+pub fn k4_rayleigh_sync_pair_prepared_into(
+    e: &ElementPrologue,
+    omega: f64,
+    kf: &mut [[f64; 4]; 4],
+    kb: &mut [[f64; 4]; 4],
+) {
+    let pf = invariants_rayleigh_sync_forward_prepared(e, omega);
+    let pb = invariants_rayleigh_sync_backward_prepared(e, omega);
+    if regime(&pf) == Regime::Transfer && regime(&pb) == Regime::Transfer {
+        let sf = transfer_series_rayleigh(&pf);
+        let sb = transfer_series_rayleigh(&pb);
+        *kf = k4_rayleigh_transfer_with_prepared(e, &pf, &sf);
+        *kb = k4_rayleigh_transfer_with_prepared(e, &pb, &sb);
+    } else {
+        *kf = k4_rayleigh_prepared(e, &pf);
+        *kb = k4_rayleigh_prepared(e, &pb);
+    }
 }
 /// Forward 4x4 matrix of the rayleigh theory at the invariants `p` of the element with prologue `e` (`prologue_rayleigh`): dispatches on [`regime`].
 #[inline(always)]
@@ -2740,20 +2672,6 @@ pub fn k4_rayleigh_pair_prepared_into(
         *kb = k4_rayleigh_prepared(e, &pb);
     }
 }
-/// The forward 4x4 matrices of the rayleigh theory at two sets of invariants (a forward and a backward whirl): where both are in the transfer regime, both series first and then both matrices in one straight-line block, so the two independent dependency chains overlap.
-#[inline(always)]
-pub fn k4_rayleigh_pair(
-    pf: &Invariants,
-    pb: &Invariants,
-) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
-    if regime(pf) == Regime::Transfer && regime(pb) == Regime::Transfer {
-        let sf = transfer_series_rayleigh(pf);
-        let sb = transfer_series_rayleigh(pb);
-        (k4_rayleigh_transfer_with(pf, &sf), k4_rayleigh_transfer_with(pb, &sb))
-    } else {
-        (k4_rayleigh(pf), k4_rayleigh(pb))
-    }
-}
 /// Forward 4x4 matrix of the rayleigh theory at the invariants `p`: dispatches on [`regime`].
 #[inline(always)]
 pub fn k4_rayleigh(p: &Invariants) -> [[f64; 4]; 4] {
@@ -2772,40 +2690,6 @@ pub fn clamped_determinant_rayleigh(p: &Invariants) -> f64 {
         Regime::Trigonometric => clamped_determinant_rayleigh_hyperbolic(p),
     }
 }
-/// Forward 4x4 matrix `Kf`, rayleigh theory, sync forward.
-#[inline]
-pub fn k4_rayleigh_sync_forward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
-    k4_rayleigh(&invariants_rayleigh_sync_forward(s, omega))
-}
-/// Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, rayleigh theory, sync forward: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.
-#[inline]
-pub fn k8_rayleigh_sync_forward(
-    s: &SectionConstants,
-    omega: f64,
-) -> [[Complex64; 8]; 8] {
-    let (kf, kb) = k4_rayleigh_pair(
-        &invariants_rayleigh_sync_forward(s, omega),
-        &invariants_rayleigh_sync_backward(s, omega),
-    );
-    anisotropic(&kf, &kb)
-}
-/// Forward 4x4 matrix `Kf`, rayleigh theory, sync backward.
-#[inline]
-pub fn k4_rayleigh_sync_backward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
-    k4_rayleigh(&invariants_rayleigh_sync_backward(s, omega))
-}
-/// Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, rayleigh theory, sync backward: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.
-#[inline]
-pub fn k8_rayleigh_sync_backward(
-    s: &SectionConstants,
-    omega: f64,
-) -> [[Complex64; 8]; 8] {
-    let (kf, kb) = k4_rayleigh_pair(
-        &invariants_rayleigh_sync_backward(s, omega),
-        &invariants_rayleigh_sync_forward(s, omega),
-    );
-    anisotropic(&kf, &kb)
-}
 /// Forward 4x4 matrix `Kf`, rayleigh theory, general.
 #[inline]
 pub fn k4_rayleigh_general(
@@ -2814,15 +2698,6 @@ pub fn k4_rayleigh_general(
     omega: f64,
 ) -> [[f64; 4]; 4] {
     k4_rayleigh(&invariants_rayleigh_general(s, lambda, omega))
-}
-/// Forward 4x4 matrix `Kf`, rayleigh theory, general, of the element with prologue `e` (`prologue_rayleigh`): bit for bit the first matrix of `k4_rayleigh_pair_prepared`.
-#[inline]
-pub fn k4_rayleigh_general_prepared(
-    e: &ElementPrologue,
-    lambda: f64,
-    omega: f64,
-) -> [[f64; 4]; 4] {
-    k4_rayleigh_prepared(e, &invariants_rayleigh_prepared(e, lambda, omega))
 }
 /// Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, rayleigh theory, general: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.
 #[inline]
@@ -2833,79 +2708,6 @@ pub fn k8_rayleigh_general(
 ) -> [[Complex64; 8]; 8] {
     let (kf, kb) = k4_rayleigh_pair_prepared(&prologue_rayleigh(s), lambda, omega);
     anisotropic(&kf, &kb)
-}
-/// Eq. 6 and 10 (formula set `invariants`), timoshenko theory, synchronous forward whirl `lambda = omega` [rad/s].
-#[inline(always)]
-#[allow(clippy::all, unused_parens, unused_variables)]
-pub fn invariants_timoshenko_sync_forward(
-    s: &SectionConstants,
-    omega: f64,
-) -> Invariants {
-    let rho_a = s.rho_a;
-    let rho_j = s.rho_j;
-    let shear_c = s.shear_c;
-    let ej = s.ej;
-    let l = s.l;
-    let inv_ej = 1.0 / ej;
-    let t1 = omega * omega;
-    let t2 = l * l;
-    let t3 = rho_a * shear_c;
-    let t5 = 0.5 * t2 * fma(-(rho_j), inv_ej, t3);
-    let t6 = l.powi(4);
-    let t7 = rho_a * inv_ej * t6;
-    let t8 = rho_a * rho_j * inv_ej * shear_c * t6;
-    let t9 = fma(t1, t8, t7);
-    let t10 = rho_a * shear_c * t2;
-    let t11 = 0.25 * t6 * fma(rho_j, inv_ej, t3) * fma(rho_j, inv_ej, t3);
-    let t12 = fma(t1, t11, t7);
-    Invariants {
-        l: l,
-        ej: ej,
-        m: t1 * rho_a,
-        r: -(t1 * rho_j),
-        c: shear_c,
-        v: t1 * t5,
-        w: t1 * t9,
-        sigma: t1 * t10,
-        disc: t1 * t12,
-    }
-}
-/// Eq. 6 and 10 (formula set `invariants`), timoshenko theory, synchronous backward whirl `lambda = -omega` [rad/s].
-#[inline(always)]
-#[allow(clippy::all, unused_parens, unused_variables)]
-pub fn invariants_timoshenko_sync_backward(
-    s: &SectionConstants,
-    omega: f64,
-) -> Invariants {
-    let rho_a = s.rho_a;
-    let rho_j = s.rho_j;
-    let shear_c = s.shear_c;
-    let ej = s.ej;
-    let l = s.l;
-    let inv_ej = 1.0 / ej;
-    let t1 = omega * omega;
-    let t2 = l * l;
-    let t3 = rho_a * shear_c;
-    let t5 = 0.5 * t2 * fma(3.0 * rho_j, inv_ej, t3);
-    let t6 = l.powi(4);
-    let t7 = rho_a * inv_ej * t6;
-    let t8 = -(3.0 * rho_a * rho_j * inv_ej * shear_c * t6);
-    let t9 = fma(t1, t8, t7);
-    let t10 = rho_a * shear_c * t2;
-    let t11 = 0.25 * t6 * fma(-(3.0 * rho_j), inv_ej, t3)
-        * fma(-(3.0 * rho_j), inv_ej, t3);
-    let t12 = fma(t1, t11, t7);
-    Invariants {
-        l: l,
-        ej: ej,
-        m: t1 * rho_a,
-        r: 3.0 * t1 * rho_j,
-        c: shear_c,
-        v: t1 * t5,
-        w: t1 * t9,
-        sigma: t1 * t10,
-        disc: t1 * t12,
-    }
 }
 /// Eq. 6 and 10 (formula set `invariants`), timoshenko theory, whirl `lambda` [rad/s] at spin `omega` [rad/s].
 #[inline(always)]
@@ -3379,10 +3181,10 @@ pub fn clamped_determinant_timoshenko_trigonometric(p: &Invariants) -> f64 {
                 * (t14 + t15) / ((mu2 + t13) * (m1 + t15)),
         ) / ((tau1 + t5) * (tau1 + t5))
 }
-/// The element constants of the timoshenko prepared kernels (slots 0..5 the section constants `l, ej, rho_a, rho_j, shear_c`), computed once per element (`passes/prologue.rs`).
+/// The element constants of the timoshenko general-whirl prepared kernels (slots 0..5 the section constants `l, ej, rho_a, rho_j, shear_c`), computed once per element (`passes/prologue.rs`).
 #[inline(always)]
 #[allow(clippy::all, unused_parens, unused_variables)]
-pub fn prologue_timoshenko(s: &SectionConstants) -> ElementPrologue {
+pub fn prologue_timoshenko_general(s: &SectionConstants) -> [f64; 25] {
     let l = s.l;
     let ej = s.ej;
     let rho_a = s.rho_a;
@@ -3420,6 +3222,30 @@ pub fn prologue_timoshenko(s: &SectionConstants) -> ElementPrologue {
         ej * inv_l.powi(3),
         ej * inv_l * inv_l,
     ]
+}
+/// The element constants of the timoshenko synchronous prepared invariants (prologue slots from the end of the general ones on), computed once per element (`passes/prologue.rs`).
+#[inline(always)]
+#[allow(clippy::all, unused_parens, unused_variables)]
+pub fn prologue_timoshenko_synchronous(s: &SectionConstants) -> [f64; 10] {
+    let l = s.l;
+    let ej = s.ej;
+    let rho_a = s.rho_a;
+    let rho_j = s.rho_j;
+    let shear_c = s.shear_c;
+    let inv_ej = 1.0 / ej;
+    let t1 = l * l;
+    let t2 = rho_a * shear_c;
+    let t4 = 0.5 * t1 * fma(-(rho_j), inv_ej, t2);
+    let t5 = l.powi(4);
+    let t6 = rho_j * inv_ej * rho_a * t5 * shear_c;
+    let t7 = inv_ej * rho_a * t5;
+    let t8 = rho_a * shear_c * t1;
+    let t9 = 0.25 * t5 * fma(rho_j, inv_ej, t2) * fma(rho_j, inv_ej, t2);
+    let t10 = 0.5 * t1 * fma(3.0 * rho_j, inv_ej, t2);
+    let t11 = -(3.0 * rho_j * inv_ej * rho_a * t5 * shear_c);
+    let t12 = 0.25 * t5 * fma(-(3.0 * rho_j), inv_ej, t2)
+        * fma(-(3.0 * rho_j), inv_ej, t2);
+    [-(rho_j), t4, t6, t7, t8, t9, 3.0 * rho_j, t10, t11, t12]
 }
 /// Eq. 6 and 10 (formula set `invariants`), timoshenko theory, whirl `lambda` [rad/s] at spin `omega` [rad/s].
 /// Prepared form: the element constants read from `e = prologue_<theory>(s)`.
@@ -3672,6 +3498,72 @@ pub fn k4_timoshenko_trigonometric_prepared(
         [t42 * t25, t47 * t25, -(t38 * t25), t46 * t25],
     ]
 }
+/// Eq. 6 and 10 (formula set `invariants`), timoshenko theory, synchronous forward whirl `lambda = omega` [rad/s].
+/// Prepared form: the element constants read from `e = prologue_<theory>(s)`.
+#[inline(always)]
+#[allow(clippy::all, unused_parens, unused_variables)]
+pub fn invariants_timoshenko_sync_forward_prepared(
+    e: &ElementPrologue,
+    omega: f64,
+) -> Invariants {
+    let l = e[0];
+    let ej = e[1];
+    let rho_a = e[2];
+    let shear_c = e[4];
+    let pe25 = e[25];
+    let pe26 = e[26];
+    let pe27 = e[27];
+    let pe28 = e[28];
+    let pe29 = e[29];
+    let pe30 = e[30];
+    let t1 = omega * omega;
+    let t2 = fma(t1, pe27, pe28);
+    let t3 = fma(t1, pe30, pe28);
+    Invariants {
+        l: l,
+        ej: ej,
+        m: t1 * rho_a,
+        r: t1 * pe25,
+        c: shear_c,
+        v: t1 * pe26,
+        w: t1 * t2,
+        sigma: t1 * pe29,
+        disc: t1 * t3,
+    }
+}
+/// Eq. 6 and 10 (formula set `invariants`), timoshenko theory, synchronous backward whirl `lambda = -omega` [rad/s].
+/// Prepared form: the element constants read from `e = prologue_<theory>(s)`.
+#[inline(always)]
+#[allow(clippy::all, unused_parens, unused_variables)]
+pub fn invariants_timoshenko_sync_backward_prepared(
+    e: &ElementPrologue,
+    omega: f64,
+) -> Invariants {
+    let l = e[0];
+    let ej = e[1];
+    let rho_a = e[2];
+    let shear_c = e[4];
+    let pe28 = e[28];
+    let pe29 = e[29];
+    let pe31 = e[31];
+    let pe32 = e[32];
+    let pe33 = e[33];
+    let pe34 = e[34];
+    let t1 = omega * omega;
+    let t2 = fma(t1, pe33, pe28);
+    let t3 = fma(t1, pe34, pe28);
+    Invariants {
+        l: l,
+        ej: ej,
+        m: t1 * rho_a,
+        r: t1 * pe31,
+        c: shear_c,
+        v: t1 * pe32,
+        w: t1 * t2,
+        sigma: t1 * pe29,
+        disc: t1 * t3,
+    }
+}
 /// Series coefficients `[ch0, ch1, sh0, sh1]` of the transfer matrix, timoshenko theory: the variant with the fewest terms for the radius `|V| + sqrt|V^2 + W|` (see `SERIES_STEPS`).
 #[inline(always)]
 pub fn transfer_series_timoshenko(p: &Invariants) -> [f64; 4] {
@@ -3691,6 +3583,34 @@ pub fn transfer_series_timoshenko(p: &Invariants) -> [f64; 4] {
 #[inline(always)]
 pub fn k4_timoshenko_transfer(p: &Invariants) -> [[f64; 4]; 4] {
     k4_timoshenko_transfer_with(p, &transfer_series_timoshenko(p))
+}
+/// The element constants of the timoshenko prepared kernels, computed once per element: `prologue_timoshenko_general` then `prologue_timoshenko_synchronous`, the rest zero.
+#[inline]
+pub fn prologue_timoshenko(s: &SectionConstants) -> ElementPrologue {
+    let mut e = [0.0; PROLOGUE_LEN];
+    e[..25].copy_from_slice(&prologue_timoshenko_general(s));
+    e[25..35].copy_from_slice(&prologue_timoshenko_synchronous(s));
+    e
+}
+/// The synchronous forward and backward 4x4 matrices `(Kf(omega, omega), Kf(-omega, omega))` of the timoshenko element with prologue `e` (`prologue_timoshenko`), spin `omega` [rad/s], written into `kf`, `kb`: the synchronous invariants (by powers of the speed where the theory has shear) with the element constants of `e`, both chains interleaved in the transfer regime.
+#[inline(always)]
+pub fn k4_timoshenko_sync_pair_prepared_into(
+    e: &ElementPrologue,
+    omega: f64,
+    kf: &mut [[f64; 4]; 4],
+    kb: &mut [[f64; 4]; 4],
+) {
+    let pf = invariants_timoshenko_sync_forward_prepared(e, omega);
+    let pb = invariants_timoshenko_sync_backward_prepared(e, omega);
+    if regime(&pf) == Regime::Transfer && regime(&pb) == Regime::Transfer {
+        let sf = transfer_series_timoshenko(&pf);
+        let sb = transfer_series_timoshenko(&pb);
+        *kf = k4_timoshenko_transfer_with_prepared(e, &pf, &sf);
+        *kb = k4_timoshenko_transfer_with_prepared(e, &pb, &sb);
+    } else {
+        *kf = k4_timoshenko_prepared(e, &pf);
+        *kb = k4_timoshenko_prepared(e, &pb);
+    }
 }
 /// Forward 4x4 matrix of the timoshenko theory at the invariants `p` of the element with prologue `e` (`prologue_timoshenko`): dispatches on [`regime`].
 #[inline(always)]
@@ -3744,20 +3664,6 @@ pub fn k4_timoshenko_pair_prepared_into(
         *kb = k4_timoshenko_prepared(e, &pb);
     }
 }
-/// The forward 4x4 matrices of the timoshenko theory at two sets of invariants (a forward and a backward whirl): where both are in the transfer regime, both series first and then both matrices in one straight-line block, so the two independent dependency chains overlap.
-#[inline(always)]
-pub fn k4_timoshenko_pair(
-    pf: &Invariants,
-    pb: &Invariants,
-) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
-    if regime(pf) == Regime::Transfer && regime(pb) == Regime::Transfer {
-        let sf = transfer_series_timoshenko(pf);
-        let sb = transfer_series_timoshenko(pb);
-        (k4_timoshenko_transfer_with(pf, &sf), k4_timoshenko_transfer_with(pb, &sb))
-    } else {
-        (k4_timoshenko(pf), k4_timoshenko(pb))
-    }
-}
 /// Forward 4x4 matrix of the timoshenko theory at the invariants `p`: dispatches on [`regime`].
 #[inline(always)]
 pub fn k4_timoshenko(p: &Invariants) -> [[f64; 4]; 4] {
@@ -3776,40 +3682,6 @@ pub fn clamped_determinant_timoshenko(p: &Invariants) -> f64 {
         Regime::Trigonometric => clamped_determinant_timoshenko_trigonometric(p),
     }
 }
-/// Forward 4x4 matrix `Kf`, timoshenko theory, sync forward.
-#[inline]
-pub fn k4_timoshenko_sync_forward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
-    k4_timoshenko(&invariants_timoshenko_sync_forward(s, omega))
-}
-/// Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, timoshenko theory, sync forward: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.
-#[inline]
-pub fn k8_timoshenko_sync_forward(
-    s: &SectionConstants,
-    omega: f64,
-) -> [[Complex64; 8]; 8] {
-    let (kf, kb) = k4_timoshenko_pair(
-        &invariants_timoshenko_sync_forward(s, omega),
-        &invariants_timoshenko_sync_backward(s, omega),
-    );
-    anisotropic(&kf, &kb)
-}
-/// Forward 4x4 matrix `Kf`, timoshenko theory, sync backward.
-#[inline]
-pub fn k4_timoshenko_sync_backward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
-    k4_timoshenko(&invariants_timoshenko_sync_backward(s, omega))
-}
-/// Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, timoshenko theory, sync backward: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.
-#[inline]
-pub fn k8_timoshenko_sync_backward(
-    s: &SectionConstants,
-    omega: f64,
-) -> [[Complex64; 8]; 8] {
-    let (kf, kb) = k4_timoshenko_pair(
-        &invariants_timoshenko_sync_backward(s, omega),
-        &invariants_timoshenko_sync_forward(s, omega),
-    );
-    anisotropic(&kf, &kb)
-}
 /// Forward 4x4 matrix `Kf`, timoshenko theory, general.
 #[inline]
 pub fn k4_timoshenko_general(
@@ -3818,15 +3690,6 @@ pub fn k4_timoshenko_general(
     omega: f64,
 ) -> [[f64; 4]; 4] {
     k4_timoshenko(&invariants_timoshenko_general(s, lambda, omega))
-}
-/// Forward 4x4 matrix `Kf`, timoshenko theory, general, of the element with prologue `e` (`prologue_timoshenko`): bit for bit the first matrix of `k4_timoshenko_pair_prepared`.
-#[inline]
-pub fn k4_timoshenko_general_prepared(
-    e: &ElementPrologue,
-    lambda: f64,
-    omega: f64,
-) -> [[f64; 4]; 4] {
-    k4_timoshenko_prepared(e, &invariants_timoshenko_prepared(e, lambda, omega))
 }
 /// Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, timoshenko theory, general: from `Kf = K(lambda)` and the backward `Kb = K(-lambda)`.
 #[inline]
@@ -4205,15 +4068,6 @@ pub fn clamped_determinant_euler_bernoulli_complex(
         ComplexRegime::Closed => clamped_determinant_euler_bernoulli_complex_closed(p),
     }
 }
-/// Forward 4x4 matrix `Kf(lambda, omega)`, euler_bernoulli theory, complex whirl `lambda` [rad/s], spin `omega` [rad/s].
-#[inline]
-pub fn k4_euler_bernoulli_general_complex(
-    s: &SectionConstants,
-    lambda: Complex64,
-    omega: f64,
-) -> [[Complex64; 4]; 4] {
-    k4_euler_bernoulli_complex(&invariants_euler_bernoulli_complex(s, lambda, omega))
-}
 /// Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, euler_bernoulli theory, complex whirl `lambda` [rad/s], spin `omega` [rad/s]: from `Kf = K(lambda)` and the analytic continuation `Kb = K(-lambda)`.
 #[inline]
 pub fn k8_euler_bernoulli_general_complex(
@@ -4228,17 +4082,6 @@ pub fn k8_euler_bernoulli_general_complex(
         &k4_euler_bernoulli_complex(
             &invariants_euler_bernoulli_complex(s, -lambda, omega),
         ),
-    )
-}
-/// Normalised clamped-clamped determinant, euler_bernoulli theory, complex whirl `lambda` [rad/s], spin `omega` [rad/s].
-#[inline]
-pub fn clamped_determinant_euler_bernoulli_general_complex(
-    s: &SectionConstants,
-    lambda: Complex64,
-    omega: f64,
-) -> ScaledDeterminant {
-    clamped_determinant_euler_bernoulli_complex(
-        &invariants_euler_bernoulli_complex(s, lambda, omega),
     )
 }
 /// Eq. 6 and 10 (formula set `invariants`), shear theory, complex whirl `lambda` [rad/s] at real spin `omega` [rad/s].
@@ -4574,15 +4417,6 @@ pub fn clamped_determinant_shear_complex(p: &ComplexInvariants) -> ScaledDetermi
         ComplexRegime::Closed => clamped_determinant_shear_complex_closed(p),
     }
 }
-/// Forward 4x4 matrix `Kf(lambda, omega)`, shear theory, complex whirl `lambda` [rad/s], spin `omega` [rad/s].
-#[inline]
-pub fn k4_shear_general_complex(
-    s: &SectionConstants,
-    lambda: Complex64,
-    omega: f64,
-) -> [[Complex64; 4]; 4] {
-    k4_shear_complex(&invariants_shear_complex(s, lambda, omega))
-}
 /// Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, shear theory, complex whirl `lambda` [rad/s], spin `omega` [rad/s]: from `Kf = K(lambda)` and the analytic continuation `Kb = K(-lambda)`.
 #[inline]
 pub fn k8_shear_general_complex(
@@ -4594,15 +4428,6 @@ pub fn k8_shear_general_complex(
         &k4_shear_complex(&invariants_shear_complex(s, lambda, omega)),
         &k4_shear_complex(&invariants_shear_complex(s, -lambda, omega)),
     )
-}
-/// Normalised clamped-clamped determinant, shear theory, complex whirl `lambda` [rad/s], spin `omega` [rad/s].
-#[inline]
-pub fn clamped_determinant_shear_general_complex(
-    s: &SectionConstants,
-    lambda: Complex64,
-    omega: f64,
-) -> ScaledDeterminant {
-    clamped_determinant_shear_complex(&invariants_shear_complex(s, lambda, omega))
 }
 /// Eq. 6 and 10 (formula set `invariants`), rayleigh theory, complex whirl `lambda` [rad/s] at real spin `omega` [rad/s].
 #[inline]
@@ -4901,15 +4726,6 @@ pub fn clamped_determinant_rayleigh_complex(p: &ComplexInvariants) -> ScaledDete
         ComplexRegime::Closed => clamped_determinant_rayleigh_complex_closed(p),
     }
 }
-/// Forward 4x4 matrix `Kf(lambda, omega)`, rayleigh theory, complex whirl `lambda` [rad/s], spin `omega` [rad/s].
-#[inline]
-pub fn k4_rayleigh_general_complex(
-    s: &SectionConstants,
-    lambda: Complex64,
-    omega: f64,
-) -> [[Complex64; 4]; 4] {
-    k4_rayleigh_complex(&invariants_rayleigh_complex(s, lambda, omega))
-}
 /// Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, rayleigh theory, complex whirl `lambda` [rad/s], spin `omega` [rad/s]: from `Kf = K(lambda)` and the analytic continuation `Kb = K(-lambda)`.
 #[inline]
 pub fn k8_rayleigh_general_complex(
@@ -4921,15 +4737,6 @@ pub fn k8_rayleigh_general_complex(
         &k4_rayleigh_complex(&invariants_rayleigh_complex(s, lambda, omega)),
         &k4_rayleigh_complex(&invariants_rayleigh_complex(s, -lambda, omega)),
     )
-}
-/// Normalised clamped-clamped determinant, rayleigh theory, complex whirl `lambda` [rad/s], spin `omega` [rad/s].
-#[inline]
-pub fn clamped_determinant_rayleigh_general_complex(
-    s: &SectionConstants,
-    lambda: Complex64,
-    omega: f64,
-) -> ScaledDeterminant {
-    clamped_determinant_rayleigh_complex(&invariants_rayleigh_complex(s, lambda, omega))
 }
 /// Eq. 6 and 10 (formula set `invariants`), timoshenko theory, complex whirl `lambda` [rad/s] at real spin `omega` [rad/s].
 #[inline]
@@ -5273,15 +5080,6 @@ pub fn clamped_determinant_timoshenko_complex(
         ComplexRegime::Closed => clamped_determinant_timoshenko_complex_closed(p),
     }
 }
-/// Forward 4x4 matrix `Kf(lambda, omega)`, timoshenko theory, complex whirl `lambda` [rad/s], spin `omega` [rad/s].
-#[inline]
-pub fn k4_timoshenko_general_complex(
-    s: &SectionConstants,
-    lambda: Complex64,
-    omega: f64,
-) -> [[Complex64; 4]; 4] {
-    k4_timoshenko_complex(&invariants_timoshenko_complex(s, lambda, omega))
-}
 /// Eq. 31 8x8 real-plane matrix, DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`, timoshenko theory, complex whirl `lambda` [rad/s], spin `omega` [rad/s]: from `Kf = K(lambda)` and the analytic continuation `Kb = K(-lambda)`.
 #[inline]
 pub fn k8_timoshenko_general_complex(
@@ -5292,17 +5090,6 @@ pub fn k8_timoshenko_general_complex(
     anisotropic_complex(
         &k4_timoshenko_complex(&invariants_timoshenko_complex(s, lambda, omega)),
         &k4_timoshenko_complex(&invariants_timoshenko_complex(s, -lambda, omega)),
-    )
-}
-/// Normalised clamped-clamped determinant, timoshenko theory, complex whirl `lambda` [rad/s], spin `omega` [rad/s].
-#[inline]
-pub fn clamped_determinant_timoshenko_general_complex(
-    s: &SectionConstants,
-    lambda: Complex64,
-    omega: f64,
-) -> ScaledDeterminant {
-    clamped_determinant_timoshenko_complex(
-        &invariants_timoshenko_complex(s, lambda, omega),
     )
 }
 /// A beam theory as a type: its facts and its kernels, implemented by one zero-sized
@@ -5323,36 +5110,24 @@ pub trait Theory {
     const SYMMETRIC_LAYOUT: bool;
     /// The invariants (Eq. 6 and 10) at whirl `lambda`, spin `omega` [rad/s].
     fn invariants(s: &SectionConstants, lambda: f64, omega: f64) -> Invariants;
-    /// The invariants at `lambda = omega` [rad/s].
-    fn invariants_sync_forward(s: &SectionConstants, omega: f64) -> Invariants;
-    /// The invariants at `lambda = -omega` [rad/s].
-    fn invariants_sync_backward(s: &SectionConstants, omega: f64) -> Invariants;
     /// The forward 4x4 matrix at the invariants `p` (dispatches on the regime).
     fn k4(p: &Invariants) -> [[f64; 4]; 4];
-    /// The forward 4x4 matrices at a forward and a backward set of invariants, the two chains interleaved where both are in the transfer regime.
-    fn k4_pair(pf: &Invariants, pb: &Invariants) -> ([[f64; 4]; 4], [[f64; 4]; 4]);
     /// The normalised clamped-clamped determinant at the invariants `p`.
     fn clamped_determinant(p: &Invariants) -> f64;
     /// The forward 4x4 matrix `Kf(lambda, omega)`.
     fn k4_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[f64; 4]; 4];
-    /// The synchronous forward matrix `Kf(omega, omega)`.
-    fn k4_sync_forward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4];
-    /// The synchronous backward matrix `Kf(-omega, omega)`.
-    fn k4_sync_backward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4];
     /// The Eq. 31 8x8 matrix at whirl `lambda`, spin `omega`.
     fn k8_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[Complex64; 8]; 8];
-    /// The Eq. 31 8x8 matrix at `lambda = omega`.
-    fn k8_sync_forward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8];
-    /// The Eq. 31 8x8 matrix at `lambda = -omega`.
-    fn k8_sync_backward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8];
     /// The element constants of the prepared kernels, computed once per element.
     fn prologue(s: &SectionConstants) -> ElementPrologue;
-    /// `Kf(lambda, omega)` of the element with prologue `e`.
-    fn k4_general_prepared(
-        e: &ElementPrologue,
-        lambda: f64,
-        omega: f64,
-    ) -> [[f64; 4]; 4];
+    /// The invariants at whirl `lambda`, spin `omega` of the element with prologue `e`.
+    fn invariants_prepared(e: &ElementPrologue, lambda: f64, omega: f64) -> Invariants;
+    /// The invariants at `lambda = omega` [rad/s] of the element with prologue `e`.
+    fn invariants_sync_forward_prepared(e: &ElementPrologue, omega: f64) -> Invariants;
+    /// The invariants at `lambda = -omega` [rad/s] of the element with prologue `e`.
+    fn invariants_sync_backward_prepared(e: &ElementPrologue, omega: f64) -> Invariants;
+    /// The forward 4x4 matrix at the invariants `p` of the element with prologue `e` (dispatches on the regime).
+    fn k4_prepared(e: &ElementPrologue, p: &Invariants) -> [[f64; 4]; 4];
     /// `(Kf(lambda, omega), Kf(-lambda, omega))` of the element with prologue `e`.
     fn k4_pair_prepared(
         e: &ElementPrologue,
@@ -5369,28 +5144,24 @@ pub trait Theory {
     fn k4_complex(p: &ComplexInvariants) -> [[Complex64; 4]; 4];
     /// The scaled clamped-clamped determinant at complex invariants `p`.
     fn clamped_determinant_complex(p: &ComplexInvariants) -> ScaledDeterminant;
-    /// The forward 4x4 matrix at a complex whirl `lambda`.
-    fn k4_general_complex(
-        s: &SectionConstants,
-        lambda: Complex64,
-        omega: f64,
-    ) -> [[Complex64; 4]; 4];
     /// The Eq. 31 8x8 matrix at a complex whirl `lambda`.
     fn k8_general_complex(
         s: &SectionConstants,
         lambda: Complex64,
         omega: f64,
     ) -> [[Complex64; 8]; 8];
-    /// The scaled clamped-clamped determinant at a complex whirl `lambda`.
-    fn clamped_determinant_general_complex(
-        s: &SectionConstants,
-        lambda: Complex64,
-        omega: f64,
-    ) -> ScaledDeterminant;
     /// `k4_pair_prepared` written into `kf`, `kb` (bit for bit the same).
     fn k4_pair_prepared_into(
         e: &ElementPrologue,
         lambda: f64,
+        omega: f64,
+        kf: &mut [[f64; 4]; 4],
+        kb: &mut [[f64; 4]; 4],
+    );
+    /// The synchronous pair `(Kf(omega, omega), Kf(-omega, omega))` of the element with
+    /// prologue `e`, written into `kf`, `kb`.
+    fn k4_sync_pair_prepared_into(
+        e: &ElementPrologue,
         omega: f64,
         kf: &mut [[f64; 4]; 4],
         kb: &mut [[f64; 4]; 4],
@@ -5410,20 +5181,8 @@ impl Theory for EulerBernoulli {
         invariants_euler_bernoulli_general(s, lambda, omega)
     }
     #[inline(always)]
-    fn invariants_sync_forward(s: &SectionConstants, omega: f64) -> Invariants {
-        invariants_euler_bernoulli_sync_forward(s, omega)
-    }
-    #[inline(always)]
-    fn invariants_sync_backward(s: &SectionConstants, omega: f64) -> Invariants {
-        invariants_euler_bernoulli_sync_backward(s, omega)
-    }
-    #[inline(always)]
     fn k4(p: &Invariants) -> [[f64; 4]; 4] {
         k4_euler_bernoulli(p)
-    }
-    #[inline(always)]
-    fn k4_pair(pf: &Invariants, pb: &Invariants) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
-        k4_euler_bernoulli_pair(pf, pb)
     }
     #[inline(always)]
     fn clamped_determinant(p: &Invariants) -> f64 {
@@ -5434,36 +5193,28 @@ impl Theory for EulerBernoulli {
         k4_euler_bernoulli_general(s, lambda, omega)
     }
     #[inline(always)]
-    fn k4_sync_forward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
-        k4_euler_bernoulli_sync_forward(s, omega)
-    }
-    #[inline(always)]
-    fn k4_sync_backward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
-        k4_euler_bernoulli_sync_backward(s, omega)
-    }
-    #[inline(always)]
     fn k8_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[Complex64; 8]; 8] {
         k8_euler_bernoulli_general(s, lambda, omega)
-    }
-    #[inline(always)]
-    fn k8_sync_forward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
-        k8_euler_bernoulli_sync_forward(s, omega)
-    }
-    #[inline(always)]
-    fn k8_sync_backward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
-        k8_euler_bernoulli_sync_backward(s, omega)
     }
     #[inline(always)]
     fn prologue(s: &SectionConstants) -> ElementPrologue {
         prologue_euler_bernoulli(s)
     }
     #[inline(always)]
-    fn k4_general_prepared(
-        e: &ElementPrologue,
-        lambda: f64,
-        omega: f64,
-    ) -> [[f64; 4]; 4] {
-        k4_euler_bernoulli_general_prepared(e, lambda, omega)
+    fn invariants_prepared(e: &ElementPrologue, lambda: f64, omega: f64) -> Invariants {
+        invariants_euler_bernoulli_prepared(e, lambda, omega)
+    }
+    #[inline(always)]
+    fn invariants_sync_forward_prepared(e: &ElementPrologue, omega: f64) -> Invariants {
+        invariants_euler_bernoulli_sync_forward_prepared(e, omega)
+    }
+    #[inline(always)]
+    fn invariants_sync_backward_prepared(e: &ElementPrologue, omega: f64) -> Invariants {
+        invariants_euler_bernoulli_sync_backward_prepared(e, omega)
+    }
+    #[inline(always)]
+    fn k4_prepared(e: &ElementPrologue, p: &Invariants) -> [[f64; 4]; 4] {
+        k4_euler_bernoulli_prepared(e, p)
     }
     #[inline(always)]
     fn k4_pair_prepared(
@@ -5490,28 +5241,12 @@ impl Theory for EulerBernoulli {
         clamped_determinant_euler_bernoulli_complex(p)
     }
     #[inline(always)]
-    fn k4_general_complex(
-        s: &SectionConstants,
-        lambda: Complex64,
-        omega: f64,
-    ) -> [[Complex64; 4]; 4] {
-        k4_euler_bernoulli_general_complex(s, lambda, omega)
-    }
-    #[inline(always)]
     fn k8_general_complex(
         s: &SectionConstants,
         lambda: Complex64,
         omega: f64,
     ) -> [[Complex64; 8]; 8] {
         k8_euler_bernoulli_general_complex(s, lambda, omega)
-    }
-    #[inline(always)]
-    fn clamped_determinant_general_complex(
-        s: &SectionConstants,
-        lambda: Complex64,
-        omega: f64,
-    ) -> ScaledDeterminant {
-        clamped_determinant_euler_bernoulli_general_complex(s, lambda, omega)
     }
     #[inline(always)]
     fn k4_pair_prepared_into(
@@ -5522,6 +5257,15 @@ impl Theory for EulerBernoulli {
         kb: &mut [[f64; 4]; 4],
     ) {
         k4_euler_bernoulli_pair_prepared_into(e, lambda, omega, kf, kb)
+    }
+    #[inline(always)]
+    fn k4_sync_pair_prepared_into(
+        e: &ElementPrologue,
+        omega: f64,
+        kf: &mut [[f64; 4]; 4],
+        kb: &mut [[f64; 4]; 4],
+    ) {
+        k4_euler_bernoulli_sync_pair_prepared_into(e, omega, kf, kb)
     }
 }
 /// The shear beam theory (zero-sized): its facts and kernels.
@@ -5538,20 +5282,8 @@ impl Theory for Shear {
         invariants_shear_general(s, lambda, omega)
     }
     #[inline(always)]
-    fn invariants_sync_forward(s: &SectionConstants, omega: f64) -> Invariants {
-        invariants_shear_sync_forward(s, omega)
-    }
-    #[inline(always)]
-    fn invariants_sync_backward(s: &SectionConstants, omega: f64) -> Invariants {
-        invariants_shear_sync_backward(s, omega)
-    }
-    #[inline(always)]
     fn k4(p: &Invariants) -> [[f64; 4]; 4] {
         k4_shear(p)
-    }
-    #[inline(always)]
-    fn k4_pair(pf: &Invariants, pb: &Invariants) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
-        k4_shear_pair(pf, pb)
     }
     #[inline(always)]
     fn clamped_determinant(p: &Invariants) -> f64 {
@@ -5562,36 +5294,28 @@ impl Theory for Shear {
         k4_shear_general(s, lambda, omega)
     }
     #[inline(always)]
-    fn k4_sync_forward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
-        k4_shear_sync_forward(s, omega)
-    }
-    #[inline(always)]
-    fn k4_sync_backward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
-        k4_shear_sync_backward(s, omega)
-    }
-    #[inline(always)]
     fn k8_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[Complex64; 8]; 8] {
         k8_shear_general(s, lambda, omega)
-    }
-    #[inline(always)]
-    fn k8_sync_forward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
-        k8_shear_sync_forward(s, omega)
-    }
-    #[inline(always)]
-    fn k8_sync_backward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
-        k8_shear_sync_backward(s, omega)
     }
     #[inline(always)]
     fn prologue(s: &SectionConstants) -> ElementPrologue {
         prologue_shear(s)
     }
     #[inline(always)]
-    fn k4_general_prepared(
-        e: &ElementPrologue,
-        lambda: f64,
-        omega: f64,
-    ) -> [[f64; 4]; 4] {
-        k4_shear_general_prepared(e, lambda, omega)
+    fn invariants_prepared(e: &ElementPrologue, lambda: f64, omega: f64) -> Invariants {
+        invariants_shear_prepared(e, lambda, omega)
+    }
+    #[inline(always)]
+    fn invariants_sync_forward_prepared(e: &ElementPrologue, omega: f64) -> Invariants {
+        invariants_shear_sync_forward_prepared(e, omega)
+    }
+    #[inline(always)]
+    fn invariants_sync_backward_prepared(e: &ElementPrologue, omega: f64) -> Invariants {
+        invariants_shear_sync_backward_prepared(e, omega)
+    }
+    #[inline(always)]
+    fn k4_prepared(e: &ElementPrologue, p: &Invariants) -> [[f64; 4]; 4] {
+        k4_shear_prepared(e, p)
     }
     #[inline(always)]
     fn k4_pair_prepared(
@@ -5618,28 +5342,12 @@ impl Theory for Shear {
         clamped_determinant_shear_complex(p)
     }
     #[inline(always)]
-    fn k4_general_complex(
-        s: &SectionConstants,
-        lambda: Complex64,
-        omega: f64,
-    ) -> [[Complex64; 4]; 4] {
-        k4_shear_general_complex(s, lambda, omega)
-    }
-    #[inline(always)]
     fn k8_general_complex(
         s: &SectionConstants,
         lambda: Complex64,
         omega: f64,
     ) -> [[Complex64; 8]; 8] {
         k8_shear_general_complex(s, lambda, omega)
-    }
-    #[inline(always)]
-    fn clamped_determinant_general_complex(
-        s: &SectionConstants,
-        lambda: Complex64,
-        omega: f64,
-    ) -> ScaledDeterminant {
-        clamped_determinant_shear_general_complex(s, lambda, omega)
     }
     #[inline(always)]
     fn k4_pair_prepared_into(
@@ -5650,6 +5358,15 @@ impl Theory for Shear {
         kb: &mut [[f64; 4]; 4],
     ) {
         k4_shear_pair_prepared_into(e, lambda, omega, kf, kb)
+    }
+    #[inline(always)]
+    fn k4_sync_pair_prepared_into(
+        e: &ElementPrologue,
+        omega: f64,
+        kf: &mut [[f64; 4]; 4],
+        kb: &mut [[f64; 4]; 4],
+    ) {
+        k4_shear_sync_pair_prepared_into(e, omega, kf, kb)
     }
 }
 /// The rayleigh beam theory (zero-sized): its facts and kernels.
@@ -5666,20 +5383,8 @@ impl Theory for Rayleigh {
         invariants_rayleigh_general(s, lambda, omega)
     }
     #[inline(always)]
-    fn invariants_sync_forward(s: &SectionConstants, omega: f64) -> Invariants {
-        invariants_rayleigh_sync_forward(s, omega)
-    }
-    #[inline(always)]
-    fn invariants_sync_backward(s: &SectionConstants, omega: f64) -> Invariants {
-        invariants_rayleigh_sync_backward(s, omega)
-    }
-    #[inline(always)]
     fn k4(p: &Invariants) -> [[f64; 4]; 4] {
         k4_rayleigh(p)
-    }
-    #[inline(always)]
-    fn k4_pair(pf: &Invariants, pb: &Invariants) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
-        k4_rayleigh_pair(pf, pb)
     }
     #[inline(always)]
     fn clamped_determinant(p: &Invariants) -> f64 {
@@ -5690,36 +5395,28 @@ impl Theory for Rayleigh {
         k4_rayleigh_general(s, lambda, omega)
     }
     #[inline(always)]
-    fn k4_sync_forward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
-        k4_rayleigh_sync_forward(s, omega)
-    }
-    #[inline(always)]
-    fn k4_sync_backward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
-        k4_rayleigh_sync_backward(s, omega)
-    }
-    #[inline(always)]
     fn k8_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[Complex64; 8]; 8] {
         k8_rayleigh_general(s, lambda, omega)
-    }
-    #[inline(always)]
-    fn k8_sync_forward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
-        k8_rayleigh_sync_forward(s, omega)
-    }
-    #[inline(always)]
-    fn k8_sync_backward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
-        k8_rayleigh_sync_backward(s, omega)
     }
     #[inline(always)]
     fn prologue(s: &SectionConstants) -> ElementPrologue {
         prologue_rayleigh(s)
     }
     #[inline(always)]
-    fn k4_general_prepared(
-        e: &ElementPrologue,
-        lambda: f64,
-        omega: f64,
-    ) -> [[f64; 4]; 4] {
-        k4_rayleigh_general_prepared(e, lambda, omega)
+    fn invariants_prepared(e: &ElementPrologue, lambda: f64, omega: f64) -> Invariants {
+        invariants_rayleigh_prepared(e, lambda, omega)
+    }
+    #[inline(always)]
+    fn invariants_sync_forward_prepared(e: &ElementPrologue, omega: f64) -> Invariants {
+        invariants_rayleigh_sync_forward_prepared(e, omega)
+    }
+    #[inline(always)]
+    fn invariants_sync_backward_prepared(e: &ElementPrologue, omega: f64) -> Invariants {
+        invariants_rayleigh_sync_backward_prepared(e, omega)
+    }
+    #[inline(always)]
+    fn k4_prepared(e: &ElementPrologue, p: &Invariants) -> [[f64; 4]; 4] {
+        k4_rayleigh_prepared(e, p)
     }
     #[inline(always)]
     fn k4_pair_prepared(
@@ -5746,28 +5443,12 @@ impl Theory for Rayleigh {
         clamped_determinant_rayleigh_complex(p)
     }
     #[inline(always)]
-    fn k4_general_complex(
-        s: &SectionConstants,
-        lambda: Complex64,
-        omega: f64,
-    ) -> [[Complex64; 4]; 4] {
-        k4_rayleigh_general_complex(s, lambda, omega)
-    }
-    #[inline(always)]
     fn k8_general_complex(
         s: &SectionConstants,
         lambda: Complex64,
         omega: f64,
     ) -> [[Complex64; 8]; 8] {
         k8_rayleigh_general_complex(s, lambda, omega)
-    }
-    #[inline(always)]
-    fn clamped_determinant_general_complex(
-        s: &SectionConstants,
-        lambda: Complex64,
-        omega: f64,
-    ) -> ScaledDeterminant {
-        clamped_determinant_rayleigh_general_complex(s, lambda, omega)
     }
     #[inline(always)]
     fn k4_pair_prepared_into(
@@ -5778,6 +5459,15 @@ impl Theory for Rayleigh {
         kb: &mut [[f64; 4]; 4],
     ) {
         k4_rayleigh_pair_prepared_into(e, lambda, omega, kf, kb)
+    }
+    #[inline(always)]
+    fn k4_sync_pair_prepared_into(
+        e: &ElementPrologue,
+        omega: f64,
+        kf: &mut [[f64; 4]; 4],
+        kb: &mut [[f64; 4]; 4],
+    ) {
+        k4_rayleigh_sync_pair_prepared_into(e, omega, kf, kb)
     }
 }
 /// The timoshenko beam theory (zero-sized): its facts and kernels.
@@ -5794,20 +5484,8 @@ impl Theory for Timoshenko {
         invariants_timoshenko_general(s, lambda, omega)
     }
     #[inline(always)]
-    fn invariants_sync_forward(s: &SectionConstants, omega: f64) -> Invariants {
-        invariants_timoshenko_sync_forward(s, omega)
-    }
-    #[inline(always)]
-    fn invariants_sync_backward(s: &SectionConstants, omega: f64) -> Invariants {
-        invariants_timoshenko_sync_backward(s, omega)
-    }
-    #[inline(always)]
     fn k4(p: &Invariants) -> [[f64; 4]; 4] {
         k4_timoshenko(p)
-    }
-    #[inline(always)]
-    fn k4_pair(pf: &Invariants, pb: &Invariants) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
-        k4_timoshenko_pair(pf, pb)
     }
     #[inline(always)]
     fn clamped_determinant(p: &Invariants) -> f64 {
@@ -5818,36 +5496,28 @@ impl Theory for Timoshenko {
         k4_timoshenko_general(s, lambda, omega)
     }
     #[inline(always)]
-    fn k4_sync_forward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
-        k4_timoshenko_sync_forward(s, omega)
-    }
-    #[inline(always)]
-    fn k4_sync_backward(s: &SectionConstants, omega: f64) -> [[f64; 4]; 4] {
-        k4_timoshenko_sync_backward(s, omega)
-    }
-    #[inline(always)]
     fn k8_general(s: &SectionConstants, lambda: f64, omega: f64) -> [[Complex64; 8]; 8] {
         k8_timoshenko_general(s, lambda, omega)
-    }
-    #[inline(always)]
-    fn k8_sync_forward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
-        k8_timoshenko_sync_forward(s, omega)
-    }
-    #[inline(always)]
-    fn k8_sync_backward(s: &SectionConstants, omega: f64) -> [[Complex64; 8]; 8] {
-        k8_timoshenko_sync_backward(s, omega)
     }
     #[inline(always)]
     fn prologue(s: &SectionConstants) -> ElementPrologue {
         prologue_timoshenko(s)
     }
     #[inline(always)]
-    fn k4_general_prepared(
-        e: &ElementPrologue,
-        lambda: f64,
-        omega: f64,
-    ) -> [[f64; 4]; 4] {
-        k4_timoshenko_general_prepared(e, lambda, omega)
+    fn invariants_prepared(e: &ElementPrologue, lambda: f64, omega: f64) -> Invariants {
+        invariants_timoshenko_prepared(e, lambda, omega)
+    }
+    #[inline(always)]
+    fn invariants_sync_forward_prepared(e: &ElementPrologue, omega: f64) -> Invariants {
+        invariants_timoshenko_sync_forward_prepared(e, omega)
+    }
+    #[inline(always)]
+    fn invariants_sync_backward_prepared(e: &ElementPrologue, omega: f64) -> Invariants {
+        invariants_timoshenko_sync_backward_prepared(e, omega)
+    }
+    #[inline(always)]
+    fn k4_prepared(e: &ElementPrologue, p: &Invariants) -> [[f64; 4]; 4] {
+        k4_timoshenko_prepared(e, p)
     }
     #[inline(always)]
     fn k4_pair_prepared(
@@ -5874,28 +5544,12 @@ impl Theory for Timoshenko {
         clamped_determinant_timoshenko_complex(p)
     }
     #[inline(always)]
-    fn k4_general_complex(
-        s: &SectionConstants,
-        lambda: Complex64,
-        omega: f64,
-    ) -> [[Complex64; 4]; 4] {
-        k4_timoshenko_general_complex(s, lambda, omega)
-    }
-    #[inline(always)]
     fn k8_general_complex(
         s: &SectionConstants,
         lambda: Complex64,
         omega: f64,
     ) -> [[Complex64; 8]; 8] {
         k8_timoshenko_general_complex(s, lambda, omega)
-    }
-    #[inline(always)]
-    fn clamped_determinant_general_complex(
-        s: &SectionConstants,
-        lambda: Complex64,
-        omega: f64,
-    ) -> ScaledDeterminant {
-        clamped_determinant_timoshenko_general_complex(s, lambda, omega)
     }
     #[inline(always)]
     fn k4_pair_prepared_into(
@@ -5906,6 +5560,15 @@ impl Theory for Timoshenko {
         kb: &mut [[f64; 4]; 4],
     ) {
         k4_timoshenko_pair_prepared_into(e, lambda, omega, kf, kb)
+    }
+    #[inline(always)]
+    fn k4_sync_pair_prepared_into(
+        e: &ElementPrologue,
+        omega: f64,
+        kf: &mut [[f64; 4]; 4],
+        kb: &mut [[f64; 4]; 4],
+    ) {
+        k4_timoshenko_sync_pair_prepared_into(e, omega, kf, kb)
     }
 }
 

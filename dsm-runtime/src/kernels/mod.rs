@@ -137,16 +137,46 @@ pub use generated::Theory;
 /// The synchronous pair of theory `T` (see [`k4_sync_pair`]).
 #[inline(always)]
 fn sync_pair<T: Theory>(s: &SectionConstants, omega: f64) -> (ElementMatrix4, ElementMatrix4) {
-    T::k4_pair(
-        &T::invariants_sync_forward(s, omega),
-        &T::invariants_sync_backward(s, omega),
-    )
+    sync_pair_prepared::<T>(&T::prologue(s), omega)
 }
 
-/// The synchronous prepared pair of theory `T` (see [`k4_sync_pair_prepared_of`]).
+/// The synchronous forward matrix of theory `T` (see [`k4_sync_forward`]).
+#[inline]
+fn sync_forward<T: Theory>(s: &SectionConstants, omega: f64) -> ElementMatrix4 {
+    let e = T::prologue(s);
+    T::k4_prepared(&e, &T::invariants_sync_forward_prepared(&e, omega))
+}
+
+/// The synchronous 8x8 matrix of theory `T` (see [`k8_sync`]): the synchronous pair through
+/// Eq. 31.
+#[inline]
+fn sync_k8<T: Theory>(s: &SectionConstants, omega: f64) -> ElementMatrix8 {
+    let (kf, kb) = sync_pair::<T>(s, omega);
+    generated::anisotropic(&kf, &kb)
+}
+
+/// The synchronous prepared pair of theory `T` (see [`k4_sync_pair_prepared`]).
 #[inline(always)]
-fn sync_pair_prepared<T: Theory>(e: &ElementPrologue, omega: f64) -> (ElementMatrix4, ElementMatrix4) {
-    T::k4_pair_prepared(e, omega, omega)
+fn sync_pair_prepared<T: Theory>(
+    e: &ElementPrologue,
+    omega: f64,
+) -> (ElementMatrix4, ElementMatrix4) {
+    let (mut kf, mut kb) = ([[0.0; 4]; 4], [[0.0; 4]; 4]);
+    T::k4_sync_pair_prepared_into(e, omega, &mut kf, &mut kb);
+    (kf, kb)
+}
+
+/// [`k4_sync_pair`] of the element whose [`prologue`] is `e` (the same theory), at spin
+/// `omega` [rad/s]: the pair the element cache evaluates at `lambda = omega` (the unbalance
+/// response, the synchronous critical speeds), equal to [`k4_sync_pair`] to rounding (the
+/// element constants are grouped differently).
+#[inline]
+pub fn k4_sync_pair_prepared(
+    theory: BeamTheory,
+    e: &ElementPrologue,
+    omega: f64,
+) -> (ElementMatrix4, ElementMatrix4) {
+    with_theory!(theory, T => sync_pair_prepared::<T>(e, omega))
 }
 
 /// The forward 4x4 matrix `Kf(lambda, omega)` for whirl `lambda` [rad/s] at spin `omega` [rad/s].
@@ -155,23 +185,29 @@ pub fn k4(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: f64) -> 
     with_theory!(theory, T => T::k4_general(s, lambda, omega))
 }
 
-/// The synchronous forward matrix `Kf(omega, omega)` at spin `omega` [rad/s].
+/// The synchronous forward matrix `Kf(omega, omega)` at spin `omega` [rad/s] (through the
+/// element [`prologue`]: the first matrix of [`k4_sync_pair`], bit for bit).
 #[inline]
 pub fn k4_sync_forward(theory: BeamTheory, s: &SectionConstants, omega: f64) -> ElementMatrix4 {
-    with_theory!(theory, T => T::k4_sync_forward(s, omega))
+    with_theory!(theory, T => sync_forward::<T>(s, omega))
 }
 
-/// The synchronous backward matrix `Kf(-omega, omega)` at spin `omega` [rad/s].
+/// The synchronous backward matrix `Kf(-omega, omega)` at spin `omega` [rad/s] (the second
+/// matrix of [`k4_sync_pair`], bit for bit).
 #[inline]
 pub fn k4_sync_backward(theory: BeamTheory, s: &SectionConstants, omega: f64) -> ElementMatrix4 {
-    with_theory!(theory, T => T::k4_sync_backward(s, omega))
+    with_theory!(theory, T => {
+        let e = T::prologue(s);
+        T::k4_prepared(&e, &T::invariants_sync_backward_prepared(&e, omega))
+    })
 }
 
 /// The synchronous forward and backward matrices `(Kf(omega, omega), Kf(-omega, omega))` at
 /// spin `omega` [rad/s], equal to `(k4_sync_forward(..), k4_sync_backward(..))`: computed
 /// together, the element constants are shared and, where both whirls are in the transfer
-/// regime, the two independent chains are interleaved (1.3x-1.7x the time of one call,
-/// BENCHMARKS.md section `w9-kern`).
+/// regime, the two independent chains are interleaved. Bit for bit
+/// [`k4_sync_pair_prepared`] of the element's [`prologue`], the pair the element cache
+/// evaluates.
 #[inline]
 pub fn k4_sync_pair(
     theory: BeamTheory,
@@ -228,7 +264,7 @@ pub fn k4_prepared(
     lambda: f64,
     omega: f64,
 ) -> ElementMatrix4 {
-    with_theory!(theory, T => T::k4_general_prepared(e, lambda, omega))
+    with_theory!(theory, T => T::k4_prepared(e, &T::invariants_prepared(e, lambda, omega)))
 }
 
 /// [`k4_sync_forward`] with the theory resolved once: a plain function whose body is the
@@ -237,7 +273,7 @@ pub fn k4_prepared(
 /// run-time theory LLVM may keep the dispatch out of line everywhere in the binary (+17
 /// instructions a call measured in `kernel_profile`).
 pub fn k4_sync_forward_of(theory: BeamTheory) -> fn(&SectionConstants, f64) -> ElementMatrix4 {
-    with_theory!(theory, T => T::k4_sync_forward as fn(&SectionConstants, f64) -> ElementMatrix4)
+    with_theory!(theory, T => sync_forward::<T> as fn(&SectionConstants, f64) -> ElementMatrix4)
 }
 
 /// [`k4`] with the theory resolved once (see [`k4_sync_forward_of`]); arguments `(s, lambda,
@@ -248,7 +284,7 @@ pub fn k4_of(theory: BeamTheory) -> fn(&SectionConstants, f64, f64) -> ElementMa
 
 /// [`k8_sync`] with the theory resolved once (see [`k4_sync_forward_of`]).
 pub fn k8_sync_of(theory: BeamTheory) -> fn(&SectionConstants, f64) -> ElementMatrix8 {
-    with_theory!(theory, T => T::k8_sync_forward as fn(&SectionConstants, f64) -> ElementMatrix8)
+    with_theory!(theory, T => sync_k8::<T> as fn(&SectionConstants, f64) -> ElementMatrix8)
 }
 
 /// [`k4_sync_pair`] with the theory resolved once (see [`k4_sync_forward_of`]): the two halves
@@ -259,8 +295,8 @@ pub fn k4_sync_pair_of(
     with_theory!(theory, T => sync_pair::<T> as fn(&SectionConstants, f64) -> (ElementMatrix4, ElementMatrix4))
 }
 
-/// The synchronous [`k4_pair_prepared`] (`lambda = omega`) with the theory resolved once (see
-/// [`k4_sync_forward_of`]): the element cache's pair at spin `omega` [rad/s].
+/// [`k4_sync_pair_prepared`] with the theory resolved once (see [`k4_sync_forward_of`]): the
+/// element cache's pair at spin `omega` [rad/s].
 pub fn k4_sync_pair_prepared_of(
     theory: BeamTheory,
 ) -> fn(&ElementPrologue, f64) -> (ElementMatrix4, ElementMatrix4) {
@@ -280,7 +316,7 @@ pub fn k8(theory: BeamTheory, s: &SectionConstants, lambda: f64, omega: f64) -> 
 /// The synchronous 8x8 matrix (`lambda = omega`) at spin `omega` [rad/s].
 #[inline]
 pub fn k8_sync(theory: BeamTheory, s: &SectionConstants, omega: f64) -> ElementMatrix8 {
-    with_theory!(theory, T => T::k8_sync_forward(s, omega))
+    with_theory!(theory, T => sync_k8::<T>(s, omega))
 }
 
 /// The normalised clamped-clamped determinant `det(B) EJ^2/l^4` of the element at
@@ -332,7 +368,7 @@ pub fn k4_complex(
     lambda: Complex64,
     omega: f64,
 ) -> [[Complex64; 4]; 4] {
-    with_theory!(theory, T => T::k4_general_complex(s, lambda, omega))
+    with_theory!(theory, T => T::k4_complex(&T::invariants_complex(s, lambda, omega)))
 }
 
 /// The 8x8 real-plane matrix of Eq. 31 [N/m, N, N m by entry], DOFs
@@ -363,7 +399,9 @@ pub fn clamped_determinant_complex(
     lambda: Complex64,
     omega: f64,
 ) -> ScaledDeterminant {
-    with_theory!(theory, T => T::clamped_determinant_general_complex(s, lambda, omega))
+    with_theory!(theory, T => {
+        T::clamped_determinant_complex(&T::invariants_complex(s, lambda, omega))
+    })
 }
 
 /// The invariants of an element at a complex whirl `lambda` [rad/s] and real spin `omega`
