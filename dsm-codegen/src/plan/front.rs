@@ -134,7 +134,8 @@ pub(crate) fn real_front_doors(th: &str, regimes: &[Regime]) -> Vec<TokenStream>
     // pair by every production caller (the element cache of the response and the critical
     // speeds, `k4_<theory>_sync_pair_prepared_into`), so neither a single synchronous 4x4, nor
     // an unprepared synchronous pair, nor a synchronous 8x8 is generated: measured, the
-    // prepared pair is the fastest of them (callgrind, the Nelson-McVaugh response), and one
+    // prepared pair is the fastest of them (instruction counts of the Nelson-McVaugh
+    // response), and one
     // half, or the 8x8 through `anisotropic`, is a composition of it.
     let inv = ident(&format!("invariants_{th}_general"));
     let name4 = ident(&format!("k4_{th}_general"));
