@@ -100,8 +100,8 @@ impl ElementCache {
     /// Evaluates the 4x4 forward matrix of every distinct element at whirl `lambda` [rad/s]
     /// and spin `omega` [rad/s]. The general kernel at every `lambda`, also at `lambda =
     /// +-omega`: through the synchronous kernels the first ten critical speeds of the
-    /// Raffa-Vatta Fig. 4 rotor took 3.3 times the instructions (`dsm critical
-    /// --count 10`).
+    /// Raffa-Vatta Fig. 4 rotor (isotropic bearings: this form) took 0.5 % more instructions
+    /// (`dsm critical rotors/raffa-vatta-fig4.toml --count 10`).
     pub(crate) fn evaluate_complex(
         &mut self,
         lambda: f64,
