@@ -3,7 +3,7 @@
 // `cargo build` compiles its own fresh copy (OUT_DIR); dsm-codegen/tests/committed.rs fails while
 // this file differs from it.
 //
-// From dsm-codegen/formulas/raffa_vatta.rs (FNV-1a 64: 732810f606d3daa6) through the passes of
+// From dsm-codegen/formulas/raffa_vatta.rs (FNV-1a 64: 02c227a55febac08) through the passes of
 // dsm-codegen/src/passes/: theory and whirl specialisation, entire-function form, exponential
 // scaling, series, common factors, speed polynomial, element prologue, CSE.
 //

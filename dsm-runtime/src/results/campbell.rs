@@ -62,3 +62,53 @@ pub fn campbell_observed(
         whirl,
     })
 }
+
+// The tests read the shipped rotor files.
+#[cfg(all(test, feature = "io", feature = "parallel"))]
+mod tests {
+    use super::*;
+    use crate::analyses::campbell::CHUNK;
+    use crate::analyses::critical::CriticalQuery;
+    use crate::results::whirl_speeds;
+
+    fn nelson_mcvaugh() -> Rotor {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../rotors/nelson-mcvaugh.toml");
+        Rotor::from_file(path).expect("shipped rotor loads")
+    }
+
+    /// Continuation inside fixed chunks: one thread or several give the same diagram to the
+    /// bit, and every spin's roots are those of the full search at that spin (both are
+    /// certified by counts to 1e-9 relative of the count's jump; they differ only by where
+    /// Brent stops inside that).
+    #[test]
+    fn parallel_equals_serial_and_the_full_search() {
+        let rotor = nelson_mcvaugh();
+        let spins: Vec<f64> = (0..CHUNK + 8).map(|k| 41.0 * k as f64).collect();
+        let parallel = campbell(&rotor, &spins, 6).unwrap();
+        let serial = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap()
+            .install(|| campbell(&rotor, &spins, 6).unwrap());
+        assert_eq!(parallel, serial);
+        for k in [0, 1, 2, CHUNK + 1, spins.len() - 1] {
+            let direct = whirl_speeds(&rotor, spins[k], CriticalQuery::First(6)).unwrap();
+            assert_eq!(direct.len(), parallel.whirl[k].len());
+            for (d, w) in direct.iter().zip(&parallel.whirl[k]) {
+                assert_eq!(d.index, w.index);
+                assert_eq!(
+                    d.whirl, w.whirl,
+                    "spin {}: {} vs {}",
+                    spins[k], d.speed, w.speed
+                );
+                assert!(
+                    ((d.speed - w.speed) / d.speed).abs() < 2e-9,
+                    "spin {}: {} vs {}",
+                    spins[k],
+                    d.speed,
+                    w.speed
+                );
+            }
+        }
+    }
+}
