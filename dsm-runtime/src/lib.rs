@@ -54,7 +54,10 @@ pub mod reference;
 pub mod results;
 pub(crate) mod roots;
 
-pub use analyses::damped::{DampedError, DampedRegion};
+pub use analyses::damped::{
+    DampedError, DampedRegion, Stability, CERTIFY_FLOOR, CERTIFY_START, DAMPED_FIRST_GUESS,
+    DAMPED_PAD, DAMPED_RETRY_PADS, DAMPED_SEARCH_LIMIT, TRACK_MARGIN,
+};
 pub use analyses::{
     undamped, CriticalError, CriticalQuery, Direction, RootQuery, MAX_ROOTS, MAX_SPEED,
 };

@@ -147,7 +147,7 @@ pub fn execute(args: &DampedArgs, rotor: &Rotor, out: &mut impl Write) -> Result
                 e.log_decrement(),
                 e.mode.whirl().name(),
                 e.multiplicity,
-                if e.is_stable() { "" } else { "  UNSTABLE" }
+                if e.is_unstable() { "  UNSTABLE" } else { "" }
             )?;
         }
     }

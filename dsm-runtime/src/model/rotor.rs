@@ -205,6 +205,24 @@ impl Rotor {
         self.bearings.iter().all(|b| b.is_isotropic())
     }
 
+    /// Whether the rotor is conservative at spin `spin` [rad/s]: no bearing damping at all
+    /// there, every bearing stiffness symmetric (`kxy = kyx`) and positive semi-definite
+    /// (`kxx, kyy >= 0`, `kxx kyy >= kxy^2`). The shaft and disks have no damping, so the
+    /// whirl is then a conservative gyroscopic system with real eigenvalues.
+    pub fn is_conservative_at(&self, spin: f64) -> bool {
+        self.bearings.iter().all(|b| {
+            let c = b.at(spin);
+            c.cxx == 0.0
+                && c.cxy == 0.0
+                && c.cyx == 0.0
+                && c.cyy == 0.0
+                && c.kxy == c.kyx
+                && c.kxx >= 0.0
+                && c.kyy >= 0.0
+                && c.kxx * c.kyy >= c.kxy * c.kxy
+        })
+    }
+
     /// The same rotor with every element switched to `theory`.
     pub fn with_theory(&self, theory: BeamTheory) -> Rotor {
         let mut r = self.clone();

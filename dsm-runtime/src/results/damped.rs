@@ -7,7 +7,7 @@ use super::node::NodeResponse;
 use crate::analyses::damped::element::k8 as damped_k8;
 use crate::analyses::damped::{
     eigenvalues_in, first_eigenvalues, log_decrement, DampedError, DampedRegion, Eigenvalue,
-    Eigenvalues,
+    Eigenvalues, Stability,
 };
 use crate::assembly::PLANE_DOFS;
 use crate::kernels::SectionConstants;
@@ -27,6 +27,14 @@ pub struct DampedEigenvalue {
     pub multiplicity: usize,
     /// The mode shape (for a multiple eigenvalue: one vector of its eigenspace).
     pub mode: DampedMode,
+    /// Certified bound on the error of the growth rate [1/s]: the half-side of the smallest
+    /// square about `lambda` in which the argument principle finds exactly `multiplicity`
+    /// eigenvalues (infinite if none was certified); 0 for a conservative rotor, whose
+    /// eigenvalues are real by structure.
+    pub accuracy: f64,
+    /// `Stable` or `Unstable` only if that square lies wholly on one side of the real axis,
+    /// else `Marginal` (docs/damped.md, "Stability verdict").
+    pub stability: Stability,
 }
 
 impl DampedEigenvalue {
@@ -51,9 +59,19 @@ impl DampedEigenvalue {
         log_decrement(self.lambda)
     }
 
-    /// Whether the mode decays (`Im lambda > 0`).
+    /// Whether the mode certainly decays ([`Stability::Stable`]).
     pub fn is_stable(&self) -> bool {
-        self.lambda.im > 0.0
+        self.stability == Stability::Stable
+    }
+
+    /// Whether the mode certainly grows ([`Stability::Unstable`]).
+    pub fn is_unstable(&self) -> bool {
+        self.stability == Stability::Unstable
+    }
+
+    /// Whether the growth rate is within its accuracy of zero ([`Stability::Marginal`]).
+    pub fn is_marginal(&self) -> bool {
+        self.stability == Stability::Marginal
     }
 }
 
@@ -71,11 +89,14 @@ pub struct DampedSolution {
     pub counted: usize,
     /// Global matrix evaluations used.
     pub evaluations: usize,
+    /// Whether the rotor is conservative at this spin ([`Rotor::is_conservative_at`]): the
+    /// eigenvalues are then the real whirl speeds, found on the real axis.
+    pub conservative: bool,
 }
 
 impl DampedSolution {
     /// The solution of the damped analysis, every mode normalised.
-    fn from_eigenvalues(raw: Eigenvalues) -> Self {
+    pub(crate) fn from_eigenvalues(raw: Eigenvalues) -> Self {
         let spin = raw.spin;
         DampedSolution {
             spin,
@@ -87,6 +108,7 @@ impl DampedSolution {
                 .collect(),
             counted: raw.counted,
             evaluations: raw.evaluations,
+            conservative: raw.conservative,
         }
     }
 }
@@ -99,6 +121,8 @@ impl DampedEigenvalue {
             lambda: e.lambda,
             multiplicity: e.multiplicity,
             mode: DampedMode::from_vector(e.lambda, spin, &e.vector),
+            accuracy: e.accuracy,
+            stability: e.stability,
         }
     }
 }

@@ -26,4 +26,7 @@ pub use response::{
     sweep, sweep_parallel, sweep_parallel_observed, unbalance_response, unbalance_response_with,
     Response, ResponseSweep, SweepPoint, Sweeper,
 };
-pub use stability::{onset_speed, stability_map, Onset, StabilityMap, StabilityPoint};
+pub use stability::{
+    onset_speed, stability_map, DampedEigenvalueAt, Onset, StabilityMap, StabilityPoint,
+    StabilityVerdict, TrackedMode,
+};

@@ -1,8 +1,10 @@
-//! Stability maps as a user reads them: the first damped eigenvalues over spin speed with
-//! their modes, and the onset of instability.
+//! Stability maps as a user reads them: modes tracked over spin speed, every eigenvalue with
+//! its certified stability, the verdict of the range and the onset of instability.
 
-use super::damped::DampedEigenvalue;
-use crate::analyses::damped::{stability_scan, DampedError};
+use super::damped::{DampedEigenvalue, DampedSolution};
+use crate::analyses::damped::{
+    stability_scan, DampedError, ScanVerdict, Stability, Tracking, TRACK_MARGIN,
+};
 use crate::model::Rotor;
 use num_complex::Complex64;
 
@@ -11,8 +13,11 @@ use num_complex::Complex64;
 pub struct StabilityPoint {
     /// Spin speed [rad/s].
     pub spin: f64,
-    /// The first eigenvalues by ascending damped frequency.
+    /// The first `modes` eigenvalues by ascending damped frequency.
     pub eigenvalues: Vec<DampedEigenvalue>,
+    /// Every eigenvalue computed at this spin (the first `modes + margin`), with the
+    /// argument-principle count of the searched region.
+    pub solution: DampedSolution,
 }
 
 impl StabilityPoint {
@@ -23,58 +28,191 @@ impl StabilityPoint {
             .map(|e| e.log_decrement())
             .fold(f64::INFINITY, f64::min)
     }
+
+    /// The least stable verdict among the eigenvalues (`Stable` if none).
+    pub fn stability(&self) -> Stability {
+        self.eigenvalues
+            .iter()
+            .fold(Stability::Stable, |s, e| s.worst(e.stability))
+    }
 }
 
-/// The onset of instability: the lowest spin speed of the map's range at which a mode's
-/// logarithmic decrement crosses zero from above.
+/// A mode followed over spin speed by continuity of its eigenvalue and mode shape.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrackedMode {
+    /// Its eigenvalue at consecutive spins of the map, from the spin it is first among the
+    /// eigenvalues computed to the last (a mode entering or leaving the computed set starts
+    /// or ends there).
+    pub points: Vec<DampedEigenvalueAt>,
+}
+
+/// A tracked mode's eigenvalue at one spin.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DampedEigenvalueAt {
+    /// Spin speed [rad/s].
+    pub spin: f64,
+    /// The eigenvalue with its mode, accuracy and stability.
+    pub eigenvalue: DampedEigenvalue,
+}
+
+impl TrackedMode {
+    /// The least stable verdict along the mode.
+    pub fn stability(&self) -> Stability {
+        self.points
+            .iter()
+            .fold(Stability::Stable, |s, p| s.worst(p.eigenvalue.stability))
+    }
+
+    /// The damped natural frequency [rad/s] at the first spin of the mode.
+    pub fn first_frequency(&self) -> f64 {
+        self.points.first().map_or(f64::NAN, |p| p.eigenvalue.frequency())
+    }
+}
+
+/// The onset of instability: the lowest spin speed of the map's range at which a tracked
+/// mode's logarithmic decrement crosses zero from above.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Onset {
-    /// The onset spin speed [rad/s], to about 1e-9 relative.
+    /// The onset spin speed [rad/s], to about 1e-9 relative when `bracketed`.
     pub spin: f64,
     /// The eigenvalue of the crossing mode there [rad/s] (`Im lambda ~ 0`).
     pub lambda: Complex64,
+    /// The crossing mode, an index into [`StabilityMap::tracked`].
+    pub mode: usize,
+    /// Whether the crossing was bracketed between a decaying and a growing point of the mode
+    /// and solved; if not (the mode is marginal or new before), `spin` is the first spin
+    /// of the map where it is certified unstable.
+    pub bracketed: bool,
 }
 
-/// Damped eigenvalues over spin speed.
+/// The stability of a rotor over a range of spin speeds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StabilityVerdict {
+    /// Every eigenvalue of every tracked mode certified stable at every spin.
+    Stable,
+    /// None certified unstable, some marginal (every conservative rotor).
+    Marginal,
+    /// Unstable from the start of the range; `mode` (an index into
+    /// [`StabilityMap::tracked`]) is the least stable mode there.
+    Unstable {
+        /// The least stable mode at the first spin.
+        mode: usize,
+    },
+    /// No mode unstable at the first spin, some later: the onset.
+    Onset(Onset),
+}
+
+impl StabilityVerdict {
+    /// `"stable"`, `"marginal"`, `"unstable"` or `"onset"`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            StabilityVerdict::Stable => "stable",
+            StabilityVerdict::Marginal => "marginal",
+            StabilityVerdict::Unstable { .. } => "unstable",
+            StabilityVerdict::Onset(_) => "onset",
+        }
+    }
+}
+
+/// Damped eigenvalues over spin speed, as tracked modes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StabilityMap {
     /// How many eigenvalues each point lists.
     pub modes: usize,
     /// One point a spin speed, in the order given.
     pub points: Vec<StabilityPoint>,
-    /// The first onset of instability between consecutive points, if any.
+    /// The tracked modes: every mode among the first `modes` at some spin, followed while it
+    /// is among the first `modes + TRACK_MARGIN`, by first spin then frequency.
+    pub tracked: Vec<TrackedMode>,
+    /// The verdict of the range.
+    pub verdict: StabilityVerdict,
+    /// The onset of instability, if the verdict is [`StabilityVerdict::Onset`].
     pub onset: Option<Onset>,
 }
 
-/// The first `modes` damped eigenvalues at each of `spins` [rad/s] (ascending), and the
-/// onset speed of instability between the first pair of neighbouring spins where the least
-/// logarithmic decrement changes from positive to non-positive.
+/// The tracked modes of a tracking, as results.
+pub(crate) fn tracked_modes(spins: &[f64], t: &Tracking, sols: &[DampedSolution]) -> Vec<TrackedMode> {
+    t.tracks
+        .iter()
+        .map(|tr| TrackedMode {
+            points: tr
+                .spins()
+                .map(|i| DampedEigenvalueAt {
+                    spin: spins[i],
+                    eigenvalue: sols[i].eigenvalues[tr.members[i - tr.start]].clone(),
+                })
+                .collect(),
+        })
+        .collect()
+}
+
+/// The first `modes` damped eigenvalues at each of `spins` [rad/s] (ascending), tracked as
+/// modes (with [`TRACK_MARGIN`] more eigenvalues computed at every spin), every eigenvalue
+/// with its certified stability, and the verdict of the range: stable, marginal, unstable
+/// from the start, or the onset of instability (the first spin where a tracked mode's
+/// logarithmic decrement crosses from positive to negative, located by Brent's method to
+/// about 1e-9 relative). See `docs/damped.md`.
 pub fn stability_map(
     rotor: &Rotor,
     spins: &[f64],
     modes: usize,
 ) -> Result<StabilityMap, DampedError> {
-    let (points, onset) = stability_scan(rotor, spins, modes)?;
+    let (tracking, verdict) = stability_scan(rotor, spins, modes, TRACK_MARGIN)?;
+    let sols: Vec<DampedSolution> = tracking
+        .solutions
+        .iter()
+        .cloned()
+        .map(DampedSolution::from_eigenvalues)
+        .collect();
+    let tracked = tracked_modes(spins, &tracking, &sols);
+    let onset = match verdict {
+        ScanVerdict::Onset(o) => Some(Onset {
+            spin: o.spin,
+            lambda: o.lambda,
+            mode: o.track,
+            bracketed: o.bracketed,
+        }),
+        _ => None,
+    };
+    let verdict = match verdict {
+        ScanVerdict::Stable => StabilityVerdict::Stable,
+        ScanVerdict::Marginal => StabilityVerdict::Marginal,
+        ScanVerdict::Unstable { track } => StabilityVerdict::Unstable { mode: track },
+        ScanVerdict::Onset(_) => StabilityVerdict::Onset(onset.expect("onset")),
+    };
+    let points = sols
+        .into_iter()
+        .map(|solution| {
+            let mut kept = 0;
+            let eigenvalues = solution
+                .eigenvalues
+                .iter()
+                .filter(|e| {
+                    let keep = kept < modes;
+                    kept += e.multiplicity;
+                    keep
+                })
+                .cloned()
+                .collect();
+            StabilityPoint {
+                spin: solution.spin,
+                eigenvalues,
+                solution,
+            }
+        })
+        .collect();
     Ok(StabilityMap {
         modes,
-        points: points
-            .into_iter()
-            .map(|p| StabilityPoint {
-                spin: p.spin,
-                eigenvalues: p
-                    .eigenvalues
-                    .into_iter()
-                    .map(|e| DampedEigenvalue::from_eigenvalue(e, p.spin))
-                    .collect(),
-            })
-            .collect(),
-        onset: onset.map(|(spin, lambda)| Onset { spin, lambda }),
+        points,
+        tracked,
+        verdict,
+        onset,
     })
 }
 
 /// The onset speed of instability [rad/s] in `[from, to]` scanning `steps` equal intervals
-/// with the first `modes` eigenvalues; [`DampedError::NoOnset`] if every scanned point has
-/// the same stability.
+/// with the first `modes` eigenvalues; [`DampedError::NoOnset`] if the verdict of the range
+/// is not an onset (stable, marginal, or unstable from the start).
 pub fn onset_speed(
     rotor: &Rotor,
     from: f64,

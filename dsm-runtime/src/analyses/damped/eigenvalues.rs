@@ -10,7 +10,9 @@ use super::mode::mode_vector;
 use super::polish::{border, polish};
 use super::predict::predicted_eigenvalues;
 use super::predicted::{search_first, search_rectangle};
+use super::conservative::{conservative_first, conservative_in};
 use super::stiffness::DampedStiffness;
+use super::verdict::{certify, Stability};
 use crate::model::Rotor;
 use num_complex::Complex64;
 
@@ -84,6 +86,11 @@ pub(crate) struct Eigenvalue {
     pub(crate) multiplicity: usize,
     /// The null vector of `K(lambda)` (see [`mode_vector`]), `(X, a, Y, b)` a node.
     pub(crate) vector: Vec<Complex64>,
+    /// Certified bound on the error of the growth rate `-Im lambda` [1/s] (see
+    /// [`certify`]); 0 for the real eigenvalues of a conservative rotor.
+    pub(crate) accuracy: f64,
+    /// The verdict of [`certify`] (conservative rotors: `Marginal`).
+    pub(crate) stability: Stability,
 }
 
 /// The damped eigenvalues of a rotor at one spin in one region.
@@ -99,6 +106,9 @@ pub(crate) struct Eigenvalues {
     pub(crate) counted: usize,
     /// Global matrix evaluations used.
     pub(crate) evaluations: usize,
+    /// Whether the rotor is conservative at this spin and the eigenvalues were found on the
+    /// real axis (growth exactly zero).
+    pub(crate) conservative: bool,
 }
 
 /// Logarithmic decrement `2 pi Im lambda / Re lambda` [-] of an eigenvalue `lambda` [rad/s]:
@@ -106,6 +116,15 @@ pub(crate) struct Eigenvalues {
 pub(crate) fn log_decrement(lambda: Complex64) -> f64 {
     2.0 * std::f64::consts::PI * lambda.im / lambda.re
 }
+
+/// First guess [rad/s] of the damped frequencies of the first eigenvalues: stability maps,
+/// Campbell diagrams and damped critical speeds start their first spin's search with it
+/// (later spins with 1.25 times the highest eigenvalue of the previous one). Only the
+/// fallback search depends on it (its strips double from it); the lowest frequency searched
+/// is `DAMPED_FIRST_GUESS / 1000`.
+pub const DAMPED_FIRST_GUESS: f64 = 500.0;
+/// Highest damped frequency [rad/s] the fallback search for the first eigenvalues goes to.
+pub const DAMPED_SEARCH_LIMIT: f64 = 1e7;
 
 /// Block size of random vectors (more eigenvalues in a rectangle: it is split).
 const BLOCK: usize = 12;
@@ -351,15 +370,22 @@ pub(crate) fn eigenvalues_in(
     region: &DampedRegion,
 ) -> Result<Eigenvalues, DampedError> {
     region.check()?;
+    if let Some(sol) = conservative_in(rotor, spin, region) {
+        return Ok(sol);
+    }
     if let Some(sol) = fast_region(rotor, spin, region)? {
         return Ok(sol);
     }
     search(rotor, spin, region, |_| true, &[region.max_frequency])
 }
 
-/// Padding of the searched rectangles outwards (relative), first try: eigenvalues on the
-/// region boundary are then inside.
-const PAD: f64 = 0.0213;
+/// Padding of the searched rectangles outwards (relative to the region's size), first
+/// try: eigenvalues on the region boundary are then inside.
+pub const DAMPED_PAD: f64 = 0.0213;
+/// The paddings of the contour-integral fallback, tried in turn when an eigenvalue sits on
+/// a padded contour (the first is [`DAMPED_PAD`]).
+pub const DAMPED_RETRY_PADS: [f64; 3] = [DAMPED_PAD, 0.0377, 0.0611];
+const PAD: f64 = DAMPED_PAD;
 /// Planar modes of the prediction model to start with.
 const PREDICTED_MODES: usize = 12;
 
@@ -409,14 +435,23 @@ fn finish(
     counted: usize,
 ) -> Result<Eigenvalues, DampedError> {
     found.sort_by(|a, b| a.0.re.total_cmp(&b.0.re));
+    // Every known zero of F with its mirror image, for the clearance of the certifying
+    // squares.
+    let zeros: Vec<Complex64> = found
+        .iter()
+        .flat_map(|f| [f.0, -f.0.conj()])
+        .collect();
     let mut eigenvalues = Vec::with_capacity(found.len());
     for (i, (lambda, mult)) in found.into_iter().enumerate() {
+        let (accuracy, stability) = certify(k, lambda, mult, &zeros)?;
         let vector = mode_vector(k, lambda)?;
         eigenvalues.push(Eigenvalue {
             index: i + 1,
             lambda,
             multiplicity: mult,
             vector,
+            accuracy,
+            stability,
         });
     }
     Ok(Eigenvalues {
@@ -425,6 +460,7 @@ fn finish(
         eigenvalues,
         counted,
         evaluations: k.evaluations(),
+        conservative: false,
     })
 }
 
@@ -449,6 +485,9 @@ pub(crate) fn first_eigenvalues(
             what: "search limit",
             value: limit,
         });
+    }
+    if let Some(sol) = conservative_first(rotor, spin, count, &region) {
+        return Ok(sol);
     }
     if let Some(sol) = fast_first(rotor, spin, count, &region)? {
         return Ok(sol);
@@ -529,7 +568,7 @@ fn search(
     let mut last = None;
     // The searched rectangles are padded so that eigenvalues on a region boundary are inside
     // them; if one sits on a padded contour, a different padding is tried.
-    'pads: for pad in [0.0213, 0.0377, 0.0611] {
+    'pads: for pad in DAMPED_RETRY_PADS {
         let mut search = Search {
             k: &mut k,
             seed: 0x5EED,

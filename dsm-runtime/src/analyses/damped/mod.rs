@@ -25,6 +25,7 @@
 //! See `docs/damped.md` for what is guaranteed.
 
 mod beyn;
+mod conservative;
 pub mod contour;
 mod eigenvalues;
 pub(crate) mod element;
@@ -35,11 +36,18 @@ mod predict;
 mod predicted;
 mod stability;
 mod stiffness;
+mod track;
+mod verdict;
 
-pub use eigenvalues::DampedRegion;
+pub use eigenvalues::{
+    DampedRegion, DAMPED_FIRST_GUESS, DAMPED_PAD, DAMPED_RETRY_PADS, DAMPED_SEARCH_LIMIT,
+};
 pub(crate) use eigenvalues::{
     eigenvalues_in, first_eigenvalues, log_decrement, Eigenvalue, Eigenvalues,
 };
 pub use error::DampedError;
-pub(crate) use stability::stability_scan;
+pub(crate) use stability::{stability_scan, ScanVerdict};
+pub(crate) use track::Tracking;
+pub use track::TRACK_MARGIN;
 pub use stiffness::DampedStiffness;
+pub use verdict::{Stability, CERTIFY_FLOOR, CERTIFY_START};

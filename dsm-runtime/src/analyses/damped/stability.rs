@@ -1,136 +1,149 @@
-//! Stability maps: the first damped eigenvalues over a range of spin speeds, and the onset
-//! speed of instability (a logarithmic decrement crossing zero) located by bracketing and
-//! Brent's method on the growth rate of the crossing mode.
+//! Stability maps: modes tracked over a range of spin speeds, the verdict of the range, and
+//! the onset speed of instability (a tracked mode's decay rate crossing zero) located by
+//! bracketing and Brent's method on the tracked mode.
 
-use super::eigenvalues::{first_eigenvalues, log_decrement, Eigenvalue};
 use super::error::DampedError;
-use super::polish::{border, polish};
-use super::stiffness::DampedStiffness;
+use super::track::{follow, track_modes, Tracking};
+use super::verdict::Stability;
 use crate::model::Rotor;
-use crate::roots::bracket::{brent, BracketError};
+use crate::roots::bracket::{brent_from, BracketError};
 use num_complex::Complex64;
 
-/// The first damped eigenvalues at one spin speed, with their mode vectors.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct ScanPoint {
-    /// Spin speed [rad/s].
+/// Relative bracket tolerance of the onset spin (well below the 1e-9 promised).
+const ONSET_TOL: f64 = 1e-13;
+
+/// The onset of instability on a tracked mode.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct OnsetPoint {
+    /// The onset spin [rad/s].
     pub(crate) spin: f64,
-    /// The first eigenvalues by ascending damped frequency.
-    pub(crate) eigenvalues: Vec<Eigenvalue>,
+    /// The eigenvalue of the crossing mode there [rad/s].
+    pub(crate) lambda: Complex64,
+    /// The crossing mode (index into the tracks).
+    pub(crate) track: usize,
+    /// Whether the crossing was bracketed (a decaying point of the mode before it); if not,
+    /// `spin` is the first grid spin where the mode is certified unstable.
+    pub(crate) bracketed: bool,
 }
 
-impl ScanPoint {
-    /// The smallest logarithmic decrement [-] among the eigenvalues (`inf` if none).
-    fn min_log_decrement(&self) -> f64 {
-        self.eigenvalues
-            .iter()
-            .map(|e| log_decrement(e.lambda))
-            .fold(f64::INFINITY, f64::min)
-    }
+/// The verdict over the range, raw.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum ScanVerdict {
+    /// Every eigenvalue of every tracked mode certified stable.
+    Stable,
+    /// None certified unstable, some marginal.
+    Marginal,
+    /// Some mode certified unstable at the first spin: the least stable one there.
+    Unstable { track: usize },
+    /// None unstable at the first spin, some later.
+    Onset(OnsetPoint),
 }
 
-/// The onset of instability found by a scan: the spin speed [rad/s] and the eigenvalue of
-/// the crossing mode there [rad/s].
-pub(crate) type OnsetPoint = (f64, Complex64);
-
-/// The first `modes` damped eigenvalues at each of `spins` [rad/s] (ascending), and the
-/// onset speed of instability between the first pair of neighbouring spins where the least
-/// logarithmic decrement changes from positive to non-positive.
+/// The modes tracked over `spins` [rad/s] (ascending; the first `modes` eigenvalues and
+/// `margin` more at every spin) and the verdict of the range.
 pub(crate) fn stability_scan(
     rotor: &Rotor,
     spins: &[f64],
     modes: usize,
-) -> Result<(Vec<ScanPoint>, Option<OnsetPoint>), DampedError> {
-    if let Some(&s) = spins.iter().find(|s| !s.is_finite()) {
-        return Err(DampedError::BadInput {
-            what: "spin speed",
-            value: s,
-        });
-    }
-    if spins.windows(2).any(|w| w[1] <= w[0]) {
-        return Err(DampedError::BadInput {
-            what: "spin speeds (not ascending)",
-            value: f64::NAN,
-        });
-    }
-    if modes == 0 {
-        return Err(DampedError::BadInput {
-            what: "number of modes",
-            value: 0.0,
-        });
-    }
-    let mut points = Vec::with_capacity(spins.len());
-    let mut guess = 500.0;
-    for &spin in spins {
-        let sol = first_eigenvalues(rotor, spin, modes, guess, 1e7)?;
-        if let Some(top) = sol.eigenvalues.last() {
-            guess = 1.25 * top.lambda.re;
-        }
-        points.push(ScanPoint {
-            spin,
-            eigenvalues: sol.eigenvalues,
-        });
-    }
-    let mut onset = None;
-    for w in points.windows(2) {
-        if w[0].min_log_decrement() > 0.0 && w[1].min_log_decrement() <= 0.0 {
-            onset = Some(locate_onset(rotor, &w[0], &w[1])?);
-            break;
-        }
-    }
-    Ok((points, onset))
+    margin: usize,
+) -> Result<(Tracking, ScanVerdict), DampedError> {
+    let tracking = track_modes(rotor, spins, modes, margin)?;
+    let verdict = verdict(rotor, spins, &tracking)?;
+    Ok((tracking, verdict))
 }
 
-/// The onset between a stable point `a` and an unstable point `b`: the least-damped mode
-/// at `b` is followed back to `a` (nearest eigenvalue), and its decay rate `Im lambda(spin)`
-/// is bracketed and solved by Brent's method, each evaluation polishing the eigenvalue at
-/// that spin from the linear prediction between the bracket ends.
-fn locate_onset(rotor: &Rotor, a: &ScanPoint, b: &ScanPoint) -> Result<OnsetPoint, DampedError> {
-    let lb = b
-        .eigenvalues
-        .iter()
-        .min_by(|x, y| x.lambda.im.total_cmp(&y.lambda.im))
-        .map(|e| e.lambda)
-        .ok_or(DampedError::NoOnset {
-            from: a.spin,
-            to: b.spin,
-        })?;
-    let la = a
-        .eigenvalues
-        .iter()
-        .min_by(|x, y| (x.lambda - lb).norm().total_cmp(&(y.lambda - lb).norm()))
-        .map(|e| e.lambda)
-        .ok_or(DampedError::NoOnset {
-            from: a.spin,
-            to: b.spin,
-        })?;
-    let mut known: Vec<(f64, Complex64)> = vec![(a.spin, la), (b.spin, lb)];
-    let mut track = |spin: f64| -> Result<f64, DampedError> {
-        // Predict from the two known points nearest this spin.
-        known.sort_by(|x, y| (x.0 - spin).abs().total_cmp(&(y.0 - spin).abs()));
-        let (s0, l0) = known[0];
-        let (s1, l1) = known[1];
-        let pred = if s1 != s0 {
-            l0 + (l1 - l0) * ((spin - s0) / (s1 - s0))
-        } else {
-            l0
-        };
-        let mut k = DampedStiffness::new(rotor, spin)?;
-        let (bv, cv) = border(&k, 0xB0BD);
-        let l = polish(&mut k, pred, &[], &bv, &cv)?;
-        known.push((spin, l));
-        Ok(l.im)
+fn verdict(rotor: &Rotor, spins: &[f64], t: &Tracking) -> Result<ScanVerdict, DampedError> {
+    let eig = |track: usize, i: usize| {
+        let tr = &t.tracks[track];
+        &t.solutions[i].eigenvalues[tr.members[i - tr.start]]
     };
-    let z = brent(&mut track, a.spin, b.spin, 1e-13, 0.0, 200).map_err(|e| match e {
+    // Unstable from the start: the least stable (smallest log decrement) unstable mode.
+    let mut worst: Option<(f64, usize)> = None;
+    for (n, tr) in t.tracks.iter().enumerate() {
+        if tr.start == 0 {
+            let e = eig(n, 0);
+            let ld = e.lambda.im / e.lambda.re;
+            if e.stability == Stability::Unstable && worst.is_none_or(|w| ld < w.0) {
+                worst = Some((ld, n));
+            }
+        }
+    }
+    if let Some((_, track)) = worst {
+        return Ok(ScanVerdict::Unstable { track });
+    }
+    // The first spin at which some mode is certified unstable.
+    let first_unstable = |n: usize| {
+        t.tracks[n]
+            .spins()
+            .find(|&i| eig(n, i).stability == Stability::Unstable)
+    };
+    let firsts: Vec<(usize, usize)> = (0..t.tracks.len())
+        .filter_map(|n| first_unstable(n).map(|i| (i, n)))
+        .collect();
+    if let Some(&(b, _)) = firsts.iter().min() {
+        let mut best: Option<OnsetPoint> = None;
+        for &(i, n) in firsts.iter().filter(|f| f.0 == b) {
+            let o = locate_onset(rotor, spins, t, n, i)?;
+            if best.is_none_or(|x| o.spin < x.spin) {
+                best = Some(o);
+            }
+        }
+        if let Some(o) = best {
+            return Ok(ScanVerdict::Onset(o));
+        }
+    }
+    let all_stable = (0..t.tracks.len())
+        .all(|n| t.tracks[n].spins().all(|i| eig(n, i).stability == Stability::Stable));
+    Ok(if all_stable {
+        ScanVerdict::Stable
+    } else {
+        ScanVerdict::Marginal
+    })
+}
+
+/// The onset on track `n`, first certified unstable at spin index `b`: its decay rate
+/// `Im lambda(spin)` is bracketed between the last earlier point of the mode that decays and
+/// `b`, and solved by Brent's method, each evaluation polishing the mode's eigenvalue at that
+/// spin from the linear prediction between its nearest known points.
+fn locate_onset(
+    rotor: &Rotor,
+    spins: &[f64],
+    t: &Tracking,
+    n: usize,
+    b: usize,
+) -> Result<OnsetPoint, DampedError> {
+    let tr = &t.tracks[n];
+    let lb = t.lambda(tr, b);
+    let Some(a) = (tr.start..b).rev().find(|&i| t.lambda(tr, i).im > 0.0) else {
+        return Ok(OnsetPoint {
+            spin: spins[b],
+            lambda: lb,
+            track: n,
+            bracketed: false,
+        });
+    };
+    let la = t.lambda(tr, a);
+    let mut known: Vec<(f64, Complex64)> = vec![(spins[a], la), (spins[b], lb)];
+    let z = brent_from(
+        |spin: f64| follow(rotor, &mut known, spin).map(|l| l.im),
+        (spins[a], la.im),
+        (spins[b], lb.im),
+        ONSET_TOL,
+        0.0,
+        200,
+    )
+    .map_err(|e| match e {
         BracketError::Function(e) => e,
         _ => DampedError::NoOnset {
-            from: a.spin,
-            to: b.spin,
+            from: spins[a],
+            to: spins[b],
         },
     })?;
-    let mut k = DampedStiffness::new(rotor, z.x)?;
-    let (bv, cv) = border(&k, 0xB0BD);
-    let guess = la + (lb - la) * ((z.x - a.spin) / (b.spin - a.spin));
-    let lambda = polish(&mut k, guess, &[], &bv, &cv)?;
-    Ok((z.x, lambda))
+    let lambda = follow(rotor, &mut known, z.x)?;
+    Ok(OnsetPoint {
+        spin: z.x,
+        lambda,
+        track: n,
+        bracketed: true,
+    })
 }

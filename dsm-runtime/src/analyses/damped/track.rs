@@ -1,0 +1,216 @@
+//! Modes tracked across spin speeds: at every spin the first `modes + margin` damped
+//! eigenvalues (certified by the argument-principle count), each matched to a mode of the
+//! previous spin by continuity of the eigenvalue (against a linear prediction from the
+//! mode's last two points) and of the mode shape (the modal assurance criterion of the
+//! displacement amplitudes), so that modes are neither lost nor swapped where two are close
+//! or double. Between the grid spins a tracked mode is followed by polishing from the linear
+//! prediction between its known points ([`follow`]), which the onset of instability and the
+//! crossings of the damped Campbell diagram are bracketed on.
+
+use super::eigenvalues::{first_eigenvalues, Eigenvalues, DAMPED_FIRST_GUESS, DAMPED_SEARCH_LIMIT};
+use super::error::DampedError;
+use super::polish::{border, polish};
+use super::stiffness::{DampedStiffness, DOFS};
+use crate::model::Rotor;
+use num_complex::Complex64;
+
+/// Eigenvalues computed at every spin beyond the `modes` asked for, by default: a mode that
+/// leaves the lowest `modes` is followed among these until it leaves them too.
+pub const TRACK_MARGIN: usize = 2;
+
+/// Largest distance, relative to `|lambda|`, between an eigenvalue and a mode's predicted
+/// eigenvalue for them to be matched.
+const GATE: f64 = 0.25;
+/// Smallest modal assurance criterion for a match.
+const MIN_MAC: f64 = 0.1;
+/// The relative distance that costs as much as a modal assurance criterion of 1/2 lost.
+const DISTANCE_SCALE: f64 = 0.025;
+
+/// One tracked mode: the eigenvalue it is at each spin from `start` on (an index into that
+/// spin's eigenvalues; two modes share a double eigenvalue).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Track {
+    /// Index of its first spin.
+    pub(crate) start: usize,
+    /// Index of its eigenvalue at spins `start, start + 1, ...`.
+    pub(crate) members: Vec<usize>,
+    /// Whether it is among the lowest `modes` at some spin.
+    pub(crate) lowest: bool,
+}
+
+impl Track {
+    /// The spin indices it covers.
+    pub(crate) fn spins(&self) -> std::ops::Range<usize> {
+        self.start..self.start + self.members.len()
+    }
+}
+
+/// The solutions at every spin and the modes tracked through them.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Tracking {
+    /// The first `modes + margin` eigenvalues at every spin.
+    pub(crate) solutions: Vec<Eigenvalues>,
+    /// Every tracked mode, by first spin, then frequency there.
+    pub(crate) tracks: Vec<Track>,
+}
+
+impl Tracking {
+    /// The eigenvalue of `track` at spin index `i`.
+    pub(crate) fn lambda(&self, track: &Track, i: usize) -> Complex64 {
+        self.solutions[i].eigenvalues[track.members[i - track.start]].lambda
+    }
+}
+
+/// The modal assurance criterion of the displacement amplitudes (`X`, `Y` of every node) of
+/// two mode vectors: 1 for the same shape.
+pub(crate) fn mac(u: &[Complex64], v: &[Complex64]) -> f64 {
+    let (mut uv, mut uu, mut vv) = (Complex64::new(0.0, 0.0), 0.0, 0.0);
+    for (a, b) in u.chunks(DOFS).zip(v.chunks(DOFS)) {
+        for d in [0, 2] {
+            uv += a[d].conj() * b[d];
+            uu += a[d].norm_sqr();
+            vv += b[d].norm_sqr();
+        }
+    }
+    if uu == 0.0 || vv == 0.0 {
+        return 0.0;
+    }
+    uv.norm_sqr() / (uu * vv)
+}
+
+/// Checks spins (finite, ascending) and the number of modes.
+pub(crate) fn check_spins(spins: &[f64], modes: usize) -> Result<(), DampedError> {
+    if let Some(&s) = spins.iter().find(|s| !s.is_finite()) {
+        return Err(DampedError::BadInput {
+            what: "spin speed",
+            value: s,
+        });
+    }
+    if spins.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(DampedError::BadInput {
+            what: "spin speeds (not ascending)",
+            value: f64::NAN,
+        });
+    }
+    if modes == 0 {
+        return Err(DampedError::BadInput {
+            what: "number of modes",
+            value: 0.0,
+        });
+    }
+    Ok(())
+}
+
+/// The first `modes + margin` damped eigenvalues at each of `spins` [rad/s] (ascending),
+/// with the modes tracked through them.
+pub(crate) fn track_modes(
+    rotor: &Rotor,
+    spins: &[f64],
+    modes: usize,
+    margin: usize,
+) -> Result<Tracking, DampedError> {
+    check_spins(spins, modes)?;
+    let count = modes + margin;
+    let mut solutions: Vec<Eigenvalues> = Vec::with_capacity(spins.len());
+    let mut guess = DAMPED_FIRST_GUESS;
+    for &spin in spins {
+        let sol = first_eigenvalues(rotor, spin, count, guess, DAMPED_SEARCH_LIMIT)?;
+        if let Some(top) = sol.eigenvalues.last() {
+            guess = 1.25 * top.lambda.re;
+        }
+        solutions.push(sol);
+    }
+    let mut tracks: Vec<Track> = Vec::new();
+    // Tracks alive at the previous spin.
+    let mut alive: Vec<usize> = Vec::new();
+    for (i, sol) in solutions.iter().enumerate() {
+        // One slot an eigenvalue and multiplicity, and the rank of each slot.
+        let slots: Vec<usize> = sol
+            .eigenvalues
+            .iter()
+            .enumerate()
+            .flat_map(|(j, e)| std::iter::repeat_n(j, e.multiplicity))
+            .collect();
+        let mut taken = vec![false; slots.len()];
+        let mut next_alive = Vec::new();
+        if i > 0 {
+            let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+            for &t in &alive {
+                let tr = &tracks[t];
+                let last = i - 1;
+                let l1 = solutions[last].eigenvalues[tr.members[last - tr.start]].lambda;
+                let v1 = &solutions[last].eigenvalues[tr.members[last - tr.start]].vector;
+                let pred = if last > tr.start {
+                    let l0 = solutions[last - 1].eigenvalues[tr.members[last - 1 - tr.start]].lambda;
+                    let (s0, s1) = (spins[last - 1], spins[last]);
+                    l1 + (l1 - l0) * ((spins[i] - s1) / (s1 - s0))
+                } else {
+                    l1
+                };
+                for (s, &j) in slots.iter().enumerate() {
+                    let e = &sol.eigenvalues[j];
+                    let d = (e.lambda - pred).norm() / pred.norm().max(l1.norm());
+                    let m = mac(v1, &e.vector);
+                    if d <= GATE && m >= MIN_MAC {
+                        let cost = d / DISTANCE_SCALE + 2.0 * (1.0 - m);
+                        pairs.push((cost, t, s));
+                    }
+                }
+            }
+            pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let mut done = vec![false; tracks.len()];
+            for (_, t, s) in pairs {
+                if done[t] || taken[s] {
+                    continue;
+                }
+                done[t] = true;
+                taken[s] = true;
+                tracks[t].members.push(slots[s]);
+                tracks[t].lowest |= s < modes;
+                next_alive.push(t);
+            }
+        }
+        for (s, &j) in slots.iter().enumerate() {
+            if !taken[s] {
+                tracks.push(Track {
+                    start: i,
+                    members: vec![j],
+                    lowest: s < modes,
+                });
+                next_alive.push(tracks.len() - 1);
+            }
+        }
+        alive = next_alive;
+    }
+    tracks.retain(|t| t.lowest);
+    tracks.sort_by(|a, b| {
+        a.start.cmp(&b.start).then(
+            solutions[a.start].eigenvalues[a.members[0]]
+                .lambda
+                .re
+                .total_cmp(&solutions[b.start].eigenvalues[b.members[0]].lambda.re),
+        )
+    });
+    Ok(Tracking { solutions, tracks })
+}
+
+/// The eigenvalue of a tracked mode at spin `spin` [rad/s], polished on the exact stiffness
+/// from the linear prediction between the two `known` points `(spin, lambda)` nearest it;
+/// the result is added to `known`.
+pub(crate) fn follow(
+    rotor: &Rotor,
+    known: &mut Vec<(f64, Complex64)>,
+    spin: f64,
+) -> Result<Complex64, DampedError> {
+    known.sort_by(|x, y| (x.0 - spin).abs().total_cmp(&(y.0 - spin).abs()));
+    let (s0, l0) = known[0];
+    let pred = match known.get(1) {
+        Some(&(s1, l1)) if s1 != s0 => l0 + (l1 - l0) * ((spin - s0) / (s1 - s0)),
+        _ => l0,
+    };
+    let mut k = DampedStiffness::new(rotor, spin)?;
+    let (bv, cv) = border(&k, 0xB0BD);
+    let l = polish(&mut k, pred, &[], &bv, &cv)?;
+    known.push((spin, l));
+    Ok(l)
+}

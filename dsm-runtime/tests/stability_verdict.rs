@@ -1,0 +1,97 @@
+//! The stability verdict against what is known independently: a conservative rotor is
+//! marginal by structure (its eigenvalues are real), and a rotor with constant
+//! cross-coupled bearings is unstable from zero speed by the converged finite-element
+//! state-space model.
+
+use dsm_runtime::reference::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
+use dsm_runtime::{
+    first_damped_eigenvalues, stability_map, Bearing, BearingCoefficients, Rotor, Stability,
+    StabilityVerdict, DAMPED_FIRST_GUESS, DAMPED_SEARCH_LIMIT,
+};
+use num_complex::Complex64;
+
+fn rotor(name: &str) -> Rotor {
+    Rotor::from_file(format!("{}/../rotors/{name}", env!("CARGO_MANIFEST_DIR"))).unwrap()
+}
+
+/// `kikuchi-cross-coupled.toml` with its cross-coupling constant: `kxy = 1e6`, `kyx = -1e6`
+/// N/m at every speed.
+fn constant_cross_coupling() -> Rotor {
+    let mut parts = rotor("kikuchi-cross-coupled.toml").into_parts();
+    let c = BearingCoefficients {
+        kxx: 1.0e7,
+        kyy: 1.0e7,
+        kxy: 1.0e6,
+        kyx: -1.0e6,
+        cxx: 500.0,
+        cyy: 500.0,
+        ..Default::default()
+    };
+    parts.bearings = parts
+        .bearings
+        .iter()
+        .map(|b| Bearing::constant(b.node, c).unwrap())
+        .collect();
+    parts.build().unwrap()
+}
+
+#[test]
+fn undamped_fig4_rotor_is_marginal_at_every_spin() {
+    let rotor = rotor("raffa-vatta-fig4.toml");
+    let spins: Vec<f64> = (0..=30).map(|i| 100.0 * i as f64).collect();
+    let map = stability_map(&rotor, &spins, 4).unwrap();
+    assert_eq!(map.verdict, StabilityVerdict::Marginal);
+    assert!(map.onset.is_none());
+    for p in &map.points {
+        assert!(p.solution.conservative);
+        let with_multiplicity: usize = p.eigenvalues.iter().map(|e| e.multiplicity).sum();
+        assert_eq!(with_multiplicity, 4, "spin {}", p.spin);
+        for e in &p.eigenvalues {
+            assert_eq!(e.stability, Stability::Marginal);
+            assert_eq!(e.growth_rate(), 0.0);
+            assert!(!e.is_unstable() && !e.is_stable());
+        }
+    }
+    // Tracked modes span the whole range (no mode lost where forward and backward meet).
+    assert!(map.tracked.len() >= 4);
+    // The single-spin call says the same at 1000 rad/s (once: growth 1.8e-16, "unstable").
+    let sol =
+        first_damped_eigenvalues(&rotor, 1000.0, 4, DAMPED_FIRST_GUESS, DAMPED_SEARCH_LIMIT)
+            .unwrap();
+    assert!(sol.eigenvalues.iter().all(|e| e.is_marginal()));
+    // The real whirl speeds equal the FE model's eigenvalues (which are real to rounding).
+    let fe = fe_damped(&FeModel::new(&rotor, &Mesh::Uniform(40)).unwrap(), 1000.0).unwrap();
+    for (e, f) in sol.eigenvalues.iter().zip(&fe) {
+        assert!((e.lambda - f).norm() < 1e-5 * f.norm(), "{} vs {f}", e.lambda);
+        assert!(f.im.abs() < 1e-6 * f.norm());
+    }
+}
+
+#[test]
+fn constant_cross_coupling_is_unstable_from_the_start() {
+    let rotor = constant_cross_coupling();
+    let spins: Vec<f64> = (0..=5).map(|i| 200.0 * i as f64).collect();
+    let map = stability_map(&rotor, &spins, 2).unwrap();
+    let StabilityVerdict::Unstable { mode } = map.verdict else {
+        panic!("verdict {:?}", map.verdict);
+    };
+    assert!(map.onset.is_none());
+    let first = &map.tracked[mode].points[0];
+    assert_eq!(first.spin, 0.0);
+    assert_eq!(first.eigenvalue.stability, Stability::Unstable);
+    assert!(first.eigenvalue.accuracy < first.eigenvalue.growth_rate());
+    // The FE model (converged to far below the growth rate) has a growing mode there too.
+    let fe = fe_damped(&FeModel::new(&rotor, &Mesh::Uniform(12)).unwrap(), 0.0).unwrap();
+    let nearest = fe
+        .iter()
+        .min_by(|a, b| {
+            (*a - first.eigenvalue.lambda)
+                .norm()
+                .total_cmp(&(*b - first.eigenvalue.lambda).norm())
+        })
+        .copied()
+        .unwrap_or(Complex64::new(0.0, 0.0));
+    println!("unstable mode {} vs FE {nearest}", first.eigenvalue.lambda);
+    assert!(nearest.im < 0.0);
+    assert!((nearest - first.eigenvalue.lambda).norm() < 1e-5 * nearest.norm());
+}
