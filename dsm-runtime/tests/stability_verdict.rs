@@ -55,14 +55,17 @@ fn undamped_fig4_rotor_is_marginal_at_every_spin() {
     // Tracked modes span the whole range (no mode lost where forward and backward meet).
     assert!(map.tracked.len() >= 4);
     // The single-spin call says the same at 1000 rad/s (once: growth 1.8e-16, "unstable").
-    let sol =
-        first_damped_eigenvalues(&rotor, 1000.0, 4, DAMPED_FIRST_GUESS, DAMPED_SEARCH_LIMIT)
-            .unwrap();
+    let sol = first_damped_eigenvalues(&rotor, 1000.0, 4, DAMPED_FIRST_GUESS, DAMPED_SEARCH_LIMIT)
+        .unwrap();
     assert!(sol.eigenvalues.iter().all(|e| e.is_marginal()));
     // The real whirl speeds equal the FE model's eigenvalues (which are real to rounding).
     let fe = fe_damped(&FeModel::new(&rotor, &Mesh::Uniform(40)).unwrap(), 1000.0).unwrap();
     for (e, f) in sol.eigenvalues.iter().zip(&fe) {
-        assert!((e.lambda - f).norm() < 1e-5 * f.norm(), "{} vs {f}", e.lambda);
+        assert!(
+            (e.lambda - f).norm() < 1e-5 * f.norm(),
+            "{} vs {f}",
+            e.lambda
+        );
         assert!(f.im.abs() < 1e-6 * f.norm());
     }
 }

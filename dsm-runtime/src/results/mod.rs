@@ -6,6 +6,7 @@
 mod campbell;
 mod critical;
 mod damped;
+mod damped_campbell;
 mod interior;
 mod mode_shape;
 mod node;
@@ -17,6 +18,10 @@ pub use campbell::{campbell, campbell_observed, CampbellDiagram};
 pub use critical::{critical_speeds, whirl_speeds, CriticalSpeed, WhirlSpeed};
 pub use damped::{
     damped_eigenvalues, first_damped_eigenvalues, DampedEigenvalue, DampedMode, DampedSolution,
+};
+pub use damped_campbell::{
+    damped_campbell, damped_critical_speeds, DampedCampbell, DampedCampbellQuery,
+    DampedCriticalSpeed,
 };
 pub use interior::{field_in_element, response_in_element, InteriorError};
 pub use mode_shape::{ModeShape, ShapePoint, WhirlClass};

@@ -65,7 +65,9 @@ impl TrackedMode {
 
     /// The damped natural frequency [rad/s] at the first spin of the mode.
     pub fn first_frequency(&self) -> f64 {
-        self.points.first().map_or(f64::NAN, |p| p.eigenvalue.frequency())
+        self.points
+            .first()
+            .map_or(f64::NAN, |p| p.eigenvalue.frequency())
     }
 }
 
@@ -131,7 +133,11 @@ pub struct StabilityMap {
 }
 
 /// The tracked modes of a tracking, as results.
-pub(crate) fn tracked_modes(spins: &[f64], t: &Tracking, sols: &[DampedSolution]) -> Vec<TrackedMode> {
+pub(crate) fn tracked_modes(
+    spins: &[f64],
+    t: &Tracking,
+    sols: &[DampedSolution],
+) -> Vec<TrackedMode> {
     t.tracks
         .iter()
         .map(|tr| TrackedMode {

@@ -137,7 +137,13 @@ pub(crate) fn conservative_first(
     count: usize,
     region: &DampedRegion,
 ) -> Option<Eigenvalues> {
-    let roots = whirl(rotor, spin, region.min_frequency, f64::INFINITY, Some(count))?;
+    let roots = whirl(
+        rotor,
+        spin,
+        region.min_frequency,
+        f64::INFINITY,
+        Some(count),
+    )?;
     let top = roots.last().map_or(region.max_frequency, |r| r.0);
     let reg = DampedRegion {
         max_frequency: top.max(region.max_frequency),

@@ -2,6 +2,7 @@
 //! multiplicities, subdivision until they agree.
 
 use super::beyn::{estimates, moments, random_block};
+use super::conservative::{conservative_first, conservative_in};
 use super::contour::{
     multiplicity, winding_number_deflated, winding_number_sampled, PhasePoint, Rectangle,
 };
@@ -10,7 +11,6 @@ use super::mode::mode_vector;
 use super::polish::{border, polish};
 use super::predict::predicted_eigenvalues;
 use super::predicted::{search_first, search_rectangle};
-use super::conservative::{conservative_first, conservative_in};
 use super::stiffness::DampedStiffness;
 use super::verdict::{certify, Stability};
 use crate::model::Rotor;
@@ -437,10 +437,7 @@ fn finish(
     found.sort_by(|a, b| a.0.re.total_cmp(&b.0.re));
     // Every known zero of F with its mirror image, for the clearance of the certifying
     // squares.
-    let zeros: Vec<Complex64> = found
-        .iter()
-        .flat_map(|f| [f.0, -f.0.conj()])
-        .collect();
+    let zeros: Vec<Complex64> = found.iter().flat_map(|f| [f.0, -f.0.conj()]).collect();
     let mut eigenvalues = Vec::with_capacity(found.len());
     for (i, (lambda, mult)) in found.into_iter().enumerate() {
         let (accuracy, stability) = certify(k, lambda, mult, &zeros)?;

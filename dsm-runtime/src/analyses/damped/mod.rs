@@ -27,6 +27,7 @@
 mod beyn;
 mod conservative;
 pub mod contour;
+mod crossing;
 mod eigenvalues;
 pub(crate) mod element;
 mod error;
@@ -39,15 +40,16 @@ mod stiffness;
 mod track;
 mod verdict;
 
-pub use eigenvalues::{
-    DampedRegion, DAMPED_FIRST_GUESS, DAMPED_PAD, DAMPED_RETRY_PADS, DAMPED_SEARCH_LIMIT,
-};
+pub(crate) use crossing::crossings;
 pub(crate) use eigenvalues::{
     eigenvalues_in, first_eigenvalues, log_decrement, Eigenvalue, Eigenvalues,
 };
+pub use eigenvalues::{
+    DampedRegion, DAMPED_FIRST_GUESS, DAMPED_PAD, DAMPED_RETRY_PADS, DAMPED_SEARCH_LIMIT,
+};
 pub use error::DampedError;
 pub(crate) use stability::{stability_scan, ScanVerdict};
-pub(crate) use track::Tracking;
-pub use track::TRACK_MARGIN;
 pub use stiffness::DampedStiffness;
+pub use track::TRACK_MARGIN;
+pub(crate) use track::{track_modes, Tracking};
 pub use verdict::{Stability, CERTIFY_FLOOR, CERTIFY_START};

@@ -92,8 +92,11 @@ fn verdict(rotor: &Rotor, spins: &[f64], t: &Tracking) -> Result<ScanVerdict, Da
             return Ok(ScanVerdict::Onset(o));
         }
     }
-    let all_stable = (0..t.tracks.len())
-        .all(|n| t.tracks[n].spins().all(|i| eig(n, i).stability == Stability::Stable));
+    let all_stable = (0..t.tracks.len()).all(|n| {
+        t.tracks[n]
+            .spins()
+            .all(|i| eig(n, i).stability == Stability::Stable)
+    });
     Ok(if all_stable {
         ScanVerdict::Stable
     } else {

@@ -141,7 +141,8 @@ pub(crate) fn track_modes(
                 let l1 = solutions[last].eigenvalues[tr.members[last - tr.start]].lambda;
                 let v1 = &solutions[last].eigenvalues[tr.members[last - tr.start]].vector;
                 let pred = if last > tr.start {
-                    let l0 = solutions[last - 1].eigenvalues[tr.members[last - 1 - tr.start]].lambda;
+                    let l0 =
+                        solutions[last - 1].eigenvalues[tr.members[last - 1 - tr.start]].lambda;
                     let (s0, s1) = (spins[last - 1], spins[last]);
                     l1 + (l1 - l0) * ((spins[i] - s1) / (s1 - s0))
                 } else {
