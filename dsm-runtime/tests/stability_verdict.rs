@@ -98,3 +98,51 @@ fn constant_cross_coupling_is_unstable_from_the_start() {
     assert!(nearest.im < 0.0);
     assert!((nearest - first.eigenvalue.lambda).norm() < 1e-5 * nearest.norm());
 }
+
+/// Damped mode shapes as orbits: at the nodes they are the nodes' orbits, inside elements
+/// the orbit of the node of the rotor split there (exact), and at every change of whirl
+/// direction the orbit is a straight line with opposite whirl on either side.
+#[test]
+fn damped_mode_orbits_and_whirl_changes() {
+    let rotor = rotor("kikuchi-skew-fluid-film.toml");
+    let sol = first_damped_eigenvalues(&rotor, 800.0, 6, DAMPED_FIRST_GUESS, DAMPED_SEARCH_LIMIT)
+        .unwrap();
+    let mut changes = 0;
+    for e in &sol.eigenvalues {
+        let orbits = e.mode.orbits(&rotor, 8).unwrap();
+        assert_eq!(orbits.stations.len(), 8 * rotor.elements().len() + 1);
+        for (n, node) in e.mode.nodes.iter().enumerate() {
+            let st = &orbits.stations[8 * n];
+            let o = node.orbit();
+            assert!(
+                (st.orbit.major - o.major).abs() < 1e-12
+                    && (st.orbit.minor - o.minor).abs() < 1e-12
+            );
+            assert!((st.position - rotor.node_positions()[n]).abs() < 1e-15);
+        }
+        for c in &orbits.whirl_changes {
+            changes += 1;
+            let local = c.position - rotor.node_positions()[c.element];
+            let o = e.mode.in_element(&rotor, c.element, local).unwrap().orbit();
+            assert!(o.minor <= 1e-9 * o.major.max(1e-12), "{}: {o:?}", e.lambda);
+            let h = 1e-4 * rotor.elements()[c.element].length;
+            let right = e
+                .mode
+                .in_element(&rotor, c.element, local + h)
+                .unwrap()
+                .orbit();
+            assert_eq!(right.whirl, c.to);
+        }
+        println!(
+            "{}: {} whirl changes at {:?}",
+            e.lambda,
+            orbits.whirl_changes.len(),
+            orbits
+                .whirl_changes
+                .iter()
+                .map(|c| c.position)
+                .collect::<Vec<_>>()
+        );
+    }
+    assert!(changes > 0);
+}

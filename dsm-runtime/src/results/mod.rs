@@ -7,6 +7,7 @@ mod campbell;
 mod critical;
 mod damped;
 mod damped_campbell;
+mod damped_orbits;
 mod interior;
 mod mode_shape;
 mod node;
@@ -23,6 +24,7 @@ pub use damped_campbell::{
     damped_campbell, damped_critical_speeds, DampedCampbell, DampedCampbellQuery,
     DampedCriticalSpeed,
 };
+pub use damped_orbits::{DampedOrbits, OrbitStation, WhirlChange};
 pub use interior::{field_in_element, response_in_element, InteriorError};
 pub use mode_shape::{ModeShape, ShapePoint, WhirlClass};
 pub use node::NodeResponse;
