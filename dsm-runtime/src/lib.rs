@@ -10,7 +10,13 @@
 //!   [`critical_speeds`], [`whirl_speeds`], [`campbell`] -> [`CriticalSpeed`],
 //!   [`WhirlSpeed`], [`CampbellDiagram`], each root with its [`ModeShape`].
 //! - Damped whirl: [`damped_eigenvalues`], [`first_damped_eigenvalues`], [`stability_map`],
-//!   [`onset_speed`] -> [`DampedSolution`], [`StabilityMap`], [`Onset`].
+//!   [`onset_speed`] -> [`DampedSolution`], [`StabilityMap`], [`Onset`]; every eigenvalue
+//!   with a certified growth accuracy and a [`Stability`], every map a
+//!   [`StabilityVerdict`] over [`TrackedMode`]s; the search defaults are the constants
+//!   [`DAMPED_FIRST_GUESS`], [`DAMPED_SEARCH_LIMIT`], [`DAMPED_PAD`], [`TRACK_MARGIN`].
+//! - Damped Campbell diagrams and damped critical speeds: [`damped_campbell`],
+//!   [`damped_critical_speeds`] for a [`DampedCampbellQuery`] -> [`DampedCampbell`],
+//!   [`DampedCriticalSpeed`]; damped mode shapes as orbits: [`DampedMode::orbits`].
 //!
 //! Everything a user names is re-exported here, [`Complex64`] included.
 //!
