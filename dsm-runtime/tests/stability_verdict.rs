@@ -146,3 +146,24 @@ fn damped_mode_orbits_and_whirl_changes() {
     }
     assert!(changes > 0);
 }
+
+/// `kikuchi-cross-coupled.toml` as shipped (cross-coupling growing with speed) over 0..1000
+/// with 2 modes: stable at the start, an onset on a tracked forward mode (the
+/// speed-proportional case of `damped_whirl.rs`, checked there against FE bisection).
+#[test]
+fn speed_proportional_cross_coupling_has_an_onset() {
+    let rotor = rotor("kikuchi-cross-coupled.toml");
+    let spins: Vec<f64> = (0..=5).map(|i| 200.0 * i as f64).collect();
+    let map = stability_map(&rotor, &spins, 2).unwrap();
+    let StabilityVerdict::Onset(onset) = map.verdict else {
+        panic!("verdict {:?}", map.verdict);
+    };
+    assert_eq!(map.onset, Some(onset));
+    assert!(onset.bracketed);
+    assert!((onset.spin - 532.9).abs() < 0.1, "{}", onset.spin);
+    assert!(onset.lambda.im.abs() < 1e-9 * onset.lambda.norm());
+    let mode = &map.tracked[onset.mode];
+    assert_eq!(mode.points[0].eigenvalue.stability, Stability::Stable);
+    assert_eq!(mode.stability(), Stability::Unstable);
+    assert!(map.points[0].eigenvalues.iter().all(|e| e.is_stable()));
+}

@@ -87,8 +87,10 @@ pub struct DampedSolution {
     /// The argument-principle count over the (slightly enlarged) searched rectangles, equal to
     /// the sum of the multiplicities found there.
     pub counted: usize,
-    /// Global matrix evaluations used.
+    /// Global matrix evaluations of the search and the mode vectors.
     pub evaluations: usize,
+    /// Global matrix evaluations of the certifying squares of the stability verdicts.
+    pub verdict_evaluations: usize,
     /// Whether the rotor is conservative at this spin ([`Rotor::is_conservative_at`]): the
     /// eigenvalues are then the real whirl speeds, found on the real axis.
     pub conservative: bool,
@@ -108,6 +110,7 @@ impl DampedSolution {
                 .collect(),
             counted: raw.counted,
             evaluations: raw.evaluations,
+            verdict_evaluations: raw.verdict_evaluations,
             conservative: raw.conservative,
         }
     }

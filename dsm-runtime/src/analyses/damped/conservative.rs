@@ -109,6 +109,7 @@ fn solution(
         eigenvalues,
         counted,
         evaluations: k.evaluations(),
+        verdict_evaluations: 0,
         conservative: true,
     })
 }

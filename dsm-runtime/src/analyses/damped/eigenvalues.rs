@@ -104,8 +104,10 @@ pub(crate) struct Eigenvalues {
     pub(crate) eigenvalues: Vec<Eigenvalue>,
     /// The argument-principle count over the searched rectangles.
     pub(crate) counted: usize,
-    /// Global matrix evaluations used.
+    /// Global matrix evaluations of the search and the mode vectors.
     pub(crate) evaluations: usize,
+    /// Global matrix evaluations of the certifying squares of the verdicts.
+    pub(crate) verdict_evaluations: usize,
     /// Whether the rotor is conservative at this spin and the eigenvalues were found on the
     /// real axis (growth exactly zero).
     pub(crate) conservative: bool,
@@ -440,23 +442,27 @@ fn finish(
     let zeros: Vec<Complex64> = found.iter().flat_map(|f| [f.0, -f.0.conj()]).collect();
     let mut eigenvalues = Vec::with_capacity(found.len());
     for (i, (lambda, mult)) in found.into_iter().enumerate() {
-        let (accuracy, stability) = certify(k, lambda, mult, &zeros)?;
         let vector = mode_vector(k, lambda)?;
         eigenvalues.push(Eigenvalue {
             index: i + 1,
             lambda,
             multiplicity: mult,
             vector,
-            accuracy,
-            stability,
+            accuracy: f64::INFINITY,
+            stability: Stability::Marginal,
         });
+    }
+    let evaluations = k.evaluations();
+    for e in eigenvalues.iter_mut() {
+        (e.accuracy, e.stability) = certify(k, e.lambda, e.multiplicity, &zeros)?;
     }
     Ok(Eigenvalues {
         spin,
         region,
         eigenvalues,
         counted,
-        evaluations: k.evaluations(),
+        evaluations,
+        verdict_evaluations: k.evaluations() - evaluations,
         conservative: false,
     })
 }
