@@ -65,6 +65,8 @@ pub(crate) struct JsonEigenvalue {
     pub forward_fraction: f64,
     pub multiplicity: usize,
     pub lambda: [f64; 2],
+    pub stability: &'static str,
+    pub growth_accuracy: f64,
 }
 
 impl From<&DampedEigenvalue> for JsonEigenvalue {
@@ -79,6 +81,8 @@ impl From<&DampedEigenvalue> for JsonEigenvalue {
             forward_fraction: e.mode.forward_fraction(),
             multiplicity: e.multiplicity,
             lambda: [e.lambda.re, e.lambda.im],
+            stability: e.stability.name(),
+            growth_accuracy: e.accuracy,
         }
     }
 }
@@ -114,6 +118,7 @@ pub fn execute(args: &DampedArgs, rotor: &Rotor, out: &mut impl Write) -> Result
             ("spin", "rad/s"),
             ("frequency", "rad/s"),
             ("growth", "1/s"),
+            ("growth_accuracy", "1/s"),
             ("lambda", "rad/s"),
         ])?;
         j.field("spin", &args.spin)?;
@@ -145,7 +150,7 @@ pub fn execute(args: &DampedArgs, rotor: &Rotor, out: &mut impl Write) -> Result
                 e.log_decrement().into(),
                 e.mode.whirl().name().into(),
                 e.multiplicity.into(),
-                if e.is_stable() { "stable" } else { "UNSTABLE" }.into(),
+                e.stability.name().into(),
             ],
         )?;
     }

@@ -6,6 +6,8 @@
 mod campbell;
 mod critical;
 mod damped;
+mod damped_campbell;
+mod damped_orbits;
 mod interior;
 mod mode_shape;
 mod node;
@@ -18,6 +20,11 @@ pub use critical::{critical_speeds, whirl_speeds, CriticalSpeed, WhirlSpeed};
 pub use damped::{
     damped_eigenvalues, first_damped_eigenvalues, DampedEigenvalue, DampedMode, DampedSolution,
 };
+pub use damped_campbell::{
+    damped_campbell, damped_critical_speeds, DampedCampbell, DampedCampbellQuery,
+    DampedCriticalSpeed,
+};
+pub use damped_orbits::{DampedOrbits, OrbitStation, WhirlChange};
 pub use interior::{field_in_element, response_in_element, InteriorError};
 pub use mode_shape::{ModeShape, ShapePoint, WhirlClass};
 pub use node::NodeResponse;
@@ -26,4 +33,7 @@ pub use response::{
     sweep, sweep_parallel, sweep_parallel_observed, unbalance_response, unbalance_response_with,
     Response, ResponseSweep, SweepPoint, Sweeper,
 };
-pub use stability::{onset_speed, stability_map, Onset, StabilityMap, StabilityPoint};
+pub use stability::{
+    onset_speed, stability_map, DampedEigenvalueAt, Onset, StabilityMap, StabilityPoint,
+    StabilityVerdict, TrackedMode,
+};
