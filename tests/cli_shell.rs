@@ -191,16 +191,151 @@ fn a_misspelt_table_or_key_gets_a_suggestion() {
 
 #[test]
 fn solver_errors_name_the_file() {
-    let p = rotor("kikuchi-cross-coupled.toml");
-    let err = error_line(&dsm(&["critical", &p, "--count", "2"]));
-    assert!(err.starts_with(&format!("error: {p}: ")), "{err}");
-    let text = std::fs::read_to_string(rotor("raffa-vatta-fig4.toml")).unwrap();
-    let free = text
-        .replace("[[support]]\nnode = 0\nkind = \"pinned\"\n", "")
-        .replace("[[support]]\nnode = 1\nkind = \"pinned\"\n", "");
-    let p = scratch("free.toml", &free);
+    let p = scratch("free.toml", &free_fig4());
     let err = error_line(&dsm(&["whirl", &p, "--spin", "100"]));
     assert!(err.starts_with(&format!("error: {p}: ")), "{err}");
+    let err = error_line(&dsm(&["critical", &p, "--count", "2"]));
+    assert!(err.starts_with(&format!("error: {p}: ")), "{err}");
+}
+
+/// The Fig. 4 rotor without its supports: free-free, no whirl speeds to count from zero.
+fn free_fig4() -> String {
+    let text = std::fs::read_to_string(rotor("raffa-vatta-fig4.toml")).unwrap();
+    text.replace("[[support]]\nnode = 0\nkind = \"pinned\"\n", "")
+        .replace("[[support]]\nnode = 1\nkind = \"pinned\"\n", "")
+}
+
+/// The Kikuchi rotor with its bearings' damping and cross-coupling deleted from the file:
+/// the undamped problem written out by hand.
+fn kikuchi_direct_only() -> String {
+    let text = std::fs::read_to_string(rotor("kikuchi-cross-coupled.toml")).unwrap();
+    text.lines()
+        .filter(|l| {
+            !["kxy", "kyx", "cxx", "cyy"]
+                .iter()
+                .any(|k| l.starts_with(k))
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn a_damped_skew_rotor_is_solved_as_its_undamped_problem() {
+    let p = rotor("kikuchi-cross-coupled.toml");
+    let direct = scratch("kikuchi-direct.toml", &kikuchi_direct_only());
+    let mine = json(&dsm(&["critical", &p, "--count", "4", "--json"]));
+    let hand = json(&dsm(&["critical", &direct, "--count", "4", "--json"]));
+    assert_eq!(mine["critical_speeds"], hand["critical_speeds"]);
+    let note = mine["note"].as_str().unwrap();
+    assert!(
+        note.contains("damping") && note.contains("kxy, kyx"),
+        "{note}"
+    );
+    assert!(
+        note.contains("dsm damped") && note.contains("dsm stability"),
+        "{note}"
+    );
+    assert!(hand.get("note").is_none());
+    let text = dsm(&["critical", &p, "--count", "2"]);
+    assert!(text.status.success());
+    let text = String::from_utf8(text.stdout).unwrap();
+    assert!(
+        text.lines()
+            .nth(1)
+            .unwrap()
+            .starts_with("note: the undamped problem"),
+        "{text}"
+    );
+    let m = json(&dsm(&[
+        "modes",
+        &p,
+        "--critical",
+        "1f",
+        "--points",
+        "2",
+        "--json",
+    ]));
+    let h = json(&dsm(&[
+        "modes",
+        &direct,
+        "--critical",
+        "1f",
+        "--points",
+        "2",
+        "--json",
+    ]));
+    assert_eq!(m["speed"], h["speed"]);
+    assert!(m["note"].is_string());
+    let w = json(&dsm(&[
+        "whirl", &p, "--spin", "500", "--count", "3", "--json",
+    ]));
+    let h = json(&dsm(&[
+        "whirl", &direct, "--spin", "500", "--count", "3", "--json",
+    ]));
+    assert_eq!(w["whirl_speeds"], h["whirl_speeds"]);
+    assert!(w["note"].is_string());
+    let c = json(&dsm(&[
+        "campbell", &p, "--spins", "0:1000:3", "--count", "2", "--json",
+    ]));
+    let h = json(&dsm(&[
+        "campbell", &direct, "--spins", "0:1000:3", "--count", "2", "--json",
+    ]));
+    assert_eq!(c["curves"], h["curves"]);
+    assert!(c["note"].is_string());
+    // CSV stays a table: the note goes to stderr.
+    let o = dsm(&[
+        "campbell", &p, "--spins", "0:1000:3", "--count", "2", "--csv",
+    ]);
+    assert!(o.status.success());
+    assert!(String::from_utf8(o.stdout)
+        .unwrap()
+        .starts_with("spin [rad/s],"));
+    assert!(String::from_utf8(o.stderr).unwrap().starts_with("note: "));
+}
+
+#[test]
+fn plots_never_make_a_data_command_fail_nor_leave_a_file() {
+    let p = rotor("kikuchi-cross-coupled.toml");
+    let dir = std::env::temp_dir().join(format!("dsm-cli-shell-svg-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let r = dir.join("response.svg").display().to_string();
+    let o = dsm(&["response", &p, "--speeds", "10:1000:20", "--svg", &r]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(!o.stdout.is_empty());
+    assert!(std::fs::read_to_string(&r).unwrap().contains("</svg>"));
+    assert!(String::from_utf8(o.stderr)
+        .unwrap()
+        .contains("warning: critical speeds not marked"));
+    let c = dir.join("campbell.svg").display().to_string();
+    let o = dsm(&[
+        "campbell",
+        &p,
+        "--spins",
+        "0:1000:11",
+        "--count",
+        "4",
+        "--svg",
+        &c,
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(std::fs::read_to_string(&c).unwrap().contains("</svg>"));
+    // A command that fails after its early check of the file leaves no file behind.
+    let free = scratch("free.toml", &free_fig4());
+    let f = dir.join("failed.svg");
+    let fs = f.display().to_string();
+    let o = dsm(&["campbell", &free, "--spins", "0:100:3", "--svg", &fs]);
+    assert!(!o.status.success());
+    assert!(!f.exists(), "a failed command left {fs}");
+    let o = dsm(&["critical", &free, "--count", "2", "--svg", &fs]);
+    assert!(!o.status.success());
+    assert!(!f.exists(), "a failed command left {fs}");
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".tmp"))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

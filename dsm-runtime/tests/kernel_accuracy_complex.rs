@@ -491,8 +491,8 @@ fn harness_flags_an_inexact_kernel() {
 /// transfer-matrix element `dsm_reference::complex_element`.
 mod damped_element {
     use dsm_reference::complex_element::k8_complex_reference;
-    use dsm_runtime::kernels::SectionConstants;
     use dsm_runtime::kernels::k8_complex as k8;
+    use dsm_runtime::kernels::SectionConstants;
     use dsm_runtime::BeamTheory;
     use num_complex::Complex64;
 

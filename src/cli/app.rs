@@ -26,6 +26,11 @@ Conventions (docs/cli.md):
               ones; `dsm modes --critical 1f` takes the label `dsm critical` prints.
   Whirl       forward if the forward-whirl energy fraction is above 0.6, backward below
               0.4, mixed between; a point that does not move: none.
+  Undamped    critical, whirl, modes and campbell on a rotor with bearing damping or
+              skew coupling (kxy != kyx) solve its undamped problem (direct kxx, kyy only)
+              and say in a note what was dropped; damped and stability solve the damped one.
+  Figures     --svg never fails a data command: an annotation that cannot be computed is
+              left out with a warning; a failed command leaves no file.
   Output      text, --csv or --json; sweeps stream their rows; a closed pipe ends quietly.
   Exit codes  0 done, 2 bad input, 1 a numerical failure of valid input.";
 

@@ -95,12 +95,16 @@ fn begin<'w, W: Write>(
     rotor: &Rotor,
     grid: &SpeedRange,
     table: &Table,
+    dropped: Option<&super::undamped::Dropped>,
     out: &'w mut W,
 ) -> Result<Sink<'w, W>, CliError> {
     Ok(match format {
         Format::Json => {
             let mut j = JsonWriter::object(out)?;
             j.units(&[("spin", "rad/s"), ("speed", "rad/s"), ("speeds", "rad/s")])?;
+            if let Some(d) = dropped {
+                j.field("note", &d.note())?;
+            }
             j.begin_array("spins")?;
             for k in 0..grid.count {
                 j.element(&grid.at(k))?;
@@ -115,10 +119,16 @@ fn begin<'w, W: Write>(
                 "Campbell diagram of {}: whirl speeds at each spin, lowest first",
                 rotor.name()
             )?;
+            if let Some(d) = dropped {
+                d.write_text(format, out)?;
+            }
             table.header(out)?;
             Sink::Rows(out)
         }
         Format::Csv => {
+            if let Some(d) = dropped {
+                d.write_text(format, out)?;
+            }
             table.header(out)?;
             Sink::Rows(out)
         }
@@ -140,6 +150,8 @@ pub fn execute<W: Write>(args: &CampbellArgs, rotor: &Rotor, out: &mut W) -> Res
     if let Some(path) = &args.svg {
         super::svg::check_writable(path)?;
     }
+    let (rotor, dropped) = super::undamped::problem(rotor)?;
+    let rotor = &rotor;
     let isotropic = rotor.is_isotropic();
     let format = Format::of(args.json, args.csv);
     let table = Table::new(&COLUMNS, format);
@@ -158,7 +170,7 @@ pub fn execute<W: Write>(args: &CampbellArgs, rotor: &Rotor, out: &mut W) -> Res
             .map_err(cli_error)?;
         if sink.is_none() {
             if let Some(out) = out.take() {
-                sink = Some(begin(format, rotor, &grid, &table, out)?);
+                sink = Some(begin(format, rotor, &grid, &table, dropped.as_ref(), out)?);
             }
         }
         let Some(sink) = sink.as_mut() else {

@@ -49,8 +49,13 @@ pub fn execute(args: &CriticalArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     if let Some(path) = &args.svg {
         super::svg::check_writable(path)?;
     }
-    let speeds = critical_speeds(rotor, args.select.query()?.direction(args.select.direction()))
-        .map_err(cli_error)?;
+    let (rotor, dropped) = super::undamped::problem(rotor)?;
+    let rotor = &rotor;
+    let speeds = critical_speeds(
+        rotor,
+        args.select.query()?.direction(args.select.direction()),
+    )
+    .map_err(cli_error)?;
     let rows: Vec<RootRow> = speeds
         .iter()
         .map(|c| RootRow {
@@ -72,6 +77,7 @@ pub fn execute(args: &CriticalArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
         &[],
         "critical_speeds",
         &rows,
+        dropped.as_ref(),
         out,
     )
 }

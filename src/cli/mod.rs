@@ -23,4 +23,5 @@ pub mod stability;
 pub mod svg;
 #[cfg(test)]
 mod test_support;
+pub mod undamped;
 pub mod whirl;

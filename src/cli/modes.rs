@@ -113,6 +113,8 @@ fn find(
 /// `dsm modes` on an already loaded rotor.
 pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<(), CliError> {
     let points = super::limits::count("--points", args.points, super::limits::MAX_POINTS)?;
+    let (rotor, dropped) = super::undamped::problem(rotor)?;
+    let rotor = &rotor;
     let (index, class, fraction, mode) = match (args.critical, args.spin, args.whirl) {
         (Some(pick), _, _) => {
             let (q, d) = pick.query(rotor, "--critical")?;
@@ -171,6 +173,9 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
                 ("a", "-"),
                 ("b", "-"),
             ])?;
+            if let Some(d) = &dropped {
+                j.field("note", &d.note())?;
+            }
             j.field("speed", &mode.frequency)?;
             j.field("spin", &mode.spin)?;
             j.field("mode", &label)?;
@@ -193,6 +198,9 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
                     super::output::speed(mode.frequency),
                     super::output::speed(mode.spin)
                 )?;
+            }
+            if let Some(d) = &dropped {
+                d.write_text(format, out)?;
             }
             let t = Table::new(&COLUMNS, format);
             t.header(out)?;

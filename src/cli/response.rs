@@ -128,10 +128,7 @@ impl<'w, W: Write> Writer<'w, W> {
                 Writer::Table(t, out)
             }
             Format::Text => {
-                let form = match dsm_runtime::Sweeper::new(rotor)
-                    .ok()
-                    .map(|s| s.form())
-                {
+                let form = match dsm_runtime::Sweeper::new(rotor).ok().map(|s| s.form()) {
                     Some(dsm_runtime::Form::RealPlane) => " (real-plane 8x8 form)",
                     Some(dsm_runtime::Form::Complex) => " (complex 4x4 form)",
                     None => "",

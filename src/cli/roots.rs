@@ -4,8 +4,8 @@ use super::error::CliError;
 use super::output::{mode_label, Column, Format, JsonWriter, Style, Table};
 use clap::{ArgGroup, Args, ValueEnum};
 use dsm_runtime::results::{ModeShape, WhirlClass};
-use dsm_runtime::{CriticalError, CriticalQuery, Direction};
 use dsm_runtime::Rotor;
+use dsm_runtime::{CriticalError, CriticalQuery, Direction};
 use serde::Serialize;
 use std::io::Write;
 use std::path::Path;
@@ -114,6 +114,7 @@ pub fn write_roots(
     fields: &[(&str, f64)],
     key: &str,
     rows: &[RootRow<'_>],
+    dropped: Option<&super::undamped::Dropped>,
     out: &mut impl Write,
 ) -> Result<(), CliError> {
     let two = rotor.is_isotropic();
@@ -123,6 +124,9 @@ pub fn write_roots(
             let mut units = vec![("speed", "rad/s")];
             units.extend(fields.iter().map(|(k, _)| (*k, "rad/s")));
             j.units(&units)?;
+            if let Some(d) = dropped {
+                j.field("note", &d.note())?;
+            }
             for (k, v) in fields {
                 j.field(k, v)?;
             }
@@ -141,6 +145,9 @@ pub fn write_roots(
         Format::Text | Format::Csv => {
             if format == Format::Text {
                 writeln!(out, "{title}")?;
+            }
+            if let Some(d) = dropped {
+                d.write_text(format, out)?;
             }
             let t = Table::new(&COLUMNS, format);
             t.header(out)?;

@@ -114,7 +114,8 @@ fn begin<'w, W: Write>(
                     out,
                     "stability map of {}: the first {} damped eigenvalues at each spin \
                      (lambda: motion exp(i lambda t), growth = -Im lambda)",
-                    rotor.name(), args.modes
+                    rotor.name(),
+                    args.modes
                 )?;
             }
             let t = Table::new(&COLUMNS, format);

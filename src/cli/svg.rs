@@ -19,13 +19,20 @@ pub fn save(path: &Path, svg: Result<String, PlotError>) -> Result<(), CliError>
     svg.and_then(|s| write_svg(path, &s)).map_err(plot_error)
 }
 
-/// Fails early, before a long computation, when `path` cannot be created.
+/// Fails early, before a long computation, when `path` cannot be created; leaves no file
+/// behind (a file created by the check is removed again: the figure is written whole, at
+/// the end, by [`save`]).
 pub fn check_writable(path: &Path) -> Result<(), CliError> {
+    let existed = path.exists();
     std::fs::OpenOptions::new()
         .create(true)
         .append(true)
         .open(path)
-        .map(|_| ())
+        .map(|_| {
+            if !existed {
+                let _ = std::fs::remove_file(path);
+            }
+        })
         .map_err(|source| {
             plot_error(PlotError::Write {
                 path: path.display().to_string(),
@@ -35,7 +42,9 @@ pub fn check_writable(path: &Path) -> Result<(), CliError> {
 }
 
 /// The critical speeds [rad/s] up to `max` with their whirl class, for marking plots (none
-/// when `max <= 0`).
+/// when `max <= 0`). A figure annotation never makes a command fail: when the critical
+/// speeds cannot be computed (a rotor with skew coupling has none in the undamped sense),
+/// a warning goes to stderr and none are marked.
 pub fn criticals_below(
     rotor: &Rotor,
     max: f64,
@@ -43,8 +52,14 @@ pub fn criticals_below(
     if max.is_nan() || max <= 0.0 {
         return Ok(Vec::new());
     }
-    Ok(critical_speeds(rotor, CriticalQuery::Below(max))
-        .map_err(super::roots::cli_error)?
+    let found = match critical_speeds(rotor, CriticalQuery::Below(max)) {
+        Ok(found) => found,
+        Err(e) => {
+            eprintln!("warning: critical speeds not marked on the figure: {e}");
+            return Ok(Vec::new());
+        }
+    };
+    Ok(found
         .into_iter()
         .map(|c| crate::plot::campbell::CriticalMark {
             speed: c.speed,

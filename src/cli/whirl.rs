@@ -73,6 +73,8 @@ pub fn execute(args: &WhirlArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
     if let Some(path) = &args.svg {
         super::svg::check_writable(path)?;
     }
+    let (rotor, dropped) = super::undamped::problem(rotor)?;
+    let rotor = &rotor;
     let ws = whirl_speeds(
         rotor,
         args.spin,
@@ -91,7 +93,10 @@ pub fn execute(args: &WhirlArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
         .collect();
     let spin = super::output::speed(args.spin);
     if let Some(path) = &args.svg {
-        let title = format!("Whirl speeds of {} at spin {spin}: mode shapes", rotor.name());
+        let title = format!(
+            "Whirl speeds of {} at spin {spin}: mode shapes",
+            rotor.name()
+        );
         draw_roots(path, rotor, &title, &rows)?;
     }
     write_roots(
@@ -101,6 +106,7 @@ pub fn execute(args: &WhirlArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
         &[("spin", args.spin)],
         "whirl_speeds",
         &rows,
+        dropped.as_ref(),
         out,
     )
 }

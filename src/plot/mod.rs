@@ -37,11 +37,24 @@ pub(crate) fn draw_err(e: impl std::fmt::Display) -> PlotError {
 }
 
 /// Writes an SVG document to `path`.
+///
+/// The figure is written whole to a temporary file beside `path` and renamed to `path` only
+/// when complete, so that no partial or empty figure is ever left behind.
 pub fn write_svg(path: &Path, svg: &str) -> Result<(), PlotError> {
-    std::fs::write(path, svg).map_err(|source| PlotError::Write {
+    let error = |source| PlotError::Write {
         path: path.display().to_string(),
         source,
-    })
+    };
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "figure.svg".into());
+    let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+    if let Err(e) = std::fs::write(&tmp, svg).and_then(|()| std::fs::rename(&tmp, path)) {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(error(e));
+    }
+    Ok(())
 }
 
 /// `(min, max)` of the finite values, widened so that the range is never empty.
