@@ -421,3 +421,30 @@ fn every_command_takes_json() {
         }
     }
 }
+
+#[test]
+fn a_response_figure_marks_what_unbalance_excites_in_units_that_read_well() {
+    let dir = std::env::temp_dir().join(format!("dsm-cli-shell-resp-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("fig4.svg");
+    let fs = f.display().to_string();
+    let o = dsm(&[
+        "response",
+        &rotor("raffa-vatta-fig4.toml"),
+        "--speeds",
+        "10:1000:100",
+        "--svg",
+        &fs,
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let svg = std::fs::read_to_string(&f).unwrap();
+    // An isotropic rotor: unbalance excites the forward critical speeds only (Table 1:
+    // 69.8 and 934.6 rad/s forward; 46.6, 205.5 and 936.9 rad/s backward).
+    assert!(svg.contains("69.8 rad/s") && svg.contains("934.6 rad/s"));
+    assert!(
+        !svg.contains("46.6 rad/s") && !svg.contains("205.5 rad/s") && !svg.contains("936.9 rad/s")
+    );
+    // Peak about 1.2 mm: the semi-axes in mm.
+    assert!(svg.contains("orbit semi-axis [mm]"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

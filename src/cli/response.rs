@@ -396,13 +396,30 @@ fn write_plots(args: &ResponseArgs, rotor: &Rotor, plot: &PlotData) -> Result<()
     let (node, points) = plot.node();
     if let Some(path) = &args.svg {
         let top = points.iter().map(|p| p.0).fold(0.0, f64::max);
+        // Unbalance excites forward whirl only: on an isotropic rotor (whose critical
+        // speeds are purely forward or backward) only the forward ones are marked.
+        let isotropic = rotor.is_isotropic();
         let crit: Vec<f64> = super::svg::criticals_below(rotor, top)?
             .into_iter()
+            .filter(|c| !isotropic || c.whirl == dsm_runtime::WhirlClass::Forward)
             .map(|c| c.speed)
             .collect();
+        let largest = points
+            .iter()
+            .map(|p| p.1.orbit().major)
+            .filter(|a| a.is_finite())
+            .fold(0.0, f64::max);
+        let (unit, name) = if largest < 1e-3 {
+            (1e-6, "µm")
+        } else if largest < 1.0 {
+            (1e-3, "mm")
+        } else {
+            (1.0, "m")
+        };
         let style = crate::plot::response::ResponseStyle {
             log: args.log,
-            ..Default::default()
+            unit,
+            label: format!("orbit semi-axis [{name}]"),
         };
         let title = format!("Unbalance response of {}, node {node}", rotor.name());
         super::svg::save(

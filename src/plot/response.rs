@@ -41,21 +41,22 @@ fn phase_deg(n: &NodeResponse) -> f64 {
     n.x.arg().to_degrees()
 }
 
-/// Runs of consecutive points, broken at phase jumps over 180 deg so wrapping draws no
-/// vertical stroke.
+/// The phase of `X` \[deg\] against speed, unwrapped (each step between neighbouring speeds
+/// taken as the one in (-270, 90] deg) and started in (-180, 180]: one run,
+/// no vertical strokes. (A list of runs, for callers that draw each as a curve.)
 fn phase_runs(points: &[(f64, NodeResponse)]) -> Vec<Vec<(f64, f64)>> {
-    let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+    let mut run: Vec<(f64, f64)> = Vec::with_capacity(points.len());
     for (w, n) in points {
-        let p = phase_deg(n);
-        if let Some(&(_, last)) = runs.last().and_then(|r| r.last()) {
-            if (p - last).abs() > 180.0 {
-                runs.push(Vec::new());
-            }
+        let mut p = phase_deg(n);
+        if let Some(&(_, last)) = run.last() {
+            // The step taken into (-270, 90]: a half-turn flip (an undamped rotor through a
+            // critical speed) is a lag, as the phase of a response falls through resonance.
+            let d = (p - last + 270.0).rem_euclid(360.0) - 270.0;
+            p = last + d;
         }
-        runs.last_mut().map(|r| r.push((*w, p))).unwrap_or(());
+        run.push((*w, p));
     }
-    runs.retain(|r| !r.is_empty());
-    runs
+    vec![run]
 }
 
 /// The response plot of one node: `points` are `(spin speed [rad/s], response)` in speed
@@ -126,6 +127,7 @@ pub fn response_svg(
                 .y_desc(style.label.as_str())
                 .x_label_formatter(&tick)
                 .y_label_formatter(&tick)
+                .label_style(("sans-serif", 14))
                 .draw()
                 .map_err(draw_err)?;
             let clip = |v: &[(f64, f64)]| -> Vec<(f64, f64)> {
@@ -156,6 +158,7 @@ pub fn response_svg(
                 .y_desc(style.label.as_str())
                 .x_label_formatter(&tick)
                 .y_label_formatter(&tick)
+                .label_style(("sans-serif", 14))
                 .draw()
                 .map_err(draw_err)?;
             semi_axes(&mut chart, major.clone(), minor.clone())?;
@@ -165,27 +168,42 @@ pub fn response_svg(
             critical_labels(&mut chart, &crit, hi)?;
             legend(&mut chart)?;
         }
+        // The phase in quarter turns (90 deg), so that the ticks fall on multiples of 90 deg.
+        let runs: Vec<Vec<(f64, f64)>> = phase_runs(&points)
+            .into_iter()
+            .map(|r| r.into_iter().map(|(w, p)| (w, p / 90.0)).collect())
+            .collect();
+        let (q0, q1) = runs
+            .iter()
+            .flatten()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |a, p| {
+                (a.0.min(p.1), a.1.max(p.1))
+            });
+        let (q0, q1) = ((q0 - 0.25).floor(), (q1 + 0.25).ceil());
+        let quarters = (q1 - q0).round() as usize;
         let mut chart = ChartBuilder::on(&lower)
             .margin(15)
             .x_label_area_size(40)
             .y_label_area_size(80)
-            .build_cartesian_2d(w0..w1, -180.0..180.0)
+            .build_cartesian_2d(w0..w1, q0..q1)
             .map_err(draw_err)?;
         chart
             .configure_mesh()
             .x_desc("spin speed Ω [rad/s]")
             .y_desc("phase of X [deg]")
             .x_label_formatter(&tick)
-            .y_labels(9)
+            .y_labels(quarters.min(8) + 1)
+            .y_label_formatter(&|q: &f64| format!("{:.0}", q * 90.0))
+            .label_style(("sans-serif", 14))
             .draw()
             .map_err(draw_err)?;
-        for run in phase_runs(&points) {
+        for run in runs {
             chart
                 .draw_series(LineSeries::new(run, PHASE.stroke_width(2)))
                 .map_err(draw_err)?;
         }
         for &c in &crit {
-            chart_vline(&mut chart, c, -180.0, 180.0)?;
+            chart_vline(&mut chart, c, q0, q1)?;
         }
         root.present().map_err(draw_err)?;
     }
@@ -219,15 +237,34 @@ fn critical_labels<'a, DB: DrawingBackend + 'a, CT: CoordTranslate<From = (f64, 
     hi: f64,
 ) -> Result<(), PlotError> {
     let texts: Vec<String> = crit.iter().map(|c| format!("{c:.1} rad/s")).collect();
+    // A label that would run past the right edge of the frame is written to the left of its
+    // line instead: nothing is clipped.
+    let right = chart.plotting_area().get_pixel_range().0.end;
+    let shifts: Vec<i32> = crit
+        .iter()
+        .zip(&texts)
+        .map(|(&c, t)| {
+            let x = chart.as_coord_spec().translate(&(c, hi)).0;
+            if x + 4 + labels::text_width(t, 13) > right {
+                -(labels::text_width(t, 13) + 8)
+            } else {
+                0
+            }
+        })
+        .collect();
     let anchors: Vec<(i32, i32)> = crit
         .iter()
-        .map(|&c| chart.as_coord_spec().translate(&(c, hi)))
+        .zip(&shifts)
+        .map(|(&c, s)| {
+            let (x, y) = chart.as_coord_spec().translate(&(c, hi));
+            (x + s, y)
+        })
         .collect();
     let offsets = labels::place(&anchors, &texts, 13, 4, 4, false, 8);
-    for ((&c, text), off) in crit.iter().zip(texts).zip(offsets) {
+    for (((&c, text), off), s) in crit.iter().zip(texts).zip(offsets).zip(shifts) {
         chart
             .draw_series(std::iter::once(
-                EmptyElement::at((c, hi)) + Text::new(text, off, ("sans-serif", 13)),
+                EmptyElement::at((c, hi)) + Text::new(text, (off.0 + s, off.1), ("sans-serif", 13)),
             ))
             .map_err(draw_err)?;
     }
@@ -257,7 +294,8 @@ fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate<From = (f64, f64)>>(
 ) -> Result<(), PlotError> {
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(SeriesLabelPosition::MiddleRight)
+        .label_font(("sans-serif", 14))
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .draw()
@@ -337,6 +375,24 @@ mod tests {
             // Every critical inside the sweep (25..3000 rad/s) is labelled, none overprinted.
             assert_eq!(boxes.len(), 11, "{boxes:?}");
             super::super::labels::tests::assert_no_overlap(&boxes);
+        }
+    }
+
+    #[test]
+    fn the_phase_is_unwrapped_in_one_run() {
+        let pts = kikuchi_points();
+        let runs = phase_runs(&pts);
+        assert_eq!(runs.len(), 1);
+        assert_eq!(runs[0].len(), pts.len());
+        assert!(runs[0][0].1 > -180.0 && runs[0][0].1 <= 180.0);
+        for w in runs[0].windows(2) {
+            let d = w[1].1 - w[0].1;
+            assert!(d > -270.0 && d <= 90.0, "{d}");
+        }
+        // Each point is the wrapped phase plus whole turns.
+        for ((_, p), (_, n)) in runs[0].iter().zip(&pts) {
+            let turns = (p - phase_deg(n)) / 360.0;
+            assert!((turns - turns.round()).abs() < 1e-9);
         }
     }
 
