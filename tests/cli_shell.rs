@@ -448,3 +448,21 @@ fn a_response_figure_marks_what_unbalance_excites_in_units_that_read_well() {
     assert!(svg.contains("orbit semi-axis [mm]"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_campbell_figure_keeps_the_data_to_the_count_asked() {
+    let dir = std::env::temp_dir().join(format!("dsm-cli-shell-camp-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("campbell.svg").display().to_string();
+    let f4 = rotor("raffa-vatta-fig4.toml");
+    let plain = json(&dsm(&[
+        "campbell", &f4, "--spins", "0:3000:7", "--count", "4", "--json",
+    ]));
+    let drawn = json(&dsm(&[
+        "campbell", &f4, "--spins", "0:3000:7", "--count", "4", "--json", "--svg", &f,
+    ]));
+    // The figure's margin of modes stays out of the data.
+    assert_eq!(plain, drawn);
+    assert!(std::fs::read_to_string(&f).unwrap().contains("</svg>"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

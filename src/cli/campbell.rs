@@ -162,11 +162,19 @@ pub fn execute<W: Write>(args: &CampbellArgs, rotor: &Rotor, out: &mut W) -> Res
     let progress =
         super::progress::Progress::new(grid.count, "campbell", !(args.json || args.quiet));
     let mut kept: Vec<SpinRow> = Vec::new();
+    // The figure computes two modes more than asked, so that a curve that leaves the lowest
+    // `--count` runs on to the edge of the frame; the data holds the lowest `--count`.
+    let margin = if args.svg.is_some() {
+        2.min(dsm_runtime::MAX_ROOTS.saturating_sub(args.count))
+    } else {
+        0
+    };
+    let mut frame_top = 0.0f64;
     let mut from = 0;
     while from < grid.count {
         let spins = grid.slice(from, from + CHUNK);
         from += spins.len();
-        let d = campbell_observed(rotor, &spins, args.count, &|n| progress.inc(n))
+        let d = campbell_observed(rotor, &spins, args.count + margin, &|n| progress.inc(n))
             .map_err(cli_error)?;
         if sink.is_none() {
             if let Some(out) = out.take() {
@@ -176,7 +184,9 @@ pub fn execute<W: Write>(args: &CampbellArgs, rotor: &Rotor, out: &mut W) -> Res
         let Some(sink) = sink.as_mut() else {
             break;
         };
-        for (&spin, ws) in d.spins.iter().zip(&d.whirl) {
+        for (&spin, all) in d.spins.iter().zip(&d.whirl) {
+            let ws = &all[..all.len().min(args.count)];
+            frame_top = ws.iter().map(|w| w.speed).fold(frame_top, f64::max);
             match sink {
                 Sink::Json(j) => j.element(&JsonPoint {
                     spin,
@@ -201,7 +211,7 @@ pub fn execute<W: Write>(args: &CampbellArgs, rotor: &Rotor, out: &mut W) -> Res
             if keep {
                 kept.push((
                     spin,
-                    ws.iter().map(|w| (w.whirl, w.index, w.speed)).collect(),
+                    all.iter().map(|w| (w.whirl, w.index, w.speed)).collect(),
                 ));
             }
         }
@@ -211,11 +221,15 @@ pub fn execute<W: Write>(args: &CampbellArgs, rotor: &Rotor, out: &mut W) -> Res
         j.end()?;
         // Anisotropic rotors have one branch: a curve is its index, whatever the class.
         j.begin_array("curves")?;
-        for (c, i) in curve_keys(&kept, isotropic) {
+        let data: Vec<SpinRow> = kept
+            .iter()
+            .map(|(s, ws)| (*s, ws[..ws.len().min(args.count)].to_vec()))
+            .collect();
+        for (c, i) in curve_keys(&data, isotropic) {
             j.element(&JsonCurve {
                 whirl: c.map_or("any", |c| c.name()),
                 index: i,
-                speeds: curve_of(&kept, c, i),
+                speeds: curve_of(&data, c, i),
             })?;
         }
         j.finish()?;
@@ -226,7 +240,13 @@ pub fn execute<W: Write>(args: &CampbellArgs, rotor: &Rotor, out: &mut W) -> Res
         let title = format!("Campbell diagram: {}", rotor.name());
         super::svg::save(
             path,
-            crate::plot::campbell::campbell_svg_of(&title, &kept, isotropic, &crit),
+            crate::plot::campbell::campbell_svg_framed(
+                &title,
+                &kept,
+                isotropic,
+                &crit,
+                Some(frame_top).filter(|t| *t > 0.0),
+            ),
         )?;
     }
     Ok(())

@@ -117,17 +117,68 @@ pub fn campbell_svg_of(
     isotropic: bool,
     criticals: &[CriticalMark],
 ) -> Result<String, PlotError> {
+    campbell_svg_framed(title, rows, isotropic, criticals, None)
+}
+
+/// The parts of `run` below `top`, each cut where the curve crosses `top` (the crossing
+/// interpolated), so that a curve runs on to the edge of the frame instead of stopping short.
+fn clip_run(run: &[(f64, f64)], top: f64) -> Vec<Vec<(f64, f64)>> {
+    let mut out: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+    for (k, &p) in run.iter().enumerate() {
+        let inside = p.1 <= top;
+        if k > 0 {
+            let q = run[k - 1];
+            if (q.1 <= top) != inside {
+                let t = (top - q.1) / (p.1 - q.1);
+                let cut = (q.0 + t * (p.0 - q.0), top);
+                if inside {
+                    out.push(vec![cut]);
+                } else if let Some(r) = out.last_mut() {
+                    r.push(cut);
+                }
+            }
+        }
+        if inside {
+            if let Some(r) = out.last_mut() {
+                r.push(p);
+            }
+        }
+    }
+    out.retain(|r| r.len() > 1);
+    out
+}
+
+/// [`campbell_svg_of`] with the frame's top at `frame_top` \[rad/s\] (5 % above it): the
+/// rows may hold more modes than the frame shows (a margin above the lowest N, so that a curve
+/// leaving the lowest N still runs to the edge); curves are cut at the frame. `None`: the
+/// frame holds every curve.
+pub fn campbell_svg_framed(
+    title: &str,
+    rows: &[SpinRow],
+    isotropic: bool,
+    criticals: &[CriticalMark],
+    frame_top: Option<f64>,
+) -> Result<String, PlotError> {
     let cs = curves_of(rows, isotropic);
     let (s0, s1) = padded_range(rows.iter().map(|r| r.0), 0.0)
         .ok_or_else(|| PlotError::NoData("no spin speeds".into()))?;
-    let top = cs
-        .iter()
-        .flat_map(|c| c.2.iter().flatten().map(|p| p.1))
-        .fold(f64::NEG_INFINITY, f64::max);
-    if !top.is_finite() {
+    let top = frame_top.unwrap_or_else(|| {
+        cs.iter()
+            .flat_map(|c| c.2.iter().flatten().map(|p| p.1))
+            .fold(f64::NEG_INFINITY, f64::max)
+    });
+    if !top.is_finite() || top <= 0.0 {
         return Err(PlotError::NoData("no whirl speeds".into()));
     }
     let top = top * 1.05;
+    let cs: Vec<Curve> = cs
+        .into_iter()
+        .map(|(c, i, runs)| {
+            let runs: Vec<Vec<(f64, f64)>> = runs.iter().flat_map(|r| clip_run(r, top)).collect();
+            (c, i, runs)
+        })
+        .filter(|c| !c.2.is_empty())
+        .collect();
     let mut buf = String::new();
     {
         let root = SVGBackend::with_string(&mut buf, (900, 650)).into_drawing_area();
@@ -217,6 +268,16 @@ pub fn campbell_svg_of(
 mod tests {
     use super::super::svg_check::*;
     use super::*;
+
+    #[test]
+    fn a_curve_is_cut_at_the_frame_not_dropped() {
+        let run = [(0.0, 1.0), (1.0, 3.0), (2.0, 1.0), (3.0, 0.5)];
+        let parts = clip_run(&run, 2.0);
+        assert_eq!(parts.len(), 2);
+        assert_eq!(parts[0], vec![(0.0, 1.0), (0.5, 2.0)]);
+        assert_eq!(parts[1], vec![(1.5, 2.0), (2.0, 1.0), (3.0, 0.5)]);
+        assert!(clip_run(&[(0.0, 3.0), (1.0, 4.0)], 2.0).is_empty());
+    }
     use dsm_runtime::Rotor;
     use dsm_runtime::{campbell, critical_speeds, CriticalQuery};
 
