@@ -461,8 +461,29 @@ fn a_campbell_figure_keeps_the_data_to_the_count_asked() {
     let drawn = json(&dsm(&[
         "campbell", &f4, "--spins", "0:3000:7", "--count", "4", "--json", "--svg", &f,
     ]));
-    // The figure's margin of modes stays out of the data.
-    assert_eq!(plain, drawn);
+    // The figure's margin of modes stays out of the data: the same modes at every spin, the
+    // same speeds to the roots' accuracy (more modes asked refine the roots on other paths).
+    let (p, d) = (
+        plain["points"].as_array().unwrap(),
+        drawn["points"].as_array().unwrap(),
+    );
+    assert_eq!(p.len(), d.len());
+    for (a, b) in p.iter().zip(d) {
+        let (a, b) = (
+            a["whirl_speeds"].as_array().unwrap(),
+            b["whirl_speeds"].as_array().unwrap(),
+        );
+        assert_eq!(a.len(), b.len());
+        for (x, y) in a.iter().zip(b) {
+            assert_eq!(x["mode"], y["mode"]);
+            let (x, y) = (x["speed"].as_f64().unwrap(), y["speed"].as_f64().unwrap());
+            assert!((x - y).abs() <= 1e-12 * x.abs(), "{x} {y}");
+        }
+    }
+    assert_eq!(
+        plain["curves"].as_array().unwrap().len(),
+        drawn["curves"].as_array().unwrap().len()
+    );
     assert!(std::fs::read_to_string(&f).unwrap().contains("</svg>"));
     let _ = std::fs::remove_dir_all(&dir);
 }
