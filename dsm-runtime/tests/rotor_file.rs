@@ -185,7 +185,7 @@ phase = 1.5707963267948966
     assert_eq!(r.elements()[0].theory, BeamTheory::Shear);
     assert_eq!(r.elements()[1].theory, BeamTheory::EulerBernoulli);
     assert_eq!(
-        r.description().as_deref(),
+        r.description(),
         Some("G instead of nu; a \"quoted\" word\nsecond line, Lagerung über Öl")
     );
     let c = r.bearings()[0].at(150.0);

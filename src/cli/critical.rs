@@ -73,11 +73,13 @@ pub fn execute(args: &CriticalArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     write_roots(
         Format::of(args.json, args.csv),
         rotor,
-        &format!("undamped critical speeds of {}", rotor.name()),
+        (
+            &format!("undamped critical speeds of {}", rotor.name()),
+            dropped.as_ref(),
+        ),
         &[],
         "critical_speeds",
         &rows,
-        dropped.as_ref(),
         out,
     )
 }

@@ -105,16 +105,15 @@ const COLUMNS: [Column; 5] = [
     Column::new("forward_fraction", "", 8, Style::Fixed(6)),
 ];
 
-/// Writes the roots: text (the `title` line, then the table), CSV or JSON (`fields` first,
-/// then the list under `key`).
+/// Writes the roots: text (the `title` line, the note of what was `dropped` from the rotor,
+/// then the table), CSV or JSON (the note and `fields` first, then the list under `key`).
 pub fn write_roots(
     format: Format,
     rotor: &Rotor,
-    title: &str,
+    (title, dropped): (&str, Option<&super::undamped::Dropped>),
     fields: &[(&str, f64)],
     key: &str,
     rows: &[RootRow<'_>],
-    dropped: Option<&super::undamped::Dropped>,
     out: &mut impl Write,
 ) -> Result<(), CliError> {
     let two = rotor.is_isotropic();

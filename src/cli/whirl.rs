@@ -102,11 +102,13 @@ pub fn execute(args: &WhirlArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
     write_roots(
         Format::of(args.json, args.csv),
         rotor,
-        &format!("undamped whirl speeds of {} at spin {spin}", rotor.name()),
+        (
+            &format!("undamped whirl speeds of {} at spin {spin}", rotor.name()),
+            dropped.as_ref(),
+        ),
         &[("spin", args.spin)],
         "whirl_speeds",
         &rows,
-        dropped.as_ref(),
         out,
     )
 }
