@@ -95,12 +95,16 @@ fn begin<'w, W: Write>(
     rotor: &Rotor,
     grid: &SpeedRange,
     table: &Table,
+    dropped: Option<&super::undamped::Dropped>,
     out: &'w mut W,
 ) -> Result<Sink<'w, W>, CliError> {
     Ok(match format {
         Format::Json => {
             let mut j = JsonWriter::object(out)?;
             j.units(&[("spin", "rad/s"), ("speed", "rad/s"), ("speeds", "rad/s")])?;
+            if let Some(d) = dropped {
+                j.field("note", &d.note())?;
+            }
             j.begin_array("spins")?;
             for k in 0..grid.count {
                 j.element(&grid.at(k))?;
@@ -115,10 +119,16 @@ fn begin<'w, W: Write>(
                 "Campbell diagram of {}: whirl speeds at each spin, lowest first",
                 rotor.name()
             )?;
+            if let Some(d) = dropped {
+                d.write_text(format, out)?;
+            }
             table.header(out)?;
             Sink::Rows(out)
         }
         Format::Csv => {
+            if let Some(d) = dropped {
+                d.write_text(format, out)?;
+            }
             table.header(out)?;
             Sink::Rows(out)
         }
@@ -140,6 +150,8 @@ pub fn execute<W: Write>(args: &CampbellArgs, rotor: &Rotor, out: &mut W) -> Res
     if let Some(path) = &args.svg {
         super::svg::check_writable(path)?;
     }
+    let (rotor, dropped) = super::undamped::problem(rotor)?;
+    let rotor = &rotor;
     let isotropic = rotor.is_isotropic();
     let format = Format::of(args.json, args.csv);
     let table = Table::new(&COLUMNS, format);
@@ -150,21 +162,31 @@ pub fn execute<W: Write>(args: &CampbellArgs, rotor: &Rotor, out: &mut W) -> Res
     let progress =
         super::progress::Progress::new(grid.count, "campbell", !(args.json || args.quiet));
     let mut kept: Vec<SpinRow> = Vec::new();
+    // The figure computes two modes more than asked, so that a curve that leaves the lowest
+    // `--count` runs on to the edge of the frame; the data holds the lowest `--count`.
+    let margin = if args.svg.is_some() {
+        2.min(dsm_runtime::MAX_ROOTS.saturating_sub(args.count))
+    } else {
+        0
+    };
+    let mut frame_top = 0.0f64;
     let mut from = 0;
     while from < grid.count {
         let spins = grid.slice(from, from + CHUNK);
         from += spins.len();
-        let d = campbell_observed(rotor, &spins, args.count, &|n| progress.inc(n))
+        let d = campbell_observed(rotor, &spins, args.count + margin, &|n| progress.inc(n))
             .map_err(cli_error)?;
         if sink.is_none() {
             if let Some(out) = out.take() {
-                sink = Some(begin(format, rotor, &grid, &table, out)?);
+                sink = Some(begin(format, rotor, &grid, &table, dropped.as_ref(), out)?);
             }
         }
         let Some(sink) = sink.as_mut() else {
             break;
         };
-        for (&spin, ws) in d.spins.iter().zip(&d.whirl) {
+        for (&spin, all) in d.spins.iter().zip(&d.whirl) {
+            let ws = &all[..all.len().min(args.count)];
+            frame_top = ws.iter().map(|w| w.speed).fold(frame_top, f64::max);
             match sink {
                 Sink::Json(j) => j.element(&JsonPoint {
                     spin,
@@ -189,7 +211,7 @@ pub fn execute<W: Write>(args: &CampbellArgs, rotor: &Rotor, out: &mut W) -> Res
             if keep {
                 kept.push((
                     spin,
-                    ws.iter().map(|w| (w.whirl, w.index, w.speed)).collect(),
+                    all.iter().map(|w| (w.whirl, w.index, w.speed)).collect(),
                 ));
             }
         }
@@ -199,11 +221,15 @@ pub fn execute<W: Write>(args: &CampbellArgs, rotor: &Rotor, out: &mut W) -> Res
         j.end()?;
         // Anisotropic rotors have one branch: a curve is its index, whatever the class.
         j.begin_array("curves")?;
-        for (c, i) in curve_keys(&kept, isotropic) {
+        let data: Vec<SpinRow> = kept
+            .iter()
+            .map(|(s, ws)| (*s, ws[..ws.len().min(args.count)].to_vec()))
+            .collect();
+        for (c, i) in curve_keys(&data, isotropic) {
             j.element(&JsonCurve {
                 whirl: c.map_or("any", |c| c.name()),
                 index: i,
-                speeds: curve_of(&kept, c, i),
+                speeds: curve_of(&data, c, i),
             })?;
         }
         j.finish()?;
@@ -214,7 +240,13 @@ pub fn execute<W: Write>(args: &CampbellArgs, rotor: &Rotor, out: &mut W) -> Res
         let title = format!("Campbell diagram: {}", rotor.name());
         super::svg::save(
             path,
-            crate::plot::campbell::campbell_svg_of(&title, &kept, isotropic, &crit),
+            crate::plot::campbell::campbell_svg_framed(
+                &title,
+                &kept,
+                isotropic,
+                &crit,
+                Some(frame_top).filter(|t| *t > 0.0),
+            ),
         )?;
     }
     Ok(())

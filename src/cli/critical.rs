@@ -49,8 +49,13 @@ pub fn execute(args: &CriticalArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     if let Some(path) = &args.svg {
         super::svg::check_writable(path)?;
     }
-    let speeds = critical_speeds(rotor, args.select.query()?.direction(args.select.direction()))
-        .map_err(cli_error)?;
+    let (rotor, dropped) = super::undamped::problem(rotor)?;
+    let rotor = &rotor;
+    let speeds = critical_speeds(
+        rotor,
+        args.select.query()?.direction(args.select.direction()),
+    )
+    .map_err(cli_error)?;
     let rows: Vec<RootRow> = speeds
         .iter()
         .map(|c| RootRow {
@@ -68,7 +73,10 @@ pub fn execute(args: &CriticalArgs, rotor: &Rotor, out: &mut impl Write) -> Resu
     write_roots(
         Format::of(args.json, args.csv),
         rotor,
-        &format!("undamped critical speeds of {}", rotor.name()),
+        (
+            &format!("undamped critical speeds of {}", rotor.name()),
+            dropped.as_ref(),
+        ),
         &[],
         "critical_speeds",
         &rows,

@@ -4,8 +4,8 @@ use super::error::CliError;
 use super::output::{mode_label, Column, Format, JsonWriter, Style, Table};
 use clap::{ArgGroup, Args, ValueEnum};
 use dsm_runtime::results::{ModeShape, WhirlClass};
-use dsm_runtime::{CriticalError, CriticalQuery, Direction};
 use dsm_runtime::Rotor;
+use dsm_runtime::{CriticalError, CriticalQuery, Direction};
 use serde::Serialize;
 use std::io::Write;
 use std::path::Path;
@@ -105,12 +105,12 @@ const COLUMNS: [Column; 5] = [
     Column::new("forward_fraction", "", 8, Style::Fixed(6)),
 ];
 
-/// Writes the roots: text (the `title` line, then the table), CSV or JSON (`fields` first,
-/// then the list under `key`).
+/// Writes the roots: text (the `title` line, the note of what was `dropped` from the rotor,
+/// then the table), CSV or JSON (the note and `fields` first, then the list under `key`).
 pub fn write_roots(
     format: Format,
     rotor: &Rotor,
-    title: &str,
+    (title, dropped): (&str, Option<&super::undamped::Dropped>),
     fields: &[(&str, f64)],
     key: &str,
     rows: &[RootRow<'_>],
@@ -123,6 +123,9 @@ pub fn write_roots(
             let mut units = vec![("speed", "rad/s")];
             units.extend(fields.iter().map(|(k, _)| (*k, "rad/s")));
             j.units(&units)?;
+            if let Some(d) = dropped {
+                j.field("note", &d.note())?;
+            }
             for (k, v) in fields {
                 j.field(k, v)?;
             }
@@ -141,6 +144,9 @@ pub fn write_roots(
         Format::Text | Format::Csv => {
             if format == Format::Text {
                 writeln!(out, "{title}")?;
+            }
+            if let Some(d) = dropped {
+                d.write_text(format, out)?;
             }
             let t = Table::new(&COLUMNS, format);
             t.header(out)?;

@@ -73,6 +73,8 @@ pub fn execute(args: &WhirlArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
     if let Some(path) = &args.svg {
         super::svg::check_writable(path)?;
     }
+    let (rotor, dropped) = super::undamped::problem(rotor)?;
+    let rotor = &rotor;
     let ws = whirl_speeds(
         rotor,
         args.spin,
@@ -91,13 +93,19 @@ pub fn execute(args: &WhirlArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
         .collect();
     let spin = super::output::speed(args.spin);
     if let Some(path) = &args.svg {
-        let title = format!("Whirl speeds of {} at spin {spin}: mode shapes", rotor.name());
+        let title = format!(
+            "Whirl speeds of {} at spin {spin}: mode shapes",
+            rotor.name()
+        );
         draw_roots(path, rotor, &title, &rows)?;
     }
     write_roots(
         Format::of(args.json, args.csv),
         rotor,
-        &format!("undamped whirl speeds of {} at spin {spin}", rotor.name()),
+        (
+            &format!("undamped whirl speeds of {} at spin {spin}", rotor.name()),
+            dropped.as_ref(),
+        ),
         &[("spin", args.spin)],
         "whirl_speeds",
         &rows,
