@@ -4,11 +4,11 @@
 //! form, found by the certified (Wittrick-Williams) search on the real axis, with growth
 //! rate exactly zero.
 
-use super::eigenvalues::{Eigenvalue, Eigenvalues};
 use super::mode::mode_vector;
+use super::solution::DampedRegion;
+use super::solution::{Eigenvalue, Eigenvalues};
 use super::stiffness::DampedStiffness;
 use super::verdict::Stability;
-use super::DampedRegion;
 use crate::analyses::critical::{whirl_roots, CriticalQuery, Direction, RootQuery};
 use crate::model::Rotor;
 use num_complex::Complex64;

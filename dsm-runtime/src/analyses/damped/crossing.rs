@@ -3,9 +3,9 @@
 //! by Brent's method on `Re lambda(spin) - order spin`, each evaluation polishing the mode's
 //! eigenvalue at that spin ([`follow`]).
 
-use super::eigenvalues::Eigenvalue;
 use super::error::DampedError;
 use super::mode::mode_vector;
+use super::solution::Eigenvalue;
 use super::stiffness::DampedStiffness;
 use super::track::{follow, Tracking};
 use super::verdict::certify;

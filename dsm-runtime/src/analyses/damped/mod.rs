@@ -35,19 +35,18 @@ mod mode;
 mod polish;
 mod predict;
 mod predicted;
+mod solution;
 mod stability;
 mod stiffness;
 mod track;
 mod verdict;
 
 pub(crate) use crossing::crossings;
-pub(crate) use eigenvalues::{
-    eigenvalues_in, first_eigenvalues, log_decrement, Eigenvalue, Eigenvalues,
-};
-pub use eigenvalues::{
-    DampedRegion, DAMPED_FIRST_GUESS, DAMPED_PAD, DAMPED_RETRY_PADS, DAMPED_SEARCH_LIMIT,
-};
+pub(crate) use eigenvalues::{eigenvalues_in, first_eigenvalues};
+pub use eigenvalues::{DAMPED_FIRST_GUESS, DAMPED_PAD, DAMPED_RETRY_PADS, DAMPED_SEARCH_LIMIT};
 pub use error::DampedError;
+pub use solution::DampedRegion;
+pub(crate) use solution::{log_decrement, Eigenvalue, Eigenvalues};
 pub(crate) use stability::{stability_scan, ScanVerdict};
 pub use stiffness::DampedStiffness;
 pub use track::TRACK_MARGIN;

@@ -7,9 +7,10 @@
 //! prediction between its known points ([`follow`]), which the onset of instability and the
 //! crossings of the damped Campbell diagram are bracketed on.
 
-use super::eigenvalues::{first_eigenvalues, Eigenvalues, DAMPED_FIRST_GUESS, DAMPED_SEARCH_LIMIT};
+use super::eigenvalues::{first_eigenvalues, DAMPED_FIRST_GUESS, DAMPED_SEARCH_LIMIT};
 use super::error::DampedError;
 use super::polish::{border, polish};
+use super::solution::Eigenvalues;
 use super::stiffness::{DampedStiffness, DOFS};
 use crate::model::Rotor;
 use num_complex::Complex64;
