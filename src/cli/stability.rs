@@ -12,7 +12,7 @@ use super::output::{Column, Format, JsonWriter, Style, Table};
 use super::speed::{parse_speeds, SpeedRange};
 use super::svg::{check_writable, save};
 use clap::{ArgGroup, Args};
-use dsm_runtime::{stability_map, Onset};
+use dsm_runtime::{stability_map, DampedEigenvalue, Onset, StabilityVerdict};
 use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
@@ -58,6 +58,63 @@ struct JsonOnset {
     spin: f64,
     frequency: f64,
     lambda: [f64; 2],
+    bracketed: bool,
+}
+
+/// The verdict over the whole range, combined from the chunks' verdicts in order: unstable
+/// from the start if the first chunk is; else the first onset; else marginal if any point is
+/// marginal; else stable.
+#[derive(Debug, Clone, Default)]
+struct RangeVerdict {
+    /// The first chunk's "unstable from the start": spin [rad/s] and the least stable
+    /// eigenvalue there.
+    unstable: Option<(f64, DampedEigenvalue)>,
+    onset: Option<Onset>,
+    marginal: bool,
+    seen: bool,
+}
+
+impl RangeVerdict {
+    fn add(&mut self, map: &dsm_runtime::StabilityMap) {
+        let first = !self.seen;
+        self.seen = true;
+        if self.unstable.is_some() || self.onset.is_some() {
+            return;
+        }
+        match map.verdict {
+            StabilityVerdict::Unstable { mode } if first => {
+                let at = &map.tracked[mode].points[0];
+                self.unstable = Some((at.spin, at.eigenvalue.clone()));
+            }
+            // A later chunk starts where the one before ended, so its instability at the
+            // start was that chunk's onset; kept as the onset at that spin if none was seen.
+            StabilityVerdict::Unstable { mode } => {
+                let at = &map.tracked[mode].points[0];
+                self.onset = Some(Onset {
+                    spin: at.spin,
+                    lambda: at.eigenvalue.lambda,
+                    mode,
+                    bracketed: false,
+                });
+            }
+            StabilityVerdict::Onset(o) => self.onset = Some(o),
+            StabilityVerdict::Marginal => self.marginal = true,
+            StabilityVerdict::Stable => {}
+        }
+    }
+
+    /// `"stable"`, `"marginal"`, `"unstable"` or `"onset"`.
+    fn name(&self) -> &'static str {
+        if self.unstable.is_some() {
+            "unstable"
+        } else if self.onset.is_some() {
+            "onset"
+        } else if self.marginal {
+            "marginal"
+        } else {
+            "stable"
+        }
+    }
 }
 
 /// Runs `dsm stability`, writing to `out`.
@@ -66,7 +123,7 @@ pub fn run(args: &StabilityArgs, out: &mut impl Write) -> Result<(), CliError> {
     execute(args, &rotor, out).map_err(|e| e.in_file(&args.rotor))
 }
 
-const COLUMNS: [Column; 7] = [
+const COLUMNS: [Column; 8] = [
     Column::new("spin", "rad/s", 16, Style::Exact),
     Column::new("index", "", 5, Style::Exact),
     Column::new("frequency", "rad/s", 14, Style::Fixed(4)),
@@ -74,6 +131,7 @@ const COLUMNS: [Column; 7] = [
     Column::new("log_dec", "", 10, Style::Fixed(5)),
     Column::new("whirl", "", 8, Style::Exact),
     Column::new("multiplicity", "", 5, Style::Exact),
+    Column::new("stability", "", 9, Style::Exact),
 ];
 
 /// Where the rows go: a JSON document or text/CSV lines.
@@ -140,7 +198,7 @@ pub fn execute<W: Write>(args: &StabilityArgs, rotor: &Rotor, out: &mut W) -> Re
     let mut out = Some(out);
     let mut sink: Option<Sink<'_, W>> = None;
     let mut kept: Vec<crate::plot::stability::SpinRow> = Vec::new();
-    let mut onset: Option<Onset> = None;
+    let mut verdict = RangeVerdict::default();
     let mut from = 0;
     while from < grid.count {
         // Each chunk after the first starts at the last spin of the one before.
@@ -155,9 +213,7 @@ pub fn execute<W: Write>(args: &StabilityArgs, rotor: &Rotor, out: &mut W) -> Re
         let Some(sink) = sink.as_mut() else {
             break;
         };
-        if onset.is_none() {
-            onset = map.onset;
-        }
+        verdict.add(&map);
         for p in &map.points[from - first..] {
             match sink {
                 Sink::Json(j) => j.element(&JsonPoint {
@@ -176,6 +232,7 @@ pub fn execute<W: Write>(args: &StabilityArgs, rotor: &Rotor, out: &mut W) -> Re
                                 e.log_decrement().into(),
                                 e.mode.whirl().name().into(),
                                 e.multiplicity.into(),
+                                e.stability.name().into(),
                             ],
                         )?;
                     }
@@ -194,32 +251,58 @@ pub fn execute<W: Write>(args: &StabilityArgs, rotor: &Rotor, out: &mut W) -> Re
         None => {}
         Some(Sink::Json(mut j)) => {
             j.end()?;
+            j.field("verdict", &verdict.name())?;
             j.field(
                 "onset",
-                &onset.map(|o| JsonOnset {
+                &verdict.onset.map(|o| JsonOnset {
                     spin: o.spin,
                     frequency: o.lambda.re,
                     lambda: [o.lambda.re, o.lambda.im],
+                    bracketed: o.bracketed,
                 }),
             )?;
             j.finish()?;
         }
-        Some(Sink::Rows(out, _)) if format == Format::Text => match onset {
-            Some(o) => writeln!(
-                out,
-                "onset of instability at spin {} (whirl frequency {})",
-                super::output::speed(o.spin),
-                super::output::speed(o.lambda.re)
-            )?,
-            None => writeln!(out, "no onset of instability in the range")?,
-        },
+        Some(Sink::Rows(out, _)) if format == Format::Text => {
+            if let Some((spin, e)) = &verdict.unstable {
+                writeln!(
+                    out,
+                    "verdict: unstable from the start of the range: at spin {} the least stable \
+                     mode (whirl frequency {}, {} whirl) has log decrement {:.6}",
+                    super::output::speed(*spin),
+                    super::output::speed(e.frequency()),
+                    e.mode.whirl().name(),
+                    e.log_decrement()
+                )?;
+            } else if let Some(o) = verdict.onset {
+                writeln!(
+                    out,
+                    "verdict: onset of instability at spin {} (whirl frequency {}){}",
+                    super::output::speed(o.spin),
+                    super::output::speed(o.lambda.re),
+                    if o.bracketed {
+                        ""
+                    } else {
+                        ": the first spin of the grid where the mode is certified unstable"
+                    }
+                )?;
+            } else if verdict.marginal {
+                writeln!(
+                    out,
+                    "verdict: marginal: no eigenvalue certified unstable, some growth rates \
+                     within their accuracy of zero (a conservative rotor is marginal by structure)"
+                )?;
+            } else {
+                writeln!(out, "verdict: stable throughout the range")?;
+            }
+        }
         Some(Sink::Rows(..)) => {}
     }
     if let Some(p) = &args.svg {
         let title = format!("{}: stability map", rotor.name());
         save(
             p,
-            crate::plot::stability::stability_svg_of(&title, &kept, onset.map(|o| o.spin)),
+            crate::plot::stability::stability_svg_of(&title, &kept, verdict.onset.map(|o| o.spin)),
         )?;
     }
     Ok(())
@@ -271,6 +354,51 @@ mod tests {
         let text = std::fs::read_to_string(&svg).unwrap();
         assert!(text.trim().starts_with("<svg") && text.contains("logarithmic decrement"));
         std::fs::remove_dir_all(&dir).ok();
+    }
+
+    /// The Fig. 4 rotor has no damping at all: marginal at every spin (its eigenvalues are
+    /// real exactly), exit 0, never an onset from rounding noise.
+    #[test]
+    fn an_undamped_rotor_is_marginal_not_unstable() {
+        let fig4 = crate::cli::test_support::fig4();
+        for grid in ["0:3000:31", "500:3000:6"] {
+            let args = parse(&[&fig4, "--spins", grid, "--modes", "3", "--json"]).unwrap();
+            let mut out = Vec::new();
+            run(&args, &mut out).unwrap();
+            let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+            assert_eq!(v["verdict"], "marginal", "{grid}");
+            assert!(v["onset"].is_null(), "{grid}");
+            for p in v["points"].as_array().unwrap() {
+                for e in p["eigenvalues"].as_array().unwrap() {
+                    assert_eq!(e["stability"], "marginal");
+                    assert_eq!(e["growth"].as_f64().unwrap(), 0.0);
+                }
+            }
+        }
+    }
+
+    /// Constant destabilising cross-coupling (kxy = 1e6, kyx = -1e6 N/m at every speed) on
+    /// the Kikuchi rotor: unstable from the start of the range, said so, not "no onset".
+    #[test]
+    fn constant_cross_coupling_is_unstable_from_the_start() {
+        let path = format!("{}/rotors/kikuchi-cross-coupled.toml", env!("CARGO_MANIFEST_DIR"));
+        let base = dsm_runtime::Rotor::from_file(path).unwrap();
+        let mut parts = base.into_parts();
+        for b in &mut parts.bearings {
+            let mut c = b.at(0.0);
+            c.kxy = 1e6;
+            c.kyx = -1e6;
+            *b = dsm_runtime::Bearing::constant(b.node, c).unwrap();
+        }
+        let rotor = parts.build().unwrap();
+        let args = parse(&["unused.toml", "--spins", "0:1000:5", "--modes", "2"]).unwrap();
+        let mut out = Vec::new();
+        execute(&args, &rotor, &mut out).unwrap();
+        let text = String::from_utf8(out).unwrap();
+        assert!(
+            text.contains("verdict: unstable from the start of the range"),
+            "{text}"
+        );
     }
 
     #[test]
