@@ -23,35 +23,8 @@ fn random_rotor(seed: u64) -> (Rotor, f64, bool) {
     for _ in 0..3 {
         g.unit();
     }
-    let mat = Material::with_poisson(
-        g.range(1.6e11, 2.2e11),
-        g.range(2700.0, 8000.0),
-        g.range(0.25, 0.33),
-    )
-    .unwrap();
-    let n_el = 1 + g.below(3);
-    let elements: Vec<ShaftElement> = (0..n_el)
-        .map(|_| {
-            let od = g.range(0.02, 0.08);
-            let id = if g.unit() < 0.5 {
-                0.0
-            } else {
-                od * g.range(0.2, 0.8)
-            };
-            let theory = BeamTheory::ALL[g.below(4)];
-            ShaftElement::new(g.range(0.1, 0.6), od, id, mat, None, theory).unwrap()
-        })
-        .collect();
-    let nodes = n_el + 1;
-    let mut disks = Vec::new();
-    for node in 0..nodes {
-        if g.unit() < 0.35 {
-            let m = g.range(0.5, 20.0);
-            let r = g.range(0.03, 0.15);
-            let jd = m * r * r / 4.0;
-            disks.push(Disk::new(node, m, jd, 2.0 * jd * g.range(0.5, 1.0)).unwrap());
-        }
-    }
+    let (elements, disks) = common::random_shaft(&mut g, 3);
+    let nodes = elements.len() + 1;
     let kind = g.below(5);
     let bearing = |g: &mut Rng, node: usize| {
         let k = g.log_range(1e5, 1e8);

@@ -45,7 +45,8 @@ impl DampedEigenvalue {
 
     /// Growth rate `-Im lambda` [1/s]: positive is unstable.
     pub fn growth_rate(&self) -> f64 {
-        -self.lambda.im
+        // `0 - x`, not `-x`: a real eigenvalue grows at +0, never "-0".
+        0.0 - self.lambda.im
     }
 
     /// Damping ratio `Im lambda / |lambda|` [-]: negative is unstable.

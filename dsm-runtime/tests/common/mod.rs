@@ -3,7 +3,7 @@
 // Each test binary compiles this module for itself and uses part of it.
 #![allow(dead_code)]
 
-use dsm_runtime::BeamTheory;
+use dsm_runtime::{BeamTheory, Disk, Material, ShaftElement};
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
 
@@ -56,4 +56,40 @@ impl Rng {
     pub fn below(&mut self, n: usize) -> usize {
         ((self.unit() * n as f64) as usize).min(n - 1)
     }
+}
+
+/// A random steel-to-aluminium shaft of 1 to `max_elements` uniform elements (any theory,
+/// solid or hollow, 20-80 mm, 0.1-0.6 m each) with a rigid disk on about a third of its nodes,
+/// drawn from `g` in a fixed order (so the rotors of a seed stay the same).
+pub fn random_shaft(g: &mut Rng, max_elements: usize) -> (Vec<ShaftElement>, Vec<Disk>) {
+    let mat = Material::with_poisson(
+        g.range(1.6e11, 2.2e11),
+        g.range(2700.0, 8000.0),
+        g.range(0.25, 0.33),
+    )
+    .unwrap();
+    let n_el = 1 + g.below(max_elements);
+    let elements: Vec<ShaftElement> = (0..n_el)
+        .map(|_| {
+            let od = g.range(0.02, 0.08);
+            let id = if g.unit() < 0.5 {
+                0.0
+            } else {
+                od * g.range(0.2, 0.8)
+            };
+            let theory = BeamTheory::ALL[g.below(4)];
+            ShaftElement::new(g.range(0.1, 0.6), od, id, mat, None, theory).unwrap()
+        })
+        .collect();
+    let nodes = n_el + 1;
+    let mut disks = Vec::new();
+    for node in 0..nodes {
+        if g.unit() < 0.35 {
+            let m = g.range(0.5, 20.0);
+            let r = g.range(0.03, 0.15);
+            let jd = m * r * r / 4.0;
+            disks.push(Disk::new(node, m, jd, 2.0 * jd * g.range(0.5, 1.0)).unwrap());
+        }
+    }
+    (elements, disks)
 }
