@@ -77,20 +77,7 @@ fn random_rotor(seed: u64) -> (Rotor, f64, bool) {
         };
         Bearing::constant(node, coefficients).unwrap()
     };
-    let a = g.below(nodes);
-    let mut b = g.below(nodes - 1);
-    if b >= a {
-        b += 1;
-    }
-    let (mut bearings, mut supports) = (vec![bearing(&mut g, a)], Vec::new());
-    if g.unit() < 0.7 {
-        bearings.push(bearing(&mut g, b));
-    } else {
-        supports.push(Support {
-            node: b,
-            kind: SupportKind::Pinned,
-        });
-    }
+    let (bearings, supports) = common::random_holders(&mut g, nodes, bearing);
     let spin = if g.unit() < 0.2 {
         0.0
     } else {

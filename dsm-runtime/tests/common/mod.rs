@@ -3,7 +3,7 @@
 // Each test binary compiles this module for itself and uses part of it.
 #![allow(dead_code)]
 
-use dsm_runtime::{BeamTheory, Disk, Material, ShaftElement};
+use dsm_runtime::{BeamTheory, Bearing, Disk, Material, ShaftElement, Support, SupportKind};
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
 
@@ -92,4 +92,29 @@ pub fn random_shaft(g: &mut Rng, max_elements: usize) -> (Vec<ShaftElement>, Vec
         }
     }
     (elements, disks)
+}
+
+/// What holds a random shaft of `nodes` nodes: a bearing at one random node and, at another,
+/// a second bearing (7 in 10) or a pinned support, the bearings made by `bearing`; drawn from
+/// `g` in a fixed order.
+pub fn random_holders(
+    g: &mut Rng,
+    nodes: usize,
+    bearing: impl Fn(&mut Rng, usize) -> Bearing,
+) -> (Vec<Bearing>, Vec<Support>) {
+    let a = g.below(nodes);
+    let mut b = g.below(nodes - 1);
+    if b >= a {
+        b += 1;
+    }
+    let (mut bearings, mut supports) = (vec![bearing(g, a)], Vec::new());
+    if g.unit() < 0.7 {
+        bearings.push(bearing(g, b));
+    } else {
+        supports.push(Support {
+            node: b,
+            kind: SupportKind::Pinned,
+        });
+    }
+    (bearings, supports)
 }
