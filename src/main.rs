@@ -1,12 +1,7 @@
 //! `dsm`: exact rotordynamics by the dynamic stiffness method, command line.
 #![forbid(unsafe_code)]
-// Clap turns the argument docs into --help text, where `[m]` is a unit, not a link.
-#![allow(rustdoc::broken_intra_doc_links)]
 
-mod cli;
-mod plot;
-mod report;
-mod ross;
+use dsm::cli;
 
 use std::process::ExitCode;
 

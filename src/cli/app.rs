@@ -80,7 +80,7 @@ enum Command {
 
 /// A value the parsers of [`super::speed`] and friends refused, as `--flag VALUE: why`; any
 /// other parse failure as clap words it, on one line.
-fn parse_error(e: &clap::Error) -> String {
+pub(super) fn parse_error(e: &clap::Error) -> String {
     use clap::error::{ContextKind, ContextValue, ErrorKind};
     let context = |kind| match e.get(kind) {
         Some(ContextValue::String(s)) => Some(s.clone()),

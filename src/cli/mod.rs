@@ -9,6 +9,7 @@ pub mod damped_critical;
 pub mod damped_modes;
 pub mod draw;
 pub mod element;
+pub mod embed;
 pub mod error;
 #[cfg(test)]
 mod fuzz_tests;

@@ -357,6 +357,23 @@ pub fn execute<W: Write>(args: &ResponseArgs, rotor: &Rotor, out: &mut W) -> Res
     failures.result(grid.count)
 }
 
+/// The `--json` document of `dsm response` for a sweep already solved (by the library's
+/// `sweep` or `sweep_parallel`), the rows of `nodes`: what the Python package's
+/// `UnbalanceResponse.to_json` writes, so that both are the one serialisation.
+pub fn write_sweep_json<W: Write>(
+    rotor: &Rotor,
+    sweep: &ResponseSweep,
+    nodes: &[usize],
+    out: &mut W,
+) -> Result<(), CliError> {
+    let mut writer = Writer::begin(Format::Json, rotor, out)?;
+    for (i, &w) in sweep.speeds.iter().enumerate() {
+        let point = sweep.point(i).map(|p| (p.residual, p.nodes));
+        writer.point(w, point.as_ref().map(|p| *p), nodes)?;
+    }
+    writer.finish()
+}
+
 /// The failed points of a sweep: how many, the first, whether all were poles.
 #[derive(Default)]
 struct Failures {
