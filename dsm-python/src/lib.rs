@@ -281,6 +281,17 @@ impl RotorCore {
     }
 }
 
+/// `v` (row-major) as a numpy array of `shape`.
+fn grid<'py, T: numpy::Element>(
+    py: Python<'py>,
+    shape: (usize, usize),
+    v: Vec<T>,
+) -> PyResult<Bound<'py, numpy::PyArray2<T>>> {
+    Array2::from_shape_vec(shape, v)
+        .map(|a| a.into_pyarray(py))
+        .map_err(|e| failure("internal", e))
+}
+
 /// A solved unbalance-response sweep and the nodes it reports.
 #[pyclass(frozen, module = "dsm._dsm")]
 struct SweepCore {
@@ -291,55 +302,67 @@ struct SweepCore {
 
 #[pymethods]
 impl SweepCore {
-    /// The arrays: `speeds` (n,), `residual` (n,), `x`, `y` complex (n, m) [m], `a`, `b` (n, m)
-    /// [m], `angle` (n, m) [deg], `whirl` (n, m) names, `errors` (index, message) of failed
-    /// points (their rows NaN), m = len(nodes).
-    fn arrays<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+    /// The arrays of the solution: `speeds` (n,) [rad/s], `residual` (n,), `nodes` (m,),
+    /// `x`, `y` complex (n, m) [m], `errors` (index, message) of failed points (their rows
+    /// NaN), m = len(nodes).
+    fn displacements<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let (n, m) = (self.sweep.speeds.len(), self.nodes.len());
         let nan = Complex64::new(f64::NAN, f64::NAN);
         let mut x = vec![nan; n * m];
         let mut y = vec![nan; n * m];
-        let mut a = vec![f64::NAN; n * m];
-        let mut b = vec![f64::NAN; n * m];
-        let mut angle = vec![f64::NAN; n * m];
-        let mut whirl = vec![""; n * m];
         let mut residual = vec![f64::NAN; n];
         let mut errors = Vec::new();
         for i in 0..n {
             match self.sweep.point(i) {
                 Ok(p) => {
                     residual[i] = p.residual;
-                    let scale = p.nodes.iter().map(|r| r.orbit().major).fold(0.0, f64::max);
                     for (j, &k) in self.nodes.iter().enumerate() {
-                        let r = &p.nodes[k];
-                        let o = r.orbit();
-                        x[i * m + j] = r.x;
-                        y[i * m + j] = r.y;
-                        a[i * m + j] = o.major;
-                        b[i * m + j] = o.minor;
-                        angle[i * m + j] = o.angle.to_degrees();
-                        whirl[i * m + j] = dsm::cli::output::orbit_whirl(&o, scale);
+                        x[i * m + j] = p.nodes[k].x;
+                        y[i * m + j] = p.nodes[k].y;
                     }
                 }
                 Err(e) => errors.push((i, e.to_string())),
             }
         }
-        let grid = |v: Vec<f64>| Array2::from_shape_vec((n, m), v).map(|a| a.into_pyarray(py));
-        let cgrid =
-            |v: Vec<Complex64>| Array2::from_shape_vec((n, m), v).map(|a| a.into_pyarray(py));
-        let shape = |e: numpy::ndarray::ShapeError| failure("internal", e);
         let d = PyDict::new(py);
         d.set_item("speeds", self.sweep.speeds.clone().into_pyarray(py))?;
         d.set_item("residual", residual.into_pyarray(py))?;
         d.set_item("nodes", self.nodes.clone().into_pyarray(py))?;
-        d.set_item("x", cgrid(x).map_err(shape)?)?;
-        d.set_item("y", cgrid(y).map_err(shape)?)?;
-        d.set_item("a", grid(a).map_err(shape)?)?;
-        d.set_item("b", grid(b).map_err(shape)?)?;
-        d.set_item("angle", grid(angle).map_err(shape)?)?;
-        let whirl: Vec<Vec<&str>> = whirl.chunks(m.max(1)).map(<[&str]>::to_vec).collect();
-        d.set_item("whirl", whirl)?;
+        d.set_item("x", grid(py, (n, m), x)?)?;
+        d.set_item("y", grid(py, (n, m), y)?)?;
         d.set_item("errors", errors)?;
+        Ok(d)
+    }
+
+    /// The orbits (the library's `NodeResponse::orbit`): semi-axes `a`, `b` (n, m) [m],
+    /// `angle` of `a` from x (n, m) [deg], `whirl` (n, m) as codes into `whirl_names`
+    /// (the command line's classes: largest motion at the speed as the scale).
+    fn orbits<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        const NAMES: [&str; 4] = ["", "forward", "backward", "mixed"];
+        let (n, m) = (self.sweep.speeds.len(), self.nodes.len());
+        let mut a = vec![f64::NAN; n * m];
+        let mut b = vec![f64::NAN; n * m];
+        let mut angle = vec![f64::NAN; n * m];
+        let mut whirl = vec![0u8; n * m];
+        for i in 0..n {
+            if let Ok(p) = self.sweep.point(i) {
+                let scale = p.nodes.iter().map(|r| r.orbit().major).fold(0.0, f64::max);
+                for (j, &k) in self.nodes.iter().enumerate() {
+                    let o = p.nodes[k].orbit();
+                    a[i * m + j] = o.major;
+                    b[i * m + j] = o.minor;
+                    angle[i * m + j] = o.angle.to_degrees();
+                    let name = dsm::cli::output::orbit_whirl(&o, scale);
+                    whirl[i * m + j] = NAMES.iter().position(|&w| w == name).unwrap_or(0) as u8;
+                }
+            }
+        }
+        let d = PyDict::new(py);
+        d.set_item("a", grid(py, (n, m), a)?)?;
+        d.set_item("b", grid(py, (n, m), b)?)?;
+        d.set_item("angle", grid(py, (n, m), angle)?)?;
+        d.set_item("whirl", grid(py, (n, m), whirl)?)?;
+        d.set_item("whirl_names", ["none", "forward", "backward", "mixed"])?;
         Ok(d)
     }
 

@@ -305,18 +305,31 @@ class UnbalanceResponse:
     def __init__(self, core=None, text=None):
         self._core = core
         self._text = text
+        self._orbits = None
         if core is not None:
             with translated():
-                d = core.arrays()
-            self.speeds = d["speeds"]
-            self.nodes = d["nodes"]
+                d = core.displacements()
+            self.speeds, self.nodes, self.residual = d["speeds"], d["nodes"], d["residual"]
             self.x, self.y = d["x"], d["y"]
-            self.a, self.b, self.angle = d["a"], d["b"], d["angle"]
-            self.whirl = np.array(d["whirl"], dtype=str).reshape(self.a.shape)
-            self.residual = d["residual"]
             self.errors = [tuple(e) for e in d["errors"]]
         else:
             self._from_doc(json.loads(text))
+
+    def _orbit(self, key):
+        # The orbits are computed on first use: a sweep read only for x, y does not pay.
+        if self._orbits is None:
+            with translated():
+                d = self._core.orbits()
+            names = np.array(d["whirl_names"], dtype=str)
+            self._orbits = {"a": d["a"], "b": d["b"], "angle": d["angle"], "whirl": names[d["whirl"]]}
+        return self._orbits[key]
+
+    a = property(lambda self: self._orbit("a"), doc="Major semi-axis of the orbit [m], shape (n, m).")
+    b = property(lambda self: self._orbit("b"), doc="Minor semi-axis of the orbit [m], shape (n, m).")
+    angle = property(lambda self: self._orbit("angle"), doc="Angle of the major axis from x [deg], shape (n, m).")
+    whirl = property(
+        lambda self: self._orbit("whirl"), doc="Whirl of each orbit (forward, backward, mixed, none), shape (n, m)."
+    )
 
     def _from_doc(self, doc):
         points = doc["points"]
@@ -327,8 +340,8 @@ class UnbalanceResponse:
         n, m = len(points), len(nodes)
         self.x = np.full((n, m), complex(np.nan, np.nan))
         self.y = np.full((n, m), complex(np.nan, np.nan))
-        self.a, self.b, self.angle = (np.full((n, m), np.nan) for _ in range(3))
-        self.whirl = np.full((n, m), "", dtype="<U8")
+        a, b, angle = (np.full((n, m), np.nan) for _ in range(3))
+        whirl = np.full((n, m), "none", dtype="<U8")
         self.residual = np.full(n, np.nan)
         self.errors = []
         for i, p in enumerate(points):
@@ -339,9 +352,9 @@ class UnbalanceResponse:
             for j, q in enumerate(p["nodes"]):
                 self.x[i, j] = complex(_nan(q["x"][0]), _nan(q["x"][1]))
                 self.y[i, j] = complex(_nan(q["y"][0]), _nan(q["y"][1]))
-                self.a[i, j], self.b[i, j], self.angle[i, j] = _nan(q["a"]), _nan(q["b"]), _nan(q["angle"])
-                self.whirl[i, j] = q["whirl"]
-        self.whirl = self.whirl.astype(str)
+                a[i, j], b[i, j], angle[i, j] = _nan(q["a"]), _nan(q["b"]), _nan(q["angle"])
+                whirl[i, j] = q["whirl"]
+        self._orbits = {"a": a, "b": b, "angle": angle, "whirl": whirl}
 
     @classmethod
     def from_json(cls, text):
