@@ -18,6 +18,7 @@ and writes a histogram of the first critical speed and of the peak response (SVG
 """
 
 import argparse
+import logging
 import os
 import pathlib
 import time
@@ -30,6 +31,7 @@ ROTOR = pathlib.Path(__file__).resolve().parents[2] / "rotors" / "nelson-mcvaugh
 BEARINGS = (10, 14)  # the bearing nodes of the rotor file
 DISK = 4
 SPEEDS = np.linspace(500.0, 4000.0, 351)  # [rad/s], the response sweep of each variant
+BATCH = 20  # variants a Dask task
 
 
 def factors(count, seed):
@@ -59,6 +61,11 @@ def evaluate(rotor, f):
     return tuple(critical) + (peak,)
 
 
+def evaluate_batch(rotor, batch):
+    """Several variants in one task (fewer, larger tasks: less scheduling a variant)."""
+    return [evaluate(rotor, f) for f in batch]
+
+
 def histogram_svg(path, panels):
     """A small SVG of one histogram a panel: (title, values, unit)."""
     w, h, pad = 420, 300, 50
@@ -67,7 +74,7 @@ def histogram_svg(path, panels):
              f'<rect width="{w * len(panels)}" height="{h}" fill="white"/>']
     for p, (title, values, unit) in enumerate(panels):
         counts, edges = np.histogram(values, bins=30)
-        x0, y0, pw, ph = p * w + pad, h - pad, w - 1.5 * pad, h - 2 * pad
+        x0, y0, pw, ph = p * w + pad, h - pad, w - 2.2 * pad, h - 2 * pad
         top = counts.max()
         for c, lo in zip(counts, range(len(counts))):
             bw = pw / len(counts)
@@ -81,6 +88,9 @@ def histogram_svg(path, panels):
             parts.append(f'<text x="{x0 + frac * pw:.1f}" y="{y0 + 18}" text-anchor="middle">{v:.4g}</text>')
         parts.append(f'<text x="{x0 - 8}" y="{y0 - ph + 5:.1f}" text-anchor="end">{top}</text>')
         parts.append(f'<text x="{x0 - 8}" y="{y0 + 5}" text-anchor="end">0</text>')
+        ym = y0 - ph / 2
+        parts.append(f'<text x="{x0 - 30}" y="{ym:.1f}" text-anchor="middle" '
+                     f'transform="rotate(-90 {x0 - 30} {ym:.1f})">variants</text>')
         parts.append(f'<text x="{x0 + pw / 2:.1f}" y="{y0 + 38}" text-anchor="middle">{unit}</text>')
         parts.append(f'<text x="{x0 + pw / 2:.1f}" y="{pad - 20}" text-anchor="middle" '
                      f'font-weight="bold">{title}</text>')
@@ -111,11 +121,14 @@ def main():
         else:
             os.environ["RAYON_NUM_THREADS"] = "1"  # the workers inherit it
             cluster = LocalCluster(n_workers=args.workers, threads_per_worker=1, host="127.0.0.1",
-                                   dashboard_address=None, processes=True)
+                                   dashboard_address=None, processes=True,
+                                   silence_logs=logging.CRITICAL)
             client = Client(cluster)
         try:
             r = client.scatter(rotor, broadcast=True)
-            rows = client.gather(client.map(evaluate, [r] * len(f), list(f)))
+            batches = [f[i:i + BATCH] for i in range(0, len(f), BATCH)]
+            done = client.gather(client.map(evaluate_batch, [r] * len(batches), batches))
+            rows = [row for batch in done for row in batch]
         finally:
             client.close()
             if cluster is not None:
