@@ -47,7 +47,10 @@ fn solve<T: Send>(py: Python<'_>, f: impl FnOnce() -> PyResult<T> + Send) -> PyR
                 .map(String::as_str)
                 .or_else(|| p.downcast_ref::<&str>().copied())
                 .unwrap_or("panic");
-            Err(failure("internal", format!("internal error (a bug): {why}")))
+            Err(failure(
+                "internal",
+                format!("internal error (a bug): {why}"),
+            ))
         })
     })
 }
@@ -100,7 +103,10 @@ impl RotorCore {
         solve(py, || {
             let imported = dsm::ross::import(&text, &name).map_err(|e| failure("ross", e))?;
             let warnings = imported.warnings.iter().map(|w| w.to_string()).collect();
-            Ok((RotorCore::new(imported.rotor, PathBuf::from(name)), warnings))
+            Ok((
+                RotorCore::new(imported.rotor, PathBuf::from(name)),
+                warnings,
+            ))
         })
     }
 
@@ -200,7 +206,10 @@ impl RotorCore {
     ) -> PyResult<Self> {
         let mut parts = (*self.rotor).clone().into_parts();
         let Some(d) = parts.disks.iter_mut().find(|d| d.node == node) else {
-            return Err(failure("input", format!("with_disk: no disk at node {node}")));
+            return Err(failure(
+                "input",
+                format!("with_disk: no disk at node {node}"),
+            ));
         };
         *d = Disk::new(
             node,
@@ -222,13 +231,18 @@ impl RotorCore {
         let Some(el) = parts.elements.get_mut(index) else {
             return Err(failure(
                 "input",
-                format!("with_element: no element {index} (the rotor has elements 0 to {})", count - 1),
+                format!(
+                    "with_element: no element {index} (the rotor has elements 0 to {})",
+                    count - 1
+                ),
             ));
         };
         if !(length.is_finite() && length > 0.0) {
             return Err(failure(
                 "input",
-                format!("with_element: element {index}: length = {length} m must be finite and > 0"),
+                format!(
+                    "with_element: element {index}: length = {length} m must be finite and > 0"
+                ),
             ));
         }
         el.length = length;
@@ -269,9 +283,8 @@ impl RotorCore {
         }
         let file = self.file.clone();
         solve(py, || {
-            let sweep = dsm_runtime::sweep_parallel(&rotor, &speeds).map_err(|e| {
-                failure("input", format!("{}: {e}", file.display()))
-            })?;
+            let sweep = dsm_runtime::sweep_parallel(&rotor, &speeds)
+                .map_err(|e| failure("input", format!("{}: {e}", file.display())))?;
             Ok(SweepCore {
                 rotor,
                 sweep,

@@ -87,13 +87,27 @@ mod tests {
         let got = json(&rotor, Path::new(&file), "critical", &flags).unwrap();
         let mut want = Vec::new();
         crate::cli::app::run(
-            ["dsm", "critical", &file, "--count", "3", "--direction", "forward", "--json"],
+            [
+                "dsm",
+                "critical",
+                &file,
+                "--count",
+                "3",
+                "--direction",
+                "forward",
+                "--json",
+            ],
             &mut want,
         )
         .unwrap();
         assert_eq!(got, want);
-        let e = json(&rotor, Path::new("r.toml"), "critical", &["--max".into(), "-5".into()])
-            .unwrap_err();
+        let e = json(
+            &rotor,
+            Path::new("r.toml"),
+            "critical",
+            &["--max".into(), "-5".into()],
+        )
+        .unwrap_err();
         assert_eq!(e.exit_code(), 2);
         assert!(e.to_string().contains("--max"), "{e}");
         let e = json(&rotor, Path::new("r.toml"), "draw", &[]).unwrap_err();
