@@ -95,7 +95,7 @@ pub use analyses::{
     undamped, CriticalError, CriticalQuery, Direction, Level1Error, RootQuery, MAX_ROOTS, MAX_SPEED,
 };
 pub use analyses::{ResponseError, MAX_BACKWARD_ERROR, MAX_CONDITION};
-pub use analyses::{RodModesError, RodQuery, ROD_MAX_FREQUENCY};
+pub use analyses::{ResonanceError, RodModesError, RodQuery, ROD_MAX_FREQUENCY};
 pub use assembly::{AssemblyError, BlockTridiagonal, Form, GlobalMatrix, RodMotion};
 pub use linalg::{Inertia, InertiaError, LdlSummary, LuError};
 pub use model::*;

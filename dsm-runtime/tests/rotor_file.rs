@@ -283,7 +283,7 @@ fn malformed_toml_names_its_line() {
 fn unknown_keys_anywhere() {
     assert_eq!(
         message(&edit("name = \"t\"", "name = \"t\"\nspeed = 3")),
-        "t.toml:2: speed = 3: unknown key (expected one of: name, description, beam, materials, shaft, disk, bearing, support, unbalance, coupling, torsional_support)"
+        "t.toml:2: speed = 3: unknown key (expected one of: name, description, beam, materials, shaft, disk, bearing, support, unbalance, coupling, torsional_support, thrust)"
     );
     assert_eq!(
         message(&edit("rho = 7800.0", "rho = 7800.0\nrh0 = 1")),

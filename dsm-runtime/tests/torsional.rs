@@ -45,6 +45,7 @@ fn rotor(
         unbalances: vec![],
         couplings,
         torsional_supports,
+        thrust_bearings: vec![],
     }
     .build()
     .unwrap()

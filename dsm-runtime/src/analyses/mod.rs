@@ -10,6 +10,7 @@ pub(crate) mod level1;
 pub(crate) mod response;
 pub(crate) mod separation;
 pub(crate) mod torsional;
+pub(crate) mod torsional_response;
 pub mod ucs;
 
 #[cfg(test)]
@@ -21,3 +22,4 @@ pub use critical::{
 pub use level1::Level1Error;
 pub use response::{ResponseError, MAX_BACKWARD_ERROR, MAX_CONDITION};
 pub use torsional::{RodModesError, RodQuery, ROD_MAX_FREQUENCY};
+pub use torsional_response::ResonanceError;

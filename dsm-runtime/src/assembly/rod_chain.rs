@@ -11,7 +11,8 @@ use crate::model::Rotor;
 pub enum RodMotion {
     /// Twist about the shaft axis: `G J`, `rho J`, disks' and hubs' `Ip`, couplings' springs.
     Torsion,
-    /// Stretch along the axis: `E A`, `rho A`, disks' and hubs' masses; couplings axially rigid.
+    /// Stretch along the axis: `E A`, `rho A`, disks' and hubs' masses; couplings axially rigid;
+    /// thrust bearings the restraints.
     Axial,
 }
 
@@ -32,6 +33,11 @@ pub(crate) struct RodChain {
     pub(crate) fixed: Vec<bool>,
     /// Couplings: the DOF of the left half (the right half is the next) and the stiffness.
     pub(crate) links: Vec<(usize, f64)>,
+    /// Damping of each of `links` [N m s/rad] (the forced response; the natural frequencies
+    /// are undamped).
+    pub(crate) link_damping: Vec<f64>,
+    /// Damper to ground a DOF [N m s/rad or N s/m] (the forced response).
+    pub(crate) ground_damping: Vec<f64>,
 }
 
 impl RodChain {
@@ -55,6 +61,8 @@ impl RodChain {
         let mut ground = vec![0.0; dofs];
         let mut fixed = vec![false; dofs];
         let mut links = Vec::new();
+        let mut link_damping = Vec::new();
+        let mut ground_damping = vec![0.0; dofs];
         for disk in rotor.disks() {
             let (l, _) = node_dofs[disk.node];
             inertia[l] += match motion {
@@ -69,18 +77,30 @@ impl RodChain {
                     inertia[l] += c.ip_left;
                     inertia[r] += c.ip_right;
                     links.push((l, c.stiffness));
+                    link_damping.push(c.damping);
                 }
                 RodMotion::Axial => inertia[l] += c.mass_left + c.mass_right,
             }
         }
-        if motion == RodMotion::Torsion {
-            for s in rotor.torsional_supports() {
-                let (l, _) = node_dofs[s.node];
-                match s.stiffness {
-                    Some(k) => ground[l] += k,
-                    None => fixed[l] = true,
-                }
+        let restraints: Vec<(usize, Option<f64>, f64)> = match motion {
+            RodMotion::Torsion => rotor
+                .torsional_supports()
+                .iter()
+                .map(|s| (s.node, s.stiffness, s.damping))
+                .collect(),
+            RodMotion::Axial => rotor
+                .thrust_bearings()
+                .iter()
+                .map(|b| (b.node, b.stiffness, b.damping))
+                .collect(),
+        };
+        for (node, stiffness, damping) in restraints {
+            let (l, _) = node_dofs[node];
+            match stiffness {
+                Some(k) => ground[l] += k,
+                None => fixed[l] = true,
             }
+            ground_damping[l] += damping;
         }
         let sections = rotor
             .elements()
@@ -109,6 +129,8 @@ impl RodChain {
             ground,
             fixed,
             links,
+            link_damping,
+            ground_damping,
         }
     }
 

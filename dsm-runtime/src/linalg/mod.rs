@@ -4,6 +4,7 @@
 
 pub(crate) mod band_lu;
 pub(crate) mod block_lu;
+pub(crate) mod complex_tridiagonal;
 pub(crate) mod damped_block_factor;
 pub(crate) mod dense_block;
 #[cfg(test)]

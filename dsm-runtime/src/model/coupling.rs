@@ -59,6 +59,9 @@ pub struct TorsionalSupport {
     pub node: usize,
     /// Stiffness to ground [N m/rad]; `None` for a rigid restraint.
     pub stiffness: Option<f64>,
+    /// Damping to ground [N m s/rad], >= 0, in parallel with the spring (0 for a rigid
+    /// restraint); the natural frequencies are undamped, the forced response uses it.
+    pub damping: f64,
 }
 
 impl TorsionalSupport {
@@ -67,6 +70,21 @@ impl TorsionalSupport {
         Ok(TorsionalSupport {
             node,
             stiffness: stiffness.map(|k| positive("stiffness", k)).transpose()?,
+            damping: 0.0,
         })
+    }
+
+    /// The same restraint with a damper of `damping` [N m s/rad] >= 0 in parallel with its
+    /// spring; a damper on a rigid restraint does nothing and is refused.
+    pub fn with_damping(self, damping: f64) -> Result<Self, InvalidValue> {
+        let damping = non_negative("damping", damping)?;
+        if self.stiffness.is_none() && damping > 0.0 {
+            return Err(InvalidValue::new(
+                "damping",
+                damping,
+                "a rigid torsional support (no stiffness) cannot have damping; give its stiffness",
+            ));
+        }
+        Ok(TorsionalSupport { damping, ..self })
     }
 }

@@ -16,6 +16,7 @@ mod rotor;
 mod rotor_file;
 mod shaft_element;
 mod support;
+mod thrust_bearing;
 mod unbalance;
 
 #[cfg(feature = "io")]
@@ -33,4 +34,5 @@ pub use rotor::{Rotor, RotorError, RotorParts};
 pub use rotor_file::RotorFileError;
 pub use shaft_element::{cowper_kappa, ShaftElement};
 pub use support::{Support, SupportKind};
+pub use thrust_bearing::ThrustBearing;
 pub use unbalance::Unbalance;

@@ -1,7 +1,8 @@
 //! A rotor: shaft elements in a line, with disks, bearings, supports and unbalances at nodes.
 
 use super::{
-    BeamTheory, Bearing, Coupling, Disk, ShaftElement, Support, TorsionalSupport, Unbalance,
+    BeamTheory, Bearing, Coupling, Disk, ShaftElement, Support, ThrustBearing, TorsionalSupport,
+    Unbalance,
 };
 
 /// A rotor-bearing system, consistent by construction: it is built only by [`Rotor::new`],
@@ -19,6 +20,7 @@ pub struct Rotor {
     pub(crate) unbalances: Vec<Unbalance>,
     pub(crate) couplings: Vec<Coupling>,
     pub(crate) torsional_supports: Vec<TorsionalSupport>,
+    pub(crate) thrust_bearings: Vec<ThrustBearing>,
 }
 
 /// The parts of a rotor, open for editing and not yet checked; [`RotorParts::build`] checks
@@ -43,6 +45,8 @@ pub struct RotorParts {
     pub couplings: Vec<Coupling>,
     /// Torsional restraints (torsional analyses).
     pub torsional_supports: Vec<TorsionalSupport>,
+    /// Thrust bearings (axial analyses).
+    pub thrust_bearings: Vec<ThrustBearing>,
 }
 
 impl RotorParts {
@@ -58,6 +62,7 @@ impl RotorParts {
             unbalances: self.unbalances,
             couplings: self.couplings,
             torsional_supports: self.torsional_supports,
+            thrust_bearings: self.thrust_bearings,
         };
         rotor.validate()?;
         Ok(rotor)
@@ -73,7 +78,8 @@ pub enum RotorError {
     /// A node index beyond the last node.
     #[error("{what} node {node} is out of range (the rotor has nodes 0 to {last})")]
     NodeOutOfRange {
-        /// `disk`, `bearing`, `support`, `unbalance`, `coupling` or `torsional support`.
+        /// `disk`, `bearing`, `support`, `unbalance`, `coupling`, `torsional support` or
+        /// `thrust bearing`.
         what: &'static str,
         /// The node given.
         node: usize,
@@ -133,6 +139,7 @@ impl Rotor {
             unbalances,
             couplings: Vec::new(),
             torsional_supports: Vec::new(),
+            thrust_bearings: Vec::new(),
         }
         .build()
     }
@@ -149,6 +156,7 @@ impl Rotor {
             unbalances: self.unbalances,
             couplings: self.couplings,
             torsional_supports: self.torsional_supports,
+            thrust_bearings: self.thrust_bearings,
         }
     }
 
@@ -203,6 +211,11 @@ impl Rotor {
         &self.torsional_supports
     }
 
+    /// Thrust bearings (axial restraints).
+    pub fn thrust_bearings(&self) -> &[ThrustBearing] {
+        &self.thrust_bearings
+    }
+
     /// Number of nodes (`elements + 1`).
     pub fn node_count(&self) -> usize {
         self.elements.len() + 1
@@ -238,6 +251,9 @@ impl Rotor {
         self.torsional_supports
             .iter()
             .try_for_each(|s| check("torsional support", s.node))?;
+        self.thrust_bearings
+            .iter()
+            .try_for_each(|s| check("thrust bearing", s.node))?;
         for (i, c) in self.couplings.iter().enumerate() {
             if c.node == 0 || c.node == last {
                 return Err(RotorError::CouplingAtEnd { node: c.node });

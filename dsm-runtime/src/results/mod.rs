@@ -20,6 +20,7 @@ mod response_peak;
 mod separation;
 mod stability;
 mod torsional;
+mod torsional_response;
 mod ucs;
 
 pub use campbell::{campbell, campbell_observed, CampbellDiagram};
@@ -62,6 +63,10 @@ pub use stability::{
 };
 pub use torsional::{
     axial_modes, torsional_modes, OrderCrossing, TrainMode, TrainModes, TrainStation, TRAIN_SAMPLES,
+};
+pub use torsional_response::{
+    torsional_response, TorqueExcitation, TorsionalResponse, TorsionalResponseError,
+    TorsionalResponsePoint,
 };
 pub use ucs::{
     undamped_critical_speed_map, undamped_critical_speed_map_observed, BearingCurve,

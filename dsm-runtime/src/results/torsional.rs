@@ -61,8 +61,10 @@ pub fn torsional_modes(rotor: &Rotor, query: RodQuery) -> Result<TrainModes, Rod
 }
 
 /// The axial natural frequencies and mode shapes of the shaft train of `rotor` (`E A`,
-/// `rho A`, disks' and hubs' masses; couplings axially rigid; nothing holds the train axially,
-/// so its first mode is the rigid-body mode).
+/// `rho A`, disks' and hubs' masses; couplings axially rigid; `[[thrust]]` bearings the axial
+/// springs or rigid restraints to ground, their damping left out: undamped natural frequencies).
+/// Without a thrust bearing nothing holds the train axially and its first mode is the
+/// rigid-body mode. Certified by the Wittrick-Williams count as the torsional ones.
 pub fn axial_modes(rotor: &Rotor, query: RodQuery) -> Result<TrainModes, RodModesError> {
     modes(rotor, RodMotion::Axial, query)
 }

@@ -5,7 +5,7 @@ use super::RotorFileError;
 use crate::model::{
     BeamTheory, Bearing, BearingCoefficients, Coupling, Disk, Extrapolation, Interpolation,
     InvalidValue, Material, Rotor, RotorError, ShaftElement, Support, SupportKind,
-    TorsionalSupport, Unbalance,
+    ThrustBearing, TorsionalSupport, Unbalance,
 };
 
 type Result<T> = std::result::Result<T, RotorFileError>;
@@ -22,6 +22,7 @@ const ROOT_KEYS: &[&str] = &[
     "unbalance",
     "coupling",
     "torsional_support",
+    "thrust",
 ];
 const MATERIAL_KEYS: &[&str] = &["E", "rho", "nu", "G"];
 const SHAFT_KEYS: &[&str] = &["length", "od", "id", "material", "kappa", "beam"];
@@ -51,7 +52,8 @@ const COUPLING_KEYS: &[&str] = &[
     "mass_left",
     "mass_right",
 ];
-const TORSIONAL_SUPPORT_KEYS: &[&str] = &["node", "stiffness"];
+const TORSIONAL_SUPPORT_KEYS: &[&str] = &["node", "stiffness", "damping"];
+const THRUST_KEYS: &[&str] = &["node", "stiffness", "damping"];
 const BEAM_NAMES: &str = "euler-bernoulli, shear, rayleigh or timoshenko";
 
 /// Reads the rotor in `text`; `file` names it in errors.
@@ -310,6 +312,7 @@ impl<'a> Reader<'a> {
             "support" => "an array of tables ([[support]])",
             "coupling" => "an array of tables ([[coupling]])",
             "torsional_support" => "an array of tables ([[torsional_support]])",
+            "thrust" => "an array of tables ([[thrust]])",
             _ => "an array of tables ([[unbalance]])",
         };
         let Value::Array(items) = &node.value else {
@@ -492,10 +495,27 @@ impl<'a> Reader<'a> {
         for t in self.array_of_tables(&root, "torsional_support", TORSIONAL_SUPPORT_KEYS)? {
             let (node, at) = self.node_index(&t)?;
             let k = self.number(&t, "stiffness")?;
-            let s = TorsionalSupport::new(node, k.as_ref().map(|n| n.value));
-            let nums: Vec<&Num> = k.iter().collect();
+            let c = self.number(&t, "damping")?;
+            let s = TorsionalSupport::new(node, k.as_ref().map(|n| n.value))
+                .and_then(|s| s.with_damping(c.as_ref().map_or(0.0, |n| n.value)));
+            let nums: Vec<&Num> = k.iter().chain(c.iter()).collect();
             torsional_supports.push(s.map_err(|e| self.model_error(&t, e, &nums))?);
             torsional_nodes.push((t.key("node"), at));
+        }
+        let mut thrust_bearings = Vec::new();
+        let mut thrust_nodes = Vec::new();
+        for t in self.array_of_tables(&root, "thrust", THRUST_KEYS)? {
+            let (node, at) = self.node_index(&t)?;
+            let k = self.number(&t, "stiffness")?;
+            let c = self.number(&t, "damping")?;
+            let b = ThrustBearing::new(
+                node,
+                k.as_ref().map(|n| n.value),
+                c.as_ref().map_or(0.0, |n| n.value),
+            );
+            let nums: Vec<&Num> = k.iter().chain(c.iter()).collect();
+            thrust_bearings.push(b.map_err(|e| self.model_error(&t, e, &nums))?);
+            thrust_nodes.push((t.key("node"), at));
         }
 
         let rotor = Rotor {
@@ -508,6 +528,7 @@ impl<'a> Reader<'a> {
             unbalances,
             couplings,
             torsional_supports,
+            thrust_bearings,
         };
         rotor.validate().map_err(|err| {
             let (key, at) = match &err {
@@ -519,6 +540,7 @@ impl<'a> Reader<'a> {
                         "support" => &support_nodes,
                         "coupling" => &coupling_nodes,
                         "torsional support" => &torsional_nodes,
+                        "thrust bearing" => &thrust_nodes,
                         _ => &unbalance_nodes,
                     };
                     let nodes: Vec<usize> = match *what {
@@ -529,6 +551,7 @@ impl<'a> Reader<'a> {
                         "torsional support" => {
                             rotor.torsional_supports.iter().map(|s| s.node).collect()
                         }
+                        "thrust bearing" => rotor.thrust_bearings.iter().map(|s| s.node).collect(),
                         _ => rotor.unbalances.iter().map(|u| u.node).collect(),
                     };
                     pick(list, nodes.iter().position(|n| n == node))

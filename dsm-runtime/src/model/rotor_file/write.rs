@@ -176,6 +176,19 @@ pub(super) fn write(rotor: &Rotor) -> String {
         if let Some(k) = s.stiffness {
             let _ = writeln!(out, "stiffness = {}", num(k));
         }
+        if s.damping != 0.0 {
+            let _ = writeln!(out, "damping = {}", num(s.damping));
+        }
+    }
+
+    for b in &rotor.thrust_bearings {
+        let _ = writeln!(out, "\n[[thrust]]\nnode = {}", b.node);
+        if let Some(k) = b.stiffness {
+            let _ = writeln!(out, "stiffness = {}", num(k));
+        }
+        if b.damping != 0.0 {
+            let _ = writeln!(out, "damping = {}", num(b.damping));
+        }
     }
     out
 }
