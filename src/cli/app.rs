@@ -72,6 +72,9 @@ enum Command {
     /// Torsional natural frequencies of the shaft train (certified: none missed) and their
     /// mode shapes.
     Torsional(super::torsional::TorsionalArgs),
+    /// Axial natural frequencies of the shaft train on its thrust bearings (certified: none
+    /// missed) and their mode shapes.
+    Axial(super::axial::AxialArgs),
     /// A drawing of the rotor to scale (SVG): shaft, disks, bearings, supports.
     Draw(super::draw::DrawArgs),
     /// Convert a rotor saved by ROSS (TOML) into a dsm rotor file, on stdout.
@@ -130,6 +133,7 @@ where
         Command::Level1(args) => super::level1::run(args, out),
         Command::Report(args) => super::report::run(args, out),
         Command::Torsional(args) => super::torsional::run(args, out),
+        Command::Axial(args) => super::axial::run(args, out),
         Command::Draw(args) => super::draw::run(args, out),
         Command::ImportRoss(args) => super::import_ross::run(args, out),
     }

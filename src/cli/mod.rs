@@ -1,6 +1,7 @@
 //! Subcommands of the `dsm` command line, one file each.
 
 pub mod app;
+pub mod axial;
 pub mod campbell;
 pub mod critical;
 pub mod damped;
@@ -31,6 +32,7 @@ pub mod svg;
 #[cfg(test)]
 mod test_support;
 pub mod torsional;
+pub mod torsional_response;
 pub mod ucs;
 pub mod undamped;
 pub mod whirl;

@@ -53,9 +53,31 @@ pub struct TorsionalArgs {
         requires = "interference"
     )]
     pub orders: Vec<f64>,
-    /// Spin speeds of the interference diagram, `START:STOP:COUNT` (`0:3000rpm:31`).
-    #[arg(long, value_name = "A:B:N", value_parser = super::speed::parse_speeds, requires = "interference")]
+    /// Spin speeds of the interference diagram or of the forced response, `START:STOP:COUNT`
+    /// (`0:3000rpm:31`).
+    #[arg(long, value_name = "A:B:N", value_parser = super::speed::parse_speeds)]
     pub speeds: Option<super::speed::SpeedRange>,
+    /// Forced response: the damped steady response to the harmonic torque `AMPLITUDE cos(order
+    /// speed t)` [N m] at node NODE over `--speeds`: twist at every node, shaft torque in every
+    /// element and coupling (with `--svg`: twist and torque against speed).
+    #[arg(long, value_name = "NODE:AMPLITUDE", value_parser = super::torsional_response::parse_torque, requires = "speeds", conflicts_with_all = ["interference", "count", "max"], allow_hyphen_values = true)]
+    pub torque: Option<super::torsional_response::TorqueArg>,
+    /// Forcing frequency over spin speed of `--torque` (2 for twice a revolution).
+    #[arg(long, value_name = "K", default_value_t = 1.0, requires = "torque", value_parser = parse_order, allow_negative_numbers = true)]
+    pub order: f64,
+    /// With `--torque`: the twist of this node only (the torques are always every element's).
+    #[arg(long, value_name = "NODE", requires = "torque")]
+    pub node: Option<usize>,
+}
+
+/// A positive finite excitation order.
+fn parse_order(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(k) if k.is_finite() && k > 0.0 => Ok(k),
+        _ => Err(format!(
+            "`{s}`: an excitation order must be a positive number"
+        )),
+    }
 }
 
 /// Runs `dsm torsional`, writing to `out`.
@@ -114,6 +136,23 @@ pub fn execute(args: &TorsionalArgs, rotor: &Rotor, out: &mut impl Write) -> Res
     }
     if let (true, Some(range)) = (args.interference, args.speeds) {
         return interference(args, rotor, range, out);
+    }
+    if let (Some(torque), Some(range)) = (args.torque, args.speeds) {
+        return super::torsional_response::execute(
+            rotor,
+            torque,
+            args.order,
+            range,
+            args.node,
+            Format::of(args.json, args.csv),
+            args.svg.as_deref(),
+            out,
+        );
+    }
+    if args.speeds.is_some() {
+        return Err(CliError::BadInput(
+            "--speeds: give --interference or --torque NODE:AMPLITUDE with it".into(),
+        ));
     }
     let q = query(args.count, args.max)?;
     let modes = torsional_modes(rotor, q).map_err(cli_error)?;
@@ -290,5 +329,19 @@ mod tests {
         assert!(parse(&["r.toml", "--json", "--csv"]).is_err());
         assert!(query(Some(0), None).is_err());
         assert_eq!(query(None, None).unwrap(), RodQuery::Count(5));
+        assert!(parse(&["r.toml", "--torque", "2:100"]).is_err());
+        assert!(
+            parse(&["r.toml", "--torque", "2:100", "--speeds", "1:10:3", "--count", "2"]).is_err()
+        );
+        assert!(parse(&["r.toml", "--order", "2"]).is_err());
+        assert!(
+            parse(&["r.toml", "--torque", "2:1", "--speeds", "1:10:3", "--order", "0"]).is_err()
+        );
+        let a = parse(&[
+            "r.toml", "--torque", "2:-100", "--speeds", "1:10:3", "--order", "2",
+        ])
+        .unwrap();
+        assert_eq!(a.torque.unwrap().amplitude, -100.0);
+        assert_eq!(a.order, 2.0);
     }
 }

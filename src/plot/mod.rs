@@ -14,6 +14,7 @@ pub mod rotor;
 pub mod separation;
 pub mod stability;
 pub mod torsional;
+pub mod torsional_response;
 pub mod ucs;
 
 use plotters::chart::{ChartContext, SeriesAnno};

@@ -1,9 +1,10 @@
-//! Torsional mode shapes (`dsm torsional --svg`): one panel a mode, stacked, sharing the axial
-//! axis: the angle of twist (largest 1) and the shaft torque (scaled to its largest, printed
-//! in the caption in N m per rad of largest twist), dashed lines at the disks and couplings.
+//! Torsional and axial mode shapes (`dsm torsional --svg`, `dsm axial --svg`): one panel a
+//! mode, stacked, sharing the axial axis: the angle of twist or axial displacement (largest 1)
+//! and the shaft torque or axial force (scaled to its largest, printed in the caption per unit
+//! of largest twist or displacement), dashed lines at the disks and couplings.
 
 use super::{draw_err, tick, PlotError};
-use dsm_runtime::{Rotor, TrainModes};
+use dsm_runtime::{RodMotion, Rotor, TrainModes};
 use plotters::prelude::*;
 
 /// Height of one mode panel [px].
@@ -53,14 +54,17 @@ pub fn torsional_svg(title: &str, rotor: &Rotor, modes: &TrainModes) -> Result<S
             .map_err(draw_err)?;
         // The legend in the title band, clear of every curve.
         let y = TITLE_H as i32 - 10;
-        for (k, (name, colour)) in [
-            ("angle of twist / max", TWIST),
-            ("shaft torque / max", TORQUE),
-        ]
-        .into_iter()
-        .enumerate()
+        let axial = modes.motion == RodMotion::Axial;
+        let (shape_name, load_name) = if axial {
+            ("axial displacement / max", "axial force / max")
+        } else {
+            ("angle of twist / max", "shaft torque / max")
+        };
+        for (k, (name, colour)) in [(shape_name, TWIST), (load_name, TORQUE)]
+            .into_iter()
+            .enumerate()
         {
-            let x = WIDTH as i32 - 520 + 185 * k as i32;
+            let x = WIDTH as i32 - 560 + 205 * k as i32;
             top.draw(&PathElement::new(
                 vec![(x, y), (x + 22, y)],
                 colour.stroke_width(2),
@@ -93,7 +97,16 @@ pub fn torsional_svg(title: &str, rotor: &Rotor, modes: &TrainModes) -> Result<S
         for (area, m) in areas.iter().zip(&modes.modes) {
             let tmax = m.stations.iter().fold(0.0f64, |b, s| b.max(s.load.abs()));
             let caption = if m.rigid_body {
-                format!("mode {}: rigid-body rotation, 0 rad/s", m.index)
+                let what = if axial { "translation" } else { "rotation" };
+                format!("mode {}: rigid-body {what}, 0 rad/s", m.index)
+            } else if axial {
+                format!(
+                    "mode {}: {:.6} rad/s ({:.4} Hz), max force {:.4e} N per m of max displacement",
+                    m.index,
+                    m.frequency,
+                    m.frequency / (2.0 * std::f64::consts::PI),
+                    tmax
+                )
             } else {
                 format!(
                     "mode {}: {:.6} rad/s ({:.4} Hz), max torque {:.4e} N m per rad of max twist",

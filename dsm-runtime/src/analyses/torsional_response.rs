@@ -48,7 +48,12 @@ fn dynamic_stiffness(chain: &RodChain, w: f64) -> (Vec<Complex64>, Vec<Complex64
     let n = chain.dofs();
     let w2 = w * w;
     let mut diag: Vec<Complex64> = (0..n)
-        .map(|d| Complex64::new(chain.ground[d] - w2 * chain.inertia[d], w * chain.ground_damping[d]))
+        .map(|d| {
+            Complex64::new(
+                chain.ground[d] - w2 * chain.inertia[d],
+                w * chain.ground_damping[d],
+            )
+        })
         .collect();
     let mut off = vec![Complex64::new(0.0, 0.0); n.saturating_sub(1)];
     for (e, s) in chain.sections.iter().enumerate() {

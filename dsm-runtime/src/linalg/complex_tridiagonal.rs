@@ -93,10 +93,22 @@ mod tests {
     #[test]
     fn solves_against_the_dense_product() {
         // Small diagonal entries force interchanges.
-        let diag = [c(1e-3, 0.1), c(-2.0, 0.5), c(0.0, 1e-4), c(3.0, -1.0), c(1.0, 0.0)];
+        let diag = [
+            c(1e-3, 0.1),
+            c(-2.0, 0.5),
+            c(0.0, 1e-4),
+            c(3.0, -1.0),
+            c(1.0, 0.0),
+        ];
         let lower = [c(2.0, 1.0), c(-1.0, 0.3), c(4.0, 0.0), c(0.5, 0.5)];
         let upper = [c(1.5, -1.0), c(2.0, 0.0), c(-3.0, 0.2), c(1.0, 1.0)];
-        let b = [c(1.0, 0.0), c(0.0, 1.0), c(2.0, -1.0), c(-1.0, 0.0), c(0.5, 0.5)];
+        let b = [
+            c(1.0, 0.0),
+            c(0.0, 1.0),
+            c(2.0, -1.0),
+            c(-1.0, 0.0),
+            c(0.5, 0.5),
+        ];
         for fixed in [[false; 5], [false, false, true, false, false]] {
             let x = solve(&diag, &lower, &upper, &fixed, &b).unwrap();
             for i in 0..5 {

@@ -4,8 +4,8 @@ use super::tree::{self, Key, Node, Value};
 use super::RotorFileError;
 use crate::model::{
     BeamTheory, Bearing, BearingCoefficients, Coupling, Disk, Extrapolation, Interpolation,
-    InvalidValue, Material, Rotor, RotorError, ShaftElement, Support, SupportKind,
-    ThrustBearing, TorsionalSupport, Unbalance,
+    InvalidValue, Material, Rotor, RotorError, ShaftElement, Support, SupportKind, ThrustBearing,
+    TorsionalSupport, Unbalance,
 };
 
 type Result<T> = std::result::Result<T, RotorFileError>;
