@@ -14,6 +14,9 @@ const TWIST: RGBColor = RGBColor(31, 119, 180);
 const PHASE: RGBColor = RGBColor(44, 160, 44);
 const TORQUE: RGBColor = RGBColor(214, 39, 40);
 
+/// One linear panel: axis label, caption, points, colour, `(y0, y1)`.
+type Panel<'a> = (&'a str, String, &'a [(f64, f64)], RGBColor, (f64, f64));
+
 /// The figure of `resp` under `title`, the twist and phase of node `probe`.
 pub fn torsional_response_svg(
     title: &str,
@@ -30,7 +33,7 @@ pub fn torsional_response_svg(
         speeds[0].min(speeds[speeds.len() - 1]),
         speeds[0].max(speeds[speeds.len() - 1]),
     );
-    if !(hi > lo) {
+    if hi <= lo || hi.is_nan() || lo.is_nan() {
         return Err(PlotError::NoData("an empty speed range".into()));
     }
     let twist: Vec<(f64, f64)> = resp
@@ -119,7 +122,7 @@ pub fn torsional_response_svg(
                 TWIST.stroke_width(2),
             ))
             .map_err(draw_err)?;
-        let panels: [(&str, String, &[(f64, f64)], RGBColor, (f64, f64)); 2] = [
+        let panels: [Panel; 2] = [
             (
                 "phase [deg]",
                 format!("phase of the twist at node {probe} to the torque"),
