@@ -359,10 +359,9 @@ fn shaft_elements(
         if idr != idl {
             return Err(cx.err("idr", &t["idr"], format!("{taper} (idl = {idl})")));
         }
-        cx.zero(
-            "axial_force",
-            "axial force (geometric stiffness) is not modelled by dsm",
-        )?;
+        // ROSS's axial force on the element [N], tension positive as in its geometric
+        // stiffness; dsm's exact element carries it (docs/theory.md section 12).
+        let axial_force = cx.number("axial_force")?.unwrap_or(0.0);
         cx.zero(
             "torque",
             "torque (geometric stiffness) is not modelled by dsm",
@@ -418,6 +417,9 @@ fn shaft_elements(
             };
             cx.err(key, m_value(t, key), e.reason)
         })?;
+        let el = el
+            .with_axial_force(axial_force)
+            .map_err(|e| cx.err("axial_force", m_value(t, "axial_force"), e.reason))?;
         out.push(el);
     }
     if out.is_empty() {
@@ -674,6 +676,14 @@ color = "#525252"
     }
 
     #[test]
+    fn the_axial_force_is_read() {
+        let r = import(&with("axial_force = 0", "axial_force = -1500.0"), "r.toml")
+            .expect("imports")
+            .rotor;
+        assert_eq!(r.elements()[0].axial_force, -1500.0);
+    }
+
+    #[test]
     fn a_tapered_element_is_an_error_naming_it() {
         assert_eq!(
             message(&with("odr = 0.05", "odr = 0.04")),
@@ -684,7 +694,11 @@ color = "#525252"
     #[test]
     fn unrepresentable_keys_are_errors() {
         for (old, new, key) in [
-            ("axial_force = 0", "axial_force = 100", "axial_force = 100"),
+            (
+                "axial_force = 0",
+                "axial_force = -1e12",
+                "axial_force = -1",
+            ),
             ("torque = 0", "torque = 5.0", "torque = 5.0"),
             (
                 "beta = 0.0\n\n[\"Shaft",

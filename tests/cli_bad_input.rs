@@ -114,6 +114,24 @@ fn rotor_file_mistakes_name_file_line_key_and_value() {
             &["shaft[0].kappa", "0.0"],
         ),
         (
+            "axial-nan",
+            "od = 0.02       # outer",
+            "od = 0.02\naxial_force = nan #",
+            &[":17:", "shaft[0].axial_force", "nan", "finite"],
+        ),
+        (
+            "axial-buckling",
+            "od = 0.02       # outer",
+            "od = 0.02\naxial_force = -1e6 #",
+            &[":17:", "shaft[0].axial_force", "-1e6", "buckling load"],
+        ),
+        (
+            "axial-type",
+            "od = 0.02       # outer",
+            "od = 0.02\naxial_force = \"10 kN\" #",
+            &[":17:", "shaft[0].axial_force", "\"10 kN\"", "expected a number"],
+        ),
+        (
             "negative-mass",
             "mass = 15.4017",
             "mass = -15.4017",
@@ -190,6 +208,24 @@ fn rotors_that_make_no_sense_as_a_whole() {
         &table("[0.0, 100.0]", "[1e6, 1e6, 1e6]"),
     );
     bad(&["critical", &p], &[&p, "bearing[0].kxx"]);
+    // Every element below its own buckling load, the span between the supports past the
+    // Euler load pi^2 EJ/L^2 = 4.4e4 N: the rotor buckles, named with the force.
+    let p = edited(
+        "buckled",
+        "od = 0.02       # outer",
+        "od = 0.02\naxial_force = -6e4 #",
+    );
+    for cmd in [
+        vec!["critical", p.as_str()],
+        vec!["whirl", p.as_str(), "--spin", "100"],
+        vec!["campbell", p.as_str(), "--speeds", "0:100:2"],
+        vec!["modes", p.as_str(), "--critical", "1f"],
+    ] {
+        bad(
+            &cmd,
+            &[&p, "the rotor buckles", "element 0", "axial_force = -60000 N"],
+        );
+    }
     // A free-free rotor asked for critical speeds: rigid-body modes at zero, with the count.
     let free = text.replace("[[support]]\nnode = 0\nkind = \"pinned\"\n", "");
     let free = free.replace("[[support]]\nnode = 1\nkind = \"pinned\"\n", "");

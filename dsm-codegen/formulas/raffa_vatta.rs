@@ -164,7 +164,11 @@ fn axial_invariants(rho_a: f64, rho_j: f64, shear_c: f64, ej: f64, l: f64, lambd
     let c = shear_c;
     let ej_e = ej * e;
     let v = l * l / 2.0 * (m * c + r / ej_e);
-    let w = l * l * l * l * m / ej_e * (1.0 - r * c);
+    // At rest (`lambda = 0`) W vanishes while V does not: the closed form's entries and its
+    // determinant share the factor tau1 tau2 = -W, an exact 0/0 there. The floor 1e-100 moves
+    // W off it (the element is analytic in W, so K moves by ~1e-100 relative) and changes no
+    // bit wherever |W| > 1e-84; its powers up to W^2 stay normal numbers.
+    let w = l * l * l * l * m / ej_e * (1.0 - r * c) + 1.0e-100;
     let sigma = m * c * l * l;
     let half_gap = l * l / 2.0 * (m * c - r / ej_e);
     let disc = half_gap * half_gap + l * l * l * l * m / ej_e;

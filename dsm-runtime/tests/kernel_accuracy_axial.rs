@@ -126,9 +126,9 @@ fn at_zero_force_the_axial_kernels_are_the_plain_element() {
 /// The static beam-column (`lambda = 0`): the rotational stiffness `K[1][1]` of a compressed
 /// Euler-Bernoulli element is `EJ/l u (sin u - u cos u)/(2 - 2 cos u - u sin u)`,
 /// `u = l sqrt(-P/EJ)` (the stability functions of structural analysis), and with tension the
-/// same with `sinh`, `cosh`.
+/// same with `sinh`, `cosh`. (At `lambda = 0` the closed form would be 0/0 without the floor on
+/// `W` in `axial_invariants`, docs/theory.md section 12.)
 #[test]
-#[ignore = "known gap, docs/theory.md section 12: the closed form at lambda = 0 with |P| l^2/(2 EJ) > 4 is 0/0"]
 fn static_beam_column_stiffness_matches_the_stability_functions() {
     let s = element(0.05, 0.2, BeamTheory::EulerBernoulli);
     let euler = 4.0 * std::f64::consts::PI.powi(2) * s.ej / (s.l * s.l);

@@ -291,7 +291,7 @@ fn unknown_keys_anywhere() {
     );
     assert_eq!(
         message(&edit("length = 0.5\nod = 0.05\nmaterial = \"steel\"\n\n[[bearing]]", "length = 0.5\nOD = 0.05\nmaterial = \"steel\"\n\n[[bearing]]")),
-        "t.toml:15: shaft[1].OD = 0.05: unknown key (expected one of: length, od, id, material, kappa, beam; did you mean `od`?)"
+        "t.toml:15: shaft[1].OD = 0.05: unknown key (expected one of: length, od, id, material, kappa, beam, axial_force; did you mean `od`?)"
     );
     assert_eq!(
         message(&edit("kyy = 1e7", "kyy = 1e7\nkzz = 1e7")),
@@ -506,6 +506,40 @@ fn shear_coefficient_not_positive() {
             "od = 0.05\nkappa = 0\nmaterial = \"steel\"\n\n[[bearing]]"
         )),
         "t.toml:16: shaft[1].kappa = 0: must be positive"
+    );
+}
+
+#[test]
+fn axial_force_is_read_and_bad_values_are_named() {
+    let with = |p: &str| {
+        edit(
+            "od = 0.05\nmaterial = \"steel\"\n\n[[bearing]]",
+            &format!("od = 0.05\naxial_force = {p}\nmaterial = \"steel\"\n\n[[bearing]]"),
+        )
+    };
+    let r = Rotor::from_toml_str(&with("-2.5e4"), "t.toml").unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(r.elements()[1].axial_force, -2.5e4);
+    assert_eq!(r.elements()[0].axial_force, 0.0);
+    // Written back, read again: the same rotor.
+    let again = Rotor::from_toml_str(&r.to_toml_string(), "u.toml").unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(again.elements()[1].axial_force, -2.5e4);
+    assert_eq!(
+        message(&with("nan")),
+        "t.toml:16: shaft[1].axial_force = nan: must be a finite number"
+    );
+    assert_eq!(
+        message(&with("-inf")),
+        "t.toml:16: shaft[1].axial_force = -inf: must be a finite number"
+    );
+    // The element's clamped-clamped buckling load is 4 pi^2 EJ/l^2 = 4.0e7 N here (Timoshenko
+    // by Engesser: a little less).
+    assert_eq!(
+        message(&with("-1e9")),
+        "t.toml:16: shaft[1].axial_force = -1e9: a compression must stay below the element's clamped-clamped buckling load 4 pi^2 EJ/l^2 (with shear: Engesser's 4 pi^2 EJ/(l^2 + 4 pi^2 EJ/(kappa G A))); at or above it the rotor buckles"
+    );
+    assert_eq!(
+        message(&with("\"big\"")),
+        "t.toml:16: shaft[1].axial_force = \"big\": expected a number, found a string"
     );
 }
 

@@ -42,6 +42,9 @@ pub struct ElementArgs {
     /// Shear coefficient [-] (default: Cowper's for a hollow circle).
     #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub kappa: Option<f64>,
+    /// Axial force in the element [N], tension positive (docs/theory.md section 12).
+    #[arg(long = "axial-force", value_name = "P", default_value_t = 0.0, allow_negative_numbers = true)]
+    pub axial_force: f64,
     /// Whirl frequency lambda: rad/s, or with a unit (positive: forward, negative: backward).
     #[arg(long, value_name = "LAM", value_parser = super::speed::parse_signed_speed, allow_negative_numbers = true)]
     pub lambda: f64,
@@ -86,7 +89,10 @@ pub fn run(a: &ElementArgs, out: &mut impl Write) -> Result<(), CliError> {
         }
     }
     .map_err(bad)?;
-    let el = ShaftElement::new(a.length, a.od, a.id, material, a.kappa, a.theory).map_err(bad)?;
+    let el = ShaftElement::new(a.length, a.od, a.id, material, a.kappa, a.theory)
+        .map_err(bad)?
+        .with_axial_force(a.axial_force)
+        .map_err(|e| CliError::BadInput(format!("--axial-force = {}: {}", e.value, e.reason)))?;
     let kf = el.forward(a.lambda, a.spin);
     let kb = el.backward(a.lambda, a.spin);
     let k8 = el.anisotropic(a.lambda, a.spin);

@@ -107,6 +107,19 @@ pub enum CriticalError {
         /// Negative eigenvalues of `K(0)`.
         negative: usize,
     },
+    /// The static stiffness with the axial forces of the elements is not positive definite:
+    /// the rotor buckles under its compression (docs/theory.md section 12).
+    #[error("the rotor buckles: its static stiffness with the axial forces has {negative} negative eigenvalue(s); the most compressed element is element {element} with axial_force = {axial_force} N ({percent:.1} % of its own clamped-clamped buckling load); reduce the compression or add supports")]
+    Buckled {
+        /// Negative eigenvalues of `K(0)`.
+        negative: usize,
+        /// The element with the largest compression relative to its own buckling load.
+        element: usize,
+        /// Its axial force \[N\] (negative: compression).
+        axial_force: f64,
+        /// Its compression in per cent of its clamped-clamped buckling load [%].
+        percent: f64,
+    },
     /// A query that makes no sense.
     #[error("invalid query: {0}")]
     InvalidQuery(String),
@@ -390,6 +403,26 @@ pub(crate) fn whirl_roots_guided(
     )
 }
 
+/// [`CriticalError::Buckled`] naming the most compressed element (relative to its own
+/// buckling load) when some element is in compression, else `None`. `J0(0) = 0` for every
+/// element (a compression at or above an element's clamped-clamped buckling load is refused
+/// when the element is made), so `J(0) = s(K(0))` and a negative count at rest is buckling.
+fn buckled(rotor: &Rotor, negative: usize) -> Option<CriticalError> {
+    rotor
+        .elements
+        .iter()
+        .enumerate()
+        .filter(|(_, el)| el.axial_force < 0.0)
+        .map(|(e, el)| (e, el.axial_force, -el.axial_force / el.buckling_load()))
+        .max_by(|a, b| a.2.total_cmp(&b.2))
+        .map(|(element, axial_force, ratio)| CriticalError::Buckled {
+            negative,
+            element,
+            axial_force,
+            percent: 100.0 * ratio,
+        })
+}
+
 /// As [`solve`], with optional guesses for a [`CriticalQuery::First`] query; also returns the
 /// root speeds of each branch (in count order).
 fn solve_guided(
@@ -413,11 +446,17 @@ fn solve_guided(
     let mut per_branch = Vec::new();
     for (b, branch) in branches(&rotor, spin, direction)?.into_iter().enumerate() {
         let mut counter = Counter::new(&rotor, branch);
-        let negative = counter
-            .negative_eigenvalues(0.0)
-            .map_err(|_| CriticalError::RigidBodyModes { count: 1 })?;
+        let negative = match counter.negative_eigenvalues(0.0) {
+            Ok(n) => n,
+            // Singular at rest: exactly at a buckling load, or a rigid-body motion.
+            Err(_) => match buckled(&rotor, 1) {
+                Some(e) => return Err(e),
+                None => return Err(CriticalError::RigidBodyModes { count: 1 }),
+            },
+        };
         if negative > 0 {
-            return Err(CriticalError::StaticallyUnstable { negative });
+            return Err(buckled(&rotor, negative)
+                .unwrap_or(CriticalError::StaticallyUnstable { negative }));
         }
         let guess = guesses.and_then(|g| g.get(b));
         let continued = match (query, guess, spin) {

@@ -104,7 +104,7 @@ pub fn assemble_complex(
     check_args(rotor, lambda, omega, a.nodes())?;
     a.set_zero();
     for (e, el) in rotor.elements.iter().enumerate() {
-        let k = kernels::k4(el.theory, &el.section_constants(), lambda, omega);
+        let k = el.forward(lambda, omega);
         if k.iter().flatten().any(|v| !v.is_finite()) {
             return Err(AssemblyError::NonFiniteElement {
                 element: e,
@@ -188,7 +188,7 @@ pub fn assemble_plane(
     check_args(rotor, lambda, omega, a.nodes())?;
     a.set_zero();
     for (e, el) in rotor.elements.iter().enumerate() {
-        let k = kernels::k8(el.theory, &el.section_constants(), lambda, omega);
+        let k = el.anisotropic(lambda, omega);
         if k.iter()
             .flatten()
             .any(|v| !(v.re.is_finite() && v.im.is_finite()))

@@ -19,6 +19,11 @@ pub struct ElementCache {
     of_element: Vec<usize>,
     /// Theory, section constants and first element index of every distinct element.
     distinct: Vec<(BeamTheory, SectionConstants, usize)>,
+    /// The axial force \[N\] of every distinct element (0 without one).
+    axial: Vec<f64>,
+    /// Whether any element carries an axial force (then every speed takes the axial front
+    /// doors, which are the plain kernels bit for bit for the elements without one).
+    any_axial: bool,
     /// How many elements each distinct element stands for.
     multiplicity: Vec<usize>,
     /// The element constants of every distinct element ([`kernels::prologue`]): computed
@@ -36,8 +41,9 @@ pub struct ElementCache {
 impl ElementCache {
     /// The distinct elements of `rotor` (storage for both forms).
     pub fn new(rotor: &Rotor) -> Self {
-        let mut index: HashMap<(BeamTheory, [u64; 5]), usize> = HashMap::new();
+        let mut index: HashMap<(BeamTheory, [u64; 6]), usize> = HashMap::new();
         let mut distinct = Vec::new();
+        let mut axial = Vec::new();
         let of_element = rotor
             .elements
             .iter()
@@ -46,10 +52,11 @@ impl ElementCache {
                 let s = el.section_constants();
                 let key = (
                     el.theory,
-                    [s.l, s.ej, s.rho_a, s.rho_j, s.shear_c].map(f64::to_bits),
+                    [s.l, s.ej, s.rho_a, s.rho_j, s.shear_c, el.axial_force].map(f64::to_bits),
                 );
                 *index.entry(key).or_insert_with(|| {
                     distinct.push((el.theory, s, e));
+                    axial.push(el.axial_force);
                     distinct.len() - 1
                 })
             })
@@ -67,7 +74,10 @@ impl ElementCache {
             Some(&(t, _, _)) if distinct.iter().all(|d| d.0 == t) => Some(t),
             _ => None,
         };
+        let any_axial = axial.iter().any(|&p| p != 0.0);
         ElementCache {
+            axial,
+            any_axial,
             of_element,
             multiplicity,
             prologue,
@@ -92,6 +102,15 @@ impl ElementCache {
             .map(|((t, s, _), &m)| (*t, s, m))
     }
 
+    /// Every distinct element as [`Self::distinct`] with its axial force \[N\].
+    pub fn distinct_with_axial_force(
+        &self,
+    ) -> impl Iterator<Item = (BeamTheory, &SectionConstants, f64, usize)> + '_ {
+        self.distinct()
+            .zip(&self.axial)
+            .map(|((t, s, m), &p)| (t, s, p, m))
+    }
+
     /// Number of elements of the rotor it was made for.
     pub fn element_count(&self) -> usize {
         self.of_element.len()
@@ -107,8 +126,10 @@ impl ElementCache {
         lambda: f64,
         omega: f64,
     ) -> Result<(), AssemblyError> {
-        for (k, &(theory, s, first)) in self.forward.iter_mut().zip(&self.distinct) {
-            *k = kernels::k4(theory, &s, lambda, omega);
+        for ((k, &(theory, s, first)), &p) in
+            self.forward.iter_mut().zip(&self.distinct).zip(&self.axial)
+        {
+            *k = kernels::k4_axial(theory, &s, lambda, omega, p);
             check_finite(k, first, lambda, omega)?;
         }
         Ok(())
@@ -119,6 +140,9 @@ impl ElementCache {
     /// (the same fused kernel call [`kernels::k8`] makes); at `lambda = +-omega` the
     /// synchronous pair ([`kernels::k4_sync_pair_prepared`]).
     pub(crate) fn evaluate_plane(&mut self, lambda: f64, omega: f64) -> Result<(), AssemblyError> {
+        if self.any_axial {
+            return self.fill_plane_axial(lambda, omega);
+        }
         // One theory for the whole rotor (the usual case): its kernel inlined into the loop,
         // no call and no copy of the returned pair; otherwise through the front door.
         match self.theory {
@@ -179,6 +203,33 @@ impl ElementCache {
                 all_finite(kf, kb)
             };
             if !finite {
+                return Err(AssemblyError::NonFiniteElement {
+                    element: first,
+                    lambda,
+                    omega,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// [`Self::evaluate_plane`] for a rotor with axial forces: every distinct element through
+    /// the axial front door (the plain front door, bit for bit, where its force is 0).
+    fn fill_plane_axial(&mut self, lambda: f64, omega: f64) -> Result<(), AssemblyError> {
+        let pairs = self.forward.iter_mut().zip(self.backward.iter_mut());
+        let elements = self.distinct.iter().zip(&self.prologue).zip(&self.axial);
+        for ((kf, kb), ((&(theory, s, first), e), &p)) in pairs.zip(elements) {
+            (*kf, *kb) = if p != 0.0 {
+                kernels::k4_pair_axial(theory, &s, lambda, omega, p)
+            } else if lambda == omega {
+                kernels::k4_sync_pair_prepared(theory, e, omega)
+            } else if lambda == -omega {
+                let (f, b) = kernels::k4_sync_pair_prepared(theory, e, omega);
+                (b, f)
+            } else {
+                kernels::k4_pair_prepared(theory, e, lambda, omega)
+            };
+            if !all_finite(kf, kb) {
                 return Err(AssemblyError::NonFiniteElement {
                     element: first,
                     lambda,

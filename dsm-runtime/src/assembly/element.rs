@@ -20,18 +20,37 @@ impl ShaftElement {
     }
 
     /// The 4x4 forward dynamic stiffness `Kf(lambda, omega)` [N/m, N, N m] of the element for
-    /// whirl frequency `lambda` [rad/s] and spin `omega` [rad/s], DOFs `(Z0, Psi0, Z1, Psi1)`.
+    /// whirl frequency `lambda` [rad/s] and spin `omega` [rad/s], DOFs `(Z0, Psi0, Z1, Psi1)`,
+    /// under its axial force (the plain kernel, bit for bit, without one).
     pub fn forward(&self, lambda: f64, omega: f64) -> ElementMatrix4 {
-        kernels::k4(self.theory, &self.section_constants(), lambda, omega)
+        kernels::k4_axial(
+            self.theory,
+            &self.section_constants(),
+            lambda,
+            omega,
+            self.axial_force,
+        )
     }
 
     /// The 4x4 backward dynamic stiffness `Kb(lambda, omega) = Kf(-lambda, omega)`.
     pub fn backward(&self, lambda: f64, omega: f64) -> ElementMatrix4 {
-        kernels::k4(self.theory, &self.section_constants(), -lambda, omega)
+        kernels::k4_axial(
+            self.theory,
+            &self.section_constants(),
+            -lambda,
+            omega,
+            self.axial_force,
+        )
     }
 
     /// The 8x8 real-plane dynamic stiffness (Eq. 31), DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`.
     pub fn anisotropic(&self, lambda: f64, omega: f64) -> ElementMatrix8 {
-        kernels::k8(self.theory, &self.section_constants(), lambda, omega)
+        kernels::k8_axial(
+            self.theory,
+            &self.section_constants(),
+            lambda,
+            omega,
+            self.axial_force,
+        )
     }
 }

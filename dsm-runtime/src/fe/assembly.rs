@@ -108,7 +108,7 @@ impl FeModel {
         for (e, &n) in rotor.elements.iter().zip(&counts) {
             let mut sc = e.section_constants();
             sc.l = e.length / n as f64;
-            let el = NelsonElement::new(e.theory, &sc);
+            let el = NelsonElement::new(e.theory, &sc).with_axial_force(e.axial_force);
             for k in 1..=n {
                 elements.push(el);
                 positions.push(s0 + e.length * k as f64 / n as f64);

@@ -56,6 +56,21 @@ impl NelsonElement {
         }
     }
 
+    /// This element under the constant axial force `axial` \[N\] (tension positive): its
+    /// stiffness plus the consistent geometric stiffness `axial` [`geometric_stiffness`]
+    /// (docs/theory.md section 12: the force acts on the slope `z'`).
+    pub fn with_axial_force(mut self, axial: f64) -> Self {
+        if axial != 0.0 {
+            let g = geometric_stiffness(self.length, self.phi);
+            for (row, r) in self.stiffness.iter_mut().zip(&g) {
+                for (x, y) in row.iter_mut().zip(r) {
+                    *x += axial * y;
+                }
+            }
+        }
+        self
+    }
+
     /// The whole mass matrix, translational plus rotary [kg, kg m, kg m^2].
     pub fn mass(&self) -> Matrix4 {
         let mut m = self.translational_mass;
@@ -144,6 +159,36 @@ fn rotary_inertia(rho_j: f64, l: f64, phi: f64) -> Matrix4 {
         ],
         f,
     ))
+}
+
+/// The consistent geometric stiffness of a unit axial force [1/m, -, m]: `int N_i' N_j' ds`
+/// over the element, `N` the displacement shape functions of [`shape_functions`] (so the
+/// energy `1/2 P int z'^2`). Without shear (`phi = 0`) it is the textbook
+/// `1/(30 l) [[36, 3l, -36, 3l], [3l, 4l^2, -3l, -l^2], ...]`; with shear the same integral of
+/// the interdependent functions, by three-point Gauss-Legendre quadrature (exact: `N'` is
+/// quadratic).
+#[allow(clippy::needless_range_loop)] // (i, j) products of one vector: indices read best
+pub fn geometric_stiffness(l: f64, phi: f64) -> Matrix4 {
+    let d = 1.0 + phi;
+    let slope = |x: f64| {
+        [
+            (-6.0 * x + 6.0 * x * x - phi) / (d * l),
+            (1.0 - 4.0 * x + 3.0 * x * x + 0.5 * phi * (1.0 - 2.0 * x)) / d,
+            (6.0 * x - 6.0 * x * x + phi) / (d * l),
+            (-2.0 * x + 3.0 * x * x + 0.5 * phi * (2.0 * x - 1.0)) / d,
+        ]
+    };
+    let a = 0.5 * (0.6f64).sqrt();
+    let mut g = [[0.0; 4]; 4];
+    for (x, w) in [(0.5 - a, 5.0 / 18.0), (0.5, 8.0 / 18.0), (0.5 + a, 5.0 / 18.0)] {
+        let n = slope(x);
+        for i in 0..4 {
+            for j in 0..4 {
+                g[i][j] += w * l * n[i] * n[j];
+            }
+        }
+    }
+    g
 }
 
 /// The interdependent shape functions at `xi = s/l` in `[0, 1]`: displacement `N` [m/m, m/rad]
@@ -300,6 +345,47 @@ mod tests {
                     max_relative = 1e-14
                 );
             }
+        }
+    }
+
+    #[test]
+    fn geometric_stiffness_is_the_textbook_matrix_and_the_slope_integral() {
+        let l: f64 = 0.3;
+        let m30 = [
+            [36.0, 3.0 * l, -36.0, 3.0 * l],
+            [3.0 * l, 4.0 * l * l, -3.0 * l, -l * l],
+            [-36.0, -3.0 * l, 36.0, -3.0 * l],
+            [3.0 * l, -l * l, -3.0 * l, 4.0 * l * l],
+        ];
+        let g = geometric_stiffness(l, 0.0);
+        for i in 0..4 {
+            for j in 0..4 {
+                assert!((g[i][j] - m30[i][j] / (30.0 * l)).abs() < 1e-14 * (1.0 + g[i][j].abs()));
+            }
+        }
+        // With shear: the integral of the differenced shape functions (4-point rule).
+        let phi = 0.7;
+        let g = geometric_stiffness(l, phi);
+        let h = 1e-6;
+        let mut want = [[0.0; 4]; 4];
+        for (xi, w) in gauss4() {
+            let (np, _) = shape_functions(l, phi, xi + h);
+            let (nm, _) = shape_functions(l, phi, xi - h);
+            let d: Vec<f64> = (0..4).map(|i| (np[i] - nm[i]) / (2.0 * h * l)).collect();
+            for i in 0..4 {
+                for j in 0..4 {
+                    want[i][j] += w * l * d[i] * d[j];
+                }
+            }
+        }
+        for i in 0..4 {
+            for j in 0..4 {
+                assert!((g[i][j] - want[i][j]).abs() < 1e-8 * (1.0 + want[i][j].abs()), "{i} {j}");
+            }
+        }
+        // A rigid translation has no slope: no geometric stiffness.
+        for row in g {
+            assert!((row[0] + row[2]).abs() < 1e-12 * row[0].abs());
         }
     }
 

@@ -3,7 +3,7 @@
 // `cargo build` compiles its own fresh copy (OUT_DIR); dsm-codegen/tests/committed.rs fails while
 // this file differs from it.
 //
-// From dsm-codegen/formulas/raffa_vatta.rs (FNV-1a 64: 9a4b036cd1bb8996) through the passes of
+// From dsm-codegen/formulas/raffa_vatta.rs (FNV-1a 64: a59d57ea908099ba) through the passes of
 // dsm-codegen/src/passes/: theory and whirl specialisation, entire-function form, exponential
 // scaling, series, common factors, speed polynomial, element prologue, CSE.
 //
@@ -3731,6 +3731,7 @@ pub fn invariants_euler_bernoulli_axial_general(
     let inv_ej = 1.0 / ej;
     let t1 = lambda * lambda;
     let t3 = l.powi(4);
+    let t4 = rho_a * t1 * inv_ej * t3;
     Invariants {
         l: l,
         ej: ej,
@@ -3738,9 +3739,9 @@ pub fn invariants_euler_bernoulli_axial_general(
         r: -(axial),
         c: 0.0,
         v: -(0.5 * inv_ej * axial * l * l),
-        w: rho_a * t1 * inv_ej * t3,
+        w: t4 + 1e-100,
         sigma: 0.0,
-        disc: fma(0.25 * t3 * inv_ej * inv_ej * axial, axial, rho_a * t1 * inv_ej * t3),
+        disc: fma(0.25 * t3 * inv_ej * inv_ej * axial, axial, t4),
     }
 }
 /// Forward 4x4 matrix `Kf` of the euler_bernoulli element under the axial force `axial` [N] (tension positive), whirl `lambda` [rad/s], spin `omega` [rad/s]: the rayleigh regime dispatch at the effective invariants, end loads rescaled (formula set `axial_stiffness`).
@@ -3831,7 +3832,7 @@ pub fn invariants_shear_axial_general(
         r: -(axial),
         c: shear_c,
         v: 0.5 * t4 * fma(-(t3 * inv_ej), axial, t5),
-        w: t3 * rho_a * t2 * inv_ej * t7,
+        w: fma(t3 * rho_a * t2 * inv_ej, t7, 1e-100),
         sigma: t3 * rho_a * t2 * shear_c * t4,
         disc: fma(
             0.25 * t7 * fma(t3 * inv_ej, axial, t5),
@@ -3919,6 +3920,7 @@ pub fn invariants_rayleigh_axial_general(
     let t1 = lambda * lambda;
     let t2 = fma(rho_j, fma(-(2.0 * lambda), omega, t1), -axial);
     let t4 = l.powi(4);
+    let t5 = rho_a * t1 * inv_ej * t4;
     Invariants {
         l: l,
         ej: ej,
@@ -3926,9 +3928,9 @@ pub fn invariants_rayleigh_axial_general(
         r: t2,
         c: 0.0,
         v: 0.5 * inv_ej * l * l * t2,
-        w: rho_a * t1 * inv_ej * t4,
+        w: t5 + 1e-100,
         sigma: 0.0,
-        disc: fma(0.25 * t4 * inv_ej * inv_ej * t2, t2, rho_a * t1 * inv_ej * t4),
+        disc: fma(0.25 * t4 * inv_ej * inv_ej * t2, t2, t5),
     }
 }
 /// Forward 4x4 matrix `Kf` of the rayleigh element under the axial force `axial` [N] (tension positive), whirl `lambda` [rad/s], spin `omega` [rad/s]: the rayleigh regime dispatch at the effective invariants, end loads rescaled (formula set `axial_stiffness`).
@@ -4020,7 +4022,7 @@ pub fn invariants_timoshenko_axial_general(
         r: t4,
         c: shear_c,
         v: 0.5 * t5 * fma(t3 * inv_ej, t4, t6),
-        w: rho_a * t2 * inv_ej * t8 * t9 * fma(-(shear_c), t4, 1.0),
+        w: fma(rho_a * t2 * inv_ej * t8 * t9, fma(-(shear_c), t4, 1.0), 1e-100),
         sigma: rho_a * t2 * t3 * shear_c * t5,
         disc: fma(
             0.25 * t8 * fma(-(t3 * inv_ej), t4, t6),
@@ -5497,6 +5499,7 @@ pub fn invariants_euler_bernoulli_axial_complex(
     let inv_ej = 1.0 / ej;
     let t1 = lambda * lambda;
     let t3 = l.powi(4);
+    let t4 = rho_a * inv_ej * t3 * t1;
     ComplexInvariants {
         l: l,
         ej: ej,
@@ -5504,9 +5507,9 @@ pub fn invariants_euler_bernoulli_axial_complex(
         r: Complex64::from(-(axial)),
         c: 0.0,
         v: Complex64::from(-(0.5 * inv_ej * axial * l * l)),
-        w: rho_a * inv_ej * t3 * t1,
+        w: t4 + 1e-100,
         sigma: Complex64::from(0.0),
-        disc: rho_a * inv_ej * t3 * t1 + 0.25 * t3 * inv_ej * inv_ej * axial * axial,
+        disc: t4 + 0.25 * t3 * inv_ej * inv_ej * axial * axial,
     }
 }
 /// Forward 4x4 matrix `Kf` of the euler_bernoulli element under the axial force `axial` [N] (tension positive), whirl `lambda` [rad/s], spin `omega` [rad/s]: the rayleigh regime dispatch at the effective invariants, end loads rescaled (formula set `axial_stiffness`).
@@ -5585,7 +5588,7 @@ pub fn invariants_shear_axial_complex(
         r: Complex64::from(-(axial)),
         c: shear_c,
         v: 0.5 * t4 * (t5 - t3 * inv_ej * axial),
-        w: t3 * rho_a * inv_ej * t7 * t2,
+        w: 1e-100 + t3 * rho_a * inv_ej * t7 * t2,
         sigma: t3 * rho_a * shear_c * t4 * t2,
         disc: rho_a * inv_ej * t7 * t2 / (t1 * t1)
             + 0.25 * t7 * (t5 + t3 * inv_ej * axial) * (t5 + t3 * inv_ej * axial),
@@ -5660,6 +5663,7 @@ pub fn invariants_rayleigh_axial_complex(
     let t1 = lambda * lambda;
     let t2 = rho_j * (t1 - 2.0 * omega * lambda) - axial;
     let t4 = l.powi(4);
+    let t5 = rho_a * inv_ej * t4 * t1;
     ComplexInvariants {
         l: l,
         ej: ej,
@@ -5667,9 +5671,9 @@ pub fn invariants_rayleigh_axial_complex(
         r: t2,
         c: 0.0,
         v: 0.5 * inv_ej * l * l * t2,
-        w: rho_a * inv_ej * t4 * t1,
+        w: t5 + 1e-100,
         sigma: Complex64::from(0.0),
-        disc: rho_a * inv_ej * t4 * t1 + 0.25 * t4 * inv_ej * inv_ej * t2 * t2,
+        disc: t5 + 0.25 * t4 * inv_ej * inv_ej * t2 * t2,
     }
 }
 /// Forward 4x4 matrix `Kf` of the rayleigh element under the axial force `axial` [N] (tension positive), whirl `lambda` [rad/s], spin `omega` [rad/s]: the rayleigh regime dispatch at the effective invariants, end loads rescaled (formula set `axial_stiffness`).
@@ -5751,7 +5755,7 @@ pub fn invariants_timoshenko_axial_complex(
         r: t4,
         c: shear_c,
         v: 0.5 * t5 * (t6 + t3 * inv_ej * t4),
-        w: rho_a * inv_ej * t8 * t9 * t2 * (1.0 - shear_c * t4),
+        w: rho_a * inv_ej * t8 * t9 * t2 * (1.0 - shear_c * t4) + 1e-100,
         sigma: rho_a * t3 * shear_c * t5 * t2,
         disc: rho_a * inv_ej * t8 * t9 * t2
             + 0.25 * t8 * (t6 - t3 * inv_ej * t4) * (t6 - t3 * inv_ej * t4),

@@ -451,6 +451,123 @@ pub fn invariants_complex(
     (p, generated::regime_complex(&p))
 }
 
+/// The forward 4x4 matrix `Kf(lambda, omega)` of an element under the constant axial force
+/// `axial` \[N\] (tension positive; docs/theory.md section 12), whirl `lambda` [rad/s], spin
+/// `omega` [rad/s]: the generated axial-force kernel where `axial != 0`, and [`k4`] itself,
+/// bit for bit, where `axial == 0`.
+#[inline]
+pub fn k4_axial(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: f64,
+    omega: f64,
+    axial: f64,
+) -> ElementMatrix4 {
+    if axial == 0.0 {
+        return k4(theory, s, lambda, omega);
+    }
+    match theory {
+        BeamTheory::EulerBernoulli => {
+            generated::k4_euler_bernoulli_axial_general(s, lambda, omega, axial)
+        }
+        BeamTheory::Shear => generated::k4_shear_axial_general(s, lambda, omega, axial),
+        BeamTheory::Rayleigh => generated::k4_rayleigh_axial_general(s, lambda, omega, axial),
+        BeamTheory::Timoshenko => generated::k4_timoshenko_axial_general(s, lambda, omega, axial),
+    }
+}
+
+/// The forward and backward pair `(Kf(lambda), Kf(-lambda))` under the axial force `axial`
+/// \[N\] (see [`k4_axial`]); [`k4_pair`] bit for bit where `axial == 0`.
+#[inline]
+pub fn k4_pair_axial(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: f64,
+    omega: f64,
+    axial: f64,
+) -> (ElementMatrix4, ElementMatrix4) {
+    if axial == 0.0 {
+        return k4_pair(theory, s, lambda, omega);
+    }
+    (
+        k4_axial(theory, s, lambda, omega, axial),
+        k4_axial(theory, s, -lambda, omega, axial),
+    )
+}
+
+/// The Eq. 31 8x8 matrix under the axial force `axial` \[N\] (see [`k4_axial`]); [`k8`] bit for
+/// bit where `axial == 0`.
+#[inline]
+pub fn k8_axial(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: f64,
+    omega: f64,
+    axial: f64,
+) -> ElementMatrix8 {
+    if axial == 0.0 {
+        return k8(theory, s, lambda, omega);
+    }
+    let (kf, kb) = k4_pair_axial(theory, s, lambda, omega, axial);
+    generated::anisotropic(&kf, &kb)
+}
+
+/// The normalised clamped-clamped determinant under the axial force `axial` \[N\] (a positive
+/// multiple of `det B`, the same zeros; see [`clamped_determinant`], which it is where
+/// `axial == 0`).
+#[inline]
+pub fn clamped_determinant_axial(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: f64,
+    omega: f64,
+    axial: f64,
+) -> f64 {
+    if axial == 0.0 {
+        return clamped_determinant(theory, s, lambda, omega);
+    }
+    match theory {
+        BeamTheory::EulerBernoulli => {
+            generated::clamped_determinant_euler_bernoulli_axial(s, lambda, omega, axial)
+        }
+        BeamTheory::Shear => generated::clamped_determinant_shear_axial(s, lambda, omega, axial),
+        BeamTheory::Rayleigh => {
+            generated::clamped_determinant_rayleigh_axial(s, lambda, omega, axial)
+        }
+        BeamTheory::Timoshenko => {
+            generated::clamped_determinant_timoshenko_axial(s, lambda, omega, axial)
+        }
+    }
+}
+
+/// The 8x8 matrix of [`k8_complex`] (complex whirl `lambda` [rad/s], real spin `omega`
+/// [rad/s]) under the axial force `axial` \[N\]; [`k8_complex`] bit for bit where
+/// `axial == 0`.
+#[inline]
+pub fn k8_complex_axial(
+    theory: BeamTheory,
+    s: &SectionConstants,
+    lambda: Complex64,
+    omega: f64,
+    axial: f64,
+) -> ElementMatrix8 {
+    if axial == 0.0 {
+        return k8_complex(theory, s, lambda, omega);
+    }
+    match theory {
+        BeamTheory::EulerBernoulli => {
+            generated::k8_euler_bernoulli_axial_general_complex(s, lambda, omega, axial)
+        }
+        BeamTheory::Shear => generated::k8_shear_axial_general_complex(s, lambda, omega, axial),
+        BeamTheory::Rayleigh => {
+            generated::k8_rayleigh_axial_general_complex(s, lambda, omega, axial)
+        }
+        BeamTheory::Timoshenko => {
+            generated::k8_timoshenko_axial_general_complex(s, lambda, omega, axial)
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

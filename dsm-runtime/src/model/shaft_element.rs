@@ -1,7 +1,7 @@
 //! Uniform shaft elements: the exact rotating beam between two nodes.
 
 use super::beam::BeamTheory;
-use super::error::{non_negative, positive, InvalidValue};
+use super::error::{finite, non_negative, positive, InvalidValue};
 use super::material::Material;
 use std::f64::consts::PI;
 
@@ -21,6 +21,10 @@ pub struct ShaftElement {
     pub kappa: f64,
     /// The beam theory.
     pub theory: BeamTheory,
+    /// Constant axial force `P` \[N\] in the element, tension positive (0 by default); it acts
+    /// on the slope of the deflection (docs/theory.md section 12). Set it with
+    /// [`ShaftElement::with_axial_force`], which checks it.
+    pub axial_force: f64,
 }
 
 /// Cowper's shear coefficient of a hollow circle (docs/theory.md section 1), for Poisson's ratio
@@ -59,7 +63,43 @@ impl ShaftElement {
             material,
             kappa,
             theory,
+            axial_force: 0.0,
         })
+    }
+
+    /// This element under the constant axial force `axial_force` \[N\] (tension positive).
+    ///
+    /// A compression must stay below [`ShaftElement::buckling_load`]: an element compressed to
+    /// its own clamped-clamped buckling load makes every rotor containing it buckle (clamping
+    /// its ends only adds constraints; docs/theory.md section 12), so such a force is refused
+    /// here rather than reported later as a buckled rotor.
+    pub fn with_axial_force(self, axial_force: f64) -> Result<Self, InvalidValue> {
+        let p = finite("axial_force", axial_force)?;
+        if -p >= self.buckling_load() {
+            return Err(InvalidValue::new(
+                "axial_force",
+                p,
+                "a compression must stay below the element's clamped-clamped buckling load 4 pi^2 EJ/l^2 (with shear: Engesser's 4 pi^2 EJ/(l^2 + 4 pi^2 EJ/(kappa G A))); at or above it the rotor buckles",
+            ));
+        }
+        Ok(ShaftElement {
+            axial_force: p,
+            ..self
+        })
+    }
+
+    /// The clamped-clamped buckling load \[N\] of the element alone, the compression at which
+    /// its static stiffness with both ends clamped stops being positive definite:
+    /// `P_E = 4 pi^2 EJ/l^2`, and for the theories with shear, where the force acts on the
+    /// total slope, Engesser's `P_E/(1 + P_E/(kappa G A))`.
+    pub fn buckling_load(&self) -> f64 {
+        let ej = self.material.e * self.second_moment();
+        let pe = 4.0 * PI * PI * ej / (self.length * self.length);
+        if self.theory.has_shear() {
+            pe / (1.0 + pe / (self.kappa * self.material.g * self.area()))
+        } else {
+            pe
+        }
     }
 
     /// Cross-section area `A` [m^2].

@@ -139,8 +139,8 @@ pub fn field_in_element(
     };
     match form {
         Form::Complex => {
-            let k1 = kernels::k4(el.theory, &first, lambda, omega);
-            let k2 = kernels::k4(el.theory, &second, lambda, omega);
+            let k1 = kernels::k4_axial(el.theory, &first, lambda, omega, el.axial_force);
+            let k2 = kernels::k4_axial(el.theory, &second, lambda, omega, el.axial_force);
             let q0 = [left.x, left.slope_x];
             let q1 = [right.x, right.slope_x];
             let mut a = [[Complex64::new(0.0, 0.0); 2]; 2];
@@ -158,8 +158,8 @@ pub fn field_in_element(
             // 8x8 order (X0, a0, X1, a1, Y0, b0, Y1, b1): node 0 -> 0,1,4,5; node 1 -> 2,3,6,7.
             const N0: [usize; 4] = [0, 1, 4, 5];
             const N1: [usize; 4] = [2, 3, 6, 7];
-            let k1 = kernels::k8(el.theory, &first, lambda, omega);
-            let k2 = kernels::k8(el.theory, &second, lambda, omega);
+            let k1 = kernels::k8_axial(el.theory, &first, lambda, omega, el.axial_force);
+            let k2 = kernels::k8_axial(el.theory, &second, lambda, omega, el.axial_force);
             let q0 = left.plane_dofs();
             let q1 = right.plane_dofs();
             let mut a = [[Complex64::new(0.0, 0.0); 4]; 4];

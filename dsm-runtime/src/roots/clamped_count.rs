@@ -46,9 +46,16 @@ const MAX_DEPTH: usize = 200;
 /// (0 without rotary inertia), which is `>= (1 - theta) U` with
 /// `theta = lambda^2 rhoA Fz + max(r, 0) Fpsi`. If `theta < 1` the form is positive definite
 /// for every refinement of the piece, so no root lies below `|lambda|`.
+///
+/// With an axial force `axial` \[N\] the stiffness energy gains `P ||z'||^2` (docs/theory.md
+/// section 12). A tension only adds to `U`; a compression takes at most `-P Fzp U` from it,
+/// since `z' = psi + gamma`, `||psi|| <= (l/pi) ||psi'||` and Cauchy-Schwarz give
+/// `||z'||^2 <= Fzp U`, `Fzp = l^2/(pi^2 EJ) + c`. So `theta` gains `max(-P, 0) Fzp`, which
+/// also falls like `l^2` as the piece shrinks.
 pub fn first_root_is_above(
     theory: BeamTheory,
     s: &SectionConstants,
+    axial: f64,
     lambda: f64,
     omega: f64,
 ) -> bool {
@@ -61,17 +68,20 @@ pub fn first_root_is_above(
         0.0
     };
     let fpsi = l2 / (PI * PI * s.ej);
-    let theta = lambda * lambda * s.rho_a * fz + r.max(0.0) * fpsi;
+    let fzp = l2 / (PI * PI * s.ej) + c;
+    let theta = lambda * lambda * s.rho_a * fz + r.max(0.0) * fpsi + (-axial).max(0.0) * fzp;
     // The margin covers rounding in theta; a false "no" only costs one more level.
     theta < 0.999
 }
 
 /// The number of clamped-clamped roots of the uniform element `s` below the whirl speed
 /// `|lambda|` [rad/s] at spin `omega` [rad/s] (complex form: `lambda < 0` is backward whirl),
+/// under the axial force `axial` \[N\] (tension positive; a compression lowers the roots),
 /// proven by bisection of the element.
 pub fn clamped_count(
     theory: BeamTheory,
     s: &SectionConstants,
+    axial: f64,
     lambda: f64,
     omega: f64,
 ) -> Result<usize, CountError> {
@@ -79,7 +89,7 @@ pub fn clamped_count(
     let mut mids = [0u8; MAX_DEPTH];
     let mut piece = *s;
     let mut depth = 0;
-    while !first_root_is_above(theory, &piece, lambda, omega) {
+    while !first_root_is_above(theory, &piece, axial, lambda, omega) {
         if depth == MAX_DEPTH {
             return Err(degenerate(
                 lambda,
@@ -88,7 +98,7 @@ pub fn clamped_count(
             ));
         }
         piece.l *= 0.5;
-        mids[depth] = middle_node_negatives(theory, &piece, lambda, omega)?;
+        mids[depth] = middle_node_negatives(theory, &piece, axial, lambda, omega)?;
         depth += 1;
     }
     // J0(piece at depth d - 1) = 2 J0(depth d) + s_mid(d - 1), with J0 = 0 at the bottom.
@@ -104,10 +114,11 @@ pub fn clamped_count(
 fn middle_node_negatives(
     theory: BeamTheory,
     h: &SectionConstants,
+    axial: f64,
     lambda: f64,
     omega: f64,
 ) -> Result<u8, CountError> {
-    let k = kernels::k4(theory, h, lambda, omega);
+    let k = kernels::k4_axial(theory, h, lambda, omega, axial);
     let a = k[2][2] + k[0][0];
     let b = 0.5 * (k[2][3] + k[0][1] + k[3][2] + k[1][0]);
     let d = k[3][3] + k[1][1];
@@ -174,7 +185,7 @@ mod tests {
         for (n, x) in betal.iter().enumerate() {
             let w = x * x * scale;
             for (f, expect) in [(1.0 - 1e-9, n), (1.0 + 1e-9, n + 1)] {
-                let c = clamped_count(BeamTheory::EulerBernoulli, &s, w * f, 0.0).unwrap();
+                let c = clamped_count(BeamTheory::EulerBernoulli, &s, 0.0, w * f, 0.0).unwrap();
                 assert_eq!(c, expect, "root {n} factor {f}");
             }
         }
@@ -182,7 +193,7 @@ mod tests {
         let x = 40.5 * PI;
         let w = x * x * scale;
         assert_eq!(
-            clamped_count(BeamTheory::EulerBernoulli, &s, w * 1.001, 0.0).unwrap(),
+            clamped_count(BeamTheory::EulerBernoulli, &s, 0.0, w * 1.001, 0.0).unwrap(),
             40
         );
     }
@@ -209,7 +220,7 @@ mod tests {
                     }
                     prev = d;
                     if i % 1000 == 0 {
-                        let c = clamped_count(theory, &s, lam, om).unwrap();
+                        let c = clamped_count(theory, &s, 0.0, lam, om).unwrap();
                         assert_eq!(c, changes, "{theory} sign {sign} spin {omega_of} at {w}");
                     }
                 }

@@ -277,10 +277,10 @@ impl<'r> Counter<'r> {
     pub fn clamped(&self, p: f64) -> Result<usize, CountError> {
         let (lambda, omega) = self.branch.speeds(p);
         let mut j0 = 0;
-        for (theory, s, equal) in self.elements.distinct() {
-            let mut n = clamped_count(theory, s, lambda, omega)?;
+        for (theory, s, axial, equal) in self.elements.distinct_with_axial_force() {
+            let mut n = clamped_count(theory, s, axial, lambda, omega)?;
             if self.branch.form == BranchForm::Plane {
-                n += clamped_count(theory, s, -lambda, omega)?;
+                n += clamped_count(theory, s, axial, -lambda, omega)?;
             }
             j0 += equal * n;
         }
@@ -358,10 +358,10 @@ impl<'r> Counter<'r> {
     /// element pole (`D_e = 0`).
     fn clamped_product(&self, lambda: f64, omega: f64) -> Result<(f64, f64), CountError> {
         let (mut sign, mut log) = (1.0, 0.0);
-        for (theory, s, equal) in self.elements.distinct() {
-            let mut d = kernels::clamped_determinant(theory, s, lambda, omega);
+        for (theory, s, axial, equal) in self.elements.distinct_with_axial_force() {
+            let mut d = kernels::clamped_determinant_axial(theory, s, lambda, omega, axial);
             if self.branch.form == BranchForm::Plane {
-                d *= kernels::clamped_determinant(theory, s, -lambda, omega);
+                d *= kernels::clamped_determinant_axial(theory, s, -lambda, omega, axial);
             }
             if !d.is_finite() {
                 return Err(CountError::Degenerate {

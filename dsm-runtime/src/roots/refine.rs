@@ -29,15 +29,16 @@ const MAX_LEVELS: usize = 4;
 fn pole_inside(
     theory: crate::model::BeamTheory,
     s: &crate::kernels::SectionConstants,
+    axial: f64,
     branch: Branch,
     lo: f64,
     hi: f64,
 ) -> bool {
     let count = |p: f64| -> Option<usize> {
         let (lambda, omega) = branch.speeds(p);
-        let mut n = clamped_count(theory, s, lambda, omega).ok()?;
+        let mut n = clamped_count(theory, s, axial, lambda, omega).ok()?;
         if branch.form == BranchForm::Plane {
-            n += clamped_count(theory, s, -lambda, omega).ok()?;
+            n += clamped_count(theory, s, axial, -lambda, omega).ok()?;
         }
         Some(n)
     };
@@ -60,7 +61,7 @@ pub(crate) fn subdivide_near_poles(
     for el in &rotor.elements {
         let mut s = el.section_constants();
         let mut n = 1usize;
-        while n < (1 << MAX_LEVELS) && pole_inside(el.theory, &s, branch, lo, hi) {
+        while n < (1 << MAX_LEVELS) && pole_inside(el.theory, &s, el.axial_force, branch, lo, hi) {
             s.l *= 0.5;
             n *= 2;
         }

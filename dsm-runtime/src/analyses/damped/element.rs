@@ -11,13 +11,15 @@ use num_complex::Complex64;
 /// The 8x8 real-plane element matrix (Eq. 31, docs/theory.md section 4), DOFs
 /// `(X0, a0, X1, a1, Y0, b0, Y1, b1)` [N/m, N, N m by entry], for complex whirl `lambda`
 /// [rad/s] (motion `exp(i lambda t)`) at spin `omega` [rad/s], with `Kb = Kf(-lambda)`
-/// continued analytically. Non-finite entries exactly at an element pole.
+/// continued analytically, under the element's axial force `axial` \[N\] (tension positive).
+/// Non-finite entries exactly at an element pole.
 #[inline]
 pub fn k8(
     theory: BeamTheory,
     s: &SectionConstants,
+    axial: f64,
     lambda: Complex64,
     omega: f64,
 ) -> ElementMatrix8 {
-    crate::kernels::k8_complex(theory, s, lambda, omega)
+    crate::kernels::k8_complex_axial(theory, s, lambda, omega, axial)
 }

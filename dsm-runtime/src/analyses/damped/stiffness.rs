@@ -91,7 +91,12 @@ impl<'r> DampedStiffness<'r> {
             let theory = rotor.elements[e].theory;
             let d = distinct
                 .iter()
-                .position(|&o| rotor.elements[o].theory == theory && sections[o] == *s)
+                .position(|&o| {
+                    let (a, b) = (&rotor.elements[o], &rotor.elements[e]);
+                    a.theory == theory
+                        && sections[o] == *s
+                        && a.axial_force.to_bits() == b.axial_force.to_bits()
+                })
                 .unwrap_or_else(|| {
                     distinct.push(e);
                     distinct.len() - 1
@@ -177,7 +182,7 @@ impl<'r> DampedStiffness<'r> {
         // Identical elements (same theory and section) share one evaluation.
         for (d, &e) in self.distinct.iter().enumerate() {
             let el = &self.rotor.elements[e];
-            let k = element::k8(el.theory, &self.sections[e], lambda, omega);
+            let k = element::k8(el.theory, &self.sections[e], el.axial_force, lambda, omega);
             if k.iter()
                 .flatten()
                 .any(|v| !(v.re.is_finite() && v.im.is_finite()))

@@ -24,7 +24,15 @@ const ROOT_KEYS: &[&str] = &[
     "torsional_support",
 ];
 const MATERIAL_KEYS: &[&str] = &["E", "rho", "nu", "G"];
-const SHAFT_KEYS: &[&str] = &["length", "od", "id", "material", "kappa", "beam"];
+const SHAFT_KEYS: &[&str] = &[
+    "length",
+    "od",
+    "id",
+    "material",
+    "kappa",
+    "beam",
+    "axial_force",
+];
 const DISK_KEYS: &[&str] = &["node", "mass", "Jd", "Ip"];
 const BEARING_KEYS: &[&str] = &[
     "node",
@@ -649,12 +657,20 @@ impl<'a> Reader<'a> {
             kappa.as_ref().map(|n| n.value),
             theory,
         );
+        let axial = self.number(t, "axial_force")?;
         let nums: Vec<&Num> = [&length, &od]
             .into_iter()
             .chain(id.as_ref())
             .chain(kappa.as_ref())
+            .chain(axial.as_ref())
             .collect();
-        el.map_err(|e| self.model_error(t, e, &nums))
+        let el = el.map_err(|e| self.model_error(t, e, &nums))?;
+        match &axial {
+            Some(p) => el
+                .with_axial_force(p.value)
+                .map_err(|e| self.model_error(t, e, &nums)),
+            None => Ok(el),
+        }
     }
 
     fn bearing<'n>(&self, t: &Table<'n>) -> Result<(Bearing, &'n Node)> {

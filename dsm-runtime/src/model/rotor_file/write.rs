@@ -90,6 +90,9 @@ pub(super) fn write(rotor: &Rotor) -> String {
         if e.theory != theory {
             let _ = writeln!(out, "beam = {}", string(e.theory.name()));
         }
+        if e.axial_force != 0.0 {
+            let _ = writeln!(out, "axial_force = {}", num(e.axial_force));
+        }
     }
 
     for d in &rotor.disks {
