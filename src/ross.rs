@@ -694,11 +694,7 @@ color = "#525252"
     #[test]
     fn unrepresentable_keys_are_errors() {
         for (old, new, key) in [
-            (
-                "axial_force = 0",
-                "axial_force = -1e12",
-                "axial_force = -1",
-            ),
+            ("axial_force = 0", "axial_force = -1e12", "axial_force = -1"),
             ("torque = 0", "torque = 5.0", "torque = 5.0"),
             (
                 "beta = 0.0\n\n[\"Shaft",

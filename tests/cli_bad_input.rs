@@ -129,7 +129,12 @@ fn rotor_file_mistakes_name_file_line_key_and_value() {
             "axial-type",
             "od = 0.02       # outer",
             "od = 0.02\naxial_force = \"10 kN\" #",
-            &[":17:", "shaft[0].axial_force", "\"10 kN\"", "expected a number"],
+            &[
+                ":17:",
+                "shaft[0].axial_force",
+                "\"10 kN\"",
+                "expected a number",
+            ],
         ),
         (
             "negative-mass",
@@ -223,7 +228,12 @@ fn rotors_that_make_no_sense_as_a_whole() {
     ] {
         bad(
             &cmd,
-            &[&p, "the rotor buckles", "element 0", "axial_force = -60000 N"],
+            &[
+                &p,
+                "the rotor buckles",
+                "element 0",
+                "axial_force = -60000 N",
+            ],
         );
     }
     // A free-free rotor asked for critical speeds: rigid-body modes at zero, with the count.

@@ -159,16 +159,17 @@ fn scaled_hyperbolic(x: f64) {
 /// `V = (l^2/2)(m c/e + (r - P/e)/EJ)`, `W = (l^4 m/EJ)(1 - r c)/e`.
 fn axial_invariants(rho_a: f64, rho_j: f64, shear_c: f64, ej: f64, l: f64, lambda: f64, omega: f64, axial: f64) {
     let e = 1.0 + shear_c * axial;
-    let m = rho_a * lambda * lambda / e;
+    // At rest (`lambda = 0`) m and W vanish while V does not: the closed form's entries and its
+    // determinant share the factor tau1 tau2 = -W (and, with shear, F G, which is built from
+    // m), an exact 0/0 there. The floor moves m off it by `1e-100 EJ/l^4`, so W by about 1e-100:
+    // the element is analytic in m, so K moves by ~1e-100 relative; no bit of m changes wherever
+    // `rho A lambda^2/e > 1e-84 EJ/l^4`, and the powers up to W^2 stay normal numbers.
+    let m = rho_a * lambda * lambda / e + 1.0e-100 * ej / (l * l * l * l);
     let r = rho_j * (lambda * lambda - 2.0 * omega * lambda) * e - axial;
     let c = shear_c;
     let ej_e = ej * e;
     let v = l * l / 2.0 * (m * c + r / ej_e);
-    // At rest (`lambda = 0`) W vanishes while V does not: the closed form's entries and its
-    // determinant share the factor tau1 tau2 = -W, an exact 0/0 there. The floor 1e-100 moves
-    // W off it (the element is analytic in W, so K moves by ~1e-100 relative) and changes no
-    // bit wherever |W| > 1e-84; its powers up to W^2 stay normal numbers.
-    let w = l * l * l * l * m / ej_e * (1.0 - r * c) + 1.0e-100;
+    let w = l * l * l * l * m / ej_e * (1.0 - r * c);
     let sigma = m * c * l * l;
     let half_gap = l * l / 2.0 * (m * c - r / ej_e);
     let disc = half_gap * half_gap + l * l * l * l * m / ej_e;

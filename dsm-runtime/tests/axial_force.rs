@@ -130,7 +130,10 @@ fn assert_close(got: &[f64], want: &[f64], tol: f64, what: &str) {
     assert_eq!(got.len(), want.len(), "{what}: {got:?} vs {want:?}");
     for (g, w) in got.iter().zip(want) {
         let rel = ((g - w) / w).abs();
-        assert!(rel <= tol, "{what}: {g} vs {w} ({rel:e})\n{got:?}\n{want:?}");
+        assert!(
+            rel <= tol,
+            "{what}: {g} vs {w} ({rel:e})\n{got:?}\n{want:?}"
+        );
     }
 }
 
@@ -145,16 +148,13 @@ fn pinned_shaft_critical_speeds_match_the_closed_form_in_all_theories() {
             for frac in FRACTIONS {
                 let p = frac * rotor_buckling_load(theory);
                 let rotor = pinned_shaft(theory, elements, p);
-                for (sense, direction) in [(1.0, Direction::Forward), (-1.0, Direction::Backward)]
-                {
-                    let got: Vec<f64> = critical_speeds(
-                        &rotor,
-                        CriticalQuery::First(count).direction(direction),
-                    )
-                    .unwrap_or_else(|e| panic!("{theory} {elements} {frac}: {e}"))
-                    .iter()
-                    .map(|c| c.speed)
-                    .collect();
+                for (sense, direction) in [(1.0, Direction::Forward), (-1.0, Direction::Backward)] {
+                    let got: Vec<f64> =
+                        critical_speeds(&rotor, CriticalQuery::First(count).direction(direction))
+                            .unwrap_or_else(|e| panic!("{theory} {elements} {frac}: {e}"))
+                            .iter()
+                            .map(|c| c.speed)
+                            .collect();
                     let mut want: Vec<f64> = (1..=2 * count)
                         .flat_map(|n| synchronous_roots(theory, p, n, sense))
                         .collect();
@@ -177,11 +177,10 @@ fn pinned_shaft_whirl_speeds_match_the_closed_form_in_all_theories() {
             let rotor = pinned_shaft(theory, 3, p);
             // A spin near the first critical speed, where the gyroscopic terms matter.
             let spin = 1.3 * synchronous_roots(theory, p, 1, 1.0)[0];
-            let got: Vec<f64> = whirl_speeds(&rotor, spin, CriticalQuery::First(count))
-                .unwrap_or_else(|e| panic!("{theory} {frac}: {e}"))
-                .iter()
-                .map(|w| w.speed)
-                .collect();
+            // Whirl speeds are reported as |lambda| with their whirl class.
+            let found = whirl_speeds(&rotor, spin, CriticalQuery::First(count))
+                .unwrap_or_else(|e| panic!("{theory} {frac}: {e}"));
+            let got: Vec<f64> = found.iter().map(|w| w.speed).collect();
             let top = 1.5 * got.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             let mut want: Vec<f64> = (1..=2 * count)
                 .flat_map(|n| {
@@ -192,7 +191,15 @@ fn pinned_shaft_whirl_speeds_match_the_closed_form_in_all_theories() {
                 .collect();
             want.sort_by(|a, b| a.abs().total_cmp(&b.abs()));
             want.truncate(count);
-            assert_close(&got, &want, 1e-12, &format!("{theory} P/Pb {frac}"));
+            let abs: Vec<f64> = want.iter().map(|x| x.abs()).collect();
+            assert_close(&got, &abs, 1e-12, &format!("{theory} P/Pb {frac}"));
+            // The sense of whirl: forward roots of the determinant are the forward whirl speeds.
+            if theory.has_rotary_inertia() {
+                for (w, x) in found.iter().zip(&want) {
+                    let forward = w.whirl == WhirlClass::Forward;
+                    assert_eq!(forward, *x > 0.0, "{theory} P/Pb {frac}: {} {x}", w.speed);
+                }
+            }
         }
     }
 }
@@ -249,7 +256,10 @@ fn a_buckled_rotor_is_refused_naming_the_force() {
         let msg = whirl_speeds(&rotor, 100.0, CriticalQuery::First(2))
             .unwrap_err()
             .to_string();
-        assert!(msg.contains("buckles") && msg.contains("axial_force"), "{msg}");
+        assert!(
+            msg.contains("buckles") && msg.contains("axial_force"),
+            "{msg}"
+        );
     }
 }
 
@@ -270,7 +280,12 @@ fn the_element_buckling_load_is_where_the_clamped_determinant_vanishes_at_rest()
         let s = el.section_constants();
         // A tiny whirl (the kernels at rest are the limit; the count uses this determinant's sign).
         let d = |f: f64| kernels::clamped_determinant_axial(theory, &s, 1e-6, 0.0, -f * pcc);
-        assert!(d(0.999) > 0.0 && d(1.001) < 0.0, "{theory}: {} {}", d(0.999), d(1.001));
+        assert!(
+            d(0.999) > 0.0 && d(1.001) < 0.0,
+            "{theory}: {} {}",
+            d(0.999),
+            d(1.001)
+        );
     }
 }
 
@@ -309,7 +324,10 @@ fn static_axial_kernels_are_the_beam_column() {
             let k1 = kernels::k4_axial(theory, &s, 1e-9 * w1, 0.0, p);
             let scale = k1.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
             for (a, b) in k0.iter().flatten().zip(k1.iter().flatten()) {
-                assert!((a - b).abs() <= 1e-13 * scale, "{theory} {frac}: {a} vs {b}");
+                assert!(
+                    (a - b).abs() <= 1e-13 * scale,
+                    "{theory} {frac}: {a} vs {b}"
+                );
             }
         }
     }
@@ -323,7 +341,10 @@ fn zero_force_is_the_plain_element_bit_for_bit() {
         let zero = el.with_axial_force(0.0).unwrap();
         let s = el.section_constants();
         for (lambda, omega) in [(0.0, 0.0), (700.0, 700.0), (-3000.0, 1500.0), (9e4, 0.0)] {
-            assert_eq!(zero.forward(lambda, omega), kernels::k4(theory, &s, lambda, omega));
+            assert_eq!(
+                zero.forward(lambda, omega),
+                kernels::k4(theory, &s, lambda, omega)
+            );
             assert_eq!(
                 zero.anisotropic(lambda, omega),
                 kernels::k8(theory, &s, lambda, omega)
@@ -336,19 +357,25 @@ fn zero_force_is_the_plain_element_bit_for_bit() {
 /// (compression in some, tension in others): the consistent finite-element model with the
 /// geometric stiffness (`fe`, Nelson elements, no formula shared with the kernels) converges to
 /// the exact critical speeds at its order (differences of successive meshes falling 16x for
-/// Rayleigh beams, 4x for Timoshenko ones at first), and its Richardson extrapolate lands on them.
+/// Rayleigh beams, 4x to 16x for Timoshenko ones), and its Richardson extrapolate lands on them.
 #[test]
 fn stepped_rotor_with_axial_force_matches_the_converged_fe_model() {
     use dsm_runtime::fe::{self, FeModel, Mesh, Whirl};
-    let geometry = [(0.25, 0.06, 0.0), (0.1, 0.09, 0.03), (0.4, 0.07, 0.0), (0.2, 0.05, 0.0)];
+    let geometry = [
+        (0.25, 0.06, 0.0),
+        (0.1, 0.09, 0.03),
+        (0.4, 0.07, 0.0),
+        (0.2, 0.05, 0.0),
+    ];
     for (theory, order) in [(BeamTheory::Rayleigh, 4), (BeamTheory::Timoshenko, 2)] {
         let elements: Vec<ShaftElement> = geometry
             .iter()
-            .zip([-0.3, 0.2, -0.15, 0.5])
-            .map(|(&(l, od, id), frac)| {
-                let el = ShaftElement::new(l, od, id, steel(), None, theory).unwrap();
-                let p = frac * el.buckling_load() * 0.25;
-                el.with_axial_force(p).unwrap()
+            .zip([-1.5e5, 1.0e5, -1.0e5, 2.0e5])
+            .map(|(&(l, od, id), p)| {
+                ShaftElement::new(l, od, id, steel(), None, theory)
+                    .unwrap()
+                    .with_axial_force(p)
+                    .unwrap()
             })
             .collect();
         let plain: Vec<ShaftElement> = elements
@@ -371,8 +398,15 @@ fn stepped_rotor_with_axial_force_matches_the_converged_fe_model() {
             Disk::new(3, 4.0, 0.01, 0.018).unwrap(),
         ];
         let bearings = vec![bearing(0), bearing(4)];
-        let rotor =
-            Rotor::new("stepped", elements, disks.clone(), bearings.clone(), vec![], vec![]).unwrap();
+        let rotor = Rotor::new(
+            "stepped",
+            elements,
+            disks.clone(),
+            bearings.clone(),
+            vec![],
+            vec![],
+        )
+        .unwrap();
         let rotor0 = Rotor::new("stepped0", plain, disks, bearings, vec![], vec![]).unwrap();
         let exact = |r: &Rotor| -> Vec<f64> {
             critical_speeds(r, CriticalQuery::First(4).direction(Direction::Forward))
@@ -391,12 +425,17 @@ fn stepped_rotor_with_axial_force_matches_the_converged_fe_model() {
             .collect();
         for mode in 0..4 {
             // The force matters at this level.
-            assert!(((x[mode] - x0[mode]) / x0[mode]).abs() > 1e-3, "{theory} mode {mode}");
+            assert!(
+                ((x[mode] - x0[mode]) / x0[mode]).abs() > 1e-3,
+                "{theory} mode {mode}"
+            );
             let (d1, d2) = (w[0][mode] - w[1][mode], w[1][mode] - w[2][mode]);
             let ratio = d1 / d2;
             let f = 2f64.powi(order);
+            // h^p + h^(p+2): between 2^p and 2^(p+2) on coarse meshes.
+            let hi = if order == 2 { 20.0 } else { 1.6 * f };
             assert!(
-                ratio > 0.8 * f && ratio < 1.6 * f,
+                ratio > 0.8 * f && ratio < hi,
                 "{theory} mode {mode}: ratio {ratio} ({:?})",
                 w.iter().map(|v| v[mode]).collect::<Vec<_>>()
             );
@@ -406,7 +445,11 @@ fn stepped_rotor_with_axial_force_matches_the_converged_fe_model() {
             let g = 4.0 * f;
             let r = (g * b - a) / (g - 1.0);
             let rel = ((r - x[mode]) / x[mode]).abs();
-            assert!(rel < 2e-6, "{theory} mode {mode}: FE {r} vs DSM {} ({rel:e})", x[mode]);
+            assert!(
+                rel < 2e-6,
+                "{theory} mode {mode}: FE {r} vs DSM {} ({rel:e})",
+                x[mode]
+            );
             // And the error of the finest mesh is smaller than the force's effect by far.
             assert!((w[2][mode] - x[mode]).abs() < 0.1 * (x[mode] - x0[mode]).abs());
         }

@@ -521,7 +521,8 @@ fn axial_force_is_read_and_bad_values_are_named() {
     assert_eq!(r.elements()[1].axial_force, -2.5e4);
     assert_eq!(r.elements()[0].axial_force, 0.0);
     // Written back, read again: the same rotor.
-    let again = Rotor::from_toml_str(&r.to_toml_string(), "u.toml").unwrap_or_else(|e| panic!("{e}"));
+    let again =
+        Rotor::from_toml_str(&r.to_toml_string(), "u.toml").unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(again.elements()[1].axial_force, -2.5e4);
     assert_eq!(
         message(&with("nan")),

@@ -43,7 +43,12 @@ pub struct ElementArgs {
     #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub kappa: Option<f64>,
     /// Axial force in the element [N], tension positive (docs/theory.md section 12).
-    #[arg(long = "axial-force", value_name = "P", default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(
+        long = "axial-force",
+        value_name = "P",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
     pub axial_force: f64,
     /// Whirl frequency lambda: rad/s, or with a unit (positive: forward, negative: backward).
     #[arg(long, value_name = "LAM", value_parser = super::speed::parse_signed_speed, allow_negative_numbers = true)]

@@ -455,8 +455,9 @@ fn solve_guided(
             },
         };
         if negative > 0 {
-            return Err(buckled(&rotor, negative)
-                .unwrap_or(CriticalError::StaticallyUnstable { negative }));
+            return Err(
+                buckled(&rotor, negative).unwrap_or(CriticalError::StaticallyUnstable { negative })
+            );
         }
         let guess = guesses.and_then(|g| g.get(b));
         let continued = match (query, guess, spin) {

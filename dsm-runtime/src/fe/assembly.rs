@@ -303,8 +303,14 @@ impl FeModel {
                 ];
                 let d1 = full[idx[2]] - full[idx[0]] - full[idx[1]] * el.length;
                 let d2 = full[idx[3]] - full[idx[1]];
+                // The geometric stiffness of an axial force resists a rigid rotation (slope
+                // `Psi0`): its share of the rigid motion is added back (a rigid translation it
+                // annihilates, like the elastic part).
+                let g = &el.geometric;
                 for (i, &r) in idx.iter().enumerate() {
-                    f[r] += d1 * el.stiffness[i][2] + d2 * el.stiffness[i][3];
+                    let rotation = g[i][1] + el.length * g[i][2] + g[i][3];
+                    f[r] +=
+                        d1 * el.stiffness[i][2] + d2 * el.stiffness[i][3] + full[idx[1]] * rotation;
                 }
             }
         }

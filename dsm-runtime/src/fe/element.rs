@@ -27,6 +27,10 @@ pub struct NelsonElement {
     /// Gyroscopic matrix from the polar inertia `2 rho J` per unit length (zero in theories
     /// without rotary inertia); it enters the whirl matrix as `+lambda omega G`.
     pub gyroscopic: Matrix4,
+    /// The axial force's share of `stiffness` [N/m, N, N m]: `P` times
+    /// [`geometric_stiffness`] (zero without a force). Unlike the elastic part it does not
+    /// annihilate a rigid rotation.
+    pub geometric: Matrix4,
 }
 
 impl NelsonElement {
@@ -53,6 +57,7 @@ impl NelsonElement {
             translational_mass,
             rotary_inertia,
             gyroscopic,
+            geometric: [[0.0; 4]; 4],
         }
     }
 
@@ -61,10 +66,11 @@ impl NelsonElement {
     /// (docs/theory.md section 12: the force acts on the slope `z'`).
     pub fn with_axial_force(mut self, axial: f64) -> Self {
         if axial != 0.0 {
-            let g = geometric_stiffness(self.length, self.phi);
-            for (row, r) in self.stiffness.iter_mut().zip(&g) {
-                for (x, y) in row.iter_mut().zip(r) {
-                    *x += axial * y;
+            let g = scaled(&geometric_stiffness(self.length, self.phi), axial);
+            for ((row, r), out) in self.stiffness.iter_mut().zip(&g).zip(&mut self.geometric) {
+                for ((x, y), o) in row.iter_mut().zip(r).zip(out.iter_mut()) {
+                    *x += y;
+                    *o += y;
                 }
             }
         }
@@ -180,7 +186,11 @@ pub fn geometric_stiffness(l: f64, phi: f64) -> Matrix4 {
     };
     let a = 0.5 * (0.6f64).sqrt();
     let mut g = [[0.0; 4]; 4];
-    for (x, w) in [(0.5 - a, 5.0 / 18.0), (0.5, 8.0 / 18.0), (0.5 + a, 5.0 / 18.0)] {
+    for (x, w) in [
+        (0.5 - a, 5.0 / 18.0),
+        (0.5, 8.0 / 18.0),
+        (0.5 + a, 5.0 / 18.0),
+    ] {
         let n = slope(x);
         for i in 0..4 {
             for j in 0..4 {
@@ -380,7 +390,10 @@ mod tests {
         }
         for i in 0..4 {
             for j in 0..4 {
-                assert!((g[i][j] - want[i][j]).abs() < 1e-8 * (1.0 + want[i][j].abs()), "{i} {j}");
+                assert!(
+                    (g[i][j] - want[i][j]).abs() < 1e-8 * (1.0 + want[i][j].abs()),
+                    "{i} {j}"
+                );
             }
         }
         // A rigid translation has no slope: no geometric stiffness.

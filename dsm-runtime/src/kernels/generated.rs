@@ -3,7 +3,7 @@
 // `cargo build` compiles its own fresh copy (OUT_DIR); dsm-codegen/tests/committed.rs fails while
 // this file differs from it.
 //
-// From dsm-codegen/formulas/raffa_vatta.rs (FNV-1a 64: a59d57ea908099ba) through the passes of
+// From dsm-codegen/formulas/raffa_vatta.rs (FNV-1a 64: fc4c8daa21785e9f) through the passes of
 // dsm-codegen/src/passes/: theory and whirl specialisation, entire-function form, exponential
 // scaling, series, common factors, speed polynomial, element prologue, CSE.
 //
@@ -3729,19 +3729,22 @@ pub fn invariants_euler_bernoulli_axial_general(
     let ej = s.ej;
     let l = s.l;
     let inv_ej = 1.0 / ej;
-    let t1 = lambda * lambda;
-    let t3 = l.powi(4);
-    let t4 = rho_a * t1 * inv_ej * t3;
+    let inv_l = 1.0 / l;
+    let t2 = l.powi(4);
     Invariants {
         l: l,
         ej: ej,
-        m: rho_a * t1,
+        m: fma(1e-100 * ej, inv_l.powi(4), rho_a * lambda * lambda),
         r: -(axial),
         c: 0.0,
         v: -(0.5 * inv_ej * axial * l * l),
-        w: t4 + 1e-100,
+        w: inv_ej * t2 * fma(1e-100 * ej, inv_l.powi(4), rho_a * lambda * lambda),
         sigma: 0.0,
-        disc: fma(0.25 * t3 * inv_ej * inv_ej * axial, axial, t4),
+        disc: fma(
+            0.25 * t2 * inv_ej * inv_ej * axial,
+            axial,
+            inv_ej * t2 * fma(1e-100 * ej, inv_l.powi(4), rho_a * lambda * lambda),
+        ),
     }
 }
 /// Forward 4x4 matrix `Kf` of the euler_bernoulli element under the axial force `axial` [N] (tension positive), whirl `lambda` [rad/s], spin `omega` [rad/s]: the rayleigh regime dispatch at the effective invariants, end loads rescaled (formula set `axial_stiffness`).
@@ -3819,25 +3822,26 @@ pub fn invariants_shear_axial_general(
     let ej = s.ej;
     let l = s.l;
     let inv_ej = 1.0 / ej;
+    let inv_l = 1.0 / l;
     let t1 = fma(axial, shear_c, 1.0);
-    let t2 = lambda * lambda;
-    let t3 = 1.0 / t1;
+    let t2 = 1.0 / t1;
+    let t3 = fma(1e-100 * ej, inv_l.powi(4), t2 * rho_a * lambda * lambda);
     let t4 = l * l;
-    let t5 = t3 * rho_a * t2 * shear_c;
+    let t5 = t3 * shear_c;
     let t7 = l.powi(4);
     Invariants {
         l: l,
         ej: ej * t1,
-        m: t3 * rho_a * t2,
+        m: t3,
         r: -(axial),
         c: shear_c,
-        v: 0.5 * t4 * fma(-(t3 * inv_ej), axial, t5),
-        w: fma(t3 * rho_a * t2 * inv_ej, t7, 1e-100),
-        sigma: t3 * rho_a * t2 * shear_c * t4,
+        v: 0.5 * t4 * fma(-(inv_ej * axial), t2, t5),
+        w: inv_ej * t3 * t7,
+        sigma: t3 * shear_c * t4,
         disc: fma(
-            0.25 * t7 * fma(t3 * inv_ej, axial, t5),
-            fma(t3 * inv_ej, axial, t5),
-            rho_a * t2 * inv_ej * t7 / (t1 * t1),
+            0.25 * t7 * fma(inv_ej * axial, t2, t5),
+            fma(inv_ej * axial, t2, t5),
+            inv_ej * t2 * t3 * t7,
         ),
     }
 }
@@ -3917,20 +3921,24 @@ pub fn invariants_rayleigh_axial_general(
     let ej = s.ej;
     let l = s.l;
     let inv_ej = 1.0 / ej;
+    let inv_l = 1.0 / l;
     let t1 = lambda * lambda;
     let t2 = fma(rho_j, fma(-(2.0 * lambda), omega, t1), -axial);
     let t4 = l.powi(4);
-    let t5 = rho_a * t1 * inv_ej * t4;
     Invariants {
         l: l,
         ej: ej,
-        m: rho_a * t1,
+        m: fma(1e-100 * ej, inv_l.powi(4), rho_a * t1),
         r: t2,
         c: 0.0,
         v: 0.5 * inv_ej * l * l * t2,
-        w: t5 + 1e-100,
+        w: inv_ej * t4 * fma(1e-100 * ej, inv_l.powi(4), rho_a * t1),
         sigma: 0.0,
-        disc: fma(0.25 * t4 * inv_ej * inv_ej * t2, t2, t5),
+        disc: fma(
+            0.25 * t4 * inv_ej * inv_ej * t2,
+            t2,
+            inv_ej * t4 * fma(1e-100 * ej, inv_l.powi(4), rho_a * t1),
+        ),
     }
 }
 /// Forward 4x4 matrix `Kf` of the rayleigh element under the axial force `axial` [N] (tension positive), whirl `lambda` [rad/s], spin `omega` [rad/s]: the rayleigh regime dispatch at the effective invariants, end loads rescaled (formula set `axial_stiffness`).
@@ -4007,27 +4015,28 @@ pub fn invariants_timoshenko_axial_general(
     let ej = s.ej;
     let l = s.l;
     let inv_ej = 1.0 / ej;
+    let inv_l = 1.0 / l;
     let t1 = fma(shear_c, axial, 1.0);
     let t2 = lambda * lambda;
     let t3 = 1.0 / t1;
-    let t4 = fma(t1 * rho_j, fma(-(2.0 * lambda), omega, t2), -axial);
-    let t5 = l * l;
-    let t6 = rho_a * t2 * t3 * shear_c;
-    let t8 = l.powi(4);
-    let t9 = 1.0 / (t1 * t1);
+    let t4 = fma(1e-100 * ej, inv_l.powi(4), t3 * rho_a * t2);
+    let t5 = fma(t1 * rho_j, fma(-(2.0 * lambda), omega, t2), -axial);
+    let t6 = l * l;
+    let t7 = shear_c * t4;
+    let t9 = l.powi(4);
     Invariants {
         l: l,
-        ej: t1 * ej,
-        m: rho_a * t2 * t3,
-        r: t4,
+        ej: ej * t1,
+        m: t4,
+        r: t5,
         c: shear_c,
-        v: 0.5 * t5 * fma(t3 * inv_ej, t4, t6),
-        w: fma(rho_a * t2 * inv_ej * t8 * t9, fma(-(shear_c), t4, 1.0), 1e-100),
-        sigma: rho_a * t2 * t3 * shear_c * t5,
+        v: 0.5 * t6 * fma(t3 * inv_ej, t5, t7),
+        w: t3 * inv_ej * t4 * t9 * fma(-(shear_c), t5, 1.0),
+        sigma: shear_c * t4 * t6,
         disc: fma(
-            0.25 * t8 * fma(-(t3 * inv_ej), t4, t6),
-            fma(-(t3 * inv_ej), t4, t6),
-            rho_a * t2 * inv_ej * t8 * t9,
+            0.25 * t9 * fma(-(t3 * inv_ej), t5, t7),
+            fma(-(t3 * inv_ej), t5, t7),
+            t3 * inv_ej * t4 * t9,
         ),
     }
 }
@@ -5497,19 +5506,19 @@ pub fn invariants_euler_bernoulli_axial_complex(
     let ej = s.ej;
     let l = s.l;
     let inv_ej = 1.0 / ej;
-    let t1 = lambda * lambda;
-    let t3 = l.powi(4);
-    let t4 = rho_a * inv_ej * t3 * t1;
+    let inv_l = 1.0 / l;
+    let t2 = l.powi(4);
     ComplexInvariants {
         l: l,
         ej: ej,
-        m: rho_a * t1,
+        m: rho_a * lambda * lambda + 1e-100 * ej * inv_l.powi(4),
         r: Complex64::from(-(axial)),
         c: 0.0,
         v: Complex64::from(-(0.5 * inv_ej * axial * l * l)),
-        w: t4 + 1e-100,
+        w: inv_ej * t2 * (rho_a * lambda * lambda + 1e-100 * ej * inv_l.powi(4)),
         sigma: Complex64::from(0.0),
-        disc: t4 + 0.25 * t3 * inv_ej * inv_ej * axial * axial,
+        disc: inv_ej * t2 * (rho_a * lambda * lambda + 1e-100 * ej * inv_l.powi(4))
+            + 0.25 * t2 * inv_ej * inv_ej * axial * axial,
     }
 }
 /// Forward 4x4 matrix `Kf` of the euler_bernoulli element under the axial force `axial` [N] (tension positive), whirl `lambda` [rad/s], spin `omega` [rad/s]: the rayleigh regime dispatch at the effective invariants, end loads rescaled (formula set `axial_stiffness`).
@@ -5575,23 +5584,24 @@ pub fn invariants_shear_axial_complex(
     let ej = s.ej;
     let l = s.l;
     let inv_ej = 1.0 / ej;
+    let inv_l = 1.0 / l;
     let t1 = 1.0 + axial * shear_c;
-    let t2 = lambda * lambda;
-    let t3 = 1.0 / t1;
+    let t2 = 1.0 / t1;
+    let t3 = t2 * rho_a * lambda * lambda + 1e-100 * ej * inv_l.powi(4);
     let t4 = l * l;
-    let t5 = t3 * rho_a * shear_c * t2;
+    let t5 = shear_c * t3;
     let t7 = l.powi(4);
     ComplexInvariants {
         l: l,
         ej: ej * t1,
-        m: t3 * rho_a * t2,
+        m: t3,
         r: Complex64::from(-(axial)),
         c: shear_c,
-        v: 0.5 * t4 * (t5 - t3 * inv_ej * axial),
-        w: 1e-100 + t3 * rho_a * inv_ej * t7 * t2,
-        sigma: t3 * rho_a * shear_c * t4 * t2,
-        disc: rho_a * inv_ej * t7 * t2 / (t1 * t1)
-            + 0.25 * t7 * (t5 + t3 * inv_ej * axial) * (t5 + t3 * inv_ej * axial),
+        v: 0.5 * t4 * (t5 - inv_ej * axial * t2),
+        w: inv_ej * t7 * t3,
+        sigma: shear_c * t4 * t3,
+        disc: inv_ej * t2 * t7 * t3
+            + 0.25 * t7 * (t5 + inv_ej * axial * t2) * (t5 + inv_ej * axial * t2),
     }
 }
 /// Forward 4x4 matrix `Kf` of the shear element under the axial force `axial` [N] (tension positive), whirl `lambda` [rad/s], spin `omega` [rad/s]: the timoshenko regime dispatch at the effective invariants, end loads rescaled (formula set `axial_stiffness`).
@@ -5660,20 +5670,21 @@ pub fn invariants_rayleigh_axial_complex(
     let ej = s.ej;
     let l = s.l;
     let inv_ej = 1.0 / ej;
+    let inv_l = 1.0 / l;
     let t1 = lambda * lambda;
     let t2 = rho_j * (t1 - 2.0 * omega * lambda) - axial;
     let t4 = l.powi(4);
-    let t5 = rho_a * inv_ej * t4 * t1;
     ComplexInvariants {
         l: l,
         ej: ej,
-        m: rho_a * t1,
+        m: rho_a * t1 + 1e-100 * ej * inv_l.powi(4),
         r: t2,
         c: 0.0,
         v: 0.5 * inv_ej * l * l * t2,
-        w: t5 + 1e-100,
+        w: inv_ej * t4 * (rho_a * t1 + 1e-100 * ej * inv_l.powi(4)),
         sigma: Complex64::from(0.0),
-        disc: t5 + 0.25 * t4 * inv_ej * inv_ej * t2 * t2,
+        disc: inv_ej * t4 * (rho_a * t1 + 1e-100 * ej * inv_l.powi(4))
+            + 0.25 * t4 * inv_ej * inv_ej * t2 * t2,
     }
 }
 /// Forward 4x4 matrix `Kf` of the rayleigh element under the axial force `axial` [N] (tension positive), whirl `lambda` [rad/s], spin `omega` [rad/s]: the rayleigh regime dispatch at the effective invariants, end loads rescaled (formula set `axial_stiffness`).
@@ -5740,25 +5751,26 @@ pub fn invariants_timoshenko_axial_complex(
     let ej = s.ej;
     let l = s.l;
     let inv_ej = 1.0 / ej;
+    let inv_l = 1.0 / l;
     let t1 = 1.0 + shear_c * axial;
     let t2 = lambda * lambda;
     let t3 = 1.0 / t1;
-    let t4 = t1 * rho_j * (t2 - 2.0 * omega * lambda) - axial;
-    let t5 = l * l;
-    let t6 = rho_a * t3 * shear_c * t2;
-    let t8 = l.powi(4);
-    let t9 = 1.0 / (t1 * t1);
+    let t4 = t3 * rho_a * t2 + 1e-100 * ej * inv_l.powi(4);
+    let t5 = t1 * rho_j * (t2 - 2.0 * omega * lambda) - axial;
+    let t6 = l * l;
+    let t7 = shear_c * t4;
+    let t9 = l.powi(4);
     ComplexInvariants {
         l: l,
-        ej: t1 * ej,
-        m: rho_a * t3 * t2,
-        r: t4,
+        ej: ej * t1,
+        m: t4,
+        r: t5,
         c: shear_c,
-        v: 0.5 * t5 * (t6 + t3 * inv_ej * t4),
-        w: rho_a * inv_ej * t8 * t9 * t2 * (1.0 - shear_c * t4) + 1e-100,
-        sigma: rho_a * t3 * shear_c * t5 * t2,
-        disc: rho_a * inv_ej * t8 * t9 * t2
-            + 0.25 * t8 * (t6 - t3 * inv_ej * t4) * (t6 - t3 * inv_ej * t4),
+        v: 0.5 * t6 * (t7 + t3 * inv_ej * t5),
+        w: t3 * inv_ej * t9 * t4 * (1.0 - shear_c * t5),
+        sigma: shear_c * t6 * t4,
+        disc: t3 * inv_ej * t9 * t4
+            + 0.25 * t9 * (t7 - t3 * inv_ej * t5) * (t7 - t3 * inv_ej * t5),
     }
 }
 /// Forward 4x4 matrix `Kf` of the timoshenko element under the axial force `axial` [N] (tension positive), whirl `lambda` [rad/s], spin `omega` [rad/s]: the timoshenko regime dispatch at the effective invariants, end loads rescaled (formula set `axial_stiffness`).
