@@ -296,6 +296,30 @@ pub fn multiplicity(k: &mut DampedStiffness, z: Complex64, r: f64) -> Result<usi
     winding_number_sampled(k, &corners, pts, 2)
 }
 
+/// Whether the winding number of `F` around the square of half-side `r` [rad/s] centred at
+/// the polished eigenvalue `z` is `mult`: the winding of `G = F / (lambda - z)^mult`, which
+/// is the zeros of `F` inside minus `mult`, is zero. With the eigenvalue divided out the
+/// phase of `G` hardly turns along the square (the true zero lies within the polishing
+/// accuracy of `z`, a fraction of `r`), so the four corners suffice where [`multiplicity`]
+/// needs eight points and refinements; the refinement rules of [`winding_number`] still
+/// add points wherever the phase of `G` turns by more than `pi/4` or `|G|` changes tenfold
+/// (another zero inside, or the eigenvalue outside the square).
+pub(crate) fn holds_multiplicity(
+    k: &mut DampedStiffness,
+    z: Complex64,
+    r: f64,
+    mult: usize,
+) -> Result<bool, DampedError> {
+    let corners = [
+        z + Complex64::new(-r, -r),
+        z + Complex64::new(r, -r),
+        z + Complex64::new(r, r),
+        z + Complex64::new(-r, r),
+    ];
+    let zeros = vec![z; mult];
+    Ok(winding_number_deflated(k, &corners, Vec::new(), 1, &zeros)? == 0)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -17,8 +17,12 @@ use super::polish::{border, polish_within};
 use super::stiffness::DampedStiffness;
 use num_complex::Complex64;
 
-/// Phase samples an edge before refinement (as the contour-integral path's floor).
-const MIN_PER_EDGE: usize = 16;
+/// Phase samples an edge before refinement. With the known zeros and the predictions
+/// outside divided out, the phase of `G` turns slowly wherever the contour is not near a
+/// zero not yet known, and near one the refinement (a phase step above `pi/4` or a tenfold
+/// change of `|G|` between neighbours) adds the points: four an edge keep no edge judged
+/// from its ends alone.
+const MIN_PER_EDGE: usize = 4;
 /// Seed of the border vectors of the polishing.
 const BORDER_SEED: u64 = 0xFA57;
 /// How far [rad/s, relative to the prediction's modulus] a polished eigenvalue may lie from

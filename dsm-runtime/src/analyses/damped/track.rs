@@ -14,6 +14,8 @@ use super::solution::Eigenvalues;
 use super::stiffness::{DampedStiffness, DOFS};
 use crate::model::Rotor;
 use num_complex::Complex64;
+#[cfg(feature = "parallel")]
+use rayon::prelude::*;
 
 /// Eigenvalues computed at every spin beyond the `modes` asked for, by default: a mode that
 /// leaves the lowest `modes` is followed among these until it leaves them too.
@@ -102,6 +104,127 @@ pub(crate) fn check_spins(spins: &[f64], modes: usize) -> Result<(), DampedError
     Ok(())
 }
 
+/// Largest distance, relative to `|lambda|`, between eigenvalues of two successive spins
+/// for them to be taken as one mode when extrapolating the starting points.
+const CONTINUATION_GATE: f64 = 0.05;
+
+/// Starting points of the polishing at `spin` [rad/s] from the eigenvalues already solved:
+/// each eigenvalue of the last spin extrapolated linearly from it and its nearest one of
+/// the spin before (within [`CONTINUATION_GATE`]), else taken as it is. They only choose
+/// where the secant steps start: closer starts take fewer steps, the polished eigenvalues
+/// are the same.
+fn continued(solutions: &[Eigenvalues], spin: f64) -> Vec<Complex64> {
+    let Some(last) = solutions.last() else {
+        return Vec::new();
+    };
+    let before = solutions.len().checked_sub(2).map(|i| &solutions[i]);
+    last.eigenvalues
+        .iter()
+        .map(|e| {
+            let l1 = e.lambda;
+            let Some(prev) = before else {
+                return l1;
+            };
+            let nearest = prev
+                .eigenvalues
+                .iter()
+                .map(|p| p.lambda)
+                .min_by(|a, b| (a - l1).norm().total_cmp(&(b - l1).norm()));
+            match nearest {
+                Some(l0)
+                    if (l0 - l1).norm() <= CONTINUATION_GATE * l1.norm()
+                        && last.spin > prev.spin =>
+                {
+                    l1 + (l1 - l0) * ((spin - last.spin) / (last.spin - prev.spin))
+                }
+                _ => l1,
+            }
+        })
+        .collect()
+}
+
+/// Spins a chain: continuation runs within a chain, chains run in parallel (as the
+/// undamped Campbell diagram's chunks).
+const CHAIN: usize = 50;
+
+/// The first `count` eigenvalues at each of `spins`, continuing from the solutions `before`
+/// of the spins just before them (the first spin searched afresh if there are none); the
+/// first guess of each spin is 1.25 times the previous spin's top damped frequency.
+fn solve_chain(
+    rotor: &Rotor,
+    spins: &[f64],
+    count: usize,
+    before: Vec<Eigenvalues>,
+) -> Result<Vec<Eigenvalues>, DampedError> {
+    let skip = before.len();
+    let mut solutions = before;
+    for &spin in spins {
+        let guess = solutions
+            .last()
+            .and_then(|s| s.eigenvalues.last())
+            .map_or(DAMPED_FIRST_GUESS, |top| 1.25 * top.lambda.re);
+        // The previous spins' eigenvalues start the polishing (continuation).
+        let near = continued(&solutions, spin);
+        let sol = first_eigenvalues_near(rotor, spin, count, guess, DAMPED_SEARCH_LIMIT, &near)?;
+        solutions.push(sol);
+    }
+    solutions.drain(..skip);
+    Ok(solutions)
+}
+
+/// Whether two solutions of one spin hold the same eigenvalues (to 1e-9 relative) with the
+/// same multiplicities.
+fn same_eigenvalues(a: &Eigenvalues, b: &Eigenvalues) -> bool {
+    a.eigenvalues.len() == b.eigenvalues.len()
+        && a.eigenvalues.iter().zip(&b.eigenvalues).all(|(x, y)| {
+            x.multiplicity == y.multiplicity
+                && (x.lambda - y.lambda).norm() <= 1e-9 * x.lambda.norm().max(y.lambda.norm())
+        })
+}
+
+/// The first `count` eigenvalues at every spin, in chains of [`CHAIN`] spins solved in
+/// parallel. A chain after the first starts from a fresh search of the spin before it (its
+/// seed), which gives the first guess and the starting points of its first spin; if the
+/// seed's eigenvalues are not those the chain before found at that spin (or the seed
+/// fails), the chain is solved again continuing from the chain before, so the result is
+/// the serial continuation's to rounding whatever the chains.
+fn solve_spins(rotor: &Rotor, spins: &[f64], count: usize) -> Result<Vec<Eigenvalues>, DampedError> {
+    let starts: Vec<usize> = (0..spins.len()).step_by(CHAIN).collect();
+    let run = |&a: &usize| -> (Option<Eigenvalues>, Result<Vec<Eigenvalues>, DampedError>) {
+        let b = (a + CHAIN).min(spins.len());
+        if a == 0 {
+            return (None, solve_chain(rotor, &spins[a..b], count, Vec::new()));
+        }
+        match solve_chain(rotor, &spins[a - 1..a], count, Vec::new()) {
+            Ok(mut seed) => {
+                let seed = seed.pop();
+                let chain = solve_chain(rotor, &spins[a..b], count, seed.iter().cloned().collect());
+                (seed, chain)
+            }
+            Err(e) => (None, Err(e)),
+        }
+    };
+    #[cfg(feature = "parallel")]
+    let chains: Vec<_> = starts.par_iter().map(run).collect();
+    #[cfg(not(feature = "parallel"))]
+    let chains: Vec<_> = starts.iter().map(run).collect();
+    let mut solutions: Vec<Eigenvalues> = Vec::with_capacity(spins.len());
+    for (c, (seed, chain)) in chains.into_iter().enumerate() {
+        let joined = match (solutions.last(), seed) {
+            (None, _) => chain?,
+            (Some(last), Some(seed)) if same_eigenvalues(last, &seed) && chain.is_ok() => chain?,
+            (Some(_), _) => {
+                let a = starts[c];
+                let b = (a + CHAIN).min(spins.len());
+                let tail = solutions[solutions.len().saturating_sub(2)..].to_vec();
+                solve_chain(rotor, &spins[a..b], count, tail)?
+            }
+        };
+        solutions.extend(joined);
+    }
+    Ok(solutions)
+}
+
 /// The first `modes + margin` damped eigenvalues at each of `spins` [rad/s] (ascending),
 /// with the modes tracked through them.
 pub(crate) fn track_modes(
@@ -112,20 +235,7 @@ pub(crate) fn track_modes(
 ) -> Result<Tracking, DampedError> {
     check_spins(spins, modes)?;
     let count = modes + margin;
-    let mut solutions: Vec<Eigenvalues> = Vec::with_capacity(spins.len());
-    let mut guess = DAMPED_FIRST_GUESS;
-    for &spin in spins {
-        // The previous spin's eigenvalues start the polishing (continuation).
-        let near: Vec<Complex64> = solutions
-            .last()
-            .map(|s: &Eigenvalues| s.eigenvalues.iter().map(|e| e.lambda).collect())
-            .unwrap_or_default();
-        let sol = first_eigenvalues_near(rotor, spin, count, guess, DAMPED_SEARCH_LIMIT, &near)?;
-        if let Some(top) = sol.eigenvalues.last() {
-            guess = 1.25 * top.lambda.re;
-        }
-        solutions.push(sol);
-    }
+    let solutions = solve_spins(rotor, spins, count)?;
     let mut tracks: Vec<Track> = Vec::new();
     // Tracks alive at the previous spin.
     let mut alive: Vec<usize> = Vec::new();

@@ -4,7 +4,7 @@
 //! accuracy of the growth rate, and the sign of the growth is certain only if that square
 //! does not cross the real axis.
 
-use super::contour::multiplicity;
+use super::contour::holds_multiplicity;
 use super::error::DampedError;
 use super::stiffness::DampedStiffness;
 use num_complex::Complex64;
@@ -81,9 +81,9 @@ pub(crate) fn certify(
     let squares: Vec<f64> = std::iter::successors(Some(h), |h| Some(h / CERTIFY_STEP))
         .take_while(|&h| h >= floor && h > 0.0)
         .collect();
-    let miss = |r: Result<usize, DampedError>| -> Result<bool, DampedError> {
+    let miss = |r: Result<bool, DampedError>| -> Result<bool, DampedError> {
         match r {
-            Ok(m) => Ok(m != mult),
+            Ok(holds) => Ok(!holds),
             Err(DampedError::OnContour { .. }) | Err(DampedError::NonFinite { .. }) => Ok(true),
             Err(e) => Err(e),
         }
@@ -94,7 +94,7 @@ pub(crate) fn certify(
     // misses are the larger ones tried, as follows.
     let descent: &[f64] = match squares.split_last() {
         Some((&smallest, larger)) => {
-            if miss(multiplicity(k, lambda, smallest))? {
+            if miss(holds_multiplicity(k, lambda, smallest, mult))? {
                 larger
             } else {
                 best = smallest;
@@ -106,7 +106,7 @@ pub(crate) fn certify(
     for &h in descent {
         // Until one square is certified a miss may be another zero inside (a smaller
         // square can leave it out); after, the first miss ends the descent.
-        if !miss(multiplicity(k, lambda, h))? {
+        if !miss(holds_multiplicity(k, lambda, h, mult))? {
             best = h;
         } else if best.is_finite() {
             break;
