@@ -9,7 +9,7 @@ use super::contour::{
 use super::error::DampedError;
 use super::mode::mode_vector;
 use super::polish::{border, polish};
-use super::predict::predicted_eigenvalues;
+use super::predict::{predicted_eigenvalues, predicted_eigenvalues_with, PredictionCache};
 use super::predicted::{search_first, search_rectangle};
 use super::solution::{DampedRegion, Eigenvalue, Eigenvalues};
 use super::stiffness::DampedStiffness;
@@ -381,12 +381,14 @@ pub(crate) fn first_eigenvalues(
     first_guess: f64,
     limit: f64,
 ) -> Result<Eigenvalues, DampedError> {
-    first_eigenvalues_near(rotor, spin, count, first_guess, limit, &[])
+    let mut cache = PredictionCache::default();
+    first_eigenvalues_near(rotor, spin, count, first_guess, limit, &[], &mut cache)
 }
 
 /// [`first_eigenvalues`] with `near` [rad/s] (the eigenvalues of a nearby spin) as starting
 /// points of the polishing in place of the predictions closest to them: starts that close
 /// take fewer secant steps. Like the predictions, they only choose where to start.
+/// `cache` keeps what the predictions of earlier spins of the same rotor share.
 pub(crate) fn first_eigenvalues_near(
     rotor: &Rotor,
     spin: f64,
@@ -394,6 +396,7 @@ pub(crate) fn first_eigenvalues_near(
     first_guess: f64,
     limit: f64,
     near: &[Complex64],
+    cache: &mut PredictionCache,
 ) -> Result<Eigenvalues, DampedError> {
     let region = DampedRegion::up_to(first_guess);
     region.check()?;
@@ -406,7 +409,7 @@ pub(crate) fn first_eigenvalues_near(
     if let Some(sol) = conservative_first(rotor, spin, count, &region) {
         return Ok(sol);
     }
-    if let Some(sol) = fast_first(rotor, spin, count, &region, near)? {
+    if let Some(sol) = fast_first(rotor, spin, count, &region, near, cache)? {
         return Ok(sol);
     }
     let mut tops = vec![first_guess];
@@ -439,6 +442,7 @@ fn fast_first(
     count: usize,
     region: &DampedRegion,
     near: &[Complex64],
+    cache: &mut PredictionCache,
 ) -> Result<Option<Eigenvalues>, DampedError> {
     let mut k = DampedStiffness::new(rotor, spin)?;
     // Each planar mode gives a forward and a backward whirl mode: half the count and a few
@@ -449,7 +453,7 @@ fn fast_first(
     let base = (count.div_ceil(2) + 3).max(8);
     let mut answer = None;
     for modes in [base, 2 * base] {
-        let Some(mut predictions) = predicted_eigenvalues(rotor, spin, modes) else {
+        let Some(mut predictions) = predicted_eigenvalues_with(cache, rotor, spin, modes) else {
             return Ok(None);
         };
         replace_nearest(&mut predictions, near);

@@ -36,16 +36,41 @@ pub(crate) fn predicted_eigenvalues(
     spin: f64,
     modes: usize,
 ) -> Option<Vec<Complex64>> {
-    let total: f64 = rotor.elements.iter().map(|e| e.length).sum();
-    if !(total.is_finite() && total > 0.0) {
-        return None;
+    predicted_eigenvalues_with(&mut PredictionCache::default(), rotor, spin, modes)
+}
+
+/// What the predictions of one rotor at successive spins share: the coarse model, and the
+/// modal basis of the last planar problem, reused while that problem is the same to the
+/// bit (bearings whose direct stiffness does not change with speed), so the predictions
+/// are those made afresh.
+#[derive(Default)]
+pub(crate) struct PredictionCache {
+    model: Option<FeModel>,
+    /// The planar stiffness and mass, the number of modes and their mass-normalised shapes.
+    basis: Option<(DMatrix<f64>, DMatrix<f64>, usize, DMatrix<f64>)>,
+}
+
+/// [`predicted_eigenvalues`] with what earlier predictions of the same rotor left in
+/// `cache` (a cache serves one rotor only).
+pub(crate) fn predicted_eigenvalues_with(
+    cache: &mut PredictionCache,
+    rotor: &Rotor,
+    spin: f64,
+    modes: usize,
+) -> Option<Vec<Complex64>> {
+    if cache.model.is_none() {
+        let total: f64 = rotor.elements.iter().map(|e| e.length).sum();
+        if !(total.is_finite() && total > 0.0) {
+            return None;
+        }
+        let counts: Vec<usize> = rotor
+            .elements
+            .iter()
+            .map(|e| ((e.length * SHAFT_ELEMENTS / total).ceil() as usize).max(1))
+            .collect();
+        cache.model = Some(FeModel::new(rotor, &Mesh::PerElement(counts)).ok()?);
     }
-    let counts: Vec<usize> = rotor
-        .elements
-        .iter()
-        .map(|e| ((e.length * SHAFT_ELEMENTS / total).ceil() as usize).max(1))
-        .collect();
-    let model = FeModel::new(rotor, &Mesh::PerElement(counts)).ok()?;
+    let model = cache.model.as_ref()?;
     let form = model.real_plane_form(spin);
     let dofs = &form.dofs;
     // The x-plane DOFs (X, a) and their y-plane twins (Y, b): supports hold both planes.
@@ -63,18 +88,15 @@ pub(crate) fn predicted_eigenvalues(
             + form.stiffness[(y[j], y[i])])
     });
     let mp = DMatrix::from_fn(p, p, |i, j| form.mass[(x[i], x[j])]);
-    let l = mp.cholesky()?.l();
-    let lk = l.solve_lower_triangular(&kp)?;
-    let mut a = l.solve_lower_triangular(&lk.transpose())?;
-    a = (&a + a.transpose()) * 0.5;
-    // Bounded iterations: nalgebra's `new` iterates without limit and never returns on some
-    // badly scaled input (a guess is not worth a hang).
-    let eig = SymmetricEigen::try_new(a, f64::EPSILON, ITERATIONS_PER_ORDER * p)?;
-    let mut order: Vec<usize> = (0..p).collect();
-    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
     let r = modes.max(1).min(p);
-    let vecs = DMatrix::from_fn(p, r, |i, j| eig.eigenvectors[(i, order[j])]);
-    let phi = l.transpose().solve_upper_triangular(&vecs)?;
+    let phi = match &cache.basis {
+        Some((k0, m0, r0, phi)) if *k0 == kp && *m0 == mp && *r0 == r => phi.clone(),
+        _ => {
+            let phi = planar_modes(&kp, &mp, r)?;
+            cache.basis = Some((kp, mp, r, phi.clone()));
+            phi
+        }
+    };
     // Basis of both planes: [phi 0; 0 phi] on (x, y).
     let n = dofs.len();
     let mut basis = DMatrix::zeros(n, 2 * r);
@@ -113,6 +135,22 @@ pub(crate) fn predicted_eigenvalues(
             .collect();
     out.sort_by(|a, b| a.re.total_cmp(&b.re));
     Some(out)
+}
+
+/// The lowest `r` modes of the planar problem `(kp - w^2 mp) phi = 0`, mass-normalised.
+fn planar_modes(kp: &DMatrix<f64>, mp: &DMatrix<f64>, r: usize) -> Option<DMatrix<f64>> {
+    let p = kp.nrows();
+    let l = mp.clone().cholesky()?.l();
+    let lk = l.solve_lower_triangular(kp)?;
+    let mut a = l.solve_lower_triangular(&lk.transpose())?;
+    a = (&a + a.transpose()) * 0.5;
+    // Bounded iterations: nalgebra's `new` iterates without limit and never returns on some
+    // badly scaled input (a guess is not worth a hang).
+    let eig = SymmetricEigen::try_new(a, f64::EPSILON, ITERATIONS_PER_ORDER * p)?;
+    let mut order: Vec<usize> = (0..p).collect();
+    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
+    let vecs = DMatrix::from_fn(p, r, |i, j| eig.eigenvectors[(i, order[j])]);
+    l.transpose().solve_upper_triangular(&vecs)
 }
 
 // The tests read the shipped rotor files.

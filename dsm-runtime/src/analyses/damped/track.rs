@@ -10,6 +10,7 @@
 use super::eigenvalues::{first_eigenvalues_near, DAMPED_FIRST_GUESS, DAMPED_SEARCH_LIMIT};
 use super::error::DampedError;
 use super::polish::{border, polish};
+use super::predict::PredictionCache;
 use super::solution::Eigenvalues;
 use super::stiffness::{DampedStiffness, DOFS};
 use crate::model::Rotor;
@@ -109,36 +110,51 @@ pub(crate) fn check_spins(spins: &[f64], modes: usize) -> Result<(), DampedError
 const CONTINUATION_GATE: f64 = 0.05;
 
 /// Starting points of the polishing at `spin` [rad/s] from the eigenvalues already solved:
-/// each eigenvalue of the last spin extrapolated linearly from it and its nearest one of
-/// the spin before (within [`CONTINUATION_GATE`]), else taken as it is. They only choose
-/// where the secant steps start: closer starts take fewer steps, the polished eigenvalues
-/// are the same.
+/// each eigenvalue of the last spin extrapolated from it and its nearest ones of the two
+/// spins before (each within [`CONTINUATION_GATE`] of the next: a quadratic through three
+/// spins, a line through two), else taken as it is. They only choose where the secant steps
+/// start: closer starts take fewer steps, the polished eigenvalues are the same.
 fn continued(solutions: &[Eigenvalues], spin: f64) -> Vec<Complex64> {
     let Some(last) = solutions.last() else {
         return Vec::new();
     };
-    let before = solutions.len().checked_sub(2).map(|i| &solutions[i]);
+    // The eigenvalue of `sol` nearest `l`, if within the gate.
+    let nearest = |sol: &Eigenvalues, l: Complex64| {
+        sol.eigenvalues
+            .iter()
+            .map(|p| p.lambda)
+            .min_by(|a, b| (a - l).norm().total_cmp(&(b - l).norm()))
+            .filter(|p| (p - l).norm() <= CONTINUATION_GATE * l.norm())
+    };
+    let n = solutions.len();
     last.eigenvalues
         .iter()
         .map(|e| {
-            let l1 = e.lambda;
-            let Some(prev) = before else {
-                return l1;
-            };
-            let nearest = prev
-                .eigenvalues
-                .iter()
-                .map(|p| p.lambda)
-                .min_by(|a, b| (a - l1).norm().total_cmp(&(b - l1).norm()));
-            match nearest {
-                Some(l0)
-                    if (l0 - l1).norm() <= CONTINUATION_GATE * l1.norm()
-                        && last.spin > prev.spin =>
-                {
-                    l1 + (l1 - l0) * ((spin - last.spin) / (last.spin - prev.spin))
+            // Newton's divided differences through the points found, newest first.
+            let mut points = vec![(last.spin, e.lambda)];
+            for back in [2, 3] {
+                let Some(sol) = n.checked_sub(back).map(|i| &solutions[i]) else {
+                    break;
+                };
+                let Some(l) = nearest(sol, points[points.len() - 1].1) else {
+                    break;
+                };
+                if sol.spin >= points[points.len() - 1].0 {
+                    break;
                 }
-                _ => l1,
+                points.push((sol.spin, l));
             }
+            let (s, l): (Vec<f64>, Vec<Complex64>) = points.into_iter().unzip();
+            let mut value = l[0];
+            if s.len() >= 2 {
+                let d01 = (l[0] - l[1]) / (s[0] - s[1]);
+                value += d01 * (spin - s[0]);
+                if s.len() >= 3 {
+                    let d12 = (l[1] - l[2]) / (s[1] - s[2]);
+                    value += (d01 - d12) / (s[0] - s[2]) * ((spin - s[0]) * (spin - s[1]));
+                }
+            }
+            value
         })
         .collect()
 }
@@ -158,6 +174,7 @@ fn solve_chain(
 ) -> Result<Vec<Eigenvalues>, DampedError> {
     let skip = before.len();
     let mut solutions = before;
+    let mut cache = PredictionCache::default();
     for &spin in spins {
         let guess = solutions
             .last()
@@ -165,7 +182,15 @@ fn solve_chain(
             .map_or(DAMPED_FIRST_GUESS, |top| 1.25 * top.lambda.re);
         // The previous spins' eigenvalues start the polishing (continuation).
         let near = continued(&solutions, spin);
-        let sol = first_eigenvalues_near(rotor, spin, count, guess, DAMPED_SEARCH_LIMIT, &near)?;
+        let sol = first_eigenvalues_near(
+            rotor,
+            spin,
+            count,
+            guess,
+            DAMPED_SEARCH_LIMIT,
+            &near,
+            &mut cache,
+        )?;
         solutions.push(sol);
     }
     solutions.drain(..skip);
@@ -216,7 +241,7 @@ fn solve_spins(rotor: &Rotor, spins: &[f64], count: usize) -> Result<Vec<Eigenva
             (Some(_), _) => {
                 let a = starts[c];
                 let b = (a + CHAIN).min(spins.len());
-                let tail = solutions[solutions.len().saturating_sub(2)..].to_vec();
+                let tail = solutions[solutions.len().saturating_sub(3)..].to_vec();
                 solve_chain(rotor, &spins[a..b], count, tail)?
             }
         };
