@@ -2,15 +2,9 @@
 //! line on stderr naming what is wrong (for rotor files: file, line, key and value) and exit
 //! code 2. Also: piped output carries no progress-bar bytes.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod support;
 
-fn dsm(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dsm"))
-        .args(args)
-        .output()
-        .expect("the dsm binary runs")
-}
+use support::{dsm, scratch};
 
 fn fig4() -> String {
     format!(
@@ -19,18 +13,11 @@ fn fig4() -> String {
     )
 }
 
-/// A scratch directory of this test process.
-fn scratch() -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("dsm-cli-bad-input-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
 /// The Fig. 4 rotor file with `from` replaced by `to`, written to a scratch file.
 fn edited(name: &str, from: &str, to: &str) -> String {
     let text = std::fs::read_to_string(fig4()).unwrap();
     assert!(text.contains(from), "`{from}` not in the Fig. 4 file");
-    let path = scratch().join(format!("{name}.toml"));
+    let path = scratch("cli-bad-input").join(format!("{name}.toml"));
     std::fs::write(&path, text.replacen(from, to, 1)).unwrap();
     path.display().to_string()
 }
@@ -158,7 +145,7 @@ fn rotors_that_make_no_sense_as_a_whole() {
     // No elements.
     let start = text.find("[[shaft]]").unwrap();
     let end = text.find("[[support]]").unwrap();
-    let path = scratch().join("no-elements.toml");
+    let path = scratch("cli-bad-input").join("no-elements.toml");
     let no_shaft =
         format!("{}{}", &text[..start], &text[end..]).replace("node = 1\n", "node = 0\n");
     std::fs::write(&path, no_shaft).unwrap();
@@ -193,7 +180,7 @@ fn rotors_that_make_no_sense_as_a_whole() {
     // A free-free rotor asked for critical speeds: rigid-body modes at zero, with the count.
     let free = text.replace("[[support]]\nnode = 0\nkind = \"pinned\"\n", "");
     let free = free.replace("[[support]]\nnode = 1\nkind = \"pinned\"\n", "");
-    let path = scratch().join("free-free.toml");
+    let path = scratch("cli-bad-input").join("free-free.toml");
     std::fs::write(&path, free).unwrap();
     let p = path.display().to_string();
     for cmd in ["critical", "whirl", "campbell", "modes"] {

@@ -6,17 +6,13 @@
 //! kernels): at the reported spin an FE eigenvalue has `Re lambda = order x spin` to the FE's
 //! own error, estimated from two meshes as in `dsm-runtime/tests/damped_campbell.rs`.
 
+mod support;
+
 use dsm_runtime::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
 use dsm_runtime::{damped_critical_speeds, DampedCampbellQuery, Rotor};
 use num_complex::Complex64;
-use std::process::{Command, Output};
-
-fn dsm(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dsm"))
-        .args(args)
-        .output()
-        .expect("the dsm binary runs")
-}
+use std::process::Output;
+use support::{dsm, json_of};
 
 fn path(name: &str) -> String {
     format!("{}/rotors/{name}", env!("CARGO_MANIFEST_DIR"))
@@ -25,10 +21,6 @@ fn path(name: &str) -> String {
 fn ok(o: &Output) -> String {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     String::from_utf8(o.stdout.clone()).unwrap()
-}
-
-fn json(o: &Output) -> serde_json::Value {
-    serde_json::from_str(&ok(o)).unwrap()
 }
 
 fn bad(args: &[&str]) {
@@ -109,7 +101,7 @@ fn campbell_of_a_damped_rotor_is_damped_by_default() {
             "--orders",
             "0.5,1,2",
         ];
-        let v = json(&dsm(&[&args[..], &["--json"]].concat()));
+        let v = json_of(&dsm(&[&args[..], &["--json"]].concat()));
         assert_eq!(v["diagram"], "damped", "{name}");
         assert!(v["note"].is_null(), "{name}: a note on the damped diagram");
         assert_eq!(v["units"]["speed"], "rad/s");
@@ -153,7 +145,7 @@ fn campbell_of_a_damped_rotor_is_damped_by_default() {
 fn critical_damped_with_response_peaks_near_the_critical_speeds() {
     for name in ROTORS {
         let p = path(name);
-        let v = json(&dsm(&[
+        let v = json_of(&dsm(&[
             "critical", &p, "--damped", "--max", "1200", "--json",
         ]));
         let range = &v["range"];
@@ -206,7 +198,7 @@ fn critical_damped_of_a_rotor_without_unbalance_says_so() {
         "{out}"
     );
     assert!(!out.contains("response_peak"));
-    let v = json(&dsm(&[
+    let v = json_of(&dsm(&[
         "critical", &p, "--damped", "--count", "2", "--json",
     ]));
     assert!(v["note"].as_str().unwrap().contains("no unbalance"));
@@ -248,7 +240,7 @@ fn svg_has_the_colour_bar_and_undamped_keeps_the_old_diagram() {
     ]));
     assert!(out.starts_with("Campbell diagram of"), "{out}");
     assert!(out.contains("note: the undamped problem"));
-    let v = json(&dsm(&[
+    let v = json_of(&dsm(&[
         "campbell",
         &p,
         "--spins",

@@ -7,29 +7,12 @@
 //! `Zb = conj(X - iY)/2`); the normalisation; each whirl change between stations of opposite
 //! whirl; and an isotropic undamped rotor whirls in circles, one direction along the shaft.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod support;
 
-fn dsm(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dsm"))
-        .args(args)
-        .output()
-        .expect("the dsm binary runs")
-}
+use support::{dsm, json_of, scratch};
 
 fn rotor(name: &str) -> String {
     format!("{}/rotors/{name}", env!("CARGO_MANIFEST_DIR"))
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("dsm-cli-damped-modes-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
-
-fn json(o: &Output) -> serde_json::Value {
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    serde_json::from_slice(&o.stdout).unwrap()
 }
 
 fn f(v: &serde_json::Value) -> f64 {
@@ -46,7 +29,7 @@ fn circular(s: &serde_json::Value) -> (f64, f64) {
 }
 
 fn damped_mode(file: &str, spin: &str, mode: usize) -> serde_json::Value {
-    json(&dsm(&[
+    json_of(&dsm(&[
         "modes",
         file,
         "--damped",
@@ -125,7 +108,7 @@ fn the_eigenvalue_is_the_one_dsm_damped_numbers_the_same() {
     for file in ["kikuchi-skew-fluid-film.toml", "kikuchi-cross-coupled.toml"] {
         let file = rotor(file);
         for spin in ["600", "1000"] {
-            let list = json(&dsm(&["damped", &file, "--spin", spin, "--json"]));
+            let list = json_of(&dsm(&["damped", &file, "--spin", spin, "--json"]));
             for (i, e) in list["eigenvalues"].as_array().unwrap()[..4]
                 .iter()
                 .enumerate()
@@ -174,7 +157,7 @@ fn an_isotropic_undamped_rotor_whirls_in_circles() {
         })
         .map(|l| format!("{l}\n"))
         .collect();
-    let path = scratch("nelson-isotropic.toml");
+    let path = scratch("cli-damped-modes").join("nelson-isotropic.toml");
     std::fs::write(&path, kept).unwrap();
     let file = path.display().to_string();
     for (spin, mode) in [("1000", 1), ("1000", 2), ("3000", 3)] {
@@ -201,7 +184,7 @@ fn an_isotropic_undamped_rotor_whirls_in_circles() {
 #[test]
 fn text_csv_and_svg() {
     let file = rotor("kikuchi-skew-fluid-film.toml");
-    let svg = scratch("damped-mode.svg");
+    let svg = scratch("cli-damped-modes").join("damped-mode.svg");
     let svg_s = svg.display().to_string();
     let o = dsm(&[
         "modes", &file, "--damped", "--spin", "1000", "--mode", "2", "--svg", &svg_s,
@@ -318,7 +301,7 @@ fn svg_polylines(svg: &str) -> Vec<Vec<(f64, f64)>> {
 /// the onset is marked and in the legend.
 #[test]
 fn stability_map_shades_the_unstable_region_and_labels_the_curves() {
-    let svg = scratch("stability.svg");
+    let svg = scratch("cli-damped-modes").join("stability.svg");
     let svg_s = svg.display().to_string();
     let o = dsm(&[
         "stability",

@@ -3,34 +3,12 @@
 //! bad input (a node without bearing, analysis files with unknown or missing keys) is one
 //! line with exit code 2.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod support;
 
-fn dsm(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dsm"))
-        .args(args)
-        .output()
-        .expect("the dsm binary runs")
-}
+use support::{dsm, json, scratch};
 
 fn rotors(name: &str) -> String {
     format!("{}/rotors/{name}", env!("CARGO_MANIFEST_DIR"))
-}
-
-fn scratch() -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("dsm-cli-level1-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let o = dsm(args);
-    assert!(
-        o.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    serde_json::from_slice(&o.stdout).unwrap()
 }
 
 /// The Kikuchi rotor file with `kxy = q/2`, `kyx = -q/2` [N/m] typed into both bearings.
@@ -41,7 +19,7 @@ fn coupled_file(q: f64) -> String {
         &format!("cyy = 2.0e3\nkxy = {:?}\nkyx = {:?}\n", q / 2.0, -q / 2.0),
     );
     assert_eq!(t.matches("kxy").count(), 2);
-    let path = scratch().join(format!("coupled-{q}.toml"));
+    let path = scratch("cli-level1").join(format!("coupled-{q}.toml"));
     std::fs::write(&path, t).unwrap();
     path.display().to_string()
 }
@@ -76,7 +54,7 @@ fn damped(q: f64, frequency: f64) -> (f64, f64) {
 fn agrees_with_dsm_damped_and_q0_is_a_root() {
     let kik = rotors("kikuchi-three-disk.toml");
     let ana = rotors("kikuchi-three-disk.analysis.toml");
-    let svg = scratch().join("l1.svg");
+    let svg = scratch("cli-level1").join("l1.svg");
     let v = json(&[
         "level1",
         &kik,
@@ -130,7 +108,7 @@ fn bad(args: &[&str], needles: &[&str]) {
 fn edited_analysis(name: &str, from: &str, to: &str) -> String {
     let text = std::fs::read_to_string(rotors("kikuchi-three-disk.analysis.toml")).unwrap();
     assert!(text.contains(from));
-    let path = scratch().join(format!("{name}.toml"));
+    let path = scratch("cli-level1").join(format!("{name}.toml"));
     std::fs::write(&path, text.replacen(from, to, 1)).unwrap();
     path.display().to_string()
 }

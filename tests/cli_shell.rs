@@ -2,32 +2,21 @@
 //! cap, a closed pipe ends quietly, misspelt names get a suggestion, solver errors name the
 //! file, implausible sizes get a warning, and one label names a mode in every command.
 
+mod support;
+
 use std::io::Read;
-use std::path::PathBuf;
 use std::process::{Command, Output, Stdio};
+use support::{dsm, json_of, scratch};
 
-fn dsm(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dsm"))
-        .args(args)
-        .output()
-        .expect("the dsm binary runs")
-}
-
-fn rotor(name: &str) -> String {
-    format!("{}/rotors/{name}", env!("CARGO_MANIFEST_DIR"))
-}
-
-fn scratch(name: &str, text: &str) -> String {
-    let dir: PathBuf = std::env::temp_dir().join(format!("dsm-cli-shell-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(name);
+/// Writes `text` to `name` in the scratch directory; its path.
+fn scratch_file(name: &str, text: &str) -> String {
+    let path = scratch("cli-shell").join(name);
     std::fs::write(&path, text).unwrap();
     path.display().to_string()
 }
 
-fn json(o: &Output) -> serde_json::Value {
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    serde_json::from_slice(&o.stdout).unwrap()
+fn rotor(name: &str) -> String {
+    format!("{}/rotors/{name}", env!("CARGO_MANIFEST_DIR"))
 }
 
 fn error_line(o: &Output) -> String {
@@ -40,7 +29,7 @@ fn error_line(o: &Output) -> String {
 #[test]
 fn speeds_in_rpm_and_hz_are_the_same_run() {
     let f = rotor("raffa-vatta-fig4.toml");
-    let rad = json(&dsm(&[
+    let rad = json_of(&dsm(&[
         "whirl",
         &f,
         "--spin",
@@ -49,10 +38,10 @@ fn speeds_in_rpm_and_hz_are_the_same_run() {
         "3",
         "--json",
     ]));
-    let rpm = json(&dsm(&[
+    let rpm = json_of(&dsm(&[
         "whirl", &f, "--spin", "3000rpm", "--count", "3", "--json",
     ]));
-    let hz = json(&dsm(&[
+    let hz = json_of(&dsm(&[
         "whirl", &f, "--spin", "50Hz", "--count", "3", "--json",
     ]));
     assert_eq!(rpm["units"]["spin"], "rad/s");
@@ -60,7 +49,7 @@ fn speeds_in_rpm_and_hz_are_the_same_run() {
         let (a, b) = (v["spin"].as_f64().unwrap(), rad["spin"].as_f64().unwrap());
         assert!((a / b - 1.0).abs() < 1e-15, "{a} vs {b}");
     }
-    let r = json(&dsm(&[
+    let r = json_of(&dsm(&[
         "response",
         &f,
         "--speeds",
@@ -175,13 +164,13 @@ fn a_closed_pipe_ends_quietly() {
 #[test]
 fn a_misspelt_table_or_key_gets_a_suggestion() {
     let text = std::fs::read_to_string(rotor("raffa-vatta-fig4.toml")).unwrap();
-    let p = scratch("disc.toml", &text.replace("[[disk]]", "[[disc]]"));
+    let p = scratch_file("disc.toml", &text.replace("[[disk]]", "[[disc]]"));
     let err = error_line(&dsm(&["critical", &p]));
     assert!(
         err.contains(&p) && err.contains("did you mean `disk`?"),
         "{err}"
     );
-    let p = scratch(
+    let p = scratch_file(
         "lenght.toml",
         &text.replacen("length = 0.6", "lenght = 0.6", 1),
     );
@@ -191,7 +180,7 @@ fn a_misspelt_table_or_key_gets_a_suggestion() {
 
 #[test]
 fn solver_errors_name_the_file() {
-    let p = scratch("free.toml", &free_fig4());
+    let p = scratch_file("free.toml", &free_fig4());
     let err = error_line(&dsm(&["whirl", &p, "--spin", "100"]));
     assert!(err.starts_with(&format!("error: {p}: ")), "{err}");
     let err = error_line(&dsm(&["critical", &p, "--count", "2"]));
@@ -222,9 +211,9 @@ fn kikuchi_direct_only() -> String {
 #[test]
 fn a_damped_skew_rotor_is_solved_as_its_undamped_problem() {
     let p = rotor("kikuchi-cross-coupled.toml");
-    let direct = scratch("kikuchi-direct.toml", &kikuchi_direct_only());
-    let mine = json(&dsm(&["critical", &p, "--count", "4", "--json"]));
-    let hand = json(&dsm(&["critical", &direct, "--count", "4", "--json"]));
+    let direct = scratch_file("kikuchi-direct.toml", &kikuchi_direct_only());
+    let mine = json_of(&dsm(&["critical", &p, "--count", "4", "--json"]));
+    let hand = json_of(&dsm(&["critical", &direct, "--count", "4", "--json"]));
     assert_eq!(mine["critical_speeds"], hand["critical_speeds"]);
     let note = mine["note"].as_str().unwrap();
     assert!(
@@ -246,7 +235,7 @@ fn a_damped_skew_rotor_is_solved_as_its_undamped_problem() {
             .starts_with("note: the undamped problem"),
         "{text}"
     );
-    let m = json(&dsm(&[
+    let m = json_of(&dsm(&[
         "modes",
         &p,
         "--critical",
@@ -255,7 +244,7 @@ fn a_damped_skew_rotor_is_solved_as_its_undamped_problem() {
         "2",
         "--json",
     ]));
-    let h = json(&dsm(&[
+    let h = json_of(&dsm(&[
         "modes",
         &direct,
         "--critical",
@@ -266,16 +255,16 @@ fn a_damped_skew_rotor_is_solved_as_its_undamped_problem() {
     ]));
     assert_eq!(m["speed"], h["speed"]);
     assert!(m["note"].is_string());
-    let w = json(&dsm(&[
+    let w = json_of(&dsm(&[
         "whirl", &p, "--spin", "500", "--count", "3", "--json",
     ]));
-    let h = json(&dsm(&[
+    let h = json_of(&dsm(&[
         "whirl", &direct, "--spin", "500", "--count", "3", "--json",
     ]));
     assert_eq!(w["whirl_speeds"], h["whirl_speeds"]);
     assert!(w["note"].is_string());
     // The undamped diagram of a damped rotor is asked for (the damped one is the default).
-    let c = json(&dsm(&[
+    let c = json_of(&dsm(&[
         "campbell",
         &p,
         "--spins",
@@ -285,7 +274,7 @@ fn a_damped_skew_rotor_is_solved_as_its_undamped_problem() {
         "--json",
         "--undamped",
     ]));
-    let h = json(&dsm(&[
+    let h = json_of(&dsm(&[
         "campbell", &direct, "--spins", "0:1000:3", "--count", "2", "--json",
     ]));
     assert_eq!(c["curves"], h["curves"]);
@@ -335,7 +324,7 @@ fn plots_never_make_a_data_command_fail_nor_leave_a_file() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(std::fs::read_to_string(&c).unwrap().contains("</svg>"));
     // A command that fails after its early check of the file leaves no file behind.
-    let free = scratch("free.toml", &free_fig4());
+    let free = scratch_file("free.toml", &free_fig4());
     let f = dir.join("failed.svg");
     let fs = f.display().to_string();
     let o = dsm(&["campbell", &free, "--spins", "0:100:3", "--svg", &fs]);
@@ -356,7 +345,7 @@ fn plots_never_make_a_data_command_fail_nor_leave_a_file() {
 #[test]
 fn a_length_typed_in_mm_is_warned_about() {
     let text = std::fs::read_to_string(rotor("raffa-vatta-fig4.toml")).unwrap();
-    let p = scratch(
+    let p = scratch_file(
         "mm.toml",
         &text.replacen("length = 0.6 ", "length = 600 ", 1),
     );
@@ -374,7 +363,7 @@ fn a_length_typed_in_mm_is_warned_about() {
 #[test]
 fn one_label_names_a_mode_everywhere() {
     let f = rotor("raffa-vatta-fig4.toml");
-    let list = json(&dsm(&["critical", &f, "--count", "4", "--json"]));
+    let list = json_of(&dsm(&["critical", &f, "--count", "4", "--json"]));
     let mut labels = Vec::new();
     for c in list["critical_speeds"].as_array().unwrap() {
         let label = c["mode"].as_str().unwrap().to_string();
@@ -383,7 +372,7 @@ fn one_label_names_a_mode_everywhere() {
             label,
             format!("{index}{}", &c["whirl"].as_str().unwrap()[..1])
         );
-        let m = json(&dsm(&["modes", &f, "--critical", &label, "--json"]));
+        let m = json_of(&dsm(&["modes", &f, "--critical", &label, "--json"]));
         assert_eq!(m["mode"], label.as_str());
         // The same root (found by a query for its branch alone: equal to rounding).
         let (a, b) = (m["speed"].as_f64().unwrap(), c["speed"].as_f64().unwrap());
@@ -398,7 +387,7 @@ fn one_label_names_a_mode_everywhere() {
         .map(|l| l.split_whitespace().next().unwrap())
         .collect();
     assert_eq!(printed, labels);
-    let ws = json(&dsm(&[
+    let ws = json_of(&dsm(&[
         "whirl", &f, "--spin", "1000", "--count", "3", "--json",
     ]));
     let third = &ws["whirl_speeds"][2];
@@ -409,10 +398,10 @@ fn one_label_names_a_mode_everywhere() {
         .starts_with(&format!("mode {label} of")));
     // An anisotropic rotor has one branch: labels are bare indices.
     let k = rotor("kikuchi-three-disk.toml");
-    let list = json(&dsm(&["critical", &k, "--count", "3", "--json"]));
+    let list = json_of(&dsm(&["critical", &k, "--count", "3", "--json"]));
     let first = &list["critical_speeds"][0];
     assert_eq!(first["mode"], "1");
-    let m = json(&dsm(&["modes", &k, "--critical", "1", "--json"]));
+    let m = json_of(&dsm(&["modes", &k, "--critical", "1", "--json"]));
     let (a, b) = (
         m["speed"].as_f64().unwrap(),
         first["speed"].as_f64().unwrap(),
@@ -423,14 +412,14 @@ fn one_label_names_a_mode_everywhere() {
 #[test]
 fn every_command_takes_json() {
     let f = rotor("raffa-vatta-fig4.toml");
-    let svg = scratch("draw.svg", "");
-    let v = json(&dsm(&["draw", &f, "--svg", &svg, "--json"]));
+    let svg = scratch_file("draw.svg", "");
+    let v = json_of(&dsm(&["draw", &f, "--svg", &svg, "--json"]));
     assert_eq!(v["svg"], svg.as_str());
     // The ROSS files live where the ROSS comparison finds them.
     for dir in ["tests/data/ross", "../shared/ross"] {
         let ross = format!("{}/{dir}/rotor_example.toml", env!("CARGO_MANIFEST_DIR"));
         if std::path::Path::new(&ross).exists() {
-            let v = json(&dsm(&["import-ross", &ross, "--json"]));
+            let v = json_of(&dsm(&["import-ross", &ross, "--json"]));
             assert!(v["rotor"].as_str().unwrap().contains("[[shaft]]"));
             assert!(v["warnings"].is_array());
         }
@@ -470,10 +459,10 @@ fn a_campbell_figure_keeps_the_data_to_the_count_asked() {
     std::fs::create_dir_all(&dir).unwrap();
     let f = dir.join("campbell.svg").display().to_string();
     let f4 = rotor("raffa-vatta-fig4.toml");
-    let plain = json(&dsm(&[
+    let plain = json_of(&dsm(&[
         "campbell", &f4, "--spins", "0:3000:7", "--count", "4", "--json",
     ]));
-    let drawn = json(&dsm(&[
+    let drawn = json_of(&dsm(&[
         "campbell", &f4, "--spins", "0:3000:7", "--count", "4", "--json", "--svg", &f,
     ]));
     // The figure's margin of modes stays out of the data: the same modes at every spin, the

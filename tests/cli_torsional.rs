@@ -2,27 +2,15 @@
 //! rigid-body mode of a free train, the SVG of the mode shapes, and bad input in the rotor
 //! file (a coupling of non-positive stiffness) as one line naming file, key and value, exit 2.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod support;
 
-fn dsm(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dsm"))
-        .args(args)
-        .output()
-        .expect("the dsm binary runs")
-}
+use support::{dsm, scratch};
 
 fn train() -> String {
     format!(
         "{}/rotors/motor-pump-train.toml",
         env!("CARGO_MANIFEST_DIR")
     )
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("dsm-cli-torsional-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
 }
 
 #[test]
@@ -81,7 +69,7 @@ fn json_lists_the_natural_frequencies_with_the_rigid_body_mode() {
 
 #[test]
 fn text_and_svg() {
-    let svg = scratch("modes.svg");
+    let svg = scratch("cli-torsional").join("modes.svg");
     let o = dsm(&[
         "torsional",
         &train(),
@@ -105,7 +93,7 @@ fn text_and_svg() {
 fn a_coupling_of_non_positive_stiffness_is_one_line_exit_2() {
     let text = std::fs::read_to_string(train()).unwrap();
     for bad in ["0.0", "-4.5e4"] {
-        let path = scratch(&format!("bad{bad}.toml"));
+        let path = scratch("cli-torsional").join(&format!("bad{bad}.toml"));
         std::fs::write(
             &path,
             text.replacen("stiffness = 4.5e4", &format!("stiffness = {bad}"), 1),
@@ -124,7 +112,7 @@ fn a_coupling_of_non_positive_stiffness_is_one_line_exit_2() {
         assert!(o.stdout.is_empty());
     }
     // A coupling at an end of the train.
-    let path = scratch("end.toml");
+    let path = scratch("cli-torsional").join("end.toml");
     std::fs::write(
         &path,
         text.replacen("node = 3\nstiffness", "node = 6\nstiffness", 1),
@@ -138,7 +126,7 @@ fn a_coupling_of_non_positive_stiffness_is_one_line_exit_2() {
 
 #[test]
 fn interference_diagram_lists_the_order_crossings() {
-    let svg = scratch("interference.svg");
+    let svg = scratch("cli-torsional").join("interference.svg");
     let o = dsm(&[
         "torsional",
         &train(),

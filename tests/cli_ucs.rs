@@ -2,34 +2,12 @@
 //! the rotor file with those bearings, bad input is one line naming the key and value with
 //! exit code 2, and the figure is written.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod support;
 
-fn dsm(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dsm"))
-        .args(args)
-        .output()
-        .expect("the dsm binary runs")
-}
+use support::{dsm, json, scratch};
 
 fn rotor(name: &str) -> String {
     format!("{}/rotors/{name}", env!("CARGO_MANIFEST_DIR"))
-}
-
-fn scratch() -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("dsm-cli-ucs-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let o = dsm(args);
-    assert!(
-        o.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    serde_json::from_slice(&o.stdout).unwrap()
 }
 
 /// The Nelson-McVaugh file with both bearings rewritten as isotropic springs `k`.
@@ -37,7 +15,7 @@ fn on_springs(k: f64) -> String {
     let text = std::fs::read_to_string(rotor("nelson-mcvaugh.toml")).unwrap();
     let bearing = "kxx = 3.503e7\nkxy = -0.876e7\nkyx = -0.876e7\nkyy = 3.503e7\ncxx = 1.752e3\ncyy = 1.752e3";
     assert_eq!(text.matches(bearing).count(), 2);
-    let path = scratch().join(format!("springs-{k:e}.toml"));
+    let path = scratch("cli-ucs").join(format!("springs-{k:e}.toml"));
     std::fs::write(
         &path,
         text.replace(bearing, &format!("kxx = {k:e}\nkyy = {k:e}")),
@@ -118,7 +96,7 @@ fn bad(args: &[&str], needles: &[&str]) {
 #[test]
 fn bad_input_names_the_key_and_value() {
     let nm = rotor("nelson-mcvaugh.toml");
-    let svg = scratch().join("bad.svg").display().to_string();
+    let svg = scratch("cli-ucs").join("bad.svg").display().to_string();
     bad(
         &["ucs", &nm, "--stiffness", "0:1e9:10"],
         &["--stiffness 0:1e9:10", "START 0"],
@@ -178,7 +156,7 @@ fn bad_input_names_the_key_and_value() {
 
 #[test]
 fn the_figure_has_its_curves_and_the_operating_range() {
-    let svg = scratch().join("map.svg");
+    let svg = scratch("cli-ucs").join("map.svg");
     let p = svg.display().to_string();
     let o = dsm(&[
         "ucs",

@@ -4,25 +4,22 @@
 //! and the margins follow API 617's formulas computed here by hand; bad analysis files are
 //! one line with exit code 2.
 
+mod support;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+use support::{dsm, scratch};
 
-fn dsm(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dsm"))
-        .args(args)
-        .output()
-        .expect("the dsm binary runs")
+/// The scratch directory `name` of this test, emptied.
+fn fresh_scratch(name: &str) -> PathBuf {
+    let dir = scratch(&format!("report-{name}"));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
 }
 
 fn rotors(name: &str) -> String {
     format!("{}/rotors/{name}", env!("CARGO_MANIFEST_DIR"))
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("dsm-report-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
 }
 
 /// Runs the report of the Nelson–McVaugh example into `dir`; returns report.json.
@@ -75,11 +72,11 @@ fn the_page_opens_in_chromium_with_every_figure_and_no_console_error() {
              does), or set DSM_SKIP_BROWSER=1 to skip this test"
         );
     }
-    let dir = scratch("browser");
+    let dir = fresh_scratch("browser");
     let v = report(&dir);
     let page = dir.join("report.html");
     let shot = dir.join("report.png");
-    let profile = scratch("browser-profile");
+    let profile = fresh_scratch("browser-profile");
     let o = chromium(
         &profile,
         &[
@@ -101,7 +98,7 @@ fn the_page_opens_in_chromium_with_every_figure_and_no_console_error() {
     let png = std::fs::read(&shot).expect("the screenshot is written");
     assert!(png.len() > 10_000 && png.starts_with(b"\x89PNG"));
 
-    let profile = scratch("browser-profile-dom");
+    let profile = fresh_scratch("browser-profile-dom");
     let o = chromium(&profile, &["--dump-dom"], &page);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let dom = String::from_utf8_lossy(&o.stdout);
@@ -141,7 +138,7 @@ fn cells(html: &str) -> Vec<String> {
 
 #[test]
 fn every_number_of_the_tables_is_from_the_json() {
-    let dir = scratch("numbers");
+    let dir = fresh_scratch("numbers");
     let v = report(&dir);
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
     assert!(!html.contains("<script") && !html.contains("<link") && !html.contains("src="));
@@ -177,7 +174,7 @@ fn every_number_of_the_tables_is_from_the_json() {
 
 #[test]
 fn api_amount_and_margins_follow_api_617() {
-    let dir = scratch("api");
+    let dir = fresh_scratch("api");
     let v = report(&dir);
     // U = 6350 W / N [g mm], W = 2 kg, N = 3000 rad/s in rpm.
     let n = 3000.0 * 30.0 / std::f64::consts::PI;
@@ -224,7 +221,7 @@ fn api_amount_and_margins_follow_api_617() {
 
 #[test]
 fn bad_analysis_files_are_one_line_and_exit_2() {
-    let dir = scratch("bad");
+    let dir = fresh_scratch("bad");
     let text = std::fs::read_to_string(rotors("nelson-mcvaugh.analysis.toml")).unwrap();
     let cases = [
         (

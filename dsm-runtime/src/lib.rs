@@ -17,7 +17,8 @@
 //!   with a certified growth accuracy and a [`Stability`], every map a
 //!   [`StabilityVerdict`] over [`TrackedMode`]s; the search defaults are the constants
 //!   [`DAMPED_FIRST_GUESS`], [`DAMPED_SEARCH_LIMIT`], [`DAMPED_PAD`], [`TRACK_MARGIN`].
-//! - Damped Campbell diagrams and damped critical speeds: [`damped_campbell`],
+//! - Damped Campbell diagrams and damped critical speeds: [`damped_campbell`]
+//!   ([`damped_campbell_observed`] with a progress callback),
 //!   [`damped_critical_speeds`] for a [`DampedCampbellQuery`] -> [`DampedCampbell`],
 //!   [`DampedCriticalSpeed`]; damped mode shapes as orbits: [`DampedMode::orbits`].
 //! - Amplification factors and separation margins (API 617, API 684) of every peak of the

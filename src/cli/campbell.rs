@@ -174,6 +174,8 @@ pub fn execute<W: Write>(args: &CampbellArgs, rotor: &Rotor, out: &mut W) -> Res
             )));
         }
         let orders = args.orders.clone().unwrap_or_default();
+        let progress =
+            super::progress::Progress::new(grid.count, "campbell", !(args.json || args.quiet));
         return super::damped_campbell::execute(
             rotor,
             grid.slice(0, grid.count),
@@ -181,6 +183,7 @@ pub fn execute<W: Write>(args: &CampbellArgs, rotor: &Rotor, out: &mut W) -> Res
             &orders.0,
             Format::of(args.json, args.csv),
             args.svg.as_deref(),
+            &progress,
             out,
         );
     }

@@ -11,8 +11,11 @@ use super::damped::damped_error;
 use super::error::CliError;
 use super::orders::label;
 use super::output::{Cell, Column, Format, JsonWriter, Style, Table};
+use super::progress::Progress;
 use crate::plot::damped_campbell::{CriticalMark, CurvePoint};
-use dsm_runtime::{damped_campbell, DampedCampbellQuery, DampedCriticalSpeed, DampedEigenvalue};
+use dsm_runtime::{
+    damped_campbell_observed, DampedCampbellQuery, DampedCriticalSpeed, DampedEigenvalue,
+};
 use dsm_runtime::{ResponsePeak, Rotor};
 use serde::Serialize;
 use std::io::Write;
@@ -199,7 +202,9 @@ pub(crate) fn critical_row(
 }
 
 /// The damped Campbell diagram of `rotor` over `spins` [rad/s]: the lowest `count` modes
-/// tracked, crossed with the lines of `orders`, written in `format`, and drawn to `svg`.
+/// tracked, crossed with the lines of `orders`, written in `format`, and drawn to `svg`;
+/// `progress` advances as the spins are solved.
+#[allow(clippy::too_many_arguments)]
 pub fn execute<W: Write>(
     rotor: &Rotor,
     spins: Vec<f64>,
@@ -207,10 +212,12 @@ pub fn execute<W: Write>(
     orders: &[f64],
     format: Format,
     svg: Option<&Path>,
+    progress: &Progress,
     out: &mut W,
 ) -> Result<(), CliError> {
     let query = DampedCampbellQuery::new(spins, count).orders(orders);
-    let d = damped_campbell(rotor, &query).map_err(damped_error)?;
+    let d = damped_campbell_observed(rotor, &query, &|n| progress.inc(n)).map_err(damped_error)?;
+    progress.finish();
     // The tracked points at each spin: (mode number from 1, eigenvalue), by frequency.
     let mut at: Vec<Vec<(usize, &DampedEigenvalue)>> = vec![Vec::new(); d.spins.len()];
     for (m, mode) in d.modes.iter().enumerate() {

@@ -12,7 +12,7 @@
 //! The modes tracked are every undamped whirl speed below 1.25 times the highest order line
 //! at the top spin, counted at spin 0 and at the top spin (the larger).
 
-use super::critical::CriticalArgs;
+use super::critical_args::CriticalArgs;
 use super::damped::damped_error;
 use super::damped_campbell::{critical_row, critical_table, JsonCritical, JSON_UNITS};
 use super::error::CliError;

@@ -4,7 +4,7 @@
 
 use super::damped::{damped_error, FIRST_GUESS, SEARCH_LIMIT};
 use super::error::CliError;
-use super::modes::ModesArgs;
+use super::modes_args::ModesArgs;
 use super::output::{number, speed, Column, Format, JsonWriter, Style, Table};
 use dsm_runtime::results::{DampedOrbits, OrbitStation, Whirl};
 use dsm_runtime::{first_damped_eigenvalues, DampedEigenvalue, Rotor};

@@ -3,6 +3,7 @@
 pub mod app;
 pub mod campbell;
 pub mod critical;
+pub mod critical_args;
 pub mod damped;
 pub mod damped_campbell;
 pub mod damped_critical;
@@ -10,6 +11,7 @@ pub mod damped_modes;
 pub mod draw;
 pub mod element;
 pub mod error;
+pub mod figure_points;
 #[cfg(test)]
 mod fuzz_tests;
 pub mod import_ross;
@@ -17,6 +19,7 @@ pub mod level1;
 pub mod limits;
 pub mod load;
 pub mod modes;
+pub mod modes_args;
 pub mod orders;
 pub mod output;
 pub mod paper;

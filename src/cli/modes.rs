@@ -2,89 +2,16 @@
 //! `--damped`, that of a damped eigenvalue as orbits ([`super::damped_modes`]).
 
 use super::error::CliError;
+pub use super::figure_points::figure_points;
 use super::load::load_rotor_with;
+pub use super::modes_args::ModesArgs;
 use super::output::{mode_label, orbit_whirl, Column, Format, JsonWriter, Style, Table};
-use super::roots::{cli_error, parse_mode, ModePick};
-use clap::{ArgGroup, Args};
+use super::roots::{cli_error, ModePick};
 use dsm_runtime::results::{ModeShape, NodeResponse, WhirlClass};
+use dsm_runtime::Rotor;
 use dsm_runtime::{critical_speeds, whirl_speeds};
-use dsm_runtime::{BeamTheory, Rotor};
 use serde::Serialize;
 use std::io::Write;
-use std::path::PathBuf;
-
-/// Arguments of `dsm modes`.
-///
-/// A mode is named by the label `dsm critical` and `dsm whirl` print: its count index within
-/// its branch, `1f`, `2b`, ... (isotropic bearings: a forward and a backward branch) or `1`,
-/// `2`, ... (anisotropic bearings: one branch).
-#[derive(Debug, Clone, Args)]
-#[command(group(ArgGroup::new("which").required(true).args(["critical", "whirl", "damped"])))]
-#[command(group(ArgGroup::new("spun").multiple(true).args(["whirl", "damped"])))]
-#[command(group(ArgGroup::new("format").args(["json", "csv"])))]
-pub struct ModesArgs {
-    /// The rotor file (TOML).
-    pub rotor: PathBuf,
-    /// The critical speed labelled MODE by `dsm critical` (`1f`, `2b`, or `3` for a rotor of
-    /// one branch).
-    #[arg(long, value_name = "MODE", value_parser = parse_mode)]
-    pub critical: Option<ModePick>,
-    /// Spin speed for `--whirl` and `--damped`: rad/s, or with a unit (`500`, `4775rpm`,
-    /// `80Hz`).
-    #[arg(
-        long,
-        visible_alias = "speed",
-        value_name = "OMEGA",
-        requires = "spun",
-        value_parser = super::speed::parse_speed,
-        allow_negative_numbers = true
-    )]
-    pub spin: Option<f64>,
-    /// The whirl speed at `--spin` labelled MODE by `dsm whirl` (`1f`, `2b`, or `3`).
-    #[arg(long, value_name = "MODE", requires = "spin", value_parser = parse_mode)]
-    pub whirl: Option<ModePick>,
-    /// The damped mode shape at `--spin` of the damped eigenvalue `--mode I` (the I-th by
-    /// damped frequency, as `dsm damped` numbers them), as orbit ellipses along the shaft.
-    #[arg(long, requires_all = ["spin", "mode"])]
-    pub damped: bool,
-    /// With `--damped`: the eigenvalue index I, from 1, ascending damped frequency.
-    #[arg(long, value_name = "I", requires = "damped")]
-    pub mode: Option<usize>,
-    /// With `--damped`: equal intervals an element between the stations (every node and
-    /// N - 1 points inside every element).
-    #[arg(
-        long,
-        value_name = "N",
-        default_value_t = 10,
-        requires = "damped",
-        conflicts_with = "points"
-    )]
-    pub per_element: usize,
-    /// Points a shaft element (ends included); `--critical` and `--whirl`.
-    #[arg(long, value_name = "N", default_value_t = 10)]
-    pub points: usize,
-    /// Override the beam theory of every element.
-    #[arg(long, value_name = "THEORY")]
-    pub beam: Option<BeamTheory>,
-    /// JSON output.
-    #[arg(long)]
-    pub json: bool,
-    /// CSV output, one row a point along the shaft.
-    #[arg(long)]
-    pub csv: bool,
-    /// Also write the shape along the shaft as SVG.
-    #[arg(long, value_name = "FILE")]
-    pub svg: Option<PathBuf>,
-    /// Speeds of `--svg` in rpm (the output stays in rad/s).
-    #[arg(long, requires = "svg")]
-    pub rpm: bool,
-}
-
-/// Points a shaft element for a mode-shape figure: at least `points`, and at least 300 along
-/// the shaft, so that the drawn shape is smooth.
-pub fn figure_points(rotor: &Rotor, points: usize) -> usize {
-    points.max(300_usize.div_ceil(rotor.elements().len().max(1)))
-}
 
 #[derive(Serialize)]
 struct JsonPoint {

@@ -182,7 +182,7 @@ pub fn draw_roots(
         .map(|r| {
             let points = r
                 .mode
-                .along(rotor, super::modes::figure_points(rotor, 16))
+                .along(rotor, super::figure_points::figure_points(rotor, 16))
                 .map_err(|e| CliError::Failed(e.to_string()))?;
             let spin = if r.mode.spin == r.speed {
                 String::new()

@@ -103,8 +103,19 @@ pub fn damped_campbell(
     rotor: &Rotor,
     query: &DampedCampbellQuery,
 ) -> Result<DampedCampbell, DampedError> {
+    damped_campbell_observed(rotor, query, &|_| {})
+}
+
+/// As [`damped_campbell`], calling `done(1)` (from worker threads) as the eigenvalues of each
+/// spin are solved, `query.spins.len()` calls in all, before the crossings are located (for
+/// a progress display). The results do not depend on `done`.
+pub fn damped_campbell_observed(
+    rotor: &Rotor,
+    query: &DampedCampbellQuery,
+    done: &(dyn Fn(usize) + Sync),
+) -> Result<DampedCampbell, DampedError> {
     let spins = &query.spins;
-    let tracking = track_modes(rotor, spins, query.modes, query.margin)?;
+    let tracking = track_modes(rotor, spins, query.modes, query.margin, done)?;
     let raw = crossings(rotor, spins, &tracking, &query.orders)?;
     let solutions: Vec<DampedSolution> = tracking
         .solutions

@@ -28,8 +28,8 @@ pub use damped::{
     damped_eigenvalues, first_damped_eigenvalues, DampedEigenvalue, DampedMode, DampedSolution,
 };
 pub use damped_campbell::{
-    damped_campbell, damped_critical_speeds, DampedCampbell, DampedCampbellQuery,
-    DampedCriticalSpeed,
+    damped_campbell, damped_campbell_observed, damped_critical_speeds, DampedCampbell,
+    DampedCampbellQuery, DampedCriticalSpeed,
 };
 pub use damped_orbits::{DampedOrbits, OrbitStation, WhirlChange, STILL_ORBIT};
 pub use interior::{field_in_element, response_in_element, InteriorError};

@@ -47,7 +47,7 @@ pub(crate) fn stability_scan(
     modes: usize,
     margin: usize,
 ) -> Result<(Tracking, ScanVerdict), DampedError> {
-    let tracking = track_modes(rotor, spins, modes, margin)?;
+    let tracking = track_modes(rotor, spins, modes, margin, &|_| {})?;
     let verdict = verdict(rotor, spins, &tracking)?;
     Ok((tracking, verdict))
 }

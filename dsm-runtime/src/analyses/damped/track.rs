@@ -171,6 +171,7 @@ fn solve_chain(
     spins: &[f64],
     count: usize,
     before: Vec<Eigenvalues>,
+    done: &(dyn Fn(usize) + Sync),
 ) -> Result<Vec<Eigenvalues>, DampedError> {
     let skip = before.len();
     let mut solutions = before;
@@ -192,6 +193,7 @@ fn solve_chain(
             &mut cache,
         )?;
         solutions.push(sol);
+        done(1);
     }
     solutions.drain(..skip);
     Ok(solutions)
@@ -212,18 +214,33 @@ fn same_eigenvalues(a: &Eigenvalues, b: &Eigenvalues) -> bool {
 /// seed), which gives the first guess and the starting points of its first spin; if the
 /// seed's eigenvalues are not those the chain before found at that spin (or the seed
 /// fails), the chain is solved again continuing from the chain before, so the result is
-/// the serial continuation's to rounding whatever the chains.
-fn solve_spins(rotor: &Rotor, spins: &[f64], count: usize) -> Result<Vec<Eigenvalues>, DampedError> {
+/// the serial continuation's to rounding whatever the chains. `done(1)` is called as each
+/// spin of a chain is solved (not for seeds or a chain solved again).
+fn solve_spins(
+    rotor: &Rotor,
+    spins: &[f64],
+    count: usize,
+    done: &(dyn Fn(usize) + Sync),
+) -> Result<Vec<Eigenvalues>, DampedError> {
     let starts: Vec<usize> = (0..spins.len()).step_by(CHAIN).collect();
     let run = |&a: &usize| -> (Option<Eigenvalues>, Result<Vec<Eigenvalues>, DampedError>) {
         let b = (a + CHAIN).min(spins.len());
         if a == 0 {
-            return (None, solve_chain(rotor, &spins[a..b], count, Vec::new()));
+            return (
+                None,
+                solve_chain(rotor, &spins[a..b], count, Vec::new(), done),
+            );
         }
-        match solve_chain(rotor, &spins[a - 1..a], count, Vec::new()) {
+        match solve_chain(rotor, &spins[a - 1..a], count, Vec::new(), &|_| {}) {
             Ok(mut seed) => {
                 let seed = seed.pop();
-                let chain = solve_chain(rotor, &spins[a..b], count, seed.iter().cloned().collect());
+                let chain = solve_chain(
+                    rotor,
+                    &spins[a..b],
+                    count,
+                    seed.iter().cloned().collect(),
+                    done,
+                );
                 (seed, chain)
             }
             Err(e) => (None, Err(e)),
@@ -242,7 +259,7 @@ fn solve_spins(rotor: &Rotor, spins: &[f64], count: usize) -> Result<Vec<Eigenva
                 let a = starts[c];
                 let b = (a + CHAIN).min(spins.len());
                 let tail = solutions[solutions.len().saturating_sub(3)..].to_vec();
-                solve_chain(rotor, &spins[a..b], count, tail)?
+                solve_chain(rotor, &spins[a..b], count, tail, &|_| {})?
             }
         };
         solutions.extend(joined);
@@ -251,16 +268,18 @@ fn solve_spins(rotor: &Rotor, spins: &[f64], count: usize) -> Result<Vec<Eigenva
 }
 
 /// The first `modes + margin` damped eigenvalues at each of `spins` [rad/s] (ascending),
-/// with the modes tracked through them.
+/// with the modes tracked through them; `done(1)` is called (from worker threads) as each
+/// spin is solved, for a progress display.
 pub(crate) fn track_modes(
     rotor: &Rotor,
     spins: &[f64],
     modes: usize,
     margin: usize,
+    done: &(dyn Fn(usize) + Sync),
 ) -> Result<Tracking, DampedError> {
     check_spins(spins, modes)?;
     let count = modes + margin;
-    let solutions = solve_spins(rotor, spins, count)?;
+    let solutions = solve_spins(rotor, spins, count, done)?;
     let mut tracks: Vec<Track> = Vec::new();
     // Tracks alive at the previous spin.
     let mut alive: Vec<usize> = Vec::new();
