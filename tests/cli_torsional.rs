@@ -93,7 +93,7 @@ fn text_and_svg() {
 fn a_coupling_of_non_positive_stiffness_is_one_line_exit_2() {
     let text = std::fs::read_to_string(train()).unwrap();
     for bad in ["0.0", "-4.5e4"] {
-        let path = scratch("cli-torsional").join(&format!("bad{bad}.toml"));
+        let path = scratch("cli-torsional").join(format!("bad{bad}.toml"));
         std::fs::write(
             &path,
             text.replacen("stiffness = 4.5e4", &format!("stiffness = {bad}"), 1),

@@ -46,9 +46,11 @@ pub(crate) fn predicted_eigenvalues(
 #[derive(Default)]
 pub(crate) struct PredictionCache {
     model: Option<FeModel>,
-    /// The planar stiffness and mass, the number of modes and their mass-normalised shapes.
-    basis: Option<(DMatrix<f64>, DMatrix<f64>, usize, DMatrix<f64>)>,
+    basis: Option<PlanarBasis>,
 }
+
+/// The planar stiffness and mass, the number of modes and their mass-normalised shapes.
+type PlanarBasis = (DMatrix<f64>, DMatrix<f64>, usize, DMatrix<f64>);
 
 /// [`predicted_eigenvalues`] with what earlier predictions of the same rotor left in
 /// `cache` (a cache serves one rotor only).
