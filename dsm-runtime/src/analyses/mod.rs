@@ -9,6 +9,7 @@ pub mod damped;
 pub(crate) mod level1;
 pub(crate) mod response;
 pub(crate) mod separation;
+pub(crate) mod static_deflection;
 pub(crate) mod torsional;
 pub mod ucs;
 
@@ -21,3 +22,4 @@ pub use critical::{
 pub use level1::Level1Error;
 pub use response::{ResponseError, MAX_BACKWARD_ERROR, MAX_CONDITION};
 pub use torsional::{RodModesError, RodQuery, ROD_MAX_FREQUENCY};
+pub use static_deflection::StaticError;

@@ -146,6 +146,11 @@ impl FeModel {
         &self.bearings
     }
 
+    /// The disks' masses \[kg\], each with its FE node.
+    pub fn disk_masses(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
+        self.disks.iter().map(|(n, d)| (*n, d.mass))
+    }
+
     /// The unbalances, each with its FE node.
     pub fn unbalances(&self) -> &[(usize, Unbalance)] {
         &self.unbalances

@@ -19,6 +19,7 @@ mod response;
 mod response_peak;
 mod separation;
 mod stability;
+mod static_deflection;
 mod torsional;
 mod ucs;
 
@@ -59,6 +60,10 @@ pub use separation::{
 pub use stability::{
     onset_speed, stability_map, DampedEigenvalueAt, Onset, OnsetSpeed, StabilityMap,
     StabilityPoint, StabilityVerdict, TrackedMode,
+};
+pub use static_deflection::{
+    static_deflection, Reaction, ReactionKind, StaticDeflection, StaticNode, StaticQuery,
+    StaticStation, STANDARD_GRAVITY,
 };
 pub use torsional::{
     axial_modes, torsional_modes, OrderCrossing, TrainMode, TrainModes, TrainStation, TRAIN_SAMPLES,
