@@ -97,6 +97,7 @@ pub use analyses::{
 pub use analyses::{ResponseError, MAX_BACKWARD_ERROR, MAX_CONDITION};
 pub use analyses::{RodModesError, RodQuery, ROD_MAX_FREQUENCY};
 pub use analyses::StaticError;
+pub use analyses::{Dof, FrfError};
 pub use assembly::{AssemblyError, BlockTridiagonal, Form, GlobalMatrix, RodMotion};
 pub use linalg::{Inertia, InertiaError, LdlSummary, LuError};
 pub use model::*;

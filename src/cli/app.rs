@@ -76,6 +76,12 @@ enum Command {
     Draw(super::draw::DrawArgs),
     /// Convert a rotor saved by ROSS (TOML) into a dsm rotor file, on stdout.
     ImportRoss(super::import_ross::ImportRossArgs),
+    /// Static deflection under gravity: node deflections, bearing and support reactions,
+    /// shear force, bending moment and bending stress along the shaft.
+    Static(super::static_deflection::StaticArgs),
+    /// Frequency response function between two degrees of freedom of the spinning rotor
+    /// (receptance, mobility or accelerance): table, JSON, Bode and Nyquist plots.
+    Frf(super::frf::FrfArgs),
 }
 
 /// A value the parsers of [`super::speed`] and friends refused, as `--flag VALUE: why`; any
@@ -132,5 +138,7 @@ where
         Command::Torsional(args) => super::torsional::run(args, out),
         Command::Draw(args) => super::draw::run(args, out),
         Command::ImportRoss(args) => super::import_ross::run(args, out),
+        Command::Static(args) => super::static_deflection::run(args, out),
+        Command::Frf(args) => super::frf::run(args, out),
     }
 }

@@ -10,6 +10,7 @@ pub mod damped_modes;
 pub mod draw;
 pub mod element;
 pub mod error;
+pub mod frf;
 #[cfg(test)]
 mod fuzz_tests;
 pub mod import_ross;
@@ -27,6 +28,7 @@ pub mod roots;
 pub mod separation;
 pub mod speed;
 pub mod stability;
+pub mod static_deflection;
 pub mod svg;
 #[cfg(test)]
 mod test_support;

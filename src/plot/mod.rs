@@ -4,6 +4,7 @@
 pub mod campbell;
 pub mod damped_campbell;
 pub mod damped_mode;
+pub mod frf;
 mod labels;
 pub mod level1;
 pub mod mode_shape;
@@ -12,6 +13,7 @@ pub mod orbit;
 pub mod response;
 pub mod rotor;
 pub mod separation;
+pub mod static_deflection;
 pub mod stability;
 pub mod torsional;
 pub mod ucs;

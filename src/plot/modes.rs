@@ -169,7 +169,7 @@ pub fn modes_svg(title: &str, rotor: &Rotor, panels: &[Panel]) -> Result<String,
 
 /// The rotor's outline under the panels: the shaft's radius profile (radial scale
 /// exaggerated to fill the band), disks, bearings and supports.
-fn draw_outline<DB: DrawingBackend>(
+pub(crate) fn draw_outline<DB: DrawingBackend>(
     area: &DrawingArea<DB, plotters::coord::Shift>,
     rotor: &Rotor,
     xs: &[f64],

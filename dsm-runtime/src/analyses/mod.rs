@@ -5,6 +5,7 @@
 
 pub(crate) mod campbell;
 pub(crate) mod critical;
+pub(crate) mod frf;
 pub mod damped;
 pub(crate) mod level1;
 pub(crate) mod response;
@@ -23,3 +24,4 @@ pub use level1::Level1Error;
 pub use response::{ResponseError, MAX_BACKWARD_ERROR, MAX_CONDITION};
 pub use torsional::{RodModesError, RodQuery, ROD_MAX_FREQUENCY};
 pub use static_deflection::StaticError;
+pub use frf::{Dof, FrfError};

@@ -8,6 +8,7 @@ mod critical;
 mod damped;
 mod damped_campbell;
 mod damped_orbits;
+mod frf;
 mod interior;
 #[cfg(feature = "io")]
 mod lateral;
@@ -33,6 +34,7 @@ pub use damped_campbell::{
     DampedCriticalSpeed,
 };
 pub use damped_orbits::{DampedOrbits, OrbitStation, WhirlChange, STILL_ORBIT};
+pub use frf::{frequency_response, FrfPoint, FrfQuery};
 pub use interior::{field_in_element, response_in_element, InteriorError};
 #[cfg(feature = "io")]
 pub use lateral::{
