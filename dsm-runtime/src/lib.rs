@@ -91,13 +91,13 @@ pub use analyses::damped::{
     DAMPED_PAD, DAMPED_RETRY_PADS, DAMPED_SEARCH_LIMIT, TRACK_MARGIN,
 };
 pub use analyses::ucs::{StiffnessDirection, UcsError};
+pub use analyses::StaticError;
 pub use analyses::{
     undamped, CriticalError, CriticalQuery, Direction, Level1Error, RootQuery, MAX_ROOTS, MAX_SPEED,
 };
+pub use analyses::{Dof, FrfError};
 pub use analyses::{ResponseError, MAX_BACKWARD_ERROR, MAX_CONDITION};
 pub use analyses::{RodModesError, RodQuery, ROD_MAX_FREQUENCY};
-pub use analyses::StaticError;
-pub use analyses::{Dof, FrfError};
 pub use assembly::{AssemblyError, BlockTridiagonal, Form, GlobalMatrix, RodMotion};
 pub use linalg::{Inertia, InertiaError, LdlSummary, LuError};
 pub use model::*;

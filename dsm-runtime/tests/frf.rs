@@ -4,9 +4,9 @@
 
 use dsm_runtime::fe::{FeModel, Mesh};
 use dsm_runtime::{
-    frequency_response, unbalance_response, whirl_speeds, BeamTheory, Bearing,
-    BearingCoefficients, Complex64, CriticalQuery, Disk, Dof, FrfError, FrfQuery, Material, Rotor,
-    ShaftElement, Support, SupportKind, Unbalance,
+    frequency_response, unbalance_response, whirl_speeds, BeamTheory, Bearing, BearingCoefficients,
+    Complex64, CriticalQuery, Disk, Dof, FrfError, FrfQuery, Material, Rotor, ShaftElement,
+    Support, SupportKind, Unbalance,
 };
 
 fn rotor(bearings: [BearingCoefficients; 2], theory: BeamTheory) -> Rotor {
@@ -110,7 +110,10 @@ fn synchronous_receptances_give_the_unbalance_response() {
                 Dof::SlopeY => n.slope_y,
             };
             let got = hx * fx + hy * fy;
-            assert!(rel(got, expected) < 1e-9, "{spin} {out:?}: {got} against {expected}");
+            assert!(
+                rel(got, expected) < 1e-9,
+                "{spin} {out:?}: {got} against {expected}"
+            );
         }
     }
 }
@@ -124,12 +127,22 @@ fn the_receptance_peaks_at_the_whirl_speeds() {
     assert!(whirls.len() >= 3, "{}", whirls.len());
     let input = (4, Dof::X);
     for w in &whirls {
-        let near = h(&r, spin, input, input, &[w.speed * (1.0 - 1e-7), w.speed * (1.0 + 1e-7)]);
+        let near = h(
+            &r,
+            spin,
+            input,
+            input,
+            &[w.speed * (1.0 - 1e-7), w.speed * (1.0 + 1e-7)],
+        );
         let off = h(&r, spin, input, input, &[w.speed * 0.97, w.speed * 1.03]);
         let top = near[0].norm().min(near[1].norm());
         let side = off[0].norm().max(off[1].norm());
         // A resonance the input excites: at 1e-7 from it the receptance is ~1e5 higher.
-        assert!(top > 1e3 * side, "whirl {}: {top:e} against {side:e}", w.speed);
+        assert!(
+            top > 1e3 * side,
+            "whirl {}: {top:e} against {side:e}",
+            w.speed
+        );
     }
 }
 
@@ -141,7 +154,7 @@ fn the_finite_element_frf_converges_to_the_exact_one() {
     let freqs = [200.0, 900.0, 2500.0];
     let exact = h(&r, spin, input, output, &freqs);
     let mut last = f64::INFINITY;
-    for cut in [2usize, 4, 8] {
+    for cut in [2usize, 4, 8, 16] {
         let model = FeModel::new(&r, &Mesh::Uniform(cut)).unwrap();
         let form = model.real_plane_form(spin);
         let pos = |node: usize, dof: Dof| {

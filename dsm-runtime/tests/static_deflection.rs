@@ -35,8 +35,15 @@ fn uniform_shaft_on_two_supports_matches_the_timoshenko_closed_form() {
         let els = shaft(&lengths, od, theory);
         let e = els[0];
         let big_l: f64 = lengths.iter().sum();
-        let rotor = Rotor::new("beam", els, vec![], vec![], vec![pinned(0), pinned(4)], vec![])
-            .unwrap();
+        let rotor = Rotor::new(
+            "beam",
+            els,
+            vec![],
+            vec![],
+            vec![pinned(0), pinned(4)],
+            vec![],
+        )
+        .unwrap();
         let q = StaticQuery::default();
         let sol = static_deflection(&rotor, &q).unwrap();
         let w = e.material.rho * e.area() * 9.81;
@@ -63,7 +70,10 @@ fn uniform_shaft_on_two_supports_matches_the_timoshenko_closed_form() {
             );
             assert_eq!(s.x, 0.0);
             let m = w * x * (big_l - x) / 2.0;
-            assert!((s.moment_y - m).abs() <= 1e-12 * w * big_l * big_l, "M({x})");
+            assert!(
+                (s.moment_y - m).abs() <= 1e-12 * w * big_l * big_l,
+                "M({x})"
+            );
             let v = w * (big_l / 2.0 - x);
             assert!((s.shear_y - v).abs() <= 1e-12 * w * big_l, "V({x})");
             let stress = m * (od / 2.0) / e.second_moment();
@@ -213,8 +223,14 @@ fn three_bearing_rotor_agrees_with_the_finite_element_model() {
         .reactions()
         .iter()
         .fold((0.0, 0.0), |(a, b), r| (a + r.fx, b + r.fy));
-    assert!((fx + mass * q.gravity[0]).abs() <= 1e-10 * mass * 9.8, "{fx}");
-    assert!((fy + mass * q.gravity[1]).abs() <= 1e-10 * mass * 9.8, "{fy}");
+    assert!(
+        (fx + mass * q.gravity[0]).abs() <= 1e-10 * mass * 9.8,
+        "{fx}"
+    );
+    assert!(
+        (fy + mass * q.gravity[1]).abs() <= 1e-10 * mass * 9.8,
+        "{fy}"
+    );
 }
 
 #[test]
@@ -239,10 +255,8 @@ fn the_finite_element_moment_converges_to_the_exact_one() {
         let h = 1e-6;
         let (_, p0) = fe::shape_functions(fe_el.length, fe_el.phi, 0.5 - h);
         let (_, p1) = fe::shape_functions(fe_el.length, fe_el.phi, 0.5 + h);
-        let dpsi: f64 = (0..4)
-            .map(|i| (p1[i] - p0[i]) * d[i])
-            .sum::<f64>()
-            / (2.0 * h * fe_el.length);
+        let dpsi: f64 =
+            (0..4).map(|i| (p1[i] - p0[i]) * d[i]).sum::<f64>() / (2.0 * h * fe_el.length);
         let ej = el.material.e * el.second_moment();
         errors.push((ej * dpsi - exact).abs() / exact.abs());
     }

@@ -23,13 +23,13 @@ pub struct FrfArgs {
     /// The rotor file (TOML).
     pub rotor: PathBuf,
     /// Spin speed: rad/s, or with a unit (`3000rpm`).
-    #[arg(long, value_name = "W", value_parser = super::speed::parse_speed)]
+    #[arg(long, value_name = "W", value_parser = super::speed::parse_speed, allow_negative_numbers = true)]
     pub spin: f64,
     /// The loaded degree of freedom `NODE:DIR`, DIR one of x, y, rx (slope dx/ds), ry (dy/ds).
-    #[arg(long, value_name = "NODE:DIR", value_parser = parse_dof)]
+    #[arg(long, value_name = "NODE:DIR", value_parser = parse_dof, allow_hyphen_values = true)]
     pub input: (usize, Dof),
     /// The observed degree of freedom `NODE:DIR`.
-    #[arg(long, value_name = "NODE:DIR", value_parser = parse_dof)]
+    #[arg(long, value_name = "NODE:DIR", value_parser = parse_dof, allow_hyphen_values = true)]
     pub output: (usize, Dof),
     /// Excitation frequencies `START:STOP:COUNT` (rad/s, or with a unit: `0:100Hz:501`).
     #[arg(long, value_name = "A:B:N", value_parser = super::speed::parse_speeds)]

@@ -28,7 +28,7 @@ pub struct StaticArgs {
     pub gravity: Option<[f64; 2]>,
     /// The spin speed at which the bearings' stiffness is taken: rad/s, or with a unit
     /// (`3000rpm`); 0, the bearing at rest, by default.
-    #[arg(long, value_name = "W", value_parser = super::speed::parse_speed, default_value = "0")]
+    #[arg(long, value_name = "W", value_parser = super::speed::parse_speed, default_value = "0", allow_negative_numbers = true)]
     pub speed: f64,
     /// Intervals a shaft element of the station table (both ends included, so N + 1 stations
     /// an element).
@@ -297,10 +297,7 @@ pub fn execute(args: &StaticArgs, rotor: &Rotor, out: &mut impl Write) -> Result
                     ],
                 )?;
             }
-            if let Some(s) = stations
-                .iter()
-                .max_by(|a, b| a.stress.total_cmp(&b.stress))
-            {
+            if let Some(s) = stations.iter().max_by(|a, b| a.stress.total_cmp(&b.stress)) {
                 writeln!(
                     out,
                     "\nlargest bending stress {:.5e} Pa (moment {:.5e} N m) at {:.5} m, element {} ({} stations an element)",

@@ -48,7 +48,11 @@ pub fn frf_svg(
         ));
     }
     let (f0, f1) = (finite[0].0, finite[finite.len() - 1].0);
-    let (f0, f1) = if f1 > f0 { (f0, f1) } else { (f0 - 1.0, f0 + 1.0) };
+    let (f0, f1) = if f1 > f0 {
+        (f0, f1)
+    } else {
+        (f0 - 1.0, f0 + 1.0)
+    };
     let mlo = positive.iter().copied().fold(f64::INFINITY, f64::min);
     let mhi = positive.iter().copied().fold(0.0, f64::max);
     let (mlo, mhi) = if mhi > mlo {

@@ -13,8 +13,8 @@ pub mod orbit;
 pub mod response;
 pub mod rotor;
 pub mod separation;
-pub mod static_deflection;
 pub mod stability;
+pub mod static_deflection;
 pub mod torsional;
 pub mod ucs;
 

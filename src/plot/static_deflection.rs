@@ -50,9 +50,8 @@ pub fn static_svg(
     }) {
         return Err(PlotError::NoData("the static field is not finite".into()));
     }
-    let largest = |f: &dyn Fn(&StaticStation) -> f64| {
-        stations.iter().map(|s| f(s).abs()).fold(0.0, f64::max)
-    };
+    let largest =
+        |f: &dyn Fn(&StaticStation) -> f64| stations.iter().map(|s| f(s).abs()).fold(0.0, f64::max);
     let dmax = largest(&|s| s.x).max(largest(&|s| s.y));
     let (unit, factor) = length_unit(dmax);
     type Pick = fn(&StaticStation) -> (f64, f64);
@@ -60,9 +59,7 @@ pub fn static_svg(
         (
             format!(
                 "deflection (largest {:.4} {unit})",
-                sol.largest_deflection(1)
-                    .map_or(dmax, |d| d.0.max(dmax))
-                    * factor
+                sol.largest_deflection(1).map_or(dmax, |d| d.0.max(dmax)) * factor
             ),
             format!("deflection [{unit}]"),
             factor,
@@ -123,7 +120,11 @@ pub fn static_svg(
         if !rotor.bearings().is_empty() {
             entries.push((Symbol::Triangle, "bearing".into(), BEARING));
         }
-        if rotor.supports().iter().any(|s| s.kind == SupportKind::Pinned) {
+        if rotor
+            .supports()
+            .iter()
+            .any(|s| s.kind == SupportKind::Pinned)
+        {
             entries.push((Symbol::Triangle, "pinned".into(), SUPPORT));
         }
         if rotor
@@ -223,9 +224,19 @@ mod tests {
         let stations = sol.stations(10);
         let svg = static_svg("static", &rotor, &sol, &stations).unwrap();
         assert_well_formed(&svg);
-        assert_eq!(polylines_with(&svg, "#1F5FBF"), 3 + 1, "x plane: a panel each, legend");
+        assert_eq!(
+            polylines_with(&svg, "#1F5FBF"),
+            3 + 1,
+            "x plane: a panel each, legend"
+        );
         let t = texts(&svg);
-        for entry in ["x plane", "y plane", "disk", "pinned", "bending moment [N m]"] {
+        for entry in [
+            "x plane",
+            "y plane",
+            "disk",
+            "pinned",
+            "bending moment [N m]",
+        ] {
             assert!(t.iter().any(|s| s == entry), "{entry}");
         }
         assert!(static_svg("static", &rotor, &sol, &stations[..1]).is_err());

@@ -94,7 +94,9 @@ pub enum FrfError {
         source: LuError,
     },
     /// The solution is not finite or fails its residual check.
-    #[error("at {frequency} rad/s the solve fails its self-check (relative residual {residual:.1e})")]
+    #[error(
+        "at {frequency} rad/s the solve fails its self-check (relative residual {residual:.1e})"
+    )]
     Unverified {
         /// Whirl frequency [rad/s].
         frequency: f64,
@@ -180,7 +182,9 @@ pub(crate) fn receptances(
         }
         k.residual_extended(&q, &e, &mut r);
         let backward = norm(&r) / (k.frobenius_norm() * norm(&q) + 1.0);
-        if !(backward <= MAX_BACKWARD_ERROR) || q.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
+        if !(backward <= MAX_BACKWARD_ERROR)
+            || q.iter().any(|z| !(z.re.is_finite() && z.im.is_finite()))
+        {
             return Err(FrfError::Unverified {
                 frequency: lambda,
                 residual: backward,

@@ -5,8 +5,8 @@
 
 pub(crate) mod campbell;
 pub(crate) mod critical;
-pub(crate) mod frf;
 pub mod damped;
+pub(crate) mod frf;
 pub(crate) mod level1;
 pub(crate) mod response;
 pub(crate) mod separation;
@@ -20,8 +20,8 @@ mod critical_tests;
 pub use critical::{
     undamped, CriticalError, CriticalQuery, Direction, RootQuery, MAX_ROOTS, MAX_SPEED,
 };
+pub use frf::{Dof, FrfError};
 pub use level1::Level1Error;
 pub use response::{ResponseError, MAX_BACKWARD_ERROR, MAX_CONDITION};
-pub use torsional::{RodModesError, RodQuery, ROD_MAX_FREQUENCY};
 pub use static_deflection::StaticError;
-pub use frf::{Dof, FrfError};
+pub use torsional::{RodModesError, RodQuery, ROD_MAX_FREQUENCY};

@@ -111,7 +111,12 @@ impl StaticElement {
     /// or without shear deformation).
     pub fn fixed_end_loads(&self, q: f64) -> [f64; 4] {
         let l = self.l;
-        [q * l / 2.0, q * l * l / 12.0, q * l / 2.0, -q * l * l / 12.0]
+        [
+            q * l / 2.0,
+            q * l * l / 12.0,
+            q * l / 2.0,
+            -q * l * l / 12.0,
+        ]
     }
 
     /// The end loads on the element in the direction of its DOFs, `K d - F` [N, N m], for end
@@ -179,9 +184,10 @@ fn nodal_weights(rotor: &Rotor, g: [f64; 2]) -> Vec<[f64; 2]> {
 }
 
 fn is_fixed(rotor: &Rotor, node: usize, local: usize) -> bool {
-    rotor.supports().iter().any(|s| {
-        s.node == node && (s.kind == SupportKind::Clamped || local == 0 || local == 2)
-    })
+    rotor
+        .supports()
+        .iter()
+        .any(|s| s.node == node && (s.kind == SupportKind::Clamped || local == 0 || local == 2))
 }
 
 /// Solves the static deflection of `rotor` under gravity `g = (gx, gy)` [m/s^2] with the
@@ -212,7 +218,12 @@ pub(crate) fn static_deflection(
         let ke = el.stiffness();
         for plane in [0, 2] {
             let fe = el.fixed_end_loads(el.rho_a * g[plane / 2]);
-            let idx = [(e, plane), (e, plane + 1), (e + 1, plane), (e + 1, plane + 1)];
+            let idx = [
+                (e, plane),
+                (e, plane + 1),
+                (e + 1, plane),
+                (e + 1, plane + 1),
+            ];
             for (i, &(ni, li)) in idx.iter().enumerate() {
                 f[N * ni + li] += fe[i];
                 for (j, &(nj, lj)) in idx.iter().enumerate() {
@@ -389,8 +400,14 @@ mod tests {
         assert!((at1.slope - d[3]).abs() < tol * 1e-3, "{at1:?}");
         assert!((at0.deflection - d[0]).abs() < tol * 1e-3);
         // At the right end the element is loaded by Q(l) = -V(l) and M(l).
-        assert!((at1.shear + f[2]).abs() < tol * f[2].abs().max(1.0), "{at1:?} {f:?}");
-        assert!((at1.moment - f[3]).abs() < tol * f[3].abs().max(1.0), "{at1:?} {f:?}");
+        assert!(
+            (at1.shear + f[2]).abs() < tol * f[2].abs().max(1.0),
+            "{at1:?} {f:?}"
+        );
+        assert!(
+            (at1.moment - f[3]).abs() < tol * f[3].abs().max(1.0),
+            "{at1:?} {f:?}"
+        );
     }
 
     #[test]
@@ -399,7 +416,11 @@ mod tests {
         let el = element();
         let (d, q) = ([2e-4, 1e-4, -1e-4, 3e-4], 17.0);
         let (s, h) = (0.31, 1e-5);
-        let (a, b, m) = (el.field(d, q, s - h), el.field(d, q, s + h), el.field(d, q, s));
+        let (a, b, m) = (
+            el.field(d, q, s - h),
+            el.field(d, q, s + h),
+            el.field(d, q, s),
+        );
         let dv = (b.deflection - a.deflection) / (2.0 * h);
         let dpsi = (b.slope - a.slope) / (2.0 * h);
         assert!((dv - (m.slope - el.c * m.shear)).abs() < 1e-9, "{dv}");

@@ -25,7 +25,12 @@ pub fn static_deflection(
     for (e, el) in model.elements.iter().enumerate() {
         let m = el.translational_mass;
         for (plane, gp) in [(0usize, g[0]), (2, g[1])] {
-            let idx = [4 * e + plane, 4 * e + plane + 1, 4 * e + 4 + plane, 4 * e + 5 + plane];
+            let idx = [
+                4 * e + plane,
+                4 * e + plane + 1,
+                4 * e + 4 + plane,
+                4 * e + 5 + plane,
+            ];
             for i in 0..4 {
                 full[idx[i]] += gp * (m[i][0] + m[i][2]);
             }
@@ -43,10 +48,7 @@ pub fn static_deflection(
         .collect();
     let ks = DMatrix::from_fn(n, n, |i, j| form.stiffness[(i, j)] * s[i] * s[j]);
     let fs = DVector::from_fn(n, |i, _| f[i] * s[i]);
-    let y = ks
-        .lu()
-        .solve(&fs)
-        .ok_or(FeError::Singular { speed })?;
+    let y = ks.lu().solve(&fs).ok_or(FeError::Singular { speed })?;
     let mut q = vec![[0.0; 4]; nodes];
     for (k, &d) in form.dofs.iter().enumerate() {
         q[d / 4][d % 4] = y[k] * s[k];

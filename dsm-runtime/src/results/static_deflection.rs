@@ -255,7 +255,11 @@ impl StaticDeflection {
         let mut out = Vec::with_capacity(self.elements.len() * (n + 1));
         for (e, (el, _, _)) in self.elements.iter().enumerate() {
             for k in 0..=n {
-                let s = if k == n { el.l } else { el.l * k as f64 / n as f64 };
+                let s = if k == n {
+                    el.l
+                } else {
+                    el.l * k as f64 / n as f64
+                };
                 out.extend(self.at(e, s));
             }
         }
