@@ -182,7 +182,8 @@ pub(crate) fn receptances(
         }
         k.residual_extended(&q, &e, &mut r);
         let backward = norm(&r) / (k.frobenius_norm() * norm(&q) + 1.0);
-        if !(backward <= MAX_BACKWARD_ERROR)
+        if backward.is_nan()
+            || backward > MAX_BACKWARD_ERROR
             || q.iter().any(|z| !(z.re.is_finite() && z.im.is_finite()))
         {
             return Err(FrfError::Unverified {

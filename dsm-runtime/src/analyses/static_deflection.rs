@@ -311,7 +311,7 @@ pub(crate) fn static_deflection(
     let r = residual_of(&q);
     let k_norm = k.inf_norm_cabs1();
     let residual = inf(&r) / (k_norm * inf(&q) + inf(&f)).max(f64::MIN_POSITIVE);
-    if !(residual <= MAX_RESIDUAL) || q.iter().any(|v| !v.is_finite()) {
+    if residual.is_nan() || residual > MAX_RESIDUAL || q.iter().any(|v| !v.is_finite()) {
         return Err(StaticError::Unverified { residual });
     }
 
