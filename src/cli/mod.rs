@@ -14,6 +14,7 @@ pub mod element;
 pub mod embed;
 pub mod error;
 pub mod figure_points;
+pub mod frf;
 #[cfg(test)]
 mod fuzz_tests;
 pub mod import_ross;
@@ -32,6 +33,7 @@ pub mod roots;
 pub mod separation;
 pub mod speed;
 pub mod stability;
+pub mod static_deflection;
 pub mod svg;
 #[cfg(test)]
 mod test_support;

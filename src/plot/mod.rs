@@ -4,6 +4,7 @@
 pub mod campbell;
 pub mod damped_campbell;
 pub mod damped_mode;
+pub mod frf;
 mod labels;
 pub mod level1;
 pub mod mode_shape;
@@ -13,6 +14,7 @@ pub mod response;
 pub mod rotor;
 pub mod separation;
 pub mod stability;
+pub mod static_deflection;
 pub mod torsional;
 pub mod torsional_response;
 pub mod ucs;

@@ -8,6 +8,7 @@ mod critical;
 mod damped;
 mod damped_campbell;
 mod damped_orbits;
+mod frf;
 mod interior;
 #[cfg(feature = "io")]
 mod lateral;
@@ -19,6 +20,7 @@ mod response;
 mod response_peak;
 mod separation;
 mod stability;
+mod static_deflection;
 mod torsional;
 mod torsional_response;
 mod ucs;
@@ -33,6 +35,7 @@ pub use damped_campbell::{
     DampedCampbellQuery, DampedCriticalSpeed,
 };
 pub use damped_orbits::{DampedOrbits, OrbitStation, WhirlChange, STILL_ORBIT};
+pub use frf::{frequency_response, FrfPoint, FrfQuery};
 pub use interior::{field_in_element, response_in_element, InteriorError};
 #[cfg(feature = "io")]
 pub use lateral::{
@@ -60,6 +63,10 @@ pub use separation::{
 pub use stability::{
     onset_speed, stability_map, DampedEigenvalueAt, Onset, OnsetSpeed, StabilityMap,
     StabilityPoint, StabilityVerdict, TrackedMode,
+};
+pub use static_deflection::{
+    static_deflection, Reaction, ReactionKind, StaticDeflection, StaticNode, StaticQuery,
+    StaticStation, STANDARD_GRAVITY,
 };
 pub use torsional::{
     axial_modes, torsional_modes, OrderCrossing, TrainMode, TrainModes, TrainStation, TRAIN_SAMPLES,
