@@ -9,6 +9,7 @@
 //!   arbitrary-precision complex arithmetic.
 //! - [`rod`]: the uniform rod (axial or torsional) from its transfer matrix, in arbitrary
 //!   precision.
+//! - [`torque`]: the same under a constant torque (semi-tangential end moments).
 //! - [`complex_element`]: the same complex-whirl transfer-matrix element in `f64`, accurate to
 //!   about `1e-16 exp(2 mu)`: the fast stand-in for the generated complex kernels.
 //!
@@ -20,6 +21,7 @@
 pub mod complex_element;
 mod error;
 pub mod rod;
+pub mod torque;
 pub mod transfer;
 pub mod transfer_complex;
 

@@ -20,71 +20,71 @@ use num_complex::Complex64;
 
 /// A complex number of two arbitrary-precision reals.
 #[derive(Debug, Clone)]
-struct Cbig {
-    re: Big,
-    im: Big,
+pub(crate) struct Cbig {
+    pub(crate) re: Big,
+    pub(crate) im: Big,
 }
 
 impl Cbig {
-    fn real(re: Big, zero: &Big) -> Self {
+    pub(crate) fn real(re: Big, zero: &Big) -> Self {
         Cbig {
             re,
             im: zero.clone(),
         }
     }
-    fn add(&self, o: &Cbig) -> Cbig {
+    pub(crate) fn add(&self, o: &Cbig) -> Cbig {
         Cbig {
             re: &self.re + &o.re,
             im: &self.im + &o.im,
         }
     }
-    fn sub(&self, o: &Cbig) -> Cbig {
+    pub(crate) fn sub(&self, o: &Cbig) -> Cbig {
         Cbig {
             re: &self.re - &o.re,
             im: &self.im - &o.im,
         }
     }
-    fn neg(&self) -> Cbig {
+    pub(crate) fn neg(&self) -> Cbig {
         Cbig {
             re: -self.re.clone(),
             im: -self.im.clone(),
         }
     }
-    fn mul(&self, o: &Cbig) -> Cbig {
+    pub(crate) fn mul(&self, o: &Cbig) -> Cbig {
         Cbig {
             re: &self.re * &o.re - &self.im * &o.im,
             im: &self.re * &o.im + &self.im * &o.re,
         }
     }
-    fn scale(&self, x: &Big) -> Cbig {
+    pub(crate) fn scale(&self, x: &Big) -> Cbig {
         Cbig {
             re: &self.re * x,
             im: &self.im * x,
         }
     }
-    fn div(&self, o: &Cbig) -> Cbig {
+    pub(crate) fn div(&self, o: &Cbig) -> Cbig {
         let den = &o.re * &o.re + &o.im * &o.im;
         Cbig {
             re: (&self.re * &o.re + &self.im * &o.im) / &den,
             im: (&self.im * &o.re - &self.re * &o.im) / &den,
         }
     }
-    fn shift(&self, k: i64) -> Cbig {
+    pub(crate) fn shift(&self, k: i64) -> Cbig {
         // `k` is bounded by the f64 exponent range, so the cast cannot truncate.
         Cbig {
             re: self.re.clone() << (k as isize),
             im: self.im.clone() << (k as isize),
         }
     }
-    fn is_zero(&self) -> bool {
+    pub(crate) fn is_zero(&self) -> bool {
         self.re.repr().significand().is_zero() && self.im.repr().significand().is_zero()
     }
-    fn to_c64(&self) -> Complex64 {
+    pub(crate) fn to_c64(&self) -> Complex64 {
         Complex64::new(to_f64(&self.re), to_f64(&self.im))
     }
 }
 
-type Cmatrix4 = [[Cbig; 4]; 4];
+pub(crate) type Cmatrix4 = [[Cbig; 4]; 4];
 
 fn mat_mul(a: &Cmatrix4, b: &Cmatrix4) -> Cmatrix4 {
     std::array::from_fn(|i| {
@@ -112,7 +112,7 @@ fn identity(zero: &Big) -> Cmatrix4 {
 }
 
 /// `exp(x)` for `||x||_1 <= norm` by Taylor series and squarings (as in the real reference).
-fn expm(x: &Cmatrix4, norm: f64, bits: usize, zero: &Big) -> Cmatrix4 {
+pub(crate) fn expm(x: &Cmatrix4, norm: f64, bits: usize, zero: &Big) -> Cmatrix4 {
     if norm == 0.0 {
         return identity(zero);
     }
@@ -146,7 +146,7 @@ fn expm(x: &Cmatrix4, norm: f64, bits: usize, zero: &Big) -> Cmatrix4 {
     sum
 }
 
-fn check_complex(
+pub(crate) fn check_complex(
     s: &SectionConstants,
     lambda: Complex64,
     omega: f64,
@@ -321,14 +321,14 @@ fn k4_big_axial(
     }))
 }
 
-fn to_cbig(lambda: Complex64, bits: usize) -> Result<Cbig, ReferenceError> {
+pub(crate) fn to_cbig(lambda: Complex64, bits: usize) -> Result<Cbig, ReferenceError> {
     Ok(Cbig {
         re: to_big("lambda", lambda.re, bits)?,
         im: to_big("lambda", lambda.im, bits)?,
     })
 }
 
-fn round_matrix<const N: usize>(
+pub(crate) fn round_matrix<const N: usize>(
     k: &[[Cbig; N]; N],
     lambda: Complex64,
 ) -> Result<[[Complex64; N]; N], ReferenceError> {
