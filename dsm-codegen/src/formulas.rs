@@ -17,6 +17,10 @@ pub const SOURCE_PATH: &str = "dsm-codegen/formulas/raffa_vatta.rs";
 pub const ROD_SOURCE: &str = include_str!("../formulas/rod.rs");
 /// Its path in the repository, for headers.
 pub const ROD_SOURCE_PATH: &str = "dsm-codegen/formulas/rod.rs";
+/// The torque formula source (the shaft element under a constant torque), embedded likewise.
+pub const TORQUE_SOURCE: &str = include_str!("../formulas/torque.rs");
+/// Its path in the repository, for headers.
+pub const TORQUE_SOURCE_PATH: &str = "dsm-codegen/formulas/torque.rs";
 
 /// A value in a formula: a scalar or a matrix of scalars.
 #[derive(Debug, Clone, PartialEq)]
@@ -90,6 +94,11 @@ impl FormulaSource {
     /// Parses the embedded rod formula source.
     pub fn load_rod() -> Result<Self, FormulaError> {
         Self::parse(ROD_SOURCE)
+    }
+
+    /// Parses the embedded torque formula source.
+    pub fn load_torque() -> Result<Self, FormulaError> {
+        Self::parse(TORQUE_SOURCE)
     }
 
     pub fn parse(text: &str) -> Result<Self, FormulaError> {

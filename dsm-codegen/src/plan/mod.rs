@@ -17,7 +17,7 @@
 //!
 //! then one zero-sized type per theory implementing the trait `Theory`, and the dispatch from
 //! the run-time `BeamTheory` to it ([`theory_types`]); the file's [`header`]. The rod kernels
-//! (axial and torsional, [`rod`]) are a second file.
+//! (axial and torsional, [`rod`]) are a second file, the torque element ([`torque`]) a third.
 
 mod axial;
 mod closed;
@@ -34,6 +34,7 @@ mod roots;
 mod shared_factors;
 mod theory_kernels;
 mod theory_types;
+mod torque;
 mod transfer;
 
 pub use forms::GenerateError;
@@ -100,6 +101,7 @@ pub fn generate() -> Result<Vec<GeneratedFile>, GenerateError> {
             kernels: names,
         },
         rod::rod_file()?,
+        torque::torque_file()?,
     ])
 }
 

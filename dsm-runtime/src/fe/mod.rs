@@ -18,6 +18,7 @@ mod error;
 mod mesh;
 mod pencil;
 mod response;
+mod torque;
 mod whirl;
 
 pub use assembly::{ComplexForm, FeModel, RealPlaneForm};
@@ -27,4 +28,5 @@ pub use element::{shape_functions, Matrix4, NelsonElement};
 pub use error::FeError;
 pub use mesh::Mesh;
 pub use response::{unbalance_response, unbalance_response_complex, NodeResponse};
+pub use torque::torque_stiffness;
 pub use whirl::{whirl_speeds, whirl_speeds_real_plane, ClassifiedWhirlSpeed, WhirlSpeeds};

@@ -156,6 +156,19 @@ pub mod rod {
     include!(concat!(env!("OUT_DIR"), "/rod.rs"));
 }
 
+/// The generated torque kernels (the shaft element under a constant torque, from
+/// `dsm-codegen/formulas/torque.rs`; see the header of the included file):
+/// [`torque::k4_torque`], [`torque::k4_torque_complex`], [`torque::k8_torque`],
+/// [`torque::k8_torque_complex`].
+#[allow(missing_docs)]
+pub mod torque {
+    use super::generated::anisotropic_complex;
+    use super::{BeamTheory, Complex64, SectionConstants};
+    #[allow(unused_imports)]
+    use super::generated::complex_sqrt;
+    include!(concat!(env!("OUT_DIR"), "/torque.rs"));
+}
+
 /// The generated kernels (see the header of the included file).
 #[allow(missing_docs)]
 pub mod generated {
