@@ -314,7 +314,6 @@ fn shaft_elements(
     shafts: &[(String, &Table)],
     warnings: &mut Vec<String>,
 ) -> Result<Vec<ShaftElement>, RossImportError> {
-    let _ = warnings;
     // ROSS numbers its elements by `n` and sorts them by it; the TOML tables carry no order.
     let mut numbered = Vec::new();
     for (name, t) in shafts {
@@ -363,10 +362,7 @@ fn shaft_elements(
             "axial_force",
             "axial force (geometric stiffness) is not modelled by dsm",
         )?;
-        cx.zero(
-            "torque",
-            "torque (geometric stiffness) is not modelled by dsm",
-        )?;
+        let torque = cx.number("torque")?.unwrap_or(0.0);
         let damping = "proportional damping is not modelled by dsm";
         cx.zero("alpha", damping)?;
         cx.zero("beta", damping)?;
@@ -418,6 +414,14 @@ fn shaft_elements(
             };
             cx.err(key, m_value(t, key), e.reason)
         })?;
+        let el = el
+            .with_torque(torque)
+            .map_err(|e| cx.err("torque", m_value(t, "torque"), e.reason))?;
+        if torque != 0.0 && out.iter().all(|e: &ShaftElement| e.torque == 0.0) {
+            warnings.push(format!(
+                "{file}: {name}: torque = {torque}: dsm applies the torque semi-tangentially where it enters or leaves the shaft (docs/theory.md section 13; ROSS's element applies it as an axial end torque: the two differ by (i T/2) on the end slopes); only `dsm damped` and `dsm stability` take shaft torque"
+            ));
+        }
         out.push(el);
     }
     if out.is_empty() {
@@ -674,6 +678,19 @@ color = "#525252"
     }
 
     #[test]
+    fn shaft_torque_is_imported_with_a_warning() {
+        let imported = import(&with("torque = 0", "torque = 5.0"), "r.toml").expect("import");
+        assert_eq!(imported.rotor.elements()[0].torque, 5.0);
+        assert!(
+            imported.warnings.iter().any(|w| w.contains("torque = 5")),
+            "{:?}",
+            imported.warnings
+        );
+        let m = message(&with("torque = 0", "torque = nan"));
+        assert!(m.contains("torque = nan"), "{m}");
+    }
+
+    #[test]
     fn a_tapered_element_is_an_error_naming_it() {
         assert_eq!(
             message(&with("odr = 0.05", "odr = 0.04")),
@@ -685,7 +702,6 @@ color = "#525252"
     fn unrepresentable_keys_are_errors() {
         for (old, new, key) in [
             ("axial_force = 0", "axial_force = 100", "axial_force = 100"),
-            ("torque = 0", "torque = 5.0", "torque = 5.0"),
             (
                 "beta = 0.0\n\n[\"Shaft",
                 "beta = 1e-4\n\n[\"Shaft",

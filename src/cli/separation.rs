@@ -108,6 +108,7 @@ fn separation_error(e: SeparationError) -> CliError {
         | SeparationError::Response(
             ResponseError::Rotor(_)
             | ResponseError::NoUnbalance
+            | ResponseError::Torque { .. }
             | ResponseError::Singular { .. }
             | ResponseError::NearlySingular { .. },
         ) => CliError::BadInput(e.to_string()),

@@ -95,6 +95,15 @@ pub enum CriticalError {
         /// `kyx` [N/m].
         kyx: f64,
     },
+    /// A shaft element carries a torque: the undamped analyses do not assemble the torque
+    /// element (docs/theory.md section 13).
+    #[error("shaft element {element} has torque = {torque} N m: the undamped analyses (critical speeds, whirl speeds, undamped Campbell, modes, response) do not take shaft torque; use `dsm damped` or `dsm stability`, which do")]
+    Torque {
+        /// The element's index from the left end.
+        element: usize,
+        /// Its torque [N m].
+        torque: f64,
+    },
     /// The rotor can move as a rigid body without elastic resistance.
     #[error("the rotor has {count} rigid-body mode(s) at zero speed (free-free or under-supported: it needs supports or bearings at two nodes, or one clamped support, in both planes); critical speeds are counted from a positive definite static stiffness")]
     RigidBodyModes {
@@ -227,6 +236,9 @@ pub(crate) struct Root {
 /// refuses bearings with `kxy != kyx` (their undamped matrix is not Hermitian).
 pub fn undamped(rotor: &Rotor) -> Result<Rotor, CriticalError> {
     rotor.validate()?;
+    if let Some((element, torque)) = rotor.torque_element() {
+        return Err(CriticalError::Torque { element, torque });
+    }
     let strip = |c: &BearingCoefficients, node: usize| {
         if c.kxy != c.kyx {
             return Err(CriticalError::NonSymmetricBearing {

@@ -20,6 +20,9 @@ pub struct FeModel {
     bearings: Vec<(usize, Bearing)>,
     supports: Vec<(usize, SupportKind)>,
     unbalances: Vec<(usize, Unbalance)>,
+    /// The torque's geometric stiffness of every finite element (`fe::torque_stiffness`,
+    /// `i T` times a real antisymmetric matrix; zero without torque), in the real-plane form.
+    torques: Vec<[[Complex64; 4]; 4]>,
 }
 
 /// The undamped-shaft matrices of the complex form, DOFs `(Z, Psi)` per FE node with supports
@@ -102,6 +105,7 @@ impl FeModel {
         rotor.validate()?;
         let counts = mesh.counts(rotor.elements.len())?;
         let mut elements = Vec::new();
+        let mut torques = Vec::new();
         let mut rotor_nodes = vec![0];
         let mut positions = vec![0.0];
         let mut s0 = 0.0;
@@ -109,8 +113,10 @@ impl FeModel {
             let mut sc = e.section_constants();
             sc.l = e.length / n as f64;
             let el = NelsonElement::new(e.theory, &sc);
+            let kt = super::torque_stiffness(e.theory, &sc, e.torque);
             for k in 1..=n {
                 elements.push(el);
+                torques.push(kt);
                 positions.push(s0 + e.length * k as f64 / n as f64);
             }
             s0 += e.length;
@@ -133,6 +139,7 @@ impl FeModel {
             elements,
             rotor_nodes,
             positions,
+            torques,
         })
     }
 
@@ -227,10 +234,15 @@ impl FeModel {
                 add4(&mut k, plane, &el.stiffness, 1.0);
                 add4(&mut m, plane, &mass, 1.0);
             }
+            // The torque `Kf = i A`, `Kb = -i A` (reversed torque) through Eq. 31:
+            // `K_XY = -A`, `K_YX = A` (docs/theory.md section 13).
+            let kt = &self.torques[e];
             for i in 0..4 {
                 for j in 0..4 {
                     g[(x[i], y[j])] += el.gyroscopic[i][j];
                     g[(y[i], x[j])] -= el.gyroscopic[i][j];
+                    k[(x[i], y[j])] -= kt[i][j].im;
+                    k[(y[i], x[j])] += kt[i][j].im;
                 }
             }
         }

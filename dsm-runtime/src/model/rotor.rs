@@ -210,6 +210,15 @@ impl Rotor {
 
     /// Checks node indices and the combinations of parts at nodes (every construction path
     /// does).
+    /// The first shaft element carrying a torque, and its torque [N m].
+    pub fn torque_element(&self) -> Option<(usize, f64)> {
+        self.elements
+            .iter()
+            .enumerate()
+            .find(|(_, e)| e.torque != 0.0)
+            .map(|(i, e)| (i, e.torque))
+    }
+
     pub(crate) fn validate(&self) -> Result<(), RotorError> {
         if self.elements.is_empty() {
             return Err(RotorError::NoElements);

@@ -19,6 +19,9 @@ pub struct ShaftElement {
     pub material: Material,
     /// Transverse shear coefficient `kappa` [-] (the paper's `1/chi`).
     pub kappa: f64,
+    /// Constant torque `T` [N m] carried by the element (the twisting moment `G J dtheta/ds`;
+    /// docs/theory.md section 13), 0 by default.
+    pub torque: f64,
     /// The beam theory.
     pub theory: BeamTheory,
 }
@@ -56,10 +59,20 @@ impl ShaftElement {
             length,
             od,
             id,
+            torque: 0.0,
             material,
             kappa,
             theory,
         })
+    }
+
+    /// The element carrying the constant torque `torque` [N m] (any finite value; the sign
+    /// is the twisting moment's, docs/theory.md section 13).
+    pub fn with_torque(self, torque: f64) -> Result<Self, InvalidValue> {
+        if !torque.is_finite() {
+            return Err(InvalidValue::new("torque", torque, "must be a finite number [N m]"));
+        }
+        Ok(ShaftElement { torque, ..self })
     }
 
     /// Cross-section area `A` [m^2].

@@ -11,13 +11,20 @@ use num_complex::Complex64;
 /// The 8x8 real-plane element matrix (Eq. 31, docs/theory.md section 4), DOFs
 /// `(X0, a0, X1, a1, Y0, b0, Y1, b1)` [N/m, N, N m by entry], for complex whirl `lambda`
 /// [rad/s] (motion `exp(i lambda t)`) at spin `omega` [rad/s], with `Kb = Kf(-lambda)`
-/// continued analytically. Non-finite entries exactly at an element pole.
+/// continued analytically. Non-finite entries exactly at an element pole. An element under
+/// the torque `torque` [N m] takes the torque kernels (docs/theory.md section 13:
+/// `Kb = Kf(-lambda, -T)`); without torque the plain kernels, bit for bit.
 #[inline]
 pub fn k8(
     theory: BeamTheory,
     s: &SectionConstants,
     lambda: Complex64,
     omega: f64,
+    torque: f64,
 ) -> ElementMatrix8 {
-    crate::kernels::k8_complex(theory, s, lambda, omega)
+    if torque == 0.0 {
+        crate::kernels::k8_complex(theory, s, lambda, omega)
+    } else {
+        crate::kernels::torque::k8_torque_complex(theory, s, lambda, omega, torque)
+    }
 }

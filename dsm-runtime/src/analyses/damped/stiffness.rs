@@ -47,7 +47,7 @@ pub struct DampedStiffness<'r> {
     rotor: &'r Rotor,
     spin: f64,
     sections: Vec<SectionConstants>,
-    /// One element index per distinct (theory, section) pair.
+    /// One element index per distinct (theory, section, torque).
     distinct: Vec<usize>,
     /// For each element, its entry in `distinct`.
     representative: Vec<usize>,
@@ -91,7 +91,11 @@ impl<'r> DampedStiffness<'r> {
             let theory = rotor.elements[e].theory;
             let d = distinct
                 .iter()
-                .position(|&o| rotor.elements[o].theory == theory && sections[o] == *s)
+                .position(|&o| {
+                    rotor.elements[o].theory == theory
+                        && sections[o] == *s
+                        && rotor.elements[o].torque == rotor.elements[e].torque
+                })
                 .unwrap_or_else(|| {
                     distinct.push(e);
                     distinct.len() - 1
@@ -177,7 +181,7 @@ impl<'r> DampedStiffness<'r> {
         // Identical elements (same theory and section) share one evaluation.
         for (d, &e) in self.distinct.iter().enumerate() {
             let el = &self.rotor.elements[e];
-            let k = element::k8(el.theory, &self.sections[e], lambda, omega);
+            let k = element::k8(el.theory, &self.sections[e], lambda, omega, el.torque);
             if k.iter()
                 .flatten()
                 .any(|v| !(v.re.is_finite() && v.im.is_finite()))

@@ -26,6 +26,15 @@ pub enum ResponseError {
     /// The rotor has no unbalance, so there is nothing to respond to.
     #[error("the rotor has no unbalance")]
     NoUnbalance,
+    /// A shaft element carries a torque, which the response does not assemble
+    /// (docs/theory.md section 13).
+    #[error("shaft element {element} has torque = {torque} N m: the unbalance response does not take shaft torque; use `dsm damped` or `dsm stability`, which do")]
+    Torque {
+        /// The element's index from the left end.
+        element: usize,
+        /// Its torque [N m].
+        torque: f64,
+    },
     /// The complex form was requested for a rotor with anisotropic bearings.
     #[error("the complex (isotropic) form cannot represent this rotor's anisotropic bearings")]
     FormNotApplicable,
@@ -308,6 +317,9 @@ impl<'r> ResponseSolver<'r> {
     /// A solver for `rotor` in `form`, after the rotor's checks.
     pub(crate) fn new(rotor: &'r Rotor, form: Form) -> Result<Self, ResponseError> {
         rotor.validate()?;
+        if let Some((element, torque)) = rotor.torque_element() {
+            return Err(ResponseError::Torque { element, torque });
+        }
         if rotor.unbalances.is_empty() {
             return Err(ResponseError::NoUnbalance);
         }

@@ -24,7 +24,7 @@ const ROOT_KEYS: &[&str] = &[
     "torsional_support",
 ];
 const MATERIAL_KEYS: &[&str] = &["E", "rho", "nu", "G"];
-const SHAFT_KEYS: &[&str] = &["length", "od", "id", "material", "kappa", "beam"];
+const SHAFT_KEYS: &[&str] = &["length", "od", "id", "material", "kappa", "beam", "torque"];
 const DISK_KEYS: &[&str] = &["node", "mass", "Jd", "Ip"];
 const BEARING_KEYS: &[&str] = &[
     "node",
@@ -649,10 +649,16 @@ impl<'a> Reader<'a> {
             kappa.as_ref().map(|n| n.value),
             theory,
         );
+        let torque = self.number(t, "torque")?;
+        let el = el.and_then(|e| match &torque {
+            Some(n) => e.with_torque(n.value),
+            None => Ok(e),
+        });
         let nums: Vec<&Num> = [&length, &od]
             .into_iter()
             .chain(id.as_ref())
             .chain(kappa.as_ref())
+            .chain(torque.as_ref())
             .collect();
         el.map_err(|e| self.model_error(t, e, &nums))
     }

@@ -90,6 +90,9 @@ pub(super) fn write(rotor: &Rotor) -> String {
         if e.theory != theory {
             let _ = writeln!(out, "beam = {}", string(e.theory.name()));
         }
+        if e.torque != 0.0 {
+            let _ = writeln!(out, "torque = {}", num(e.torque));
+        }
     }
 
     for d in &rotor.disks {
