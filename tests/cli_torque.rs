@@ -49,9 +49,13 @@ const OD: &str = "od = 0.02       # outer";
 #[test]
 fn non_finite_or_mistyped_torque_is_bad_input() {
     for (name, value, needles) in [
-        ("torque-nan", "nan", &["shaft[0].torque", "nan", ":16:"][..]),
+        ("torque-nan", "nan", &["shaft[0].torque", "nan", ":17:"][..]),
         ("torque-inf", "-inf", &["shaft[0].torque", "-inf"][..]),
-        ("torque-string", "\"10\"", &["shaft[0].torque", "\"10\""][..]),
+        (
+            "torque-string",
+            "\"10\"",
+            &["shaft[0].torque", "\"10\""][..],
+        ),
     ] {
         let f = edited(name, OD, &format!("od = 0.02\ntorque = {value} #"));
         bad(&["critical", &f, "--count", "2"], needles);

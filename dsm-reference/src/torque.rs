@@ -162,10 +162,7 @@ pub fn k4_reference_torque(
     let bits = precision_torque(theory, s, lambda, omega, torque)?;
     let lam = to_cbig(lambda, bits)?;
     let om = to_big("omega", omega, bits)?;
-    round_matrix(
-        &k4_big_torque(theory, s, &lam, &om, torque, bits)?,
-        lambda,
-    )
+    round_matrix(&k4_big_torque(theory, s, &lam, &om, torque, bits)?, lambda)
 }
 
 /// The Eq. 31 8x8 element matrix (DOFs `(X0, a0, X1, a1, Y0, b0, Y1, b1)`) under the torque
@@ -254,7 +251,10 @@ mod tests {
             let mut im_max = 0.0f64;
             for i in 0..4 {
                 for j in 0..4 {
-                    assert!((k[i][j] - k[j][i].conj()).norm() <= 1e-14 * kmax, "{t:?} {i}{j}");
+                    assert!(
+                        (k[i][j] - k[j][i].conj()).norm() <= 1e-14 * kmax,
+                        "{t:?} {i}{j}"
+                    );
                     im_max = im_max.max(k[i][j].im.abs());
                 }
             }

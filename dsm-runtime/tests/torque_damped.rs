@@ -33,7 +33,8 @@ fn damped_eigenvalues_with_torque_match_the_refined_fe_model() {
     let rotor = kikuchi_with_torque(torque);
     let dsm = lowest(&rotor, spin);
     assert!(dsm.len() >= 4, "{dsm:?}");
-    let fe = |n| fe_damped(&FeModel::new(&rotor, &Mesh::Uniform(n)).expect("fe"), spin).expect("fe");
+    let fe =
+        |n| fe_damped(&FeModel::new(&rotor, &Mesh::Uniform(n)).expect("fe"), spin).expect("fe");
     let (coarse, fine) = (fe(12), fe(24));
     let nearest = |set: &[Complex64], l: &Complex64| {
         set.iter()
@@ -45,9 +46,15 @@ fn damped_eigenvalues_with_torque_match_the_refined_fe_model() {
         let (c, f) = (nearest(&coarse, l), nearest(&fine, l));
         // Converging to the exact value as the mesh is refined (the torque's work on the
         // quadratic rotation field converges at h^2), and close on the fine mesh.
-        assert!(f < 1e-5 && f < c / 3.0, "mode {k}: {l}: FE 12 {c:.2e}, FE 24 {f:.2e}");
+        assert!(
+            f < 1e-5 && f < c / 3.0,
+            "mode {k}: {l}: FE 12 {c:.2e}, FE 24 {f:.2e}"
+        );
         // The torque moves the eigenvalue by far more than the agreement.
         let moved = (l - plain[k]).norm() / l.norm();
-        assert!(moved > 10.0 * f, "mode {k}: torque moved it by {moved:.2e} only");
+        assert!(
+            moved > 10.0 * f,
+            "mode {k}: torque moved it by {moved:.2e} only"
+        );
     }
 }

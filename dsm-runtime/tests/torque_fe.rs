@@ -41,8 +41,7 @@ fn condensed(
     for e in 0..n {
         for i in 0..4 {
             for j in 0..4 {
-                let v = Complex64::from(el.stiffness[i][j]) + kt[i][j]
-                    - lambda * lambda * m[i][j]
+                let v = Complex64::from(el.stiffness[i][j]) + kt[i][j] - lambda * lambda * m[i][j]
                     + lambda * omega * el.gyroscopic[i][j];
                 k[(2 * e + i, 2 * e + j)] += v;
             }

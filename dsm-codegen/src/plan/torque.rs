@@ -73,7 +73,10 @@ fn torque_kernels(
         let th = t.ident();
         let sub = theory::invariant_substitutions(g, t);
         let inv = src.set("torque_invariants")?.evaluate_symbolic(g)?;
-        let mut fields = vec![("l".to_string(), g.sym("l")), ("ej".to_string(), g.sym("ej"))];
+        let mut fields = vec![
+            ("l".to_string(), g.sym("l")),
+            ("ej".to_string(), g.sym("ej")),
+        ];
         for f in ["beta", "gamma", "rho_t", "theta"] {
             let e = scalar(&inv, f)?;
             fields.push((f.to_string(), g.substitute(e, &sub)));
@@ -180,7 +183,9 @@ fn torque_kernels(
     let tin: Vec<Vec<Id>> = (0..4)
         .map(|i| (0..4).map(|j| g.sym(&format!("t{i}{j}"))).collect())
         .collect();
-    let env = [("t".to_string(), Value::Matrix(tin))].into_iter().collect();
+    let env = [("t".to_string(), Value::Matrix(tin))]
+        .into_iter()
+        .collect();
     let kd = matrix(
         &beam.set("stiffness_from_transfer")?.evaluate(g, &env)?,
         "k",

@@ -163,9 +163,9 @@ pub mod rod {
 #[allow(missing_docs)]
 pub mod torque {
     use super::generated::anisotropic_complex;
-    use super::{BeamTheory, Complex64, SectionConstants};
     #[allow(unused_imports)]
     use super::generated::complex_sqrt;
+    use super::{BeamTheory, Complex64, SectionConstants};
     include!(concat!(env!("OUT_DIR"), "/torque.rs"));
 }
 

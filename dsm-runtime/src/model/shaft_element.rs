@@ -70,7 +70,11 @@ impl ShaftElement {
     /// is the twisting moment's, docs/theory.md section 13).
     pub fn with_torque(self, torque: f64) -> Result<Self, InvalidValue> {
         if !torque.is_finite() {
-            return Err(InvalidValue::new("torque", torque, "must be a finite number [N m]"));
+            return Err(InvalidValue::new(
+                "torque",
+                torque,
+                "must be a finite number [N m]",
+            ));
         }
         Ok(ShaftElement { torque, ..self })
     }
