@@ -3,7 +3,6 @@
 //! naming file, key and value (exit 2, one line); a torque the undamped analyses do not take
 //! is refused by name, pointing to `dsm damped`, which solves it.
 
-use std::path::PathBuf;
 use std::process::{Command, Output};
 
 fn dsm(args: &[&str]) -> Output {

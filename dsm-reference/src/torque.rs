@@ -210,6 +210,7 @@ pub fn k8_reference_torque(
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)] // entry-by-entry matrix checks
 mod tests {
     use super::*;
     use crate::transfer_complex::k4_reference_complex;

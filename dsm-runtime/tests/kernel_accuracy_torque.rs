@@ -5,6 +5,7 @@
 //! both signs, static to far above the first clamped-clamped frequency, forward and backward
 //! whirl, real and complex `lambda`. Also: Hermitian for real `lambda`, and at zero torque the
 //! plain element.
+#![allow(clippy::needless_range_loop)] // entry-by-entry matrix checks
 
 use dsm_reference::torque::{k4_reference_torque, k8_reference_torque};
 use dsm_runtime::kernels::torque::{k4_torque, k4_torque_complex, k8_torque_complex};
@@ -89,7 +90,7 @@ fn torque_kernels_match_the_reference() {
     let worst = checked.iter().fold(0.0f64, |m, r| m.max(r.0));
     let failures: Vec<&str> = checked
         .iter()
-        .filter(|r| !(r.0 <= STRICT))
+        .filter(|r| r.0.is_nan() || r.0 > STRICT)
         .map(|r| r.1.as_str())
         .collect();
     assert!(checked.len() > 600, "only {} points checked", checked.len());

@@ -4,6 +4,7 @@
 //! and condensed onto its end nodes converges to the generated kernel `k4_torque_complex` as
 //! the mesh is refined, at the rate of the element (h^4 shear-rigid, h^2 with shear), in all four theories, for real and
 //! complex whirl, both senses of torque.
+#![allow(clippy::needless_range_loop)] // matrix assembly by index
 
 use dsm_runtime::fe::{torque_stiffness, NelsonElement};
 use dsm_runtime::kernels::torque::k4_torque_complex;

@@ -61,6 +61,7 @@ pub fn torque_stiffness(
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)] // entry-by-entry matrix checks
 mod tests {
     use super::*;
 

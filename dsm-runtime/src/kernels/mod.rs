@@ -160,7 +160,8 @@ pub mod rod {
 /// `dsm-codegen/formulas/torque.rs`; see the header of the included file):
 /// [`torque::k4_torque`], [`torque::k4_torque_complex`], [`torque::k8_torque`],
 /// [`torque::k8_torque_complex`].
-#[allow(missing_docs)]
+// The numerical route of the torque kernels indexes small fixed-size matrices.
+#[allow(missing_docs, clippy::needless_range_loop)]
 pub mod torque {
     use super::generated::anisotropic_complex;
     #[allow(unused_imports)]
