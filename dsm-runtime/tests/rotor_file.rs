@@ -291,7 +291,7 @@ fn unknown_keys_anywhere() {
     );
     assert_eq!(
         message(&edit("length = 0.5\nod = 0.05\nmaterial = \"steel\"\n\n[[bearing]]", "length = 0.5\nOD = 0.05\nmaterial = \"steel\"\n\n[[bearing]]")),
-        "t.toml:15: shaft[1].OD = 0.05: unknown key (expected one of: length, od, id, material, kappa, beam; did you mean `od`?)"
+        "t.toml:15: shaft[1].OD = 0.05: unknown key (expected one of: length, od, id, material, kappa, beam, torque; did you mean `od`?)"
     );
     assert_eq!(
         message(&edit("kyy = 1e7", "kyy = 1e7\nkzz = 1e7")),
