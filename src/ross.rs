@@ -314,7 +314,6 @@ fn shaft_elements(
     shafts: &[(String, &Table)],
     warnings: &mut Vec<String>,
 ) -> Result<Vec<ShaftElement>, RossImportError> {
-    let _ = warnings;
     // ROSS numbers its elements by `n` and sorts them by it; the TOML tables carry no order.
     let mut numbered = Vec::new();
     for (name, t) in shafts {
@@ -362,10 +361,7 @@ fn shaft_elements(
         // ROSS's axial force on the element [N], tension positive as in its geometric
         // stiffness; dsm's exact element carries it (docs/theory.md section 12).
         let axial_force = cx.number("axial_force")?.unwrap_or(0.0);
-        cx.zero(
-            "torque",
-            "torque (geometric stiffness) is not modelled by dsm",
-        )?;
+        let torque = cx.number("torque")?.unwrap_or(0.0);
         let damping = "proportional damping is not modelled by dsm";
         cx.zero("alpha", damping)?;
         cx.zero("beta", damping)?;
@@ -420,6 +416,13 @@ fn shaft_elements(
         let el = el
             .with_axial_force(axial_force)
             .map_err(|e| cx.err("axial_force", m_value(t, "axial_force"), e.reason))?;
+            .with_torque(torque)
+            .map_err(|e| cx.err("torque", m_value(t, "torque"), e.reason))?;
+        if torque != 0.0 && out.iter().all(|e: &ShaftElement| e.torque == 0.0) {
+            warnings.push(format!(
+                "{file}: {name}: torque = {torque}: dsm applies the torque semi-tangentially where it enters or leaves the shaft (docs/theory.md section 13; ROSS's element applies it as an axial end torque: the two differ by (i T/2) on the end slopes); only `dsm damped` and `dsm stability` take shaft torque"
+            ));
+        }
         out.push(el);
     }
     if out.is_empty() {
@@ -684,6 +687,19 @@ color = "#525252"
     }
 
     #[test]
+    fn shaft_torque_is_imported_with_a_warning() {
+        let imported = import(&with("torque = 0", "torque = 5.0"), "r.toml").expect("import");
+        assert_eq!(imported.rotor.elements()[0].torque, 5.0);
+        assert!(
+            imported.warnings.iter().any(|w| w.contains("torque = 5")),
+            "{:?}",
+            imported.warnings
+        );
+        let m = message(&with("torque = 0", "torque = nan"));
+        assert!(m.contains("torque = nan"), "{m}");
+    }
+
+    #[test]
     fn a_tapered_element_is_an_error_naming_it() {
         assert_eq!(
             message(&with("odr = 0.05", "odr = 0.04")),
@@ -695,7 +711,6 @@ color = "#525252"
     fn unrepresentable_keys_are_errors() {
         for (old, new, key) in [
             ("axial_force = 0", "axial_force = -1e12", "axial_force = -1"),
-            ("torque = 0", "torque = 5.0", "torque = 5.0"),
             (
                 "beta = 0.0\n\n[\"Shaft",
                 "beta = 1e-4\n\n[\"Shaft",

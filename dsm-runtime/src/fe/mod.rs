@@ -19,6 +19,7 @@ mod mesh;
 mod pencil;
 mod response;
 mod static_deflection;
+mod torque;
 mod whirl;
 
 pub use assembly::{ComplexForm, FeModel, RealPlaneForm};
@@ -29,4 +30,5 @@ pub use error::FeError;
 pub use mesh::Mesh;
 pub use response::{unbalance_response, unbalance_response_complex, NodeResponse};
 pub use static_deflection::static_deflection;
+pub use torque::torque_stiffness;
 pub use whirl::{whirl_speeds, whirl_speeds_real_plane, ClassifiedWhirlSpeed, WhirlSpeeds};

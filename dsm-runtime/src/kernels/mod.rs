@@ -156,6 +156,20 @@ pub mod rod {
     include!(concat!(env!("OUT_DIR"), "/rod.rs"));
 }
 
+/// The generated torque kernels (the shaft element under a constant torque, from
+/// `dsm-codegen/formulas/torque.rs`; see the header of the included file):
+/// [`torque::k4_torque`], [`torque::k4_torque_complex`], [`torque::k8_torque`],
+/// [`torque::k8_torque_complex`].
+// The numerical route of the torque kernels indexes small fixed-size matrices.
+#[allow(missing_docs, clippy::needless_range_loop)]
+pub mod torque {
+    use super::generated::anisotropic_complex;
+    #[allow(unused_imports)]
+    use super::generated::complex_sqrt;
+    use super::{BeamTheory, Complex64, SectionConstants};
+    include!(concat!(env!("OUT_DIR"), "/torque.rs"));
+}
+
 /// The generated kernels (see the header of the included file).
 #[allow(missing_docs)]
 pub mod generated {

@@ -5,6 +5,10 @@ use super::error::{finite, non_negative, positive, InvalidValue};
 use super::material::Material;
 use std::f64::consts::PI;
 
+/// Why an element cannot carry both an axial force and a torque: the element under both
+/// together is not generated (docs/theory.md section 13).
+const BOTH_LOADS: &str = "an element carries either an axial force or a torque, not both (the combined element is not modelled); split the element";
+
 /// A uniform (hollow) circular shaft segment, described exactly by the rotating beam of its
 /// [`BeamTheory`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -19,6 +23,9 @@ pub struct ShaftElement {
     pub material: Material,
     /// Transverse shear coefficient `kappa` [-] (the paper's `1/chi`).
     pub kappa: f64,
+    /// Constant torque `T` [N m] carried by the element (the twisting moment `G J dtheta/ds`;
+    /// docs/theory.md section 13), 0 by default.
+    pub torque: f64,
     /// The beam theory.
     pub theory: BeamTheory,
     /// Constant axial force `P` \[N\] in the element, tension positive (0 by default); it acts
@@ -60,6 +67,7 @@ impl ShaftElement {
             length,
             od,
             id,
+            torque: 0.0,
             material,
             kappa,
             theory,
@@ -75,6 +83,9 @@ impl ShaftElement {
     /// here rather than reported later as a buckled rotor.
     pub fn with_axial_force(self, axial_force: f64) -> Result<Self, InvalidValue> {
         let p = finite("axial_force", axial_force)?;
+        if p != 0.0 && self.torque != 0.0 {
+            return Err(InvalidValue::new("axial_force", p, BOTH_LOADS));
+        }
         if -p >= self.buckling_load() {
             return Err(InvalidValue::new(
                 "axial_force",
@@ -100,6 +111,22 @@ impl ShaftElement {
         } else {
             pe
         }
+    }
+
+    /// The element carrying the constant torque `torque` [N m] (any finite value; the sign
+    /// is the twisting moment's, docs/theory.md section 13).
+    pub fn with_torque(self, torque: f64) -> Result<Self, InvalidValue> {
+        if !torque.is_finite() {
+            return Err(InvalidValue::new(
+                "torque",
+                torque,
+                "must be a finite number [N m]",
+            ));
+        }
+        if torque != 0.0 && self.axial_force != 0.0 {
+            return Err(InvalidValue::new("torque", torque, BOTH_LOADS));
+        }
+        Ok(ShaftElement { torque, ..self })
     }
 
     /// Cross-section area `A` [m^2].

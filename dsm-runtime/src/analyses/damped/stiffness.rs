@@ -47,7 +47,7 @@ pub struct DampedStiffness<'r> {
     rotor: &'r Rotor,
     spin: f64,
     sections: Vec<SectionConstants>,
-    /// One element index per distinct (theory, section) pair.
+    /// One element index per distinct (theory, section, torque).
     distinct: Vec<usize>,
     /// For each element, its entry in `distinct`.
     representative: Vec<usize>,
@@ -96,6 +96,7 @@ impl<'r> DampedStiffness<'r> {
                     a.theory == theory
                         && sections[o] == *s
                         && a.axial_force.to_bits() == b.axial_force.to_bits()
+                        && a.torque.to_bits() == b.torque.to_bits()
                 })
                 .unwrap_or_else(|| {
                     distinct.push(e);
@@ -182,7 +183,14 @@ impl<'r> DampedStiffness<'r> {
         // Identical elements (same theory and section) share one evaluation.
         for (d, &e) in self.distinct.iter().enumerate() {
             let el = &self.rotor.elements[e];
-            let k = element::k8(el.theory, &self.sections[e], el.axial_force, lambda, omega);
+            let k = element::k8(
+                el.theory,
+                &self.sections[e],
+                el.axial_force,
+                lambda,
+                omega,
+                el.torque,
+            );
             if k.iter()
                 .flatten()
                 .any(|v| !(v.re.is_finite() && v.im.is_finite()))

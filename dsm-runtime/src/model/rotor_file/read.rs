@@ -33,6 +33,7 @@ const SHAFT_KEYS: &[&str] = &[
     "kappa",
     "beam",
     "axial_force",
+    "torque",
 ];
 const DISK_KEYS: &[&str] = &["node", "mass", "Jd", "Ip"];
 const BEARING_KEYS: &[&str] = &[
@@ -681,11 +682,17 @@ impl<'a> Reader<'a> {
             theory,
         );
         let axial = self.number(t, "axial_force")?;
+        let torque = self.number(t, "torque")?;
+        let el = el.and_then(|e| match &torque {
+            Some(n) => e.with_torque(n.value),
+            None => Ok(e),
+        });
         let nums: Vec<&Num> = [&length, &od]
             .into_iter()
             .chain(id.as_ref())
             .chain(kappa.as_ref())
             .chain(axial.as_ref())
+            .chain(torque.as_ref())
             .collect();
         let el = el.map_err(|e| self.model_error(t, e, &nums))?;
         match &axial {

@@ -93,6 +93,9 @@ pub(super) fn write(rotor: &Rotor) -> String {
         if e.axial_force != 0.0 {
             let _ = writeln!(out, "axial_force = {}", num(e.axial_force));
         }
+        if e.torque != 0.0 {
+            let _ = writeln!(out, "torque = {}", num(e.torque));
+        }
     }
 
     for d in &rotor.disks {
