@@ -415,7 +415,7 @@ fn shaft_elements(
         })?;
         let el = el
             .with_axial_force(axial_force)
-            .map_err(|e| cx.err("axial_force", m_value(t, "axial_force"), e.reason))?;
+            .map_err(|e| cx.err("axial_force", m_value(t, "axial_force"), e.reason))?
             .with_torque(torque)
             .map_err(|e| cx.err("torque", m_value(t, "torque"), e.reason))?;
         if torque != 0.0 && out.iter().all(|e: &ShaftElement| e.torque == 0.0) {
