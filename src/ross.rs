@@ -4,8 +4,8 @@
 //! warning or ignored by name.
 
 use dsm_runtime::{
-    BeamTheory, Bearing, BearingCoefficients, Disk, Extrapolation, Interpolation, Material, Rotor,
-    ShaftElement,
+    BeamTheory, Bearing, BearingCoefficients, Disk, Extrapolation, Interpolation, Material,
+    PointMass, Rotor, RotorParts, ShaftElement, SupportNode,
 };
 use toml::{Table, Value};
 
@@ -63,6 +63,7 @@ const MATERIAL_KEYS: &[&str] = &[
     "thermal_conductivity",
 ];
 const DISK_KEYS: &[&str] = &["n", "m", "Id", "Ip"];
+const POINT_MASS_KEYS: &[&str] = &["n", "m", "mx", "my", "mz"];
 const BEARING_KEYS: &[&str] = &[
     "n",
     "speed",
@@ -82,6 +83,7 @@ const BEARING_KEYS: &[&str] = &[
     "kzz",
     "czz",
     "mzz",
+    "n_link",
 ];
 
 fn shown(v: &Value) -> String {
@@ -222,8 +224,21 @@ pub fn import(text: &str, file: &str) -> Result<Imported, RossImportError> {
     let mut shafts: Vec<(String, &Table)> = Vec::new();
     let mut disks: Vec<(String, &Table)> = Vec::new();
     let mut bearings: Vec<(String, &Table)> = Vec::new();
+    match doc.get("rotor_type") {
+        // ROSS 3.2 names the class of the saved rotor; 3.1 does not.
+        None => {}
+        Some(Value::String(s)) if s == "Rotor" => {}
+        Some(v) => {
+            return Err(top_err(
+                "rotor_type",
+                shown(v),
+                "only a single-shaft Rotor has a dsm equivalent (multi-shaft and geared rotors do not)",
+            ))
+        }
+    }
+    let mut point_masses: Vec<(String, &Table)> = Vec::new();
     for (name, value) in &doc {
-        if name == "ross_version" {
+        if name == "ross_version" || name == "rotor_type" {
             continue;
         }
         let Value::Table(t) = value else {
@@ -247,11 +262,12 @@ pub fn import(text: &str, file: &str) -> Result<Imported, RossImportError> {
             "ShaftElement" => shafts.push((name.clone(), t)),
             "DiskElement" => disks.push((name.clone(), t)),
             "BearingElement" => bearings.push((name.clone(), t)),
+            "PointMass" => point_masses.push((name.clone(), t)),
             _ => {
                 return Err(top_err(
                     name,
                     "{...}".to_string(),
-                    &format!("element kind {kind} has no dsm equivalent (dsm models uniform shaft elements, rigid disks and linear bearings)"),
+                    &format!("element kind {kind} has no dsm equivalent (dsm models uniform shaft elements, rigid disks, point masses and linear bearings on ground or on support nodes)"),
                 ))
             }
         }
@@ -281,20 +297,176 @@ pub fn import(text: &str, file: &str) -> Result<Imported, RossImportError> {
         })?;
         rotor_disks.push(d);
     }
-    let mut rotor_bearings = Vec::new();
+    // ROSS numbers support nodes after the shaft's (`n > nodes`): a bearing with `n_link` joins
+    // its node to one, a PointMass there is its mass, and the bearing at that node is its
+    // connection further down.
+    let mut masses: Vec<(usize, f64, f64, String)> = Vec::new();
+    for (name, t) in &point_masses {
+        let cx = Cx {
+            file,
+            table: name,
+            data: t,
+        };
+        cx.check_keys(POINT_MASS_KEYS, "point mass")?;
+        let n = cx.node("n")?;
+        let (mx, my) = match (cx.number("mx")?, cx.number("my")?, cx.number("m")?) {
+            (Some(x), Some(y), _) => (x, y),
+            (None, None, Some(m)) => (m, m),
+            (Some(_), None, _) => return Err(cx.missing("my")),
+            (None, _, _) => return Err(cx.missing(if cx.data.contains_key("my") { "mx" } else { "m" })),
+        };
+        for (key, v) in [("mx", mx), ("my", my)] {
+            if v <= 0.0 {
+                let key = if t.contains_key(key) { key } else { "m" };
+                return Err(cx.err(key, m_value(t, key), "a point mass must be positive"));
+            }
+        }
+        if cx.number("mz")?.is_some_and(|z| z != mx && z != 0.0) {
+            warnings.push(format!(
+                "{file}: {name}: mz = {}: the axial mass is left out (dsm models lateral motion only)",
+                shown(&t["mz"])
+            ));
+        }
+        if masses.iter().any(|m| m.0 == n) {
+            return Err(cx.err("n", &t["n"], "a second PointMass on this node; give one PointMass a node"));
+        }
+        masses.push((n, mx, my, name.clone()));
+    }
+    let mut read = Vec::new();
     for (name, t) in &bearings {
-        rotor_bearings.push(bearing(file, name, t, nodes, &mut warnings)?);
+        read.push(bearing(file, name, t, &mut warnings)?);
+    }
+    // Support nodes: every node beyond the shaft's that a bearing stands on or links to.
+    let mut support_of: Vec<usize> = Vec::new();
+    for r in &read {
+        for n in [Some(r.node), r.link].into_iter().flatten() {
+            if n > nodes && !support_of.contains(&n) {
+                support_of.push(n);
+            }
+        }
+    }
+    support_of.sort_unstable();
+    let index_of = |n: usize| support_of.iter().position(|&s| s == n);
+    let mut support_nodes: Vec<Option<SupportNode>> = vec![None; support_of.len()];
+    let mut rotor_bearings = Vec::new();
+    let mut rotor_masses = Vec::new();
+    for r in read {
+        let cx = Cx {
+            file,
+            table: &r.name,
+            data: r.table,
+        };
+        if let Some(l) = r.link {
+            if l <= nodes {
+                return Err(cx.err(
+                    "n_link",
+                    &r.table["n_link"],
+                    "a bearing between two shaft nodes has no dsm equivalent (dsm links a shaft node to a support node)",
+                ));
+            }
+        }
+        if r.node <= nodes {
+            let mut b = r.bearing;
+            b.support = r.link.and_then(index_of);
+            if let Some((mx, my)) = r.mass {
+                if r.link.is_some() {
+                    return Err(cx.err(
+                        "mxx",
+                        m_value(r.table, "mxx"),
+                        "mass coefficients of a bearing linked to a support node act on the relative motion (an inerter), which dsm does not model",
+                    ));
+                }
+                // ROSS adds a grounded bearing's mass coefficients to its node's mass matrix:
+                // a point mass there.
+                rotor_masses.push(PointMass {
+                    node: b.node,
+                    mass_x: mx,
+                    mass_y: my,
+                });
+            }
+            rotor_bearings.push(b);
+            continue;
+        }
+        let Some(s) = index_of(r.node) else { continue };
+        if r.mass.is_some() {
+            return Err(cx.err(
+                "mxx",
+                m_value(r.table, "mxx"),
+                "mass coefficients of a support node's bearing: put the mass in the support node's PointMass",
+            ));
+        }
+        let Some((_, mx, my, _)) = masses.iter().find(|m| m.0 == r.node) else {
+            return Err(cx.err(
+                "n",
+                &r.table["n"],
+                "a support node without a PointMass: dsm's support nodes have mass (add a PointMass at this node)",
+            ));
+        };
+        if support_nodes[s].is_some() {
+            return Err(cx.err(
+                "n",
+                &r.table["n"],
+                "a second bearing under this support node; dsm connects a support node down by one bearing",
+            ));
+        }
+        let mut node = SupportNode::new(format!("node{}", r.node), *mx, *my, r.bearing.law.clone())
+            .map_err(|e| cx.err(e.field, m_value(r.table, e.field), e.reason))?;
+        node.below = r.link.and_then(index_of);
+        support_nodes[s] = Some(node);
+    }
+    for (n, mx, my, name) in &masses {
+        if *n <= nodes {
+            rotor_masses.push(PointMass {
+                node: *n,
+                mass_x: *mx,
+                mass_y: *my,
+            });
+        } else if index_of(*n).is_none() {
+            let t = point_masses.iter().find(|p| &p.0 == name).map(|p| p.1);
+            return Err(RossImportError {
+                file: file.to_string(),
+                table: name.clone(),
+                key: "n".to_string(),
+                value: t.map_or(String::new(), |t| shown(&t["n"])),
+                reason: format!("node {n} is beyond the shaft (nodes 0 to {nodes}) and no bearing links to it"),
+            });
+        }
+    }
+    let mut nodes_under = Vec::new();
+    for (s, n) in support_nodes.into_iter().enumerate() {
+        match n {
+            Some(n) => nodes_under.push(n),
+            None => {
+                return Err(top_err(
+                    "(rotor)",
+                    String::new(),
+                    &format!("support node {} has no bearing to ground or to a further support node", support_of[s]),
+                ))
+            }
+        }
     }
     let stem = std::path::Path::new(file)
         .file_stem()
         .and_then(|s| s.to_str())
         .unwrap_or("ross-rotor")
         .to_string();
-    let rotor = Rotor::new(stem, elements, rotor_disks, rotor_bearings, vec![], vec![])
-        .map_err(|e| top_err("(rotor)", String::new(), &e.to_string()))?
-        .with_description(Some(format!(
+    let rotor = RotorParts {
+        name: stem,
+        description: Some(format!(
             "imported from the ROSS file {file} by dsm import-ross"
-        )));
+        )),
+        elements,
+        disks: rotor_disks,
+        bearings: rotor_bearings,
+        supports: vec![],
+        unbalances: vec![],
+        couplings: vec![],
+        torsional_supports: vec![],
+        point_masses: rotor_masses,
+        support_nodes: nodes_under,
+    }
+    .build()
+    .map_err(|e| top_err("(rotor)", String::new(), &e.to_string()))?;
     Ok(Imported { rotor, warnings })
 }
 
@@ -474,31 +646,41 @@ fn m_value<'t>(t: &'t Table, key: &str) -> &'t Value {
         .unwrap_or_else(|| NONE.get_or_init(|| Value::String(String::new())))
 }
 
-fn bearing(
+/// A ROSS bearing as read: its dsm bearing (coefficients at its node), the node it links to
+/// (`n_link`) and its mass coefficients `(mxx, myy)` if any.
+struct RossBearing<'t> {
+    name: String,
+    table: &'t Table,
+    node: usize,
+    link: Option<usize>,
+    bearing: Bearing,
+    mass: Option<(f64, f64)>,
+}
+
+fn bearing<'t>(
     file: &str,
     name: &str,
-    t: &Table,
-    nodes: usize,
+    t: &'t Table,
     warnings: &mut Vec<String>,
-) -> Result<Bearing, RossImportError> {
+) -> Result<RossBearing<'t>, RossImportError> {
     let cx = Cx {
         file,
         table: name,
         data: t,
     };
-    for k in ["n_link", "frequency"] {
-        if let Some(v) = t.get(k) {
-            let why = if k == "n_link" {
-                "a bearing linked to another node (support structure) has no dsm equivalent"
-            } else {
-                "coefficients tabulated over whirl frequency have no dsm equivalent (dsm tables are over spin speed)"
-            };
-            return Err(cx.err(k, v, why));
-        }
+    if let Some(v) = t.get("frequency") {
+        return Err(cx.err(
+            "frequency",
+            v,
+            "coefficients tabulated over whirl frequency have no dsm equivalent (dsm tables are over spin speed)",
+        ));
     }
     cx.check_keys(BEARING_KEYS, "bearing")?;
     let n = cx.node("n")?;
-    check_node(&cx, n, nodes)?;
+    let link = match t.get("n_link") {
+        None => None,
+        Some(_) => Some(cx.node("n_link")?),
+    };
 
     let speeds = cx.column("speed")?;
     let len = speeds.as_ref().map_or(1, Vec::len);
@@ -523,21 +705,44 @@ fn bearing(
             Err(cx.err(key, &t[key], what))
         }
     };
+    let mut mass = [0.0; 2];
     for (key, fallback) in [
         ("mxx", None),
         ("mxy", None),
         ("myx", None),
         ("myy", Some("mxx")),
     ] {
-        if col(key, fallback)?.iter().any(|&v| v != 0.0) {
-            let k = if t.contains_key(key) { key } else { "mxx" };
-            return Err(cx.err(
-                k,
-                &t[k],
-                "bearing mass coefficients are not modelled by dsm",
-            ));
+        let c = col(key, fallback)?;
+        if c.iter().all(|&v| v == 0.0) {
+            continue;
         }
+        let k = if t.contains_key(key) { key } else { "mxx" };
+        let why = if key == "mxy" || key == "myx" {
+            Some("cross-coupled bearing mass coefficients are not modelled by dsm")
+        } else if c.iter().any(|&v| v != c[0]) {
+            Some("bearing mass coefficients that vary over the table are not modelled by dsm")
+        } else if c[0] < 0.0 {
+            Some("negative bearing mass coefficients are not modelled by dsm (a point mass is positive)")
+        } else {
+            None
+        };
+        if let Some(why) = why {
+            return Err(cx.err(k, &t[k], why));
+        }
+        mass[usize::from(key == "myy")] = c[0];
     }
+    let mass = if mass == [0.0, 0.0] {
+        None
+    } else if mass[0] > 0.0 && mass[1] > 0.0 {
+        Some((mass[0], mass[1]))
+    } else {
+        let k = if mass[0] == 0.0 { "mxx" } else { "myy" };
+        return Err(cx.err(
+            k,
+            m_value(t, k),
+            "a bearing mass coefficient of zero in one direction only: dsm's point masses are positive in both",
+        ));
+    };
     for key in ["kzz", "czz", "mzz"] {
         if col(key, None)?.iter().any(|&v| v != 0.0) {
             warnings.push(format!(
@@ -592,13 +797,21 @@ fn bearing(
             Extrapolation::Linear,
         ),
     };
-    result.map_err(|e| {
+    let bearing = result.map_err(|e| {
         let key = if e.field == "speeds" {
             "speed"
         } else {
             e.field
         };
         cx.err(key, m_value(t, key), e.reason)
+    })?;
+    Ok(RossBearing {
+        name: name.to_string(),
+        table: t,
+        node: n,
+        link,
+        bearing,
+        mass,
     })
 }
 
@@ -762,7 +975,17 @@ color = "#525252"
         let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nmyy = [2.0,]")
             .unwrap_err()
             .to_string();
-        assert!(e.contains("Bearing 0: myy = [2.0]: bearing mass"), "{e}");
+        assert!(e.contains("Bearing 0: mxx = \"\": a bearing mass coefficient of zero in one direction"), "{e}");
+        // Equal grounded mass coefficients are a point mass at the bearing's node.
+        let b = bearing("kxx = [1e6,]\ncxx = [0.0,]\nmxx = [2.0,]").unwrap();
+        assert_eq!(
+            b.rotor.point_masses(),
+            &[PointMass { node: 1, mass_x: 2.0, mass_y: 2.0 }]
+        );
+        let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nmxx = [2.0,]\nmxy = [0.5,]")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("mxy = [0.5]: cross-coupled bearing mass"), "{e}");
         let e = bearing("kxx = [1e6, 2e6]\ncxx = [0.0,]\nspeed = [0.0, 1.0, 2.0]")
             .unwrap_err()
             .to_string();
@@ -770,9 +993,15 @@ color = "#525252"
             e.contains("kxx = [1000000.0, 2000000.0]: 2 values, but speed has 3"),
             "{e}"
         );
+        // A link to a node nothing holds up.
         let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nn_link = 3")
             .unwrap_err()
             .to_string();
-        assert!(e.contains("n_link = 3"), "{e}");
+        assert!(e.contains("support node 3 has no bearing to ground"), "{e}");
+        // A link between two shaft nodes.
+        let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nn_link = 0")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("n_link = 0: a bearing between two shaft nodes"), "{e}");
     }
 }

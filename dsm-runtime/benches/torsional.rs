@@ -32,6 +32,8 @@ fn train() -> dsm_runtime::Rotor {
         unbalances: vec![],
         couplings: vec![Coupling::new(30, 8.0e4, 0.0, [0.02, 0.02], [2.0, 2.0]).expect("coupling")],
         torsional_supports: vec![],
+        point_masses: vec![],
+        support_nodes: vec![],
     }
     .build()
     .expect("train")

@@ -45,6 +45,8 @@ fn rotor(
         unbalances: vec![],
         couplings,
         torsional_supports,
+        point_masses: vec![],
+        support_nodes: vec![],
     }
     .build()
     .unwrap()

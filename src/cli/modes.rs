@@ -228,6 +228,10 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
             for p in &shape {
                 j.element(&json_point(p.position, p.element, &p.value, scale))?;
             }
+            if !rotor.support_nodes().is_empty() {
+                j.end()?;
+                j.field("supports", &json_supports(rotor, &mode, scale))?;
+            }
             j.finish()?;
         }
         format => {
@@ -246,6 +250,7 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
             }
             let t = Table::new(&COLUMNS, format);
             t.header(out)?;
+            let supports = json_supports(rotor, &mode, scale);
             for p in &shape {
                 let o = p.value.orbit();
                 t.row(
@@ -259,9 +264,49 @@ pub fn execute(args: &ModesArgs, rotor: &Rotor, out: &mut impl Write) -> Result<
                     ],
                 )?;
             }
+            if format == Format::Text {
+                for s in &supports {
+                    writeln!(
+                        out,
+                        "support node {} (under the bearing at node {}): a = {:.5e}, b = {:.5e}, {}",
+                        s.name, s.bearing_node, s.a, s.b, s.whirl
+                    )?;
+                }
+            }
         }
     }
     Ok(())
+}
+
+#[derive(Serialize)]
+struct JsonSupport {
+    name: String,
+    bearing_node: usize,
+    x: [f64; 2],
+    y: [f64; 2],
+    a: f64,
+    b: f64,
+    whirl: &'static str,
+}
+
+/// The support nodes' motion in the mode, in the mode's normalisation (`scale`: the largest
+/// orbit along the shaft).
+fn json_supports(rotor: &Rotor, mode: &ModeShape, scale: f64) -> Vec<JsonSupport> {
+    mode.supports(rotor)
+        .into_iter()
+        .map(|s| {
+            let o = s.orbit();
+            JsonSupport {
+                name: s.name,
+                bearing_node: s.bearing_node,
+                x: [s.x.re, s.x.im],
+                y: [s.y.re, s.y.im],
+                a: o.major,
+                b: o.minor,
+                whirl: orbit_whirl(&o, scale),
+            }
+        })
+        .collect()
 }
 
 #[cfg(test)]

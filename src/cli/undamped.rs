@@ -73,22 +73,38 @@ pub fn problem(rotor: &Rotor) -> Result<(Rotor, Option<Dropped>), CliError> {
     let any_skew = rotor
         .bearings()
         .iter()
-        .any(|b| all(&b.law).iter().any(skew));
+        .map(|b| &b.law)
+        .chain(rotor.support_nodes().iter().map(|s| &s.law))
+        .any(|law| all(law).iter().any(skew));
     let mut dropped = Dropped {
         damping: false,
         cross_coupling: false,
         nodes: Vec::new(),
     };
     let mut parts = rotor.clone().into_parts();
+    // Support nodes under a bearing are reported at that bearing's node.
+    let mut laws: Vec<(usize, &mut BearingLaw)> = Vec::new();
+    let mut under = vec![usize::MAX; parts.support_nodes.len()];
+    for (i, b) in rotor.bearings().iter().enumerate() {
+        for s in rotor.support_chain(i) {
+            under[s] = b.node;
+        }
+    }
     for b in &mut parts.bearings {
-        let changed_damping = all(&b.law).iter().any(damped);
-        let changed_coupling = any_skew && all(&b.law).iter().any(|c| c.kxy != 0.0 || c.kyx != 0.0);
+        laws.push((b.node, &mut b.law));
+    }
+    for (s, n) in parts.support_nodes.iter_mut().enumerate() {
+        laws.push((under[s], &mut n.law));
+    }
+    for (node, law) in laws {
+        let changed_damping = all(law).iter().any(damped);
+        let changed_coupling = any_skew && all(law).iter().any(|c| c.kxy != 0.0 || c.kyx != 0.0);
         if !(changed_damping || changed_coupling) {
             continue;
         }
         dropped.damping |= changed_damping;
         dropped.cross_coupling |= changed_coupling;
-        dropped.nodes.push(b.node);
+        dropped.nodes.push(node);
         let strip = |c: &BearingCoefficients| BearingCoefficients {
             cxx: 0.0,
             cxy: 0.0,
@@ -98,7 +114,7 @@ pub fn problem(rotor: &Rotor) -> Result<(Rotor, Option<Dropped>), CliError> {
             kyx: if any_skew { 0.0 } else { c.kyx },
             ..*c
         };
-        match &mut b.law {
+        match law {
             BearingLaw::Constant(c) => *c = strip(c),
             BearingLaw::Table { coefficients, .. } => {
                 for c in coefficients.iter_mut() {

@@ -36,6 +36,7 @@
 //! ([`CriticalError::NonSymmetricBearing`]): their matrix is not Hermitian, so their critical
 //! speeds are damped (complex) eigenvalues, which this module does not compute.
 
+use crate::assembly::lumped;
 use crate::assembly::{is_fixed, ComplexForm, PlaneForm};
 use crate::linalg::band_lu::BandLu;
 use crate::linalg::null_vector::null_vectors;
@@ -243,10 +244,8 @@ pub fn undamped(rotor: &Rotor) -> Result<Rotor, CriticalError> {
             ..*c
         })
     };
-    let mut r = rotor.clone();
-    for b in &mut r.bearings {
-        let node = b.node;
-        b.law = match &b.law {
+    let strip_law = |law: &BearingLaw, node: usize| -> Result<BearingLaw, CriticalError> {
+        Ok(match law {
             BearingLaw::Constant(c) => BearingLaw::Constant(strip(c, node)?),
             BearingLaw::Table {
                 speeds,
@@ -262,7 +261,17 @@ pub fn undamped(rotor: &Rotor) -> Result<Rotor, CriticalError> {
                 interpolation: *interpolation,
                 extrapolation: *extrapolation,
             },
-        };
+        })
+    };
+    let mut r = rotor.clone();
+    for b in &mut r.bearings {
+        b.law = strip_law(&b.law, b.node)?;
+    }
+    // A support node's connection is reported at the node of the bearing it carries.
+    for (i, b) in rotor.bearings.iter().enumerate() {
+        for s in rotor.support_chain(i) {
+            r.support_nodes[s].law = strip_law(&rotor.support_nodes[s].law, b.node)?;
+        }
     }
     Ok(r)
 }
@@ -286,7 +295,13 @@ fn rigid_body_modes(rotor: &Rotor, omega: f64) -> usize {
     for b in &rotor.bearings {
         let c = b.at(omega);
         let t = pos[b.node] / length;
-        let m = nalgebra::Matrix2::new(c.kxx, c.kxy, c.kxy, c.kyy);
+        let m = if b.support.is_some() {
+            // The static stiffness of the bearing in series with its support nodes.
+            let z = lumped::bearing_matrix(rotor, b, Complex64::new(0.0, 0.0), omega);
+            nalgebra::Matrix2::new(z[0][0].re, z[0][1].re, z[0][1].re, z[1][1].re)
+        } else {
+            nalgebra::Matrix2::new(c.kxx, c.kxy, c.kxy, c.kyy)
+        };
         let e = m.symmetric_eigen();
         let top = e.eigenvalues.iter().fold(0.0f64, |a, x| a.max(x.abs()));
         for i in 0..2 {

@@ -3,6 +3,7 @@
 use super::block_tridiagonal::{Block, BlockTridiagonal};
 use super::distinct_elements::ElementCache;
 use super::error::AssemblyError;
+use super::lumped;
 use crate::kernels;
 use crate::model::{Rotor, SupportKind};
 use num_complex::Complex64;
@@ -151,10 +152,18 @@ fn point_terms_complex(rotor: &Rotor, lambda: f64, omega: f64, a: &mut BlockTrid
         b[1][1] += -d.jd * lambda * lambda + d.ip * omega * lambda;
     }
     for br in &rotor.bearings {
+        if br.support.is_some() {
+            let m = lumped::bearing_matrix(rotor, br, Complex64::new(lambda, 0.0), omega);
+            a.diag_mut(br.node)[0][0] += lumped::complex_value(&m);
+            continue;
+        }
         let c = br.at(omega);
         let k = Complex64::new(c.kxx, -c.kxy);
         let damp = Complex64::new(c.cxx, -c.cxy);
         a.diag_mut(br.node)[0][0] += k + i * lambda * damp;
+    }
+    for p in &rotor.point_masses {
+        a.diag_mut(p.node)[0][0] += -p.mass_x * lambda * lambda;
     }
     apply_supports::<2, ComplexForm>(rotor, a);
 }
@@ -323,6 +332,11 @@ fn point_terms_plane(rotor: &Rotor, lambda: f64, omega: f64, a: &mut BlockTridia
         b[3][1] -= g;
     }
     for br in &rotor.bearings {
+        if br.support.is_some() {
+            let m = lumped::bearing_matrix(rotor, br, Complex64::new(lambda, 0.0), omega);
+            add_translation_block(a.diag_mut(br.node), &m);
+            continue;
+        }
         let c = br.at(omega);
         let b = a.diag_mut(br.node);
         b[0][0] += c.kxx + i * lambda * c.cxx;
@@ -330,7 +344,21 @@ fn point_terms_plane(rotor: &Rotor, lambda: f64, omega: f64, a: &mut BlockTridia
         b[2][0] += c.kyx + i * lambda * c.cyx;
         b[2][2] += c.kyy + i * lambda * c.cyy;
     }
+    for p in &rotor.point_masses {
+        let b = a.diag_mut(p.node);
+        b[0][0] += -p.mass_x * lambda * lambda;
+        b[2][2] += -p.mass_y * lambda * lambda;
+    }
     apply_supports::<4, PlaneForm>(rotor, a);
+}
+
+/// Adds a 2x2 block on `(x, y)` to the translations `(X, Y)` = local DOFs 0 and 2 of a
+/// real-plane node block.
+pub(crate) fn add_translation_block(b: &mut Block<4>, m: &lumped::Mat2) {
+    b[0][0] += m[0][0];
+    b[0][2] += m[0][1];
+    b[2][0] += m[1][0];
+    b[2][2] += m[1][1];
 }
 
 fn check_cache(rotor: &Rotor, cache: &ElementCache) -> Result<(), AssemblyError> {

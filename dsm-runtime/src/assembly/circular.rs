@@ -15,6 +15,7 @@
 
 use super::assemble::is_fixed;
 use super::distinct_elements::ElementCache;
+use super::lumped;
 use super::PlaneForm;
 use crate::model::{Rotor, SupportKind};
 use num_complex::Complex64;
@@ -196,6 +197,8 @@ pub struct CircularStiffness {
     pub(crate) couplings: Vec<WhirlCoupling>,
     /// The coupling slot of every bearing (`None`: isotropic, or on a fixed translation).
     slot_of_bearing: Vec<Option<usize>>,
+    /// The coupling slot of every point mass (`None`: isotropic, or on a fixed translation).
+    slot_of_point_mass: Vec<Option<usize>>,
 }
 
 impl CircularStiffness {
@@ -204,13 +207,23 @@ impl CircularStiffness {
     pub fn new(rotor: &Rotor) -> Self {
         let nodes = rotor.node_count();
         let coupled = |b: &crate::model::Bearing| {
-            !b.is_isotropic() && !is_fixed::<4, PlaneForm>(rotor, b.node, 0)
+            !rotor.bearing_is_isotropic(b) && !is_fixed::<4, PlaneForm>(rotor, b.node, 0)
+        };
+        let mass_coupled = |p: &crate::model::PointMass| {
+            !p.is_isotropic() && !is_fixed::<4, PlaneForm>(rotor, p.node, 0)
         };
         let mut at: Vec<usize> = rotor
             .bearings
             .iter()
             .filter(|b| coupled(b))
             .map(|b| b.node)
+            .chain(
+                rotor
+                    .point_masses
+                    .iter()
+                    .filter(|p| mass_coupled(p))
+                    .map(|p| p.node),
+            )
             .collect();
         at.sort_unstable();
         at.dedup();
@@ -233,11 +246,23 @@ impl CircularStiffness {
                 }
             })
             .collect();
+        let slot_of_point_mass = rotor
+            .point_masses
+            .iter()
+            .map(|p| {
+                if mass_coupled(p) {
+                    at.binary_search(&p.node).ok()
+                } else {
+                    None
+                }
+            })
+            .collect();
         CircularStiffness {
             forward: WhirlChain::zeros(nodes),
             backward: WhirlChain::zeros(nodes),
             couplings,
             slot_of_bearing,
+            slot_of_point_mass,
         }
     }
 
@@ -283,20 +308,33 @@ impl CircularStiffness {
             c.fg = ZERO;
             c.gf = ZERO;
         }
+        let mut add = |node: usize, slot: Option<usize>, m: [[Complex64; 2]; 2]| {
+            let [[bxx, bxy], [byx, byy]] = m;
+            let (sum, skew) = (bxx + byy, i * (bxy - byx));
+            self.forward.diag[node][0][0] += 0.5 * (sum - skew);
+            self.backward.diag[node][0][0] += 0.5 * (sum + skew);
+            if let Some(s) = slot {
+                let (dif, sym) = (bxx - byy, i * (bxy + byx));
+                self.couplings[s].fg += 0.5 * (dif + sym);
+                self.couplings[s].gf += 0.5 * (dif - sym);
+            }
+        };
         for (br, slot) in rotor.bearings.iter().zip(&self.slot_of_bearing) {
+            if br.support.is_some() {
+                let m = lumped::bearing_matrix(rotor, br, Complex64::new(lambda, 0.0), omega);
+                add(br.node, *slot, m);
+                continue;
+            }
             let c = br.at(omega);
             let bxx = Complex64::new(c.kxx, lambda * c.cxx);
             let bxy = Complex64::new(c.kxy, lambda * c.cxy);
             let byx = Complex64::new(c.kyx, lambda * c.cyx);
             let byy = Complex64::new(c.kyy, lambda * c.cyy);
-            let (sum, skew) = (bxx + byy, i * (bxy - byx));
-            self.forward.diag[br.node][0][0] += 0.5 * (sum - skew);
-            self.backward.diag[br.node][0][0] += 0.5 * (sum + skew);
-            if let Some(s) = *slot {
-                let (dif, sym) = (bxx - byy, i * (bxy + byx));
-                self.couplings[s].fg += 0.5 * (dif + sym);
-                self.couplings[s].gf += 0.5 * (dif - sym);
-            }
+            add(br.node, *slot, [[bxx, bxy], [byx, byy]]);
+        }
+        for (p, slot) in rotor.point_masses.iter().zip(&self.slot_of_point_mass) {
+            let m = lumped::point_mass_matrix(p.mass_x, p.mass_y, Complex64::new(lambda, 0.0));
+            add(p.node, *slot, m);
         }
         // A pinned support fixes X and Y, i.e. f and g of the translation; a clamp all four.
         for s in &rotor.supports {
@@ -332,12 +370,20 @@ impl CircularStiffness {
             f[1][1] += -d.jd * lambda * lambda + d.ip * omega * lambda;
         }
         for br in &rotor.bearings {
+            if br.support.is_some() {
+                let m = lumped::bearing_matrix(rotor, br, Complex64::new(lambda, 0.0), omega);
+                self.forward.diag[br.node][0][0] += 0.5 * ((m[0][0] + m[1][1]) - i * (m[0][1] - m[1][0]));
+                continue;
+            }
             let c = br.at(omega);
             let bxx = Complex64::new(c.kxx, lambda * c.cxx);
             let bxy = Complex64::new(c.kxy, lambda * c.cxy);
             let byx = Complex64::new(c.kyx, lambda * c.cyx);
             let byy = Complex64::new(c.kyy, lambda * c.cyy);
             self.forward.diag[br.node][0][0] += 0.5 * ((bxx + byy) - i * (bxy - byx));
+        }
+        for p in &rotor.point_masses {
+            self.forward.diag[p.node][0][0] += -0.5 * (p.mass_x + p.mass_y) * lambda * lambda;
         }
         for s in &rotor.supports {
             let locals: &[usize] = match s.kind {

@@ -15,6 +15,7 @@ mod distinct_elements;
 mod element;
 mod error;
 mod global;
+pub(crate) mod lumped;
 pub(crate) mod rod_chain;
 pub(crate) mod unbalance_loads;
 
@@ -22,7 +23,7 @@ pub(crate) mod unbalance_loads;
 pub(crate) use assemble::assemble_plane;
 pub use assemble::Form;
 pub(crate) use assemble::{
-    apply_supports, assemble_complex_from_evaluated, assemble_plane_from_evaluated, scatter_plane,
+    add_translation_block, apply_supports, assemble_complex_from_evaluated, assemble_plane_from_evaluated, scatter_plane,
     PLANE_LEFT, PLANE_RIGHT,
 };
 pub(crate) use assemble::{

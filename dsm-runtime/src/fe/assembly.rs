@@ -3,7 +3,7 @@
 
 use super::element::NelsonElement;
 use super::{FeError, Mesh};
-use crate::model::{Bearing, Disk, Rotor, SupportKind, Unbalance};
+use crate::model::{Bearing, BearingCoefficients, Disk, PointMass, Rotor, SupportKind, SupportNode, Unbalance};
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
@@ -20,6 +20,10 @@ pub struct FeModel {
     bearings: Vec<(usize, Bearing)>,
     supports: Vec<(usize, SupportKind)>,
     unbalances: Vec<(usize, Unbalance)>,
+    point_masses: Vec<(usize, PointMass)>,
+    /// Support nodes: FE DOFs of their own after the shaft's (`x`, `y` only), numbered as
+    /// extra FE nodes `node_count() + s` with only the displacement DOFs.
+    support_nodes: Vec<SupportNode>,
 }
 
 /// The undamped-shaft matrices of the complex form, DOFs `(Z, Psi)` per FE node with supports
@@ -130,6 +134,12 @@ impl FeModel {
                 .map(|s| (at(s.node), s.kind))
                 .collect(),
             unbalances: rotor.unbalances.iter().map(|u| (at(u.node), *u)).collect(),
+            point_masses: rotor
+                .point_masses
+                .iter()
+                .map(|p| (at(p.node), *p))
+                .collect(),
+            support_nodes: rotor.support_nodes.clone(),
             elements,
             rotor_nodes,
             positions,
@@ -139,6 +149,27 @@ impl FeModel {
     /// Number of FE nodes.
     pub fn node_count(&self) -> usize {
         self.elements.len() + 1
+    }
+
+    /// Number of support nodes (their DOFs follow the shaft's).
+    pub fn support_node_count(&self) -> usize {
+        self.support_nodes.len()
+    }
+
+    /// Every lumped connection `(from, to, coefficients)` between FE "nodes" at spin `omega`:
+    /// shaft FE nodes `< node_count()`, support node `s` as `node_count() + s`, ground `None`.
+    fn links(&self, omega: f64) -> Vec<(usize, Option<usize>, BearingCoefficients)> {
+        let base = self.node_count();
+        self.bearings
+            .iter()
+            .map(|(node, b)| (*node, b.support.map(|s| base + s), b.at(omega)))
+            .chain(
+                self.support_nodes
+                    .iter()
+                    .enumerate()
+                    .map(|(s, n)| (base + s, n.below.map(|t| base + t), n.at(omega))),
+            )
+            .collect()
     }
 
     /// The bearings, each with its FE node.
@@ -169,7 +200,8 @@ impl FeModel {
     /// The complex form with bearings evaluated at spin `omega` [rad/s]; every bearing must be
     /// isotropic (`kxx = kyy`, `kxy = -kyx`, likewise damping).
     pub fn complex_form(&self, omega: f64) -> Result<ComplexForm, FeError> {
-        let n = 2 * self.node_count();
+        let shaft = 2 * self.node_count();
+        let n = shaft + 2 * self.support_nodes.len();
         let (mut k, mut m, mut g) = (
             DMatrix::zeros(n, n),
             DMatrix::zeros(n, n),
@@ -186,20 +218,50 @@ impl FeModel {
             m[(2 * node + 1, 2 * node + 1)] += d.jd;
             g[(2 * node + 1, 2 * node + 1)] += d.ip;
         }
-        let mut kb = DMatrix::zeros(n, n);
-        let mut cb = DMatrix::zeros(n, n);
-        for (node, b) in &self.bearings {
-            let c = b.at(omega);
-            if !c.is_isotropic() {
+        for &(node, p) in &self.point_masses {
+            if !p.is_isotropic() {
                 return Err(FeError::AnisotropicBearing {
-                    node: self.rotor_node(*node),
+                    node: self.rotor_node(node),
                 });
             }
-            kb[(2 * node, 2 * node)] += Complex64::new(c.kxx, -c.kxy);
-            cb[(2 * node, 2 * node)] += Complex64::new(c.cxx, -c.cxy);
+            m[(2 * node, 2 * node)] += p.mass_x;
+        }
+        for (s, sn) in self.support_nodes.iter().enumerate() {
+            if sn.mass_x != sn.mass_y {
+                return Err(FeError::AnisotropicBearing { node: usize::MAX });
+            }
+            let d = shaft + 2 * s;
+            m[(d, d)] += sn.mass_x;
+        }
+        let mut kb = DMatrix::zeros(n, n);
+        let mut cb = DMatrix::zeros(n, n);
+        for (from, to, c) in self.links(omega) {
+            if !c.is_isotropic() {
+                return Err(FeError::AnisotropicBearing {
+                    node: self.rotor_node(from),
+                });
+            }
+            let (k, cv) = (Complex64::new(c.kxx, -c.kxy), Complex64::new(c.cxx, -c.cxy));
+            let (p, q) = (2 * from, to.map(|t| 2 * t));
+            kb[(p, p)] += k;
+            cb[(p, p)] += cv;
+            if let Some(q) = q {
+                kb[(q, q)] += k;
+                cb[(q, q)] += cv;
+                kb[(p, q)] -= k;
+                cb[(p, q)] -= cv;
+                kb[(q, p)] -= k;
+                cb[(q, p)] -= cv;
+            }
         }
         let dofs: Vec<usize> = (0..n)
-            .filter(|&d| !self.is_fixed(d / 2, d % 2 == 1))
+            .filter(|&d| {
+                if d >= shaft {
+                    d % 2 == 0
+                } else {
+                    !self.is_fixed(d / 2, d % 2 == 1)
+                }
+            })
             .collect();
         Ok(ComplexForm {
             stiffness: k.select_rows(&dofs).select_columns(&dofs),
@@ -213,7 +275,8 @@ impl FeModel {
 
     /// The real-plane form with bearings evaluated at spin `omega` [rad/s].
     pub fn real_plane_form(&self, omega: f64) -> RealPlaneForm {
-        let n = 4 * self.node_count();
+        let shaft = 4 * self.node_count();
+        let n = shaft + 4 * self.support_nodes.len();
         let (mut k, mut m, mut g) = (
             DMatrix::zeros(n, n),
             DMatrix::zeros(n, n),
@@ -243,24 +306,48 @@ impl FeModel {
             g[(b + 1, b + 3)] += d.ip;
             g[(b + 3, b + 1)] -= d.ip;
         }
+        for &(node, p) in &self.point_masses {
+            m[(4 * node, 4 * node)] += p.mass_x;
+            m[(4 * node + 2, 4 * node + 2)] += p.mass_y;
+        }
+        for (s, sn) in self.support_nodes.iter().enumerate() {
+            let d = shaft + 4 * s;
+            m[(d, d)] += sn.mass_x;
+            m[(d + 2, d + 2)] += sn.mass_y;
+        }
         let mut c = DMatrix::zeros(n, n);
         let mut kb = DMatrix::zeros(n, n);
-        for (node, b) in &self.bearings {
-            let co = b.at(omega);
-            let (x, y) = (4 * node, 4 * node + 2);
-            for (p, q, kv, cv) in [
-                (x, x, co.kxx, co.cxx),
-                (x, y, co.kxy, co.cxy),
-                (y, x, co.kyx, co.cyx),
-                (y, y, co.kyy, co.cyy),
-            ] {
-                k[(p, q)] += kv;
-                kb[(p, q)] += kv;
-                c[(p, q)] += cv;
+        for (from, to, co) in self.links(omega) {
+            let entries = [
+                (0, 0, co.kxx, co.cxx),
+                (0, 2, co.kxy, co.cxy),
+                (2, 0, co.kyx, co.cyx),
+                (2, 2, co.kyy, co.cyy),
+            ];
+            // `+K` on (from, from) and (to, to), `-K` between them: the coefficients act on
+            // the relative motion.
+            let mut put = |a: usize, b: usize, sign: f64| {
+                for &(i, j, kv, cv) in &entries {
+                    k[(a + i, b + j)] += sign * kv;
+                    kb[(a + i, b + j)] += sign * kv;
+                    c[(a + i, b + j)] += sign * cv;
+                }
+            };
+            put(4 * from, 4 * from, 1.0);
+            if let Some(t) = to {
+                put(4 * t, 4 * t, 1.0);
+                put(4 * from, 4 * t, -1.0);
+                put(4 * t, 4 * from, -1.0);
             }
         }
         let dofs: Vec<usize> = (0..n)
-            .filter(|&d| !self.is_fixed(d / 4, d % 2 == 1))
+            .filter(|&d| {
+                if d >= shaft {
+                    d % 2 == 0
+                } else {
+                    !self.is_fixed(d / 4, d % 2 == 1)
+                }
+            })
             .collect();
         RealPlaneForm {
             stiffness: k.select_rows(&dofs).select_columns(&dofs),
@@ -289,8 +376,11 @@ impl FeModel {
     ) -> nalgebra::DVector<Complex64> {
         let total = per_node * self.node_count();
         let mut full = vec![Complex64::new(0.0, 0.0); total];
+        // Support-node DOFs (beyond the shaft's) carry no shaft force.
         for (&d, &v) in dofs.iter().zip(q.iter()) {
-            full[d] = v;
+            if d < total {
+                full[d] = v;
+            }
         }
         let mut f = vec![Complex64::new(0.0, 0.0); total];
         for (e, el) in self.elements.iter().enumerate() {
@@ -308,6 +398,10 @@ impl FeModel {
                 }
             }
         }
-        nalgebra::DVector::from_iterator(dofs.len(), dofs.iter().map(|&d| f[d]))
+        nalgebra::DVector::from_iterator(
+            dofs.len(),
+            dofs.iter()
+                .map(|&d| f.get(d).copied().unwrap_or(Complex64::new(0.0, 0.0))),
+        )
     }
 }

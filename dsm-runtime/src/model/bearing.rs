@@ -92,6 +92,31 @@ pub struct Bearing {
     pub node: usize,
     /// Its coefficients as a function of spin speed.
     pub law: BearingLaw,
+    /// The support node (index in [`crate::Rotor::support_nodes`]) it connects the shaft
+    /// to; `None`: ground.
+    pub support: Option<usize>,
+}
+
+impl BearingLaw {
+    /// The coefficients at spin speed `omega` [rad/s].
+    pub fn at(&self, omega: f64) -> BearingCoefficients {
+        match self {
+            BearingLaw::Constant(c) => *c,
+            BearingLaw::Table {
+                speeds,
+                coefficients,
+                interpolation,
+                extrapolation,
+            } => {
+                let mut out = [0.0; 8];
+                for (k, o) in out.iter_mut().enumerate() {
+                    let column = |j: usize| coefficients[j].to_array()[k];
+                    *o = interpolate_with(speeds, column, omega, *interpolation, *extrapolation);
+                }
+                BearingCoefficients::from_array(out)
+            }
+        }
+    }
 }
 
 impl Bearing {
@@ -103,6 +128,7 @@ impl Bearing {
         Ok(Bearing {
             node,
             law: BearingLaw::Constant(c),
+            support: None,
         })
     }
 
@@ -171,27 +197,20 @@ impl Bearing {
                 interpolation,
                 extrapolation,
             },
+            support: None,
         })
+    }
+
+    /// The same bearing connecting the shaft to support node `support` (an index in
+    /// [`crate::Rotor::support_nodes`]) instead of ground.
+    pub fn on(mut self, support: usize) -> Self {
+        self.support = Some(support);
+        self
     }
 
     /// The coefficients at spin speed `omega` [rad/s].
     pub fn at(&self, omega: f64) -> BearingCoefficients {
-        match &self.law {
-            BearingLaw::Constant(c) => *c,
-            BearingLaw::Table {
-                speeds,
-                coefficients,
-                interpolation,
-                extrapolation,
-            } => {
-                let mut out = [0.0; 8];
-                for (k, o) in out.iter_mut().enumerate() {
-                    let column = |j: usize| coefficients[j].to_array()[k];
-                    *o = interpolate_with(speeds, column, omega, *interpolation, *extrapolation);
-                }
-                BearingCoefficients::from_array(out)
-            }
-        }
+        self.law.at(omega)
     }
 
     /// Whether the coefficients are isotropic at every speed.

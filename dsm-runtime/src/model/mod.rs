@@ -11,11 +11,13 @@ mod disk;
 mod error;
 mod interpolation;
 mod material;
+mod point_mass;
 mod rotor;
 #[cfg(feature = "io")]
 mod rotor_file;
 mod shaft_element;
 mod support;
+mod support_node;
 mod unbalance;
 
 #[cfg(feature = "io")]
@@ -28,9 +30,11 @@ pub use disk::Disk;
 pub use error::InvalidValue;
 pub use interpolation::{Extrapolation, Interpolation, UnknownInterpolation};
 pub use material::Material;
+pub use point_mass::PointMass;
 pub use rotor::{Rotor, RotorError, RotorParts};
 #[cfg(feature = "io")]
 pub use rotor_file::RotorFileError;
 pub use shaft_element::{cowper_kappa, ShaftElement};
 pub use support::{Support, SupportKind};
+pub use support_node::SupportNode;
 pub use unbalance::Unbalance;

@@ -1,7 +1,8 @@
 //! A rotor: shaft elements in a line, with disks, bearings, supports and unbalances at nodes.
 
 use super::{
-    BeamTheory, Bearing, Coupling, Disk, ShaftElement, Support, TorsionalSupport, Unbalance,
+    BeamTheory, Bearing, Coupling, Disk, PointMass, ShaftElement, Support, SupportNode,
+    TorsionalSupport, Unbalance,
 };
 
 /// A rotor-bearing system, consistent by construction: it is built only by [`Rotor::new`],
@@ -19,6 +20,8 @@ pub struct Rotor {
     pub(crate) unbalances: Vec<Unbalance>,
     pub(crate) couplings: Vec<Coupling>,
     pub(crate) torsional_supports: Vec<TorsionalSupport>,
+    pub(crate) point_masses: Vec<PointMass>,
+    pub(crate) support_nodes: Vec<SupportNode>,
 }
 
 /// The parts of a rotor, open for editing and not yet checked; [`RotorParts::build`] checks
@@ -43,6 +46,10 @@ pub struct RotorParts {
     pub couplings: Vec<Coupling>,
     /// Torsional restraints (torsional analyses).
     pub torsional_supports: Vec<TorsionalSupport>,
+    /// Point masses at shaft nodes.
+    pub point_masses: Vec<PointMass>,
+    /// Support nodes (pedestals) that bearings stand on.
+    pub support_nodes: Vec<SupportNode>,
 }
 
 impl RotorParts {
@@ -58,6 +65,8 @@ impl RotorParts {
             unbalances: self.unbalances,
             couplings: self.couplings,
             torsional_supports: self.torsional_supports,
+            point_masses: self.point_masses,
+            support_nodes: self.support_nodes,
         };
         rotor.validate()?;
         Ok(rotor)
@@ -104,6 +113,46 @@ pub enum RotorError {
         /// The node.
         node: usize,
     },
+    /// A bearing or support node refers to a support node that does not exist.
+    #[error("{what} refers to support node {index}, but the rotor has {count} support node(s)")]
+    UnknownSupportNode {
+        /// `bearing at node N` or `support node NAME`.
+        what: String,
+        /// The index given.
+        index: usize,
+        /// The number of support nodes.
+        count: usize,
+    },
+    /// A support node that no bearing and no other support node stands on.
+    #[error("support node `{name}` is never connected: no bearing and no other support node stands on it (add support = \"{name}\" to a bearing, or remove it)")]
+    SupportNodeUnused {
+        /// Its name.
+        name: String,
+    },
+    /// A support node carried by more than one bearing or support node.
+    #[error("support node `{name}` carries more than one bearing or support node; each support node carries exactly one (give each bearing its own pedestal)")]
+    SupportNodeShared {
+        /// Its name.
+        name: String,
+    },
+    /// A support node standing, through others, on itself.
+    #[error("support node `{name}` stands on itself through its `support` chain")]
+    SupportNodeCycle {
+        /// Its name.
+        name: String,
+    },
+    /// Two support nodes of one name.
+    #[error("two support nodes are named `{name}`")]
+    DuplicateSupportName {
+        /// The name.
+        name: String,
+    },
+    /// A point mass at a node that a rigid support holds.
+    #[error("node {node} has a point mass and a rigid support; a mass on a rigid support has no effect, remove one")]
+    PointMassOnSupport {
+        /// The node.
+        node: usize,
+    },
     /// A torsional support at a coupling node (which half it holds is ambiguous) or two at one
     /// node.
     #[error("node {node} has a coupling or another torsional support; hold the twist at a neighbouring node")]
@@ -133,6 +182,8 @@ impl Rotor {
             unbalances,
             couplings: Vec::new(),
             torsional_supports: Vec::new(),
+            point_masses: Vec::new(),
+            support_nodes: Vec::new(),
         }
         .build()
     }
@@ -149,6 +200,8 @@ impl Rotor {
             unbalances: self.unbalances,
             couplings: self.couplings,
             torsional_supports: self.torsional_supports,
+            point_masses: self.point_masses,
+            support_nodes: self.support_nodes,
         }
     }
 
@@ -203,6 +256,28 @@ impl Rotor {
         &self.torsional_supports
     }
 
+    /// Point masses at shaft nodes.
+    pub fn point_masses(&self) -> &[PointMass] {
+        &self.point_masses
+    }
+
+    /// Support nodes (pedestals) that bearings stand on.
+    pub fn support_nodes(&self) -> &[SupportNode] {
+        &self.support_nodes
+    }
+
+    /// The support nodes under bearing `bearing` (an index in [`Self::bearings`]), from the
+    /// one the bearing stands on down to the one on ground (empty for a bearing on ground).
+    pub fn support_chain(&self, bearing: usize) -> Vec<usize> {
+        let mut out = Vec::new();
+        let mut at = self.bearings[bearing].support;
+        while let Some(s) = at {
+            out.push(s);
+            at = self.support_nodes[s].below;
+        }
+        out
+    }
+
     /// Number of nodes (`elements + 1`).
     pub fn node_count(&self) -> usize {
         self.elements.len() + 1
@@ -255,7 +330,14 @@ impl Rotor {
                 return Err(RotorError::TorsionalSupportConflict { node: s.node });
             }
         }
+        self.point_masses
+            .iter()
+            .try_for_each(|p| check("point mass", p.node))?;
+        self.validate_support_nodes()?;
         for (i, s) in self.supports.iter().enumerate() {
+            if self.point_masses.iter().any(|p| p.node == s.node) {
+                return Err(RotorError::PointMassOnSupport { node: s.node });
+            }
             if self.supports[..i].iter().any(|t| t.node == s.node) {
                 return Err(RotorError::DuplicateSupport { node: s.node });
             }
@@ -266,9 +348,83 @@ impl Rotor {
         Ok(())
     }
 
-    /// Whether every bearing keeps the 4x4 complex form at every speed.
+    /// Every support node is carried by exactly one bearing or support node, names are
+    /// unique, indices exist and no chain loops.
+    fn validate_support_nodes(&self) -> Result<(), RotorError> {
+        let count = self.support_nodes.len();
+        let mut carried = vec![0usize; count];
+        let refs = self
+            .bearings
+            .iter()
+            .map(|b| (format!("bearing at node {}", b.node), b.support))
+            .chain(
+                self.support_nodes
+                    .iter()
+                    .map(|s| (format!("support node {}", s.name), s.below)),
+            );
+        for (what, to) in refs {
+            if let Some(index) = to {
+                if index >= count {
+                    return Err(RotorError::UnknownSupportNode { what, index, count });
+                }
+                carried[index] += 1;
+            }
+        }
+        for (i, s) in self.support_nodes.iter().enumerate() {
+            if self.support_nodes[..i].iter().any(|t| t.name == s.name) {
+                return Err(RotorError::DuplicateSupportName {
+                    name: s.name.clone(),
+                });
+            }
+            // A chain longer than the number of support nodes loops.
+            let mut at = s.below;
+            for _ in 0..=count {
+                match at {
+                    Some(j) if j == i => {
+                        return Err(RotorError::SupportNodeCycle {
+                            name: s.name.clone(),
+                        })
+                    }
+                    Some(j) => at = self.support_nodes[j].below,
+                    None => break,
+                }
+            }
+        }
+        for (s, &n) in self.support_nodes.iter().zip(&carried) {
+            if n == 0 {
+                return Err(RotorError::SupportNodeUnused {
+                    name: s.name.clone(),
+                });
+            }
+            if n > 1 {
+                return Err(RotorError::SupportNodeShared {
+                    name: s.name.clone(),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether bearing `b` of this rotor, with the support nodes under it, keeps the 4x4
+    /// complex form at every speed.
+    pub fn bearing_is_isotropic(&self, b: &Bearing) -> bool {
+        let mut at = b.support;
+        let mut iso = b.is_isotropic();
+        while let (true, Some(s)) = (iso, at) {
+            let Some(node) = self.support_nodes.get(s) else {
+                break;
+            };
+            iso = node.is_isotropic();
+            at = node.below;
+        }
+        iso
+    }
+
+    /// Whether every bearing (with its support nodes) and every point mass keeps the 4x4
+    /// complex form at every speed.
     pub fn is_isotropic(&self) -> bool {
-        self.bearings.iter().all(|b| b.is_isotropic())
+        self.bearings.iter().all(|b| self.bearing_is_isotropic(b))
+            && self.point_masses.iter().all(|p| p.is_isotropic())
     }
 
     /// Whether the rotor is conservative at spin `spin` [rad/s]: no bearing damping at all
@@ -276,8 +432,13 @@ impl Rotor {
     /// (`kxx, kyy >= 0`, `kxx kyy >= kxy^2`). The shaft and disks have no damping, so the
     /// whirl is then a conservative gyroscopic system with real eigenvalues.
     pub fn is_conservative_at(&self, spin: f64) -> bool {
-        self.bearings.iter().all(|b| {
-            let c = b.at(spin);
+        let laws = self
+            .bearings
+            .iter()
+            .map(|b| &b.law)
+            .chain(self.support_nodes.iter().map(|s| &s.law));
+        laws.into_iter().all(|law| {
+            let c = law.at(spin);
             c.cxx == 0.0
                 && c.cxy == 0.0
                 && c.cyx == 0.0

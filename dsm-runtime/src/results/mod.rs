@@ -19,6 +19,7 @@ mod response;
 mod response_peak;
 mod separation;
 mod stability;
+mod support_motion;
 mod torsional;
 mod ucs;
 
@@ -52,6 +53,7 @@ pub use response::{
     Response, ResponseSweep, SweepPoint, Sweeper,
 };
 pub use response_peak::{response_peak, ResponsePeak};
+pub use support_motion::{support_motions, SupportMotion};
 pub use separation::{
     api617_required_margin, separation_margins, separation_margins_observed, AfSource, NoHalfPower,
     OperatingRange, Placement, ResonancePeak, SeparationAnalysis, SeparationError,

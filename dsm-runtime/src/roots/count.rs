@@ -7,6 +7,7 @@
 //! roots of the branch in `(0, p)`.
 
 use super::clamped_count::{clamped_count, CountError};
+use crate::assembly::lumped;
 use crate::assembly::{
     assemble_complex_cached, assemble_plane_cached, BlockTridiagonal, ElementCache,
 };
@@ -284,7 +285,31 @@ impl<'r> Counter<'r> {
             }
             j0 += equal * n;
         }
+        if !self.rotor.support_nodes.is_empty() {
+            // The support DOFs, eliminated into their bearings, count with the shaft held.
+            let p = self.support_pivots(lambda, omega)?;
+            j0 += p.negative;
+        }
         Ok(j0)
+    }
+
+    /// The eliminated support-node pivots at `(lambda, omega)` [rad/s]; an error exactly on a
+    /// support resonance with the shaft held.
+    fn support_pivots(&self, lambda: f64, omega: f64) -> Result<lumped::SupportPivots, CountError> {
+        let p = lumped::support_pivots(
+            self.rotor,
+            Complex64::new(lambda, 0.0),
+            omega,
+            self.branch.form != BranchForm::Plane,
+        );
+        if p.singular {
+            return Err(CountError::Degenerate {
+                lambda,
+                omega,
+                what: "exactly on a support-node resonance".into(),
+            });
+        }
+        Ok(p)
     }
 
     /// `s(K(p))`: negative eigenvalues of the global matrix (supports eliminated).
@@ -383,6 +408,11 @@ impl<'r> Counter<'r> {
                 sign *= d.signum();
             }
             log += equal as f64 * d.abs().log10();
+        }
+        if !self.rotor.support_nodes.is_empty() {
+            let p = self.support_pivots(lambda, omega)?;
+            sign *= p.phase.re.signum();
+            log += p.log10;
         }
         Ok((sign, log))
     }

@@ -91,6 +91,9 @@ pub(crate) fn subdivide_near_poles(
     for s in &mut r.supports {
         s.node = node_of[s.node];
     }
+    for p in &mut r.point_masses {
+        p.node = node_of[p.node];
+    }
     for u in &mut r.unbalances {
         u.node = node_of[u.node];
     }

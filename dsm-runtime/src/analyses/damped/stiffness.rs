@@ -18,8 +18,9 @@
 
 use super::element;
 use super::error::DampedError;
+use crate::assembly::lumped;
 use crate::assembly::{
-    apply_supports, is_fixed, scatter_plane, Block, BlockTridiagonal, PlaneForm, PLANE_DOFS,
+    add_translation_block, apply_supports, is_fixed, scatter_plane, Block, BlockTridiagonal, PlaneForm, PLANE_DOFS,
     PLANE_LEFT, PLANE_RIGHT,
 };
 use crate::kernels::{ElementMatrix8, SectionConstants};
@@ -110,6 +111,7 @@ impl<'r> DampedStiffness<'r> {
             bearings: rotor
                 .bearings
                 .iter()
+                .filter(|b| b.support.is_none())
                 .map(|b| (b.node, b.at(spin)))
                 .collect(),
             k: BlockTridiagonal::zeros(nodes),
@@ -199,6 +201,13 @@ impl<'r> DampedStiffness<'r> {
             log10_abs += l;
             scatter_plane(a, e, &self.element_k[d]);
         }
+        // Support nodes are eliminated into their bearings: the eliminated pivots' determinant
+        // multiplies `F` (it cancels the poles the elimination puts in `det K`).
+        if !self.rotor.support_nodes.is_empty() {
+            let p = lumped::support_pivots(self.rotor, lambda, omega, false);
+            phase *= p.phase.conj();
+            log10_abs -= p.log10;
+        }
         self.coupling = PoleFree { phase, log10_abs };
         let i = Complex64::i();
         let l2 = lambda * lambda;
@@ -220,6 +229,15 @@ impl<'r> DampedStiffness<'r> {
             b[0][2] += c.kxy + i * lambda * c.cxy;
             b[2][0] += c.kyx + i * lambda * c.cyx;
             b[2][2] += c.kyy + i * lambda * c.cyy;
+        }
+        for br in self.rotor.bearings.iter().filter(|b| b.support.is_some()) {
+            let m = lumped::bearing_matrix(self.rotor, br, lambda, omega);
+            add_translation_block(a.diag_mut(br.node), &m);
+        }
+        for p in &self.rotor.point_masses {
+            let b = a.diag_mut(p.node);
+            b[0][0] += -p.mass_x * l2;
+            b[2][2] += -p.mass_y * l2;
         }
         apply_supports::<DOFS, PlaneForm>(self.rotor, a);
         Ok(())

@@ -2,6 +2,9 @@
 
 use super::tree::{self, Key, Node, Value};
 use super::RotorFileError;
+use lumped::Links;
+
+mod lumped;
 use crate::model::{
     BeamTheory, Bearing, BearingCoefficients, Coupling, Disk, Extrapolation, Interpolation,
     InvalidValue, Material, Rotor, RotorError, ShaftElement, Support, SupportKind,
@@ -22,6 +25,8 @@ const ROOT_KEYS: &[&str] = &[
     "unbalance",
     "coupling",
     "torsional_support",
+    "point_mass",
+    "support_node",
 ];
 const MATERIAL_KEYS: &[&str] = &["E", "rho", "nu", "G"];
 const SHAFT_KEYS: &[&str] = &["length", "od", "id", "material", "kappa", "beam"];
@@ -39,6 +44,7 @@ const BEARING_KEYS: &[&str] = &[
     "cxy",
     "cyx",
     "cyy",
+    "support",
 ];
 const SUPPORT_KEYS: &[&str] = &["node", "kind"];
 const UNBALANCE_KEYS: &[&str] = &["node", "me", "phase"];
@@ -310,6 +316,8 @@ impl<'a> Reader<'a> {
             "support" => "an array of tables ([[support]])",
             "coupling" => "an array of tables ([[coupling]])",
             "torsional_support" => "an array of tables ([[torsional_support]])",
+            "point_mass" => "an array of tables ([[point_mass]])",
+            "support_node" => "an array of tables ([[support_node]])",
             _ => "an array of tables ([[unbalance]])",
         };
         let Value::Array(items) = &node.value else {
@@ -431,13 +439,22 @@ impl<'a> Reader<'a> {
             disks.push(d);
             disk_nodes.push((t.key("node"), at));
         }
+        let (support_nodes_list, support_keys) = self.support_nodes(&root)?;
         let mut bearings = Vec::new();
         let mut bearing_nodes = Vec::new();
+        let mut bearing_support_keys = Vec::new();
         for t in self.array_of_tables(&root, "bearing", BEARING_KEYS)? {
-            let (b, at) = self.bearing(&t)?;
+            let (mut b, at) = self.bearing(&t)?;
+            if let Some(link) = self.support_link(&t, &support_keys)? {
+                b.support = Some(link.0);
+                bearing_support_keys.push(Some((t.key("support"), link.1)));
+            } else {
+                bearing_support_keys.push(None);
+            }
             bearings.push(b);
             bearing_nodes.push((t.key("node"), at));
         }
+        let (point_masses, point_mass_nodes) = self.point_masses(&root)?;
         let mut supports = Vec::new();
         let mut support_nodes = Vec::new();
         for t in self.array_of_tables(&root, "support", SUPPORT_KEYS)? {
@@ -508,6 +525,13 @@ impl<'a> Reader<'a> {
             unbalances,
             couplings,
             torsional_supports,
+            point_masses,
+            support_nodes: support_nodes_list,
+        };
+        let links = Links {
+            bearings: &bearing_support_keys,
+            support_nodes: &support_keys,
+            point_masses: &point_mass_nodes,
         };
         rotor.validate().map_err(|err| {
             let (key, at) = match &err {
@@ -519,6 +543,7 @@ impl<'a> Reader<'a> {
                         "support" => &support_nodes,
                         "coupling" => &coupling_nodes,
                         "torsional support" => &torsional_nodes,
+                        "point mass" => &point_mass_nodes,
                         _ => &unbalance_nodes,
                     };
                     let nodes: Vec<usize> = match *what {
@@ -529,6 +554,7 @@ impl<'a> Reader<'a> {
                         "torsional support" => {
                             rotor.torsional_supports.iter().map(|s| s.node).collect()
                         }
+                        "point mass" => rotor.point_masses.iter().map(|p| p.node).collect(),
                         _ => rotor.unbalances.iter().map(|u| u.node).collect(),
                     };
                     pick(list, nodes.iter().position(|n| n == node))
@@ -561,6 +587,7 @@ impl<'a> Reader<'a> {
                         .find(|&j| nodes[j] == *node && (at_coupling || nodes[..j].contains(node)));
                     pick(&torsional_nodes, j)
                 }
+                other => links.locate(&rotor, other),
             };
             self.cx.rotor_error(&key, at, err.clone())
         })?;
@@ -659,6 +686,12 @@ impl<'a> Reader<'a> {
 
     fn bearing<'n>(&self, t: &Table<'n>) -> Result<(Bearing, &'n Node)> {
         let (node, at) = self.node_index(t)?;
+        Ok((self.bearing_at(t, node)?, at))
+    }
+
+    /// The coefficients of a bearing-like table (a bearing, or a support node's connection),
+    /// for node `node`.
+    fn bearing_at(&self, t: &Table, node: usize) -> Result<Bearing> {
         let names = BearingCoefficients::NAMES;
         let Some(speeds_node) = t.get("speeds") else {
             for name in ["interpolation", "extrapolation"] {
@@ -690,7 +723,7 @@ impl<'a> Reader<'a> {
             let refs: Vec<&Num> = nums.iter().collect();
             let b = Bearing::constant(node, BearingCoefficients::from_array(c))
                 .map_err(|e| self.model_error(t, e, &refs))?;
-            return Ok((b, at));
+            return Ok(b);
         };
         let speeds = self.number_array(t, "speeds", speeds_node)?;
         let n = speeds.len();
@@ -772,7 +805,7 @@ impl<'a> Reader<'a> {
                 None => self.cx.invalid(&key, whole, e.reason),
             }
         })?;
-        Ok((b, at))
+        Ok(b)
     }
 
     fn number_array<'n>(

@@ -103,35 +103,32 @@ pub(super) fn write(rotor: &Rotor) -> String {
     for b in &rotor.bearings {
         let _ = writeln!(out, "\n[[bearing]]");
         let _ = writeln!(out, "node = {}", b.node);
-        let names = crate::model::BearingCoefficients::NAMES;
-        match &b.law {
-            BearingLaw::Constant(c) => {
-                for (name, v) in names.iter().zip(c.to_array()) {
-                    if v != 0.0 {
-                        let _ = writeln!(out, "{name} = {}", num(v));
-                    }
-                }
-            }
-            BearingLaw::Table {
-                speeds,
-                coefficients,
-                interpolation,
-                extrapolation,
-            } => {
-                let _ = writeln!(out, "speeds = {}", array(speeds.iter().copied()));
-                if *interpolation != Interpolation::default() {
-                    let _ = writeln!(out, "interpolation = \"{interpolation}\"");
-                }
-                if *extrapolation != Extrapolation::default() {
-                    let _ = writeln!(out, "extrapolation = \"{extrapolation}\"");
-                }
-                for (k, name) in names.iter().enumerate() {
-                    let col = coefficients.iter().map(|c| c.to_array()[k]);
-                    if col.clone().any(|v| v != 0.0) {
-                        let _ = writeln!(out, "{name} = {}", array(col));
-                    }
-                }
-            }
+        write_law(&mut out, &b.law);
+        if let Some(s) = b.support {
+            let _ = writeln!(out, "support = {}", string(&rotor.support_nodes[s].name));
+        }
+    }
+
+    for s in &rotor.support_nodes {
+        let _ = writeln!(out, "\n[[support_node]]");
+        let _ = writeln!(out, "name = {}", string(&s.name));
+        if s.mass_x == s.mass_y {
+            let _ = writeln!(out, "mass = {}", num(s.mass_x));
+        } else {
+            let _ = writeln!(out, "mass_x = {}\nmass_y = {}", num(s.mass_x), num(s.mass_y));
+        }
+        write_law(&mut out, &s.law);
+        if let Some(t) = s.below {
+            let _ = writeln!(out, "support = {}", string(&rotor.support_nodes[t].name));
+        }
+    }
+
+    for p in &rotor.point_masses {
+        let _ = writeln!(out, "\n[[point_mass]]\nnode = {}", p.node);
+        if p.mass_x == p.mass_y {
+            let _ = writeln!(out, "mass = {}", num(p.mass_x));
+        } else {
+            let _ = writeln!(out, "mass_x = {}\nmass_y = {}", num(p.mass_x), num(p.mass_y));
         }
     }
 
@@ -178,4 +175,38 @@ pub(super) fn write(rotor: &Rotor) -> String {
         }
     }
     out
+}
+
+/// The coefficient keys of a bearing or a support node's connection.
+fn write_law(out: &mut String, law: &BearingLaw) {
+    let names = crate::model::BearingCoefficients::NAMES;
+    match law {
+        BearingLaw::Constant(c) => {
+            for (name, v) in names.iter().zip(c.to_array()) {
+                if v != 0.0 {
+                    let _ = writeln!(out, "{name} = {}", num(v));
+                }
+            }
+        }
+        BearingLaw::Table {
+            speeds,
+            coefficients,
+            interpolation,
+            extrapolation,
+        } => {
+            let _ = writeln!(out, "speeds = {}", array(speeds.iter().copied()));
+            if *interpolation != Interpolation::default() {
+                let _ = writeln!(out, "interpolation = \"{interpolation}\"");
+            }
+            if *extrapolation != Extrapolation::default() {
+                let _ = writeln!(out, "extrapolation = \"{extrapolation}\"");
+            }
+            for (k, name) in names.iter().enumerate() {
+                let col = coefficients.iter().map(|c| c.to_array()[k]);
+                if col.clone().any(|v| v != 0.0) {
+                    let _ = writeln!(out, "{name} = {}", array(col));
+                }
+            }
+        }
+    }
 }

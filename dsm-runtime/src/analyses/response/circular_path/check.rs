@@ -83,6 +83,9 @@ impl CircularCheck {
         for d in &rotor.disks {
             plain[d.node] = false;
         }
+        for p in &rotor.point_masses {
+            plain[p.node] = false;
+        }
         for s in &rotor.supports {
             plain[s.node.saturating_sub(1)..(s.node + 2).min(n)].fill(false);
         }
