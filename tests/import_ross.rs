@@ -244,14 +244,24 @@ fn unrepresentable_ross_elements_are_errors_with_exit_2() {
             "ShaftElement_Shaft Element 1: odr = 0.04: tapered element",
         ),
         (
-            "mxx = [ 0.0,]",
-            "mxx = [ 1.5,]",
-            "BearingElement_Bearing 0: mxx = [1.5]: bearing mass coefficients are not modelled",
+            "mxy = [ 0.0,]",
+            "mxy = [ 1.5,]",
+            "BearingElement_Bearing 0: mxy = [1.5]: cross-coupled bearing mass coefficients",
         ),
         (
             "[\"DiskElement_Disk 0\"]",
-            "[\"PointMass_Point Mass 0\"]\nn = 1\nm = 1.0\n\n[\"DiskElement_Disk 0\"]",
-            "PointMass_Point Mass 0",
+            "[\"PointMass_Point Mass 0\"]\nn = 1\nm = -1.0\n\n[\"DiskElement_Disk 0\"]",
+            "PointMass_Point Mass 0: m = -1.0: a point mass must be positive",
+        ),
+        (
+            "n = 0\nscale_factor",
+            "n = 0\nn_link = 9\nscale_factor",
+            "support node 9 has no bearing to ground or to a further support node",
+        ),
+        (
+            "ross_version = \"3.1.0\"",
+            "ross_version = \"3.2.0\"\nrotor_type = \"CoAxialRotor\"",
+            "rotor_type = \"CoAxialRotor\": only a single-shaft Rotor",
         ),
     ] {
         assert!(text.contains(old), "{old}");
@@ -273,4 +283,43 @@ fn unrepresentable_ross_elements_are_errors_with_exit_2() {
         "{err}"
     );
     assert!(out.contains("[[bearing]]"));
+}
+
+/// A file as ROSS 3.2 writes it (top-level `rotor_type = "Rotor"`): a bearing on a pedestal
+/// (`n_link` to node 7, a PointMass there on its own bearing to ground), a point mass on the
+/// shaft, and grounded bearing mass coefficients, which ROSS adds to its node's mass.
+#[test]
+fn a_ross_3_2_rotor_with_a_pedestal_and_point_masses_imports() {
+    let (code, out, err) = run(&["import-ross", ross_file("pedestal_rotor_3_2").to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.is_empty(), "{err}");
+    let r = dsm_runtime::Rotor::from_toml_str(&out, "imported.toml").unwrap();
+    assert_eq!(r.node_count(), 7);
+    assert_eq!(r.support_nodes().len(), 1);
+    let s = &r.support_nodes()[0];
+    assert_eq!((s.name.as_str(), s.mass_x, s.mass_y, s.below), ("node7", 8.0, 12.0, None));
+    let c = s.at(0.0);
+    assert_eq!((c.kxx, c.kyy, c.cxx, c.cyy), (2e7, 3e7, 100.0, 100.0));
+    let b0 = r.bearings().iter().find(|b| b.node == 0).unwrap();
+    assert_eq!(b0.support, Some(0));
+    assert_eq!(b0.at(0.0).kyy, 8e5);
+    assert!(r.bearings().iter().find(|b| b.node == 6).unwrap().support.is_none());
+    let mut masses: Vec<(usize, f64, f64)> = r
+        .point_masses()
+        .iter()
+        .map(|p| (p.node, p.mass_x, p.mass_y))
+        .collect();
+    masses.sort_by_key(|m| m.0);
+    assert_eq!(masses, [(3, 0.75, 0.75), (6, 0.5, 0.5)]);
+    // And it runs: the mode shapes report the pedestal's motion.
+    let dir = std::env::temp_dir().join(format!("dsm-import-ross-32-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join("pedestal.toml");
+    std::fs::write(&p, &out).unwrap();
+    let v = json(&["modes", p.to_str().unwrap(), "--critical", "1", "--json"]);
+    let sup = v["supports"].as_array().unwrap();
+    assert_eq!(sup.len(), 1);
+    assert_eq!(sup[0]["name"], "node7");
+    assert_eq!(sup[0]["bearing_node"], 0);
+    assert!(sup[0]["a"].as_f64().unwrap() > 0.0);
 }

@@ -1122,7 +1122,13 @@ impl SegmentLu {
     /// Storage for `k` of `rotor`; `None` without bearings or with more than
     /// [`MAX_BEARING_NODES`] bearing nodes.
     pub(crate) fn new(rotor: &crate::model::Rotor, k: &CircularStiffness) -> Option<Self> {
-        let mut at: Vec<usize> = rotor.bearings.iter().map(|b| b.node).collect();
+        // The coupled nodes of x/y-different point masses are condensed onto like bearings'.
+        let mut at: Vec<usize> = rotor
+            .bearings
+            .iter()
+            .map(|b| b.node)
+            .chain(k.couplings.iter().map(|c| c.node))
+            .collect();
         at.sort_unstable();
         at.dedup();
         if at.is_empty() || at.len() > MAX_BEARING_NODES {
