@@ -228,13 +228,11 @@ pub fn import(text: &str, file: &str) -> Result<Imported, RossImportError> {
         // ROSS 3.2 names the class of the saved rotor; 3.1 does not.
         None => {}
         Some(Value::String(s)) if s == "Rotor" => {}
-        Some(v) => {
-            return Err(top_err(
-                "rotor_type",
-                shown(v),
-                "only a single-shaft Rotor has a dsm equivalent (multi-shaft and geared rotors do not)",
-            ))
-        }
+        Some(v) => return Err(top_err(
+            "rotor_type",
+            shown(v),
+            "only a single-shaft Rotor has a dsm equivalent (multi-shaft and geared rotors do not)",
+        )),
     }
     let mut point_masses: Vec<(String, &Table)> = Vec::new();
     for (name, value) in &doc {
@@ -313,7 +311,13 @@ pub fn import(text: &str, file: &str) -> Result<Imported, RossImportError> {
             (Some(x), Some(y), _) => (x, y),
             (None, None, Some(m)) => (m, m),
             (Some(_), None, _) => return Err(cx.missing("my")),
-            (None, _, _) => return Err(cx.missing(if cx.data.contains_key("my") { "mx" } else { "m" })),
+            (None, _, _) => {
+                return Err(cx.missing(if cx.data.contains_key("my") {
+                    "mx"
+                } else {
+                    "m"
+                }))
+            }
         };
         for (key, v) in [("mx", mx), ("my", my)] {
             if v <= 0.0 {
@@ -328,7 +332,11 @@ pub fn import(text: &str, file: &str) -> Result<Imported, RossImportError> {
             ));
         }
         if masses.iter().any(|m| m.0 == n) {
-            return Err(cx.err("n", &t["n"], "a second PointMass on this node; give one PointMass a node"));
+            return Err(cx.err(
+                "n",
+                &t["n"],
+                "a second PointMass on this node; give one PointMass a node",
+            ));
         }
         masses.push((n, mx, my, name.clone()));
     }
@@ -428,7 +436,9 @@ pub fn import(text: &str, file: &str) -> Result<Imported, RossImportError> {
                 table: name.clone(),
                 key: "n".to_string(),
                 value: t.map_or(String::new(), |t| shown(&t["n"])),
-                reason: format!("node {n} is beyond the shaft (nodes 0 to {nodes}) and no bearing links to it"),
+                reason: format!(
+                    "node {n} is beyond the shaft (nodes 0 to {nodes}) and no bearing links to it"
+                ),
             });
         }
     }
@@ -440,7 +450,10 @@ pub fn import(text: &str, file: &str) -> Result<Imported, RossImportError> {
                 return Err(top_err(
                     "(rotor)",
                     String::new(),
-                    &format!("support node {} has no bearing to ground or to a further support node", support_of[s]),
+                    &format!(
+                        "support node {} has no bearing to ground or to a further support node",
+                        support_of[s]
+                    ),
                 ))
             }
         }
@@ -975,12 +988,21 @@ color = "#525252"
         let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nmyy = [2.0,]")
             .unwrap_err()
             .to_string();
-        assert!(e.contains("Bearing 0: mxx = \"\": a bearing mass coefficient of zero in one direction"), "{e}");
+        assert!(
+            e.contains(
+                "Bearing 0: mxx = \"\": a bearing mass coefficient of zero in one direction"
+            ),
+            "{e}"
+        );
         // Equal grounded mass coefficients are a point mass at the bearing's node.
         let b = bearing("kxx = [1e6,]\ncxx = [0.0,]\nmxx = [2.0,]").unwrap();
         assert_eq!(
             b.rotor.point_masses(),
-            &[PointMass { node: 1, mass_x: 2.0, mass_y: 2.0 }]
+            &[PointMass {
+                node: 1,
+                mass_x: 2.0,
+                mass_y: 2.0
+            }]
         );
         let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nmxx = [2.0,]\nmxy = [0.5,]")
             .unwrap_err()
@@ -1002,6 +1024,9 @@ color = "#525252"
         let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nn_link = 0")
             .unwrap_err()
             .to_string();
-        assert!(e.contains("n_link = 0: a bearing between two shaft nodes"), "{e}");
+        assert!(
+            e.contains("n_link = 0: a bearing between two shaft nodes"),
+            "{e}"
+        );
     }
 }

@@ -428,3 +428,85 @@ fn separation_operating_range_outside_the_sweep_or_reversed() {
         &["no damping"],
     );
 }
+
+#[test]
+fn point_masses_and_support_nodes_mistakes() {
+    let bearing = |support: &str| {
+        format!("[[bearing]]\nnode = 2\nkxx = 1e6\nkyy = 1e6\nsupport = \"{support}\"\n\n")
+    };
+    let pedestal = |name: &str, rest: &str| {
+        format!("[[support_node]]\nname = \"{name}\"\nkxx = 1e7\nkyy = 1e7\n{rest}\n\n")
+    };
+    let cases: Vec<(&str, String, Vec<&str>)> = vec![
+        (
+            "point-mass-negative",
+            "[[point_mass]]\nnode = 2\nmass = -1.0\n\n".to_string(),
+            vec!["point_mass[0].mass = -1.0", "must be positive"],
+        ),
+        (
+            "point-mass-x-zero",
+            "[[point_mass]]\nnode = 2\nmass_x = 0.0\nmass_y = 2.0\n\n".to_string(),
+            vec!["point_mass[0].mass_x = 0.0", "must be positive"],
+        ),
+        (
+            "point-mass-both",
+            "[[point_mass]]\nnode = 2\nmass = 1.0\nmass_x = 2.0\nmass_y = 2.0\n\n".to_string(),
+            vec!["point_mass[0].mass_x = 2.0", "either mass"],
+        ),
+        (
+            "point-mass-on-support",
+            "[[point_mass]]\nnode = 0\nmass = 1.0\n\n".to_string(),
+            vec!["point_mass[0].node = 0", "point mass and a rigid support"],
+        ),
+        (
+            "pedestal-mass-zero",
+            format!("{}{}", bearing("p"), pedestal("p", "mass = 0.0")),
+            vec!["support_node[0].mass = 0.0", "must be positive"],
+        ),
+        (
+            "pedestal-never-connected",
+            pedestal("p", "mass = 10.0"),
+            vec!["support_node[0].name = \"p\"", "never connected"],
+        ),
+        (
+            "pedestal-unknown-name",
+            format!("{}{}", bearing("q"), pedestal("p", "mass = 10.0")),
+            vec![
+                "bearing[0].support = \"q\"",
+                "unknown support node",
+                "\"p\"",
+            ],
+        ),
+        (
+            "pedestal-loop",
+            format!(
+                "{}{}{}",
+                bearing("p"),
+                pedestal("p", "mass = 10.0\nsupport = \"r\""),
+                pedestal("r", "mass = 10.0\nsupport = \"p\"")
+            ),
+            vec!["support_node[0].support = \"r\"", "stands on itself"],
+        ),
+        (
+            "pedestal-shared",
+            format!(
+                "{}{}{}",
+                bearing("p"),
+                bearing("p"),
+                pedestal("p", "mass = 10.0")
+            ),
+            vec!["bearing[1].support = \"p\"", "more than one"],
+        ),
+        (
+            "pedestal-missing-mass",
+            format!("{}{}", bearing("p"), pedestal("p", "")),
+            vec!["support_node[0]", "missing key `mass`"],
+        ),
+    ];
+    for (name, insert, needles) in cases {
+        let p = edited(name, "[[disk]]", &format!("{insert}[[disk]]"));
+        let mut all = vec![p.as_str()];
+        all.extend(needles.iter());
+        bad(&["critical", &p], &all);
+    }
+}

@@ -290,20 +290,32 @@ fn unrepresentable_ross_elements_are_errors_with_exit_2() {
 /// shaft, and grounded bearing mass coefficients, which ROSS adds to its node's mass.
 #[test]
 fn a_ross_3_2_rotor_with_a_pedestal_and_point_masses_imports() {
-    let (code, out, err) = run(&["import-ross", ross_file("pedestal_rotor_3_2").to_str().unwrap()]);
+    let (code, out, err) = run(&[
+        "import-ross",
+        ross_file("pedestal_rotor_3_2").to_str().unwrap(),
+    ]);
     assert_eq!(code, 0, "{err}");
     assert!(err.is_empty(), "{err}");
     let r = dsm_runtime::Rotor::from_toml_str(&out, "imported.toml").unwrap();
     assert_eq!(r.node_count(), 7);
     assert_eq!(r.support_nodes().len(), 1);
     let s = &r.support_nodes()[0];
-    assert_eq!((s.name.as_str(), s.mass_x, s.mass_y, s.below), ("node7", 8.0, 12.0, None));
+    assert_eq!(
+        (s.name.as_str(), s.mass_x, s.mass_y, s.below),
+        ("node7", 8.0, 12.0, None)
+    );
     let c = s.at(0.0);
     assert_eq!((c.kxx, c.kyy, c.cxx, c.cyy), (2e7, 3e7, 100.0, 100.0));
     let b0 = r.bearings().iter().find(|b| b.node == 0).unwrap();
     assert_eq!(b0.support, Some(0));
     assert_eq!(b0.at(0.0).kyy, 8e5);
-    assert!(r.bearings().iter().find(|b| b.node == 6).unwrap().support.is_none());
+    assert!(r
+        .bearings()
+        .iter()
+        .find(|b| b.node == 6)
+        .unwrap()
+        .support
+        .is_none());
     let mut masses: Vec<(usize, f64, f64)> = r
         .point_masses()
         .iter()

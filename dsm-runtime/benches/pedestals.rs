@@ -36,7 +36,11 @@ fn response(c: &mut Criterion) {
         g.bench_function(name, |b| {
             b.iter(|| {
                 w = if w > 3000.0 { 100.0 } else { w + 0.37 };
-                black_box(sw.solve(black_box(w)).expect("solves").nodes[2].orbit().major)
+                black_box(
+                    sw.solve(black_box(w)).expect("solves").nodes[2]
+                        .orbit()
+                        .major,
+                )
             })
         });
     }

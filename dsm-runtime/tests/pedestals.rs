@@ -174,11 +174,19 @@ fn unbalance_response_matches_the_fe_model() {
             let d = unbalance_response(&r, speed).unwrap();
             let fc = fe::unbalance_response(&coarse, speed).unwrap();
             let ff = fe::unbalance_response(&fine, speed).unwrap();
-            let scale = d.nodes.iter().map(|n| n.x.norm().max(n.y.norm())).fold(0.0, f64::max);
+            let scale = d
+                .nodes
+                .iter()
+                .map(|n| n.x.norm().max(n.y.norm()))
+                .fold(0.0, f64::max);
             for ((a, c), f) in d.nodes.iter().zip(&fc).zip(&ff) {
                 let (bx, by) = (richardson(c.x, f.x), richardson(c.y, f.y));
                 let e = (a.x - bx).norm().max((a.y - by).norm()) / scale;
-                assert!(e < tolerance(speed), "aniso {aniso} at {speed}: node {} off by {e:e}", a.node);
+                assert!(
+                    e < tolerance(speed),
+                    "aniso {aniso} at {speed}: node {} off by {e:e}",
+                    a.node
+                );
             }
         }
     }
@@ -217,7 +225,10 @@ fn support_motion_balances_the_pedestal() {
             g += zp[row][c] * (ub[c] - up[c]) + zg[row][c] * ub[c];
         }
         let scale = zb[0][0].norm() * shaft[0].norm();
-        assert!(f.norm() < 1e-9 * scale && g.norm() < 1e-9 * scale, "{f} {g}");
+        assert!(
+            f.norm() < 1e-9 * scale && g.norm() < 1e-9 * scale,
+            "{f} {g}"
+        );
     }
 }
 
@@ -230,9 +241,13 @@ fn damped_eigenvalues_match_the_fe_model() {
         let spin = 400.0;
         let fc = fe::damped_eigenvalues(&fe_model(&r, COARSE), spin).unwrap();
         let ff = fe::damped_eigenvalues(&fe_model(&r, FINE), spin).unwrap();
-        let fe: Vec<_> = fc.iter().zip(&ff).map(|(&a, &b)| richardson(a, b)).collect();
-        let d = first_damped_eigenvalues(&r, spin, 6, DAMPED_FIRST_GUESS, DAMPED_SEARCH_LIMIT)
-            .unwrap();
+        let fe: Vec<_> = fc
+            .iter()
+            .zip(&ff)
+            .map(|(&a, &b)| richardson(a, b))
+            .collect();
+        let d =
+            first_damped_eigenvalues(&r, spin, 6, DAMPED_FIRST_GUESS, DAMPED_SEARCH_LIMIT).unwrap();
         let mut seen = 0;
         for e in &d.eigenvalues {
             for _ in 0..e.multiplicity {
@@ -252,33 +267,37 @@ fn damped_eigenvalues_match_the_fe_model() {
 fn a_rigid_pedestal_is_the_plain_bearing() {
     let steel = Material::with_poisson(2.1e11, 7800.0, 0.3).unwrap();
     let el = ShaftElement::new(0.25, 0.05, 0.0, steel, None, BeamTheory::Timoshenko).unwrap();
-    let parts = |pedestal: bool| RotorParts {
-        name: "r".into(),
-        description: None,
-        elements: vec![el; 4],
-        disks: vec![Disk::new(2, 15.0, 0.1, 0.2).unwrap()],
-        bearings: vec![
-            if pedestal {
-                Bearing::constant(0, k(3e7, 3e7, 0.0)).unwrap().on(0)
+    let parts = |pedestal: bool| {
+        RotorParts {
+            name: "r".into(),
+            description: None,
+            elements: vec![el; 4],
+            disks: vec![Disk::new(2, 15.0, 0.1, 0.2).unwrap()],
+            bearings: vec![
+                if pedestal {
+                    Bearing::constant(0, k(3e7, 3e7, 0.0)).unwrap().on(0)
+                } else {
+                    Bearing::constant(0, k(3e7, 3e7, 0.0)).unwrap()
+                },
+                Bearing::constant(4, k(3e7, 3e7, 0.0)).unwrap(),
+            ],
+            supports: vec![],
+            unbalances: vec![Unbalance::new(2, 1e-4, 0.0).unwrap()],
+            couplings: vec![],
+            torsional_supports: vec![],
+            point_masses: vec![],
+            support_nodes: if pedestal {
+                vec![
+                    SupportNode::new("p", 50.0, 50.0, BearingLaw::Constant(k(3e16, 3e16, 0.0)))
+                        .unwrap(),
+                ]
             } else {
-                Bearing::constant(0, k(3e7, 3e7, 0.0)).unwrap()
+                vec![]
             },
-            Bearing::constant(4, k(3e7, 3e7, 0.0)).unwrap(),
-        ],
-        supports: vec![],
-        unbalances: vec![Unbalance::new(2, 1e-4, 0.0).unwrap()],
-        couplings: vec![],
-        torsional_supports: vec![],
-        point_masses: vec![],
-        support_nodes: if pedestal {
-            vec![SupportNode::new("p", 50.0, 50.0, BearingLaw::Constant(k(3e16, 3e16, 0.0)))
-                .unwrap()]
-        } else {
-            vec![]
-        },
-    }
-    .build()
-    .unwrap();
+        }
+        .build()
+        .unwrap()
+    };
     let (a, b) = (parts(true), parts(false));
     let ca = critical_speeds(&a, CriticalQuery::Below(5000.0)).unwrap();
     let cb = critical_speeds(&b, CriticalQuery::Below(5000.0)).unwrap();
@@ -293,7 +312,12 @@ fn a_rigid_pedestal_is_the_plain_bearing() {
             unbalance_response(&b, speed).unwrap(),
         );
         for (x, y) in ra.nodes.iter().zip(&rb.nodes) {
-            assert!((x.x - y.x).norm() < 1e-8 * y.x.norm().max(1e-12), "{} vs {}", x.x, y.x);
+            assert!(
+                (x.x - y.x).norm() < 1e-8 * y.x.norm().max(1e-12),
+                "{} vs {}",
+                x.x,
+                y.x
+            );
         }
     }
 }
@@ -304,7 +328,9 @@ fn an_isotropic_point_mass_is_a_disk_without_inertia() {
     let base = rotor(false, 0.0);
     let mut parts = base.clone().into_parts();
     let p = parts.point_masses.remove(0);
-    parts.disks.push(Disk::new(p.node, p.mass_x, 0.0, 0.0).unwrap());
+    parts
+        .disks
+        .push(Disk::new(p.node, p.mass_x, 0.0, 0.0).unwrap());
     let disk = parts.build().unwrap();
     let a = critical_speeds(&base, CriticalQuery::First(6)).unwrap();
     let b = critical_speeds(&disk, CriticalQuery::First(6)).unwrap();

@@ -372,7 +372,8 @@ impl CircularStiffness {
         for br in &rotor.bearings {
             if br.support.is_some() {
                 let m = lumped::bearing_matrix(rotor, br, Complex64::new(lambda, 0.0), omega);
-                self.forward.diag[br.node][0][0] += 0.5 * ((m[0][0] + m[1][1]) - i * (m[0][1] - m[1][0]));
+                self.forward.diag[br.node][0][0] +=
+                    0.5 * ((m[0][0] + m[1][1]) - i * (m[0][1] - m[1][0]));
                 continue;
             }
             let c = br.at(omega);

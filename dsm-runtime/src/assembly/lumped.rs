@@ -263,7 +263,9 @@ mod tests {
             .unwrap();
             supports.push(if k + 1 < levels { s.on(k + 1) } else { s });
         }
-        let b = Bearing::constant(0, coefficients(1e8, 100.0)).unwrap().on(0);
+        let b = Bearing::constant(0, coefficients(1e8, 100.0))
+            .unwrap()
+            .on(0);
         let b2 = Bearing::constant(2, coefficients(1e8, 100.0)).unwrap();
         crate::model::RotorParts {
             name: "t".into(),
@@ -305,10 +307,18 @@ mod tests {
                 }
             }
         };
-        link(0, Some(1), &coefficient_matrix(&r.bearings[0].at(omega), lambda));
+        link(
+            0,
+            Some(1),
+            &coefficient_matrix(&r.bearings[0].at(omega), lambda),
+        );
         for k in 0..3 {
             let s = &r.support_nodes[k];
-            link(1 + k, s.below.map(|b| b + 1), &coefficient_matrix(&s.at(omega), lambda));
+            link(
+                1 + k,
+                s.below.map(|b| b + 1),
+                &coefficient_matrix(&s.at(omega), lambda),
+            );
         }
         for k in 0..3 {
             let s = &r.support_nodes[k];
@@ -376,10 +386,18 @@ mod tests {
             a.view_mut((2, 2), (2, 2)).copy_from(&(k0 + k1));
             a.view_mut((0, 2), (2, 2)).copy_from(&(-k0));
             a.view_mut((2, 0), (2, 2)).copy_from(&(-k0));
-            for (d, mass) in [s0.mass_x, s0.mass_y, s1.mass_x, s1.mass_y].iter().enumerate() {
+            for (d, mass) in [s0.mass_x, s0.mass_y, s1.mass_x, s1.mass_y]
+                .iter()
+                .enumerate()
+            {
                 a[(d, d)] -= lambda * lambda * mass;
             }
-            let neg = a.symmetric_eigen().eigenvalues.iter().filter(|&&v| v < 0.0).count();
+            let neg = a
+                .symmetric_eigen()
+                .eigenvalues
+                .iter()
+                .filter(|&&v| v < 0.0)
+                .count();
             assert_eq!(p.negative, neg, "at {lambda}");
             assert!(p.negative >= last);
             last = p.negative;

@@ -23,8 +23,8 @@ pub(crate) mod unbalance_loads;
 pub(crate) use assemble::assemble_plane;
 pub use assemble::Form;
 pub(crate) use assemble::{
-    add_translation_block, apply_supports, assemble_complex_from_evaluated, assemble_plane_from_evaluated, scatter_plane,
-    PLANE_LEFT, PLANE_RIGHT,
+    add_translation_block, apply_supports, assemble_complex_from_evaluated,
+    assemble_plane_from_evaluated, scatter_plane, PLANE_LEFT, PLANE_RIGHT,
 };
 pub(crate) use assemble::{
     assemble_complex_cached, assemble_plane_cached, is_fixed, ComplexForm, PlaneForm, PLANE_DOFS,

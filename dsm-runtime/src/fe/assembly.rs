@@ -3,7 +3,9 @@
 
 use super::element::NelsonElement;
 use super::{FeError, Mesh};
-use crate::model::{Bearing, BearingCoefficients, Disk, PointMass, Rotor, SupportKind, SupportNode, Unbalance};
+use crate::model::{
+    Bearing, BearingCoefficients, Disk, PointMass, Rotor, SupportKind, SupportNode, Unbalance,
+};
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 

@@ -53,7 +53,6 @@ pub use response::{
     Response, ResponseSweep, SweepPoint, Sweeper,
 };
 pub use response_peak::{response_peak, ResponsePeak};
-pub use support_motion::{support_motions, SupportMotion};
 pub use separation::{
     api617_required_margin, separation_margins, separation_margins_observed, AfSource, NoHalfPower,
     OperatingRange, Placement, ResonancePeak, SeparationAnalysis, SeparationError,
@@ -62,6 +61,7 @@ pub use stability::{
     onset_speed, stability_map, DampedEigenvalueAt, Onset, OnsetSpeed, StabilityMap,
     StabilityPoint, StabilityVerdict, TrackedMode,
 };
+pub use support_motion::{support_motions, SupportMotion};
 pub use torsional::{
     axial_modes, torsional_modes, OrderCrossing, TrainMode, TrainModes, TrainStation, TRAIN_SAMPLES,
 };

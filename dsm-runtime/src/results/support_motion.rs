@@ -43,7 +43,8 @@ pub fn support_motions(
     for b in rotor.bearings().iter().filter(|b| b.support.is_some()) {
         let Some(n) = nodes.get(b.node) else { continue };
         let shaft = [n.x, n.y];
-        for (s, [x, y]) in lumped::support_motion(rotor, b, Complex64::new(lambda, 0.0), spin, shaft)
+        for (s, [x, y]) in
+            lumped::support_motion(rotor, b, Complex64::new(lambda, 0.0), spin, shaft)
         {
             out.push(SupportMotion {
                 support: s,

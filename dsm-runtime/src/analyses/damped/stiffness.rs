@@ -20,8 +20,8 @@ use super::element;
 use super::error::DampedError;
 use crate::assembly::lumped;
 use crate::assembly::{
-    add_translation_block, apply_supports, is_fixed, scatter_plane, Block, BlockTridiagonal, PlaneForm, PLANE_DOFS,
-    PLANE_LEFT, PLANE_RIGHT,
+    add_translation_block, apply_supports, is_fixed, scatter_plane, Block, BlockTridiagonal,
+    PlaneForm, PLANE_DOFS, PLANE_LEFT, PLANE_RIGHT,
 };
 use crate::kernels::{ElementMatrix8, SectionConstants};
 use crate::linalg::band_lu::BandLu;

@@ -115,7 +115,12 @@ pub(super) fn write(rotor: &Rotor) -> String {
         if s.mass_x == s.mass_y {
             let _ = writeln!(out, "mass = {}", num(s.mass_x));
         } else {
-            let _ = writeln!(out, "mass_x = {}\nmass_y = {}", num(s.mass_x), num(s.mass_y));
+            let _ = writeln!(
+                out,
+                "mass_x = {}\nmass_y = {}",
+                num(s.mass_x),
+                num(s.mass_y)
+            );
         }
         write_law(&mut out, &s.law);
         if let Some(t) = s.below {
@@ -128,7 +133,12 @@ pub(super) fn write(rotor: &Rotor) -> String {
         if p.mass_x == p.mass_y {
             let _ = writeln!(out, "mass = {}", num(p.mass_x));
         } else {
-            let _ = writeln!(out, "mass_x = {}\nmass_y = {}", num(p.mass_x), num(p.mass_y));
+            let _ = writeln!(
+                out,
+                "mass_x = {}\nmass_y = {}",
+                num(p.mass_x),
+                num(p.mass_y)
+            );
         }
     }
 

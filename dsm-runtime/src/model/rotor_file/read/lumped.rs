@@ -79,12 +79,7 @@ impl<'n> Links<'_, 'n> {
                     .bearings
                     .iter()
                     .filter_map(|b| b.support.map(Some))
-                    .chain(
-                        rotor
-                            .support_nodes
-                            .iter()
-                            .filter_map(|s| s.below.map(Some)),
-                    )
+                    .chain(rotor.support_nodes.iter().filter_map(|s| s.below.map(Some)))
                     .collect();
                 for ((k, n), v) in keys.zip(values) {
                     if v == target {
@@ -168,7 +163,8 @@ impl<'a> Reader<'a> {
         let tables = self.array_of_tables(root, "support_node", SUPPORT_NODE_KEYS)?;
         let mut keys = Vec::new();
         for t in &tables {
-            let (name, node) = self.required_string(t, "name", "the name bearings refer to it by")?;
+            let (name, node) =
+                self.required_string(t, "name", "the name bearings refer to it by")?;
             keys.push(SupportKeys {
                 name: name.to_string(),
                 name_key: t.key("name"),
