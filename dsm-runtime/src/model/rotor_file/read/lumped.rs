@@ -25,6 +25,9 @@ const SUPPORT_NODE_KEYS: &[&str] = &[
     "cyy",
 ];
 
+/// The key and value of each table's `node`.
+pub(super) type NodeKeys<'n> = Vec<(String, &'n Node)>;
+
 /// Where each support node and its `support` key are in the file.
 pub(super) struct SupportKeys<'n> {
     name: String,
@@ -139,7 +142,7 @@ impl<'a> Reader<'a> {
     pub(super) fn point_masses<'n>(
         &self,
         root: &Table<'n>,
-    ) -> Result<(Vec<PointMass>, Vec<(String, &'n Node)>)> {
+    ) -> Result<(Vec<PointMass>, NodeKeys<'n>)> {
         let mut out = Vec::new();
         let mut nodes = Vec::new();
         for t in self.array_of_tables(root, "point_mass", POINT_MASS_KEYS)? {
