@@ -28,9 +28,16 @@ fn plain(r: &Rotor) -> Rotor {
 fn response(c: &mut Criterion) {
     let full = rotor_file("pedestal-rotor.toml");
     let plain = plain(&full);
+    let mut p = full.clone().into_parts();
+    p.point_masses.clear();
+    let pedestals = p.build().expect("rotor");
     let mut g = c.benchmark_group("response_pedestals");
     g.measurement_time(Duration::from_secs(3));
-    for (name, rotor) in [("plain", &plain), ("pedestals_point_mass", &full)] {
+    for (name, rotor) in [
+        ("plain", &plain),
+        ("pedestals", &pedestals),
+        ("pedestals_point_mass", &full),
+    ] {
         let mut sw = Sweeper::new(rotor).expect("sweeper");
         let mut w = 100.0;
         g.bench_function(name, |b| {
