@@ -283,7 +283,7 @@ fn malformed_toml_names_its_line() {
 fn unknown_keys_anywhere() {
     assert_eq!(
         message(&edit("name = \"t\"", "name = \"t\"\nspeed = 3")),
-        "t.toml:2: speed = 3: unknown key (expected one of: name, description, beam, materials, shaft, disk, bearing, support, unbalance, coupling, torsional_support)"
+        "t.toml:2: speed = 3: unknown key (expected one of: name, description, beam, materials, shaft, disk, bearing, support, unbalance, coupling, torsional_support, point_mass, support_node)"
     );
     assert_eq!(
         message(&edit("rho = 7800.0", "rho = 7800.0\nrh0 = 1")),
@@ -295,7 +295,7 @@ fn unknown_keys_anywhere() {
     );
     assert_eq!(
         message(&edit("kyy = 1e7", "kyy = 1e7\nkzz = 1e7")),
-        "t.toml:22: bearing[0].kzz = 1e7: unknown key (expected one of: node, speeds, interpolation, extrapolation, kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy)"
+        "t.toml:22: bearing[0].kzz = 1e7: unknown key (expected one of: node, speeds, interpolation, extrapolation, kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy, support)"
     );
     assert_eq!(
         message(&edit(
