@@ -46,6 +46,8 @@ fn rotor(
         couplings,
         torsional_supports,
         thrust_bearings: vec![],
+        point_masses: vec![],
+        support_nodes: vec![],
     }
     .build()
     .unwrap()

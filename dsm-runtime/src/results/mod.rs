@@ -21,6 +21,7 @@ mod response_peak;
 mod separation;
 mod stability;
 mod static_deflection;
+mod support_motion;
 mod torsional;
 mod torsional_response;
 mod ucs;
@@ -68,6 +69,7 @@ pub use static_deflection::{
     static_deflection, Reaction, ReactionKind, StaticDeflection, StaticNode, StaticQuery,
     StaticStation, STANDARD_GRAVITY,
 };
+pub use support_motion::{support_motions, SupportMotion};
 pub use torsional::{
     axial_modes, torsional_modes, OrderCrossing, TrainMode, TrainModes, TrainStation, TRAIN_SAMPLES,
 };
