@@ -166,6 +166,7 @@ fn inconsistent_rotors() {
             kyy: 1e6,
             ..Default::default()
         }),
+        mass: Default::default(),
     });
     assert_eq!(
         edited.clone().build().unwrap_err(),

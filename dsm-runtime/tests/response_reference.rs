@@ -420,6 +420,7 @@ fn conservative(r: &Rotor) -> Rotor {
                 interpolation: *interpolation,
                 extrapolation: *extrapolation,
             },
+            BearingLaw::ShortJournal(_) => unreachable!("the rotors here have no journal"),
         };
     }
     out.build().unwrap()

@@ -60,10 +60,12 @@ fn damped(c: &BearingCoefficients) -> bool {
     c.cxx != 0.0 || c.cxy != 0.0 || c.cyx != 0.0 || c.cyy != 0.0
 }
 
-fn all(law: &BearingLaw) -> &[BearingCoefficients] {
+fn all(law: &BearingLaw) -> std::borrow::Cow<'_, [BearingCoefficients]> {
     match law {
-        BearingLaw::Constant(c) => std::slice::from_ref(c),
-        BearingLaw::Table { coefficients, .. } => coefficients,
+        BearingLaw::Constant(c) => std::borrow::Cow::Borrowed(std::slice::from_ref(c)),
+        BearingLaw::Table { coefficients, .. } => std::borrow::Cow::Borrowed(coefficients),
+        // Damped and cross-coupled at every speed: one speed says so.
+        BearingLaw::ShortJournal(j) => std::borrow::Cow::Owned(vec![j.state(0.0).coefficients]),
     }
 }
 
@@ -103,6 +105,15 @@ pub fn problem(rotor: &Rotor) -> Result<(Rotor, Option<Dropped>), CliError> {
             BearingLaw::Table { coefficients, .. } => {
                 for c in coefficients.iter_mut() {
                     *c = strip(c);
+                }
+            }
+            BearingLaw::ShortJournal(j) => {
+                for z in &mut j.zeroed[4..] {
+                    *z = true;
+                }
+                if any_skew {
+                    j.zeroed[1] = true;
+                    j.zeroed[2] = true;
                 }
             }
         }

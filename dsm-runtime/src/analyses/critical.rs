@@ -95,6 +95,12 @@ pub enum CriticalError {
         /// `kyx` [N/m].
         kyx: f64,
     },
+    /// A bearing whose mass coefficients are not symmetric positive semi-definite.
+    #[error("bearing at node {node} has mass coefficients that are not symmetric positive semi-definite (mxy != myx, or a negative mass): the undamped count needs a mass the node could carry; use the damped analyses")]
+    NonSymmetricBearingMass {
+        /// The bearing's node.
+        node: usize,
+    },
     /// The rotor can move as a rigid body without elastic resistance.
     #[error("the rotor has {count} rigid-body mode(s) at zero speed (free-free or under-supported: it needs supports or bearings at two nodes, or one clamped support, in both planes); critical speeds are counted from a positive definite static stiffness")]
     RigidBodyModes {
@@ -262,7 +268,26 @@ pub fn undamped(rotor: &Rotor) -> Result<Rotor, CriticalError> {
                 interpolation: *interpolation,
                 extrapolation: *extrapolation,
             },
+            BearingLaw::ShortJournal(j) => {
+                // Cross-coupled at every loaded speed unless the caller dropped it.
+                if !(j.zeroed[1] && j.zeroed[2]) {
+                    let c = j.state(0.0).coefficients;
+                    return Err(CriticalError::NonSymmetricBearing {
+                        node,
+                        kxy: c.kxy,
+                        kyx: c.kyx,
+                    });
+                }
+                let mut j = j.clone();
+                for z in &mut j.zeroed[4..] {
+                    *z = true;
+                }
+                BearingLaw::ShortJournal(j)
+            }
         };
+        if !b.has_symmetric_positive_mass() {
+            return Err(CriticalError::NonSymmetricBearingMass { node });
+        }
     }
     Ok(r)
 }

@@ -217,6 +217,12 @@ fn profile(law: &BearingLaw, d: StiffnessDirection) -> Profile {
                 extrapolation: *extrapolation,
             },
         },
+        // A model: sampled over the map's speeds like a table without table speeds.
+        BearingLaw::ShortJournal(_) => Profile::Table {
+            speeds: Vec::new(),
+            values: Vec::new(),
+            law: law.clone(),
+        },
     }
 }
 

@@ -151,7 +151,7 @@ fn point_terms_complex(rotor: &Rotor, lambda: f64, omega: f64, a: &mut BlockTrid
         b[1][1] += -d.jd * lambda * lambda + d.ip * omega * lambda;
     }
     for br in &rotor.bearings {
-        let c = br.at(omega);
+        let c = br.at_whirl(omega, lambda);
         let k = Complex64::new(c.kxx, -c.kxy);
         let damp = Complex64::new(c.cxx, -c.cxy);
         a.diag_mut(br.node)[0][0] += k + i * lambda * damp;
@@ -323,7 +323,7 @@ fn point_terms_plane(rotor: &Rotor, lambda: f64, omega: f64, a: &mut BlockTridia
         b[3][1] -= g;
     }
     for br in &rotor.bearings {
-        let c = br.at(omega);
+        let c = br.at_whirl(omega, lambda);
         let b = a.diag_mut(br.node);
         b[0][0] += c.kxx + i * lambda * c.cxx;
         b[0][2] += c.kxy + i * lambda * c.cxy;

@@ -284,7 +284,7 @@ impl CircularStiffness {
             c.gf = ZERO;
         }
         for (br, slot) in rotor.bearings.iter().zip(&self.slot_of_bearing) {
-            let c = br.at(omega);
+            let c = br.at_whirl(omega, lambda);
             let bxx = Complex64::new(c.kxx, lambda * c.cxx);
             let bxy = Complex64::new(c.kxy, lambda * c.cxy);
             let byx = Complex64::new(c.kyx, lambda * c.cyx);
@@ -332,7 +332,7 @@ impl CircularStiffness {
             f[1][1] += -d.jd * lambda * lambda + d.ip * omega * lambda;
         }
         for br in &rotor.bearings {
-            let c = br.at(omega);
+            let c = br.at_whirl(omega, lambda);
             let bxx = Complex64::new(c.kxx, lambda * c.cxx);
             let bxy = Complex64::new(c.kxy, lambda * c.cxy);
             let byx = Complex64::new(c.kyx, lambda * c.cyx);

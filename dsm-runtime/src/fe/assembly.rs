@@ -197,6 +197,14 @@ impl FeModel {
             }
             kb[(2 * node, 2 * node)] += Complex64::new(c.kxx, -c.kxy);
             cb[(2 * node, 2 * node)] += Complex64::new(c.cxx, -c.cxy);
+            // The complex form's mass is real: a skew mass (mxy = -myx != 0) has no place.
+            let bm = b.mass_at(omega);
+            if bm.mxy != 0.0 {
+                return Err(FeError::AnisotropicBearing {
+                    node: self.rotor_node(*node),
+                });
+            }
+            m[(2 * node, 2 * node)] += bm.mxx;
         }
         let dofs: Vec<usize> = (0..n)
             .filter(|&d| !self.is_fixed(d / 2, d % 2 == 1))
@@ -248,6 +256,10 @@ impl FeModel {
         for (node, b) in &self.bearings {
             let co = b.at(omega);
             let (x, y) = (4 * node, 4 * node + 2);
+            let bm = b.mass_at(omega);
+            for (p, q, mv) in [(x, x, bm.mxx), (x, y, bm.mxy), (y, x, bm.myx), (y, y, bm.myy)] {
+                m[(p, q)] += mv;
+            }
             for (p, q, kv, cv) in [
                 (x, x, co.kxx, co.cxx),
                 (x, y, co.kxy, co.cxy),

@@ -10,7 +10,9 @@ mod coupling;
 mod disk;
 mod error;
 mod interpolation;
+mod journal;
 mod material;
+mod rigid_reactions;
 mod rotor;
 #[cfg(feature = "io")]
 mod rotor_file;
@@ -21,12 +23,13 @@ mod unbalance;
 #[cfg(feature = "io")]
 pub use analysis_file::{AnalysisFile, AnalysisFileError, OperatingSpeeds, UnbalanceCase};
 pub use beam::{BeamTheory, UnknownBeamTheory};
-pub use bearing::{Bearing, BearingCoefficients, BearingLaw};
+pub use bearing::{Bearing, BearingCoefficients, BearingLaw, BearingMass, BearingMassLaw};
 pub use compressor_stage::{CompressorStage, CENTRIFUGAL_B};
 pub use coupling::{Coupling, TorsionalSupport};
 pub use disk::Disk;
 pub use error::InvalidValue;
 pub use interpolation::{Extrapolation, Interpolation, UnknownInterpolation};
+pub use journal::{JournalLoad, JournalState, ShortJournal, MAX_ECCENTRICITY_RATIO};
 pub use material::Material;
 pub use rotor::{Rotor, RotorError, RotorParts};
 #[cfg(feature = "io")]

@@ -273,7 +273,8 @@ impl Rotor {
 
     /// Whether the rotor is conservative at spin `spin` [rad/s]: no bearing damping at all
     /// there, every bearing stiffness symmetric (`kxy = kyx`) and positive semi-definite
-    /// (`kxx, kyy >= 0`, `kxx kyy >= kxy^2`). The shaft and disks have no damping, so the
+    /// (`kxx, kyy >= 0`, `kxx kyy >= kxy^2`), every bearing mass symmetric and positive
+    /// semi-definite. The shaft and disks have no damping, so the
     /// whirl is then a conservative gyroscopic system with real eigenvalues.
     pub fn is_conservative_at(&self, spin: f64) -> bool {
         self.bearings.iter().all(|b| {
@@ -286,6 +287,7 @@ impl Rotor {
                 && c.kxx >= 0.0
                 && c.kyy >= 0.0
                 && c.kxx * c.kyy >= c.kxy * c.kxy
+                && b.has_symmetric_positive_mass()
         })
     }
 

@@ -25,7 +25,7 @@ use crate::assembly::{
 use crate::kernels::{ElementMatrix8, SectionConstants};
 use crate::linalg::band_lu::BandLu;
 use crate::linalg::damped_block_factor::BlockFactor;
-use crate::model::{BearingCoefficients, Rotor};
+use crate::model::{BearingCoefficients, BearingMass, Rotor};
 use num_complex::Complex64;
 
 /// DOFs a node in the real-plane form.
@@ -55,7 +55,7 @@ pub struct DampedStiffness<'r> {
     element_k: Vec<ElementMatrix8>,
     /// Their coupling-block determinants `(phase, log10 |det|)`.
     element_det: Vec<(Complex64, f64)>,
-    bearings: Vec<(usize, BearingCoefficients)>,
+    bearings: Vec<(usize, BearingCoefficients, BearingMass)>,
     k: BlockTridiagonal<DOFS>,
     lu: BandLu,
     block: BlockFactor,
@@ -110,7 +110,7 @@ impl<'r> DampedStiffness<'r> {
             bearings: rotor
                 .bearings
                 .iter()
-                .map(|b| (b.node, b.at(spin)))
+                .map(|b| (b.node, b.at(spin), b.mass_at(spin)))
                 .collect(),
             k: BlockTridiagonal::zeros(nodes),
             lu: BandLu::new::<DOFS>(nodes),
@@ -214,12 +214,12 @@ impl<'r> DampedStiffness<'r> {
             b[1][3] += g;
             b[3][1] -= g;
         }
-        for &(node, c) in &self.bearings {
+        for &(node, c, m) in &self.bearings {
             let b = a.diag_mut(node);
-            b[0][0] += c.kxx + i * lambda * c.cxx;
-            b[0][2] += c.kxy + i * lambda * c.cxy;
-            b[2][0] += c.kyx + i * lambda * c.cyx;
-            b[2][2] += c.kyy + i * lambda * c.cyy;
+            b[0][0] += c.kxx + i * lambda * c.cxx - l2 * m.mxx;
+            b[0][2] += c.kxy + i * lambda * c.cxy - l2 * m.mxy;
+            b[2][0] += c.kyx + i * lambda * c.cyx - l2 * m.myx;
+            b[2][2] += c.kyy + i * lambda * c.cyy - l2 * m.myy;
         }
         apply_supports::<DOFS, PlaneForm>(self.rotor, a);
         Ok(())

@@ -3,9 +3,9 @@
 use super::tree::{self, Key, Node, Value};
 use super::RotorFileError;
 use crate::model::{
-    BeamTheory, Bearing, BearingCoefficients, Coupling, Disk, Extrapolation, Interpolation,
+    BeamTheory, Bearing, BearingCoefficients, BearingLaw, BearingMass, BearingMassLaw, Coupling, Disk, Extrapolation, Interpolation,
     InvalidValue, Material, Rotor, RotorError, ShaftElement, Support, SupportKind,
-    TorsionalSupport, Unbalance,
+    TorsionalSupport, Unbalance, JournalLoad, ShortJournal,
 };
 
 type Result<T> = std::result::Result<T, RotorFileError>;
@@ -39,7 +39,22 @@ const BEARING_KEYS: &[&str] = &[
     "cxy",
     "cyx",
     "cyy",
+    "mxx",
+    "mxy",
+    "myx",
+    "myy",
+    "model",
+    "diameter",
+    "length",
+    "clearance",
+    "viscosity",
+    "load",
 ];
+/// The keys of a bearing model (`model = "short-journal"`).
+const JOURNAL_KEYS: &[&str] = &["diameter", "length", "clearance", "viscosity", "load"];
+/// Standard gravity for the weight a journal bearing carries when its load is not given
+/// [m/s^2] (the rotor's weight acts in -y).
+const GRAVITY: f64 = 9.81;
 const SUPPORT_KEYS: &[&str] = &["node", "kind"];
 const UNBALANCE_KEYS: &[&str] = &["node", "me", "phase"];
 const COUPLING_KEYS: &[&str] = &[
@@ -433,8 +448,22 @@ impl<'a> Reader<'a> {
         }
         let mut bearings = Vec::new();
         let mut bearing_nodes = Vec::new();
-        for t in self.array_of_tables(&root, "bearing", BEARING_KEYS)? {
-            let (b, at) = self.bearing(&t)?;
+        let mut weighed_journals = Vec::new();
+        for (i, t) in self
+            .array_of_tables(&root, "bearing", BEARING_KEYS)?
+            .into_iter()
+            .enumerate()
+        {
+            let (b, at) = match t.get("model") {
+                Some(_) => self.journal_bearing(&t)?,
+                None => self.bearing(&t)?,
+            };
+            let b = self.bearing_mass(&t, b)?;
+            if let BearingLaw::ShortJournal(j) = &b.law {
+                if j.load_source == JournalLoad::RigidSupportReaction {
+                    weighed_journals.push((i, t.get("model").unwrap_or(t.node)));
+                }
+            }
             bearings.push(b);
             bearing_nodes.push((t.key("node"), at));
         }
@@ -564,7 +593,156 @@ impl<'a> Reader<'a> {
             };
             self.cx.rotor_error(&key, at, err.clone())
         })?;
+        let mut rotor = rotor;
+        if let Some(&(first, model)) = weighed_journals.first() {
+            let reactions = rotor.rigid_support_reactions(GRAVITY).ok_or_else(|| {
+                self.cx.invalid(
+                    &format!("bearing[{first}].model"),
+                    model,
+                    "no load given, and the rotor's weight has no rigid-support reactions (the bearings and supports do not hold it): give load = [N]",
+                )
+            })?;
+            for &(i, _) in &weighed_journals {
+                if let BearingLaw::ShortJournal(j) = &mut rotor.bearings[i].law {
+                    j.load = [0.0, -reactions[i]];
+                }
+            }
+        }
         Ok(rotor)
+    }
+
+    /// A bearing model: `model = "short-journal"` with its geometry and oil.
+    fn journal_bearing<'n>(&self, t: &Table<'n>) -> Result<(Bearing, &'n Node)> {
+        let (node, at) = self.node_index(t)?;
+        let (model, model_node) = self.required_string(t, "model", "short-journal")?;
+        if model != "short-journal" {
+            return Err(self.cx.unknown_name(
+                &t.key("model"),
+                model_node,
+                "bearing model",
+                "short-journal".to_string(),
+            ));
+        }
+        let given: Vec<&str> = BearingCoefficients::NAMES
+            .iter()
+            .copied()
+            .chain(["speeds", "interpolation", "extrapolation"])
+            .collect();
+        if let Some(name) = given.iter().find(|n| t.get(n).is_some()) {
+            return Err(self.cx.invalid(
+                &t.key(name),
+                t.get(name).unwrap_or(t.node),
+                "a bearing model computes its stiffness and damping: remove it, or remove model",
+            ));
+        }
+        let diameter = self.required_number(t, "diameter", "journal diameter [m]")?;
+        let length = self.required_number(t, "length", "bearing length [m]")?;
+        let clearance = self.required_number(t, "clearance", "radial clearance [m]")?;
+        let viscosity = self.required_number(t, "viscosity", "oil dynamic viscosity [Pa s]")?;
+        let load = self.number(t, "load")?;
+        if let Some(l) = &load {
+            if !(l.value.is_finite() && l.value > 0.0) {
+                return Err(self.cx.invalid(
+                    &l.key,
+                    l.node,
+                    "no eccentricity carries a load that is not positive: give the weight the bearing carries [N], which acts in -y (omit it to take the rotor's weight on rigid supports)",
+                ));
+            }
+        }
+        let (w, source) = match &load {
+            Some(l) => (l.value, JournalLoad::Given),
+            None => (0.0, JournalLoad::RigidSupportReaction),
+        };
+        let nums: Vec<&Num> = [&diameter, &length, &clearance, &viscosity]
+            .into_iter()
+            .chain(load.as_ref())
+            .collect();
+        let j = ShortJournal::new(
+            diameter.value,
+            length.value,
+            clearance.value,
+            viscosity.value,
+            [0.0, -w],
+            source,
+        )
+        .map_err(|e| self.model_error(t, e, &nums))?;
+        Ok((Bearing::short_journal(node, j), at))
+    }
+
+    /// The mass coefficients `mxx, mxy, myx, myy` [kg] of a bearing: numbers, or arrays of
+    /// one value per speed of its speed table.
+    fn bearing_mass(&self, t: &Table, b: Bearing) -> Result<Bearing> {
+        let names = BearingMass::NAMES;
+        let present: Vec<&str> = names.iter().copied().filter(|n| t.get(n).is_some()).collect();
+        let Some(&first) = present.first() else {
+            return Ok(b);
+        };
+        let table_len = match &b.law {
+            BearingLaw::Table { speeds, .. } => Some(speeds.len()),
+            _ => None,
+        };
+        let mass = match table_len {
+            None => {
+                let mut m = [0.0; 4];
+                let mut nums = Vec::new();
+                for (i, name) in names.iter().enumerate() {
+                    if let Some(n) = t.get(name) {
+                        if matches!(n.value, Value::Array(_)) {
+                            return Err(self.cx.invalid(
+                                &t.key(name),
+                                n,
+                                "an array of values needs a speed table: add speeds = [...] [rad/s]",
+                            ));
+                        }
+                    }
+                    if let Some(num) = self.number(t, name)? {
+                        m[i] = num.value;
+                        nums.push(num);
+                    }
+                }
+                let refs: Vec<&Num> = nums.iter().collect();
+                return b
+                    .with_mass(BearingMassLaw::Constant(BearingMass::from_array(m)))
+                    .map_err(|e| self.model_error(t, e, &refs));
+            }
+            Some(n) => {
+                let mut sets = vec![[0.0; 4]; n];
+                for (i, name) in names.iter().enumerate() {
+                    let Some(cn) = t.get(name) else { continue };
+                    let key = t.key(name);
+                    if as_number(cn).is_some() {
+                        return Err(self.cx.invalid(
+                            &key,
+                            cn,
+                            format!("a single value in a bearing with a speed table: give {n} values, one per speed"),
+                        ));
+                    }
+                    let col = self.number_array(t, name, cn)?;
+                    if col.len() != n {
+                        return Err(self.cx.invalid(
+                            &key,
+                            cn,
+                            format!("{} values, but speeds has {n}", col.len()),
+                        ));
+                    }
+                    for (j, (v, item)) in col.iter().enumerate() {
+                        if !v.is_finite() {
+                            return Err(self.cx.invalid(
+                                &format!("{key}[{j}]"),
+                                item,
+                                "must be a finite number",
+                            ));
+                        }
+                        sets[j][i] = *v;
+                    }
+                }
+                BearingMassLaw::Table(sets.into_iter().map(BearingMass::from_array).collect())
+            }
+        };
+        b.with_mass(mass).map_err(|e| {
+            let n = t.get(first).unwrap_or(t.node);
+            self.cx.invalid(&t.key(first), n, e.reason)
+        })
     }
 
     fn materials(&self, root: &Table) -> Result<Vec<(String, Material)>> {
@@ -659,6 +837,13 @@ impl<'a> Reader<'a> {
 
     fn bearing<'n>(&self, t: &Table<'n>) -> Result<(Bearing, &'n Node)> {
         let (node, at) = self.node_index(t)?;
+        if let Some(name) = JOURNAL_KEYS.iter().find(|n| t.get(n).is_some()) {
+            return Err(self.cx.invalid(
+                &t.key(name),
+                t.get(name).unwrap_or(t.node),
+                "a key of a bearing model: add model = \"short-journal\"",
+            ));
+        }
         let names = BearingCoefficients::NAMES;
         let Some(speeds_node) = t.get("speeds") else {
             for name in ["interpolation", "extrapolation"] {

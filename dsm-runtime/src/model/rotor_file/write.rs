@@ -1,7 +1,7 @@
 //! Writing a rotor file that reads back to the same rotor.
 
 use crate::model::{
-    cowper_kappa, BeamTheory, BearingLaw, Extrapolation, Interpolation, Material, Rotor,
+    cowper_kappa, BeamTheory, BearingLaw, BearingMassLaw, JournalLoad, Extrapolation, Interpolation, Material, Rotor,
     SupportKind,
 };
 use std::fmt::Write;
@@ -127,6 +127,36 @@ pub(super) fn write(rotor: &Rotor) -> String {
                 }
                 for (k, name) in names.iter().enumerate() {
                     let col = coefficients.iter().map(|c| c.to_array()[k]);
+                    if col.clone().any(|v| v != 0.0) {
+                        let _ = writeln!(out, "{name} = {}", array(col));
+                    }
+                }
+            }
+            BearingLaw::ShortJournal(j) => {
+                let _ = writeln!(out, "model = \"short-journal\"");
+                let _ = writeln!(out, "diameter = {}", num(j.diameter));
+                let _ = writeln!(out, "length = {}", num(j.length));
+                let _ = writeln!(out, "clearance = {}", num(j.clearance));
+                let _ = writeln!(out, "viscosity = {}", num(j.viscosity));
+                // A load from the rotor's weight is recomputed when the file is read.
+                if j.load_source == JournalLoad::Given {
+                    let _ = writeln!(out, "load = {}", num(-j.load[1]));
+                }
+            }
+        }
+        let mass_names = crate::model::BearingMass::NAMES;
+        match &b.mass {
+            BearingMassLaw::None => {}
+            BearingMassLaw::Constant(m) => {
+                for (name, v) in mass_names.iter().zip(m.to_array()) {
+                    if v != 0.0 {
+                        let _ = writeln!(out, "{name} = {}", num(v));
+                    }
+                }
+            }
+            BearingMassLaw::Table(t) => {
+                for (k, name) in mass_names.iter().enumerate() {
+                    let col = t.iter().map(|m| m.to_array()[k]);
                     if col.clone().any(|v| v != 0.0) {
                         let _ = writeln!(out, "{name} = {}", array(col));
                     }
