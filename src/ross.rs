@@ -4,8 +4,8 @@
 //! warning or ignored by name.
 
 use dsm_runtime::{
-    BeamTheory, Bearing, BearingCoefficients, Disk, Extrapolation, Interpolation, Material, Rotor,
-    ShaftElement,
+    BeamTheory, Bearing, BearingCoefficients, BearingMass, BearingMassLaw, Disk, Extrapolation,
+    Interpolation, Material, Rotor, ShaftElement,
 };
 use toml::{Table, Value};
 
@@ -82,7 +82,11 @@ const BEARING_KEYS: &[&str] = &[
     "kzz",
     "czz",
     "mzz",
+    "frequency",
 ];
+/// Keys a ROSS `SealElement` adds to a bearing's: information that does not change its
+/// dynamics (the leakage flow).
+const SEAL_KEYS: &[&str] = &["seal_leakage"];
 
 fn shown(v: &Value) -> String {
     match v {
@@ -247,6 +251,8 @@ pub fn import(text: &str, file: &str) -> Result<Imported, RossImportError> {
             "ShaftElement" => shafts.push((name.clone(), t)),
             "DiskElement" => disks.push((name.clone(), t)),
             "BearingElement" => bearings.push((name.clone(), t)),
+            // A seal is a bearing to the rotor: its coefficients are all that act.
+            "SealElement" => bearings.push((name.clone(), t)),
             _ => {
                 return Err(top_err(
                     name,
@@ -486,21 +492,37 @@ fn bearing(
         table: name,
         data: t,
     };
-    for k in ["n_link", "frequency"] {
-        if let Some(v) = t.get(k) {
-            let why = if k == "n_link" {
-                "a bearing linked to another node (support structure) has no dsm equivalent"
-            } else {
-                "coefficients tabulated over whirl frequency have no dsm equivalent (dsm tables are over spin speed)"
-            };
-            return Err(cx.err(k, v, why));
-        }
+    if let Some(v) = t.get("n_link") {
+        return Err(cx.err(
+            "n_link",
+            v,
+            "a bearing linked to another node (support structure) has no dsm equivalent",
+        ));
     }
-    cx.check_keys(BEARING_KEYS, "bearing")?;
+    let seal = name.starts_with("SealElement");
+    let allowed: Vec<&str> = BEARING_KEYS
+        .iter()
+        .chain(if seal { SEAL_KEYS } else { &[] })
+        .copied()
+        .collect();
+    cx.check_keys(&allowed, if seal { "seal" } else { "bearing" })?;
     let n = cx.node("n")?;
     check_node(&cx, n, nodes)?;
 
-    let speeds = cx.column("speed")?;
+    // ROSS evaluates a table over `frequency` (`speed` in the files ROSS 3.1 and 3.2 write) at
+    // the spin speed in every analysis: a dsm speed table.
+    let table_key = match (t.get("speed"), t.get("frequency")) {
+        (Some(_), Some(v)) => {
+            return Err(cx.err(
+                "frequency",
+                v,
+                "both speed and frequency tables: ROSS writes one of them",
+            ))
+        }
+        (None, Some(_)) => "frequency",
+        _ => "speed",
+    };
+    let speeds = cx.column(table_key)?;
     let len = speeds.as_ref().map_or(1, Vec::len);
     let col = |key: &str, fallback: Option<&str>| -> Result<Vec<f64>, RossImportError> {
         let c = match cx.column(key)? {
@@ -523,21 +545,16 @@ fn bearing(
             Err(cx.err(key, &t[key], what))
         }
     };
+    let mut mass_columns = Vec::new();
     for (key, fallback) in [
         ("mxx", None),
         ("mxy", None),
         ("myx", None),
         ("myy", Some("mxx")),
     ] {
-        if col(key, fallback)?.iter().any(|&v| v != 0.0) {
-            let k = if t.contains_key(key) { key } else { "mxx" };
-            return Err(cx.err(
-                k,
-                &t[k],
-                "bearing mass coefficients are not modelled by dsm",
-            ));
-        }
+        mass_columns.push(col(key, fallback)?);
     }
+    let has_mass = mass_columns.iter().flatten().any(|&v| v != 0.0);
     for key in ["kzz", "czz", "mzz"] {
         if col(key, None)?.iter().any(|&v| v != 0.0) {
             warnings.push(format!(
@@ -592,14 +609,26 @@ fn bearing(
             Extrapolation::Linear,
         ),
     };
-    result.map_err(|e| {
+    let table = speeds.is_some();
+    let b = result.map_err(|e| {
         let key = if e.field == "speeds" {
-            "speed"
+            table_key
         } else {
             e.field
         };
         cx.err(key, m_value(t, key), e.reason)
-    })
+    })?;
+    if !has_mass {
+        return Ok(b);
+    }
+    let set = |j: usize| BearingMass::from_array([0, 1, 2, 3].map(|k| mass_columns[k][j]));
+    let mass = if table {
+        BearingMassLaw::Table((0..len).map(set).collect())
+    } else {
+        BearingMassLaw::Constant(set(0))
+    };
+    b.with_mass(mass)
+        .map_err(|e| cx.err(e.field, m_value(t, e.field), e.reason))
 }
 
 #[cfg(test)]
@@ -714,9 +743,9 @@ color = "#525252"
             m.contains("parameters: default_damping_ratio = 0.01"),
             "{m}"
         );
-        let m = message(&format!("{SHAFT}\n[\"SealElement_Seal 0\"]\nn = 0\n"));
+        let m = message(&format!("{SHAFT}\n[\"MagneticBearingElement_0\"]\nn = 0\n"));
         assert!(
-            m.contains("SealElement_Seal 0") && m.contains("element kind SealElement"),
+            m.contains("MagneticBearingElement_0") && m.contains("element kind MagneticBearingElement"),
             "{m}"
         );
     }
@@ -741,6 +770,21 @@ color = "#525252"
     }
 
     #[test]
+    fn seals_are_bearings() {
+        let text = format!(
+            "{SHAFT}\n[\"SealElement_Seal 0\"]\nn = 1\ntag = \"Seal 0\"\nkxx = [1e6, 2e6]\nkxy = [3e5, 4e5]\ncxx = [10.0, 20.0]\nmxx = [0.1, 0.1]\nfrequency = [0.0, 100.0]\nseal_leakage = 0.01\n"
+        );
+        let b = import(&text, "seal.toml").unwrap();
+        let br = &b.rotor.bearings()[0];
+        assert_eq!(br.node, 1);
+        approx::assert_relative_eq!(br.at(100.0).kxy, 4e5, max_relative = 1e-15);
+        assert_eq!(br.mass_at(0.0).myy, 0.1);
+        // A bearing knows no leakage.
+        let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nseal_leakage = 0.01").unwrap_err();
+        assert!(e.to_string().contains("seal_leakage"), "{e}");
+    }
+
+    #[test]
     fn bearings_constant_and_tabulated() {
         let b = bearing("kxx = [1e6,]\ncxx = [10.0,]\nkzz = [0.0,]").unwrap();
         let c = b.rotor.bearings()[0].at(123.0);
@@ -759,10 +803,22 @@ color = "#525252"
             .warnings;
         assert_eq!(w.len(), 1);
         assert!(w[0].contains("kzz = [500000.0]"), "{w:?}");
-        let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nmyy = [2.0,]")
+        // Mass coefficients come over; myy defaults to mxx, as in ROSS.
+        let b = bearing("kxx = [1e6,]\ncxx = [0.0,]\nmxx = [2.0,]\nmxy = [0.5,]").unwrap();
+        let m = b.rotor.bearings()[0].mass_at(10.0);
+        assert_eq!((m.mxx, m.mxy, m.myx, m.myy), (2.0, 0.5, 0.0, 2.0));
+        // A table over `frequency` is a speed table, with its mass coefficients.
+        let b = bearing(
+            "kxx = [1e6, 3e6]\ncxx = [0.0, 0.0]\nmxx = [1.0, 3.0]\nfrequency = [0.0, 100.0]\ninterpolation = \"linear\"",
+        )
+        .unwrap();
+        let br = &b.rotor.bearings()[0];
+        assert_eq!(br.at(50.0).kxx, 2e6);
+        assert_eq!(br.mass_at(50.0).mxx, 2.0);
+        let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nspeed = [0.0,]\nfrequency = [0.0,]")
             .unwrap_err()
             .to_string();
-        assert!(e.contains("Bearing 0: myy = [2.0]: bearing mass"), "{e}");
+        assert!(e.contains("frequency"), "{e}");
         let e = bearing("kxx = [1e6, 2e6]\ncxx = [0.0,]\nspeed = [0.0, 1.0, 2.0]")
             .unwrap_err()
             .to_string();

@@ -76,6 +76,9 @@ enum Command {
     Draw(super::draw::DrawArgs),
     /// Convert a rotor saved by ROSS (TOML) into a dsm rotor file, on stdout.
     ImportRoss(super::import_ross::ImportRossArgs),
+    /// The bearing at one node over spin speeds: stiffness, damping and mass coefficients,
+    /// and a journal bearing's eccentricity ratio and attitude angle.
+    Bearing(super::bearing::BearingArgs),
 }
 
 /// A value the parsers of [`super::speed`] and friends refused, as `--flag VALUE: why`; any
@@ -132,5 +135,6 @@ where
         Command::Torsional(args) => super::torsional::run(args, out),
         Command::Draw(args) => super::draw::run(args, out),
         Command::ImportRoss(args) => super::import_ross::run(args, out),
+        Command::Bearing(args) => super::bearing::run(args, out),
     }
 }

@@ -1,6 +1,7 @@
 //! Subcommands of the `dsm` command line, one file each.
 
 pub mod app;
+pub mod bearing;
 pub mod campbell;
 pub mod critical;
 pub mod damped;

@@ -3,6 +3,7 @@
 //! quantities (node amplitudes, orbits (docs/theory.md section 6), mode shapes, whirl
 //! classes, the exact field inside elements). Uses every floor below.
 
+mod bearing_sweep;
 mod campbell;
 mod critical;
 mod damped;
@@ -22,6 +23,7 @@ mod stability;
 mod torsional;
 mod ucs;
 
+pub use bearing_sweep::{bearing_at_speeds, BearingPoint, NoBearingAt};
 pub use campbell::{campbell, campbell_observed, CampbellDiagram};
 pub use critical::{critical_speeds, whirl_speeds, CriticalSpeed, WhirlSpeed};
 pub use damped::{
