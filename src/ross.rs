@@ -745,7 +745,8 @@ color = "#525252"
         );
         let m = message(&format!("{SHAFT}\n[\"MagneticBearingElement_0\"]\nn = 0\n"));
         assert!(
-            m.contains("MagneticBearingElement_0") && m.contains("element kind MagneticBearingElement"),
+            m.contains("MagneticBearingElement_0")
+                && m.contains("element kind MagneticBearingElement"),
             "{m}"
         );
     }

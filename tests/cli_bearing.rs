@@ -48,7 +48,8 @@ fn the_journal_carries_half_the_weight_of_the_symmetric_rotor() {
         let eps = p["eccentricity_ratio"].as_f64().unwrap();
         let phi = p["attitude_angle"].as_f64().unwrap();
         let delta = 1.0 - eps * eps;
-        let load = a * omega * eps * (16.0 * eps * eps + PI * PI * delta).sqrt() / (4.0 * delta * delta);
+        let load =
+            a * omega * eps * (16.0 * eps * eps + PI * PI * delta).sqrt() / (4.0 * delta * delta);
         assert!((load - w).abs() < 1e-9 * w, "{omega}: {load} vs {w}");
         assert!((phi.tan() - PI * delta.sqrt() / (4.0 * eps)).abs() < 1e-9 * phi.tan());
         // The direct damping of the short bearing in the load frame is symmetric: cxy = cyx.
@@ -68,7 +69,10 @@ fn the_journal_carries_half_the_weight_of_the_symmetric_rotor() {
     ]);
     assert!(o.status.success());
     let text = String::from_utf8(o.stdout).unwrap();
-    assert!(text.contains("eccentricity_ratio") && text.contains("kxx [N/m]"), "{text}");
+    assert!(
+        text.contains("eccentricity_ratio") && text.contains("kxx [N/m]"),
+        "{text}"
+    );
     // At rest the eccentricity stops at 0.99.
     assert!(text.lines().nth(1).unwrap().contains("0.99"), "{text}");
 }
@@ -119,14 +123,57 @@ fn scratch(name: &str, text: &str) -> String {
 fn bad_journal_input_is_one_line_naming_the_key() {
     let base = std::fs::read_to_string(rotor("kikuchi-journal.toml")).unwrap();
     let cases: &[(&str, &str, &str, &[&str])] = &[
-        ("clearance-radius", "clearance = 40e-6   # radial [m]", "clearance = 0.02", &["bearing[0].clearance = 0.02", "smaller than the journal radius"]),
-        ("viscosity", "viscosity = 0.02    # [Pa s]", "viscosity = 0.0", &["bearing[0].viscosity = 0.0", "positive"]),
-        ("diameter", "diameter = 0.04     # [m]", "diameter = -0.04", &["bearing[0].diameter = -0.04", "positive"]),
-        ("length", "length = 0.02       # [m]", "length = 0", &["bearing[0].length = 0", "positive"]),
-        ("load", "viscosity = 0.02    # [Pa s]", "viscosity = 0.02\nload = -5.0", &["bearing[0].load = -5.0", "no eccentricity carries"]),
-        ("model", "model = \"short-journal\"", "model = \"tilting-pad\"", &["bearing[0].model = \"tilting-pad\"", "short-journal"]),
-        ("model-and-k", "viscosity = 0.02    # [Pa s]", "viscosity = 0.02\nkxx = 1e7", &["bearing[0].kxx = 1e7", "bearing model"]),
-        ("no-model", "model = \"short-journal\"\n", "", &["bearing[0].diameter", "model = \\\"short-journal\\\""]),
+        (
+            "clearance-radius",
+            "clearance = 40e-6   # radial [m]",
+            "clearance = 0.02",
+            &[
+                "bearing[0].clearance = 0.02",
+                "smaller than the journal radius",
+            ],
+        ),
+        (
+            "viscosity",
+            "viscosity = 0.02    # [Pa s]",
+            "viscosity = 0.0",
+            &["bearing[0].viscosity = 0.0", "positive"],
+        ),
+        (
+            "diameter",
+            "diameter = 0.04     # [m]",
+            "diameter = -0.04",
+            &["bearing[0].diameter = -0.04", "positive"],
+        ),
+        (
+            "length",
+            "length = 0.02       # [m]",
+            "length = 0",
+            &["bearing[0].length = 0", "positive"],
+        ),
+        (
+            "load",
+            "viscosity = 0.02    # [Pa s]",
+            "viscosity = 0.02\nload = -5.0",
+            &["bearing[0].load = -5.0", "no eccentricity carries"],
+        ),
+        (
+            "model",
+            "model = \"short-journal\"",
+            "model = \"tilting-pad\"",
+            &["bearing[0].model = \"tilting-pad\"", "short-journal"],
+        ),
+        (
+            "model-and-k",
+            "viscosity = 0.02    # [Pa s]",
+            "viscosity = 0.02\nkxx = 1e7",
+            &["bearing[0].kxx = 1e7", "bearing model"],
+        ),
+        (
+            "no-model",
+            "model = \"short-journal\"\n",
+            "",
+            &["bearing[0].diameter", "model = \\\"short-journal\\\""],
+        ),
     ];
     for (name, from, to, needles) in cases {
         assert!(base.contains(from), "{from}");
@@ -141,8 +188,18 @@ fn bad_journal_input_is_one_line_naming_the_key() {
             assert!(err.contains(&n), "{name}: `{n}` not in {err}");
         }
     }
-    let o = dsm(&["bearing", &rotor("kikuchi-journal.toml"), "--node", "2", "--speeds", "0:10:2"]);
+    let o = dsm(&[
+        "bearing",
+        &rotor("kikuchi-journal.toml"),
+        "--node",
+        "2",
+        "--speeds",
+        "0:10:2",
+    ]);
     let err = String::from_utf8(o.stderr).unwrap();
     assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("node 2 has no bearing (bearings at nodes 1, 5)"), "{err}");
+    assert!(
+        err.contains("node 2 has no bearing (bearings at nodes 1, 5)"),
+        "{err}"
+    );
 }

@@ -85,7 +85,10 @@ fn damped_eigenvalues_with_bearing_mass_match_the_disk_and_the_fe_model() {
     let a = first_damped_eigenvalues(&mass, 300.0, 4, 100.0, 1e5).unwrap();
     let b = first_damped_eigenvalues(&disk, 300.0, 4, 100.0, 1e5).unwrap();
     for (x, y) in a.eigenvalues.iter().zip(&b.eigenvalues) {
-        assert!((x.lambda - y.lambda).norm() < 1e-9 * y.lambda.norm(), "{x:?} {y:?}");
+        assert!(
+            (x.lambda - y.lambda).norm() < 1e-9 * y.lambda.norm(),
+            "{x:?} {y:?}"
+        );
     }
     // An anisotropic, coupled mass: against the converged FE model.
     let mut p = kikuchi().into_parts();
@@ -114,7 +117,11 @@ fn damped_eigenvalues_with_bearing_mass_match_the_disk_and_the_fe_model() {
             .iter()
             .map(|l| (l - e.lambda).norm())
             .fold(f64::INFINITY, f64::min);
-        assert!(nearest < 1e-5 * e.lambda.norm(), "{:?}: {nearest}", e.lambda);
+        assert!(
+            nearest < 1e-5 * e.lambda.norm(),
+            "{:?}: {nearest}",
+            e.lambda
+        );
     }
     // The undamped count refuses a mass the node could not carry.
     let e = critical_speeds(&r, CriticalQuery::First(2)).unwrap_err();

@@ -257,7 +257,12 @@ impl FeModel {
             let co = b.at(omega);
             let (x, y) = (4 * node, 4 * node + 2);
             let bm = b.mass_at(omega);
-            for (p, q, mv) in [(x, x, bm.mxx), (x, y, bm.mxy), (y, x, bm.myx), (y, y, bm.myy)] {
+            for (p, q, mv) in [
+                (x, x, bm.mxx),
+                (x, y, bm.mxy),
+                (y, x, bm.myx),
+                (y, y, bm.myy),
+            ] {
                 m[(p, q)] += mv;
             }
             for (p, q, kv, cv) in [

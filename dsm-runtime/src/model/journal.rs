@@ -196,7 +196,10 @@ impl ShortJournal {
         } else if w == 0.0 {
             (0.0, a * omega)
         } else {
-            (eccentricity_for(w / (a * omega), MAX_ECCENTRICITY_RATIO), a * omega)
+            (
+                eccentricity_for(w / (a * omega), MAX_ECCENTRICITY_RATIO),
+                a * omega,
+            )
         };
         let e2 = eps * eps;
         let delta = (1.0 - eps) * (1.0 + eps);

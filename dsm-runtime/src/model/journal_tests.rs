@@ -33,7 +33,10 @@ fn friswell_example_5_5_1_to_every_printed_digit() {
         (c.cyy / 1e3, 294.9, 4),
     ];
     for (i, (v, p, n)) in k.into_iter().chain(d).enumerate() {
-        assert!(agrees_to_print(v, p, n), "coefficient {i}: {v} vs printed {p}");
+        assert!(
+            agrees_to_print(v, p, n),
+            "coefficient {i}: {v} vs printed {p}"
+        );
     }
 }
 
@@ -62,7 +65,8 @@ fn film_force(b: &ShortJournal, omega: f64, q: [f64; 4]) -> [f64; 2] {
             2.0
         };
         let h = c + e * th.cos();
-        let p = -mu * l.powi(3) / h.powi(3) * (e_t * th.cos() + e * (psi_t - 0.5 * omega) * th.sin());
+        let p =
+            -mu * l.powi(3) / h.powi(3) * (e_t * th.cos() + e * (psi_t - 0.5 * omega) * th.sin());
         fr += w * p * th.cos();
         ft += w * p * th.sin();
     }
@@ -93,9 +97,18 @@ fn coefficients_are_the_derivatives_of_the_film_force() {
         let f0 = film_force(&b, omega, q0);
         let w = b.load[0].hypot(b.load[1]);
         for k in 0..2 {
-            assert!((f0[k] + b.load[k]).abs() < 1e-9 * w, "{f0:?} vs {:?}", b.load);
+            assert!(
+                (f0[k] + b.load[k]).abs() < 1e-9 * w,
+                "{f0:?} vs {:?}",
+                b.load
+            );
         }
-        let steps = [1e-6 * b.clearance, 1e-6 * b.clearance, 1e-6 * b.clearance * omega, 1e-6 * b.clearance * omega];
+        let steps = [
+            1e-6 * b.clearance,
+            1e-6 * b.clearance,
+            1e-6 * b.clearance * omega,
+            1e-6 * b.clearance * omega,
+        ];
         let mut jac = [[0.0; 4]; 2];
         for j in 0..4 {
             let (mut qp, mut qm) = (q0, q0);
@@ -107,10 +120,7 @@ fn coefficients_are_the_derivatives_of_the_film_force() {
             }
         }
         let c = s.coefficients;
-        let got = [
-            [c.kxx, c.kxy, c.cxx, c.cxy],
-            [c.kyx, c.kyy, c.cyx, c.cyy],
-        ];
+        let got = [[c.kxx, c.kxy, c.cxx, c.cxy], [c.kyx, c.kyy, c.cyx, c.cyy]];
         let kscale = c.kxx.abs().max(c.kyy.abs());
         let cscale = c.cxx.abs().max(c.cyy.abs());
         for i in 0..2 {
@@ -165,9 +175,18 @@ fn centred_limit() {
     let close = |a: f64, b: f64| (a - b).abs() < 1e-5 * b.abs().max(1.0);
     assert!(close(k[0][0], 8.0 / PI), "{k:?}");
     assert!(close(k[1][1], 4.0 / PI), "{k:?}");
-    assert!(close(k[0][1] * eps, 1.0) && close(k[1][0] * eps, -1.0), "{k:?}");
-    assert!(close(d[0][0] * eps, 2.0) && close(d[1][1] * eps, 2.0), "{d:?}");
-    assert!(close(d[0][1], -8.0 / PI) && close(d[1][0], -8.0 / PI), "{d:?}");
+    assert!(
+        close(k[0][1] * eps, 1.0) && close(k[1][0] * eps, -1.0),
+        "{k:?}"
+    );
+    assert!(
+        close(d[0][0] * eps, 2.0) && close(d[1][1] * eps, 2.0),
+        "{d:?}"
+    );
+    assert!(
+        close(d[0][1], -8.0 / PI) && close(d[1][0], -8.0 / PI),
+        "{d:?}"
+    );
     let s = b.state(omega);
     assert!((s.attitude_angle - 0.5 * PI).abs() < 1e-5);
     // Along the load's perpendicular: x, to the right of a load in -y for positive spin.
@@ -185,7 +204,7 @@ fn centred_limit() {
 fn wall_limit() {
     // eps -> 1 (heavy load, slow): with delta = 1 - eps^2, delta k_rr c / W -> 4,
     // sqrt(delta) c_rr c Omega / W -> 3 pi / 2, k_tt c / W -> 1 and the attitude
-    // angle -> 0; below the speed of MAX_ECCENTRICITY_RATIO the coefficients hold.
+    // angle -> 0 (0.112 here); below the speed of MAX_ECCENTRICITY_RATIO the coefficients hold.
     let b = ShortJournal::new(0.1, 0.03, 0.1e-3, 0.1, [0.0, -525.0], JournalLoad::Given).unwrap();
     let a = 0.1 * 0.05 * 0.03f64.powi(3) / 1e-8;
     // The speed at which eps = 0.9899 exactly.
@@ -201,7 +220,8 @@ fn wall_limit() {
     assert!((k[1][1] - 1.0).abs() < 0.01);
     assert!((delta.sqrt() * d[0][0] - 1.5 * PI).abs() < 0.05);
     let s = b.state(omega);
-    assert!(s.attitude_angle < 0.05);
+    let phi = (PI * delta.sqrt() / (4.0 * eps)).atan();
+    assert!((s.attitude_angle - phi).abs() < 1e-12 && s.attitude_angle < 0.12);
     // Slower still: held.
     let held = b.state(0.5 * omega);
     let edge = b.state(525.0 / (a * load_function(MAX_ECCENTRICITY_RATIO)));
@@ -226,13 +246,24 @@ fn eccentricity_solves_the_load_equation() {
 
 #[test]
 fn reversed_spin_is_the_mirror_image() {
-    let b = ShortJournal::new(0.08, 0.02, 80e-6, 0.02, [300.0, -900.0], JournalLoad::Given).unwrap();
-    let mirror = ShortJournal::new(0.08, 0.02, 80e-6, 0.02, [-300.0, -900.0], JournalLoad::Given)
-        .unwrap();
+    let b =
+        ShortJournal::new(0.08, 0.02, 80e-6, 0.02, [300.0, -900.0], JournalLoad::Given).unwrap();
+    let mirror = ShortJournal::new(
+        0.08,
+        0.02,
+        80e-6,
+        0.02,
+        [-300.0, -900.0],
+        JournalLoad::Given,
+    )
+    .unwrap();
     let f = b.state(-500.0).coefficients;
     let m = mirror.state(500.0).coefficients;
     assert_eq!((f.kxx, f.kyy, f.cxx, f.cyy), (m.kxx, m.kyy, m.cxx, m.cyy));
-    assert_eq!((f.kxy, f.kyx, f.cxy, f.cyx), (-m.kxy, -m.kyx, -m.cxy, -m.cyx));
+    assert_eq!(
+        (f.kxy, f.kyx, f.cxy, f.cyx),
+        (-m.kxy, -m.kyx, -m.cxy, -m.cyx)
+    );
 }
 
 #[test]
@@ -243,5 +274,8 @@ fn bad_geometry_is_refused() {
     assert_eq!(ok(-0.1, 0.03, 1e-4, 0.1).unwrap_err().field, "diameter");
     assert_eq!(ok(0.1, 0.0, 1e-4, 0.1).unwrap_err().field, "length");
     assert_eq!(ok(0.1, 0.03, 1e-4, 0.0).unwrap_err().field, "viscosity");
-    assert_eq!(ok(0.1, 0.03, 1e-4, f64::NAN).unwrap_err().field, "viscosity");
+    assert_eq!(
+        ok(0.1, 0.03, 1e-4, f64::NAN).unwrap_err().field,
+        "viscosity"
+    );
 }

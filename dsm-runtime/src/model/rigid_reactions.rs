@@ -97,7 +97,7 @@ impl Rotor {
 
 #[cfg(test)]
 mod tests {
-    use crate::model::{Bearing, BearingCoefficients, BeamTheory, Disk, Material, ShaftElement};
+    use crate::model::{BeamTheory, Bearing, BearingCoefficients, Disk, Material, ShaftElement};
     use crate::model::{Rotor, Support};
 
     fn shaft(n: usize, theory: BeamTheory) -> Vec<ShaftElement> {
@@ -122,13 +122,23 @@ mod tests {
         let els = shaft(4, BeamTheory::Timoshenko);
         let w = els[0].mass() / els[0].length * 9.81;
         let disk = Disk::new(1, 20.0, 0.1, 0.2).unwrap();
-        let r = Rotor::new("t", els, vec![disk], vec![spring(0), spring(3)], vec![], vec![])
-            .unwrap();
+        let r = Rotor::new(
+            "t",
+            els,
+            vec![disk],
+            vec![spring(0), spring(3)],
+            vec![],
+            vec![],
+        )
+        .unwrap();
         let got = r.rigid_support_reactions(9.81).unwrap();
         // Moments about node 0 (the shaft's 1 m weight acts at 0.5 m, node 3 overhangs).
         let total = w * 1.0 + 20.0 * 9.81;
         let r3_exact = (w * 1.0 * 0.5 + 20.0 * 9.81 * 0.25) / 0.75;
-        assert!((got[1] - r3_exact).abs() < 1e-9 * total, "{got:?} vs {r3_exact}");
+        assert!(
+            (got[1] - r3_exact).abs() < 1e-9 * total,
+            "{got:?} vs {r3_exact}"
+        );
         assert!((got[0] + got[1] - total).abs() < 1e-9 * total);
     }
 

@@ -42,7 +42,10 @@ pub fn bearing_at_speeds(
         let at = if at.is_empty() {
             "none".to_string()
         } else {
-            at.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(", ")
+            at.iter()
+                .map(|n| n.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
         };
         return Err(NoBearingAt { node, at });
     }

@@ -3,9 +3,9 @@
 use super::tree::{self, Key, Node, Value};
 use super::RotorFileError;
 use crate::model::{
-    BeamTheory, Bearing, BearingCoefficients, BearingLaw, BearingMass, BearingMassLaw, Coupling, Disk, Extrapolation, Interpolation,
-    InvalidValue, Material, Rotor, RotorError, ShaftElement, Support, SupportKind,
-    TorsionalSupport, Unbalance, JournalLoad, ShortJournal,
+    BeamTheory, Bearing, BearingCoefficients, BearingLaw, BearingMass, BearingMassLaw, Coupling,
+    Disk, Extrapolation, Interpolation, InvalidValue, JournalLoad, Material, Rotor, RotorError,
+    ShaftElement, ShortJournal, Support, SupportKind, TorsionalSupport, Unbalance,
 };
 
 type Result<T> = std::result::Result<T, RotorFileError>;
@@ -673,7 +673,11 @@ impl<'a> Reader<'a> {
     /// one value per speed of its speed table.
     fn bearing_mass(&self, t: &Table, b: Bearing) -> Result<Bearing> {
         let names = BearingMass::NAMES;
-        let present: Vec<&str> = names.iter().copied().filter(|n| t.get(n).is_some()).collect();
+        let present: Vec<&str> = names
+            .iter()
+            .copied()
+            .filter(|n| t.get(n).is_some())
+            .collect();
         let Some(&first) = present.first() else {
             return Ok(b);
         };

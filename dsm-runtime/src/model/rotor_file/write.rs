@@ -1,8 +1,8 @@
 //! Writing a rotor file that reads back to the same rotor.
 
 use crate::model::{
-    cowper_kappa, BeamTheory, BearingLaw, BearingMassLaw, JournalLoad, Extrapolation, Interpolation, Material, Rotor,
-    SupportKind,
+    cowper_kappa, BeamTheory, BearingLaw, BearingMassLaw, Extrapolation, Interpolation,
+    JournalLoad, Material, Rotor, SupportKind,
 };
 use std::fmt::Write;
 
