@@ -597,6 +597,7 @@ fn bearing(
             ))
         }
     };
+    let table = speeds.is_some();
     let result = match speeds {
         None => Bearing::constant(n, coefficients(0)),
         Some(s) => Bearing::table_with(
@@ -609,7 +610,6 @@ fn bearing(
             Extrapolation::Linear,
         ),
     };
-    let table = speeds.is_some();
     let b = result.map_err(|e| {
         let key = if e.field == "speeds" {
             table_key

@@ -76,7 +76,10 @@ impl Rotor {
             // A rotor the rigid supports do not hold has a singular free stiffness.
             let scale = k.amax();
             let pivots = lu.u().diagonal();
-            if pivots.iter().any(|p| !(p.abs() > 1e-12 * scale)) {
+            if pivots
+                .iter()
+                .any(|p| p.is_nan() || p.abs() <= 1e-12 * scale)
+            {
                 return None;
             }
             lu.solve(&ff)?
