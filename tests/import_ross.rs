@@ -244,11 +244,6 @@ fn unrepresentable_ross_elements_are_errors_with_exit_2() {
             "ShaftElement_Shaft Element 1: odr = 0.04: tapered element",
         ),
         (
-            "mxx = [ 0.0,]",
-            "mxx = [ 1.5,]",
-            "BearingElement_Bearing 0: mxx = [1.5]: bearing mass coefficients are not modelled",
-        ),
-        (
             "[\"DiskElement_Disk 0\"]",
             "[\"PointMass_Point Mass 0\"]\nn = 1\nm = 1.0\n\n[\"DiskElement_Disk 0\"]",
             "PointMass_Point Mass 0",
@@ -263,6 +258,12 @@ fn unrepresentable_ross_elements_are_errors_with_exit_2() {
         assert_eq!(err.lines().count(), 1, "{err}");
         assert!(err.contains(expect), "{err}");
     }
+    // Bearing mass coefficients come over.
+    let p = dir.join("mass.toml");
+    std::fs::write(&p, text.replacen("mxx = [ 0.0,]", "mxx = [ 1.5,]", 1)).unwrap();
+    let (code, out, err) = run(&["import-ross", p.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("mxx = 1.5"), "{out}");
     // Axial coefficients: a warning on stderr, and the rotor is still written.
     let p = dir.join("axial.toml");
     std::fs::write(&p, text.replacen("kzz = [ 0.0,]", "kzz = [ 1e6,]", 1)).unwrap();

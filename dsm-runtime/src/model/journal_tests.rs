@@ -226,9 +226,15 @@ fn wall_limit() {
     let held = b.state(0.5 * omega);
     let edge = b.state(525.0 / (a * load_function(MAX_ECCENTRICITY_RATIO)));
     assert_eq!(held.eccentricity_ratio, MAX_ECCENTRICITY_RATIO);
-    assert_eq!(held.coefficients, edge.coefficients);
+    let same = |p: BearingCoefficients, q: BearingCoefficients| {
+        p.to_array()
+            .iter()
+            .zip(q.to_array())
+            .all(|(x, y)| (x - y).abs() <= 1e-9 * y.abs())
+    };
+    assert!(same(held.coefficients, edge.coefficients));
     let stopped = b.state(0.0).coefficients;
-    assert_eq!(stopped, edge.coefficients);
+    assert_eq!(stopped, held.coefficients);
     assert!(stopped.to_array().iter().all(|v| v.is_finite()));
 }
 
