@@ -4,8 +4,8 @@
 //! warning or ignored by name.
 
 use dsm_runtime::{
-    BeamTheory, Bearing, BearingCoefficients, Disk, Extrapolation, Interpolation, Material,
-    PointMass, Rotor, RotorParts, ShaftElement, SupportNode,
+    BeamTheory, Bearing, BearingCoefficients, BearingMass, BearingMassLaw, Disk, Extrapolation,
+    Interpolation, Material, PointMass, Rotor, RotorParts, ShaftElement, SupportNode,
 };
 use toml::{Table, Value};
 
@@ -84,7 +84,11 @@ const BEARING_KEYS: &[&str] = &[
     "czz",
     "mzz",
     "n_link",
+    "frequency",
 ];
+/// Keys a ROSS `SealElement` adds to a bearing's: information that does not change its
+/// dynamics (the leakage flow).
+const SEAL_KEYS: &[&str] = &["seal_leakage"];
 
 fn shown(v: &Value) -> String {
     match v {
@@ -261,6 +265,8 @@ pub fn import(text: &str, file: &str) -> Result<Imported, RossImportError> {
             "DiskElement" => disks.push((name.clone(), t)),
             "BearingElement" => bearings.push((name.clone(), t)),
             "PointMass" => point_masses.push((name.clone(), t)),
+            // A seal is a bearing to the rotor: its coefficients are all that act.
+            "SealElement" => bearings.push((name.clone(), t)),
             _ => {
                 return Err(top_err(
                     name,
@@ -376,27 +382,13 @@ pub fn import(text: &str, file: &str) -> Result<Imported, RossImportError> {
         if r.node <= nodes {
             let mut b = r.bearing;
             b.support = r.link.and_then(index_of);
-            if let Some((mx, my)) = r.mass {
-                if r.link.is_some() {
-                    return Err(cx.err(
-                        "mxx",
-                        m_value(r.table, "mxx"),
-                        "mass coefficients of a bearing linked to a support node act on the relative motion (an inerter), which dsm does not model",
-                    ));
-                }
-                // ROSS adds a grounded bearing's mass coefficients to its node's mass matrix:
-                // a point mass there.
-                rotor_masses.push(PointMass {
-                    node: b.node,
-                    mass_x: mx,
-                    mass_y: my,
-                });
-            }
+            // ROSS adds a bearing's mass coefficients as it adds its stiffness (on the relative
+            // motion across a link); dsm's bearing mass coefficients act the same way.
             rotor_bearings.push(b);
             continue;
         }
         let Some(s) = index_of(r.node) else { continue };
-        if r.mass.is_some() {
+        if r.bearing.has_mass() {
             return Err(cx.err(
                 "mxx",
                 m_value(r.table, "mxx"),
@@ -664,15 +656,14 @@ fn m_value<'t>(t: &'t Table, key: &str) -> &'t Value {
         .unwrap_or_else(|| NONE.get_or_init(|| Value::String(String::new())))
 }
 
-/// A ROSS bearing as read: its dsm bearing (coefficients at its node), the node it links to
-/// (`n_link`) and its mass coefficients `(mxx, myy)` if any.
+/// A ROSS bearing as read: its dsm bearing (coefficients and mass coefficients at its node)
+/// and the node it links to (`n_link`).
 struct RossBearing<'t> {
     name: String,
     table: &'t Table,
     node: usize,
     link: Option<usize>,
     bearing: Bearing,
-    mass: Option<(f64, f64)>,
 }
 
 fn bearing<'t>(
@@ -686,21 +677,33 @@ fn bearing<'t>(
         table: name,
         data: t,
     };
-    if let Some(v) = t.get("frequency") {
-        return Err(cx.err(
-            "frequency",
-            v,
-            "coefficients tabulated over whirl frequency have no dsm equivalent (dsm tables are over spin speed)",
-        ));
-    }
-    cx.check_keys(BEARING_KEYS, "bearing")?;
+    let seal = name.starts_with("SealElement");
+    let allowed: Vec<&str> = BEARING_KEYS
+        .iter()
+        .chain(if seal { SEAL_KEYS } else { &[] })
+        .copied()
+        .collect();
+    cx.check_keys(&allowed, if seal { "seal" } else { "bearing" })?;
     let n = cx.node("n")?;
     let link = match t.get("n_link") {
         None => None,
         Some(_) => Some(cx.node("n_link")?),
     };
 
-    let speeds = cx.column("speed")?;
+    // ROSS evaluates a table over `frequency` (`speed` in the files ROSS 3.1 and 3.2 write) at
+    // the spin speed in every analysis: a dsm speed table.
+    let table_key = match (t.get("speed"), t.get("frequency")) {
+        (Some(_), Some(v)) => {
+            return Err(cx.err(
+                "frequency",
+                v,
+                "both speed and frequency tables: ROSS writes one of them",
+            ))
+        }
+        (None, Some(_)) => "frequency",
+        _ => "speed",
+    };
+    let speeds = cx.column(table_key)?;
     let len = speeds.as_ref().map_or(1, Vec::len);
     let col = |key: &str, fallback: Option<&str>| -> Result<Vec<f64>, RossImportError> {
         let c = match cx.column(key)? {
@@ -723,44 +726,16 @@ fn bearing<'t>(
             Err(cx.err(key, &t[key], what))
         }
     };
-    let mut mass = [0.0; 2];
+    let mut mass_columns = Vec::new();
     for (key, fallback) in [
         ("mxx", None),
         ("mxy", None),
         ("myx", None),
         ("myy", Some("mxx")),
     ] {
-        let c = col(key, fallback)?;
-        if c.iter().all(|&v| v == 0.0) {
-            continue;
-        }
-        let k = if t.contains_key(key) { key } else { "mxx" };
-        let why = if key == "mxy" || key == "myx" {
-            Some("cross-coupled bearing mass coefficients are not modelled by dsm")
-        } else if c.iter().any(|&v| v != c[0]) {
-            Some("bearing mass coefficients that vary over the table are not modelled by dsm")
-        } else if c[0] < 0.0 {
-            Some("negative bearing mass coefficients are not modelled by dsm (a point mass is positive)")
-        } else {
-            None
-        };
-        if let Some(why) = why {
-            return Err(cx.err(k, &t[k], why));
-        }
-        mass[usize::from(key == "myy")] = c[0];
+        mass_columns.push(col(key, fallback)?);
     }
-    let mass = if mass == [0.0, 0.0] {
-        None
-    } else if mass[0] > 0.0 && mass[1] > 0.0 {
-        Some((mass[0], mass[1]))
-    } else {
-        let k = if mass[0] == 0.0 { "mxx" } else { "myy" };
-        return Err(cx.err(
-            k,
-            m_value(t, k),
-            "a bearing mass coefficient of zero in one direction only: dsm's point masses are positive in both",
-        ));
-    };
+    let has_mass = mass_columns.iter().flatten().any(|&v| v != 0.0);
     for key in ["kzz", "czz", "mzz"] {
         if col(key, None)?.iter().any(|&v| v != 0.0) {
             warnings.push(format!(
@@ -803,6 +778,7 @@ fn bearing<'t>(
             ))
         }
     };
+    let table = speeds.is_some();
     let result = match speeds {
         None => Bearing::constant(n, coefficients(0)),
         Some(s) => Bearing::table_with(
@@ -817,19 +793,31 @@ fn bearing<'t>(
     };
     let bearing = result.map_err(|e| {
         let key = if e.field == "speeds" {
-            "speed"
+            table_key
         } else {
             e.field
         };
         cx.err(key, m_value(t, key), e.reason)
     })?;
+    let bearing = if has_mass {
+        let set = |j: usize| BearingMass::from_array([0, 1, 2, 3].map(|k| mass_columns[k][j]));
+        let mass = if table {
+            BearingMassLaw::Table((0..len).map(set).collect())
+        } else {
+            BearingMassLaw::Constant(set(0))
+        };
+        bearing
+            .with_mass(mass)
+            .map_err(|e| cx.err(e.field, m_value(t, e.field), e.reason))?
+    } else {
+        bearing
+    };
     Ok(RossBearing {
         name: name.to_string(),
         table: t,
         node: n,
         link,
         bearing,
-        mass,
     })
 }
 
@@ -965,9 +953,10 @@ color = "#525252"
             m.contains("parameters: default_damping_ratio = 0.01"),
             "{m}"
         );
-        let m = message(&format!("{SHAFT}\n[\"SealElement_Seal 0\"]\nn = 0\n"));
+        let m = message(&format!("{SHAFT}\n[\"MagneticBearingElement_0\"]\nn = 0\n"));
         assert!(
-            m.contains("SealElement_Seal 0") && m.contains("element kind SealElement"),
+            m.contains("MagneticBearingElement_0")
+                && m.contains("element kind MagneticBearingElement"),
             "{m}"
         );
     }
@@ -992,6 +981,21 @@ color = "#525252"
     }
 
     #[test]
+    fn seals_are_bearings() {
+        let text = format!(
+            "{SHAFT}\n[\"SealElement_Seal 0\"]\nn = 1\ntag = \"Seal 0\"\nkxx = [1e6, 2e6]\nkxy = [3e5, 4e5]\ncxx = [10.0, 20.0]\nmxx = [0.1, 0.1]\nfrequency = [0.0, 100.0]\nseal_leakage = 0.01\n"
+        );
+        let b = import(&text, "seal.toml").unwrap();
+        let br = &b.rotor.bearings()[0];
+        assert_eq!(br.node, 1);
+        approx::assert_relative_eq!(br.at(100.0).kxy, 4e5, max_relative = 1e-15);
+        assert_eq!(br.mass_at(0.0).myy, 0.1);
+        // A bearing knows no leakage.
+        let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nseal_leakage = 0.01").unwrap_err();
+        assert!(e.to_string().contains("seal_leakage"), "{e}");
+    }
+
+    #[test]
     fn bearings_constant_and_tabulated() {
         let b = bearing("kxx = [1e6,]\ncxx = [10.0,]\nkzz = [0.0,]").unwrap();
         let c = b.rotor.bearings()[0].at(123.0);
@@ -1010,29 +1014,22 @@ color = "#525252"
             .warnings;
         assert_eq!(w.len(), 1);
         assert!(w[0].contains("kzz = [500000.0]"), "{w:?}");
-        let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nmyy = [2.0,]")
+        // Mass coefficients come over; myy defaults to mxx, as in ROSS.
+        let b = bearing("kxx = [1e6,]\ncxx = [0.0,]\nmxx = [2.0,]\nmxy = [0.5,]").unwrap();
+        let m = b.rotor.bearings()[0].mass_at(10.0);
+        assert_eq!((m.mxx, m.mxy, m.myx, m.myy), (2.0, 0.5, 0.0, 2.0));
+        // A table over `frequency` is a speed table, with its mass coefficients.
+        let b = bearing(
+            "kxx = [1e6, 3e6]\ncxx = [0.0, 0.0]\nmxx = [1.0, 3.0]\nfrequency = [0.0, 100.0]\ninterpolation = \"linear\"",
+        )
+        .unwrap();
+        let br = &b.rotor.bearings()[0];
+        assert_eq!(br.at(50.0).kxx, 2e6);
+        assert_eq!(br.mass_at(50.0).mxx, 2.0);
+        let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nspeed = [0.0,]\nfrequency = [0.0,]")
             .unwrap_err()
             .to_string();
-        assert!(
-            e.contains(
-                "Bearing 0: mxx = \"\": a bearing mass coefficient of zero in one direction"
-            ),
-            "{e}"
-        );
-        // Equal grounded mass coefficients are a point mass at the bearing's node.
-        let b = bearing("kxx = [1e6,]\ncxx = [0.0,]\nmxx = [2.0,]").unwrap();
-        assert_eq!(
-            b.rotor.point_masses(),
-            &[PointMass {
-                node: 1,
-                mass_x: 2.0,
-                mass_y: 2.0
-            }]
-        );
-        let e = bearing("kxx = [1e6,]\ncxx = [0.0,]\nmxx = [2.0,]\nmxy = [0.5,]")
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("mxy = [0.5]: cross-coupled bearing mass"), "{e}");
+        assert!(e.contains("frequency"), "{e}");
         let e = bearing("kxx = [1e6, 2e6]\ncxx = [0.0,]\nspeed = [0.0, 1.0, 2.0]")
             .unwrap_err()
             .to_string();

@@ -167,6 +167,7 @@ fn inconsistent_rotors() {
             ..Default::default()
         }),
         support: None,
+        mass: Default::default(),
     });
     assert_eq!(
         edited.clone().build().unwrap_err(),

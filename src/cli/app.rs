@@ -85,6 +85,9 @@ enum Command {
     /// Frequency response function between two degrees of freedom of the spinning rotor
     /// (receptance, mobility or accelerance): table, JSON, Bode and Nyquist plots.
     Frf(super::frf::FrfArgs),
+    /// The bearing at one node over spin speeds: stiffness, damping and mass coefficients,
+    /// and a journal bearing's eccentricity ratio and attitude angle.
+    Bearing(super::bearing::BearingArgs),
 }
 
 /// A value the parsers of [`super::speed`] and friends refused, as `--flag VALUE: why`; any
@@ -144,5 +147,6 @@ where
         Command::ImportRoss(args) => super::import_ross::run(args, out),
         Command::Static(args) => super::static_deflection::run(args, out),
         Command::Frf(args) => super::frf::run(args, out),
+        Command::Bearing(args) => super::bearing::run(args, out),
     }
 }

@@ -2,6 +2,7 @@
 
 pub mod app;
 pub mod axial;
+pub mod bearing;
 pub mod campbell;
 pub mod critical;
 pub mod critical_args;

@@ -157,7 +157,7 @@ fn point_terms_complex(rotor: &Rotor, lambda: f64, omega: f64, a: &mut BlockTrid
             a.diag_mut(br.node)[0][0] += lumped::complex_value(&m);
             continue;
         }
-        let c = br.at(omega);
+        let c = br.at_whirl(omega, lambda);
         let k = Complex64::new(c.kxx, -c.kxy);
         let damp = Complex64::new(c.cxx, -c.cxy);
         a.diag_mut(br.node)[0][0] += k + i * lambda * damp;
@@ -337,7 +337,7 @@ fn point_terms_plane(rotor: &Rotor, lambda: f64, omega: f64, a: &mut BlockTridia
             add_translation_block(a.diag_mut(br.node), &m);
             continue;
         }
-        let c = br.at(omega);
+        let c = br.at_whirl(omega, lambda);
         let b = a.diag_mut(br.node);
         b[0][0] += c.kxx + i * lambda * c.cxx;
         b[0][2] += c.kxy + i * lambda * c.cxy;

@@ -325,7 +325,7 @@ impl CircularStiffness {
                 add(br.node, *slot, m);
                 continue;
             }
-            let c = br.at(omega);
+            let c = br.at_whirl(omega, lambda);
             let bxx = Complex64::new(c.kxx, lambda * c.cxx);
             let bxy = Complex64::new(c.kxy, lambda * c.cxy);
             let byx = Complex64::new(c.kyx, lambda * c.cyx);
@@ -376,7 +376,7 @@ impl CircularStiffness {
                     0.5 * ((m[0][0] + m[1][1]) - i * (m[0][1] - m[1][0]));
                 continue;
             }
-            let c = br.at(omega);
+            let c = br.at_whirl(omega, lambda);
             let bxx = Complex64::new(c.kxx, lambda * c.cxx);
             let bxy = Complex64::new(c.kxy, lambda * c.cxy);
             let byx = Complex64::new(c.kyx, lambda * c.cyx);

@@ -26,6 +26,21 @@ pub(crate) fn coefficient_matrix(c: &BearingCoefficients, lambda: Complex64) -> 
     ]
 }
 
+/// A bearing's own dynamic stiffness `K + i lambda C - lambda^2 M` [N/m] at spin `omega`
+/// [rad/s], its mass coefficients included (acting on the relative motion across it).
+fn bearing_link(b: &Bearing, lambda: Complex64, omega: f64) -> Mat2 {
+    let mut z = coefficient_matrix(&b.at(omega), lambda);
+    if b.has_mass() {
+        let m = b.mass_at(omega);
+        let l2 = lambda * lambda;
+        z[0][0] -= l2 * m.mxx;
+        z[0][1] -= l2 * m.mxy;
+        z[1][0] -= l2 * m.myx;
+        z[1][1] -= l2 * m.myy;
+    }
+    z
+}
+
 fn add(a: &Mat2, b: &Mat2) -> Mat2 {
     [
         [a[0][0] + b[0][0], a[0][1] + b[0][1]],
@@ -114,7 +129,7 @@ pub(crate) fn bearing_matrix_visit(
     omega: f64,
     visit: &mut impl FnMut(usize, &Mat2),
 ) -> Mat2 {
-    let zb = coefficient_matrix(&b.at(omega), lambda);
+    let zb = bearing_link(b, lambda, omega);
     match b.support {
         None => zb,
         Some(s) => condense(rotor, s, &zb, lambda, omega, visit),
@@ -207,7 +222,7 @@ pub(crate) fn support_motion(
     bearing_matrix_visit(rotor, b, lambda, omega, &mut |s, e| pivots.push((s, *e)));
     // Visited bottom-up; walk down from the bearing.
     pivots.reverse();
-    let mut up = coefficient_matrix(&b.at(omega), lambda);
+    let mut up = bearing_link(b, lambda, omega);
     let mut above = shaft;
     let mut out = Vec::with_capacity(pivots.len());
     for (s, e) in pivots {

@@ -247,6 +247,20 @@ impl FeModel {
             let d = shaft + 2 * s;
             m[(d, d)] += sn.mass_x;
         }
+        for (node, b) in &self.bearings {
+            let bm = b.mass_at(omega);
+            if bm.is_zero() {
+                continue;
+            }
+            // The complex form's mass is real and isotropic (a skew mass mxy = -myx has no
+            // place); a bearing mass under a support node is left to the real-plane form.
+            if bm.mxy != 0.0 || bm.myx != 0.0 || bm.mxx != bm.myy || b.support.is_some() {
+                return Err(FeError::AnisotropicBearing {
+                    node: self.rotor_node(*node),
+                });
+            }
+            m[(2 * node, 2 * node)] += bm.mxx;
+        }
         let mut kb = DMatrix::zeros(n, n);
         let mut cb = DMatrix::zeros(n, n);
         for (from, to, c) in self.links(omega) {
@@ -336,6 +350,25 @@ impl FeModel {
         }
         let mut c = DMatrix::zeros(n, n);
         let mut kb = DMatrix::zeros(n, n);
+        // Bearing mass coefficients act on the relative motion of the shaft node and what the
+        // bearing stands on, as its stiffness does.
+        let base = self.node_count();
+        for (node, b) in &self.bearings {
+            let bm = b.mass_at(omega);
+            let entries = [(0, 0, bm.mxx), (0, 2, bm.mxy), (2, 0, bm.myx), (2, 2, bm.myy)];
+            let mut put = |a: usize, b: usize, sign: f64| {
+                for &(i, j, mv) in &entries {
+                    m[(a + i, b + j)] += sign * mv;
+                }
+            };
+            put(4 * node, 4 * node, 1.0);
+            if let Some(s) = b.support {
+                let t = 4 * (base + s);
+                put(t, t, 1.0);
+                put(4 * node, t, -1.0);
+                put(t, 4 * node, -1.0);
+            }
+        }
         for (from, to, co) in self.links(omega) {
             let entries = [
                 (0, 0, co.kxx, co.cxx),

@@ -1,8 +1,8 @@
 //! Writing a rotor file that reads back to the same rotor.
 
 use crate::model::{
-    cowper_kappa, BeamTheory, BearingLaw, Extrapolation, Interpolation, Material, Rotor,
-    SupportKind,
+    cowper_kappa, BeamTheory, BearingLaw, BearingMassLaw, Extrapolation, Interpolation,
+    JournalLoad, Material, Rotor, SupportKind,
 };
 use std::fmt::Write;
 
@@ -110,6 +110,25 @@ pub(super) fn write(rotor: &Rotor) -> String {
         let _ = writeln!(out, "\n[[bearing]]");
         let _ = writeln!(out, "node = {}", b.node);
         write_law(&mut out, &b.law);
+        let mass_names = crate::model::BearingMass::NAMES;
+        match &b.mass {
+            BearingMassLaw::None => {}
+            BearingMassLaw::Constant(m) => {
+                for (name, v) in mass_names.iter().zip(m.to_array()) {
+                    if v != 0.0 {
+                        let _ = writeln!(out, "{name} = {}", num(v));
+                    }
+                }
+            }
+            BearingMassLaw::Table(t) => {
+                for (k, name) in mass_names.iter().enumerate() {
+                    let col = t.iter().map(|m| m.to_array()[k]);
+                    if col.clone().any(|v| v != 0.0) {
+                        let _ = writeln!(out, "{name} = {}", array(col));
+                    }
+                }
+            }
+        }
         if let Some(s) = b.support {
             let _ = writeln!(out, "support = {}", string(&rotor.support_nodes[s].name));
         }
@@ -235,6 +254,17 @@ fn write_law(out: &mut String, law: &BearingLaw) {
                 if col.clone().any(|v| v != 0.0) {
                     let _ = writeln!(out, "{name} = {}", array(col));
                 }
+            }
+        }
+        BearingLaw::ShortJournal(j) => {
+            let _ = writeln!(out, "model = \"short-journal\"");
+            let _ = writeln!(out, "diameter = {}", num(j.diameter));
+            let _ = writeln!(out, "length = {}", num(j.length));
+            let _ = writeln!(out, "clearance = {}", num(j.clearance));
+            let _ = writeln!(out, "viscosity = {}", num(j.viscosity));
+            // A load from the rotor's weight is recomputed when the file is read.
+            if j.load_source == JournalLoad::Given {
+                let _ = writeln!(out, "load = {}", num(-j.load[1]));
             }
         }
     }
