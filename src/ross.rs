@@ -467,6 +467,7 @@ pub fn import(text: &str, file: &str) -> Result<Imported, RossImportError> {
         unbalances: vec![],
         couplings: vec![],
         torsional_supports: vec![],
+        thrust_bearings: vec![],
         point_masses: rotor_masses,
         support_nodes: nodes_under,
     }

@@ -96,8 +96,8 @@ pub use analyses::StaticError;
 pub use analyses::{
     undamped, CriticalError, CriticalQuery, Direction, Level1Error, RootQuery, MAX_ROOTS, MAX_SPEED,
 };
-pub use analyses::{ResonanceError, RodModesError, RodQuery, ROD_MAX_FREQUENCY};
 pub use analyses::{Dof, FrfError};
+pub use analyses::{ResonanceError, RodModesError, RodQuery, ROD_MAX_FREQUENCY};
 pub use analyses::{ResponseError, MAX_BACKWARD_ERROR, MAX_CONDITION};
 pub use assembly::{AssemblyError, BlockTridiagonal, Form, GlobalMatrix, RodMotion};
 pub use linalg::{Inertia, InertiaError, LdlSummary, LuError};

@@ -43,6 +43,8 @@ fn rotor(elements: Vec<ShaftElement>, disks: Vec<Disk>, thrust: Vec<ThrustBearin
         unbalances: vec![],
         couplings: vec![],
         torsional_supports: vec![],
+        point_masses: vec![],
+        support_nodes: vec![],
         thrust_bearings: thrust,
     }
     .build()

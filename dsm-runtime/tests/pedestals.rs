@@ -63,6 +63,7 @@ fn rotor(aniso: bool, damping: f64) -> Rotor {
         unbalances: vec![Unbalance::new(2, 1e-4, 0.0).unwrap()],
         couplings: vec![],
         torsional_supports: vec![],
+        thrust_bearings: vec![],
         point_masses: masses,
         support_nodes: vec![ped, base],
     }
@@ -285,6 +286,7 @@ fn a_rigid_pedestal_is_the_plain_bearing() {
             unbalances: vec![Unbalance::new(2, 1e-4, 0.0).unwrap()],
             couplings: vec![],
             torsional_supports: vec![],
+            thrust_bearings: vec![],
             point_masses: vec![],
             support_nodes: if pedestal {
                 vec![

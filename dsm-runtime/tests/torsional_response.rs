@@ -35,6 +35,8 @@ fn rotor(
         unbalances: vec![],
         couplings,
         torsional_supports,
+        point_masses: vec![],
+        support_nodes: vec![],
         thrust_bearings: vec![],
     }
     .build()

@@ -292,6 +292,7 @@ mod tests {
             unbalances: vec![],
             couplings: vec![],
             torsional_supports: vec![],
+            thrust_bearings: vec![],
             point_masses: vec![],
             support_nodes: supports,
         }

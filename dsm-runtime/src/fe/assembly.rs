@@ -119,7 +119,7 @@ impl FeModel {
             let mut sc = e.section_constants();
             sc.l = e.length / n as f64;
             let el = NelsonElement::new(e.theory, &sc).with_axial_force(e.axial_force);
-                        let kt = super::torque_stiffness(e.theory, &sc, e.torque);
+            let kt = super::torque_stiffness(e.theory, &sc, e.torque);
             for k in 1..=n {
                 elements.push(el);
                 torques.push(kt);
@@ -355,7 +355,12 @@ impl FeModel {
         let base = self.node_count();
         for (node, b) in &self.bearings {
             let bm = b.mass_at(omega);
-            let entries = [(0, 0, bm.mxx), (0, 2, bm.mxy), (2, 0, bm.myx), (2, 2, bm.myy)];
+            let entries = [
+                (0, 0, bm.mxx),
+                (0, 2, bm.mxy),
+                (2, 0, bm.myx),
+                (2, 2, bm.myy),
+            ];
             let mut put = |a: usize, b: usize, sign: f64| {
                 for &(i, j, mv) in &entries {
                     m[(a + i, b + j)] += sign * mv;

@@ -19,8 +19,8 @@ mod rotor;
 mod rotor_file;
 mod shaft_element;
 mod support;
-mod thrust_bearing;
 mod support_node;
+mod thrust_bearing;
 mod unbalance;
 
 #[cfg(feature = "io")]
@@ -40,6 +40,6 @@ pub use rotor::{Rotor, RotorError, RotorParts};
 pub use rotor_file::RotorFileError;
 pub use shaft_element::{cowper_kappa, ShaftElement};
 pub use support::{Support, SupportKind};
-pub use thrust_bearing::ThrustBearing;
 pub use support_node::SupportNode;
+pub use thrust_bearing::ThrustBearing;
 pub use unbalance::Unbalance;

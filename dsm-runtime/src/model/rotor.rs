@@ -457,6 +457,13 @@ impl Rotor {
     /// semi-definite. The shaft and disks have no damping, so the
     /// whirl is then a conservative gyroscopic system with real eigenvalues.
     pub fn is_conservative_at(&self, spin: f64) -> bool {
+        if !self
+            .bearings
+            .iter()
+            .all(|b| b.has_symmetric_positive_mass())
+        {
+            return false;
+        }
         let laws = self
             .bearings
             .iter()
@@ -472,7 +479,6 @@ impl Rotor {
                 && c.kxx >= 0.0
                 && c.kyy >= 0.0
                 && c.kxx * c.kyy >= c.kxy * c.kxy
-                && b.has_symmetric_positive_mass()
         })
     }
 

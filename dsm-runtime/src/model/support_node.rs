@@ -46,6 +46,15 @@ impl SupportNode {
                 interpolation,
                 extrapolation,
             } => Bearing::table_with(0, speeds, coefficients, interpolation, extrapolation)?.law,
+            // A fluid film under a pedestal is not a support's connection; the reader offers
+            // only coefficients here.
+            BearingLaw::ShortJournal(_) => {
+                return Err(InvalidValue::new(
+                    "model",
+                    f64::NAN,
+                    "a support node connects by coefficients, not by a bearing model",
+                ))
+            }
         };
         Ok(SupportNode {
             name: name.into(),
@@ -76,6 +85,7 @@ impl SupportNode {
                 BearingLaw::Table { coefficients, .. } => {
                     coefficients.iter().all(|c| c.is_isotropic())
                 }
+                BearingLaw::ShortJournal(_) => false,
             }
     }
 }

@@ -269,8 +269,22 @@ impl DampedMode {
         };
         const N0: [usize; 4] = [0, 1, 4, 5];
         const N1: [usize; 4] = [2, 3, 6, 7];
-        let k1 = damped_k8(el.theory, &first, el.axial_force, self.lambda, self.spin, el.torque);
-        let k2 = damped_k8(el.theory, &second, el.axial_force, self.lambda, self.spin, el.torque);
+        let k1 = damped_k8(
+            el.theory,
+            &first,
+            el.axial_force,
+            self.lambda,
+            self.spin,
+            el.torque,
+        );
+        let k2 = damped_k8(
+            el.theory,
+            &second,
+            el.axial_force,
+            self.lambda,
+            self.spin,
+            el.torque,
+        );
         let (q0, q1) = (left.plane_dofs(), right.plane_dofs());
         let mut a = [[Complex64::new(0.0, 0.0); 4]; 4];
         let mut b = [Complex64::new(0.0, 0.0); 4];
