@@ -323,7 +323,15 @@ fn a_ross_3_2_rotor_with_a_pedestal_and_point_masses_imports() {
         .map(|p| (p.node, p.mass_x, p.mass_y))
         .collect();
     masses.sort_by_key(|m| m.0);
-    assert_eq!(masses, [(3, 0.75, 0.75), (6, 0.5, 0.5)]);
+    assert_eq!(masses, [(3, 0.75, 0.75)]);
+    // The grounded bearing's mass coefficients stay the bearing's (`K - lambda^2 M`).
+    let m6 = r
+        .bearings()
+        .iter()
+        .find(|b| b.node == 6)
+        .unwrap()
+        .mass_at(0.0);
+    assert_eq!((m6.mxx, m6.mxy, m6.myx, m6.myy), (0.5, 0.0, 0.0, 0.5));
     // And it runs: the mode shapes report the pedestal's motion.
     let dir = std::env::temp_dir().join(format!("dsm-import-ross-32-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

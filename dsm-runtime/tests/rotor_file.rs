@@ -295,7 +295,7 @@ fn unknown_keys_anywhere() {
     );
     assert_eq!(
         message(&edit("kyy = 1e7", "kyy = 1e7\nkzz = 1e7")),
-        "t.toml:22: bearing[0].kzz = 1e7: unknown key (expected one of: node, speeds, interpolation, extrapolation, kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy, mxx, mxy, myx, myy, model, diameter, length, clearance, viscosity, load, support)"
+        "t.toml:22: bearing[0].kzz = 1e7: unknown key (expected one of: node, speeds, interpolation, extrapolation, kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy, support, mxx, mxy, myx, myy, model, diameter, length, clearance, viscosity, load)"
     );
     assert_eq!(
         message(&edit(

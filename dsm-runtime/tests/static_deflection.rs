@@ -290,3 +290,74 @@ fn a_rotor_that_is_not_held_is_an_error() {
         Err(StaticError::NonFiniteGravity(_))
     ));
 }
+
+/// A symmetric shaft on two bearings, each standing on a two-level pedestal (masses and springs
+/// in series to ground), with point masses: the shaft carries half its weight (and a point
+/// mass's) at each bearing, and the bearing node sinks by each link's load over its stiffness,
+/// every pedestal's weight included, in closed form.
+#[test]
+fn pedestals_in_series_carry_their_weight_in_closed_form() {
+    use dsm_runtime::{PointMass, RotorParts, SupportNode};
+    let els = shaft(&[0.3, 0.4, 0.3], 0.08, BeamTheory::Timoshenko);
+    let e = els[0];
+    let shaft_weight = e.material.rho * e.area() * 1.0 * 9.81;
+    let (kb, kp, kf) = (3.0e7, 8.0e7, 2.0e8);
+    let (mp, mf) = (40.0, 250.0);
+    let iso = |k: f64| BearingCoefficients {
+        kxx: k,
+        kyy: k,
+        ..BearingCoefficients::default()
+    };
+    let law = |k: f64| Bearing::constant(0, iso(k)).unwrap().law;
+    let mut nodes = Vec::new();
+    for side in ["left", "right"] {
+        nodes.push(SupportNode::new(format!("ped-{side}"), mp, mp, law(kp)).unwrap());
+        nodes.push(SupportNode::new(format!("base-{side}"), mf, mf, law(kf)).unwrap());
+    }
+    nodes[0] = nodes[0].clone().on(1);
+    nodes[2] = nodes[2].clone().on(3);
+    let point = 12.0;
+    let rotor = RotorParts {
+        name: "pedestals".into(),
+        description: None,
+        elements: els,
+        disks: vec![],
+        bearings: vec![
+            Bearing::constant(0, iso(kb)).unwrap().on(0),
+            Bearing::constant(3, iso(kb)).unwrap().on(2),
+        ],
+        supports: vec![],
+        unbalances: vec![],
+        couplings: vec![],
+        torsional_supports: vec![],
+        thrust_bearings: vec![],
+        point_masses: vec![
+            PointMass::new(1, point).unwrap(),
+            PointMass::new(2, point).unwrap(),
+        ],
+        support_nodes: nodes,
+    }
+    .build()
+    .unwrap();
+    let sol = static_deflection(&rotor, &StaticQuery::default()).unwrap();
+    let half = shaft_weight / 2.0 + point * 9.81;
+    // Bearing, pedestal and base links in series, each carrying what is above it.
+    let sink = half / kb + (half + mp * 9.81) / kp + (half + (mp + mf) * 9.81) / kf;
+    for node in [0, 3] {
+        let y = sol.nodes()[node].y;
+        assert!(
+            (y + sink).abs() <= 1e-12 * sink,
+            "node {node}: y = {y} against {}",
+            -sink
+        );
+        assert_eq!(sol.nodes()[node].x, 0.0);
+    }
+    for r in sol.reactions() {
+        assert!(
+            (r.fy - half).abs() <= 1e-12 * half,
+            "reaction at {}: {} against {half}",
+            r.node,
+            r.fy
+        );
+    }
+}

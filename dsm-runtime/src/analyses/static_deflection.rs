@@ -180,7 +180,86 @@ fn nodal_weights(rotor: &Rotor, g: [f64; 2]) -> Vec<[f64; 2]> {
         w[d.node][0] += d.mass * g[0];
         w[d.node][1] += d.mass * g[1];
     }
+    for p in rotor.point_masses() {
+        w[p.node][0] += p.mass_x * g[0];
+        w[p.node][1] += p.mass_y * g[1];
+    }
     w
+}
+
+type Mat2 = [[f64; 2]; 2];
+
+fn stiffness_of(c: &crate::model::BearingCoefficients) -> Mat2 {
+    [[c.kxx, c.kxy], [c.kyx, c.kyy]]
+}
+
+/// What a link of stiffness `u` [N/m] to a node whose further support is the effective
+/// stiffness `d` [N/m] and effective load `p` [N] (both seen at that node, its own weight `w`
+/// [N] not yet in) adds at the near end: the stiffness `u - u (u + d)^-1 u` and the load
+/// `u (u + d)^-1 (w + p)`, exactly (the node's static equilibrium solved for its displacement).
+fn condense(u: &Mat2, d: &Mat2, w: [f64; 2], p: [f64; 2]) -> (Mat2, [f64; 2]) {
+    let a = [
+        [u[0][0] + d[0][0], u[0][1] + d[0][1]],
+        [u[1][0] + d[1][0], u[1][1] + d[1][1]],
+    ];
+    let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    let inv = [
+        [a[1][1] / det, -a[0][1] / det],
+        [-a[1][0] / det, a[0][0] / det],
+    ];
+    // t = u a^-1
+    let t = [
+        [
+            u[0][0] * inv[0][0] + u[0][1] * inv[1][0],
+            u[0][0] * inv[0][1] + u[0][1] * inv[1][1],
+        ],
+        [
+            u[1][0] * inv[0][0] + u[1][1] * inv[1][0],
+            u[1][0] * inv[0][1] + u[1][1] * inv[1][1],
+        ],
+    ];
+    let mut k = *u;
+    for i in 0..2 {
+        for j in 0..2 {
+            k[i][j] -= t[i][0] * u[0][j] + t[i][1] * u[1][j];
+        }
+    }
+    let f = [w[0] + p[0], w[1] + p[1]];
+    (
+        k,
+        [
+            t[0][0] * f[0] + t[0][1] * f[1],
+            t[1][0] * f[0] + t[1][1] * f[1],
+        ],
+    )
+}
+
+/// Bearing `i` of `rotor` as the shaft node sees it in statics: its stiffness with the support
+/// nodes under it eliminated [N/m], and the load [N] their weights put on the shaft node
+/// through it (zero for a bearing on ground), at spin `speed` [rad/s] under gravity `g`.
+fn bearing_as_seen(rotor: &Rotor, i: usize, g: [f64; 2], speed: f64) -> (Mat2, [f64; 2]) {
+    let b = &rotor.bearings()[i];
+    let chain = rotor.support_chain(i);
+    let nodes = rotor.support_nodes();
+    // From ground up: the effective support under each node of the chain.
+    let mut below: Option<(Mat2, [f64; 2])> = None;
+    for &s in chain.iter().rev() {
+        let n = &nodes[s];
+        let own = stiffness_of(&n.at(speed));
+        let weight = [n.mass_x * g[0], n.mass_y * g[1]];
+        below = Some(match below {
+            None => (own, [0.0; 2]),
+            Some((d, p)) => condense(&own, &d, [0.0; 2], p),
+        });
+        // `below` is now what node `s` stands on, seen at `s`; its weight joins at the next
+        // link up.
+        below = below.map(|(d, p)| (d, [p[0] + weight[0], p[1] + weight[1]]));
+    }
+    let kb = stiffness_of(&b.at(speed));
+    match below {
+        None => (kb, [0.0; 2]),
+        Some((d, p)) => condense(&kb, &d, [0.0; 2], p),
+    }
 }
 
 fn is_fixed(rotor: &Rotor, node: usize, local: usize) -> bool {
@@ -239,14 +318,20 @@ pub(crate) fn static_deflection(
             }
         }
     }
-    let bearing_stiffness: Vec<(usize, [[f64; 2]; 2])> = rotor
-        .bearings()
-        .iter()
-        .map(|b| {
-            let c = b.at(speed);
-            (b.node, [[c.kxx, c.kxy], [c.kyx, c.kyy]])
+    // A bearing on support nodes acts on the shaft with their eliminated stiffness and passes
+    // on their weight (exact: the support nodes' equilibrium is linear and solved in closed
+    // form).
+    let seen: Vec<(usize, Mat2, [f64; 2])> = (0..rotor.bearings().len())
+        .map(|i| {
+            let (k, p) = bearing_as_seen(rotor, i, g, speed);
+            (rotor.bearings()[i].node, k, p)
         })
         .collect();
+    for (node, _, p) in &seen {
+        f[N * node] += p[0];
+        f[N * node + 2] += p[1];
+    }
+    let bearing_stiffness: Vec<(usize, Mat2)> = seen.iter().map(|(n, k, _)| (*n, *k)).collect();
     for (node, kb) in &bearing_stiffness {
         let d = k.diag_mut(*node);
         for (i, row) in kb.iter().enumerate() {
@@ -319,10 +404,10 @@ pub(crate) fn static_deflection(
     // (the elastic forces of the unreduced matrix minus the applied loads), bearings aside.
     let node_q = |n: usize| [q[N * n], q[N * n + 1], q[N * n + 2], q[N * n + 3]];
     let mut reactions = Vec::new();
-    for (node, kb) in &bearing_stiffness {
+    for (node, kb, p) in &seen {
         let d = node_q(*node);
-        let fx = -(kb[0][0] * d[0] + kb[0][1] * d[2]);
-        let fy = -(kb[1][0] * d[0] + kb[1][1] * d[2]);
+        let fx = p[0] - (kb[0][0] * d[0] + kb[0][1] * d[2]);
+        let fy = p[1] - (kb[1][0] * d[0] + kb[1][1] * d[2]);
         reactions.push((*node, [fx, 0.0, fy, 0.0]));
     }
     for s in rotor.supports() {
