@@ -10,10 +10,10 @@ import dsm
 from conftest import cli, cli_json, rotor_file
 
 
-def test_table1_forward_critical_speeds_are_the_rust_results():
+def test_table1_forward_critical_speeds_are_the_rust_results(tmp_path):
     rotor = dsm.Rotor.from_file(rotor_file("raffa-vatta-fig4.toml"))
     got = rotor.critical_speeds(count=10, direction="forward")
-    paper = cli_json("paper", "--json")["table1"]
+    paper = cli_json("paper", "--json", "--out", str(tmp_path))["table1"]
     want = [row["dsm"] for row in paper]
     assert len(want) == 10
     assert got.speed.tolist() == want
@@ -29,11 +29,11 @@ def test_table1_forward_critical_speeds_are_the_rust_results():
 TABLE2_LAST = {358.1: 0.0127, 355.6: 0.0102, 355.0: 0.0096}
 
 
-def test_table2_semi_axes_are_the_rust_results():
+def test_table2_semi_axes_are_the_rust_results(tmp_path):
     base = dsm.Rotor.from_file(rotor_file("nelson-mcvaugh-rayleigh.toml"))
     last = base.node_count - 2
     e = 1.0e-4
-    rows = cli_json("paper", "--json")["table2"]
+    rows = cli_json("paper", "--json", "--out", str(tmp_path))["table2"]
     assert len(rows) == 6
     for row in rows:
         rotor = base.with_element(last, TABLE2_LAST[row["length"]])

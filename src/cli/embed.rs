@@ -28,6 +28,10 @@ enum Analysis {
     Level1(super::level1::Level1Args),
     Torsional(super::torsional::TorsionalArgs),
     Response(super::response::ResponseArgs),
+    Static(super::static_deflection::StaticArgs),
+    Frf(super::frf::FrfArgs),
+    Axial(super::axial::AxialArgs),
+    Bearing(super::bearing::BearingArgs),
 }
 
 /// Runs the subcommand `command` with the flags `flags` (no rotor file, no `--json`: the
@@ -68,6 +72,10 @@ pub fn json(
         }
         Analysis::Torsional(a) => super::torsional::execute(a, rotor, &mut out),
         Analysis::Response(a) => super::response::execute(a, rotor, &mut out),
+        Analysis::Static(a) => super::static_deflection::execute(a, rotor, &mut out),
+        Analysis::Frf(a) => super::frf::execute(a, rotor, &mut out),
+        Analysis::Axial(a) => super::axial::execute(a, rotor, &mut out),
+        Analysis::Bearing(a) => super::bearing::execute(a, rotor, &mut out),
     }
     .map_err(|e| e.in_file(file))?;
     Ok(out)

@@ -39,6 +39,10 @@ from ._results import (
     SeparationAnalysis,
     StabilityMap,
     TorsionalModes,
+    StaticDeflection,
+    FrequencyResponse,
+    AxialModes,
+    BearingCoefficientsOverSpeed,
     UcsMap,
     UnbalanceResponse,
     WhirlSpeeds,
@@ -71,6 +75,10 @@ __all__ = [
     "SeparationAnalysis",
     "Level1Screening",
     "TorsionalModes",
+    "StaticDeflection",
+    "FrequencyResponse",
+    "AxialModes",
+    "BearingCoefficientsOverSpeed",
     "UnbalanceResponse",
 ]
 
@@ -515,6 +523,53 @@ class Rotor:
         if max is not None:
             flags += ["--max", _num(max)]
         return self._run(TorsionalModes, "torsional", flags)
+
+    def axial(self, count=None, max=None):
+        """Axial natural frequencies of the shaft train [rad/s], certified (none missed), on
+        the rotor's thrust bearings: the lowest ``count`` or all below ``max`` [rad/s].
+        Returns :class:`AxialModes`. ``dsm axial --json``."""
+        flags = []
+        if count is not None:
+            flags += ["--count", _int(count, "count")]
+        if max is not None:
+            flags += ["--max", _num(max)]
+        return self._run(AxialModes, "axial", flags)
+
+    def static_deflection(self, gravity=(0.0, -9.81), speed=None, stations=None):
+        """Static deflection under gravity ``gravity`` = (gx, gy) [m/s^2], exact inside
+        elements, bearings at spin ``speed`` [rad/s] (default at rest), ``stations``
+        intervals an element. Returns :class:`StaticDeflection`. ``dsm static --json``."""
+        gx, gy = gravity
+        flags = ["--gravity", f"{_num(gx)},{_num(gy)}"]
+        if speed is not None:
+            flags += ["--speed", _num(speed)]
+        if stations is not None:
+            flags += ["--stations", _int(stations, "stations")]
+        return self._run(StaticDeflection, "static", flags)
+
+    def frf(self, spin, input, output, frequencies, quantity="receptance"):
+        """Frequency response function at spin ``spin`` [rad/s] from ``input`` to ``output``
+        (``"NODE:DIR"``, DIR x, y, rx or ry) over ``frequencies`` = (start, stop, count)
+        [rad/s]; ``quantity`` ``receptance``, ``mobility`` or ``accelerance``. Returns
+        :class:`FrequencyResponse` (complex ``h`` (n,)). ``dsm frf --json``."""
+        flags = [
+            "--spin", _num(spin), "--input", str(input), "--output", str(output),
+            "--frequencies", _range(frequencies, "frequencies"),
+        ]
+        if quantity == "mobility":
+            flags.append("--mobility")
+        elif quantity == "accelerance":
+            flags.append("--accelerance")
+        elif quantity != "receptance":
+            raise InputError(f"quantity must be receptance, mobility or accelerance, not {quantity!r}")
+        return self._run(FrequencyResponse, "frf", flags)
+
+    def bearing_coefficients(self, node, speeds):
+        """The bearing at ``node`` over the spin speeds ``speeds`` = (start, stop, count)
+        [rad/s]: coefficients, and a journal bearing's eccentricity ratio and attitude angle.
+        Returns :class:`BearingCoefficientsOverSpeed`. ``dsm bearing --json``."""
+        flags = ["--node", _int(node, "node"), "--speeds", _range(speeds, "speeds")]
+        return self._run(BearingCoefficientsOverSpeed, "bearing", flags)
 
 
 def _roots_flags(count, max, direction):

@@ -140,6 +140,35 @@ class Level1Screening(Result):
     q0: Optional[float]
     verdict: str
 
+class StaticDeflection(Result):
+    node: np.ndarray
+    position: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    slope_x: np.ndarray
+    slope_y: np.ndarray
+    reactions: List[Dict[str, Any]]
+    stations: List[Dict[str, Any]]
+
+class FrequencyResponse(Result):
+    frequency: np.ndarray
+    h: np.ndarray
+    magnitude: np.ndarray
+    phase: np.ndarray
+
+class AxialModes(Result):
+    index: np.ndarray
+    frequency: np.ndarray
+    rigid_body: np.ndarray
+    max_force: np.ndarray
+
+class BearingCoefficientsOverSpeed(Result):
+    speed: np.ndarray
+    k: np.ndarray
+    c: np.ndarray
+    eccentricity_ratio: np.ndarray
+    attitude_angle: np.ndarray
+
 class TorsionalModes(Result):
     index: IntArray
     frequency: FloatArray  # (n,) [rad/s]
@@ -210,3 +239,7 @@ class Rotor:
     def level1(self, nodes: Optional[Sequence[int]] = ..., spin: Optional[float] = ...,
                q: Optional[Grid] = ..., analysis: Optional[Path] = ...) -> Level1Screening: ...
     def torsional(self, count: Optional[int] = ..., max: Optional[float] = ...) -> TorsionalModes: ...
+    def axial(self, count: Optional[int] = ..., max: Optional[float] = ...) -> AxialModes: ...
+    def static_deflection(self, gravity: Tuple[float, float] = ..., speed: Optional[float] = ..., stations: Optional[int] = ...) -> StaticDeflection: ...
+    def frf(self, spin: float, input: str, output: str, frequencies: Any, quantity: str = ...) -> FrequencyResponse: ...
+    def bearing_coefficients(self, node: int, speeds: Any) -> BearingCoefficientsOverSpeed: ...

@@ -291,6 +291,76 @@ class TorsionalModes(Result):
     _rows = "natural_frequencies"
 
 
+class StaticDeflection(Result):
+    """Static deflection under gravity (``dsm static``).
+
+    Arrays, shape (n nodes,): ``node``, ``position`` [m], ``x``, ``y`` [m], ``slope_x``,
+    ``slope_y`` [rad]; ``reactions`` and ``stations`` are the document's lists (forces [N],
+    moments [N m], stresses [Pa]).
+    """
+
+    _rows = "nodes"
+
+    @property
+    def reactions(self):
+        """The bearing and support reactions on the shaft (list of dicts, N and N m)."""
+        return list(self._doc.get("reactions", []))
+
+    @property
+    def stations(self):
+        """Deflection, shear, moment and stress along the shaft (list of dicts)."""
+        return list(self._doc.get("stations", []))
+
+
+class FrequencyResponse(Result):
+    """A frequency response function at one spin (``dsm frf``).
+
+    Arrays, shape (n,): ``frequency`` [rad/s], complex ``h`` (receptance [m/N], or the
+    mobility or accelerance asked for), ``magnitude``, ``phase`` [deg].
+    """
+
+    _rows = "points"
+
+    def _build(self, doc):
+        super()._build(doc)
+        rows = doc.get("points", [])
+        self.h = np.array([complex(*r["h"]) for r in rows], dtype=complex)
+
+
+class AxialModes(Result):
+    """Axial natural frequencies (``dsm axial``).
+
+    Arrays, shape (n,): ``index``, ``frequency`` [rad/s], ``rigid_body``, ``max_force``
+    [N/m].
+    """
+
+    _rows = "natural_frequencies"
+
+
+class BearingCoefficientsOverSpeed(Result):
+    """A bearing's coefficients over spin speed (``dsm bearing``).
+
+    Arrays, shape (n,): ``speed`` [rad/s], ``k`` (n, 2, 2) [N/m], ``c`` (n, 2, 2) [N s/m],
+    ``eccentricity_ratio`` and ``attitude_angle`` [rad] (NaN where the bearing is given by
+    coefficients).
+    """
+
+    _rows = "points"
+
+    def _build(self, doc):
+        rows = doc.get("points", [])
+        self.speed = np.array([r["speed"] for r in rows], dtype=float)
+        self.k = np.array([r["k"] for r in rows], dtype=float).reshape(-1, 2, 2)
+        self.c = np.array([r["c"] for r in rows], dtype=float).reshape(-1, 2, 2)
+        nan = float("nan")
+        self.eccentricity_ratio = np.array(
+            [nan if r.get("eccentricity_ratio") is None else r["eccentricity_ratio"] for r in rows]
+        )
+        self.attitude_angle = np.array(
+            [nan if r.get("attitude_angle") is None else r["attitude_angle"] for r in rows]
+        )
+
+
 class UnbalanceResponse:
     """Steady-state unbalance response at many spin speeds (the library's ``sweep``).
 
