@@ -1,6 +1,8 @@
 //! Bearing mass coefficients: an isotropic, uncoupled bearing mass `mxx = myy = m` at a node is
 //! exactly a disk of mass `m` without rotary inertia there (both add `-lambda^2 m` to the
 //! node's translations), in every analysis; an anisotropic one against the finite-element model.
+//! Reads the shipped Kikuchi rotor file: needs the `io` feature.
+#![cfg(feature = "io")]
 
 use dsm_runtime::fe::{damped_eigenvalues as fe_damped, FeModel, Mesh};
 use dsm_runtime::{

@@ -342,6 +342,7 @@ fn an_isotropic_point_mass_is_a_disk_without_inertia() {
 }
 
 /// Support nodes and point masses survive the rotor file both ways.
+#[cfg(feature = "io")]
 #[test]
 fn rotor_file_round_trip() {
     for aniso in [false, true] {
