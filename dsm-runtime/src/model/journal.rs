@@ -30,7 +30,7 @@
 //!
 //! which are rotated into the rotor's `x-y` frame by the angle of the line of centres.
 
-use super::bearing::BearingCoefficients;
+use super::bearing_coefficients::BearingCoefficients;
 use super::error::{finite, positive, InvalidValue};
 use std::f64::consts::PI;
 

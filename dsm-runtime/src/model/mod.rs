@@ -5,6 +5,7 @@
 mod analysis_file;
 mod beam;
 mod bearing;
+mod bearing_coefficients;
 mod compressor_stage;
 mod coupling;
 mod disk;
